@@ -1,0 +1,118 @@
+"""SQLAlchemy 2 models of the knowledge base.
+
+The tables keep everything the robot ever heard and said (the log), the concepts it knows, the
+problem -> cause -> solution triples built from them, and the provenance of every part of a triple
+(who said it, when, in which utterance). Support is derived from provenance, never stored twice.
+"""
+
+from __future__ import annotations
+
+from datetime import datetime
+
+from sqlalchemy import ForeignKey, Index, String, Text, UniqueConstraint
+from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
+
+
+class Base(DeclarativeBase):
+    """Declarative base of all knowledge tables."""
+
+
+class Person(Base):
+    """Someone who talked to the robot (or `suite`, `import` for knowledge from files)."""
+
+    __tablename__ = "person"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    name: Mapped[str] = mapped_column(String(200), unique=True)
+    first_seen: Mapped[datetime]
+
+
+class Conversation(Base):
+    """One session of one person talking with the robot."""
+
+    __tablename__ = "conversation"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    person_id: Mapped[int] = mapped_column(ForeignKey("person.id"))
+    started_at: Mapped[datetime]
+    person: Mapped[Person] = relationship()
+
+
+class LogEntry(Base):
+    """One utterance of a person or one reply of the robot, in order."""
+
+    __tablename__ = "log_entry"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    conversation_id: Mapped[int] = mapped_column(ForeignKey("conversation.id"), index=True)
+    at: Mapped[datetime]
+    speaker: Mapped[str] = mapped_column(String(200))  # a person's name, or "Robot"
+    text: Mapped[str] = mapped_column(Text)
+    acts: Mapped[str] = mapped_column(String(200), default="")  # space-separated act names
+
+
+class Concept(Base):
+    """A canonical concept: `key` is what matching uses, `phrase` is how it is said."""
+
+    __tablename__ = "concept"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    key: Mapped[str] = mapped_column(String(500), unique=True)
+    phrase: Mapped[str] = mapped_column(String(500))
+    forms: Mapped[list[ConceptForm]] = relationship(
+        back_populates="concept", cascade="all, delete-orphan"
+    )
+
+
+class ConceptForm(Base):
+    """A surface form a person used for a concept ("It is freezing", "I am freezing")."""
+
+    __tablename__ = "concept_form"
+    __table_args__ = (UniqueConstraint("concept_id", "surface"),)
+    id: Mapped[int] = mapped_column(primary_key=True)
+    concept_id: Mapped[int] = mapped_column(ForeignKey("concept.id"), index=True)
+    surface: Mapped[str] = mapped_column(String(500))
+    concept: Mapped[Concept] = relationship(back_populates="forms")
+
+
+class Triple(Base):
+    """Problem -> cause -> solution; the solution may still be unknown."""
+
+    __tablename__ = "triple"
+    __table_args__ = (Index("ix_triple_problem_cause", "problem_id", "cause_id"),)
+    id: Mapped[int] = mapped_column(primary_key=True)
+    problem_id: Mapped[int] = mapped_column(ForeignKey("concept.id"))
+    cause_id: Mapped[int] = mapped_column(ForeignKey("concept.id"))
+    solution_id: Mapped[int | None] = mapped_column(ForeignKey("concept.id"), nullable=True)
+    created_at: Mapped[datetime]
+    retracted_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    retracted_reason: Mapped[str | None] = mapped_column(Text, nullable=True)
+    problem: Mapped[Concept] = relationship(foreign_keys=[problem_id])
+    cause: Mapped[Concept] = relationship(foreign_keys=[cause_id])
+    solution: Mapped[Concept | None] = relationship(foreign_keys=[solution_id])
+    contexts: Mapped[list[TripleContext]] = relationship(cascade="all, delete-orphan")
+    provenance: Mapped[list[Provenance]] = relationship(
+        cascade="all, delete-orphan", order_by="Provenance.id"
+    )
+
+
+class TripleContext(Base):
+    """A context tag of a triple (weather, temperature, going_out...)."""
+
+    __tablename__ = "triple_context"
+    triple_id: Mapped[int] = mapped_column(ForeignKey("triple.id"), primary_key=True)
+    tag: Mapped[str] = mapped_column(String(100), primary_key=True)
+
+
+class Provenance(Base):
+    """Who supplied which part of a triple, when, and in which logged utterance.
+
+    `part` is one of problem, cause, solution (teaching) or confirmation (thanks after a
+    suggestion). Support is the number of distinct people over all rows of a triple.
+    """
+
+    __tablename__ = "provenance"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    triple_id: Mapped[int] = mapped_column(ForeignKey("triple.id"), index=True)
+    part: Mapped[str] = mapped_column(String(20))
+    person_id: Mapped[int] = mapped_column(ForeignKey("person.id"))
+    at: Mapped[datetime]
+    log_entry_id: Mapped[int | None] = mapped_column(ForeignKey("log_entry.id"), nullable=True)
+    person: Mapped[Person] = relationship()
+    log_entry: Mapped[LogEntry | None] = relationship()

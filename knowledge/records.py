@@ -1,0 +1,90 @@
+"""Immutable values the knowledge base hands out and takes in.
+
+These cross actor boundaries, so they are frozen dataclasses holding only immutable values.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import datetime
+
+
+@dataclass(frozen=True)
+class Concept:
+    """A canonical concept.
+
+    Attributes:
+        key: what matching compares: sorted content lemmas ("coat wear").
+        phrase: how the robot says it, verb first in base form ("wear a coat").
+    """
+
+    key: str
+    phrase: str
+
+
+@dataclass(frozen=True)
+class Credit:
+    """One person's contribution to a triple: a part they taught, or a confirmation."""
+
+    person: str
+    part: str  # problem, cause, solution or confirmation
+    at: datetime
+    said: str | None = None  # the utterance, when it is in the log
+
+
+@dataclass(frozen=True)
+class TripleRecord:
+    """A problem -> cause -> solution triple with its provenance, as stored."""
+
+    id: int
+    problem: Concept
+    cause: Concept
+    solution: Concept | None
+    contexts: tuple[str, ...]
+    created_at: datetime
+    credits: tuple[Credit, ...] = ()
+    retracted_at: datetime | None = None
+    retracted_reason: str | None = None
+
+    @property
+    def support(self) -> int:
+        """How many distinct people taught or confirmed this triple."""
+        return len({c.person for c in self.credits})
+
+    @property
+    def taught_by(self) -> str:
+        """Who first taught the triple (the earliest credit)."""
+        return self.credits[0].person if self.credits else "unknown"
+
+    @property
+    def solution_by(self) -> Credit | None:
+        """The credit of whoever taught the solution, if anyone did."""
+        return next((c for c in self.credits if c.part == "solution"), None)
+
+    @property
+    def active(self) -> bool:
+        """True while the triple has not been retracted."""
+        return self.retracted_at is None
+
+
+@dataclass(frozen=True)
+class Teaching:
+    """What one learning step commits: a problem with its cause, and maybe a solution.
+
+    `said` maps a part name to the id of the log entry where the person said it.
+    """
+
+    person: str
+    problem: Concept
+    cause: Concept
+    solution: Concept | None
+    at: datetime
+    contexts: tuple[str, ...] = ()
+    surfaces: tuple[tuple[str, str], ...] = ()  # (part, surface text)
+    said: tuple[tuple[str, int], ...] = field(default=())
+    parts: tuple[str, ...] = ()  # the parts this person supplied; empty means all given ones
+
+    def supplied(self) -> tuple[str, ...]:
+        """The parts this teaching credits to its person."""
+        given = ("problem", "cause") + (("solution",) if self.solution else ())
+        return tuple(p for p in given if not self.parts or p in self.parts)
