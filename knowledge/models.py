@@ -49,12 +49,13 @@ class LogEntry(Base):
 
 
 class Concept(Base):
-    """A canonical concept: `key` is what matching uses, `phrase` is how it is said."""
+    """A canonical concept: `key` is what matching uses, `phrase` and `kind` how it is said."""
 
     __tablename__ = "concept"
     id: Mapped[int] = mapped_column(primary_key=True)
     key: Mapped[str] = mapped_column(String(500), unique=True)
     phrase: Mapped[str] = mapped_column(String(500))
+    kind: Mapped[str] = mapped_column(String(10), default="verb")  # verb, state or thing
     forms: Mapped[list[ConceptForm]] = relationship(
         back_populates="concept", cascade="all, delete-orphan"
     )

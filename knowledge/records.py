@@ -15,11 +15,14 @@ class Concept:
 
     Attributes:
         key: what matching compares: sorted content lemmas ("coat wear").
-        phrase: how the robot says it, verb first in base form ("wear a coat").
+        phrase: how the robot says it: verb first in base form ("wear a coat"), the
+            adjective of a state ("hungry"), or a noun phrase ("the noise").
+        kind: "verb", "state" or "thing": how the phrase is inflected in a sentence.
     """
 
     key: str
     phrase: str
+    kind: str = "verb"
 
 
 @dataclass(frozen=True)

@@ -1,0 +1,189 @@
+"""The knowledge graph as text a person or a graph tool reads: text tree, JSON, GraphML, GEXF, DOT.
+
+Pictures (png, svg) are in `knowledge.picture` and the interactive page in `knowledge.page`;
+`render` dispatches to all of them so the command line has one entry point.
+"""
+
+from __future__ import annotations
+
+import io
+import json
+from collections.abc import Callable
+from datetime import datetime
+
+import networkx as nx
+
+from knowledge.graph import CONCEPT_EDGES, concept_id, counts
+
+FORMATS = ("text", "json", "graphml", "gexf", "dot", "png", "svg", "html")
+BINARY_FORMATS = ("png",)
+
+
+def render(graph: nx.MultiDiGraph, fmt: str) -> str | bytes:
+    """The graph in one of `FORMATS`: bytes for png, text for the others.
+
+    Raises:
+        ValueError: the format is not one of `FORMATS`.
+    """
+    # Imported here: matplotlib takes a second to import and most commands never draw.
+    if fmt in ("png", "svg"):
+        from knowledge.picture import draw
+        return draw(graph, fmt)
+    if fmt == "html":
+        from knowledge.page import page
+        return page(graph)
+    writers: dict[str, Callable[[nx.MultiDiGraph], str]] = {
+        "text": to_text, "json": to_json, "graphml": to_graphml, "gexf": to_gexf, "dot": to_dot}
+    if fmt not in writers:
+        raise ValueError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
+    return writers[fmt](graph)
+
+
+# -- text tree ------------------------------------------------------------------------------
+
+
+def _day(iso: str) -> str:
+    return datetime.fromisoformat(iso).date().isoformat()
+
+
+def _triple_lines(graph: nx.MultiDiGraph) -> dict[str, list[dict[str, object]]]:
+    """Per problem node, one summary per triple: cause, solution, teacher, day, support."""
+    rows: dict[str, list[dict[str, object]]] = {}
+    teachers: dict[int, list[tuple[str, str, int]]] = {}
+    for _u, person, data in graph.edges(data=True):
+        if data["kind"] == "taught_by":
+            teachers.setdefault(data["triple"], []).append(
+                (data["at"], graph.nodes[person]["label"], data["support"]))
+    solutions = {d["triple"]: v for _u, v, d in graph.edges(data=True)
+                 if d["kind"] == "solved_by"}
+    contexts: dict[int, list[str]] = {}
+    for _u, v, d in graph.edges(data=True):
+        if d["kind"] == "in_context":
+            contexts.setdefault(d["triple"], []).append(graph.nodes[v]["label"])
+    for problem, cause, data in graph.edges(data=True):
+        if data["kind"] != "causes":
+            continue
+        tid = data["triple"]
+        solution = solutions.get(tid)
+        who = sorted(teachers.get(tid, []))
+        rows.setdefault(problem, []).append({
+            "triple": tid, "cause": cause, "solution": solution,
+            "teacher": who[0][1] if who else "unknown",
+            "day": _day(who[0][0]) if who else "", "support": who[0][2] if who else 0,
+            "contexts": sorted(contexts.get(tid, []))})
+    for lines in rows.values():
+        lines.sort(key=lambda r: int(str(r["triple"])))
+    return rows
+
+
+def _summary_line(graph: nx.MultiDiGraph) -> str:
+    n = counts(graph)
+
+    def plural(count: int, word: str) -> str:
+        return f"{count} {word}" + ("" if count == 1 else ("es" if word.endswith("s") else "s"))
+
+    kinds = ", ".join(plural(n[k], k) for k in ("problem", "cause", "solution", "context"))
+    people = f"{n['person']} {'person' if n['person'] == 1 else 'people'}"
+    return f"{plural(n['triple'], 'triple')}: {kinds}, {people}"
+
+
+def to_text(graph: nx.MultiDiGraph) -> str:
+    """A readable tree per problem, with counts at the top.
+
+    A cause that is itself a problem continues the chain on the next, indented line::
+
+        rain → get wet → take an umbrella   (Ann, 2026-12-14; support 1)  [weather]
+          └ get wet → catch a cold → drink hot tea   (Bob, 2026-12-14; support 1)
+    """
+    rows = _triple_lines(graph)
+    label = {n: d["label"] for n, d in graph.nodes(data=True)}
+    out = [_summary_line(graph), ""]
+    causes = {r["cause"] for lines in rows.values() for r in lines}
+    # Roots are problems nobody reaches as a cause; a pure cycle has none, so fall back.
+    roots = [p for p in rows if p not in causes] or list(rows)[:1]
+    shown: set[str] = set()
+
+    def walk(problem: str, depth: int) -> None:
+        shown.add(problem)
+        for r in rows.get(problem, []):
+            solution = label[str(r["solution"])] if r["solution"] else "? (no solution yet)"
+            prefix = "  " * depth + ("└ " if depth else "")
+            text = f"{prefix}{label[problem]} → {label[str(r['cause'])]} → {solution}"
+            tail = f"   ({r['teacher']}, {r['day']}; support {r['support'] or 0})"
+            tags = f"  [{', '.join(map(str, r['contexts']))}]" if r["contexts"] else ""
+            out.append(text + tail + tags)
+            if r["cause"] in rows and r["cause"] not in shown:
+                walk(str(r["cause"]), depth + 1)
+
+    for root in sorted(roots, key=lambda n: label[n]):
+        walk(root, 0)
+    for rest in sorted((p for p in rows if p not in shown), key=lambda n: label[n]):
+        walk(rest, 0)  # parts of cycles not reached from a root
+    if not rows:
+        out.append("(nothing learned yet)")
+    return "\n".join(out) + "\n"
+
+
+# -- interchange formats --------------------------------------------------------------------
+
+
+def flat(graph: nx.MultiDiGraph) -> nx.MultiDiGraph:
+    """A copy whose list attributes are joined into strings.
+
+    GraphML and GEXF writers reject list values; " | " is the separator since it appears in
+    neither keys nor phrases.
+    """
+    copy = graph.copy()
+    for _node, data in copy.nodes(data=True):
+        for name, value in list(data.items()):
+            if isinstance(value, list):
+                data[name] = " | ".join(map(str, value))
+    return copy
+
+
+def to_json(graph: nx.MultiDiGraph) -> str:
+    """networkx node-link JSON (read it back with `networkx.node_link_graph(..., edges="edges")`)."""
+    return json.dumps(nx.node_link_data(graph, edges="edges"), ensure_ascii=False, indent=2) + "\n"
+
+
+def to_graphml(graph: nx.MultiDiGraph) -> str:
+    """GraphML, for yEd, Cytoscape and Gephi."""
+    return "\n".join(nx.generate_graphml(flat(graph))) + "\n"
+
+
+def to_gexf(graph: nx.MultiDiGraph) -> str:
+    """GEXF 1.2, Gephi's own format (node labels are the phrases)."""
+    out = io.BytesIO()
+    nx.write_gexf(flat(graph), out)
+    return out.getvalue().decode("utf-8")
+
+
+def _quote(text: object) -> str:
+    # Always quoted: a bare ':' in an id would be read as a port ("concept:freeze").
+    return '"' + str(text).replace("\\", "\\\\").replace('"', '\\"').replace("\n", "\\n") + '"'
+
+
+DOT_COLOURS = {"problem": "#f4a6a6", "cause": "#fbd38d", "solution": "#9ae6b4",
+               "context": "#90cdf4", "person": "#d6bcfa"}
+DOT_EDGE_STYLES = {"causes": "solid", "solved_by": "bold", "in_context": "dotted",
+                   "taught_by": "dashed", "confirmed_by": "dashed"}
+
+
+def to_dot(graph: nx.MultiDiGraph) -> str:
+    """Graphviz DOT, left to right, every id quoted, nodes filled by kind."""
+    lines = ["digraph knowledge {", "  rankdir=LR;",
+             '  node [shape=box, style="rounded,filled", fontname="Helvetica"];']
+    for node, data in sorted(graph.nodes(data=True)):
+        lines.append(f"  {_quote(node)} [label={_quote(data['label'])}, kind={_quote(data['kind'])}"
+                     f", fillcolor={_quote(DOT_COLOURS[data['kind']])}];")
+    for u, v, data in graph.edges(data=True):
+        label = data["kind"] if data["kind"] not in CONCEPT_EDGES else ""
+        extra = f", label={_quote(label)}, fontsize=9" if label else ""
+        lines.append(f"  {_quote(u)} -> {_quote(v)} [kind={_quote(data['kind'])}, "
+                     f"triple={data['triple']}, style={DOT_EDGE_STYLES[data['kind']]}{extra}];")
+    lines.append("}")
+    return "\n".join(lines) + "\n"
+
+
+__all__ = ["BINARY_FORMATS", "FORMATS", "concept_id", "flat", "render", "to_dot", "to_gexf",
+           "to_graphml", "to_json", "to_text"]
