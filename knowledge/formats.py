@@ -110,7 +110,7 @@ def to_text(graph: nx.MultiDiGraph) -> str:
             prefix = "  " * depth + ("└ " if depth else "")
             text = f"{prefix}{label[problem]} → {label[str(r['cause'])]} → {solution}"
             tail = f"   ({r['teacher']}, {r['day']}; support {r['support'] or 0})"
-            tags = f"  [{', '.join(map(str, r['contexts']))}]" if r["contexts"] else ""
+            tags = f"  [{', '.join(r['contexts'])}]" if r["contexts"] else ""  # type: ignore[arg-type]
             out.append(text + tail + tags)
             if r["cause"] in rows and r["cause"] not in shown:
                 walk(str(r["cause"]), depth + 1)
@@ -142,7 +142,7 @@ def flat(graph: nx.MultiDiGraph) -> nx.MultiDiGraph:
 
 
 def to_json(graph: nx.MultiDiGraph) -> str:
-    """networkx node-link JSON (read it back with `networkx.node_link_graph(..., edges="edges")`)."""
+    """networkx node-link JSON; read it back with `node_link_graph(data, edges="edges")`."""
     return json.dumps(nx.node_link_data(graph, edges="edges"), ensure_ascii=False, indent=2) + "\n"
 
 

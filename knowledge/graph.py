@@ -3,7 +3,8 @@
 There is no second store: the graph is rebuilt from the triples each time it is needed.
 
 Nodes are identified by kind and name (``concept:cold get``, ``context:weather``,
-``person:Max``) and carry ``kind``, ``label`` and, for concepts, ``key``, ``roles`` and ``forms``.
+``person:Max``) and carry ``kind`` and ``label``; concepts also carry ``concept_key``,
+``concept_kind`` (verb, state, thing), ``roles``, ``forms`` and ``triples``.
 A concept is a single node whatever role it plays, so a cause that is also some triple's problem
 links two triples into a chain (rain -> get wet -> catch a cold).
 
@@ -91,7 +92,8 @@ def _add_concept(graph: nx.MultiDiGraph, concept: Concept, role: str,
                  forms: Mapping[str, list[str]]) -> str:
     node = concept_id(concept.key)
     if node not in graph:
-        graph.add_node(node, kind="concept", label=concept.phrase, key=concept.key, roles=[],
+        graph.add_node(node, kind="concept", label=concept.phrase, concept_key=concept.key,
+                       concept_kind=concept.kind, roles=[],
                        forms=list(forms.get(concept.key, [])), triples=[])
     if role not in graph.nodes[node]["roles"]:
         graph.nodes[node]["roles"].append(role)
@@ -147,10 +149,10 @@ def find_concept(graph: nx.MultiDiGraph, text: str,
         if key and concept_id(key) in graph:
             return concept_id(key)
     for node, data in graph.nodes(data=True):
-        if "key" in data and wanted.lower() in (
+        if "concept_key" in data and wanted.lower() in (
                 [data["label"].lower()] + [f.lower() for f in data["forms"]]):
             return str(node)
-    names = sorted(d["label"] for _n, d in graph.nodes(data=True) if "key" in d)
+    names = sorted(d["label"] for _n, d in graph.nodes(data=True) if "concept_key" in d)
     raise KnowledgeError(f"no learned concept matches {text!r}; known: {', '.join(names)}")
 
 
@@ -162,7 +164,7 @@ def around(graph: nx.MultiDiGraph, node: str, depth: int) -> nx.MultiDiGraph:
     wholly inside the neighbourhood come along.
     """
     concepts = nx.MultiDiGraph()
-    concepts.add_nodes_from(n for n, d in graph.nodes(data=True) if "key" in d)
+    concepts.add_nodes_from(n for n, d in graph.nodes(data=True) if "concept_key" in d)
     concepts.add_edges_from((u, v, k) for u, v, k, kind in graph.edges(keys=True, data="kind")
                             if kind in CONCEPT_EDGES)
     near = set(nx.single_source_shortest_path_length(concepts.to_undirected(as_view=True),

@@ -1,0 +1,223 @@
+"""What `apprentice kb` and the chat's `/kb` and `/why` say about the knowledge base.
+
+Every function returns the text to show; none prints, so the command line and the chat console
+share them. The ASP compiler and the language normaliser are passed in (see `knowledge.cli` for
+how they are found), so this module depends on neither.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Callable, Sequence
+from datetime import datetime
+
+from knowledge.graph import Normaliser, build_graph, find_concept
+from knowledge.records import TripleRecord
+from knowledge.store import KnowledgeBase, KnowledgeError
+
+RuleCompiler = Callable[[TripleRecord], str]
+
+
+def _when(at: datetime) -> str:
+    return at.strftime("%Y-%m-%d %H:%M")
+
+
+def chain_text(triple: TripleRecord) -> str:
+    """problem → cause → solution, as the robot would say each part."""
+    solution = triple.solution.phrase if triple.solution else "?"
+    return f"{triple.problem.phrase} → {triple.cause.phrase} → {solution}"
+
+
+def table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
+    """Rows in aligned columns under a header; the last column is not padded."""
+    cells = [list(map(str, header))] + [list(map(str, r)) for r in rows]
+    widths = [max(len(r[i]) for r in cells) for i in range(len(header))]
+    lines = ["  ".join(c.ljust(w) for c, w in zip(r, widths, strict=True)).rstrip() for r in cells]
+    lines.insert(1, "  ".join("-" * w for w in widths))
+    return "\n".join(lines) + "\n"
+
+
+def list_triples(kb: KnowledgeBase, include_retracted: bool = False) -> str:
+    """The `kb list` table (and the chat's `/kb`): id, triple, who, when, support, context."""
+    triples = kb.triples(include_retracted=include_retracted)
+    if not triples:
+        return "The robot has learned nothing yet.\n"
+    rows = [[t.id, chain_text(t) + ("" if t.active else "  (retracted)"), _people(t),
+             _when(t.created_at), t.support, ", ".join(t.contexts) or "-"] for t in triples]
+    return table(["id", "problem → cause → solution", "who", "when", "support", "context"], rows)
+
+
+def _people(triple: TripleRecord) -> str:
+    """Who taught the triple, in the order they did (confirmers count in support only)."""
+    names = dict.fromkeys(c.person for c in triple.credits if c.part != "confirmation")
+    return ", ".join(names) or "unknown"
+
+
+def _credit_lines(triple: TripleRecord, indent: str = "  ") -> list[str]:
+    lines = []
+    for credit in triple.credits:
+        said = f'  "{credit.said}"' if credit.said else ""
+        part = "confirmed" if credit.part == "confirmation" else credit.part
+        lines.append(f"{indent}{part + ':':11} {credit.person}, {_when(credit.at)}{said}")
+    return lines
+
+
+def show_triple(kb: KnowledgeBase, triple_id: int,
+                compile_rules: RuleCompiler | None = None) -> str:
+    """Everything about one triple: parts, utterances, confirmations, ASP rules, retraction.
+
+    Raises:
+        KnowledgeError: there is no such triple.
+    """
+    t = kb.triple(triple_id)
+    out = [f"Triple #{t.id}: {chain_text(t)}",
+           f"  learned:   {_when(t.created_at)}; support {t.support}; "
+           f"context {', '.join(t.contexts) or '-'}"]
+    for part, concept in (("problem", t.problem), ("cause", t.cause), ("solution", t.solution)):
+        if concept is not None:
+            forms = "; ".join(kb.forms(concept.key))
+            out.append(f"  {part + ':':10} {concept.phrase}  [key {concept.key!r}]"
+                       + (f"  said as: {forms}" if forms else ""))
+    out += ["Provenance (who said what, when):", *_credit_lines(t)]
+    if not any(c.part == "confirmation" for c in t.credits):
+        out.append("  (never confirmed by anyone else)")
+    if t.retracted_at is not None:
+        out.append(f"RETRACTED on {_when(t.retracted_at)}: {t.retracted_reason}. "
+                   "It is kept here but no longer compiled into rules.")
+    out.append("ASP rules compiled from it:")
+    if t.retracted_at is not None:
+        out.append("  (none: retracted triples are not compiled)")
+    elif compile_rules is None:
+        out.append("  (the ASP compiler is not available)")
+    else:
+        out += ["  " + line for line in compile_rules(t).splitlines()]
+    return "\n".join(out) + "\n"
+
+
+def suggestion_chain(triples: Sequence[TripleRecord], key: str) -> list[tuple[int, TripleRecord]]:
+    """The triples that lead from a concept to suggestions, with their depth in the chain.
+
+    A concept that is a problem starts with that problem's triples; one that is only a cause
+    starts with the triples it causes trouble in. Then each cause that is itself a problem
+    continues the chain (getting wet -> catching a cold -> drink hot tea).
+    """
+    by_problem: dict[str, list[TripleRecord]] = {}
+    for t in triples:
+        by_problem.setdefault(t.problem.key, []).append(t)
+    start = by_problem.get(key) or [t for t in triples if t.cause.key == key]
+    chain: list[tuple[int, TripleRecord]] = []
+    seen: set[int] = set()
+
+    def follow(triple: TripleRecord, depth: int) -> None:
+        if triple.id in seen:  # a cycle in what people taught ends here
+            return
+        seen.add(triple.id)
+        chain.append((depth, triple))
+        for nxt in by_problem.get(triple.cause.key, []):
+            follow(nxt, depth + 1)
+
+    for t in start:
+        follow(t, 0)
+    return chain
+
+
+def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None) -> str:
+    """Why the robot would suggest something for what a person says (the chat's `/why`).
+
+    Args:
+        kb: the knowledge base.
+        text: what a person says, e.g. "I am freezing".
+        normalise: the dialogue's text -> canonical key function; None matches exact names.
+    """
+    triples = kb.triples()
+    try:
+        node = find_concept(build_graph(triples), text, normalise)
+    except KnowledgeError:
+        key = normalise(text) if normalise else None
+        understood = f" (understood as {key!r})" if key else ""
+        return f'The robot knows nothing about "{text}"{understood}, so it suggests nothing.\n'
+    key = node.removeprefix("concept:")
+    chain = suggestion_chain(triples, key)
+    if not chain:  # the words name a solution: say what it is suggested for
+        uses = [t for t in triples if t.solution and t.solution.key == key]
+        return (f'"{text}" is something the robot suggests, not a problem; it suggests it for: '
+                + "; ".join(f"#{t.id} {chain_text(t)}" for t in uses) + "\n")
+    phrase = next(t.problem.phrase if t.problem.key == key else t.cause.phrase
+                  for _d, t in chain)
+    solutions = [t.solution.phrase for _d, t in chain if t.solution]
+    out = [f'"{text}" is understood as: {phrase}  [key {key!r}]',
+           "The robot would suggest: " + ("; ".join(dict.fromkeys(solutions)) or "nothing yet"),
+           "Because:"]
+    for depth, t in chain:
+        lead = "  " + "  " * depth + ("└ and since " + t.problem.phrase + " is a problem: "
+                                      if depth else "")
+        context = f"; only in context {', '.join(t.contexts)}" if t.contexts else ""
+        out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}{context})")
+        out += _credit_lines(t, indent="  " + "  " * depth + "    ")
+    return "\n".join(out) + "\n"
+
+
+def stats(kb: KnowledgeBase) -> str:
+    """Counts by kind, by person and by day; the most supported and the never-confirmed."""
+    every = kb.triples(include_retracted=True)
+    active = [t for t in every if t.active]
+    kinds = {part: len({getattr(t, part).key for t in active if getattr(t, part)})
+             for part in ("problem", "cause", "solution")}
+    contexts = {c for t in active for c in t.contexts}
+    out = [f"{len(active)} active triples ({len(every) - len(active)} retracted): "
+           + ", ".join(f"{n} {k}s" for k, n in kinds.items()) + f", {len(contexts)} contexts",
+           ""]
+    taught: Counter[str] = Counter()
+    confirmed: Counter[str] = Counter()
+    for t in active:
+        for person in dict.fromkeys(c.person for c in t.credits if c.part != "confirmation"):
+            taught[person] += 1
+        confirmed.update(c.person for c in t.credits if c.part == "confirmation")
+    people = sorted(set(taught) | set(confirmed), key=lambda p: (-taught[p], p))
+    out.append("By person:")
+    out.append(table(["person", "taught", "confirmed"],
+                     [[p, taught[p], confirmed[p]] for p in people]).rstrip())
+    out += ["", "By day:", _by_day(active).rstrip(), "", "Most supported:"]
+    for t in sorted(active, key=lambda t: (-t.support, t.id))[:5]:
+        out.append(f"  #{t.id} {chain_text(t)}   support {t.support}")
+    never = [t for t in active if not any(c.part == "confirmation" for c in t.credits)]
+    out.append(f"Never confirmed ({len(never)}):")
+    out += [f"  #{t.id} {chain_text(t)}   taught by {_people(t)}" for t in never] or ["  none"]
+    return "\n".join(out) + "\n"
+
+
+def _by_day(triples: Sequence[TripleRecord]) -> str:
+    learned = Counter(t.created_at.date().isoformat() for t in triples)
+    thanks = Counter(c.at.date().isoformat() for t in triples for c in t.credits
+                     if c.part == "confirmation")
+    days = sorted(set(learned) | set(thanks))
+    return table(["day", "learned", "confirmations"], [[d, learned[d], thanks[d]] for d in days])
+
+
+def forget(kb: KnowledgeBase, triple_id: int, at: datetime, reason: str = "",
+           confirm: Callable[[str], bool] | None = None) -> tuple[bool, str]:
+    """Retract a triple after asking (unless `confirm` is None), and say what happened.
+
+    Args:
+        kb: the knowledge base.
+        triple_id: the triple to retract.
+        at: when it is retracted.
+        reason: why, kept with the retraction.
+        confirm: asks a yes/no question and returns the answer; None means already confirmed.
+
+    Returns:
+        (retracted, message).
+
+    Raises:
+        KnowledgeError: there is no such triple.
+    """
+    triple = kb.triple(triple_id)
+    if not triple.active:
+        return False, f"#{triple_id} was already retracted on {_when(triple.retracted_at)}.\n"  # type: ignore[arg-type]
+    question = (f"Forget #{triple.id} {chain_text(triple)} (taught by {_people(triple)}, "
+                f"support {triple.support})?")
+    if confirm is not None and not confirm(question):
+        return False, "Nothing was forgotten.\n"
+    kb.retract(triple_id, at, reason or "forgotten on request")
+    return True, (f"Forgot #{triple.id} {chain_text(triple)}: it stays in the log as retracted "
+                  "and is no longer compiled into rules.\n")
