@@ -4,7 +4,8 @@ Everything is inline (styles, script, data) and the page references nothing outs
 opens on a robot with no network. It is plain SVG and a little JavaScript, not a graph library:
 pyvis's "inline" mode still fetches Bootstrap from a CDN. The layout is the pictures' layout;
 the page adds zoom (wheel), pan (drag the background), drag a node, and click a node to read its
-provenance: who taught each part, when, in which words, and who confirmed it.
+provenance: who taught each part, when, in which words, and who confirmed it. Opening
+``page.html#node=concept:freeze`` shows that node's provenance straight away.
 """
 
 from __future__ import annotations
@@ -96,9 +97,9 @@ h1 { font-size: 16px; margin: 0 0 4px; }
 .legend span { display: inline-block; margin: 2px 8px 2px 0; }
 .legend i { display: inline-block; width: 14px; height: 10px; border: 1px solid #333;
             border-radius: 3px; margin-right: 4px; vertical-align: -1px; }
-.node rect { stroke: #333; stroke-width: 0.8; }
+.node rect { stroke-width: 0.8; }  /* the stroke colour is per node */
 .node.chain rect { stroke-width: 2.4; }
-.node.selected rect { stroke: #000; stroke-width: 3; }
+.node.selected rect { stroke: #000 !important; stroke-width: 3; }
 .node text { pointer-events: none; font-size: 13px; }
 .node { cursor: pointer; }
 .triple { border-top: 1px solid #eee; padding: 6px 0; }
@@ -250,13 +251,20 @@ function legend() {
     const s = text("span", "", box), i = document.createElement("i");
     i.style.background = colour; s.appendChild(i); s.appendChild(document.createTextNode(kind));
   }
+  const s = text("span", "", box), i = document.createElement("i");
+  i.style.background = data.colours.cause; i.style.border = `2px solid ${data.colours.problem}`;
+  s.appendChild(i); s.appendChild(document.createTextNode("cause that is also a problem"));
 }
 function fit() {
   const r = svg.getBoundingClientRect();
   const w = Math.max(...data.nodes.map(n => n.x + n.w / 2), 1) + 20;
   const h = Math.max(...data.nodes.map(n => n.y + 15), 1) + 20;
-  zoom.k = Math.min(r.width / w, r.height / h, 1.5); zoom.x = 0; zoom.y = 0; apply();
+  zoom.k = Math.min(r.width / w, r.height / h, 1.5);
+  zoom.x = (r.width - w * zoom.k) / 2; zoom.y = (r.height - h * zoom.k) / 2; apply();
 }
 document.getElementById("reset").addEventListener("click", fit);
 draw(); legend(); fit();
+// page.html#node=concept:freeze opens with that node's provenance shown (links, screenshots)
+const wanted = decodeURIComponent(location.hash.replace(/^#node=/, ""));
+if (byId.has(wanted)) show(byId.get(wanted));
 """

@@ -1,0 +1,53 @@
+"""`Memory` for the learning dialogue: the knowledge base for teaching, the planner for reasoning.
+
+`LocalMemory` calls both directly (tests, the suite runner's single-threaded checks); the
+dialogue actor uses `ActorMemory`, which asks the KB-updater and planner actors.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from datetime import datetime
+
+from knowledge.records import Teaching, TripleRecord
+from knowledge.store import KnowledgeBase
+from rules.planner import Planner
+from rules.reasoner import Reasoning
+
+
+class LocalMemory:
+    """A Memory over a knowledge base and a planner in this thread."""
+
+    def __init__(self, kb: KnowledgeBase, planner: Planner | None = None) -> None:
+        self.kb = kb
+        self.planner = planner or Planner(kb.triples())
+
+    def teach(self, teaching: Teaching) -> TripleRecord:
+        """Commit a teaching, then let the planner know."""
+        triple = self.kb.teach(teaching)
+        self.planner.learned(triple)
+        return triple
+
+    def confirm(self, triple_id: int, person: str, at: datetime,
+                said: int | None) -> TripleRecord:
+        """Record a confirmation, then let the planner know."""
+        triple = self.kb.confirm(triple_id, person, at, said)
+        self.planner.learned(triple)
+        return triple
+
+    def reason(self, person: str, said: Iterable[tuple[str, bool]], activities: Iterable[str],
+               rejected: Iterable[str], at: datetime) -> Reasoning:
+        """Ask the planner what to suggest."""
+        return self.planner.reason(self.planner.situation(person, said, activities, rejected, at))
+
+    def observe(self, context: str, value: str, at: datetime) -> None:
+        """Someone said what the situation is today."""
+        self.planner.world.tell(context, value, at.date())
+
+    def about(self, key: str) -> list[TripleRecord]:
+        """Triples mentioning a concept."""
+        return self.planner.book.about(key)
+
+    def everything(self) -> list[TripleRecord]:
+        """All active triples."""
+        return sorted(self.planner.book.triples.values(), key=lambda t: t.id)

@@ -1,0 +1,53 @@
+# Word classes the semantic analyser uses. Lower-case; multi-word entries are phrases.
+# Changing these changes how utterances are read: run `make test` (the dialogue suites) after.
+
+# Words that only fill space; dropped before analysis ("Well, um, it is freezing").
+fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, basically]
+
+# Evaluations that make an utterance a complaint; alone they carry no content.
+complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
+  frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
+  stupid, crap, damn, worst, ridiculous, bothered]
+
+# Degree words that mark a state as a problem when said unprompted ("I am so hungry").
+intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such]
+
+# States and events that are problems when a person reports them about themselves or the place.
+discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
+  tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, snow, snowing,
+  storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
+  full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn]
+
+# Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
+lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,
+  know, understand, walk, move, charge, connect, pay]
+
+answers:
+  "yes": [yes, yeah, yep, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
+    correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably]
+  "no": [no, nope, nah, not really, i don't think so, no way, never, not at all, negative, i do not think so,
+    it is not, it isn't, i'm not, i am not, no it is not, not that i know]
+  dont_know: [i don't know, i do not know, dunno, i dunno, no idea, i have no idea, not sure, i'm not sure,
+    i am not sure, who knows, no clue, i have no clue, hard to say, beats me, i can't tell, i cannot tell,
+    don't know, do not know, idk]
+
+social:
+  thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated,
+    thank you so much, great thanks, that helps, that helped]
+  greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,
+    hi there, hey there, yo]
+  goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,
+    have a nice day, take care, i have to go now, i'm leaving now, i am leaving now, gotta go]
+  how_are_you: [how are you, how are you doing, how is it going, how's it going, what's up, how do you do]
+  who_are_you: [who are you, what are you, what is your name, what's your name]
+  why: [why, why is that, why that, how come, how do you know, how do you know that, why do you say that,
+    why should i, why so, says who]
+  help: [help, what can you do, what do you do, how does this work]
+  status: [what are you doing, what are you up to]
+
+# Mentions of the person that are replaced when the robot says a phrase back to them.
+addressee_swaps: {my: your, me: you, i: you, myself: yourself, mine: yours, our: your, us: you, we: you,
+  "i'm": "you're", am: are}
+
+# Longest utterance the analyser reads; longer input is cut here and the robot says so.
+max_chars: 500

@@ -1,0 +1,226 @@
+"""Semantic analysis: one utterance in, an immutable `Analysis` out.
+
+The analyser reads the real spaCy parse. It finds what kind of sentence this is (statement,
+question, yes / no / don't-know answer, thanks, greeting, goodbye), whether it is a complaint or
+states a problem, the subject, predicate, object, negation and modality of the clause that carries
+the content, and that content as a canonical `Concept` ("It is freezing" -> freeze).
+"""
+
+from __future__ import annotations
+
+import re
+import unicodedata
+from dataclasses import dataclass, field
+
+from spacy.language import Language
+from spacy.matcher import Matcher, PhraseMatcher
+from spacy.tokens import Doc, Span, Token
+
+from knowledge.records import Concept
+from nlp.clauses import Clause, read_clause
+from nlp.concepts import is_known_word, negate
+from nlp.lexicon import lexicon, patterns
+
+ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
+SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "why", "help",
+                "status")
+SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
+
+
+@dataclass(frozen=True)
+class Analysis:
+    """What one utterance means, as far as the learning dialogue cares.
+
+    Attributes:
+        text: the utterance as read (cleaned of control characters, maybe cut).
+        kind: statement, question, yes, no, dont_know, thanks, greeting, goodbye, social,
+            empty or unclear.
+        social: for kind social: how_are_you, who_are_you, why, help or status.
+        question: for knowledge questions: ask_solution, ask_about or ask_everything.
+        topic: what a knowledge question asks about.
+        complaint: the person evaluates something negatively ("so annoying", "I hate it").
+        problem: the utterance states a problem (a complaint, an intensified or
+            discomfort state, not negated).
+        content: the phrase that carries the content, as a concept.
+        surface: the words of that phrase as the person said them.
+        tokens: (lower text, lemma) of every token, for context extraction.
+        truncated: the utterance was longer than the limit and was cut.
+    """
+
+    text: str
+    kind: str
+    social: str | None = None
+    question: str | None = None
+    topic: Concept | None = None
+    complaint: bool = False
+    problem: bool = False
+    negated: bool = False
+    subject: str | None = None
+    predicate: str | None = None
+    object: str | None = None
+    modality: str | None = None
+    content: Concept | None = None
+    surface: str = ""
+    tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
+    truncated: bool = False
+
+    @property
+    def answer(self) -> str | None:
+        """yes, no or dont_know when the utterance answers a yes/no question."""
+        return self.kind if self.kind in ANSWER_KINDS else None
+
+
+def clean(text: str, limit: int) -> tuple[str, bool]:
+    """Drop control characters, fold white space, cut at `limit` characters on a word boundary."""
+    text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else ch
+                   for ch in text)
+    text = " ".join(text.split())
+    if len(text) <= limit:
+        return text, False
+    cut = text[:limit]
+    return (cut.rsplit(" ", 1)[0] if " " in cut else cut), True
+
+
+class SemanticAnalyser:
+    """Turns text into an `Analysis` with the spaCy pipeline and the patterns under data/."""
+
+    def __init__(self, nlp: Language) -> None:
+        self.nlp = nlp
+        self.lexicon = lexicon()
+        self._phrases = PhraseMatcher(nlp.vocab, attr="LOWER")
+        for kind, phrases in {**self.lexicon.answers, **self.lexicon.social}.items():
+            self._phrases.add(kind, list(nlp.tokenizer.pipe(phrases)))
+        self._questions = Matcher(nlp.vocab, validate=True)
+        for label, pattern in patterns("questions"):
+            self._questions.add(label, [pattern])
+
+    def analyse(self, text: str) -> Analysis:
+        """Analyse one utterance; never raises on odd input, it reports kind empty/unclear."""
+        text, truncated = clean(text, self.lexicon.max_chars)
+        if not any(ch.isalnum() for ch in text):
+            return Analysis(text=text, kind="empty" if not text else "unclear",
+                            truncated=truncated)
+        if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")):
+            return Analysis(text=text, kind="unclear", truncated=truncated)
+        doc = self.nlp(text)
+        tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+        start = self._skip_fillers(doc)
+        if self._gibberish(doc[start:]):
+            return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
+        kind, rest = self._fixed_phrase(doc, start)
+        if kind in SOCIAL_KINDS and kind not in ("thanks", "greeting", "goodbye"):
+            return Analysis(text=text, kind="social", social=kind, tokens=tokens,
+                            truncated=truncated)
+        question, topic = self._knowledge_question(doc)
+        if question:
+            return Analysis(text=text, kind="question", question=question, topic=topic,
+                            tokens=tokens, truncated=truncated)
+        if kind and rest is None:
+            return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated)
+        span = rest if rest is not None else doc[start:]
+        return self._statement(text, doc, span, kind, tokens, truncated)
+
+    # -- pieces -----------------------------------------------------------------------------
+
+    def _skip_fillers(self, doc: Doc) -> int:
+        fillers = self.lexicon.fillers
+        i = 0
+        while i < len(doc) and (doc[i].lower_ in fillers or doc[i].is_punct
+                                or (doc[i].pos_ == "INTJ" and doc[i].lower_ not in ("yes", "no")
+                                    and self._phrases(doc[i:i + 1]) == [])):
+            i += 1
+        return i if i < len(doc) else 0
+
+    def _gibberish(self, span: Span) -> bool:
+        words = [t for t in span if t.is_alpha]
+        if not words:
+            return True
+        known = [t for t in words if is_known_word(t.text) or t.is_stop
+                 or t.lower_ in self.lexicon.fillers or self._phrases(span[t.i - span.start:
+                                                                          t.i - span.start + 1])]
+        return len(known) < 0.5 * len(words)
+
+    def _fixed_phrase(self, doc: Doc, start: int) -> tuple[str | None, Span | None]:
+        """A set phrase (answer or social formula) at the start; returns (kind, rest or None)."""
+        best: tuple[int, int] | None = None
+        for match_id, s, e in self._phrases(doc):
+            if s != start:
+                continue
+            if best is None or e > best[1]:
+                best = (match_id, e)
+        if best is None:
+            return None, None
+        match_id, end = best
+        kind = self.nlp.vocab.strings[match_id]
+        rest = [t for t in doc[end:] if not t.is_punct]
+        if not rest or all(t.lower_ in self.lexicon.fillers or t.lower_ in ("then", "please",
+                                                                         "robot", "again")
+                           for t in rest):
+            return kind, None
+        # A one-word answer may run on ("yes by wearing a coat"); a longer set phrase must stop.
+        if end - start == 1 or doc[end].is_punct:
+            return kind, doc[end:]
+        return None, None
+
+    def _knowledge_question(self, doc: Doc) -> tuple[str | None, Concept | None]:
+        for match_id, _s, e in sorted(self._questions(doc), key=lambda m: m[1] - m[2]):
+            label = self.nlp.vocab.strings[match_id]
+            rest = doc[e:]
+            if label == "ask_everything":
+                if all(t.is_punct for t in rest):
+                    return label, None
+                continue
+            clause = _first_content(rest)
+            if clause is not None and clause.content is not None:
+                return label, clause.content
+        return None, None
+
+    def _statement(self, text: str, doc: Doc, span: Span, answer: str | None,
+                   tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
+        clauses = [read_clause(head) for head in _clause_heads(span)]
+        complaint = any(c.evaluative for c in clauses) or any(
+            t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
+            for t in span)
+        main = next((c for c in clauses if c.content is not None), None)
+        is_question = text.rstrip().endswith("?") or (
+            len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT"))
+        kind = answer or ("question" if is_question else "statement")
+        if main is None:
+            return Analysis(text=text, kind=kind, complaint=complaint, tokens=tokens,
+                            truncated=truncated, negated=any(c.negated for c in clauses))
+        content = main.content
+        if main.negated and (main.modality in ("can", "could") or
+                             main.predicate in self.lexicon.lacks):
+            # "I can't find my keys": the lack itself is the problem.
+            problem, content = kind != "question", negate(main.content)  # type: ignore[arg-type]
+        else:
+            problem = not main.negated and kind != "question" and (
+                complaint or main.intensified or self._discomfort(main))
+        return Analysis(
+            text=text, kind=kind, complaint=complaint, problem=problem, negated=main.negated,
+            subject=main.subject, predicate=main.predicate, object=main.object,
+            modality=main.modality, content=content, surface=main.surface,
+            tokens=tokens, truncated=truncated)
+
+    def _discomfort(self, clause: Clause) -> bool:
+        words = set(clause.content.key.split()) if clause.content else set()
+        return bool(words & self.lexicon.discomfort)
+
+
+def _clause_heads(span: Span) -> list[Token]:
+    """The heads of the clauses in a span: its roots and their conjoined clauses."""
+    heads: list[Token] = []
+    for token in span:
+        if token.head == token or not (span.start <= token.head.i < span.end):
+            heads.append(token)
+            heads.extend(c for c in token.children
+                         if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX", "ADJ"))
+    return heads
+
+
+def _first_content(span: Span) -> Clause | None:
+    for head in _clause_heads(span):
+        clause = read_clause(head)
+        if clause.content is not None:
+            return clause
+    return None

@@ -1,0 +1,66 @@
+"""Answering questions about what the robot knows ("What can I do when it is freezing?")."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+from knowledge.records import TripleRecord
+from nlp.analysis import Analysis
+from nlp.concepts import base, gerund, third_person
+
+if TYPE_CHECKING:
+    from nlp.dialogue import LearningDialogue
+
+MAX_FACTS = 3
+
+
+def fact(triple: TripleRecord) -> str:
+    """One triple in words, with who taught it."""
+    text = f"{gerund(triple.problem)} can make you {third_person(triple.cause)}"
+    if triple.solution is not None:
+        text += f", and you can {base(triple.solution)} to avoid it"
+    return f"{text} ({triple.taught_by} told me)"
+
+
+def answer(dialogue: LearningDialogue, analysis: Analysis) -> None:
+    """Say what the knowledge holds about the question's topic."""
+    out, memory = dialogue.out, dialogue.memory
+    if analysis.question == "ask_everything" or analysis.topic is None:
+        known = memory.everything()
+        if not known:
+            out.say("tell_nothing")
+            return
+        count = f"{len(known)} thing" + ("s" if len(known) != 1 else "")
+        out.say("tell_everything", count=count, facts=_facts(known))
+        return
+    topic = analysis.topic
+    if analysis.question == "ask_solution":
+        suggestion = dialogue.reason_about(topic.key).suggestion
+        if suggestion is not None:
+            triple = suggestion.triple
+            words = {"cause_gerund": gerund(suggestion.cause),
+                     "solution": base(suggestion.solution)}
+            if suggestion.depth == 0:
+                out.say("tell_avoid", **words)
+            else:
+                out.say("tell_solution", problem_cap=gerund(triple.problem),
+                        cause=third_person(suggestion.cause), **words)
+            out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
+            return
+    about = memory.about(topic.key)
+    if not about:
+        out.say("tell_unknown", topic=gerund(topic) if topic.kind != "thing" else topic.phrase)
+    elif analysis.question == "ask_solution":
+        out.say("tell_unsolved", problem=gerund(about[0].problem),
+                cause=third_person(about[0].cause))
+    else:
+        out.say("tell_about", topic=topic.phrase, facts=_facts(about))
+        first = about[0]
+        out.concepts(first.problem, first.cause, first.solution, first.id)
+
+
+def _facts(triples: list[TripleRecord]) -> str:
+    facts = [fact(t) for t in triples[:MAX_FACTS]]
+    if len(triples) > MAX_FACTS:
+        facts.append(f"and {len(triples) - MAX_FACTS} more")
+    return "; ".join(facts)

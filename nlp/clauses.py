@@ -1,0 +1,135 @@
+"""Reading one clause of a dependency parse: who, what state or action, and its content phrase."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from spacy.tokens import Token
+
+from knowledge.records import Concept
+from nlp.concepts import PARTICLES, concept_from
+from nlp.lexicon import lexicon
+
+# Verbs that report another clause: the content is in the reported one ("I think I'll get wet").
+REPORTING = frozenset({"say", "think", "guess", "believe", "suppose", "mean", "feel", "bet",
+                       "reckon", "fear", "expect", "imagine"})
+# Verbs whose infinitive complement carries the content ("I have to go out").
+CATENATIVE = frozenset({"have", "need", "want", "go", "plan", "try", "like", "love", "must",
+                        "got", "gotta", "wanna"})
+# Dependents that belong to a verb's content phrase, with their own subtrees.
+PHRASE_DEPS = frozenset({"prt", "dobj", "acomp", "oprd", "attr", "dative", "ccomp", "xcomp"})
+# Dependents that never belong to a content phrase.
+DROP_DEPS = frozenset({"prep", "relcl", "advcl", "punct", "cc", "conj", "mark", "aux",
+                       "auxpass", "neg", "nsubj", "nsubjpass", "intj", "appos", "npadvmod"})
+PRONOUN_SUBJECTS = frozenset({"it", "this", "that", "everything", "things", "life"})
+
+
+@dataclass(frozen=True)
+class Clause:
+    """One clause: its parts and its content."""
+
+    subject: str | None
+    predicate: str
+    object: str | None
+    negated: bool
+    modality: str | None
+    content: Concept | None
+    surface: str
+    evaluative: bool  # the clause only evaluates ("It is so annoying", "I hate it")
+    intensified: bool  # "so hungry", "too loud"
+
+
+def _unwrap(head: Token) -> Token:
+    """Follow reporting verbs, catenatives and prepositions to the head carrying the content."""
+    for _ in range(4):
+        kids = {c.dep_: c for c in head.children}
+        if head.lemma_ in REPORTING and "ccomp" in kids:
+            head = kids["ccomp"]
+        elif head.lemma_ in CATENATIVE and "xcomp" in kids:
+            head = kids["xcomp"]
+        elif head.pos_ == "ADP" and ("pcomp" in kids or "pobj" in kids):
+            head = kids.get("pcomp") or kids["pobj"]
+        else:
+            break
+    return head
+
+
+def _phrase_tokens(head: Token) -> list[Token]:
+    """The tokens of the content phrase headed by `head`, in text order."""
+    if head.pos_ == "ADJ":
+        return [head]
+    chosen = [head]
+    for child in head.children:
+        if child.dep_ in DROP_DEPS:
+            continue
+        if child.dep_ in PHRASE_DEPS or (child.dep_ == "advmod" and child.lower_ in PARTICLES) \
+                or (head.pos_ in ("NOUN", "PROPN") and child.dep_ in ("det", "amod", "compound",
+                                                                       "poss", "nummod")):
+            chosen.extend(t for t in child.subtree
+                          if not _dropped(t, child) and t.lower_ not in lexicon().intensifiers)
+    return sorted(set(chosen), key=lambda t: t.i)
+
+
+def _dropped(token: Token, top: Token) -> bool:
+    """True when the token hangs under a dependent that never belongs to a phrase."""
+    while token != top:
+        if token.dep_ in DROP_DEPS - {"nsubj", "aux"}:
+            return True
+        token = token.head
+    return False
+
+
+def _is_negated(head: Token, clause_head: Token) -> bool:
+    for token in (head, clause_head):
+        if any(c.dep_ == "neg" or c.lower_ in ("never", "n't") for c in token.children):
+            return True
+    return False
+
+
+def read_clause(clause_head: Token) -> Clause:
+    """Read the clause headed by `clause_head`."""
+    words = lexicon()
+    head = _unwrap(clause_head)
+    kids = {c.dep_: c for c in head.children}
+    copula_kids = {c.dep_: c for c in clause_head.children}
+    subject_token = kids.get("nsubj") or kids.get("nsubjpass") or copula_kids.get("nsubj")
+    subject = subject_token.lemma_.lower() if subject_token is not None else None
+    content_head = head
+    if head.lemma_ == "be" and ("acomp" in kids or "attr" in kids):
+        content_head = kids.get("acomp") or kids["attr"]
+    modality = next((c.lemma_.lower() for t in (head, clause_head) for c in t.children
+                     if c.tag_ == "MD"), None)
+    if modality is None and clause_head.lemma_ == "go" and "xcomp" in copula_kids:
+        modality = "will"  # "I am going to get wet"
+    evaluative = content_head.lemma_.lower() in words.complaint_words or \
+        content_head.lower_ in words.complaint_words
+    intensified = any(c.lower_ in words.intensifiers for t in (content_head, head)
+                      for c in t.children if c.dep_ in ("advmod", "amod"))
+    content, surface = None, ""
+    target = content_head
+    if evaluative:
+        # "The noise is annoying", "I hate the rain", "I hate waiting": the evaluated thing.
+        target = _evaluated(content_head, subject_token)
+    if target is not None:
+        tokens = _phrase_tokens(target)
+        content = concept_from(target, tokens)
+        surface = " ".join(t.text for t in tokens)
+    obj = kids.get("dobj")
+    return Clause(
+        subject=subject, predicate=content_head.lemma_.lower(),
+        object=obj.lemma_.lower() if obj is not None else None,
+        negated=_is_negated(head, clause_head), modality=modality, content=content,
+        surface=surface, evaluative=evaluative, intensified=intensified)
+
+
+def _evaluated(head: Token, subject: Token | None) -> Token | None:
+    """What an evaluative clause is about, when it names it; None for "it", "this"."""
+    for child in head.children:
+        if child.dep_ in ("xcomp", "ccomp", "advcl") and child.pos_ in ("VERB", "AUX"):
+            return _unwrap(child)
+        if child.dep_ == "dobj" and child.pos_ in ("NOUN", "PROPN"):
+            return child
+    if subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
+            subject.lower_ not in PRONOUN_SUBJECTS:
+        return subject
+    return None

@@ -1,0 +1,347 @@
+"""The knowledge-building dialogue: a state machine over the definition in data/dialogue.yaml.
+
+`LearningDialogue` is a plain class: it holds the state of one conversation and talks to the
+rest of the mind only through a `Memory` (teach, confirm, reason...). The dialogue actor gives it
+one that asks other actors; tests give it one over a real knowledge base, without threads.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from datetime import datetime
+from typing import Protocol
+
+from knowledge.records import Concept, Teaching, TripleRecord
+from knowledge.store import KnowledgeError
+from nlp.analysis import Analysis
+from nlp.concepts import base, gerund, third_person
+from nlp.context import ContextReading
+from nlp.lexicon import lexicon
+from nlp.replies import Reply, ReplyBuilder
+from nlp.script import Script, Transition, script
+from rules.reasoner import Reasoning, RuleError, Suggestion
+
+IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
+
+
+class Memory(Protocol):
+    """What the dialogue needs from the knowledge base and the planner."""
+
+    def teach(self, teaching: Teaching) -> TripleRecord: ...
+    def confirm(self, triple_id: int, person: str, at: datetime,
+                said: int | None) -> TripleRecord: ...
+    def reason(self, person: str, said: Iterable[tuple[str, bool]], activities: Iterable[str],
+               rejected: Iterable[str], at: datetime) -> Reasoning: ...
+    def observe(self, context: str, value: str, at: datetime) -> None: ...
+    def about(self, key: str) -> list[TripleRecord]: ...
+    def everything(self) -> list[TripleRecord]: ...
+
+
+@dataclass
+class Part:
+    """One part of the triple being learned: the concept, how it was said, where it is logged."""
+
+    concept: Concept
+    surface: str
+    said: int | None
+    tags: tuple[str, ...] = ()
+
+
+@dataclass
+class Slots:
+    """What the dialogue has gathered so far."""
+
+    problem: Part | None = None
+    cause: Part | None = None
+    known: TripleRecord | None = None  # the triple problem and cause came from, if known
+    suggestion: Suggestion | None = None
+    rejected: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Turn:
+    """The utterance being answered."""
+
+    analysis: Analysis
+    reading: ContextReading
+    at: datetime
+    said: int | None
+
+
+class LearningDialogue:
+    """One conversation with one person, turning complaints into knowledge and back."""
+
+    def __init__(self, person: str, memory: Memory, definition: Script | None = None) -> None:
+        self.person = person
+        self.memory = memory
+        self.script = definition or script()
+        self.state = "idle"
+        self.slots = Slots()
+        self._turn: Turn | None = None
+        self.out = ReplyBuilder(self.script)
+
+    # -- entry points ----------------------------------------------------------------------
+
+    def respond(self, analysis: Analysis, reading: ContextReading, at: datetime,
+                said: int | None = None) -> Reply:
+        """The robot's reply to one analysed utterance."""
+        self._turn = Turn(analysis, reading, at, said)
+        self.out.reset()
+        if analysis.truncated:
+            self.out.say("truncated", limit=str(lexicon().max_chars))
+        for context, value in reading.situation:
+            self.memory.observe(context, value, at)
+        self._follow(self.script.transition(self.state, self.event(analysis)))
+        return self.out.build()
+
+    def explain_last(self) -> Reply:
+        """Explain the last suggestion (the console's /why)."""
+        self.out.reset()
+        self.explain()
+        return self.out.build()
+
+    def event(self, a: Analysis) -> str:
+        """The dialogue event an analysed utterance is."""
+        if a.kind in ("empty", "unclear", "thanks", "greeting", "goodbye"):
+            return a.kind
+        if a.kind == "social" and a.social:
+            return a.social
+        if a.kind == "question" and a.question:
+            return a.question
+        if a.answer and not (a.answer == "yes" and a.content is not None):
+            return a.answer
+        if a.content is None:
+            return "complaint" if a.complaint else "other"
+        if a.problem:
+            return "problem"
+        return "negated" if a.negated else "content"
+
+    # -- mechanics -------------------------------------------------------------------------
+
+    def _follow(self, transition: Transition) -> None:
+        if transition.do:
+            getattr(self, transition.do)()
+            return
+        assert transition.say is not None
+        self.out.say(transition.say, **self._slot_words())
+        if transition.then:
+            self._enter(transition.then)
+        if transition.reprompt:
+            self._reprompt()
+
+    def _enter(self, state: str) -> None:
+        self.state = state
+        if state == "idle":
+            self.slots = Slots(suggestion=self.slots.suggestion)
+
+    def _reprompt(self) -> bool:
+        name = self.script.state_prompts.get(self.state)
+        if name is None:
+            return False
+        self.out.say(name, **self._slot_words())
+        return True
+
+    def _slot_words(self) -> dict[str, str]:
+        words: dict[str, str] = {}
+        if self.slots.problem:
+            words["problem"] = gerund(self.slots.problem.concept)
+        if self.slots.cause:
+            words["cause"] = gerund(self.slots.cause.concept)
+        return words
+
+    @property
+    def turn(self) -> Turn:
+        assert self._turn is not None
+        return self._turn
+
+    def _part(self, concept: Concept | None = None) -> Part:
+        a = self.turn.analysis
+        concept = concept or a.content
+        assert concept is not None
+        tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
+        return Part(concept, a.surface or a.text, self.turn.said, tags)
+
+    def reason_about(self, *keys: str) -> Reasoning:
+        return self.memory.reason(self.person, [(k, True) for k in keys],
+                                  self.turn.reading.activities, self.slots.rejected,
+                                  self.turn.at)
+
+    def _suggest(self, suggestion: Suggestion) -> None:
+        self.slots.suggestion = suggestion
+        self.out.say("suggest", cause=gerund(suggestion.cause),
+                      solution=base(suggestion.solution))
+        self.out.concepts(suggestion.triple.problem, suggestion.cause, suggestion.solution,
+                           suggestion.triple.id)
+        self.state = "suggested"
+        self.slots.problem = Part(suggestion.triple.problem, suggestion.triple.problem.phrase,
+                                  None)
+        self.slots.cause = Part(suggestion.cause, suggestion.cause.phrase, None)
+        self.slots.known = suggestion.triple
+
+    # -- actions (named in data/dialogue.yaml) ---------------------------------------------
+
+    def clarify(self) -> None:
+        """Say what was not understood and ask again, keeping the place in the dialogue."""
+        a = self.turn.analysis
+        symbols = a.kind == "unclear" and any(not (ch.isalnum() or ch.isspace()) for ch in a.text)
+        if self.state in self.script.state_prompts:
+            self.out.say("clarify_symbols" if symbols else "clarify")
+            self._reprompt()
+        else:
+            self.out.say("clarify_symbols" if symbols else "clarify_idle")
+
+    def thank(self) -> None:
+        """Answer thanks; thanks right after a suggestion confirms its triple."""
+        suggestion = self.slots.suggestion
+        if self.state == "suggested" and suggestion is not None:
+            try:
+                self.memory.confirm(suggestion.triple.id, self.person, self.turn.at,
+                                    self.turn.said)
+            except KnowledgeError:
+                pass  # the thanks still deserve an answer; the log keeps the utterance
+        self.out.say("welcome")
+        self._enter("idle")
+
+    def greet(self) -> None:
+        """Greet back; in the middle of learning, greet and ask again."""
+        if self.state in self.script.state_prompts:
+            self.out.say("greet_again")
+            self._reprompt()
+        else:
+            self.out.say("greet")
+
+    def goodbye(self) -> None:
+        """End the conversation politely and forget the half-learned parts."""
+        self.out.say("goodbye")
+        self._enter("idle")
+
+    def explain(self) -> None:
+        """Explain where the last suggestion came from: who taught it, when."""
+        suggestion = self.slots.suggestion
+        if suggestion is None:
+            if self.state in self.script.state_prompts:
+                self.out.say("why_learning")
+                self._reprompt()
+            else:
+                self.out.say("nothing_to_explain")
+            return
+        triple = suggestion.triple
+        teacher = next((c for c in triple.credits if c.part in ("problem", "cause")), None)
+        solver = triple.solution_by
+        words = {"problem": gerund(triple.problem), "cause": third_person(suggestion.cause),
+                 "solution": base(suggestion.solution),
+                 "teacher": teacher.person if teacher else "Someone",
+                 "date": _day(teacher.at) if teacher else "some day"}
+        if solver is not None and teacher is not None and solver.person != teacher.person:
+            self.out.say("explain_two", solver=solver.person, solver_date=_day(solver.at),
+                          **words)
+        else:
+            self.out.say("explain_one", **words)
+        confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
+        if confirmed:
+            self.out.say("explain_support", count=str(len(confirmed)))
+        self.out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
+
+    def answer_question(self) -> None:
+        """Answer "What can I do when...?", "What do you know about...?" from knowledge."""
+        from nlp.answers import answer  # the answers module only formats knowledge
+
+        answer(self, self.turn.analysis)
+
+    def consider_problem(self) -> None:
+        """A problem was stated: suggest a known solution, or start learning about it."""
+        problem = self._part()
+        reasoning = self.reason_about(problem.concept.key)
+        if reasoning.suggestion is not None:
+            self._suggest(reasoning.suggestion)
+        elif reasoning.unsolved:
+            self._ask_known(problem, reasoning.unsolved[0])
+        else:
+            self.slots = Slots(problem=problem, suggestion=self.slots.suggestion)
+            self.out.say("ask_why", problem=gerund(problem.concept))
+            self.state = "ask_why"
+
+    def consider_statement(self) -> None:
+        """A statement that is not a complaint: it may still show a known problem."""
+        content = self.turn.analysis.content
+        reasoning = self.reason_about(*([content.key] if content else []))
+        if reasoning.suggestion is not None:
+            self._suggest(reasoning.suggestion)
+        elif reasoning.unsolved and content is not None:
+            self._ask_known(self._part(), reasoning.unsolved[0])
+        elif self.turn.reading.activities:
+            self.out.say("nice_time")
+        else:
+            self.out.say("chat_statement")
+
+    def _ask_known(self, problem: Part, triple: TripleRecord) -> None:
+        self.slots = Slots(problem=problem, cause=Part(triple.cause, triple.cause.phrase, None),
+                           known=triple, suggestion=self.slots.suggestion)
+        self.out.say("ask_solvable_known", problem=gerund(problem.concept),
+                      cause=third_person(triple.cause))
+        self.state = "ask_solvable"
+
+    def learn_cause(self) -> None:
+        """The why-answer is the cause: commit problem and cause, then ask about a solution."""
+        assert self.slots.problem is not None
+        cause = self._part()
+        if not self._commit(self.slots.problem, cause, None):
+            return
+        self.slots.cause = cause
+        reasoning = self.reason_about(self.slots.problem.concept.key)
+        if reasoning.suggestion is not None:  # the cause is a known one, with a solution
+            self._suggest(reasoning.suggestion)
+            return
+        self.out.say("ask_solvable")
+        self.state = "ask_solvable"
+
+    def learn_solution(self) -> None:
+        """The answer is a solution: commit it, and only then say that it was learned."""
+        assert self.slots.problem is not None and self.slots.cause is not None
+        if self._commit(self.slots.problem, self.slots.cause, self._part()):
+            self.out.say("learned")
+            self._enter("idle")
+
+    def reject_suggestion(self) -> None:
+        """The person turned the suggestion down: offer the next one, or ask for another."""
+        suggestion = self.slots.suggestion
+        if suggestion is None:
+            self.out.say("chat_ok")
+            self._enter("idle")
+            return
+        self.slots.rejected.append(suggestion.solution.key)
+        problem = self.slots.problem
+        reasoning = self.reason_about(*([problem.concept.key] if problem else []))
+        if reasoning.suggestion is not None:
+            self._suggest(reasoning.suggestion)
+            return
+        self.out.say("ask_another", cause=gerund(suggestion.cause))
+        self.state = "ask_solvable"
+
+    def _commit(self, problem: Part, cause: Part, solution: Part | None) -> bool:
+        """Teach one step; on failure apologise, keep the state, and report False."""
+        known = self.slots.known
+        parts = (("problem", "solution") if known is not None and solution is not None
+                 else ())
+        teaching = Teaching(
+            person=self.person, problem=problem.concept, cause=cause.concept,
+            solution=solution.concept if solution else None, at=self.turn.at,
+            contexts=tuple(sorted({*problem.tags, *cause.tags})),
+            surfaces=tuple((name, p.surface) for name, p in
+                           (("problem", problem), ("cause", cause), ("solution", solution))
+                           if p is not None and p.said is not None),
+            said=tuple((name, p.said) for name, p in
+                       (("problem", problem), ("cause", cause), ("solution", solution))
+                       if p is not None and p.said is not None),
+            parts=parts)
+        try:
+            self.slots.known = self.memory.teach(teaching)
+        except (KnowledgeError, RuleError) as exc:
+            self.out.say("failed_save", reason=str(exc))
+            return False
+        return True
+
+
+def _day(at: datetime) -> str:
+    return f"{at.day} {at:%B %Y}"

@@ -1,0 +1,139 @@
+"""Values the body reports: skill progress, failure reasons, timeline entries, and the
+embodiment actor's messages.
+
+All are frozen dataclasses (Pykka does not copy messages). ``actors/messages.py`` does not
+exist yet; when it does, the actor messages at the end of this module move there, below a
+``# --- embodiment ---`` line.
+"""
+
+from __future__ import annotations
+
+import enum
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from clingo import Function, Symbol
+
+from rules.mall.schema import const, person
+
+__all__ = [
+    "SkillStatus",
+    "Failure",
+    "TimelineEntry",
+    "SkillProgress",
+    "Tick",
+    "Hear",
+    "WhatAreYouDoing",
+    "GetTimeline",
+]
+
+
+class SkillStatus(enum.Enum):
+    """How a running skill is doing."""
+
+    RUNNING = "running"
+    SUCCEEDED = "succeeded"
+    FAILED = "failed"
+
+
+_PERSON_REASONS = {"walked_away", "lost", "not_attending"}
+
+
+@dataclass(frozen=True)
+class Failure:
+    """Why a skill failed: ``kind`` with map names or person names as ``args``.
+
+    Kinds: ``blocked`` (a, b), ``walked_away`` (person), ``lost`` (person: left the robot's
+    sight or the mall), ``not_attending`` (person), ``crowded``, ``timeout`` (what), ``no_plan``.
+    """
+
+    kind: str
+    args: tuple[str, ...] = ()
+
+    def symbol(self) -> Symbol:
+        """Return the reason as a term, e.g. ``blocked(corridor_a,junction)``."""
+        if self.kind in _PERSON_REASONS:
+            return Function(self.kind, [person(a) for a in self.args])
+        return Function(self.kind, [const(a) for a in self.args])
+
+    def words(self, label: Callable[[str], str], pronoun: Callable[[str], str]) -> str:
+        """Say the reason as the end of a sentence ("the north corridor is blocked").
+
+        Args:
+            label: Spoken name of a map location.
+            pronoun: Subject pronoun of a person ("she").
+        """
+        if self.kind == "blocked":
+            corridors = [a for a in self.args if "corridor" in a]
+            if corridors:
+                return f"the {label(corridors[0])} is blocked"
+            return f"the way to the {label(self.args[-1])} is blocked"
+        if self.kind in ("walked_away", "lost"):
+            return f"{pronoun(self.args[0])} walked away"
+        if self.kind == "not_attending":
+            return f"{pronoun(self.args[0])} did not turn to me"
+        if self.kind == "crowded":
+            return "it is too crowded here to move"
+        if self.kind == "no_plan":
+            return "I found no way to get there"
+        return "it took too long"
+
+    def __str__(self) -> str:
+        return str(self.symbol())
+
+
+@dataclass(frozen=True)
+class TimelineEntry:
+    """One line of a run's timeline.
+
+    Attributes:
+        time: Simulated seconds.
+        kind: perceived | goal | planned | started | succeeded | failed | replanned | dropped
+            | gave_up | said | heard | done.
+        text: What happened, in words or terms.
+        person: Who it concerns, if anyone.
+    """
+
+    time: float
+    kind: str
+    text: str
+    person: str | None = None
+
+    def __str__(self) -> str:
+        return f"{self.time:7.2f}s  {self.kind:<10} {self.text}"
+
+
+# --- embodiment actor messages ---------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class SkillProgress:
+    """Event to listeners: a skill started, is running, succeeded or failed (with a reason)."""
+
+    time: float
+    action: str
+    status: SkillStatus
+    reason: str | None = None
+
+
+@dataclass(frozen=True)
+class Tick:
+    """The embodiment actor's own message: advance the simulation by one slice."""
+
+
+@dataclass(frozen=True)
+class Hear:
+    """Someone (e.g. the console user, as the person the robot faces) says ``text``."""
+
+    speaker: str
+    text: str
+
+
+@dataclass(frozen=True)
+class WhatAreYouDoing:
+    """Ask the embodiment to narrate its current plan; the answer is a string."""
+
+
+@dataclass(frozen=True)
+class GetTimeline:
+    """Ask for the timeline so far; the answer is a tuple of TimelineEntry."""

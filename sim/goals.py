@@ -1,0 +1,142 @@
+"""The goal chooser: turns suggestions and requests into prioritised tasks for the planner.
+
+Priorities, highest first: answering what someone said to the robot (3), guiding someone who
+asked the way (2), a proactive suggestion to someone passing by (1). A person gets at most one
+unrequested suggestion per simulated day.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass, field
+
+from clingo import Symbol
+
+from rules.mall import schema as S
+from sim.mallmap import MallMap
+from sim.people import Utterance
+from sim.perception import Percept
+from sim.suggestions import ConversationSource, ProactiveSuggestion, SuggestionSource
+
+__all__ = ["Task", "GoalChooser", "ANSWER", "GUIDE", "PROACTIVE", "DAY"]
+
+ANSWER, GUIDE, PROACTIVE = 3, 2, 1
+DAY = 86_400.0  # simulated seconds per day
+_ASKS_WAY = re.compile(r"\bwhere\b|\bshow me\b|\bhow do i get\b", re.IGNORECASE)
+
+
+@dataclass
+class Task:
+    """What the robot is trying to achieve for one person, with its planning state.
+
+    Attributes:
+        person: Who the task is for.
+        goals: Goal terms for the planner (``deliver("Tina",m(1))``...).
+        messages: Words of each message number used in ``goals``.
+        priority: ANSWER, GUIDE or PROACTIVE.
+        why: One line for the timeline ("suggest: take an umbrella").
+        shop: The shop the task mentions or leads to, if any.
+        attempts: Recovery attempts used so far (the executive gives up after three).
+        blocked: Connections found blocked while executing, passed back to the planner.
+    """
+
+    person: str
+    goals: tuple[Symbol, ...]
+    messages: dict[int, str]
+    priority: int
+    why: str
+    shop: str | None = None
+    attempts: int = 0
+    blocked: set[tuple[str, str]] = field(default_factory=set)
+
+    @property
+    def guides(self) -> bool:
+        """True if this task walks the person somewhere."""
+        return any(g.name == "guide" for g in self.goals)
+
+
+class GoalChooser:
+    """Keeps the pending tasks and hands the executive the most important one.
+
+    Args:
+        mall: The map (which shop sells what).
+        source: Proactive suggestions (the learned knowledge, or a scenario's stand-in).
+        conversation: Answers to what people say (None: the robot only listens).
+        day: The simulated day the run starts on.
+    """
+
+    def __init__(self, mall: MallMap, source: SuggestionSource,
+                 conversation: ConversationSource | None = None, day: int = 1) -> None:
+        self.mall, self.source, self.conversation = mall, source, conversation
+        self.start_day = day
+        self.activities: dict[str, set[str]] = {}
+        self._suggested: set[tuple[str, int]] = set()
+        self._told_where: dict[str, str] = {}
+        self._pending: list[Task] = []
+        self._next_message = 1
+
+    def day(self, now: float) -> int:
+        """Return the simulated day at time ``now``."""
+        return self.start_day + int(now // DAY)
+
+    def observe(self, percept: Percept) -> None:
+        """Update what each person is doing; someone walking to the exit is going out."""
+        for view in percept.people.values():
+            if "exit" in view.going:
+                self.activities.setdefault(view.name, set()).add("going_out")
+
+    def hear(self, utterance: Utterance) -> None:
+        """Queue an answer or a guide request for something a person said."""
+        who, text = utterance.speaker, utterance.text
+        if who in self._told_where and _ASKS_WAY.search(text):
+            shop = self._told_where.pop(who)
+            self._pending.append(Task(who, (S.guide(who, shop),), {}, GUIDE,
+                                      f"guide to the {self.mall.label(shop)}", shop))
+            return
+        if "going out" in text.lower():
+            self.activities.setdefault(who, set()).add("going_out")
+        if self.conversation is not None:
+            for suggestion in self.conversation.replies_to(who, text)[:1]:
+                self._pending.append(self._delivery(suggestion, ANSWER, now=None))
+
+    def _delivery(self, suggestion: ProactiveSuggestion, priority: int,
+                  now: float | None) -> Task:
+        key = self._next_message
+        self._next_message += 1
+        who = suggestion.person
+        goals = [S.deliver(who, key)]
+        messages = {key: suggestion.text}
+        shop = self.mall.shop_selling(suggestion.item) if suggestion.item else None
+        if shop is not None:
+            goals.append(S.tell_where(who, shop))
+        return Task(who, tuple(goals), messages, priority, f"suggest: {suggestion.solution}", shop)
+
+    def choose(self, percept: Percept) -> Task | None:
+        """Return the most important task for someone the robot perceives, or None.
+
+        A proactive suggestion is counted against the person's daily allowance when chosen,
+        so a dropped or failed one is not retried the same day.
+        """
+        self.observe(percept)
+        world = {"weather": percept.weather}
+        day = self.day(percept.time)
+        candidates = [t for t in self._pending if t.person in percept.people]
+        for name, view in sorted(percept.people.items(), key=lambda kv: kv[1].distance):
+            if (name, day) in self._suggested:
+                continue
+            found = self.source.suggestions_for(name, world, sorted(self.activities.get(name, ())))
+            if found:
+                candidates.append(self._delivery(found[0], PROACTIVE, percept.time))
+                break
+        if not candidates:
+            return None
+        task = max(candidates, key=lambda t: t.priority)
+        if task in self._pending:
+            self._pending.remove(task)
+        self._suggested.add((task.person, day))
+        return task
+
+    def done(self, task: Task) -> None:
+        """Record a finished task (a person told where to buy may ask the way next)."""
+        if task.shop is not None and not task.guides:
+            self._told_where[task.person] = task.shop
