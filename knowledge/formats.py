@@ -49,11 +49,11 @@ def _day(iso: str) -> str:
 def _triple_lines(graph: nx.MultiDiGraph) -> dict[str, list[dict[str, object]]]:
     """Per problem node, one summary per triple: cause, solution, teacher, day, support."""
     rows: dict[str, list[dict[str, object]]] = {}
-    teachers: dict[int, list[tuple[str, str, int]]] = {}
+    teachers: dict[int, list[tuple[str, str, int, str]]] = {}
     for _u, person, data in graph.edges(data=True):
         if data["kind"] == "taught_by":
             teachers.setdefault(data["triple"], []).append(
-                (data["at"], graph.nodes[person]["label"], data["support"]))
+                (data["at"], graph.nodes[person]["label"], data["support"], data["part"]))
     solutions = {d["triple"]: v for _u, v, d in graph.edges(data=True)
                  if d["kind"] == "solved_by"}
     contexts: dict[int, list[str]] = {}
@@ -65,7 +65,8 @@ def _triple_lines(graph: nx.MultiDiGraph) -> dict[str, list[dict[str, object]]]:
             continue
         tid = data["triple"]
         solution = solutions.get(tid)
-        who = sorted(teachers.get(tid, []))
+        # The person named is who taught the solution, the advice the robot passes on.
+        who = sorted(teachers.get(tid, []), key=lambda t: (t[3] != "solution", t[0]))
         rows.setdefault(problem, []).append({
             "triple": tid, "cause": cause, "solution": solution,
             "teacher": who[0][1] if who else "unknown",

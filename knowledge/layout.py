@@ -8,6 +8,7 @@ the usual Sugiyama-style heuristic for fewer crossings.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import networkx as nx
@@ -15,6 +16,7 @@ import networkx as nx
 from knowledge.graph import CONCEPT_EDGES
 
 SWEEPS = 4
+DUMMY_HEIGHT = 0.5  # of a row
 COLOURS = {"problem": "#e57373", "cause": "#ffb74d", "solution": "#81c784",
            "context": "#64b5f6", "person": "#ba68c8"}
 EDGE_STYLES = {  # kind: (colour, line style, width, legend text)
@@ -39,7 +41,7 @@ class Layout:
             slot it passes through in each column between its ends, so it never runs behind a
             box.
         columns: how many columns there are.
-        rows: the height of the tallest column.
+        rows: the height of the tallest column, in rows.
     """
 
     positions: dict[str, tuple[int, float]]
@@ -61,6 +63,12 @@ def _concept_depths(graph: nx.MultiDiGraph) -> dict[str, int]:
     for node in nx.topological_sort(flow):
         for succ in flow.successors(node):
             depth[succ] = max(depth[succ], depth[node] + 1)
+    # Solutions that lead nowhere share the last column, so a reader finds every suggestion
+    # in one place and the edges to the people who taught them stay short.
+    last = max(depth.values(), default=0)
+    for node in flow:
+        if graph.nodes[node]["roles"] == ["solution"] and flow.out_degree(node) == 0:
+            depth[node] = last
     return depth
 
 
@@ -139,7 +147,7 @@ def layered(graph: nx.MultiDiGraph, edges: list[Edge]) -> Layout:
     routes = {edge: [(column[d], row[d]) for d in chain] for edge, chain in dummies.items()
               if chain}
     return Layout(positions=positions, routes=routes, columns=count,
-                  rows=max(map(len, order), default=0))
+                  rows=math.ceil(max(row.values(), default=-1.0) + 1))
 
 
 def _sweep(order: list[list[str]], links: nx.Graph, column: dict[str, int]) -> None:
@@ -159,9 +167,21 @@ def _sweep(order: list[list[str]], links: nx.Graph, column: dict[str, int]) -> N
 
 
 def _rows(order: list[list[str]]) -> dict[str, float]:
-    """Each node's row, with shorter columns centred against the tallest."""
-    tallest = max(map(len, order), default=0)
-    return {node: (tallest - len(nodes)) / 2 + i for nodes in order for i, node in enumerate(nodes)}
+    """Each node's row, with shorter columns centred against the tallest.
+
+    A dummy slot takes half a row: it only has to keep a line clear of the boxes.
+    """
+    def height(node: str) -> float:
+        return DUMMY_HEIGHT if node.startswith("\0") else 1.0
+
+    tallest = max((sum(map(height, nodes)) for nodes in order), default=0.0)
+    rows: dict[str, float] = {}
+    for nodes in order:
+        y = (tallest - sum(map(height, nodes))) / 2
+        for node in nodes:
+            rows[node] = y + (height(node) - 1) / 2
+            y += height(node)
+    return rows
 
 
 def drawn_edges(graph: nx.MultiDiGraph) -> list[tuple[str, str, str]]:

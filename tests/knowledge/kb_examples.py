@@ -62,3 +62,36 @@ def teach_examples(kb: KnowledgeBase) -> dict[str, int]:
         {"problem": Concept("get wet", "get wet"), "cause": Concept("catch cold", "catch a cold"),
          "solution": Concept("drink hot tea", "drink hot tea")}, ("weather",))
     return ids
+
+
+PROBLEMS = ["noise", "crowd", "hunger", "thirst", "rain", "heat", "queue", "dark", "wind",
+            "boredom"]
+CAUSES = ["get a headache", "get lost", "feel weak", "get tired", "get wet", "sweat",
+          "miss the bus", "trip over", "catch a cold", "get grumpy"]
+SOLUTIONS = ["wear earplugs", "use the map", "eat a sandwich", "drink water", "take an umbrella",
+             "buy an ice cream", "come back later", "use a torch", "wear a scarf",
+             "visit the arcade"]
+PEOPLE = ["Max", "Tina", "Ann", "Bob", "Chen", "Dana", "Eli"]
+CONTEXTS = ["weather", "temperature", "shopping", "going_out", "health"]
+
+
+def key_of(phrase: str) -> str:
+    """A canonical key the way the normaliser makes them: sorted content words."""
+    return " ".join(sorted(w for w in phrase.split() if w not in _STOP))
+
+
+def teach_many(kb: KnowledgeBase, count: int = 50) -> None:
+    """`count` distinct triples from seven people, with some chains through shared concepts."""
+    for n in range(count):
+        problem = PROBLEMS[n % len(PROBLEMS)]
+        # Every fourth cause is another triple's problem, so chains appear.
+        cause = PROBLEMS[(n + 3) % len(PROBLEMS)] if n % 4 == 3 else CAUSES[(n * 3) % len(CAUSES)]
+        solution = f"{SOLUTIONS[(n * 7) % len(SOLUTIONS)]}" + (f" {n // 10}" if n >= 10 else "")
+        at = MAX_DAY.replace(day=1 + n % 28, hour=8 + n % 10)
+        kb.teach(Teaching(
+            person=PEOPLE[n % len(PEOPLE)], at=at,
+            problem=Concept(key_of(problem), problem), cause=Concept(key_of(cause), cause),
+            solution=Concept(key_of(solution), solution),
+            contexts=(CONTEXTS[n % len(CONTEXTS)],)))
+        if n % 3 == 0:
+            kb.confirm(n + 1, PEOPLE[(n + 2) % len(PEOPLE)], at.replace(minute=30))
