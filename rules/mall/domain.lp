@@ -54,7 +54,8 @@ action(face(P))     :- target(P).
 action(say(P,M))    :- message(P,M).
 action(point(P,S))  :- goal(tell_where(P,S)).
 action(guide(P,L))  :- goal(guide(P,_)), location(L).
-action(wait)        :- coming(_).
+% The robot prefers to walk up to people; it waits for them only when it may not move.
+action(wait)        :- coming(_), crowded.
 
 % Actions that move the base (the social rules forbid them in a crowd).
 motion(goto(L))     :- action(goto(L)).
@@ -99,6 +100,8 @@ holds(attending(P),t) :- occurs(wait,t), coming(P).
 
 % --- point(P,S): point the arm at shop S while facing P --------------------------------------
 :- occurs(point(P,_),t), not holds(faced(P),t-1).
+% Suggest first, then point: the shop only makes sense once the person knows what to buy.
+:- occurs(point(P,_),t), goal(deliver(P,M)), not holds(said(P,M),t-1).
 holds(pointed(P,S),t) :- occurs(point(P,S),t).
 
 % --- say(P,M): speak message M to P (who may hear it is a social rule, see social.lp) ------

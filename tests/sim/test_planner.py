@@ -57,8 +57,8 @@ def test_tell_where_points_at_the_shop_after_the_suggestion(planner: MallPlanner
     plan = planner.plan(fluents, [S.deliver("Tina", 1), S.tell_where("Tina", "rain_gear_shop")])
     assert dump(plan) == [
         'occurs(face("Tina"),1)',
-        'occurs(point("Tina",rain_gear_shop),2)',
-        'occurs(say("Tina",m(1)),3)',
+        'occurs(point("Tina",rain_gear_shop),3)',
+        'occurs(say("Tina",m(1)),2)',
         'occurs(say("Tina",where(rain_gear_shop)),4)',
     ]
 

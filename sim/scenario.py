@@ -1,0 +1,207 @@
+"""Scenario files (``data/scenarios/*.yaml``): loading, running headless, checking.
+
+A scenario names the map, the weather, the robot's start, the people and their scripts, the
+knowledge to pre-teach and the checks. :func:`run_scenario` runs it faster than real time (or
+in real time), returns the timeline and the check results, and can save frames and a video.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from rules.mall import MallPlanner
+from sim.checks import CheckResult, Sample, evaluate
+from sim.errors import ScenarioError
+from sim.events import TimelineEntry
+from sim.executive import Executive
+from sim.goals import GoalChooser
+from sim.mallmap import DEFAULT_MAP, MallMap, load_map
+from sim.people import Leg, PersonScript
+from sim.perception import Percept
+from sim.suggestions import ConversationSource, KnowledgeEntry, ScenarioKnowledge, SuggestionSource
+from sim.world import World
+
+__all__ = ["Scenario", "RunResult", "load_scenario", "run_scenario", "TICK", "SCENARIO_DIR"]
+
+TICK = 0.1  # s of simulated time between two decisions of the executive
+SCENARIO_DIR = DEFAULT_MAP.parent / "scenarios"
+
+
+@dataclass(frozen=True)
+class Scenario:
+    """A loaded scenario file."""
+
+    name: str
+    path: Path
+    mall: MallMap
+    weather: str
+    day: int
+    duration: float
+    robot: tuple[float, float, float]
+    people: tuple[PersonScript, ...]
+    knowledge: tuple[KnowledgeEntry, ...]
+    checks: tuple[Mapping[str, Any], ...]
+
+
+@dataclass
+class RunResult:
+    """What a run produced."""
+
+    scenario: Scenario
+    timeline: list[TimelineEntry]
+    samples: list[Sample]
+    checks: list[CheckResult]
+    wall_seconds: float
+    frames: list[Path] = field(default_factory=list)
+
+    @property
+    def passed(self) -> bool:
+        """True when every check passed."""
+        return all(c.passed for c in self.checks)
+
+    def report(self) -> str:
+        """Return the timeline and the check results as text."""
+        sim_time = self.samples[-1].time if self.samples else 0.0
+        lines = [f"scenario: {self.scenario.name} ({self.scenario.path.name})", "timeline:"]
+        lines += [f"  {e}" for e in self.timeline]
+        lines.append(f"checks ({sum(c.passed for c in self.checks)}/{len(self.checks)} passed):")
+        lines += [f"  {c}" for c in self.checks]
+        speed = sim_time / self.wall_seconds if self.wall_seconds else math.inf
+        lines.append(f"simulated {sim_time:.1f}s in {self.wall_seconds:.2f}s ({speed:.0f}x)")
+        lines += [f"frame: {p}" for p in self.frames]
+        return "\n".join(lines)
+
+
+def _xy(mall: MallMap, spec: Any, where: str) -> tuple[float, float]:
+    """Resolve a location name or an [x, y] pair to floor coordinates."""
+    if isinstance(spec, str):
+        if spec not in mall.locations:
+            raise ScenarioError(f"{where}: unknown location {spec!r}")
+        return mall.xy(spec)
+    x, y = spec
+    return float(x), float(y)
+
+
+def _person(mall: MallMap, raw: Mapping[str, Any], path: Path) -> PersonScript:
+    where = f"{path.name}: person {raw.get('name')!r}"
+    x, y = _xy(mall, raw["start"], where)
+    legs = []
+    for leg in raw.get("path", ()):
+        lx, ly = _xy(mall, leg["to"], where)
+        legs.append(Leg(lx, ly, float(leg.get("speed", 0.8)), float(leg.get("depart", 0.0)),
+                        bool(leg.get("leaves", False))))
+    return PersonScript(
+        name=str(raw["name"]), x=x, y=y, yaw=math.radians(float(raw.get("yaw", 0.0))),
+        pronoun=str(raw.get("pronoun", "they")), legs=tuple(legs), loop=bool(raw.get("loop")),
+        says=tuple((float(s["at"]), str(s["text"])) for s in raw.get("says", ())),
+        replies=tuple(str(r) for r in raw.get("replies", ())),
+        stops_for_robot=bool(raw.get("stops_for_robot", True)),
+        attention=float(raw.get("attention", 8.0)),
+    )
+
+
+def load_scenario(path: str | Path) -> Scenario:
+    """Load and validate a scenario file.
+
+    Raises:
+        ScenarioError: If the file is malformed or names unknown places.
+    """
+    path = Path(path)
+    try:
+        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
+        mall = load_map(path.parent / raw["map"]) if "map" in raw else load_map()
+        robot = raw.get("robot", {})
+        rx, ry = _xy(mall, robot.get("at", [robot.get("x", 0.0), robot.get("y", 0.0)]), "robot")
+        ox, oy = robot.get("offset", (0.0, 0.0))
+        return Scenario(
+            name=str(raw.get("name", path.stem)), path=path, mall=mall,
+            weather=str(raw.get("weather", "sun")), day=int(raw.get("day", 1)),
+            duration=float(raw.get("duration", 60.0)),
+            robot=(rx + float(ox), ry + float(oy), math.radians(float(robot.get("yaw", 0.0)))),
+            people=tuple(_person(mall, p, path) for p in raw.get("people", ())),
+            knowledge=tuple(KnowledgeEntry.from_yaml(k) for k in raw.get("knowledge", ())),
+            checks=tuple(raw.get("checks", ())),
+        )
+    except (KeyError, TypeError, ValueError) as error:
+        raise ScenarioError(f"{path}: {error!r}") from error
+
+
+def run_scenario(
+    path: str | Path,
+    *,
+    realtime: bool = False,
+    render_dir: str | Path | None = None,
+    video: str | Path | None = None,
+    source: SuggestionSource | None = None,
+    conversation: ConversationSource | None = None,
+    on_entry: Callable[[TimelineEntry], None] | None = None,
+) -> RunResult:
+    """Run a scenario headless and evaluate its checks.
+
+    Args:
+        path: The scenario YAML file.
+        realtime: Pace the run to the wall clock instead of running as fast as possible.
+        render_dir: Save PNG frames (top-down and head camera) at key moments here.
+        video: Save a GIF (or MP4, with imageio installed) of the top-down view here.
+        source: Where proactive suggestions come from; default: the scenario's stand-in
+            :class:`ScenarioKnowledge` built from its ``knowledge`` entries.
+        conversation: What answers people's words; default: the same stand-in.
+        on_entry: Called with each timeline entry as it happens (e.g. to print it).
+
+    Returns:
+        The timeline, the state samples and the check results.
+    """
+    scenario = load_scenario(path)
+    world = World(scenario.mall, scenario.people, scenario.robot, scenario.weather).setup()
+    stand_in = ScenarioKnowledge(scenario.knowledge)
+    chooser = GoalChooser(scenario.mall, source or stand_in,
+                          conversation or stand_in, scenario.day)
+    executive = Executive(world, MallPlanner(scenario.mall), chooser,
+                          {p.name: p.pronoun for p in scenario.people})
+    if on_entry is not None:
+        executive.listeners.append(on_entry)
+    recorder = None
+    if render_dir is not None or video is not None:
+        from sim.render import FrameRecorder  # needs an OpenGL context: import only when asked
+
+        recorder = FrameRecorder(world, executive, render_dir, video)
+        executive.listeners.append(recorder.on_entry)
+    samples: list[Sample] = []
+    started = time.perf_counter()
+    try:
+        while world.time < scenario.duration - 1e-9:
+            world.step(TICK)
+            percept = world.perceive()
+            executive.tick(percept)
+            samples.append(_sample(world, percept))
+            if recorder is not None:
+                recorder.tick()
+            if realtime:
+                time.sleep(max(0.0, world.time - (time.perf_counter() - started)))
+        frames = recorder.finish() if recorder is not None else []
+    finally:
+        if recorder is not None:
+            recorder.close()
+    wall = time.perf_counter() - started
+    checks = evaluate(scenario.checks, executive.timeline, samples, scenario.mall.distances)
+    return RunResult(scenario, executive.timeline, samples, checks, wall, frames)
+
+
+def _sample(world: World, percept: Percept) -> Sample:
+    """Record the true state of robot and people (not their percept) for the checks."""
+    base = world.body.base
+    people = {n: (p.x, p.y) for n, p in world.people.items() if p.mode != "gone"}
+    return Sample(world.time, base.pose(), base.velocity(), people, percept.robot_facing,
+                  percept.crowded)
+
+
+def shipped_scenarios() -> Sequence[Path]:
+    """Return the scenario files shipped in ``data/scenarios``."""
+    return sorted(SCENARIO_DIR.glob("*.yaml"))
