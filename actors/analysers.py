@@ -1,0 +1,32 @@
+"""The semantic analyser and context extractor actors: shells over `nlp` classes."""
+
+from __future__ import annotations
+
+from spacy.language import Language
+
+from actors.messages import Analyse, Extract
+from actors.shell import Shell
+from nlp.analysis import SemanticAnalyser
+from nlp.context import ContextExtractor
+
+
+class SemanticAnalyserActor(Shell):
+    """Parses utterances with spaCy."""
+
+    name = "semantic-analyser"
+
+    def __init__(self, nlp: Language) -> None:
+        super().__init__()
+        self.analyser = SemanticAnalyser(nlp)
+        self.handlers = {Analyse: lambda m: self.analyser.analyse(m.text)}
+
+
+class ContextExtractorActor(Shell):
+    """Tags utterances with contexts, situation updates and activities."""
+
+    name = "context-extractor"
+
+    def __init__(self, nlp: Language) -> None:
+        super().__init__()
+        self.extractor = ContextExtractor(nlp.vocab)
+        self.handlers = {Extract: lambda m: self.extractor.extract(m.analysis)}

@@ -1,0 +1,74 @@
+"""The `apprentice chat` loop: read lines, hand them to the console actor, print the answers."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+from typing import TextIO
+
+import platformdirs
+
+from actors.console import Console, ConsoleFrontend, Line, Output
+from actors.memory import ASK_TIMEOUT
+from actors.system import Mind
+
+
+def _history() -> None:
+    """Line editing and a persistent history, where the platform has readline."""
+    try:
+        import readline
+    except ImportError:
+        return
+    import atexit
+
+    path = Path(platformdirs.user_data_dir("apprentice")) / "history"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    try:
+        readline.read_history_file(path)
+    except OSError:
+        pass
+    readline.set_history_length(1000)
+    atexit.register(readline.write_history_file, path)
+
+
+def _lines(interactive: bool, prompt: callable, stdin: TextIO):  # type: ignore[valid-type]
+    while True:
+        try:
+            text = input(prompt()) if interactive else stdin.readline()
+        except EOFError:
+            return
+        if not interactive and text == "":
+            return  # end of piped input
+        yield text.rstrip("\n")
+
+
+def run_chat(args: argparse.Namespace, db: str) -> int:
+    """Run the console until /quit or end of input."""
+    from actors.cli import shown_url
+    from actors.recorder import Recorder
+
+    interactive = sys.stdin.isatty()
+    # Piped output is only the robot's lines; the banner goes to stderr there.
+    info = sys.stdout if interactive else sys.stderr
+    with Mind(db, trace=args.trace) as mind:
+        triples = len(mind.triples())
+        print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
+              f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",
+              file=info, flush=True)
+        console = Console(mind, args.user, recorder=Recorder())
+        frontend = ConsoleFrontend.start(console)
+        if interactive:
+            _history()
+        try:
+            for text in _lines(interactive, lambda: f"{console.person}> ", sys.stdin):
+                out: Output = frontend.ask(Line(text), timeout=ASK_TIMEOUT * 4)
+                for line in out.lines:
+                    print(line, flush=True)
+                if out.done:
+                    break
+        except KeyboardInterrupt:
+            print(file=info)
+        finally:
+            frontend.stop()
+    return 0

@@ -1,0 +1,58 @@
+"""The knowledge-dialogue actor: one per conversation, a shell over `LearningDialogue`."""
+
+from __future__ import annotations
+
+import logging
+from typing import Any
+
+import pykka
+
+from actors.memory import ASK_TIMEOUT, ActorMemory
+from actors.messages import Analyse, ExplainLast, Extract, Hear, Log, StartConversation
+from actors.shell import Shell
+from nlp.analysis import Analysis
+from nlp.context import ContextReading
+from nlp.dialogue import LearningDialogue
+from nlp.replies import Reply
+
+log = logging.getLogger(__name__)
+ROBOT = "Robot"
+
+
+class DialogueActor(Shell):
+    """Hears one person's utterances and answers them; never lets an error end the talk."""
+
+    name = "dialogue"
+
+    def __init__(self, person: str, refs: dict[str, pykka.ActorRef[Any]]) -> None:
+        super().__init__()
+        self.person = person
+        self.refs = refs
+        self.dialogue = LearningDialogue(person, ActorMemory(refs["kb"], refs["planner"]))
+        self.conversation: int | None = None
+        self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last()}
+
+    def _ask(self, ref: str, message: object) -> Any:
+        return self.refs[ref].ask(message, timeout=ASK_TIMEOUT)
+
+    def hear(self, message: Hear) -> Reply:
+        """Log the utterance, analyse it, answer it, log the answer."""
+        try:
+            if self.conversation is None:
+                self.conversation = self._ask("kb", StartConversation(self.person, message.at))
+            said = self._ask("kb", Log(self.conversation, self.person, message.text, (),
+                                       message.at))
+            analysis: Analysis = self._ask("analyser", Analyse(message.text))
+            reading: ContextReading = self._ask("context", Extract(analysis))
+            reply = self.dialogue.respond(analysis, reading, message.at, said)
+            self._ask("kb", Log(self.conversation, ROBOT, reply.text, reply.acts, message.at))
+        except Exception as exc:  # noqa: BLE001 - the person gets words, the log the traceback
+            log.exception("the dialogue failed on %r", message.text[:200])
+            text, act = self.dialogue.script.prompt("failed", reason=_reason(exc))
+            return Reply(text, (act,))
+        return reply
+
+
+def _reason(exc: Exception) -> str:
+    text = str(exc).strip() or exc.__class__.__name__
+    return text if len(text) < 120 else text[:117] + "..."

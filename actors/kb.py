@@ -1,0 +1,50 @@
+"""The KB-updater actor: the only writer of the knowledge base."""
+
+from __future__ import annotations
+
+from typing import Any
+
+import pykka
+
+from actors.messages import (
+    Confirm,
+    KnowledgeChanged,
+    ListTriples,
+    Log,
+    Retract,
+    StartConversation,
+    Teach,
+)
+from actors.shell import Shell
+from knowledge.records import TripleRecord
+from knowledge.store import KnowledgeBase
+
+
+class KnowledgeUpdaterActor(Shell):
+    """Commits what dialogues learned, then tells listeners (the planner) what changed."""
+
+    name = "kb-updater"
+
+    def __init__(self, kb: KnowledgeBase, listeners: list[pykka.ActorRef[Any]]) -> None:
+        super().__init__()
+        self.kb = kb
+        self.listeners = listeners
+        self.handlers = {
+            StartConversation: lambda m: kb.start_conversation(m.person, m.at),
+            Log: lambda m: kb.log(m.conversation_id, m.speaker, m.text, m.acts, m.at),
+            Teach: lambda m: self._changed(kb.teach(m.teaching)),
+            Confirm: lambda m: self._changed(kb.confirm(m.triple_id, m.person, m.at, m.said)),
+            Retract: lambda m: self._changed(kb.retract(m.triple_id, m.at, m.reason)),
+            ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
+        }
+
+    def _changed(self, triple: TripleRecord) -> TripleRecord:
+        # Told before the asker gets its answer, so a planner query the asker sends next
+        # is queued after this event and sees the change.
+        for listener in self.listeners:
+            listener.tell(KnowledgeChanged(triple))
+        return triple
+
+    def on_stop(self) -> None:
+        """Release the database."""
+        self.kb.close()

@@ -1,0 +1,184 @@
+"""Every message the actors exchange, in one place, as frozen dataclasses.
+
+Pykka does not copy messages, so they hold only immutable values. Requests (answered with
+`ask`) flow downward, from the console to a dialogue, from a dialogue to the analysers, the KB
+updater and the planner. Events (`tell`) flow to listeners and never wait for an answer.
+
+    console ──Hear/ExplainLast──▶ dialogue ──Analyse──▶ semantic analyser
+                                     │      ──Extract──▶ context extractor
+                                     │      ──Teach/Confirm/Log──▶ KB updater ──KnowledgeChanged──▶ planner
+                                     └──────Reason/Observe/About──▶ planner
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from datetime import datetime
+
+from knowledge.records import Teaching, TripleRecord
+from nlp.analysis import Analysis
+from rules.schema import Situation
+
+
+class Event:
+    """Base of the messages sent with `tell` to listeners; a listener never fails on one."""
+
+
+@dataclass(frozen=True)
+class Ping:
+    """Answered with True by every actor once it is running (checked at start-up)."""
+
+
+# --- semantic analyser and context extractor ---------------------------------------------
+
+
+@dataclass(frozen=True)
+class Analyse:
+    """Analyse one utterance; answered with an `Analysis`."""
+
+    text: str
+
+
+@dataclass(frozen=True)
+class Extract:
+    """Read the contexts of an analysed utterance; answered with a `ContextReading`."""
+
+    analysis: Analysis
+
+
+# --- KB updater ----------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class StartConversation:
+    """Open a conversation; answered with its id."""
+
+    person: str
+    at: datetime
+
+
+@dataclass(frozen=True)
+class Log:
+    """Append to the conversation log; answered with the entry id."""
+
+    conversation_id: int
+    speaker: str
+    text: str
+    acts: tuple[str, ...]
+    at: datetime
+
+
+@dataclass(frozen=True)
+class Teach:
+    """Commit one learning step; answered with the `TripleRecord` once it is committed."""
+
+    teaching: Teaching
+
+
+@dataclass(frozen=True)
+class Confirm:
+    """Record a confirmation of a triple; answered with the `TripleRecord`."""
+
+    triple_id: int
+    person: str
+    at: datetime
+    said: int | None
+
+
+@dataclass(frozen=True)
+class Retract:
+    """Retract a triple; answered with the `TripleRecord`."""
+
+    triple_id: int
+    at: datetime
+    reason: str
+
+
+@dataclass(frozen=True)
+class ListTriples:
+    """All triples; answered with a tuple of `TripleRecord`."""
+
+    include_retracted: bool = False
+
+
+@dataclass(frozen=True)
+class KnowledgeChanged(Event):
+    """A triple was added, completed, confirmed or retracted (and is committed)."""
+
+    triple: TripleRecord
+
+
+# --- planner -------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Reason:
+    """What to suggest to a person; answered with a `Reasoning`."""
+
+    person: str
+    said: tuple[tuple[str, bool], ...]
+    activities: tuple[str, ...]
+    rejected: tuple[str, ...]
+    at: datetime
+
+
+@dataclass(frozen=True)
+class Observe:
+    """A person said what the situation is today ("It is raining"); answered with None."""
+
+    context: str
+    value: str
+    at: datetime
+
+
+@dataclass(frozen=True)
+class Perceive(Event):
+    """The sensors (or `/world`) report a context's value; None clears it."""
+
+    context: str
+    value: str | None
+
+
+@dataclass(frozen=True)
+class About:
+    """Triples that mention a concept key; answered with a tuple of `TripleRecord`."""
+
+    key: str
+
+
+@dataclass(frozen=True)
+class Everything:
+    """All active triples the planner reasons with; answered with a tuple."""
+
+
+@dataclass(frozen=True)
+class Program:
+    """The ASP program text solved for a situation (or for all knowledge); answered with str."""
+
+    situation: Situation | None = None
+
+
+@dataclass(frozen=True)
+class WorldNow:
+    """What holds now; answered with (context, value) pairs."""
+
+    at: datetime
+
+
+# --- dialogue ------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Hear:
+    """The person said something; answered with the robot's `Reply`."""
+
+    text: str
+    at: datetime
+
+
+@dataclass(frozen=True)
+class ExplainLast:
+    """Explain the last suggestion (the console's /why); answered with a `Reply`."""
+
+
+# --- embodiment ---

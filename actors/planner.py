@@ -1,0 +1,38 @@
+"""The planner actor: learned rules and the world, solved with clingo."""
+
+from __future__ import annotations
+
+from actors.messages import (
+    About,
+    Everything,
+    KnowledgeChanged,
+    Observe,
+    Perceive,
+    Program,
+    Reason,
+    WorldNow,
+)
+from actors.shell import Shell
+from knowledge.records import TripleRecord
+from rules.planner import Planner
+
+
+class PlannerActor(Shell):
+    """Answers what to suggest; listens for knowledge and world changes."""
+
+    name = "planner"
+
+    def __init__(self, triples: tuple[TripleRecord, ...]) -> None:
+        super().__init__()
+        self.planner = p = Planner(triples)
+        self.handlers = {
+            Reason: lambda m: p.reason(p.situation(m.person, m.said, m.activities,
+                                                   m.rejected, m.at)),
+            Observe: lambda m: p.world.tell(m.context, m.value, m.at.date()),
+            Perceive: lambda m: p.world.perceive(m.context, m.value),
+            About: lambda m: tuple(p.book.about(m.key)),
+            Everything: lambda m: tuple(sorted(p.book.triples.values(), key=lambda t: t.id)),
+            Program: lambda m: p.program(m.situation),
+            WorldNow: lambda m: p.world.facts(m.at.date()),
+            KnowledgeChanged: lambda m: p.learned(m.triple),
+        }

@@ -1,0 +1,83 @@
+"""Recording a console conversation as a dialogue suite (`/save FILE`).
+
+The suite's expectations are what the robot actually did (its acts and exact text), so it is a
+golden transcript: trim it by hand and commit it.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from datetime import date, datetime
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+from nlp.replies import Reply
+
+
+@dataclass
+class RecordedSession:
+    """One speaker's stretch of the conversation."""
+
+    speaker: str
+    day: int
+    world: dict[str, str | None] = field(default_factory=dict)
+    turns: list[dict[str, Any]] = field(default_factory=list)
+
+
+class Recorder:
+    """Collects sessions, world changes and turns as they happen."""
+
+    def __init__(self) -> None:
+        self.sessions: list[RecordedSession] = []
+        self._first_day: date | None = None
+        self._pending_world: dict[str, str | None] = {}
+
+    def _day(self, at: datetime) -> int:
+        if self._first_day is None:
+            self._first_day = at.date()
+        return (at.date() - self._first_day).days + 1
+
+    def world(self, key: str, value: str | None) -> None:
+        """The robot now perceives key=value; applies from the next turn on."""
+        self._pending_world[key] = value
+
+    def said(self, speaker: str, text: str, reply: Reply, at: datetime) -> None:
+        """One turn: what the person said and what the robot did."""
+        day = self._day(at)
+        last = self.sessions[-1] if self.sessions else None
+        if last is None or last.speaker != speaker or last.day != day or self._pending_world:
+            last = RecordedSession(speaker, day, dict(self._pending_world))
+            self.sessions.append(last)
+            self._pending_world = {}
+        expect: dict[str, Any] = {"act": list(reply.acts) if len(reply.acts) > 1
+                                  else (reply.acts[0] if reply.acts else None)}
+        if reply.silent:
+            expect = {"silent": True}
+        else:
+            expect["text"] = reply.text
+        last.turns.append({"say": text, "expect": expect})
+
+    def suite(self, name: str) -> dict[str, Any]:
+        """The recording as a suite document."""
+        sessions = []
+        for s in self.sessions:
+            doc: dict[str, Any] = {"speaker": s.speaker, "day": s.day}
+            if s.world:
+                doc["world"] = {k: ("" if v is None else v) for k, v in s.world.items()}
+            doc["turns"] = s.turns
+            sessions.append(doc)
+        return {"name": name, "description": "Recorded in the console with /save.",
+                "sessions": sessions}
+
+    def save(self, path: str) -> Path:
+        """Write the suite YAML; returns the path written."""
+        target = Path(path).expanduser()
+        if target.suffix not in (".yaml", ".yml"):
+            target = target.with_suffix(".yaml")
+        target.parent.mkdir(parents=True, exist_ok=True)
+        name = f"Recorded conversation ({datetime.now():%Y-%m-%d %H:%M})"
+        text = yaml.safe_dump(self.suite(name), sort_keys=False, allow_unicode=True, width=100)
+        target.write_text(text, encoding="utf-8")
+        return target

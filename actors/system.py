@@ -1,0 +1,119 @@
+"""Starting and stopping the actor system: the one place that knows the start-up order."""
+
+from __future__ import annotations
+
+import logging
+import signal
+from datetime import datetime
+from typing import Any
+
+import pykka
+import pykka.debug
+
+from actors.analysers import ContextExtractorActor, SemanticAnalyserActor
+from actors.dialogue import DialogueActor
+from actors.kb import KnowledgeUpdaterActor
+from actors.memory import ASK_TIMEOUT
+from actors.messages import ExplainLast, Hear, ListTriples, Perceive, Ping, Program, WorldNow
+from actors.planner import PlannerActor
+from actors.shell import Tracer
+from knowledge.records import TripleRecord
+from knowledge.store import KnowledgeBase
+from nlp.pipeline import load_pipeline
+from nlp.replies import Reply
+
+log = logging.getLogger(__name__)
+
+
+class Mind:
+    """The running robot mind: analysers, KB updater, planner, and one dialogue per person.
+
+    Use as a context manager, so every actor is stopped even when something fails.
+    """
+
+    def __init__(self, db: str, trace: bool = False) -> None:
+        self.db = db
+        Tracer.enabled = trace
+        self.refs: dict[str, pykka.ActorRef[Any]] = {}
+        self._dialogue: pykka.ActorRef[Any] | None = None
+        self.person: str | None = None
+
+    def start(self) -> Mind:
+        """Start every actor in dependency order and check that each answers."""
+        if hasattr(signal, "SIGUSR1"):
+            try:  # a hang can be diagnosed with `kill -USR1 <pid>`
+                signal.signal(signal.SIGUSR1, pykka.debug.log_thread_tracebacks)
+            except ValueError:
+                pass  # not the main thread (e.g. under a test runner's worker)
+        try:
+            nlp = load_pipeline()
+            kb = KnowledgeBase(self.db)
+            self.kb_url = kb.url
+            triples = tuple(kb.triples())
+            self.refs["analyser"] = SemanticAnalyserActor.start(nlp)
+            self.refs["context"] = ContextExtractorActor.start(nlp)
+            self.refs["planner"] = PlannerActor.start(triples)
+            self.refs["kb"] = KnowledgeUpdaterActor.start(kb, [self.refs["planner"]])
+            for ref in self.refs.values():
+                ref.ask(Ping(), timeout=ASK_TIMEOUT)
+        except Exception:
+            self.stop()
+            raise
+        return self
+
+    def __enter__(self) -> Mind:
+        return self.start()
+
+    def __exit__(self, *_exc: object) -> None:
+        self.stop()
+
+    def stop(self) -> None:
+        """Stop every actor, in reverse start-up order, and make sure none is left."""
+        try:
+            if self._dialogue is not None:
+                self._dialogue.stop()
+            for name in reversed(list(self.refs)):
+                self.refs[name].stop()
+        finally:
+            self.refs.clear()
+            self._dialogue = None
+            pykka.ActorRegistry.stop_all()
+
+    # -- talking ---------------------------------------------------------------------------
+
+    def meet(self, person: str) -> None:
+        """A person steps up: a new conversation (and dialogue actor) begins."""
+        if self._dialogue is not None:
+            self._dialogue.stop()
+        self.person = person
+        self._dialogue = DialogueActor.start(person, dict(self.refs))
+
+    def hear(self, text: str, at: datetime | None = None) -> Reply:
+        """The current person says something; returns the robot's reply."""
+        if self._dialogue is None:
+            raise RuntimeError("nobody is talking: call meet(person) first")
+        return self._dialogue.ask(Hear(text, at or datetime.now()),  # type: ignore[no-any-return]
+                                  timeout=ASK_TIMEOUT * 3)
+
+    def explain_last(self) -> Reply:
+        """Explain the current conversation's last suggestion."""
+        if self._dialogue is None:
+            raise RuntimeError("nobody is talking")
+        return self._dialogue.ask(ExplainLast(), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+
+    def perceive(self, context: str, value: str | None) -> None:
+        """What the sensors (or the console's /world) report."""
+        self.refs["planner"].tell(Perceive(context, value))
+
+    def world(self, at: datetime | None = None) -> tuple[tuple[str, str], ...]:
+        """What holds now."""
+        return self.refs["planner"].ask(WorldNow(at or datetime.now()),  # type: ignore[no-any-return]
+                                        timeout=ASK_TIMEOUT)
+
+    def triples(self) -> tuple[TripleRecord, ...]:
+        """The knowledge base's active triples."""
+        return self.refs["kb"].ask(ListTriples(), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+
+    def program(self) -> str:
+        """The ASP program of all knowledge."""
+        return self.refs["planner"].ask(Program(), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
