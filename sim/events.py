@@ -9,6 +9,7 @@ exist yet; when it does, the actor messages at the end of this module move there
 from __future__ import annotations
 
 import enum
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -37,6 +38,7 @@ class SkillStatus(enum.Enum):
 
 
 _PERSON_REASONS = {"walked_away", "lost", "not_attending"}
+_IDENT = re.compile(r"^[a-z][a-z0-9_]*$")
 
 
 @dataclass(frozen=True)
@@ -54,7 +56,9 @@ class Failure:
         """Return the reason as a term, e.g. ``blocked(corridor_a,junction)``."""
         if self.kind in _PERSON_REASONS:
             return Function(self.kind, [person(a) for a in self.args])
-        return Function(self.kind, [const(a) for a in self.args])
+        # Map names are constants; anything else (a person a timeout was about) is a string.
+        return Function(self.kind, [const(a) if _IDENT.match(a) else person(a)
+                                    for a in self.args])
 
     def words(self, label: Callable[[str], str], pronoun: Callable[[str], str]) -> str:
         """Say the reason as the end of a sentence ("the north corridor is blocked").

@@ -12,7 +12,7 @@ import logging
 import re
 from collections.abc import Callable, Mapping
 
-from clingo import Symbol
+from clingo import Function, Symbol
 
 from rules.mall import MallPlanner, Plan
 from rules.mall import schema as S
@@ -55,6 +55,7 @@ class Executive:
         self.ctx: SkillContext | None = None
         self._retry_at = 0.0
         self._at = ""
+        self._first_step = False
         self._seen: set[str] = set()
         self._changing: dict[str, float] = {}
 
@@ -116,6 +117,7 @@ class Executive:
         assert self.task is not None
         task = self.task
         fluents = percept.fluents() + [S.blocked(a, b) for a, b in sorted(task.blocked)]
+        fluents += [Function("said", [m.arguments[0], m.arguments[1]]) for m in sorted(task.said)]
         result = self.planner.plan(fluents, task.goals)
         if not isinstance(result, Plan):
             self._recover(self._why_no_plan(percept), percept)
@@ -126,6 +128,7 @@ class Executive:
         self.plan = list(result.actions)
         self.ctx = SkillContext(self.world, speed, task.messages, self.say)
         self._at = percept.location
+        self._first_step = True
         self._start_next(percept)
 
     def _why_no_plan(self, percept: Percept) -> Failure:
@@ -145,13 +148,21 @@ class Executive:
             return
         action = self.plan[0]
         self.ctx.origin = self._at
+        if not self._first_step:
+            # The plan's crowd speed was judged where it was made; later steps slow down by
+            # what perception says when they run.
+            self.ctx.speed = self.world.mall.speed["normal"]
+        self._first_step = False
         self.skill = make_skill(action, self.ctx)
         self.skill.start()
         self.record("started", str(action), self.task.person)
 
     def _monitor(self, percept: Percept) -> None:
         assert self.skill is not None and self.task is not None
-        status, failure = self.skill.tick(percept)
+        if self.task.person in percept.people:
+            status, failure = self.skill.tick(percept)
+        else:  # every step is monitored: whoever the task is for must still be in sight
+            status, failure = SkillStatus.FAILED, Failure("lost", (self.task.person,))
         if status is SkillStatus.RUNNING:
             return
         action = self.plan.pop(0)
@@ -161,6 +172,8 @@ class Executive:
             self.record("succeeded", str(action), self.task.person)
             if action.name in ("goto", "guide"):
                 self._at = action.arguments[-1].name
+            if action.name == "say":
+                self.task.said.add(action)
             self._start_next(percept)
             return
         assert failure is not None

@@ -38,6 +38,7 @@ class Task:
         shop: The shop the task mentions or leads to, if any.
         attempts: Recovery attempts used so far (the executive gives up after three).
         blocked: Connections found blocked while executing, passed back to the planner.
+        said: ``say`` actions already carried out, so a replan does not repeat them.
     """
 
     person: str
@@ -48,6 +49,7 @@ class Task:
     shop: str | None = None
     attempts: int = 0
     blocked: set[tuple[str, str]] = field(default_factory=set)
+    said: set[Symbol] = field(default_factory=set)
 
     @property
     def guides(self) -> bool:
@@ -121,7 +123,7 @@ class GoalChooser:
         world = {"weather": percept.weather}
         day = self.day(percept.time)
         candidates = [t for t in self._pending if t.person in percept.people]
-        for name, view in sorted(percept.people.items(), key=lambda kv: kv[1].distance):
+        for name in sorted(percept.people, key=lambda n: percept.people[n].distance):
             if (name, day) in self._suggested:
                 continue
             found = self.source.suggestions_for(name, world, sorted(self.activities.get(name, ())))

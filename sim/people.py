@@ -107,7 +107,8 @@ class Person:
         to_robot = math.atan2(robot[1] - self.y, robot[0] - self.x)
         distance = math.hypot(robot[0] - self.x, robot[1] - self.y)
         looked_at = abs(wrap_angle(robot_looks - to_robot - math.pi)) < math.radians(25)
-        if self.mode == "script" and self.script.stops_for_robot and distance < social and looked_at:
+        catches_eye = self.script.stops_for_robot and distance < social and looked_at
+        if self.mode == "script" and catches_eye:
             self.mode, self.engaged_until = "engaged", now + self.script.attention
         if self.mode == "engaged":
             self._turn(to_robot, dt)

@@ -145,7 +145,8 @@ class Perception:
         return Percept(
             time=float(data.time), robot=(rx, ry, ryaw), location=mall.nearest(rx, ry),
             people=people, robot_facing=frozenset(facing), detected=detected,
-            busy=detected > mall.crowd["busy_above"], crowded=detected > mall.crowd["crowded_above"],
+            busy=detected > mall.crowd["busy_above"],
+            crowded=detected > mall.crowd["crowded_above"],
             weather=self.weather,
         )
 

@@ -63,7 +63,8 @@ def _add_mall(world: ET.Element, mall: MallMap) -> None:
          size=_fmt((x1 - x0) / 2 + 1, (y1 - y0) / 2 + 1, 0.1), rgba="0.72 0.7 0.66 1")
     for i, (ax, ay, bx, by) in enumerate(mall.walls):
         length = math.hypot(bx - ax, by - ay)
-        _add(world, "geom", name=f"wall_{i}", type="box", pos=_fmt((ax + bx) / 2, (ay + by) / 2, 0.6),
+        _add(world, "geom", name=f"wall_{i}", type="box",
+             pos=_fmt((ax + bx) / 2, (ay + by) / 2, 0.6),
              size=_fmt(length / 2, 0.08, 0.6), euler=_fmt(0, 0, math.atan2(by - ay, bx - ax)),
              rgba="0.45 0.45 0.5 1")
     for shop in mall.shops.values():

@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 
 from clingo import Symbol
 
+from sim.controllers import wrap_angle
 from sim.events import Failure, SkillStatus
 from sim.perception import Percept, PersonView
 from sim.world import World
@@ -97,10 +98,10 @@ class _Drive(Skill):
         base = self.ctx.world.body.base
         if percept.crowded:
             return SkillStatus.FAILED, Failure("crowded")
-        if base.reached():
-            return SkillStatus.SUCCEEDED, None
         rx, ry, _ = percept.robot
         dist = math.hypot(self.target[0] - rx, self.target[1] - ry)
+        if dist <= 0.4:  # judged here, not by base.reached(): a stopped base has no goal
+            return SkillStatus.SUCCEEDED, None
         heading = ((self.target[0] - rx) / dist, (self.target[1] - ry) / dist)
         if _someone_in_the_way(percept, heading, self.ctx.followers) is None:
             self.waiting_since = None
@@ -164,6 +165,7 @@ class Approach(Skill):
         self.person = _person(self.action)
         self.ctx.world.body.arm.point_at(None)
         self.closest = math.inf
+        self.waiting_since: float | None = None
 
     def tick(self, percept: Percept) -> tuple[SkillStatus, Failure | None]:
         body = self.ctx.world.body
@@ -180,6 +182,15 @@ class Approach(Skill):
         if view.distance > self.closest + 3.0 or self.elapsed > 25.0:
             return SkillStatus.FAILED, Failure("walked_away", (self.person,))
         ux, uy = (rx - view.x) / view.distance, (ry - view.y) / view.distance
+        if _someone_in_the_way(percept, (-ux, -uy), {self.person}) is not None:
+            body.base.stop()
+            self.waiting_since = self.waiting_since or self.ctx.world.time
+            if self.ctx.world.time - self.waiting_since > _PATIENCE:
+                if view.location != self.ctx.origin:
+                    return SkillStatus.FAILED, Failure("blocked", (self.ctx.origin, view.location))
+                return SkillStatus.FAILED, Failure("timeout", (self.person,))
+            return SkillStatus.RUNNING, None
+        self.waiting_since = None
         speed = self.ctx.world.mall.speed["crowd"] if percept.busy else self.ctx.speed
         body.base.face(None)
         body.base.go_to(view.x + ux * self.stop_at, view.y + uy * self.stop_at, speed, 0.3)
@@ -205,15 +216,29 @@ class Face(Skill):
 
 
 class Point(Skill):
-    """point(P,S): raise the arm towards shop S, still looking at P."""
+    """point(P,S): raise the arm towards shop S, still looking at P.
+
+    The base turns to halfway between P and the shop, so that both the head (on P) and the arm
+    (on the shop) stay well inside their joint ranges even when the shop is behind the robot.
+    """
 
     def start(self) -> None:
-        self.ctx.world.body.arm.point_at(self.ctx.world.mall.xy(self.action.arguments[1].name))
+        self.shop = self.ctx.world.mall.xy(self.action.arguments[1].name)
+        self.ctx.world.body.arm.point_at(self.shop)
 
     def tick(self, percept: Percept) -> tuple[SkillStatus, Failure | None]:
-        if self.ctx.world.body.arm.error() < 0.1:
+        view = percept.people.get(_person(self.action))
+        if view is None:
+            return SkillStatus.FAILED, Failure("lost", (_person(self.action),))
+        body = self.ctx.world.body
+        rx, ry, _ = percept.robot
+        to_person = math.atan2(view.y - ry, view.x - rx)
+        to_shop = math.atan2(self.shop[1] - ry, self.shop[0] - rx)
+        body.base.face(to_person + wrap_angle(to_shop - to_person) / 2)
+        body.head.look_at((view.x, view.y))
+        if body.arm.error() < 0.1 and body.base.heading_error() < 0.1:
             return SkillStatus.SUCCEEDED, None
-        if self.elapsed > 5.0:
+        if self.elapsed > 6.0:
             return SkillStatus.FAILED, Failure("timeout", (_person(self.action),))
         return SkillStatus.RUNNING, None
 

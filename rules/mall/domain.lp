@@ -9,6 +9,7 @@
 %               humanFacingRobot(r,P), going(P,exit), going(P,r), standing(P),
 %               detectedPeople(r,N), weather(W)
 %   monitoring: blocked(A,B)  -- a connection found blocked while executing an earlier plan
+%               said(P,M)     -- a message of this task already delivered before a replan
 %   goals:      goal(deliver(P,M)), goal(tell_where(P,S)), goal(guide(P,L))
 % Person names are strings ("Tina"); messages M are terms chosen by Python (m(1)); the words of
 % a message never enter ASP.
@@ -25,7 +26,7 @@
 #defined zone/2.          #defined robotFacing/2.   #defined humanFacingRobot/2.
 #defined going/2.         #defined standing/1.      #defined detectedPeople/2.
 #defined weather/1.       #defined blocked/2.       #defined goal/1.
-#defined person/1.
+#defined person/1.        #defined said/2.
 
 % Fluents true in the initial state, read off the sensor facts.
 holds(at(r,L),0)       :- at(r,L).
@@ -35,6 +36,7 @@ holds(close(P),0)      :- zone(P,intimate).
 holds(close(P),0)      :- zone(P,personal).
 holds(faced(P),0)      :- robotFacing(r,P).
 holds(attending(P),0)  :- humanFacingRobot(r,P).
+holds(said(P,M),0)     :- said(P,M).         % said before a replan: not said again
 
 % Someone walking straight at the robot will arrive on their own.
 coming(P) :- going(P,r).
