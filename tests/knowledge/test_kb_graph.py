@@ -4,10 +4,9 @@ from __future__ import annotations
 
 import networkx as nx
 import pytest
-from kb_examples import simple_normalise
 
 from knowledge import KnowledgeBase, KnowledgeError
-from knowledge.graph import around, find_concept, graph_of
+from knowledge.graph import Normaliser, around, find_concept, graph_of
 from knowledge.layout import drawn_edges, layered
 
 
@@ -59,17 +58,18 @@ def test_retracted_triples_leave_the_graph(kb: KnowledgeBase) -> None:
 
 
 @pytest.mark.parametrize("words", ["freezing", "I am freezing", "freeze", "It is freezing."])
-def test_concept_found_by_canonical_key(kb: KnowledgeBase, words: str) -> None:
-    assert find_concept(graph_of(kb), words, simple_normalise) == "concept:freeze"
+def test_concept_found_by_canonical_key(kb: KnowledgeBase, words: str,
+                                        normalise: Normaliser) -> None:
+    assert find_concept(graph_of(kb), words, normalise) == "concept:freeze"
 
 
 def test_exact_phrase_found_without_normaliser(kb: KnowledgeBase) -> None:
     assert find_concept(graph_of(kb), "take an umbrella") == "concept:take umbrella"
 
 
-def test_unknown_concept_names_the_known_ones(kb: KnowledgeBase) -> None:
+def test_unknown_concept_names_the_known_ones(kb: KnowledgeBase, normalise: Normaliser) -> None:
     with pytest.raises(KnowledgeError, match="known: .*freezing"):
-        find_concept(graph_of(kb), "I am hungry", simple_normalise)
+        find_concept(graph_of(kb), "I am hungry", normalise)
 
 
 def test_around_depth_counts_concept_edges_only(kb: KnowledgeBase) -> None:
@@ -85,9 +85,9 @@ def test_around_depth_counts_concept_edges_only(kb: KnowledgeBase) -> None:
     assert "concept:drink hot tea" in two and "person:Bob" in two
 
 
-def test_around_freezing_keeps_its_whole_triple(kb: KnowledgeBase) -> None:
+def test_around_freezing_keeps_its_whole_triple(kb: KnowledgeBase, normalise: Normaliser) -> None:
     graph = graph_of(kb)
-    view = around(graph, find_concept(graph, "I am freezing", simple_normalise), 2)
+    view = around(graph, find_concept(graph, "I am freezing", normalise), 2)
     assert set(view) == {"concept:freeze", "concept:cold get", "concept:coat wear",
                          "context:temperature", "person:Max", "person:Tina"}
     assert {d["triple"] for _u, _v, d in view.edges(data=True)} == {1}
