@@ -228,7 +228,8 @@ function show(n) {
   const info = document.getElementById("info");
   info.replaceChildren();
   text("h2", n.label, info);
-  text("div", n.kind + (n.roles.length ? " (" + n.roles.join(", ") + ")" : ""), info, "counts");
+  const roles = n.roles.length > 1 ? " (" + n.roles.join(", ") + ")" : "";
+  text("div", n.kind + roles, info, "counts");
   if (n.forms.length) text("div", "said as: " + n.forms.join(" / "), info, "said");
   for (const id of n.triples) {
     const t = data.triples[id], box = text("div", "", info, "triple");

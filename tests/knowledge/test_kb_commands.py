@@ -87,7 +87,12 @@ def test_forget_asks_then_retracts(kb: KnowledgeBase, db_path: Path,
                                    capsys: pytest.CaptureFixture[str],
                                    monkeypatch: pytest.MonkeyPatch, normalise: Normaliser) -> None:
     asked: list[str] = []
-    monkeypatch.setattr(builtins, "input", lambda q: asked.append(q) or "no")
+
+    def answer_no(question: str) -> str:
+        asked.append(question)
+        return "no"
+
+    monkeypatch.setattr(builtins, "input", answer_no)
     assert main(["kb", "forget", "2", "--db", str(db_path)]) == 1
     assert "Forget #2 rain → get wet → take an umbrella" in asked[0]
     assert kb.triple(2).active
