@@ -182,3 +182,57 @@ class ExplainLast:
 
 
 # --- embodiment ---
+# Messages of the embodiment actor (actors/embodiment.py), which owns the MuJoCo simulation.
+
+
+@dataclass(frozen=True)
+class SimAdvance(Event):
+    """The embodiment actor's message to itself: simulate the next slice of time."""
+
+
+@dataclass(frozen=True)
+class BodyHears(Event):
+    """Someone in the simulated mall says something (e.g. the console user, speaking as the
+    person the robot faces)."""
+
+    speaker: str
+    text: str
+
+
+@dataclass(frozen=True)
+class WhatAreYouDoing:
+    """Ask the body to narrate its current plan; answered with a str."""
+
+
+@dataclass(frozen=True)
+class BodyTimeline:
+    """Ask for the run's timeline so far; answered with a tuple of sim.events.TimelineEntry."""
+
+
+@dataclass(frozen=True)
+class BodyEvent(Event):
+    """To listeners: one timeline entry (perceived, planned, started, said, failed, ...)."""
+
+    time: float
+    kind: str
+    text: str
+    person: str | None = None
+
+
+@dataclass(frozen=True)
+class SkillProgress(Event):
+    """To listeners: a skill is running, succeeded or failed (with the reason, e.g.
+    ``blocked(corridor_a,junction)``)."""
+
+    time: float
+    action: str
+    status: str  # "running" | "succeeded" | "failed"
+    reason: str | None = None
+
+
+@dataclass(frozen=True)
+class ScenarioFinished(Event):
+    """To listeners: the scenario's time is up; ``passed`` tells whether its checks held."""
+
+    passed: bool
+    report: str

@@ -1,9 +1,7 @@
-"""Values the body reports: skill progress, failure reasons, timeline entries, and the
-embodiment actor's messages.
+"""Values the body reports: skill status, failure reasons and timeline entries.
 
-All are frozen dataclasses (Pykka does not copy messages). ``actors/messages.py`` does not
-exist yet; when it does, the actor messages at the end of this module move there, below a
-``# --- embodiment ---`` line.
+All are immutable, so they can travel in actor messages (``actors/messages.py``, embodiment
+section) as they are.
 """
 
 from __future__ import annotations
@@ -21,11 +19,6 @@ __all__ = [
     "SkillStatus",
     "Failure",
     "TimelineEntry",
-    "SkillProgress",
-    "Tick",
-    "Hear",
-    "WhatAreYouDoing",
-    "GetTimeline",
 ]
 
 
@@ -105,39 +98,3 @@ class TimelineEntry:
 
     def __str__(self) -> str:
         return f"{self.time:7.2f}s  {self.kind:<10} {self.text}"
-
-
-# --- embodiment actor messages ---------------------------------------------------------------
-
-
-@dataclass(frozen=True)
-class SkillProgress:
-    """Event to listeners: a skill started, is running, succeeded or failed (with a reason)."""
-
-    time: float
-    action: str
-    status: SkillStatus
-    reason: str | None = None
-
-
-@dataclass(frozen=True)
-class Tick:
-    """The embodiment actor's own message: advance the simulation by one slice."""
-
-
-@dataclass(frozen=True)
-class Hear:
-    """Someone (e.g. the console user, as the person the robot faces) says ``text``."""
-
-    speaker: str
-    text: str
-
-
-@dataclass(frozen=True)
-class WhatAreYouDoing:
-    """Ask the embodiment to narrate its current plan; the answer is a string."""
-
-
-@dataclass(frozen=True)
-class GetTimeline:
-    """Ask for the timeline so far; the answer is a tuple of TimelineEntry."""

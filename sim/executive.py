@@ -123,9 +123,9 @@ class Executive:
             self._recover(self._why_no_plan(percept), percept)
             return
         speed = self.world.mall.speed["crowd" if result.speed == "crowd" else "normal"]
+        self.plan = list(result.actions)
         self.record("planned", f"{', '.join(map(str, result.actions))} "
                     f"[{result.speed} speed, {result.seconds * 1000:.0f} ms]", task.person)
-        self.plan = list(result.actions)
         self.ctx = SkillContext(self.world, speed, task.messages, self.say)
         self._at = percept.location
         self._first_step = True

@@ -51,7 +51,8 @@ def describe_plan(plan: Sequence[Symbol], label: Callable[[str], str],
     """
     if not plan:
         return IDLE
-    now = f"I am {_phrase(plan[0], label, messages, ongoing=True)}."
+    phrase = _phrase(plan[0], label, messages, ongoing=True)
+    now = f"I am {phrase}" + ("" if phrase.endswith('."') else ".")
     later = [_phrase(a, label, messages, ongoing=False) for a in plan[1:]]
     if not later:
         return now

@@ -28,7 +28,16 @@ from sim.perception import Percept
 from sim.suggestions import ConversationSource, KnowledgeEntry, ScenarioKnowledge, SuggestionSource
 from sim.world import World
 
-__all__ = ["Scenario", "RunResult", "load_scenario", "run_scenario", "TICK", "SCENARIO_DIR"]
+__all__ = [
+    "Scenario",
+    "ScenarioSession",
+    "RunResult",
+    "load_scenario",
+    "run_scenario",
+    "shipped_scenarios",
+    "TICK",
+    "SCENARIO_DIR",
+]
 
 TICK = 0.1  # s of simulated time between two decisions of the executive
 SCENARIO_DIR = DEFAULT_MAP.parent / "scenarios"
@@ -68,9 +77,14 @@ class RunResult:
 
     def report(self) -> str:
         """Return the timeline and the check results as text."""
-        sim_time = self.samples[-1].time if self.samples else 0.0
         lines = [f"scenario: {self.scenario.name} ({self.scenario.path.name})", "timeline:"]
         lines += [f"  {e}" for e in self.timeline]
+        return "\n".join(lines) + "\n" + self.summary()
+
+    def summary(self) -> str:
+        """Return the check results, the speed of the run and the files written."""
+        sim_time = self.samples[-1].time if self.samples else 0.0
+        lines = []
         lines.append(f"checks ({sum(c.passed for c in self.checks)}/{len(self.checks)} passed):")
         lines += [f"  {c}" for c in self.checks]
         speed = sim_time / self.wall_seconds if self.wall_seconds else math.inf
@@ -133,6 +147,53 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: {error!r}") from error
 
 
+class ScenarioSession:
+    """A scenario being run: world, planner and executive, advanced in slices of sim time.
+
+    The scenario runner and the embodiment actor both drive one of these; tests can too.
+
+    Args:
+        scenario: The loaded scenario.
+        source: Where proactive suggestions come from; default: the scenario's stand-in
+            :class:`ScenarioKnowledge` built from its ``knowledge`` entries.
+        conversation: What answers people's words; default: the same stand-in.
+    """
+
+    def __init__(self, scenario: Scenario, source: SuggestionSource | None = None,
+                 conversation: ConversationSource | None = None) -> None:
+        self.scenario = scenario
+        self.world = World(scenario.mall, scenario.people, scenario.robot, scenario.weather)
+        self.world.setup()
+        stand_in = ScenarioKnowledge(scenario.knowledge)
+        chooser = GoalChooser(scenario.mall, source or stand_in,
+                              conversation or stand_in, scenario.day)
+        self.executive = Executive(self.world, MallPlanner(scenario.mall), chooser,
+                                   {p.name: p.pronoun for p in scenario.people})
+        self.samples: list[Sample] = []
+        self.on_tick: list[Callable[[], None]] = []
+
+    @property
+    def finished(self) -> bool:
+        """True once the scenario's duration has been simulated."""
+        return self.world.time >= self.scenario.duration - 1e-9
+
+    def advance(self, seconds: float) -> None:
+        """Simulate ``seconds`` more (in executive ticks), stopping at the scenario's end."""
+        end = min(self.world.time + seconds, self.scenario.duration)
+        while self.world.time < end - 1e-9:
+            self.world.step(TICK)
+            percept = self.world.perceive()
+            self.executive.tick(percept)
+            self.samples.append(_sample(self.world, percept))
+            for callback in self.on_tick:
+                callback()
+
+    def checks(self) -> list[CheckResult]:
+        """Evaluate the scenario's checks on what has run so far."""
+        return evaluate(self.scenario.checks, self.executive.timeline, self.samples,
+                        self.scenario.mall.distances)
+
+
 def run_scenario(
     path: str | Path,
     *,
@@ -150,48 +211,37 @@ def run_scenario(
         realtime: Pace the run to the wall clock instead of running as fast as possible.
         render_dir: Save PNG frames (top-down and head camera) at key moments here.
         video: Save a GIF (or MP4, with imageio installed) of the top-down view here.
-        source: Where proactive suggestions come from; default: the scenario's stand-in
-            :class:`ScenarioKnowledge` built from its ``knowledge`` entries.
-        conversation: What answers people's words; default: the same stand-in.
+        source: Where proactive suggestions come from (see :class:`ScenarioSession`).
+        conversation: What answers people's words (see :class:`ScenarioSession`).
         on_entry: Called with each timeline entry as it happens (e.g. to print it).
 
     Returns:
         The timeline, the state samples and the check results.
     """
-    scenario = load_scenario(path)
-    world = World(scenario.mall, scenario.people, scenario.robot, scenario.weather).setup()
-    stand_in = ScenarioKnowledge(scenario.knowledge)
-    chooser = GoalChooser(scenario.mall, source or stand_in,
-                          conversation or stand_in, scenario.day)
-    executive = Executive(world, MallPlanner(scenario.mall), chooser,
-                          {p.name: p.pronoun for p in scenario.people})
+    session = ScenarioSession(load_scenario(path), source, conversation)
+    executive = session.executive
     if on_entry is not None:
         executive.listeners.append(on_entry)
     recorder = None
     if render_dir is not None or video is not None:
         from sim.render import FrameRecorder  # needs an OpenGL context: import only when asked
 
-        recorder = FrameRecorder(world, executive, render_dir, video)
+        recorder = FrameRecorder(session.world, executive, render_dir, video)
         executive.listeners.append(recorder.on_entry)
-    samples: list[Sample] = []
+        session.on_tick.append(recorder.tick)
     started = time.perf_counter()
     try:
-        while world.time < scenario.duration - 1e-9:
-            world.step(TICK)
-            percept = world.perceive()
-            executive.tick(percept)
-            samples.append(_sample(world, percept))
-            if recorder is not None:
-                recorder.tick()
+        while not session.finished:
+            session.advance(TICK)
             if realtime:
-                time.sleep(max(0.0, world.time - (time.perf_counter() - started)))
+                time.sleep(max(0.0, session.world.time - (time.perf_counter() - started)))
         frames = recorder.finish() if recorder is not None else []
     finally:
         if recorder is not None:
             recorder.close()
     wall = time.perf_counter() - started
-    checks = evaluate(scenario.checks, executive.timeline, samples, scenario.mall.distances)
-    return RunResult(scenario, executive.timeline, samples, checks, wall, frames)
+    return RunResult(session.scenario, executive.timeline, session.samples, session.checks(),
+                     wall, frames)
 
 
 def _sample(world: World, percept: Percept) -> Sample:

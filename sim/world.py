@@ -113,6 +113,12 @@ class World:
         self._heard.clear()
         return out
 
+    def inject(self, speaker: str, text: str) -> None:
+        """Make ``speaker`` say ``text`` now (a console user speaking as that person)."""
+        person = self.people.get(speaker)
+        x, y = (person.x, person.y) if person else self.body.base.pose()[:2]
+        self._heard.append(Utterance(self.time, speaker, text, x, y))
+
     def guide(self, name: str, on: bool) -> None:
         """Have a person follow the robot (being guided) or stop following."""
         if name in self.people:
