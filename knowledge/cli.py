@@ -12,9 +12,10 @@ the command (exact-name matching, no rules shown) rather than failing it.
 from __future__ import annotations
 
 import argparse
+import functools
 import os
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime
 from pathlib import Path
 
@@ -27,36 +28,20 @@ from knowledge.inspection import RuleCompiler, forget, list_triples, show_triple
 from knowledge.store import KnowledgeBase, KnowledgeError
 from knowledge.transfer import export_file, import_file
 
-# Names the normaliser may be published under in nlp.concepts (text -> Concept or key).
-NORMALISER_NAMES = ("normalise", "normalize", "text_concept", "concept_of_text", "to_concept")
-
 
 def resolve_normaliser() -> Normaliser | None:
     """The dialogue's text -> canonical key function, or None when nlp cannot provide one."""
     # Any failure (package missing, pipeline not installed) only means exact-name matching, so
     # it is reported once and not raised: inspecting knowledge must work without spaCy.
     try:
-        from nlp import concepts
-
-        for name in NORMALISER_NAMES:
-            found = getattr(concepts, name, None)
-            if callable(found):
-                return lambda text: _key(found(text))  # type: ignore[misc]
-        from nlp.analysis import SemanticAnalyser
+        from nlp.normaliser import Normaliser as LanguageNormaliser
         from nlp.pipeline import load_pipeline
 
-        analyser = SemanticAnalyser(load_pipeline())
+        return LanguageNormaliser(load_pipeline()).key
     except Exception as exc:  # noqa: BLE001 - see above
         print(f"note: no language normaliser ({exc.__class__.__name__}); matching exact names",
               file=sys.stderr)
         return None
-    return lambda text: _key(analyser.analyse(text).content)
-
-
-def _key(found: object) -> str | None:
-    if found is None or isinstance(found, str):
-        return found
-    return getattr(found, "key", None)
 
 
 def resolve_compiler() -> RuleCompiler | None:
@@ -192,6 +177,22 @@ def run_import(args: argparse.Namespace) -> int:
     return 0
 
 
+def _guarded(run: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
+    """`run`, with knowledge and file errors turned into one line on stderr and exit code 1.
+
+    The main command calls `args.run(args)` directly, so the guard travels with the command.
+    """
+    @functools.wraps(run)
+    def guarded(args: argparse.Namespace) -> int:
+        try:
+            return run(args)
+        except (KnowledgeError, OSError) as exc:  # OSError: a file to read or write
+            print(f"error: {exc}", file=sys.stderr)
+            return 1
+
+    return guarded
+
+
 def _db_option(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("--db", help="knowledge base file or SQLAlchemy URL "
                         "(default: $APPRENTICE_DB, else the user data directory)")
@@ -207,7 +208,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     graph.add_argument("--around", metavar="CONCEPT",
                        help="only the neighbourhood of this concept (matched like the dialogue)")
     graph.add_argument("--depth", type=int, default=2, help="how far --around reaches")
-    graph.set_defaults(run=run_graph)
+    graph.set_defaults(run=_guarded(run_graph))
     kb = subparsers.add_parser("kb", help="inspect and clean the knowledge base",
                                description="Inspect, explain, forget and move learned knowledge.")
     commands = kb.add_subparsers(dest="kb_command", required=True, metavar="COMMAND")
@@ -220,7 +221,7 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
                             ("import", run_import, "merge a JSON file into the knowledge")):
         sub = commands.add_parser(name, help=text, description=text[0].upper() + text[1:] + ".")
         _db_option(sub)
-        sub.set_defaults(run=run)
+        sub.set_defaults(run=_guarded(run))
         _arguments(name, sub)
 
 
@@ -239,12 +240,8 @@ def _arguments(name: str, sub: argparse.ArgumentParser) -> None:
 
 
 def dispatch(args: argparse.Namespace) -> int:
-    """Run a parsed command; knowledge and file errors become one line on stderr, exit 1."""
-    try:
-        return int(args.run(args))
-    except (KnowledgeError, OSError) as exc:  # OSError: a file to read or write
-        print(f"error: {exc}", file=sys.stderr)
-        return 1
+    """Run a parsed command and return its exit code."""
+    return int(args.run(args))
 
 
 def main(argv: Sequence[str] | None = None) -> int:

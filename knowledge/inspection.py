@@ -151,7 +151,7 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None) -> st
     for depth, t in chain:
         lead = "  " + "  " * depth + ("└ and since " + t.problem.phrase + " is a problem: "
                                       if depth else "")
-        context = f"; only in context {', '.join(t.contexts)}" if t.contexts else ""
+        context = f"; context {', '.join(t.contexts)}" if t.contexts else ""
         out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}{context})")
         out += _credit_lines(t, indent="  " + "  " * depth + "    ")
     return "\n".join(out) + "\n"
