@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import argparse
 import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 from typing import TextIO
 
 import platformdirs
 
 from actors.console import Console, ConsoleFrontend, Line, Output
-from actors.memory import ASK_TIMEOUT
+from actors.shell import ASK_TIMEOUT, request
 from actors.system import Mind
 
 
@@ -32,7 +33,7 @@ def _history() -> None:
     atexit.register(readline.write_history_file, path)
 
 
-def _lines(interactive: bool, prompt: callable, stdin: TextIO):  # type: ignore[valid-type]
+def _lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> Iterator[str]:
     while True:
         try:
             text = input(prompt()) if interactive else stdin.readline()
@@ -62,7 +63,7 @@ def run_chat(args: argparse.Namespace, db: str) -> int:
             _history()
         try:
             for text in _lines(interactive, lambda: f"{console.person}> ", sys.stdin):
-                out: Output = frontend.ask(Line(text), timeout=ASK_TIMEOUT * 4)
+                out: Output = request(frontend, Line(text), ASK_TIMEOUT * 4)
                 for line in out.lines:
                     print(line, flush=True)
                 if out.done:

@@ -7,9 +7,9 @@ from typing import Any
 
 import pykka
 
-from actors.memory import ASK_TIMEOUT, ActorMemory
+from actors.memory import ActorMemory
 from actors.messages import Analyse, ExplainLast, Extract, Hear, Log, StartConversation
-from actors.shell import Shell
+from actors.shell import Shell, request
 from nlp.analysis import Analysis
 from nlp.context import ContextReading
 from nlp.dialogue import LearningDialogue
@@ -33,7 +33,7 @@ class DialogueActor(Shell):
         self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last()}
 
     def _ask(self, ref: str, message: object) -> Any:
-        return self.refs[ref].ask(message, timeout=ASK_TIMEOUT)
+        return request(self.refs[ref], message)
 
     def hear(self, message: Hear) -> Reply:
         """Log the utterance, analyse it, answer it, log the answer."""

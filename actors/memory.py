@@ -13,7 +13,7 @@ from typing import Any
 import pykka
 
 from actors.messages import About, Confirm, Everything, Observe, Reason, Teach
-
+from actors.shell import request
 from knowledge.records import Teaching, TripleRecord
 from knowledge.store import KnowledgeBase
 from rules.planner import Planner
@@ -58,9 +58,6 @@ class LocalMemory:
         return sorted(self.planner.book.triples.values(), key=lambda t: t.id)
 
 
-ASK_TIMEOUT = 30.0  # seconds; a component that takes longer has failed
-
-
 class ActorMemory:
     """A Memory that asks the KB-updater and planner actors (both below the dialogue)."""
 
@@ -70,28 +67,27 @@ class ActorMemory:
 
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching; returns once it is committed."""
-        return self.kb.ask(Teach(teaching), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+        return request(self.kb, Teach(teaching))
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 said: int | None) -> TripleRecord:
         """Record a confirmation."""
-        return self.kb.ask(Confirm(triple_id, person, at, said),  # type: ignore[no-any-return]
-                           timeout=ASK_TIMEOUT)
+        return request(self.kb, Confirm(triple_id, person, at, said))
 
     def reason(self, person: str, said: Iterable[tuple[str, bool]], activities: Iterable[str],
                rejected: Iterable[str], at: datetime) -> Reasoning:
         """Ask the planner what to suggest."""
         message = Reason(person, tuple(said), tuple(activities), tuple(rejected), at)
-        return self.planner.ask(message, timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+        return request(self.planner, message)
 
     def observe(self, context: str, value: str, at: datetime) -> None:
         """Tell the planner what the situation is today."""
-        self.planner.ask(Observe(context, value, at), timeout=ASK_TIMEOUT)
+        request(self.planner, Observe(context, value, at))
 
     def about(self, key: str) -> list[TripleRecord]:
         """Triples mentioning a concept."""
-        return list(self.planner.ask(About(key), timeout=ASK_TIMEOUT))
+        return list(request(self.planner, About(key)))
 
     def everything(self) -> list[TripleRecord]:
         """All active triples."""
-        return list(self.planner.ask(Everything(), timeout=ASK_TIMEOUT))
+        return list(request(self.planner, Everything()))

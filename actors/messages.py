@@ -4,10 +4,10 @@ Pykka does not copy messages, so they hold only immutable values. Requests (answ
 `ask`) flow downward, from the console to a dialogue, from a dialogue to the analysers, the KB
 updater and the planner. Events (`tell`) flow to listeners and never wait for an answer.
 
-    console ──Hear/ExplainLast──▶ dialogue ──Analyse──▶ semantic analyser
-                                     │      ──Extract──▶ context extractor
-                                     │      ──Teach/Confirm/Log──▶ KB updater ──KnowledgeChanged──▶ planner
-                                     └──────Reason/Observe/About──▶ planner
+    console ─Hear─▶ dialogue ─Analyse─▶ semantic analyser
+                       │ ─Extract─▶ context extractor
+                       │ ─Teach/Confirm/Log─▶ KB updater ─KnowledgeChanged (tell)─▶ planner
+                       └─Reason/Observe/About─▶ planner
 """
 
 from __future__ import annotations

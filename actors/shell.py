@@ -14,6 +14,14 @@ from actors.messages import Event, Ping
 log = logging.getLogger(__name__)
 
 
+ASK_TIMEOUT = 30.0  # seconds; a component that takes longer has failed
+
+
+def request(ref: pykka.ActorRef[Any], message: object, timeout: float = ASK_TIMEOUT) -> Any:
+    """Ask an actor below us and wait for the answer (re-raising its exception)."""
+    return ref.ask(message, block=True, timeout=timeout)
+
+
 class Tracer:
     """Prints messages as they reach actors (`--trace`); off unless enabled."""
 

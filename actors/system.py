@@ -13,12 +13,12 @@ import pykka.debug
 from actors.analysers import ContextExtractorActor, SemanticAnalyserActor
 from actors.dialogue import DialogueActor
 from actors.kb import KnowledgeUpdaterActor
-from actors.memory import ASK_TIMEOUT
 from actors.messages import ExplainLast, Hear, ListTriples, Perceive, Ping, Program, WorldNow
 from actors.planner import PlannerActor
-from actors.shell import Tracer
+from actors.shell import ASK_TIMEOUT, Tracer, request
 from knowledge.records import TripleRecord
 from knowledge.store import KnowledgeBase
+from nlp.normaliser import Normaliser
 from nlp.pipeline import load_pipeline
 from nlp.replies import Reply
 
@@ -47,6 +47,7 @@ class Mind:
                 pass  # not the main thread (e.g. under a test runner's worker)
         try:
             nlp = load_pipeline()
+            self.normaliser = Normaliser(nlp)
             kb = KnowledgeBase(self.db)
             self.kb_url = kb.url
             triples = tuple(kb.triples())
@@ -92,28 +93,28 @@ class Mind:
         """The current person says something; returns the robot's reply."""
         if self._dialogue is None:
             raise RuntimeError("nobody is talking: call meet(person) first")
-        return self._dialogue.ask(Hear(text, at or datetime.now()),  # type: ignore[no-any-return]
-                                  timeout=ASK_TIMEOUT * 3)
+        return request(self._dialogue, Hear(text, at or datetime.now()), ASK_TIMEOUT * 3)
 
     def explain_last(self) -> Reply:
         """Explain the current conversation's last suggestion."""
         if self._dialogue is None:
             raise RuntimeError("nobody is talking")
-        return self._dialogue.ask(ExplainLast(), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+        return request(self._dialogue, ExplainLast(), ASK_TIMEOUT)
 
     def perceive(self, context: str, value: str | None) -> None:
-        """What the sensors (or the console's /world) report."""
+        """What the sensors (or the console's /world) report, as a canonical value."""
+        if value is not None:
+            value = self.normaliser.situation_value(context, value)
         self.refs["planner"].tell(Perceive(context, value))
 
     def world(self, at: datetime | None = None) -> tuple[tuple[str, str], ...]:
         """What holds now."""
-        return self.refs["planner"].ask(WorldNow(at or datetime.now()),  # type: ignore[no-any-return]
-                                        timeout=ASK_TIMEOUT)
+        return request(self.refs["planner"], WorldNow(at or datetime.now()), ASK_TIMEOUT)
 
     def triples(self) -> tuple[TripleRecord, ...]:
         """The knowledge base's active triples."""
-        return self.refs["kb"].ask(ListTriples(), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+        return request(self.refs["kb"], ListTriples(), ASK_TIMEOUT)
 
     def program(self) -> str:
         """The ASP program of all knowledge."""
-        return self.refs["planner"].ask(Program(), timeout=ASK_TIMEOUT)  # type: ignore[no-any-return]
+        return request(self.refs["planner"], Program(), ASK_TIMEOUT)

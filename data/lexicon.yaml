@@ -51,3 +51,14 @@ addressee_swaps: {my: your, me: you, i: you, myself: yourself, mine: yours, our:
 
 # Longest utterance the analyser reads; longer input is cut here and the robot says so.
 max_chars: 500
+
+# Text that looks like code (ASP, SQL, markup) rather than words: the robot asks for words.
+# Python regular expressions, matched case-insensitively anywhere in the utterance.
+code_like:
+  - ':-'
+  - '#\s*(include|show|const|program|external|script|defined|minimize|maximize|project)\b'
+  - '\b(select|insert|update|delete|drop|create|alter|truncate)\b[^.!?]*\b(from|into|table|set|where|database)\b'
+  - ';\s*--'
+  - '</?[a-z][\w-]*(\s[^>]*)?>'
+  - '[{}\[\]<>|\\]{2,}'
+  - '\w+\(\s*[\w"'']*\s*\)\s*[.;]'

@@ -51,8 +51,13 @@ class TripleRecord:
 
     @property
     def support(self) -> int:
-        """How many distinct people taught or confirmed this triple."""
-        return len({c.person for c in self.credits})
+        """How many distinct people taught or confirmed this triple.
+
+        With a solution, it counts who taught or confirmed the solution: a second solution
+        for a known problem shares the problem's teachers, not their support.
+        """
+        parts = ("solution", "confirmation") if self.solution is not None else None
+        return len({c.person for c in self.credits if parts is None or c.part in parts})
 
     @property
     def taught_by(self) -> str:

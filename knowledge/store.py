@@ -17,6 +17,7 @@ from knowledge import models as m
 from knowledge.db import open_engine
 from knowledge.records import Concept, Credit, Teaching, TripleRecord
 
+
 class KnowledgeError(Exception):
     """A knowledge-base operation failed; the message says what, in words."""
 
@@ -175,7 +176,7 @@ class _Transaction:
         return self._session
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
-                 _tb: object) -> bool:
+                 _tb: object) -> None:
         session = self._session
         assert session is not None
         try:
@@ -192,7 +193,6 @@ class _Transaction:
         if isinstance(error, SQLAlchemyError):
             raise KnowledgeError(f"the knowledge base failed: {error.__class__.__name__}") \
                 from error
-        return False
 
 
 def _triple_query():  # type: ignore[no-untyped-def]
@@ -245,7 +245,8 @@ def _matching_triple(candidates: list[m.Triple], solution: m.Concept | None) -> 
         return candidates[0] if candidates else None
     same = [t for t in candidates if t.solution_id is not None and t.solution_id == solution.id]
     open_ = [t for t in candidates if t.solution_id is None]
-    return (same or open_ or [None])[0]
+    found = same or open_
+    return found[0] if found else None
 
 
 def _credit(session: Session, triple: m.Triple, teaching: Teaching) -> None:

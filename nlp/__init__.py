@@ -1,0 +1,1 @@
+"""Language: semantic analysis, canonical concepts, context extraction and the dialogue."""

@@ -89,7 +89,7 @@ class SemanticAnalyser:
         self.lexicon = lexicon()
         self._phrases = PhraseMatcher(nlp.vocab, attr="LOWER")
         for kind, phrases in {**self.lexicon.answers, **self.lexicon.social}.items():
-            self._phrases.add(kind, list(nlp.tokenizer.pipe(phrases)))
+            self._phrases.add(kind, [nlp.make_doc(p) for p in phrases])
         self._questions = Matcher(nlp.vocab, validate=True)
         for label, pattern in patterns("questions"):
             self._questions.add(label, [pattern])
@@ -100,7 +100,8 @@ class SemanticAnalyser:
         if not any(ch.isalnum() for ch in text):
             return Analysis(text=text, kind="empty" if not text else "unclear",
                             truncated=truncated)
-        if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")):
+        if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or any(
+                pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
         doc = self.nlp(text)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)

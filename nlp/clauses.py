@@ -60,7 +60,7 @@ def _phrase_tokens(head: Token) -> list[Token]:
         return [head]
     chosen = [head]
     for child in head.children:
-        if child.dep_ in DROP_DEPS:
+        if child.dep_ in DROP_DEPS or _locative(child):
             continue
         if child.dep_ in PHRASE_DEPS or (child.dep_ == "advmod" and child.lower_ in PARTICLES) \
                 or (head.pos_ in ("NOUN", "PROPN") and child.dep_ in ("det", "amod", "compound",
@@ -68,6 +68,12 @@ def _phrase_tokens(head: Token) -> list[Token]:
             chosen.extend(t for t in child.subtree
                           if not _dropped(t, child) and t.lower_ not in lexicon().intensifiers)
     return sorted(set(chosen), key=lambda t: t.i)
+
+
+def _locative(token: Token) -> bool:
+    """A particle that really starts a place ("freezing in here") is not part of the verb."""
+    following = token.nbor(1) if token.i + 1 < len(token.doc) else None
+    return token.dep_ == "prt" and following is not None and following.lower_ in ("here", "there")
 
 
 def _dropped(token: Token, top: Token) -> bool:
@@ -106,7 +112,7 @@ def read_clause(clause_head: Token) -> Clause:
     intensified = any(c.lower_ in words.intensifiers for t in (content_head, head)
                       for c in t.children if c.dep_ in ("advmod", "amod"))
     content, surface = None, ""
-    target = content_head
+    target: Token | None = content_head
     if evaluative:
         # "The noise is annoying", "I hate the rain", "I hate waiting": the evaluated thing.
         target = _evaluated(content_head, subject_token)

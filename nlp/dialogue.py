@@ -184,7 +184,9 @@ class LearningDialogue:
     def clarify(self) -> None:
         """Say what was not understood and ask again, keeping the place in the dialogue."""
         a = self.turn.analysis
-        symbols = a.kind == "unclear" and any(not (ch.isalnum() or ch.isspace()) for ch in a.text)
+        symbols = a.kind == "unclear" and (
+            any(p.search(a.text) for p in lexicon().code_like)
+            or sum(not (ch.isalnum() or ch.isspace()) for ch in a.text) > len(a.text) / 4)
         if self.state in self.script.state_prompts:
             self.out.say("clarify_symbols" if symbols else "clarify")
             self._reprompt()
@@ -286,6 +288,9 @@ class LearningDialogue:
         """The why-answer is the cause: commit problem and cause, then ask about a solution."""
         assert self.slots.problem is not None
         cause = self._part()
+        if cause.concept.key == self.slots.problem.concept.key:
+            self.clarify()  # "It is freezing because it is freezing" explains nothing
+            return
         if not self._commit(self.slots.problem, cause, None):
             return
         self.slots.cause = cause
@@ -299,7 +304,11 @@ class LearningDialogue:
     def learn_solution(self) -> None:
         """The answer is a solution: commit it, and only then say that it was learned."""
         assert self.slots.problem is not None and self.slots.cause is not None
-        if self._commit(self.slots.problem, self.slots.cause, self._part()):
+        solution = self._part()
+        if solution.concept.key in (self.slots.problem.concept.key, self.slots.cause.concept.key):
+            self.clarify()  # a problem is not its own solution
+            return
+        if self._commit(self.slots.problem, self.slots.cause, solution):
             self.out.say("learned")
             self._enter("idle")
 

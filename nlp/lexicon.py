@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import functools
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -30,6 +31,7 @@ class Lexicon:
     social: dict[str, tuple[str, ...]]
     addressee_swaps: dict[str, str]
     max_chars: int
+    code_like: tuple[re.Pattern[str], ...]
 
 
 @dataclass(frozen=True)
@@ -82,6 +84,8 @@ def lexicon() -> Lexicon:
         addressee_swaps={str(k).lower(): str(v) for k, v in
                          _section(doc, "addressee_swaps", where).items()},
         max_chars=int(_section(doc, "max_chars", where)),
+        code_like=tuple(re.compile(p, re.IGNORECASE) for p in
+                        _section(doc, "code_like", where)),
     )
 
 

@@ -85,7 +85,7 @@ class RuleBook:
 
     def relevant(self, keys: Iterable[str]) -> list[TripleRecord]:
         """The triples reachable from some concepts by following problem -> cause chains."""
-        frontier, seen_keys, found = set(keys), set(), set()
+        frontier, seen_keys, found = set(keys), set[str](), set[int]()
         for _ in range(MAX_DEPTH):
             frontier -= seen_keys
             if not frontier:

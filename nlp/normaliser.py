@@ -1,0 +1,49 @@
+"""The one normaliser: any phrase to its canonical concept key.
+
+The dialogue, the suite runner's `problem`/`cause`/`solution` checks, `kb why` and
+`graph --around` all use it, so "It is freezing", "I am freezing" and "freezing" are one concept
+everywhere.
+"""
+
+from __future__ import annotations
+
+from spacy.language import Language
+
+from knowledge.records import Concept
+from nlp.analysis import SemanticAnalyser, clean
+from nlp.concepts import concept_from, make_key
+from nlp.lexicon import context_lexicon, lexicon
+
+
+class Normaliser:
+    """Canonical keys and concepts of free phrases."""
+
+    def __init__(self, nlp: Language) -> None:
+        self.nlp = nlp
+        self._analyser = SemanticAnalyser(nlp)
+
+    def key(self, text: str) -> str | None:
+        """The canonical key of a phrase: the sorted lemmas of all its content words."""
+        text, _ = clean(text, lexicon().max_chars)
+        doc = self.nlp(text)
+        fillers = lexicon().fillers
+        return make_key(t for t in doc if t.lower_ not in fillers) or None
+
+    def concept(self, text: str) -> Concept | None:
+        """The concept a phrase or sentence carries: its content phrase, else all its words."""
+        content = self._analyser.analyse(text).content
+        if content is not None and content.key == self.key(text):
+            return content
+        key = self.key(text)
+        if key is None:
+            return None
+        doc = self.nlp(clean(text, lexicon().max_chars)[0])
+        return concept_from(doc[0], list(doc)) if len(doc) else None
+
+    def situation_value(self, context: str, text: str) -> str:
+        """A perceived value as a concept key: "raining" -> "rain", "sunny" -> "sun"."""
+        words = text.strip().lower()
+        for value, forms in context_lexicon().situation.get(context, {}).items():
+            if words == value or words in forms:
+                return value
+        return self.key(words) or words

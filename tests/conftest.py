@@ -1,0 +1,85 @@
+"""Shared fixtures: the real spaCy pipeline (loaded once), real SQLite knowledge bases."""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+from datetime import datetime, timedelta
+from pathlib import Path
+
+import pytest
+
+from actors.memory import LocalMemory
+from knowledge.store import KnowledgeBase
+from nlp.analysis import SemanticAnalyser
+from nlp.context import ContextExtractor
+from nlp.dialogue import LearningDialogue
+from nlp.pipeline import load_pipeline
+from nlp.replies import Reply
+
+DAY1 = datetime(2026, 12, 14, 9, 0)
+
+
+@pytest.fixture(scope="session")
+def nlp():  # type: ignore[no-untyped-def]
+    return load_pipeline()
+
+
+@pytest.fixture(scope="session")
+def analyser(nlp) -> SemanticAnalyser:  # type: ignore[no-untyped-def]
+    return SemanticAnalyser(nlp)
+
+
+@pytest.fixture(scope="session")
+def extractor(nlp) -> ContextExtractor:  # type: ignore[no-untyped-def]
+    return ContextExtractor(nlp.vocab)
+
+
+@pytest.fixture
+def db_path(tmp_path: Path) -> str:
+    return str(tmp_path / "knowledge.sqlite")
+
+
+@pytest.fixture
+def kb(db_path: str) -> Iterator[KnowledgeBase]:
+    base = KnowledgeBase(db_path)
+    yield base
+    base.close()
+
+
+@pytest.fixture
+def memory(kb: KnowledgeBase) -> LocalMemory:
+    return LocalMemory(kb)
+
+
+class Conversation:
+    """Drives a `LearningDialogue` over a real knowledge base, without threads."""
+
+    def __init__(self, memory: LocalMemory, analyser: SemanticAnalyser,
+                 extractor: ContextExtractor) -> None:
+        self.memory = memory
+        self.analyser = analyser
+        self.extractor = extractor
+        self.at = DAY1
+        self.dialogue: LearningDialogue | None = None
+
+    def meet(self, person: str, day: int = 1, **world: str) -> Conversation:
+        self.dialogue = LearningDialogue(person, self.memory)
+        self.at = DAY1 + timedelta(days=day - 1)
+        for key, value in world.items():
+            self.memory.planner.world.perceive(key, value)
+        return self
+
+    def say(self, text: str) -> Reply:
+        assert self.dialogue is not None
+        analysis = self.analyser.analyse(text)
+        self.at += timedelta(seconds=10)
+        return self.dialogue.respond(analysis, self.extractor.extract(analysis), self.at)
+
+    def script(self, *lines: str) -> list[Reply]:
+        return [self.say(line) for line in lines]
+
+
+@pytest.fixture
+def talk(memory: LocalMemory, analyser: SemanticAnalyser,
+         extractor: ContextExtractor) -> Conversation:
+    return Conversation(memory, analyser, extractor)

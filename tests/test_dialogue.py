@@ -1,0 +1,141 @@
+"""The learning dialogue, driven without threads over a real knowledge base and clingo."""
+
+from __future__ import annotations
+
+from conftest import Conversation
+from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
+
+from knowledge.store import KnowledgeBase
+
+
+def teach_max(talk: Conversation) -> None:
+    talk.meet("Max").script(*MAX_LINES)
+
+
+def test_example_conversation_verbatim(talk: Conversation, kb: KnowledgeBase) -> None:
+    replies = talk.meet("Max").script(*MAX_LINES)
+    assert [r.text for r in replies] == list(MAX_REPLIES)
+    assert [r.acts for r in replies] == [("ask_bothered",), ("ask_problem",), ("ask_why",),
+                                         ("ask_solvable",), ("ask_solution",), ("learned",)]
+    [triple] = kb.triples()
+    assert (triple.problem.key, triple.cause.key, triple.solution and triple.solution.key) == (
+        "freeze", "cold get", "coat wear")
+    assert {(c.person, c.part) for c in triple.credits} == {
+        ("Max", "problem"), ("Max", "cause"), ("Max", "solution")}
+
+
+def test_tina_gets_the_suggestion_and_thanks_confirm(talk: Conversation,
+                                                     kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    suggestion, thanks = talk.meet("Tina", day=2).script("I am freezing.", "Thank you.")
+    assert suggestion.text == TINA_REPLY and suggestion.acts == ("suggest",)
+    assert suggestion.cause and suggestion.cause.key == "cold get"
+    assert (thanks.text, thanks.acts) == ("You're welcome.", ("welcome",))
+    assert kb.triples()[0].support == 2
+
+
+def test_direct_problem_skips_to_why(talk: Conversation) -> None:
+    reply = talk.meet("Omar").say("I am so hungry")
+    assert reply.acts == ("ask_why",) and "why being hungry is a problem" in reply.text
+    reply = talk.meet("Anna").say("It is raining and I hate it")
+    assert "why raining is a problem" in reply.text
+
+
+def test_known_problem_is_answered_with_its_solution(talk: Conversation) -> None:
+    teach_max(talk)
+    assert talk.meet("Lena").say("It's freezing in here!").acts == ("suggest",)
+
+
+def test_no_to_bothered_ends_politely(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Kim").say("Ugh, this is terrible")
+    reply = talk.say("No.")
+    assert reply.acts == ("chat",) and talk.dialogue and talk.dialogue.state == "idle"
+    assert kb.triples() == []
+
+
+def test_unsolvable_keeps_problem_and_cause_for_someone_else(talk: Conversation,
+                                                             kb: KnowledgeBase) -> None:
+    replies = talk.meet("Lena").script("I'm so hungry", "I will faint.", "No.")
+    assert replies[-1].acts == ("sympathize",)
+    [triple] = kb.triples()
+    assert triple.solution is None and triple.cause.key == "faint"
+    # Someone else completes it, and then it is learned.
+    known, how, learned = talk.meet("Omar", day=2).script("I am so hungry!", "Yes",
+                                                          "Eat a sandwich")
+    assert known.acts == ("ask_solvable",) and "faint" in known.text
+    assert (how.acts, learned.acts) == (("ask_solution",), ("learned",))
+    [triple] = kb.triples()
+    assert triple.solution and triple.solution.phrase == "eat a sandwich"
+    assert {c.person for c in triple.credits} == {"Lena", "Omar"}
+    assert talk.meet("Ben", day=3).say("I am so hungry.").text == (
+        "In order to avoid fainting, you should eat a sandwich.")
+
+
+def test_dont_know_is_not_a_cause_or_solution(talk: Conversation, kb: KnowledgeBase) -> None:
+    assert talk.meet("Kim").script("I lost my keys", "I don't know.")[-1].acts == ("sympathize",)
+    assert kb.triples() == []
+    talk.meet("Kim").script("I lost my keys", "I can't get home.", "Yes.")
+    assert talk.say("Hmm, I don't know").acts == ("sympathize",)
+    [triple] = kb.triples()
+    assert triple.solution is None
+
+
+def test_not_understood_asks_again_and_keeps_its_place(talk: Conversation) -> None:
+    talk.meet("Max").script(*MAX_LINES[:3])
+    for garbled in ("", "asdfgh qwerty", "!!!", "#@!%^&* {}[]"):
+        reply = talk.say(garbled)
+        assert reply.acts == ("clarify", "ask_why")
+        assert reply.text.endswith("why freezing is a problem.")
+    assert talk.say("I will get cold.").acts == ("ask_solvable",)
+
+
+def test_social_replies(talk: Conversation) -> None:
+    talk.meet("Tom")
+    assert talk.say("Hello!").acts == ("chat",)
+    assert talk.say("How are you?").acts == ("chat",)
+    assert talk.say("thanks").acts == ("welcome",)
+    assert talk.say("Bye!").acts == ("goodbye",)
+
+
+def test_why_after_suggestion_explains_who_and_when(talk: Conversation) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).say("I am freezing.")
+    reply = talk.say("Why?")
+    assert reply.acts == ("explain",)
+    assert "Max" in reply.text and "14 December 2026" in reply.text
+    assert reply.solution and reply.solution.key == "coat wear"
+
+
+def test_questions_are_answered_from_knowledge(talk: Conversation) -> None:
+    assert talk.meet("Eve").say("What do you know about rain?").acts == ("tell",)
+    teach_max(talk)
+    talk.meet("Anna").script(*RAIN_LINES)
+    answer = talk.meet("Eve").say("What can I do when it is freezing?")
+    assert answer.acts == ("tell",) and "wear a coat" in answer.text
+    about = talk.say("What do you know about rain?")
+    assert "umbrella" in about.text and "Anna" in about.text
+
+
+def test_negated_statement_is_not_a_problem(talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    reply = talk.meet("Tina").say("I am not freezing.")
+    assert reply.acts == ("chat",)
+
+
+def test_rain_scenario_depends_on_the_weather(talk: Conversation) -> None:
+    talk.meet("Anna").script(*RAIN_LINES)
+    rainy = talk.meet("Tina", day=2, weather="rain").say("I am going out.")
+    assert rainy.text == "In order to avoid getting wet, you should take an umbrella."
+    sunny = talk.meet("Tom", day=3, weather="sun").say("I am going out.")
+    assert sunny.acts == ("chat",) and "umbrella" not in sunny.text
+
+
+def test_rejected_solution_is_not_offered_again(talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    first = talk.meet("Tina", day=2).say("I am freezing.")
+    assert first.acts == ("suggest",)
+    again = talk.say("No, I don't have a coat.")
+    assert again.acts == ("ask_solvable",) and "coat" not in again.text
+    talk.script("Yes.", "Drink something hot.")
+    assert len(kb.triples()) == 2
+    assert talk.meet("Ben").say("I am freezing").text.endswith("wear a coat.")

@@ -1,0 +1,133 @@
+"""Semantic analysis, normalisation, generation and context extraction on the real pipeline."""
+
+from __future__ import annotations
+
+import pytest
+
+from knowledge.records import Concept
+from nlp.analysis import SemanticAnalyser
+from nlp.concepts import base, gerund, third_person
+from nlp.context import ContextExtractor
+from nlp.normaliser import Normaliser
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Yes.", "yes"), ("yeah sure", "yes"), ("I think so", "yes"), ("nope", "no"),
+    ("Not really.", "no"), ("I don't know.", "dont_know"), ("dunno", "dont_know"),
+    ("I'm not sure", "dont_know"), ("Thank you.", "thanks"), ("thanks a lot!", "thanks"),
+    ("Hello there", "greeting"), ("Good morning!", "greeting"), ("Bye!", "goodbye"),
+    ("See you later", "goodbye"), ("", "empty"), ("   ", "empty"), ("?!?!", "unclear"),
+    ("asdkjh qwezxc", "unclear"), ("It is freezing.", "statement"),
+    ("Is it raining?", "question"),
+])
+def test_sentence_kind(analyser: SemanticAnalyser, text: str, kind: str) -> None:
+    assert analyser.analyse(text).kind == kind
+
+
+@pytest.mark.parametrize(("text", "key", "phrase"), [
+    ("It is freezing.", "freeze", "freeze"),
+    ("I am freezing.", "freeze", "freeze"),
+    ("it's freezing in here", "freeze", "freeze"),
+    ("I will get cold.", "cold get", "get cold"),
+    ("By wearing a coat.", "coat wear", "wear a coat"),
+    ("You should wear a coat", "coat wear", "wear a coat"),
+    ("Well, um, I'd say you'll get wet", "get wet", "get wet"),
+    ("I am so hungry", "hungry", "hungry"),
+    ("I lost my keys", "key lose", "lose my keys"),
+    ("I have to go out", "go out", "go out"),
+    ("It is raining and I hate it", "rain", "rain"),
+    ("The noise is annoying", "noise", "the noise"),
+])
+def test_content_phrase(analyser: SemanticAnalyser, text: str, key: str, phrase: str) -> None:
+    content = analyser.analyse(text).content
+    assert content is not None
+    assert (content.key, content.phrase) == (key, phrase)
+
+
+@pytest.mark.parametrize(("text", "problem", "complaint"), [
+    ("It is so annoying.", False, True),   # a complaint with no content
+    ("Ugh, this is terrible", False, True),
+    ("I am so hungry", True, False),
+    ("It is raining and I hate it", True, True),
+    ("I'm going out.", False, False),
+    ("I am not freezing.", False, False),
+    ("I can't find my keys", True, False),
+    ("It is freezing.", True, False),
+])
+def test_problem_and_complaint(analyser: SemanticAnalyser, text: str, problem: bool,
+                               complaint: bool) -> None:
+    analysis = analyser.analyse(text)
+    assert (analysis.problem, analysis.complaint) == (problem, complaint)
+
+
+def test_clause_parts(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("I will not get cold.")
+    assert (a.subject, a.predicate, a.negated, a.modality) == ("i", "get", True, "will")
+    b = analyser.analyse("You should take an umbrella")
+    assert (b.subject, b.predicate, b.object, b.modality) == ("you", "take", "umbrella", "should")
+
+
+def test_knowledge_questions(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("What can I do when it is freezing?")
+    assert (a.kind, a.question, a.topic and a.topic.key) == ("question", "ask_solution", "freeze")
+    b = analyser.analyse("What do you know about rain?")
+    assert (b.question, b.topic and b.topic.key) == ("ask_about", "rain")
+    assert analyser.analyse("What do you know?").question == "ask_everything"
+    assert analyser.analyse("Why?").social == "why"
+
+
+def test_yes_with_content_keeps_both(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("Yes, by wearing a coat")
+    assert a.answer == "yes" and a.content is not None and a.content.key == "coat wear"
+
+
+def test_long_and_odd_input_is_cleaned(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("It is freezing " + "very " * 3000)
+    assert a.truncated and len(a.text) <= 500
+    b = analyser.analyse("It is\x00 free\x1bzing\x07")
+    assert "\x00" not in b.text and "\x07" not in b.text
+    assert analyser.analyse("'; DROP TABLE triple; --").kind in ("unclear", "statement")
+
+
+@pytest.mark.parametrize(("a", "b"), [
+    ("It is freezing", "I am freezing"), ("freezing", "It's freezing!"),
+    ("wearing a coat", "wear a coat"), ("a coat wearing", "wear a coat"),
+    ("getting cold", "get cold"), ("By wearing a coat.", "wear a coat"),
+])
+def test_normaliser_equates_surface_forms(nlp, a: str, b: str) -> None:  # type: ignore[no-untyped-def]
+    normaliser = Normaliser(nlp)
+    assert normaliser.key(a) == normaliser.key(b) is not None
+
+
+def test_normaliser_tells_concepts_apart(nlp) -> None:  # type: ignore[no-untyped-def]
+    normaliser = Normaliser(nlp)
+    assert normaliser.key("wear a coat") != normaliser.key("wear a scarf")
+    assert normaliser.key("get cold") != normaliser.key("get wet")
+    assert normaliser.key("...") is None
+
+
+@pytest.mark.parametrize(("concept", "ing", "bare"), [
+    (Concept("cold get", "get cold", "verb"), "getting cold", "get cold"),
+    (Concept("coat wear", "wear a coat", "verb"), "wearing a coat", "wear a coat"),
+    (Concept("freeze", "freeze", "verb"), "freezing", "freeze"),
+    (Concept("hungry", "hungry", "state"), "being hungry", "be hungry"),
+    (Concept("key lose", "lose my keys", "verb"), "losing your keys", "lose your keys"),
+    (Concept("umbrella", "an umbrella", "thing"), "an umbrella", "get an umbrella"),
+])
+def test_generation(concept: Concept, ing: str, bare: str) -> None:
+    assert gerund(concept) == ing
+    assert base(concept) == bare
+    assert third_person(concept) == (bare if concept.kind != "thing" else concept.phrase)
+
+
+def test_context_tags_and_situation(analyser: SemanticAnalyser,
+                                    extractor: ContextExtractor) -> None:
+    rain = extractor.extract(analyser.analyse("It is raining and I hate it"))
+    assert "weather" in rain.tags and ("weather", "rain") in rain.situation
+    out = extractor.extract(analyser.analyse("I'm heading out now"))
+    assert out.activities == ("going_out",)
+    assert extractor.extract(analyser.analyse("I am not going out")).activities == ()
+    assert extractor.extract(analyser.analyse("It is not raining")).situation == ()
+    # how a person feels is not the weather
+    assert extractor.extract(analyser.analyse("I am freezing")).situation == ()
+    assert "food_drink" in extractor.extract(analyser.analyse("I'm so hungry")).tags

@@ -1,0 +1,86 @@
+"""The knowledge base on a real SQLite file: transactions, pragmas, migrations, provenance."""
+
+from __future__ import annotations
+
+import sqlite3
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+from alembic.autogenerate import compare_metadata
+from alembic.runtime.migration import MigrationContext
+from alembic.script import ScriptDirectory
+from sqlalchemy import text
+
+from knowledge.db import MIGRATIONS
+from knowledge.models import Base
+from knowledge.records import Concept, Teaching
+from knowledge.store import KnowledgeBase, KnowledgeError
+
+AT = datetime(2026, 12, 14, 9)
+FREEZE, COLD, COAT = (Concept("freeze", "freeze"), Concept("cold get", "get cold"),
+                      Concept("coat wear", "wear a coat"))
+
+
+def test_sqlite_runs_in_wal_with_full_sync_on_every_connection(kb: KnowledgeBase) -> None:
+    for _ in range(2):
+        with kb.engine.connect() as connection:
+            assert connection.execute(text("PRAGMA journal_mode")).scalar() == "wal"
+            assert connection.execute(text("PRAGMA synchronous")).scalar() == 2  # FULL
+            assert connection.execute(text("PRAGMA busy_timeout")).scalar() == 5000
+
+
+def test_migrations_build_exactly_the_models(kb: KnowledgeBase) -> None:
+    with kb.engine.connect() as connection:
+        diff = compare_metadata(MigrationContext.configure(connection), Base.metadata)
+    assert diff == []
+
+
+def test_reopening_keeps_knowledge_at_the_newest_schema(tmp_path: Path) -> None:
+    path = tmp_path / "kept.sqlite"
+    first = KnowledgeBase(str(path))
+    first.teach(Teaching("Max", FREEZE, COLD, COAT, AT))
+    first.close()
+    head = ScriptDirectory(str(MIGRATIONS)).get_current_head()
+    with sqlite3.connect(path) as raw:
+        assert raw.execute("SELECT version_num FROM alembic_version").fetchall() == [(head,)]
+    assert KnowledgeBase(str(path)).count() == 1
+
+
+def test_partial_then_complete_then_confirmed(kb: KnowledgeBase) -> None:
+    first = kb.teach(Teaching("Lena", FREEZE, COLD, None, AT, ("temperature",)))
+    assert first.solution is None and first.support == 1
+    done = kb.teach(Teaching("Omar", FREEZE, COLD, COAT, AT, parts=("solution",)))
+    assert done.id == first.id and done.solution == COAT
+    assert [(c.person, c.part) for c in done.credits] == [
+        ("Lena", "problem"), ("Lena", "cause"), ("Omar", "solution")]
+    confirmed = kb.confirm(done.id, "Tina", AT, None)
+    assert confirmed.support == 2
+
+
+def test_same_triple_from_another_person_adds_support(kb: KnowledgeBase) -> None:
+    kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT))
+    again = kb.teach(Teaching("Tina", FREEZE, COLD, COAT, AT))
+    assert kb.count() == 1 and again.support == 2
+
+
+def test_retracted_triple_is_kept_but_not_active(kb: KnowledgeBase) -> None:
+    t = kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT))
+    kb.retract(t.id, AT, "wrong")
+    assert kb.triples() == [] and kb.triple(t.id).retracted_reason == "wrong"
+    assert [x.id for x in kb.triples(include_retracted=True)] == [t.id]
+
+
+def test_errors_are_knowledge_errors_in_words(kb: KnowledgeBase) -> None:
+    with pytest.raises(KnowledgeError, match="no triple with id 99"):
+        kb.confirm(99, "Tina", AT, None)
+
+
+def test_surface_forms_and_log(kb: KnowledgeBase) -> None:
+    conversation = kb.start_conversation("Max", AT)
+    said = kb.log(conversation, "Max", "It is freezing.", (), AT)
+    kb.teach(Teaching("Max", FREEZE, COLD, None, AT, surfaces=(("problem", "It is freezing"),),
+                      said=(("problem", said),)))
+    kb.teach(Teaching("Tina", FREEZE, COLD, None, AT, surfaces=(("problem", "I am freezing"),)))
+    assert kb.forms("freeze") == ["It is freezing", "I am freezing"]
+    assert kb.triples()[0].credits[0].said == "It is freezing."

@@ -1,0 +1,87 @@
+"""The whole actor system: real actors, spaCy, SQLite and clingo, as the console uses them."""
+
+from __future__ import annotations
+
+import io
+import sqlite3
+from collections.abc import Iterator
+from datetime import datetime, timedelta
+
+import pykka
+import pytest
+from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
+
+from actors.shell import Tracer
+from actors.system import Mind
+
+DAY1 = datetime(2026, 12, 14, 9)
+
+
+@pytest.fixture
+def mind(db_path: str) -> Iterator[Mind]:
+    with Mind(db_path) as running:
+        yield running
+    assert pykka.ActorRegistry.get_all() == []
+
+
+def say_all(mind: Mind, person: str, lines: tuple[str, ...], day: int = 1) -> list[str]:
+    mind.meet(person)
+    at = DAY1 + timedelta(days=day - 1)
+    return [mind.hear(line, at + timedelta(seconds=i)).text for i, line in enumerate(lines)]
+
+
+def test_both_example_conversations_verbatim(mind: Mind) -> None:
+    assert say_all(mind, "Max", MAX_LINES) == list(MAX_REPLIES)
+    assert say_all(mind, "Tina", ("I am freezing.", "Thank you."), day=2) == [
+        TINA_REPLY, "You're welcome."]
+    [triple] = mind.triples()
+    assert triple.support == 2
+
+
+def test_rain_scenario_through_the_actors(mind: Mind) -> None:
+    say_all(mind, "Anna", RAIN_LINES)
+    mind.perceive("weather", "raining")
+    assert say_all(mind, "Tina", ("I'm going out.",), day=2) == [
+        "In order to avoid getting wet, you should take an umbrella."]
+    mind.perceive("weather", "sunny")
+    [sunny] = say_all(mind, "Tom", ("I'm going out.",), day=3)
+    assert "umbrella" not in sunny
+
+
+def test_a_database_error_is_reported_in_words_and_the_talk_goes_on(mind: Mind,
+                                                                     db_path: str) -> None:
+    say_all(mind, "Max", MAX_LINES[:4])
+    with sqlite3.connect(db_path) as raw:
+        raw.execute("ALTER TABLE concept RENAME TO concept_away")
+    reply = mind.hear("Yes.", DAY1)
+    assert reply.text == "How?"
+    failed = mind.hear("By wearing a coat.", DAY1)
+    assert "apologize" in failed.acts and "sorry" in failed.text.lower()
+    assert "Traceback" not in failed.text
+    with sqlite3.connect(db_path) as raw:
+        raw.execute("ALTER TABLE concept_away RENAME TO concept")
+    # the dialogue kept its place: the same answer is learned now
+    assert mind.hear("By wearing a coat.", DAY1).text == "OK, good to know."
+    assert mind.hear("Hello", DAY1).acts == ("chat",)
+
+
+def test_trace_prints_messages_between_actors(db_path: str) -> None:
+    stream = io.StringIO()
+    Tracer.stream = stream
+    try:
+        with Mind(db_path, trace=True) as mind:
+            mind.meet("Max")
+            mind.hear("It is freezing.", DAY1)
+    finally:
+        Tracer.enabled = False
+    out = stream.getvalue()
+    for line in ("→ dialogue: Hear(", "→ semantic-analyser: Analyse(", "→ context-extractor:",
+                 "→ kb-updater: Log(", "→ planner: Reason("):
+        assert line in out
+
+
+def test_knowledge_persists_across_restarts(db_path: str) -> None:
+    with Mind(db_path) as first:
+        say_all(first, "Max", MAX_LINES)
+    with Mind(db_path) as second:
+        assert say_all(second, "Tina", ("I am freezing.",), day=2) == [TINA_REPLY]
