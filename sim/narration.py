@@ -51,14 +51,18 @@ def describe_plan(plan: Sequence[Symbol], label: Callable[[str], str],
     """
     if not plan:
         return IDLE
-    phrase = _phrase(plan[0], label, messages, ongoing=True)
-    now = f"I am {phrase}" + ("" if phrase.endswith('."') else ".")
+    now = _sentence(f"I am {_phrase(plan[0], label, messages, ongoing=True)}")
     later = [_phrase(a, label, messages, ongoing=False) for a in plan[1:]]
     if not later:
         return now
     if len(later) > 1:
-        return f"{now} Then I will {', '.join(later[:-1])} and {later[-1]}."
-    return f"{now} Then I will {later[0]}."
+        return f"{now} " + _sentence(f"Then I will {', '.join(later[:-1])} and {later[-1]}")
+    return f"{now} " + _sentence(f"Then I will {later[0]}")
+
+
+def _sentence(text: str) -> str:
+    """End with a full stop, unless a quoted message already ends it."""
+    return text if text.endswith(('."', '?"', '!"')) else text + "."
 
 
 def give_up_sentence(person: str, guide_to: str | None, failure: Failure,
