@@ -107,6 +107,11 @@ class FrameRecorder:
         draw.line((px, py, px + 18 * math.cos(yaw), py - 18 * math.sin(yaw)), fill=(0, 0, 0),
                   width=3)
         draw.text((px + 11, py + 6), "robot", fill=(10, 40, 120), font=self._big)
+        if self.world.body.arm.target is not None:  # the arm is too thin to see from above
+            arm = self.world.body.arm.pointing_yaw()
+            tip = (px + 34 * math.cos(arm), py - 34 * math.sin(arm))
+            draw.line((px, py, *tip), fill=(20, 120, 230), width=4)
+            draw.text((tip[0] + 3, tip[1] - 14), "points", fill=(20, 90, 200), font=self._font)
         caption = _wrap(f"t={self.world.time:5.1f}s  {self.executive.narrate()}", 95)[:2]
         top = TOP_SIZE[1] - 4 - 16 * len(caption)
         draw.rectangle((0, top, TOP_SIZE[0], TOP_SIZE[1]), fill=(255, 255, 255))
