@@ -54,13 +54,14 @@ class Collector(pykka.ThreadingActor):
 def test_embodiment_actor_runs_a_scenario_and_reports_events() -> None:
     finished = threading.Event()
     collector = Collector.start(finished)
+    body = EmbodimentActor.start(SCENARIO_DIR / "rainy_exit.yaml", [collector])
     try:
-        body = EmbodimentActor.start(SCENARIO_DIR / "rainy_exit.yaml", [collector])
         assert isinstance(body.ask(WhatAreYouDoing(), timeout=10), str)
         assert finished.wait(timeout=60)
         messages = collector.proxy().messages.get(timeout=10)
-    finally:
-        pykka.ActorRegistry.stop_all()
+    finally:  # stop only our own actors: other tests may have theirs running
+        body.stop()
+        collector.stop()
     assert messages[-1].passed, messages[-1].report
     progress = [m for m in messages if isinstance(m, SkillProgress)]
     assert ("approach(\"Tina\")", "running") in [(m.action, m.status) for m in progress]
