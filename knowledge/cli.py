@@ -168,6 +168,8 @@ def run_export(args: argparse.Namespace) -> int:
 
 def run_import(args: argparse.Namespace) -> int:
     """`kb import FILE`: merge, then say what was added, merged and skipped."""
+    if not args.file.is_file():  # checked first, so a mistyped name creates no database
+        raise KnowledgeError(f"there is no file {args.file}")
     kb = _open(args, create=True)
     try:
         report = import_file(kb, args.file)

@@ -160,6 +160,8 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None) -> st
 def stats(kb: KnowledgeBase) -> str:
     """Counts by kind, by person and by day; the most supported and the never-confirmed."""
     every = kb.triples(include_retracted=True)
+    if not every:
+        return "The robot has learned nothing yet.\n"
     active = [t for t in every if t.active]
     kinds = {part: len({getattr(t, part).key for t in active if getattr(t, part)})
              for part in ("problem", "cause", "solution")}

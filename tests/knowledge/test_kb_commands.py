@@ -167,3 +167,20 @@ def test_missing_database_is_not_created(tmp_path: Path,
     assert main(["kb", "list", "--db", str(missing)]) == 1
     assert "no knowledge base at" in capsys.readouterr().err
     assert not missing.exists()
+
+
+def test_empty_knowledge_base_says_so(empty_kb: KnowledgeBase,
+                                      capsys: pytest.CaptureFixture[str]) -> None:
+    for command in ("list", "stats"):
+        assert main(["kb", command, "--db", empty_kb.url]) == 0
+        assert capsys.readouterr().out == "The robot has learned nothing yet.\n"
+    assert main(["graph", "--db", empty_kb.url]) == 0
+    assert capsys.readouterr().out.splitlines()[-1] == "(nothing learned yet)"
+
+
+def test_import_of_a_missing_file_creates_nothing(tmp_path: Path,
+                                                  capsys: pytest.CaptureFixture[str]) -> None:
+    target = tmp_path / "new.sqlite"
+    assert main(["kb", "import", str(tmp_path / "typo.json"), "--db", str(target)]) == 1
+    assert "there is no file" in capsys.readouterr().err
+    assert not target.exists()
