@@ -7,6 +7,7 @@ from spacy.language import Language
 from actors.messages import Analyse, Extract
 from actors.shell import Shell
 from nlp.analysis import SemanticAnalyser
+from nlp.concepts import warm_up_generation
 from nlp.context import ContextExtractor
 
 
@@ -19,6 +20,11 @@ class SemanticAnalyserActor(Shell):
         super().__init__()
         self.analyser = SemanticAnalyser(nlp)
         self.handlers = {Analyse: lambda m: self.analyser.analyse(m.text)}
+
+    def on_start(self) -> None:
+        """Warm up: the first parse and the first inflection load their tables lazily."""
+        self.analyser.analyse("Hello, it is freezing and I will get cold.")
+        warm_up_generation()
 
 
 class ContextExtractorActor(Shell):

@@ -36,3 +36,7 @@ class PlannerActor(Shell):
             WorldNow: lambda m: p.world.facts(m.at.date()),
             KnowledgeChanged: lambda m: p.learned(m.triple),
         }
+
+    def on_start(self) -> None:
+        """Warm up clingo, so the first suggestion is as fast as the rest."""
+        self.planner.warm_up()

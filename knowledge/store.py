@@ -64,29 +64,43 @@ class KnowledgeBase:
         sharing problem and cause.
         """
         with self._write() as session:
-            problem = _concept(session, teaching.problem, teaching, "problem")
-            cause = _concept(session, teaching.cause, teaching, "cause")
-            solution = (_concept(session, teaching.solution, teaching, "solution")
-                        if teaching.solution else None)
-            siblings = _siblings(session, problem, cause)
-            triple = _matching_triple(siblings, solution)
-            if triple is None:
-                triple = m.Triple(problem=problem, cause=cause, solution=solution,
-                                  created_at=teaching.at)
-                session.add(triple)
-                if siblings:  # a new solution for a known problem keeps who taught the problem
-                    triple.provenance.extend(
-                        m.Provenance(part=p.part, person=p.person, at=p.at,
-                                     log_entry_id=p.log_entry_id)
-                        for p in siblings[0].provenance if p.part in ("problem", "cause"))
-            elif triple.solution is None and solution is not None:
-                triple.solution = solution
-            known = {c.tag for c in triple.contexts}
-            triple.contexts.extend(m.TripleContext(tag=t) for t in teaching.contexts
-                                   if t not in known)
-            _credit(session, triple, teaching)
-            session.flush()
-            return _record(triple)
+            return self._teach_in(session, teaching)
+
+    def _teach_in(self, session: Session, teaching: Teaching) -> TripleRecord:
+        """Teach inside an open session (see `teach`)."""
+        problem = _concept(session, teaching.problem, teaching, "problem")
+        cause = _concept(session, teaching.cause, teaching, "cause")
+        solution = (_concept(session, teaching.solution, teaching, "solution")
+                    if teaching.solution else None)
+        siblings = _siblings(session, problem, cause)
+        triple = _matching_triple(siblings, solution)
+        if triple is None:
+            triple = m.Triple(problem=problem, cause=cause, solution=solution,
+                              created_at=teaching.at)
+            session.add(triple)
+            if siblings:  # a new solution for a known problem keeps who taught the problem
+                triple.provenance.extend(
+                    m.Provenance(part=p.part, person=p.person, at=p.at,
+                                 log_entry_id=p.log_entry_id)
+                    for p in siblings[0].provenance if p.part in ("problem", "cause"))
+        elif triple.solution is None and solution is not None:
+            triple.solution = solution
+        known = {c.tag for c in triple.contexts}
+        triple.contexts.extend(m.TripleContext(tag=t) for t in teaching.contexts
+                               if t not in known)
+        _credit(session, triple, teaching)
+        session.flush()
+        return _record(triple)
+
+
+    def teach_many(self, teachings: Iterable[Teaching]) -> int:
+        """Commit many teachings in one transaction (suites, imports, benchmarks)."""
+        count = 0
+        with self._write() as session:
+            for teaching in teachings:
+                self._teach_in(session, teaching)
+                count += 1
+        return count
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 log_entry_id: int | None = None) -> TripleRecord:

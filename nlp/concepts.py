@@ -120,3 +120,9 @@ def negate(concept: Concept) -> Concept:
     """The negated concept: "find my keys" -> "not find my keys"."""
     key = " ".join(sorted([*concept.key.split(), "not"]))
     return Concept(key=key, phrase=f"not {concept.phrase}", kind=concept.kind)
+
+
+def warm_up_generation() -> None:
+    """Load lemminflect's tables now rather than during someone's first reply."""
+    gerund(Concept("cold get", "get cold"))
+    is_known_word("freezing")

@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from datetime import datetime
 
-from knowledge.records import TripleRecord
+from knowledge.records import Concept, Credit, TripleRecord
 from nlp.lexicon import context_lexicon
 from rules.reasoner import Reasoner, Reasoning, RuleBook
 from rules.schema import Situation
@@ -20,6 +20,11 @@ class Planner:
         self.book = RuleBook(triples)
         self.world = World()
         self.reasoner = Reasoner(self.book, lexicon.exposure, lexicon.ambient)
+
+    def warm_up(self) -> None:
+        """Solve one tiny program: the first solve of a process pays clingo's set-up."""
+        warm = Reasoner(RuleBook([_warm_triple()]), {}, ())
+        warm.reason(Situation("warm-up", said=(("warm", True),)))
 
     def learned(self, triple: TripleRecord) -> None:
         """Knowledge changed: a triple was added, completed, confirmed or retracted."""
@@ -39,3 +44,9 @@ class Planner:
     def program(self, situation: Situation | None = None) -> str:
         """The program text that is solved for a situation (or all knowledge)."""
         return self.reasoner.program(situation)
+
+
+def _warm_triple() -> TripleRecord:
+    at = datetime(2000, 1, 1)
+    return TripleRecord(0, Concept("warm", "warm"), Concept("up", "up"), Concept("go", "go"),
+                        (), at, (Credit("warm-up", "solution", at),))

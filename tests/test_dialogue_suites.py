@@ -1,0 +1,19 @@
+"""Every dialogue suite under data/dialogues runs as one pytest test, with the runner's report."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from actors.suite_format import find_suites
+from actors.suites import report, run_file
+
+SUITES = find_suites([str(Path(__file__).resolve().parent.parent / "data" / "dialogues")])
+
+
+@pytest.mark.parametrize("path", SUITES, ids=[p.stem for p in SUITES])
+def test_dialogue_suite(path: Path) -> None:
+    result = run_file(str(path))
+    if not result.passed:
+        pytest.fail(report(result), pytrace=False)
