@@ -92,6 +92,10 @@ def _registrations() -> list[Callable[[argparse._SubParsersAction], None]]:  # t
 
 
 def _run_chat(args: argparse.Namespace) -> int:
+    if args.sim:
+        from sim.chat import run_sim_chat  # the console attached to the simulated mall
+
+        return run_sim_chat(args, resolve_db(args.db))
     from actors.chat import run_chat
 
     return run_chat(args, resolve_db(args.db))
