@@ -57,7 +57,7 @@ def run_chat(args: argparse.Namespace, db: str) -> int:
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",
               file=info, flush=True)
-        console = Console(mind, args.user, recorder=Recorder())
+        console = Console(mind, args.user, recorder=Recorder(mind.triples()))
         frontend = ConsoleFrontend.start(console)
         if interactive:
             _history()

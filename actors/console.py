@@ -10,16 +10,20 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime
 
+from actors.recorder import Recorder
 from actors.shell import Shell
 from actors.system import Mind
+from knowledge.inspection import list_triples, why
+from knowledge.store import KnowledgeBase
 from nlp.replies import Reply
 
 HELP = """Commands:
   /user NAME        another person steps up to the robot
   /world KEY=VALUE  what the robot perceives, e.g. /world weather=rain (KEY= clears it)
   /world            show what holds now
-  /kb               what the robot knows
-  /why              explain the last suggestion
+  /kb               what the robot knows (the same table as `apprentice kb list`)
+  /why [TEXT]       explain the last suggestion, or why the robot would suggest
+                    something for TEXT (the same as `apprentice kb why TEXT`)
   /save FILE        save this conversation as a dialogue suite
   /help             this text
   /quit             leave (Ctrl-D works too)
@@ -46,11 +50,13 @@ class Console:
     """Reads commands and utterances; talks through the mind; keeps a transcript."""
 
     def __init__(self, mind: Mind, person: str, clock: Callable[[], datetime] = datetime.now,
-                 recorder: object | None = None) -> None:
+                 recorder: Recorder | None = None) -> None:
         self.mind = mind
         self.clock = clock
         self.recorder = recorder
         self.mind.meet(person)
+        self._kb_reader: KnowledgeBase | None = None
+        self._suggested_for: str | None = None  # what the person said before a suggestion
         self.commands: dict[str, Callable[[str], Output]] = {
             "/user": self._user, "/world": self._world, "/kb": self._kb, "/why": self._why,
             "/help": lambda _: Output(tuple(HELP.splitlines())),
@@ -71,8 +77,10 @@ class Console:
             return self.commands[name.lower()](rest.strip())
         at = self.clock()
         reply = self.mind.hear(text, at)
+        if "suggest" in reply.acts:
+            self._suggested_for = text
         if self.recorder is not None:
-            self.recorder.said(self.person, text, reply, at)  # type: ignore[attr-defined]
+            self.recorder.said(self.person, text, reply, at)
         return Output((f"Robot: {reply.text}",), reply=reply)
 
     def _user(self, name: str) -> Output:
@@ -80,6 +88,7 @@ class Console:
         if not name:
             return Output((f"You are talking as {self.person}. Use /user NAME to change.",))
         self.mind.meet(name)
+        self._suggested_for = None
         return Output((f"({name} steps up to the robot.)",))
 
     def _world(self, rest: str) -> Output:
@@ -93,28 +102,32 @@ class Console:
             if not sep or not key:
                 lines.append(f"Not understood: {item!r}. Use /world KEY=VALUE, e.g. weather=rain.")
                 continue
-            value = value.strip().lower() or None  # type: ignore[assignment]
-            self.mind.perceive(key.lower(), value)
+            seen = self.mind.perceive(key.lower(), value.strip().lower() or None)
             if self.recorder is not None:
-                self.recorder.world(key.lower(), value)  # type: ignore[attr-defined]
-            lines.append(f"(The robot now perceives {key.lower()}={value}.)" if value
+                self.recorder.world(key.lower(), seen)
+            lines.append(f"(The robot now perceives {key.lower()}={seen}.)" if seen
                          else f"(The robot no longer perceives {key.lower()}.)")
         return Output(tuple(lines))
 
-    def _kb(self, _rest: str) -> Output:
-        triples = self.mind.triples()
-        if not triples:
-            return Output(("The robot knows nothing yet.",))
-        lines = [f"The robot knows {len(triples)} triple(s):"]
-        for t in triples:
-            solution = t.solution.phrase if t.solution else "?"
-            lines.append(f"  #{t.id} {t.problem.phrase} → {t.cause.phrase} → {solution}"
-                         f"   ({t.taught_by}, {t.created_at:%Y-%m-%d}; support {t.support})")
-        return Output(tuple(lines))
+    def _reader(self) -> KnowledgeBase:
+        # A second, read-only view: WAL lets it read while the KB updater writes.
+        if self._kb_reader is None:
+            self._kb_reader = KnowledgeBase(self.mind.kb_url)
+        return self._kb_reader
 
-    def _why(self, _rest: str) -> Output:
+    def _kb(self, _rest: str) -> Output:
+        return Output(tuple(list_triples(self._reader()).rstrip("\n").splitlines()))
+
+    def _why(self, text: str) -> Output:
+        if text:
+            explained = why(self._reader(), text, self.mind.normaliser.key)
+            return Output(tuple(explained.rstrip("\n").splitlines()))
         reply = self.mind.explain_last()
-        return Output((f"Robot: {reply.text}",), reply=reply)
+        lines = [f"Robot: {reply.text}"]
+        if self._suggested_for is not None and "explain" in reply.acts:
+            explained = why(self._reader(), self._suggested_for, self.mind.normaliser.key)
+            lines += explained.rstrip("\n").splitlines()
+        return Output(tuple(lines), reply=reply)
 
     def _save(self, path: str) -> Output:
         if self.recorder is None:
@@ -122,7 +135,7 @@ class Console:
         if not path:
             return Output(("Use /save FILE, e.g. /save my_dialogue.yaml",))
         try:
-            written = self.recorder.save(path)  # type: ignore[attr-defined]
+            written = self.recorder.save(path)
         except OSError as exc:
             return Output((f"Could not save {path}: {exc.strerror or exc}.",))
         return Output((f"(Saved the conversation as a dialogue suite: {written})",))

@@ -6,6 +6,7 @@ golden transcript: trim it by hand and commit it.
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from datetime import date, datetime
 from pathlib import Path
@@ -13,7 +14,18 @@ from typing import Any
 
 import yaml
 
+from knowledge.records import TripleRecord
 from nlp.replies import Reply
+
+
+def _fact(triple: TripleRecord) -> dict[str, Any]:
+    fact: dict[str, Any] = {"problem": triple.problem.phrase, "cause": triple.cause.phrase}
+    if triple.solution is not None:
+        fact["solution"] = triple.solution.phrase
+    if triple.contexts:
+        fact["context"] = list(triple.contexts)
+    fact["taught_by"] = triple.taught_by
+    return fact
 
 
 @dataclass
@@ -29,7 +41,10 @@ class RecordedSession:
 class Recorder:
     """Collects sessions, world changes and turns as they happen."""
 
-    def __init__(self) -> None:
+    def __init__(self, known: Iterable[TripleRecord] = ()) -> None:
+        # What the robot knew when recording began: a suite starts on an empty knowledge base,
+        # so the saved suite pre-teaches it.
+        self.known = [_fact(t) for t in known]
         self.sessions: list[RecordedSession] = []
         self._first_day: date | None = None
         self._pending_world: dict[str, str | None] = {}
@@ -68,8 +83,12 @@ class Recorder:
                 doc["world"] = {k: ("" if v is None else v) for k, v in s.world.items()}
             doc["turns"] = s.turns
             sessions.append(doc)
-        return {"name": name, "description": "Recorded in the console with /save.",
-                "sessions": sessions}
+        suite: dict[str, Any] = {"name": name,
+                                 "description": "Recorded in the console with /save."}
+        if self.known:
+            suite["knowledge"] = self.known
+        suite["sessions"] = sessions
+        return suite
 
     def save(self, path: str) -> Path:
         """Write the suite YAML; returns the path written."""

@@ -101,11 +101,12 @@ class Mind:
             raise RuntimeError("nobody is talking")
         return request(self._dialogue, ExplainLast(), ASK_TIMEOUT)
 
-    def perceive(self, context: str, value: str | None) -> None:
-        """What the sensors (or the console's /world) report, as a canonical value."""
+    def perceive(self, context: str, value: str | None) -> str | None:
+        """What the sensors (or the console's /world) report; returns the canonical value."""
         if value is not None:
             value = self.normaliser.situation_value(context, value)
         self.refs["planner"].tell(Perceive(context, value))
+        return value
 
     def world(self, at: datetime | None = None) -> tuple[tuple[str, str], ...]:
         """What holds now."""

@@ -95,3 +95,18 @@ def test_rules_command_prints_a_program_clingo_accepts(tmp_path: Path) -> None:
                             "--user", "Tina"], capture_output=True, text=True, timeout=120,
                            env=ENV)
     assert 'said("Tina","freeze",pos).' in query.stdout
+
+
+def test_saved_conversation_passes_as_a_suite(tmp_path: Path) -> None:
+    db, saved = tmp_path / "rec.sqlite", tmp_path / "saved.yaml"
+    chat(db, "Max", *MAX_LINES)  # knowledge from before the recording is pre-taught
+    run = chat(db, "Anna", *RAIN_LINES, "/user Tina", "/world weather=raining", "I'm going out.",
+               "Why?", "/kb", "/why", f"/save {saved}")
+    assert "/kb" not in run.stdout and "freeze → get cold → wear a coat" in run.stdout
+    assert run.stdout.count("Anna told me") == 2  # the reply to "Why?" and to /why
+    suite = saved.read_text()
+    assert "knowledge:" in suite and "weather: rain" in suite and "speaker: Tina" in suite
+    out = subprocess.run([*APPRENTICE, "test", str(saved)], capture_output=True, text=True,
+                         timeout=120, env=ENV)
+    assert out.returncode == 0, out.stdout
+    assert out.stdout.splitlines()[-1] == "1 passed, 0 failed"
