@@ -136,8 +136,8 @@ def describe(fact: Fact) -> str:
 
 
 def _held(triples: list[TripleRecord]) -> tuple[str, ...]:
-    return tuple(f"#{t.id} {t.problem.phrase} → {t.cause.phrase} → "
-                 f"{t.solution.phrase if t.solution else '(no solution)'}" for t in triples)
+    return tuple(f"#{t.id} {t.problem.label} → {t.cause.label} → "
+                 f"{t.solution.label if t.solution else '(no solution)'}" for t in triples)
 
 
 def _preteach(path: str, suite: Suite, normaliser: Normaliser) -> None:

@@ -93,7 +93,7 @@ def to_text(graph: nx.MultiDiGraph) -> str:
 
     A cause that is itself a problem continues the chain on the next, indented line::
 
-        rain → get wet → take an umbrella   (Ann, 2026-12-14; support 1)  [weather]
+        raining → get wet → take an umbrella   (Ann, 2026-12-14; support 1)  [weather]
           └ get wet → catch a cold → drink hot tea   (Bob, 2026-12-14; support 1)
     """
     rows = _triple_lines(graph)

@@ -92,7 +92,7 @@ def _add_concept(graph: nx.MultiDiGraph, concept: Concept, role: str,
                  forms: Mapping[str, list[str]]) -> str:
     node = concept_id(concept.key)
     if node not in graph:
-        graph.add_node(node, kind="concept", label=concept.phrase, concept_key=concept.key,
+        graph.add_node(node, kind="concept", label=concept.label, concept_key=concept.key,
                        concept_kind=concept.kind, roles=[],
                        forms=list(forms.get(concept.key, [])), triples=[])
     if role not in graph.nodes[node]["roles"]:

@@ -24,8 +24,8 @@ def _when(at: datetime) -> str:
 
 def chain_text(triple: TripleRecord) -> str:
     """problem → cause → solution, as the robot would say each part."""
-    solution = triple.solution.phrase if triple.solution else "?"
-    return f"{triple.problem.phrase} → {triple.cause.phrase} → {solution}"
+    solution = triple.solution.label if triple.solution else "?"
+    return f"{triple.problem.label} → {triple.cause.label} → {solution}"
 
 
 def table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
@@ -142,14 +142,14 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None) -> st
         uses = [t for t in triples if t.solution and t.solution.key == key]
         return (f'"{text}" is something the robot suggests, not a problem; it suggests it for: '
                 + "; ".join(f"#{t.id} {chain_text(t)}" for t in uses) + "\n")
-    phrase = next(t.problem.phrase if t.problem.key == key else t.cause.phrase
+    phrase = next(t.problem.label if t.problem.key == key else t.cause.label
                   for _d, t in chain)
-    solutions = [t.solution.phrase for _d, t in chain if t.solution]
+    solutions = [t.solution.label for _d, t in chain if t.solution]
     out = [f'"{text}" is understood as: {phrase}  [key {key!r}]',
            "The robot would suggest: " + ("; ".join(dict.fromkeys(solutions)) or "nothing yet"),
            "Because:"]
     for depth, t in chain:
-        lead = "  " + "  " * depth + ("└ and since " + t.problem.phrase + " is a problem: "
+        lead = "  " + "  " * depth + ("└ and since " + t.problem.label + " is a problem: "
                                       if depth else "")
         context = f"; context {', '.join(t.contexts)}" if t.contexts else ""
         out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}{context})")

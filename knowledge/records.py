@@ -24,6 +24,20 @@ class Concept:
     phrase: str
     kind: str = "verb"
 
+    @property
+    def label(self) -> str:
+        """How lists and graphs name the concept: a lone verb as its -ing form ("freezing").
+
+        "freeze -> get cold" reads wrong; "freezing -> get cold -> wear a coat" is how people
+        say it. Longer phrases stay as said.
+        """
+        if self.kind == "verb" and " " not in self.phrase and not self.phrase.endswith("ing"):
+            from lemminflect import getInflection
+
+            forms = getInflection(self.phrase, tag="VBG")
+            return forms[0] if forms else self.phrase
+        return self.phrase
+
 
 @dataclass(frozen=True)
 class Credit:

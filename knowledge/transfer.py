@@ -192,8 +192,11 @@ class _Target:
 
 
 def _describe(item: dict[str, Any]) -> str:
-    solution = item["solution"]["phrase"] if item["solution"] else "?"
-    return f"{item['problem']['phrase']} → {item['cause']['phrase']} → {solution}"
+    def label(part: dict[str, Any]) -> str:
+        return Concept(part["key"], part["phrase"], part.get("kind", "verb")).label
+
+    solution = label(item["solution"]) if item["solution"] else "?"
+    return f"{label(item['problem'])} → {label(item['cause'])} → {solution}"
 
 
 def _merge(target: _Target, item: dict[str, Any]) -> tuple[str, str]:

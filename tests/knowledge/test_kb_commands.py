@@ -61,9 +61,9 @@ def test_show_of_a_missing_triple_is_an_error(kb: KnowledgeBase, db_path: Path,
 def test_why_follows_the_chain_and_names_teachers(kb: KnowledgeBase, normalise: Normaliser) -> None:
     text = why(kb, "It is raining", normalise)
     lines = text.splitlines()
-    assert lines[0] == "\"It is raining\" is understood as: rain  [key 'rain']"
+    assert lines[0] == "\"It is raining\" is understood as: raining  [key 'rain']"
     assert lines[1] == "The robot would suggest: take an umbrella; drink hot tea"
-    assert any(line.strip().startswith("#2 rain → get wet → take an umbrella") for line in lines)
+    assert any(line.strip().startswith("#2 raining → get wet → take an umbrella") for line in lines)
     chained = next(line for line in lines if "#3" in line)
     assert "and since get wet is a problem" in chained
     assert 'problem:    Bob, 2026-12-15 09:30  "Getting wet."' in text
@@ -94,7 +94,7 @@ def test_forget_asks_then_retracts(kb: KnowledgeBase, db_path: Path,
 
     monkeypatch.setattr(builtins, "input", answer_no)
     assert main(["kb", "forget", "2", "--db", str(db_path)]) == 1
-    assert "Forget #2 rain → get wet → take an umbrella" in asked[0]
+    assert "Forget #2 raining → get wet → take an umbrella" in asked[0]
     assert kb.triple(2).active
     code, out = run(capsys, "kb", "forget", "2", "--yes", "--reason", "umbrellas sold out",
                     "--db", str(db_path))

@@ -42,7 +42,7 @@ def test_text_tree_has_counts_and_one_line_per_triple(kb: KnowledgeBase) -> None
     assert lines[0] == ("3 triples: 3 problems, 3 causes, 3 solutions, 2 contexts, 4 people")
     assert "freezing → get cold → wear a coat   (Max, 2026-12-14; support 2)  [temperature]" \
         in lines
-    rain = lines.index("rain → get wet → take an umbrella   (Ann, 2026-12-14; support 1)"
+    rain = lines.index("raining → get wet → take an umbrella   (Ann, 2026-12-14; support 1)"
                        "  [weather]")
     # the chain continues under the triple whose cause it starts from
     assert lines[rain + 1].startswith("  └ get wet → catch a cold → drink hot tea   (Bob,")

@@ -104,7 +104,7 @@ def test_retracted_knowledge_is_not_revived(kb: KnowledgeBase, empty_kb: Knowled
     empty_kb.retract(2, NOW, "umbrellas sold out")  # this robot decided #2 was wrong
     kb.retract(3, NOW, "bad advice")  # the other robot decided #3 was
     report = moved(kb, empty_kb, tmp_path)
-    assert "#2 rain → get wet → take an umbrella (retracted here)" in report
+    assert "#2 raining → get wet → take an umbrella (retracted here)" in report
     assert "get wet → catch a cold → drink hot tea (retracted where it came from)" in report
     assert [t.id for t in empty_kb.triples()] == [1, 3]
 
