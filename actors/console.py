@@ -13,6 +13,7 @@ from datetime import datetime
 from actors.recorder import Recorder
 from actors.shell import Shell
 from actors.system import Mind
+from knowledge.cli import resolve_decider
 from knowledge.inspection import list_triples, why
 from knowledge.store import KnowledgeBase
 from nlp.replies import Reply
@@ -120,12 +121,13 @@ class Console:
 
     def _why(self, text: str) -> Output:
         if text:
-            explained = why(self._reader(), text, self.mind.normaliser.key)
+            explained = why(self._reader(), text, self.mind.normaliser.key, resolve_decider())
             return Output(tuple(explained.rstrip("\n").splitlines()))
         reply = self.mind.explain_last()
         lines = [f"Robot: {reply.text}"]
         if self._suggested_for is not None and "explain" in reply.acts:
-            explained = why(self._reader(), self._suggested_for, self.mind.normaliser.key)
+            explained = why(self._reader(), self._suggested_for, self.mind.normaliser.key,
+                            resolve_decider())
             lines += explained.rstrip("\n").splitlines()
         return Output(tuple(lines), reply=reply)
 

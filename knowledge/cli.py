@@ -24,7 +24,16 @@ from sqlalchemy.engine import make_url
 from knowledge.db import as_url, default_url
 from knowledge.formats import BINARY_FORMATS, FORMATS, render
 from knowledge.graph import Normaliser, around, find_concept, graph_of
-from knowledge.inspection import RuleCompiler, forget, list_triples, show_triple, stats, why
+from knowledge.inspection import (
+    Decider,
+    RuleCompiler,
+    forget,
+    list_triples,
+    show_triple,
+    stats,
+    why,
+)
+from knowledge.records import TripleRecord
 from knowledge.store import KnowledgeBase, KnowledgeError
 from knowledge.transfer import export_file, import_file
 
@@ -42,6 +51,21 @@ def resolve_normaliser() -> Normaliser | None:
         print(f"note: no language normaliser ({exc.__class__.__name__}); matching exact names",
               file=sys.stderr)
         return None
+
+
+def resolve_decider() -> Decider | None:
+    """The ASP reasoner's choice of suggestion, or None when it cannot run here."""
+    try:
+        from rules.planner import Planner
+        from rules.schema import Situation
+    except Exception:  # noqa: BLE001 - clingo or the rules package missing: list solutions
+        return None
+
+    def decide(triples: Sequence[TripleRecord], key: str) -> TripleRecord | None:
+        found = Planner(triples).reason(Situation("someone", said=((key, True),))).suggestion
+        return found.triple if found else None
+
+    return decide
 
 
 def resolve_compiler() -> RuleCompiler | None:
@@ -119,7 +143,7 @@ def run_why(args: argparse.Namespace) -> int:
     """`kb why TEXT`."""
     kb = _open(args)
     try:
-        sys.stdout.write(why(kb, " ".join(args.text), resolve_normaliser()))
+        sys.stdout.write(why(kb, " ".join(args.text), resolve_normaliser(), resolve_decider()))
     finally:
         kb.close()
     return 0

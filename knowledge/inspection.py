@@ -16,6 +16,8 @@ from knowledge.records import TripleRecord
 from knowledge.store import KnowledgeBase, KnowledgeError
 
 RuleCompiler = Callable[[TripleRecord], str]
+# Given the triples and a concept key, the triple whose solution the robot would pick.
+Decider = Callable[[Sequence[TripleRecord], str], TripleRecord | None]
 
 
 def _when(at: datetime) -> str:
@@ -121,13 +123,15 @@ def suggestion_chain(triples: Sequence[TripleRecord], key: str) -> list[tuple[in
     return chain
 
 
-def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None) -> str:
+def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
+        decide: Decider | None = None) -> str:
     """Why the robot would suggest something for what a person says (the chat's `/why`).
 
     Args:
         kb: the knowledge base.
         text: what a person says, e.g. "I am freezing".
         normalise: the dialogue's text -> canonical key function; None matches exact names.
+        decide: the reasoner's choice among the chain's solutions; None lists them all.
     """
     triples = kb.triples()
     try:
@@ -145,9 +149,15 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None) -> st
     phrase = next(t.problem.label if t.problem.key == key else t.cause.label
                   for _d, t in chain)
     solutions = [t.solution.label for _d, t in chain if t.solution]
+    chosen = decide(triples, key) if decide is not None else None
+    if chosen is not None and chosen.solution is not None:
+        others = [s for s in dict.fromkeys(solutions) if s != chosen.solution.label]
+        suggestion = f"{chosen.solution.label} (#{chosen.id})" + (
+            f"; also known: {'; '.join(others)}" if others else "")
+    else:
+        suggestion = "; ".join(dict.fromkeys(solutions)) or "nothing yet"
     out = [f'"{text}" is understood as: {phrase}  [key {key!r}]',
-           "The robot would suggest: " + ("; ".join(dict.fromkeys(solutions)) or "nothing yet"),
-           "Because:"]
+           "The robot would suggest: " + suggestion, "Because:"]
     for depth, t in chain:
         lead = "  " + "  " * depth + ("└ and since " + t.problem.label + " is a problem: "
                                       if depth else "")

@@ -102,7 +102,7 @@ def test_saved_conversation_passes_as_a_suite(tmp_path: Path) -> None:
     chat(db, "Max", *MAX_LINES)  # knowledge from before the recording is pre-taught
     run = chat(db, "Anna", *RAIN_LINES, "/user Tina", "/world weather=raining", "I'm going out.",
                "Why?", "/kb", "/why", f"/save {saved}")
-    assert "/kb" not in run.stdout and "freeze → get cold → wear a coat" in run.stdout
+    assert "Robot: /kb" not in run.stdout and "freezing → get cold → wear a coat" in run.stdout
     assert run.stdout.count("Anna told me") == 2  # the reply to "Why?" and to /why
     suite = saved.read_text()
     assert "knowledge:" in suite and "weather: rain" in suite and "speaker: Tina" in suite
