@@ -11,6 +11,7 @@
 #   complaint                   a complaint with no content ("It is so annoying")
 #   negated                     a statement with negated content ("I am not freezing")
 #   problem                     content stated as a problem ("I am so hungry")
+#   lack                        a problem that is a lack ("I can't find my keys", "I don't have one")
 #   content                     any other content ("By wearing a coat", "I am going out")
 #   other                       anything else
 # An event a state does not list is looked up in `general`.
@@ -45,7 +46,7 @@ prompts:
   clarify: "Sorry, I did not understand that."
   clarify_idle: "Sorry, I did not understand that. Could you say it in other words?"
   clarify_symbols: "Sorry, I can only read words, not symbols or code."
-  truncated: "That was a long message; I read only the first {limit} characters."
+  truncated: "That was a long message; I read only the first {limit} characters, so I will not learn from it. Please say it in fewer words."
   why_learning: "I am asking so that I can help the next person who has the same problem."
   nothing_to_explain: "I have not suggested anything yet."
   failed_save: "I am sorry, I could not save that because {reason}. Could you tell me again in a moment?"
@@ -60,6 +61,7 @@ prompts:
   explain_one: "{teacher} told me on {date} that {problem} can make you {cause}, and that you can {solution} to avoid it."
   explain_two: "{teacher} told me on {date} that {problem} can make you {cause}, and {solver} told me on {solver_date} that you can {solution} to avoid it."
   explain_support: "{count} people have confirmed it."
+  explain_support_one: "One person has confirmed it."
 
 # Which dialogue act each prompt performs (see ../shared/dialogue-suite-format.md).
 acts:
@@ -107,6 +109,7 @@ acts:
   explain_one: explain
   explain_two: explain
   explain_support: explain
+  explain_support_one: explain
 
 general:
   unclear: {do: clarify}
@@ -124,6 +127,7 @@ general:
   ask_everything: {do: answer_question}
   complaint: {say: ask_bothered, then: ask_bothered}
   problem: {do: consider_problem}
+  lack: {do: consider_problem}
   negated: {say: glad, then: idle}
   content: {do: consider_statement}
   yes: {say: chat_ok, then: idle}
@@ -161,6 +165,7 @@ states:
       dont_know: {say: no_cause, then: idle}
       complaint: {do: clarify}
       problem: {do: learn_cause}
+      lack: {do: learn_cause}
       negated: {do: learn_cause}
       content: {do: learn_cause}
       other: {do: clarify}
@@ -171,6 +176,7 @@ states:
       "yes": {say: ask_solution, then: ask_solution}
       "no": {say: sympathize, then: idle}
       dont_know: {say: sympathize_later, then: idle}
+      lack: {say: sympathize, then: idle}
       problem: {do: learn_solution}
       content: {do: learn_solution}
       other: {do: clarify}
@@ -181,6 +187,7 @@ states:
       "yes": {do: clarify}
       "no": {say: sympathize_later, then: idle}
       dont_know: {say: sympathize_later, then: idle}
+      lack: {say: sympathize_later, then: idle}
       problem: {do: learn_solution}
       content: {do: learn_solution}
       other: {do: clarify}
@@ -188,4 +195,5 @@ states:
     events:
       "yes": {say: glad, then: idle}
       "no": {do: reject_suggestion}
+      lack: {do: lack_after_suggestion}
       negated: {do: reject_suggestion}

@@ -2,7 +2,24 @@
 # Changing these changes how utterances are read: run `make test` (the dialogue suites) after.
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
-fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, basically]
+fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
+  basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
+  anyway, hey robot, ok so]
+
+# Words that soften a short answer without adding content ("Yeah, I guess", "No, I think not").
+softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, maybe, perhaps, then, please, robot, again,
+  for sure, of course, really, actually, honestly, i'd say, so, too, that, it, that's it]
+
+# Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
+acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
+  lovely, fine, alright, all right, good, right, oh, ah, okay, ok, got it, i see, will do, sounds good, noted,
+  that's great, that is great, that's helpful, that is helpful, that helps, super, fantastic, splendid, thank god]
+
+# Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
+# Only the canonical key changes; the robot still says the words as the person said them.
+synonyms: {starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
+  parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
+  drenched: wet, soaked: wet, soak: wet, misplace: lose, misplaced: lose}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
@@ -24,8 +41,10 @@ lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, rememb
 
 answers:
   "yes": [yes, yeah, yep, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
-    correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably]
-  "no": [no, nope, nah, not really, i don't think so, no way, never, not at all, negative, i do not think so,
+    correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
+    good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,
+    good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing]
+  "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know]
   dont_know: [i don't know, i do not know, dunno, i dunno, no idea, i have no idea, not sure, i'm not sure,
     i am not sure, who knows, no clue, i have no clue, hard to say, beats me, i can't tell, i cannot tell,
@@ -44,6 +63,9 @@ social:
     why should i, why so, says who]
   help: [help, what can you do, what do you do, how does this work]
   status: [what are you doing, what are you up to]
+
+# Objects that point back at what was just said: "I don't have one" is about the suggestion.
+pronoun_objects: [one, it, that, this, them, those, any, anything, some]
 
 # Mentions of the person that are replaced when the robot says a phrase back to them.
 addressee_swaps: {my: your, me: you, i: you, myself: yourself, mine: yours, our: your, us: you, we: you,

@@ -41,8 +41,11 @@ class Analysis:
         complaint: the person evaluates something negatively ("so annoying", "I hate it").
         problem: the utterance states a problem (a complaint, an intensified or
             discomfort state, not negated).
+        lack: the problem is a lack ("I can't find my keys", "I don't have a coat").
         content: the phrase that carries the content, as a concept.
         surface: the words of that phrase as the person said them.
+        detail: the content with its prepositional phrases ("sit down on a bench"), which
+            is what a solution keeps.
         tokens: (lower text, lemma) of every token, for context extraction.
         truncated: the utterance was longer than the limit and was cut.
     """
@@ -54,6 +57,7 @@ class Analysis:
     topic: Concept | None = None
     complaint: bool = False
     problem: bool = False
+    lack: bool = False
     negated: bool = False
     subject: str | None = None
     predicate: str | None = None
@@ -61,6 +65,7 @@ class Analysis:
     modality: str | None = None
     content: Concept | None = None
     surface: str = ""
+    detail: Concept | None = None
     tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
     truncated: bool = False
 
@@ -90,6 +95,10 @@ class SemanticAnalyser:
         self._phrases = PhraseMatcher(nlp.vocab, attr="LOWER")
         for kind, phrases in {**self.lexicon.answers, **self.lexicon.social}.items():
             self._phrases.add(kind, [nlp.make_doc(p) for p in phrases])
+        # Padding: words around an answer or a formula that add nothing to it.
+        self._padding = PhraseMatcher(nlp.vocab, attr="LOWER")
+        for label in ("fillers", "softeners", "acknowledgements"):
+            self._padding.add(label, [nlp.make_doc(p) for p in getattr(self.lexicon, label)])
         self._questions = Matcher(nlp.vocab, validate=True)
         for label, pattern in patterns("questions"):
             self._questions.add(label, [pattern])
@@ -124,25 +133,42 @@ class SemanticAnalyser:
     # -- pieces -----------------------------------------------------------------------------
 
     def _skip_fillers(self, doc: Doc) -> int:
-        fillers = self.lexicon.fillers
-        i = 0
-        while i < len(doc) and (doc[i].lower_ in fillers or doc[i].is_punct
-                                or (doc[i].pos_ == "INTJ" and doc[i].lower_ not in ("yes", "no")
-                                    and self._phrases(doc[i:i + 1]) == [])):
-            i += 1
-        return i if i < len(doc) else 0
+        """Index of the first token after leading fillers, punctuation and interjections."""
+        filler_ends = {s: e for match_id, s, e in self._padding(doc)
+                       if self.nlp.vocab.strings[match_id] == "fillers"}
+        for phrases in (True, False):  # "Oh no, I lost my keys"; but "Oh, no." is an answer
+            i = 0
+            while i < len(doc):
+                if phrases and i in filler_ends:
+                    i = max(filler_ends[i], i + 1)
+                elif doc[i].lower_ in self.lexicon.fillers or doc[i].is_punct or (
+                        doc[i].pos_ == "INTJ" and doc[i].lower_ not in ("yes", "no")
+                        and self._phrases(doc[i:i + 1]) == []):
+                    i += 1
+                else:
+                    break
+            if i < len(doc):
+                return i
+        return 0
 
     def _gibberish(self, span: Span) -> bool:
         words = [t for t in span if t.is_alpha]
         if not words:
             return True
         known = [t for t in words if is_known_word(t.text) or t.is_stop
-                 or t.lower_ in self.lexicon.fillers or self._phrases(span[t.i - span.start:
-                                                                          t.i - span.start + 1])]
+                 or t.lower_ in self.lexicon.fillers or t.lower_ in self.lexicon.complaint_words
+                 or self._phrases(span[t.i - span.start:t.i - span.start + 1])]
         return len(known) < 0.5 * len(words)
 
     def _fixed_phrase(self, doc: Doc, start: int) -> tuple[str | None, Span | None]:
-        """A set phrase (answer or social formula) at the start; returns (kind, rest or None)."""
+        """A set phrase (answer or social formula) at the start; returns (kind, rest or None).
+
+        A closing thanks or goodbye after an acknowledgement ("Good idea, thanks!", "Okay, see
+        you later!") is that formula too.
+        """
+        closing = self._closing_formula(doc, start)
+        if closing is not None:
+            return closing, None
         best: tuple[int, int] | None = None
         for match_id, s, e in self._phrases(doc):
             if s != start:
@@ -153,15 +179,39 @@ class SemanticAnalyser:
             return None, None
         match_id, end = best
         kind = self.nlp.vocab.strings[match_id]
-        rest = [t for t in doc[end:] if not t.is_punct]
-        if not rest or all(t.lower_ in self.lexicon.fillers or t.lower_ in ("then", "please",
-                                                                         "robot", "again")
-                           for t in rest):
+        if self._only_padding(doc, end, len(doc), kind):
             return kind, None
         # A one-word answer may run on ("yes by wearing a coat"); a longer set phrase must stop.
         if end - start == 1 or doc[end].is_punct:
             return kind, doc[end:]
         return None, None
+
+    def _covered(self, doc: Doc, kinds: tuple[str, ...]) -> set[int]:
+        """Indexes of tokens inside a padding phrase or a set phrase of one of `kinds`."""
+        covered: set[int] = set()
+        for matcher in (self._padding, self._phrases):
+            for match_id, s, e in matcher(doc):
+                label = self.nlp.vocab.strings[match_id]
+                if matcher is self._padding or label in kinds:
+                    covered.update(range(s, e))
+        return covered
+
+    def _only_padding(self, doc: Doc, start: int, end: int, kind: str) -> bool:
+        """True when doc[start:end] adds nothing to an answer of `kind` ("yes, of course")."""
+        covered = self._covered(doc, (kind,))
+        return all(t.is_punct or t.i in covered for t in doc[start:end])
+
+    def _closing_formula(self, doc: Doc, start: int) -> str | None:
+        """thanks or goodbye when the utterance ends with it after mere acknowledgements."""
+        endings = [(s, e, self.nlp.vocab.strings[m]) for m, s, e in self._phrases(doc)
+                   if self.nlp.vocab.strings[m] in ("thanks", "goodbye")]
+        if not endings or all(s == start for s, _, _ in endings):
+            return None  # a formula at the start is read the usual way
+        covered = self._covered(doc, ("yes", "thanks", "goodbye"))
+        for s, _e, label in sorted(endings):
+            if s > start and all(t.is_punct or t.i in covered for t in doc[start:]):
+                return "thanks" if any(k == "thanks" for _, _, k in endings) else label
+        return None
 
     def _knowledge_question(self, doc: Doc) -> tuple[str | None, Concept | None]:
         for match_id, _s, e in sorted(self._questions(doc), key=lambda m: m[1] - m[2]):
@@ -190,21 +240,27 @@ class SemanticAnalyser:
             return Analysis(text=text, kind=kind, complaint=complaint, tokens=tokens,
                             truncated=truncated, negated=any(c.negated for c in clauses))
         content = main.content
-        if main.negated and (main.modality in ("can", "could") or
-                             main.predicate in self.lexicon.lacks):
+        lack = main.negated and (main.modality in ("can", "could") or
+                                 main.predicate in self.lexicon.lacks)
+        if lack:
             # "I can't find my keys": the lack itself is the problem.
-            problem, content = kind != "question", negate(main.content)  # type: ignore[arg-type]
+            problem = kind != "question"
+            content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
         else:
             problem = not main.negated and kind != "question" and (
                 complaint or main.intensified or self._discomfort(main))
         return Analysis(
-            text=text, kind=kind, complaint=complaint, problem=problem, negated=main.negated,
+            text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
+            negated=main.negated,
             subject=main.subject, predicate=main.predicate, object=main.object,
             modality=main.modality, content=content, surface=main.surface,
+            detail=main.detail if not lack else content,
             tokens=tokens, truncated=truncated)
 
     def _discomfort(self, clause: Clause) -> bool:
+        """True when the content names a discomfort, by its key or as it was said."""
         words = set(clause.content.key.split()) if clause.content else set()
+        words |= {w.lower() for w in clause.surface.split()}
         return bool(words & self.lexicon.discomfort)
 
 

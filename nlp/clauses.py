@@ -22,6 +22,16 @@ PHRASE_DEPS = frozenset({"prt", "dobj", "acomp", "oprd", "attr", "dative", "ccom
 DROP_DEPS = frozenset({"prep", "relcl", "advcl", "punct", "cc", "conj", "mark", "aux",
                        "auxpass", "neg", "nsubj", "nsubjpass", "intj", "appos", "npadvmod"})
 PRONOUN_SUBJECTS = frozenset({"it", "this", "that", "everything", "things", "life"})
+# Verbs that say their subject is a solution: "Drinking tea helps" is about drinking tea.
+HELPING = frozenset({"help", "work"})
+# Prepositions a bare verb needs to keep its meaning ("get into my flat", "go to work").
+DIRECTIONAL = frozenset({"into", "onto", "to", "through", "across", "inside", "toward",
+                         "towards"})
+# Objects of prepositions that only say when, for how long or where exactly.
+TIME_NOUNS = frozenset({"while", "moment", "minute", "minutes", "hour", "hours", "bit",
+                        "second", "seconds", "day", "days", "night", "week", "time", "now",
+                        "today", "tonight", "morning", "evening", "afternoon", "weekend",
+                        "here", "there", "way", "case"})
 
 
 @dataclass(frozen=True)
@@ -35,6 +45,7 @@ class Clause:
     modality: str | None
     content: Concept | None
     surface: str
+    detail: Concept | None  # the content with its prepositional phrases, for solutions
     evaluative: bool  # the clause only evaluates ("It is so annoying", "I hate it")
     intensified: bool  # "so hungry", "too loud"
 
@@ -43,8 +54,10 @@ def _unwrap(head: Token) -> Token:
     """Follow reporting verbs, catenatives and prepositions to the head carrying the content."""
     for _ in range(4):
         kids = {c.dep_: c for c in head.children}
-        if head.lemma_ in REPORTING and "ccomp" in kids:
-            head = kids["ccomp"]
+        if head.lemma_ in REPORTING and ("ccomp" in kids or "xcomp" in kids):
+            head = kids.get("ccomp") or kids["xcomp"]  # "I think I'll get wet", "I'd say go"
+        elif head.lemma_ in HELPING and "csubj" in kids:
+            head = kids["csubj"]  # "Eating something usually works"
         elif head.lemma_ in CATENATIVE and "xcomp" in kids:
             head = kids["xcomp"]
         elif head.pos_ == "ADP" and ("pcomp" in kids or "pobj" in kids):
@@ -54,12 +67,23 @@ def _unwrap(head: Token) -> Token:
     return head
 
 
-def _phrase_tokens(head: Token) -> list[Token]:
-    """The tokens of the content phrase headed by `head`, in text order."""
+def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
+    """The tokens of the content phrase headed by `head`, in text order.
+
+    With `full`, a verb keeps its prepositional phrases ("sit down on a bench", "ask at the
+    desk") except places and times that only situate it ("in here", "for a while").
+    """
     if head.pos_ == "ADJ":
         return [head]
     chosen = [head]
+    bare = not any(c.dep_ in PHRASE_DEPS or c.dep_ == "prt" for c in head.children)
     for child in head.children:
+        if child.dep_ == "prep" and head.pos_ == "VERB" and _kept_prep(child, bare, full):
+            chosen.extend(t for t in child.subtree if not t.is_punct)
+            continue
+        if child.dep_ == "auxpass" and child.lemma_ == "get":
+            chosen.append(child)  # "you get dehydrated"
+            continue
         if child.dep_ in DROP_DEPS or _locative(child):
             continue
         if child.dep_ in PHRASE_DEPS or (child.dep_ == "advmod" and child.lower_ in PARTICLES) \
@@ -67,7 +91,25 @@ def _phrase_tokens(head: Token) -> list[Token]:
                                                                        "poss", "nummod")):
             chosen.extend(t for t in child.subtree
                           if not _dropped(t, child) and t.lower_ not in lexicon().intensifiers)
+    # A misparsed "helps" / "works" at the end ("Drinking a hot tea helps") is no content.
+    chosen = [t for t in chosen if (t == head or not _helping_noun(t)) and not t.is_punct]
     return sorted(set(chosen), key=lambda t: t.i)
+
+
+def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:
+    """Whether a verb's prepositional phrase belongs to its content phrase."""
+    objects = [c for c in prep.children if c.dep_ == "pobj"]
+    if not objects:
+        return False
+    if bare and prep.lower_ in DIRECTIONAL:
+        return True  # "I can't get into my flat", "go to work"
+    return full and all(o.pos_ in ("NOUN", "PROPN") and o.lower_ not in TIME_NOUNS
+                        for o in objects)
+
+
+def _helping_noun(token: Token) -> bool:
+    """ "helps" or "works" tagged as a noun: the verb that says the rest is a solution."""
+    return token.pos_ == "NOUN" and token.tag_ == "NNS" and token.lemma_ in HELPING
 
 
 def _locative(token: Token) -> bool:
@@ -77,9 +119,13 @@ def _locative(token: Token) -> bool:
 
 
 def _dropped(token: Token, top: Token) -> bool:
-    """True when the token hangs under a dependent that never belongs to a phrase."""
+    """True when the token hangs under a dependent that never belongs to a phrase.
+
+    "of" after a noun is part of it ("plenty of water", "a cup of tea").
+    """
     while token != top:
-        if token.dep_ in DROP_DEPS - {"nsubj", "aux"}:
+        if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not (
+                token.dep_ == "prep" and token.lower_ == "of" and token.head.pos_ == "NOUN"):
             return True
         token = token.head
     return False
@@ -105,6 +151,10 @@ def read_clause(clause_head: Token) -> Clause:
         content_head = kids.get("acomp") or kids["attr"]
     modality = next((c.lemma_.lower() for t in (head, clause_head) for c in t.children
                      if c.tag_ == "MD"), None)
+    if content_head.lemma_ in ("able", "unable"):
+        able = next((c for c in content_head.children if c.dep_ == "xcomp"), None)
+        if able is not None:  # "I won't be able to open my car" is "I can't open my car"
+            content_head, head, modality = able, able, "can"
     if modality is None and clause_head.lemma_ == "go" and "xcomp" in copula_kids:
         modality = "will"  # "I am going to get wet"
     evaluative = content_head.lemma_.lower() in words.complaint_words or \
@@ -116,16 +166,41 @@ def read_clause(clause_head: Token) -> Clause:
     if evaluative:
         # "The noise is annoying", "I hate the rain", "I hate waiting": the evaluated thing.
         target = _evaluated(content_head, subject_token)
+    helped = _helped(head, subject_token)
+    if helped is not None:
+        target = None
+        content = concept_from(*helped)
+        surface = " ".join(t.text for t in helped[1])
+    detail = content
     if target is not None:
         tokens = _phrase_tokens(target)
+        if _helping_noun(target) and len(tokens) > 1:  # "A hot tea helps."
+            tokens = [t for t in tokens if t != target]
+            target = next(t for t in reversed(tokens) if t.pos_ in ("NOUN", "PROPN", "PRON")) \
+                if any(t.pos_ in ("NOUN", "PROPN", "PRON") for t in tokens) else tokens[-1]
         content = concept_from(target, tokens)
         surface = " ".join(t.text for t in tokens)
+        detail = concept_from(target, _phrase_tokens(target, full=True)) \
+            if not _helping_noun(target) else content
     obj = kids.get("dobj")
     return Clause(
         subject=subject, predicate=content_head.lemma_.lower(),
         object=obj.lemma_.lower() if obj is not None else None,
         negated=_is_negated(head, clause_head), modality=modality, content=content,
-        surface=surface, evaluative=evaluative, intensified=intensified)
+        surface=surface, detail=detail, evaluative=evaluative, intensified=intensified)
+
+
+def _helped(head: Token, subject: Token | None) -> tuple[Token, list[Token]] | None:
+    """ "Wearing earplugs would help": (the gerund, the subject's tokens) of a helping verb."""
+    if head.lemma_ not in HELPING or subject is None or subject.dep_ != "nsubj":
+        return None
+    tokens = [t for t in subject.subtree if not t.is_punct]
+    gerunds = [t for t in tokens if t.tag_ == "VBG"]
+    if gerunds:
+        return gerunds[0], tokens
+    if subject.pos_ in ("NOUN", "PROPN") and subject.lower_ not in PRONOUN_SUBJECTS:
+        return subject, tokens  # "Some earplugs would help"
+    return None
 
 
 def _evaluated(head: Token, subject: Token | None) -> Token | None:

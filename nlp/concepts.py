@@ -26,22 +26,30 @@ COPULA = "be"
 
 
 def key_lemma(token: Token) -> str:
-    """The lemma a token contributes to a concept key."""
+    """The lemma a token contributes to a concept key (a synonym's canonical word)."""
     text = token.lower_
+    if token.dep_ == "neg":
+        return "not"
+    synonyms = lexicon().synonyms
+    if text in synonyms:
+        return synonyms[text]
     # A gerund alone ("freezing") is sometimes tagged as a noun; key it by its verb.
     if text.endswith("ing") and token.pos_ == "NOUN":
         verb = getLemma(text, upos="VERB")
         if verb and verb[0] != text:
-            return verb[0]
-    return token.lemma_.lower()
+            return synonyms.get(verb[0], verb[0])
+    lemma = token.lemma_.lower()
+    return synonyms.get(lemma, lemma)
 
 
 def is_content(token: Token) -> bool:
     """True for tokens that belong in a concept key."""
+    if (token.dep_ == "auxpass" and token.lemma_ == "get") or token.dep_ == "neg":
+        return True  # "get dehydrated" is not "be dehydrated"; "not find" is not "find"
     if token.pos_ in FUNCTION_POS or token.is_punct or token.is_space:
         return token.pos_ == "PART" and token.dep_ == "prt"
     if token.pos_ in ("ADV", "ADP"):
-        return token.lower_ in PARTICLES
+        return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or token.lower_ in lexicon().intensifiers:
         return False
     return any(ch.isalnum() for ch in token.text)
@@ -58,8 +66,13 @@ def concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
     if not key:
         return None
     words = []
+    passive = any(t.dep_ == "auxpass" and t.head == head for t in tokens)
     for token in tokens:
-        if token.i == head.i and head.pos_ in ("VERB", "AUX"):
+        if token.is_punct:
+            continue
+        if token.dep_ == "auxpass" and token.head == head:
+            words.append(token.lemma_.lower())  # "get dehydrated": "get" leads, in base form
+        elif token.i == head.i and head.pos_ in ("VERB", "AUX") and not passive:
             words.append(head.lemma_.lower())
         elif token.pos_ == "PROPN":
             words.append(token.text)
@@ -67,6 +80,9 @@ def concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
             words.append(token.lower_)
     kind = "verb" if head.pos_ in ("VERB", "AUX") else (
         "state" if head.pos_ == "ADJ" else "thing")
+    if head.tag_ == "VBN" and head.dep_ == "acomp" and len(tokens) == 1:
+        # "I'm exhausted": a participle after "be" is a state, said as it was.
+        kind, words = "state", [head.lower_]
     return Concept(key=key, phrase=" ".join(words), kind=kind)
 
 
@@ -116,9 +132,15 @@ def is_known_word(text: str) -> bool:
     return bool(getAllLemmas(text.lower()))
 
 
-def negate(concept: Concept) -> Concept:
-    """The negated concept: "find my keys" -> "not find my keys"."""
+def negate(concept: Concept, unable: bool = False) -> Concept:
+    """The negated concept: "find my keys" -> "not find my keys".
+
+    With `unable` ("I can't find my keys") the phrase says so: "not be able to find my keys",
+    which reads well in every form ("not being able to find your keys"). The key is the same.
+    """
     key = " ".join(sorted([*concept.key.split(), "not"]))
+    if unable and concept.kind == "verb":
+        return Concept(key=key, phrase=f"not be able to {concept.phrase}", kind="verb")
     return Concept(key=key, phrase=f"not {concept.phrase}", kind=concept.kind)
 
 

@@ -103,8 +103,12 @@ class LearningDialogue:
 
     def event(self, a: Analysis) -> str:
         """The dialogue event an analysed utterance is."""
-        if a.kind in ("empty", "unclear", "thanks", "greeting", "goodbye"):
+        if a.truncated:
+            return "unclear"  # nothing is learned from a cut sentence; it is asked again
+        if a.kind in ("empty", "unclear"):
             return a.kind
+        if a.kind in ("thanks", "greeting", "goodbye") and not (a.content and a.problem):
+            return a.kind  # "Thanks, but I don't have a coat" goes on to its content
         if a.kind == "social" and a.social:
             return a.social
         if a.kind == "question" and a.question:
@@ -114,7 +118,7 @@ class LearningDialogue:
         if a.content is None:
             return "complaint" if a.complaint else "other"
         if a.problem:
-            return "problem"
+            return "lack" if a.lack else "problem"
         return "negated" if a.negated else "content"
 
     # -- mechanics -------------------------------------------------------------------------
@@ -184,6 +188,9 @@ class LearningDialogue:
     def clarify(self) -> None:
         """Say what was not understood and ask again, keeping the place in the dialogue."""
         a = self.turn.analysis
+        if a.truncated:  # respond() has said that the message was too long
+            self._reprompt()
+            return
         symbols = a.kind == "unclear" and (
             any(p.search(a.text) for p in lexicon().code_like)
             or sum(not (ch.isalnum() or ch.isspace()) for ch in a.text) > len(a.text) / 4)
@@ -241,7 +248,9 @@ class LearningDialogue:
         else:
             self.out.say("explain_one", **words)
         confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
-        if confirmed:
+        if len(confirmed) == 1:
+            self.out.say("explain_support_one")
+        elif confirmed:
             self.out.say("explain_support", count=str(len(confirmed)))
         self.out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
 
@@ -304,13 +313,28 @@ class LearningDialogue:
     def learn_solution(self) -> None:
         """The answer is a solution: commit it, and only then say that it was learned."""
         assert self.slots.problem is not None and self.slots.cause is not None
-        solution = self._part()
+        detail = self.turn.analysis.detail
+        solution = self._part(detail) if detail is not None else self._part()
         if solution.concept.key in (self.slots.problem.concept.key, self.slots.cause.concept.key):
             self.clarify()  # a problem is not its own solution
             return
         if self._commit(self.slots.problem, self.slots.cause, solution):
             self.out.say("learned")
             self._enter("idle")
+
+    def lack_after_suggestion(self) -> None:
+        """ "I don't have one" rejects the suggestion; "I can't find my keys" is a new problem."""
+        a, suggestion = self.turn.analysis, self.slots.suggestion
+        content = a.content
+        if suggestion is None or content is None:
+            self.consider_problem()
+            return
+        words = set(content.key.split()) - {"not", a.predicate or ""}
+        about_it = a.object is None or a.object in lexicon().pronoun_objects
+        if about_it or words & set(suggestion.solution.key.split()):
+            self.reject_suggestion()
+        else:
+            self.consider_problem()
 
     def reject_suggestion(self) -> None:
         """The person turned the suggestion down: offer the next one, or ask for another."""

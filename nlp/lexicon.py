@@ -23,6 +23,9 @@ class Lexicon:
     """Word classes of data/lexicon.yaml."""
 
     fillers: tuple[str, ...]
+    softeners: tuple[str, ...]
+    acknowledgements: tuple[str, ...]
+    synonyms: dict[str, str]
     complaint_words: frozenset[str]
     intensifiers: frozenset[str]
     discomfort: frozenset[str]
@@ -30,6 +33,7 @@ class Lexicon:
     answers: dict[str, tuple[str, ...]]
     social: dict[str, tuple[str, ...]]
     addressee_swaps: dict[str, str]
+    pronoun_objects: frozenset[str]
     max_chars: int
     code_like: tuple[re.Pattern[str], ...]
 
@@ -74,6 +78,11 @@ def lexicon() -> Lexicon:
                          for k, v in _section(doc, key, where).items()}
     return Lexicon(
         fillers=_words(_section(doc, "fillers", where), f"{where}:fillers"),
+        softeners=_words(_section(doc, "softeners", where), f"{where}:softeners"),
+        acknowledgements=_words(_section(doc, "acknowledgements", where),
+                                f"{where}:acknowledgements"),
+        synonyms={str(k).lower(): str(v).lower() for k, v in
+                  _section(doc, "synonyms", where).items()},
         complaint_words=frozenset(_words(_section(doc, "complaint_words", where), where)),
         intensifiers=frozenset(_words(_section(doc, "intensifiers", where), where)),
         discomfort=frozenset(_words(_section(doc, "discomfort", where), where)),
@@ -83,6 +92,7 @@ def lexicon() -> Lexicon:
         social=group("social"),
         addressee_swaps={str(k).lower(): str(v) for k, v in
                          _section(doc, "addressee_swaps", where).items()},
+        pronoun_objects=frozenset(_words(_section(doc, "pronoun_objects", where), where)),
         max_chars=int(_section(doc, "max_chars", where)),
         code_like=tuple(re.compile(p, re.IGNORECASE) for p in
                         _section(doc, "code_like", where)),

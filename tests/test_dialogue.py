@@ -139,3 +139,52 @@ def test_rejected_solution_is_not_offered_again(talk: Conversation, kb: Knowledg
     talk.script("Yes.", "Drink something hot.")
     assert len(kb.triples()) == 2
     assert talk.meet("Ben").say("I am freezing").text.endswith("wear a coat.")
+
+
+def test_hedged_yes_is_an_answer_not_a_solution(talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).script("I'm freezing!", "No, I don't have a coat.")
+    assert talk.say("Yeah, I guess.").acts == ("ask_solution",)
+    assert talk.say("Drinking a hot tea helps.").acts == ("learned",)
+    assert {t.solution.key for t in kb.triples() if t.solution} == {"coat wear", "drink hot tea"}
+
+
+def test_a_lack_after_a_suggestion_rejects_it_unless_it_is_new(talk: Conversation) -> None:
+    teach_max(talk)
+    talk.meet("Ben", day=2).say("I am freezing")
+    assert talk.say("I don't have one.").acts == ("ask_solvable",)
+    talk.meet("Cleo", day=2).say("I am freezing")
+    assert talk.say("I can't find my keys").acts == ("ask_why",)
+
+
+def test_thanks_after_an_acknowledgement_confirm(talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).say("I am freezing.")
+    assert talk.say("Good idea, thanks!").acts == ("welcome",)
+    assert kb.triples()[0].support == 2
+
+
+def test_a_cut_line_is_not_learned_and_the_question_is_asked_again(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Greta").script("It's too noisy in here.", "I can't hear my friend.", "Yes")
+    reply = talk.say("We could go somewhere else because " + "it is loud and crowded " * 40)
+    assert reply.acts == ("clarify", "ask_solution") and "first 500 characters" in reply.text
+    assert reply.text.endswith("How?")
+    assert talk.say("Sit down in the quiet room.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert triple.solution and triple.solution.phrase == "sit down in the quiet room"
+
+
+def test_solutions_keep_where_to_go(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Liam").script("Oh no, I can't find my keys!", "I won't be able to open my car.",
+                             "Yes", "Ask at the information desk.")
+    reply = talk.meet("Mia", day=2).say("I cannot find my keys.")
+    assert reply.text == ("In order to avoid not being able to open your car, you should ask "
+                          "at the information desk.")
+
+
+def test_one_confirmation_is_said_in_the_singular(talk: Conversation) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).script("I am freezing.", "Thank you.")
+    talk.meet("Ulf", day=3).say("I'm freezing")
+    assert talk.say("Why?").text.endswith("One person has confirmed it.")

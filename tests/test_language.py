@@ -131,3 +131,66 @@ def test_context_tags_and_situation(analyser: SemanticAnalyser,
     # how a person feels is not the weather
     assert extractor.extract(analyser.analyse("I am freezing")).situation == ()
     assert "food_drink" in extractor.extract(analyser.analyse("I'm so hungry")).tags
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Good idea, thanks!", "thanks"), ("Okay, see you later!", "goodbye"),
+    ("Great, thanks.", "thanks"), ("Yes, thank you.", "thanks"), ("Yes, of course.", "yes"),
+    ("Yeah, I guess.", "yes"), ("Oh, no.", "no"), ("Argh!", "statement"),
+])
+def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser, text: str,
+                                                     kind: str) -> None:
+    a = analyser.analyse(text)
+    assert a.kind == kind and a.content is None
+
+
+@pytest.mark.parametrize(("text", "key", "phrase"), [
+    ("Oh no, I can't find my keys!", "find key not", "not be able to find my keys"),
+    ("I won't be able to open my car.", "car not open", "not be able to open my car"),
+    ("Because I can't get into my flat.", "flat get not", "not be able to get into my flat"),
+    ("I have to go to work.", "go work", "go to work"),
+    ("Phew. It's SO hot today!", "hot", "hot"),
+    ("I'm exhausted.", "tired", "exhausted"),          # a participle state, keyed by synonym
+    ("Man, I am starving.", "hungry", "starve"),
+    ("You get dehydrated really fast.", "dehydrate get", "get dehydrated"),
+    ("Drink plenty of water.", "drink plenty water", "drink plenty of water"),
+    ("Drinking a hot tea helps.", "drink hot tea", "drink a hot tea"),
+    ("Eating something usually works.", "eat", "eat something"),
+    ("Wearing earplugs would help.", "earplug wear", "wear earplugs"),
+    ("I'd say get some earplugs.", "earplug get", "get some earplugs"),
+    ('Go to the "quiet room".', "go quiet room", "go to the quiet room"),
+])
+def test_content_of_demanding_wordings(analyser: SemanticAnalyser, text: str, key: str,
+                                       phrase: str) -> None:
+    content = analyser.analyse(text).content
+    assert content is not None and (content.key, content.phrase) == (key, phrase)
+
+
+def test_problems_said_in_other_words(analyser: SemanticAnalyser) -> None:
+    for text in ("I'm exhausted.", "Oh no, I can't find my keys!", "Phew. It's SO hot today!"):
+        assert analyser.analyse(text).problem, text
+    lack = analyser.analyse("I don't have one.")
+    assert lack.problem and lack.lack
+
+
+def test_solution_detail_keeps_prepositional_phrases(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("Sit down on a bench for a while.")
+    assert a.content and a.content.key == "down sit"
+    assert a.detail and (a.detail.key, a.detail.phrase) == ("bench down sit",
+                                                            "sit down on a bench")
+    b = analyser.analyse("Ask at the information desk.")
+    assert b.detail and b.detail.phrase == "ask at the information desk"
+    c = analyser.analyse("It's freezing in here")
+    assert c.detail and c.detail.key == "freeze"
+
+
+def test_normaliser_keeps_negation_and_synonyms(nlp) -> None:  # type: ignore[no-untyped-def]
+    normaliser = Normaliser(nlp)
+    assert normaliser.key("not find my keys") == "find key not"
+    assert normaliser.key("I'm starving") == normaliser.key("hungry")
+    assert normaliser.key("noisy") == normaliser.key("loud")
+
+
+def test_unable_generation() -> None:
+    concept = Concept("find key not", "not be able to find my keys", "verb")
+    assert gerund(concept) == "not being able to find your keys"
