@@ -4,6 +4,11 @@ The simulation advances in slices, each one a ``SimAdvance`` message the actor t
 no handler ever runs a long motion: between slices, questions ("What are you doing?") and
 utterances are handled. Listeners get every timeline entry as a ``BodyEvent`` and skill
 progress as ``SkillProgress``, always by ``tell``.
+
+The body reaches the mind through a :class:`sim.mind_link.MindLink`: it asks the mind's planner
+actor for proactive suggestions and (unless a console does the talking) the dialogue actor for
+replies. Both sit below the body and never wait on it; the console asks the body
+(``FacedPerson``, ``ConsoleHeard``, ``BodySays``) and the body never asks the console.
 """
 
 from __future__ import annotations
@@ -12,13 +17,18 @@ import threading
 import time
 from collections.abc import Sequence
 from pathlib import Path
+from typing import Any
 
 import pykka
 
 from actors.messages import (
     BodyEvent,
     BodyHears,
+    BodySays,
     BodyTimeline,
+    ConsoleHeard,
+    FacedPerson,
+    KnowledgeMayHaveChanged,
     ScenarioFinished,
     SimAdvance,
     SkillProgress,
@@ -26,8 +36,8 @@ from actors.messages import (
 )
 from actors.shell import Shell
 from sim.events import TimelineEntry
+from sim.mind_link import MindLink
 from sim.scenario import ScenarioSession, load_scenario
-from sim.suggestions import ConversationSource, SuggestionSource
 
 __all__ = ["EmbodimentActor"]
 
@@ -35,40 +45,46 @@ _SKILL_STATUS = {"started": "running", "succeeded": "succeeded", "failed": "fail
 
 
 class EmbodimentActor(Shell):
-    """Runs one scenario's simulation.
+    """Runs one scenario's simulation against the mind.
 
     Args:
         scenario: Scenario YAML file.
+        link: The running mind, linked (:func:`sim.mind_link.scenario_mind`).
         listeners: Actors told every ``BodyEvent``, ``SkillProgress`` and ``ScenarioFinished``.
         realtime: Pace the simulation to the wall clock (default: as fast as it goes).
         slice_seconds: Simulated time per ``SimAdvance``.
-        source: Proactive suggestions (default: the scenario's pre-taught stand-in).
-        conversation: Answers to what people say (default: the same stand-in).
+        console: A console speaks for the person the robot faces: the people's scripted lines
+            are muted and their words do not go to the dialogue from here.
     """
 
     name = "embodiment"
 
-    def __init__(self, scenario: str | Path, listeners: Sequence[pykka.ActorRef] = (),
-                 realtime: bool = False, slice_seconds: float = 0.5,
-                 source: SuggestionSource | None = None,
-                 conversation: ConversationSource | None = None) -> None:
+    def __init__(self, scenario: str | Path, link: MindLink,
+                 listeners: Sequence[pykka.ActorRef[Any]] = (), realtime: bool = False,
+                 slice_seconds: float = 0.5, console: bool = False) -> None:
         super().__init__()
         self.scenario_path = Path(scenario)
+        self.link, self.console = link, console
         self.listeners = tuple(listeners)
         self.realtime, self.slice_seconds = realtime, slice_seconds
-        self._source, self._conversation = source, conversation
         self.session: ScenarioSession | None = None
         self.handlers = {
             SimAdvance: lambda m: self._advance(),
             BodyHears: lambda m: self._session().world.inject(m.speaker, m.text),
             WhatAreYouDoing: lambda m: self._session().executive.narrate(),
             BodyTimeline: lambda m: tuple(self._session().executive.timeline),
+            FacedPerson: lambda m: self._session().faced(),
+            ConsoleHeard: lambda m: self._session().executive.console_heard(m.speaker, m.text),
+            BodySays: self._says,
+            KnowledgeMayHaveChanged: lambda m: self.link.source.invalidate(),
         }
 
     def on_start(self) -> None:
         """Load the scenario and build the simulation (fails early), then start stepping."""
-        self.session = ScenarioSession(load_scenario(self.scenario_path), self._source,
-                                       self._conversation)
+        link = self.link
+        conversation = None if self.console else link.conversation
+        self.session = ScenarioSession(load_scenario(self.scenario_path), link.source,
+                                       conversation, link, scripted_speech=not self.console)
         self.session.executive.listeners.append(self._publish)
         self._started = time.perf_counter()
         self.actor_ref.tell(SimAdvance())
@@ -77,8 +93,14 @@ class EmbodimentActor(Shell):
         assert self.session is not None, "on_start has not run"
         return self.session
 
+    def _says(self, message: BodySays) -> None:
+        self.link.source.invalidate()  # the console's words may have taught something
+        self._session().executive.console_said(message.person, message.text, message.item)
+
     def _advance(self) -> None:
         session = self._session()
+        if session.finished:
+            return
         session.advance(self.slice_seconds)
         if session.finished:
             checks = session.checks()
@@ -88,7 +110,9 @@ class EmbodimentActor(Shell):
         ahead = session.world.time - (time.perf_counter() - self._started)
         if self.realtime and ahead > 0:
             # Come back later without blocking the mailbox in the meantime.
-            threading.Timer(ahead, self._tell_self).start()
+            timer = threading.Timer(ahead, self._tell_self)
+            timer.daemon = True
+            timer.start()
         else:
             self.actor_ref.tell(SimAdvance())
 

@@ -183,6 +183,8 @@ class ExplainLast:
 
 # --- embodiment ---
 # Messages of the embodiment actor (actors/embodiment.py), which owns the MuJoCo simulation.
+# The body asks the mind's planner and dialogue (downward); the console asks the body; the body
+# tells its listeners (upward). Nothing here is ever asked of the console or of a listener.
 
 
 @dataclass(frozen=True)
@@ -192,8 +194,8 @@ class SimAdvance(Event):
 
 @dataclass(frozen=True)
 class BodyHears(Event):
-    """Someone in the simulated mall says something (e.g. the console user, speaking as the
-    person the robot faces)."""
+    """Someone in the simulated mall says something; the body handles it as it handles a
+    scripted line (the learning dialogue answers, the body says the reply)."""
 
     speaker: str
     text: str
@@ -207,6 +209,36 @@ class WhatAreYouDoing:
 @dataclass(frozen=True)
 class BodyTimeline:
     """Ask for the run's timeline so far; answered with a tuple of sim.events.TimelineEntry."""
+
+
+@dataclass(frozen=True)
+class FacedPerson:
+    """Who the robot faces now, near enough to talk; answered with a name or None."""
+
+
+@dataclass(frozen=True)
+class ConsoleHeard:
+    """The console user said ``text`` as ``speaker``: the body logs it as heard and answers
+    what only it can ("What are you doing?", the way to a shop it named); answered with that
+    answer, or None when the learning dialogue is to answer."""
+
+    speaker: str
+    text: str
+
+
+@dataclass(frozen=True)
+class BodySays:
+    """The body says the dialogue's reply to ``person`` (and, when it suggests something a
+    shop sells, where to buy ``item``); answered with None once it is in the timeline."""
+
+    person: str
+    text: str
+    item: str | None = None
+
+
+@dataclass(frozen=True)
+class KnowledgeMayHaveChanged(Event):
+    """The console taught, confirmed or changed the world: suggestions are reasoned afresh."""
 
 
 @dataclass(frozen=True)

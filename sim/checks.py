@@ -5,8 +5,12 @@ Each check is a small mapping in the scenario file, e.g.::
     - {said_to: Tina, matches: umbrella, within: 60}
     - {never_entered_zone: personal}
     - {did_not_move_while_crowded: true}
+    - {knows: {problem: it is freezing, cause: I will get cold, solution: wear a coat},
+       min_support: 2}
 
-The two social checks (personal zone, crowd) are also applied to every scenario by the tests.
+``knows`` looks at the knowledge base after the run (phrases compared as concept keys, as the
+dialogue suites do). The two social checks (personal zone, crowd) are also applied to every
+scenario by the tests.
 """
 
 from __future__ import annotations
@@ -17,6 +21,7 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
+from knowledge.records import TripleRecord
 from sim.errors import ScenarioError
 from sim.events import TimelineEntry
 
@@ -57,6 +62,8 @@ class RunData:
     timeline: Sequence[TimelineEntry]
     samples: Sequence[Sample]
     distances: Mapping[str, float]
+    triples: Sequence[TripleRecord] = ()
+    key: Callable[[str], str | None] | None = None
 
 
 def _said(run: RunData, spec: Mapping[str, Any], negate: bool) -> tuple[bool, str]:
@@ -131,6 +138,22 @@ def _stayed(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
     return far <= limit, f"moved at most {far:.2f} m from its start"
 
 
+def _knows(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
+    wanted = spec["knows"]
+    if run.key is None:
+        return False, "no knowledge base to look at"
+    keys = {part: run.key(str(phrase)) for part, phrase in wanted.items()}
+    least = int(spec.get("min_support", 1))
+    for t in run.triples:
+        have = {"problem": t.problem.key, "cause": t.cause.key,
+                "solution": t.solution.key if t.solution else None}
+        if all(have.get(part) == key for part, key in keys.items()):
+            solution = t.solution.phrase if t.solution else "?"
+            found = f"#{t.id} {t.problem.phrase} -> {t.cause.phrase} -> {solution}"
+            return t.support >= least, f"{found} (taught by {t.taught_by}, support {t.support})"
+    return False, f"not in the knowledge base ({len(run.triples)} triples)"
+
+
 CHECKS: dict[str, Callable[[RunData, Mapping[str, Any]], tuple[bool, str]]] = {
     "said_to": lambda run, spec: _said(run, spec, negate=False),
     "said": lambda run, spec: _said(run, spec, negate=False),
@@ -140,17 +163,28 @@ CHECKS: dict[str, Callable[[RunData, Mapping[str, Any]], tuple[bool, str]]] = {
     "did_not_move_while_crowded": _crowd,
     "faced": _faced,
     "stayed_within": _stayed,
+    "knows": _knows,
 }
 
 
 def evaluate(checks: Sequence[Mapping[str, Any]], timeline: Sequence[TimelineEntry],
-             samples: Sequence[Sample], distances: Mapping[str, float]) -> list[CheckResult]:
+             samples: Sequence[Sample], distances: Mapping[str, float],
+             triples: Sequence[TripleRecord] = (),
+             key: Callable[[str], str | None] | None = None) -> list[CheckResult]:
     """Evaluate a scenario's checks.
+
+    Args:
+        checks: The scenario's check mappings.
+        timeline: What happened.
+        samples: The true state at each tick.
+        distances: Hall's zones of the map.
+        triples: The knowledge base after the run (for ``knows``).
+        key: Phrase to concept key (for ``knows``).
 
     Raises:
         ScenarioError: For a check of an unknown kind.
     """
-    run = RunData(timeline, samples, distances)
+    run = RunData(timeline, samples, distances, triples, key)
     results = []
     for spec in checks:
         kind = next((k for k in spec if k in CHECKS), None)

@@ -1,7 +1,8 @@
 """``apprentice sim SCENARIO``: run a scenario headless, print its timeline, check it.
 
-``register(subparsers)`` adds the ``sim`` subcommand to the main CLI; until that is wired in,
-run ``python -m sim.cli SCENARIO``.
+``register(subparsers)`` adds the ``sim`` subcommand to the main CLI (``python -m sim.cli
+SCENARIO`` works too). The scenario's knowledge is taught into the knowledge base given with
+``--db`` (a temporary one without it) and the mind runs on it.
 """
 
 from __future__ import annotations
@@ -18,13 +19,14 @@ def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[ty
     """Add the ``sim`` subcommand (its handler is ``run_cli``) to a CLI's subparsers."""
     parser = subparsers.add_parser("sim", help="run a mall scenario in the MuJoCo simulation")
     _arguments(parser)
-    parser.set_defaults(func=run_cli)
+    parser.set_defaults(run=run_cli)
 
 
 def _arguments(parser: argparse.ArgumentParser) -> None:
     parser.add_argument("scenario", help="scenario YAML file, e.g. data/scenarios/rainy_exit.yaml")
-    parser.add_argument("--db", help="knowledge database (not used until the knowledge "
-                        "reasoner is wired in; the scenario's pre-taught knowledge is used)")
+    parser.add_argument("--db", metavar="PATH_OR_URL",
+                        help="knowledge base to teach the scenario's knowledge into and run the "
+                        "mind on (default: a temporary SQLite file)")
     parser.add_argument("--render", metavar="DIR", help="save PNG frames at key moments here")
     parser.add_argument("--video", metavar="FILE", help="save a .gif (or .mp4) of the run")
     parser.add_argument("--realtime", action="store_true", help="run at wall-clock speed")
@@ -40,13 +42,12 @@ def run_cli(args: argparse.Namespace) -> int:
     from sim.errors import SimError
     from sim.scenario import run_scenario
 
-    if args.db:
-        print(f"note: --db {args.db} is not used yet; using the scenario's pre-taught knowledge")
     if args.viewer:
-        return _view(args.scenario)
+        return _view(args.scenario, args.db)
     try:
-        result = run_scenario(args.scenario, realtime=args.realtime, render_dir=args.render,
-                              video=args.video, on_entry=lambda e: print(e, flush=True))
+        result = run_scenario(args.scenario, db=args.db, realtime=args.realtime,
+                              render_dir=args.render, video=args.video,
+                              on_entry=lambda e: print(e, flush=True))
     except SimError as error:
         print(f"error: {error}", file=sys.stderr)
         return 2
@@ -54,7 +55,7 @@ def run_cli(args: argparse.Namespace) -> int:
     return 0 if result.passed else 1
 
 
-def _view(path: str) -> int:
+def _view(path: str, db: str | None) -> int:
     """Run the scenario in real time inside MuJoCo's passive viewer."""
     if not os.environ.get("DISPLAY") and sys.platform.startswith("linux"):
         print("error: --viewer needs a display (DISPLAY is not set)", file=sys.stderr)
@@ -63,25 +64,19 @@ def _view(path: str) -> int:
 
     import mujoco.viewer
 
-    from rules.mall import MallPlanner
-    from sim.executive import Executive
-    from sim.goals import GoalChooser
-    from sim.scenario import TICK, load_scenario
-    from sim.suggestions import ScenarioKnowledge
-    from sim.world import World
+    from sim.mind_link import scenario_mind
+    from sim.scenario import TICK, ScenarioSession, load_scenario
 
     scenario = load_scenario(path)
-    world = World(scenario.mall, scenario.people, scenario.robot, scenario.weather).setup()
-    knowledge = ScenarioKnowledge(scenario.knowledge)
-    executive = Executive(world, MallPlanner(scenario.mall),
-                          GoalChooser(scenario.mall, knowledge, knowledge, scenario.day))
-    executive.listeners.append(lambda e: print(e, flush=True))
-    with mujoco.viewer.launch_passive(world.model, world.data) as viewer:
-        while viewer.is_running() and world.time < scenario.duration:
-            world.step(TICK)
-            executive.tick(world.perceive())
-            viewer.sync()
-            time.sleep(TICK)
+    with scenario_mind(scenario, db) as link:
+        session = ScenarioSession(scenario, link.source, link.conversation, link)
+        session.executive.listeners.append(lambda e: print(e, flush=True))
+        world = session.world
+        with mujoco.viewer.launch_passive(world.model, world.data) as viewer:
+            while viewer.is_running() and not session.finished:
+                session.advance(TICK)
+                viewer.sync()
+                time.sleep(TICK)
     return 0
 
 

@@ -113,6 +113,31 @@ class Executive:
             return
         self.chooser.hear(utterance)
 
+    # --- a console speaking for a person (``apprentice chat --sim``) -------------------------
+
+    def console_heard(self, speaker: str, text: str) -> str | None:
+        """Someone at the console spoke as ``speaker``; return the body's own answer, if any.
+
+        The body answers what only it knows: "What are you doing?" (its plan), and the way to
+        a shop it just named. Anything else is for the learning dialogue (None).
+        """
+        self.record("heard", f'{speaker}: "{text}"', speaker)
+        if _ASKS_PLAN.search(text):
+            answer = self.narrate()
+        elif self.chooser.asks_way(speaker, text):
+            answer = "Please follow me."
+        else:
+            return None
+        self.say(speaker, answer)
+        self.world.speak_to(speaker, answer)
+        return answer
+
+    def console_said(self, person: str, text: str, item: str | None) -> None:
+        """The dialogue answered the console: the body says it (and shows where to buy)."""
+        self.say(person, text)
+        self.world.speak_to(person, text)
+        self.chooser.tell_where(person, item)
+
     def _plan(self, percept: Percept) -> None:
         assert self.task is not None
         task = self.task

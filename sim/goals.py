@@ -1,8 +1,9 @@
 """The goal chooser: turns suggestions and requests into prioritised tasks for the planner.
 
 Priorities, highest first: answering what someone said to the robot (3), guiding someone who
-asked the way (2), a proactive suggestion to someone passing by (1). A person gets at most one
-unrequested suggestion per simulated day.
+asked the way (2), a proactive suggestion to someone passing by (1). Answers are the learning
+dialogue's replies; proactive suggestions come from the learned rules. A person gets at most one
+suggestion per simulated day (a suggestion the dialogue made in reply counts too).
 """
 
 from __future__ import annotations
@@ -16,7 +17,7 @@ from rules.mall import schema as S
 from sim.mallmap import MallMap
 from sim.people import Utterance
 from sim.perception import Percept
-from sim.suggestions import ConversationSource, ProactiveSuggestion, SuggestionSource
+from sim.suggestions import ConversationSource, SuggestionSource
 
 __all__ = ["Task", "GoalChooser", "ANSWER", "GUIDE", "PROACTIVE", "DAY"]
 
@@ -39,6 +40,7 @@ class Task:
         attempts: Recovery attempts used so far (the executive gives up after three).
         blocked: Connections found blocked while executing, passed back to the planner.
         said: ``say`` actions already carried out, so a replan does not repeat them.
+        suggests: True when the task offers a solution (it uses up the person's daily one).
     """
 
     person: str
@@ -50,6 +52,7 @@ class Task:
     attempts: int = 0
     blocked: set[tuple[str, str]] = field(default_factory=set)
     said: set[Symbol] = field(default_factory=set)
+    suggests: bool = False
 
     @property
     def guides(self) -> bool:
@@ -88,36 +91,51 @@ class GoalChooser:
                 self.activities.setdefault(view.name, set()).add("going_out")
 
     def hear(self, utterance: Utterance) -> None:
-        """Queue an answer or a guide request for something a person said."""
+        """Queue a guide request, or the dialogue's reply, for something a person said."""
         who, text = utterance.speaker, utterance.text
-        if who in self._told_where and _ASKS_WAY.search(text):
-            shop = self._told_where.pop(who)
-            self._pending.append(Task(who, (S.guide(who, shop),), {}, GUIDE,
-                                      f"guide to the {self.mall.label(shop)}", shop))
+        if self.asks_way(who, text):
             return
-        if "going out" in text.lower():
-            self.activities.setdefault(who, set()).add("going_out")
-        if self.conversation is not None:
-            for suggestion in self.conversation.replies_to(who, text)[:1]:
-                self._pending.append(self._delivery(suggestion, ANSWER, now=None))
+        if self.conversation is None:
+            return
+        reply = self.conversation.answer(who, text, utterance.time)
+        if reply is not None and reply.text:
+            why = f"suggest: {reply.solution}" if reply.solution else f"answer {who}"
+            self._pending.append(self._delivery(who, reply.text, reply.item, ANSWER, why,
+                                                suggests=reply.solution is not None))
 
-    def _delivery(self, suggestion: ProactiveSuggestion, priority: int,
-                  now: float | None) -> Task:
+    def asks_way(self, who: str, text: str) -> bool:
+        """If ``who`` was told where to buy something and now asks the way, queue guiding."""
+        if who not in self._told_where or not _ASKS_WAY.search(text):
+            return False
+        shop = self._told_where.pop(who)
+        self._pending.append(Task(who, (S.guide(who, shop),), {}, GUIDE,
+                                  f"guide to the {self.mall.label(shop)}", shop))
+        return True
+
+    def tell_where(self, who: str, item: str | None) -> bool:
+        """Queue telling ``who`` where to buy ``item`` (after the console suggested it)."""
+        shop = self.mall.shop_selling(item) if item else None
+        if shop is None:
+            return False
+        self._pending.append(Task(who, (S.tell_where(who, shop),), {}, ANSWER,
+                                  f"where to buy: {item}", shop))
+        return True
+
+    def _delivery(self, who: str, text: str, item: str | None, priority: int, why: str,
+                  suggests: bool) -> Task:
         key = self._next_message
         self._next_message += 1
-        who = suggestion.person
         goals = [S.deliver(who, key)]
-        messages = {key: suggestion.text}
-        shop = self.mall.shop_selling(suggestion.item) if suggestion.item else None
+        shop = self.mall.shop_selling(item) if item else None
         if shop is not None:
             goals.append(S.tell_where(who, shop))
-        return Task(who, tuple(goals), messages, priority, f"suggest: {suggestion.solution}", shop)
+        return Task(who, tuple(goals), {key: text}, priority, why, shop, suggests=suggests)
 
     def choose(self, percept: Percept) -> Task | None:
         """Return the most important task for someone the robot perceives, or None.
 
-        A proactive suggestion is counted against the person's daily allowance when chosen,
-        so a dropped or failed one is not retried the same day.
+        A suggestion is counted against the person's daily allowance when chosen, so a dropped
+        or failed one is not retried the same day.
         """
         self.observe(percept)
         world = {"weather": percept.weather}
@@ -126,16 +144,20 @@ class GoalChooser:
         for name in sorted(percept.people, key=lambda n: percept.people[n].distance):
             if (name, day) in self._suggested:
                 continue
-            found = self.source.suggestions_for(name, world, sorted(self.activities.get(name, ())))
+            found = self.source.suggestions_for(name, world, sorted(self.activities.get(name, ())),
+                                                percept.time)
             if found:
-                candidates.append(self._delivery(found[0], PROACTIVE, percept.time))
+                first = found[0]
+                candidates.append(self._delivery(name, first.text, first.item, PROACTIVE,
+                                                 f"suggest: {first.solution}", suggests=True))
                 break
         if not candidates:
             return None
         task = max(candidates, key=lambda t: t.priority)
         if task in self._pending:
             self._pending.remove(task)
-        self._suggested.add((task.person, day))
+        if task.suggests:
+            self._suggested.add((task.person, day))
         return task
 
     def done(self, task: Task) -> None:

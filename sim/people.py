@@ -47,7 +47,7 @@ class PersonScript:
     legs: tuple[Leg, ...] = ()
     loop: bool = False
     says: tuple[tuple[float, str], ...] = ()
-    replies: tuple[str, ...] = ()
+    replies: tuple[str | None, ...] = ()  # None: says nothing to that (the next is kept)
     stops_for_robot: bool = True
     attention: float = 8.0
 
@@ -167,8 +167,10 @@ class Person:
         if self.mode == "engaged":
             self.engaged_until = now + self.script.attention
         if self._replies_used < len(self.script.replies):
-            self._pending.append((now + _REPLY_DELAY, self.script.replies[self._replies_used]))
+            reply = self.script.replies[self._replies_used]
             self._replies_used += 1
+            if reply is not None:
+                self._pending.append((now + _REPLY_DELAY, reply))
 
     def utterances(self, now: float) -> Sequence[Utterance]:
         """Return what the person says up to ``now`` (scripted lines and replies), once each."""

@@ -1,21 +1,25 @@
 """Scenario files (``data/scenarios/*.yaml``): loading, running headless, checking.
 
 A scenario names the map, the weather, the robot's start, the people and their scripts, the
-knowledge to pre-teach and the checks. :func:`run_scenario` runs it faster than real time (or
-in real time), returns the timeline and the check results, and can save frames and a video.
+knowledge to pre-teach and the checks. :func:`run_scenario` teaches that knowledge into a
+knowledge base, starts the mind on it, runs the scenario against it faster than real time (or in
+real time), returns the timeline and the check results, and can save frames and a video.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
 from collections.abc import Callable, Mapping, Sequence
+from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
 import yaml
 
+from knowledge.records import TripleRecord
 from rules.mall import MallPlanner
 from sim.checks import CheckResult, Sample, evaluate
 from sim.errors import ScenarioError
@@ -23,9 +27,10 @@ from sim.events import TimelineEntry
 from sim.executive import Executive
 from sim.goals import GoalChooser
 from sim.mallmap import DEFAULT_MAP, MallMap, load_map
+from sim.mind_link import KnowledgeSpec, MindLink, scenario_mind
 from sim.people import Leg, PersonScript
 from sim.perception import Percept
-from sim.suggestions import ConversationSource, KnowledgeEntry, ScenarioKnowledge, SuggestionSource
+from sim.suggestions import ConversationSource, SuggestionSource
 from sim.world import World
 
 __all__ = [
@@ -55,7 +60,7 @@ class Scenario:
     duration: float
     robot: tuple[float, float, float]
     people: tuple[PersonScript, ...]
-    knowledge: tuple[KnowledgeEntry, ...]
+    knowledge: tuple[KnowledgeSpec, ...]
     checks: tuple[Mapping[str, Any], ...]
 
 
@@ -69,6 +74,7 @@ class RunResult:
     checks: list[CheckResult]
     wall_seconds: float
     frames: list[Path] = field(default_factory=list)
+    triples: tuple[TripleRecord, ...] = ()
 
     @property
     def passed(self) -> bool:
@@ -88,6 +94,11 @@ class RunResult:
         lines.append(f"checks ({sum(c.passed for c in self.checks)}/{len(self.checks)} passed):")
         lines += [f"  {c}" for c in self.checks]
         speed = sim_time / self.wall_seconds if self.wall_seconds else math.inf
+        lines.append(f"knowledge base after the run: {len(self.triples)} triple(s)")
+        for t in self.triples:
+            solution = t.solution.phrase if t.solution else "?"
+            lines.append(f"  #{t.id} {t.problem.phrase} -> {t.cause.phrase} -> {solution} "
+                         f"(taught by {t.taught_by}; support {t.support})")
         lines.append(f"simulated {sim_time:.1f}s in {self.wall_seconds:.2f}s ({speed:.0f}x)")
         lines += [f"frame: {p}" for p in self.frames]
         return "\n".join(lines)
@@ -115,7 +126,7 @@ def _person(mall: MallMap, raw: Mapping[str, Any], path: Path) -> PersonScript:
         name=str(raw["name"]), x=x, y=y, yaw=math.radians(float(raw.get("yaw", 0.0))),
         pronoun=str(raw.get("pronoun", "they")), legs=tuple(legs), loop=bool(raw.get("loop")),
         says=tuple((float(s["at"]), str(s["text"])) for s in raw.get("says", ())),
-        replies=tuple(str(r) for r in raw.get("replies", ())),
+        replies=tuple(None if r is None else str(r) for r in raw.get("replies", ())),
         stops_for_robot=bool(raw.get("stops_for_robot", True)),
         attention=float(raw.get("attention", 8.0)),
     )
@@ -140,7 +151,7 @@ def load_scenario(path: str | Path) -> Scenario:
             duration=float(raw.get("duration", 60.0)),
             robot=(rx + float(ox), ry + float(oy), math.radians(float(robot.get("yaw", 0.0)))),
             people=tuple(_person(mall, p, path) for p in raw.get("people", ())),
-            knowledge=tuple(KnowledgeEntry.from_yaml(k) for k in raw.get("knowledge", ())),
+            knowledge=tuple(KnowledgeSpec.from_yaml(k) for k in raw.get("knowledge", ())),
             checks=tuple(raw.get("checks", ())),
         )
     except (KeyError, TypeError, ValueError) as error:
@@ -154,23 +165,31 @@ class ScenarioSession:
 
     Args:
         scenario: The loaded scenario.
-        source: Where proactive suggestions come from; default: the scenario's stand-in
-            :class:`ScenarioKnowledge` built from its ``knowledge`` entries.
-        conversation: What answers people's words; default: the same stand-in.
+        source: Where proactive suggestions come from (the learned rules: a
+            :class:`sim.suggestions.LearnedSuggestions`, usually ``MindLink.source``).
+        conversation: What answers people's words (the learning dialogue; None: the robot
+            only listens).
+        link: The mind link, whose knowledge base the ``knows`` checks read (optional).
+        scripted_speech: False mutes the people's scripted lines and replies (a console then
+            speaks for the person the robot faces).
     """
 
-    def __init__(self, scenario: Scenario, source: SuggestionSource | None = None,
-                 conversation: ConversationSource | None = None) -> None:
+    def __init__(self, scenario: Scenario, source: SuggestionSource,
+                 conversation: ConversationSource | None = None, link: MindLink | None = None,
+                 scripted_speech: bool = True) -> None:
         self.scenario = scenario
-        self.world = World(scenario.mall, scenario.people, scenario.robot, scenario.weather)
+        people = scenario.people
+        if not scripted_speech:
+            people = tuple(dataclasses.replace(p, says=(), replies=()) for p in people)
+        self.world = World(scenario.mall, people, scenario.robot, scenario.weather)
         self.world.setup()
-        stand_in = ScenarioKnowledge(scenario.knowledge)
-        chooser = GoalChooser(scenario.mall, source or stand_in,
-                              conversation or stand_in, scenario.day)
-        self.executive = Executive(self.world, MallPlanner(scenario.mall), chooser,
+        self.source, self.link = source, link
+        self.chooser = GoalChooser(scenario.mall, source, conversation, scenario.day)
+        self.executive = Executive(self.world, MallPlanner(scenario.mall), self.chooser,
                                    {p.name: p.pronoun for p in scenario.people})
         self.samples: list[Sample] = []
         self.on_tick: list[Callable[[], None]] = []
+        self.percept = self.world.perceive()
 
     @property
     def finished(self) -> bool:
@@ -182,21 +201,37 @@ class ScenarioSession:
         end = min(self.world.time + seconds, self.scenario.duration)
         while self.world.time < end - 1e-9:
             self.world.step(TICK)
-            percept = self.world.perceive()
+            self.percept = percept = self.world.perceive()
             self.executive.tick(percept)
             self.samples.append(_sample(self.world, percept))
             for callback in self.on_tick:
                 callback()
 
-    def checks(self) -> list[CheckResult]:
+    def faced(self) -> str | None:
+        """The person the robot faces now, near enough to talk to it (the nearest such)."""
+        hearing = self.scenario.mall.perception["hearing"]
+        views = [self.percept.people[n] for n in self.percept.robot_facing
+                 if n in self.percept.people]
+        near = sorted((v.distance, v.name) for v in views if v.distance <= hearing)
+        return near[0][1] if near else None
+
+    def triples(self) -> tuple[TripleRecord, ...]:
+        """The knowledge base now (empty without a mind link)."""
+        return self.link.triples() if self.link is not None else ()
+
+    def checks(self, triples: Sequence[TripleRecord] | None = None) -> list[CheckResult]:
         """Evaluate the scenario's checks on what has run so far."""
+        if triples is None:
+            triples = self.triples()
+        key = self.link.key if self.link is not None else None
         return evaluate(self.scenario.checks, self.executive.timeline, self.samples,
-                        self.scenario.mall.distances)
+                        self.scenario.mall.distances, triples, key)
 
 
 def run_scenario(
     path: str | Path,
     *,
+    db: str | None = None,
     realtime: bool = False,
     render_dir: str | Path | None = None,
     video: str | Path | None = None,
@@ -204,44 +239,51 @@ def run_scenario(
     conversation: ConversationSource | None = None,
     on_entry: Callable[[TimelineEntry], None] | None = None,
 ) -> RunResult:
-    """Run a scenario headless and evaluate its checks.
+    """Run a scenario headless against the mind and evaluate its checks.
 
     Args:
         path: The scenario YAML file.
+        db: Knowledge base (path or URL) the scenario's knowledge is taught into and the mind
+            runs on; None: a temporary SQLite file.
         realtime: Pace the run to the wall clock instead of running as fast as possible.
         render_dir: Save PNG frames (top-down and head camera) at key moments here.
         video: Save a GIF (or MP4, with imageio installed) of the top-down view here.
-        source: Where proactive suggestions come from (see :class:`ScenarioSession`).
-        conversation: What answers people's words (see :class:`ScenarioSession`).
+        source: Proactive suggestions to use instead of a mind (tests); with it, people's
+            words go to ``conversation`` (None: nobody answers) and no mind is started.
+        conversation: What answers people's words, with ``source``.
         on_entry: Called with each timeline entry as it happens (e.g. to print it).
 
     Returns:
-        The timeline, the state samples and the check results.
+        The timeline, the state samples, the check results and the knowledge afterwards.
     """
-    session = ScenarioSession(load_scenario(path), source, conversation)
-    executive = session.executive
-    if on_entry is not None:
-        executive.listeners.append(on_entry)
-    recorder = None
-    if render_dir is not None or video is not None:
-        from sim.render import FrameRecorder  # needs an OpenGL context: import only when asked
+    scenario = load_scenario(path)
+    with ExitStack() as stack:
+        link = None
+        if source is None:
+            link = stack.enter_context(scenario_mind(scenario, db))
+            source, conversation = link.source, link.conversation
+        session = ScenarioSession(scenario, source, conversation, link)
+        executive = session.executive
+        if on_entry is not None:
+            executive.listeners.append(on_entry)
+        recorder = None
+        if render_dir is not None or video is not None:
+            from sim.render import FrameRecorder  # needs an OpenGL context: import when asked
 
-        recorder = FrameRecorder(session.world, executive, render_dir, video)
-        executive.listeners.append(recorder.on_entry)
-        session.on_tick.append(recorder.tick)
-    started = time.perf_counter()
-    try:
+            recorder = FrameRecorder(session.world, executive, render_dir, video)
+            stack.callback(recorder.close)
+            executive.listeners.append(recorder.on_entry)
+            session.on_tick.append(recorder.tick)
+        started = time.perf_counter()
         while not session.finished:
             session.advance(TICK)
             if realtime:
                 time.sleep(max(0.0, session.world.time - (time.perf_counter() - started)))
         frames = recorder.finish() if recorder is not None else []
-    finally:
-        if recorder is not None:
-            recorder.close()
-    wall = time.perf_counter() - started
-    return RunResult(session.scenario, executive.timeline, session.samples, session.checks(),
-                     wall, frames)
+        wall = time.perf_counter() - started
+        triples = session.triples()
+        return RunResult(scenario, executive.timeline, session.samples,
+                         session.checks(triples), wall, frames, triples)
 
 
 def _sample(world: World, percept: Percept) -> Sample:

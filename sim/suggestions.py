@@ -1,42 +1,85 @@
-"""Where proactive suggestions come from: the protocols, and the scenarios' stand-in source.
+"""What the body says to people: proactive suggestions from the learned knowledge, and replies.
 
-The real source is the learned knowledge (ASP rules compiled from conversations), built
-elsewhere; it plugs in through :class:`SuggestionSource` (and :class:`ConversationSource` for
-answers to what a person says). :class:`ScenarioKnowledge` is **only the scenario files'
-stand-in** until that reasoner is wired in: it matches the scenario's pre-taught
-problem/cause/solution entries against the weather, the person's activities and their words.
+The robot's knowledge is the knowledge base, compiled into ASP rules and solved by the mind's
+planner core (:class:`rules.planner.Planner`). :class:`LearnedSuggestions` asks it, for one person
+in view, "what should this person do, given what they are doing and what holds now?", and words
+the answer with the dialogue's own ``suggest`` prompt, so the body says exactly what the console
+would ("In order to avoid getting wet, you should take an umbrella."). The item the solution
+needs ("umbrella") is found among the shops' items, so the body can add where to buy it.
+
+Where the reasoning runs is a ``ReasonFn``: :func:`planner_reasoner` solves in this thread (unit
+tests), :class:`sim.mind_link.MindLink` asks the running mind's planner actor (scenario runs and
+the console), so proactive suggestions and learning share one knowledge base.
 """
 
 from __future__ import annotations
 
-import re
-from collections.abc import Mapping, Sequence
-from dataclasses import dataclass, field
-from typing import Any, Protocol, runtime_checkable
+from collections.abc import Callable, Mapping, Sequence
+from dataclasses import dataclass
+from datetime import date, datetime, timedelta
+from typing import Protocol, runtime_checkable
+
+from lemminflect import getLemma
+
+from knowledge.records import Concept
+from nlp.concepts import base, gerund
+from nlp.script import script
+from rules.planner import Planner
+from rules.reasoner import Reasoning
+from sim.mallmap import MallMap
 
 __all__ = [
     "ProactiveSuggestion",
+    "SpokenReply",
     "SuggestionSource",
     "ConversationSource",
-    "KnowledgeEntry",
-    "ScenarioKnowledge",
+    "ReasonFn",
+    "LearnedSuggestions",
+    "planner_reasoner",
+    "suggestion_text",
+    "item_for",
+    "SimClock",
 ]
+
+# (person, activities, world as (context, value) pairs, when) -> what the planner would suggest
+ReasonFn = Callable[[str, tuple[str, ...], tuple[tuple[str, str], ...], datetime], Reasoning]
 
 
 @dataclass(frozen=True)
 class ProactiveSuggestion:
-    """A solution the robot could offer a person.
+    """A solution the robot could offer a person without being asked.
 
     Attributes:
         person: Who it is for.
         text: The words to say ("In order to avoid getting wet, you should take an umbrella.").
-        solution: The solution itself ("take an umbrella").
-        item: The thing one needs for it ("umbrella"), if any: a shop selling it is mentioned.
+        solution: The solution's phrase ("take an umbrella").
+        item: The thing one needs for it ("umbrella"), if a shop sells it.
+        triple_id: The learned triple it comes from.
     """
 
     person: str
     text: str
     solution: str
+    item: str | None = None
+    triple_id: int | None = None
+
+
+@dataclass(frozen=True)
+class SpokenReply:
+    """The learning dialogue's reply to something a person said, for the body to say.
+
+    Attributes:
+        person: Who said it (and gets the reply).
+        text: The reply.
+        acts: The dialogue acts it performs (``suggest``, ``ask_why``...).
+        solution: The solution's phrase when the reply suggests one.
+        item: The thing that solution needs, if a shop sells it.
+    """
+
+    person: str
+    text: str
+    acts: tuple[str, ...] = ()
+    solution: str | None = None
     item: str | None = None
 
 
@@ -44,82 +87,123 @@ class ProactiveSuggestion:
 class SuggestionSource(Protocol):
     """Anything that can say which solutions would help a person in the current situation."""
 
-    def suggestions_for(self, person: str, world: Mapping[str, str],
-                        activities: Sequence[str]) -> Sequence[ProactiveSuggestion]:
-        """Return suggestions for ``person``.
+    def suggestions_for(self, person: str, world: Mapping[str, str], activities: Sequence[str],
+                        now: float) -> Sequence[ProactiveSuggestion]:
+        """Return suggestions for ``person``, best first.
 
         Args:
             person: The person's name.
-            world: Facts about the situation, e.g. ``{"weather": "rain"}``.
+            world: What holds in the mall, e.g. ``{"weather": "rain"}``.
             activities: What the person is doing, e.g. ``["going_out"]``.
+            now: Simulated seconds since the scenario started.
         """
         ...
 
 
 @runtime_checkable
 class ConversationSource(Protocol):
-    """Anything that answers what a person says with a suggestion (e.g. "I am freezing")."""
+    """Anything that answers what a person says (the learning dialogue)."""
 
-    def replies_to(self, person: str, text: str) -> Sequence[ProactiveSuggestion]:
-        """Return suggestions that answer ``text`` said by ``person`` (empty: no answer)."""
+    def answer(self, person: str, text: str, now: float) -> SpokenReply | None:
+        """Return the reply to ``text`` said by ``person`` (None or silent: say nothing)."""
         ...
 
 
+def suggestion_text(cause: Concept, solution: Concept) -> str:
+    """Word a suggestion with the dialogue's own prompt, as the console says it."""
+    text, _act = script().prompt("suggest", cause=gerund(cause), solution=base(solution))
+    return text[:1].upper() + text[1:]
+
+
+def _noun(word: str) -> str:
+    lemmas = getLemma(word, upos="NOUN")
+    return lemmas[0] if lemmas else word
+
+
+def item_for(solution: Concept, mall: MallMap) -> str | None:
+    """Return the shop item a solution needs: "take an umbrella" -> "umbrella", else None.
+
+    The solution's key holds its content lemmas; an item matches when one of them is the item's
+    singular ("boots" is sold, "wear boots" has the lemma "boot").
+    """
+    words = set(solution.key.split()) | {w.lower() for w in solution.phrase.split()}
+    for items in (shop.sells for shop in mall.shops.values()):
+        for item in items:
+            if item in words or _noun(item) in words:
+                return item
+    return None
+
+
+class LearnedSuggestions:
+    """Proactive suggestions from the learned rules (a :class:`SuggestionSource`).
+
+    The answer depends only on what a person does and what holds, not on who they are, so one
+    reasoning is kept per (activities, world, day) until :meth:`invalidate` says the knowledge
+    changed: ten people in view cost one solve, not ten per tick.
+
+    Args:
+        reason: Where the planner's reasoning runs (:func:`planner_reasoner`, or a mind link).
+        mall: The map: which shop sells the item a solution needs.
+        clock: Simulated seconds to the date and time the mind reasons at.
+    """
+
+    def __init__(self, reason: ReasonFn, mall: MallMap, clock: Callable[[float], datetime]) -> None:
+        self.reason, self.mall, self.clock = reason, mall, clock
+        self._known: dict[tuple[tuple[str, ...], tuple[tuple[str, str], ...], date],
+                          Reasoning] = {}
+        self.solves = 0
+
+    def invalidate(self) -> None:
+        """The knowledge (or the mind's world) may have changed: reason afresh next time."""
+        self._known.clear()
+
+    def suggestions_for(self, person: str, world: Mapping[str, str], activities: Sequence[str],
+                        now: float) -> Sequence[ProactiveSuggestion]:
+        """Return the learned solution for this person now, if the rules suggest one."""
+        at = self.clock(now)
+        key = (tuple(sorted(activities)), tuple(sorted(world.items())), at.date())
+        reasoning = self._known.get(key)
+        if reasoning is None:
+            reasoning = self._known[key] = self.reason(person, key[0], key[1], at)
+            self.solves += 1
+        found = reasoning.suggestion
+        if found is None:
+            return ()
+        return (ProactiveSuggestion(person, suggestion_text(found.cause, found.solution),
+                                    found.solution.phrase, item_for(found.solution, self.mall),
+                                    found.triple.id),)
+
+
+def planner_reasoner(planner: Planner) -> ReasonFn:
+    """Reason with a plain :class:`Planner` in this thread (tests, benchmarks).
+
+    The world values are what the planner's sensors perceive (``Planner.world.perceive``).
+    """
+
+    def reason(person: str, activities: tuple[str, ...], world: tuple[tuple[str, str], ...],
+               at: datetime) -> Reasoning:
+        for context, value in world:
+            planner.world.perceive(context, value)
+        return planner.reason(planner.situation(person, (), activities, (), at))
+
+    return reason
+
+
 @dataclass(frozen=True)
-class KnowledgeEntry:
-    """One pre-taught piece of knowledge in a scenario file.
+class SimClock:
+    """Simulated seconds as the date and time the mind hears and reasons at.
 
-    ``cause`` is written as it is said after "to avoid" ("getting wet"); ``context`` may hold
-    ``weather``, ``activity`` and ``said`` (a word that, said by a person, raises the problem).
+    Day 1 of every scenario is the same date, so "on another day" in a scenario file is a
+    different date for the knowledge base as well (told facts hold for their day only).
     """
 
-    problem: str
-    cause: str
-    solution: str
-    context: Mapping[str, str] = field(default_factory=dict)
-    item: str | None = None
+    day: int = 1
+    opens: datetime = datetime(2025, 3, 3, 10, 0)
 
-    @classmethod
-    def from_yaml(cls, raw: Mapping[str, Any]) -> KnowledgeEntry:
-        """Build an entry from a scenario's ``knowledge`` list item."""
-        solution = str(raw["solution"])
-        item = raw.get("item", solution.split()[-1] if solution.split() else None)
-        return cls(str(raw["problem"]), str(raw["cause"]), solution,
-                   {str(k): str(v) for k, v in (raw.get("context") or {}).items()}, item)
+    def __call__(self, now: float) -> datetime:
+        return self.opens + timedelta(days=self.day - 1, seconds=now)
 
-    def suggestion(self, person: str) -> ProactiveSuggestion:
-        """Return this entry as a suggestion for a person."""
-        text = f"In order to avoid {self.cause}, you should {self.solution}."
-        return ProactiveSuggestion(person, text, self.solution, self.item)
-
-
-class ScenarioKnowledge:
-    """Stand-in for the knowledge reasoner: matches a scenario's pre-taught entries.
-
-    An entry applies proactively when its ``weather`` matches the world and its ``activity`` is
-    among the person's activities (an entry with a ``said`` context never applies proactively);
-    it answers an utterance that contains its ``said`` word.
-    """
-
-    def __init__(self, entries: Sequence[KnowledgeEntry]) -> None:
-        self.entries = tuple(entries)
-
-    def suggestions_for(self, person: str, world: Mapping[str, str],
-                        activities: Sequence[str]) -> Sequence[ProactiveSuggestion]:
-        """Return the entries whose context holds for this person now."""
-        out = []
-        for entry in self.entries:
-            ctx = entry.context
-            if "said" in ctx or not ctx:
-                continue
-            if "weather" in ctx and world.get("weather") != ctx["weather"]:
-                continue
-            if "activity" in ctx and ctx["activity"] not in activities:
-                continue
-            out.append(entry.suggestion(person))
-        return out
-
-    def replies_to(self, person: str, text: str) -> Sequence[ProactiveSuggestion]:
-        """Return the entries whose ``said`` word occurs in ``text``."""
-        words = set(re.findall(r"[a-z']+", text.lower()))
-        return [e.suggestion(person) for e in self.entries if e.context.get("said") in words]
+    @property
+    def before(self) -> datetime:
+        """When pre-taught knowledge was taught: the evening before day 1."""
+        return self.opens - timedelta(hours=14)

@@ -9,10 +9,10 @@ duration: 80
 robot: {at: entrance_hall, offset: [0.5, -0.3], yaw: 0}
 
 knowledge:
-  - problem: rain
-    cause: getting wet
-    solution: take an umbrella
-    context: {weather: rain, activity: going_out}
+  # Taught into the knowledge base before the run, as the rain conversation teaches it; the
+  # rules compiled from it (rain + going out -> take an umbrella) drive the robot's goals.
+  - {problem: it is raining, cause: I will get wet, solution: take an umbrella,
+     context: [weather], taught_by: Anna}
 
 people:
   - name: Tina

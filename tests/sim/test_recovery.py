@@ -2,20 +2,30 @@
 
 from __future__ import annotations
 
+from datetime import datetime
 from pathlib import Path
 
 import yaml
 
+from knowledge.records import Concept, Credit, TripleRecord
+from rules.planner import Planner
 from sim.cli import main as sim_main
 from sim.goals import GoalChooser
 from sim.mallmap import DEFAULT_MAP, load_map
 from sim.narration import describe_plan
 from sim.perception import Percept, PersonView
 from sim.scenario import SCENARIO_DIR, run_scenario
-from sim.suggestions import KnowledgeEntry, ScenarioKnowledge
+from sim.suggestions import LearnedSuggestions, SimClock, planner_reasoner
 
-RAIN = {"problem": "rain", "cause": "getting wet", "solution": "take an umbrella",
-        "context": {"weather": "rain", "activity": "going_out"}}
+TAUGHT = datetime(2025, 3, 2, 20, 0)
+RAIN = TripleRecord(1, Concept("rain", "rain"), Concept("get wet", "get wet"),
+                    Concept("take umbrella", "take an umbrella"), ("weather",), TAUGHT,
+                    (Credit("Anna", "problem", TAUGHT), Credit("Anna", "solution", TAUGHT)))
+
+
+def learned_rain() -> LearnedSuggestions:
+    """The rain knowledge, reasoned by the plain planner core in this thread."""
+    return LearnedSuggestions(planner_reasoner(Planner([RAIN])), load_map(), SimClock())
 
 
 def write_scenario(tmp_path: Path, **changes: object) -> Path:
@@ -64,8 +74,7 @@ def _percept(time: float, going: frozenset[str]) -> Percept:
 
 
 def test_a_suggestion_at_most_once_per_person_per_day() -> None:
-    knowledge = ScenarioKnowledge([KnowledgeEntry.from_yaml(RAIN)])
-    chooser = GoalChooser(load_map(), knowledge, knowledge)
+    chooser = GoalChooser(load_map(), learned_rain())
     first = chooser.choose(_percept(10.0, frozenset({"exit"})))
     assert first is not None and [str(g) for g in first.goals] == [
         'deliver("Tina",m(1))', 'tell_where("Tina",rain_gear_shop)']
@@ -75,8 +84,7 @@ def test_a_suggestion_at_most_once_per_person_per_day() -> None:
 
 
 def test_no_suggestion_for_someone_not_going_out() -> None:
-    knowledge = ScenarioKnowledge([KnowledgeEntry.from_yaml(RAIN)])
-    assert GoalChooser(load_map(), knowledge).choose(_percept(1.0, frozenset())) is None
+    assert GoalChooser(load_map(), learned_rain()).choose(_percept(1.0, frozenset())) is None
 
 
 def test_narration_of_a_plan() -> None:

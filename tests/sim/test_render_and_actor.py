@@ -13,7 +13,8 @@ from PIL import Image
 from actors.embodiment import EmbodimentActor
 from actors.messages import BodyEvent, ScenarioFinished, SkillProgress, WhatAreYouDoing
 from sim.mallmap import DEFAULT_MAP
-from sim.scenario import SCENARIO_DIR, run_scenario
+from sim.mind_link import scenario_mind
+from sim.scenario import SCENARIO_DIR, load_scenario, run_scenario
 
 
 def test_frames_at_key_moments_show_map_plan_and_head_view(tmp_path: Path) -> None:
@@ -53,16 +54,21 @@ class Collector(pykka.ThreadingActor):
 
 def test_embodiment_actor_runs_a_scenario_and_reports_events() -> None:
     finished = threading.Event()
-    collector = Collector.start(finished)
-    body = EmbodimentActor.start(SCENARIO_DIR / "rainy_exit.yaml", [collector])
-    try:
-        assert isinstance(body.ask(WhatAreYouDoing(), timeout=10), str)
-        assert finished.wait(timeout=60)
-        messages = collector.proxy().messages.get(timeout=10)
-    finally:  # stop only our own actors: other tests may have theirs running
-        body.stop()
-        collector.stop()
+    path = SCENARIO_DIR / "rainy_exit.yaml"
+    with scenario_mind(load_scenario(path)) as link:
+        collector = Collector.start(finished)
+        body = EmbodimentActor.start(path, link, [collector])
+        try:
+            assert isinstance(body.ask(WhatAreYouDoing(), timeout=10), str)
+            assert finished.wait(timeout=60)
+            messages = collector.proxy().messages.get(timeout=10)
+        finally:  # our own actors first: the mind's stop ends every actor still running
+            body.stop()
+            collector.stop()
     assert messages[-1].passed, messages[-1].report
     progress = [m for m in messages if isinstance(m, SkillProgress)]
     assert ("approach(\"Tina\")", "running") in [(m.action, m.status) for m in progress]
     assert any(isinstance(m, BodyEvent) and "umbrella" in m.text for m in messages)
+    # Tina's thanks went to the mind's learning dialogue, and its reply was said by the body.
+    assert any(isinstance(m, BodyEvent) and m.kind == "said" and "You're welcome" in m.text
+               for m in messages)

@@ -7,8 +7,8 @@ weather: rain
 duration: 120
 robot: {at: junction, offset: [-1.0, -1.5], yaw: 90}
 knowledge:
-  - {problem: rain, cause: getting wet, solution: take an umbrella,
-     context: {weather: rain, activity: going_out}}
+  - {problem: it is raining, cause: I will get wet, solution: take an umbrella,
+     context: [weather], taught_by: Anna}
 people:
   - {name: P1, start: entrance_hall, loop: true, path: [{to: corridor_a}, {to: junction}, {to: exit_hall}, {to: junction}, {to: corridor_b}, {to: entrance_hall}]}
   - {name: P2, start: cafe, loop: true, path: [{to: junction}, {to: exit_hall}, {to: junction}, {to: cafe}]}

@@ -1,0 +1,218 @@
+"""The body's link to the running mind: pre-taught knowledge, proactive suggestions, replies.
+
+A scenario runs against the real mind (:class:`actors.system.Mind`): its knowledge is taught into
+a knowledge base first (:func:`preteach`, through ``KnowledgeBase.teach_many``), the mind is
+started on that knowledge base, and the body
+
+* asks the mind's planner actor what to suggest to people in view (:meth:`MindLink.reason`,
+  telling it the weather the body perceives), and
+* hands what people say to the learning dialogue (:class:`MindConversation`: ``meet`` the
+  speaker, ``hear`` the words, say the reply).
+
+Both go downward only: the mind's actors never wait on the body. :func:`scenario_mind` opens it
+all for one scenario, on a temporary SQLite file unless a database is given.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from contextlib import ExitStack, contextmanager
+from dataclasses import dataclass
+from datetime import datetime
+from pathlib import Path
+from tempfile import TemporaryDirectory
+from typing import TYPE_CHECKING, Any
+
+from actors.messages import Perceive, Reason
+from actors.shell import request
+from actors.system import Mind
+from knowledge.records import Teaching, TripleRecord
+from knowledge.store import KnowledgeBase
+from nlp.normaliser import Normaliser
+from nlp.pipeline import load_pipeline
+from rules.reasoner import Reasoning
+from sim.errors import ScenarioError
+from sim.mallmap import MallMap
+from sim.suggestions import LearnedSuggestions, SimClock, SpokenReply, item_for
+
+if TYPE_CHECKING:
+    from sim.scenario import Scenario
+
+__all__ = ["KnowledgeSpec", "preteach", "MindConversation", "MindLink", "scenario_mind"]
+
+
+@dataclass(frozen=True)
+class KnowledgeSpec:
+    """One piece of knowledge a scenario pre-teaches, written as people say it.
+
+    The same shape as a dialogue suite's ``knowledge`` entries::
+
+        - {problem: raining, cause: get wet, solution: take an umbrella, context: [weather],
+           taught_by: Anna}
+    """
+
+    problem: str
+    cause: str
+    solution: str | None = None
+    context: tuple[str, ...] = ()
+    taught_by: str = "scenario"
+
+    @classmethod
+    def from_yaml(cls, raw: Mapping[str, Any]) -> KnowledgeSpec:
+        """Build a spec from a scenario's ``knowledge`` list item."""
+        context = raw.get("context") or ()
+        if isinstance(context, str):
+            context = (context,)
+        if isinstance(context, Mapping):
+            raise ScenarioError(f"knowledge {dict(raw)}: context is a list of tags, e.g. "
+                                "[weather]; when it applies is what the learned rules decide")
+        solution = raw.get("solution")
+        return cls(str(raw["problem"]), str(raw["cause"]),
+                   None if solution is None else str(solution),
+                   tuple(str(c) for c in context), str(raw.get("taught_by", "scenario")))
+
+
+def preteach(db: str, specs: Sequence[KnowledgeSpec], normaliser: Normaliser,
+             at: datetime) -> int:
+    """Teach a scenario's knowledge into a knowledge base; return how many were new.
+
+    Knowledge the base already holds (same problem, cause and solution) is left as it is, so
+    running a scenario again on the same ``--db`` does not pile up credits.
+
+    Raises:
+        ScenarioError: If a phrase cannot be read as a concept.
+    """
+    kb = KnowledgeBase(db)
+    try:
+        held = {(t.problem.key, t.cause.key, t.solution.key if t.solution else None)
+                for t in kb.triples()}
+        teachings = []
+        for spec in specs:
+            problem, cause = normaliser.concept(spec.problem), normaliser.concept(spec.cause)
+            solution = normaliser.concept(spec.solution) if spec.solution else None
+            if problem is None or cause is None or (spec.solution and solution is None):
+                raise ScenarioError(f"cannot read knowledge {spec} as concepts")
+            keys = (problem.key, cause.key, solution.key if solution else None)
+            if keys in held:
+                continue
+            held.add(keys)
+            teachings.append(Teaching(spec.taught_by, problem, cause, solution, at, spec.context))
+        return kb.teach_many(teachings)
+    finally:
+        kb.close()
+
+
+class MindConversation:
+    """The learning dialogue as a :class:`sim.suggestions.ConversationSource`.
+
+    The mind talks with one person at a time: when someone else speaks, they are met first
+    (``Mind.meet``), which ends the previous person's conversation.
+
+    Args:
+        mind: The running mind.
+        mall: The map (which shop sells a suggested solution's item).
+        clock: Simulated seconds to the time the mind hears at.
+        on_heard: Called after each reply (what the person said may have taught something).
+    """
+
+    def __init__(self, mind: Mind, mall: MallMap, clock: Callable[[float], datetime],
+                 on_heard: Callable[[], None] = lambda: None) -> None:
+        self.mind, self.mall, self.clock, self.on_heard = mind, mall, clock, on_heard
+
+    def answer(self, person: str, text: str, now: float) -> SpokenReply | None:
+        """Hand ``text`` to the dialogue with ``person``; return its reply (None: silent)."""
+        if self.mind.person != person:
+            self.mind.meet(person)
+        reply = self.mind.hear(text, self.clock(now))
+        self.on_heard()
+        if reply.silent:
+            return None
+        suggests = reply.solution is not None and "suggest" in reply.acts
+        item = item_for(reply.solution, self.mall) if suggests and reply.solution else None
+        return SpokenReply(person, reply.text, reply.acts,
+                           reply.solution.phrase if suggests and reply.solution else None, item)
+
+
+class MindLink:
+    """What a simulated body needs from a running mind.
+
+    Attributes:
+        mind: The running mind.
+        source: Proactive suggestions from the mind's planner actor.
+        conversation: The learning dialogue (None when a console does the talking).
+
+    Args:
+        mind: A started :class:`Mind`.
+        mall: The scenario's map.
+        weather: The scenario's weather as written ("rain", "raining", "sunny").
+        day: The scenario's day (see :class:`SimClock`).
+        phrases: Phrases the scenario's checks compare with knowledge (keyed once, here).
+        converse: Whether people's words go to the dialogue (False for ``chat --sim``).
+        clock: Simulated seconds to mind time (default: the scenario's :class:`SimClock`).
+    """
+
+    def __init__(self, mind: Mind, mall: MallMap, weather: str, day: int = 1,
+                 phrases: Iterable[str] = (), converse: bool = True,
+                 clock: Callable[[float], datetime] | None = None) -> None:
+        self.mind = mind
+        self.clock = clock or SimClock(day)
+        normaliser = mind.normaliser
+        # Normalised here, in the caller's thread: the body's thread never runs spaCy.
+        self._values = {("weather", weather): normaliser.situation_value("weather", weather)}
+        self._keys = {p: normaliser.key(p) for p in phrases}
+        self._perceived: dict[str, str] = {}
+        self.source = LearnedSuggestions(self.reason, mall, self.clock)
+        self.conversation = (MindConversation(mind, mall, self.clock, self.source.invalidate)
+                             if converse else None)
+
+    def reason(self, person: str, activities: tuple[str, ...],
+               world: tuple[tuple[str, str], ...], at: datetime) -> Reasoning:
+        """Ask the mind's planner actor; first tell it what the body perceives, if new."""
+        planner = self.mind.refs["planner"]
+        for context, raw in world:
+            value = self._values.get((context, raw), raw)
+            if self._perceived.get(context) != value:
+                planner.tell(Perceive(context, value))  # queued before the question below
+                self._perceived[context] = value
+        return request(planner, Reason(person, (), activities, (), at))
+
+    def triples(self) -> tuple[TripleRecord, ...]:
+        """The knowledge base's active triples, now."""
+        return self.mind.triples()
+
+    def key(self, phrase: str) -> str | None:
+        """A check's phrase as a concept key (phrases named at construction only)."""
+        return self._keys.get(phrase)
+
+
+def check_phrases(checks: Iterable[Mapping[str, Any]]) -> list[str]:
+    """The phrases of a scenario's ``knows`` checks, which are compared as concept keys."""
+    return [str(v) for c in checks if isinstance(c.get("knows"), Mapping)
+            for v in c["knows"].values() if v is not None]
+
+
+@contextmanager
+def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool = True,
+                  trace: bool = False,
+                  clock: Callable[[float], datetime] | None = None) -> Iterator[MindLink]:
+    """Pre-teach a scenario's knowledge, start the mind on it, and link it for the body.
+
+    Args:
+        scenario: The loaded scenario.
+        db: Knowledge base path or URL; None: a temporary SQLite file, removed afterwards.
+        converse: Whether people's words go to the learning dialogue.
+        trace: Print the messages between the mind's actors.
+        clock: Simulated seconds to mind time (default: the scenario's day).
+
+    Yields:
+        The link; the mind stops (with every actor still running) when the block ends.
+    """
+    with ExitStack() as stack:
+        if db is None:
+            folder = stack.enter_context(TemporaryDirectory(prefix="apprentice-sim-"))
+            db = str(Path(folder) / "knowledge.sqlite")
+        normaliser = Normaliser(load_pipeline())
+        preteach(db, scenario.knowledge, normaliser, SimClock(scenario.day).before)
+        mind = stack.enter_context(Mind(db, trace=trace))
+        yield MindLink(mind, scenario.mall, scenario.weather, scenario.day,
+                       check_phrases(scenario.checks), converse, clock)
