@@ -90,7 +90,8 @@ class SimConsole:
     def handle(self, text: str) -> SimOutput:
         """One input line: a command, or something said by the person the robot faces."""
         notes = self._speaker()
-        if text.strip().startswith("/"):
+        words = text.split()
+        if words and words[0].lower() in self.console.commands:
             out = self.console.handle(text)
             self.body.tell(KnowledgeMayHaveChanged())  # e.g. /world weather=sun
             return SimOutput(notes, out.lines, out.done)

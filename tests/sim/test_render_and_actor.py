@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import subprocess
+import sys
 import threading
 from pathlib import Path
 
@@ -72,3 +75,19 @@ def test_embodiment_actor_runs_a_scenario_and_reports_events() -> None:
     # Tina's thanks went to the mind's learning dialogue, and its reply was said by the body.
     assert any(isinstance(m, BodyEvent) and m.kind == "said" and "You're welcome" in m.text
                for m in messages)
+
+
+def test_the_sim_command_renders_the_rainy_exit(tmp_path: Path) -> None:
+    """`apprentice sim data/scenarios/rainy_exit.yaml --render DIR`, as a person runs it."""
+    out = tmp_path / "out"
+    run = subprocess.run([sys.executable, "-m", "actors.cli", "sim",
+                          str(SCENARIO_DIR / "rainy_exit.yaml"), "--render", str(out)],
+                         capture_output=True, text=True, timeout=120,
+                         env={**os.environ, "MUJOCO_GL": "egl"})
+    assert run.returncode == 0, run.stdout + run.stderr
+    timeline = run.stdout
+    for step in ('started    approach("Tina")', 'started    face("Tina")', "take an umbrella",
+                 "checks (9/9 passed)"):
+        assert step in timeline
+    assert sorted(p.suffix for p in out.iterdir()) and all(p.suffix == ".png"
+                                                            for p in out.iterdir())

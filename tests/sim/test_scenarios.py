@@ -1,13 +1,23 @@
-"""Every shipped scenario passes its own checks, and the social rules hold in all of them."""
+"""Every shipped scenario passes its own checks against the real mind (its knowledge taught into
+a knowledge base, people's words answered by the learning dialogue), and the social rules hold in
+all of them."""
 
 from __future__ import annotations
 
+from datetime import datetime
 from pathlib import Path
 
 import pytest
+import yaml
 
+from knowledge.store import KnowledgeBase
+from nlp.normaliser import Normaliser
+from nlp.pipeline import load_pipeline
 from sim.checks import evaluate
-from sim.scenario import RunResult, run_scenario, shipped_scenarios
+from sim.cli import main as sim_main
+from sim.mallmap import DEFAULT_MAP
+from sim.mind_link import KnowledgeSpec, preteach
+from sim.scenario import SCENARIO_DIR, RunResult, run_scenario, shipped_scenarios
 
 SCENARIOS = shipped_scenarios()
 _RUNS: dict[Path, RunResult] = {}
@@ -58,3 +68,40 @@ def test_rainy_exit_timeline_tells_the_story_in_order() -> None:
 def test_sunny_exit_has_no_goal_at_all() -> None:
     result = run(next(p for p in SCENARIOS if p.stem == "sunny_exit"))
     assert not [e for e in result.timeline if e.kind in ("goal", "planned", "said")]
+
+
+def _untaught_rainy_exit(tmp_path: Path) -> Path:
+    raw = yaml.safe_load((SCENARIO_DIR / "rainy_exit.yaml").read_text())
+    raw.update(map=str(DEFAULT_MAP), knowledge=[], checks=[], duration=15)
+    path = tmp_path / "untaught.yaml"
+    path.write_text(yaml.safe_dump(raw))
+    return path
+
+
+def test_the_goals_come_from_the_knowledge_base(tmp_path: Path) -> None:
+    path = _untaught_rainy_exit(tmp_path)
+    untaught = run_scenario(path)  # nothing pre-taught, empty knowledge base: nothing to say
+    assert untaught.triples == () and not [e for e in untaught.timeline if e.kind == "goal"]
+    db = str(tmp_path / "kb.sqlite")
+    rain = KnowledgeSpec("It is raining.", "I will get wet.", "Take an umbrella.", ("weather",),
+                         "Anna")
+    preteach(db, [rain], Normaliser(load_pipeline()), datetime(2025, 3, 1))
+    taught = run_scenario(path, db=db)  # the same scenario on a knowledge base that knows
+    goals = [e.text for e in taught.timeline if e.kind == "goal"]
+    assert goals and goals[0].startswith("suggest: take an umbrella")
+    assert [t.taught_by for t in taught.triples] == ["Anna"]
+
+
+def test_sim_command_teaches_the_given_db_once(tmp_path: Path, capsys) -> None:
+    db = tmp_path / "kb.sqlite"
+    credits = []
+    for _ in range(2):
+        assert sim_main([str(SCENARIO_DIR / "sunny_exit.yaml"), "--db", str(db)]) == 0
+        kb = KnowledgeBase(str(db))
+        try:
+            [triple] = kb.triples()
+        finally:
+            kb.close()
+        credits.append(len(triple.credits))
+    assert "1 triple(s)" in capsys.readouterr().out
+    assert triple.problem.key == "rain" and credits[0] == credits[1]  # taught once, not twice
