@@ -15,7 +15,7 @@ REPORTING = frozenset({"say", "think", "guess", "believe", "suppose", "mean", "f
                        "reckon", "fear", "expect", "imagine"})
 # Verbs whose infinitive complement carries the content ("I have to go out").
 CATENATIVE = frozenset({"have", "need", "want", "go", "plan", "try", "like", "love", "must",
-                        "got", "gotta", "wanna"})
+                        "got", "gotta", "wanna", "start", "begin", "keep", "tend", "end"})
 # Dependents that belong to a verb's content phrase, with their own subtrees.
 PHRASE_DEPS = frozenset({"prt", "dobj", "acomp", "oprd", "attr", "dative", "ccomp", "xcomp"})
 # Dependents that never belong to a content phrase.
@@ -89,8 +89,8 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if child.dep_ in PHRASE_DEPS or (child.dep_ == "advmod" and child.lower_ in PARTICLES) \
                 or (head.pos_ in ("NOUN", "PROPN") and child.dep_ in ("det", "amod", "compound",
                                                                        "poss", "nummod")):
-            chosen.extend(t for t in child.subtree
-                          if not _dropped(t, child) and t.lower_ not in lexicon().intensifiers)
+            chosen.extend(t for t in child.subtree if not _dropped(t, child, full)
+                          and t.lower_ not in lexicon().intensifiers)
     # A misparsed "helps" / "works" at the end ("Drinking a hot tea helps") is no content.
     chosen = [t for t in chosen if (t == head or not _helping_noun(t)) and not t.is_punct]
     return sorted(set(chosen), key=lambda t: t.i)
@@ -118,14 +118,16 @@ def _locative(token: Token) -> bool:
     return token.dep_ == "prt" and following is not None and following.lower_ in ("here", "there")
 
 
-def _dropped(token: Token, top: Token) -> bool:
+def _dropped(token: Token, top: Token, full: bool = False) -> bool:
     """True when the token hangs under a dependent that never belongs to a phrase.
 
-    "of" after a noun is part of it ("plenty of water", "a cup of tea").
+    "of" after a noun is part of it ("plenty of water"); with `full`, so is any prepositional
+    phrase after a noun ("a snack from the bakery"), unless it only says when.
     """
     while token != top:
         if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not (
-                token.dep_ == "prep" and token.lower_ == "of" and token.head.pos_ == "NOUN"):
+                token.dep_ == "prep" and token.head.pos_ == "NOUN" and (
+                    token.lower_ == "of" or (full and _kept_prep(token, False, True)))):
             return True
         token = token.head
     return False

@@ -25,6 +25,17 @@ PARTICLES = frozenset({"out", "up", "down", "away", "home", "off", "in", "on", "
 COPULA = "be"
 
 
+def participle_state(token: Token) -> bool:
+    """ "I'm bored", "I'm parched", "being bored": a past participle that names a state."""
+    if token.tag_ != "VBN" or any(c.dep_ == "agent" for c in token.children):
+        return False
+    if token.dep_ == "ROOT" and not any(c.dep_ in ("nsubj", "nsubjpass", "dobj", "aux")
+                                        for c in token.children):
+        return True  # a participle alone: "bored", "exhausted"
+    return token.dep_ == "acomp" or any(c.dep_ == "auxpass" and c.lemma_ == "be"
+                                        for c in token.children)
+
+
 def key_lemma(token: Token) -> str:
     """The lemma a token contributes to a concept key (a synonym's canonical word)."""
     text = token.lower_
@@ -38,7 +49,10 @@ def key_lemma(token: Token) -> str:
         verb = getLemma(text, upos="VERB")
         if verb and verb[0] != text:
             return synonyms.get(verb[0], verb[0])
-    lemma = token.lemma_.lower()
+    # spaCy lemmatises "bored" as "bore" in some parses and keeps "bored" in others: a
+    # participle without an object is keyed as it is written ("get dehydrated", "bored").
+    intransitive = token.tag_ == "VBN" and not any(c.dep_ == "dobj" for c in token.children)
+    lemma = text if intransitive or participle_state(token) else token.lemma_.lower()
     return synonyms.get(lemma, lemma)
 
 
@@ -80,7 +94,7 @@ def concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
             words.append(token.lower_)
     kind = "verb" if head.pos_ in ("VERB", "AUX") else (
         "state" if head.pos_ == "ADJ" else "thing")
-    if head.tag_ == "VBN" and head.dep_ == "acomp" and len(tokens) == 1:
+    if participle_state(head) and len(tokens) == 1:
         # "I'm exhausted": a participle after "be" is a state, said as it was.
         kind, words = "state", [head.lower_]
     return Concept(key=key, phrase=" ".join(words), kind=kind)

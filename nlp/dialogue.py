@@ -221,7 +221,15 @@ class LearningDialogue:
             self.out.say("greet")
 
     def goodbye(self) -> None:
-        """End the conversation politely and forget the half-learned parts."""
+        """End the conversation politely and forget the half-learned parts.
+
+        A person who leaves ("I'm leaving now") may be walking into a known risk (the rain):
+        the robot suggests the solution before saying goodbye.
+        """
+        if self.turn.reading.activities:
+            reasoning = self.reason_about()
+            if reasoning.suggestion is not None:
+                self._suggest(reasoning.suggestion)
         self.out.say("goodbye")
         self._enter("idle")
 

@@ -188,3 +188,10 @@ def test_one_confirmation_is_said_in_the_singular(talk: Conversation) -> None:
     talk.meet("Tina", day=2).script("I am freezing.", "Thank you.")
     talk.meet("Ulf", day=3).say("I'm freezing")
     assert talk.say("Why?").text.endswith("One person has confirmed it.")
+
+
+def test_leaving_in_the_rain_gets_the_umbrella_before_goodbye(talk: Conversation) -> None:
+    talk.meet("Anna").script(*RAIN_LINES)
+    reply = talk.meet("Xaver", day=2, weather="rain").say("Right, I'm leaving now.")
+    assert reply.acts == ("suggest", "goodbye")
+    assert reply.text.startswith("In order to avoid getting wet, you should take an umbrella.")

@@ -152,7 +152,9 @@ def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser,
     ("Phew. It's SO hot today!", "hot", "hot"),
     ("I'm exhausted.", "tired", "exhausted"),          # a participle state, keyed by synonym
     ("Man, I am starving.", "hungry", "starve"),
-    ("You get dehydrated really fast.", "dehydrate get", "get dehydrated"),
+    ("You get dehydrated really fast.", "dehydrated get", "get dehydrated"),
+    ("I start eating sweets all the time.", "eat sweet", "eat sweets"),
+    ("I'm parched.", "thirsty", "parched"),
     ("Drink plenty of water.", "drink plenty water", "drink plenty of water"),
     ("Drinking a hot tea helps.", "drink hot tea", "drink a hot tea"),
     ("Eating something usually works.", "eat", "eat something"),
@@ -194,3 +196,14 @@ def test_normaliser_keeps_negation_and_synonyms(nlp) -> None:  # type: ignore[no
 def test_unable_generation() -> None:
     concept = Concept("find key not", "not be able to find my keys", "verb")
     assert gerund(concept) == "not being able to find your keys"
+
+
+def test_participles_are_keyed_as_written(nlp, analyser: SemanticAnalyser) -> None:  # type: ignore[no-untyped-def]
+    normaliser = Normaliser(nlp)
+    # spaCy lemmatises "bored" as "bore" in some parses: the key must not depend on that.
+    assert normaliser.key("bored") == normaliser.key("I am bored") == "bored"
+    question = analyser.analyse("What can I do when I am bored?")
+    assert question.topic and question.topic.key == "bored"
+    assert normaliser.key("get dehydrated") == normaliser.key("You get dehydrated.")
+    solution = analyser.analyse("Get a snack from the bakery.")
+    assert solution.detail and solution.detail.phrase == "get a snack from the bakery"
