@@ -25,6 +25,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import threading
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from datetime import datetime
@@ -49,6 +50,15 @@ from sim.mallmap import MallMap
 from sim.suggestions import item_for
 
 __all__ = ["run_sim_chat", "SimConsole", "SimOutput", "TimelinePrinter"]
+
+_PRINTING = threading.Lock()  # the timeline printer and the console share stderr
+
+
+def _print(line: str, stream: TextIO) -> None:
+    """Write one whole line, never interleaved with another thread's."""
+    with _PRINTING:
+        stream.write(line + "\n")
+        stream.flush()
 
 
 @dataclass(frozen=True)
@@ -120,10 +130,9 @@ class TimelinePrinter(pykka.ThreadingActor):
         try:
             if isinstance(message, BodyEvent):
                 entry = TimelineEntry(message.time, message.kind, message.text, message.person)
-                print(f"[sim] {entry}", file=self.stream, flush=True)
+                _print(f"[sim] {entry}", self.stream)
             elif isinstance(message, ScenarioFinished):
-                print("[sim] the scenario's time is up; the mall stands still",
-                      file=self.stream, flush=True)
+                _print("[sim] the scenario's time is up; the mall stands still", self.stream)
         except Exception:  # noqa: BLE001, S110 - a closed stream must not stop the actor
             pass
 
@@ -166,17 +175,17 @@ def run_sim_chat(args: argparse.Namespace, db: str) -> int:
         try:
             triples = len(link.triples())
             where = shown_url(link.mind.kb_url) if args.db else "a temporary knowledge base"
-            print(f"Apprentice in the mall ({scenario.name}): {where} ({triples} triple"
-                  f"{'' if triples == 1 else 's'}). You speak for the person the robot faces "
-                  f"(else {args.user}). /help lists commands.", file=info, flush=True)
+            _print(f"Apprentice in the mall ({scenario.name}): {where} ({triples} triple"
+                   f"{'' if triples == 1 else 's'}). You speak for the person the robot faces "
+                   f"(else {args.user}). /help lists commands.", info)
             console = Console(link.mind, args.user, recorder=Recorder())
             chat = SimConsole(console, body, scenario.mall, args.user)
             for text in _lines(interactive, lambda: f"{console.person}> ", sys.stdin):
                 out = chat.handle(text)
                 for note in out.notes:
-                    print(note, file=info, flush=True)
+                    _print(note, info)
                 for line in out.lines:
-                    print(line, flush=True)
+                    _print(line, sys.stdout)
                 if out.done:
                     break
         except KeyboardInterrupt:

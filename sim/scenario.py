@@ -154,7 +154,9 @@ def load_scenario(path: str | Path) -> Scenario:
             knowledge=tuple(KnowledgeSpec.from_yaml(k) for k in raw.get("knowledge", ())),
             checks=tuple(raw.get("checks", ())),
         )
-    except (KeyError, TypeError, ValueError) as error:
+    except OSError as error:
+        raise ScenarioError(f"cannot read {path}: {error.strerror or error}") from error
+    except (KeyError, TypeError, ValueError, yaml.YAMLError) as error:
         raise ScenarioError(f"{path}: {error!r}") from error
 
 
