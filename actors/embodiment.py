@@ -95,7 +95,8 @@ class EmbodimentActor(Shell):
 
     def _says(self, message: BodySays) -> None:
         self.link.source.invalidate()  # the console's words may have taught something
-        self._session().executive.console_said(message.person, message.text, message.item)
+        self._session().executive.console_said(message.person, message.text, message.item,
+                                               message.suggests)
 
     def _advance(self) -> None:
         session = self._session()

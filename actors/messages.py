@@ -229,11 +229,13 @@ class ConsoleHeard:
 @dataclass(frozen=True)
 class BodySays:
     """The body says the dialogue's reply to ``person`` (and, when it suggests something a
-    shop sells, where to buy ``item``); answered with None once it is in the timeline."""
+    shop sells, where to buy ``item``); answered with None once it is in the timeline.
+    ``suggests``: the reply offers a solution (the person's one suggestion for the day)."""
 
     person: str
     text: str
     item: str | None = None
+    suggests: bool = False
 
 
 @dataclass(frozen=True)

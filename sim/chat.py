@@ -114,7 +114,7 @@ class SimConsole:
         if reply is not None and not reply.silent:
             suggests = reply.solution is not None and "suggest" in reply.acts
             item = item_for(reply.solution, self.mall) if suggests and reply.solution else None
-            request(self.body, BodySays(person, reply.text, item), ASK_TIMEOUT)
+            request(self.body, BodySays(person, reply.text, item, suggests), ASK_TIMEOUT)
         return SimOutput(notes, out.lines, out.done)
 
 

@@ -132,10 +132,16 @@ class Executive:
         self.world.speak_to(speaker, answer)
         return answer
 
-    def console_said(self, person: str, text: str, item: str | None) -> None:
-        """The dialogue answered the console: the body says it (and shows where to buy)."""
+    def console_said(self, person: str, text: str, item: str | None,
+                     suggests: bool = False) -> None:
+        """The dialogue answered the console: the body says it (and shows where to buy).
+
+        A suggestion counts as the person's one for the day, as one the body made would.
+        """
         self.say(person, text)
         self.world.speak_to(person, text)
+        if suggests:
+            self.chooser.suggested(person, self.world.time)
         self.chooser.tell_where(person, item)
 
     def _plan(self, percept: Percept) -> None:

@@ -65,7 +65,7 @@ class GoalChooser:
 
     Args:
         mall: The map (which shop sells what).
-        source: Proactive suggestions (the learned knowledge, or a scenario's stand-in).
+        source: Proactive suggestions (the learned rules: ``LearnedSuggestions``).
         conversation: Answers to what people say (None: the robot only listens).
         day: The simulated day the run starts on.
     """
@@ -111,6 +111,10 @@ class GoalChooser:
         self._pending.append(Task(who, (S.guide(who, shop),), {}, GUIDE,
                                   f"guide to the {self.mall.label(shop)}", shop))
         return True
+
+    def suggested(self, who: str, now: float) -> None:
+        """Someone got a suggestion another way (the console): none from the body today."""
+        self._suggested.add((who, self.day(now)))
 
     def tell_where(self, who: str, item: str | None) -> bool:
         """Queue telling ``who`` where to buy ``item`` (after the console suggested it)."""

@@ -6,6 +6,7 @@ import os
 import re
 import subprocess
 import sys
+from datetime import datetime
 from pathlib import Path
 
 from examples import MAX_LINES, MAX_REPLIES, TINA_REPLY
@@ -13,14 +14,18 @@ from examples import MAX_LINES, MAX_REPLIES, TINA_REPLY
 from actors.console import Console
 from actors.embodiment import EmbodimentActor
 from actors.messages import BodyTimeline
+from knowledge.records import Concept, Credit, TripleRecord
 from knowledge.store import KnowledgeBase
+from rules.planner import Planner
 from sim.chat import SimConsole
 from sim.mind_link import scenario_mind
-from sim.scenario import SCENARIO_DIR, load_scenario
+from sim.scenario import SCENARIO_DIR, ScenarioSession, load_scenario
+from sim.suggestions import LearnedSuggestions, SimClock, planner_reasoner
 
 APPRENTICE = [sys.executable, "-m", "actors.cli"]
 ENV = {**os.environ, "PYTHONUNBUFFERED": "1", "MUJOCO_GL": "egl"}
 FREEZING = SCENARIO_DIR / "freezing_talk.yaml"
+TINA_RAIN = "In order to avoid getting wet, you should take an umbrella."
 
 
 def said(stderr: str) -> list[tuple[str, str]]:
@@ -72,3 +77,26 @@ def test_nobody_faced_the_user_speaks_and_commands_work_as_in_the_console() -> N
             body.stop()
     assert [(e.kind, e.text) for e in timeline if e.kind in ("heard", "said")] == [
         ("heard", 'Visitor: "Hello"'), ("said", 'to Visitor: "Hello! How can I help you?"')]
+
+
+def test_a_console_suggestion_is_shown_where_to_buy_and_the_way_is_guided() -> None:
+    """The body's side of chat --sim, without threads: say, point, tell where, guide."""
+    at = datetime(2025, 3, 2, 20, 0)
+    rain = TripleRecord(1, Concept("rain", "rain"), Concept("get wet", "get wet"),
+                        Concept("take umbrella", "take an umbrella"), ("weather",), at,
+                        (Credit("Anna", "solution", at),))
+    scenario = load_scenario(SCENARIO_DIR / "rainy_exit.yaml")
+    source = LearnedSuggestions(planner_reasoner(Planner([rain])), scenario.mall, SimClock())
+    session = ScenarioSession(scenario, source, None, scripted_speech=False)
+    executive = session.executive
+    assert executive.console_heard("Tina", "I am going out.") is None  # for the dialogue
+    executive.console_said("Tina", TINA_RAIN, "umbrella", suggests=True)
+    session.advance(20.0)
+    said = [e.text for e in executive.timeline if e.kind == "said"]
+    assert said[0] == f'to Tina: "{TINA_RAIN}"'
+    assert 'to Tina: "You can buy one at the Rain Gear shop."' in said
+    assert not [e for e in executive.timeline if e.kind == "goal" and "suggest" in e.text]
+    assert executive.console_heard("Tina", "Where is that?") == "Please follow me."
+    session.advance(1.0)
+    assert any(e.kind == "planned" and e.text.startswith('guide("Tina"')
+               for e in executive.timeline)
