@@ -19,7 +19,7 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
 # Only the canonical key changes; the robot still says the words as the person said them.
 synonyms: {starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
-  drenched: wet, soaked: wet, soak: wet, misplace: lose, misplaced: lose}
+  drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
@@ -27,11 +27,13 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
   stupid, crap, damn, worst, ridiculous, bothered]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such]
+intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
+  sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
+  dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little]
 
 # States and events that are problems when a person reports them about themselves or the place.
 discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
-  tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, snow, snowing,
+  tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn]
 

@@ -25,6 +25,9 @@ ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this o
 SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "why", "help",
                 "status")
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
+# Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
+TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
+                             "„": '"', "–": "-", "—": "-", "…": "..."})
 
 
 @dataclass(frozen=True)
@@ -75,8 +78,27 @@ class Analysis:
         return self.kind if self.kind in ANSWER_KINDS else None
 
 
+# A closing tag question ("..., isn't it?", "..., right?") asks nothing and negates nothing.
+TAG_QUESTION = re.compile(
+    r",\s*(?:(?:(?:is|are|was|were|do|does|did|have|has|will|would|can|could|should)n't|ain't|"
+    r"won't|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
+    r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
+SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
+
+
+def unshout(text: str) -> str:
+    """Words written in capitals read as plain words: "I'M FREEZING" -> "I'm freezing"."""
+    def lower(match: re.Match[str]) -> str:
+        word = match.group(0).lower()
+        if "'" not in word and not is_known_word(word):
+            return match.group(0)  # an acronym ("ATM") stays as it is
+        return "I" + word[1:] if word.startswith("i'") else word
+    return SHOUTED.sub(lower, text)
+
+
 def clean(text: str, limit: int) -> tuple[str, bool]:
     """Drop control characters, fold white space, cut at `limit` characters on a word boundary."""
+    text = unshout(text.translate(TYPOGRAPHIC))
     text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else ch
                    for ch in text)
     text = " ".join(text.split())
@@ -112,7 +134,8 @@ class SemanticAnalyser:
         if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or any(
                 pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
-        doc = self.nlp(text)
+        untagged = TAG_QUESTION.sub(".", text)
+        doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         start = self._skip_fillers(doc)
         if self._gibberish(doc[start:]):
@@ -223,6 +246,11 @@ class SemanticAnalyser:
                 continue
             clause = _first_content(rest)
             if clause is not None and clause.content is not None:
+                if clause.negated and (clause.modality in ("can", "could") or
+                                       clause.predicate in self.lexicon.lacks):
+                    # "What should I do if I can't sleep?" asks about the lack
+                    return label, negate(clause.content,
+                                         unable=clause.modality in ("can", "could"))
                 return label, clause.content
         return None, None
 
@@ -233,7 +261,7 @@ class SemanticAnalyser:
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             for t in span)
         main = next((c for c in clauses if c.content is not None), None)
-        is_question = text.rstrip().endswith("?") or (
+        is_question = TAG_QUESTION.sub(".", text).rstrip().endswith("?") or (
             len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT"))
         kind = answer or ("question" if is_question else "statement")
         if main is None:

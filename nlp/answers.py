@@ -47,7 +47,7 @@ def answer(dialogue: LearningDialogue, analysis: Analysis) -> None:
                         cause=third_person(suggestion.cause), **words)
             out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
             return
-    about = memory.about(topic.key)
+    about = memory.about(topic.key) or _mentioning(memory.everything(), topic.key)
     if not about:
         out.say("tell_unknown", topic=gerund(topic) if topic.kind != "thing" else topic.phrase)
     elif analysis.question == "ask_solution":
@@ -57,6 +57,14 @@ def answer(dialogue: LearningDialogue, analysis: Analysis) -> None:
         out.say("tell_about", topic=topic.phrase, facts=_facts(about))
         first = about[0]
         out.concepts(first.problem, first.cause, first.solution, first.id)
+
+
+def _mentioning(triples: list[TripleRecord], key: str) -> list[TripleRecord]:
+    """Triples with a part whose key holds all the topic's words ("headache": "get headache")."""
+    words = set(key.split())
+    return [t for t in triples
+            if any(part is not None and words <= set(part.key.split())
+                   for part in (t.problem, t.cause, t.solution))]
 
 
 def _facts(triples: list[TripleRecord]) -> str:

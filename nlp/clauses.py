@@ -27,6 +27,9 @@ HELPING = frozenset({"help", "work"})
 # Prepositions a bare verb needs to keep its meaning ("get into my flat", "go to work").
 DIRECTIONAL = frozenset({"into", "onto", "to", "through", "across", "inside", "toward",
                          "towards"})
+# Verbs of motion, after which "outside" or "inside" is where one goes.
+MOTION = frozenset({"go", "come", "walk", "run", "step", "head", "move", "get", "stay", "rush",
+                    "hurry", "wander", "wait", "take", "bring"})
 # Objects of prepositions that only say when, for how long or where exactly.
 TIME_NOUNS = frozenset({"while", "moment", "minute", "minutes", "hour", "hours", "bit",
                         "second", "seconds", "day", "days", "night", "week", "time", "now",
@@ -113,8 +116,13 @@ def _helping_noun(token: Token) -> bool:
 
 
 def _locative(token: Token) -> bool:
-    """A particle that really starts a place ("freezing in here") is not part of the verb."""
+    """A particle that only says where ("freezing in here", "pouring outside") is no content.
+
+    After a verb of motion it is ("go outside").
+    """
     following = token.nbor(1) if token.i + 1 < len(token.doc) else None
+    if token.lower_ in ("outside", "inside", "outdoors", "indoors"):
+        return token.head.lemma_ not in MOTION
     return token.dep_ == "prt" and following is not None and following.lower_ in ("here", "there")
 
 
@@ -167,7 +175,8 @@ def read_clause(clause_head: Token) -> Clause:
     target: Token | None = content_head
     if evaluative:
         # "The noise is annoying", "I hate the rain", "I hate waiting": the evaluated thing.
-        target = _evaluated(content_head, subject_token)
+        target = _evaluated(content_head, subject_token) or next(
+            (_unwrap(c) for c in head.children if c.dep_ == "csubj"), None)
     helped = _helped(head, subject_token)
     if helped is not None:
         target = None
@@ -208,8 +217,8 @@ def _helped(head: Token, subject: Token | None) -> tuple[Token, list[Token]] | N
 def _evaluated(head: Token, subject: Token | None) -> Token | None:
     """What an evaluative clause is about, when it names it; None for "it", "this"."""
     for child in head.children:
-        if child.dep_ in ("xcomp", "ccomp", "advcl") and child.pos_ in ("VERB", "AUX"):
-            return _unwrap(child)
+        if child.dep_ in ("xcomp", "ccomp", "advcl", "csubj") and child.pos_ in ("VERB", "AUX"):
+            return _unwrap(child)  # "I hate waiting", "Getting wet is awful"
         if child.dep_ == "dobj" and child.pos_ in ("NOUN", "PROPN"):
             return child
     if subject is not None and subject.pos_ in ("NOUN", "PROPN") and \

@@ -63,6 +63,8 @@ def is_content(token: Token) -> bool:
     if token.pos_ in FUNCTION_POS or token.is_punct or token.is_space:
         return token.pos_ == "PART" and token.dep_ == "prt"
     if token.pos_ in ("ADV", "ADP"):
+        if token.pos_ == "ADV" and token.dep_ == "ROOT" and not token.is_stop:
+            return True  # a lone word the tagger guessed as an adverb ("chilly")
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or token.lower_ in lexicon().intensifiers:
         return False
@@ -97,7 +99,15 @@ def concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
     if participle_state(head) and len(tokens) == 1:
         # "I'm exhausted": a participle after "be" is a state, said as it was.
         kind, words = "state", [head.lower_]
-    return Concept(key=key, phrase=" ".join(words), kind=kind)
+    return Concept(key=key, phrase=_join(words), kind=kind)
+
+
+def _join(words: Sequence[str]) -> str:
+    """Words as a phrase; clitics stay on their word ("your dad's coat")."""
+    text = ""
+    for word in words:
+        text += word if text and (word.startswith("'") or word == "n't") else f" {word}"
+    return text.strip()
 
 
 # -- generation ---------------------------------------------------------------------------------

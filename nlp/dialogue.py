@@ -78,6 +78,7 @@ class LearningDialogue:
         self.script = definition or script()
         self.state = "idle"
         self.slots = Slots()
+        self.offered: set[str] = set()  # solutions suggested in this conversation
         self._turn: Turn | None = None
         self.out = ReplyBuilder(self.script)
 
@@ -171,7 +172,21 @@ class LearningDialogue:
                                   self.turn.reading.activities, self.slots.rejected,
                                   self.turn.at)
 
+    def _unasked(self, suggestion: Suggestion | None) -> Suggestion | None:
+        """A suggestion the situation raised, unless this person already heard it.
+
+        What the situation shows (the rain, the noise) is suggested once per conversation; a
+        problem the person states again gets its solution again.
+        """
+        if suggestion is None or suggestion.solution.key not in self.offered:
+            return suggestion
+        content = self.turn.analysis.content
+        stated = content is not None and content.key in (suggestion.triple.problem.key,
+                                                          suggestion.cause.key)
+        return suggestion if stated else None
+
     def _suggest(self, suggestion: Suggestion) -> None:
+        self.offered.add(suggestion.solution.key)
         self.slots.suggestion = suggestion
         self.out.say("suggest", cause=gerund(suggestion.cause),
                       solution=base(suggestion.solution))
@@ -227,9 +242,9 @@ class LearningDialogue:
         the robot suggests the solution before saying goodbye.
         """
         if self.turn.reading.activities:
-            reasoning = self.reason_about()
-            if reasoning.suggestion is not None:
-                self._suggest(reasoning.suggestion)
+            suggestion = self._unasked(self.reason_about().suggestion)
+            if suggestion is not None:
+                self._suggest(suggestion)
         self.out.say("goodbye")
         self._enter("idle")
 
@@ -285,8 +300,9 @@ class LearningDialogue:
         """A statement that is not a complaint: it may still show a known problem."""
         content = self.turn.analysis.content
         reasoning = self.reason_about(*([content.key] if content else []))
-        if reasoning.suggestion is not None:
-            self._suggest(reasoning.suggestion)
+        suggestion = self._unasked(reasoning.suggestion)
+        if suggestion is not None:
+            self._suggest(suggestion)
         elif reasoning.unsolved and content is not None:
             self._ask_known(self._part(), reasoning.unsolved[0])
         elif self.turn.reading.activities:

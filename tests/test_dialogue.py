@@ -195,3 +195,30 @@ def test_leaving_in_the_rain_gets_the_umbrella_before_goodbye(talk: Conversation
     reply = talk.meet("Xaver", day=2, weather="rain").say("Right, I'm leaving now.")
     assert reply.acts == ("suggest", "goodbye")
     assert reply.text.startswith("In order to avoid getting wet, you should take an umbrella.")
+
+
+def test_the_situation_suggests_once_per_conversation(talk: Conversation) -> None:
+    talk.meet("Rosa").script("It's way too loud in here.", "I get a headache.", "Yes",
+                             "Wear earplugs.")
+    talk.meet("Henrik", day=2, noise="loud")
+    assert talk.say("I'm looking for a pair of shoes.").acts == ("suggest",)
+    assert talk.say("I'm here to buy a present.").acts == ("chat",)
+    assert talk.say("It's SO loud in here!").acts == ("suggest",)  # stated: said again
+
+
+def test_a_chain_of_causes_is_followed_on_a_rainy_day(talk: Conversation) -> None:
+    talk.meet("Anna").script("It's pouring again!", "You get wet.", "Not really, no.")
+    talk.meet("Bruno").script("Getting wet is awful.", "I could catch a cold.", "Yup.",
+                              "Dry yourself off with a towel.")
+    reply = talk.meet("Cleo", day=2, weather="rain").say("I'm going out for a walk.")
+    assert reply.text == ("In order to avoid catching a cold, you should dry yourself off with "
+                          "a towel.")
+
+
+def test_questions_find_a_topic_inside_a_part(talk: Conversation) -> None:
+    talk.meet("Mona").script("I haven't eaten anything since breakfast.",
+                             "I always get a headache when I skip meals.", "yes",
+                             "Grab a sandwich at the food court.")
+    assert "Mona told me" in talk.meet("Nils").say("Tell me about headaches.").text
+    answer = talk.say("What should I do if I haven't eaten anything?")
+    assert answer.acts == ("tell",) and "grab a sandwich at the food court" in answer.text

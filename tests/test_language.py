@@ -207,3 +207,36 @@ def test_participles_are_keyed_as_written(nlp, analyser: SemanticAnalyser) -> No
     assert normaliser.key("get dehydrated") == normaliser.key("You get dehydrated.")
     solution = analyser.analyse("Get a snack from the bakery.")
     assert solution.detail and solution.detail.phrase == "get a snack from the bakery"
+
+
+@pytest.mark.parametrize(("text", "key", "phrase"), [
+    ("Um, it’s kinda CHILLY in here, isn’t it?", "chilly", "chilly"),   # tag question, caps
+    ("I’M FREEZING.", "freeze", "freeze"),
+    ("“It’s raining,” she said.", "rain", "rain"),
+    ("Getting wet is awful.", "get wet", "get wet"),
+    ("It's pouring outside.", "rain", "pour"),
+    ("I want to go outside.", "go outside", "go outside"),
+    ('Wear your dad\'s old "winter" coat.', "coat dad old wear winter",
+     "wear your dad's old winter coat"),
+    ("I can't find the ATM", "atm find not", "not be able to find the ATM"),
+])
+def test_content_of_typed_and_shouted_text(analyser: SemanticAnalyser, text: str, key: str,
+                                           phrase: str) -> None:
+    a = analyser.analyse(text)
+    assert a.content and (a.content.key, a.content.phrase) == (key, phrase)
+
+
+def test_tag_questions_neither_ask_nor_negate(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("It's cold outside, isn't it?")
+    assert (a.kind, a.negated, a.problem) == ("statement", False, True)
+    assert analyser.analyse("Oh, no.").kind == "no"
+    assert analyser.analyse("Is it raining?").kind == "question"
+
+
+def test_questions_about_a_lack(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("What should I do if I haven't eaten anything?")
+    assert a.question == "ask_solution" and a.topic and a.topic.key == "eat not"
+
+
+def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-def]
+    assert Normaliser(nlp).key("chilly") == "chilly"

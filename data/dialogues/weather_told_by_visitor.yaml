@@ -1,8 +1,8 @@
 name: A visitor says it is pouring; the next one going out gets the umbrella
 description: >
   The rain knowledge is learned on day 1. On day 2 nobody has set the world, but Abel remarks that
-  it is pouring outside: the statement changes the situation of the day, so Bea, who is going home,
-  gets the umbrella suggestion. On day 3 "It is not raining" changes nothing, and Carl gets nothing.
+  it is pouring outside (a known problem, so he gets the umbrella himself); the statement also
+  changes the situation of the day, so Bea, who is going home, gets the umbrella suggestion. On day 3 "It is not raining" changes nothing, and Carl gets nothing.
 sessions:
   - speaker: Anna
     turns:
@@ -20,7 +20,7 @@ sessions:
       - say: Hello!
         expect: {act: chat}
       - say: It's pouring outside.
-        expect: {not_act: [ask_why, ask_bothered]}
+        expect: {act: suggest, not_act: ask_why, solution: take an umbrella}
   - speaker: Bea
     day: 2
     turns:
