@@ -167,23 +167,27 @@ class LearningDialogue:
         tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
         return Part(concept, a.surface or a.text, self.turn.said, tags)
 
-    def reason_about(self, *keys: str) -> Reasoning:
+    def reason_about(self, *keys: str, skip: Iterable[str] = ()) -> Reasoning:
+        """Reason about what the person stated, leaving out rejected (and `skip`) solutions."""
         return self.memory.reason(self.person, [(k, True) for k in keys],
-                                  self.turn.reading.activities, self.slots.rejected,
+                                  self.turn.reading.activities, [*self.slots.rejected, *skip],
                                   self.turn.at)
 
-    def _unasked(self, suggestion: Suggestion | None) -> Suggestion | None:
-        """A suggestion the situation raised, unless this person already heard it.
+    def _unasked(self, reasoning: Reasoning, *keys: str) -> Suggestion | None:
+        """The best suggestion, unless the situation raised it and this person heard it.
 
-        What the situation shows (the rain, the noise) is suggested once per conversation; a
-        problem the person states again gets its solution again.
+        What the situation shows (the rain, the noise) is suggested once per conversation, and
+        then the next best one is; a problem the person states again gets its solution again.
         """
+        suggestion = reasoning.suggestion
         if suggestion is None or suggestion.solution.key not in self.offered:
             return suggestion
         content = self.turn.analysis.content
-        stated = content is not None and content.key in (suggestion.triple.problem.key,
-                                                          suggestion.cause.key)
-        return suggestion if stated else None
+        if content is not None and content.key in (suggestion.triple.problem.key,
+                                                   suggestion.cause.key):
+            return suggestion
+        fresh = self.reason_about(*keys, skip=self.offered).suggestion
+        return fresh if fresh is not None and fresh.solution.key not in self.offered else None
 
     def _suggest(self, suggestion: Suggestion) -> None:
         self.offered.add(suggestion.solution.key)
@@ -242,7 +246,7 @@ class LearningDialogue:
         the robot suggests the solution before saying goodbye.
         """
         if self.turn.reading.activities:
-            suggestion = self._unasked(self.reason_about().suggestion)
+            suggestion = self._unasked(self.reason_about())
             if suggestion is not None:
                 self._suggest(suggestion)
         self.out.say("goodbye")
@@ -299,8 +303,9 @@ class LearningDialogue:
     def consider_statement(self) -> None:
         """A statement that is not a complaint: it may still show a known problem."""
         content = self.turn.analysis.content
-        reasoning = self.reason_about(*([content.key] if content else []))
-        suggestion = self._unasked(reasoning.suggestion)
+        keys = [content.key] if content else []
+        reasoning = self.reason_about(*keys)
+        suggestion = self._unasked(reasoning, *keys)
         if suggestion is not None:
             self._suggest(suggestion)
         elif reasoning.unsolved and content is not None:

@@ -222,3 +222,12 @@ def test_questions_find_a_topic_inside_a_part(talk: Conversation) -> None:
     assert "Mona told me" in talk.meet("Nils").say("Tell me about headaches.").text
     answer = talk.say("What should I do if I haven't eaten anything?")
     assert answer.acts == ("tell",) and "grab a sandwich at the food court" in answer.text
+
+
+def test_after_a_suggestion_the_situation_adds_the_next_one(talk: Conversation) -> None:
+    teach_max(talk)
+    talk.meet("Anna").script(*RAIN_LINES)
+    talk.meet("Tina", day=2, weather="rain", temperature="freeze")
+    assert talk.say("I am freezing.").solution.key == "coat wear"  # type: ignore[union-attr]
+    reply = talk.say("I'm going out now.")
+    assert reply.text == "In order to avoid getting wet, you should take an umbrella."
