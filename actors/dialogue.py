@@ -8,12 +8,23 @@ from typing import Any
 import pykka
 
 from actors.memory import ActorMemory
-from actors.messages import Analyse, ExplainLast, Extract, Hear, Log, StartConversation
+from actors.messages import (
+    Adopt,
+    Analyse,
+    ExplainLast,
+    Extract,
+    Hear,
+    Log,
+    StartConversation,
+    TripleOf,
+)
 from actors.shell import Shell, request
+from knowledge.records import TripleRecord
 from nlp.analysis import Analysis
 from nlp.context import ContextReading
 from nlp.dialogue import LearningDialogue
 from nlp.replies import Reply
+from rules.reasoner import Suggestion
 
 log = logging.getLogger(__name__)
 ROBOT = "Robot"
@@ -30,7 +41,8 @@ class DialogueActor(Shell):
         self.refs = refs
         self.dialogue = LearningDialogue(person, ActorMemory(refs["kb"], refs["planner"]))
         self.conversation: int | None = None
-        self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last()}
+        self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last(),
+                         Adopt: self.adopt}
 
     def _ask(self, ref: str, message: object) -> Any:
         return request(self.refs[ref], message)
@@ -51,6 +63,15 @@ class DialogueActor(Shell):
             text, act = self.dialogue.script.prompt("failed", reason=_reason(exc))
             return Reply(text, (act,))
         return reply
+
+
+    def adopt(self, message: Adopt) -> bool:
+        """Take the body's suggestion of a triple as the dialogue's own; False if unknown."""
+        triple: TripleRecord | None = self._ask("planner", TripleOf(message.triple_id))
+        if triple is None or triple.solution is None:
+            return False
+        self.dialogue.adopt(Suggestion(self.person, triple, triple.cause, triple.solution, 1))
+        return True
 
 
 def _reason(exc: Exception) -> str:

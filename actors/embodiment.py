@@ -28,6 +28,7 @@ from actors.messages import (
     BodyTimeline,
     ConsoleHeard,
     FacedPerson,
+    KnowledgeChanged,
     KnowledgeMayHaveChanged,
     ScenarioFinished,
     SimAdvance,
@@ -77,6 +78,7 @@ class EmbodimentActor(Shell):
             ConsoleHeard: lambda m: self._session().executive.console_heard(m.speaker, m.text),
             BodySays: self._says,
             KnowledgeMayHaveChanged: lambda m: self.link.source.invalidate(),
+            KnowledgeChanged: lambda m: self.link.source.invalidate(),
         }
 
     def on_start(self) -> None:

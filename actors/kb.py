@@ -13,6 +13,7 @@ from actors.messages import (
     Log,
     Retract,
     StartConversation,
+    Subscribe,
     Teach,
 )
 from actors.shell import Shell
@@ -28,7 +29,7 @@ class KnowledgeUpdaterActor(Shell):
     def __init__(self, kb: KnowledgeBase, listeners: list[pykka.ActorRef[Any]]) -> None:
         super().__init__()
         self.kb = kb
-        self.listeners = listeners
+        self.listeners = list(listeners)
         self.handlers = {
             StartConversation: lambda m: kb.start_conversation(m.person, m.at),
             Log: lambda m: kb.log(m.conversation_id, m.speaker, m.text, m.acts, m.at),
@@ -36,6 +37,7 @@ class KnowledgeUpdaterActor(Shell):
             Confirm: lambda m: self._changed(kb.confirm(m.triple_id, m.person, m.at, m.said)),
             Retract: lambda m: self._changed(kb.retract(m.triple_id, m.at, m.reason)),
             ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
+            Subscribe: lambda m: self.listeners.append(m.listener),
         }
 
     def _changed(self, triple: TripleRecord) -> TripleRecord:

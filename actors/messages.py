@@ -14,6 +14,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from datetime import datetime
+from typing import Any
 
 from knowledge.records import Teaching, TripleRecord
 from nlp.analysis import Analysis
@@ -102,6 +103,13 @@ class ListTriples:
 
 
 @dataclass(frozen=True)
+class Subscribe:
+    """Add a listener for `KnowledgeChanged` events; answered with None."""
+
+    listener: Any  # a pykka.ActorRef; refs are safe to share between threads
+
+
+@dataclass(frozen=True)
 class KnowledgeChanged(Event):
     """A triple was added, completed, confirmed or retracted (and is committed)."""
 
@@ -159,6 +167,13 @@ class Program:
 
 
 @dataclass(frozen=True)
+class TripleOf:
+    """One active triple the planner reasons with; answered with it, or None."""
+
+    triple_id: int
+
+
+@dataclass(frozen=True)
 class WorldNow:
     """What holds now; answered with (context, value) pairs."""
 
@@ -179,6 +194,14 @@ class Hear:
 @dataclass(frozen=True)
 class ExplainLast:
     """Explain the last suggestion (the console's /why); answered with a `Reply`."""
+
+
+@dataclass(frozen=True)
+class Adopt:
+    """The body suggested this triple to the person; the dialogue takes it as its own."""
+
+    triple_id: int
+    at: datetime
 
 
 # --- embodiment ---

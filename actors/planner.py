@@ -10,6 +10,7 @@ from actors.messages import (
     Perceive,
     Program,
     Reason,
+    TripleOf,
     WorldNow,
 )
 from actors.shell import Shell
@@ -34,6 +35,7 @@ class PlannerActor(Shell):
             Everything: lambda m: tuple(sorted(p.book.triples.values(), key=lambda t: t.id)),
             Program: lambda m: p.program(m.situation),
             WorldNow: lambda m: p.world.facts(m.at.date()),
+            TripleOf: lambda m: p.book.triples.get(m.triple_id),
             KnowledgeChanged: lambda m: p.learned(m.triple),
         }
 

@@ -13,7 +13,17 @@ import pykka.debug
 from actors.analysers import ContextExtractorActor, SemanticAnalyserActor
 from actors.dialogue import DialogueActor
 from actors.kb import KnowledgeUpdaterActor
-from actors.messages import ExplainLast, Hear, ListTriples, Perceive, Ping, Program, WorldNow
+from actors.messages import (
+    Adopt,
+    ExplainLast,
+    Hear,
+    ListTriples,
+    Perceive,
+    Ping,
+    Program,
+    Subscribe,
+    WorldNow,
+)
 from actors.planner import PlannerActor
 from actors.shell import ASK_TIMEOUT, Tracer, request
 from knowledge.records import TripleRecord
@@ -100,6 +110,16 @@ class Mind:
         if self._dialogue is None:
             raise RuntimeError("nobody is talking")
         return request(self._dialogue, ExplainLast(), ASK_TIMEOUT)
+
+    def suggested(self, triple_id: int, at: datetime) -> bool:
+        """The body suggested a triple to the current person (see `DialogueActor.adopt`)."""
+        if self._dialogue is None:
+            raise RuntimeError("nobody is talking")
+        return bool(request(self._dialogue, Adopt(triple_id, at)))
+
+    def subscribe(self, listener: pykka.ActorRef[Any]) -> None:
+        """Have `KnowledgeChanged` events told to another actor too (e.g. the body)."""
+        request(self.refs["kb"], Subscribe(listener))
 
     def perceive(self, context: str, value: str | None) -> str | None:
         """What the sensors (or the console's /world) report; returns the canonical value."""

@@ -102,6 +102,15 @@ class LearningDialogue:
         self.explain()
         return self.out.build()
 
+    def adopt(self, suggestion: Suggestion) -> None:
+        """Another part of the robot (its body) made this suggestion: thanks now confirm it,
+        "Why?" explains it and "No" rejects it, as if the dialogue had said it."""
+        self.slots = Slots(problem=Part(suggestion.triple.problem,
+                                        suggestion.triple.problem.phrase, None),
+                           cause=Part(suggestion.cause, suggestion.cause.phrase, None),
+                           known=suggestion.triple, suggestion=suggestion)
+        self.state = "suggested"
+
     def event(self, a: Analysis) -> str:
         """The dialogue event an analysed utterance is."""
         if a.truncated:

@@ -172,6 +172,7 @@ def run_sim_chat(args: argparse.Namespace, db: str) -> int:
         printer = TimelinePrinter.start(sys.stderr)
         body = EmbodimentActor.start(scenario.path, link, [printer], realtime=True,
                                      console=True)
+        link.mind.subscribe(body)  # what the console teaches reaches the body's suggestions
         try:
             triples = len(link.triples())
             where = shown_url(link.mind.kb_url) if args.db else "a temporary knowledge base"

@@ -41,6 +41,7 @@ class Task:
         blocked: Connections found blocked while executing, passed back to the planner.
         said: ``say`` actions already carried out, so a replan does not repeat them.
         suggests: True when the task offers a solution (it uses up the person's daily one).
+        triple_id: The learned triple a proactive suggestion comes from.
     """
 
     person: str
@@ -53,6 +54,7 @@ class Task:
     blocked: set[tuple[str, str]] = field(default_factory=set)
     said: set[Symbol] = field(default_factory=set)
     suggests: bool = False
+    triple_id: int | None = None
 
     @property
     def guides(self) -> bool:
@@ -77,6 +79,8 @@ class GoalChooser:
         self.activities: dict[str, set[str]] = {}
         self._suggested: set[tuple[str, int]] = set()
         self._told_where: dict[str, str] = {}
+        # Proactive suggestions said to a person, so the dialogue can take their thanks.
+        self._delivered: dict[str, int] = {}
         self._pending: list[Task] = []
         self._next_message = 1
 
@@ -97,6 +101,8 @@ class GoalChooser:
             return
         if self.conversation is None:
             return
+        if who in self._delivered:
+            self.conversation.adopt(who, self._delivered.pop(who), utterance.time)
         reply = self.conversation.answer(who, text, utterance.time)
         if reply is not None and reply.text:
             why = f"suggest: {reply.solution}" if reply.solution else f"answer {who}"
@@ -126,14 +132,15 @@ class GoalChooser:
         return True
 
     def _delivery(self, who: str, text: str, item: str | None, priority: int, why: str,
-                  suggests: bool) -> Task:
+                  suggests: bool, triple_id: int | None = None) -> Task:
         key = self._next_message
         self._next_message += 1
         goals = [S.deliver(who, key)]
         shop = self.mall.shop_selling(item) if item else None
         if shop is not None:
             goals.append(S.tell_where(who, shop))
-        return Task(who, tuple(goals), {key: text}, priority, why, shop, suggests=suggests)
+        return Task(who, tuple(goals), {key: text}, priority, why, shop, suggests=suggests,
+                    triple_id=triple_id)
 
     def choose(self, percept: Percept) -> Task | None:
         """Return the most important task for someone the robot perceives, or None.
@@ -153,7 +160,8 @@ class GoalChooser:
             if found:
                 first = found[0]
                 candidates.append(self._delivery(name, first.text, first.item, PROACTIVE,
-                                                 f"suggest: {first.solution}", suggests=True))
+                                                 f"suggest: {first.solution}", suggests=True,
+                                                 triple_id=first.triple_id))
                 break
         if not candidates:
             return None
@@ -162,9 +170,12 @@ class GoalChooser:
             self._pending.remove(task)
         if task.suggests:
             self._suggested.add((task.person, day))
+        if task.triple_id is not None:  # the person's next words answer this suggestion
+            self._delivered[task.person] = task.triple_id
         return task
 
     def done(self, task: Task) -> None:
         """Record a finished task (a person told where to buy may ask the way next)."""
         if task.shop is not None and not task.guides:
             self._told_where[task.person] = task.shop
+

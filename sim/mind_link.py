@@ -119,6 +119,12 @@ class MindConversation:
                  on_heard: Callable[[], None] = lambda: None) -> None:
         self.mind, self.mall, self.clock, self.on_heard = mind, mall, clock, on_heard
 
+    def adopt(self, person: str, triple_id: int, now: float) -> None:
+        """The body suggested a triple to ``person``: the dialogue takes it as its own."""
+        if self.mind.person != person:
+            self.mind.meet(person)
+        self.mind.suggested(triple_id, self.clock(now))
+
     def answer(self, person: str, text: str, now: float) -> SpokenReply | None:
         """Hand ``text`` to the dialogue with ``person``; return its reply (None: silent)."""
         if self.mind.person != person:

@@ -108,6 +108,10 @@ class ConversationSource(Protocol):
         """Return the reply to ``text`` said by ``person`` (None or silent: say nothing)."""
         ...
 
+    def adopt(self, person: str, triple_id: int, now: float) -> None:
+        """The body suggested a learned triple to ``person``: their thanks now confirm it."""
+        ...
+
 
 def suggestion_text(cause: Concept, solution: Concept) -> str:
     """Word a suggestion with the dialogue's own prompt, as the console says it."""

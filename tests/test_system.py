@@ -85,3 +85,15 @@ def test_knowledge_persists_across_restarts(db_path: str) -> None:
         say_all(first, "Max", MAX_LINES)
     with Mind(db_path) as second:
         assert say_all(second, "Tina", ("I am freezing.",), day=2) == [TINA_REPLY]
+
+
+def test_thanks_for_the_bodys_suggestion_confirm_it(mind: Mind) -> None:
+    say_all(mind, "Anna", RAIN_LINES)
+    [triple] = mind.triples()
+    mind.meet("Tina")
+    assert mind.suggested(triple.id, DAY1)  # the body said the umbrella suggestion
+    assert mind.hear("Oh, thank you!", DAY1).acts == ("welcome",)
+    assert mind.triples()[0].support == 2
+    mind.meet("Tom")
+    assert not mind.suggested(999, DAY1)  # an unknown triple is not adopted
+    assert mind.hear("Why?", DAY1).acts == ("chat",)

@@ -39,5 +39,7 @@ checks:
   - {timeline: succeeded, matches: 'guide\("Tina",rain_gear_shop\)'}
   - {said_to: Tina, matches: "Here is the Rain Gear shop"}
   - {said_to: Tina, matches: "You're welcome"}
+  # her thanks for the body's own suggestion confirm what Anna taught
+  - {knows: {problem: raining, solution: take an umbrella}, min_support: 2}
   - {never_entered_zone: personal}
   - {did_not_move_while_crowded: true}

@@ -87,7 +87,7 @@ def test_the_sim_command_renders_the_rainy_exit(tmp_path: Path) -> None:
     assert run.returncode == 0, run.stdout + run.stderr
     timeline = run.stdout
     for step in ('started    approach("Tina")', 'started    face("Tina")', "take an umbrella",
-                 "checks (9/9 passed)"):
+                 "checks (10/10 passed)"):
         assert step in timeline
     assert sorted(p.suffix for p in out.iterdir()) and all(p.suffix == ".png"
                                                             for p in out.iterdir())
