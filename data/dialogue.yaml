@@ -11,6 +11,7 @@
 #   complaint                   a complaint with no content ("It is so annoying")
 #   negated                     a statement with negated content ("I am not freezing")
 #   problem                     content stated as a problem ("I am so hungry")
+#   advice                      what to do ("Drink hot tea.", "You should wear a coat")
 #   lack                        a problem that is a lack ("I can't find my keys", "I don't have one")
 #   content                     any other content ("By wearing a coat", "I am going out")
 #   other                       anything else
@@ -44,6 +45,7 @@ prompts:
   sympathize_later: "Never mind. Maybe someone else knows, and then I can tell you."
   nothing_better: "I am sorry, I do not know another way yet."
   clarify: "Sorry, I did not understand that."
+  advice_before_why: "That sounds like a way to solve it, and I will ask about that next."
   clarify_idle: "Sorry, I did not understand that. Could you say it in other words?"
   clarify_symbols: "Sorry, I can only read words, not symbols or code."
   truncated: "That was a long message; I read only the first {limit} characters, so I will not learn from it. Please say it in fewer words."
@@ -92,6 +94,7 @@ acts:
   sympathize_later: sympathize
   nothing_better: sympathize
   clarify: clarify
+  advice_before_why: clarify
   clarify_idle: clarify
   clarify_symbols: clarify
   truncated: clarify
@@ -130,6 +133,7 @@ general:
   lack: {do: consider_problem}
   negated: {say: glad, then: idle}
   content: {do: consider_statement}
+  advice: {do: consider_statement}
   yes: {say: chat_ok, then: idle}
   "no": {say: chat_ok, then: idle}
   dont_know: {say: chat_ok, then: idle}
@@ -155,6 +159,7 @@ states:
       complaint: {say: ask_problem, then: ask_problem}
       negated: {do: consider_problem}
       content: {do: consider_problem}
+      advice: {do: clarify}
       other: {do: clarify}
   ask_why:
     prompt: ask_why
@@ -168,6 +173,7 @@ states:
       lack: {do: learn_cause}
       negated: {do: learn_cause}
       content: {do: learn_cause}
+      advice: {say: advice_before_why, then: ask_why, reprompt: true}
       other: {do: clarify}
   ask_solvable:
     prompt: ask_solvable
@@ -179,6 +185,7 @@ states:
       lack: {say: sympathize, then: idle}
       problem: {do: learn_solution}
       content: {do: learn_solution}
+      advice: {do: learn_solution}
       other: {do: clarify}
   ask_solution:
     prompt: ask_solution
@@ -190,6 +197,7 @@ states:
       lack: {say: sympathize_later, then: idle}
       problem: {do: learn_solution}
       content: {do: learn_solution}
+      advice: {do: learn_solution}
       other: {do: clarify}
   suggested:
     events:

@@ -24,6 +24,8 @@ from nlp.lexicon import lexicon, patterns
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
 SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "why", "help",
                 "status")
+# Verbs of becoming: an imperative made of these and discomforts is a state ("Get cold.").
+BECOMING = frozenset({"get", "be", "feel", "become", "catch", "go", "turn", "grow", "stay"})
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
 # Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
 TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
@@ -47,6 +49,7 @@ class Analysis:
         lack: the problem is a lack ("I can't find my keys", "I don't have a coat").
         content: the phrase that carries the content, as a concept.
         surface: the words of that phrase as the person said them.
+        advice: the utterance says what to do ("Drink hot tea.", "You should wear a coat").
         detail: the content with its prepositional phrases ("sit down on a bench"), which
             is what a solution keeps.
         tokens: (lower text, lemma) of every token, for context extraction.
@@ -69,6 +72,7 @@ class Analysis:
     content: Concept | None = None
     surface: str = ""
     detail: Concept | None = None
+    advice: bool = False
     tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
     truncated: bool = False
 
@@ -277,13 +281,22 @@ class SemanticAnalyser:
         else:
             problem = not main.negated and kind != "question" and (
                 complaint or main.intensified or self._discomfort(main))
+        advice = main.advice and not main.negated and not complaint and self._acts(main)
+        if advice:
+            problem = False  # "Drink hot tea." says what to do, though "hot" is a discomfort
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
+            advice=advice,
             negated=main.negated,
             subject=main.subject, predicate=main.predicate, object=main.object,
             modality=main.modality, content=content, surface=main.surface,
             detail=main.detail if not lack else content,
             tokens=tokens, truncated=truncated)
+
+    def _acts(self, clause: Clause) -> bool:
+        """True when an imperative names an action, not only a state ("Get cold." is a cause)."""
+        words = set(clause.content.key.split()) if clause.content else set()
+        return bool(words - self.lexicon.discomfort - BECOMING)
 
     def _discomfort(self, clause: Clause) -> bool:
         """True when the content names a discomfort, by its key or as it was said."""

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+from datetime import datetime
 from typing import TYPE_CHECKING
 
 from knowledge.records import TripleRecord
 from nlp.analysis import Analysis
 from nlp.concepts import base, gerund, third_person
+from nlp.replies import ReplyBuilder
+from rules.reasoner import Suggestion
 
 if TYPE_CHECKING:
     from nlp.dialogue import LearningDialogue
@@ -72,3 +75,28 @@ def _facts(triples: list[TripleRecord]) -> str:
     if len(triples) > MAX_FACTS:
         facts.append(f"and {len(triples) - MAX_FACTS} more")
     return "; ".join(facts)
+
+
+def explain_suggestion(out: ReplyBuilder, suggestion: Suggestion) -> None:
+    """Say where a suggestion came from: who taught the problem and the solution, and when."""
+    triple = suggestion.triple
+    teacher = next((c for c in triple.credits if c.part in ("problem", "cause")), None)
+    solver = triple.solution_by
+    words = {"problem": gerund(triple.problem), "cause": third_person(suggestion.cause),
+             "solution": base(suggestion.solution),
+             "teacher": teacher.person if teacher else "Someone",
+             "date": _day(teacher.at) if teacher else "some day"}
+    if solver is not None and teacher is not None and solver.person != teacher.person:
+        out.say("explain_two", solver=solver.person, solver_date=_day(solver.at), **words)
+    else:
+        out.say("explain_one", **words)
+    confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
+    if len(confirmed) == 1:
+        out.say("explain_support_one")
+    elif confirmed:
+        out.say("explain_support", count=str(len(confirmed)))
+    out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
+
+
+def _day(at: datetime) -> str:
+    return f"{at.day} {at:%B %Y}"

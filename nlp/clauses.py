@@ -51,6 +51,7 @@ class Clause:
     detail: Concept | None  # the content with its prepositional phrases, for solutions
     evaluative: bool  # the clause only evaluates ("It is so annoying", "I hate it")
     intensified: bool  # "so hungry", "too loud"
+    advice: bool = False  # "Drink hot tea.", "You should wear a coat": how to solve, not why
 
 
 def _unwrap(head: Token) -> Token:
@@ -198,7 +199,18 @@ def read_clause(clause_head: Token) -> Clause:
         subject=subject, predicate=content_head.lemma_.lower(),
         object=obj.lemma_.lower() if obj is not None else None,
         negated=_is_negated(head, clause_head), modality=modality, content=content,
-        surface=surface, detail=detail, evaluative=evaluative, intensified=intensified)
+        surface=surface, detail=detail, evaluative=evaluative, intensified=intensified,
+        advice=_is_advice(head, subject, modality))
+
+
+def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
+    """An imperative, or "you should/could ...": the person says what to do."""
+    if head.pos_ != "VERB" or head.lemma_ == "be":
+        return False
+    if subject is None:
+        return head.tag_ == "VB" and not any(c.dep_ in ("aux", "auxpass") and c.tag_ == "MD"
+                                             for c in head.children)
+    return subject == "you" and modality in ("should", "could", "can", "must", "might")
 
 
 def _helped(head: Token, subject: Token | None) -> tuple[Token, list[Token]] | None:

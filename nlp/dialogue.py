@@ -15,6 +15,7 @@ from typing import Protocol
 from knowledge.records import Concept, Teaching, TripleRecord
 from knowledge.store import KnowledgeError
 from nlp.analysis import Analysis
+from nlp.answers import answer, explain_suggestion
 from nlp.concepts import base, gerund, third_person
 from nlp.context import ContextReading
 from nlp.lexicon import lexicon
@@ -129,6 +130,8 @@ class LearningDialogue:
             return "complaint" if a.complaint else "other"
         if a.problem:
             return "lack" if a.lack else "problem"
+        if a.advice:
+            return "advice"
         return "negated" if a.negated else "content"
 
     # -- mechanics -------------------------------------------------------------------------
@@ -271,29 +274,10 @@ class LearningDialogue:
             else:
                 self.out.say("nothing_to_explain")
             return
-        triple = suggestion.triple
-        teacher = next((c for c in triple.credits if c.part in ("problem", "cause")), None)
-        solver = triple.solution_by
-        words = {"problem": gerund(triple.problem), "cause": third_person(suggestion.cause),
-                 "solution": base(suggestion.solution),
-                 "teacher": teacher.person if teacher else "Someone",
-                 "date": _day(teacher.at) if teacher else "some day"}
-        if solver is not None and teacher is not None and solver.person != teacher.person:
-            self.out.say("explain_two", solver=solver.person, solver_date=_day(solver.at),
-                          **words)
-        else:
-            self.out.say("explain_one", **words)
-        confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
-        if len(confirmed) == 1:
-            self.out.say("explain_support_one")
-        elif confirmed:
-            self.out.say("explain_support", count=str(len(confirmed)))
-        self.out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
+        explain_suggestion(self.out, suggestion)
 
     def answer_question(self) -> None:
         """Answer "What can I do when...?", "What do you know about...?" from knowledge."""
-        from nlp.answers import answer  # the answers module only formats knowledge
-
         answer(self, self.turn.analysis)
 
     def consider_problem(self) -> None:
@@ -412,7 +396,3 @@ class LearningDialogue:
             self.out.say("failed_save", reason=str(exc))
             return False
         return True
-
-
-def _day(at: datetime) -> str:
-    return f"{at.day} {at:%B %Y}"

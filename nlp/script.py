@@ -11,7 +11,8 @@ from nlp.lexicon import LexiconError, _load_yaml
 
 EVENTS = ("unclear", "empty", "thanks", "greeting", "goodbye", "why", "how_are_you",
           "who_are_you", "help", "status", "ask_solution", "ask_about", "ask_everything",
-          "yes", "no", "dont_know", "complaint", "problem", "lack", "negated", "content", "other")
+          "yes", "no", "dont_know", "complaint", "problem", "advice", "lack", "negated",
+          "content", "other")
 
 
 @dataclass(frozen=True)

@@ -231,3 +231,14 @@ def test_after_a_suggestion_the_situation_adds_the_next_one(talk: Conversation) 
     assert talk.say("I am freezing.").solution.key == "coat wear"  # type: ignore[union-attr]
     reply = talk.say("I'm going out now.")
     assert reply.text == "In order to avoid getting wet, you should take an umbrella."
+
+
+def test_advice_is_not_taken_as_a_cause(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Bob").say("I will catch a cold.")
+    reply = talk.say("Drink hot tea.")
+    assert reply.acts == ("clarify", "ask_why") and kb.triples() == []
+    talk.script("I will feel terrible.", "Yes.")
+    assert talk.say("You should drink hot tea.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert (triple.cause.key, triple.solution and triple.solution.key) == (
+        "feel terrible", "drink hot tea")

@@ -240,3 +240,12 @@ def test_questions_about_a_lack(analyser: SemanticAnalyser) -> None:
 
 def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-def]
     assert Normaliser(nlp).key("chilly") == "chilly"
+
+
+@pytest.mark.parametrize(("text", "advice"), [
+    ("Drink hot tea.", True), ("You should wear a coat", True), ("Take an umbrella!", True),
+    ("Get cold.", False), ("I will get cold.", False), ("It is freezing.", False),
+    ("Don't go out.", False),
+])
+def test_advice(analyser: SemanticAnalyser, text: str, advice: bool) -> None:
+    assert analyser.analyse(text).advice is advice
