@@ -6,6 +6,7 @@ golden transcript: trim it by hand and commit it.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable
 from dataclasses import dataclass, field
 from datetime import date, datetime
@@ -17,15 +18,37 @@ import yaml
 from knowledge.records import TripleRecord
 from nlp.replies import Reply
 
+DATE = re.compile(r"\b\d{1,2}\\ [A-Z][a-z]+\\ \d{4}\b")  # "14 December 2026", escaped
 
-def _fact(triple: TripleRecord) -> dict[str, Any]:
-    fact: dict[str, Any] = {"problem": triple.problem.phrase, "cause": triple.cause.phrase}
-    if triple.solution is not None:
-        fact["solution"] = triple.solution.phrase
+
+def _facts(triple: TripleRecord) -> list[dict[str, Any]]:
+    """Suite `knowledge` entries that rebuild a triple: its teachers and its support.
+
+    The format has one `taught_by` per entry, so a solution taught by someone else is a second
+    entry, and each person who confirmed the triple teaches it once more (support counts them).
+    """
+    base: dict[str, Any] = {"problem": triple.problem.phrase, "cause": triple.cause.phrase}
+    full = dict(base, solution=triple.solution.phrase) if triple.solution else dict(base)
     if triple.contexts:
-        fact["context"] = list(triple.contexts)
-    fact["taught_by"] = triple.taught_by
-    return fact
+        base["context"] = full["context"] = list(triple.contexts)
+    solver = triple.solution_by
+    entries = []
+    if solver is not None and solver.person != triple.taught_by:
+        entries.append(dict(base, taught_by=triple.taught_by))
+    entries.append(dict(full, taught_by=solver.person if solver else triple.taught_by))
+    credited = {c.person for c in triple.credits if c.part != "confirmation"}
+    confirmers = dict.fromkeys(c.person for c in triple.credits if c.part == "confirmation")
+    entries += [dict(full, taught_by=p) for p in confirmers if p not in credited]
+    return entries
+
+
+def _explained(text: str) -> str:
+    """A `matches` pattern for an explanation: who taught what, on any date.
+
+    Replays run on the suite's simulated clock, so the recorded dates cannot be expected.
+    """
+    first = text.split(", and ")[0]
+    return "^" + DATE.sub(r"\\d{1,2} \\w+ \\d{4}", re.escape(first))
 
 
 @dataclass
@@ -44,7 +67,7 @@ class Recorder:
     def __init__(self, known: Iterable[TripleRecord] = ()) -> None:
         # What the robot knew when recording began: a suite starts on an empty knowledge base,
         # so the saved suite pre-teaches it.
-        self.known = [_fact(t) for t in known]
+        self.known = [fact for t in known for fact in _facts(t)]
         self.sessions: list[RecordedSession] = []
         self._first_day: date | None = None
         self._pending_world: dict[str, str | None] = {}
@@ -70,6 +93,8 @@ class Recorder:
                                   else (reply.acts[0] if reply.acts else None)}
         if reply.silent:
             expect = {"silent": True}
+        elif "explain" in reply.acts:
+            expect["matches"] = _explained(reply.text)
         else:
             expect["text"] = reply.text
         last.turns.append({"say": text, "expect": expect})
