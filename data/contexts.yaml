@@ -31,6 +31,9 @@ situation:
     freeze: [freeze, freezing, icy, frost]
     hot: [hot, boiling, heat]
 
+# Words that place a statement indoors: "It's freezing in here" says nothing of the weather.
+indoors: [in here, inside, indoors, in the mall, in this mall, in this place, in the shop]
+
 # What people are doing. An activity exposes them to the situations of some contexts.
 activities:
   going_out: [go out, going out, head out, heading out, leave, leaving, walk home, go home, step out, go outside,

@@ -73,6 +73,7 @@ class Analysis:
     surface: str = ""
     detail: Concept | None = None
     advice: bool = False
+    farewell: bool = False  # thanks that also say goodbye ("Thank you, bye!")
     tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
     truncated: bool = False
 
@@ -153,7 +154,11 @@ class SemanticAnalyser:
             return Analysis(text=text, kind="question", question=question, topic=topic,
                             tokens=tokens, truncated=truncated)
         if kind and rest is None:
-            return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated)
+            # "Thank you, bye!" is read as thanks; the goodbye in it is answered too.
+            farewell = kind == "thanks" and any(
+                self.nlp.vocab.strings[m] == "goodbye" for m, _s, _e in self._phrases(doc))
+            return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated,
+                            farewell=farewell)
         span = rest if rest is not None else doc[start:]
         return self._statement(text, doc, span, kind, tokens, truncated)
 

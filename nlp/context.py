@@ -47,6 +47,7 @@ class ContextExtractor:
                 self._add(f"situation:{key}={value}", words)
         for activity, words in self.lexicon.activities.items():
             self._add(f"activity:{activity}", words)
+        self._add("indoors", self.lexicon.indoors)
 
     def _add(self, label: str, phrases: tuple[str, ...]) -> None:
         """One family of patterns: each phrase matches by lower-case text or by lemma."""
@@ -66,8 +67,9 @@ class ContextExtractor:
         if analysis.negated or analysis.kind == "question":
             # "It is not raining" says nothing certain, nor does "Is it raining?".
             return ContextReading(tags=tags)
-        if analysis.subject in PERSONAL:
-            # "I am freezing" is how a person feels, not the weather of the day.
+        if analysis.subject in PERSONAL or "indoors" in labels:
+            # "I am freezing" is how a person feels, "freezing in here" how the place is:
+            # neither is the weather of the day.
             situation: tuple[tuple[str, str], ...] = ()
         else:
             situation = tuple(tuple(label.split(":", 1)[1].split("=", 1))  # type: ignore[misc]

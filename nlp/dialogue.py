@@ -241,6 +241,8 @@ class LearningDialogue:
             except KnowledgeError:
                 pass  # the thanks still deserve an answer; the log keeps the utterance
         self.out.say("welcome")
+        if self.turn.analysis.farewell:
+            self.out.say("goodbye")
         self._enter("idle")
 
     def greet(self) -> None:

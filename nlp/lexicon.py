@@ -47,6 +47,7 @@ class ContextLexicon:
     activities: dict[str, tuple[str, ...]]
     exposure: dict[str, str]
     ambient: tuple[str, ...]
+    indoors: tuple[str, ...] = ()
 
 
 def _words(raw: Any, where: str) -> tuple[str, ...]:
@@ -114,6 +115,7 @@ def context_lexicon() -> ContextLexicon:
                     for k, v in _section(doc, "activities", where).items()},
         exposure={str(k): str(v) for k, v in _section(doc, "exposure", where).items()},
         ambient=_words(_section(doc, "ambient", where), f"{where}:ambient"),
+        indoors=_words(_section(doc, "indoors", where), f"{where}:indoors"),
     )
 
 

@@ -242,3 +242,10 @@ def test_advice_is_not_taken_as_a_cause(talk: Conversation, kb: KnowledgeBase) -
     [triple] = kb.triples()
     assert (triple.cause.key, triple.solution and triple.solution.key) == (
         "feel terrible", "drink hot tea")
+
+
+def test_thanks_and_goodbye_in_one_line(talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    talk.meet("Tina").say("I am freezing.")
+    reply = talk.say("Thank you, bye!")
+    assert reply.acts == ("welcome", "goodbye") and kb.triples()[0].support == 2

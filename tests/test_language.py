@@ -249,3 +249,16 @@ def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-de
 ])
 def test_advice(analyser: SemanticAnalyser, text: str, advice: bool) -> None:
     assert analyser.analyse(text).advice is advice
+
+
+def test_indoor_statements_are_not_the_weather(analyser: SemanticAnalyser,
+                                               extractor: ContextExtractor) -> None:
+    assert extractor.extract(analyser.analyse("It's freezing in here!")).situation == ()
+    assert extractor.extract(analyser.analyse("It's freezing outside")).situation == (
+        ("temperature", "freeze"),)
+
+
+@pytest.mark.parametrize("text", ["Thank you, bye!", "Bye, thanks!", "thanks a lot, goodbye"])
+def test_thanks_and_goodbye_together(analyser: SemanticAnalyser, text: str) -> None:
+    analysis = analyser.analyse(text)
+    assert (analysis.kind, analysis.farewell) == ("thanks", True)
