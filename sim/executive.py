@@ -99,15 +99,15 @@ class Executive:
         if percept.time >= self._retry_at:
             self._plan(percept)
 
-    def narrate(self) -> str:
-        """Say what the robot is doing now and will do next."""
+    def narrate(self, listener: str | None = None) -> str:
+        """Say what the robot is doing now and will do next (to `listener`, if someone asked)."""
         messages = self.task.messages if self.task else {}
-        return describe_plan(self.plan, self._label, messages)
+        return describe_plan(self.plan, self._label, messages, listener)
 
     def _hear(self, utterance: Utterance) -> None:
         self.record("heard", f'{utterance.speaker}: "{utterance.text}"', utterance.speaker)
         if _ASKS_PLAN.search(utterance.text):
-            answer = self.narrate()
+            answer = self.narrate(utterance.speaker)
             self.say(utterance.speaker, answer)
             self.world.speak_to(utterance.speaker, answer)
             return
@@ -123,7 +123,7 @@ class Executive:
         """
         self.record("heard", f'{speaker}: "{text}"', speaker)
         if _ASKS_PLAN.search(text):
-            answer = self.narrate()
+            answer = self.narrate(speaker)
         elif self.chooser.asks_way(speaker, text):
             answer = "Please follow me."
         else:

@@ -14,10 +14,15 @@ IDLE = "I am looking out for visitors I could help."
 
 
 def _phrase(action: Symbol, label: Callable[[str], str], messages: Mapping[int, str],
-            ongoing: bool) -> str:
-    """Return an action as a verb phrase, in the -ing form if ``ongoing``."""
+            ongoing: bool, listener: str | None = None) -> str:
+    """Return an action as a verb phrase, in the -ing form if ``ongoing``.
+
+    The person listening is "you": "I am telling you where to buy it", not "telling Tina".
+    """
     name, args = action.name, action.arguments
     who = args[0].string if args and args[0].type.name == "String" else ""
+    if listener is not None and who == listener:
+        who = "you"
     if name == "goto":
         verb, rest = "go", f"to the {label(args[0].name)}"
     elif name == "approach":
@@ -41,18 +46,19 @@ def _phrase(action: Symbol, label: Callable[[str], str], messages: Mapping[int, 
 
 
 def describe_plan(plan: Sequence[Symbol], label: Callable[[str], str],
-                  messages: Mapping[int, str]) -> str:
+                  messages: Mapping[int, str], listener: str | None = None) -> str:
     """Narrate a plan whose first action is under way.
 
     Args:
         plan: Remaining actions, the current one first.
         label: Spoken name of a map location.
         messages: Words of the plan's messages.
+        listener: Who asked, addressed as "you".
     """
     if not plan:
         return IDLE
-    now = _sentence(f"I am {_phrase(plan[0], label, messages, ongoing=True)}")
-    later = [_phrase(a, label, messages, ongoing=False) for a in plan[1:]]
+    now = _sentence(f"I am {_phrase(plan[0], label, messages, True, listener)}")
+    later = [_phrase(a, label, messages, False, listener) for a in plan[1:]]
     if not later:
         return now
     if len(later) > 1:

@@ -95,3 +95,5 @@ def test_narration_of_a_plan() -> None:
     text = describe_plan(plan, load_map().label, {1: "Take an umbrella."})
     assert text == ('I am going to the south corridor. Then I will walk up to Tina, turn to '
                     'Tina and tell Tina: "Take an umbrella."')
+    asked_by_tina = describe_plan(plan, load_map().label, {1: "Take an umbrella."}, "Tina")
+    assert asked_by_tina.endswith('walk up to you, turn to you and tell you: "Take an umbrella."')
