@@ -13,6 +13,7 @@ from pathlib import Path
 import platformdirs
 
 from knowledge.db import as_url, default_url
+from knowledge.errors import ApprenticeError
 
 log = logging.getLogger(__name__)
 # Packages that add their own subcommands with a `register(subparsers)` function.
@@ -119,6 +120,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return int(args.run(args) or 0)
     except KeyboardInterrupt:
         return 130
+    except ApprenticeError as exc:  # words for the person; the traceback goes to the log
+        log.exception("apprentice %s failed", args.command)
+        print(f"apprentice: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

@@ -14,6 +14,8 @@ from typing import Any
 
 import yaml
 
+from knowledge.errors import ApprenticeError
+
 # The fixed act names of the format, and the acts this system adds.
 FORMAT_ACTS = frozenset({"ask_bothered", "ask_problem", "ask_why", "ask_solvable",
                          "ask_solution", "learned", "suggest", "welcome", "explain", "tell",
@@ -24,7 +26,7 @@ CHECK_KEYS = ("act", "not_act", "text", "matches", "not_matches", "problem", "ca
               "solution", "silent")
 
 
-class SuiteError(Exception):
+class SuiteError(ApprenticeError):
     """A suite file is not valid: `path` is the key path, the message says why."""
 
     def __init__(self, file: str, path: str, why: str) -> None:

@@ -13,6 +13,9 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.engine import make_url
+from sqlalchemy.exc import ArgumentError, SQLAlchemyError
+
+from knowledge.errors import KnowledgeError
 
 log = logging.getLogger(__name__)
 
@@ -45,13 +48,29 @@ def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
 
 
 def open_engine(path_or_url: str) -> Engine:
-    """Create the engine for a knowledge base and bring its schema up to date."""
-    url = as_url(path_or_url)
-    engine = create_engine(url)
-    if make_url(url).get_backend_name() == "sqlite":
-        event.listen(engine, "connect", _sqlite_pragmas)
-    migrate(engine)
+    """Create the engine for a knowledge base and bring its schema up to date.
+
+    Raises:
+        KnowledgeError: the URL is not valid, or the database cannot be reached or migrated.
+    """
+    try:
+        url = make_url(as_url(path_or_url))
+        engine = create_engine(url)
+        if url.get_backend_name() == "sqlite":
+            event.listen(engine, "connect", _sqlite_pragmas)
+        migrate(engine)
+    except (SQLAlchemyError, ArgumentError, ImportError, OSError) as exc:
+        reason = str(getattr(exc, "orig", None) or exc).strip().splitlines()[0]
+        raise KnowledgeError(f"cannot open the knowledge base {_shown(path_or_url)}: "
+                             f"{reason}") from exc
     return engine
+
+
+def _shown(path_or_url: str) -> str:
+    try:
+        return make_url(as_url(path_or_url)).render_as_string(hide_password=True)
+    except ArgumentError:
+        return repr(path_or_url)
 
 
 def _alembic_config() -> Config:

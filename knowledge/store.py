@@ -15,11 +15,10 @@ from sqlalchemy.orm import Session, selectinload, sessionmaker
 
 from knowledge import models as m
 from knowledge.db import open_engine
+from knowledge.errors import KnowledgeError
 from knowledge.records import Concept, Credit, Teaching, TripleRecord
 
-
-class KnowledgeError(Exception):
-    """A knowledge-base operation failed; the message says what, in words."""
+__all__ = ["KnowledgeBase", "KnowledgeError"]
 
 
 class KnowledgeBase:

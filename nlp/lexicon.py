@@ -11,10 +11,12 @@ from typing import Any
 
 import yaml
 
+from nlp.pipeline import LanguageError
+
 DATA = Path(__file__).resolve().parent.parent / "data"
 
 
-class LexiconError(Exception):
+class LexiconError(LanguageError):
     """A data file is missing a section or has the wrong shape."""
 
 

@@ -16,6 +16,7 @@ from dataclasses import dataclass
 import clingo
 from clingo import Symbol
 
+from knowledge.errors import ApprenticeError
 from knowledge.records import Concept, TripleRecord
 from rules.compiler import ENCODING, program_text
 from rules.schema import Situation, arguments, exposure_facts, situation_facts, triple_facts
@@ -24,7 +25,7 @@ log = logging.getLogger(__name__)
 MAX_DEPTH = 6  # how far chains of causes are followed when choosing relevant triples
 
 
-class RuleError(Exception):
+class RuleError(ApprenticeError):
     """The solver failed; the message says what, in words."""
 
 

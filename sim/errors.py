@@ -1,15 +1,16 @@
 """Errors raised by the simulated body.
 
-``SimError`` is the root of this package's errors; when the project-wide ``ApprenticeError``
-tree lands it should become ``SimError``'s base class.
+``SimError`` is the root of this package's errors, in the project's ``ApprenticeError`` tree.
 """
 
 from __future__ import annotations
 
+from knowledge.errors import ApprenticeError
+
 __all__ = ["SimError", "ScenarioError"]
 
 
-class SimError(Exception):
+class SimError(ApprenticeError):
     """A problem with the simulation: bad map, bad scene, bad scenario."""
 
 

@@ -110,3 +110,12 @@ def test_saved_conversation_passes_as_a_suite(tmp_path: Path) -> None:
                          timeout=120, env=ENV)
     assert out.returncode == 0, out.stdout
     assert out.stdout.splitlines()[-1] == "1 passed, 0 failed"
+
+
+def test_an_unreachable_knowledge_base_is_reported_in_words(tmp_path: Path) -> None:
+    for db in ("postgresql+psycopg://nobody@127.0.0.1:1/none", str(tmp_path / "no/dir/x.sqlite")):
+        run = subprocess.run([*APPRENTICE, "chat", "--db", db], input="Hello\n",
+                             capture_output=True, text=True, timeout=120, env=ENV)
+        assert run.returncode == 1
+        assert run.stderr.startswith("apprentice: cannot open the knowledge base")
+        assert "Traceback" not in run.stderr
