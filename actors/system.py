@@ -46,6 +46,7 @@ class Mind:
         Tracer.enabled = trace
         self.refs: dict[str, pykka.ActorRef[Any]] = {}
         self._dialogue: pykka.ActorRef[Any] | None = None
+        self._open: dict[str, pykka.ActorRef[Any]] = {}  # one conversation per person
         self.person: str | None = None
 
     def start(self) -> Mind:
@@ -81,23 +82,32 @@ class Mind:
     def stop(self) -> None:
         """Stop every actor, in reverse start-up order, and make sure none is left."""
         try:
-            if self._dialogue is not None:
-                self._dialogue.stop()
+            for dialogue in self._open.values():
+                dialogue.stop()
             for name in reversed(list(self.refs)):
                 self.refs[name].stop()
         finally:
             self.refs.clear()
             self._dialogue = None
+            self._open.clear()
             pykka.ActorRegistry.stop_all()
 
     # -- talking ---------------------------------------------------------------------------
 
-    def meet(self, person: str) -> None:
-        """A person steps up: a new conversation (and dialogue actor) begins."""
-        if self._dialogue is not None:
-            self._dialogue.stop()
+    def meet(self, person: str, resume: bool = False) -> None:
+        """A person steps up: a new conversation (and dialogue actor) begins.
+
+        With `resume`, a person who already has a conversation open goes on with it, where it
+        was: in the mall two visitors may take turns talking to the robot.
+        """
         self.person = person
-        self._dialogue = DialogueActor.start(person, dict(self.refs))
+        if resume and person in self._open:
+            self._dialogue = self._open[person]
+            return
+        old = self._open.pop(person, None)
+        if old is not None:
+            old.stop()
+        self._dialogue = self._open[person] = DialogueActor.start(person, dict(self.refs))
 
     def hear(self, text: str, at: datetime | None = None) -> Reply:
         """The current person says something; returns the robot's reply."""

@@ -122,13 +122,13 @@ class MindConversation:
     def adopt(self, person: str, triple_id: int, now: float) -> None:
         """The body suggested a triple to ``person``: the dialogue takes it as its own."""
         if self.mind.person != person:
-            self.mind.meet(person)
+            self.mind.meet(person, resume=True)
         self.mind.suggested(triple_id, self.clock(now))
 
     def answer(self, person: str, text: str, now: float) -> SpokenReply | None:
         """Hand ``text`` to the dialogue with ``person``; return its reply (None: silent)."""
         if self.mind.person != person:
-            self.mind.meet(person)
+            self.mind.meet(person, resume=True)
         reply = self.mind.hear(text, self.clock(now))
         self.on_heard()
         if reply.silent:

@@ -97,3 +97,14 @@ def test_thanks_for_the_bodys_suggestion_confirm_it(mind: Mind) -> None:
     mind.meet("Tom")
     assert not mind.suggested(999, DAY1)  # an unknown triple is not adopted
     assert mind.hear("Why?", DAY1).acts == ("chat",)
+
+
+def test_two_people_taking_turns_keep_their_conversations(mind: Mind) -> None:
+    mind.meet("Max")
+    assert mind.hear("It is freezing.", DAY1).acts == ("ask_why",)
+    mind.meet("Tina", resume=True)
+    assert mind.hear("Hello!", DAY1).acts == ("chat",)
+    mind.meet("Max", resume=True)  # Max goes on where he was: this is his cause
+    assert mind.hear("I will get cold.", DAY1).acts == ("ask_solvable",)
+    mind.meet("Max")  # without resume, a new conversation
+    assert mind.hear("Yes.", DAY1).acts == ("chat",)
