@@ -56,6 +56,8 @@ class Concept(Base):
     key: Mapped[str] = mapped_column(String(500), unique=True)
     phrase: Mapped[str] = mapped_column(String(500))
     kind: Mapped[str] = mapped_column(String(10), default="verb")  # verb, state or thing
+    # What the phrase is about when not the person ("my feet" hurt); added in migration 0002.
+    subject: Mapped[str] = mapped_column(String(500), default="", server_default="")
     forms: Mapped[list[ConceptForm]] = relationship(
         back_populates="concept", cascade="all, delete-orphan"
     )

@@ -18,11 +18,14 @@ class Concept:
         phrase: how the robot says it: verb first in base form ("wear a coat"), the
             adjective of a state ("hungry"), or a noun phrase ("the noise").
         kind: "verb", "state" or "thing": how the phrase is inflected in a sentence.
+        subject: who or what the phrase is about, when not the person ("my feet" hurt,
+            "the music" is loud); empty when it is the person or the weather ("I", "it").
     """
 
     key: str
     phrase: str
     kind: str = "verb"
+    subject: str = ""
 
     @property
     def label(self) -> str:
@@ -31,6 +34,14 @@ class Concept:
         "freeze -> get cold" reads wrong; "freezing -> get cold -> wear a coat" is how people
         say it. Longer phrases stay as said.
         """
+        if self.subject:  # "my feet hurting", "the music being loud"
+            from lemminflect import getInflection
+
+            first, _, rest = self.phrase.partition(" ")
+            if self.kind == "state":
+                return f"{self.subject} being {self.phrase}"
+            forms = getInflection(first, tag="VBG") if self.kind == "verb" else ()
+            return " ".join(w for w in (self.subject, forms[0] if forms else first, rest) if w)
         if self.kind == "verb" and " " not in self.phrase and not self.phrase.endswith("ing"):
             from lemminflect import getInflection
 

@@ -146,7 +146,7 @@ class KnowledgeBase:
         """The stored concept with this canonical key, if any."""
         with self._read() as session:
             row = session.scalar(select(m.Concept).where(m.Concept.key == key))
-            return Concept(row.key, row.phrase, row.kind) if row else None
+            return Concept(row.key, row.phrase, row.kind, row.subject) if row else None
 
     def forms(self, key: str) -> list[str]:
         """The surface forms people used for a concept."""
@@ -235,7 +235,8 @@ def _person(session: Session, name: str, at: datetime) -> m.Person:
 def _concept(session: Session, concept: Concept, teaching: Teaching, part: str) -> m.Concept:
     row = session.scalar(select(m.Concept).where(m.Concept.key == concept.key))
     if row is None:
-        row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind)
+        row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind,
+                        subject=concept.subject)
         session.add(row)
     seen = {f.surface for f in row.forms}
     for surface in (text for p, text in teaching.surfaces if p == part):
@@ -275,7 +276,7 @@ def _credit(session: Session, triple: m.Triple, teaching: Teaching) -> None:
 
 def _record(triple: m.Triple) -> TripleRecord:
     def concept(row: m.Concept | None) -> Concept | None:
-        return Concept(row.key, row.phrase, row.kind) if row is not None else None
+        return Concept(row.key, row.phrase, row.kind, row.subject) if row is not None else None
 
     problem, cause = concept(triple.problem), concept(triple.cause)
     assert problem is not None and cause is not None

@@ -32,7 +32,7 @@ def _concept(concept: Concept | None, forms: dict[str, list[str]]) -> dict[str, 
     if concept is None:
         return None
     return {"key": concept.key, "phrase": concept.phrase, "kind": concept.kind,
-            "forms": forms.get(concept.key, [])}
+            "subject": concept.subject, "forms": forms.get(concept.key, [])}
 
 
 def _triple(t: TripleRecord, forms: dict[str, list[str]]) -> dict[str, Any]:
@@ -160,7 +160,7 @@ class _Target:
         row = self.session.scalar(select(m.Concept).where(m.Concept.key == data["key"]))
         if row is None:  # a concept known here keeps its own phrase; only forms are added
             row = m.Concept(key=data["key"], phrase=data["phrase"],
-                            kind=data.get("kind", "verb"))
+                            kind=data.get("kind", "verb"), subject=data.get("subject", ""))
             self.session.add(row)
         known = {f.surface for f in row.forms}
         row.forms.extend(m.ConceptForm(surface=s) for s in dict.fromkeys(data.get("forms", []))
@@ -193,7 +193,8 @@ class _Target:
 
 def _describe(item: dict[str, Any]) -> str:
     def label(part: dict[str, Any]) -> str:
-        return Concept(part["key"], part["phrase"], part.get("kind", "verb")).label
+        return Concept(part["key"], part["phrase"], part.get("kind", "verb"),
+                       part.get("subject", "")).label
 
     solution = label(item["solution"]) if item["solution"] else "?"
     return f"{label(item['problem'])} → {label(item['cause'])} → {solution}"

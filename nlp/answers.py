@@ -7,7 +7,7 @@ from typing import TYPE_CHECKING
 
 from knowledge.records import TripleRecord
 from nlp.analysis import Analysis
-from nlp.concepts import base, gerund, third_person
+from nlp.concepts import base, effect, gerund
 from nlp.replies import ReplyBuilder
 from rules.reasoner import Suggestion
 
@@ -19,7 +19,7 @@ MAX_FACTS = 3
 
 def fact(triple: TripleRecord) -> str:
     """One triple in words, with who taught it."""
-    text = f"{gerund(triple.problem)} can make you {third_person(triple.cause)}"
+    text = f"{gerund(triple.problem)} can {effect(triple.cause)}"
     if triple.solution is not None:
         text += f", and you can {base(triple.solution)} to avoid it"
     return f"{text} ({triple.taught_by} told me)"
@@ -47,7 +47,7 @@ def answer(dialogue: LearningDialogue, analysis: Analysis) -> None:
                 out.say("tell_avoid", **words)
             else:
                 out.say("tell_solution", problem_cap=gerund(triple.problem),
-                        cause=third_person(suggestion.cause), **words)
+                        effect=effect(suggestion.cause), **words)
             out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
             return
     about = memory.about(topic.key) or _mentioning(memory.everything(), topic.key)
@@ -55,7 +55,7 @@ def answer(dialogue: LearningDialogue, analysis: Analysis) -> None:
         out.say("tell_unknown", topic=gerund(topic) if topic.kind != "thing" else topic.phrase)
     elif analysis.question == "ask_solution":
         out.say("tell_unsolved", problem=gerund(about[0].problem),
-                cause=third_person(about[0].cause))
+                effect=effect(about[0].cause))
     else:
         out.say("tell_about", topic=topic.phrase, facts=_facts(about))
         first = about[0]
@@ -82,7 +82,7 @@ def explain_suggestion(out: ReplyBuilder, suggestion: Suggestion) -> None:
     triple = suggestion.triple
     teacher = next((c for c in triple.credits if c.part in ("problem", "cause")), None)
     solver = triple.solution_by
-    words = {"problem": gerund(triple.problem), "cause": third_person(suggestion.cause),
+    words = {"problem": gerund(triple.problem), "effect": effect(suggestion.cause),
              "solution": base(suggestion.solution),
              "teacher": teacher.person if teacher else "Someone",
              "date": _day(teacher.at) if teacher else "some day"}

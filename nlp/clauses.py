@@ -21,6 +21,8 @@ PHRASE_DEPS = frozenset({"prt", "dobj", "acomp", "oprd", "attr", "dative", "ccom
 # Dependents that never belong to a content phrase.
 DROP_DEPS = frozenset({"prep", "relcl", "advcl", "punct", "cc", "conj", "mark", "aux",
                        "auxpass", "neg", "nsubj", "nsubjpass", "intj", "appos", "npadvmod"})
+# Subjects that stand for the situation, not for something it happens to ("the weather is cold").
+IMPERSONAL = frozenset({"weather", "day", "today", "tonight", "morning", "evening", "outside"})
 PRONOUN_SUBJECTS = frozenset({"it", "this", "that", "everything", "things", "life"})
 # Verbs that say their subject is a solution: "Drinking tea helps" is about drinking tea.
 HELPING = frozenset({"help", "work"})
@@ -190,9 +192,10 @@ def read_clause(clause_head: Token) -> Clause:
             tokens = [t for t in tokens if t != target]
             target = next(t for t in reversed(tokens) if t.pos_ in ("NOUN", "PROPN", "PRON")) \
                 if any(t.pos_ in ("NOUN", "PROPN", "PRON") for t in tokens) else tokens[-1]
-        content = concept_from(target, tokens)
-        surface = " ".join(t.text for t in tokens)
-        detail = concept_from(target, _phrase_tokens(target, full=True)) \
+        about = _subject_phrase(subject_token) if target is content_head else []
+        content = concept_from(target, tokens, about)
+        surface = " ".join(t.text for t in [*about, *tokens])
+        detail = concept_from(target, _phrase_tokens(target, full=True), about) \
             if not _helping_noun(target) else content
     obj = kids.get("dobj")
     return Clause(
@@ -201,6 +204,18 @@ def read_clause(clause_head: Token) -> Clause:
         negated=_is_negated(head, clause_head), modality=modality, content=content,
         surface=surface, detail=detail, evaluative=evaluative, intensified=intensified,
         advice=_is_advice(head, subject, modality))
+
+
+def _subject_phrase(subject: Token | None) -> list[Token]:
+    """The noun phrase a clause is about, when it is not the person or the day ("my feet")."""
+    words = lexicon()
+    if subject is None or subject.pos_ not in ("NOUN", "PROPN") or \
+            subject.lower_ in PRONOUN_SUBJECTS | IMPERSONAL or \
+            subject.lower_ in words.complaint_words or subject.lower_ in words.fillers:
+        return []  # "Ugh, it's raining" is parsed with "Ugh" as a subject
+    return sorted((t for t in subject.subtree
+                   if t == subject or not _dropped(t, subject) and t.dep_ not in DROP_DEPS),
+                  key=lambda t: t.i)
 
 
 def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:

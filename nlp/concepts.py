@@ -66,8 +66,10 @@ def is_content(token: Token) -> bool:
         if token.pos_ == "ADV" and token.dep_ == "ROOT" and not token.is_stop:
             return True  # a lone word the tagger guessed as an adverb ("chilly")
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
-    if token.lemma_.lower() == COPULA or token.lower_ in lexicon().intensifiers:
+    if token.lemma_.lower() == COPULA:
         return False
+    if token.lower_ in lexicon().intensifiers and token.dep_ in ("advmod", "amod", "npadvmod"):
+        return False  # "dead tired" drops "dead"; "my phone is dead" keeps it
     return any(ch.isalnum() for ch in token.text)
 
 
@@ -76,8 +78,22 @@ def make_key(tokens: Iterable[Token]) -> str:
     return " ".join(sorted({key_lemma(t) for t in tokens if is_content(t)}))
 
 
-def concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
-    """Build the concept whose head is `head` from the tokens of its phrase (in text order)."""
+def concept_from(head: Token, tokens: Sequence[Token],
+                 subject: Sequence[Token] = ()) -> Concept | None:
+    """Build the concept whose head is `head` from the tokens of its phrase (in text order).
+
+    `subject` is the noun phrase the content is about when it is not the person ("my feet"
+    in "my feet will hurt"); it joins the key and is said back with the phrase.
+    """
+    concept = _concept_from(head, tokens)
+    if concept is None or not subject:
+        return concept
+    words = _join([t.text if t.pos_ == "PROPN" else t.lower_ for t in subject])
+    key = " ".join(sorted({*concept.key.split(), *make_key(subject).split()}))
+    return Concept(key=key, phrase=concept.phrase, kind=concept.kind, subject=words)
+
+
+def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
     key = make_key(tokens)
     if not key:
         return None
@@ -126,8 +142,20 @@ def addressed(phrase: str) -> str:
     return " ".join(swaps.get(word.lower(), word) for word in phrase.split())
 
 
+def _about(concept: Concept, text: str) -> str:
+    """Put the concept's subject, if any, before a form of its phrase."""
+    return addressed(f"{concept.subject} {text}" if concept.subject else text)
+
+
+def _bare(concept: Concept) -> Concept:
+    return Concept(concept.key, concept.phrase, concept.kind)
+
+
 def gerund(concept: Concept) -> str:
-    """The -ing form: "get cold" -> "getting cold", a state "hungry" -> "being hungry"."""
+    """The -ing form: "get cold" -> "getting cold", a state "hungry" -> "being hungry",
+    with a subject "your feet hurting"."""
+    if concept.subject:
+        return _about(concept, gerund(_bare(concept)))
     if concept.phrase.startswith("not "):
         return "not " + gerund(Concept(concept.key, concept.phrase[4:], concept.kind))
     if concept.kind == "verb":
@@ -139,6 +167,8 @@ def gerund(concept: Concept) -> str:
 
 def base(concept: Concept) -> str:
     """The base form after "should": "wear a coat", "be careful", "get an umbrella"."""
+    if concept.subject:
+        return _about(concept, base(_bare(concept)))
     if concept.kind == "verb":
         return addressed(concept.phrase)
     if concept.kind == "state":
@@ -146,9 +176,15 @@ def base(concept: Concept) -> str:
     return addressed(f"get {concept.phrase}")
 
 
-def third_person(concept: Concept) -> str:
-    """The form after "it can make you": "get cold", "hungry" -> "be hungry"."""
-    return base(concept) if concept.kind != "thing" else addressed(concept.phrase)
+def effect(concept: Concept) -> str:
+    """What a problem can do, after "can": "make you get cold", "make you hungry",
+    "make your feet hurt", "lead to the noise"."""
+    who = addressed(concept.subject) if concept.subject else "you"
+    if concept.kind == "thing":
+        return f"lead to {addressed(concept.phrase)}"
+    if concept.kind == "state" and not concept.phrase.startswith("not "):
+        return f"make {who} {addressed(concept.phrase)}"
+    return f"make {who} {base(_bare(concept))}"
 
 
 def is_known_word(text: str) -> bool:

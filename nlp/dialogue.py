@@ -16,7 +16,7 @@ from knowledge.records import Concept, Teaching, TripleRecord
 from knowledge.store import KnowledgeError
 from nlp.analysis import Analysis
 from nlp.answers import answer, explain_suggestion
-from nlp.concepts import base, gerund, third_person
+from nlp.concepts import base, effect, gerund
 from nlp.context import ContextReading
 from nlp.lexicon import lexicon
 from nlp.replies import Reply, ReplyBuilder
@@ -314,7 +314,7 @@ class LearningDialogue:
         self.slots = Slots(problem=problem, cause=Part(triple.cause, triple.cause.phrase, None),
                            known=triple, suggestion=self.slots.suggestion)
         self.out.say("ask_solvable_known", problem=gerund(problem.concept),
-                      cause=third_person(triple.cause))
+                      effect=effect(triple.cause))
         self.state = "ask_solvable"
 
     def learn_cause(self) -> None:

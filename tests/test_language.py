@@ -6,7 +6,7 @@ import pytest
 
 from knowledge.records import Concept
 from nlp.analysis import SemanticAnalyser
-from nlp.concepts import base, gerund, third_person
+from nlp.concepts import base, effect, gerund
 from nlp.context import ContextExtractor
 from nlp.normaliser import Normaliser
 
@@ -106,18 +106,38 @@ def test_normaliser_tells_concepts_apart(nlp) -> None:  # type: ignore[no-untype
     assert normaliser.key("...") is None
 
 
-@pytest.mark.parametrize(("concept", "ing", "bare"), [
-    (Concept("cold get", "get cold", "verb"), "getting cold", "get cold"),
-    (Concept("coat wear", "wear a coat", "verb"), "wearing a coat", "wear a coat"),
-    (Concept("freeze", "freeze", "verb"), "freezing", "freeze"),
-    (Concept("hungry", "hungry", "state"), "being hungry", "be hungry"),
-    (Concept("key lose", "lose my keys", "verb"), "losing your keys", "lose your keys"),
-    (Concept("umbrella", "an umbrella", "thing"), "an umbrella", "get an umbrella"),
+@pytest.mark.parametrize(("concept", "ing", "bare", "does"), [
+    (Concept("cold get", "get cold", "verb"), "getting cold", "get cold", "make you get cold"),
+    (Concept("coat wear", "wear a coat", "verb"), "wearing a coat", "wear a coat",
+     "make you wear a coat"),
+    (Concept("freeze", "freeze", "verb"), "freezing", "freeze", "make you freeze"),
+    (Concept("hungry", "hungry", "state"), "being hungry", "be hungry", "make you hungry"),
+    (Concept("key lose", "lose my keys", "verb"), "losing your keys", "lose your keys",
+     "make you lose your keys"),
+    (Concept("umbrella", "an umbrella", "thing"), "an umbrella", "get an umbrella",
+     "lead to an umbrella"),
+    (Concept("foot hurt", "hurt", "verb", "my feet"), "your feet hurting", "your feet hurt",
+     "make your feet hurt"),
+    (Concept("dead phone", "dead", "state", "my phone"), "your phone being dead",
+     "your phone be dead", "make your phone dead"),
 ])
-def test_generation(concept: Concept, ing: str, bare: str) -> None:
+def test_generation(concept: Concept, ing: str, bare: str, does: str) -> None:
     assert gerund(concept) == ing
     assert base(concept) == bare
-    assert third_person(concept) == (bare if concept.kind != "thing" else concept.phrase)
+    assert effect(concept) == does
+
+
+@pytest.mark.parametrize(("text", "key", "subject"), [
+    ("My feet are going to hurt.", "foot hurt", "my feet"),
+    ("My phone is dead.", "dead phone", "my phone"),
+    ("The music is way too loud!", "loud music", "the music"),
+    ("It is freezing.", "freeze", ""), ("The weather is freezing", "freeze", ""),
+    ("I am dead tired", "tired", ""),
+])
+def test_what_a_clause_is_about(analyser: SemanticAnalyser, text: str, key: str,
+                                subject: str) -> None:
+    content = analyser.analyse(text).content
+    assert content is not None and (content.key, content.subject) == (key, subject)
 
 
 def test_context_tags_and_situation(analyser: SemanticAnalyser,

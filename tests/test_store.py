@@ -84,3 +84,28 @@ def test_surface_forms_and_log(kb: KnowledgeBase) -> None:
     kb.teach(Teaching("Tina", FREEZE, COLD, None, AT, surfaces=(("problem", "I am freezing"),)))
     assert kb.forms("freeze") == ["It is freezing", "I am freezing"]
     assert kb.triples()[0].credits[0].said == "It is freezing."
+
+
+def test_a_knowledge_base_made_by_an_older_version_still_opens(tmp_path: Path) -> None:
+    from alembic import command
+    from alembic.config import Config
+    from sqlalchemy import create_engine
+
+    path = tmp_path / "old.sqlite"
+    engine = create_engine(f"sqlite:///{path}")
+    config = Config()
+    config.set_main_option("script_location", str(MIGRATIONS))
+    with engine.begin() as connection:  # the schema as the first release made it
+        config.attributes["connection"] = connection
+        command.upgrade(config, "0001")
+        connection.execute(text("INSERT INTO concept (key, phrase, kind) VALUES "
+                                "('freeze', 'freeze', 'verb'), ('cold get', 'get cold', 'verb')"))
+        connection.execute(text("INSERT INTO triple (problem_id, cause_id, created_at) "
+                                "VALUES (1, 2, '2026-12-14 09:00:00')"))
+    engine.dispose()
+    kb = KnowledgeBase(str(path))
+    [triple] = kb.triples()
+    assert triple.problem == Concept("freeze", "freeze", "verb", "")
+    head = ScriptDirectory(str(MIGRATIONS)).get_current_head()
+    with sqlite3.connect(path) as raw:
+        assert raw.execute("SELECT version_num FROM alembic_version").fetchall() == [(head,)]

@@ -21,6 +21,6 @@ sessions:
       - say: Hello.
         expect: {act: chat}
       - say: Honestly, I'm so exhausted.
-        expect: {act: suggest, solution: sit down on a bench, text: "In order to avoid hurting, you should sit down on a bench."}
+        expect: {act: suggest, solution: sit down on a bench, text: "In order to avoid your feet hurting, you should sit down on a bench."}
 expect_knowledge:
   - {problem: exhausted, solution: sit down on a bench}
