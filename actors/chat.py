@@ -15,7 +15,7 @@ from actors.shell import ASK_TIMEOUT, request
 from actors.system import Mind
 
 
-def _history() -> None:
+def line_history() -> None:
     """Line editing and a persistent history, where the platform has readline."""
     try:
         import readline
@@ -33,7 +33,8 @@ def _history() -> None:
     atexit.register(readline.write_history_file, path)
 
 
-def _lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> Iterator[str]:
+def read_lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> Iterator[str]:
+    """The lines a person types (with a prompt) or pipes in, until end of input."""
     while True:
         try:
             text = input(prompt()) if interactive else stdin.readline()
@@ -60,9 +61,9 @@ def run_chat(args: argparse.Namespace, db: str) -> int:
         console = Console(mind, args.user, recorder=Recorder(mind.triples()))
         frontend = ConsoleFrontend.start(console)
         if interactive:
-            _history()
+            line_history()
         try:
-            for text in _lines(interactive, lambda: f"{console.person}> ", sys.stdin):
+            for text in read_lines(interactive, lambda: f"{console.person}> ", sys.stdin):
                 out: Output = request(frontend, Line(text), ASK_TIMEOUT * 4)
                 for line in out.lines:
                     print(line, flush=True)

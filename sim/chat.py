@@ -26,13 +26,13 @@ from __future__ import annotations
 import argparse
 import sys
 import threading
-from collections.abc import Callable, Iterator
 from dataclasses import dataclass
 from datetime import datetime
 from typing import Any, TextIO
 
 import pykka
 
+from actors.chat import line_history, read_lines
 from actors.console import Console
 from actors.embodiment import EmbodimentActor
 from actors.messages import (
@@ -137,17 +137,6 @@ class TimelinePrinter(pykka.ThreadingActor):
             pass
 
 
-def _lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> Iterator[str]:
-    while True:
-        try:
-            text = input(prompt()) if interactive else stdin.readline()
-        except EOFError:
-            return
-        if not interactive and text == "":
-            return  # end of piped input
-        yield text.rstrip("\n")
-
-
 def run_sim_chat(args: argparse.Namespace, db: str) -> int:
     """Run the console attached to a scenario until /quit or end of input.
 
@@ -179,9 +168,11 @@ def run_sim_chat(args: argparse.Namespace, db: str) -> int:
             _print(f"Apprentice in the mall ({scenario.name}): {where} ({triples} triple"
                    f"{'' if triples == 1 else 's'}). You speak for the person the robot faces "
                    f"(else {args.user}). /help lists commands.", info)
-            console = Console(link.mind, args.user, recorder=Recorder())
+            console = Console(link.mind, args.user, recorder=Recorder(link.triples()))
             chat = SimConsole(console, body, scenario.mall, args.user)
-            for text in _lines(interactive, lambda: f"{console.person}> ", sys.stdin):
+            if interactive:
+                line_history()
+            for text in read_lines(interactive, lambda: f"{console.person}> ", sys.stdin):
                 out = chat.handle(text)
                 for note in out.notes:
                     _print(note, info)
