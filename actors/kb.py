@@ -7,6 +7,7 @@ from typing import Any
 import pykka
 
 from actors.messages import (
+    CatchUp,
     Confirm,
     KnowledgeChanged,
     ListTriples,
@@ -30,6 +31,7 @@ class KnowledgeUpdaterActor(Shell):
         super().__init__()
         self.kb = kb
         self.listeners = list(listeners)
+        self.version = kb.version()  # what this process has told its listeners about
         self.handlers = {
             StartConversation: lambda m: kb.start_conversation(m.person, m.at),
             Log: lambda m: kb.log(m.conversation_id, m.speaker, m.text, m.acts, m.at),
@@ -38,14 +40,31 @@ class KnowledgeUpdaterActor(Shell):
             Retract: lambda m: self._changed(kb.retract(m.triple_id, m.at, m.reason)),
             ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
             Subscribe: lambda m: self.listeners.append(m.listener),
+            CatchUp: lambda m: self.catch_up(),
         }
+
+    def catch_up(self) -> int:
+        """Another process (a second console, `apprentice kb forget`) may have changed the
+        knowledge base: tell the listeners about every triple that changed since we looked."""
+        version = self.kb.version()
+        if version == self.version:
+            return 0
+        changed = self.kb.changed_since(self.version)
+        self.version = version
+        for triple in changed:
+            self._tell(triple)
+        return len(changed)
 
     def _changed(self, triple: TripleRecord) -> TripleRecord:
         # Told before the asker gets its answer, so a planner query the asker sends next
-        # is queued after this event and sees the change.
+        # is queued after this event and sees the change (with anything another process
+        # wrote since we last looked).
+        self.catch_up()
+        return triple
+
+    def _tell(self, triple: TripleRecord) -> None:
         for listener in self.listeners:
             listener.tell(KnowledgeChanged(triple))
-        return triple
 
     def on_stop(self) -> None:
         """Release the database."""

@@ -103,6 +103,12 @@ class ListTriples:
 
 
 @dataclass(frozen=True)
+class CatchUp:
+    """Tell listeners of what other processes changed in the knowledge base; answered with
+    the number of triples that changed."""
+
+
+@dataclass(frozen=True)
 class Subscribe:
     """Add a listener for `KnowledgeChanged` events; answered with None."""
 

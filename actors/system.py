@@ -15,6 +15,7 @@ from actors.dialogue import DialogueActor
 from actors.kb import KnowledgeUpdaterActor
 from actors.messages import (
     Adopt,
+    CatchUp,
     ExplainLast,
     Hear,
     ListTriples,
@@ -101,6 +102,9 @@ class Mind:
         was: in the mall two visitors may take turns talking to the robot.
         """
         self.person = person
+        # A new conversation starts from what the knowledge base holds now, also when another
+        # process (a second console, `apprentice kb forget`) changed it.
+        request(self.refs["kb"], CatchUp())
         if resume and person in self._open:
             self._dialogue = self._open[person]
             return

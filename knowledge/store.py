@@ -142,6 +142,32 @@ class KnowledgeBase:
             query = select(func.count()).select_from(m.Triple)
             return int(session.scalar(query.where(m.Triple.retracted_at.is_(None))) or 0)
 
+    def version(self) -> tuple[int, int]:
+        """A cheap mark of the knowledge's state: (newest provenance id, retracted count).
+
+        Every teaching and confirmation adds provenance and every retraction counts, so two
+        equal versions mean nothing changed, whichever process wrote.
+        """
+        with self._read() as session:
+            newest = session.scalar(select(func.max(m.Provenance.id))) or 0
+            retracted = session.scalar(select(func.count()).select_from(m.Triple).where(
+                m.Triple.retracted_at.is_not(None))) or 0
+            return int(newest), int(retracted)
+
+    def changed_since(self, version: tuple[int, int]) -> list[TripleRecord]:
+        """The triples taught, confirmed or retracted after a `version` (retracted ones too)."""
+        newest, retracted = version
+        with self._read() as session:
+            ids = set(session.scalars(select(m.Provenance.triple_id).where(
+                m.Provenance.id > newest)))
+            if self.version()[1] != retracted:
+                ids |= set(session.scalars(select(m.Triple.id).where(
+                    m.Triple.retracted_at.is_not(None))))
+            if not ids:
+                return []
+            query = _triple_query().where(m.Triple.id.in_(ids)).order_by(m.Triple.id)
+            return [_record(t) for t in session.scalars(query)]
+
     def concept(self, key: str) -> Concept | None:
         """The stored concept with this canonical key, if any."""
         with self._read() as session:

@@ -13,6 +13,8 @@ from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
 from actors.shell import Tracer
 from actors.system import Mind
+from knowledge.records import Concept, Teaching
+from knowledge.store import KnowledgeBase
 
 DAY1 = datetime(2026, 12, 14, 9)
 
@@ -108,3 +110,17 @@ def test_two_people_taking_turns_keep_their_conversations(mind: Mind) -> None:
     assert mind.hear("I will get cold.", DAY1).acts == ("ask_solvable",)
     mind.meet("Max")  # without resume, a new conversation
     assert mind.hear("Yes.", DAY1).acts == ("chat",)
+
+
+def test_a_new_conversation_sees_what_another_process_changed(mind: Mind, db_path: str) -> None:
+    say_all(mind, "Max", MAX_LINES)
+    other = KnowledgeBase(db_path)  # e.g. `apprentice kb forget 1` in another terminal
+    other.retract(mind.triples()[0].id, DAY1, "wrong")
+    [reply] = say_all(mind, "Tina", ("I am freezing.",), day=2)
+    assert reply.startswith("I have no solution for this")  # the coat is forgotten
+    other.teach(Teaching("Anna", Concept("rain", "rain"), Concept("get wet", "get wet"),
+                         Concept("take umbrella", "take an umbrella"), DAY1))
+    other.close()
+    mind.perceive("weather", "rain")
+    [umbrella] = say_all(mind, "Tom", ("I'm going out.",), day=2)
+    assert umbrella.endswith("take an umbrella.")
