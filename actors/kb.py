@@ -32,6 +32,7 @@ class KnowledgeUpdaterActor(Shell):
         self.kb = kb
         self.listeners = list(listeners)
         self.version = kb.version()  # what this process has told its listeners about
+        self.retracted = kb.retracted_ids()
         self.handlers = {
             StartConversation: lambda m: kb.start_conversation(m.person, m.at),
             Log: lambda m: kb.log(m.conversation_id, m.speaker, m.text, m.acts, m.at),
@@ -43,13 +44,25 @@ class KnowledgeUpdaterActor(Shell):
             CatchUp: lambda m: self.catch_up(),
         }
 
-    def catch_up(self) -> int:
+    def catch_up(self, known: TripleRecord | None = None) -> int:
         """Another process (a second console, `apprentice kb forget`) may have changed the
-        knowledge base: tell the listeners about every triple that changed since we looked."""
+        knowledge base: tell the listeners about every triple that changed since we looked.
+
+        `known` is a triple this actor just wrote: it is told without being read again.
+        """
+        if known is not None:
+            self._tell(known)
+            if not known.active:
+                self.retracted.add(known.id)
         version = self.kb.version()
         if version == self.version:
             return 0
-        changed = self.kb.changed_since(self.version)
+        newly_retracted: set[int] = set()
+        if version[1] != len(self.retracted):
+            newly_retracted = self.kb.retracted_ids() - self.retracted
+            self.retracted |= newly_retracted
+        skip = {known.id} if known is not None else set()
+        changed = self.kb.changed_since(self.version[0], newly_retracted, skip)
         self.version = version
         for triple in changed:
             self._tell(triple)
@@ -59,7 +72,7 @@ class KnowledgeUpdaterActor(Shell):
         # Told before the asker gets its answer, so a planner query the asker sends next
         # is queued after this event and sees the change (with anything another process
         # wrote since we last looked).
-        self.catch_up()
+        self.catch_up(known=triple)
         return triple
 
     def _tell(self, triple: TripleRecord) -> None:

@@ -7,6 +7,7 @@ SQLite's synchronous=FULL, on disk). Callers acknowledge knowledge to people onl
 from __future__ import annotations
 
 from collections.abc import Iterable
+from collections.abc import Set as AbstractSet
 from datetime import datetime
 
 from sqlalchemy import Engine, func, select
@@ -154,18 +155,22 @@ class KnowledgeBase:
                 m.Triple.retracted_at.is_not(None))) or 0
             return int(newest), int(retracted)
 
-    def changed_since(self, version: tuple[int, int]) -> list[TripleRecord]:
-        """The triples taught, confirmed or retracted after a `version` (retracted ones too)."""
-        newest, retracted = version
+    def retracted_ids(self) -> set[int]:
+        """The ids of every retracted triple."""
         with self._read() as session:
-            ids = set(session.scalars(select(m.Provenance.triple_id).where(
-                m.Provenance.id > newest)))
-            if self.version()[1] != retracted:
-                ids |= set(session.scalars(select(m.Triple.id).where(
-                    m.Triple.retracted_at.is_not(None))))
-            if not ids:
+            return set(session.scalars(select(m.Triple.id).where(
+                m.Triple.retracted_at.is_not(None))))
+
+    def changed_since(self, newest_provenance: int, ids: AbstractSet[int] = frozenset(),
+                      skip: AbstractSet[int] = frozenset()) -> list[TripleRecord]:
+        """The triples with provenance newer than an id, plus `ids`, less `skip`."""
+        with self._read() as session:
+            found = set(session.scalars(select(m.Provenance.triple_id).where(
+                m.Provenance.id > newest_provenance))) | set(ids)
+            found -= set(skip)
+            if not found:
                 return []
-            query = _triple_query().where(m.Triple.id.in_(ids)).order_by(m.Triple.id)
+            query = _triple_query().where(m.Triple.id.in_(found)).order_by(m.Triple.id)
             return [_record(t) for t in session.scalars(query)]
 
     def concept(self, key: str) -> Concept | None:
