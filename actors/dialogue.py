@@ -15,6 +15,7 @@ from actors.messages import (
     Extract,
     Hear,
     Log,
+    LogReply,
     StartConversation,
     TripleOf,
 )
@@ -27,7 +28,6 @@ from nlp.replies import Reply
 from rules.reasoner import Suggestion
 
 log = logging.getLogger(__name__)
-ROBOT = "Robot"
 
 
 class DialogueActor(Shell):
@@ -57,7 +57,8 @@ class DialogueActor(Shell):
             analysis: Analysis = self._ask("analyser", Analyse(message.text))
             reading: ContextReading = self._ask("context", Extract(analysis))
             reply = self.dialogue.respond(analysis, reading, message.at, said)
-            self._ask("kb", Log(self.conversation, ROBOT, reply.text, reply.acts, message.at))
+            # Told, not asked: the log entry need not delay the answer (a failure is logged).
+            self.refs["kb"].tell(LogReply(self.conversation, reply.text, reply.acts, message.at))
         except Exception as exc:  # noqa: BLE001 - the person gets words, the log the traceback
             log.exception("the dialogue failed on %r", message.text[:200])
             text, act = self.dialogue.script.prompt("failed", reason=_reason(exc))

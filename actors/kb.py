@@ -12,6 +12,7 @@ from actors.messages import (
     KnowledgeChanged,
     ListTriples,
     Log,
+    LogReply,
     Retract,
     StartConversation,
     Subscribe,
@@ -20,6 +21,8 @@ from actors.messages import (
 from actors.shell import Shell
 from knowledge.records import TripleRecord
 from knowledge.store import KnowledgeBase
+
+ROBOT = "Robot"  # the speaker of the robot's own lines in the log
 
 
 class KnowledgeUpdaterActor(Shell):
@@ -36,6 +39,7 @@ class KnowledgeUpdaterActor(Shell):
         self.handlers = {
             StartConversation: lambda m: kb.start_conversation(m.person, m.at),
             Log: lambda m: kb.log(m.conversation_id, m.speaker, m.text, m.acts, m.at),
+            LogReply: lambda m: kb.log(m.conversation_id, ROBOT, m.text, m.acts, m.at),
             Teach: lambda m: self._changed(kb.teach(m.teaching)),
             Confirm: lambda m: self._changed(kb.confirm(m.triple_id, m.person, m.at, m.said)),
             Retract: lambda m: self._changed(kb.retract(m.triple_id, m.at, m.reason)),

@@ -70,6 +70,16 @@ class Log:
 
 
 @dataclass(frozen=True)
+class LogReply(Event):
+    """Append the robot's reply to the log, without waiting (the reply is already said)."""
+
+    conversation_id: int
+    text: str
+    acts: tuple[str, ...]
+    at: datetime
+
+
+@dataclass(frozen=True)
 class Teach:
     """Commit one learning step; answered with the `TripleRecord` once it is committed."""
 
