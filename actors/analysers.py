@@ -4,11 +4,11 @@ from __future__ import annotations
 
 from spacy.language import Language
 
-from actors.messages import Analyse, Extract
-from actors.shell import Shell
-from nlp.analysis import SemanticAnalyser
-from nlp.concepts import warm_up_generation
-from nlp.context import ContextExtractor
+from apprentice.actors.messages import Analyse, Extract
+from apprentice.actors.shell import Shell
+from apprentice.nlp.analysis import SemanticAnalyser
+from apprentice.nlp.concepts import warm_up_generation
+from apprentice.nlp.context import ContextExtractor
 
 
 class SemanticAnalyserActor(Shell):

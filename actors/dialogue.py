@@ -7,8 +7,8 @@ from typing import Any
 
 import pykka
 
-from actors.memory import ActorMemory
-from actors.messages import (
+from apprentice.actors.memory import ActorMemory
+from apprentice.actors.messages import (
     Adopt,
     Analyse,
     ExplainLast,
@@ -19,13 +19,13 @@ from actors.messages import (
     StartConversation,
     TripleOf,
 )
-from actors.shell import Shell, request
-from knowledge.records import TripleRecord
-from nlp.analysis import Analysis
-from nlp.context import ContextReading
-from nlp.dialogue import LearningDialogue
-from nlp.replies import Reply
-from rules.reasoner import Suggestion
+from apprentice.actors.shell import Shell, request
+from apprentice.knowledge.records import TripleRecord
+from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.context import ContextReading
+from apprentice.nlp.dialogue import LearningDialogue
+from apprentice.nlp.replies import Reply
+from apprentice.rules.reasoner import Suggestion
 
 log = logging.getLogger(__name__)
 

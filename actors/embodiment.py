@@ -5,7 +5,7 @@ no handler ever runs a long motion: between slices, questions ("What are you doi
 utterances are handled. Listeners get every timeline entry as a ``BodyEvent`` and skill
 progress as ``SkillProgress``, always by ``tell``.
 
-The body reaches the mind through a :class:`sim.mind_link.MindLink`: it asks the mind's planner
+The body reaches the mind through a :class:`actors.body_link.MindLink`: it asks the mind's planner
 actor for proactive suggestions and (unless a console does the talking) the dialogue actor for
 replies. Both sit below the body and never wait on it; the console asks the body
 (``FacedPerson``, ``ConsoleHeard``, ``BodySays``) and the body never asks the console.
@@ -21,7 +21,8 @@ from typing import Any
 
 import pykka
 
-from actors.messages import (
+from apprentice.actors.body_link import MindLink
+from apprentice.actors.messages import (
     BodyEvent,
     BodyHears,
     BodySays,
@@ -35,10 +36,9 @@ from actors.messages import (
     SkillProgress,
     WhatAreYouDoing,
 )
-from actors.shell import Shell
-from sim.events import TimelineEntry
-from sim.mind_link import MindLink
-from sim.scenario import ScenarioSession, load_scenario
+from apprentice.actors.shell import Shell
+from apprentice.sim.events import TimelineEntry
+from apprentice.sim.scenario import ScenarioSession, load_scenario
 
 __all__ = ["EmbodimentActor"]
 
@@ -50,7 +50,7 @@ class EmbodimentActor(Shell):
 
     Args:
         scenario: Scenario YAML file.
-        link: The running mind, linked (:func:`sim.mind_link.scenario_mind`).
+        link: The running mind, linked (:func:`actors.body_link.scenario_mind`).
         listeners: Actors told every ``BodyEvent``, ``SkillProgress`` and ``ScenarioFinished``.
         realtime: Pace the simulation to the wall clock (default: as fast as it goes).
         slice_seconds: Simulated time per ``SimAdvance``.

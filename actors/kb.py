@@ -6,7 +6,7 @@ from typing import Any
 
 import pykka
 
-from actors.messages import (
+from apprentice.actors.messages import (
     CatchUp,
     Confirm,
     KnowledgeChanged,
@@ -18,9 +18,9 @@ from actors.messages import (
     Subscribe,
     Teach,
 )
-from actors.shell import Shell
-from knowledge.records import TripleRecord
-from knowledge.store import KnowledgeBase
+from apprentice.actors.shell import Shell
+from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
 
 ROBOT = "Robot"  # the speaker of the robot's own lines in the log
 

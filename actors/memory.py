@@ -12,12 +12,13 @@ from typing import Any
 
 import pykka
 
-from actors.messages import About, Confirm, Everything, Observe, Reason, Teach
-from actors.shell import request
-from knowledge.records import Teaching, TripleRecord
-from knowledge.store import KnowledgeBase
-from rules.planner import Planner
-from rules.reasoner import Reasoning
+from apprentice.actors.messages import About, Confirm, Everything, Observe, Reason, Teach
+from apprentice.actors.shell import request
+from apprentice.knowledge.records import Teaching, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.rules.planner import Planner
+from apprentice.rules.reasoner import Reasoning
 
 
 class LocalMemory:
@@ -25,7 +26,7 @@ class LocalMemory:
 
     def __init__(self, kb: KnowledgeBase, planner: Planner | None = None) -> None:
         self.kb = kb
-        self.planner = planner or Planner(kb.triples())
+        self.planner = planner or Planner(kb.triples(), context_lexicon().exposure)
 
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching, then let the planner know."""

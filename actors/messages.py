@@ -16,9 +16,9 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any
 
-from knowledge.records import Teaching, TripleRecord
-from nlp.analysis import Analysis
-from rules.schema import Situation
+from apprentice.knowledge.records import Teaching, TripleRecord
+from apprentice.nlp.analysis import Analysis
+from apprentice.rules.schema import Situation
 
 
 class Event:

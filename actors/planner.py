@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from actors.messages import (
+from apprentice.actors.messages import (
     About,
     Everything,
     KnowledgeChanged,
@@ -13,9 +13,10 @@ from actors.messages import (
     TripleOf,
     WorldNow,
 )
-from actors.shell import Shell
-from knowledge.records import TripleRecord
-from rules.planner import Planner
+from apprentice.actors.shell import Shell
+from apprentice.knowledge.records import TripleRecord
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.rules.planner import Planner
 
 
 class PlannerActor(Shell):
@@ -25,7 +26,7 @@ class PlannerActor(Shell):
 
     def __init__(self, triples: tuple[TripleRecord, ...]) -> None:
         super().__init__()
-        self.planner = p = Planner(triples)
+        self.planner = p = Planner(triples, context_lexicon().exposure)
         self.handlers = {
             Reason: lambda m: p.reason(p.situation(m.person, m.said, m.activities,
                                                    m.rejected, m.at)),

@@ -9,7 +9,7 @@ from typing import Any, ClassVar
 
 import pykka
 
-from actors.messages import Event, Ping
+from apprentice.actors.messages import Event, Ping
 
 log = logging.getLogger(__name__)
 

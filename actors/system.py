@@ -10,10 +10,10 @@ from typing import Any
 import pykka
 import pykka.debug
 
-from actors.analysers import ContextExtractorActor, SemanticAnalyserActor
-from actors.dialogue import DialogueActor
-from actors.kb import KnowledgeUpdaterActor
-from actors.messages import (
+from apprentice.actors.analysers import ContextExtractorActor, SemanticAnalyserActor
+from apprentice.actors.dialogue import DialogueActor
+from apprentice.actors.kb import KnowledgeUpdaterActor
+from apprentice.actors.messages import (
     Adopt,
     CatchUp,
     ExplainLast,
@@ -25,13 +25,13 @@ from actors.messages import (
     Subscribe,
     WorldNow,
 )
-from actors.planner import PlannerActor
-from actors.shell import ASK_TIMEOUT, Tracer, request
-from knowledge.records import TripleRecord
-from knowledge.store import KnowledgeBase
-from nlp.normaliser import Normaliser
-from nlp.pipeline import load_pipeline
-from nlp.replies import Reply
+from apprentice.actors.planner import PlannerActor
+from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
+from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.normaliser import Normaliser
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.nlp.replies import Reply
 
 log = logging.getLogger(__name__)
 

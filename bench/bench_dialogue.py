@@ -19,11 +19,11 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from actors.messages import Retract  # noqa: E402
-from actors.shell import request  # noqa: E402
-from actors.system import Mind  # noqa: E402
-from knowledge.records import Concept, Teaching  # noqa: E402
-from knowledge.store import KnowledgeBase  # noqa: E402
+from apprentice.actors.messages import Retract  # noqa: E402
+from apprentice.actors.shell import request  # noqa: E402
+from apprentice.actors.system import Mind  # noqa: E402
+from apprentice.knowledge.records import Concept, Teaching  # noqa: E402
+from apprentice.knowledge.store import KnowledgeBase  # noqa: E402
 
 MAX = ["It is so Annoying.", "Yes.", "It is freezing.", "I will get cold.", "Yes.",
        "By wearing a coat."]

@@ -18,9 +18,9 @@ sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
 from clingo import Function, Number, Symbol  # noqa: E402
 
-from rules.mall import MallPlanner, Plan  # noqa: E402
-from rules.mall import schema as S  # noqa: E402
-from sim.mallmap import load_map  # noqa: E402
+from apprentice.rules.mall import MallPlanner, Plan  # noqa: E402
+from apprentice.rules.mall import schema as S  # noqa: E402
+from apprentice.rules.mall.mallmap import load_map  # noqa: E402
 
 REPEATS = 15
 R = S.ROBOT

@@ -18,8 +18,8 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
 
-from sim.mind_link import scenario_mind  # noqa: E402
-from sim.scenario import TICK, ScenarioSession, load_scenario  # noqa: E402
+from apprentice.actors.body_link import scenario_mind  # noqa: E402
+from apprentice.sim.scenario import TICK, ScenarioSession, load_scenario  # noqa: E402
 
 SCENARIO = Path(__file__).resolve().parent.parent / "data/scenarios/bench/ten_people.yaml"
 

@@ -21,10 +21,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT))
 
-from actors.suite_format import find_suites  # noqa: E402
-from actors.suite_run import SuiteResult  # noqa: E402
-from actors.suites import run_file  # noqa: E402
-from nlp.pipeline import load_pipeline  # noqa: E402
+from apprentice.nlp.pipeline import load_pipeline  # noqa: E402
+from apprentice.suite_command import run_file  # noqa: E402
+from apprentice.suite_format import find_suites  # noqa: E402
+from apprentice.suite_run import SuiteResult  # noqa: E402
 
 
 def run_all(paths: list[str], jobs: int) -> tuple[float, list[SuiteResult]]:

@@ -15,7 +15,7 @@ from sqlalchemy import Engine, create_engine, event
 from sqlalchemy.engine import make_url
 from sqlalchemy.exc import ArgumentError, SQLAlchemyError
 
-from knowledge.errors import KnowledgeError
+from apprentice.knowledge.errors import KnowledgeError
 
 log = logging.getLogger(__name__)
 

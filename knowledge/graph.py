@@ -25,9 +25,9 @@ import networkx as nx
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from knowledge import models as m
-from knowledge.records import Concept, TripleRecord
-from knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.knowledge import models as m
+from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 # The order roles are preferred in when a concept plays several: a chain link (cause of one
 # triple, problem of another) is drawn as a cause, since that is where the chain turns.

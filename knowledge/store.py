@@ -14,10 +14,10 @@ from sqlalchemy import Engine, func, select
 from sqlalchemy.exc import SQLAlchemyError
 from sqlalchemy.orm import Session, selectinload, sessionmaker
 
-from knowledge import models as m
-from knowledge.db import open_engine
-from knowledge.errors import KnowledgeError
-from knowledge.records import Concept, Credit, Teaching, TripleRecord
+from apprentice.knowledge import models as m
+from apprentice.knowledge.db import open_engine
+from apprentice.knowledge.errors import KnowledgeError
+from apprentice.knowledge.records import Concept, Credit, Teaching, TripleRecord
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
 

@@ -19,10 +19,10 @@ from typing import Any
 from sqlalchemy import select
 from sqlalchemy.orm import Session
 
-from knowledge import models as m
-from knowledge.graph import concept_forms
-from knowledge.records import Concept, TripleRecord
-from knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.knowledge import models as m
+from apprentice.knowledge.graph import concept_forms
+from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 FORMAT = "apprentice-knowledge"
 VERSION = 1

@@ -16,10 +16,10 @@ from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
 
-from knowledge.records import Concept
-from nlp.clauses import Clause, read_clause
-from nlp.concepts import is_known_word, negate
-from nlp.lexicon import lexicon, patterns
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.clauses import Clause, read_clause
+from apprentice.nlp.concepts import is_known_word, negate
+from apprentice.nlp.lexicon import lexicon, patterns
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
 SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "why", "help",

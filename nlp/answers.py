@@ -5,14 +5,14 @@ from __future__ import annotations
 from datetime import datetime
 from typing import TYPE_CHECKING
 
-from knowledge.records import TripleRecord
-from nlp.analysis import Analysis
-from nlp.concepts import base, effect, gerund
-from nlp.replies import ReplyBuilder
-from rules.reasoner import Suggestion
+from apprentice.knowledge.records import TripleRecord
+from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.concepts import base, effect, gerund
+from apprentice.nlp.replies import ReplyBuilder
+from apprentice.rules.reasoner import Suggestion
 
 if TYPE_CHECKING:
-    from nlp.dialogue import LearningDialogue
+    from apprentice.nlp.dialogue import LearningDialogue
 
 MAX_FACTS = 3
 

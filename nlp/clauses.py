@@ -6,9 +6,9 @@ from dataclasses import dataclass
 
 from spacy.tokens import Token
 
-from knowledge.records import Concept
-from nlp.concepts import PARTICLES, concept_from
-from nlp.lexicon import lexicon
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.concepts import PARTICLES, concept_from
+from apprentice.nlp.lexicon import lexicon
 
 # Verbs that report another clause: the content is in the reported one ("I think I'll get wet").
 REPORTING = frozenset({"say", "think", "guess", "believe", "suppose", "mean", "feel", "bet",

@@ -13,8 +13,8 @@ from collections.abc import Iterable, Sequence
 from lemminflect import getAllLemmas, getInflection, getLemma
 from spacy.tokens import Token
 
-from knowledge.records import Concept
-from nlp.lexicon import lexicon
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.lexicon import lexicon
 
 # Word classes that never carry the content of a concept.
 FUNCTION_POS = frozenset({"DET", "PRON", "AUX", "PART", "PUNCT", "SPACE", "CCONJ", "SCONJ",

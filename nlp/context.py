@@ -12,8 +12,8 @@ from spacy.matcher import Matcher
 from spacy.tokens import Doc
 from spacy.vocab import Vocab
 
-from nlp.analysis import Analysis
-from nlp.lexicon import ContextLexicon, context_lexicon
+from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.lexicon import ContextLexicon, context_lexicon
 
 PERSONAL = frozenset({"i", "you", "we", "he", "she", "they", "me", "my"})
 

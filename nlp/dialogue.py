@@ -12,16 +12,16 @@ from dataclasses import dataclass, field
 from datetime import datetime
 from typing import Protocol
 
-from knowledge.records import Concept, Teaching, TripleRecord
-from knowledge.store import KnowledgeError
-from nlp.analysis import Analysis
-from nlp.answers import answer, explain_suggestion
-from nlp.concepts import base, effect, gerund
-from nlp.context import ContextReading
-from nlp.lexicon import lexicon
-from nlp.replies import Reply, ReplyBuilder
-from nlp.script import Script, Transition, script
-from rules.reasoner import Reasoning, RuleError, Suggestion
+from apprentice.knowledge.records import Concept, Teaching, TripleRecord
+from apprentice.knowledge.store import KnowledgeError
+from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.answers import answer, explain_suggestion
+from apprentice.nlp.concepts import base, effect, gerund
+from apprentice.nlp.context import ContextReading
+from apprentice.nlp.lexicon import lexicon
+from apprentice.nlp.replies import Reply, ReplyBuilder
+from apprentice.nlp.script import Script, Transition, script
+from apprentice.rules.reasoner import Reasoning, RuleError, Suggestion
 
 IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
 

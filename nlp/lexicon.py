@@ -6,14 +6,18 @@ import functools
 import json
 import re
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from nlp.pipeline import LanguageError
+from apprentice.nlp.pipeline import LanguageError
+from apprentice.rules.schema import Exposure
 
-DATA = Path(__file__).resolve().parent.parent / "data"
+# Shipped inside the package (data/ is installed as apprentice.data), found the same way in a
+# source checkout and in an installed wheel.
+DATA = Path(str(resources.files("apprentice.data")))
 
 
 class LexiconError(LanguageError):
@@ -47,8 +51,7 @@ class ContextLexicon:
     tags: dict[str, tuple[str, ...]]
     situation: dict[str, dict[str, tuple[str, ...]]]
     activities: dict[str, tuple[str, ...]]
-    exposure: dict[str, str]
-    ambient: tuple[str, ...]
+    exposure: Exposure
     indoors: tuple[str, ...] = ()
 
 
@@ -115,8 +118,9 @@ def context_lexicon() -> ContextLexicon:
         situation=situation,
         activities={k: _words(v, f"{where}:activities.{k}")
                     for k, v in _section(doc, "activities", where).items()},
-        exposure={str(k): str(v) for k, v in _section(doc, "exposure", where).items()},
-        ambient=_words(_section(doc, "ambient", where), f"{where}:ambient"),
+        exposure=Exposure(
+            tuple((str(k), str(v)) for k, v in _section(doc, "exposure", where).items()),
+            _words(_section(doc, "ambient", where), f"{where}:ambient")),
         indoors=_words(_section(doc, "indoors", where), f"{where}:indoors"),
     )
 

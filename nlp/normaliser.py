@@ -9,10 +9,10 @@ from __future__ import annotations
 
 from spacy.language import Language
 
-from knowledge.records import Concept
-from nlp.analysis import SemanticAnalyser, clean
-from nlp.concepts import concept_from, make_key
-from nlp.lexicon import context_lexicon, lexicon
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.analysis import SemanticAnalyser, clean
+from apprentice.nlp.concepts import concept_from, make_key
+from apprentice.nlp.lexicon import context_lexicon, lexicon
 
 
 class Normaliser:

@@ -4,8 +4,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from knowledge.records import Concept
-from nlp.script import Script
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.script import Script
 
 
 @dataclass(frozen=True)

@@ -7,7 +7,7 @@ import string
 from dataclasses import dataclass
 from typing import Any
 
-from nlp.lexicon import LexiconError, _load_yaml
+from apprentice.nlp.lexicon import LexiconError, _load_yaml
 
 EVENTS = ("unclear", "empty", "thanks", "greeting", "goodbye", "why", "how_are_you",
           "who_are_you", "help", "status", "ask_solution", "ask_about", "ask_everything",

@@ -1,8 +1,8 @@
 """ASP: the knowledge encoding, the compiler of learned triples and the reasoner."""
 
-from rules.compiler import program_text, triple_rules
-from rules.reasoner import Reasoner, Reasoning, RuleBook, RuleError, Suggestion
-from rules.schema import Situation
+from apprentice.rules.compiler import program_text, triple_rules
+from apprentice.rules.reasoner import Reasoner, Reasoning, RuleBook, RuleError, Suggestion
+from apprentice.rules.schema import Situation
 
 __all__ = ["Reasoner", "Reasoning", "RuleBook", "RuleError", "Situation", "Suggestion",
            "program_text", "triple_rules"]

@@ -11,8 +11,8 @@ from pathlib import Path
 
 from clingo import Symbol
 
-from knowledge.records import TripleRecord
-from rules.schema import Situation, situation_facts, triple_facts
+from apprentice.knowledge.records import TripleRecord
+from apprentice.rules.schema import Situation, situation_facts, triple_facts
 
 ENCODING = Path(__file__).with_name("knowledge.lp")
 

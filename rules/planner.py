@@ -5,25 +5,23 @@ from __future__ import annotations
 from collections.abc import Iterable
 from datetime import datetime
 
-from knowledge.records import Concept, Credit, TripleRecord
-from nlp.lexicon import context_lexicon
-from rules.reasoner import Reasoner, Reasoning, RuleBook
-from rules.schema import Situation
-from rules.world import World
+from apprentice.knowledge.records import Concept, Credit, TripleRecord
+from apprentice.rules.reasoner import Reasoner, Reasoning, RuleBook
+from apprentice.rules.schema import Exposure, Situation
+from apprentice.rules.world import World
 
 
 class Planner:
     """Chooses suggestions from learned knowledge and the situation of the day."""
 
-    def __init__(self, triples: Iterable[TripleRecord] = ()) -> None:
-        lexicon = context_lexicon()
+    def __init__(self, triples: Iterable[TripleRecord], exposure: Exposure) -> None:
         self.book = RuleBook(triples)
         self.world = World()
-        self.reasoner = Reasoner(self.book, lexicon.exposure, lexicon.ambient)
+        self.reasoner = Reasoner(self.book, exposure)
 
     def warm_up(self) -> None:
         """Solve one tiny program: the first solve of a process pays clingo's set-up."""
-        warm = Reasoner(RuleBook([_warm_triple()]), {}, ())
+        warm = Reasoner(RuleBook([_warm_triple()]), Exposure())
         warm.reason(Situation("warm-up", said=(("warm", True),)))
 
     def learned(self, triple: TripleRecord) -> None:

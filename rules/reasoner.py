@@ -16,17 +16,20 @@ from dataclasses import dataclass
 import clingo
 from clingo import Symbol
 
-from knowledge.errors import ApprenticeError
-from knowledge.records import Concept, TripleRecord
-from rules.compiler import ENCODING, program_text
-from rules.schema import Situation, arguments, exposure_facts, situation_facts, triple_facts
+from apprentice.knowledge.errors import RuleError
+from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.rules.compiler import ENCODING, program_text
+from apprentice.rules.schema import (
+    Exposure,
+    Situation,
+    arguments,
+    exposure_facts,
+    situation_facts,
+    triple_facts,
+)
 
 log = logging.getLogger(__name__)
 MAX_DEPTH = 6  # how far chains of causes are followed when choosing relevant triples
-
-
-class RuleError(ApprenticeError):
-    """The solver failed; the message says what, in words."""
 
 
 @dataclass(frozen=True)
@@ -107,9 +110,9 @@ class RuleBook:
 class Reasoner:
     """Answers "what should this person do?" with clingo over the relevant triples."""
 
-    def __init__(self, book: RuleBook, exposure: dict[str, str], ambient: Iterable[str]) -> None:
+    def __init__(self, book: RuleBook, exposure: Exposure) -> None:
         self.book = book
-        self.static = exposure_facts(exposure, ambient)
+        self.static = exposure_facts(exposure)
         self._encoding = ENCODING.read_text(encoding="utf-8")
 
     def relevant(self, situation: Situation) -> list[TripleRecord]:

@@ -7,12 +7,12 @@ program the solver runs.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterator
 from dataclasses import dataclass
 
 from clingo import Function, Number, String, Symbol
 
-from knowledge.records import TripleRecord
+from apprentice.knowledge.records import TripleRecord
 
 
 @dataclass(frozen=True)
@@ -59,10 +59,24 @@ def situation_facts(situation: Situation) -> list[Symbol]:
     return facts
 
 
-def exposure_facts(exposure: dict[str, str], ambient: Iterable[str]) -> list[Symbol]:
-    """Which situations matter to whom: static knowledge from data/contexts.yaml."""
-    facts = [Function("exposure", [String(c), String(a)]) for c, a in sorted(exposure.items())]
-    facts.extend(Function("ambient", [String(c)]) for c in sorted(ambient))
+@dataclass(frozen=True)
+class Exposure:
+    """Which situations matter to whom (data/contexts.yaml, handed in by the language floor).
+
+    Attributes:
+        by_activity: A context and the activity that exposes a person to it
+            (``weather`` → ``going_out``).
+        ambient: Contexts that matter to everybody present (``noise``).
+    """
+
+    by_activity: tuple[tuple[str, str], ...] = ()
+    ambient: tuple[str, ...] = ()
+
+
+def exposure_facts(exposure: Exposure) -> list[Symbol]:
+    """Which situations matter to whom, as static facts."""
+    facts = [Function("exposure", [String(c), String(a)]) for c, a in sorted(exposure.by_activity)]
+    facts.extend(Function("ambient", [String(c)]) for c in sorted(exposure.ambient))
     return facts
 
 

@@ -21,9 +21,9 @@ from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from knowledge.records import TripleRecord
-from sim.errors import ScenarioError
-from sim.events import TimelineEntry
+from apprentice.knowledge.errors import ScenarioError
+from apprentice.knowledge.records import TripleRecord
+from apprentice.sim.events import TimelineEntry
 
 __all__ = ["Sample", "CheckResult", "evaluate", "MOVING", "CHECKS"]
 

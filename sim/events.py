@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 from clingo import Function, Symbol
 
-from rules.mall.schema import const, person
+from apprentice.rules.mall.schema import const, person
 
 __all__ = [
     "SkillStatus",

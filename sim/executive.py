@@ -14,15 +14,15 @@ from collections.abc import Callable, Mapping
 
 from clingo import Function, Symbol
 
-from rules.mall import MallPlanner, Plan
-from rules.mall import schema as S
-from sim.events import Failure, SkillStatus, TimelineEntry
-from sim.goals import GoalChooser, Task
-from sim.narration import describe_plan, give_up_sentence
-from sim.people import Utterance
-from sim.perception import Percept
-from sim.skills import Skill, SkillContext, make_skill
-from sim.world import World
+from apprentice.rules.mall import MallPlanner, Plan
+from apprentice.rules.mall import schema as S
+from apprentice.sim.events import Failure, SkillStatus, TimelineEntry
+from apprentice.sim.goals import GoalChooser, Task
+from apprentice.sim.narration import describe_plan, give_up_sentence
+from apprentice.sim.people import Utterance
+from apprentice.sim.perception import Percept
+from apprentice.sim.skills import Skill, SkillContext, make_skill
+from apprentice.sim.world import World
 
 __all__ = ["Executive", "MAX_ATTEMPTS"]
 

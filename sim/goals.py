@@ -13,11 +13,11 @@ from dataclasses import dataclass, field
 
 from clingo import Symbol
 
-from rules.mall import schema as S
-from sim.mallmap import MallMap
-from sim.people import Utterance
-from sim.perception import Percept
-from sim.suggestions import ConversationSource, SuggestionSource
+from apprentice.rules.mall import schema as S
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.sim.people import Utterance
+from apprentice.sim.perception import Percept
+from apprentice.sim.suggestions import ConversationSource, SuggestionSource
 
 __all__ = ["Task", "GoalChooser", "ANSWER", "GUIDE", "PROACTIVE", "DAY"]
 

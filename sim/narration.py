@@ -6,7 +6,7 @@ from collections.abc import Callable, Mapping, Sequence
 
 from clingo import Symbol
 
-from sim.events import Failure
+from apprentice.sim.events import Failure
 
 __all__ = ["describe_plan", "give_up_sentence", "IDLE"]
 

@@ -14,8 +14,8 @@ from dataclasses import dataclass, field
 
 import mujoco
 
-from sim.controllers import wrap_angle
-from sim.scene import person_body_name
+from apprentice.sim.controllers import wrap_angle
+from apprentice.sim.scene import person_body_name
 
 __all__ = ["Leg", "PersonScript", "Person", "Utterance", "GONE_Z"]
 

@@ -15,10 +15,10 @@ import mujoco
 import numpy as np
 from clingo import Function, Number, Symbol
 
-from rules.mall.schema import ROBOT, const, person
-from sim.controllers import wrap_angle
-from sim.mallmap import MallMap
-from sim.scene import person_body_name
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.rules.mall.schema import ROBOT, const, person
+from apprentice.sim.controllers import wrap_angle
+from apprentice.sim.scene import person_body_name
 
 __all__ = ["PersonView", "Percept", "Perception"]
 

@@ -15,11 +15,11 @@ import mujoco
 import numpy as np
 from PIL import Image, ImageDraw, ImageFont
 
-from sim.errors import SimError
-from sim.events import TimelineEntry
-from sim.executive import Executive
-from sim.scene import TOP_CAMERA
-from sim.world import World
+from apprentice.knowledge.errors import SimError
+from apprentice.sim.events import TimelineEntry
+from apprentice.sim.executive import Executive
+from apprentice.sim.scene import TOP_CAMERA
+from apprentice.sim.world import World
 
 __all__ = ["FrameRecorder", "KEY_MOMENTS"]
 

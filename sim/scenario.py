@@ -15,23 +15,23 @@ from collections.abc import Callable, Mapping, Sequence
 from contextlib import ExitStack
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Any, Protocol
 
 import yaml
 
-from knowledge.records import TripleRecord
-from rules.mall import MallPlanner
-from sim.checks import CheckResult, Sample, evaluate
-from sim.errors import ScenarioError
-from sim.events import TimelineEntry
-from sim.executive import Executive
-from sim.goals import GoalChooser
-from sim.mallmap import DEFAULT_MAP, MallMap, load_map
-from sim.mind_link import KnowledgeSpec, MindLink, scenario_mind
-from sim.people import Leg, PersonScript
-from sim.perception import Percept
-from sim.suggestions import ConversationSource, SuggestionSource
-from sim.world import World
+from apprentice.knowledge.entries import KnowledgeSpec
+from apprentice.knowledge.errors import ScenarioError
+from apprentice.knowledge.records import TripleRecord
+from apprentice.rules.mall import MallPlanner
+from apprentice.rules.mall.mallmap import DEFAULT_MAP, MallMap, load_map
+from apprentice.sim.checks import CheckResult, Sample, evaluate
+from apprentice.sim.events import TimelineEntry
+from apprentice.sim.executive import Executive
+from apprentice.sim.goals import GoalChooser
+from apprentice.sim.people import Leg, PersonScript
+from apprentice.sim.perception import Percept
+from apprentice.sim.suggestions import ConversationSource, SuggestionSource
+from apprentice.sim.world import World
 
 __all__ = [
     "Scenario",
@@ -160,6 +160,28 @@ def load_scenario(path: str | Path) -> Scenario:
         raise ScenarioError(f"{path}: {error!r}") from error
 
 
+class MindSide(Protocol):
+    """What the body needs from a mind (the mind's floor implements it: ``MindLink``)."""
+
+    @property
+    def source(self) -> SuggestionSource:
+        """Proactive suggestions from the learned rules."""
+        ...
+
+    @property
+    def conversation(self) -> ConversationSource | None:
+        """The learning dialogue (None: the robot only listens)."""
+        ...
+
+    def triples(self) -> tuple[TripleRecord, ...]:
+        """The knowledge base's active triples, now."""
+        ...
+
+    def key(self, phrase: str) -> str | None:
+        """A check's phrase as a concept key."""
+        ...
+
+
 class ScenarioSession:
     """A scenario being run: world, planner and executive, advanced in slices of sim time.
 
@@ -177,7 +199,7 @@ class ScenarioSession:
     """
 
     def __init__(self, scenario: Scenario, source: SuggestionSource,
-                 conversation: ConversationSource | None = None, link: MindLink | None = None,
+                 conversation: ConversationSource | None = None, link: MindSide | None = None,
                  scripted_speech: bool = True) -> None:
         self.scenario = scenario
         people = scenario.people
@@ -231,9 +253,9 @@ class ScenarioSession:
 
 
 def run_scenario(
-    path: str | Path,
+    scenario: Scenario | str | Path,
     *,
-    db: str | None = None,
+    link: MindSide | None = None,
     realtime: bool = False,
     render_dir: str | Path | None = None,
     video: str | Path | None = None,
@@ -241,36 +263,39 @@ def run_scenario(
     conversation: ConversationSource | None = None,
     on_entry: Callable[[TimelineEntry], None] | None = None,
 ) -> RunResult:
-    """Run a scenario headless against the mind and evaluate its checks.
+    """Run a scenario headless and evaluate its checks.
 
     Args:
-        path: The scenario YAML file.
-        db: Knowledge base (path or URL) the scenario's knowledge is taught into and the mind
-            runs on; None: a temporary SQLite file.
+        scenario: The scenario, or its YAML file.
+        link: The mind the body talks to (suggestions, the dialogue, the knowledge the
+            ``knows`` checks read); the mind's floor opens it (``actors.body_link``).
         realtime: Pace the run to the wall clock instead of running as fast as possible.
         render_dir: Save PNG frames (top-down and head camera) at key moments here.
         video: Save a GIF (or MP4, with imageio installed) of the top-down view here.
-        source: Proactive suggestions to use instead of a mind (tests); with it, people's
-            words go to ``conversation`` (None: nobody answers) and no mind is started.
+        source: Proactive suggestions to use without a mind (tests); people's words then go
+            to ``conversation`` (None: nobody answers).
         conversation: What answers people's words, with ``source``.
         on_entry: Called with each timeline entry as it happens (e.g. to print it).
 
     Returns:
         The timeline, the state samples, the check results and the knowledge afterwards.
     """
-    scenario = load_scenario(path)
+    if not isinstance(scenario, Scenario):
+        scenario = load_scenario(scenario)
+    if link is not None:
+        source, conversation = link.source, link.conversation
+    if source is None:
+        raise ScenarioError("a scenario runs with a mind or a suggestion source")
     with ExitStack() as stack:
-        link = None
-        if source is None:
-            link = stack.enter_context(scenario_mind(scenario, db))
-            source, conversation = link.source, link.conversation
         session = ScenarioSession(scenario, source, conversation, link)
         executive = session.executive
         if on_entry is not None:
             executive.listeners.append(on_entry)
         recorder = None
         if render_dir is not None or video is not None:
-            from sim.render import FrameRecorder  # needs an OpenGL context: import when asked
+            from apprentice.sim.render import (
+                FrameRecorder,  # needs an OpenGL context: import when asked
+            )
 
             recorder = FrameRecorder(session.world, executive, render_dir, video)
             stack.callback(recorder.close)

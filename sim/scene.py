@@ -13,7 +13,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 
-from sim.mallmap import MallMap
+from apprentice.rules.mall.mallmap import MallMap
 
 __all__ = ["PersonBody", "ROBOT_XML", "build_scene", "person_body_name", "TOP_CAMERA"]
 

@@ -13,10 +13,10 @@ from dataclasses import dataclass, field
 
 from clingo import Symbol
 
-from sim.controllers import wrap_angle
-from sim.events import Failure, SkillStatus
-from sim.perception import Percept, PersonView
-from sim.world import World
+from apprentice.sim.controllers import wrap_angle
+from apprentice.sim.events import Failure, SkillStatus
+from apprentice.sim.perception import Percept, PersonView
+from apprentice.sim.world import World
 
 __all__ = ["SkillContext", "Skill", "make_skill", "KEEP_CLEAR"]
 

@@ -8,7 +8,7 @@ would ("In order to avoid getting wet, you should take an umbrella."). The item 
 needs ("umbrella") is found among the shops' items, so the body can add where to buy it.
 
 Where the reasoning runs is a ``ReasonFn``: :func:`planner_reasoner` solves in this thread (unit
-tests), :class:`sim.mind_link.MindLink` asks the running mind's planner actor (scenario runs and
+tests), :class:`actors.body_link.MindLink` asks the running mind's planner actor (scenario runs and
 the console), so proactive suggestions and learning share one knowledge base.
 """
 
@@ -21,12 +21,12 @@ from typing import Protocol, runtime_checkable
 
 from lemminflect import getLemma
 
-from knowledge.records import Concept
-from nlp.concepts import base, gerund
-from nlp.script import script
-from rules.planner import Planner
-from rules.reasoner import Reasoning
-from sim.mallmap import MallMap
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.concepts import base, gerund
+from apprentice.nlp.script import script
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.rules.planner import Planner
+from apprentice.rules.reasoner import Reasoning
 
 __all__ = [
     "ProactiveSuggestion",

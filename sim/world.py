@@ -11,12 +11,12 @@ from collections.abc import Sequence
 
 import mujoco
 
-from sim.controllers import RobotBody
-from sim.errors import SimError
-from sim.mallmap import MallMap
-from sim.people import Person, PersonScript, Utterance
-from sim.perception import Percept, Perception
-from sim.scene import PersonBody, build_scene
+from apprentice.knowledge.errors import SimError
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.sim.controllers import RobotBody
+from apprentice.sim.people import Person, PersonScript, Utterance
+from apprentice.sim.perception import Percept, Perception
+from apprentice.sim.scene import PersonBody, build_scene
 
 __all__ = ["World", "CONTROL_DT"]
 

@@ -8,13 +8,13 @@ from pathlib import Path
 
 import pytest
 
-from actors.memory import LocalMemory
-from knowledge.store import KnowledgeBase
-from nlp.analysis import SemanticAnalyser
-from nlp.context import ContextExtractor
-from nlp.dialogue import LearningDialogue
-from nlp.pipeline import load_pipeline
-from nlp.replies import Reply
+from apprentice.actors.memory import LocalMemory
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.analysis import SemanticAnalyser
+from apprentice.nlp.context import ContextExtractor
+from apprentice.nlp.dialogue import LearningDialogue
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.nlp.replies import Reply
 
 DAY1 = datetime(2026, 12, 14, 9, 0)
 

@@ -11,9 +11,9 @@ from pathlib import Path
 import clingo
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
-from knowledge.store import KnowledgeBase
+from apprentice.knowledge.store import KnowledgeBase
 
-APPRENTICE = [sys.executable, "-m", "actors.cli"]
+APPRENTICE = [sys.executable, "-m", "apprentice.cli"]
 ENV = {**os.environ, "PYTHONUNBUFFERED": "1"}
 
 

@@ -5,7 +5,7 @@ from __future__ import annotations
 from conftest import Conversation
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
-from knowledge.store import KnowledgeBase
+from apprentice.knowledge.store import KnowledgeBase
 
 
 def teach_max(talk: Conversation) -> None:

@@ -6,8 +6,8 @@ from pathlib import Path
 
 import pytest
 
-from actors.suite_format import find_suites
-from actors.suites import report, run_file
+from apprentice.suite_command import report, run_file
+from apprentice.suite_format import find_suites
 
 SUITES = find_suites([str(Path(__file__).resolve().parent.parent / "data" / "dialogues")])
 

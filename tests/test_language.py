@@ -4,11 +4,11 @@ from __future__ import annotations
 
 import pytest
 
-from knowledge.records import Concept
-from nlp.analysis import SemanticAnalyser
-from nlp.concepts import base, effect, gerund
-from nlp.context import ContextExtractor
-from nlp.normaliser import Normaliser
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.analysis import SemanticAnalyser
+from apprentice.nlp.concepts import base, effect, gerund
+from apprentice.nlp.context import ContextExtractor
+from apprentice.nlp.normaliser import Normaliser
 
 
 @pytest.mark.parametrize(("text", "kind"), [

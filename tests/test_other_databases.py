@@ -14,8 +14,8 @@ import pytest
 from examples import MAX_LINES, MAX_REPLIES, TINA_REPLY
 from sqlalchemy import create_engine, text
 
-from actors.system import Mind
-from knowledge.models import Base
+from apprentice.actors.system import Mind
+from apprentice.knowledge.models import Base
 
 URL = os.environ.get("APPRENTICE_TEST_POSTGRES_URL")
 pytestmark = pytest.mark.skipif(not URL, reason="APPRENTICE_TEST_POSTGRES_URL is not set")

@@ -7,12 +7,12 @@ import io
 from datetime import datetime
 from pathlib import Path
 
-from actors.console import Console
-from actors.recorder import Recorder
-from actors.suites import run_command
-from actors.system import Mind
-from knowledge.records import Concept, Teaching
-from knowledge.store import KnowledgeBase
+from apprentice.actors.system import Mind
+from apprentice.console import Console
+from apprentice.knowledge.records import Concept, Teaching
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.recorder import Recorder
+from apprentice.suite_command import run_command
 
 SPRING = datetime(2027, 3, 5, 15, 30)  # not the suite clock's day 1
 

@@ -8,11 +8,12 @@ import clingo
 import clingo.ast
 import pytest
 
-from knowledge.records import Concept, Credit, Teaching, TripleRecord
-from knowledge.store import KnowledgeBase
-from rules.planner import Planner
-from rules.reasoner import Reasoner, RuleBook
-from rules.schema import Situation
+from apprentice.knowledge.records import Concept, Credit, Teaching, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.rules.planner import Planner
+from apprentice.rules.reasoner import Reasoner, RuleBook
+from apprentice.rules.schema import Exposure, Situation
 
 AT = datetime(2026, 12, 14, 9)
 EXPOSURE = {"weather": "going_out"}
@@ -34,7 +35,7 @@ def reasoner() -> Reasoner:
         triple(4, "hungry", "faint", None),
         triple(5, "freeze", "cold get", "scarf wear", people=("Lena", "Omar")),
     ])
-    return Reasoner(book, EXPOSURE, ["noise"])
+    return Reasoner(book, Exposure(tuple(EXPOSURE.items()), ("noise",)))
 
 
 def best(reasoner: Reasoner, **situation: object) -> int | None:
@@ -100,7 +101,7 @@ def test_golden_fact_dump_of_a_query(reasoner: Reasoner) -> None:
 def test_rules_program_is_accepted_and_names_the_teacher(kb: KnowledgeBase) -> None:
     kb.teach(Teaching("Max", Concept("freeze", "freeze"), Concept("cold get", "get cold"),
                       Concept("coat wear", "wear a coat"), AT, ("temperature",)))
-    program = Planner(kb.triples()).program()
+    program = Planner(kb.triples(), context_lexicon().exposure).program()
     assert "taught by Max on 2026-12-14 09:00" in program
     assert 'solves(1,"cold get","coat wear").' in program
     assert 'leads_to(1,"freeze","cold get")' in shown_atoms(program)
@@ -124,11 +125,11 @@ HOSTILE = 'freezing"). #show. x :- y. #include "/etc/passwd". %* '
 
 
 def test_text_from_people_cannot_change_the_program(kb: KnowledgeBase) -> None:
-    clean = Planner([]).program()
+    clean = Planner([], context_lexicon().exposure).program()
     kb.teach(Teaching("Mallory\n#show.", Concept(HOSTILE, HOSTILE), Concept("cold get", HOSTILE),
                       Concept("x :- y", "x :- y."), AT, ("weather",),
                       surfaces=(("problem", HOSTILE),)))
-    planner = Planner(kb.triples())
+    planner = Planner(kb.triples(), context_lexicon().exposure)
     program = planner.program()
     atoms = shown_atoms(program)
     # The hostile text is one string term, and no rule or directive was added.

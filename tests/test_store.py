@@ -12,10 +12,10 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import text
 
-from knowledge.db import MIGRATIONS
-from knowledge.models import Base
-from knowledge.records import Concept, Teaching
-from knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.knowledge.db import MIGRATIONS
+from apprentice.knowledge.models import Base
+from apprentice.knowledge.records import Concept, Teaching
+from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 AT = datetime(2026, 12, 14, 9)
 FREEZE, COLD, COAT = (Concept("freeze", "freeze"), Concept("cold get", "get cold"),

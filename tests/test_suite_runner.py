@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from actors.suite_format import SuiteError, parse_suite
-from actors.suites import run_command
+from apprentice.suite_command import run_command
+from apprentice.suite_format import SuiteError, parse_suite
 
 EXAMPLE = Path(__file__).resolve().parent.parent / "data/dialogues/example_max_and_tina.yaml"
 

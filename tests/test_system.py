@@ -11,10 +11,10 @@ import pykka
 import pytest
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
-from actors.shell import Tracer
-from actors.system import Mind
-from knowledge.records import Concept, Teaching
-from knowledge.store import KnowledgeBase
+from apprentice.actors.shell import Tracer
+from apprentice.actors.system import Mind
+from apprentice.knowledge.records import Concept, Teaching
+from apprentice.knowledge.store import KnowledgeBase
 
 DAY1 = datetime(2026, 12, 14, 9)
 

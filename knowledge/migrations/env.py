@@ -2,7 +2,7 @@
 
 from alembic import context
 
-from knowledge.models import Base
+from apprentice.knowledge.models import Base
 
 connection = context.config.attributes["connection"]
 context.configure(

@@ -1,5 +1,5 @@
 """ASP planning for the robot's body in the mall: encodings (*.lp) and the planner."""
 
-from rules.mall.planner import ENCODING, MallPlanner, NoPlan, Plan
+from apprentice.rules.mall.planner import ENCODING, MallPlanner, NoPlan, Plan
 
 __all__ = ["ENCODING", "MallPlanner", "NoPlan", "Plan"]

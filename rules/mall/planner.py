@@ -16,8 +16,8 @@ from pathlib import Path
 import clingo
 from clingo import Function, Number, Symbol
 
-from rules.mall.schema import goal_facts, map_facts
-from sim.mallmap import MallMap
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.rules.mall.schema import goal_facts, map_facts
 
 __all__ = ["Plan", "MallPlanner", "ENCODING", "NoPlan"]
 

@@ -13,7 +13,7 @@ from collections.abc import Iterable
 
 from clingo import Function, Number, String, Symbol
 
-from sim.mallmap import MallMap
+from apprentice.rules.mall.mallmap import MallMap
 
 __all__ = [
     "ROBOT",

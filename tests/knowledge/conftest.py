@@ -13,7 +13,7 @@ from pathlib import Path
 
 import pytest
 
-from knowledge import Concept, KnowledgeBase, Teaching
+from apprentice.knowledge import Concept, KnowledgeBase, Teaching
 
 MAX_DAY = datetime(2026, 12, 14, 10, 0)
 TINA_DAY = datetime(2026, 12, 15, 16, 30)

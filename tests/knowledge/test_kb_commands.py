@@ -9,10 +9,10 @@ from pathlib import Path
 import networkx as nx
 import pytest
 
-from knowledge import KnowledgeBase
-from knowledge.cli import main
-from knowledge.graph import Normaliser
-from knowledge.inspection import forget, list_triples, show_triple, suggestion_chain, why
+from apprentice.cli import main
+from apprentice.inspection import forget, list_triples, show_triple, suggestion_chain, why
+from apprentice.knowledge import KnowledgeBase
+from apprentice.knowledge.graph import Normaliser
 
 
 def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str]:
@@ -45,7 +45,7 @@ def test_show_quotes_the_log_confirmations_and_rules(kb: KnowledgeBase) -> None:
 def test_show_through_the_command_prints_compiled_rules(kb: KnowledgeBase, db_path: Path,
                                                          capsys: pytest.CaptureFixture[str]
                                                          ) -> None:
-    pytest.importorskip("rules.compiler")
+    pytest.importorskip("apprentice.rules.compiler")
     code, out = run(capsys, "kb", "show", "3", "--db", str(db_path))
     assert code == 0
     rules = out.split("ASP rules compiled from it:\n", 1)[1]
@@ -75,7 +75,7 @@ def test_why_for_a_cause_and_for_nothing(kb: KnowledgeBase, normalise: Normalise
 
 
 def test_chain_stops_at_cycles(kb: KnowledgeBase) -> None:
-    from knowledge import Concept, Teaching
+    from apprentice.knowledge import Concept, Teaching
     kb.teach(Teaching(person="Eve", problem=Concept("catch cold", "catch a cold"),
                       cause=Concept("get wet", "get wet"), solution=None,
                       at=datetime(2026, 12, 14)))
@@ -145,7 +145,7 @@ def test_graph_command_writes_graphml(kb: KnowledgeBase, db_path: Path, tmp_path
 
 def test_graph_around_with_the_real_normaliser(kb: KnowledgeBase, db_path: Path,
                                                capsys: pytest.CaptureFixture[str]) -> None:
-    pytest.importorskip("nlp.analysis")
+    pytest.importorskip("apprentice.nlp.analysis")
     for words in ("freezing", "I am freezing", "freeze"):
         code, out = run(capsys, "graph", "--db", str(db_path), "--around", words, "--depth", "2")
         assert code == 0

@@ -15,9 +15,9 @@ import numpy as np
 import pytest
 from matplotlib import image
 
-from knowledge import KnowledgeBase
-from knowledge.formats import render
-from knowledge.graph import graph_of
+from apprentice.knowledge import KnowledgeBase
+from apprentice.knowledge.graph import graph_of
+from apprentice.presentation.formats import render
 
 MAX_DAY = datetime(2026, 12, 14, 10, 0)  # the day Max teaches (see conftest)
 
@@ -89,7 +89,7 @@ def test_dot_quotes_ids_with_colons(kb: KnowledgeBase) -> None:
 
 def test_dot_escapes_quotes_in_phrases(db_path: Path) -> None:
 
-    from knowledge import Concept, Teaching
+    from apprentice.knowledge import Concept, Teaching
 
     kb = KnowledgeBase(str(db_path))
     kb.teach(Teaching(person='Ann "the boss"', problem=Concept("noise", 'the "noise"'),
@@ -182,7 +182,7 @@ def test_html_is_one_self_contained_page(kb: KnowledgeBase) -> None:
 
 def test_html_cannot_be_closed_by_a_taught_phrase(db_path: Path) -> None:
 
-    from knowledge import Concept, Teaching
+    from apprentice.knowledge import Concept, Teaching
 
     kb = KnowledgeBase(str(db_path))
     kb.teach(Teaching(person="Eve", problem=Concept("x", "</script><script>alert(1)"),

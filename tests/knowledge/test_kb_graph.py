@@ -5,9 +5,9 @@ from __future__ import annotations
 import networkx as nx
 import pytest
 
-from knowledge import KnowledgeBase, KnowledgeError
-from knowledge.graph import Normaliser, around, find_concept, graph_of
-from knowledge.layout import drawn_edges, layered
+from apprentice.knowledge import KnowledgeBase, KnowledgeError
+from apprentice.knowledge.graph import Normaliser, around, find_concept, graph_of
+from apprentice.presentation.layout import drawn_edges, layered
 
 
 def edge_kinds(graph: nx.MultiDiGraph, u: str, v: str) -> set[str]:

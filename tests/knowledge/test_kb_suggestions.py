@@ -7,11 +7,12 @@ from pathlib import Path
 
 import pytest
 
-from knowledge import KnowledgeBase
-from knowledge.cli import main
+from apprentice.cli import main
+from apprentice.knowledge import KnowledgeBase
+from apprentice.rules.schema import Exposure
 
-reasoner = pytest.importorskip("rules.reasoner")
-schema = pytest.importorskip("rules.schema")
+reasoner = pytest.importorskip("apprentice.rules.reasoner")
+schema = pytest.importorskip("apprentice.rules.schema")
 
 SITUATIONS: dict[str, dict[str, tuple[object, ...]]] = {
     "Tina is freezing": {"said": (("freeze", True),)},
@@ -23,7 +24,8 @@ SITUATIONS: dict[str, dict[str, tuple[object, ...]]] = {
 def suggestions(kb: KnowledgeBase) -> dict[str, str | None]:
     """The solution the robot would suggest (or None) in each situation, from a fresh rule book,
     as the next conversation would build it."""
-    thinking = reasoner.Reasoner(reasoner.RuleBook(kb.triples()), {"weather": "going_out"}, [])
+    going_out = Exposure((("weather", "going_out"),))
+    thinking = reasoner.Reasoner(reasoner.RuleBook(kb.triples()), going_out)
     found = {}
     for name, situation in SITUATIONS.items():
         best = thinking.reason(schema.Situation(person="Tina", **situation)).suggestion

@@ -8,11 +8,16 @@ from pathlib import Path
 
 import pytest
 
-from knowledge import Concept, KnowledgeBase, KnowledgeError, Teaching
-from knowledge.cli import main
-from knowledge.graph import Normaliser
-from knowledge.inspection import list_triples, show_triple, why
-from knowledge.transfer import export_file, export_knowledge, import_file, import_knowledge
+from apprentice.cli import main
+from apprentice.inspection import list_triples, show_triple, why
+from apprentice.knowledge import Concept, KnowledgeBase, KnowledgeError, Teaching
+from apprentice.knowledge.graph import Normaliser
+from apprentice.knowledge.transfer import (
+    export_file,
+    export_knowledge,
+    import_file,
+    import_knowledge,
+)
 
 MAX_DAY = datetime(2026, 12, 14, 10, 0)  # the day Max teaches (see conftest)
 TINA_DAY = datetime(2026, 12, 15, 16, 30)

@@ -11,18 +11,19 @@ from pathlib import Path
 
 from examples import MAX_LINES, MAX_REPLIES, TINA_REPLY
 
-from actors.console import Console
-from actors.embodiment import EmbodimentActor
-from actors.messages import BodyTimeline
-from knowledge.records import Concept, Credit, TripleRecord
-from knowledge.store import KnowledgeBase
-from rules.planner import Planner
-from sim.chat import SimConsole
-from sim.mind_link import scenario_mind
-from sim.scenario import SCENARIO_DIR, ScenarioSession, load_scenario
-from sim.suggestions import LearnedSuggestions, SimClock, planner_reasoner
+from apprentice.actors.body_link import scenario_mind
+from apprentice.actors.embodiment import EmbodimentActor
+from apprentice.actors.messages import BodyTimeline
+from apprentice.console import Console
+from apprentice.knowledge.records import Concept, Credit, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.rules.planner import Planner
+from apprentice.sim.scenario import SCENARIO_DIR, ScenarioSession, load_scenario
+from apprentice.sim.suggestions import LearnedSuggestions, SimClock, planner_reasoner
+from apprentice.sim_chat import SimConsole
 
-APPRENTICE = [sys.executable, "-m", "actors.cli"]
+APPRENTICE = [sys.executable, "-m", "apprentice.cli"]
 ENV = {**os.environ, "PYTHONUNBUFFERED": "1", "MUJOCO_GL": "egl"}
 FREEZING = SCENARIO_DIR / "freezing_talk.yaml"
 TINA_RAIN = "In order to avoid getting wet, you should take an umbrella."
@@ -86,7 +87,8 @@ def test_a_console_suggestion_is_shown_where_to_buy_and_the_way_is_guided() -> N
                         Concept("take umbrella", "take an umbrella"), ("weather",), at,
                         (Credit("Anna", "solution", at),))
     scenario = load_scenario(SCENARIO_DIR / "rainy_exit.yaml")
-    source = LearnedSuggestions(planner_reasoner(Planner([rain])), scenario.mall, SimClock())
+    planner = Planner([rain], context_lexicon().exposure)
+    source = LearnedSuggestions(planner_reasoner(planner), scenario.mall, SimClock())
     session = ScenarioSession(scenario, source, None, scripted_speech=False)
     executive = session.executive
     assert executive.console_heard("Tina", "I am going out.") is None  # for the dialogue

@@ -8,9 +8,9 @@ import mujoco
 import numpy as np
 import pytest
 
-from sim.controllers import BaseController, RobotBody
-from sim.mallmap import load_map
-from sim.scene import build_scene
+from apprentice.rules.mall.mallmap import load_map
+from apprentice.sim.controllers import BaseController, RobotBody
+from apprentice.sim.scene import build_scene
 
 # A tiny robot: base on planar joints with velocity actuators, nothing else.
 BASE_ONLY = """

@@ -8,16 +8,18 @@ from pathlib import Path
 import pytest
 from examples import MAX_LINES, MAX_REPLIES, TINA_REPLY
 
-from knowledge.records import Concept, Credit, TripleRecord
-from knowledge.store import KnowledgeBase
-from nlp.normaliser import Normaliser
-from nlp.pipeline import load_pipeline
-from rules.planner import Planner
-from sim.errors import ScenarioError
-from sim.mallmap import load_map
-from sim.mind_link import KnowledgeSpec, preteach, scenario_mind
-from sim.scenario import SCENARIO_DIR, load_scenario
-from sim.suggestions import (
+from apprentice.actors.body_link import preteach, scenario_mind
+from apprentice.knowledge.entries import KnowledgeSpec
+from apprentice.knowledge.errors import ScenarioError
+from apprentice.knowledge.records import Concept, Credit, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.nlp.normaliser import Normaliser
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.rules.mall.mallmap import load_map
+from apprentice.rules.planner import Planner
+from apprentice.sim.scenario import SCENARIO_DIR, load_scenario
+from apprentice.sim.suggestions import (
     LearnedSuggestions,
     SimClock,
     item_for,
@@ -53,7 +55,8 @@ def test_the_item_comes_from_the_solution_and_the_shops(phrase: str, key: str,
 
 
 def test_rain_and_going_out_suggest_the_umbrella_once_per_situation() -> None:
-    learned = LearnedSuggestions(planner_reasoner(Planner([RAIN])), load_map(), SimClock())
+    planner = Planner([RAIN], context_lexicon().exposure)
+    learned = LearnedSuggestions(planner_reasoner(planner), load_map(), SimClock())
     rain = {"weather": "rain"}
     found = learned.suggestions_for("Tina", rain, ["going_out"], 10.0)
     assert [(s.person, s.text, s.solution, s.item, s.triple_id) for s in found] == [

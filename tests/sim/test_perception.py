@@ -6,9 +6,9 @@ import math
 
 import pytest
 
-from sim.mallmap import load_map
-from sim.people import Leg, PersonScript
-from sim.world import World
+from apprentice.rules.mall.mallmap import load_map
+from apprentice.sim.people import Leg, PersonScript
+from apprentice.sim.world import World
 
 
 @pytest.fixture()

@@ -5,9 +5,9 @@ from __future__ import annotations
 import pytest
 from clingo import Function, Number, Symbol
 
-from rules.mall import MallPlanner, NoPlan, Plan
-from rules.mall import schema as S
-from sim.mallmap import load_map
+from apprentice.rules.mall import MallPlanner, NoPlan, Plan
+from apprentice.rules.mall import schema as S
+from apprentice.rules.mall.mallmap import load_map
 
 TINA = S.person("Tina")
 R = S.ROBOT

@@ -7,15 +7,17 @@ from pathlib import Path
 
 import yaml
 
-from knowledge.records import Concept, Credit, TripleRecord
-from rules.planner import Planner
-from sim.cli import main as sim_main
-from sim.goals import GoalChooser
-from sim.mallmap import DEFAULT_MAP, load_map
-from sim.narration import describe_plan
-from sim.perception import Percept, PersonView
-from sim.scenario import SCENARIO_DIR, run_scenario
-from sim.suggestions import LearnedSuggestions, SimClock, planner_reasoner
+from apprentice.actors.body_link import run_on_mind
+from apprentice.cli import main as sim_main
+from apprentice.knowledge.records import Concept, Credit, TripleRecord
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.rules.mall.mallmap import DEFAULT_MAP, load_map
+from apprentice.rules.planner import Planner
+from apprentice.sim.goals import GoalChooser
+from apprentice.sim.narration import describe_plan
+from apprentice.sim.perception import Percept, PersonView
+from apprentice.sim.scenario import SCENARIO_DIR
+from apprentice.sim.suggestions import LearnedSuggestions, SimClock, planner_reasoner
 
 TAUGHT = datetime(2025, 3, 2, 20, 0)
 RAIN = TripleRecord(1, Concept("rain", "rain"), Concept("get wet", "get wet"),
@@ -25,7 +27,8 @@ RAIN = TripleRecord(1, Concept("rain", "rain"), Concept("get wet", "get wet"),
 
 def learned_rain() -> LearnedSuggestions:
     """The rain knowledge, reasoned by the plain planner core in this thread."""
-    return LearnedSuggestions(planner_reasoner(Planner([RAIN])), load_map(), SimClock())
+    planner = Planner([RAIN], context_lexicon().exposure)
+    return LearnedSuggestions(planner_reasoner(planner), load_map(), SimClock())
 
 
 def write_scenario(tmp_path: Path, **changes: object) -> Path:
@@ -43,7 +46,7 @@ def test_both_corridors_blocked_robot_gives_up_after_three_recoveries(tmp_path: 
     south = [{"name": n, "start": xy, "stops_for_robot": False}
              for n, xy in (("Dan", [8.6, -2.6]), ("Eve", [8.6, -4.4]), ("Fin", [9.4, -3.5]))]
     path = write_scenario(tmp_path, people=raw["people"] + south, checks=[], duration=90)
-    result = run_scenario(path)
+    result = run_on_mind(path)
     kinds = [e.kind for e in result.timeline]
     failed = [e.text for e in result.timeline if e.kind == "failed"]
     assert any("blocked(corridor_a,junction)" in t for t in failed)
@@ -57,13 +60,13 @@ def test_both_corridors_blocked_robot_gives_up_after_three_recoveries(tmp_path: 
 def test_failing_check_makes_the_cli_exit_non_zero(tmp_path: Path, capsys) -> None:
     path = write_scenario(tmp_path, duration=5,
                           checks=[{"said_to": "Tina", "matches": "umbrella"}])
-    assert sim_main([str(path)]) == 1
+    assert sim_main(["sim", str(path)]) == 1
     out = capsys.readouterr().out
     assert "checks (0/1 passed)" in out and "[FAIL]" in out
 
 
 def test_passing_scenario_makes_the_cli_exit_zero(capsys) -> None:
-    assert sim_main([str(SCENARIO_DIR / "sunny_exit.yaml")]) == 0
+    assert sim_main(["sim", str(SCENARIO_DIR / "sunny_exit.yaml")]) == 0
     assert "5/5 passed" in capsys.readouterr().out
 
 

@@ -13,15 +13,15 @@ import pykka
 import yaml
 from PIL import Image
 
-from actors.embodiment import EmbodimentActor
-from actors.messages import BodyEvent, ScenarioFinished, SkillProgress, WhatAreYouDoing
-from sim.mallmap import DEFAULT_MAP
-from sim.mind_link import scenario_mind
-from sim.scenario import SCENARIO_DIR, load_scenario, run_scenario
+from apprentice.actors.body_link import run_on_mind, scenario_mind
+from apprentice.actors.embodiment import EmbodimentActor
+from apprentice.actors.messages import BodyEvent, ScenarioFinished, SkillProgress, WhatAreYouDoing
+from apprentice.rules.mall.mallmap import DEFAULT_MAP
+from apprentice.sim.scenario import SCENARIO_DIR, load_scenario
 
 
 def test_frames_at_key_moments_show_map_plan_and_head_view(tmp_path: Path) -> None:
-    result = run_scenario(SCENARIO_DIR / "freezing_talk.yaml", render_dir=tmp_path)
+    result = run_on_mind(SCENARIO_DIR / "freezing_talk.yaml", render_dir=tmp_path)
     assert result.passed
     said = [p for p in result.frames if p.stem.endswith("_said")]
     assert said, result.frames
@@ -39,7 +39,7 @@ def test_gif_video(tmp_path: Path) -> None:
     scenario = tmp_path / "short.yaml"
     scenario.write_text(yaml.safe_dump(raw))
     video = tmp_path / "run.gif"
-    run_scenario(scenario, video=video)
+    run_on_mind(scenario, video=video)
     with Image.open(video) as gif:
         assert gif.n_frames == 6  # one every 0.5 s of simulated time
 
@@ -80,7 +80,7 @@ def test_embodiment_actor_runs_a_scenario_and_reports_events() -> None:
 def test_the_sim_command_renders_the_rainy_exit(tmp_path: Path) -> None:
     """`apprentice sim data/scenarios/rainy_exit.yaml --render DIR`, as a person runs it."""
     out = tmp_path / "out"
-    run = subprocess.run([sys.executable, "-m", "actors.cli", "sim",
+    run = subprocess.run([sys.executable, "-m", "apprentice.cli", "sim",
                           str(SCENARIO_DIR / "rainy_exit.yaml"), "--render", str(out)],
                          capture_output=True, text=True, timeout=120,
                          env={**os.environ, "MUJOCO_GL": "egl"})

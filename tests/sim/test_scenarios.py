@@ -10,14 +10,15 @@ from pathlib import Path
 import pytest
 import yaml
 
-from knowledge.store import KnowledgeBase
-from nlp.normaliser import Normaliser
-from nlp.pipeline import load_pipeline
-from sim.checks import evaluate
-from sim.cli import main as sim_main
-from sim.mallmap import DEFAULT_MAP
-from sim.mind_link import KnowledgeSpec, preteach
-from sim.scenario import SCENARIO_DIR, RunResult, run_scenario, shipped_scenarios
+from apprentice.actors.body_link import preteach, run_on_mind
+from apprentice.cli import main as sim_main
+from apprentice.knowledge.entries import KnowledgeSpec
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.normaliser import Normaliser
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.rules.mall.mallmap import DEFAULT_MAP
+from apprentice.sim.checks import evaluate
+from apprentice.sim.scenario import SCENARIO_DIR, RunResult, shipped_scenarios
 
 SCENARIOS = shipped_scenarios()
 _RUNS: dict[Path, RunResult] = {}
@@ -26,7 +27,7 @@ _RUNS: dict[Path, RunResult] = {}
 def run(path: Path) -> RunResult:
     """Run each scenario once per session; several tests look at the same run."""
     if path not in _RUNS:
-        _RUNS[path] = run_scenario(path)
+        _RUNS[path] = run_on_mind(path)
     return _RUNS[path]
 
 
@@ -80,13 +81,13 @@ def _untaught_rainy_exit(tmp_path: Path) -> Path:
 
 def test_the_goals_come_from_the_knowledge_base(tmp_path: Path) -> None:
     path = _untaught_rainy_exit(tmp_path)
-    untaught = run_scenario(path)  # nothing pre-taught, empty knowledge base: nothing to say
+    untaught = run_on_mind(path)  # nothing pre-taught, empty knowledge base: nothing to say
     assert untaught.triples == () and not [e for e in untaught.timeline if e.kind == "goal"]
     db = str(tmp_path / "kb.sqlite")
     rain = KnowledgeSpec("It is raining.", "I will get wet.", "Take an umbrella.", ("weather",),
                          "Anna")
     preteach(db, [rain], Normaliser(load_pipeline()), datetime(2025, 3, 1))
-    taught = run_scenario(path, db=db)  # the same scenario on a knowledge base that knows
+    taught = run_on_mind(path, db=db)  # the same scenario on a knowledge base that knows
     goals = [e.text for e in taught.timeline if e.kind == "goal"]
     assert goals and goals[0].startswith("suggest: take an umbrella")
     assert [t.taught_by for t in taught.triples] == ["Anna"]
@@ -96,7 +97,7 @@ def test_sim_command_teaches_the_given_db_once(tmp_path: Path, capsys) -> None:
     db = tmp_path / "kb.sqlite"
     credits = []
     for _ in range(2):
-        assert sim_main([str(SCENARIO_DIR / "sunny_exit.yaml"), "--db", str(db)]) == 0
+        assert sim_main(["sim", str(SCENARIO_DIR / "sunny_exit.yaml"), "--db", str(db)]) == 0
         kb = KnowledgeBase(str(db))
         try:
             [triple] = kb.triples()

@@ -1,6 +1,7 @@
 """The knowledge graph as text a person or a graph tool reads: text tree, JSON, GraphML, GEXF, DOT.
 
-Pictures (png, svg) are in `knowledge.picture` and the interactive page in `knowledge.page`;
+Pictures (png, svg) are in `apprentice.presentation.picture` and the interactive page in
+`apprentice.presentation.page`;
 `render` dispatches to all of them so the command line has one entry point.
 """
 
@@ -13,7 +14,7 @@ from datetime import datetime
 
 import networkx as nx
 
-from knowledge.graph import CONCEPT_EDGES, concept_id, counts
+from apprentice.knowledge.graph import CONCEPT_EDGES, concept_id, counts
 
 FORMATS = ("text", "json", "graphml", "gexf", "dot", "png", "svg", "html")
 BINARY_FORMATS = ("png",)
@@ -27,10 +28,10 @@ def render(graph: nx.MultiDiGraph, fmt: str) -> str | bytes:
     """
     # Imported here: matplotlib takes a second to import and most commands never draw.
     if fmt in ("png", "svg"):
-        from knowledge.picture import draw
+        from apprentice.presentation.picture import draw
         return draw(graph, fmt)
     if fmt == "html":
-        from knowledge.page import page
+        from apprentice.presentation.page import page
         return page(graph)
     writers: dict[str, Callable[[nx.MultiDiGraph], str]] = {
         "text": to_text, "json": to_json, "graphml": to_graphml, "gexf": to_gexf, "dot": to_dot}

@@ -16,8 +16,8 @@ from datetime import datetime
 
 import networkx as nx
 
-from knowledge.graph import counts
-from knowledge.layout import COLOURS, EDGE_STYLES, drawn_edges, layered
+from apprentice.knowledge.graph import counts
+from apprentice.presentation.layout import COLOURS, EDGE_STYLES, drawn_edges, layered
 
 CHAR_PX = 7.2  # pixels per character at the page's 13px font
 ROW_PX = 46

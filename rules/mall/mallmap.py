@@ -9,16 +9,17 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 from dataclasses import dataclass
+from importlib import resources
 from pathlib import Path
 from typing import Any
 
 import yaml
 
-from sim.errors import SimError
+from apprentice.knowledge.errors import SimError
 
 __all__ = ["Location", "Shop", "MallMap", "load_map", "DEFAULT_MAP"]
 
-DEFAULT_MAP = Path(__file__).resolve().parent.parent / "data" / "mall.yaml"
+DEFAULT_MAP = Path(str(resources.files("apprentice.data"))) / "mall.yaml"
 
 
 @dataclass(frozen=True)

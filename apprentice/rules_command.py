@@ -5,18 +5,19 @@ from __future__ import annotations
 import argparse
 from datetime import datetime
 
-from knowledge.store import KnowledgeBase
-from nlp.analysis import SemanticAnalyser
-from nlp.context import ContextExtractor
-from nlp.pipeline import load_pipeline
-from rules.planner import Planner
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.analysis import SemanticAnalyser
+from apprentice.nlp.context import ContextExtractor
+from apprentice.nlp.lexicon import context_lexicon
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.rules.planner import Planner
 
 
 def print_rules(args: argparse.Namespace, db: str) -> int:
     """Print the program; with --say, exactly the program solved for that utterance."""
     kb = KnowledgeBase(db)
     try:
-        planner = Planner(kb.triples())
+        planner = Planner(kb.triples(), context_lexicon().exposure)
     finally:
         kb.close()
     if not args.say:

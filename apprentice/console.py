@@ -10,13 +10,13 @@ from collections.abc import Callable
 from dataclasses import dataclass
 from datetime import datetime
 
-from actors.recorder import Recorder
-from actors.shell import Shell
-from actors.system import Mind
-from knowledge.cli import resolve_decider
-from knowledge.inspection import list_triples, why
-from knowledge.store import KnowledgeBase
-from nlp.replies import Reply
+from apprentice.actors.shell import Shell
+from apprentice.actors.system import Mind
+from apprentice.inspection import list_triples, why
+from apprentice.kb_command import resolve_decider
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.replies import Reply
+from apprentice.recorder import Recorder
 
 HELP = """Commands:
   /user NAME        another person steps up to the robot

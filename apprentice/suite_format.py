@@ -14,7 +14,7 @@ from typing import Any
 
 import yaml
 
-from knowledge.errors import ApprenticeError
+from apprentice.knowledge.errors import ApprenticeError
 
 # The fixed act names of the format, and the acts this system adds.
 FORMAT_ACTS = frozenset({"ask_bothered", "ask_problem", "ask_why", "ask_solvable",

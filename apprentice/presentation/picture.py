@@ -17,8 +17,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Patch
 from matplotlib.path import Path
 
-from knowledge.graph import counts
-from knowledge.layout import COLOURS, EDGE_STYLES, Layout, drawn_edges, layered
+from apprentice.knowledge.graph import counts
+from apprentice.presentation.layout import COLOURS, EDGE_STYLES, Layout, drawn_edges, layered
 
 FONT = 9.0  # points
 CHAR = FONT * 0.56 / 72  # inches per character, near enough for DejaVu Sans

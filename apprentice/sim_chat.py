@@ -9,7 +9,7 @@ person the robot is facing. Each typed line is
    to ``--user``; a ``/user`` typed by hand holds until the faced person changes;
 2. logged by the body as heard; the body answers only what it alone knows ("What are you
    doing?" narrates its plan; asked the way to a shop it just named, it guides there);
-3. otherwise handed to :class:`actors.console.Console`, exactly as in the plain console
+3. otherwise handed to :class:`apprentice.console.Console`, exactly as in the plain console
    (commands included), and the dialogue's reply is said by the body, so it is in the timeline,
    and printed as ``Robot: <text>``. A reply suggesting something a shop sells makes the body
    point and tell where to buy it, as in a scenario.
@@ -32,10 +32,8 @@ from typing import Any, TextIO
 
 import pykka
 
-from actors.chat import line_history, read_lines
-from actors.console import Console
-from actors.embodiment import EmbodimentActor
-from actors.messages import (
+from apprentice.actors.embodiment import EmbodimentActor
+from apprentice.actors.messages import (
     BodyEvent,
     BodySays,
     ConsoleHeard,
@@ -43,11 +41,13 @@ from actors.messages import (
     KnowledgeMayHaveChanged,
     ScenarioFinished,
 )
-from actors.shell import ASK_TIMEOUT, request
-from sim.errors import SimError
-from sim.events import TimelineEntry
-from sim.mallmap import MallMap
-from sim.suggestions import item_for
+from apprentice.actors.shell import ASK_TIMEOUT, request
+from apprentice.chat import line_history, read_lines
+from apprentice.console import Console
+from apprentice.knowledge.errors import SimError
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.sim.events import TimelineEntry
+from apprentice.sim.suggestions import item_for
 
 __all__ = ["run_sim_chat", "SimConsole", "SimOutput", "TimelinePrinter"]
 
@@ -144,10 +144,10 @@ def run_sim_chat(args: argparse.Namespace, db: str) -> int:
         args: The ``chat`` arguments (``.sim``, ``.user``, ``.db``, ``.trace``).
         db: The resolved knowledge base; used only when ``--db`` was given.
     """
-    from actors.cli import shown_url
-    from actors.recorder import Recorder
-    from sim.mind_link import scenario_mind
-    from sim.scenario import load_scenario
+    from apprentice.actors.body_link import scenario_mind
+    from apprentice.cli import shown_url
+    from apprentice.recorder import Recorder
+    from apprentice.sim.scenario import load_scenario
 
     interactive = sys.stdin.isatty()
     info = sys.stdout if interactive else sys.stderr

@@ -14,13 +14,13 @@ from dataclasses import dataclass, field
 from datetime import datetime, timedelta
 from pathlib import Path
 
-from actors.suite_format import Expect, Fact, Session, Suite
-from actors.system import Mind
-from knowledge.records import Concept, Teaching, TripleRecord
-from knowledge.store import KnowledgeBase
-from nlp.normaliser import Normaliser
-from nlp.pipeline import load_pipeline
-from nlp.replies import Reply
+from apprentice.actors.system import Mind
+from apprentice.knowledge.records import Concept, Teaching, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.normaliser import Normaliser
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.nlp.replies import Reply
+from apprentice.suite_format import Expect, Fact, Session, Suite
 
 DAY_ONE = datetime(2026, 12, 14, 9, 0)
 TURN_GAP = timedelta(seconds=20)

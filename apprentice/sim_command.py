@@ -1,8 +1,8 @@
 """``apprentice sim SCENARIO``: run a scenario headless, print its timeline, check it.
 
-``register(subparsers)`` adds the ``sim`` subcommand to the main CLI (``python -m sim.cli
-SCENARIO`` works too). The scenario's knowledge is taught into the knowledge base given with
-``--db`` (a temporary one without it) and the mind runs on it.
+``register(subparsers)`` adds the ``sim`` subcommand to the command tree. The scenario's
+knowledge is taught into the knowledge base given with ``--db`` (a temporary one without it)
+and the mind runs on it.
 """
 
 from __future__ import annotations
@@ -10,9 +10,8 @@ from __future__ import annotations
 import argparse
 import os
 import sys
-from collections.abc import Sequence
 
-__all__ = ["register", "run_cli", "main"]
+__all__ = ["register", "run_cli"]
 
 
 def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -39,13 +38,13 @@ def run_cli(args: argparse.Namespace) -> int:
     if args.render or args.video:
         # Offscreen rendering without a GPU: Mesa's EGL software renderer.
         os.environ.setdefault("MUJOCO_GL", "egl")
-    from sim.errors import SimError
-    from sim.scenario import run_scenario
+    from apprentice.actors.body_link import run_on_mind
+    from apprentice.knowledge.errors import SimError
 
     if args.viewer:
         return _view(args.scenario, args.db)
     try:
-        result = run_scenario(args.scenario, db=args.db, realtime=args.realtime,
+        result = run_on_mind(args.scenario, db=args.db, realtime=args.realtime,
                               render_dir=args.render, video=args.video,
                               on_entry=lambda e: print(e, flush=True))
     except SimError as error:
@@ -64,8 +63,8 @@ def _view(path: str, db: str | None) -> int:
 
     import mujoco.viewer
 
-    from sim.mind_link import scenario_mind
-    from sim.scenario import TICK, ScenarioSession, load_scenario
+    from apprentice.actors.body_link import scenario_mind
+    from apprentice.sim.scenario import TICK, ScenarioSession, load_scenario
 
     scenario = load_scenario(path)
     with scenario_mind(scenario, db) as link:
@@ -78,14 +77,3 @@ def _view(path: str, db: str | None) -> int:
                 viewer.sync()
                 time.sleep(TICK)
     return 0
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """Stand-alone entry point: ``python -m sim.cli SCENARIO [options]``."""
-    parser = argparse.ArgumentParser(prog="apprentice sim", description=__doc__)
-    _arguments(parser)
-    return run_cli(parser.parse_args(argv))
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -10,9 +10,9 @@ from typing import TextIO
 
 import platformdirs
 
-from actors.console import Console, ConsoleFrontend, Line, Output
-from actors.shell import ASK_TIMEOUT, request
-from actors.system import Mind
+from apprentice.actors.shell import ASK_TIMEOUT, request
+from apprentice.actors.system import Mind
+from apprentice.console import Console, ConsoleFrontend, Line, Output
 
 
 def line_history() -> None:
@@ -47,8 +47,8 @@ def read_lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> I
 
 def run_chat(args: argparse.Namespace, db: str) -> int:
     """Run the console until /quit or end of input."""
-    from actors.cli import shown_url
-    from actors.recorder import Recorder
+    from apprentice.cli import shown_url
+    from apprentice.recorder import Recorder
 
     interactive = sys.stdin.isatty()
     # Piped output is only the robot's lines; the banner goes to stderr there.

@@ -1,12 +1,10 @@
 """`apprentice graph` and `apprentice kb ...`: inspecting and cleaning what the robot learned.
 
-`register` adds both commands to the main `apprentice` parser; each parsed command carries a
-`run` function taking the parsed arguments and returning an exit code (`dispatch` calls it).
-`python -m knowledge.cli graph --db FILE` runs them without the main command.
+`register` adds both commands to the `apprentice` command tree; each parsed command carries a
+`run` function taking the parsed arguments and returning an exit code.
 
-The language normaliser (for `--around` and `why`) and the ASP compiler (for `show`) belong to
-other packages; they are imported only when a command needs them, and a missing one degrades
-the command (exact-name matching, no rules shown) rather than failing it.
+The language normaliser (for `--around` and `why`) and the ASP compiler (for `show`) are
+imported only when a command needs them, so listing knowledge does not load spaCy.
 """
 
 from __future__ import annotations
@@ -21,10 +19,7 @@ from pathlib import Path
 
 from sqlalchemy.engine import make_url
 
-from knowledge.db import as_url, default_url
-from knowledge.formats import BINARY_FORMATS, FORMATS, render
-from knowledge.graph import Normaliser, around, find_concept, graph_of
-from knowledge.inspection import (
+from apprentice.inspection import (
     Decider,
     RuleCompiler,
     forget,
@@ -33,47 +28,40 @@ from knowledge.inspection import (
     stats,
     why,
 )
-from knowledge.records import TripleRecord
-from knowledge.store import KnowledgeBase, KnowledgeError
-from knowledge.transfer import export_file, import_file
+from apprentice.knowledge.db import as_url, default_url
+from apprentice.knowledge.graph import Normaliser, around, find_concept, graph_of
+from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.knowledge.transfer import export_file, import_file
+from apprentice.presentation.formats import BINARY_FORMATS, FORMATS, render
 
 
-def resolve_normaliser() -> Normaliser | None:
-    """The dialogue's text -> canonical key function, or None when nlp cannot provide one."""
-    # Any failure (package missing, pipeline not installed) only means exact-name matching, so
-    # it is reported once and not raised: inspecting knowledge must work without spaCy.
-    try:
-        from nlp.normaliser import Normaliser as LanguageNormaliser
-        from nlp.pipeline import load_pipeline
+def resolve_normaliser() -> Normaliser:
+    """The dialogue's text -> canonical key function."""
+    from apprentice.nlp.normaliser import Normaliser as LanguageNormaliser
+    from apprentice.nlp.pipeline import load_pipeline
 
-        return LanguageNormaliser(load_pipeline()).key
-    except Exception as exc:  # noqa: BLE001 - see above
-        print(f"note: no language normaliser ({exc.__class__.__name__}); matching exact names",
-              file=sys.stderr)
-        return None
+    return LanguageNormaliser(load_pipeline()).key
 
 
-def resolve_decider() -> Decider | None:
-    """The ASP reasoner's choice of suggestion, or None when it cannot run here."""
-    try:
-        from rules.planner import Planner
-        from rules.schema import Situation
-    except Exception:  # noqa: BLE001 - clingo or the rules package missing: list solutions
-        return None
+def resolve_decider() -> Decider:
+    """The ASP reasoner's choice of suggestion."""
+    from apprentice.nlp.lexicon import context_lexicon
+    from apprentice.rules.planner import Planner
+    from apprentice.rules.schema import Situation
 
     def decide(triples: Sequence[TripleRecord], key: str) -> TripleRecord | None:
-        found = Planner(triples).reason(Situation("someone", said=((key, True),))).suggestion
+        planner = Planner(triples, context_lexicon().exposure)
+        found = planner.reason(Situation("someone", said=((key, True),))).suggestion
         return found.triple if found else None
 
     return decide
 
 
-def resolve_compiler() -> RuleCompiler | None:
-    """The ASP compiler's one-triple function, or None when rules cannot be compiled here."""
-    try:
-        from rules.compiler import triple_rules
-    except Exception:  # noqa: BLE001 - clingo or the rules package missing: show no rules
-        return None
+def resolve_compiler() -> RuleCompiler:
+    """The ASP compiler's one-triple function."""
+    from apprentice.rules.compiler import triple_rules
+
     return triple_rules
 
 
@@ -263,19 +251,3 @@ def _arguments(name: str, sub: argparse.ArgumentParser) -> None:
         sub.add_argument("text", nargs="+", help='what a person says, e.g. "I am freezing"')
     elif name in ("export", "import"):
         sub.add_argument("file", type=Path)
-
-
-def dispatch(args: argparse.Namespace) -> int:
-    """Run a parsed command and return its exit code."""
-    return int(args.run(args))
-
-
-def main(argv: Sequence[str] | None = None) -> int:
-    """`python -m knowledge.cli graph|kb ...`, for use before the main command wires it in."""
-    parser = argparse.ArgumentParser(prog="apprentice")
-    register(parser.add_subparsers(dest="command", required=True, metavar="COMMAND"))
-    return dispatch(parser.parse_args(argv))
-
-
-if __name__ == "__main__":
-    sys.exit(main())

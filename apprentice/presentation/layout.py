@@ -13,7 +13,7 @@ from dataclasses import dataclass
 
 import networkx as nx
 
-from knowledge.graph import CONCEPT_EDGES
+from apprentice.knowledge.graph import CONCEPT_EDGES
 
 SWEEPS = 4
 DUMMY_HEIGHT = 0.5  # of a row

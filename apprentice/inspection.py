@@ -1,7 +1,8 @@
 """What `apprentice kb` and the chat's `/kb` and `/why` say about the knowledge base.
 
 Every function returns the text to show; none prints, so the command line and the chat console
-share them. The ASP compiler and the language normaliser are passed in (see `knowledge.cli` for
+share them. The ASP compiler and the language normaliser are passed in (see
+`apprentice.kb_command` for
 how they are found), so this module depends on neither.
 """
 
@@ -11,9 +12,9 @@ from collections import Counter
 from collections.abc import Callable, Sequence
 from datetime import datetime
 
-from knowledge.graph import Normaliser, build_graph, find_concept
-from knowledge.records import TripleRecord
-from knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.knowledge.graph import Normaliser, build_graph, find_concept
+from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 RuleCompiler = Callable[[TripleRecord], str]
 # Given the triples and a concept key, the triple whose solution the robot would pick.

@@ -15,8 +15,8 @@ from typing import Any
 
 import yaml
 
-from knowledge.records import TripleRecord
-from nlp.replies import Reply
+from apprentice.knowledge.records import TripleRecord
+from apprentice.nlp.replies import Reply
 
 DATE = re.compile(r"\b\d{1,2}\\ [A-Z][a-z]+\\ \d{4}\b")  # "14 December 2026", escaped
 

@@ -17,59 +17,26 @@ from __future__ import annotations
 
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from contextlib import ExitStack, contextmanager
-from dataclasses import dataclass
 from datetime import datetime
 from pathlib import Path
 from tempfile import TemporaryDirectory
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
-from actors.messages import Perceive, Reason
-from actors.shell import request
-from actors.system import Mind
-from knowledge.records import Teaching, TripleRecord
-from knowledge.store import KnowledgeBase
-from nlp.normaliser import Normaliser
-from nlp.pipeline import load_pipeline
-from rules.reasoner import Reasoning
-from sim.errors import ScenarioError
-from sim.mallmap import MallMap
-from sim.suggestions import LearnedSuggestions, SimClock, SpokenReply, item_for
+from apprentice.actors.messages import Perceive, Reason
+from apprentice.actors.shell import request
+from apprentice.actors.system import Mind
+from apprentice.knowledge.entries import KnowledgeSpec
+from apprentice.knowledge.errors import ScenarioError
+from apprentice.knowledge.records import Teaching, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.normaliser import Normaliser
+from apprentice.nlp.pipeline import load_pipeline
+from apprentice.rules.mall.mallmap import MallMap
+from apprentice.rules.reasoner import Reasoning
+from apprentice.sim.scenario import RunResult, Scenario, load_scenario, run_scenario
+from apprentice.sim.suggestions import LearnedSuggestions, SimClock, SpokenReply, item_for
 
-if TYPE_CHECKING:
-    from sim.scenario import Scenario
-
-__all__ = ["KnowledgeSpec", "preteach", "MindConversation", "MindLink", "scenario_mind"]
-
-
-@dataclass(frozen=True)
-class KnowledgeSpec:
-    """One piece of knowledge a scenario pre-teaches, written as people say it.
-
-    The same shape as a dialogue suite's ``knowledge`` entries::
-
-        - {problem: raining, cause: get wet, solution: take an umbrella, context: [weather],
-           taught_by: Anna}
-    """
-
-    problem: str
-    cause: str
-    solution: str | None = None
-    context: tuple[str, ...] = ()
-    taught_by: str = "scenario"
-
-    @classmethod
-    def from_yaml(cls, raw: Mapping[str, Any]) -> KnowledgeSpec:
-        """Build a spec from a scenario's ``knowledge`` list item."""
-        context = raw.get("context") or ()
-        if isinstance(context, str):
-            context = (context,)
-        if isinstance(context, Mapping):
-            raise ScenarioError(f"knowledge {dict(raw)}: context is a list of tags, e.g. "
-                                "[weather]; when it applies is what the learned rules decide")
-        solution = raw.get("solution")
-        return cls(str(raw["problem"]), str(raw["cause"]),
-                   None if solution is None else str(solution),
-                   tuple(str(c) for c in context), str(raw.get("taught_by", "scenario")))
+__all__ = ["preteach", "MindConversation", "MindLink", "scenario_mind", "run_on_mind"]
 
 
 def preteach(db: str, specs: Sequence[KnowledgeSpec], normaliser: Normaliser,
@@ -222,3 +189,17 @@ def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool =
         mind = stack.enter_context(Mind(db, trace=trace))
         yield MindLink(mind, scenario.mall, scenario.weather, scenario.day,
                        check_phrases(scenario.checks), converse, clock)
+
+
+def run_on_mind(path: str | Path, *, db: str | None = None, **options: Any) -> RunResult:
+    """Run a scenario file with the real mind: pre-teach, start the mind, run, check.
+
+    Args:
+        path: The scenario YAML file.
+        db: Knowledge base (path or URL) the scenario's knowledge is taught into and the mind
+            runs on; None: a temporary SQLite file.
+        options: Passed on to :func:`apprentice.sim.scenario.run_scenario`.
+    """
+    scenario = load_scenario(path)
+    with scenario_mind(scenario, db) as link:
+        return run_scenario(scenario, link=link, **options)

@@ -12,12 +12,12 @@ from pathlib import Path
 
 import platformdirs
 
-from knowledge.db import as_url, default_url
-from knowledge.errors import ApprenticeError
+from apprentice.knowledge.db import as_url, default_url
+from apprentice.knowledge.errors import ApprenticeError
 
 log = logging.getLogger(__name__)
 # Packages that add their own subcommands with a `register(subparsers)` function.
-SUBCOMMAND_MODULES = ("actors.suites", "knowledge.cli", "sim.cli")
+SUBCOMMAND_MODULES = ("apprentice.suite_command", "apprentice.kb_command", "apprentice.sim_command")
 
 
 def resolve_db(db: str | None) -> str:
@@ -94,16 +94,16 @@ def _registrations() -> list[Callable[[argparse._SubParsersAction], None]]:  # t
 
 def _run_chat(args: argparse.Namespace) -> int:
     if args.sim:
-        from sim.chat import run_sim_chat  # the console attached to the simulated mall
+        from apprentice.sim_chat import run_sim_chat  # the console attached to the simulated mall
 
         return run_sim_chat(args, resolve_db(args.db))
-    from actors.chat import run_chat
+    from apprentice.chat import run_chat
 
     return run_chat(args, resolve_db(args.db))
 
 
 def _run_rules(args: argparse.Namespace) -> int:
-    from actors.rules_command import print_rules
+    from apprentice.rules_command import print_rules
 
     return print_rules(args, resolve_db(args.db))
 

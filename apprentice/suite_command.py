@@ -11,8 +11,8 @@ from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 from typing import Any, TextIO
 
-from actors.suite_format import SuiteError, find_suites, load_suite
-from actors.suite_run import SuiteResult, TurnOutcome, run_suite
+from apprentice.suite_format import SuiteError, find_suites, load_suite
+from apprentice.suite_run import SuiteResult, TurnOutcome, run_suite
 
 
 def register(commands: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
@@ -47,7 +47,7 @@ def _results(paths: list[str], jobs: int) -> Iterator[SuiteResult]:
     if jobs <= 1 or len(paths) <= 1:
         yield from map(run_file, paths)
         return
-    from nlp.pipeline import load_pipeline
+    from apprentice.nlp.pipeline import load_pipeline
 
     # Each worker loads the spaCy pipeline once, then runs many suites.
     with ProcessPoolExecutor(max_workers=jobs, initializer=load_pipeline) as pool:
