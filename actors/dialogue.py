@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import logging
-from typing import Any
+from typing import Any, TypeVar
 
 import pykka
 
@@ -16,18 +16,17 @@ from apprentice.actors.messages import (
     Hear,
     Log,
     LogReply,
+    Request,
     StartConversation,
     TripleOf,
 )
 from apprentice.actors.shell import Shell, request
-from apprentice.knowledge.records import TripleRecord
-from apprentice.nlp.analysis import Analysis
-from apprentice.nlp.context import ContextReading
 from apprentice.nlp.dialogue import LearningDialogue
 from apprentice.nlp.replies import Reply
 from apprentice.rules.reasoner import Suggestion
 
 log = logging.getLogger(__name__)
+R = TypeVar("R")
 
 
 class DialogueActor(Shell):
@@ -44,7 +43,7 @@ class DialogueActor(Shell):
         self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last(),
                          Adopt: self.adopt}
 
-    def _ask(self, ref: str, message: object) -> Any:
+    def _ask(self, ref: str, message: Request[R]) -> R:
         return request(self.refs[ref], message)
 
     def hear(self, message: Hear) -> Reply:
@@ -54,8 +53,8 @@ class DialogueActor(Shell):
                 self.conversation = self._ask("kb", StartConversation(self.person, message.at))
             said = self._ask("kb", Log(self.conversation, self.person, message.text, (),
                                        message.at))
-            analysis: Analysis = self._ask("analyser", Analyse(message.text))
-            reading: ContextReading = self._ask("context", Extract(analysis))
+            analysis = self._ask("analyser", Analyse(message.text))
+            reading = self._ask("context", Extract(analysis))
             reply = self.dialogue.respond(analysis, reading, message.at, said)
             # Told, not asked: the log entry need not delay the answer (a failure is logged).
             self.refs["kb"].tell(LogReply(self.conversation, reply.text, reply.acts, message.at))
@@ -68,7 +67,7 @@ class DialogueActor(Shell):
 
     def adopt(self, message: Adopt) -> bool:
         """Take the body's suggestion of a triple as the dialogue's own; False if unknown."""
-        triple: TripleRecord | None = self._ask("planner", TripleOf(message.triple_id))
+        triple = self._ask("planner", TripleOf(message.triple_id))
         if triple is None or triple.solution is None:
             return False
         self.dialogue.adopt(Suggestion(self.person, triple, triple.cause, triple.solution, 1))

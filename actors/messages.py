@@ -14,11 +14,25 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 from datetime import datetime
-from typing import Any
+from typing import Any, Generic, TypeVar
 
 from apprentice.knowledge.records import Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.context import ContextReading
+from apprentice.nlp.replies import Reply
+from apprentice.rules.reasoner import Reasoning
 from apprentice.rules.schema import Situation
+from apprentice.sim.events import TimelineEntry
+
+R = TypeVar("R", covariant=True)
+
+
+class Request(Generic[R]):
+    """Base of the messages sent with `ask`; ``R`` is the type of the answer.
+
+    :func:`apprentice.actors.shell.request` returns an ``R``, so the type checker follows every
+    question to its answer.
+    """
 
 
 class Event:
@@ -26,7 +40,7 @@ class Event:
 
 
 @dataclass(frozen=True)
-class Ping:
+class Ping(Request[bool]):
     """Answered with True by every actor once it is running (checked at start-up)."""
 
 
@@ -34,14 +48,14 @@ class Ping:
 
 
 @dataclass(frozen=True)
-class Analyse:
+class Analyse(Request[Analysis]):
     """Analyse one utterance; answered with an `Analysis`."""
 
     text: str
 
 
 @dataclass(frozen=True)
-class Extract:
+class Extract(Request[ContextReading]):
     """Read the contexts of an analysed utterance; answered with a `ContextReading`."""
 
     analysis: Analysis
@@ -51,7 +65,7 @@ class Extract:
 
 
 @dataclass(frozen=True)
-class StartConversation:
+class StartConversation(Request[int]):
     """Open a conversation; answered with its id."""
 
     person: str
@@ -59,7 +73,7 @@ class StartConversation:
 
 
 @dataclass(frozen=True)
-class Log:
+class Log(Request[int]):
     """Append to the conversation log; answered with the entry id."""
 
     conversation_id: int
@@ -80,14 +94,14 @@ class LogReply(Event):
 
 
 @dataclass(frozen=True)
-class Teach:
+class Teach(Request[TripleRecord]):
     """Commit one learning step; answered with the `TripleRecord` once it is committed."""
 
     teaching: Teaching
 
 
 @dataclass(frozen=True)
-class Confirm:
+class Confirm(Request[TripleRecord]):
     """Record a confirmation of a triple; answered with the `TripleRecord`."""
 
     triple_id: int
@@ -97,7 +111,7 @@ class Confirm:
 
 
 @dataclass(frozen=True)
-class Retract:
+class Retract(Request[TripleRecord]):
     """Retract a triple; answered with the `TripleRecord`."""
 
     triple_id: int
@@ -106,20 +120,20 @@ class Retract:
 
 
 @dataclass(frozen=True)
-class ListTriples:
+class ListTriples(Request[tuple[TripleRecord, ...]]):
     """All triples; answered with a tuple of `TripleRecord`."""
 
     include_retracted: bool = False
 
 
 @dataclass(frozen=True)
-class CatchUp:
+class CatchUp(Request[int]):
     """Tell listeners of what other processes changed in the knowledge base; answered with
     the number of triples that changed."""
 
 
 @dataclass(frozen=True)
-class Subscribe:
+class Subscribe(Request[None]):
     """Add a listener for `KnowledgeChanged` events; answered with None."""
 
     listener: Any  # a pykka.ActorRef; refs are safe to share between threads
@@ -136,7 +150,7 @@ class KnowledgeChanged(Event):
 
 
 @dataclass(frozen=True)
-class Reason:
+class Reason(Request[Reasoning]):
     """What to suggest to a person; answered with a `Reasoning`."""
 
     person: str
@@ -147,7 +161,7 @@ class Reason:
 
 
 @dataclass(frozen=True)
-class Observe:
+class Observe(Request[None]):
     """A person said what the situation is today ("It is raining"); answered with None."""
 
     context: str
@@ -164,33 +178,33 @@ class Perceive(Event):
 
 
 @dataclass(frozen=True)
-class About:
+class About(Request[tuple[TripleRecord, ...]]):
     """Triples that mention a concept key; answered with a tuple of `TripleRecord`."""
 
     key: str
 
 
 @dataclass(frozen=True)
-class Everything:
+class Everything(Request[tuple[TripleRecord, ...]]):
     """All active triples the planner reasons with; answered with a tuple."""
 
 
 @dataclass(frozen=True)
-class Program:
+class Program(Request[str]):
     """The ASP program text solved for a situation (or for all knowledge); answered with str."""
 
     situation: Situation | None = None
 
 
 @dataclass(frozen=True)
-class TripleOf:
+class TripleOf(Request[TripleRecord | None]):
     """One active triple the planner reasons with; answered with it, or None."""
 
     triple_id: int
 
 
 @dataclass(frozen=True)
-class WorldNow:
+class WorldNow(Request[tuple[tuple[str, str], ...]]):
     """What holds now; answered with (context, value) pairs."""
 
     at: datetime
@@ -200,7 +214,7 @@ class WorldNow:
 
 
 @dataclass(frozen=True)
-class Hear:
+class Hear(Request[Reply]):
     """The person said something; answered with the robot's `Reply`."""
 
     text: str
@@ -208,12 +222,12 @@ class Hear:
 
 
 @dataclass(frozen=True)
-class ExplainLast:
+class ExplainLast(Request[Reply]):
     """Explain the last suggestion (the console's /why); answered with a `Reply`."""
 
 
 @dataclass(frozen=True)
-class Adopt:
+class Adopt(Request[bool]):
     """The body suggested this triple to the person; the dialogue takes it as its own."""
 
     triple_id: int
@@ -241,22 +255,22 @@ class BodyHears(Event):
 
 
 @dataclass(frozen=True)
-class WhatAreYouDoing:
+class WhatAreYouDoing(Request[str]):
     """Ask the body to narrate its current plan; answered with a str."""
 
 
 @dataclass(frozen=True)
-class BodyTimeline:
+class BodyTimeline(Request[tuple[TimelineEntry, ...]]):
     """Ask for the run's timeline so far; answered with a tuple of sim.events.TimelineEntry."""
 
 
 @dataclass(frozen=True)
-class FacedPerson:
+class FacedPerson(Request[str | None]):
     """Who the robot faces now, near enough to talk; answered with a name or None."""
 
 
 @dataclass(frozen=True)
-class ConsoleHeard:
+class ConsoleHeard(Request[Any]):
     """The console user said ``text`` as ``speaker``: the body logs it as heard and answers
     what only it can ("What are you doing?", the way to a shop it named); answered with that
     answer, or None when the learning dialogue is to answer."""
@@ -266,7 +280,7 @@ class ConsoleHeard:
 
 
 @dataclass(frozen=True)
-class BodySays:
+class BodySays(Request[None]):
     """The body says the dialogue's reply to ``person`` (and, when it suggests something a
     shop sells, where to buy ``item``); answered with None once it is in the timeline.
     ``suggests``: the reply offers a solution (the person's one suggestion for the day)."""
@@ -309,3 +323,22 @@ class ScenarioFinished(Event):
 
     passed: bool
     report: str
+
+
+# --- console frontend ----------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Line(Request["Output"]):
+    """One line typed at the console; answered with the lines to print."""
+
+    text: str
+
+
+@dataclass(frozen=True)
+class Output:
+    """What the console prints for one input line."""
+
+    lines: tuple[str, ...]
+    done: bool = False
+    reply: Reply | None = None

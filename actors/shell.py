@@ -5,21 +5,23 @@ from __future__ import annotations
 import logging
 import sys
 from collections.abc import Callable
-from typing import Any, ClassVar
+from typing import Any, ClassVar, TypeVar, cast
 
 import pykka
 
-from apprentice.actors.messages import Event, Ping
+from apprentice.actors.messages import Event, Ping, Request
 
 log = logging.getLogger(__name__)
 
 
+R = TypeVar("R")
+
 ASK_TIMEOUT = 30.0  # seconds; a component that takes longer has failed
 
 
-def request(ref: pykka.ActorRef[Any], message: object, timeout: float = ASK_TIMEOUT) -> Any:
+def request(ref: pykka.ActorRef[Any], message: Request[R], timeout: float = ASK_TIMEOUT) -> R:
     """Ask an actor below us and wait for the answer (re-raising its exception)."""
-    return ref.ask(message, block=True, timeout=timeout)
+    return cast(R, ref.ask(message, block=True, timeout=timeout))
 
 
 class Tracer:

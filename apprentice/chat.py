@@ -10,9 +10,10 @@ from typing import TextIO
 
 import platformdirs
 
+from apprentice.actors.messages import Line, Output
 from apprentice.actors.shell import ASK_TIMEOUT, request
 from apprentice.actors.system import Mind
-from apprentice.console import Console, ConsoleFrontend, Line, Output
+from apprentice.console import Console, ConsoleFrontend
 
 
 def line_history() -> None:

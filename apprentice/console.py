@@ -7,15 +7,14 @@
 from __future__ import annotations
 
 from collections.abc import Callable
-from dataclasses import dataclass
 from datetime import datetime
 
+from apprentice.actors.messages import Line, Output
 from apprentice.actors.shell import Shell
 from apprentice.actors.system import Mind
 from apprentice.inspection import list_triples, why
 from apprentice.kb_command import resolve_decider
 from apprentice.knowledge.store import KnowledgeBase
-from apprentice.nlp.replies import Reply
 from apprentice.recorder import Recorder
 
 HELP = """Commands:
@@ -29,22 +28,6 @@ HELP = """Commands:
   /help             this text
   /quit             leave (Ctrl-D works too)
 Anything else is said to the robot."""
-
-
-@dataclass(frozen=True)
-class Line:
-    """One line typed at the console; answered with the lines to print."""
-
-    text: str
-
-
-@dataclass(frozen=True)
-class Output:
-    """What the console prints for one input line."""
-
-    lines: tuple[str, ...]
-    done: bool = False
-    reply: Reply | None = None
 
 
 class Console:
