@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import logging
+from collections.abc import Iterator
+from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -11,7 +13,7 @@ from alembic import command
 from alembic.config import Config
 from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
-from sqlalchemy import Engine, create_engine, event
+from sqlalchemy import Connection, Engine, create_engine, event, text
 from sqlalchemy.engine import make_url
 from sqlalchemy.exc import ArgumentError, SQLAlchemyError
 
@@ -20,6 +22,9 @@ from apprentice.knowledge.errors import KnowledgeError
 log = logging.getLogger(__name__)
 
 MIGRATIONS = Path(__file__).with_name("migrations")
+BUSY_TIMEOUT_MS = 30_000  # how long a process waits for another's write (or migration) to end
+# Any number that identifies "the apprentice schema migration" to PostgreSQL's advisory locks.
+MIGRATION_LOCK = 0x61707072
 
 
 def default_url() -> str:
@@ -39,10 +44,12 @@ def as_url(path_or_url: str) -> str:
 def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
     # WAL + synchronous=FULL: an acknowledged commit survives a killed process and a power loss,
     # and readers never block the writer. Set on every connection, since pragmas are per connection.
+    # The busy timeout comes first: switching a new file to WAL needs a lock that another
+    # process opening the same file at the same moment may hold.
     cursor = dbapi_connection.cursor()
+    cursor.execute(f"PRAGMA busy_timeout={BUSY_TIMEOUT_MS}")
     cursor.execute("PRAGMA journal_mode=WAL")
     cursor.execute("PRAGMA synchronous=FULL")
-    cursor.execute("PRAGMA busy_timeout=5000")
     cursor.execute("PRAGMA foreign_keys=ON")
     cursor.close()
 
@@ -80,13 +87,59 @@ def _alembic_config() -> Config:
 
 
 def migrate(engine: Engine) -> None:
-    """Upgrade the schema to the newest migration (a no-op when it is current)."""
+    """Upgrade the schema to the newest migration (a no-op when it is current).
+
+    The whole upgrade is one transaction, and one process migrates while others wait: on
+    SQLite the transaction starts with ``BEGIN IMMEDIATE`` (the write lock, taken before the
+    revision is read) and Python's sqlite3 is kept from committing before each DDL statement;
+    on PostgreSQL, whose DDL is transactional, an advisory lock serialises migrators. A process
+    killed mid-way leaves the previous schema intact, and a process that waited finds the
+    schema current.
+    """
     config = _alembic_config()
     head = ScriptDirectory.from_config(config).get_current_head()
-    with engine.begin() as connection:
-        current = MigrationContext.configure(connection).get_current_revision()
-        if current == head:
+    with engine.connect() as connection:
+        if _revision(connection) == head:
+            connection.rollback()
             return
-        log.info("migrating knowledge base from %s to %s", current, head)
-        config.attributes["connection"] = connection
-        command.upgrade(config, "head")
+        connection.rollback()
+        with _exclusive(connection):
+            current = _revision(connection)  # again: another process may have migrated
+            if current == head:
+                return
+            log.info("migrating knowledge base from %s to %s", current, head)
+            config.attributes["connection"] = connection
+            command.upgrade(config, "head")
+
+
+def _revision(connection: Connection) -> str | None:
+    return MigrationContext.configure(connection).get_current_revision()
+
+
+@contextmanager
+def _exclusive(connection: Connection) -> Iterator[None]:
+    """One transaction holding the database's migration lock; committed if the block ends."""
+    backend = connection.dialect.name
+    if backend != "sqlite":
+        with connection.begin():
+            if backend == "postgresql":
+                connection.execute(text("SELECT pg_advisory_xact_lock(:key)"),
+                                   {"key": MIGRATION_LOCK})
+            yield
+        return
+    raw = connection.connection.dbapi_connection
+    if raw is None:
+        raise KnowledgeError("the knowledge base connection closed before migrating")
+    legacy = raw.isolation_level
+    raw.isolation_level = None  # no implicit COMMIT before DDL: we delimit the transaction
+    try:
+        connection.exec_driver_sql("BEGIN IMMEDIATE")
+        try:
+            yield
+        except BaseException:
+            connection.exec_driver_sql("ROLLBACK")
+            raise
+        connection.exec_driver_sql("COMMIT")
+        connection.commit()  # SQLAlchemy's own bookkeeping; nothing left at the driver
+    finally:
+        raw.isolation_level = legacy
