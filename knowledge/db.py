@@ -22,7 +22,7 @@ from apprentice.knowledge.errors import KnowledgeError
 log = logging.getLogger(__name__)
 
 MIGRATIONS = Path(__file__).with_name("migrations")
-BUSY_TIMEOUT_MS = 30_000  # how long a process waits for another's write (or migration) to end
+BUSY_TIMEOUT_MS = 5_000  # how long a process waits for another's write (or migration) to end
 # Any number that identifies "the apprentice schema migration" to PostgreSQL's advisory locks.
 MIGRATION_LOCK = 0x61707072
 

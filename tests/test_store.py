@@ -12,7 +12,7 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import text
 
-from apprentice.knowledge.db import MIGRATIONS
+from apprentice.knowledge.db import BUSY_TIMEOUT_MS, MIGRATIONS
 from apprentice.knowledge.models import Base
 from apprentice.knowledge.records import Concept, Teaching
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
@@ -27,7 +27,7 @@ def test_sqlite_runs_in_wal_with_full_sync_on_every_connection(kb: KnowledgeBase
         with kb.engine.connect() as connection:
             assert connection.execute(text("PRAGMA journal_mode")).scalar() == "wal"
             assert connection.execute(text("PRAGMA synchronous")).scalar() == 2  # FULL
-            assert connection.execute(text("PRAGMA busy_timeout")).scalar() == 5000
+            assert connection.execute(text("PRAGMA busy_timeout")).scalar() == BUSY_TIMEOUT_MS
 
 
 def test_migrations_build_exactly_the_models(kb: KnowledgeBase) -> None:
