@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import logging
 import signal
+import threading
+import time
 from datetime import datetime
 from typing import Any
 
@@ -36,19 +38,71 @@ from apprentice.nlp.replies import Reply
 log = logging.getLogger(__name__)
 
 
+class Conversation:
+    """One person's open conversation with the mind: its own dialogue actor.
+
+    Conversations are independent: many can be heard at once from different threads (the
+    mall), and each reply belongs to the conversation that asked. Get one from
+    :meth:`Mind.talk`; :meth:`end` stops its actor.
+    """
+
+    def __init__(self, person: str, ref: pykka.ActorRef[Any]) -> None:
+        self.person, self._ref = person, ref
+        self.last_heard = time.monotonic()
+
+    @property
+    def open(self) -> bool:
+        """False once the conversation has ended."""
+        return self._ref.is_alive()
+
+    def hear(self, text: str, at: datetime | None = None) -> Reply:
+        """The person says something; returns the robot's reply."""
+        self.last_heard = time.monotonic()
+        return request(self._ref, Hear(text, at or datetime.now()), ASK_TIMEOUT * 3)
+
+    def explain_last(self) -> Reply:
+        """Explain this conversation's last suggestion."""
+        return request(self._ref, ExplainLast(), ASK_TIMEOUT)
+
+    def suggested(self, triple_id: int, at: datetime) -> bool:
+        """The body suggested a triple to this person (see `DialogueActor.adopt`)."""
+        return request(self._ref, Adopt(triple_id, at))
+
+    def end(self) -> None:
+        """End the conversation and stop its dialogue actor (its thread)."""
+        if self._ref.is_alive():
+            self._ref.stop()
+
+
 class Mind:
     """The running robot mind: analysers, KB updater, planner, and one dialogue per person.
 
-    Use as a context manager, so every actor is stopped even when something fails.
+    Use as a context manager, so every actor is stopped even when something fails. Talk to it
+    through :meth:`talk` (one :class:`Conversation` per person, safe from many threads), or
+    through :meth:`meet` and :meth:`hear`, which keep one current person (the console).
+
+    Args:
+        db: The knowledge base, a path or an SQLAlchemy URL.
+        trace: Print every message as it reaches an actor.
+        idle_seconds: A conversation not heard from for this long is ended when another
+            person steps up (its actor stopped), so visitors who walk away cost nothing.
+        max_open: At most this many conversations stay open; the longest idle ends first.
     """
 
-    def __init__(self, db: str, trace: bool = False) -> None:
+    def __init__(self, db: str, trace: bool = False, idle_seconds: float = 600.0,
+                 max_open: int = 200) -> None:
         self.db = db
         Tracer.enabled = trace
+        self.idle_seconds, self.max_open = idle_seconds, max_open
         self.refs: dict[str, pykka.ActorRef[Any]] = {}
-        self._dialogue: pykka.ActorRef[Any] | None = None
-        self._open: dict[str, pykka.ActorRef[Any]] = {}  # one conversation per person
-        self.person: str | None = None
+        self._open: dict[str, Conversation] = {}  # one conversation per person
+        self._lock = threading.Lock()
+        self._current: Conversation | None = None
+
+    @property
+    def person(self) -> str | None:
+        """Who is talking in the current conversation (see :meth:`meet`)."""
+        return self._current.person if self._current else None
 
     def start(self) -> Mind:
         """Start every actor in dependency order and check that each answers."""
@@ -83,53 +137,85 @@ class Mind:
     def stop(self) -> None:
         """Stop every actor, in reverse start-up order, and make sure none is left."""
         try:
-            for dialogue in self._open.values():
-                dialogue.stop()
+            with self._lock:
+                conversations, self._open = list(self._open.values()), {}
+            for conversation in conversations:
+                conversation.end()
             for name in reversed(list(self.refs)):
                 self.refs[name].stop()
         finally:
             self.refs.clear()
-            self._dialogue = None
-            self._open.clear()
+            self._current = None
             pykka.ActorRegistry.stop_all()
 
     # -- talking ---------------------------------------------------------------------------
 
+    def talk(self, person: str, resume: bool = True) -> Conversation:
+        """The conversation with ``person``: theirs if open (with ``resume``), else a new one.
+
+        A new conversation starts from what the knowledge base holds now, also when another
+        process (a second console, `apprentice kb forget`) changed it.
+        """
+        request(self.refs["kb"], CatchUp())
+        with self._lock:
+            self._end_idle()
+            old = self._open.get(person)
+            if resume and old is not None and old.open:
+                return old
+            if old is not None:
+                old.end()
+            ref = DialogueActor.start(person, dict(self.refs))
+            self._open[person] = conversation = Conversation(person, ref)
+            return conversation
+
+    def end(self, person: str) -> None:
+        """End ``person``'s conversation, if one is open."""
+        with self._lock:
+            conversation = self._open.pop(person, None)
+        if conversation is not None:
+            conversation.end()
+
+    @property
+    def open_conversations(self) -> int:
+        """How many conversations (and dialogue actors) are open."""
+        return len(self._open)
+
+    def _end_idle(self) -> None:
+        """End conversations idle too long, and the longest idle beyond ``max_open``."""
+        now = time.monotonic()
+        by_idle = sorted(self._open.values(), key=lambda c: c.last_heard)
+        surplus = len(by_idle) - self.max_open + 1
+        for index, conversation in enumerate(by_idle):
+            if index < surplus or now - conversation.last_heard > self.idle_seconds:
+                if conversation is not self._current:
+                    del self._open[conversation.person]
+                    conversation.end()
+
     def meet(self, person: str, resume: bool = False) -> None:
-        """A person steps up: a new conversation (and dialogue actor) begins.
+        """A person steps up and becomes the current speaker (see :meth:`talk`).
 
         With `resume`, a person who already has a conversation open goes on with it, where it
         was: in the mall two visitors may take turns talking to the robot.
         """
-        self.person = person
-        # A new conversation starts from what the knowledge base holds now, also when another
-        # process (a second console, `apprentice kb forget`) changed it.
-        request(self.refs["kb"], CatchUp())
-        if resume and person in self._open:
-            self._dialogue = self._open[person]
-            return
-        old = self._open.pop(person, None)
-        if old is not None:
-            old.stop()
-        self._dialogue = self._open[person] = DialogueActor.start(person, dict(self.refs))
+        self._current = None  # the person stepping away may be ended if idle
+        self._current = self.talk(person, resume)
+
+    def _speaking(self) -> Conversation:
+        if self._current is None:
+            raise RuntimeError("nobody is talking: call meet(person) first")
+        return self._current
 
     def hear(self, text: str, at: datetime | None = None) -> Reply:
         """The current person says something; returns the robot's reply."""
-        if self._dialogue is None:
-            raise RuntimeError("nobody is talking: call meet(person) first")
-        return request(self._dialogue, Hear(text, at or datetime.now()), ASK_TIMEOUT * 3)
+        return self._speaking().hear(text, at)
 
     def explain_last(self) -> Reply:
         """Explain the current conversation's last suggestion."""
-        if self._dialogue is None:
-            raise RuntimeError("nobody is talking")
-        return request(self._dialogue, ExplainLast(), ASK_TIMEOUT)
+        return self._speaking().explain_last()
 
     def suggested(self, triple_id: int, at: datetime) -> bool:
         """The body suggested a triple to the current person (see `DialogueActor.adopt`)."""
-        if self._dialogue is None:
-            raise RuntimeError("nobody is talking")
-        return bool(request(self._dialogue, Adopt(triple_id, at)))
+        return self._speaking().suggested(triple_id, at)
 
     def subscribe(self, listener: pykka.ActorRef[Any]) -> None:
         """Have `KnowledgeChanged` events told to another actor too (e.g. the body)."""

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import io
 import sqlite3
+import threading
 from collections.abc import Iterator
 from datetime import datetime, timedelta
 
@@ -124,3 +125,55 @@ def test_a_new_conversation_sees_what_another_process_changed(mind: Mind, db_pat
     mind.perceive("weather", "rain")
     [umbrella] = say_all(mind, "Tom", ("I'm going out.",), day=2)
     assert umbrella.endswith("take an umbrella.")
+
+
+def test_many_visitors_at_once_never_cross_wires(mind: Mind) -> None:
+    # Each visitor complains about something else; every reply must belong to its own script.
+    scripts = {f"Visitor{i}": (topic, f"why {'' if topic[-3:] == 'ing' else 'being '}{topic} is")
+               for i, topic in enumerate(["freezing", "raining", "hungry", "tired", "bored",
+                                          "thirsty"])}
+    sentences = {"freezing": "It is freezing.", "raining": "It is raining.",
+                 "hungry": "I am hungry.", "tired": "I am tired.", "bored": "I am bored.",
+                 "thirsty": "I am thirsty."}
+    replies: dict[str, list[str]] = {}
+
+    def visit(person: str) -> None:
+        conversation = mind.talk(person)
+        topic, _ = scripts[person]
+        replies[person] = [conversation.hear(line, DAY1).text
+                           for line in ("It is so Annoying.", "Yes.", sentences[topic])]
+
+    threads = [threading.Thread(target=visit, args=(p,)) for p in scripts]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=120)
+    for person, (topic, question) in scripts.items():
+        bothered, problem, why = replies[person]
+        assert (bothered, problem) == ("Is something bothering you?", "So what is the problem?")
+        assert question in why and all(f" {t} " not in why for t in sentences if t != topic)
+
+
+def test_ended_and_idle_conversations_stop_their_actors(db_path: str) -> None:
+    before = threading.active_count()
+    with Mind(db_path, idle_seconds=0.0) as mind:
+        started = threading.active_count()
+        for i in range(30):
+            mind.meet(f"Visitor{i}")  # each newcomer ends the conversations left idle
+            mind.hear("Hello.", DAY1)
+        assert mind.open_conversations == 1  # only the current visitor's
+        assert threading.active_count() <= started + 1
+        mind.end("Visitor29")
+        assert mind.open_conversations == 0
+        assert mind.person is not None  # the console's current person stays named...
+        with pytest.raises(pykka.ActorDeadError):  # ...but its ended conversation is over
+            mind.hear("Hello?", DAY1)
+    assert threading.active_count() <= before
+
+
+def test_a_conversation_resumes_where_it_was(mind: Mind) -> None:
+    max_talk = mind.talk("Max")
+    assert max_talk.hear("It is so Annoying.", DAY1).text == "Is something bothering you?"
+    mind.talk("Tina").hear("Hello.", DAY1)
+    assert mind.talk("Max") is max_talk
+    assert max_talk.hear("Yes.", DAY1).text == "So what is the problem?"
