@@ -31,6 +31,7 @@ from apprentice.actors.planner import PlannerActor
 from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
+from apprentice.knowledge.text import clean_name, clean_utterance
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.replies import Reply
@@ -58,7 +59,8 @@ class Conversation:
     def hear(self, text: str, at: datetime | None = None) -> Reply:
         """The person says something; returns the robot's reply."""
         self.last_heard = time.monotonic()
-        return request(self._ref, Hear(text, at or datetime.now()), ASK_TIMEOUT * 3)
+        return request(self._ref, Hear(clean_utterance(text), at or datetime.now()),
+                       ASK_TIMEOUT * 3)
 
     def explain_last(self) -> Reply:
         """Explain this conversation's last suggestion."""
@@ -156,6 +158,7 @@ class Mind:
         A new conversation starts from what the knowledge base holds now, also when another
         process (a second console, `apprentice kb forget`) changed it.
         """
+        person = clean_name(person)
         request(self.refs["kb"], CatchUp())
         with self._lock:
             self._end_idle()
@@ -171,7 +174,7 @@ class Mind:
     def end(self, person: str) -> None:
         """End ``person``'s conversation, if one is open."""
         with self._lock:
-            conversation = self._open.pop(person, None)
+            conversation = self._open.pop(clean_name(person), None)
         if conversation is not None:
             conversation.end()
 

@@ -177,3 +177,15 @@ def test_a_conversation_resumes_where_it_was(mind: Mind) -> None:
     mind.talk("Tina").hear("Hello.", DAY1)
     assert mind.talk("Max") is max_talk
     assert max_talk.hear("Yes.", DAY1).text == "So what is the problem?"
+
+
+def test_hostile_characters_are_cleaned_before_anything_is_logged(mind: Mind,
+                                                                   db_path: str) -> None:
+    mind.meet("Mal\x00lory\u202e")
+    reply = mind.hear("It is \x00freez\udcffing\x1b[2J", DAY1)
+    assert reply.text and "\x00" not in reply.text
+    with sqlite3.connect(db_path) as raw:
+        logged = [row[0] for row in raw.execute("SELECT text FROM log_entry")]
+        names = [row[0] for row in raw.execute("SELECT name FROM person")]
+    assert names == ["Mallory"]
+    assert logged and all("\x00" not in t and "\x1b" not in t for t in logged)
