@@ -2,6 +2,9 @@
 
 import sys
 
-from apprentice.cli import main
+try:
+    from apprentice.cli import main
+except KeyboardInterrupt:  # Ctrl-C while Python is still importing: as quiet as later
+    sys.exit(130)
 
 sys.exit(main())

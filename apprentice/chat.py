@@ -46,15 +46,31 @@ def read_lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> I
         yield text.rstrip("\n")
 
 
-def run_chat(args: argparse.Namespace, db: str) -> int:
-    """Run the console until /quit or end of input."""
-    from apprentice.cli import shown_url
+def run(args: argparse.Namespace) -> int:
+    """``apprentice chat``: the plain console, or with ``--sim`` the console in the mall."""
+    if args.sim:
+        from apprentice.sim_chat import run_sim_chat
+
+        return run_sim_chat(args)
+    return run_chat(args)
+
+
+def run_chat(args: argparse.Namespace) -> int:
+    """Run the console until /quit or end of input.
+
+    Args:
+        args: The ``chat`` arguments; ``args.db`` is the resolved knowledge base URL.
+
+    Raises:
+        KeyboardInterrupt: on Ctrl-C, after every actor stopped (the command exits 130).
+    """
     from apprentice.recorder import Recorder
+    from apprentice.settings import shown_url
 
     interactive = sys.stdin.isatty()
     # Piped output is only the robot's lines; the banner goes to stderr there.
     info = sys.stdout if interactive else sys.stderr
-    with Mind(db, trace=args.trace) as mind:
+    with Mind(args.db, trace=args.trace) as mind:
         triples = len(mind.triples())
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",
@@ -71,7 +87,9 @@ def run_chat(args: argparse.Namespace, db: str) -> int:
                 if out.done:
                     break
         except KeyboardInterrupt:
-            print(file=info)
+            if interactive:
+                print(file=info)  # the shell's prompt starts on a line of its own
+            raise
         finally:
             frontend.stop()
     return 0

@@ -1,7 +1,8 @@
 """`apprentice graph` and `apprentice kb ...`: inspecting and cleaning what the robot learned.
 
-`register` adds both commands to the `apprentice` command tree; each parsed command carries a
-`run` function taking the parsed arguments and returning an exit code.
+The arguments are in the command tree (`apprentice.cli`); each `run_*` function takes the parsed
+arguments (`args.db` already resolved to a URL) and returns an exit code. A knowledge or file
+error is raised (`KnowledgeError`, `OSError`): the command tree says it in one line, exit 1.
 
 The language normaliser (for `--around` and `why`) and the ASP compiler (for `show`) are
 imported only when a command needs them, so listing knowledge does not load spaCy.
@@ -10,15 +11,14 @@ imported only when a command needs them, so listing knowledge does not load spaC
 from __future__ import annotations
 
 import argparse
-import functools
-import os
 import sys
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from datetime import datetime
 from pathlib import Path
 
 from sqlalchemy.engine import make_url
 
+from apprentice.cli import UsageError
 from apprentice.inspection import (
     Decider,
     RuleCompiler,
@@ -28,12 +28,12 @@ from apprentice.inspection import (
     stats,
     why,
 )
-from apprentice.knowledge.db import as_url, default_url
 from apprentice.knowledge.graph import Normaliser, around, find_concept, graph_of
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.knowledge.transfer import export_file, import_file
-from apprentice.presentation.formats import BINARY_FORMATS, FORMATS, render
+from apprentice.presentation.formats import BINARY_FORMATS, render
+from apprentice.progress import Status
 
 
 def resolve_normaliser() -> Normaliser:
@@ -45,15 +45,13 @@ def resolve_normaliser() -> Normaliser:
 
 
 def resolve_decider() -> Decider:
-    """The ASP reasoner's choice of suggestion."""
+    """The ASP reasoner's answer (its suggestion and the chain it followed) for a concept."""
+    from apprentice.inspection import reasoning_for
     from apprentice.nlp.lexicon import context_lexicon
-    from apprentice.rules.planner import Planner
-    from apprentice.rules.schema import Situation
+    from apprentice.rules.reasoner import Reasoning
 
-    def decide(triples: Sequence[TripleRecord], key: str) -> TripleRecord | None:
-        planner = Planner(triples, context_lexicon().exposure)
-        found = planner.reason(Situation("someone", said=((key, True),))).suggestion
-        return found.triple if found else None
+    def decide(triples: Sequence[TripleRecord], key: str) -> Reasoning:
+        return reasoning_for(triples, key, context_lexicon().exposure)
 
     return decide
 
@@ -65,13 +63,8 @@ def resolve_compiler() -> RuleCompiler:
     return triple_rules
 
 
-def database(args: argparse.Namespace) -> str:
-    """The knowledge base a command uses: --db, else $APPRENTICE_DB, else the default file."""
-    return str(args.db or os.environ.get("APPRENTICE_DB") or default_url())
-
-
 def _open(args: argparse.Namespace, create: bool = False) -> KnowledgeBase:
-    url = as_url(database(args))
+    url = args.db
     parsed = make_url(url)
     # Opening a mistyped path would silently create an empty knowledge base; only commands
     # that add knowledge may do that.
@@ -84,8 +77,7 @@ def _open(args: argparse.Namespace, create: bool = False) -> KnowledgeBase:
 def run_graph(args: argparse.Namespace) -> int:
     """`apprentice graph`: the knowledge graph, or one concept's neighbourhood, in a format."""
     if args.format in BINARY_FORMATS and args.out is None and sys.stdout.isatty():
-        print(f"error: --format {args.format} needs --out FILE (or a pipe)", file=sys.stderr)
-        return 2
+        raise UsageError(f"--format {args.format} needs --out FILE (or a pipe)")
     kb = _open(args)
     try:
         graph = graph_of(kb)
@@ -184,70 +176,9 @@ def run_import(args: argparse.Namespace) -> int:
         raise KnowledgeError(f"there is no file {args.file}")
     kb = _open(args, create=True)
     try:
-        report = import_file(kb, args.file)
+        with Status(f"Importing {args.file}…"):
+            report = import_file(kb, args.file)
     finally:
         kb.close()
     sys.stdout.write(f"imported {args.file}: " + report.text())
     return 0
-
-
-def _guarded(run: Callable[[argparse.Namespace], int]) -> Callable[[argparse.Namespace], int]:
-    """`run`, with knowledge and file errors turned into one line on stderr and exit code 1.
-
-    The main command calls `args.run(args)` directly, so the guard travels with the command.
-    """
-    @functools.wraps(run)
-    def guarded(args: argparse.Namespace) -> int:
-        try:
-            return run(args)
-        except (KnowledgeError, OSError) as exc:  # OSError: a file to read or write
-            print(f"error: {exc}", file=sys.stderr)
-            return 1
-
-    return guarded
-
-
-def _db_option(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("--db", help="knowledge base file or SQLAlchemy URL "
-                        "(default: $APPRENTICE_DB, else the user data directory)")
-
-
-def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    """Add the `graph` and `kb` commands to the main command's subparsers."""
-    graph = subparsers.add_parser("graph", help="the learned knowledge as a graph",
-                                  description="Draw or export the knowledge graph.")
-    _db_option(graph)
-    graph.add_argument("--format", choices=FORMATS, default="text")
-    graph.add_argument("--out", type=Path, help="write to this file instead of standard output")
-    graph.add_argument("--around", metavar="CONCEPT",
-                       help="only the neighbourhood of this concept (matched like the dialogue)")
-    graph.add_argument("--depth", type=int, default=2, help="how far --around reaches")
-    graph.set_defaults(run=_guarded(run_graph))
-    kb = subparsers.add_parser("kb", help="inspect and clean the knowledge base",
-                               description="Inspect, explain, forget and move learned knowledge.")
-    commands = kb.add_subparsers(dest="kb_command", required=True, metavar="COMMAND")
-    for name, run, text in (("list", run_list, "a table of the learned triples"),
-                            ("show", run_show, "everything about one triple"),
-                            ("why", run_why, "why the robot would suggest something"),
-                            ("stats", run_stats, "counts, most supported, never confirmed"),
-                            ("forget", run_forget, "retract a triple"),
-                            ("export", run_export, "write the knowledge to a JSON file"),
-                            ("import", run_import, "merge a JSON file into the knowledge")):
-        sub = commands.add_parser(name, help=text, description=text[0].upper() + text[1:] + ".")
-        _db_option(sub)
-        sub.set_defaults(run=_guarded(run))
-        _arguments(name, sub)
-
-
-def _arguments(name: str, sub: argparse.ArgumentParser) -> None:
-    if name == "list":
-        sub.add_argument("--all", action="store_true", help="include retracted triples")
-    elif name in ("show", "forget"):
-        sub.add_argument("id", type=int, help="the triple id (see kb list)")
-    if name == "forget":
-        sub.add_argument("--yes", action="store_true", help="do not ask for confirmation")
-        sub.add_argument("--reason", default="", help="why it is forgotten (kept in the log)")
-    elif name == "why":
-        sub.add_argument("text", nargs="+", help='what a person says, e.g. "I am freezing"')
-    elif name in ("export", "import"):
-        sub.add_argument("file", type=Path)

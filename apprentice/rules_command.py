@@ -6,16 +6,16 @@ import argparse
 from datetime import datetime
 
 from apprentice.knowledge.store import KnowledgeBase
-from apprentice.nlp.analysis import SemanticAnalyser
-from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.lexicon import context_lexicon
-from apprentice.nlp.pipeline import load_pipeline
 from apprentice.rules.planner import Planner
 
 
-def print_rules(args: argparse.Namespace, db: str) -> int:
-    """Print the program; with --say, exactly the program solved for that utterance."""
-    kb = KnowledgeBase(db)
+def print_rules(args: argparse.Namespace) -> int:
+    """Print the program; with --say, exactly the program solved for that utterance.
+
+    ``args.db`` is the resolved knowledge base URL.
+    """
+    kb = KnowledgeBase(args.db)
     try:
         planner = Planner(kb.triples(), context_lexicon().exposure)
     finally:
@@ -23,6 +23,10 @@ def print_rules(args: argparse.Namespace, db: str) -> int:
     if not args.say:
         print(planner.program(), end="")
         return 0
+    from apprentice.nlp.analysis import SemanticAnalyser
+    from apprentice.nlp.context import ContextExtractor
+    from apprentice.nlp.pipeline import load_pipeline
+
     nlp = load_pipeline()
     analysis = SemanticAnalyser(nlp).analyse(args.say)
     reading = ContextExtractor(nlp.vocab).extract(analysis)

@@ -44,7 +44,6 @@ from apprentice.actors.messages import (
 from apprentice.actors.shell import ASK_TIMEOUT, request
 from apprentice.chat import line_history, read_lines
 from apprentice.console import Console
-from apprentice.knowledge.errors import SimError
 from apprentice.rules.mall.mallmap import MallMap
 from apprentice.sim.events import TimelineEntry
 from apprentice.sim.suggestions import item_for
@@ -137,26 +136,26 @@ class TimelinePrinter(pykka.ThreadingActor):
             pass
 
 
-def run_sim_chat(args: argparse.Namespace, db: str) -> int:
+def run_sim_chat(args: argparse.Namespace) -> int:
     """Run the console attached to a scenario until /quit or end of input.
 
     Args:
-        args: The ``chat`` arguments (``.sim``, ``.user``, ``.db``, ``.trace``).
-        db: The resolved knowledge base; used only when ``--db`` was given.
+        args: The ``chat`` arguments (``.sim``, ``.user``, ``.db``, ``.trace``); ``.db`` is the
+            resolved knowledge base, None for a temporary one.
+
+    Raises:
+        SimError: The scenario cannot be loaded (the command says so and exits 1).
+        KeyboardInterrupt: On Ctrl-C, after the body and the mind stopped.
     """
     from apprentice.actors.body_link import scenario_mind
-    from apprentice.cli import shown_url
     from apprentice.recorder import Recorder
+    from apprentice.settings import shown_url
     from apprentice.sim.scenario import load_scenario
 
     interactive = sys.stdin.isatty()
     info = sys.stdout if interactive else sys.stderr
-    try:
-        scenario = load_scenario(args.sim)
-    except (OSError, SimError) as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
-    with scenario_mind(scenario, db if args.db else None, converse=False, trace=args.trace,
+    scenario = load_scenario(args.sim)
+    with scenario_mind(scenario, args.db, converse=False, trace=args.trace,
                        clock=lambda _now: datetime.now()) as link:
         printer = TimelinePrinter.start(sys.stderr)
         body = EmbodimentActor.start(scenario.path, link, [printer], realtime=True,
@@ -181,7 +180,9 @@ def run_sim_chat(args: argparse.Namespace, db: str) -> int:
                 if out.done:
                     break
         except KeyboardInterrupt:
-            print(file=info)
+            if interactive:
+                print(file=info)  # the shell's prompt starts on a line of its own
+            raise
         finally:
             body.stop()
             printer.stop()

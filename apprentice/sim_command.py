@@ -1,8 +1,8 @@
 """``apprentice sim SCENARIO``: run a scenario headless, print its timeline, check it.
 
-``register(subparsers)`` adds the ``sim`` subcommand to the command tree. The scenario's
-knowledge is taught into the knowledge base given with ``--db`` (a temporary one without it)
-and the mind runs on it.
+The arguments are in the command tree (:mod:`apprentice.cli`). The scenario's knowledge is
+taught into the knowledge base given with ``--db`` or ``$APPRENTICE_DB`` (a temporary one
+without either) and the mind runs on it.
 """
 
 from __future__ import annotations
@@ -11,26 +11,9 @@ import argparse
 import os
 import sys
 
-__all__ = ["register", "run_cli"]
+from apprentice.cli import UsageError
 
-
-def register(subparsers: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    """Add the ``sim`` subcommand (its handler is ``run_cli``) to a CLI's subparsers."""
-    parser = subparsers.add_parser("sim", help="run a mall scenario in the MuJoCo simulation")
-    _arguments(parser)
-    parser.set_defaults(run=run_cli)
-
-
-def _arguments(parser: argparse.ArgumentParser) -> None:
-    parser.add_argument("scenario", help="scenario YAML file, e.g. data/scenarios/rainy_exit.yaml")
-    parser.add_argument("--db", metavar="PATH_OR_URL",
-                        help="knowledge base to teach the scenario's knowledge into and run the "
-                        "mind on (default: a temporary SQLite file)")
-    parser.add_argument("--render", metavar="DIR", help="save PNG frames at key moments here")
-    parser.add_argument("--video", metavar="FILE", help="save a .gif (or .mp4) of the run")
-    parser.add_argument("--realtime", action="store_true", help="run at wall-clock speed")
-    parser.add_argument("--viewer", action="store_true",
-                        help="open MuJoCo's interactive viewer (needs a display)")
+__all__ = ["run_cli"]
 
 
 def run_cli(args: argparse.Namespace) -> int:
@@ -39,17 +22,13 @@ def run_cli(args: argparse.Namespace) -> int:
         # Offscreen rendering without a GPU: Mesa's EGL software renderer.
         os.environ.setdefault("MUJOCO_GL", "egl")
     from apprentice.actors.body_link import run_on_mind
-    from apprentice.knowledge.errors import SimError
 
     if args.viewer:
         return _view(args.scenario, args.db)
-    try:
-        result = run_on_mind(args.scenario, db=args.db, realtime=args.realtime,
-                              render_dir=args.render, video=args.video,
-                              on_entry=lambda e: print(e, flush=True))
-    except SimError as error:
-        print(f"error: {error}", file=sys.stderr)
-        return 2
+    # A scenario that cannot be loaded or run raises SimError: one line, exit 1.
+    result = run_on_mind(args.scenario, db=args.db, realtime=args.realtime,
+                         render_dir=args.render, video=args.video,
+                         on_entry=lambda e: print(e, flush=True))
     print(result.summary())
     return 0 if result.passed else 1
 
@@ -57,8 +36,7 @@ def run_cli(args: argparse.Namespace) -> int:
 def _view(path: str, db: str | None) -> int:
     """Run the scenario in real time inside MuJoCo's passive viewer."""
     if not os.environ.get("DISPLAY") and sys.platform.startswith("linux"):
-        print("error: --viewer needs a display (DISPLAY is not set)", file=sys.stderr)
-        return 2
+        raise UsageError("--viewer needs a display (DISPLAY is not set)")
     import time
 
     import mujoco.viewer

@@ -1,4 +1,8 @@
-"""`apprentice test`: run dialogue suites, report what failed, write JUnit, update goldens."""
+"""`apprentice test`: run dialogue suites, report what failed, write JUnit, update goldens.
+
+The arguments are in the command tree (`apprentice.cli`); `run_command` runs them and returns 0
+only when every suite passed, else 1.
+"""
 
 from __future__ import annotations
 
@@ -13,19 +17,6 @@ from typing import Any, TextIO
 
 from apprentice.suite_format import SuiteError, find_suites, load_suite
 from apprentice.suite_run import SuiteResult, TurnOutcome, run_suite
-
-
-def register(commands: argparse._SubParsersAction) -> None:  # type: ignore[type-arg]
-    """Add the `test` subcommand."""
-    parser = commands.add_parser("test", help="run dialogue suites (YAML) against the robot")
-    parser.add_argument("paths", nargs="+", metavar="FILE_OR_DIR",
-                        help="suite files, or directories searched for *.yaml / *.yml")
-    parser.add_argument("--junit-xml", metavar="FILE", help="also write a JUnit XML report")
-    parser.add_argument("-j", "--jobs", type=int, default=1, metavar="N",
-                        help="run suites in N parallel processes (default 1)")
-    parser.add_argument("--update", action="store_true",
-                        help="rewrite each suite's expectations from this run (golden update)")
-    parser.set_defaults(run=run_command)
 
 
 def run_file(path: str) -> SuiteResult:

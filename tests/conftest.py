@@ -2,6 +2,9 @@
 
 from __future__ import annotations
 
+import os
+import shutil
+import tempfile
 from collections.abc import Iterator
 from datetime import datetime, timedelta
 from pathlib import Path
@@ -15,6 +18,17 @@ from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.dialogue import LearningDialogue
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.replies import Reply
+
+# Every test, and every process a test starts, logs into this session's own folder, never into
+# the user's log. Set when pytest loads this file, before the test modules (some copy os.environ
+# for their subprocesses when imported).
+LOG_DIR = tempfile.mkdtemp(prefix="apprentice-test-log-")
+os.environ["APPRENTICE_LOG_DIR"] = LOG_DIR
+
+
+def pytest_unconfigure(config: pytest.Config) -> None:
+    shutil.rmtree(LOG_DIR, ignore_errors=True)
+
 
 DAY1 = datetime(2026, 12, 14, 9, 0)
 
