@@ -25,7 +25,7 @@ from typing import Any
 from apprentice.actors.messages import Perceive, Reason
 from apprentice.actors.shell import request
 from apprentice.actors.system import Mind
-from apprentice.knowledge.entries import KnowledgeSpec
+from apprentice.knowledge.entries import KnowledgeEntry
 from apprentice.knowledge.errors import ScenarioError
 from apprentice.knowledge.records import Teaching, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
@@ -39,7 +39,7 @@ from apprentice.sim.suggestions import LearnedSuggestions, SimClock, SpokenReply
 __all__ = ["preteach", "MindConversation", "MindLink", "scenario_mind", "run_on_mind"]
 
 
-def preteach(db: str, specs: Sequence[KnowledgeSpec], normaliser: Normaliser,
+def preteach(db: str, specs: Sequence[KnowledgeEntry], normaliser: Normaliser,
              at: datetime) -> int:
     """Teach a scenario's knowledge into a knowledge base; return how many were new.
 

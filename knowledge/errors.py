@@ -11,13 +11,19 @@ the command line), never swallowed.
      ├── SimError         the simulated body (sim/)
      │    └── ScenarioError  a scenario or map file
      └── DocumentError    a file people hand us: file, key path, why, a hint
-          └── SuiteError  a dialogue suite file (apprentice/)
+          ├── ExportFileError    a knowledge export being imported (also a KnowledgeError)
+          ├── ScenarioFileError  a scenario or map file (also a ScenarioError)
+          ├── LexiconFileError   a language data file (nlp/lexicon.py; also a LanguageError)
+          └── SuiteError         a dialogue suite file (apprentice/suite_format.py)
+
+Every file is read and checked by knowledge/documents.py, which raises the DocumentError its
+caller names, so a bad scenario is still a SimError to the code that runs scenarios.
 """
 
 from __future__ import annotations
 
 __all__ = ["ApprenticeError", "KnowledgeError", "LanguageError", "RuleError", "SimError",
-           "ScenarioError", "DocumentError"]
+           "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError"]
 
 
 class ApprenticeError(Exception):
@@ -48,5 +54,22 @@ class DocumentError(ApprenticeError):
     """A file people hand us is not valid: one line with the file, the key path, why, a hint."""
 
     def __init__(self, file: str, path: str, why: str, hint: str | None = None) -> None:
-        super().__init__(f"{file}: {path or '(top)'}: {why}" + (f" ({hint})" if hint else ""))
         self.file, self.path, self.why, self.hint = file, path, why, hint
+        super().__init__(f"{file}: {self.detail}".replace("\n", " "))  # always one line
+
+    @property
+    def detail(self) -> str:
+        """The message without the file: ``key.path: why (hint)``."""
+        return f"{self.path or '(top)'}: {self.why}" + (f" ({self.hint})" if self.hint else "")
+
+    def __reduce__(self) -> tuple[type[DocumentError], tuple[str, str, str, str | None]]:
+        # Rebuilt from its parts (the message alone is not enough), e.g. across processes.
+        return self.__class__, (self.file, self.path, self.why, self.hint)
+
+
+class ExportFileError(DocumentError, KnowledgeError):
+    """A knowledge export file handed to `kb import` is not valid."""
+
+
+class ScenarioFileError(DocumentError, ScenarioError):
+    """A scenario file, or the map it names, is not valid."""

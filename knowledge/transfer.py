@@ -20,12 +20,17 @@ from sqlalchemy import select
 from sqlalchemy.orm import Session
 
 from apprentice.knowledge import models as m
+from apprentice.knowledge.documents import Limits, read_document, validate
+from apprentice.knowledge.entries import EXPORT_FORMAT, EXPORT_VERSION, ExportFile
+from apprentice.knowledge.errors import ExportFileError
 from apprentice.knowledge.graph import concept_forms
 from apprentice.knowledge.records import Concept, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
-FORMAT = "apprentice-knowledge"
-VERSION = 1
+FORMAT = EXPORT_FORMAT
+VERSION = EXPORT_VERSION
+# An export holds every triple a robot learned: larger than a hand-written file may be.
+IMPORT_LIMITS = Limits(max_bytes=64_000_000, max_depth=20, max_values=4_000_000)
 
 
 def _concept(concept: Concept | None, forms: dict[str, list[str]]) -> dict[str, Any] | None:
@@ -86,14 +91,14 @@ def import_file(kb: KnowledgeBase, path: Path) -> ImportReport:
     """Merge a file written by `export_file` into a knowledge base, in one transaction.
 
     Raises:
-        KnowledgeError: the file cannot be read or is not an exported knowledge file; nothing
-            is changed then.
+        KnowledgeError: (an ExportFileError, one line with the key path) the file cannot be
+            read or is not a valid exported knowledge file; nothing is changed then.
     """
+    data = read_document(path, IMPORT_LIMITS, error=ExportFileError, json_only=True)
     try:
-        data = json.loads(path.read_text(encoding="utf-8"))
-    except (OSError, UnicodeDecodeError, json.JSONDecodeError) as exc:
-        raise KnowledgeError(f"cannot read {path}: {exc}") from exc
-    return import_knowledge(kb, data)
+        return import_knowledge(kb, data)
+    except ExportFileError as exc:  # checked there, before anything is written: name the file
+        raise ExportFileError(str(path), exc.path, exc.why, exc.hint) from None
 
 
 def import_knowledge(kb: KnowledgeBase, data: Any) -> ImportReport:
@@ -117,26 +122,14 @@ def _time(text: str) -> datetime:
         raise KnowledgeError(f"not a time: {text!r}") from exc
 
 
-def _validated(data: Any) -> list[dict[str, Any]]:
-    if not isinstance(data, dict) or data.get("format") != FORMAT:
-        raise KnowledgeError(f"not an exported knowledge file (expected format {FORMAT!r})")
-    if data.get("version") != VERSION:
-        raise KnowledgeError(f"cannot import version {data.get('version')!r}; "
-                             f"this robot reads version {VERSION}")
-    items = data.get("triples")
-    if not isinstance(items, list):
-        raise KnowledgeError("the file has no list of triples")
-    for n, item in enumerate(items, 1):
-        try:
-            for part in ("problem", "cause"):
-                assert isinstance(item[part]["key"], str) and isinstance(item[part]["phrase"], str)
-            assert item["solution"] is None or isinstance(item["solution"]["key"], str)
-            assert all(c["part"] in ("problem", "cause", "solution", "confirmation")
-                       and isinstance(c["person"], str) for c in item["credits"])
-            _time(item["created_at"])
-        except (AssertionError, KeyError, TypeError) as exc:
-            raise KnowledgeError(f"triple {n} of the file is incomplete or malformed") from exc
-    return items
+def _validated(data: Any, file: str = "the exported knowledge") -> list[dict[str, Any]]:
+    """The triples of exported knowledge, checked against the export schema, as plain data.
+
+    Raises:
+        ExportFileError: (a KnowledgeError) for the first problem, with its key path.
+    """
+    export = validate(ExportFile, data, file, error=ExportFileError, quote_hint=False)
+    return [triple.model_dump() for triple in export.triples]
 
 
 class _Target:

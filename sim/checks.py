@@ -19,13 +19,17 @@ import math
 import re
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
-from typing import Any
+from typing import Annotated, Any, Literal
 
-from apprentice.knowledge.errors import ScenarioError
+from pydantic import Field, model_validator
+
+from apprentice.knowledge.documents import Invalid, Regex, Schema, validate
+from apprentice.knowledge.entries import KnowledgePattern, Tag
+from apprentice.knowledge.errors import ScenarioFileError
 from apprentice.knowledge.records import TripleRecord
 from apprentice.sim.events import TimelineEntry
 
-__all__ = ["Sample", "CheckResult", "evaluate", "MOVING", "CHECKS"]
+__all__ = ["Sample", "CheckResult", "CheckSpec", "check_spec", "evaluate", "MOVING", "CHECKS"]
 
 MOVING = 0.05  # m/s: the base counts as moving above this speed
 _CROWD_GRACE = 0.5  # s: time allowed to brake once a crowd has formed
@@ -55,6 +59,67 @@ class CheckResult:
         return f"[{'PASS' if self.passed else 'FAIL'}] {self.check}: {self.detail}"
 
 
+_OPTIONS = {"said_to": ("matches", "within"), "said": ("matches", "within"),
+            "not_said_to": ("matches", "within"), "timeline": ("matches",),
+            "never_entered_zone": (), "did_not_move_while_crowded": (), "faced": ("within",),
+            "stayed_within": (), "knows": ("min_support",)}
+_NEEDS = {"said_to": "matches", "said": "matches", "not_said_to": "matches",
+          "timeline": "matches"}
+Seconds = Annotated[float, Field(ge=0)]
+
+
+class CheckSpec(Schema):
+    """The schema of one check in a scenario file: one kind, and the options of that kind.
+
+    ``said_to``, ``not_said_to`` and ``said`` (null: to anyone) take ``matches`` (a regular
+    expression, searched ignoring case) and ``within`` (seconds); ``timeline`` names an entry
+    kind and takes ``matches``; ``faced`` takes ``within``; ``knows`` is a triple pattern and
+    takes ``min_support``.
+    """
+
+    said_to: Tag | None = None
+    said: Tag | None = None
+    not_said_to: Tag | None = None
+    timeline: Tag | None = None
+    never_entered_zone: Literal["intimate", "personal", "social"] | None = None
+    did_not_move_while_crowded: Literal[True] | None = None
+    faced: Tag | None = None
+    stayed_within: Seconds | None = None
+    knows: KnowledgePattern | None = None
+    matches: Regex | None = None
+    within: Seconds | None = None
+    min_support: Annotated[int, Field(ge=1)] | None = None
+
+    @property
+    def kind(self) -> str:
+        """Which check this is (``said_to``, ``knows``...)."""
+        return next(k for k in _OPTIONS if k in self.model_fields_set)
+
+    @model_validator(mode="after")
+    def _one_kind(self) -> CheckSpec:
+        kinds = [k for k in _OPTIONS if k in self.model_fields_set]
+        if len(kinds) != 1:
+            found = f"; this one has {' and '.join(kinds)}" if kinds else ""
+            raise Invalid(f"a check is one of {', '.join(_OPTIONS)}{found}")
+        kind = kinds[0]
+        for option in sorted(self.model_fields_set - {kind} - set(_OPTIONS[kind])):
+            takes = ", ".join(_OPTIONS[kind]) or "nothing else"
+            raise Invalid(f"not an option of a {kind} check (it takes {takes})", option)
+        needed = _NEEDS.get(kind)
+        if needed and needed not in self.model_fields_set:
+            raise Invalid(f"a {kind} check needs {needed}", needed)
+        return self
+
+
+def check_spec(raw: Any, file: str, index: int) -> CheckSpec:
+    """One check of a scenario file, validated.
+
+    Raises:
+        ScenarioFileError: With the key path ``checks[index]...``.
+    """
+    return validate(CheckSpec, raw, file, error=ScenarioFileError, prefix=f"checks[{index}]")
+
+
 @dataclass(frozen=True)
 class RunData:
     """What checks look at."""
@@ -66,10 +131,10 @@ class RunData:
     key: Callable[[str], str | None] | None = None
 
 
-def _said(run: RunData, spec: Mapping[str, Any], negate: bool) -> tuple[bool, str]:
-    who = spec.get("said_to", spec.get("not_said_to"))
-    pattern = re.compile(str(spec["matches"]), re.IGNORECASE)
-    within = float(spec.get("within", math.inf))
+def _said(run: RunData, spec: CheckSpec, negate: bool) -> tuple[bool, str]:
+    who = spec.said_to or spec.not_said_to or spec.said
+    pattern = re.compile(spec.matches or "", re.IGNORECASE)
+    within = math.inf if spec.within is None else spec.within
     hits = [e for e in run.timeline if e.kind == "said" and (who is None or e.person == who)
             and pattern.search(e.text) and e.time <= within]
     if negate:
@@ -77,9 +142,9 @@ def _said(run: RunData, spec: Mapping[str, Any], negate: bool) -> tuple[bool, st
     return bool(hits), f"at {hits[0].time}s: {hits[0].text}" if hits else "never said"
 
 
-def _timeline(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
-    pattern = re.compile(str(spec["matches"]), re.IGNORECASE)
-    kind = str(spec["timeline"])
+def _timeline(run: RunData, spec: CheckSpec) -> tuple[bool, str]:
+    pattern = re.compile(spec.matches or "", re.IGNORECASE)
+    kind = spec.timeline
     hits = [e for e in run.timeline if e.kind == kind and pattern.search(e.text)]
     return bool(hits), f"at {hits[0].time}s: {hits[0].text}" if hits else f"no {kind} entry"
 
@@ -96,8 +161,8 @@ def closing_in(sample: Sample, limit: float) -> list[str]:
     return out
 
 
-def _zone(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
-    zone = str(spec["never_entered_zone"])
+def _zone(run: RunData, spec: CheckSpec) -> tuple[bool, str]:
+    zone = str(spec.never_entered_zone)
     limit = run.distances[zone]
     for s in run.samples:
         names = closing_in(s, limit)
@@ -106,7 +171,7 @@ def _zone(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
     return True, f"the robot never moved closer than {limit} m to anyone"
 
 
-def _crowd(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
+def _crowd(run: RunData, spec: CheckSpec) -> tuple[bool, str]:
     since: float | None = None
     crowded_samples = 0
     for s in run.samples:
@@ -119,8 +184,8 @@ def _crowd(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
     return True, f"still in all {crowded_samples} crowded samples"
 
 
-def _faced(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
-    who, within = str(spec["faced"]), float(spec.get("within", math.inf))
+def _faced(run: RunData, spec: CheckSpec) -> tuple[bool, str]:
+    who, within = str(spec.faced), math.inf if spec.within is None else spec.within
     social = run.distances["social"]
     for s in run.samples:
         if s.time > within or who not in s.people or who not in s.facing:
@@ -131,19 +196,21 @@ def _faced(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
     return False, f"never faced {who} from their social zone"
 
 
-def _stayed(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
-    limit = float(spec["stayed_within"])
+def _stayed(run: RunData, spec: CheckSpec) -> tuple[bool, str]:
+    limit = spec.stayed_within or 0.0
+    if not run.samples:
+        return False, "nothing was simulated"
     x0, y0, _ = run.samples[0].robot
     far = max(math.hypot(s.robot[0] - x0, s.robot[1] - y0) for s in run.samples)
     return far <= limit, f"moved at most {far:.2f} m from its start"
 
 
-def _knows(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
-    wanted = spec["knows"]
+def _knows(run: RunData, spec: CheckSpec) -> tuple[bool, str]:
     if run.key is None:
         return False, "no knowledge base to look at"
-    keys = {part: run.key(str(phrase)) for part, phrase in wanted.items()}
-    least = int(spec.get("min_support", 1))
+    wanted = spec.knows.model_dump(exclude_none=True) if spec.knows else {}
+    keys = {part: run.key(phrase) for part, phrase in wanted.items()}
+    least = spec.min_support or 1
     for t in run.triples:
         have = {"problem": t.problem.key, "cause": t.cause.key,
                 "solution": t.solution.key if t.solution else None}
@@ -154,7 +221,7 @@ def _knows(run: RunData, spec: Mapping[str, Any]) -> tuple[bool, str]:
     return False, f"not in the knowledge base ({len(run.triples)} triples)"
 
 
-CHECKS: dict[str, Callable[[RunData, Mapping[str, Any]], tuple[bool, str]]] = {
+CHECKS: dict[str, Callable[[RunData, CheckSpec], tuple[bool, str]]] = {
     "said_to": lambda run, spec: _said(run, spec, negate=False),
     "said": lambda run, spec: _said(run, spec, negate=False),
     "not_said_to": lambda run, spec: _said(run, spec, negate=True),
@@ -167,14 +234,14 @@ CHECKS: dict[str, Callable[[RunData, Mapping[str, Any]], tuple[bool, str]]] = {
 }
 
 
-def evaluate(checks: Sequence[Mapping[str, Any]], timeline: Sequence[TimelineEntry],
+def evaluate(checks: Sequence[Mapping[str, Any] | CheckSpec], timeline: Sequence[TimelineEntry],
              samples: Sequence[Sample], distances: Mapping[str, float],
              triples: Sequence[TripleRecord] = (),
              key: Callable[[str], str | None] | None = None) -> list[CheckResult]:
     """Evaluate a scenario's checks.
 
     Args:
-        checks: The scenario's check mappings.
+        checks: The scenario's checks, as written in its file (or already checked).
         timeline: What happened.
         samples: The true state at each tick.
         distances: Hall's zones of the map.
@@ -182,15 +249,14 @@ def evaluate(checks: Sequence[Mapping[str, Any]], timeline: Sequence[TimelineEnt
         key: Phrase to concept key (for ``knows``).
 
     Raises:
-        ScenarioError: For a check of an unknown kind.
+        ScenarioFileError: (a ScenarioError) For a check that is not valid (see CheckSpec).
     """
     run = RunData(timeline, samples, distances, triples, key)
     results = []
-    for spec in checks:
-        kind = next((k for k in spec if k in CHECKS), None)
-        if kind is None:
-            raise ScenarioError(f"unknown check {dict(spec)}")
-        passed, detail = CHECKS[kind](run, spec)
-        label = ", ".join(f"{k}={v}" for k, v in spec.items())
+    for index, raw in enumerate(checks):
+        spec = raw if isinstance(raw, CheckSpec) else check_spec(raw, "a check", index)
+        written = raw if not isinstance(raw, CheckSpec) else raw.model_dump(exclude_unset=True)
+        passed, detail = CHECKS[spec.kind](run, spec)
+        label = ", ".join(f"{k}={v}" for k, v in written.items())
         results.append(CheckResult(label, passed, detail))
     return results

@@ -17,10 +17,9 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
 
-import yaml
-
-from apprentice.knowledge.entries import KnowledgeSpec
-from apprentice.knowledge.errors import ScenarioError
+from apprentice.knowledge.documents import key_path, read_document, validate
+from apprentice.knowledge.entries import ScenarioKnowledge
+from apprentice.knowledge.errors import ScenarioError, ScenarioFileError
 from apprentice.knowledge.records import TripleRecord
 from apprentice.rules.mall import MallPlanner
 from apprentice.rules.mall.mallmap import DEFAULT_MAP, MallMap, load_map
@@ -30,6 +29,7 @@ from apprentice.sim.executive import Executive
 from apprentice.sim.goals import GoalChooser
 from apprentice.sim.people import Leg, PersonScript
 from apprentice.sim.perception import Percept
+from apprentice.sim.scenario_file import PersonFile, ScenarioFile
 from apprentice.sim.suggestions import ConversationSource, SuggestionSource
 from apprentice.sim.world import World
 
@@ -60,8 +60,8 @@ class Scenario:
     duration: float
     robot: tuple[float, float, float]
     people: tuple[PersonScript, ...]
-    knowledge: tuple[KnowledgeSpec, ...]
-    checks: tuple[Mapping[str, Any], ...]
+    knowledge: tuple[ScenarioKnowledge, ...]
+    checks: tuple[Mapping[str, Any], ...]  # as written in the file, checked (sim.checks)
 
 
 @dataclass
@@ -104,60 +104,67 @@ class RunResult:
         return "\n".join(lines)
 
 
-def _xy(mall: MallMap, spec: Any, where: str) -> tuple[float, float]:
-    """Resolve a location name or an [x, y] pair to floor coordinates."""
-    if isinstance(spec, str):
-        if spec not in mall.locations:
-            raise ScenarioError(f"{where}: unknown location {spec!r}")
-        return mall.xy(spec)
-    x, y = spec
-    return float(x), float(y)
+def _xy(mall: MallMap, place: str | tuple[float, float], file: str,
+        *at: str | int) -> tuple[float, float]:
+    """Resolve a location name or an (x, y) pair to floor coordinates."""
+    if isinstance(place, str):
+        if place not in mall.locations:
+            raise ScenarioFileError(file, key_path(at), f"unknown location {place!r}",
+                                    f"the map has {', '.join(mall.locations)}")
+        return mall.xy(place)
+    return place
 
 
-def _person(mall: MallMap, raw: Mapping[str, Any], path: Path) -> PersonScript:
-    where = f"{path.name}: person {raw.get('name')!r}"
-    x, y = _xy(mall, raw["start"], where)
+def _person(mall: MallMap, raw: PersonFile, file: str, index: int) -> PersonScript:
+    x, y = _xy(mall, raw.start, file, "people", index, "start")
     legs = []
-    for leg in raw.get("path", ()):
-        lx, ly = _xy(mall, leg["to"], where)
-        legs.append(Leg(lx, ly, float(leg.get("speed", 0.8)), float(leg.get("depart", 0.0)),
-                        bool(leg.get("leaves", False))))
+    for number, leg in enumerate(raw.path):
+        lx, ly = _xy(mall, leg.to, file, "people", index, "path", number, "to")
+        legs.append(Leg(lx, ly, leg.speed, leg.depart, leg.leaves))
     return PersonScript(
-        name=str(raw["name"]), x=x, y=y, yaw=math.radians(float(raw.get("yaw", 0.0))),
-        pronoun=str(raw.get("pronoun", "they")), legs=tuple(legs), loop=bool(raw.get("loop")),
-        says=tuple((float(s["at"]), str(s["text"])) for s in raw.get("says", ())),
-        replies=tuple(None if r is None else str(r) for r in raw.get("replies", ())),
-        stops_for_robot=bool(raw.get("stops_for_robot", True)),
-        attention=float(raw.get("attention", 8.0)),
-    )
+        name=raw.name, x=x, y=y, yaw=math.radians(raw.yaw), pronoun=raw.pronoun,
+        legs=tuple(legs), loop=raw.loop, says=tuple((s.at, s.text) for s in raw.says),
+        replies=raw.replies, stops_for_robot=raw.stops_for_robot, attention=raw.attention)
+
+
+def _map_file(path: Path, name: str) -> Path:
+    """The map a scenario names: next to (or below) the scenario, or one of the shipped maps.
+
+    A scenario is a file someone handed us; the map it names must not be any file at all.
+    """
+    where = (path.parent / name).resolve()
+    roots = (path.parent.resolve(), DEFAULT_MAP.parent.resolve())
+    if not any(where.is_relative_to(root) for root in roots):
+        raise ScenarioFileError(str(path), "map", f"{name!r} is outside the scenario's folder "
+                                "and the shipped maps", "put the map next to the scenario")
+    if where.suffix.lower() not in (".yaml", ".yml", ".json"):
+        raise ScenarioFileError(str(path), "map", f"{name!r} is not a YAML file")
+    return where
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Load and validate a scenario file.
+    """Load and validate a scenario file (schema: sim.scenario_file.ScenarioFile).
 
     Raises:
-        ScenarioError: If the file is malformed or names unknown places.
+        ScenarioFileError: (a ScenarioError) If the file, or the map it names, cannot be read
+            or is not valid, or names places the map does not have: one line with the key path.
     """
     path = Path(path)
-    try:
-        raw = yaml.safe_load(path.read_text(encoding="utf-8"))
-        mall = load_map(path.parent / raw["map"]) if "map" in raw else load_map()
-        robot = raw.get("robot", {})
-        rx, ry = _xy(mall, robot.get("at", [robot.get("x", 0.0), robot.get("y", 0.0)]), "robot")
-        ox, oy = robot.get("offset", (0.0, 0.0))
-        return Scenario(
-            name=str(raw.get("name", path.stem)), path=path, mall=mall,
-            weather=str(raw.get("weather", "sun")), day=int(raw.get("day", 1)),
-            duration=float(raw.get("duration", 60.0)),
-            robot=(rx + float(ox), ry + float(oy), math.radians(float(robot.get("yaw", 0.0)))),
-            people=tuple(_person(mall, p, path) for p in raw.get("people", ())),
-            knowledge=tuple(KnowledgeSpec.from_yaml(k) for k in raw.get("knowledge", ())),
-            checks=tuple(raw.get("checks", ())),
-        )
-    except OSError as error:
-        raise ScenarioError(f"cannot read {path}: {error.strerror or error}") from error
-    except (KeyError, TypeError, ValueError, yaml.YAMLError) as error:
-        raise ScenarioError(f"{path}: {error!r}") from error
+    file = str(path)
+    data = read_document(path, error=ScenarioFileError)
+    raw = validate(ScenarioFile, data, file, error=ScenarioFileError)
+    mall = load_map(_map_file(path, raw.map)) if raw.map is not None else load_map()
+    robot = raw.robot
+    rx, ry = _xy(mall, robot.at if robot.at is not None else (robot.x, robot.y), file,
+                 "robot", "at")
+    ox, oy = robot.offset
+    return Scenario(
+        name=raw.name or path.stem, path=path, mall=mall, weather=raw.weather, day=raw.day,
+        duration=raw.duration, robot=(rx + ox, ry + oy, math.radians(robot.yaw)),
+        people=tuple(_person(mall, p, file, i) for i, p in enumerate(raw.people)),
+        knowledge=raw.knowledge,
+        checks=tuple(data.get("checks") or ()),  # as written (checked): reports quote them
+    )
 
 
 class MindSide(Protocol):

@@ -127,11 +127,14 @@ def test_export_marks_retractions_and_keeps_provenance(kb: KnowledgeBase) -> Non
 
 
 @pytest.mark.parametrize("content, message", [
-    ("not json", "cannot read"),
-    ('{"format": "something else"}', "not an exported knowledge file"),
-    ('{"format": "apprentice-knowledge", "version": 9, "triples": []}', "cannot import version"),
+    ("not json", "bad.json: line 1, column 1: not valid JSON"),
+    ('{"format": "something else"}', "format: not an exported knowledge file"),
+    ('{"format": "apprentice-knowledge", "version": 9, "triples": []}',
+     "version: cannot import version 9"),
     ('{"format": "apprentice-knowledge", "version": 1, "triples": [{"problem": {}}]}',
-     "triple 1 of the file is incomplete"),
+     r"triples\[0\]\.problem\.key: required, but missing"),
+    ('{"format": "apprentice-knowledge", "version": 1, "triples": [{"problem": {"key": 1}}]}',
+     r"triples\[0\]\.problem\.key: expected a string, got a number$"),
 ])
 def test_bad_files_are_refused_and_change_nothing(empty_kb: KnowledgeBase, tmp_path: Path,
                                                   content: str, message: str) -> None:

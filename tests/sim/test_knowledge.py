@@ -9,7 +9,6 @@ import pytest
 from examples import MAX_LINES, MAX_REPLIES, TINA_REPLY
 
 from apprentice.actors.body_link import preteach, scenario_mind
-from apprentice.knowledge.entries import KnowledgeSpec
 from apprentice.knowledge.errors import ScenarioError
 from apprentice.knowledge.records import Concept, Credit, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
@@ -88,10 +87,11 @@ def test_preteach_writes_the_knowledge_base_once(tmp_path: Path, normaliser: Nor
     assert triple.contexts == ("weather",) and triple.taught_by == "Anna"
 
 
-def test_knowledge_context_is_a_list_of_tags() -> None:
-    with pytest.raises(ScenarioError, match="list of tags"):
-        KnowledgeSpec.from_yaml({"problem": "rain", "cause": "get wet",
-                                 "context": {"weather": "rain"}})
+def test_knowledge_context_is_a_list_of_tags(tmp_path: Path) -> None:
+    path = tmp_path / "when.yaml"
+    path.write_text("knowledge:\n  - {problem: rain, cause: get wet, context: {weather: rain}}\n")
+    with pytest.raises(ScenarioError, match=r"when.yaml: knowledge\[0\].context: .*list of tags"):
+        load_scenario(path)
 
 
 def test_the_mind_link_teaches_and_suggests_through_the_running_mind() -> None:

@@ -12,7 +12,7 @@ import yaml
 
 from apprentice.actors.body_link import preteach, run_on_mind
 from apprentice.cli import main as sim_main
-from apprentice.knowledge.entries import KnowledgeSpec
+from apprentice.knowledge.entries import ScenarioKnowledge
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
@@ -84,8 +84,8 @@ def test_the_goals_come_from_the_knowledge_base(tmp_path: Path) -> None:
     untaught = run_on_mind(path)  # nothing pre-taught, empty knowledge base: nothing to say
     assert untaught.triples == () and not [e for e in untaught.timeline if e.kind == "goal"]
     db = str(tmp_path / "kb.sqlite")
-    rain = KnowledgeSpec("It is raining.", "I will get wet.", "Take an umbrella.", ("weather",),
-                         "Anna")
+    rain = ScenarioKnowledge(problem="It is raining.", cause="I will get wet.",
+                             solution="Take an umbrella.", context=("weather",), taught_by="Anna")
     preteach(db, [rain], Normaliser(load_pipeline()), datetime(2025, 3, 1))
     taught = run_on_mind(path, db=db)  # the same scenario on a knowledge base that knows
     goals = [e.text for e in taught.timeline if e.kind == "goal"]
