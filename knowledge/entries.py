@@ -52,12 +52,22 @@ def _tags(value: Any) -> Any:
 Tags = Annotated[tuple[Tag, ...], BeforeValidator(_tags)]
 
 
-class KnowledgeEntry(Schema):
+class KnowledgePattern(Schema):
+    """A triple to look for (a suite's ``expect_knowledge``, a scenario's ``knows`` check):
+    a part left out matches anything (``{}`` matches every triple)."""
+
+    problem: Phrase | None = None
+    cause: Phrase | None = None
+    solution: Phrase | None = None
+
+
+class KnowledgeEntry(KnowledgePattern):
     """One piece of knowledge to pre-teach, written as people say it.
 
     ``solution`` may be left out (a known problem with no known solution); ``context`` is a list
     of context tags (one tag may be written without the list); ``taught_by`` defaults to the
-    format's own name (``suite`` in a dialogue suite).
+    format's own name (``suite`` in a dialogue suite). An entry is also a pattern that matches
+    what it teaches.
     """
 
     problem: Phrase
@@ -71,21 +81,6 @@ class ScenarioKnowledge(KnowledgeEntry):
     """A scenario's knowledge entry: the same shape, taught by ``scenario`` unless it says."""
 
     taught_by: Tag = "scenario"
-
-
-class KnowledgePattern(Schema):
-    """A triple to look for (a suite's ``expect_knowledge``, a scenario's ``knows`` check):
-    a part left out matches anything, but at least one part is named."""
-
-    problem: Phrase | None = None
-    cause: Phrase | None = None
-    solution: Phrase | None = None
-
-    @model_validator(mode="after")
-    def _names_a_part(self) -> KnowledgePattern:
-        if self.problem is None and self.cause is None and self.solution is None:
-            raise Invalid("name at least one of problem, cause and solution")
-        return self
 
 
 # --- the export file (kb export / kb import) ----------------------------------------------------

@@ -75,6 +75,14 @@ def test_invalid_suites_name_the_key_path(text: str, path: str) -> None:
     assert error.value.path == path
 
 
+def test_the_acts_of_the_format_are_known_names() -> None:
+    suite = parse_suite("name: x\nsessions:\n  - speaker: A\n    turns:\n      - say: hi\n"
+                        "        expect: {act: [check_meaning, decline], not_act: apologize}\n",
+                        "s.yaml")
+    expect = suite.sessions[0].turns[0].expect
+    assert expect is not None and expect.act == ("check_meaning", "decline")
+
+
 def test_an_invalid_suite_fails_and_the_others_still_run(tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("name: x\nsessionz: []\n")
