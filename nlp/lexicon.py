@@ -1,17 +1,32 @@
-"""The word lists and pattern files under data/, loaded and checked once."""
+"""The word lists and pattern files under data/, loaded and checked once.
+
+Each file has a schema (LexiconFile, ContextsFile, PatternRow) checked by knowledge.documents;
+``load_lexicon``, ``load_context_lexicon`` and ``load_patterns`` read any such file, and
+``lexicon()``, ``context_lexicon()`` and ``patterns(name)`` the shipped ones, once.
+"""
 
 from __future__ import annotations
 
 import functools
-import json
 import re
 from dataclasses import dataclass
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
 
-import yaml
+from pydantic import BeforeValidator, Field, StringConstraints
 
+from apprentice.knowledge.documents import (
+    Many,
+    Regex,
+    Schema,
+    kind_of,
+    load,
+    read_document,
+    read_json_lines,
+    validate,
+)
+from apprentice.knowledge.errors import DocumentError
 from apprentice.nlp.pipeline import LanguageError
 from apprentice.rules.schema import Exposure
 
@@ -55,86 +70,133 @@ class ContextLexicon:
     indoors: tuple[str, ...] = ()
 
 
-def _words(raw: Any, where: str) -> tuple[str, ...]:
-    if not isinstance(raw, list) or not all(isinstance(w, str | bool) for w in raw):
-        raise LexiconError(f"{where}: expected a list of words")
+# --- the schemas of the files ------------------------------------------------------------------
+
+def _yes_no(value: Any) -> Any:
     # YAML reads a bare yes/no as a boolean; the word lists mean the words.
-    return tuple(("yes" if w else "no") if isinstance(w, bool) else w.lower() for w in raw)
+    return ("yes" if value else "no") if isinstance(value, bool) else value
 
 
-def _section(doc: dict[str, Any], key: str, where: str) -> Any:
-    if key not in doc:
-        raise LexiconError(f"{where}: missing section {key!r}")
-    return doc[key]
+Word = Annotated[str, BeforeValidator(_yes_no),
+                 StringConstraints(strip_whitespace=True, to_lower=True, min_length=1)]
+"""A word or phrase of a word list: lower-cased (a bare yes/no is the word)."""
+Words = Many[Word]
+Key = Annotated[str, StringConstraints(min_length=1)]
+
+
+class LexiconFile(Schema):
+    """The schema of data/lexicon.yaml (see the comments in that file)."""
+
+    fillers: Words
+    softeners: Words
+    acknowledgements: Words
+    synonyms: dict[Word, Word]
+    complaint_words: Words
+    intensifiers: Words
+    discomfort: Words
+    lacks: Words
+    answers: dict[Word, Words]
+    social: dict[Word, Words]
+    pronoun_objects: Words
+    addressee_swaps: dict[Word, Key]
+    max_chars: Annotated[int, Field(ge=1, le=100_000)]
+    code_like: Many[Regex]
+
+
+class ContextsFile(Schema):
+    """The schema of data/contexts.yaml (see the comments in that file)."""
+
+    tags: dict[Key, Words]
+    situation: dict[Key, dict[Key, Words]]
+    indoors: Words
+    activities: dict[Key, Words]
+    exposure: dict[Key, Key]
+    ambient: Words
+
+
+class PatternRow(Schema):
+    """One line of data/patterns/*.jsonl: a label and a spaCy Matcher token pattern."""
+
+    label: Key
+    pattern: Annotated[list[dict[str, Any]], Field(min_length=1)]
+
+
+class LexiconFileError(DocumentError, LexiconError):
+    """A language data file is not valid: the file, the key path, why."""
 
 
 def _load_yaml(name: str) -> dict[str, Any]:
+    """A YAML file of data/, read within bounds; it must hold a mapping."""
     path = DATA / name
-    doc = yaml.safe_load(path.read_text(encoding="utf-8"))
+    doc = read_document(path, error=LexiconFileError)
     if not isinstance(doc, dict):
-        raise LexiconError(f"{path}: expected a mapping")
+        raise LexiconFileError(str(path), "", f"expected a mapping, got {kind_of(doc)}")
     return doc
+
+
+# --- loading ------------------------------------------------------------------------------------
+
+def load_lexicon(path: str | Path = DATA / "lexicon.yaml") -> Lexicon:
+    """The word classes of a lexicon file, validated.
+
+    Raises:
+        LexiconFileError: (a LanguageError) One line with the file, the key path and why.
+    """
+    doc = load(LexiconFile, path, error=LexiconFileError)
+    return Lexicon(
+        fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
+        synonyms=dict(doc.synonyms), complaint_words=frozenset(doc.complaint_words),
+        intensifiers=frozenset(doc.intensifiers), discomfort=frozenset(doc.discomfort),
+        lacks=frozenset(doc.lacks), answers=dict(doc.answers), social=dict(doc.social),
+        addressee_swaps=dict(doc.addressee_swaps),
+        pronoun_objects=frozenset(doc.pronoun_objects), max_chars=doc.max_chars,
+        code_like=tuple(re.compile(p, re.IGNORECASE) for p in doc.code_like),
+    )
+
+
+def load_context_lexicon(path: str | Path = DATA / "contexts.yaml") -> ContextLexicon:
+    """Context tags, situation words, activities and exposure of a contexts file, validated.
+
+    Raises:
+        LexiconFileError: (a LanguageError) One line with the file, the key path and why.
+    """
+    doc = load(ContextsFile, path, error=LexiconFileError)
+    return ContextLexicon(
+        tags=dict(doc.tags),
+        situation={key: dict(values) for key, values in doc.situation.items()},
+        activities=dict(doc.activities),
+        exposure=Exposure(tuple(doc.exposure.items()), doc.ambient),
+        indoors=doc.indoors,
+    )
+
+
+def load_patterns(path: str | Path) -> tuple[tuple[str, list[dict[str, Any]]], ...]:
+    """(label, token pattern) pairs of a JSON Lines pattern file, validated line by line.
+
+    Raises:
+        LexiconFileError: (a LanguageError) One line with ``file:line``, the key path and why.
+    """
+    rows = []
+    for number, raw in read_json_lines(path, error=LexiconFileError):
+        row = validate(PatternRow, raw, f"{path}:{number}", error=LexiconFileError,
+                       quote_hint=False)
+        rows.append((row.label, row.pattern))
+    return tuple(rows)
 
 
 @functools.cache
 def lexicon() -> Lexicon:
-    """The word classes, validated."""
-    doc, where = _load_yaml("lexicon.yaml"), "data/lexicon.yaml"
-    group = lambda key: {k: _words(v, f"{where}:{key}.{k}")  # noqa: E731
-                         for k, v in _section(doc, key, where).items()}
-    return Lexicon(
-        fillers=_words(_section(doc, "fillers", where), f"{where}:fillers"),
-        softeners=_words(_section(doc, "softeners", where), f"{where}:softeners"),
-        acknowledgements=_words(_section(doc, "acknowledgements", where),
-                                f"{where}:acknowledgements"),
-        synonyms={str(k).lower(): str(v).lower() for k, v in
-                  _section(doc, "synonyms", where).items()},
-        complaint_words=frozenset(_words(_section(doc, "complaint_words", where), where)),
-        intensifiers=frozenset(_words(_section(doc, "intensifiers", where), where)),
-        discomfort=frozenset(_words(_section(doc, "discomfort", where), where)),
-        lacks=frozenset(_words(_section(doc, "lacks", where), where)),
-        answers={("yes" if k is True else "no" if k is False else str(k)): v
-                 for k, v in group("answers").items()},
-        social=group("social"),
-        addressee_swaps={str(k).lower(): str(v) for k, v in
-                         _section(doc, "addressee_swaps", where).items()},
-        pronoun_objects=frozenset(_words(_section(doc, "pronoun_objects", where), where)),
-        max_chars=int(_section(doc, "max_chars", where)),
-        code_like=tuple(re.compile(p, re.IGNORECASE) for p in
-                        _section(doc, "code_like", where)),
-    )
+    """The word classes of data/lexicon.yaml, validated (read once)."""
+    return load_lexicon()
 
 
 @functools.cache
 def context_lexicon() -> ContextLexicon:
-    """Context tags and situation words, validated."""
-    doc, where = _load_yaml("contexts.yaml"), "data/contexts.yaml"
-    situation = {
-        key: {value: _words(words, f"{where}:situation.{key}.{value}")
-              for value, words in values.items()}
-        for key, values in _section(doc, "situation", where).items()}
-    return ContextLexicon(
-        tags={k: _words(v, f"{where}:tags.{k}") for k, v in _section(doc, "tags", where).items()},
-        situation=situation,
-        activities={k: _words(v, f"{where}:activities.{k}")
-                    for k, v in _section(doc, "activities", where).items()},
-        exposure=Exposure(
-            tuple((str(k), str(v)) for k, v in _section(doc, "exposure", where).items()),
-            _words(_section(doc, "ambient", where), f"{where}:ambient")),
-        indoors=_words(_section(doc, "indoors", where), f"{where}:indoors"),
-    )
+    """Context tags and situation words of data/contexts.yaml, validated (read once)."""
+    return load_context_lexicon()
 
 
 @functools.cache
 def patterns(name: str) -> tuple[tuple[str, list[dict[str, Any]]], ...]:
-    """(label, token pattern) pairs of data/patterns/NAME.jsonl."""
-    path = DATA / "patterns" / f"{name}.jsonl"
-    rows = []
-    for number, line in enumerate(path.read_text(encoding="utf-8").splitlines(), 1):
-        if not line.strip():
-            continue
-        row = json.loads(line)
-        if not isinstance(row.get("label"), str) or not isinstance(row.get("pattern"), list):
-            raise LexiconError(f"{path}:{number}: needs a string label and a list pattern")
-        rows.append((row["label"], row["pattern"]))
-    return tuple(rows)
+    """(label, token pattern) pairs of data/patterns/NAME.jsonl (read once)."""
+    return load_patterns(DATA / "patterns" / f"{name}.jsonl")
