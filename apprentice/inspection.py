@@ -2,8 +2,9 @@
 
 Every function returns the text to show; none prints, so the command line and the chat console
 share them. The ASP compiler and the language normaliser are passed in (see
-`apprentice.kb_command` for
-how they are found), so this module depends on neither.
+`apprentice.kb_command` for how they are found), so listing knowledge loads neither spaCy nor the
+compiler. `why` explains with the chain the ASP reasoner returns: what is reached, how deep and
+what is suggested are decided in the encoding (rules/knowledge.lp), never here.
 """
 
 from __future__ import annotations
@@ -15,10 +16,14 @@ from datetime import datetime
 from apprentice.knowledge.graph import Normaliser, build_graph, find_concept
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.rules.planner import Planner
+from apprentice.rules.reasoner import Reasoning
+from apprentice.rules.schema import Exposure, Situation
 
 RuleCompiler = Callable[[TripleRecord], str]
-# Given the triples and a concept key, the triple whose solution the robot would pick.
-Decider = Callable[[Sequence[TripleRecord], str], TripleRecord | None]
+# Given the triples and a concept key, the reasoner's answer for someone who states the concept:
+# its suggestion and the chain it followed.
+Decider = Callable[[Sequence[TripleRecord], str], Reasoning]
 
 
 def _when(at: datetime) -> str:
@@ -97,31 +102,11 @@ def show_triple(kb: KnowledgeBase, triple_id: int,
     return "\n".join(out) + "\n"
 
 
-def suggestion_chain(triples: Sequence[TripleRecord], key: str) -> list[tuple[int, TripleRecord]]:
-    """The triples that lead from a concept to suggestions, with their depth in the chain.
-
-    A concept that is a problem starts with that problem's triples; one that is only a cause
-    starts with the triples it causes trouble in. Then each cause that is itself a problem
-    continues the chain (getting wet -> catching a cold -> drink hot tea).
-    """
-    by_problem: dict[str, list[TripleRecord]] = {}
-    for t in triples:
-        by_problem.setdefault(t.problem.key, []).append(t)
-    start = by_problem.get(key) or [t for t in triples if t.cause.key == key]
-    chain: list[tuple[int, TripleRecord]] = []
-    seen: set[int] = set()
-
-    def follow(triple: TripleRecord, depth: int) -> None:
-        if triple.id in seen:  # a cycle in what people taught ends here
-            return
-        seen.add(triple.id)
-        chain.append((depth, triple))
-        for nxt in by_problem.get(triple.cause.key, []):
-            follow(nxt, depth + 1)
-
-    for t in start:
-        follow(t, 0)
-    return chain
+def reasoning_for(triples: Sequence[TripleRecord], key: str,
+                  exposure: Exposure | None = None) -> Reasoning:
+    """What the ASP reasoner answers someone who states a concept: suggestion and chain."""
+    planner = Planner(triples, exposure or Exposure())
+    return planner.reason(Situation("someone", said=((key, True),)))
 
 
 def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
@@ -132,39 +117,45 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
         kb: the knowledge base.
         text: what a person says, e.g. "I am freezing".
         normalise: the dialogue's text -> canonical key function; None matches exact names.
-        decide: the reasoner's choice among the chain's solutions; None lists them all.
+        decide: the reasoner to ask; None: the ASP reasoner over the knowledge alone.
     """
     triples = kb.triples()
+    graph = build_graph(triples)
     try:
-        node = find_concept(build_graph(triples), text, normalise)
+        node = find_concept(graph, text, normalise)
     except KnowledgeError:
         key = normalise(text) if normalise else None
         understood = f" (understood as {key!r})" if key else ""
         return f'The robot knows nothing about "{text}"{understood}, so it suggests nothing.\n'
     key = node.removeprefix("concept:")
-    chain = suggestion_chain(triples, key)
+    reasoning = (decide or reasoning_for)(triples, key)
+    chain = reasoning.chain
     if not chain:  # the words name a solution: say what it is suggested for
         uses = [t for t in triples if t.solution and t.solution.key == key]
         return (f'"{text}" is something the robot suggests, not a problem; it suggests it for: '
                 + "; ".join(f"#{t.id} {chain_text(t)}" for t in uses) + "\n")
-    phrase = next(t.problem.label if t.problem.key == key else t.cause.label
-                  for _d, t in chain)
-    solutions = [t.solution.label for _d, t in chain if t.solution]
-    chosen = decide(triples, key) if decide is not None else None
-    if chosen is not None and chosen.solution is not None:
+    solutions = [link.triple.solution.label for link in chain if link.triple.solution]
+    chosen = reasoning.suggestion
+    if chosen is not None:
         others = [s for s in dict.fromkeys(solutions) if s != chosen.solution.label]
-        suggestion = f"{chosen.solution.label} (#{chosen.id})" + (
+        suggestion = f"{chosen.solution.label} (#{chosen.triple.id})" + (
             f"; also known: {'; '.join(others)}" if others else "")
     else:
-        suggestion = "; ".join(dict.fromkeys(solutions)) or "nothing yet"
-    out = [f'"{text}" is understood as: {phrase}  [key {key!r}]',
+        suggestion = "nothing yet"
+    out = [f'"{text}" is understood as: {graph.nodes[node]["label"]}  [key {key!r}]',
            "The robot would suggest: " + suggestion, "Because:"]
-    for depth, t in chain:
-        lead = "  " + "  " * depth + ("└ and since " + t.problem.label + " is a problem: "
-                                      if depth else "")
+    top = min(link.depth for link in chain)
+    for link in chain:
+        t, level = link.triple, link.depth - top
+        if not level:
+            lead = "  "
+        elif link.link:
+            lead = "  " + "  " * level + f"└ and since {t.problem.label} is a problem: "
+        else:
+            lead = "  " + "  " * level + f"└ and for {t.cause.label}: "
         context = f"; context {', '.join(t.contexts)}" if t.contexts else ""
         out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}{context})")
-        out += _credit_lines(t, indent="  " + "  " * depth + "    ")
+        out += _credit_lines(t, indent="  " + "  " * level + "    ")
     return "\n".join(out) + "\n"
 
 

@@ -7,14 +7,13 @@ prints the program that is solved.
 from __future__ import annotations
 
 from collections.abc import Iterable
-from pathlib import Path
 
 from clingo import Symbol
 
 from apprentice.knowledge.records import TripleRecord
-from apprentice.rules.schema import Situation, situation_facts, triple_facts
+from apprentice.rules.schema import ENCODING, Situation, situation_facts, triple_facts
 
-ENCODING = Path(__file__).with_name("knowledge.lp")
+__all__ = ["ENCODING", "facts_text", "program_text", "triple_rules"]
 
 
 def _comment(text: str) -> str:

@@ -26,16 +26,22 @@ stated(P, K) :- said(P, K, pos).
 exposed(P, C) :- activity(P, A), exposure(C, A).
 exposed(P, C) :- present(P), ambient(C).
 
-% A problem raises the risk of its cause, at depth 1, when the person states it...
-risk(P, Cause, 1) :- stated(P, K), leads_to(_, K, Cause).
-% ...or when the situation shows it and the person is exposed to that situation.
-risk(P, Cause, 1) :- situation(C, K), exposed(P, C), leads_to(_, K, Cause).
+% How far chains of causes are followed: the one depth bound. Python reads it from here
+% (`rules.schema.MAX_DEPTH`) to choose which triples a query grounds.
+#const max_depth = 5.
+
+% What a person faces: what they state, and each situation they are exposed to.
+faces(P, K) :- stated(P, K).
+faces(P, K) :- situation(C, K), exposed(P, C).
+
+% A problem raises the risk of its cause through a triple T: at depth 1 when the person faces the
+% problem, and one deeper for each further link of a chain of causes (wet -> catch a cold). The
+% depth bound keeps cyclic knowledge finite.
+raises(P, T, Cause, 1) :- faces(P, K), leads_to(T, K, Cause).
+raises(P, T, Next, D + 1) :- raises(P, _, Cause, D), leads_to(T, Cause, Next), D < max_depth.
+risk(P, Cause, D) :- raises(P, _, Cause, D).
 % A stated concept that is itself a known cause is a risk of its own ("I will get cold").
 risk(P, K, 0) :- stated(P, K), solves(_, K, _).
-
-% Chains: a cause that is itself a problem raises its own causes (wet -> catch a cold).
-% The depth bound keeps cyclic knowledge finite.
-risk(P, Next, D + 1) :- risk(P, Cause, D), leads_to(_, Cause, Next), D < 5.
 
 % The nearest depth at which each risk arises.
 nearest(P, Cause, D) :- risk(P, Cause, _), D = #min { E : risk(P, Cause, E) }.
@@ -51,12 +57,37 @@ beaten(P, T2) :- candidate(P, T1, _, _, D, N), candidate(P, T2, _, _, D, N), T1 
 suggest(P, T, Cause, S) :- candidate(P, T, Cause, S, _, _), not beaten(P, T).
 
 % A known problem with no known solution: the robot knows the cause but cannot help yet.
-unsolved(P, K, Cause) :- stated(P, K), leads_to(_, K, Cause), not candidate(P, _, Cause, _, _, _).
+unsolved(P, T) :- stated(P, K), leads_to(T, K, Cause), not candidate(P, _, Cause, _, _, _).
+
+% The chain, as explanations show it (`kb why`, the graph's text tree): every triple the
+% reasoning used, once, at the nearest depth it took part, and the triple it is shown under.
+% A link of a chain of causes takes part at the nearest depth it raised its cause...
+link(P, T, D) :- raises(P, T, _, _), D = #min { E : raises(P, T, _, E) }.
+part(P, T, D) :- link(P, T, D).
+% ...a triple whose solution answers a risk, at that risk's depth...
+part(P, T, D) :- candidate(P, T, _, _, D, _).
+% ...and a triple that says where a stated cause comes from, at depth 0.
+part(P, T, 0) :- stated(P, K), leads_to(T, _, K), not link(P, T, _).
+depth(P, T, D) :- part(P, T, _), D = #min { E : part(P, T, E) }.
+% How it is there: as a link of the chain, or for its cause (a risk, a stated cause).
+how(P, T, link) :- depth(P, T, D), link(P, T, D).
+how(P, T, cause) :- depth(P, T, D), not link(P, T, D).
+% A link one step deeper continues the oldest link whose cause is its problem...
+continues(P, T, F) :- how(P, T, link), depth(P, T, D), D > 1, leads_to(T, K, _),
+                      F = #min { G : how(P, G, link), depth(P, G, D - 1), leads_to(G, _, K) }.
+% ...and a triple there for a risk stands beside the oldest link that raised it.
+beside(P, T, L) :- how(P, T, cause), depth(P, T, D), D > 0, solves(T, Cause, _),
+                   L = #min { G : how(P, G, link), depth(P, G, D), leads_to(G, _, Cause) }.
+under(P, T, F) :- continues(P, T, F).
+under(P, T, F) :- beside(P, T, L), continues(P, L, F).
+chain(P, T, D, F, H) :- depth(P, T, D), how(P, T, H), under(P, T, F).
+chain(P, T, D, 0, H) :- depth(P, T, D), how(P, T, H), not under(P, T, _).
 
 #show suggest/4.
 #show candidate/6.
 #show risk/3.
-#show unsolved/3.
+#show unsolved/2.
+#show chain/5.
 
 % Every input predicate may be empty in a given query; say so, so clingo does not warn.
 #defined leads_to/3. #defined solves/3. #defined support/2. #defined in_context/2.

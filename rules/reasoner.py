@@ -4,13 +4,18 @@ It keeps the compiled knowledge in memory (`RuleBook`), indexed by concept, and 
 grounds only the triples that can matter: those reachable from what the person said and what the
 situation shows. A program of a few relevant triples solves in well under a millisecond, whatever
 the size of the knowledge base.
+
+What the answer means is decided in ASP only (rules/knowledge.lp): the risks, the chain of
+causes, the ranking of suggestions, and the chain an explanation shows. Python reads the shown
+atoms back (rules/schema.py) and never follows a chain or ranks on its own.
 """
 
 from __future__ import annotations
 
+import functools
 import logging
 from collections import defaultdict
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
@@ -18,18 +23,20 @@ from clingo import Symbol
 
 from apprentice.knowledge.errors import RuleError
 from apprentice.knowledge.records import Concept, TripleRecord
-from apprentice.rules.compiler import ENCODING, program_text
+from apprentice.rules.compiler import program_text
 from apprentice.rules.schema import (
+    ENCODING,
+    MAX_DEPTH,
     Exposure,
     Situation,
-    arguments,
+    chain_atoms,
     exposure_facts,
+    link_facts,
     situation_facts,
     triple_facts,
 )
 
 log = logging.getLogger(__name__)
-MAX_DEPTH = 6  # how far chains of causes are followed when choosing relevant triples
 
 
 @dataclass(frozen=True)
@@ -44,12 +51,31 @@ class Suggestion:
 
 
 @dataclass(frozen=True)
+class ChainLink:
+    """One triple of the chain the reasoning followed, as an explanation shows it.
+
+    Attributes:
+        triple: the triple.
+        depth: the depth of the risk it took part in (0: a cause the person stated).
+        under: the id of the triple it is shown under (None at the top of the chain).
+        link: True when it is a link of the chain of causes (its problem was at risk, or
+            faced); False when it is there for its cause (a risk its solution answers, a
+            cause the person stated).
+    """
+
+    triple: TripleRecord
+    depth: int
+    under: int | None
+    link: bool
+
+
+@dataclass(frozen=True)
 class Reasoning:
     """The answer to one query."""
 
     suggestion: Suggestion | None
-    candidates: tuple[Suggestion, ...] = ()
     unsolved: tuple[TripleRecord, ...] = ()  # known problems the person stated, no solution
+    chain: tuple[ChainLink, ...] = ()  # every triple the reasoning used, depth first
 
 
 class RuleBook:
@@ -77,10 +103,6 @@ class RuleBook:
             self._by_problem[old.problem.key].discard(triple_id)
             self._by_cause[old.cause.key].discard(triple_id)
 
-    def knows_problem(self, key: str) -> bool:
-        """True when some triple has this problem."""
-        return bool(self._by_problem.get(key))
-
     def about(self, key: str) -> list[TripleRecord]:
         """Triples in which a concept is the problem, the cause or the solution."""
         found = self._by_problem.get(key, set()) | self._by_cause.get(key, set())
@@ -88,22 +110,22 @@ class RuleBook:
         return [self.triples[i] for i in sorted(found)]
 
     def relevant(self, keys: Iterable[str]) -> list[TripleRecord]:
-        """The triples reachable from some concepts by following problem -> cause chains."""
-        frontier, seen_keys, found = set(keys), set[str](), set[int]()
+        """Retrieval: every triple a query about some concepts may ground.
+
+        These are the triples whose problem or cause is a concept within `MAX_DEPTH` problem ->
+        cause steps of the given ones (the encoding's own bound), a superset of what the
+        encoding uses; which of them matter, and how, is for the encoding to say.
+        """
+        reached, frontier = set(keys), set(keys)
         for _ in range(MAX_DEPTH):
-            frontier -= seen_keys
+            frontier = {self.triples[tid].cause.key for key in frontier
+                        for tid in self._by_problem.get(key, ())} - reached
             if not frontier:
                 break
-            seen_keys |= frontier
-            nxt: set[str] = set()
-            for key in frontier:
-                for tid in self._by_problem.get(key, ()):
-                    found.add(tid)
-                    nxt.add(self.triples[tid].cause.key)
-                found |= self._by_cause.get(key, set())
-            frontier = nxt
-        for key in seen_keys:  # solutions of every cause reached
-            found |= self._by_cause.get(key, set())
+            reached |= frontier
+        found: set[int] = set()
+        for key in reached:
+            found |= self._by_problem.get(key, set()) | self._by_cause.get(key, set())
         return [self.triples[i] for i in sorted(found)]
 
 
@@ -113,7 +135,6 @@ class Reasoner:
     def __init__(self, book: RuleBook, exposure: Exposure) -> None:
         self.book = book
         self.static = exposure_facts(exposure)
-        self._encoding = ENCODING.read_text(encoding="utf-8")
 
     def relevant(self, situation: Situation) -> list[TripleRecord]:
         """The triples a query grounds."""
@@ -128,53 +149,83 @@ class Reasoner:
         return program_text(triples, self.static, situation)
 
     def reason(self, situation: Situation) -> Reasoning:
-        """Solve one query."""
+        """Solve one query: the suggestion, unsolved problems and the chain, as ASP decides."""
         triples = self.relevant(situation)
         if not triples:
             return Reasoning(suggestion=None)
-        atoms = self._solve(triples, situation)
-        by_id = {t.id: t for t in triples}
-        candidates = []
-        for name, args in atoms:
-            if name == "candidate":
-                _person, tid, _cause, _sol, depth, _n = args
-                triple = by_id[int(tid)]
-                assert triple.solution is not None
-                candidates.append(Suggestion(situation.person, triple, triple.cause,
-                                             triple.solution, int(depth)))
-        chosen = {int(args[1]) for name, args in atoms if name == "suggest"}
-        best = next((c for c in candidates if c.triple.id in chosen), None)
-        unsolved = tuple(by_id[tid] for tid in sorted(
-            {t.id for name, args in atoms if name == "unsolved" for t in triples
-             if t.problem.key == args[1] and t.cause.key == args[2]}))
-        ranked = tuple(sorted(candidates, key=lambda c: (c.depth, -c.triple.support,
-                                                          c.triple.id)))
-        return Reasoning(suggestion=best, candidates=ranked, unsolved=unsolved)
-
-    def _solve(self, triples: list[TripleRecord],
-               situation: Situation) -> list[tuple[str, tuple[str | int, ...]]]:
         facts: list[Symbol] = [*self.static, *situation_facts(situation)]
         for triple in triples:
             facts.extend(triple_facts(triple))
-        try:
-            control = clingo.Control(["--warn=none"], logger=_clingo_log)
-            control.add("base", [], self._encoding)
-            with control.backend() as backend:
-                for fact in facts:
-                    backend.add_rule([backend.add_atom(fact)])
-            control.ground([("base", [])])
-            shown: list[tuple[str, tuple[str | int, ...]]] = []
+        shown = solve(facts)
+        by_id = {t.id: t for t in triples}
+        depths = {s.arguments[1].number: s.arguments[4].number
+                  for s in shown if s.match("candidate", 6)}
+        suggestion = None
+        for atom in shown:
+            if atom.match("suggest", 4):
+                triple = by_id[atom.arguments[1].number]
+                assert triple.solution is not None
+                suggestion = Suggestion(situation.person, triple, triple.cause, triple.solution,
+                                        depths[triple.id])
+        unsolved = tuple(by_id[tid] for tid in sorted(
+            {s.arguments[1].number for s in shown if s.match("unsolved", 2)}))
+        chain = tuple(ChainLink(by_id[a.triple], a.depth, a.under, a.how == "link")
+                      for a in chain_atoms(shown))
+        return Reasoning(suggestion=suggestion, unsolved=unsolved, chain=chain)
 
-            def on_model(model: clingo.Model) -> None:
-                # A Model is valid only inside this callback: copy the symbols out.
-                shown.extend((s.name, tuple(arguments(s))) for s in model.symbols(shown=True))
 
-            result = control.solve(on_model=on_model)
-        except RuntimeError as exc:
-            raise RuleError(f"the reasoner failed: {exc}") from exc
-        if not result.satisfiable:
-            raise RuleError("the knowledge program has no answer set")
-        return shown
+def follow_chains(links: Iterable[tuple[int, str, str]],
+                  origins: Sequence[str]) -> dict[str, list[tuple[int, int, int | None]]]:
+    """The chain of causes the reasoner follows from each of some concepts, as if stated.
+
+    Args:
+        links: bare (triple id, problem key, cause key) links, e.g. the edges of a graph.
+        origins: concept keys; each is stated by a person of its own.
+
+    Returns:
+        Per origin, the links of its chain: (triple id, depth, the id of the triple it
+        continues or None), depth first.
+    """
+    facts = link_facts(links)
+    for origin in dict.fromkeys(origins):
+        facts.extend(situation_facts(Situation(origin, said=((origin, True),))))
+    found: dict[str, list[tuple[int, int, int | None]]] = {o: [] for o in origins}
+    for atom in chain_atoms(solve(facts)):
+        if atom.how == "link":  # not the triples that say where a stated origin comes from
+            found[atom.person].append((atom.triple, atom.depth, atom.under))
+    return found
+
+
+def solve(facts: Iterable[Symbol]) -> list[Symbol]:
+    """Ground and solve the encoding with some facts; the shown atoms of its one answer set.
+
+    Raises:
+        RuleError: clingo failed, or the program has no answer set.
+    """
+    try:
+        control = clingo.Control(["--warn=none"], logger=_clingo_log)
+        control.add("base", [], _encoding())
+        with control.backend() as backend:
+            for fact in facts:
+                backend.add_rule([backend.add_atom(fact)])
+        control.ground([("base", [])])
+        shown: list[Symbol] = []
+
+        def on_model(model: clingo.Model) -> None:
+            # A Model is valid only inside this callback: copy the symbols out.
+            shown.extend(model.symbols(shown=True))
+
+        result = control.solve(on_model=on_model)
+    except RuntimeError as exc:
+        raise RuleError(f"the reasoner failed: {exc}") from exc
+    if not result.satisfiable:
+        raise RuleError("the knowledge program has no answer set")
+    return shown
+
+
+@functools.cache
+def _encoding() -> str:
+    return ENCODING.read_text(encoding="utf-8")
 
 
 def _clingo_log(code: clingo.MessageCode, message: str) -> None:

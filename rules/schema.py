@@ -7,12 +7,35 @@ program the solver runs.
 
 from __future__ import annotations
 
-from collections.abc import Iterator
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
+from pathlib import Path
 
+import clingo.ast
 from clingo import Function, Number, String, Symbol
 
 from apprentice.knowledge.records import TripleRecord
+
+ENCODING = Path(__file__).with_name("knowledge.lp")
+
+
+def encoding_constant(name: str, encoding: Path = ENCODING) -> int:
+    """The value of one `#const` of the encoding, read with clingo's own parser."""
+    found: list[Symbol] = []
+
+    def keep(statement: clingo.ast.AST) -> None:
+        if statement.ast_type == clingo.ast.ASTType.Definition and statement.name == name:
+            found.append(statement.value.symbol)
+
+    clingo.ast.parse_files([str(encoding)], keep)
+    if not found or found[0].type != clingo.SymbolType.Number:
+        raise ValueError(f"{encoding.name} defines no number #const {name}")
+    return found[0].number
+
+
+# How far chains of causes are followed. The encoding's `#const max_depth` is the one place it
+# is set; the reasoner's retrieval of relevant triples reads it from there.
+MAX_DEPTH = encoding_constant("max_depth")
 
 
 @dataclass(frozen=True)
@@ -44,6 +67,12 @@ def triple_facts(triple: TripleRecord) -> list[Symbol]:
                                          String(triple.solution.key)]))
     facts.extend(Function("in_context", [t, String(tag)]) for tag in triple.contexts)
     return facts
+
+
+def link_facts(links: Iterable[tuple[int, str, str]]) -> list[Symbol]:
+    """Bare chain links (triple id, problem key, cause key), as `leads_to` facts."""
+    return [Function("leads_to", [Number(t), String(problem), String(cause)])
+            for t, problem, cause in links]
 
 
 def situation_facts(situation: Situation) -> list[Symbol]:
@@ -78,6 +107,43 @@ def exposure_facts(exposure: Exposure) -> list[Symbol]:
     facts = [Function("exposure", [String(c), String(a)]) for c, a in sorted(exposure.by_activity)]
     facts.extend(Function("ambient", [String(c)]) for c in sorted(exposure.ambient))
     return facts
+
+
+@dataclass(frozen=True)
+class ChainAtom:
+    """A shown ``chain(Person, T, Depth, Under, How)`` atom: triple T took part in the reasoning
+    for a person at a depth, shown under triple ``under`` (None at the top of the chain), as a
+    ``link`` of the chain of causes or for its ``cause`` (a risk it answers, a stated cause)."""
+
+    person: str
+    triple: int
+    depth: int
+    under: int | None
+    how: str
+
+
+def chain_atoms(symbols: Iterable[Symbol]) -> list[ChainAtom]:
+    """The chain atoms among shown symbols, in the order explanations show them.
+
+    That order is the chain's own tree, depth first: at each level the nearest first, links of
+    the chain before triples there for their cause, then the oldest triple.
+    """
+    atoms = [ChainAtom(s.arguments[0].string, s.arguments[1].number, s.arguments[2].number,
+                       s.arguments[3].number or None, s.arguments[4].name)
+             for s in symbols if s.match("chain", 5)]
+    children: dict[tuple[str, int | None], list[ChainAtom]] = {}
+    for atom in sorted(atoms, key=lambda a: (a.depth, a.how != "link", a.triple)):
+        children.setdefault((atom.person, atom.under), []).append(atom)
+    ordered: list[ChainAtom] = []
+
+    def visit(person: str, under: int | None) -> None:
+        for atom in children.get((person, under), []):
+            ordered.append(atom)
+            visit(person, atom.triple)
+
+    for person in dict.fromkeys(a.person for a in atoms):
+        visit(person, None)
+    return ordered
 
 
 def arguments(symbol: Symbol) -> Iterator[str | int]:

@@ -12,8 +12,8 @@ from apprentice.knowledge.records import Concept, Credit, Teaching, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.nlp.lexicon import context_lexicon
 from apprentice.rules.planner import Planner
-from apprentice.rules.reasoner import Reasoner, RuleBook
-from apprentice.rules.schema import Exposure, Situation
+from apprentice.rules.reasoner import Reasoner, RuleBook, follow_chains
+from apprentice.rules.schema import MAX_DEPTH, Exposure, Situation, encoding_constant
 
 AT = datetime(2026, 12, 14, 9)
 EXPOSURE = {"weather": "going_out"}
@@ -138,3 +138,41 @@ def test_text_from_people_cannot_change_the_program(kb: KnowledgeBase) -> None:
     # and the stored words still reason: stating it raises its cause
     reasoning = planner.reason(Situation("Tina", said=((HOSTILE, True),)))
     assert reasoning.suggestion and reasoning.suggestion.solution.key == "x :- y"
+
+
+def chain_of(length: int, solved: tuple[int, ...]) -> list[TripleRecord]:
+    """k0 -> k1 -> ... -> k<length>: triple n leads from k<n-1> to k<n>, solved when in `solved`."""
+    return [triple(n, f"k{n - 1}", f"k{n}", f"s{n}" if n in solved else None)
+            for n in range(1, length + 1)]
+
+
+def test_the_depth_bound_is_the_encodings_and_retrieval_keeps_up_with_it() -> None:
+    assert MAX_DEPTH == encoding_constant("max_depth")
+    assert f"#const max_depth = {MAX_DEPTH}." in Planner([], Exposure()).program()
+    # A solution at the deepest link the encoding follows is found: retrieval grounded it...
+    deepest = Reasoner(RuleBook(chain_of(MAX_DEPTH, (MAX_DEPTH,))), Exposure())
+    found = deepest.reason(Situation("Tina", said=(("k0", True),))).suggestion
+    assert found is not None and (found.triple.id, found.depth) == (MAX_DEPTH, MAX_DEPTH)
+    # ...and one link further is beyond the bound, though retrieval may ground it.
+    beyond = Reasoner(RuleBook(chain_of(MAX_DEPTH + 1, (MAX_DEPTH + 1,))), Exposure())
+    assert beyond.reason(Situation("Tina", said=(("k0", True),))).suggestion is None
+
+
+def test_the_chain_is_what_the_encoding_followed() -> None:
+    book = RuleBook(chain_of(MAX_DEPTH + 2, (2, MAX_DEPTH, MAX_DEPTH + 1)))
+    reasoning = Reasoner(book, Exposure()).reason(Situation("Tina", said=(("k0", True),)))
+    assert reasoning.suggestion is not None and reasoning.suggestion.triple.id == 2
+    assert [(link.triple.id, link.depth, link.under) for link in reasoning.chain] == [
+        (n, n, n - 1 or None) for n in range(1, MAX_DEPTH + 1)]
+    # the same chain for bare links, as the graph's text tree asks for it
+    links = [(t.id, t.problem.key, t.cause.key) for t in book.triples.values()]
+    assert follow_chains(links, ["k0"])["k0"] == [
+        (link.triple.id, link.depth, link.under) for link in reasoning.chain]
+
+
+def test_the_chain_names_what_a_stated_cause_comes_from_and_what_answers_it(
+        reasoner: Reasoner) -> None:
+    chain = reasoner.reason(Situation("Tina", said=(("get wet", True),))).chain
+    # get wet is the cause of #2 (its umbrella answers it at depth 0) and the problem of #3
+    assert [(link.triple.id, link.depth, link.link) for link in chain] == [
+        (2, 0, False), (3, 1, True)]

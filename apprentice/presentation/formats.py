@@ -11,10 +11,12 @@ import io
 import json
 from collections.abc import Callable
 from datetime import datetime
+from typing import Any
 
 import networkx as nx
 
 from apprentice.knowledge.graph import CONCEPT_EDGES, concept_id, counts
+from apprentice.rules.reasoner import follow_chains
 
 FORMATS = ("text", "json", "graphml", "gexf", "dot", "png", "svg", "html")
 BINARY_FORMATS = ("png",)
@@ -47,9 +49,9 @@ def _day(iso: str) -> str:
     return datetime.fromisoformat(iso).date().isoformat()
 
 
-def _triple_lines(graph: nx.MultiDiGraph) -> dict[str, list[dict[str, object]]]:
+def _triple_lines(graph: nx.MultiDiGraph) -> dict[str, list[dict[str, Any]]]:
     """Per problem node, one summary per triple: cause, solution, teacher, day, support."""
-    rows: dict[str, list[dict[str, object]]] = {}
+    rows: dict[str, list[dict[str, Any]]] = {}
     teachers: dict[int, list[tuple[str, str, int, str]]] = {}
     for _u, person, data in graph.edges(data=True):
         if data["kind"] == "taught_by":
@@ -96,34 +98,45 @@ def to_text(graph: nx.MultiDiGraph) -> str:
 
         raining → get wet → take an umbrella   (Ann, 2026-12-14; support 1)  [weather]
           └ get wet → catch a cold → drink hot tea   (Bob, 2026-12-14; support 1)
+
+    The chains are the ones the ASP reasoner follows from each problem, as deep as it follows
+    them; where it stops, what is left starts trees of its own.
     """
-    rows = _triple_lines(graph)
+    rows = dict(sorted((int(str(r["triple"])), (problem, r))
+                       for problem, lines in _triple_lines(graph).items() for r in lines))
     label = {n: d["label"] for n, d in graph.nodes(data=True)}
+    key = {n: d.get("concept_key", n) for n, d in graph.nodes(data=True)}
+    links = [(tid, key[p], key[str(r["cause"])]) for tid, (p, r) in rows.items()]
     out = [_summary_line(graph), ""]
-    causes = {r["cause"] for lines in rows.values() for r in lines}
-    # Roots are problems nobody reaches as a cause; a pure cycle has none, so fall back.
-    roots = [p for p in rows if p not in causes] or list(rows)[:1]
-    shown: set[str] = set()
-
-    def walk(problem: str, depth: int) -> None:
-        shown.add(problem)
-        for r in rows.get(problem, []):
-            solution = label[str(r["solution"])] if r["solution"] else "? (no solution yet)"
-            prefix = "  " * depth + ("└ " if depth else "")
-            text = f"{prefix}{label[problem]} → {label[str(r['cause'])]} → {solution}"
-            tail = f"   ({r['teacher']}, {r['day']}; support {r['support'] or 0})"
-            tags = f"  [{', '.join(r['contexts'])}]" if r["contexts"] else ""  # type: ignore[arg-type]
-            out.append(text + tail + tags)
-            if r["cause"] in rows and r["cause"] not in shown:
-                walk(str(r["cause"]), depth + 1)
-
-    for root in sorted(roots, key=lambda n: label[n]):
-        walk(root, 0)
-    for rest in sorted((p for p in rows if p not in shown), key=lambda n: label[n]):
-        walk(rest, 0)  # parts of cycles not reached from a root
+    shown: set[int] = set()
+    while len(shown) < len(rows):
+        left = {tid: pr for tid, pr in rows.items() if tid not in shown}
+        problems = list(dict.fromkeys(p for p, _r in left.values()))
+        causes = {r["cause"] for _p, r in left.values()}
+        # Roots are problems nothing left reaches as a cause; a pure cycle has none.
+        origins = sorted([p for p in problems if p not in causes] or problems[:1],
+                         key=lambda n: label[n])
+        chains = follow_chains(links, [key[o] for o in origins])
+        for origin in origins:
+            skipped: set[int] = set()
+            for tid, depth, under in chains[key[origin]]:
+                if tid in shown or under in skipped:  # shown already, with what follows it
+                    skipped.add(tid)
+                    continue
+                shown.add(tid)
+                out.append(_tree_line(label, *rows[tid], depth - 1))
     if not rows:
         out.append("(nothing learned yet)")
     return "\n".join(out) + "\n"
+
+
+def _tree_line(label: dict[str, str], problem: str, row: dict[str, Any], level: int) -> str:
+    solution = label[str(row["solution"])] if row["solution"] else "? (no solution yet)"
+    prefix = "  " * level + ("└ " if level else "")
+    text = f"{prefix}{label[problem]} → {label[str(row['cause'])]} → {solution}"
+    tail = f"   ({row['teacher']}, {row['day']}; support {row['support'] or 0})"
+    tags = f"  [{', '.join(row['contexts'])}]" if row["contexts"] else ""
+    return text + tail + tags
 
 
 # -- interchange formats --------------------------------------------------------------------

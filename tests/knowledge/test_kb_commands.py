@@ -10,7 +10,7 @@ import networkx as nx
 import pytest
 
 from apprentice.cli import main
-from apprentice.inspection import forget, list_triples, show_triple, suggestion_chain, why
+from apprentice.inspection import forget, list_triples, reasoning_for, show_triple, why
 from apprentice.knowledge import KnowledgeBase
 from apprentice.knowledge.graph import Normaliser
 
@@ -62,7 +62,7 @@ def test_why_follows_the_chain_and_names_teachers(kb: KnowledgeBase, normalise: 
     text = why(kb, "It is raining", normalise)
     lines = text.splitlines()
     assert lines[0] == "\"It is raining\" is understood as: raining  [key 'rain']"
-    assert lines[1] == "The robot would suggest: take an umbrella; drink hot tea"
+    assert lines[1] == "The robot would suggest: take an umbrella (#2); also known: drink hot tea"
     assert any(line.strip().startswith("#2 raining → get wet → take an umbrella") for line in lines)
     chained = next(line for line in lines if "#3" in line)
     assert "and since get wet is a problem" in chained
@@ -79,8 +79,9 @@ def test_chain_stops_at_cycles(kb: KnowledgeBase) -> None:
     kb.teach(Teaching(person="Eve", problem=Concept("catch cold", "catch a cold"),
                       cause=Concept("get wet", "get wet"), solution=None,
                       at=datetime(2026, 12, 14)))
-    chain = suggestion_chain(kb.triples(), "rain")
-    assert [t.id for _d, t in chain] == [2, 3, 4]
+    chain = reasoning_for(kb.triples(), "rain").chain
+    assert [(link.triple.id, link.depth, link.under) for link in chain] == [
+        (2, 1, None), (3, 2, 2), (4, 3, 3)]
 
 
 def test_forget_asks_then_retracts(kb: KnowledgeBase, db_path: Path,
@@ -184,3 +185,31 @@ def test_import_of_a_missing_file_creates_nothing(tmp_path: Path,
     assert main(["kb", "import", str(tmp_path / "typo.json"), "--db", str(target)]) == 1
     assert "there is no file" in capsys.readouterr().err
     assert not target.exists()
+
+
+def test_why_explains_the_chain_the_reasoner_follows_to_its_depth_limit(
+        empty_kb: KnowledgeBase) -> None:
+    from apprentice.knowledge import Concept, Teaching
+    from apprentice.knowledge.graph import graph_of
+    from apprentice.presentation.formats import render
+    from apprentice.rules.schema import MAX_DEPTH
+
+    # k0 -> k1 -> ... -> k7, solved at the deepest link followed and at the one beyond
+    for n in range(1, MAX_DEPTH + 3):
+        solution = Concept(f"s{n}", f"do s{n}") if n in (MAX_DEPTH, MAX_DEPTH + 1) else None
+        empty_kb.teach(Teaching(person="Eve", problem=Concept(f"k{n - 1}", f"be k{n - 1}"),
+                                cause=Concept(f"k{n}", f"be k{n}"), solution=solution,
+                                at=datetime(2026, 12, 14)))
+    reasoning = reasoning_for(empty_kb.triples(), "k0")
+    assert reasoning.suggestion is not None
+    assert reasoning.suggestion.triple.id == MAX_DEPTH
+    text = why(empty_kb, "be k0")
+    assert text.splitlines()[1] == f"The robot would suggest: do s{MAX_DEPTH} (#{MAX_DEPTH})"
+    explained = [int(line.split("#")[1].split()[0]) for line in text.splitlines() if "#" in line
+                 and "→" in line]
+    assert explained == [link.triple.id for link in reasoning.chain] == list(
+        range(1, MAX_DEPTH + 1))
+    # the graph's text tree follows the same chain, and starts anew where the reasoner stops
+    tree = str(render(graph_of(empty_kb), "text")).splitlines()[2:]
+    levels = [line.index("be") // 2 - line.startswith(" ") for line in tree]
+    assert levels == [*range(MAX_DEPTH), 0, 1]
