@@ -146,9 +146,17 @@ def read_json_lines(path: str | Path, limits: Limits = DEFAULT_LIMITS, *,
     """
     path = Path(path)
     text = _read_bytes(path, limits, error)
-    return [(number, parse_text(line, f"{path}:{number}", json_only=True, limits=limits,
-                                error=error))
-            for number, line in enumerate(text.splitlines(), 1) if line.strip()]
+    rows = []
+    for number, line in enumerate(text.splitlines(), 1):
+        if not line.strip():
+            continue
+        try:
+            rows.append((number, parse_text(line, f"{path}:{number}", json_only=True,
+                                            limits=limits, error=error)))
+        except DocumentError as exc:  # the line is in the file name: say only the column
+            raise error(exc.file, exc.path.removeprefix("line 1, "), exc.why, exc.hint) \
+                from None
+    return rows
 
 
 def parse_text(text: str, file: str, *, json_only: bool = False,
@@ -410,7 +418,7 @@ def _why(error: Any, schema: type[BaseModel]) -> tuple[str, str | None]:
     if kind == "extra_forbidden":
         allowed = _fields_at(schema, error["loc"][:-1])
         name = str(error["loc"][-1])
-        close = difflib.get_close_matches(name, allowed, n=1)
+        close = difflib.get_close_matches(name, allowed, n=1, cutoff=0.75)
         return (f"unknown key (allowed: {', '.join(allowed)})" if allowed else "unknown key",
                 f"did you mean {close[0]!r}?" if close else None)
     if kind in _EXPECTED:

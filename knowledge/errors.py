@@ -54,7 +54,9 @@ class DocumentError(ApprenticeError):
     """A file people hand us is not valid: one line with the file, the key path, why, a hint."""
 
     def __init__(self, file: str, path: str, why: str, hint: str | None = None) -> None:
-        self.file, self.path, self.why, self.hint = file, path, why, hint
+        # Bounded: what a file holds (a megabyte-long key) must not make the line endless.
+        self.file, self.path, self.why = file, _capped(path, 200), _capped(why, 500)
+        self.hint = None if hint is None else _capped(hint, 200)
         super().__init__(f"{file}: {self.detail}".replace("\n", " "))  # always one line
 
     @property
@@ -65,6 +67,10 @@ class DocumentError(ApprenticeError):
     def __reduce__(self) -> tuple[type[DocumentError], tuple[str, str, str, str | None]]:
         # Rebuilt from its parts (the message alone is not enough), e.g. across processes.
         return self.__class__, (self.file, self.path, self.why, self.hint)
+
+
+def _capped(text: str, limit: int) -> str:
+    return text if len(text) <= limit else text[:limit - 1] + "…"
 
 
 class ExportFileError(DocumentError, KnowledgeError):

@@ -181,6 +181,8 @@ def load_patterns(path: str | Path) -> tuple[tuple[str, list[dict[str, Any]]], .
         row = validate(PatternRow, raw, f"{path}:{number}", error=LexiconFileError,
                        quote_hint=False)
         rows.append((row.label, row.pattern))
+    if not rows:
+        raise LexiconFileError(str(path), "", "holds no patterns (one JSON object a line)")
     return tuple(rows)
 
 

@@ -198,7 +198,7 @@ def test_json_lines_are_read_line_by_line(tmp_path: Path) -> None:
     path.write_text('{"a": 1}\n\n{"a": 2}\n')
     assert read_json_lines(path) == [(1, {"a": 1}), (3, {"a": 2})]
     path.write_text('{"a": 1}\n{"a": \n')
-    with pytest.raises(DocumentError, match=r"p.jsonl:2: line 1, column 7: not valid JSON"):
+    with pytest.raises(DocumentError, match=r"p.jsonl:2: column 7: not valid JSON"):
         read_json_lines(path)
 
 
