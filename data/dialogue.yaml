@@ -1,21 +1,54 @@
-# The knowledge-building dialogue, as data: what the robot says and which state follows which
-# kind of utterance. Targets are either a state (the robot says that state's prompt) or an
-# action (a method of nlp.dialogue.LearningDialogue, written `do: NAME`), which decides itself.
+# The knowledge-building dialogue, as data: what an utterance is (its event), what the robot says
+# and which state follows. nlp/script.py loads and checks this file against the code; the
+# dialogue engine (nlp/dialogue.py) only follows it.
 #
-# Events, in the order the dialogue tries them for one utterance:
-#   unclear, empty              nothing could be read
-#   thanks, greeting, goodbye   social formulas
-#   why, how_are_you, who_are_you, help, status   social questions
-#   ask_solution, ask_about, ask_everything       questions about the robot's knowledge
-#   yes, no, dont_know          answers (with content after them, `yes` falls through to content)
-#   complaint                   a complaint with no content ("It is so annoying")
-#   negated                     a statement with negated content ("I am not freezing")
-#   problem                     content stated as a problem ("I am so hungry")
-#   advice                      what to do ("Drink hot tea.", "You should wear a coat")
-#   lack                        a problem that is a lack ("I can't find my keys", "I don't have one")
-#   content                     any other content ("By wearing a coat", "I am going out")
-#   other                       anything else
-# An event a state does not list is looked up in `general`.
+# A transition says prompts and goes on:
+#   {say: PROMPT or [PROMPT, ...], then: STATE, reprompt: true}
+# (without `then` the state stays; `reprompt` asks the state's question again), or it runs an
+# action that reasons or teaches (nlp/actions.py):
+#   {do: ACTION}
+# An action returns an outcome; `actions:` below maps each outcome of each action to a
+# transition, and a transition that runs an action may map some outcomes differently for that
+# use: {do: ACTION, outcomes: {OUTCOME: TRANSITION}}.
+#
+# An event is looked up in the state's own `events`, then, in a state that asks a question (one
+# with a `prompt`), in `asking`, then in `general`, which handles every event.
+
+start: idle
+
+# What an utterance is, tried in this order: the first whose recogniser (nlp/events.py) holds.
+events:
+  - truncated        # cut at the length limit: nothing is learned from it
+  - symbols          # not readable, mostly symbols or code
+  - empty
+  - unclear          # nothing could be read
+  - thanks_goodbye   # "Thank you, bye!"
+  - thanks           # social formulas (unless they go on with a problem)
+  - greeting
+  - goodbye
+  - why              # social questions
+  - how_are_you
+  - who_are_you
+  - help
+  - status
+  - ask_solution     # questions about the robot's knowledge
+  - ask_about
+  - ask_everything
+  - "yes"            # answers (a `yes` with content after it is content)
+  - "no"
+  - dont_know
+  - complaint        # a complaint with no content ("It is so annoying")
+  - other            # anything else without content
+  - lack             # a problem that is a lack ("I can't find my keys", "I don't have one")
+  - problem          # content stated as a problem ("I am so hungry")
+  - advice           # what to do ("Drink hot tea.", "You should wear a coat")
+  - negated          # negated content ("I am not freezing")
+  - content          # any other content ("By wearing a coat", "I am going out")
+
+# Events the robot raises itself, outside an utterance.
+signals:
+  - explain_last     # the console's /why
+  - adopted          # the body made a suggestion; the dialogue takes it as its own
 
 prompts:
   ask_bothered: "Is something bothering you?"
@@ -43,7 +76,6 @@ prompts:
   no_cause: "That is all right. If you find out why, tell me."
   sympathize: "I am sorry to hear that. I hope it gets better soon."
   sympathize_later: "Never mind. Maybe someone else knows, and then I can tell you."
-  nothing_better: "I am sorry, I do not know another way yet."
   clarify: "Sorry, I did not understand that."
   advice_before_why: "That sounds like a way to solve it, and I will ask about that next."
   clarify_idle: "Sorry, I did not understand that. Could you say it in other words?"
@@ -92,7 +124,6 @@ acts:
   no_cause: sympathize
   sympathize: sympathize
   sympathize_later: sympathize
-  nothing_better: sympathize
   clarify: clarify
   advice_before_why: clarify
   clarify_idle: clarify
@@ -115,10 +146,13 @@ acts:
   explain_support_one: explain
 
 general:
-  unclear: {do: clarify}
-  empty: {do: clarify}
-  thanks: {do: thank}
-  greeting: {do: greet}
+  truncated: {say: truncated, reprompt: true}
+  symbols: {say: clarify_symbols, reprompt: true}
+  empty: {say: clarify_idle}
+  unclear: {say: clarify_idle}
+  thanks_goodbye: {say: [welcome, goodbye], then: idle}
+  thanks: {say: welcome, then: idle}
+  greeting: {say: greet}
   goodbye: {do: goodbye}
   why: {do: explain}
   how_are_you: {say: how_are_you, then: idle}
@@ -128,19 +162,31 @@ general:
   ask_solution: {do: answer_question}
   ask_about: {do: answer_question}
   ask_everything: {do: answer_question}
-  complaint: {say: ask_bothered, then: ask_bothered}
-  problem: {do: consider_problem}
-  lack: {do: consider_problem}
-  negated: {say: glad, then: idle}
-  content: {do: consider_statement}
-  advice: {do: consider_statement}
-  yes: {say: chat_ok, then: idle}
+  "yes": {say: chat_ok, then: idle}
   "no": {say: chat_ok, then: idle}
   dont_know: {say: chat_ok, then: idle}
+  complaint: {say: ask_bothered, then: ask_bothered}
   other: {do: consider_statement}
+  lack: {do: consider_problem}
+  problem: {do: consider_problem}
+  advice: {do: consider_statement}
+  negated: {say: glad, then: idle}
+  content: {do: consider_statement}
+  explain_last: {do: explain}
+  adopted: {then: suggested}
+
+# In a state that asks a question: what is not understood is asked again.
+asking:
+  empty: {say: clarify, reprompt: true}
+  unclear: {say: clarify, reprompt: true}
+  other: {say: clarify, reprompt: true}
+  greeting: {say: greet_again, reprompt: true}
+  why: {do: explain, outcomes: {nothing: {say: why_learning, reprompt: true}}}
+  explain_last: {do: explain, outcomes: {nothing: {say: why_learning, reprompt: true}}}
 
 states:
-  idle: {}
+  idle:
+    forgets: true    # entering it forgets the half-learned parts (not the last suggestion)
   ask_bothered:
     prompt: ask_bothered
     events:
@@ -149,7 +195,6 @@ states:
       dont_know: {say: ask_problem, then: ask_problem}
       complaint: {say: ask_problem, then: ask_problem}
       content: {do: consider_problem}
-      other: {do: clarify}
   ask_problem:
     prompt: ask_problem
     events:
@@ -159,26 +204,24 @@ states:
       complaint: {say: ask_problem, then: ask_problem}
       negated: {do: consider_problem}
       content: {do: consider_problem}
-      advice: {do: clarify}
-      other: {do: clarify}
+      advice: {say: clarify, reprompt: true}
   ask_why:
     prompt: ask_why
     events:
-      why: {say: why_learning, then: ask_why, reprompt: true}
-      "yes": {do: clarify}
+      why: {say: why_learning, reprompt: true}
+      "yes": {say: clarify, reprompt: true}
       "no": {say: no_cause, then: idle}
       dont_know: {say: no_cause, then: idle}
-      complaint: {do: clarify}
+      complaint: {say: clarify, reprompt: true}
       problem: {do: learn_cause}
       lack: {do: learn_cause}
       negated: {do: learn_cause}
       content: {do: learn_cause}
-      advice: {say: advice_before_why, then: ask_why, reprompt: true}
-      other: {do: clarify}
+      advice: {say: advice_before_why, reprompt: true}
   ask_solvable:
     prompt: ask_solvable
     events:
-      why: {say: why_learning, then: ask_solvable, reprompt: true}
+      why: {say: why_learning, reprompt: true}
       "yes": {say: ask_solution, then: ask_solution}
       "no": {say: sympathize, then: idle}
       dont_know: {say: sympathize_later, then: idle}
@@ -186,22 +229,71 @@ states:
       problem: {do: learn_solution}
       content: {do: learn_solution}
       advice: {do: learn_solution}
-      other: {do: clarify}
   ask_solution:
     prompt: ask_solution
     events:
-      why: {say: why_learning, then: ask_solution, reprompt: true}
-      "yes": {do: clarify}
+      why: {say: why_learning, reprompt: true}
+      "yes": {say: clarify, reprompt: true}
       "no": {say: sympathize_later, then: idle}
       dont_know: {say: sympathize_later, then: idle}
       lack: {say: sympathize_later, then: idle}
       problem: {do: learn_solution}
       content: {do: learn_solution}
       advice: {do: learn_solution}
-      other: {do: clarify}
   suggested:
     events:
       "yes": {say: glad, then: idle}
       "no": {do: reject_suggestion}
       lack: {do: lack_after_suggestion}
       negated: {do: reject_suggestion}
+      thanks: {do: confirm_suggestion}
+      thanks_goodbye:
+        do: confirm_suggestion
+        outcomes: {thanked: {say: [welcome, goodbye], then: idle}}
+
+# What follows each outcome of each action (nlp/actions.py declares the outcomes).
+actions:
+  consider_problem:        # a problem was stated
+    suggest: {say: suggest, then: suggested}
+    known: {say: ask_solvable_known, then: ask_solvable}   # known, but without a solution
+    new: {say: ask_why, then: ask_why}
+  consider_statement:      # a statement may still show a known problem
+    suggest: {say: suggest, then: suggested}
+    known: {say: ask_solvable_known, then: ask_solvable}
+    activity: {say: nice_time}                             # "I am going out"
+    statement: {say: chat_statement}
+  learn_cause:             # the answer to "why is it a problem?"
+    circular: {say: clarify, reprompt: true}               # the problem as its own cause
+    not_saved: {say: failed_save}
+    suggest: {say: suggest, then: suggested}               # a known cause, with a solution
+    learned: {say: ask_solvable, then: ask_solvable}
+  learn_solution:          # the answer to "how?"
+    circular: {say: clarify, reprompt: true}
+    not_saved: {say: failed_save}
+    learned: {say: learned, then: idle}
+  confirm_suggestion:      # thanks for a suggestion
+    thanked: {say: welcome, then: idle}
+  lack_after_suggestion:   # "I don't have one" or "I can't find my keys"
+    rejects: {do: reject_suggestion}
+    new_problem: {do: consider_problem}
+  reject_suggestion:
+    nothing_suggested: {say: chat_ok, then: idle}
+    suggest: {say: suggest, then: suggested}               # the next best one
+    ask_another: {say: ask_another, then: ask_solvable}
+  explain:                 # where the last suggestion came from
+    nothing: {say: nothing_to_explain}
+    taught: {say: explain_one}
+    taught_and_solved: {say: explain_two}
+    confirmed_once: {say: explain_support_one}
+    confirmed: {say: explain_support}
+  answer_question:
+    know_nothing: {say: tell_nothing}
+    everything: {say: tell_everything}
+    avoid: {say: tell_avoid}
+    chain: {say: tell_solution}
+    unknown: {say: tell_unknown}
+    unsolved: {say: tell_unsolved}
+    about: {say: tell_about}
+  goodbye:                 # someone leaving may walk into a known risk (the rain)
+    suggest: {say: [suggest, goodbye], then: idle}
+    leave: {say: goodbye, then: idle}

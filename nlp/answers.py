@@ -1,20 +1,26 @@
-"""Answering questions about what the robot knows ("What can I do when it is freezing?")."""
+"""Answering from knowledge: questions ("What can I do when it is freezing?") and "Why?".
+
+Each function decides which outcome an answer is and the words it needs; data/dialogue.yaml maps
+the outcomes of the actions `answer_question` and `explain` to the prompts that say them.
+"""
 
 from __future__ import annotations
 
 from datetime import datetime
-from typing import TYPE_CHECKING
 
 from apprentice.knowledge.records import TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import base, effect, gerund
-from apprentice.nlp.replies import ReplyBuilder
+from apprentice.nlp.talk import Outcome, Talk
 from apprentice.rules.reasoner import Suggestion
 
-if TYPE_CHECKING:
-    from apprentice.nlp.dialogue import LearningDialogue
-
 MAX_FACTS = 3
+
+ANSWERS = ("know_nothing", "everything", "avoid", "chain", "unknown", "unsolved", "about")
+"""The outcomes of :func:`answer`."""
+
+EXPLANATIONS = ("taught", "taught_and_solved", "confirmed_once", "confirmed")
+"""The outcomes of :func:`explanation`."""
 
 
 def fact(triple: TripleRecord) -> str:
@@ -25,41 +31,42 @@ def fact(triple: TripleRecord) -> str:
     return f"{text} ({triple.taught_by} told me)"
 
 
-def answer(dialogue: LearningDialogue, analysis: Analysis) -> None:
-    """Say what the knowledge holds about the question's topic."""
-    out, memory = dialogue.out, dialogue.memory
+def answer(talk: Talk, analysis: Analysis) -> Outcome:
+    """What the knowledge holds about the question's topic.
+
+    Outcomes: `know_nothing` and `everything` (for "What do you know?"), `avoid` (a solution to
+    the topic itself) and `chain` (a solution through a chain of causes), `unknown`, `unsolved`
+    (known, without a solution) and `about` (what is known about it).
+    """
+    memory = talk.memory
     if analysis.question == "ask_everything" or analysis.topic is None:
         known = memory.everything()
         if not known:
-            out.say("tell_nothing")
-            return
+            return Outcome("know_nothing")
         count = f"{len(known)} thing" + ("s" if len(known) != 1 else "")
-        out.say("tell_everything", count=count, facts=_facts(known))
-        return
+        return Outcome("everything", {"count": count, "facts": _facts(known)})
     topic = analysis.topic
     if analysis.question == "ask_solution":
-        suggestion = dialogue.reason_about(topic.key).suggestion
+        suggestion = talk.reason_about(topic.key).suggestion
         if suggestion is not None:
             triple = suggestion.triple
             words = {"cause_gerund": gerund(suggestion.cause),
                      "solution": base(suggestion.solution)}
+            about = (triple.problem, suggestion.cause, suggestion.solution, triple.id)
             if suggestion.depth == 0:
-                out.say("tell_avoid", **words)
-            else:
-                out.say("tell_solution", problem_cap=gerund(triple.problem),
-                        effect=effect(suggestion.cause), **words)
-            out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
-            return
-    about = memory.about(topic.key) or _mentioning(memory.everything(), topic.key)
-    if not about:
-        out.say("tell_unknown", topic=gerund(topic) if topic.kind != "thing" else topic.phrase)
-    elif analysis.question == "ask_solution":
-        out.say("tell_unsolved", problem=gerund(about[0].problem),
-                effect=effect(about[0].cause))
-    else:
-        out.say("tell_about", topic=topic.phrase, facts=_facts(about))
-        first = about[0]
-        out.concepts(first.problem, first.cause, first.solution, first.id)
+                return Outcome("avoid", words, about)
+            return Outcome("chain", {"problem_cap": gerund(triple.problem),
+                                     "effect": effect(suggestion.cause), **words}, about)
+    known_about = memory.about(topic.key) or _mentioning(memory.everything(), topic.key)
+    if not known_about:
+        return Outcome("unknown", {"topic": gerund(topic) if topic.kind != "thing"
+                                   else topic.phrase})
+    first = known_about[0]
+    if analysis.question == "ask_solution":
+        return Outcome("unsolved", {"problem": gerund(first.problem),
+                                    "effect": effect(first.cause)})
+    return Outcome("about", {"topic": topic.phrase, "facts": _facts(known_about)},
+                   (first.problem, first.cause, first.solution, first.id))
 
 
 def _mentioning(triples: list[TripleRecord], key: str) -> list[TripleRecord]:
@@ -77,8 +84,12 @@ def _facts(triples: list[TripleRecord]) -> str:
     return "; ".join(facts)
 
 
-def explain_suggestion(out: ReplyBuilder, suggestion: Suggestion) -> None:
-    """Say where a suggestion came from: who taught the problem and the solution, and when."""
+def explanation(suggestion: Suggestion) -> tuple[Outcome, ...]:
+    """Where a suggestion came from: who taught the problem and the solution, and when.
+
+    Outcomes: `taught` (one person taught it all) or `taught_and_solved` (another person gave
+    the solution), then `confirmed_once` or `confirmed` when people confirmed it.
+    """
     triple = suggestion.triple
     teacher = next((c for c in triple.credits if c.part in ("problem", "cause")), None)
     solver = triple.solution_by
@@ -86,16 +97,18 @@ def explain_suggestion(out: ReplyBuilder, suggestion: Suggestion) -> None:
              "solution": base(suggestion.solution),
              "teacher": teacher.person if teacher else "Someone",
              "date": _day(teacher.at) if teacher else "some day"}
+    about = (triple.problem, suggestion.cause, suggestion.solution, triple.id)
     if solver is not None and teacher is not None and solver.person != teacher.person:
-        out.say("explain_two", solver=solver.person, solver_date=_day(solver.at), **words)
+        told = Outcome("taught_and_solved",
+                       {"solver": solver.person, "solver_date": _day(solver.at), **words}, about)
     else:
-        out.say("explain_one", **words)
+        told = Outcome("taught", words, about)
     confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
     if len(confirmed) == 1:
-        out.say("explain_support_one")
-    elif confirmed:
-        out.say("explain_support", count=str(len(confirmed)))
-    out.concepts(triple.problem, suggestion.cause, suggestion.solution, triple.id)
+        return told, Outcome("confirmed_once")
+    if confirmed:
+        return told, Outcome("confirmed", {"count": str(len(confirmed))})
+    return (told,)
 
 
 def _day(at: datetime) -> str:

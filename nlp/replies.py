@@ -53,12 +53,6 @@ class ReplyBuilder:
         if act not in self._acts:
             self._acts.append(act)
 
-    def text(self, text: str, act: str) -> None:
-        """Add free text with an act (for replies composed from knowledge)."""
-        self._texts.append(text[:1].upper() + text[1:])
-        if act not in self._acts:
-            self._acts.append(act)
-
     def concepts(self, problem: Concept | None, cause: Concept | None,
                  solution: Concept | None, triple_id: int | None) -> None:
         """Record the concepts the reply is about."""

@@ -1,0 +1,191 @@
+"""The dialogue's actions: the named steps of data/dialogue.yaml that reason or teach.
+
+A transition in the data that needs more than saying a prompt names an action (`do: NAME`). The
+action reads and changes the conversation's `Talk`, asks the mind's memory, and returns the name
+of an outcome; the data's `actions:` section maps every outcome to what the robot says and which
+state follows. Each action declares its outcomes where it is registered, and the definition is
+checked against this registry when it is loaded: an unknown action, an outcome the data does not
+map (or maps but the action never returns), and an action no transition uses are errors.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from apprentice.knowledge.errors import KnowledgeError, LanguageError
+from apprentice.knowledge.records import TripleRecord
+from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
+from apprentice.nlp.concepts import effect, gerund
+from apprentice.nlp.lexicon import lexicon
+from apprentice.nlp.talk import Outcome, Part, Slots, Talk
+
+Step = Callable[[Talk], Outcome | tuple[Outcome, ...]]
+"""An action's function: one outcome, or several followed in order."""
+
+
+@dataclass(frozen=True)
+class Action:
+    """A registered action: its name in the data, the function, and the outcomes it returns."""
+
+    name: str
+    step: Step
+    outcomes: frozenset[str]
+
+    def __call__(self, talk: Talk) -> tuple[Outcome, ...]:
+        """Run the action; its outcomes, each one it declared, in the order they happened."""
+        result = self.step(talk)
+        outcomes = result if isinstance(result, tuple) else (result,)
+        for outcome in outcomes:
+            if outcome.name not in self.outcomes:
+                raise LanguageError(f"the action {self.name!r} returned the undeclared outcome "
+                                    f"{outcome.name!r}")
+        return outcomes
+
+
+ACTIONS: dict[str, Action] = {}
+"""Every action, by the name the data uses."""
+
+
+def action(name: str, *outcomes: str) -> Callable[[Step], Step]:
+    """Register a function as the action `name`, which returns one of `outcomes`."""
+    def register(step: Step) -> Step:
+        if name in ACTIONS:
+            raise ValueError(f"the action {name!r} is registered twice")
+        ACTIONS[name] = Action(name, step, frozenset(outcomes))
+        return step
+    return register
+
+
+# -- suggesting and learning -------------------------------------------------------------------
+
+def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
+    """A known problem without a solution: ask whether it can be solved (outcome `known`)."""
+    talk.slots = Slots(problem=problem, cause=Part(triple.cause, triple.cause.phrase, None),
+                       known=triple, suggestion=talk.slots.suggestion)
+    return Outcome("known", {"problem": gerund(problem.concept), "effect": effect(triple.cause)})
+
+
+@action("consider_problem", "suggest", "known", "new")
+def consider_problem(talk: Talk) -> Outcome:
+    """A problem was stated: suggest a known solution, or start learning about it."""
+    problem = talk.part()
+    reasoning = talk.reason_about(problem.concept.key)
+    if reasoning.suggestion is not None:
+        return talk.suggest(reasoning.suggestion)
+    if reasoning.unsolved:
+        return _ask_known(talk, problem, reasoning.unsolved[0])
+    talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
+    return Outcome("new", {"problem": gerund(problem.concept)})
+
+
+@action("consider_statement", "suggest", "known", "activity", "statement")
+def consider_statement(talk: Talk) -> Outcome:
+    """A statement that is not a complaint: it may still show a known problem."""
+    content = talk.turn.analysis.content
+    keys = [content.key] if content else []
+    reasoning = talk.reason_about(*keys)
+    suggestion = talk.unasked(reasoning, *keys)
+    if suggestion is not None:
+        return talk.suggest(suggestion)
+    if reasoning.unsolved and content is not None:
+        return _ask_known(talk, talk.part(), reasoning.unsolved[0])
+    return Outcome("activity" if talk.turn.reading.activities else "statement")
+
+
+@action("learn_cause", "circular", "not_saved", "suggest", "learned")
+def learn_cause(talk: Talk) -> Outcome:
+    """The why-answer is the cause: commit problem and cause, then ask about a solution."""
+    problem = talk.slots.problem
+    assert problem is not None, "learn_cause needs a problem"
+    cause = talk.part()
+    if cause.concept.key == problem.concept.key:
+        return Outcome("circular")  # "It is freezing because it is freezing" explains nothing
+    failed = talk.commit(problem, cause, None)
+    if failed is not None:
+        return failed
+    talk.slots.cause = cause
+    reasoning = talk.reason_about(problem.concept.key)
+    if reasoning.suggestion is not None:  # the cause is a known one, with a solution
+        return talk.suggest(reasoning.suggestion)
+    return Outcome("learned")
+
+
+@action("learn_solution", "circular", "not_saved", "learned")
+def learn_solution(talk: Talk) -> Outcome:
+    """The answer is a solution: commit it; only then is it said that it was learned."""
+    problem, cause = talk.slots.problem, talk.slots.cause
+    assert problem is not None and cause is not None, "learn_solution needs problem and cause"
+    detail = talk.turn.analysis.detail
+    solution = talk.part(detail) if detail is not None else talk.part()
+    if solution.concept.key in (problem.concept.key, cause.concept.key):
+        return Outcome("circular")  # a problem is not its own solution
+    return talk.commit(problem, cause, solution) or Outcome("learned")
+
+
+# -- after a suggestion -------------------------------------------------------------------------
+
+@action("confirm_suggestion", "thanked")
+def confirm_suggestion(talk: Talk) -> Outcome:
+    """Thanks right after a suggestion confirm its triple."""
+    suggestion = talk.slots.suggestion
+    if suggestion is not None:
+        try:
+            talk.memory.confirm(suggestion.triple.id, talk.person, talk.turn.at, talk.turn.said)
+        except KnowledgeError:
+            pass  # the thanks still deserve an answer; the log keeps the utterance
+    return Outcome("thanked")
+
+
+@action("lack_after_suggestion", "rejects", "new_problem")
+def lack_after_suggestion(talk: Talk) -> Outcome:
+    """ "I don't have one" rejects the suggestion; "I can't find my keys" is a new problem."""
+    a, suggestion = talk.turn.analysis, talk.slots.suggestion
+    content = a.content
+    if suggestion is None or content is None:
+        return Outcome("new_problem")
+    words = set(content.key.split()) - {"not", a.predicate or ""}
+    about_it = a.object is None or a.object in lexicon().pronoun_objects
+    if about_it or words & set(suggestion.solution.key.split()):
+        return Outcome("rejects")
+    return Outcome("new_problem")
+
+
+@action("reject_suggestion", "nothing_suggested", "suggest", "ask_another")
+def reject_suggestion(talk: Talk) -> Outcome:
+    """The person turned the suggestion down: offer the next one, or ask for another."""
+    suggestion = talk.slots.suggestion
+    if suggestion is None:
+        return Outcome("nothing_suggested")
+    talk.slots.rejected.append(suggestion.solution.key)
+    problem = talk.slots.problem
+    reasoning = talk.reason_about(*([problem.concept.key] if problem else []))
+    if reasoning.suggestion is not None:
+        return talk.suggest(reasoning.suggestion)
+    return Outcome("ask_another", {"cause": gerund(suggestion.cause)})
+
+
+@action("explain", "nothing", *EXPLANATIONS)
+def explain(talk: Talk) -> Outcome | tuple[Outcome, ...]:
+    """Explain where the last suggestion came from: who taught it, when."""
+    suggestion = talk.slots.suggestion
+    return Outcome("nothing") if suggestion is None else explanation(suggestion)
+
+
+# -- questions and leaving ----------------------------------------------------------------------
+
+@action("answer_question", *ANSWERS)
+def answer_question(talk: Talk) -> Outcome:
+    """Answer "What can I do when...?", "What do you know about...?" from knowledge."""
+    return answer(talk, talk.turn.analysis)
+
+
+@action("goodbye", "suggest", "leave")
+def goodbye(talk: Talk) -> Outcome:
+    """A person who leaves ("I'm leaving now") may be walking into a known risk (the rain):
+    the outcome `suggest` gives the solution before saying goodbye."""
+    if talk.turn.reading.activities:
+        suggestion = talk.unasked(talk.reason_about())
+        if suggestion is not None:
+            return talk.suggest(suggestion)
+    return Outcome("leave")

@@ -1,0 +1,188 @@
+"""What the dialogue's actions work on: one conversation's gathered parts, and their outcomes.
+
+`Talk` holds the person, the mind's `Memory` (teach, confirm, reason...), the utterance being
+answered and what has been gathered so far. An action (nlp/actions.py) reads and changes it and
+returns an `Outcome`: a name that data/dialogue.yaml maps to what the robot says and which state
+follows, the words for the prompt's slots, and the concepts the reply is about.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass, field
+from datetime import datetime
+from typing import Protocol
+
+from apprentice.knowledge.errors import KnowledgeError, RuleError
+from apprentice.knowledge.records import Concept, Teaching, TripleRecord
+from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.concepts import base, gerund
+from apprentice.nlp.context import ContextReading
+from apprentice.rules.reasoner import Reasoning, Suggestion
+
+IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
+
+About = tuple[Concept | None, Concept | None, Concept | None, int | None]
+"""The concepts a reply is about: problem, cause, solution and the triple they come from."""
+
+
+class Memory(Protocol):
+    """What the dialogue needs from the knowledge base and the planner."""
+
+    def teach(self, teaching: Teaching) -> TripleRecord: ...
+    def confirm(self, triple_id: int, person: str, at: datetime,
+                said: int | None) -> TripleRecord: ...
+    def reason(self, person: str, said: Iterable[tuple[str, bool]], activities: Iterable[str],
+               rejected: Iterable[str], at: datetime) -> Reasoning: ...
+    def observe(self, context: str, value: str, at: datetime) -> None: ...
+    def about(self, key: str) -> list[TripleRecord]: ...
+    def everything(self) -> list[TripleRecord]: ...
+
+
+@dataclass(frozen=True)
+class Outcome:
+    """What an action decided.
+
+    Attributes:
+        name: One of the outcomes the action declares; the data maps it to a transition.
+        words: Words for the slots of the prompts that transition says.
+        about: The concepts the reply is about, if any.
+    """
+
+    name: str
+    words: dict[str, str] = field(default_factory=dict)
+    about: About | None = None
+
+
+@dataclass
+class Part:
+    """One part of the triple being learned: the concept, how it was said, where it is logged."""
+
+    concept: Concept
+    surface: str
+    said: int | None
+    tags: tuple[str, ...] = ()
+
+
+@dataclass
+class Slots:
+    """What the dialogue has gathered so far."""
+
+    problem: Part | None = None
+    cause: Part | None = None
+    known: TripleRecord | None = None  # the triple problem and cause came from, if known
+    suggestion: Suggestion | None = None
+    rejected: list[str] = field(default_factory=list)
+
+
+@dataclass
+class Turn:
+    """The utterance being answered."""
+
+    analysis: Analysis
+    reading: ContextReading
+    at: datetime
+    said: int | None
+
+
+class Talk:
+    """One conversation's working memory: who, what is being answered, what was gathered."""
+
+    def __init__(self, person: str, memory: Memory) -> None:
+        self.person = person
+        self.memory = memory
+        self.slots = Slots()
+        self.offered: set[str] = set()  # solutions suggested in this conversation
+        self._turn: Turn | None = None
+
+    @property
+    def turn(self) -> Turn:
+        """The utterance being answered."""
+        assert self._turn is not None, "no utterance is being answered"
+        return self._turn
+
+    def begin(self, turn: Turn) -> None:
+        """Start answering an utterance."""
+        self._turn = turn
+
+    def forget(self) -> None:
+        """Forget the half-learned parts; the last suggestion stays, for thanks and "Why?"."""
+        self.slots = Slots(suggestion=self.slots.suggestion)
+
+    def words(self) -> dict[str, str]:
+        """The slot words of what has been gathered: problem and cause, as gerunds."""
+        words: dict[str, str] = {}
+        if self.slots.problem:
+            words["problem"] = gerund(self.slots.problem.concept)
+        if self.slots.cause:
+            words["cause"] = gerund(self.slots.cause.concept)
+        return words
+
+    def part(self, concept: Concept | None = None) -> Part:
+        """The utterance's content (or `concept`) as a part, with its context tags."""
+        a = self.turn.analysis
+        concept = concept or a.content
+        assert concept is not None, "the utterance has no content"
+        tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
+        return Part(concept, a.surface or a.text, self.turn.said, tags)
+
+    def reason_about(self, *keys: str, skip: Iterable[str] = ()) -> Reasoning:
+        """Reason about what the person stated, leaving out rejected (and `skip`) solutions."""
+        return self.memory.reason(self.person, [(k, True) for k in keys],
+                                  self.turn.reading.activities, [*self.slots.rejected, *skip],
+                                  self.turn.at)
+
+    def unasked(self, reasoning: Reasoning, *keys: str) -> Suggestion | None:
+        """The best suggestion, unless the situation raised it and this person heard it.
+
+        What the situation shows (the rain, the noise) is suggested once per conversation, and
+        then the next best one is; a problem the person states again gets its solution again.
+        """
+        suggestion = reasoning.suggestion
+        if suggestion is None or suggestion.solution.key not in self.offered:
+            return suggestion
+        content = self.turn.analysis.content
+        if content is not None and content.key in (suggestion.triple.problem.key,
+                                                   suggestion.cause.key):
+            return suggestion
+        fresh = self.reason_about(*keys, skip=self.offered).suggestion
+        return fresh if fresh is not None and fresh.solution.key not in self.offered else None
+
+    def adopt(self, suggestion: Suggestion) -> None:
+        """Take a suggestion as the one being talked about (its problem, cause and triple)."""
+        triple = suggestion.triple
+        self.slots = Slots(problem=Part(triple.problem, triple.problem.phrase, None),
+                           cause=Part(suggestion.cause, suggestion.cause.phrase, None),
+                           known=triple, suggestion=suggestion)
+
+    def suggest(self, suggestion: Suggestion) -> Outcome:
+        """Make a suggestion: remember it, and the outcome `suggest` that says it."""
+        self.offered.add(suggestion.solution.key)
+        rejected = self.slots.rejected
+        self.adopt(suggestion)
+        self.slots.rejected = rejected
+        return Outcome("suggest", {"cause": gerund(suggestion.cause),
+                                   "solution": base(suggestion.solution)},
+                       (suggestion.triple.problem, suggestion.cause, suggestion.solution,
+                        suggestion.triple.id))
+
+    def commit(self, problem: Part, cause: Part, solution: Part | None) -> Outcome | None:
+        """Teach one step; on failure the outcome `not_saved` (with the reason), else None."""
+        known = self.slots.known
+        parts = (("problem", "solution") if known is not None and solution is not None
+                 else ())
+        named = [(name, p) for name, p in
+                 (("problem", problem), ("cause", cause), ("solution", solution))
+                 if p is not None and p.said is not None]
+        teaching = Teaching(
+            person=self.person, problem=problem.concept, cause=cause.concept,
+            solution=solution.concept if solution else None, at=self.turn.at,
+            contexts=tuple(sorted({*problem.tags, *cause.tags})),
+            surfaces=tuple((name, p.surface) for name, p in named),
+            said=tuple((name, p.said) for name, p in named if p.said is not None),
+            parts=parts)
+        try:
+            self.slots.known = self.memory.teach(teaching)
+        except (KnowledgeError, RuleError) as exc:
+            return Outcome("not_saved", {"reason": str(exc)})
+        return None
