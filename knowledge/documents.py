@@ -18,6 +18,7 @@ from __future__ import annotations
 import difflib
 import json
 import re
+import stat
 import types
 import typing
 from collections.abc import Callable, Iterator
@@ -106,6 +107,8 @@ Regex = Annotated[str, AfterValidator(_regex)]
 
 def _read_bytes(path: Path, limits: Limits, error: type[DocumentError]) -> str:
     try:
+        if not stat.S_ISREG(path.stat().st_mode):  # a directory, a device, a pipe (would block)
+            raise error(str(path), "", "not a regular file")
         with path.open("rb") as stream:
             raw = stream.read(limits.max_bytes + 1)
     except OSError as exc:
@@ -185,8 +188,8 @@ def parse_text(text: str, file: str, *, json_only: bool = False,
         mark = exc.problem_mark or exc.context_mark
         where = f"line {mark.line + 1}, column {mark.column + 1}" if mark else ""
         problem = exc.problem or exc.context or "does not parse"
-        if "maximum nesting depth" in problem:
-            raise error(file, where, f"nested deeper than {limits.max_depth} levels") from None
+        if "maximum nesting depth" in problem:  # libyaml gave up, far below our own limit
+            raise error(file, "", f"nested deeper than {limits.max_depth} levels") from None
         raise error(file, where, f"not valid YAML: {problem}") from None
     except yaml.YAMLError as exc:
         raise error(file, "", f"not valid YAML: {_first_line(exc)}") from None

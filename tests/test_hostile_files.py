@@ -117,7 +117,7 @@ def test_a_3_mb_file_is_refused_in_one_line(loader: str, big_file: Path,
     ("wrong_types.yaml", "suite", "format", "unknown key"),
     ("wrong_types.yaml", "lexicon", "name", "unknown key"),
     ("import_wrong_types.json", "import", "exported_at", "expected a string, got a number"),
-    ("deep_nesting.yaml", "suite", "line 2, column *", "nested deeper than 40 levels"),
+    ("deep_nesting.yaml", "suite", "", "nested deeper than 40 levels"),
     ("deep_nesting.json", "import", "", "nested deeper than 20 levels"),
     ("alias_bomb.yaml", "scenario", "", "more than 200,000 values once aliases are expanded "
                                         "(refused unexpanded)"),
@@ -126,8 +126,7 @@ def test_a_3_mb_file_is_refused_in_one_line(loader: str, big_file: Path,
 def test_the_line_says_where_and_why(name: str, loader: str, path: str, why: str,
                                      kb: KnowledgeBase) -> None:
     error = refused(loader, HOSTILE / name, kb)
-    # (*: where YAML gave up, which depends on the YAML library.)
-    assert error.path.startswith(path.rstrip("*")) and error.why.startswith(why), str(error)
+    assert error.path == path and error.why.startswith(why), str(error)
 
 
 def test_bad_suites_fail_alone_and_the_others_still_run() -> None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import pickle
 import time
 from pathlib import Path
@@ -165,6 +166,14 @@ def test_text_that_is_not_utf8_or_has_control_characters(tmp_path: Path) -> None
     nul.write_bytes(b"name: a\x00b\n")
     with pytest.raises(DocumentError, match=r"line 1, column 8: .*character #x0000 is not allowed"):
         read_document(nul)
+
+
+def test_only_regular_files_are_read(tmp_path: Path) -> None:
+    pipe = tmp_path / "pipe.yaml"
+    os.mkfifo(pipe)  # opening it would wait for a writer for ever
+    for path in (pipe, tmp_path):
+        with pytest.raises(DocumentError, match=r"\(top\): not a regular file"):
+            read_document(path)
 
 
 def test_a_missing_file_is_one_line() -> None:
