@@ -6,6 +6,7 @@ from conftest import Conversation
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
 from apprentice.knowledge.store import KnowledgeBase
+from apprentice.rules.reasoner import Suggestion
 
 
 def teach_max(talk: Conversation) -> None:
@@ -249,3 +250,31 @@ def test_thanks_and_goodbye_in_one_line(talk: Conversation, kb: KnowledgeBase) -
     talk.meet("Tina").say("I am freezing.")
     reply = talk.say("Thank you, bye!")
     assert reply.acts == ("welcome", "goodbye") and kb.triples()[0].support == 2
+
+
+def test_the_consoles_why_explains_the_last_suggestion_even_mid_question(
+        talk: Conversation) -> None:
+    talk.meet("Kim")
+    assert talk.dialogue and talk.dialogue.explain_last().acts == ("chat",)  # nothing yet
+    talk.say("I lost my keys")
+    reply = talk.dialogue.explain_last()
+    assert reply.acts == ("chat", "ask_why") and reply.text.startswith("I am asking so that")
+    teach_max(talk)
+    talk.meet("Tina", day=2).script("I am freezing.", "I lost my keys")
+    assert talk.dialogue and talk.dialogue.state == "ask_why"
+    explained = talk.dialogue.explain_last()
+    assert explained.acts == ("explain",) and explained.text.startswith("Max told me")
+    assert talk.dialogue.state == "ask_why"
+
+
+def test_a_suggestion_the_body_made_is_the_dialogues_own(talk: Conversation,
+                                                          kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    [triple] = kb.triples()
+    assert triple.solution is not None
+    talk.meet("Tina", day=2)
+    assert talk.dialogue is not None
+    talk.dialogue.adopt(Suggestion("Tina", triple, triple.cause, triple.solution, 1))
+    assert talk.say("Why?").text.startswith("Max told me on 14 December 2026")
+    assert talk.say("Thanks, bye!").acts == ("welcome", "goodbye")
+    assert kb.triples()[0].support == 2
