@@ -193,6 +193,22 @@ def test_an_unexpected_exception_is_an_internal_error_with_the_log_named(
     assert "Traceback" in (tmp_path / "apprentice.log").read_text()
 
 
+@pytest.mark.parametrize("argv", [["sim"], ["chat", "--sim"]])
+def test_a_scenario_that_cannot_be_read_is_one_line_and_exit_1(
+        argv: list[str], tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    assert cli.main([*argv, str(tmp_path / "typo.yaml")]) == 1
+    err = capsys.readouterr().err
+    assert err.startswith("apprentice: ") and "typo.yaml" in err
+    assert err.count("\n") == 1
+
+
+def test_the_viewer_without_a_display_is_a_usage_error(
+        capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.delenv("DISPLAY", raising=False)
+    assert cli.main(["sim", str(SCENARIOS / "sunny_exit.yaml"), "--viewer"]) == 2
+    assert capsys.readouterr().err == "apprentice: --viewer needs a display (DISPLAY is not set)\n"
+
+
 def test_a_closed_pipe_ends_quietly(kb: KnowledgeBase) -> None:
     process = subprocess.Popen([*APPRENTICE, "kb", "list", "--db", kb.url],
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE, env=env())
