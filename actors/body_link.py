@@ -1,8 +1,8 @@
 """The body's link to the running mind: pre-taught knowledge, proactive suggestions, replies.
 
 A scenario runs against the real mind (:class:`actors.system.Mind`): its knowledge is taught into
-a knowledge base first (:func:`preteach`, through ``KnowledgeBase.teach_many``), the mind is
-started on that knowledge base, and the body
+a knowledge base first (:func:`apprentice.nlp.preteach.preteach`, as a dialogue suite's is), the
+mind is started on that knowledge base, and the body
 
 * asks the mind's planner actor what to suggest to people in view (:meth:`MindLink.reason`,
   telling it the weather the body perceives), and
@@ -15,7 +15,7 @@ all for one scenario, on a temporary SQLite file unless a database is given.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping
 from contextlib import ExitStack, contextmanager
 from datetime import datetime
 from pathlib import Path
@@ -25,48 +25,16 @@ from typing import Any
 from apprentice.actors.messages import Perceive, Reason
 from apprentice.actors.shell import request
 from apprentice.actors.system import Mind
-from apprentice.knowledge.entries import KnowledgeEntry
-from apprentice.knowledge.errors import ScenarioError
-from apprentice.knowledge.records import Teaching, TripleRecord
-from apprentice.knowledge.store import KnowledgeBase
+from apprentice.knowledge.records import TripleRecord
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
+from apprentice.nlp.preteach import preteach
 from apprentice.rules.mall.mallmap import MallMap
 from apprentice.rules.reasoner import Reasoning
 from apprentice.sim.scenario import RunResult, Scenario, load_scenario, run_scenario
 from apprentice.sim.suggestions import LearnedSuggestions, SimClock, SpokenReply, item_for
 
 __all__ = ["preteach", "MindConversation", "MindLink", "scenario_mind", "run_on_mind"]
-
-
-def preteach(db: str, specs: Sequence[KnowledgeEntry], normaliser: Normaliser,
-             at: datetime) -> int:
-    """Teach a scenario's knowledge into a knowledge base; return how many were new.
-
-    Knowledge the base already holds (same problem, cause and solution) is left as it is, so
-    running a scenario again on the same ``--db`` does not pile up credits.
-
-    Raises:
-        ScenarioError: If a phrase cannot be read as a concept.
-    """
-    kb = KnowledgeBase(db)
-    try:
-        held = {(t.problem.key, t.cause.key, t.solution.key if t.solution else None)
-                for t in kb.triples()}
-        teachings = []
-        for spec in specs:
-            problem, cause = normaliser.concept(spec.problem), normaliser.concept(spec.cause)
-            solution = normaliser.concept(spec.solution) if spec.solution else None
-            if problem is None or cause is None or (spec.solution and solution is None):
-                raise ScenarioError(f"cannot read knowledge {spec} as concepts")
-            keys = (problem.key, cause.key, solution.key if solution else None)
-            if keys in held:
-                continue
-            held.add(keys)
-            teachings.append(Teaching(spec.taught_by, problem, cause, solution, at, spec.context))
-        return kb.teach_many(teachings)
-    finally:
-        kb.close()
 
 
 class MindConversation:

@@ -15,10 +15,11 @@ from datetime import datetime, timedelta
 from pathlib import Path
 
 from apprentice.actors.system import Mind
-from apprentice.knowledge.records import Concept, Teaching, TripleRecord
-from apprentice.knowledge.store import KnowledgeBase
+from apprentice.knowledge.errors import LanguageError
+from apprentice.knowledge.records import Concept, TripleRecord
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
+from apprentice.nlp.preteach import preteach
 from apprentice.nlp.replies import Reply
 from apprentice.suite_format import Expect, Fact, Session, Suite
 
@@ -140,23 +141,6 @@ def _held(triples: list[TripleRecord]) -> tuple[str, ...]:
                  f"{t.solution.label if t.solution else '(no solution)'}" for t in triples)
 
 
-def _preteach(path: str, suite: Suite, normaliser: Normaliser) -> None:
-    kb = KnowledgeBase(path)
-    try:
-        teachings = []
-        for fact in suite.knowledge:
-            problem = normaliser.concept(fact.problem or "")
-            cause = normaliser.concept(fact.cause or "")
-            if problem is None or cause is None:
-                raise ValueError(f"cannot read knowledge {describe(fact)} as concepts")
-            solution = normaliser.concept(fact.solution) if fact.solution else None
-            teachings.append(Teaching(fact.taught_by, problem, cause, solution,
-                                      DAY_ONE - timedelta(hours=1), tuple(fact.context)))
-        kb.teach_many(teachings)
-    finally:
-        kb.close()
-
-
 def run_suite(suite: Suite) -> SuiteResult:
     """Run every session of a suite through a fresh system and check it."""
     started = time.perf_counter()
@@ -165,8 +149,8 @@ def run_suite(suite: Suite) -> SuiteResult:
     with tempfile.TemporaryDirectory(prefix="apprentice-suite-") as folder:
         db = str(Path(folder) / "knowledge.sqlite")
         try:
-            _preteach(db, suite, checker.normaliser)
-        except ValueError as exc:
+            preteach(db, suite.knowledge, checker.normaliser, DAY_ONE - timedelta(hours=1))
+        except LanguageError as exc:
             return SuiteResult(suite.file, suite.name, time.perf_counter() - started,
                                error=str(exc))
         with Mind(db) as mind:

@@ -109,6 +109,7 @@ class ExportedConcept(Schema):
     phrase: Phrase
     kind: str = "verb"
     subject: str = ""
+    label: str = ""  # how lists name it ("freezing"); files from before labels were kept lack it
     forms: list[str] = []
 
 

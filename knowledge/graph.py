@@ -1,6 +1,7 @@
 """The knowledge graph: one networkx view of the knowledge base, built from it on demand.
 
-There is no second store: the graph is rebuilt from the triples each time it is needed.
+There is no second store: the graph is rebuilt from the triples each time it is needed, read
+through the knowledge base's own methods.
 
 Nodes are identified by kind and name (``concept:cold get``, ``context:weather``,
 ``person:Max``) and carry ``kind`` and ``label``; concepts also carry ``concept_key``,
@@ -22,10 +23,7 @@ from __future__ import annotations
 from collections.abc import Callable, Iterable, Mapping
 
 import networkx as nx
-from sqlalchemy import select
-from sqlalchemy.orm import Session
 
-from apprentice.knowledge import models as m
 from apprentice.knowledge.records import Concept, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
@@ -74,18 +72,7 @@ def build_graph(triples: Iterable[TripleRecord],
 
 def graph_of(kb: KnowledgeBase) -> nx.MultiDiGraph:
     """The knowledge graph of every active triple of a knowledge base."""
-    return build_graph(kb.triples(), concept_forms(kb))
-
-
-def concept_forms(kb: KnowledgeBase) -> dict[str, list[str]]:
-    """Every concept key with the surface forms people used for it, in one query."""
-    with Session(kb.engine) as session:
-        rows = session.execute(select(m.Concept.key, m.ConceptForm.surface)
-                               .join(m.ConceptForm).order_by(m.ConceptForm.id))
-        forms: dict[str, list[str]] = {}
-        for key, surface in rows:
-            forms.setdefault(key, []).append(surface)
-        return forms
+    return build_graph(kb.triples(), kb.concept_forms())
 
 
 def _add_concept(graph: nx.MultiDiGraph, concept: Concept, role: str,

@@ -49,7 +49,8 @@ class LogEntry(Base):
 
 
 class Concept(Base):
-    """A canonical concept: `key` is what matching uses, `phrase` and `kind` how it is said."""
+    """A canonical concept: `key` is what matching uses, `phrase` and `kind` how it is said,
+    `label` how it is named in lists."""
 
     __tablename__ = "concept"
     id: Mapped[int] = mapped_column(primary_key=True)
@@ -58,6 +59,8 @@ class Concept(Base):
     kind: Mapped[str] = mapped_column(String(10), default="verb")  # verb, state or thing
     # What the phrase is about when not the person ("my feet" hurt); added in migration 0002.
     subject: Mapped[str] = mapped_column(String(500), default="", server_default="")
+    # How lists and graphs name it ("freezing"), made by the language floor; migration 0003.
+    label: Mapped[str] = mapped_column(String(500), default="", server_default="")
     forms: Mapped[list[ConceptForm]] = relationship(
         back_populates="concept", cascade="all, delete-orphan"
     )

@@ -20,34 +20,21 @@ class Concept:
         kind: "verb", "state" or "thing": how the phrase is inflected in a sentence.
         subject: who or what the phrase is about, when not the person ("my feet" hurt,
             "the music" is loud); empty when it is the person or the weather ("I", "it").
+        label: how lists and graphs name it ("freezing", "my feet hurting"). The language
+            floor makes it with the concept (`nlp.inflection.concept`) and the knowledge base
+            keeps it; a concept made without one is named by its phrase. It is a name for
+            people, so two concepts that differ only in it are the same concept.
     """
 
     key: str
     phrase: str
     kind: str = "verb"
     subject: str = ""
+    label: str = field(default="", compare=False)
 
-    @property
-    def label(self) -> str:
-        """How lists and graphs name the concept: a lone verb as its -ing form ("freezing").
-
-        "freeze -> get cold" reads wrong; "freezing -> get cold -> wear a coat" is how people
-        say it. Longer phrases stay as said.
-        """
-        if self.subject:  # "my feet hurting", "the music being loud"
-            from lemminflect import getInflection
-
-            first, _, rest = self.phrase.partition(" ")
-            if self.kind == "state":
-                return f"{self.subject} being {self.phrase}"
-            forms = getInflection(first, tag="VBG") if self.kind == "verb" else ()
-            return " ".join(w for w in (self.subject, forms[0] if forms else first, rest) if w)
-        if self.kind == "verb" and " " not in self.phrase and not self.phrase.endswith("ing"):
-            from lemminflect import getInflection
-
-            forms = getInflection(self.phrase, tag="VBG")
-            return forms[0] if forms else self.phrase
-        return self.phrase
+    def __post_init__(self) -> None:
+        if not self.label:
+            object.__setattr__(self, "label", self.phrase)
 
 
 @dataclass(frozen=True)
@@ -121,3 +108,59 @@ class Teaching:
         """The parts this teaching credits to its person."""
         given = ("problem", "cause") + (("solution",) if self.solution else ())
         return tuple(p for p in given if not self.parts or p in self.parts)
+
+    def lesson(self) -> Lesson:
+        """The teaching as the knowledge base merges it: one person, one time, every part."""
+        keys = {"problem": self.problem.key, "cause": self.cause.key,
+                "solution": self.solution.key if self.solution else None}
+        return Lesson(
+            problem=self.problem, cause=self.cause, solution=self.solution,
+            created_at=self.at, contexts=self.contexts,
+            credits=tuple(Credit(self.person, part, self.at) for part in self.supplied()),
+            forms=tuple((key, text) for part, text in self.surfaces
+                        if (key := keys.get(part)) is not None),
+            logged=self.said)
+
+
+@dataclass(frozen=True)
+class Lesson:
+    """A triple to merge into the knowledge base with its provenance: the one shape in which
+    the dialogue's teachings, pre-taught knowledge and imported knowledge reach the store.
+
+    Attributes:
+        problem, cause, solution: the concepts (a concept already known keeps its phrase).
+        created_at: when the triple was first learned, should it be new here.
+        contexts: its context tags.
+        credits: who taught which part, or confirmed it, and when; `said` is the utterance
+            to quote when it is not in this knowledge base's log yet.
+        forms: (concept key, surface form) pairs people used.
+        logged: part -> the id of the log entry where it was said, when it is in the log.
+    """
+
+    problem: Concept
+    cause: Concept
+    solution: Concept | None
+    created_at: datetime
+    contexts: tuple[str, ...] = ()
+    credits: tuple[Credit, ...] = ()
+    forms: tuple[tuple[str, str], ...] = ()
+    logged: tuple[tuple[str, int], ...] = ()
+
+
+@dataclass(frozen=True)
+class Merged:
+    """What merging one lesson did.
+
+    Attributes:
+        outcome: "added" (a new triple), "merged" (a known triple gained something) or
+            "skipped" (nothing to add, or the knowledge base decided against it).
+        triple: the triple it was merged into, or found retracted.
+        changes: what a merged triple gained ("its solution", "context weather",
+            "solution by Max").
+        reason: why it was skipped ("already known", "retracted here").
+    """
+
+    outcome: str
+    triple: TripleRecord
+    changes: tuple[str, ...] = ()
+    reason: str = ""

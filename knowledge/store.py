@@ -6,7 +6,7 @@ SQLite's synchronous=FULL, on disk). Callers acknowledge knowledge to people onl
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from datetime import datetime
 
@@ -17,7 +17,7 @@ from sqlalchemy.orm import Session, selectinload, sessionmaker
 from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine
 from apprentice.knowledge.errors import KnowledgeError
-from apprentice.knowledge.records import Concept, Credit, Teaching, TripleRecord
+from apprentice.knowledge.records import Concept, Credit, Lesson, Merged, Teaching, TripleRecord
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
 
@@ -55,52 +55,47 @@ class KnowledgeBase:
             return entry.id
 
     # -- learning ---------------------------------------------------------------------------
+    # Every way of learning goes through `merge`: the dialogue's teachings (`teach`), knowledge
+    # pre-taught for suites and scenarios (`teach_many`) and imported knowledge.
 
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a problem with its cause (and solution, if given) taught by one person.
 
         An existing triple with the same problem and cause is reused: a missing solution is
         filled in, the same solution gains support, and a different solution makes a new triple
-        sharing problem and cause.
+        sharing problem and cause (see `merge`).
+        """
+        [merged] = self.merge([teaching.lesson()])
+        return merged.triple
+
+    def teach_many(self, teachings: Iterable[Teaching]) -> list[Merged]:
+        """Commit many teachings in one transaction (suites, scenarios, benchmarks)."""
+        return self.merge(t.lesson() for t in teachings)
+
+    def merge(self, lessons: Iterable[Lesson], *, first_seen: Mapping[str, datetime] = {},
+              keep_retractions: bool = False) -> list[Merged]:
+        """Merge lessons into what the knowledge base knows, in one transaction.
+
+        A lesson joins the oldest active triple with its problem, cause and solution; without
+        one, an active triple with its problem and cause and no solution yet takes the solution
+        (a lesson without a solution joins the first with its problem and cause). Otherwise it
+        becomes a new triple, which keeps who taught that problem and cause here. A triple
+        gains the contexts it lacked and the lesson's credits: a person is credited once per
+        part taught; confirmations are events, told apart by their time.
+
+        Args:
+            lessons: what to merge, in order.
+            first_seen: since when people were known where the lessons come from.
+            keep_retractions: leave knowledge retracted here retracted (imports: another
+                robot's copy does not overrule a decision made here). Otherwise retracted
+                triples are not matched, and a person teaching it again makes a new one.
+
+        Returns:
+            One outcome per lesson, in order.
         """
         with self._write() as session:
-            return self._teach_in(session, teaching)
-
-    def _teach_in(self, session: Session, teaching: Teaching) -> TripleRecord:
-        """Teach inside an open session (see `teach`)."""
-        problem = _concept(session, teaching.problem, teaching, "problem")
-        cause = _concept(session, teaching.cause, teaching, "cause")
-        solution = (_concept(session, teaching.solution, teaching, "solution")
-                    if teaching.solution else None)
-        siblings = _siblings(session, problem, cause)
-        triple = _matching_triple(siblings, solution)
-        if triple is None:
-            triple = m.Triple(problem=problem, cause=cause, solution=solution,
-                              created_at=teaching.at)
-            session.add(triple)
-            if siblings:  # a new solution for a known problem keeps who taught the problem
-                triple.provenance.extend(
-                    m.Provenance(part=p.part, person=p.person, at=p.at,
-                                 log_entry_id=p.log_entry_id)
-                    for p in siblings[0].provenance if p.part in ("problem", "cause"))
-        elif triple.solution is None and solution is not None:
-            triple.solution = solution
-        known = {c.tag for c in triple.contexts}
-        triple.contexts.extend(m.TripleContext(tag=t) for t in teaching.contexts
-                               if t not in known)
-        _credit(session, triple, teaching)
-        session.flush()
-        return _record(triple)
-
-
-    def teach_many(self, teachings: Iterable[Teaching]) -> int:
-        """Commit many teachings in one transaction (suites, imports, benchmarks)."""
-        count = 0
-        with self._write() as session:
-            for teaching in teachings:
-                self._teach_in(session, teaching)
-                count += 1
-        return count
+            merger = _Merger(session, first_seen, keep_retractions)
+            return [merger.merge(lesson) for lesson in lessons]
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 log_entry_id: int | None = None) -> TripleRecord:
@@ -177,26 +172,29 @@ class KnowledgeBase:
         """The stored concept with this canonical key, if any."""
         with self._read() as session:
             row = session.scalar(select(m.Concept).where(m.Concept.key == key))
-            return Concept(row.key, row.phrase, row.kind, row.subject) if row else None
+            return _concept_record(row) if row else None
+
+    def people(self) -> list[tuple[str, datetime]]:
+        """Everyone the knowledge base knows, with when they were first seen, oldest first."""
+        with self._read() as session:
+            return [(p.name, p.first_seen)
+                    for p in session.scalars(select(m.Person).order_by(m.Person.id))]
+
+    def concept_forms(self) -> dict[str, list[str]]:
+        """Every concept key with the surface forms people used for it, in one query."""
+        with self._read() as session:
+            rows = session.execute(select(m.Concept.key, m.ConceptForm.surface)
+                                   .join(m.ConceptForm).order_by(m.ConceptForm.id))
+            forms: dict[str, list[str]] = {}
+            for key, surface in rows:
+                forms.setdefault(key, []).append(surface)
+            return forms
 
     def forms(self, key: str) -> list[str]:
         """The surface forms people used for a concept."""
         with self._read() as session:
             query = select(m.ConceptForm.surface).join(m.Concept).where(m.Concept.key == key)
             return list(session.scalars(query.order_by(m.ConceptForm.id)))
-
-    def log_entry(self, entry_id: int) -> tuple[str, str, datetime] | None:
-        """(speaker, text, time) of one log entry."""
-        with self._read() as session:
-            entry = session.get(m.LogEntry, entry_id)
-            return (entry.speaker, entry.text, entry.at) if entry else None
-
-    def conversation_log(self, conversation_id: int) -> list[tuple[str, str, str, datetime]]:
-        """(speaker, text, acts, time) of every entry of one conversation, in order."""
-        with self._read() as session:
-            query = select(m.LogEntry).where(m.LogEntry.conversation_id == conversation_id)
-            return [(e.speaker, e.text, e.acts, e.at)
-                    for e in session.scalars(query.order_by(m.LogEntry.id))]
 
     # -- sessions ---------------------------------------------------------------------------
 
@@ -263,51 +261,131 @@ def _person(session: Session, name: str, at: datetime) -> m.Person:
     return person
 
 
-def _concept(session: Session, concept: Concept, teaching: Teaching, part: str) -> m.Concept:
-    row = session.scalar(select(m.Concept).where(m.Concept.key == concept.key))
-    if row is None:
-        row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind,
-                        subject=concept.subject)
-        session.add(row)
-    seen = {f.surface for f in row.forms}
-    for surface in (text for p, text in teaching.surfaces if p == part):
-        if surface not in seen:
-            row.forms.append(m.ConceptForm(surface=surface))
-            seen.add(surface)
-    return row
+class _Merger:
+    """Merges lessons inside one open transaction (see `KnowledgeBase.merge`)."""
+
+    def __init__(self, session: Session, first_seen: Mapping[str, datetime],
+                 keep_retractions: bool) -> None:
+        self.session = session
+        self.first_seen = first_seen
+        self.keep_retractions = keep_retractions
+        self.quoted: dict[str, m.Conversation] = {}  # per person: what lessons quote
+
+    def merge(self, lesson: Lesson) -> Merged:
+        forms: dict[str, list[str]] = {}
+        for key, surface in lesson.forms:
+            forms.setdefault(key, []).append(surface)
+        problem = self.concept(lesson.problem, forms)
+        cause = self.concept(lesson.cause, forms)
+        solution = self.concept(lesson.solution, forms) if lesson.solution else None
+        self.session.flush()  # concepts get ids, so triples with them can be looked up
+        siblings = self.siblings(problem, cause)
+        wanted = solution.id if solution is not None else None
+        same = [t for t in siblings if t.solution_id == wanted]
+        if self.keep_retractions and same and all(t.retracted_at is not None for t in same):
+            return Merged("skipped", _record(same[0]), reason="retracted here")
+        active = [t for t in siblings if t.retracted_at is None]
+        same = [t for t in same if t.retracted_at is None]
+        unsolved = [t for t in active if t.solution_id is None]
+        found = same or (unsolved if solution is not None else active)
+        if not found:
+            triple = m.Triple(problem=problem, cause=cause, solution=solution,
+                              created_at=lesson.created_at)
+            self.session.add(triple)
+            if active:  # a new solution for a known problem keeps who taught the problem
+                triple.provenance.extend(
+                    m.Provenance(part=p.part, person=p.person, at=p.at,
+                                 log_entry_id=p.log_entry_id)
+                    for p in active[0].provenance if p.part in ("problem", "cause"))
+            self.details(triple, lesson)
+            self.session.flush()
+            return Merged("added", _record(triple))
+        triple = found[0]
+        changes = self.details(triple, lesson)
+        if triple.solution is None and solution is not None:
+            triple.solution = solution
+            changes.insert(0, "its solution")
+        self.session.flush()
+        if not changes:
+            return Merged("skipped", _record(triple), reason="already known")
+        return Merged("merged", _record(triple), tuple(changes))
+
+    def person(self, name: str, at: datetime) -> m.Person:
+        return _person(self.session, name, min(self.first_seen.get(name, at), at))
+
+    def concept(self, concept: Concept, forms: Mapping[str, Sequence[str]]) -> m.Concept:
+        """The row of a concept: one known here keeps its phrase; forms are added."""
+        row = self.session.scalar(select(m.Concept).where(m.Concept.key == concept.key))
+        if row is None:
+            row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind,
+                            subject=concept.subject, label=concept.label)
+            self.session.add(row)
+        elif not row.label and row.phrase == concept.phrase:
+            row.label = concept.label
+        known = {f.surface for f in row.forms}
+        for surface in dict.fromkeys(forms.get(concept.key, ())):
+            if surface not in known:
+                row.forms.append(m.ConceptForm(surface=surface))
+                known.add(surface)
+        return row
+
+    def siblings(self, problem: m.Concept, cause: m.Concept) -> list[m.Triple]:
+        """The triples with this problem and cause, retracted ones too, oldest first."""
+        if problem.id is None or cause.id is None:
+            return []
+        return list(self.session.scalars(_triple_query().where(
+            m.Triple.problem_id == problem.id, m.Triple.cause_id == cause.id)
+            .order_by(m.Triple.id)))
+
+    def details(self, triple: m.Triple, lesson: Lesson) -> list[str]:
+        """Add the contexts and credits of a lesson that a triple lacks; say which."""
+        changes = []
+        known = {c.tag for c in triple.contexts}
+        new_tags = [t for t in dict.fromkeys(lesson.contexts) if t not in known]
+        triple.contexts.extend(m.TripleContext(tag=t) for t in new_tags)
+        changes += [f"context {t}" for t in new_tags]
+        have = {(p.person.name, p.part, p.at) for p in triple.provenance}
+        taught = {(p.person.name, p.part) for p in triple.provenance if p.part != "confirmation"}
+        logged = dict(lesson.logged)
+        for credit in lesson.credits:
+            who, part, at = credit.person, credit.part, credit.at
+            if (who, part, at) in have or (part != "confirmation" and (who, part) in taught):
+                continue
+            person = self.person(who, at)
+            provenance = m.Provenance(part=part, person=person, at=at)
+            if part in logged:
+                provenance.log_entry_id = logged[part]
+            else:
+                provenance.log_entry = self.said(person, credit.said, at)
+            triple.provenance.append(provenance)
+            have.add((who, part, at))
+            taught.add((who, part))
+            changes.append(f"{part} by {who}")
+        return changes
+
+    def said(self, person: m.Person, text: str | None, at: datetime) -> m.LogEntry | None:
+        """A log entry for an utterance a lesson quotes, so `kb show` can quote it too."""
+        if not text:
+            return None
+        conversation = self.quoted.get(person.name)
+        if conversation is None:  # one conversation per person holds what is quoted
+            conversation = m.Conversation(person=person, started_at=at)
+            self.session.add(conversation)
+            self.session.flush()
+            self.quoted[person.name] = conversation
+        entry = m.LogEntry(conversation_id=conversation.id, speaker=person.name, text=text,
+                           acts="imported", at=at)
+        self.session.add(entry)
+        return entry
 
 
-def _siblings(session: Session, problem: m.Concept, cause: m.Concept) -> list[m.Triple]:
-    if problem.id is None or cause.id is None:
-        return []
-    return list(session.scalars(_triple_query().where(
-        m.Triple.problem_id == problem.id, m.Triple.cause_id == cause.id,
-        m.Triple.retracted_at.is_(None)).order_by(m.Triple.id)))
-
-
-def _matching_triple(candidates: list[m.Triple], solution: m.Concept | None) -> m.Triple | None:
-    if solution is None:
-        return candidates[0] if candidates else None
-    same = [t for t in candidates if t.solution_id is not None and t.solution_id == solution.id]
-    open_ = [t for t in candidates if t.solution_id is None]
-    found = same or open_
-    return found[0] if found else None
-
-
-def _credit(session: Session, triple: m.Triple, teaching: Teaching) -> None:
-    person = _person(session, teaching.person, teaching.at)
-    said = dict(teaching.said)
-    credited = {(p.person.name, p.part) for p in triple.provenance}
-    for part in teaching.supplied():
-        if (teaching.person, part) in credited:
-            continue
-        triple.provenance.append(m.Provenance(part=part, person=person, at=teaching.at,
-                                              log_entry_id=said.get(part)))
+def _concept_record(row: m.Concept) -> Concept:
+    return Concept(row.key, row.phrase, row.kind, row.subject, row.label)
 
 
 def _record(triple: m.Triple) -> TripleRecord:
     def concept(row: m.Concept | None) -> Concept | None:
-        return Concept(row.key, row.phrase, row.kind, row.subject) if row is not None else None
+        return _concept_record(row) if row is not None else None
 
     problem, cause = concept(triple.problem), concept(triple.cause)
     assert problem is not None and cause is not None

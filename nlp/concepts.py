@@ -3,18 +3,24 @@
 The key is what matching compares: the sorted lemmas of the content words, so "It is freezing"
 and "I am freezing", or "wearing a coat", "wear a coat" and "a coat wearing", are one concept.
 The phrase keeps how a person said it (verb first, in base form), so the robot can say it back
-in the form a sentence needs ("getting cold", "wear a coat"). Inflection is lemminflect's.
+in the form a sentence needs ("getting cold", "wear a coat"). Every word form comes from
+`nlp.inflection` (lemminflect), and every concept is made there, with its label.
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
 
-from lemminflect import getAllLemmas, getInflection, getLemma
 from spacy.tokens import Token
 
 from apprentice.knowledge.records import Concept
+from apprentice.nlp.inflection import concept as make_concept
+from apprentice.nlp.inflection import inflect_first, is_known_word, verb_lemma
 from apprentice.nlp.lexicon import lexicon
+
+__all__ = ["addressed", "base", "concept_from", "effect", "gerund", "is_content",
+           "is_known_word", "key_lemma", "make_key", "negate", "participle_state",
+           "warm_up_generation"]
 
 # Word classes that never carry the content of a concept.
 FUNCTION_POS = frozenset({"DET", "PRON", "AUX", "PART", "PUNCT", "SPACE", "CCONJ", "SCONJ",
@@ -46,9 +52,9 @@ def key_lemma(token: Token) -> str:
         return synonyms[text]
     # A gerund alone ("freezing") is sometimes tagged as a noun; key it by its verb.
     if text.endswith("ing") and token.pos_ == "NOUN":
-        verb = getLemma(text, upos="VERB")
-        if verb and verb[0] != text:
-            return synonyms.get(verb[0], verb[0])
+        verb = verb_lemma(text)
+        if verb and verb != text:
+            return synonyms.get(verb, verb)
     # spaCy lemmatises "bored" as "bore" in some parses and keeps "bored" in others: a
     # participle without an object is keyed as it is written ("get dehydrated", "bored").
     intransitive = token.tag_ == "VBN" and not any(c.dep_ == "dobj" for c in token.children)
@@ -90,7 +96,7 @@ def concept_from(head: Token, tokens: Sequence[Token],
         return concept
     words = _join([t.text if t.pos_ == "PROPN" else t.lower_ for t in subject])
     key = " ".join(sorted({*concept.key.split(), *make_key(subject).split()}))
-    return Concept(key=key, phrase=concept.phrase, kind=concept.kind, subject=words)
+    return make_concept(key, concept.phrase, concept.kind, words)
 
 
 def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
@@ -115,7 +121,7 @@ def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
     if participle_state(head) and len(tokens) == 1:
         # "I'm exhausted": a participle after "be" is a state, said as it was.
         kind, words = "state", [head.lower_]
-    return Concept(key=key, phrase=_join(words), kind=kind)
+    return make_concept(key, _join(words), kind)
 
 
 def _join(words: Sequence[str]) -> str:
@@ -127,13 +133,6 @@ def _join(words: Sequence[str]) -> str:
 
 
 # -- generation ---------------------------------------------------------------------------------
-
-
-def _inflect_first(phrase: str, tag: str) -> str:
-    first, _, rest = phrase.partition(" ")
-    forms = getInflection(first, tag=tag)
-    word = forms[0] if forms else first
-    return f"{word} {rest}".strip()
 
 
 def addressed(phrase: str) -> str:
@@ -148,7 +147,7 @@ def _about(concept: Concept, text: str) -> str:
 
 
 def _bare(concept: Concept) -> Concept:
-    return Concept(concept.key, concept.phrase, concept.kind)
+    return make_concept(concept.key, concept.phrase, concept.kind)
 
 
 def gerund(concept: Concept) -> str:
@@ -157,9 +156,9 @@ def gerund(concept: Concept) -> str:
     if concept.subject:
         return _about(concept, gerund(_bare(concept)))
     if concept.phrase.startswith("not "):
-        return "not " + gerund(Concept(concept.key, concept.phrase[4:], concept.kind))
+        return "not " + gerund(make_concept(concept.key, concept.phrase[4:], concept.kind))
     if concept.kind == "verb":
-        return addressed(_inflect_first(concept.phrase, "VBG"))
+        return addressed(inflect_first(concept.phrase, "VBG"))
     if concept.kind == "state":
         return addressed(f"being {concept.phrase}")
     return addressed(concept.phrase)
@@ -187,11 +186,6 @@ def effect(concept: Concept) -> str:
     return f"make {who} {base(_bare(concept))}"
 
 
-def is_known_word(text: str) -> bool:
-    """True when lemminflect's English dictionary knows the word in some inflection."""
-    return bool(getAllLemmas(text.lower()))
-
-
 def negate(concept: Concept, unable: bool = False) -> Concept:
     """The negated concept: "find my keys" -> "not find my keys".
 
@@ -200,11 +194,11 @@ def negate(concept: Concept, unable: bool = False) -> Concept:
     """
     key = " ".join(sorted([*concept.key.split(), "not"]))
     if unable and concept.kind == "verb":
-        return Concept(key=key, phrase=f"not be able to {concept.phrase}", kind="verb")
-    return Concept(key=key, phrase=f"not {concept.phrase}", kind=concept.kind)
+        return make_concept(key, f"not be able to {concept.phrase}", "verb")
+    return make_concept(key, f"not {concept.phrase}", concept.kind)
 
 
 def warm_up_generation() -> None:
     """Load lemminflect's tables now rather than during someone's first reply."""
-    gerund(Concept("cold get", "get cold"))
+    gerund(make_concept("cold get", "get cold"))
     is_known_word("freezing")

@@ -6,6 +6,7 @@ from collections.abc import Callable, Mapping, Sequence
 
 from clingo import Symbol
 
+from apprentice.nlp.inflection import inflect
 from apprentice.sim.events import Failure
 
 __all__ = ["describe_plan", "give_up_sentence", "IDLE"]
@@ -39,10 +40,7 @@ def _phrase(action: Symbol, label: Callable[[str], str], messages: Mapping[int, 
         verb, rest = "tell", f"{who} where to buy it"
     else:
         verb, rest = "tell", f'{who}: "{messages.get(args[1].arguments[0].number, "")}"'
-    if ongoing:
-        verb = {"go": "going", "walk": "walking", "turn": "turning", "point": "pointing",
-                "take": "taking", "wait": "waiting", "tell": "telling"}[verb]
-    return f"{verb} {rest}"
+    return f"{inflect(verb, 'VBG') if ongoing else verb} {rest}"
 
 
 def describe_plan(plan: Sequence[Symbol], label: Callable[[str], str],

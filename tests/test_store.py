@@ -106,6 +106,52 @@ def test_a_knowledge_base_made_by_an_older_version_still_opens(tmp_path: Path) -
     kb = KnowledgeBase(str(path))
     [triple] = kb.triples()
     assert triple.problem == Concept("freeze", "freeze", "verb", "")
+    # the name lists show is the one the concept was shown with before labels were kept
+    assert (triple.problem.label, triple.cause.label) == ("freezing", "get cold")
     head = ScriptDirectory(str(MIGRATIONS)).get_current_head()
     with sqlite3.connect(path) as raw:
         assert raw.execute("SELECT version_num FROM alembic_version").fetchall() == [(head,)]
+
+
+def test_merge_keeps_every_credit_as_given_and_each_person_once_per_part(
+        kb: KnowledgeBase) -> None:
+    from apprentice.knowledge.records import Credit, Lesson
+
+    later = AT.replace(hour=12)
+    lesson = Lesson(FREEZE, COLD, COAT, AT, ("temperature",), credits=(
+        Credit("Max", "problem", AT, "It is freezing."), Credit("Max", "cause", AT),
+        Credit("Lena", "solution", later, "Wear a coat."),
+        Credit("Tina", "confirmation", later)))
+    [added] = kb.merge([lesson])
+    assert added.outcome == "added" and added.triple.support == 2
+    assert [(c.person, c.part, c.at, c.said) for c in added.triple.credits] == [
+        ("Max", "problem", AT, "It is freezing."), ("Max", "cause", AT, None),
+        ("Lena", "solution", later, "Wear a coat."), ("Tina", "confirmation", later, None)]
+    # Max telling it again in a conversation is the same merge: no second credit
+    again = kb.teach(Teaching("Max", FREEZE, COLD, COAT, later, parts=("problem", "cause")))
+    assert again.id == added.triple.id and again.credits == added.triple.credits
+    [merged] = kb.merge([Lesson(FREEZE, COLD, COAT, later, ("body",), credits=(
+        Credit("Tina", "confirmation", AT.replace(day=15)),))])
+    assert (merged.outcome, merged.changes) == ("merged", ("context body",
+                                                           "confirmation by Tina"))
+
+
+def test_retracted_knowledge_is_taught_anew_but_not_merged_back(kb: KnowledgeBase) -> None:
+    first = kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT))
+    kb.retract(first.id, AT, "wrong")
+    [kept] = kb.merge([Teaching("Lena", FREEZE, COLD, COAT, AT).lesson()],
+                      keep_retractions=True)
+    assert (kept.outcome, kept.reason, kept.triple.id) == ("skipped", "retracted here", first.id)
+    assert kb.count() == 0
+    anew = kb.teach(Teaching("Lena", FREEZE, COLD, COAT, AT))  # a person says it again
+    assert anew.id != first.id and anew.active
+
+
+def test_a_concept_keeps_the_label_it_was_made_with(kb: KnowledgeBase) -> None:
+    from apprentice.nlp.inflection import concept
+
+    freezing = concept("freeze", "freeze")
+    assert freezing.label == "freezing" and freezing == FREEZE  # a name, not an identity
+    kb.teach(Teaching("Max", freezing, COLD, COAT, AT))
+    assert kb.triples()[0].problem.label == "freezing"
+    assert kb.concept("freeze") == freezing and kb.concept("freeze").label == "freezing"

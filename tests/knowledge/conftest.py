@@ -14,6 +14,7 @@ from pathlib import Path
 import pytest
 
 from apprentice.knowledge import Concept, KnowledgeBase, Teaching
+from apprentice.nlp.inflection import concept
 
 MAX_DAY = datetime(2026, 12, 14, 10, 0)
 TINA_DAY = datetime(2026, 12, 15, 16, 30)
@@ -30,6 +31,10 @@ def simple_normalise(text: str) -> str | None:
     words = [w for w in re.findall(r"[a-z]+", text.lower()) if w not in _STOP]
     lemmas = sorted(_LEMMAS.get(w, w) for w in words)
     return " ".join(lemmas) or None
+
+
+# Concepts are made as the language floor makes them (`nlp.inflection.concept`): with the label
+# lists and graphs show ("raining").
 
 
 def say_and_teach(kb: KnowledgeBase, person: str, at: datetime, lines: dict[str, str],
@@ -51,21 +56,21 @@ def teach_examples(kb: KnowledgeBase) -> dict[str, int]:
         kb, "Max", MAX_DAY,
         {"problem": "It is freezing.", "cause": "I will get cold.",
          "solution": "By wearing a coat."},
-        {"problem": Concept("freeze", "freezing"), "cause": Concept("cold get", "get cold"),
-         "solution": Concept("coat wear", "wear a coat")}, ("temperature",))}
+        {"problem": concept("freeze", "freezing"), "cause": concept("cold get", "get cold"),
+         "solution": concept("coat wear", "wear a coat")}, ("temperature",))}
     kb.confirm(ids["coat"], "Tina", TINA_DAY)
     ids["umbrella"] = say_and_teach(
         kb, "Ann", MAX_DAY.replace(hour=11),
         {"problem": "It is raining.", "cause": "You get wet.",
          "solution": "Take an umbrella."},
-        {"problem": Concept("rain", "rain"), "cause": Concept("get wet", "get wet"),
-         "solution": Concept("take umbrella", "take an umbrella")}, ("weather",))
+        {"problem": concept("rain", "rain"), "cause": concept("get wet", "get wet"),
+         "solution": concept("take umbrella", "take an umbrella")}, ("weather",))
     ids["tea"] = say_and_teach(
         kb, "Bob", TINA_DAY.replace(hour=9),
         {"problem": "Getting wet.", "cause": "I will catch a cold.",
          "solution": "Drink hot tea."},
-        {"problem": Concept("get wet", "get wet"), "cause": Concept("catch cold", "catch a cold"),
-         "solution": Concept("drink hot tea", "drink hot tea")}, ("weather",))
+        {"problem": concept("get wet", "get wet"), "cause": concept("catch cold", "catch a cold"),
+         "solution": concept("drink hot tea", "drink hot tea")}, ("weather",))
     return ids
 
 
@@ -95,8 +100,8 @@ def teach_many(kb: KnowledgeBase, count: int = 50) -> None:
         at = MAX_DAY.replace(day=1 + n % 28, hour=8 + n % 10)
         kb.teach(Teaching(
             person=PEOPLE[n % len(PEOPLE)], at=at,
-            problem=Concept(key_of(problem), problem), cause=Concept(key_of(cause), cause),
-            solution=Concept(key_of(solution), solution),
+            problem=concept(key_of(problem), problem), cause=concept(key_of(cause), cause),
+            solution=concept(key_of(solution), solution),
             contexts=(CONTEXTS[n % len(CONTEXTS)],)))
         if n % 3 == 0:
             kb.confirm(n + 1, PEOPLE[(n + 2) % len(PEOPLE)], at.replace(minute=30))

@@ -152,3 +152,37 @@ def test_a_failing_import_rolls_back_as_one_transaction(kb: KnowledgeBase,
     with pytest.raises(KnowledgeError, match="not a time"):
         import_knowledge(empty_kb, data)
     assert empty_kb.count() == 0
+
+
+def test_import_merges_as_teaching_does(kb: KnowledgeBase, empty_kb: KnowledgeBase,
+                                        tmp_path: Path) -> None:
+    """Importing Max's coat advice where Zoe taught a hat for the same problem ends as if Max
+    had taught it here: a new solution keeps who taught the problem here, each person is
+    credited once per part, and teaching it again afterwards adds nothing."""
+    hat = Teaching(person="Zoe", problem=Concept("freeze", "freezing"),
+                   cause=Concept("cold get", "get cold"),
+                   solution=Concept("hat wear", "wear a hat"), at=TINA_DAY)
+    empty_kb.teach(hat)
+    moved(kb, empty_kb, tmp_path)
+    imported = next(t for t in empty_kb.triples() if t.solution and t.solution.key == "coat wear")
+
+    taught_here = KnowledgeBase(str(tmp_path / "taught.sqlite"))
+    try:
+        taught_here.teach(hat)
+        source = kb.triple(1)
+        taught = taught_here.teach(Teaching(person="Max", problem=source.problem,
+                                            cause=source.cause, solution=source.solution,
+                                            at=source.created_at))
+        taught = taught_here.confirm(taught.id, "Tina", TINA_DAY)
+    finally:
+        taught_here.close()
+    assert [(c.person, c.part) for c in imported.credits] == [
+        (c.person, c.part) for c in taught.credits] == [
+        ("Zoe", "problem"), ("Zoe", "cause"), ("Max", "problem"), ("Max", "cause"),
+        ("Max", "solution"), ("Tina", "confirmation")]
+    assert imported.support == taught.support == 2
+    # the provenance came along: Max's words and times, not the import's
+    assert next(c for c in imported.credits if c.person == "Max").said == "It is freezing."
+    again = empty_kb.teach(Teaching(person="Max", problem=source.problem, cause=source.cause,
+                                    solution=source.solution, at=NOW))
+    assert again.id == imported.id and again.credits == imported.credits

@@ -110,3 +110,28 @@ def test_the_mind_link_teaches_and_suggests_through_the_running_mind() -> None:
         # Max said it is freezing today: someone going out gets the coat without asking.
         found = link.source.suggestions_for("Ben", {"weather": "sun"}, ["going_out"], 40.0)
         assert [s.text for s in found] == [TINA_REPLY]
+
+
+def test_preteach_merges_as_teaching_does_and_refuses_unreadable_words(
+        tmp_path: Path, normaliser: Normaliser) -> None:
+    from apprentice.knowledge.entries import ScenarioKnowledge
+    from apprentice.knowledge.errors import LanguageError
+
+    db = str(tmp_path / "kb.sqlite")
+    rain = {"problem": "It is raining.", "cause": "I will get wet.",
+            "solution": "Take an umbrella.", "context": ("weather",)}
+    anna, ben = ScenarioKnowledge(**rain, taught_by="Anna"), ScenarioKnowledge(**rain,
+                                                                               taught_by="Ben")
+    # the same knowledge from a second person is one triple with more support, as in a dialogue
+    assert preteach(db, [anna, ben], normaliser, TAUGHT) == 1
+    unreadable = ScenarioKnowledge(problem="It is raining.", cause="!!!", taught_by="Anna")
+    with pytest.raises(LanguageError, match="cannot read knowledge .*cause: !!!"):
+        preteach(db, [ScenarioKnowledge(problem="Hungry.", cause="I faint."), unreadable],
+                 normaliser, TAUGHT)
+    kb = KnowledgeBase(db)
+    try:
+        [triple] = kb.triples()  # nothing of the refused entries was taught
+    finally:
+        kb.close()
+    assert triple.support == 2 and [c.person for c in triple.credits] == ["Anna"] * 3 + ["Ben"] * 3
+    assert triple.problem.label == "raining"  # the label the language floor made, kept
