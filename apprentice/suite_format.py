@@ -158,11 +158,6 @@ class Suite(Schema):
         """The file the suite was read from."""
         return self._file
 
-    @property
-    def turn_count(self) -> int:
-        """How many utterances the suite says."""
-        return sum(len(s.turns) for s in self.sessions)
-
 
 def _checked(raw: Any, file: str) -> Suite:
     suite = validate(Suite, raw, file, error=SuiteError)

@@ -7,7 +7,7 @@
 %               threshold(busy,N), threshold(crowded,N)
 %   sensors:    at(r,L), personAt(P,L), inSocialRange(r,P), zone(P,Z), robotFacing(r,P),
 %               humanFacingRobot(r,P), going(P,exit), going(P,r), standing(P),
-%               detectedPeople(r,N), weather(W)
+%               detectedPeople(r,N)
 %   monitoring: blocked(A,B)  -- a connection found blocked while executing an earlier plan
 %               said(P,M)     -- a message of this task already delivered before a replan
 %   goals:      goal(deliver(P,M)), goal(tell_where(P,S)), goal(guide(P,L))
@@ -25,7 +25,7 @@
 #defined at/2.            #defined personAt/2.      #defined inSocialRange/2.
 #defined zone/2.          #defined robotFacing/2.   #defined humanFacingRobot/2.
 #defined going/2.         #defined standing/1.      #defined detectedPeople/2.
-#defined weather/1.       #defined blocked/2.       #defined goal/1.
+#defined blocked/2.       #defined goal/1.
 #defined person/1.        #defined said/2.
 
 % Fluents true in the initial state, read off the sensor facts.

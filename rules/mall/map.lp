@@ -13,6 +13,3 @@ dist(B,A,D) :- conn(A,B), dist(A,B,D).
 % A blocked connection is blocked in both directions.
 blockedEdge(A,B) :- blocked(A,B).
 blockedEdge(B,A) :- blocked(A,B).
-
-% Where one can buy an item.
-buyAt(I,S) :- sells(S,I), shop(S).
