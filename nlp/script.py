@@ -207,9 +207,10 @@ class _Checker:
                 if event not in d.events and event not in d.signals:
                     raise self.fail(f"{key}.{event}", f"unknown event {event!r}",
                                     _near(event, [*d.events, *d.signals]))
-        missing = [e for e in [*d.events, *d.signals] if e not in d.general]
-        if missing:
-            raise self.fail("general", f"must handle every event; missing: {', '.join(missing)}")
+        unhandled = [e for e in [*d.events, *d.signals] if e not in d.general]
+        if unhandled:
+            raise self.fail("general",
+                            f"must handle every event; missing: {', '.join(unhandled)}")
 
     def _prompts(self) -> None:
         d = self.d
