@@ -106,7 +106,7 @@ def reasoning_for(triples: Sequence[TripleRecord], key: str,
                   exposure: Exposure | None = None) -> Reasoning:
     """What the ASP reasoner answers someone who states a concept: suggestion and chain."""
     planner = Planner(triples, exposure or Exposure())
-    return planner.reason(Situation("someone", said=((key, True),)))
+    return planner.reason(Situation("someone", said=((key, True),)), explain=True)
 
 
 def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,

@@ -59,8 +59,16 @@ suggest(P, T, Cause, S) :- candidate(P, T, Cause, S, _, _), not beaten(P, T).
 % A known problem with no known solution: the robot knows the cause but cannot help yet.
 unsolved(P, T) :- stated(P, K), leads_to(T, K, Cause), not candidate(P, _, Cause, _, _, _).
 
+#show suggest/4.
+#show candidate/6.
+#show risk/3.
+#show unsolved/2.
+
 % The chain, as explanations show it (`kb why`, the graph's text tree): every triple the
 % reasoning used, once, at the nearest depth it took part, and the triple it is shown under.
+% It is a part of its own, grounded only when an explanation asks for it.
+#program explain.
+
 % A link of a chain of causes takes part at the nearest depth it raised its cause...
 link(P, T, D) :- raises(P, T, _, _), D = #min { E : raises(P, T, _, E) }.
 part(P, T, D) :- link(P, T, D).
@@ -83,11 +91,9 @@ under(P, T, F) :- beside(P, T, L), continues(P, L, F).
 chain(P, T, D, F, H) :- depth(P, T, D), how(P, T, H), under(P, T, F).
 chain(P, T, D, 0, H) :- depth(P, T, D), how(P, T, H), not under(P, T, _).
 
-#show suggest/4.
-#show candidate/6.
-#show risk/3.
-#show unsolved/2.
 #show chain/5.
+
+#program base.
 
 % Every input predicate may be empty in a given query; say so, so clingo does not warn.
 #defined leads_to/3. #defined solves/3. #defined support/2. #defined in_context/2.

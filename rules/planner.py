@@ -35,9 +35,9 @@ class Planner:
         return Situation(person=person, said=tuple(said), world=self.world.facts(at.date()),
                          activities=tuple(activities), rejected=tuple(rejected))
 
-    def reason(self, situation: Situation) -> Reasoning:
-        """What to suggest in a situation."""
-        return self.reasoner.reason(situation)
+    def reason(self, situation: Situation, explain: bool = False) -> Reasoning:
+        """What to suggest in a situation (and, with `explain`, the chain that led there)."""
+        return self.reasoner.reason(situation, explain)
 
     def program(self, situation: Situation | None = None) -> str:
         """The program text that is solved for a situation (or all knowledge)."""

@@ -19,6 +19,7 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 
 import clingo
+import clingo.ast
 from clingo import Symbol
 
 from apprentice.knowledge.errors import RuleError
@@ -75,7 +76,8 @@ class Reasoning:
 
     suggestion: Suggestion | None
     unsolved: tuple[TripleRecord, ...] = ()  # known problems the person stated, no solution
-    chain: tuple[ChainLink, ...] = ()  # every triple the reasoning used, depth first
+    # every triple the reasoning used, depth first (asked for with `explain`)
+    chain: tuple[ChainLink, ...] = ()
 
 
 class RuleBook:
@@ -148,15 +150,16 @@ class Reasoner:
                    else list(self.book.triples.values()))
         return program_text(triples, self.static, situation)
 
-    def reason(self, situation: Situation) -> Reasoning:
-        """Solve one query: the suggestion, unsolved problems and the chain, as ASP decides."""
+    def reason(self, situation: Situation, explain: bool = False) -> Reasoning:
+        """Solve one query: the suggestion and unsolved problems, as ASP decides, and with
+        `explain` the chain it followed (the encoding's `explain` part, grounded only then)."""
         triples = self.relevant(situation)
         if not triples:
             return Reasoning(suggestion=None)
         facts: list[Symbol] = [*self.static, *situation_facts(situation)]
         for triple in triples:
             facts.extend(triple_facts(triple))
-        shown = solve(facts)
+        shown = solve(facts, explain)
         by_id = {t.id: t for t in triples}
         depths = {s.arguments[1].number: s.arguments[4].number
                   for s in shown if s.match("candidate", 6)}
@@ -190,25 +193,31 @@ def follow_chains(links: Iterable[tuple[int, str, str]],
     for origin in dict.fromkeys(origins):
         facts.extend(situation_facts(Situation(origin, said=((origin, True),))))
     found: dict[str, list[tuple[int, int, int | None]]] = {o: [] for o in origins}
-    for atom in chain_atoms(solve(facts)):
+    for atom in chain_atoms(solve(facts, explain=True)):
         if atom.how == "link":  # not the triples that say where a stated origin comes from
             found[atom.person].append((atom.triple, atom.depth, atom.under))
     return found
 
 
-def solve(facts: Iterable[Symbol]) -> list[Symbol]:
+def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
     """Ground and solve the encoding with some facts; the shown atoms of its one answer set.
+
+    Args:
+        facts: the instance and the knowledge.
+        explain: also ground the encoding's `explain` part (the chain).
 
     Raises:
         RuleError: clingo failed, or the program has no answer set.
     """
     try:
         control = clingo.Control(["--warn=none"], logger=_clingo_log)
-        control.add("base", [], _encoding())
+        with clingo.ast.ProgramBuilder(control) as builder:
+            for statement in _encoding():
+                builder.add(statement)
         with control.backend() as backend:
             for fact in facts:
                 backend.add_rule([backend.add_atom(fact)])
-        control.ground([("base", [])])
+        control.ground([("base", []), *([("explain", [])] if explain else [])])
         shown: list[Symbol] = []
 
         def on_model(model: clingo.Model) -> None:
@@ -224,8 +233,11 @@ def solve(facts: Iterable[Symbol]) -> list[Symbol]:
 
 
 @functools.cache
-def _encoding() -> str:
-    return ENCODING.read_text(encoding="utf-8")
+def _encoding() -> tuple[clingo.ast.AST, ...]:
+    """The encoding, parsed once per process (adding parsed statements is cheaper)."""
+    statements: list[clingo.ast.AST] = []
+    clingo.ast.parse_files([str(ENCODING)], statements.append)
+    return tuple(statements)
 
 
 def _clingo_log(code: clingo.MessageCode, message: str) -> None:

@@ -160,7 +160,8 @@ def test_the_depth_bound_is_the_encodings_and_retrieval_keeps_up_with_it() -> No
 
 def test_the_chain_is_what_the_encoding_followed() -> None:
     book = RuleBook(chain_of(MAX_DEPTH + 2, (2, MAX_DEPTH, MAX_DEPTH + 1)))
-    reasoning = Reasoner(book, Exposure()).reason(Situation("Tina", said=(("k0", True),)))
+    reasoning = Reasoner(book, Exposure()).reason(Situation("Tina", said=(("k0", True),)),
+                                                  explain=True)
     assert reasoning.suggestion is not None and reasoning.suggestion.triple.id == 2
     assert [(link.triple.id, link.depth, link.under) for link in reasoning.chain] == [
         (n, n, n - 1 or None) for n in range(1, MAX_DEPTH + 1)]
@@ -172,7 +173,8 @@ def test_the_chain_is_what_the_encoding_followed() -> None:
 
 def test_the_chain_names_what_a_stated_cause_comes_from_and_what_answers_it(
         reasoner: Reasoner) -> None:
-    chain = reasoner.reason(Situation("Tina", said=(("get wet", True),))).chain
+    chain = reasoner.reason(Situation("Tina", said=(("get wet", True),)), explain=True).chain
+    assert reasoner.reason(Situation("Tina", said=(("get wet", True),))).chain == ()
     # get wet is the cause of #2 (its umbrella answers it at depth 0) and the problem of #3
     assert [(link.triple.id, link.depth, link.link) for link in chain] == [
         (2, 0, False), (3, 1, True)]
