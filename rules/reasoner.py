@@ -30,9 +30,9 @@ from apprentice.rules.schema import (
     MAX_DEPTH,
     Exposure,
     Situation,
-    chain_atoms,
     exposure_facts,
     link_facts,
+    read_answer,
     situation_facts,
     triple_facts,
 )
@@ -159,21 +159,16 @@ class Reasoner:
         facts: list[Symbol] = [*self.static, *situation_facts(situation)]
         for triple in triples:
             facts.extend(triple_facts(triple))
-        shown = solve(facts, explain)
+        answer = read_answer(solve(facts, explain))
         by_id = {t.id: t for t in triples}
-        depths = {s.arguments[1].number: s.arguments[4].number
-                  for s in shown if s.match("candidate", 6)}
         suggestion = None
-        for atom in shown:
-            if atom.match("suggest", 4):
-                triple = by_id[atom.arguments[1].number]
-                assert triple.solution is not None
-                suggestion = Suggestion(situation.person, triple, triple.cause, triple.solution,
-                                        depths[triple.id])
-        unsolved = tuple(by_id[tid] for tid in sorted(
-            {s.arguments[1].number for s in shown if s.match("unsolved", 2)}))
+        for _person, tid, depth in answer.suggested:
+            triple = by_id[tid]
+            assert triple.solution is not None
+            suggestion = Suggestion(situation.person, triple, triple.cause, triple.solution, depth)
+        unsolved = tuple(by_id[tid] for _person, tid in answer.unsolved)
         chain = tuple(ChainLink(by_id[a.triple], a.depth, a.under, a.how == "link")
-                      for a in chain_atoms(shown))
+                      for a in answer.chain)
         return Reasoning(suggestion=suggestion, unsolved=unsolved, chain=chain)
 
 
@@ -193,7 +188,7 @@ def follow_chains(links: Iterable[tuple[int, str, str]],
     for origin in dict.fromkeys(origins):
         facts.extend(situation_facts(Situation(origin, said=((origin, True),))))
     found: dict[str, list[tuple[int, int, int | None]]] = {o: [] for o in origins}
-    for atom in chain_atoms(solve(facts, explain=True)):
+    for atom in read_answer(solve(facts, explain=True)).chain:
         if atom.how == "link":  # not the triples that say where a stated origin comes from
             found[atom.person].append((atom.triple, atom.depth, atom.under))
     return found

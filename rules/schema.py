@@ -1,13 +1,15 @@
-"""The one contract between Python and the ASP encoding: which facts exist and how they are built.
+"""The one contract between Python and the ASP encoding: which facts exist and how they are built,
+and how the atoms the encoding shows are read back.
 
 Every value goes in as a clingo symbol (`String`, `Number`, `Function`); no text from a person is
 ever spliced into program text. Printing a symbol escapes it, so the printed program is the same
-program the solver runs.
+program the solver runs. What comes out is read here into plain values, and only read: what it
+means (risks, chains, the ranking) the encoding decides.
 """
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -146,12 +148,31 @@ def chain_atoms(symbols: Iterable[Symbol]) -> list[ChainAtom]:
     return ordered
 
 
-def arguments(symbol: Symbol) -> Iterator[str | int]:
-    """The Python values of a shown atom's arguments."""
-    for arg in symbol.arguments:
-        if arg.type.name == "String":
-            yield arg.string
-        elif arg.type.name == "Number":
-            yield arg.number
-        else:
-            yield arg.name
+@dataclass(frozen=True)
+class Answer:
+    """The atoms the encoding shows for one query, as Python values.
+
+    Attributes:
+        suggested: (person, triple, depth) of each ``suggest`` atom, with the depth of the risk
+            its candidate answers.
+        unsolved: (person, triple) of each ``unsolved`` atom.
+        chain: the ``chain`` atoms, in the order explanations show them (`chain_atoms`).
+    """
+
+    suggested: tuple[tuple[str, int, int], ...]
+    unsolved: tuple[tuple[str, int], ...]
+    chain: tuple[ChainAtom, ...]
+
+
+def read_answer(symbols: Iterable[Symbol]) -> Answer:
+    """Read the shown atoms of an answer set."""
+    shown = list(symbols)
+    depths = {(s.arguments[0].string, s.arguments[1].number): s.arguments[4].number
+              for s in shown if s.match("candidate", 6)}
+    suggested = [(s.arguments[0].string, s.arguments[1].number) for s in shown
+                 if s.match("suggest", 4)]
+    return Answer(
+        suggested=tuple((person, t, depths[person, t]) for person, t in suggested),
+        unsolved=tuple(sorted((s.arguments[0].string, s.arguments[1].number) for s in shown
+                              if s.match("unsolved", 2))),
+        chain=tuple(chain_atoms(shown)))
