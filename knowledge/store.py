@@ -320,8 +320,6 @@ class _Merger:
             row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind,
                             subject=concept.subject, label=concept.label)
             self.session.add(row)
-        elif not row.label and row.phrase == concept.phrase:
-            row.label = concept.label
         known = {f.surface for f in row.forms}
         for surface in dict.fromkeys(forms.get(concept.key, ())):
             if surface not in known:
