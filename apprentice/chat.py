@@ -4,55 +4,12 @@ from __future__ import annotations
 
 import argparse
 import sys
-from collections.abc import Callable, Iterator
-from pathlib import Path
-from typing import TextIO
-
-import platformdirs
 
 from apprentice.actors.messages import Line, Output
 from apprentice.actors.shell import ASK_TIMEOUT, request
 from apprentice.actors.system import Mind
 from apprentice.console import Console, ConsoleFrontend
-
-
-def line_history() -> None:
-    """Line editing and a persistent history, where the platform has readline."""
-    try:
-        import readline
-    except ImportError:
-        return
-    import atexit
-
-    path = Path(platformdirs.user_data_dir("apprentice")) / "history"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    try:
-        readline.read_history_file(path)
-    except OSError:
-        pass
-    readline.set_history_length(1000)
-    atexit.register(readline.write_history_file, path)
-
-
-def read_lines(interactive: bool, prompt: Callable[[], str], stdin: TextIO) -> Iterator[str]:
-    """The lines a person types (with a prompt) or pipes in, until end of input."""
-    while True:
-        try:
-            text = input(prompt()) if interactive else stdin.readline()
-        except EOFError:
-            return
-        if not interactive and text == "":
-            return  # end of piped input
-        yield text.rstrip("\n")
-
-
-def run(args: argparse.Namespace) -> int:
-    """``apprentice chat``: the plain console, or with ``--sim`` the console in the mall."""
-    if args.sim:
-        from apprentice.sim_chat import run_sim_chat
-
-        return run_sim_chat(args)
-    return run_chat(args)
+from apprentice.lines import line_history, read_lines
 
 
 def run_chat(args: argparse.Namespace) -> int:

@@ -85,13 +85,15 @@ def _loadable(scenario: str | None) -> bool:
     return scenario is None or Path(scenario).is_file()
 
 
-def _command(parser: argparse.ArgumentParser, run: str, *, language: Predicate = _never,
+def _command(parser: argparse.ArgumentParser, run: str | Callable[[argparse.Namespace], str], *,
+             language: Predicate = _never,
              temporary_db: Predicate = _never) -> None:
     """What a parsed command does: its run function and what ``main`` prepares for it.
 
     Args:
-        run: ``"module:function"``, the function taking the parsed arguments and returning the
-            exit code; imported only when the command runs.
+        run: ``"module:function"`` (or a function of the parsed arguments naming one): the
+            function taking the parsed arguments and returning the exit code; imported only
+            when the command runs.
         language: Whether the command needs the language model (loaded first, with a line on
             stderr saying so).
         temporary_db: Whether the command's default knowledge base is a temporary one.
@@ -143,7 +145,9 @@ def _chat(commands: Subparsers) -> None:
     chat.add_argument("--sim", metavar="SCENARIO",
                       help="attach the console to a simulated mall (without --db: a temporary "
                            "knowledge base holding the scenario's knowledge)")
-    _command(chat, "apprentice.chat:run", language=lambda args: _loadable(args.sim),
+    _command(chat, lambda args: ("apprentice.sim_chat:run_sim_chat" if args.sim
+                                 else "apprentice.chat:run_chat"),
+             language=lambda args: _loadable(args.sim),
              temporary_db=lambda args: bool(args.sim))
 
 
@@ -261,7 +265,8 @@ def run_command(args: argparse.Namespace, log_file: Path | None = None) -> int:
             args.db = resolve_db(args.db, temporary=args.temporary_db(args))
         if args.language(args):
             _load_language()
-        module, _, function = args.run.partition(":")
+        target = args.run(args) if callable(args.run) else args.run
+        module, _, function = target.partition(":")
         run = getattr(importlib.import_module(module), function)
         return int(run(args) or OK)
     except KeyboardInterrupt:

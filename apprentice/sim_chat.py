@@ -42,8 +42,8 @@ from apprentice.actors.messages import (
     ScenarioFinished,
 )
 from apprentice.actors.shell import ASK_TIMEOUT, request
-from apprentice.chat import line_history, read_lines
 from apprentice.console import Console
+from apprentice.lines import line_history, read_lines
 from apprentice.rules.mall.mallmap import MallMap
 from apprentice.sim.events import TimelineEntry
 from apprentice.sim.suggestions import item_for
