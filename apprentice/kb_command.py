@@ -33,7 +33,7 @@ from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.knowledge.transfer import export_file, import_file
 from apprentice.presentation.formats import BINARY_FORMATS, render
-from apprentice.progress import Status
+from apprentice.progress import Progress
 
 
 def resolve_normaliser() -> Normaliser:
@@ -176,8 +176,8 @@ def run_import(args: argparse.Namespace) -> int:
         raise KnowledgeError(f"there is no file {args.file}")
     kb = _open(args, create=True)
     try:
-        with Status(f"Importing {args.file}…"):
-            report = import_file(kb, args.file)
+        with Progress(f"Importing {args.file}", 0) as progress:
+            report = import_file(kb, args.file, progress)
     finally:
         kb.close()
     sys.stdout.write(f"imported {args.file}: " + report.text())

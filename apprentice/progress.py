@@ -81,5 +81,11 @@ class Progress(Status):
         super().__init__(f"{what}: 0 of {total}", stream)
         self.what, self.total = what, total
 
-    def __call__(self, done: int) -> None:
-        self.show(f"{self.what}: {done} of {self.total}")
+    def __call__(self, done: int, total: int | None = None) -> None:
+        if total is not None:
+            self.total = total
+        # Redraw at most every 1/20 of the way (and at the end): a terminal line per item of a
+        # 100,000-item import would cost more than the work.
+        step = max(1, self.total // 20)
+        if done % step == 0 or done == self.total:
+            self.show(f"{self.what}: {done} of {self.total}")

@@ -6,7 +6,7 @@ SQLite's synchronous=FULL, on disk). Callers acknowledge knowledge to people onl
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Mapping, Sequence
 from collections.abc import Set as AbstractSet
 from datetime import datetime
 
@@ -73,7 +73,8 @@ class KnowledgeBase:
         return self.merge(t.lesson() for t in teachings)
 
     def merge(self, lessons: Iterable[Lesson], *, first_seen: Mapping[str, datetime] = {},
-              keep_retractions: bool = False) -> list[Merged]:
+              keep_retractions: bool = False,
+              progress: Callable[[int], None] | None = None) -> list[Merged]:
         """Merge lessons into what the knowledge base knows, in one transaction.
 
         A lesson joins the oldest active triple with its problem, cause and solution; without
@@ -89,13 +90,19 @@ class KnowledgeBase:
             keep_retractions: leave knowledge retracted here retracted (imports: another
                 robot's copy does not overrule a decision made here). Otherwise retracted
                 triples are not matched, and a person teaching it again makes a new one.
+            progress: Called with how many lessons are merged so far (not yet committed).
 
         Returns:
             One outcome per lesson, in order.
         """
         with self._write() as session:
             merger = _Merger(session, first_seen, keep_retractions)
-            return [merger.merge(lesson) for lesson in lessons]
+            done = []
+            for lesson in lessons:
+                done.append(merger.merge(lesson))
+                if progress is not None:
+                    progress(len(done))
+            return done
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 log_entry_id: int | None = None) -> TripleRecord:

@@ -12,6 +12,7 @@ the knowledge base.
 from __future__ import annotations
 
 import json
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from datetime import datetime
 from pathlib import Path
@@ -82,7 +83,8 @@ class ImportReport:
         return "\n".join(out) + "\n"
 
 
-def import_file(kb: KnowledgeBase, path: Path) -> ImportReport:
+def import_file(kb: KnowledgeBase, path: Path,
+                progress: Callable[[int, int], None] | None = None) -> ImportReport:
     """Merge a file written by `export_file` into a knowledge base, in one transaction.
 
     Raises:
@@ -91,19 +93,28 @@ def import_file(kb: KnowledgeBase, path: Path) -> ImportReport:
     """
     data = read_document(path, IMPORT_LIMITS, error=ExportFileError, json_only=True)
     try:
-        return import_knowledge(kb, data)
+        return import_knowledge(kb, data, progress)
     except ExportFileError as exc:  # checked there, before anything is written: name the file
         raise ExportFileError(str(path), exc.path, exc.why, exc.hint) from None
 
 
-def import_knowledge(kb: KnowledgeBase, data: Any) -> ImportReport:
-    """Merge exported knowledge (the data of an export file) into a knowledge base."""
+def import_knowledge(kb: KnowledgeBase, data: Any,
+                     progress: Callable[[int, int], None] | None = None) -> ImportReport:
+    """Merge exported knowledge (the data of an export file) into a knowledge base.
+
+    Args:
+        kb: Where it goes.
+        data: What an export file holds.
+        progress: Called with (merged so far, how many there are).
+    """
     items = _validated(data)
     first_seen = {p["name"]: _time(p["first_seen"]) for p in data.get("people", [])
                   if isinstance(p, dict) and "name" in p and "first_seen" in p}
     # Knowledge retracted where it came from stays out; the rest merges in one transaction.
     lessons = [_lesson(item) for item in items if not item.get("retracted_at")]
-    merged = iter(kb.merge(lessons, first_seen=first_seen, keep_retractions=True))
+    each = None if progress is None else (lambda done: progress(done, len(lessons)))
+    merged = iter(kb.merge(lessons, first_seen=first_seen, keep_retractions=True,
+                           progress=each))
     report = ImportReport()
     for item in items:
         what = _describe(item)

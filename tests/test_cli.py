@@ -14,6 +14,7 @@ import signal
 import subprocess
 import sys
 from collections.abc import Iterator
+from datetime import datetime
 from pathlib import Path
 
 import platformdirs
@@ -21,6 +22,7 @@ import pytest
 
 import apprentice
 from apprentice import cli, settings
+from apprentice.knowledge.records import Concept, Teaching
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.progress import Progress, Status
 
@@ -289,3 +291,22 @@ def test_progress_says_nothing_when_piped(tmp_path: Path) -> None:
         with Status("Loading the language model…", stream), Progress("Importing", 2, stream) as p:
             p(1)
     assert (tmp_path / "piped.txt").read_text() == ""
+
+
+def test_kb_import_counts_on_a_terminal_and_is_quiet_when_piped(tmp_path: Path) -> None:
+    source = tmp_path / "source.sqlite"
+    kb = KnowledgeBase(str(source))
+    kb.teach_many(Teaching("Max", Concept(f"trouble{i} have", f"have trouble{i}"),
+                           Concept("cold get", "get cold"), Concept("coat wear", "wear a coat"),
+                           datetime(2026, 12, 14, 9)) for i in range(40))
+    kb.close()
+    export = tmp_path / "known.json"
+    assert cli.main(["kb", "export", str(export), "--db", str(source)]) == 0
+    code, shown, out = on_a_terminal(["kb", "import", str(export), "--db",
+                                      str(tmp_path / "a.sqlite")], "stderr")
+    assert code == 0 and "imported" in out
+    assert f"Importing {export}: 40 of 40".encode() in shown
+    piped = subprocess.run([*APPRENTICE, "kb", "import", str(export), "--db",
+                            str(tmp_path / "b.sqlite")], capture_output=True, text=True,
+                           env=env(), timeout=120)
+    assert piped.returncode == 0 and piped.stderr == ""
