@@ -3,8 +3,6 @@
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterator
-from contextlib import contextmanager
 from pathlib import Path
 from typing import Any
 
@@ -25,6 +23,7 @@ MIGRATIONS = Path(__file__).with_name("migrations")
 BUSY_TIMEOUT_MS = 5_000  # how long a process waits for another's write (or migration) to end
 # Any number that identifies "the apprentice schema migration" to PostgreSQL's advisory locks.
 MIGRATION_LOCK = 0x61707072
+WRITE_OPTION = "apprentice_write"  # execution option of the engine that writes (see `writer`)
 
 
 def default_url() -> str:
@@ -52,6 +51,23 @@ def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
     cursor.execute("PRAGMA synchronous=FULL")
     cursor.execute("PRAGMA foreign_keys=ON")
     cursor.close()
+    # We delimit transactions ourselves (`_begin`): Python's sqlite3 would otherwise run
+    # SELECTs outside any transaction and commit before DDL, so a read-then-insert could race
+    # another process and a migration could stop half-way.
+    dbapi_connection.isolation_level = None
+
+
+def _begin(connection: Connection) -> None:
+    # A writer takes the write lock before it reads what it will change: two processes teaching
+    # the same concept at once then run one after the other (the second waits up to the busy
+    # timeout) instead of both inserting it. Readers take a consistent snapshot.
+    immediate = connection.get_execution_options().get(WRITE_OPTION, False)
+    connection.exec_driver_sql("BEGIN IMMEDIATE" if immediate else "BEGIN")
+
+
+def writer(engine: Engine) -> Engine:
+    """The engine for transactions that write: on SQLite they begin with the write lock held."""
+    return engine.execution_options(**{WRITE_OPTION: True})
 
 
 def open_engine(path_or_url: str) -> Engine:
@@ -65,6 +81,7 @@ def open_engine(path_or_url: str) -> Engine:
         engine = create_engine(url)
         if url.get_backend_name() == "sqlite":
             event.listen(engine, "connect", _sqlite_pragmas)
+            event.listen(engine, "begin", _begin)
         migrate(engine)
     except (SQLAlchemyError, ArgumentError, ImportError, OSError) as exc:
         reason = str(getattr(exc, "orig", None) or exc).strip().splitlines()[0]
@@ -91,55 +108,26 @@ def migrate(engine: Engine) -> None:
 
     The whole upgrade is one transaction, and one process migrates while others wait: on
     SQLite the transaction starts with ``BEGIN IMMEDIATE`` (the write lock, taken before the
-    revision is read) and Python's sqlite3 is kept from committing before each DDL statement;
-    on PostgreSQL, whose DDL is transactional, an advisory lock serialises migrators. A process
-    killed mid-way leaves the previous schema intact, and a process that waited finds the
-    schema current.
+    revision is read; see `_begin`), and DDL stays inside it; on PostgreSQL, whose DDL is
+    transactional, an advisory lock serialises migrators. A process killed mid-way leaves the
+    previous schema intact, and a process that waited finds the schema current.
     """
     config = _alembic_config()
     head = ScriptDirectory.from_config(config).get_current_head()
     with engine.connect() as connection:
         if _revision(connection) == head:
-            connection.rollback()
             return
-        connection.rollback()
-        with _exclusive(connection):
-            current = _revision(connection)  # again: another process may have migrated
-            if current == head:
-                return
-            log.info("migrating knowledge base from %s to %s", current, head)
-            config.attributes["connection"] = connection
-            command.upgrade(config, "head")
+    with writer(engine).connect() as connection, connection.begin():
+        if connection.dialect.name == "postgresql":
+            connection.execute(text("SELECT pg_advisory_xact_lock(:key)"),
+                               {"key": MIGRATION_LOCK})
+        current = _revision(connection)  # again, under the lock: another may have migrated
+        if current == head:
+            return
+        log.info("migrating knowledge base from %s to %s", current, head)
+        config.attributes["connection"] = connection
+        command.upgrade(config, "head")
 
 
 def _revision(connection: Connection) -> str | None:
     return MigrationContext.configure(connection).get_current_revision()
-
-
-@contextmanager
-def _exclusive(connection: Connection) -> Iterator[None]:
-    """One transaction holding the database's migration lock; committed if the block ends."""
-    backend = connection.dialect.name
-    if backend != "sqlite":
-        with connection.begin():
-            if backend == "postgresql":
-                connection.execute(text("SELECT pg_advisory_xact_lock(:key)"),
-                                   {"key": MIGRATION_LOCK})
-            yield
-        return
-    raw = connection.connection.dbapi_connection
-    if raw is None:
-        raise KnowledgeError("the knowledge base connection closed before migrating")
-    legacy = raw.isolation_level
-    raw.isolation_level = None  # no implicit COMMIT before DDL: we delimit the transaction
-    try:
-        connection.exec_driver_sql("BEGIN IMMEDIATE")
-        try:
-            yield
-        except BaseException:
-            connection.exec_driver_sql("ROLLBACK")
-            raise
-        connection.exec_driver_sql("COMMIT")
-        connection.commit()  # SQLAlchemy's own bookkeeping; nothing left at the driver
-    finally:
-        raw.isolation_level = legacy

@@ -15,7 +15,7 @@ from sqlalchemy.exc import SQLAlchemyError
 from sqlalchemy.orm import Session, selectinload, sessionmaker
 
 from apprentice.knowledge import models as m
-from apprentice.knowledge.db import open_engine
+from apprentice.knowledge.db import open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import Concept, Credit, Lesson, Merged, Teaching, TripleRecord
 
@@ -29,6 +29,7 @@ class KnowledgeBase:
         self.url = path_or_url
         self.engine: Engine = open_engine(path_or_url)
         self._sessions = sessionmaker(self.engine, expire_on_commit=False)
+        self._writes = sessionmaker(writer(self.engine), expire_on_commit=False)
 
     def close(self) -> None:
         """Release all database connections."""
@@ -206,7 +207,7 @@ class KnowledgeBase:
     # -- sessions ---------------------------------------------------------------------------
 
     def _write(self) -> _Transaction:
-        return _Transaction(self._sessions, write=True)
+        return _Transaction(self._writes, write=True)
 
     def _read(self) -> _Transaction:
         return _Transaction(self._sessions, write=False)

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import sqlite3
+import threading
 from datetime import datetime
 from pathlib import Path
 
@@ -155,3 +156,30 @@ def test_a_concept_keeps_the_label_it_was_made_with(kb: KnowledgeBase) -> None:
     kb.teach(Teaching("Max", freezing, COLD, COAT, AT))
     assert kb.triples()[0].problem.label == "freezing"
     assert kb.concept("freeze") == freezing and kb.concept("freeze").label == "freezing"
+
+
+def test_teachers_on_separate_connections_teaching_at_once_make_one_triple(db_path: str) -> None:
+    # Like consoles in separate processes: each has its own engine and connections.
+    bases = [KnowledgeBase(db_path) for _ in range(6)]
+    start = threading.Barrier(len(bases))
+    errors: list[Exception] = []
+
+    def teach(index: int) -> None:
+        start.wait()
+        try:
+            bases[index].teach(Teaching(f"Max{index}", Concept("freeze", "freeze"),
+                                        Concept("cold get", "get cold"),
+                                        Concept("coat wear", "wear a coat"), AT))
+        except Exception as exc:  # noqa: BLE001 - collected and asserted below
+            errors.append(exc)
+
+    threads = [threading.Thread(target=teach, args=(i,)) for i in range(len(bases))]
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join(timeout=60)
+    assert errors == []
+    [triple] = bases[0].triples()
+    assert triple.support == len(bases)
+    for base in bases:
+        base.close()
