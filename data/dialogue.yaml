@@ -40,7 +40,8 @@ events:
   - complaint        # a complaint with no content ("It is so annoying")
   - other            # anything else without content
   - lack             # a problem that is a lack ("I can't find my keys", "I don't have one")
-  - problem          # content stated as a problem ("I am so hungry")
+  - problem          # content stated as a problem ("I am so hungry", "I dropped my ice cream")
+  - unsure           # may be a problem ("I left my umbrella on the bus"): the robot asks
   - advice           # what to do ("Drink hot tea.", "You should wear a coat")
   - negated          # negated content ("I am not freezing")
   - content          # any other content ("By wearing a coat", "I am going out")
@@ -59,7 +60,7 @@ prompts:
   ask_another: "Is there another way to avoid {cause}?"
   ask_solution: "How?"
   learned: "OK, good to know."
-  suggest: "In order to avoid {cause}, you should {solution}."
+  suggest: "In order to avoid {cause}, {you} should {solution}."
   welcome: "You're welcome."
   glad: "Good to hear."
   greet: "Hello! How can I help you?"
@@ -77,7 +78,9 @@ prompts:
   sympathize: "I am sorry to hear that. I hope it gets better soon."
   sympathize_later: "Never mind. Maybe someone else knows, and then I can tell you."
   clarify: "Sorry, I did not understand that."
-  advice_before_why: "That sounds like a way to solve it, and I will ask about that next."
+  advice_before_why: "That sounds like a way to solve it, and I will ask about that next. But why is {problem} a problem?"
+  ask_is_problem: "Is that a problem for you?"
+  not_a_solution: "I am not sure that is a way to solve it. What could one do about it?"
   clarify_idle: "Sorry, I did not understand that. Could you say it in other words?"
   clarify_symbols: "Sorry, I can only read words, not symbols or code."
   truncated: "That was a long message; I read only the first {limit} characters, so I will not learn from it. Please say it in fewer words."
@@ -125,7 +128,9 @@ acts:
   sympathize: sympathize
   sympathize_later: sympathize
   clarify: clarify
-  advice_before_why: clarify
+  advice_before_why: ask_why
+  ask_is_problem: ask_bothered
+  not_a_solution: clarify
   clarify_idle: clarify
   clarify_symbols: clarify
   truncated: clarify
@@ -169,6 +174,7 @@ general:
   other: {do: consider_statement}
   lack: {do: consider_problem}
   problem: {do: consider_problem}
+  unsure: {do: consider_possible_problem}
   advice: {do: consider_statement}
   negated: {say: glad, then: idle}
   content: {do: consider_statement}
@@ -194,7 +200,15 @@ states:
       "no": {say: no_problem, then: idle}
       dont_know: {say: ask_problem, then: ask_problem}
       complaint: {say: ask_problem, then: ask_problem}
+      unsure: {do: consider_problem}
       content: {do: consider_problem}
+  ask_is_problem:     # "Is that a problem for you?" about what the person just said
+    prompt: ask_is_problem
+    events:
+      "yes": {do: consider_held_problem}
+      "no": {say: no_problem, then: idle}
+      dont_know: {say: no_problem, then: idle}
+      complaint: {do: consider_held_problem}
   ask_problem:
     prompt: ask_problem
     events:
@@ -203,6 +217,7 @@ states:
       dont_know: {say: no_problem, then: idle}
       complaint: {say: ask_problem, then: ask_problem}
       negated: {do: consider_problem}
+      unsure: {do: consider_problem}
       content: {do: consider_problem}
       advice: {say: clarify, reprompt: true}
   ask_why:
@@ -216,8 +231,9 @@ states:
       problem: {do: learn_cause}
       lack: {do: learn_cause}
       negated: {do: learn_cause}
+      unsure: {do: learn_cause}
       content: {do: learn_cause}
-      advice: {say: advice_before_why, reprompt: true}
+      advice: {do: hold_solution}     # a way to solve it: kept for the solution step
   ask_solvable:
     prompt: ask_solvable
     events:
@@ -227,6 +243,7 @@ states:
       dont_know: {say: sympathize_later, then: idle}
       lack: {say: sympathize, then: idle}
       problem: {do: learn_solution}
+      unsure: {do: learn_solution}
       content: {do: learn_solution}
       advice: {do: learn_solution}
   ask_solution:
@@ -238,6 +255,7 @@ states:
       dont_know: {say: sympathize_later, then: idle}
       lack: {say: sympathize_later, then: idle}
       problem: {do: learn_solution}
+      unsure: {do: learn_solution}
       content: {do: learn_solution}
       advice: {do: learn_solution}
   suggested:
@@ -262,13 +280,28 @@ actions:
     known: {say: ask_solvable_known, then: ask_solvable}
     activity: {say: nice_time}                             # "I am going out"
     statement: {say: chat_statement}
+  consider_possible_problem:   # it may be a problem
+    suggest: {say: suggest, then: suggested}
+    known: {say: ask_solvable_known, then: ask_solvable}
+    ask: {say: ask_is_problem, then: ask_is_problem}
+  consider_held_problem:   # yes, it is a problem
+    suggest: {say: suggest, then: suggested}
+    known: {say: ask_solvable_known, then: ask_solvable}
+    new: {say: [ask_why], then: ask_why}
+    nothing_held: {say: chat_ok, then: idle}
+  hold_solution:           # a way to solve it, given before the robot asked for one
+    held: {say: advice_before_why, then: ask_why}
   learn_cause:             # the answer to "why is it a problem?"
     circular: {say: clarify, reprompt: true}               # the problem as its own cause
+    held: {say: advice_before_why, then: ask_why}          # a way to solve it, kept
+    not_a_cause: {say: clarify, reprompt: true}
+    learned_all: {say: learned, then: idle}                # the way given earlier, too
     not_saved: {say: failed_save}
     suggest: {say: suggest, then: suggested}               # a known cause, with a solution
     learned: {say: ask_solvable, then: ask_solvable}
   learn_solution:          # the answer to "how?"
     circular: {say: clarify, reprompt: true}
+    not_a_solution: {say: not_a_solution, then: ask_solution}   # never stored as one
     not_saved: {say: failed_save}
     learned: {say: learned, then: idle}
   confirm_suggestion:      # thanks for a suggestion

@@ -4,7 +4,16 @@
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
-  anyway, hey robot, ok so]
+  anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
+  dang, oh crap, oh damn, sorry to bother you, listen]
+
+# Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
+dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
+  ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great]
+
+# Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
+degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,
+  big, heavy, splitting, pounding, raging, awful, stinking, wee, tiny, little]
 
 # Words that soften a short answer without adding content ("Yeah, I guess", "No, I think not").
 softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, maybe, perhaps, then, please, robot, again,

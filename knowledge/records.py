@@ -36,6 +36,15 @@ class Concept:
         if not self.label:
             object.__setattr__(self, "label", self.phrase)
 
+    @property
+    def negated(self) -> bool:
+        """The concept's polarity is negative ("not catch my flight").
+
+        Polarity lives in the key, as the word "not" ("catch flight not"), so a negated concept
+        never meets its positive one and needs no column of its own; the phrase says it too.
+        """
+        return "not" in self.key.split()
+
 
 @dataclass(frozen=True)
 class Credit:

@@ -17,6 +17,7 @@ from apprentice.knowledge.errors import KnowledgeError, LanguageError
 from apprentice.knowledge.records import TripleRecord
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, gerund
+from apprentice.nlp.fit import fits_cause, fits_solution
 from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.talk import Outcome, Part, Slots, Talk
 
@@ -82,6 +83,10 @@ def consider_problem(talk: Talk) -> Outcome:
 @action("consider_statement", "suggest", "known", "activity", "statement")
 def consider_statement(talk: Talk) -> Outcome:
     """A statement that is not a complaint: it may still show a known problem."""
+    return _statement(talk)
+
+
+def _statement(talk: Talk) -> Outcome:
     content = talk.turn.analysis.content
     keys = [content.key] if content else []
     reasoning = talk.reason_about(*keys)
@@ -93,14 +98,65 @@ def consider_statement(talk: Talk) -> Outcome:
     return Outcome("activity" if talk.turn.reading.activities else "statement")
 
 
-@action("learn_cause", "circular", "not_saved", "suggest", "learned")
+@action("consider_possible_problem", "suggest", "known", "ask")
+def consider_possible_problem(talk: Talk) -> Outcome:
+    """It may be a problem ("I left my umbrella on the bus"): a known one gets its solution,
+    else the robot asks whether it is a problem, holding what was said (outcome `ask`)."""
+    outcome = _statement(talk)
+    if outcome.name in ("suggest", "known"):
+        return outcome
+    talk.slots = Slots(held=talk.part(), suggestion=talk.slots.suggestion)
+    return Outcome("ask", {"problem": gerund(talk.slots.held.concept)})  # type: ignore[union-attr]
+
+
+@action("consider_held_problem", "suggest", "known", "new", "nothing_held")
+def consider_held_problem(talk: Talk) -> Outcome:
+    """Yes, what the person said is a problem: consider it as one."""
+    held = talk.slots.held
+    if held is None:
+        return Outcome("nothing_held")
+    reasoning = talk.reason_about(held.concept.key)
+    if reasoning.suggestion is not None:
+        return talk.suggest(reasoning.suggestion)
+    if reasoning.unsolved:
+        return _ask_known(talk, held, reasoning.unsolved[0])
+    talk.slots = Slots(problem=held, suggestion=talk.slots.suggestion)
+    return Outcome("new", {"problem": gerund(held.concept)})
+
+
+@action("hold_solution", "held")
+def hold_solution(talk: Talk) -> Outcome:
+    """A way to solve it, said when the robot asked why: kept for the solution step."""
+    return _hold(talk)
+
+
+def _hold(talk: Talk) -> Outcome:
+    detail = talk.turn.analysis.detail
+    talk.slots.solution = talk.part(detail) if detail is not None else talk.part()
+    return Outcome("held")
+
+
+@action("learn_cause", "circular", "not_saved", "suggest", "learned", "learned_all", "held",
+        "not_a_cause")
 def learn_cause(talk: Talk) -> Outcome:
-    """The why-answer is the cause: commit problem and cause, then ask about a solution."""
+    """The why-answer is the cause: commit problem and cause, then ask about a solution.
+
+    A way to solve it ("Wearing a coat helps") is kept for the solution step (outcome `held`),
+    a question is no cause (`not_a_cause`); with a way to solve it already given, the whole
+    triple is committed (`learned_all`).
+    """
     problem = talk.slots.problem
     assert problem is not None, "learn_cause needs a problem"
+    if not fits_cause(talk.turn.analysis):
+        if talk.turn.analysis.kind == "question":
+            return Outcome("not_a_cause")
+        return _hold(talk)
     cause = talk.part()
     if cause.concept.key == problem.concept.key:
         return Outcome("circular")  # "It is freezing because it is freezing" explains nothing
+    held = talk.slots.solution
+    if held is not None and held.concept.key not in (problem.concept.key, cause.concept.key):
+        return talk.commit(problem, cause, held) or Outcome("learned_all")
     failed = talk.commit(problem, cause, None)
     if failed is not None:
         return failed
@@ -111,11 +167,17 @@ def learn_cause(talk: Talk) -> Outcome:
     return Outcome("learned")
 
 
-@action("learn_solution", "circular", "not_saved", "learned")
+@action("learn_solution", "circular", "not_saved", "learned", "not_a_solution")
 def learn_solution(talk: Talk) -> Outcome:
-    """The answer is a solution: commit it; only then is it said that it was learned."""
+    """The answer is a solution: commit it; only then is it said that it was learned.
+
+    An answer that is no way to solve it ("My sister always knew what to do.", "I will get
+    cold.") is never stored (outcome `not_a_solution`).
+    """
     problem, cause = talk.slots.problem, talk.slots.cause
     assert problem is not None and cause is not None, "learn_solution needs problem and cause"
+    if not fits_solution(talk.turn.analysis):
+        return Outcome("not_a_solution")
     detail = talk.turn.analysis.detail
     solution = talk.part(detail) if detail is not None else talk.part()
     if solution.concept.key in (problem.concept.key, cause.concept.key):

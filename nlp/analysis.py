@@ -17,8 +17,8 @@ from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept
-from apprentice.nlp.clauses import Clause, read_clause
-from apprentice.nlp.concepts import is_known_word, negate
+from apprentice.nlp.clauses import Clause, helping_noun, read_clause
+from apprentice.nlp.concepts import about_person, is_known_word, negate
 from apprentice.nlp.lexicon import lexicon, patterns
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
@@ -73,6 +73,10 @@ class Analysis:
     surface: str = ""
     detail: Concept | None = None
     advice: bool = False
+    means: bool = False  # "By wearing a coat.": how, the shape of a solution
+    maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
+    person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
+    helped: bool = False  # "Wearing a coat helps": says what would solve it
     farewell: bool = False  # thanks that also say goodbye ("Thank you, bye!")
     tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
     truncated: bool = False
@@ -89,6 +93,27 @@ TAG_QUESTION = re.compile(
     r"won't|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
     r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
+# Contractions typed without their apostrophe ("ive", "dont", "cant"): read as written with it.
+# Only forms that are not English words of their own ("ill", "were", "its" stay as they are).
+BARE_CONTRACTIONS = {
+    "ive": "I've", "im": "I'm", "dont": "don't", "cant": "can't", "wont": "won't",
+    "didnt": "didn't", "doesnt": "doesn't", "isnt": "isn't", "arent": "aren't",
+    "wasnt": "wasn't", "werent": "weren't", "havent": "haven't", "hasnt": "hasn't",
+    "couldnt": "couldn't", "shouldnt": "shouldn't", "wouldnt": "wouldn't", "youre": "you're",
+    "theyre": "they're", "thats": "that's", "whats": "what's",
+    "youve": "you've", "weve": "we've", "theyve": "they've"
+}
+BARE = re.compile(r"\b(" + "|".join(BARE_CONTRACTIONS) + r")\b", re.IGNORECASE)
+# Emoji and other pictographs say how one feels, not what about: they are not words.
+PICTOGRAPHS = frozenset({"So", "Sk", "Co", "Cs"})
+VARIATION = re.compile("[\u200d\ufe0e\ufe0f\U0001f3fb-\U0001f3ff]")
+
+
+def _with_apostrophe(match: re.Match[str]) -> str:
+    word = BARE_CONTRACTIONS[match.group(0).lower()]
+    if match.group(0)[0].isupper() and not word.startswith("I"):
+        word = word[0].upper() + word[1:]
+    return word
 
 
 def unshout(text: str) -> str:
@@ -103,9 +128,10 @@ def unshout(text: str) -> str:
 
 def clean(text: str, limit: int) -> tuple[str, bool]:
     """Drop control characters, fold white space, cut at `limit` characters on a word boundary."""
-    text = unshout(text.translate(TYPOGRAPHIC))
-    text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else ch
-                   for ch in text)
+    text = unshout(VARIATION.sub("", text.translate(TYPOGRAPHIC)))
+    text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else
+                   "" if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
+    text = BARE.sub(_with_apostrophe, text)
     text = " ".join(text.split())
     if len(text) <= limit:
         return text, False
@@ -279,24 +305,107 @@ class SemanticAnalyser:
         content = main.content
         lack = main.negated and (main.modality in ("can", "could") or
                                  main.predicate in self.lexicon.lacks)
+        # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
+        failure = main.negated and not lack and main.modality in ("will", "would") and \
+            content is not None and content.kind == "verb" and not self._discomfort(main)
+        lack = lack or failure or self._none(main)
+        maybe = False
         if lack:
             # "I can't find my keys": the lack itself is the problem.
             problem = kind != "question"
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
+        elif main.negated:
+            # Polarity is kept: "I am not freezing" is the concept "not freezing".
+            content = negate(main.content)  # type: ignore[arg-type]
+            problem = False
         else:
-            problem = not main.negated and kind != "question" and (
-                complaint or main.intensified or self._discomfort(main))
-        advice = main.advice and not main.negated and not complaint and self._acts(main)
+            shape = self._problem_shape(main, dismay=self._dismay(doc, span))
+            problem = kind != "question" and (
+                complaint or main.intensified or self._discomfort(main) or shape == "problem")
+            maybe = kind != "question" and not problem and shape == "maybe"
+        means = self._means(span)
+        helped = main.helped or any(helping_noun(t) or (t.lemma_ in ("help", "work") and
+                                                        t.dep_ == "ROOT" and t.i > span.start)
+                                    for t in span)
+        if helped:
+            problem = maybe = False  # "Drinking a hot tea helps" says what solves it
+        advice = means or (main.advice and not main.negated and not complaint and
+                           self._acts(main))
         if advice:
-            problem = False  # "Drink hot tea." says what to do, though "hot" is a discomfort
+            problem = maybe = False  # "Drink hot tea." says what to do ("hot" is a discomfort)
+        person = main.content.subject if main.content and about_person(main.content) else (
+            main.subject if main.subject in ("he", "she", "they") else None)
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
-            advice=advice,
+            advice=advice, means=means, maybe_problem=maybe, person=person,
+            helped=helped,
             negated=main.negated,
             subject=main.subject, predicate=main.predicate, object=main.object,
             modality=main.modality, content=content, surface=main.surface,
-            detail=main.detail if not lack else content,
+            detail=(negate(main.detail) if main.negated and main.detail else main.detail)
+            if not lack else content,
             tokens=tokens, truncated=truncated)
+
+    def _dismay(self, doc: Doc, span: Span) -> bool:
+        """The utterance opens with dismay ("Oh no, ...", "Oops, ...")."""
+        before = doc[:span.start].text.lower() if span.start else ""
+        opening = " ".join(t.lower_ for t in doc[: span.start + 3] if not t.is_punct)
+        return any(opening.startswith(d) or before.startswith(d) for d in self.lexicon.dismay)
+
+    def _none(self, clause: Clause) -> bool:
+        """ "There is no milk", "I have no money": something needed is not there."""
+        head = clause.head
+        if head is None or head.lemma_ not in ("be", "have", "get") or clause.negated:
+            return False
+        return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
+                                                      for d in c.children)
+                   for c in head.children)
+
+    def _problem_shape(self, clause: Clause, dismay: bool) -> str | None:
+        """Whether the clause's structure shows a problem: "problem", "maybe" or None.
+
+        A mishap of the speaker or someone with them ("I dropped my ice cream"), a state that is
+        wrong ("The lift is broken", "out of order"), a lost or stolen thing, or anything said
+        after dismay ("Oops, ...") is a problem; a past action on one's own things ("I left my
+        umbrella on the bus") or a thing that keeps happening ("My phone keeps beeping") may be.
+        """
+        head, words = clause.head, self.lexicon
+        if head is None or clause.content is None:
+            return None
+        key = set(clause.content.key.split())
+        if "out" in key and clause.predicate in ("be", "run", "out"):
+            return "problem"  # "out of order", "out of cash"
+        if key & words.wrong_states and (head.lemma_ == "be" or head.pos_ == "ADJ"
+                                         or clause.predicate in words.wrong_states):
+            return "problem"
+        if clause.predicate in words.wrong_states and head.tag_ == "VBN":
+            return "problem"  # "My bag was stolen", "The train is delayed"
+        past = head.tag_ in ("VBD", "VBN") or any(c.dep_ == "aux" and c.lemma_ == "have"
+                                                  for c in head.children)
+        if head.pos_ == "VERB" and head.lemma_ in words.mishaps and past and \
+                clause.subject != "you":
+            return "problem"
+        if head.pos_ == "VERB" and head.lemma_ == "run" and \
+                any(c.lower_ == "out" for c in head.children):
+            return "problem"
+        if dismay and clause.subject != "you":
+            return "problem"
+        if head.dep_ == "xcomp" and head.tag_ == "VBG" and head.head.lemma_ == "keep":
+            return "maybe"
+        possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
+                        for c in head.children)
+        if past and possessed and clause.subject in ("i", "we"):
+            return "maybe"
+        return None
+
+    def _means(self, span: Span) -> bool:
+        """ "By wearing a coat.", "With an umbrella.": the means to an end, a way to solve it."""
+        words = [t for t in span if not t.is_punct]
+        if len(words) < 2 or words[0].lower_ not in ("by", "with", "using"):
+            return False
+        if words[0].lower_ == "by":
+            return words[1].tag_ == "VBG"
+        return not any(t.pos_ in ("VERB", "AUX") and t.tag_ != "VBG" for t in words[1:])
 
     def _acts(self, clause: Clause) -> bool:
         """True when an imperative names an action, not only a state ("Get cold." is a cause)."""

@@ -2,12 +2,13 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 from spacy.tokens import Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.concepts import PARTICLES, concept_from
+from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.lexicon import lexicon
 
 # Verbs that report another clause: the content is in the reported one ("I think I'll get wet").
@@ -54,6 +55,9 @@ class Clause:
     evaluative: bool  # the clause only evaluates ("It is so annoying", "I hate it")
     intensified: bool  # "so hungry", "too loud"
     advice: bool = False  # "Drink hot tea.", "You should wear a coat": how to solve, not why
+    head: Token | None = field(default=None, compare=False)  # the token carrying the content
+    subject_token: Token | None = field(default=None, compare=False)
+    helped: bool = False  # "Wearing a coat helps": the subject is a way to solve it
 
 
 def _unwrap(head: Token) -> Token:
@@ -98,7 +102,7 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
             chosen.extend(t for t in child.subtree if not _dropped(t, child, full)
                           and t.lower_ not in lexicon().intensifiers)
     # A misparsed "helps" / "works" at the end ("Drinking a hot tea helps") is no content.
-    chosen = [t for t in chosen if (t == head or not _helping_noun(t)) and not t.is_punct]
+    chosen = [t for t in chosen if (t == head or not helping_noun(t)) and not t.is_punct]
     return sorted(set(chosen), key=lambda t: t.i)
 
 
@@ -113,7 +117,7 @@ def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:
                         for o in objects)
 
 
-def _helping_noun(token: Token) -> bool:
+def helping_noun(token: Token) -> bool:
     """ "helps" or "works" tagged as a noun: the verb that says the rest is a solution."""
     return token.pos_ == "NOUN" and token.tag_ == "NNS" and token.lemma_ in HELPING
 
@@ -185,10 +189,20 @@ def read_clause(clause_head: Token) -> Clause:
         target = None
         content = concept_from(*helped)
         surface = " ".join(t.text for t in helped[1])
+    out_of = _out_of(head)
+    if out_of is not None and content_head is head and not evaluative:
+        # "The lift is out of order", "I'm out of cash", "We've run out of milk": a state.
+        target = None
+        about = _subject_phrase(subject_token)
+        content = concept_from(out_of[-1], out_of, about)
+        if content is not None:
+            content = make_concept(" ".join(sorted({"out", *content.key.split()})),
+                                   " ".join(t.lower_ for t in out_of), "state", content.subject)
+        surface = " ".join(t.text for t in [*about, *out_of])
     detail = content
     if target is not None:
         tokens = _phrase_tokens(target)
-        if _helping_noun(target) and len(tokens) > 1:  # "A hot tea helps."
+        if helping_noun(target) and len(tokens) > 1:  # "A hot tea helps."
             tokens = [t for t in tokens if t != target]
             target = next(t for t in reversed(tokens) if t.pos_ in ("NOUN", "PROPN", "PRON")) \
                 if any(t.pos_ in ("NOUN", "PROPN", "PRON") for t in tokens) else tokens[-1]
@@ -196,14 +210,30 @@ def read_clause(clause_head: Token) -> Clause:
         content = concept_from(target, tokens, about)
         surface = " ".join(t.text for t in [*about, *tokens])
         detail = concept_from(target, _phrase_tokens(target, full=True), about) \
-            if not _helping_noun(target) else content
+            if not helping_noun(target) else content
     obj = kids.get("dobj")
     return Clause(
         subject=subject, predicate=content_head.lemma_.lower(),
         object=obj.lemma_.lower() if obj is not None else None,
         negated=_is_negated(head, clause_head), modality=modality, content=content,
         surface=surface, detail=detail, evaluative=evaluative, intensified=intensified,
-        advice=_is_advice(head, subject, modality))
+        advice=_is_advice(head, subject, modality), head=head, subject_token=subject_token,
+        helped=helped is not None)
+
+
+def _out_of(head: Token) -> list[Token] | None:
+    """The tokens of "out of X" after "be" or "run" ("out of order", "out of cash")."""
+    if head.lemma_ not in ("be", "run"):
+        return None
+    for out in head.children:
+        if out.lower_ == "out" and out.dep_ in ("prep", "prt", "advmod", "acomp"):
+            of = next((c for c in out.children if c.lower_ == "of"), None)
+            if of is None:
+                of = next((c for c in head.children if c.lower_ == "of" and c.i == out.i + 1),
+                          None)
+            if of is not None and any(c.dep_ == "pobj" for c in of.children):
+                return [out, *(t for t in of.subtree if not t.is_punct)]
+    return None
 
 
 def _subject_phrase(subject: Token | None) -> list[Token]:

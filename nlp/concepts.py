@@ -18,8 +18,9 @@ from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import inflect_first, is_known_word, verb_lemma
 from apprentice.nlp.lexicon import lexicon
 
-__all__ = ["addressed", "base", "concept_from", "effect", "gerund", "is_content",
-           "is_known_word", "key_lemma", "make_key", "negate", "participle_state",
+__all__ = ["about_person", "addressed", "base", "concept_from", "effect", "general", "gerund",
+           "is_content", "is_known_word", "is_person", "key_lemma", "make_key", "negate",
+           "participle_state",
            "warm_up_generation"]
 
 # Word classes that never carry the content of a concept.
@@ -29,6 +30,10 @@ FUNCTION_POS = frozenset({"DET", "PRON", "AUX", "PART", "PUNCT", "SPACE", "CCONJ
 PARTICLES = frozenset({"out", "up", "down", "away", "home", "off", "in", "on", "back", "over",
                        "around", "outside", "inside", "together", "ahead", "forward"})
 COPULA = "be"
+# Verbs that link a subject to a state as "be" does: "I feel cold" is "I am cold".
+LINKING = frozenset({"feel", "seem", "look", "appear", "sound"})
+# Verbs of becoming, keyed as "get": "I'm becoming cold" is "I'm getting cold".
+BECOME = frozenset({"become", "grow", "turn"})
 
 
 def participle_state(token: Token) -> bool:
@@ -47,6 +52,12 @@ def key_lemma(token: Token) -> str:
     text = token.lower_
     if token.dep_ == "neg":
         return "not"
+    if token.lemma_ in BECOME and _links_state(token):
+        return "get"
+    if token.lemma_ == "get" and any(c.dep_ == "aux" and c.lemma_ == "have"
+                                     for c in token.children) and \
+            any(c.dep_ == "dobj" for c in token.children):
+        return "have"  # "I've got a cough" is "I have a cough"
     synonyms = lexicon().synonyms
     if text in synonyms:
         return synonyms[text]
@@ -72,11 +83,28 @@ def is_content(token: Token) -> bool:
         if token.pos_ == "ADV" and token.dep_ == "ROOT" and not token.is_stop:
             return True  # a lone word the tagger guessed as an adverb ("chilly")
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
-    if token.lemma_.lower() == COPULA:
+    if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False
+    if token.dep_ == "amod" and token.lower_ in lexicon().degree and \
+            token.head.pos_ in ("NOUN", "PROPN"):
+        return False  # "a nasty cough" is "a cough"
     if token.lower_ in lexicon().intensifiers and token.dep_ in ("advmod", "amod", "npadvmod"):
         return False  # "dead tired" drops "dead"; "my phone is dead" keeps it
     return any(ch.isalnum() for ch in token.text)
+
+
+def _links_state(token: Token) -> bool:
+    """A verb with a state as its complement ("feel cold", "become tired")."""
+    return any(c.dep_ in ("acomp", "oprd") or (c.dep_ == "attr" and c.pos_ == "ADJ")
+               for c in token.children)
+
+
+def is_person(tokens: Sequence[Token]) -> bool:
+    """The noun phrase names a person ("my wife", "our kids", "Tom"): not part of a key."""
+    heads = [t for t in tokens if t.head not in tokens or t.head == t]
+    return any(t.lemma_.lower() in lexicon().people or t.lower_ in lexicon().people
+               or (t.pos_ == "PROPN" and t.ent_type_ in ("", "PERSON") and t.is_title)
+               for t in heads)
 
 
 def make_key(tokens: Iterable[Token]) -> str:
@@ -95,8 +123,26 @@ def concept_from(head: Token, tokens: Sequence[Token],
     if concept is None or not subject:
         return concept
     words = _join([t.text if t.pos_ == "PROPN" else t.lower_ for t in subject])
+    if is_person(subject):
+        # Whom it is about stays beside the key: "My wife is freezing" meets "I am freezing".
+        return make_concept(concept.key, concept.phrase, concept.kind, words)
     key = " ".join(sorted({*concept.key.split(), *make_key(subject).split()}))
     return make_concept(key, concept.phrase, concept.kind, words)
+
+
+def about_person(concept: Concept) -> bool:
+    """The concept's subject is a person, kept beside its key rather than in it."""
+    words = concept.subject.split()
+    if not words or any(w.lower() in concept.key.split() for w in words):
+        return False
+    people = lexicon().people
+    return any(w.lower().strip("'s") in people or w.lower() in people for w in words) or (
+        len(words) == 1 and words[0][:1].isupper())
+
+
+def general(concept: Concept) -> Concept:
+    """The concept as knowledge keeps it: without the person it was about ("my wife")."""
+    return _bare(concept) if about_person(concept) else concept
 
 
 def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
@@ -172,6 +218,9 @@ def base(concept: Concept) -> str:
         return addressed(concept.phrase)
     if concept.kind == "state":
         return addressed(f"be {concept.phrase}")
+    first, _, rest = concept.phrase.partition(" ")
+    if first.endswith("ing") and (lemma := verb_lemma(first)) and lemma != first:
+        return addressed(f"{lemma} {rest}".strip())  # "taking the stairs" -> "take the stairs"
     return addressed(f"get {concept.phrase}")
 
 
@@ -192,10 +241,15 @@ def negate(concept: Concept, unable: bool = False) -> Concept:
     With `unable` ("I can't find my keys") the phrase says so: "not be able to find my keys",
     which reads well in every form ("not being able to find your keys"). The key is the same.
     """
+    if concept.negated:
+        return concept
     key = " ".join(sorted([*concept.key.split(), "not"]))
+    phrase = concept.phrase
+    if phrase.startswith("n't "):
+        phrase = phrase[4:]
     if unable and concept.kind == "verb":
-        return make_concept(key, f"not be able to {concept.phrase}", "verb")
-    return make_concept(key, f"not {concept.phrase}", concept.kind)
+        return make_concept(key, f"not be able to {phrase}", "verb", concept.subject)
+    return make_concept(key, f"not {phrase}", concept.kind, concept.subject)
 
 
 def warm_up_generation() -> None:

@@ -114,6 +114,11 @@ def _problem(a: Analysis, _event: str) -> bool:
     return a.content is not None and a.problem
 
 
+@recognises("unsure")
+def _unsure(a: Analysis, _event: str) -> bool:
+    return a.content is not None and a.maybe_problem
+
+
 @recognises("advice")
 def _advice(a: Analysis, _event: str) -> bool:
     return a.content is not None and a.advice

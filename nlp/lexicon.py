@@ -57,6 +57,12 @@ class Lexicon:
     pronoun_objects: frozenset[str]
     max_chars: int
     code_like: tuple[re.Pattern[str], ...]
+    degree: frozenset[str] = frozenset()
+    dismay: tuple[str, ...] = ()
+    # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
+    mishaps: frozenset[str] = frozenset()
+    wrong_states: frozenset[str] = frozenset()
+    people: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -101,6 +107,17 @@ class LexiconFile(Schema):
     addressee_swaps: dict[Word, Key]
     max_chars: Annotated[int, Field(ge=1, le=100_000)]
     code_like: Many[Regex]
+    degree: Words = ()
+    dismay: Words = ()
+
+
+class WordNetFile(Schema):
+    """The schema of data/wordnet.yaml, derived from WordNet by tools/derive_lexicon.py."""
+
+    synonyms: dict[Word, Words]
+    mishaps: Words
+    wrong_states: Words
+    people: Words
 
 
 class ContextsFile(Schema):
@@ -136,16 +153,27 @@ def _load_yaml(name: str) -> dict[str, Any]:
 
 # --- loading ------------------------------------------------------------------------------------
 
-def load_lexicon(path: str | Path = DATA / "lexicon.yaml") -> Lexicon:
-    """The word classes of a lexicon file, validated.
+def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
+                 wordnet: str | Path | None = DATA / "wordnet.yaml") -> Lexicon:
+    """The word classes of a lexicon file, validated, with those derived from WordNet.
+
+    The lexicon's own synonyms win over WordNet's.
 
     Raises:
         LexiconFileError: (a LanguageError) One line with the file, the key path and why.
     """
     doc = load(LexiconFile, path, error=LexiconFileError)
+    derived = load(WordNetFile, wordnet, error=LexiconFileError) if wordnet else None
+    synonyms = {word: canonical for canonical, words in (derived.synonyms.items() if derived
+                                                          else ()) for word in words}
+    synonyms.update(doc.synonyms)
     return Lexicon(
+        degree=frozenset(doc.degree), dismay=doc.dismay,
+        mishaps=frozenset(derived.mishaps) if derived else frozenset(),
+        wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
+        people=frozenset(derived.people) if derived else frozenset(),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
-        synonyms=dict(doc.synonyms), complaint_words=frozenset(doc.complaint_words),
+        synonyms=synonyms, complaint_words=frozenset(doc.complaint_words),
         intensifiers=frozenset(doc.intensifiers), discomfort=frozenset(doc.discomfort),
         lacks=frozenset(doc.lacks), answers=dict(doc.answers), social=dict(doc.social),
         addressee_swaps=dict(doc.addressee_swaps),

@@ -16,7 +16,7 @@ from typing import Protocol
 from apprentice.knowledge.errors import KnowledgeError, RuleError
 from apprentice.knowledge.records import Concept, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
-from apprentice.nlp.concepts import base, gerund
+from apprentice.nlp.concepts import addressed, base, general, gerund
 from apprentice.nlp.context import ContextReading
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
@@ -73,6 +73,8 @@ class Slots:
     known: TripleRecord | None = None  # the triple problem and cause came from, if known
     suggestion: Suggestion | None = None
     rejected: list[str] = field(default_factory=list)
+    held: Part | None = None  # a possible problem the robot asked about ("Is that a problem?")
+    solution: Part | None = None  # a way to solve it, said before the robot asked for one
 
 
 @dataclass
@@ -83,6 +85,16 @@ class Turn:
     reading: ContextReading
     at: datetime
     said: int | None
+
+
+def _polarity(key: str) -> list[tuple[str, bool]]:
+    """What a stated key says to the reasoner: a negated concept ("catch flight not") is stated,
+    and its positive concept is said negated (`said(P, "catch flight", neg)`)."""
+    words = key.split()
+    if "not" not in words:
+        return [(key, True)]
+    positive = " ".join(w for w in words if w != "not")
+    return [(key, True), (positive, False)] if positive else [(key, True)]
 
 
 class Talk:
@@ -111,7 +123,7 @@ class Talk:
 
     def words(self) -> dict[str, str]:
         """The slot words of what has been gathered: problem and cause, as gerunds."""
-        words: dict[str, str] = {}
+        words: dict[str, str] = {"you": "you"}
         if self.slots.problem:
             words["problem"] = gerund(self.slots.problem.concept)
         if self.slots.cause:
@@ -124,11 +136,11 @@ class Talk:
         concept = concept or a.content
         assert concept is not None, "the utterance has no content"
         tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
-        return Part(concept, a.surface or a.text, self.turn.said, tags)
+        return Part(general(concept), a.surface or a.text, self.turn.said, tags)
 
     def reason_about(self, *keys: str, skip: Iterable[str] = ()) -> Reasoning:
         """Reason about what the person stated, leaving out rejected (and `skip`) solutions."""
-        return self.memory.reason(self.person, [(k, True) for k in keys],
+        return self.memory.reason(self.person, [s for k in keys for s in _polarity(k)],
                                   self.turn.reading.activities, [*self.slots.rejected, *skip],
                                   self.turn.at)
 
@@ -161,8 +173,10 @@ class Talk:
         rejected = self.slots.rejected
         self.adopt(suggestion)
         self.slots.rejected = rejected
+        person = self._turn.analysis.person if self._turn is not None else None
         return Outcome("suggest", {"cause": gerund(suggestion.cause),
-                                   "solution": base(suggestion.solution)},
+                                   "solution": base(suggestion.solution),
+                                   "you": addressed(person) if person else "you"},
                        (suggestion.triple.problem, suggestion.cause, suggestion.solution,
                         suggestion.triple.id))
 

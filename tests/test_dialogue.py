@@ -237,12 +237,58 @@ def test_after_a_suggestion_the_situation_adds_the_next_one(talk: Conversation) 
 def test_advice_is_not_taken_as_a_cause(talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Bob").say("I will catch a cold.")
     reply = talk.say("Drink hot tea.")
-    assert reply.acts == ("clarify", "ask_why") and kb.triples() == []
-    talk.script("I will feel terrible.", "Yes.")
-    assert talk.say("You should drink hot tea.").acts == ("learned",)
+    assert reply.acts == ("ask_why",) and kb.triples() == []
+    assert "why is catching a cold a problem" in reply.text
+    # The way to solve it was kept for the solution step: the cause completes the triple.
+    assert talk.say("I will feel terrible.").acts == ("learned",)
     [triple] = kb.triples()
     assert (triple.cause.key, triple.solution and triple.solution.key) == (
-        "feel terrible", "drink hot tea")
+        "terrible", "drink hot tea")
+
+
+def test_a_means_is_never_stored_as_the_cause(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Max").say("It is freezing.")
+    reply = talk.say("By wearing a coat.")
+    assert reply.acts == ("ask_why",) and kb.triples() == []
+    assert talk.say("I will get cold.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert (triple.problem.key, triple.cause.key, triple.solution and triple.solution.key) == (
+        "freeze", "cold get", "coat wear")
+
+
+def test_a_non_answer_is_never_stored_as_the_solution(talk: Conversation,
+                                                      kb: KnowledgeBase) -> None:
+    talk.meet("Max").script("It is freezing.", "I will get cold.")
+    reply = talk.say("My sister always knew what to do.")
+    assert reply.acts == ("clarify",) and "What could one do" in reply.text
+    assert talk.say("I will get cold.").acts == ("clarify",)  # a problem is no solution
+    assert talk.say("Wear a coat.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert triple.solution and triple.solution.key == "coat wear"
+
+
+def test_a_negative_cause_keeps_its_polarity(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Ann").script("The train is late.", "I won't catch my flight.", "Yes.",
+                            "Take a taxi.")
+    [triple] = kb.triples()
+    assert triple.cause.key == "catch flight not" and triple.cause.negated
+    assert talk.meet("Bob", day=2).say("I'll catch my flight.").acts != ("suggest",)
+    reply = talk.meet("Cleo", day=2).say("I won't catch my flight!")
+    assert reply.text == "In order to avoid not catching your flight, you should take a taxi."
+
+
+def test_the_person_it_is_about_is_beside_the_key(talk: Conversation) -> None:
+    teach_max(talk)
+    reply = talk.meet("Tina", day=2).say("My wife is freezing.")
+    assert reply.text == "In order to avoid getting cold, your wife should wear a coat."
+
+
+def test_unsure_asks_and_learns_from_the_answer(talk: Conversation, kb: KnowledgeBase) -> None:
+    reply = talk.meet("Ann").say("I left my umbrella on the bus.")
+    assert (reply.text, reply.acts) == ("Is that a problem for you?", ("ask_bothered",))
+    assert talk.say("Yes.").acts == ("ask_why",)
+    assert talk.meet("Bea").say("I left my umbrella on the bus.").acts == ("ask_bothered",)
+    assert talk.say("No.").acts == ("chat",) and kb.triples() == []
 
 
 def test_thanks_and_goodbye_in_one_line(talk: Conversation, kb: KnowledgeBase) -> None:

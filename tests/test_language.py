@@ -230,7 +230,7 @@ def test_participles_are_keyed_as_written(nlp, analyser: SemanticAnalyser) -> No
 
 
 @pytest.mark.parametrize(("text", "key", "phrase"), [
-    ("Um, it’s kinda CHILLY in here, isn’t it?", "chilly", "chilly"),   # tag question, caps
+    ("Um, it’s kinda CHILLY in here, isn’t it?", "cold", "chilly"),  # WordNet: chilly is cold
     ("I’M FREEZING.", "freeze", "freeze"),
     ("“It’s raining,” she said.", "rain", "rain"),
     ("Getting wet is awful.", "get wet", "get wet"),
@@ -259,7 +259,8 @@ def test_questions_about_a_lack(analyser: SemanticAnalyser) -> None:
 
 
 def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-def]
-    assert Normaliser(nlp).key("chilly") == "chilly"
+    assert Normaliser(nlp).key("chilly") == "cold"  # a WordNet synonym
+    assert Normaliser(nlp).key("freezing") == "freeze"
 
 
 @pytest.mark.parametrize(("text", "advice"), [

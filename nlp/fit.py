@@ -1,0 +1,43 @@
+"""Answers checked against the question: does an answer have the shape of what was asked?
+
+The robot asks why a problem is a problem (it wants a consequence or an origin: a cause) and how
+to solve it (it wants a way: a solution). People answer the question they heard, or another
+one: a way to solve it when asked why ("By wearing a coat."), a remark when asked how ("My
+sister always knew what to do."). What does not fit the slot is never stored in it; the dialogue
+keeps a way to solve it for the solution step, and asks again otherwise.
+"""
+
+from __future__ import annotations
+
+from apprentice.nlp.analysis import Analysis
+
+# Who may be the subject of a way to solve it: the person, anyone, or the one being advised.
+SOLVERS = frozenset({"i", "we", "you", "one", "people", "someone", "somebody", "everyone"})
+# Words of an answer about knowing, not about what to do ("I know what to do", "who knows").
+KNOWING = frozenset({"know", "idea", "clue", "remember", "think", "wonder", "guess"})
+
+
+def fits_solution(a: Analysis) -> bool:
+    """True when the answer can be a solution: advice, a means, a help, a fragment ("A coat."),
+    or what the person or one would do ("I would take a taxi").
+
+    A problem, a lack, a complaint, a question, something about knowing, or a remark about a
+    third person ("My sister always knew what to do.") is not.
+    """
+    if a.content is None or a.kind == "question":
+        return False
+    if a.advice or a.means or a.helped:
+        return True
+    if a.problem or a.lack or a.maybe_problem or a.complaint or a.kind == "question":
+        return False
+    if set(a.content.key.split()) & KNOWING:
+        return False
+    if a.subject is None:
+        return True  # "A warm coat.", "Wearing a coat."
+    return a.subject in SOLVERS
+
+
+def fits_cause(a: Analysis) -> bool:
+    """True when the answer can be a cause: not a way to solve it, not a question."""
+    return a.content is not None and a.kind != "question" and not (
+        a.advice or a.means or a.helped)

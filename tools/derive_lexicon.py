@@ -1,0 +1,195 @@
+"""Derive data/wordnet.yaml from WordNet 3.0, once, so the robot never reads WordNet at run time.
+
+    apt-get install wordnet-base        # Princeton WordNet 3.0 (Debian's package)
+    .venv/bin/python tools/derive_lexicon.py [/usr/share/wordnet] > data/wordnet.yaml
+
+For a short list of senses that matter to the robot (discomfort, weather, states, mishaps), it
+reads the WordNet synsets of the chosen sense and, for adjectives, the satellites "similar to" it,
+and writes which words key as which canonical word. It also writes the nouns that name a person
+(the hyponyms of relative and a few person senses), the verbs of a mishap and the adjectives of
+a state that is wrong. The licence of WordNet is in data/WORDNET-LICENSE.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+POS = {"n": "noun", "v": "verb", "a": "adj", "s": "adj", "r": "adv"}
+
+# canonical word <- senses (word, WordNet pos, sense number) whose words all key as it, and the
+# words by which "similar to" satellites of those senses are taken too (adjectives).
+SYNONYMS: list[tuple[str, list[tuple[str, str, int]], set[str]]] = [
+    ("cold", [("cold", "adj", 1), ("chilly", "adj", 2)], {"chilly", "icy", "frosty"}),
+    ("wet", [("wet", "adj", 1)], {"sodden", "damp", "moist"}),
+    ("angry", [("angry", "adj", 1), ("furious", "adj", 2), ("cross", "adj", 2)],
+     {"furious", "irate", "incensed", "huffy"}),
+    ("tired", [("tired", "adj", 1)], {"weary", "exhausted", "beat", "bleary"}),
+    ("hungry", [("hungry", "adj", 1)], {"famished", "peckish"}),
+    ("scared", [("scared", "adj", 1), ("afraid", "adj", 1)], set()),
+    ("sad", [("sad", "adj", 1)], {"melancholy"}),
+    ("loud", [("loud", "adj", 1)], {"deafening", "blaring"}),
+    ("sick", [("ill", "adj", 1), ("nauseous", "adj", 1)], set()),
+    ("broken", [("broken", "adj", 11)], set()),
+    ("dizzy", [("dizzy", "adj", 1)], set()),
+    ("lonely", [("lonely", "adj", 1)], set()),
+    ("sweat", [("sweat", "verb", 1)], set()),
+    ("lose", [("misplace", "verb", 1)], set()),
+]
+# Words WordNet files under a sense but that the robot keeps apart: concepts of their own in what
+# people taught (freezing is not just cold), or words that mean something else in a mall.
+KEEP_APART = {"freezing", "freeze", "cool", "warm", "mad", "crazy", "black", "blue", "dark",
+              "green", "down", "low", "brown", "unfit", "hard", "fresh", "raw", "smart", "crank",
+              "high", "full", "open", "uneasy", "blistering", "red", "pink", "white", "tight",
+              "spicy", "live", "lively", "heavy", "big", "old", "dead", "fast", "new", "young",
+              "bored", "beat", "empty", "sore", "crabbed", "fussy", "parky", "worn", "drawn",
+              "spent", "stiff", "loaded", "frozen", "loathsome", "nauseating", "noisome",
+              "offensive", "sickening", "vile", "crisp", "snappy", "nipping", "polar", "lone",
+              "alone", "sudate", "esurient", "aweary", "gelid", "umbrageous", "ireful"}
+# Verbs whose past says something went wrong for the speaker ("I dropped my ice cream").
+MISHAPS = [("drop", 1), ("spill", 1), ("forget", 1), ("forget", 2), ("lose", 1), ("lose", 2),
+           ("break", 3), ("break", 5), ("miss", 2), ("miss", 3), ("fall", 1), ("trip", 1),
+           ("slip", 1), ("tear", 1), ("burn", 1), ("cut", 1), ("crash", 2), ("stain", 1),
+           ("smash", 1), ("crack", 1), ("ruin", 1), ("scratch", 1), ("sprain", 1), ("twist", 5),
+           ("bump", 1), ("injure", 1), ("hurt", 1), ("damage", 1), ("misplace", 1),
+           ("spoil", 1), ("leak", 1), ("bang", 1), ("steal", 1), ("splash", 2), ("sting", 1),
+           ("choke", 1), ("faint", 1), ("wreck", 1)]
+# Adjectives of a state that is wrong ("The lift is broken", "My phone is dead").
+WRONG = [("broken", 1), ("broken", 4), ("late", 1), ("closed", 1), ("empty", 1), ("flat", 5),
+         ("stuck", 1), ("dirty", 1), ("lost", 1), ("missing", 1), ("damaged", 1), ("sick", 1),
+         ("ill", 1), ("injured", 1), ("wet", 1), ("locked", 1), ("blocked", 1), ("cancelled", 1),
+         ("delayed", 1), ("ruined", 1), ("stolen", 1), ("sore", 1), ("faulty", 1),
+         ("dead", 1), ("slow", 1), ("lame", 1), ("itchy", 1), ("smelly", 1), ("jammed", 1),
+         ("torn", 1), ("crowded", 1), ("messy", 1), ("sticky", 1), ("swollen", 1), ("bust", 1)]
+PEOPLE_ROOTS = [("relative", 1), ("child", 1), ("child", 2), ("friend", 1), ("spouse", 1),
+                ("parent", 1), ("grandparent", 1), ("sibling", 1), ("baby", 1),
+                ("colleague", 1), ("partner", 1), ("boss", 1), ("neighbor", 1), ("girlfriend", 2),
+                ("boyfriend", 1)]
+PEOPLE_EXTRA = ["kid", "kids", "mum", "mom", "mummy", "mommy", "dad", "daddy", "grandma",
+                "grandpa", "granny", "nan", "nana", "hubby", "missus", "wife", "husband",
+                "son", "daughter", "brother", "sister", "children", "friends", "boyfriend",
+                "girlfriend", "mate", "toddler", "grandson", "granddaughter", "auntie", "aunt",
+                "uncle", "cousin", "nephew", "niece", "fiance", "fiancee", "family",
+                "parents", "neighbour", "colleague", "flatmate", "roommate", "teenager"]
+
+
+# Reviewed out of what WordNet gives: other senses, rare words, words that are no mishap, wrong
+# state or person in everyday talk.
+NOT_MISHAPS = {"get", "go", "have", "take", "make", "come", "leave", "give", "put", "run", "let",
+               "set", "do", "be", "pass", "cause", "split", "blast", "block", "blow", "boom",
+               "bury", "check", "fire", "fret", "nail", "rub", "smart", "turn", "squish",
+               "squelch", "slop", "slosh", "wrack", "rick", "wrick", "bollocks", "bollix",
+               "bodge", "bobble", "muff", "flub", "fluff", "snap", "conk", "slam", "bite",
+               "knock", "ache", "chafe", "destroy", "bumble"}
+NOT_WRONG = KEEP_APART - {"dead", "full", "down"} | {
+    "antsy", "conceited", "egotistic", "egotistical", "feeble", "vain", "sensitive", "tender",
+    "funky", "gluey", "glutinous", "gummy", "mucilaginous", "viscid", "viscous", "pasty",
+    "noisome", "fetid", "foetid", "off", "fidgety", "fretful", "lacerate", "unkept", "mussy",
+    "busy", "wet"}
+NOT_PEOPLE = {"bastard", "filicide", "cuckold", "date", "chief", "fry", "familiar", "fellow",
+              "escort", "baas", "gaffer", "ganger", "foreman", "buster", "brat", "babe", "boy",
+              "girl", "eldest", "firstborn", "associate", "companion", "consort", "adopter",
+              "affine", "agnate", "cognate", "enate", "ancestor", "ancestress", "antecedent",
+              "ascendant", "ascendent", "begetter", "descendant", "descendent", "forbear",
+              "forebear", "forefather", "foremother", "fosterling", "foundling", "changeling",
+              "benedick", "benedict", "bigamist", "cherub", "kin", "kinsman", "kinswoman",
+              "relation", "relative", "sibling", "parent", "spouse", "mate", "partner", "issue",
+              "offspring", "progeny", "child", "boss", "head", "honcho", "beau", "swain",
+              "young", "youngster", "tiddler", "minor", "nipper", "tike", "tyke", "shaver",
+              "small", "juvenile", "kid", "light", "monkey", "root", "silly", "peanut",
+              "quad", "quin", "quint", "imp", "rascal", "rapscallion", "scalawag", "scallywag",
+              "scamp", "urchin", "waif", "intimate", "monogamist", "monogynist", "polygamist",
+              "matrikin", "matrisib", "patrikin", "patrisib", "kinsperson", "helpmeet",
+              "picaninny", "piccaninny", "pickaninny", "papoose", "pappoose", "nestling",
+              "nurseling", "nursling", "suckling", "yearling", "sib", "orphan", "honeymooner"}
+
+
+class WordNet:
+    def __init__(self, root: Path) -> None:
+        self.root = root
+        self.index: dict[tuple[str, str], list[int]] = {}
+        self.data: dict[tuple[str, int], tuple[list[str], list[tuple[str, int, str]]]] = {}
+        for pos in ("noun", "verb", "adj"):
+            for line in (root / f"index.{pos}").read_text().splitlines():
+                if line.startswith(" "):
+                    continue
+                f = line.split()
+                n_ptr = int(f[3])
+                offsets = [int(o) for o in f[4 + n_ptr + 2:]]
+                self.index[(f[0], pos)] = offsets
+            for line in (root / f"data.{pos}").read_text(errors="replace").splitlines():
+                if line.startswith(" "):
+                    continue
+                f = line.split(" | ")[0].split()
+                count = int(f[3], 16)
+                words = [f[4 + 2 * i].lower() for i in range(count)]
+                words = [w.split("(")[0] for w in words]
+                at = 4 + 2 * count
+                n = int(f[at])
+                ptrs = [(f[at + 1 + 4 * i], int(f[at + 2 + 4 * i]), POS[f[at + 3 + 4 * i]])
+                        for i in range(n)]
+                self.data[(pos, int(f[0]))] = (words, ptrs)
+
+    def sense(self, word: str, pos: str, number: int) -> tuple[str, int] | str:
+        """The synset of a word's sense; the word itself when WordNet lacks that sense."""
+        offsets = self.index.get((word, pos), [])
+        return (pos, offsets[number - 1]) if len(offsets) >= number else word
+
+    def words(self, synset: tuple[str, int] | str) -> list[str]:
+        if isinstance(synset, str):
+            return [synset]
+        return [w for w in self.data[synset][0] if "_" not in w and "-" not in w]
+
+    def related(self, synset: tuple[str, int] | str, symbol: str) -> list[tuple[str, int]]:
+        if isinstance(synset, str):
+            return []
+        return [(pos, off) for s, off, pos in self.data[synset][1] if s == symbol]
+
+    def hyponyms(self, synset: tuple[str, int] | str, depth: int = 3) -> set[tuple[str, int] | str]:
+        found: set[tuple[str, int] | str] = {synset}
+        frontier: list[tuple[str, int] | str] = [synset]
+        for _ in range(depth):
+            frontier = [h for s in frontier for h in self.related(s, "~")]
+            found.update(frontier)
+        return found
+
+
+def main() -> None:
+    wn = WordNet(Path(sys.argv[1] if len(sys.argv) > 1 else "/usr/share/wordnet"))
+    synonyms: dict[str, str] = {}
+    for canonical, senses, via in SYNONYMS:
+        members: set[str] = set()
+        for word, pos, number in senses:
+            synset = wn.sense(word, pos, number)
+            members.update(wn.words(synset))
+            for similar in wn.related(synset, "&"):
+                if via & set(wn.words(similar)):
+                    members.update(wn.words(similar))
+        for member in sorted(members):
+            if member != canonical and member not in KEEP_APART and member not in synonyms:
+                synonyms[member] = canonical
+    mishaps = sorted({w for word, n in MISHAPS for w in wn.words(wn.sense(word, "verb", n))}
+                     - NOT_MISHAPS
+                     | {"break", "lock"})
+    wrong = sorted({w for word, n in WRONG for w in wn.words(wn.sense(word, "adj", n))}
+                   - NOT_WRONG | {"dead", "flat", "full", "down", "out"})
+    people: set[str] = set(PEOPLE_EXTRA) | {"child", "partner", "boss", "kid"}
+    for word, n in PEOPLE_ROOTS:
+        for synset in wn.hyponyms(wn.sense(word, "noun", n), depth=1):
+            people.update(w for w in wn.words(synset) if len(w) > 2 and w not in NOT_PEOPLE)
+    groups: dict[str, list[str]] = defaultdict(list)
+    for word, canonical in synonyms.items():
+        groups[canonical].append(word)
+    out = ["# Derived from Princeton WordNet 3.0 by tools/derive_lexicon.py; do not edit by hand.",
+           "# WordNet licence: data/WORDNET-LICENSE.", "", "synonyms:"]
+    for canonical in sorted(groups):
+        out.append(f"  {canonical}: [{', '.join(sorted(groups[canonical]))}]")
+    out.append(f"mishaps: [{', '.join(mishaps)}]")
+    out.append(f"wrong_states: [{', '.join(wrong)}]")
+    out.append(f"people: [{', '.join(sorted(people))}]")
+    print("\n".join(out))
+
+
+if __name__ == "__main__":
+    main()
