@@ -44,7 +44,9 @@ intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, 
 discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
   tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
-  full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn]
+  full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
+  frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
+  cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,

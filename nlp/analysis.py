@@ -19,13 +19,17 @@ from spacy.tokens import Doc, Span, Token
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
 from apprentice.nlp.concepts import about_person, is_known_word, negate
+from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
+from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
 SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "why", "help",
                 "status")
 # Verbs of becoming: an imperative made of these and discomforts is a state ("Get cold.").
 BECOMING = frozenset({"get", "be", "feel", "become", "catch", "go", "turn", "grow", "stay"})
+# Verbs of liking: what one likes is no problem ("I love the rain").
+POSITIVE = frozenset({"love", "like", "enjoy", "adore", "prefer", "fancy"})
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
 # Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
 TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
@@ -131,7 +135,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     text = unshout(VARIATION.sub("", text.translate(TYPOGRAPHIC)))
     text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else
                    "" if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
-    text = BARE.sub(_with_apostrophe, text)
+    text = correct(BARE.sub(_with_apostrophe, text))
     text = " ".join(text.split())
     if len(text) <= limit:
         return text, False
@@ -292,7 +296,7 @@ class SemanticAnalyser:
     def _statement(self, text: str, doc: Doc, span: Span, answer: str | None,
                    tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
         clauses = [read_clause(head) for head in _clause_heads(span)]
-        complaint = any(c.evaluative for c in clauses) or any(
+        complaint = any(c.evaluative and not c.negated for c in clauses) or any(
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             for t in span)
         main = next((c for c in clauses if c.content is not None), None)
@@ -320,7 +324,9 @@ class SemanticAnalyser:
             problem = False
         else:
             shape = self._problem_shape(main, dismay=self._dismay(doc, span))
-            problem = kind != "question" and (
+            liked = main.head is not None and not complaint and (
+                main.head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span))
+            problem = kind != "question" and not liked and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem")
             maybe = kind != "question" and not problem and shape == "maybe"
         means = self._means(span)
@@ -375,16 +381,20 @@ class SemanticAnalyser:
         key = set(clause.content.key.split())
         if "out" in key and clause.predicate in ("be", "run", "out"):
             return "problem"  # "out of order", "out of cash"
-        if key & words.wrong_states and (head.lemma_ == "be" or head.pos_ == "ADJ"
-                                         or clause.predicate in words.wrong_states):
-            return "problem"
-        if clause.predicate in words.wrong_states and head.tag_ == "VBN":
-            return "problem"  # "My bag was stolen", "The train is delayed"
+        if (key | {head.lower_}) & words.wrong_states and (
+                head.lemma_ == "be" or head.pos_ == "ADJ" or head.tag_ == "VBN"
+                or clause.predicate in words.wrong_states):
+            return "problem"  # "The lift is broken", "My bag was stolen", "It's delayed"
+        if head.lower_ in words.wrong_states and head.tag_ == "VBG" and \
+                any(c.lemma_ == "be" and c.dep_ == "aux" for c in head.children):
+            return "problem"  # "My ticket is missing"
+        lemma = verb_lemma(head.lower_) if head.pos_ == "VERB" else None
         past = head.tag_ in ("VBD", "VBN") or any(c.dep_ == "aux" and c.lemma_ == "have"
-                                                  for c in head.children)
-        if head.pos_ == "VERB" and head.lemma_ in words.mishaps and past and \
-                clause.subject != "you":
-            return "problem"
+                                                  for c in head.children) or (
+            head.tag_ == "VBP" and lemma is not None and lemma != head.lower_)
+        if head.pos_ == "VERB" and past and clause.subject != "you" and (
+                head.lemma_ in words.mishaps or lemma in words.mishaps):
+            return "problem"  # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk"
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
                 any(c.lower_ == "out" for c in head.children):
             return "problem"
@@ -394,8 +404,10 @@ class SemanticAnalyser:
             return "maybe"
         possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
                         for c in head.children)
-        if past and possessed and clause.subject in ("i", "we"):
-            return "maybe"
+        placed = any(c.dep_ == "prep" and c.lower_ in ("on", "in", "at", "behind")
+                     for c in head.children)
+        if past and possessed and placed and clause.subject in ("i", "we"):
+            return "maybe"  # "I left my umbrella on the bus"
         return None
 
     def _means(self, span: Span) -> bool:

@@ -10,11 +10,17 @@ keeps a way to solve it for the solution step, and asks again otherwise.
 from __future__ import annotations
 
 from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.lexicon import lexicon
 
 # Who may be the subject of a way to solve it: the person, anyone, or the one being advised.
 SOLVERS = frozenset({"i", "we", "you", "one", "people", "someone", "somebody", "everyone"})
 # Words of an answer about knowing, not about what to do ("I know what to do", "who knows").
 KNOWING = frozenset({"know", "idea", "clue", "remember", "think", "wonder", "guess"})
+
+
+def is_people(key: str) -> bool:
+    """The key names a person ("mum", "sister"): a remark about someone, no way to solve it."""
+    return bool(set(key.split()) & lexicon().people)
 
 
 def fits_solution(a: Analysis) -> bool:
@@ -28,12 +34,15 @@ def fits_solution(a: Analysis) -> bool:
         return False
     if a.advice or a.means or a.helped:
         return True
+    if a.subject is None and a.content.kind == "thing" and not a.lack and not a.complaint \
+            and not a.person and not is_people(a.content.key):
+        return True  # "A warm coat.", "An umbrella."
     if a.problem or a.lack or a.maybe_problem or a.complaint or a.kind == "question":
         return False
     if set(a.content.key.split()) & KNOWING:
         return False
     if a.subject is None:
-        return True  # "A warm coat.", "Wearing a coat."
+        return not is_people(a.content.key)  # "Wearing a coat.", not "My mum used to knit."
     return a.subject in SOLVERS
 
 

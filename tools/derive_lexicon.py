@@ -173,7 +173,8 @@ def main() -> None:
                      - NOT_MISHAPS
                      | {"break", "lock"})
     wrong = sorted({w for word, n in WRONG for w in wn.words(wn.sense(word, "adj", n))}
-                   - NOT_WRONG | {"dead", "flat", "full", "down", "out"})
+                   - NOT_WRONG | {"dead", "flat", "full", "down", "declined", "canceled",
+                                  "overbooked", "stuck", "broken"})
     people: set[str] = set(PEOPLE_EXTRA) | {"child", "partner", "boss", "kid"}
     for word, n in PEOPLE_ROOTS:
         for synset in wn.hyponyms(wn.sense(word, "noun", n), depth=1):

@@ -1,0 +1,244 @@
+"""How well the robot understands people as they really talk, measured on data/eval/language.yaml.
+
+Every utterance goes through the real spaCy pipeline, the semantic analyser and the learning
+dialogue over a real SQLite knowledge base and clingo (no actors: the same classes the actors
+wrap). It prints:
+
+- problem detection: precision and recall of "this states a problem" (the robot goes on to learn
+  or suggest, or asks "Is that a problem for you?" when unsure; both count as detected);
+- concept match: the utterance's concept is the one it must meet, and not the one it must not;
+- polarity and person: negation kept, and whom it is about;
+- false suggestions: utterances that state no problem but got a suggestion, with a knowledge
+  base that knows a dozen everyday problems;
+- wrong slots: answers stored as a cause or solution when they were not one (slot tests).
+
+    .venv/bin/python bench/bench_language.py [--verbose] [--set data/eval/language.yaml]
+"""
+
+from __future__ import annotations
+
+import argparse
+import sys
+import tempfile
+import time
+from dataclasses import dataclass
+from datetime import datetime, timedelta
+from pathlib import Path
+from typing import Any
+
+import yaml
+
+sys.path.insert(0, str(Path(__file__).resolve().parent.parent))
+
+from apprentice.actors.memory import LocalMemory  # noqa: E402
+from apprentice.knowledge.entries import KnowledgeEntry  # noqa: E402
+from apprentice.knowledge.store import KnowledgeBase  # noqa: E402
+from apprentice.nlp.analysis import SemanticAnalyser  # noqa: E402
+from apprentice.nlp.context import ContextExtractor  # noqa: E402
+from apprentice.nlp.dialogue import LearningDialogue  # noqa: E402
+from apprentice.nlp.events import classify  # noqa: E402
+from apprentice.nlp.normaliser import Normaliser  # noqa: E402
+from apprentice.nlp.pipeline import load_pipeline  # noqa: E402
+from apprentice.nlp.preteach import preteach  # noqa: E402
+from apprentice.nlp.script import script  # noqa: E402
+
+SET = Path(__file__).resolve().parent.parent / "data" / "eval" / "language.yaml"
+AT = datetime(2026, 12, 14, 9)
+DETECTED = ("problem", "lack", "unsure", "complaint")
+KNOWN = [  # what the robot knows when false suggestions are counted
+    ("It is freezing.", "I will get cold.", "Wear a coat."),
+    ("It is raining.", "I will get wet.", "Take an umbrella."),
+    ("I am hungry.", "I will faint.", "Eat a sandwich."),
+    ("I am tired.", "I will fall asleep.", "Sit down on a bench."),
+    ("I lost my keys.", "I can't get home.", "Ask at the information desk."),
+    ("I am cold.", "I will get ill.", "Drink a hot tea."),
+    ("The train is late.", "I won't catch my flight.", "Take a taxi."),
+    ("My phone is dead.", "I can't call my wife.", "Charge it at the kiosk."),
+    ("I need a coat.", "I will get cold.", "Buy one at the coat shop."),
+    ("It is noisy.", "I will get a headache.", "Use earplugs."),
+    ("I am thirsty.", "I will get dehydrated.", "Drink some water."),
+    ("My feet hurt.", "I can't walk.", "Sit down on a bench."),
+    ("I am bored.", "I will get grumpy.", "Go to the cinema."),
+]
+
+
+@dataclass
+class Item:
+    say: str
+    section: str
+    problem: bool | None = None
+    meets: str | None = None
+    not_meets: str | None = None
+    polarity: str | None = None
+    about: str | None = None
+
+
+def read(path: Path) -> tuple[list[Item], list[dict[str, Any]]]:
+    doc = yaml.safe_load(path.read_text())
+    items: list[Item] = []
+    slots: list[dict[str, Any]] = []
+    for section in doc["sections"]:
+        defaults = section.get("expect", {})
+        for raw in section.get("items", []):
+            fields = {**defaults, **({"say": raw} if isinstance(raw, str) else raw)}
+            items.append(Item(section=section["name"], **fields))
+        slots.extend(section.get("slots", []))
+    return items, slots
+
+
+class Bench:
+    def __init__(self) -> None:
+        self.nlp = load_pipeline()
+        self.analyser = SemanticAnalyser(self.nlp)
+        self.extractor = ContextExtractor(self.nlp.vocab)
+        self.normaliser = Normaliser(self.nlp)
+        self.events = script().events
+        self.folder = tempfile.mkdtemp(prefix="bench-language-")
+        self.count = 0
+
+    def fresh(self, known: bool) -> tuple[KnowledgeBase, LocalMemory]:
+        self.count += 1
+        db = f"{self.folder}/kb{self.count}.sqlite"
+        if known:
+            entries = [KnowledgeEntry(problem=p, cause=c, solution=s, taught_by="Teacher")
+                       for p, c, s in KNOWN]
+            preteach(db, entries, self.normaliser, AT - timedelta(days=1))
+        kb = KnowledgeBase(db)
+        return kb, LocalMemory(kb)
+
+    def event(self, text: str) -> str:
+        return classify(self.analyser.analyse(text), self.events)
+
+    def key(self, text: str) -> str | None:
+        content = self.analyser.analyse(text).content
+        return content.key if content is not None else self.normaliser.key(text)
+
+    def say(self, dialogue: LearningDialogue, text: str, at: datetime) -> tuple[str, ...]:
+        analysis = self.analyser.analyse(text)
+        return dialogue.respond(analysis, self.extractor.extract(analysis), at).acts
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--set", type=Path, default=SET)
+    parser.add_argument("--verbose", "-v", action="store_true", help="print every miss")
+    args = parser.parse_args()
+    items, slot_tests = read(args.set)
+    started = time.perf_counter()
+    bench = Bench()
+    misses: list[str] = []
+
+    tp = fp = fn = tn = 0
+    for item in items:
+        if item.problem is None:
+            continue
+        event = bench.event(item.say)
+        found = event in DETECTED
+        tp += found and item.problem
+        fp += found and not item.problem
+        fn += not found and item.problem
+        tn += not found and not item.problem
+        if found != item.problem:
+            misses.append(f"problem {'missed' if item.problem else 'false'}: {item.say!r} "
+                          f"(event {event})")
+
+    concept_ok = concept_all = 0
+    for item in items:
+        key = bench.key(item.say)
+        for other, same in ((item.meets, True), (item.not_meets, False)):
+            if other is None:
+                continue
+            concept_all += 1
+            other_key = bench.key(other)
+            ok = (key == other_key) == same
+            concept_ok += ok
+            if not ok:
+                relation = "must meet" if same else "must not meet"
+                misses.append(f"concept: {item.say!r} [{key}] {relation} {other!r} [{other_key}]")
+
+    polarity_ok = polarity_all = about_ok = about_all = 0
+    for item in items:
+        analysis = bench.analyser.analyse(item.say)
+        if item.polarity is not None:
+            polarity_all += 1
+            negated = analysis.content.negated if analysis.content else analysis.negated
+            ok = negated == (item.polarity == "neg")
+            polarity_ok += ok
+            if not ok:
+                misses.append(f"polarity: {item.say!r} expected {item.polarity}")
+        if item.about is not None:
+            about_all += 1
+            ok = (analysis.person or "").lower() == item.about.lower()
+            about_ok += ok
+            if not ok:
+                misses.append(f"about: {item.say!r} expected {item.about!r}, "
+                              f"got {analysis.person!r}")
+
+    kb, memory = bench.fresh(known=True)
+    suggested = unrelated = 0
+    for item in items:
+        if item.problem is not False:
+            continue
+        unrelated += 1
+        acts = bench.say(LearningDialogue("Visitor", memory), item.say, AT)
+        if "suggest" in acts:
+            suggested += 1
+            misses.append(f"false suggestion: {item.say!r}")
+    kb.close()
+
+    wrong = slot_all = right = 0
+    for test in slot_tests:
+        variants = [False, True] if test.get("cause") else [False]
+        for after_yes in variants:
+            slot_all += 1
+            kb, memory = bench.fresh(known=False)
+            dialogue = LearningDialogue("Teacher", memory)
+            at = AT
+            lines = [test["problem"], *([test["cause"]] if test.get("cause") else []),
+                     *(["Yes."] if after_yes else []), test["answer"]]
+            for line in lines:
+                at += timedelta(seconds=20)
+                bench.say(dialogue, line, at)
+            said = bench.analyser.analyse(test["answer"])
+            answer = {bench.key(test["answer"]), said.detail.key if said.detail else None}
+            stored = set()
+            for triple in kb.triples():
+                if triple.cause.key in answer and not test.get("cause"):
+                    stored.add("cause")
+                if triple.solution is not None and triple.solution.key in answer:
+                    stored.add("solution")
+                if test.get("cause") and triple.cause.key in answer and \
+                        triple.cause.key != bench.key(test["cause"]):
+                    stored.add("cause")
+            expected = test["slot"]
+            bad = stored - {expected}
+            wrong += bool(bad)
+            right += expected == "none" and not stored or expected in stored
+            if bad or (expected != "none" and expected not in stored):
+                misses.append(f"slot: {test['answer']!r} after {lines[:-1]} expected {expected},"
+                              f" stored {sorted(stored) or 'nothing'}")
+            kb.close()
+
+    precision = tp / (tp + fp) if tp + fp else 1.0
+    recall = tp / (tp + fn) if tp + fn else 1.0
+    print(f"language evaluation set: {args.set.name}, {len(items)} utterances, "
+          f"{slot_all} slot tests ({time.perf_counter() - started:.1f} s)")
+    print(f"  problem detection   precision {precision:.3f}  recall {recall:.3f}  "
+          f"(tp {tp}, fp {fp}, fn {fn}, tn {tn})")
+    print(f"  concept match       accuracy {concept_ok / max(concept_all, 1):.3f}  "
+          f"({concept_ok}/{concept_all})")
+    print(f"  polarity            accuracy {polarity_ok / max(polarity_all, 1):.3f}  "
+          f"({polarity_ok}/{polarity_all})")
+    print(f"  whom it is about    accuracy {about_ok / max(about_all, 1):.3f}  "
+          f"({about_ok}/{about_all})")
+    print(f"  false suggestions   rate {suggested / max(unrelated, 1):.3f}  "
+          f"({suggested}/{unrelated} utterances stating no problem)")
+    print(f"  wrong slot          rate {wrong / max(slot_all, 1):.3f}  ({wrong}/{slot_all});"
+          f"  right slot {right}/{slot_all}")
+    if args.verbose:
+        for miss in misses:
+            print("  -", miss)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,80 @@
+"""Spelling: typos corrected with symspellpy, only in words nobody knows.
+
+symspellpy ships its English frequency dictionary (82,765 words, MIT licence); the words used more
+than a threshold are loaded, once, the first time an unknown word is seen (about 0.7 s), so a
+conversation without typos never pays for it. A word is corrected only when neither lemminflect's
+English dictionary, nor our lexicons, nor the frequency dictionary know it, when it is not a
+name (capitalised inside a sentence) and when one candidate is one edit away; a candidate our
+lexicons know wins over a more frequent one ("hungy" is "hungry", not "hung").
+"""
+
+from __future__ import annotations
+
+import functools
+import re
+import threading
+from importlib import resources
+
+from apprentice.nlp.inflection import is_known_word
+from apprentice.nlp.lexicon import lexicon
+
+MIN_COUNT = 200_000  # words rarer than this in the dictionary are not candidates
+WORD = re.compile(r"(?<![\w'])[A-Za-z]{4,}(?![\w'])")
+_lock = threading.Lock()
+
+
+@functools.cache
+def _speller():  # type: ignore[no-untyped-def]
+    from symspellpy import SymSpell
+
+    speller = SymSpell(max_dictionary_edit_distance=1, prefix_length=7)
+    path = resources.files("symspellpy") / "frequency_dictionary_en_82_765.txt"
+    with path.open(encoding="utf-8") as lines:
+        for line in lines:
+            word, _, count = line.partition(" ")
+            if int(count) >= MIN_COUNT:
+                speller.create_dictionary_entry(word, int(count))
+    return speller
+
+
+@functools.cache
+def _ours() -> frozenset[str]:
+    """The words of our lexicons: known, and preferred as corrections."""
+    words = lexicon()
+    found: set[str] = set(words.discomfort) | set(words.complaint_words) | set(words.lacks)
+    found |= set(words.synonyms) | set(words.synonyms.values()) | set(words.mishaps)
+    found |= set(words.wrong_states) | set(words.people) | set(words.intensifiers)
+    for phrase in (*words.fillers, *words.softeners, *words.acknowledgements, *words.dismay):
+        found.update(phrase.split())
+    for group in (*words.answers.values(), *words.social.values()):
+        for phrase in group:
+            found.update(phrase.split())
+    return frozenset(found)
+
+
+def _unknown(word: str) -> bool:
+    lower = word.lower()
+    return not (is_known_word(lower) or lower in _ours())
+
+
+def correct(text: str) -> str:
+    """The text with its unknown words corrected, when a correction is clear."""
+    def fix(match: re.Match[str]) -> str:
+        word = match.group(0)
+        if not _unknown(word) or (word[0].isupper() and match.start() > 0
+                                  and text[:match.start()].rstrip()[-1:] not in ".!?"):
+            return word  # known, or a name ("I'm from Leeds")
+        with _lock:
+            speller = _speller()
+            if word.lower() in speller.words:
+                return word
+            from symspellpy import Verbosity
+            candidates = speller.lookup(word.lower(), Verbosity.CLOSEST, 1)
+        if not candidates:
+            return word
+        ours = [c for c in candidates if c.term in _ours()]
+        best = (ours or candidates)[0].term
+        if len(candidates) > 1 and not ours and candidates[1].count * 2 > candidates[0].count:
+            return word  # two likely words: leave it
+        return best.capitalize() if word[0].isupper() else best
+    return WORD.sub(fix, text)
