@@ -64,20 +64,20 @@ def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
     """A known problem without a solution: ask whether it can be solved (outcome `known`)."""
     talk.slots = Slots(problem=problem, cause=Part(triple.cause, triple.cause.phrase, None),
                        known=triple, suggestion=talk.slots.suggestion)
-    return Outcome("known", {"problem": gerund(problem.concept), "effect": effect(triple.cause)})
+    return Outcome("known", {"problem": gerund(problem.shown), "effect": effect(triple.cause)})
 
 
 @action("consider_problem", "suggest", "known", "new")
 def consider_problem(talk: Talk) -> Outcome:
     """A problem was stated: suggest a known solution, or start learning about it."""
-    problem = talk.part()
+    problem = talk.problem_part()
     reasoning = talk.reason_about(problem.concept.key)
     if reasoning.suggestion is not None:
         return talk.suggest(reasoning.suggestion)
     if reasoning.unsolved:
         return _ask_known(talk, problem, reasoning.unsolved[0])
     talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
-    return Outcome("new", {"problem": gerund(problem.concept)})
+    return Outcome("new", {"problem": gerund(problem.shown)})
 
 
 @action("consider_statement", "suggest", "known", "activity", "statement")
@@ -94,7 +94,7 @@ def _statement(talk: Talk) -> Outcome:
     if suggestion is not None:
         return talk.suggest(suggestion)
     if reasoning.unsolved and content is not None:
-        return _ask_known(talk, talk.part(), reasoning.unsolved[0])
+        return _ask_known(talk, talk.problem_part(), reasoning.unsolved[0])
     return Outcome("activity" if talk.turn.reading.activities else "statement")
 
 
@@ -105,8 +105,8 @@ def consider_possible_problem(talk: Talk) -> Outcome:
     outcome = _statement(talk)
     if outcome.name in ("suggest", "known"):
         return outcome
-    talk.slots = Slots(held=talk.part(), suggestion=talk.slots.suggestion)
-    return Outcome("ask", {"problem": gerund(talk.slots.held.concept)})  # type: ignore[union-attr]
+    talk.slots = Slots(held=talk.problem_part(), suggestion=talk.slots.suggestion)
+    return Outcome("ask", {"problem": gerund(talk.slots.held.shown)})  # type: ignore[union-attr]
 
 
 @action("consider_held_problem", "suggest", "known", "new", "nothing_held")
@@ -121,7 +121,7 @@ def consider_held_problem(talk: Talk) -> Outcome:
     if reasoning.unsolved:
         return _ask_known(talk, held, reasoning.unsolved[0])
     talk.slots = Slots(problem=held, suggestion=talk.slots.suggestion)
-    return Outcome("new", {"problem": gerund(held.concept)})
+    return Outcome("new", {"problem": gerund(held.shown)})
 
 
 @action("hold_solution", "held")

@@ -11,7 +11,7 @@ from spacy.language import Language
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.analysis import SemanticAnalyser, clean
-from apprentice.nlp.concepts import concept_from, make_key
+from apprentice.nlp.concepts import about_person, concept_from, make_key
 from apprentice.nlp.lexicon import context_lexicon, lexicon
 
 
@@ -23,7 +23,14 @@ class Normaliser:
         self._analyser = SemanticAnalyser(nlp)
 
     def key(self, text: str) -> str | None:
-        """The canonical key of a phrase: the sorted lemmas of all its content words."""
+        """The canonical key of a phrase: the key of the concept it carries (`concept`), so a
+        phrase said of a person ("my son will cry") or a state ("the lift is out of order")
+        is keyed as the dialogue keys it."""
+        concept = self.concept(text)
+        return concept.key if concept is not None else None
+
+    def words_key(self, text: str) -> str | None:
+        """The sorted lemmas of all the content words of a phrase."""
         text, _ = clean(text, lexicon().max_chars)
         doc = self.nlp(text)
         fillers = lexicon().fillers
@@ -32,9 +39,11 @@ class Normaliser:
     def concept(self, text: str) -> Concept | None:
         """The concept a phrase or sentence carries: its content phrase, else all its words."""
         content = self._analyser.analyse(text).content
-        if content is not None and content.key == self.key(text):
-            return content
-        key = self.key(text)
+        key = self.words_key(text)
+        if content is not None and key is not None and (
+                content.key == key or about_person(content)
+                or set(content.key.split()) >= set(key.split())):
+            return content  # the whole phrase, said of a person, or a state ("out of order")
         if key is None:
             return None
         doc = self.nlp(clean(text, lexicon().max_chars)[0])

@@ -62,6 +62,12 @@ class Part:
     surface: str
     said: int | None
     tags: tuple[str, ...] = ()
+    spoken: Concept | None = None  # as said, when knowledge keeps it without whom it was about
+
+    @property
+    def shown(self) -> Concept:
+        """The concept as the person said it ("your wife freezing"), for saying it back."""
+        return self.spoken or self.concept
 
 
 @dataclass
@@ -125,7 +131,7 @@ class Talk:
         """The slot words of what has been gathered: problem and cause, as gerunds."""
         words: dict[str, str] = {"you": "you"}
         if self.slots.problem:
-            words["problem"] = gerund(self.slots.problem.concept)
+            words["problem"] = gerund(self.slots.problem.shown)
         if self.slots.cause:
             words["cause"] = gerund(self.slots.cause.concept)
         return words
@@ -136,7 +142,16 @@ class Talk:
         concept = concept or a.content
         assert concept is not None, "the utterance has no content"
         tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
-        return Part(general(concept), a.surface or a.text, self.turn.said, tags)
+        return Part(concept, a.surface or a.text, self.turn.said, tags)
+
+    def problem_part(self) -> Part:
+        """The utterance's content as a problem: knowledge keeps it without the person it was
+        about ("My wife is freezing" is the problem freezing), the reply says it as said."""
+        part = self.part()
+        kept = general(part.concept)
+        if kept != part.concept:
+            part.spoken, part.concept = part.concept, kept
+        return part
 
     def reason_about(self, *keys: str, skip: Iterable[str] = ()) -> Reasoning:
         """Reason about what the person stated, leaving out rejected (and `skip`) solutions."""
