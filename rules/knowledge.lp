@@ -60,6 +60,8 @@ suggest(P, T, Cause, S) :- candidate(P, T, Cause, S, _, _), not beaten(P, T).
 unsolved(P, T) :- stated(P, K), leads_to(T, K, Cause), not candidate(P, _, Cause, _, _, _).
 
 #show suggest/4.
+% What each person faces: retrieval asks for it first when a situation holds (rules/reasoner.py).
+#show faces/2.
 #show candidate/6.
 #show risk/3.
 #show unsolved/2.

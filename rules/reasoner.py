@@ -14,9 +14,11 @@ from __future__ import annotations
 
 import functools
 import logging
+from bisect import bisect_left, insort
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
+from heapq import nsmallest
 
 import clingo
 import clingo.ast
@@ -81,29 +83,53 @@ class Reasoning:
 
 
 class RuleBook:
-    """The active triples, indexed by the concepts that reach them."""
+    """The active triples, indexed by the concepts that reach them.
+
+    Besides the concept indexes, every cause keeps its solved triples in the encoding's order of
+    preference (most support first, then the oldest), so that retrieval can hand the solver the
+    few triples that can win instead of every triple reachable (see :meth:`contenders`).
+    """
 
     def __init__(self, triples: Iterable[TripleRecord] = ()) -> None:
         self.triples: dict[int, TripleRecord] = {}
         self._by_problem: dict[str, set[int]] = defaultdict(set)
         self._by_cause: dict[str, set[int]] = defaultdict(set)
+        self._links: dict[str, dict[str, list[int]]] = defaultdict(dict)  # problem → cause → ids
+        self._solved: dict[str, list[tuple[int, int]]] = defaultdict(list)  # (-support, id)
+        self._firsts: dict[str, _Links] = {}  # summaries, dropped whenever knowledge changes
         for triple in triples:
             self.update(triple)
 
     def update(self, triple: TripleRecord) -> None:
         """Add, change or (when retracted) remove a triple."""
         self.remove(triple.id)
+        self._firsts.clear()
         if triple.active:
             self.triples[triple.id] = triple
             self._by_problem[triple.problem.key].add(triple.id)
             self._by_cause[triple.cause.key].add(triple.id)
+            insort(self._links[triple.problem.key].setdefault(triple.cause.key, []), triple.id)
+            if triple.solution is not None:
+                insort(self._solved[triple.cause.key], _rank(triple))
 
     def remove(self, triple_id: int) -> None:
         """Forget a triple."""
+        self._firsts.clear()
         old = self.triples.pop(triple_id, None)
         if old is not None:
             self._by_problem[old.problem.key].discard(triple_id)
             self._by_cause[old.cause.key].discard(triple_id)
+            links = self._links[old.problem.key]
+            ids = links.get(old.cause.key, [])
+            if triple_id in ids:
+                ids.remove(triple_id)
+            if not ids:
+                links.pop(old.cause.key, None)
+            if old.solution is not None:
+                ranked = self._solved[old.cause.key]
+                index = bisect_left(ranked, _rank(old))
+                if index < len(ranked) and ranked[index][1] == triple_id:
+                    del ranked[index]
 
     def about(self, key: str) -> list[TripleRecord]:
         """Triples in which a concept is the problem, the cause or the solution."""
@@ -131,6 +157,123 @@ class RuleBook:
         return [self.triples[i] for i in sorted(found)]
 
 
+    def contenders(self, sources: Iterable[str], stated: Iterable[str],
+                   rejected: Iterable[str], top: int = 3) -> Contenders:
+        """Retrieval in stages, nearest depth first: the triples that can win, and the ids of
+        the best of them in the encoding's order.
+
+        Causes are reached depth by depth from the concepts a person may face (``sources``: a
+        superset, since only the encoding knows who is exposed to what). At the first depth
+        where some cause has a solution the person did not reject, each such cause offers its
+        best solved triple, and the ``top`` best of those are kept, with one chain of links
+        leading to each. The triples of stated problems whose causes have no usable solution
+        come too (the encoding calls them unsolved). Which triple is suggested is still for
+        the encoding to say: the reasoner checks that it chose ``ranked[0]`` and otherwise
+        grounds everything :meth:`relevant` returns.
+        """
+        refused, stated = set(rejected), list(dict.fromkeys(stated))
+        roots = list(dict.fromkeys(sources))
+        if not refused:
+            quick = self._one_link(roots, stated, top)
+            if quick is not None:
+                return quick
+        found: set[int] = set()
+        for key in stated:  # what the encoding may call unsolved
+            for cause, ids in self._links.get(key, {}).items():
+                if self._best(cause, refused) is None:
+                    found.update(ids)
+        via: dict[str, tuple[str, int]] = {}  # a cause reached → the key and link reaching it
+        level = [k for k in stated if k in self._solved]  # depth 0: a stated cause
+        for depth in range(MAX_DEPTH + 1):
+            best = [b for b in (self._best(c, refused) for c in level) if b is not None]
+            if best:
+                ranked = tuple(tid for _, tid in nsmallest(top, best))
+                for tid in ranked:
+                    found.add(tid)
+                    found.update(self._path(self.triples[tid].cause.key, via, depth))
+                return Contenders(tuple(self.triples[i] for i in sorted(found)), ranked)
+            if depth == MAX_DEPTH:
+                break
+            reached: list[str] = []
+            for key in level if depth else roots:
+                for cause, ids in self._links.get(key, {}).items():
+                    if cause not in via:
+                        via[cause] = (key, ids[0])
+                        reached.append(cause)
+            level = reached
+        return Contenders(tuple(self.triples[i] for i in sorted(found)), ())
+
+    def _one_link(self, roots: list[str], stated: list[str], top: int) -> Contenders | None:
+        """The contenders when nothing was refused and the best lie within one link: read
+        from a summary of each concept's links, kept until the knowledge changes."""
+        firsts = {key: self._first(key) for key in roots}
+        if any(key in self._solved and self._solved[key] for key in stated):
+            return None  # a stated cause (depth 0) comes first: the general way handles it
+        best = sorted((f.best, key) for key, f in firsts.items() if f.best is not None)[:top]
+        if not best:
+            return None
+        found = {tid for key in stated for tid in firsts[key].unsolved}
+        for (_, tid, cause), key in best:
+            found.update((tid, self._links[key][cause][0]))
+        return Contenders(tuple(self.triples[i] for i in sorted(found)),
+                          tuple(b[0][1] for b in best))
+
+    def _first(self, key: str) -> _Links:
+        summary = self._firsts.get(key)
+        if summary is None:
+            best: tuple[int, int, str] | None = None
+            unsolved: list[int] = []
+            for cause, ids in self._links.get(key, {}).items():
+                ranked = self._solved.get(cause)
+                if ranked:
+                    mine = (*ranked[0], cause)
+                    best = mine if best is None or mine < best else best
+                else:
+                    unsolved.extend(ids)
+            summary = self._firsts[key] = _Links(best, tuple(unsolved))
+        return summary
+
+    def _best(self, cause: str, refused: set[str]) -> tuple[int, int] | None:
+        """The cause's most preferred solved triple whose solution was not refused."""
+        for rank in self._solved.get(cause, ()):
+            solution = self.triples[rank[1]].solution
+            if solution is not None and solution.key not in refused:
+                return rank
+        return None
+
+    @staticmethod
+    def _path(cause: str, via: dict[str, tuple[str, int]], depth: int) -> list[int]:
+        """The ids of the links of one shortest chain from a source concept to ``cause``."""
+        path = []
+        for _ in range(depth):
+            key, link = via[cause]
+            path.append(link)
+            cause = key
+        return path
+
+
+def _rank(triple: TripleRecord) -> tuple[int, int]:
+    """The encoding's order of preference among solved triples of one risk."""
+    return (-max(triple.support, 1), triple.id)
+
+
+@dataclass(frozen=True)
+class _Links:
+    """A concept's links in short: its best solved triple one link away (rank, id, cause) and
+    the links whose cause has no solution."""
+
+    best: tuple[int, int, str] | None
+    unsolved: tuple[int, ...]
+
+
+@dataclass(frozen=True)
+class Contenders:
+    """What a staged retrieval hands the solver, and its best candidates' ids, best first."""
+
+    triples: tuple[TripleRecord, ...]
+    ranked: tuple[int, ...]
+
+
 class Reasoner:
     """Answers "what should this person do?" with clingo over the relevant triples."""
 
@@ -139,21 +282,41 @@ class Reasoner:
         self.static = exposure_facts(exposure)
 
     def relevant(self, situation: Situation) -> list[TripleRecord]:
-        """The triples a query grounds."""
-        keys = [k for k, positive in situation.said if positive]
-        keys += [k for _, k in situation.world]
-        return self.book.relevant(keys)
+        """Every triple a query may ground (explanations, and the check of a staged answer)."""
+        return self.book.relevant(self._keys(situation))
 
     def program(self, situation: Situation | None = None) -> str:
-        """The program text: for a situation exactly what is solved, else all knowledge."""
-        triples = (self.relevant(situation) if situation is not None
+        """The program text: for a situation what is solved first (the contenders), else all
+        knowledge."""
+        triples = (list(self._contenders(situation).triples) if situation is not None
                    else list(self.book.triples.values()))
         return program_text(triples, self.static, situation)
 
     def reason(self, situation: Situation, explain: bool = False) -> Reasoning:
         """Solve one query: the suggestion and unsolved problems, as ASP decides, and with
-        `explain` the chain it followed (the encoding's `explain` part, grounded only then)."""
-        triples = self.relevant(situation)
+        `explain` the chain it followed (the encoding's `explain` part, grounded only then).
+
+        Without `explain`, the solver first gets only the contenders (retrieval in stages);
+        when its choice is not the retrieval's best, it solves again over every relevant
+        triple, so the answer is always the encoding's over all that was reachable.
+        """
+        if explain:
+            return self._solve(situation, self.relevant(situation), explain=True)
+        found = self._contenders(situation)
+        if not found.triples:
+            return Reasoning(suggestion=None)
+        reasoning = self._solve(situation, found.triples)
+        chosen = reasoning.suggestion.triple.id if reasoning.suggestion else None
+        if found.ranked and chosen != found.ranked[0]:
+            # Not expected (the test of retrieval compares both ways on random knowledge); the
+            # encoding's answer over all that is reachable is the one that counts.
+            log.warning("retrieval's best %s was not chosen (%s): solving over all reachable",
+                        found.ranked[0], chosen)
+            return self._solve(situation, self.relevant(situation))
+        return reasoning
+
+    def _solve(self, situation: Situation, triples: Sequence[TripleRecord],
+               explain: bool = False) -> Reasoning:
         if not triples:
             return Reasoning(suggestion=None)
         facts: list[Symbol] = [*self.static, *situation_facts(situation)]
@@ -170,6 +333,24 @@ class Reasoner:
         chain = tuple(ChainLink(by_id[a.triple], a.depth, a.under, a.how == "link")
                       for a in answer.chain)
         return Reasoning(suggestion=suggestion, unsolved=unsolved, chain=chain)
+
+    def _contenders(self, situation: Situation) -> Contenders:
+        stated = [k for k, positive in situation.said if positive]
+        return self.book.contenders(self._faced(situation, stated), stated, situation.rejected)
+
+    def _faced(self, situation: Situation, stated: list[str]) -> list[str]:
+        """What the person faces: what they state and, as the encoding decides from exposure,
+        the situations that matter to them (a small solve, only when a situation holds)."""
+        if not situation.world:
+            return stated
+        shown = solve([*self.static, *situation_facts(situation)])
+        faced = [s.arguments[1].string for s in shown if s.match("faces", 2)]
+        return list(dict.fromkeys([*stated, *faced]))
+
+    @staticmethod
+    def _keys(situation: Situation) -> list[str]:
+        keys = [k for k, positive in situation.said if positive]
+        return keys + [k for _, k in situation.world]
 
 
 def follow_chains(links: Iterable[tuple[int, str, str]],

@@ -1,0 +1,79 @@
+"""Retrieval in stages hands clingo only the triples that can win; the answer must always be the
+one the encoding gives over everything reachable (random knowledge with chains, ties, rejected
+solutions, situations and exposure)."""
+
+from __future__ import annotations
+
+import random
+from datetime import datetime, timedelta
+
+import pytest
+
+from apprentice.knowledge.records import Concept, Credit, TripleRecord
+from apprentice.rules.reasoner import Reasoner, RuleBook
+from apprentice.rules.schema import Exposure, Situation
+
+AT = datetime(2026, 12, 14, 9)
+WORDS = [f"c{i}" for i in range(14)]
+SOLUTIONS = [f"s{i}" for i in range(6)]
+
+
+def _knowledge(rng: random.Random, size: int) -> list[TripleRecord]:
+    triples = []
+    for tid in range(1, size + 1):
+        problem, cause = rng.sample(WORDS, 2)
+        solution = rng.choice(SOLUTIONS) if rng.random() < 0.6 else None
+        credits = tuple(Credit(f"p{n}", "solution" if solution else "cause",
+                               AT + timedelta(minutes=n)) for n in range(rng.randint(1, 3)))
+        triples.append(TripleRecord(tid, Concept(problem, problem), Concept(cause, cause),
+                                    Concept(solution, solution) if solution else None,
+                                    ("weather",) if rng.random() < 0.2 else (), AT, credits))
+    return triples
+
+
+def _situation(rng: random.Random) -> Situation:
+    said = tuple((w, rng.random() < 0.85) for w in rng.sample(WORDS, rng.randint(0, 2)))
+    world = (("weather", rng.choice(WORDS)),) if rng.random() < 0.4 else ()
+    return Situation("Tina", said=said, world=world,
+                     activities=("going_out",) if rng.random() < 0.5 else (),
+                     rejected=tuple(rng.sample(SOLUTIONS, rng.randint(0, 2))))
+
+
+def test_the_staged_answer_is_the_encodings_answer_over_everything_reachable(
+        caplog: pytest.LogCaptureFixture) -> None:
+    rng = random.Random(11)
+    checked = 0
+    for _ in range(12):
+        reasoner = Reasoner(RuleBook(_knowledge(rng, rng.randint(5, 60))),
+                            Exposure((("weather", "going_out"),)))
+        for _ in range(25):
+            situation = _situation(rng)
+            staged = reasoner.reason(situation)
+            full = reasoner._solve(situation, reasoner.relevant(situation))
+            assert (staged.suggestion and staged.suggestion.triple.id) == (
+                full.suggestion and full.suggestion.triple.id), situation
+            assert [t.id for t in staged.unsolved] == [t.id for t in full.unsolved], situation
+            checked += 1
+    assert checked == 300
+    # ...and it was the staged answer: retrieval's best was chosen every time, no fallback.
+    assert "was not chosen" not in caplog.text
+
+
+def test_a_popular_problem_grounds_a_handful_of_triples_not_all_it_reaches() -> None:
+    # One problem with 400 causes, each with 3 solutions: 1,200 reachable triples.
+    triples, tid = [], 0
+    for c in range(400):
+        for s in range(3):
+            tid += 1
+            credits = tuple(Credit(f"p{n}", "solution", AT) for n in range(1 + (tid % 4)))
+            triples.append(TripleRecord(tid, Concept("freeze", "freeze"),
+                                        Concept(f"harm{c}", f"harm{c}"),
+                                        Concept(f"fix{c}x{s}", f"fix{c}x{s}"), (), AT, credits))
+    book = RuleBook(triples)
+    situation = Situation("Tina", said=(("freeze", True),))
+    found = book.contenders(["freeze"], ["freeze"], ())
+    assert len(book.relevant(["freeze"])) == 1200
+    assert len(found.triples) <= 6  # the 3 best and a link leading to each
+    answer = Reasoner(book, Exposure()).reason(situation)
+    best = min(triples, key=lambda t: (-t.support, t.id))
+    assert answer.suggestion is not None and answer.suggestion.triple.id == best.id
