@@ -18,6 +18,7 @@ from apprentice.actors.kb import KnowledgeUpdaterActor
 from apprentice.actors.messages import (
     Adopt,
     CatchUp,
+    Everything,
     ExplainLast,
     Hear,
     ListTriples,
@@ -235,8 +236,12 @@ class Mind:
         """What holds now."""
         return request(self.refs["planner"], WorldNow(at or datetime.now()), ASK_TIMEOUT)
 
+    def known(self) -> tuple[TripleRecord, ...]:
+        """The active triples the planner reasons with (in memory: no database read)."""
+        return request(self.refs["planner"], Everything(), ASK_TIMEOUT)
+
     def triples(self) -> tuple[TripleRecord, ...]:
-        """The knowledge base's active triples."""
+        """The knowledge base's active triples (read from the database)."""
         return request(self.refs["kb"], ListTriples(), ASK_TIMEOUT)
 
     def program(self) -> str:

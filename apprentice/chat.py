@@ -28,11 +28,11 @@ def run_chat(args: argparse.Namespace) -> int:
     # Piped output is only the robot's lines; the banner goes to stderr there.
     info = sys.stdout if interactive else sys.stderr
     with Mind(args.db, trace=args.trace) as mind:
-        triples = len(mind.triples())
+        triples = len(mind.known())
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",
               file=info, flush=True)
-        console = Console(mind, args.user, recorder=Recorder(mind.triples()))
+        console = Console(mind, args.user, recorder=Recorder(mind.known()))
         frontend = ConsoleFrontend.start(console)
         if interactive:
             line_history()
