@@ -41,6 +41,10 @@ from apprentice.rules.schema import (
 
 log = logging.getLogger(__name__)
 
+SOLVE_SECONDS = 1.0  # the longest a turn waits for the solver; then the turn goes on without it
+# More triples than this are not ground to check a staged answer: the check would cost a turn.
+CHECK_LIMIT = 5_000
+
 
 @dataclass(frozen=True)
 class Suggestion:
@@ -310,9 +314,11 @@ class Reasoner:
         if found.ranked and chosen != found.ranked[0]:
             # Not expected (the test of retrieval compares both ways on random knowledge); the
             # encoding's answer over all that is reachable is the one that counts.
-            log.warning("retrieval's best %s was not chosen (%s): solving over all reachable",
-                        found.ranked[0], chosen)
-            return self._solve(situation, self.relevant(situation))
+            reachable = self.relevant(situation)
+            log.warning("retrieval's best %s was not chosen (%s): solving over all %d "
+                        "reachable", found.ranked[0], chosen, len(reachable))
+            if len(reachable) <= CHECK_LIMIT:
+                return self._solve(situation, reachable)
         return reasoning
 
     def _solve(self, situation: Situation, triples: Sequence[TripleRecord],
@@ -400,7 +406,11 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
             # A Model is valid only inside this callback: copy the symbols out.
             shown.extend(model.symbols(shown=True))
 
-        result = control.solve(on_model=on_model)
+        with control.solve(on_model=on_model, async_=True) as handle:
+            if not handle.wait(SOLVE_SECONDS):
+                handle.cancel()
+                raise RuleError("the reasoner took too long")
+            result = handle.get()
     except RuntimeError as exc:
         raise RuleError(f"the reasoner failed: {exc}") from exc
     if not result.satisfiable:
