@@ -394,7 +394,7 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
     try:
         control = clingo.Control(["--warn=none"], logger=_clingo_log)
         with clingo.ast.ProgramBuilder(control) as builder:
-            for statement in _encoding():
+            for statement in _encoding(explain):
                 builder.add(statement)
         with control.backend() as backend:
             for fact in facts:
@@ -419,10 +419,19 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
 
 
 @functools.cache
-def _encoding() -> tuple[clingo.ast.AST, ...]:
-    """The encoding, parsed once per process (adding parsed statements is cheaper)."""
+def _encoding(explain: bool) -> tuple[clingo.ast.AST, ...]:
+    """The encoding, parsed once per process (adding parsed statements is cheaper); without
+    `explain`, its `explain` part is left out (each rule added costs a turn time)."""
     statements: list[clingo.ast.AST] = []
-    clingo.ast.parse_files([str(ENCODING)], statements.append)
+    part = ["base"]
+
+    def keep(statement: clingo.ast.AST) -> None:
+        if statement.ast_type == clingo.ast.ASTType.Program:
+            part[0] = statement.name
+        if explain or part[0] != "explain":
+            statements.append(statement)
+
+    clingo.ast.parse_files([str(ENCODING)], keep)
     return tuple(statements)
 
 
