@@ -10,6 +10,9 @@ from datetime import datetime, timedelta
 from pathlib import Path
 
 import pytest
+from pg_server import ENABLE as PG_ENABLE
+from pg_server import PostgresServer
+from pg_server import missing as pg_missing
 
 from apprentice.actors.memory import LocalMemory
 from apprentice.knowledge.store import KnowledgeBase
@@ -46,6 +49,32 @@ def analyser(nlp) -> SemanticAnalyser:  # type: ignore[no-untyped-def]
 @pytest.fixture(scope="session")
 def extractor(nlp) -> ContextExtractor:  # type: ignore[no-untyped-def]
     return ContextExtractor(nlp.vocab)
+
+
+@pytest.fixture(scope="session")
+def postgres_server() -> Iterator[PostgresServer]:
+    """A throwaway PostgreSQL server for this session (tests/pg_server.py).
+
+    Without PostgreSQL the tests that use it skip, saying how to enable them; in CI
+    (CI=true) they fail instead, since CI installs PostgreSQL (.ci/run).
+    """
+    reason = pg_missing()
+    if reason is not None:
+        message = f"fleet tests need PostgreSQL: {reason}; {PG_ENABLE}"
+        if os.environ.get("CI", "").lower() in ("1", "true", "yes"):
+            pytest.fail(message)
+        pytest.skip(message)
+    server = PostgresServer().start()
+    try:
+        yield server
+    finally:
+        server.close()
+
+
+@pytest.fixture
+def pg_url(postgres_server: PostgresServer) -> str:
+    """The URL of a new, empty database on the session's PostgreSQL server."""
+    return postgres_server.create_database()
 
 
 @pytest.fixture
