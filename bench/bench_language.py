@@ -42,7 +42,8 @@ from apprentice.nlp.pipeline import load_pipeline  # noqa: E402
 from apprentice.nlp.preteach import preteach  # noqa: E402
 from apprentice.nlp.script import script  # noqa: E402
 
-SET = Path(__file__).resolve().parent.parent / "data" / "eval" / "language.yaml"
+EVAL = Path(__file__).resolve().parent.parent / "data" / "eval"
+SETS = [EVAL / "language.yaml", EVAL / "language_heldout.yaml"]
 AT = datetime(2026, 12, 14, 9)
 DETECTED = ("problem", "lack", "unsure", "complaint")
 KNOWN = [  # what the robot knows when false suggestions are counted
@@ -120,12 +121,19 @@ class Bench:
 
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--set", type=Path, default=SET)
+    parser.add_argument("--set", type=Path, action="append",
+                        help="an evaluation file (default: both under data/eval/)")
     parser.add_argument("--verbose", "-v", action="store_true", help="print every miss")
     args = parser.parse_args()
-    items, slot_tests = read(args.set)
-    started = time.perf_counter()
     bench = Bench()
+    for path in args.set or SETS:
+        evaluate(bench, path, args.verbose)
+
+
+def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
+    """Measure one evaluation file and print its numbers (and, verbose, every miss)."""
+    items, slot_tests = read(path)
+    started = time.perf_counter()
     misses: list[str] = []
 
     tp = fp = fn = tn = 0
@@ -221,7 +229,7 @@ def main() -> None:
 
     precision = tp / (tp + fp) if tp + fp else 1.0
     recall = tp / (tp + fn) if tp + fn else 1.0
-    print(f"language evaluation set: {args.set.name}, {len(items)} utterances, "
+    print(f"language evaluation set: {path.name}, {len(items)} utterances, "
           f"{slot_all} slot tests ({time.perf_counter() - started:.1f} s)")
     print(f"  problem detection   precision {precision:.3f}  recall {recall:.3f}  "
           f"(tp {tp}, fp {fp}, fn {fn}, tn {tn})")
@@ -235,7 +243,7 @@ def main() -> None:
           f"({suggested}/{unrelated} utterances stating no problem)")
     print(f"  wrong slot          rate {wrong / max(slot_all, 1):.3f}  ({wrong}/{slot_all});"
           f"  right slot {right}/{slot_all}")
-    if args.verbose:
+    if verbose:
         for miss in misses:
             print("  -", miss)
 

@@ -19,6 +19,7 @@ from spacy.tokens import Doc, Span, Token
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
 from apprentice.nlp.concepts import about_person, is_known_word, negate
+from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.spelling import correct
@@ -30,6 +31,11 @@ SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "
 BECOMING = frozenset({"get", "be", "feel", "become", "catch", "go", "turn", "grow", "stay"})
 # Verbs of liking: what one likes is no problem ("I love the rain").
 POSITIVE = frozenset({"love", "like", "enjoy", "adore", "prefer", "fancy"})
+# Verbs that end what follows them: "It stopped raining" is good news.
+ENDING = frozenset({"stop", "quit", "end", "finish", "cease"})
+# Verbs of a thing doing its job: negated, it is broken ("The heating isn't working").
+WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run", "print",
+                     "connect", "respond", "flush", "move"})
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
 # Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
 TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
@@ -304,15 +310,24 @@ class SemanticAnalyser:
             len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT"))
         kind = answer or ("question" if is_question else "statement")
         if main is None:
+            unwell = self._unwell(span) if kind == "statement" else None
+            if unwell is not None:  # "I don't feel well": a good state, negated
+                return Analysis(text=text, kind=kind, problem=True, lack=True, negated=True,
+                                content=unwell, detail=unwell, surface=unwell.phrase,
+                                tokens=tokens, truncated=truncated)
             return Analysis(text=text, kind=kind, complaint=complaint, tokens=tokens,
                             truncated=truncated, negated=any(c.negated for c in clauses))
         content = main.content
+        words = set(content.key.split()) if content is not None else set()
         lack = main.negated and (main.modality in ("can", "could") or
                                  main.predicate in self.lexicon.lacks)
         # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
         failure = main.negated and not lack and main.modality in ("will", "would") and \
             content is not None and content.kind == "verb" and not self._discomfort(main)
-        lack = lack or failure or self._none(main)
+        # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
+        broken = main.negated and (bool(words & self.lexicon.good_states) or (
+            main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
+        lack = lack or failure or broken or self._none(main)
         maybe = False
         if lack:
             # "I can't find my keys": the lack itself is the problem.
@@ -324,15 +339,22 @@ class SemanticAnalyser:
             problem = False
         else:
             shape = self._problem_shape(main, dismay=self._dismay(doc, span))
-            liked = main.head is not None and not complaint and (
-                main.head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span))
+            head = main.head
+            liked = head is not None and not complaint and (
+                head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
+                or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
+                or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
+                or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             problem = kind != "question" and not liked and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem")
             maybe = kind != "question" and not problem and shape == "maybe"
         means = self._means(span)
-        helped = main.helped or any(helping_noun(t) or (t.lemma_ in ("help", "work") and
-                                                        t.dep_ == "ROOT" and t.i > span.start)
-                                    for t in span)
+        helped = main.helped or any(helping_noun(t) or (
+            t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
+            and not main.negated and not any(c.dep_ == "nsubj" and (
+                c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
+                or c.lower_ in self.lexicon.people) for c in t.children))
+            for t in span)
         if helped:
             problem = maybe = False  # "Drinking a hot tea helps" says what solves it
         advice = means or (main.advice and not main.negated and not complaint and
@@ -358,14 +380,30 @@ class SemanticAnalyser:
         opening = " ".join(t.lower_ for t in doc[: span.start + 3] if not t.is_punct)
         return any(opening.startswith(d) or before.startswith(d) for d in self.lexicon.dismay)
 
-    def _none(self, clause: Clause) -> bool:
-        """ "There is no milk", "I have no money": something needed is not there."""
+    def _none(self, clause: Clause, negated: bool = False) -> bool:
+        """ "There is no milk", "I have no money", "There's nowhere to sit": something needed
+        is not there; with `negated`, "There aren't any trolleys left"."""
         head = clause.head
-        if head is None or head.lemma_ not in ("be", "have", "get") or clause.negated:
+        if head is None or head.lemma_ not in ("be", "have", "get") or clause.negated != negated:
             return False
+        if negated:
+            return any(c.dep_ == "expl" for c in head.children) or any(
+                d.lower_ == "any" for c in head.children for d in c.children)
+        if any(c.dep_ == "expl" for c in head.children) and any(
+                t.lower_ in ("nowhere", "nothing", "nobody", "none") for t in head.subtree):
+            return True
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
                    for c in head.children)
+
+    def _unwell(self, span: Span) -> Concept | None:
+        """ "I don't feel well", "I'm not OK": a good state, negated, as a concept."""
+        negated = any(t.dep_ == "neg" for t in span)
+        good = next((t for t in span if t.lower_ in self.lexicon.good_states
+                     and t.head.lemma_ in ("feel", "be", "look")), None)
+        if not negated or good is None:
+            return None
+        return make_concept(" ".join(sorted([good.lower_, "not"])), f"not {good.lower_}", "state")
 
     def _problem_shape(self, clause: Clause, dismay: bool) -> str | None:
         """Whether the clause's structure shows a problem: "problem", "maybe" or None.
@@ -400,6 +438,15 @@ class SemanticAnalyser:
             return "problem"
         if dismay and clause.subject != "you":
             return "problem"
+        subject = clause.subject_token
+        thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
+            subject.lemma_.lower() not in words.people and subject.lower_ not in words.people
+        if thing and subject is not None and (subject.lower_ in words.body
+                                              or subject.lemma_.lower() in words.body):
+            return "problem"  # "My head is pounding", "My ears are ringing"
+        if thing and head.pos_ == "VERB" and (head.lemma_ in words.failures
+                                              or lemma in words.failures):
+            return "problem"  # "The escalator has stopped", "My ticket has expired"
         if head.dep_ == "xcomp" and head.tag_ == "VBG" and head.head.lemma_ == "keep":
             return "maybe"
         possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
@@ -408,6 +455,8 @@ class SemanticAnalyser:
                      for c in head.children)
         if past and possessed and placed and clause.subject in ("i", "we"):
             return "maybe"  # "I left my umbrella on the bus"
+        if past and possessed and thing:
+            return "maybe"  # "The machine ate my card"
         return None
 
     def _means(self, span: Span) -> bool:
@@ -428,6 +477,8 @@ class SemanticAnalyser:
         """True when the content names a discomfort, by its key or as it was said."""
         words = set(clause.content.key.split()) if clause.content else set()
         words |= {w.lower() for w in clause.surface.split()}
+        if clause.head is not None and not clause.advice:  # "I've got a stomach ache"
+            words |= {t.lower_ for t in clause.head.subtree if t.pos_ in ("NOUN", "ADJ")}
         return bool(words & self.lexicon.discomfort)
 
 

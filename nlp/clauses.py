@@ -260,14 +260,17 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
 
 def _helped(head: Token, subject: Token | None) -> tuple[Token, list[Token]] | None:
     """ "Wearing earplugs would help": (the gerund, the subject's tokens) of a helping verb."""
-    if head.lemma_ not in HELPING or subject is None or subject.dep_ != "nsubj":
-        return None
+    if head.lemma_ not in HELPING or subject is None or subject.dep_ != "nsubj" or any(
+            c.dep_ == "neg" for c in head.children):
+        return None  # "The heating isn't working" says nothing helps
     tokens = [t for t in subject.subtree if not t.is_punct]
     gerunds = [t for t in tokens if t.tag_ == "VBG"]
     if gerunds:
         return gerunds[0], tokens
-    if subject.pos_ in ("NOUN", "PROPN") and subject.lower_ not in PRONOUN_SUBJECTS:
-        return subject, tokens  # "Some earplugs would help"
+    people = lexicon().people
+    if head.lemma_ == "help" and subject.pos_ in ("NOUN", "PROPN") and \
+            subject.lower_ not in PRONOUN_SUBJECTS and subject.lemma_.lower() not in people:
+        return subject, tokens  # "Some earplugs would help", not "My brother works here"
     return None
 
 

@@ -59,10 +59,13 @@ class Lexicon:
     code_like: tuple[re.Pattern[str], ...]
     degree: frozenset[str] = frozenset()
     dismay: tuple[str, ...] = ()
+    body: frozenset[str] = frozenset()
+    failures: frozenset[str] = frozenset()
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
     wrong_states: frozenset[str] = frozenset()
     people: frozenset[str] = frozenset()
+    good_states: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -109,6 +112,8 @@ class LexiconFile(Schema):
     code_like: Many[Regex]
     degree: Words = ()
     dismay: Words = ()
+    body: Words = ()
+    failures: Words = ()
 
 
 class WordNetFile(Schema):
@@ -118,6 +123,7 @@ class WordNetFile(Schema):
     mishaps: Words
     wrong_states: Words
     people: Words
+    good_states: Words = ()
 
 
 class ContextsFile(Schema):
@@ -172,6 +178,8 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         mishaps=frozenset(derived.mishaps) if derived else frozenset(),
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
         people=frozenset(derived.people) if derived else frozenset(),
+        good_states=frozenset(derived.good_states) if derived else frozenset(),
+        body=frozenset(doc.body), failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         synonyms=synonyms, complaint_words=frozenset(doc.complaint_words),
         intensifiers=frozenset(doc.intensifiers), discomfort=frozenset(doc.discomfort),

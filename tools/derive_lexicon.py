@@ -62,6 +62,14 @@ WRONG = [("broken", 1), ("broken", 4), ("late", 1), ("closed", 1), ("empty", 1),
          ("delayed", 1), ("ruined", 1), ("stolen", 1), ("sore", 1), ("faulty", 1),
          ("dead", 1), ("slow", 1), ("lame", 1), ("itchy", 1), ("smelly", 1), ("jammed", 1),
          ("torn", 1), ("crowded", 1), ("messy", 1), ("sticky", 1), ("swollen", 1), ("bust", 1)]
+# Adjectives of a state that is good, with their "similar to" satellites: intensified ("really
+# friendly") they are no problem; negated ("I don't feel well") they are one.
+GOOD = [("good", 1), ("happy", 1), ("nice", 1), ("friendly", 1), ("well", 1), ("fine", 1),
+        ("great", 1), ("lovely", 1), ("comfortable", 1), ("delicious", 1), ("glad", 1),
+        ("pleasant", 1), ("beautiful", 1), ("clean", 1), ("fun", 1),
+        ("pleased", 1), ("safe", 1), ("quiet", 1), ("helpful", 1)]
+NOT_GOOD = {"hot", "solid", "large", "big", "intimate", "informal", "social", "easy", "keen",
+            "bully", "fair", "golden", "bright", "companionate", "redeeming"}
 PEOPLE_ROOTS = [("relative", 1), ("child", 1), ("child", 2), ("friend", 1), ("spouse", 1),
                 ("parent", 1), ("grandparent", 1), ("sibling", 1), ("baby", 1),
                 ("colleague", 1), ("partner", 1), ("boss", 1), ("neighbor", 1), ("girlfriend", 2),
@@ -175,6 +183,14 @@ def main() -> None:
     wrong = sorted({w for word, n in WRONG for w in wn.words(wn.sense(word, "adj", n))}
                    - NOT_WRONG | {"dead", "flat", "full", "down", "declined", "canceled",
                                   "overbooked", "stuck", "broken"})
+    good: set[str] = {"ok", "okay", "alright", "fantastic", "amazing", "brilliant", "wonderful",
+                      "awesome", "perfect", "excellent", "super", "gorgeous"}
+    for word, n in GOOD:
+        synset = wn.sense(word, "adj", n)
+        good.update(wn.words(synset))
+        for similar in wn.related(synset, "&"):
+            good.update(wn.words(similar))
+    good -= NOT_GOOD
     people: set[str] = set(PEOPLE_EXTRA) | {"child", "partner", "boss", "kid"}
     for word, n in PEOPLE_ROOTS:
         for synset in wn.hyponyms(wn.sense(word, "noun", n), depth=1):
@@ -189,6 +205,7 @@ def main() -> None:
     out.append(f"mishaps: [{', '.join(mishaps)}]")
     out.append(f"wrong_states: [{', '.join(wrong)}]")
     out.append(f"people: [{', '.join(sorted(people))}]")
+    out.append(f"good_states: [{', '.join(sorted(good))}]")
     print("\n".join(out))
 
 
