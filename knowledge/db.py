@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import logging
+import re
 from pathlib import Path
 from typing import Any
 
@@ -24,6 +25,14 @@ BUSY_TIMEOUT_MS = 5_000  # how long a process waits for another's write (or migr
 # Any number that identifies "the apprentice schema migration" to PostgreSQL's advisory locks.
 MIGRATION_LOCK = 0x61707072
 WRITE_OPTION = "apprentice_write"  # execution option of the engine that writes (see `writer`)
+# The advisory lock every writing transaction holds on PostgreSQL (see `_begin_postgresql`).
+WRITE_LOCK = 0x61707077
+# The channel a PostgreSQL transaction that changed knowledge NOTIFYs (knowledge.changes listens).
+CHANNEL = "apprentice_knowledge"
+# Statements that change knowledge (triples, their contexts and provenance), not the log.
+_KNOWLEDGE_WRITE = re.compile(
+    r'^\s*(?:INSERT\s+INTO|UPDATE|DELETE\s+FROM)\s+"?(?:triple|triple_context|provenance)"?\b',
+    re.IGNORECASE)
 
 
 def default_url() -> str:
@@ -65,6 +74,33 @@ def _begin(connection: Connection) -> None:
     connection.exec_driver_sql("BEGIN IMMEDIATE" if immediate else "BEGIN")
 
 
+def _begin_postgresql(connection: Connection) -> None:
+    # PostgreSQL's equivalent of BEGIN IMMEDIATE: a writer takes one transaction-scoped
+    # advisory lock before it reads what it will change, so robots teaching the same concept at
+    # once run one after the other (READ COMMITTED: each statement after the lock sees what the
+    # previous writer committed) instead of racing into a unique-constraint violation. Readers
+    # take no lock. The lock ends with the transaction, also when the connection is lost.
+    connection.info.pop(CHANNEL, None)
+    if connection.get_execution_options().get(WRITE_OPTION, False):
+        connection.exec_driver_sql(f"SELECT pg_advisory_xact_lock({WRITE_LOCK})")
+
+
+def _notify_knowledge_change(connection: Connection, cursor: Any, statement: str,
+                             *_args: Any) -> None:
+    # A statement that changed knowledge queues one NOTIFY in the same transaction: PostgreSQL
+    # delivers it to every listening robot when, and only if, the transaction commits (and
+    # folds repeats within a transaction into one). Sent on a cursor of its own, so the
+    # statement's results stay readable.
+    if CHANNEL in connection.info or not _KNOWLEDGE_WRITE.match(statement):
+        return
+    connection.info[CHANNEL] = True
+    notify = cursor.connection.cursor()
+    try:
+        notify.execute(f"NOTIFY {CHANNEL}")
+    finally:
+        notify.close()
+
+
 def writer(engine: Engine) -> Engine:
     """The engine for transactions that write: on SQLite they begin with the write lock held."""
     return engine.execution_options(**{WRITE_OPTION: True})
@@ -78,10 +114,16 @@ def open_engine(path_or_url: str) -> Engine:
     """
     try:
         url = make_url(as_url(path_or_url))
-        engine = create_engine(url)
-        if url.get_backend_name() == "sqlite":
+        backend = url.get_backend_name()
+        # Elsewhere a pooled connection is checked before use: a server that restarted (or a
+        # network that dropped) costs one failed transaction at most, then robots reconnect.
+        engine = create_engine(url, pool_pre_ping=backend != "sqlite")
+        if backend == "sqlite":
             event.listen(engine, "connect", _sqlite_pragmas)
             event.listen(engine, "begin", _begin)
+        elif backend == "postgresql":
+            event.listen(engine, "begin", _begin_postgresql)
+            event.listen(engine, "after_cursor_execute", _notify_knowledge_change)
         migrate(engine)
     except (SQLAlchemyError, ArgumentError, ImportError, OSError) as exc:
         reason = str(getattr(exc, "orig", None) or exc).strip().splitlines()[0]
