@@ -31,6 +31,7 @@ events:
   - who_are_you
   - help
   - status
+  - another          # "Any other ideas?": after a suggestion, the next one
   - ask_solution     # questions about the robot's knowledge
   - ask_about
   - ask_everything
@@ -164,6 +165,7 @@ general:
   who_are_you: {say: who_are_you, then: idle}
   help: {say: help, then: idle}
   status: {say: status, then: idle}
+  another: {say: nothing_to_explain}
   ask_solution: {do: answer_question}
   ask_about: {do: answer_question}
   ask_everything: {do: answer_question}
@@ -265,6 +267,7 @@ states:
       lack: {do: lack_after_suggestion}
       negated: {do: reject_suggestion}
       thanks: {do: confirm_suggestion}
+      another: {do: reject_suggestion}
       thanks_goodbye:
         do: confirm_suggestion
         outcomes: {thanked: {say: [welcome, goodbye], then: idle}}

@@ -74,11 +74,14 @@ answers:
     don't know, do not know, idk]
 
 social:
-  thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated,
+  thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated, ta,
+    ta very much, cheers mate, nice one, thanks a million, thanks loads, thank you kindly, you're a star,
     thank you so much, great thanks, that helps, that helped]
   greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,
     hi there, hey there, yo]
   goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,
+    i'm off, i'm off now, i am off, i am off now, i'll be off, i'd better go, i must go, i should go, i'm going now,
+    catch you later, ta-ra, toodle-oo, cheerio, see you around, bye for now,
     have a nice day, take care, i have to go now, i'm leaving now, i am leaving now, gotta go]
   how_are_you: [how are you, how are you doing, how is it going, how's it going, what's up, how do you do]
   who_are_you: [who are you, what are you, what is your name, what's your name]
@@ -86,6 +89,8 @@ social:
     why should i, why so, says who]
   help: [help, what can you do, what do you do, how does this work]
   status: [what are you doing, what are you up to]
+  another: [any other ideas, any other idea, anything else, any other way, what else, something else,
+    got any other ideas, other ideas, any more ideas, any alternatives, is there anything else, what else can i do]
 
 # Objects that point back at what was just said: "I don't have one" is about the suggestion.
 pronoun_objects: [one, it, that, this, them, those, any, anything, some]

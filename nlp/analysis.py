@@ -26,7 +26,7 @@ from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
 SOCIAL_KINDS = ("thanks", "greeting", "goodbye", "how_are_you", "who_are_you", "why", "help",
-                "status")
+                "status", "another")
 # Verbs of becoming: an imperative made of these and discomforts is a state ("Get cold.").
 BECOMING = frozenset({"get", "be", "feel", "become", "catch", "go", "turn", "grow", "stay"})
 # Verbs of liking: what one likes is no problem ("I love the rain").
@@ -323,7 +323,8 @@ class SemanticAnalyser:
                                  main.predicate in self.lexicon.lacks)
         # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
         failure = main.negated and not lack and main.modality in ("will", "would") and \
-            content is not None and content.kind == "verb" and not self._discomfort(main)
+            content is not None and content.kind == "verb" and not self._discomfort(main) \
+            and not self._reluctant(span)
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
@@ -395,6 +396,11 @@ class SemanticAnalyser:
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
                    for c in head.children)
+
+    def _reluctant(self, span: Span) -> bool:
+        """ "I'd rather not spend money", "I don't want to": not wanting, no failure."""
+        return any(t.lower_ in ("rather", "sooner") or t.lemma_ in ("want", "prefer", "fancy")
+                   for t in span)
 
     def _unwell(self, span: Span) -> Concept | None:
         """ "I don't feel well", "I'm not OK": a good state, negated, as a concept."""

@@ -74,7 +74,7 @@ def _formula(a: Analysis, event: str) -> bool:
     return a.kind == event and not (a.content and a.problem)  # "Thanks, but I don't have one"
 
 
-@recognises("why", "how_are_you", "who_are_you", "help", "status")
+@recognises("why", "how_are_you", "who_are_you", "help", "status", "another")
 def _social(a: Analysis, event: str) -> bool:
     return a.kind == "social" and a.social == event
 
