@@ -33,6 +33,7 @@ from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.knowledge.transfer import export_file, import_file
 from apprentice.presentation.formats import BINARY_FORMATS, render
+from apprentice.presentation.safe import printable
 from apprentice.progress import Progress
 
 
@@ -74,6 +75,11 @@ def _open(args: argparse.Namespace, create: bool = False) -> KnowledgeBase:
     return KnowledgeBase(url)
 
 
+def _say(text: str) -> None:
+    """Write text taught by people to stdout: escape codes are shown, never obeyed."""
+    sys.stdout.write(printable(text))
+
+
 def run_graph(args: argparse.Namespace) -> int:
     """`apprentice graph`: the knowledge graph, or one concept's neighbourhood, in a format."""
     if args.format in BINARY_FORMATS and args.out is None and sys.stdout.isatty():
@@ -103,7 +109,7 @@ def run_list(args: argparse.Namespace) -> int:
     """`kb list`."""
     kb = _open(args)
     try:
-        sys.stdout.write(list_triples(kb, include_retracted=args.all))
+        _say(list_triples(kb, include_retracted=args.all))
     finally:
         kb.close()
     return 0
@@ -113,7 +119,7 @@ def run_show(args: argparse.Namespace) -> int:
     """`kb show ID`."""
     kb = _open(args)
     try:
-        sys.stdout.write(show_triple(kb, args.id, resolve_compiler()))
+        _say(show_triple(kb, args.id, resolve_compiler()))
     finally:
         kb.close()
     return 0
@@ -123,7 +129,7 @@ def run_why(args: argparse.Namespace) -> int:
     """`kb why TEXT`."""
     kb = _open(args)
     try:
-        sys.stdout.write(why(kb, " ".join(args.text), resolve_normaliser(), resolve_decider()))
+        _say(why(kb, " ".join(args.text), resolve_normaliser(), resolve_decider()))
     finally:
         kb.close()
     return 0
@@ -133,7 +139,7 @@ def run_stats(args: argparse.Namespace) -> int:
     """`kb stats`."""
     kb = _open(args)
     try:
-        sys.stdout.write(stats(kb))
+        _say(stats(kb))
     finally:
         kb.close()
     return 0
@@ -155,7 +161,7 @@ def run_forget(args: argparse.Namespace) -> int:
                                confirm=None if args.yes else _ask)
     finally:
         kb.close()
-    sys.stdout.write(message)
+    _say(message)
     return 0 if done else 1
 
 
@@ -180,5 +186,5 @@ def run_import(args: argparse.Namespace) -> int:
             report = import_file(kb, args.file, progress)
     finally:
         kb.close()
-    sys.stdout.write(f"imported {args.file}: " + report.text())
+    _say(f"imported {args.file}: " + report.text())
     return 0

@@ -16,6 +16,7 @@ from typing import Any
 import networkx as nx
 
 from apprentice.knowledge.graph import CONCEPT_EDGES, concept_id, counts
+from apprentice.presentation.safe import clean_graph, printable
 from apprentice.rules.reasoner import follow_chains
 
 FORMATS = ("text", "json", "graphml", "gexf", "dot", "png", "svg", "html")
@@ -28,6 +29,7 @@ def render(graph: nx.MultiDiGraph, fmt: str) -> str | bytes:
     Raises:
         ValueError: the format is not one of `FORMATS`.
     """
+    graph = clean_graph(graph)  # every format gets text it can hold
     # Imported here: matplotlib takes a second to import and most commands never draw.
     if fmt in ("png", "svg"):
         from apprentice.presentation.picture import draw
@@ -36,7 +38,8 @@ def render(graph: nx.MultiDiGraph, fmt: str) -> str | bytes:
         from apprentice.presentation.page import page
         return page(graph)
     writers: dict[str, Callable[[nx.MultiDiGraph], str]] = {
-        "text": to_text, "json": to_json, "graphml": to_graphml, "gexf": to_gexf, "dot": to_dot}
+        "text": lambda g: printable(to_text(g)), "json": to_json, "graphml": to_graphml,
+        "gexf": to_gexf, "dot": to_dot}
     if fmt not in writers:
         raise ValueError(f"unknown format {fmt!r}; choose one of {', '.join(FORMATS)}")
     return writers[fmt](graph)

@@ -82,8 +82,9 @@ def page(graph: nx.MultiDiGraph, title: str = "What the robot learned") -> str:
     """The whole page as one string."""
     # '<' is escaped so no phrase a person taught can close the script element.
     data = json.dumps(_data(graph), ensure_ascii=False).replace("<", "\\u003c")
-    return (TEMPLATE.replace("%TITLE%", html.escape(title))
-            .replace("%DATA%", data).replace("%SCRIPT%", SCRIPT).replace("%STYLE%", STYLE))
+    # The data goes in last: a phrase that reads "%SCRIPT%" must stay a phrase.
+    return (TEMPLATE.replace("%TITLE%", html.escape(title)).replace("%SCRIPT%", SCRIPT)
+            .replace("%STYLE%", STYLE).replace("%DATA%", data))
 
 
 STYLE = """
