@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 from typing import Any
 
 import pykka
@@ -19,10 +20,13 @@ from apprentice.actors.messages import (
     Teach,
 )
 from apprentice.actors.shell import Shell
+from apprentice.knowledge.changes import ChangeFeed
+from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 
 ROBOT = "Robot"  # the speaker of the robot's own lines in the log
+log = logging.getLogger(__name__)
 
 
 class KnowledgeUpdaterActor(Shell):
@@ -36,9 +40,11 @@ class KnowledgeUpdaterActor(Shell):
         self.listeners = list(listeners)
         self.version = kb.version()  # what this process has told its listeners about
         self.retracted = kb.retracted_ids()
+        self.feed = ChangeFeed.open(kb.engine)  # did another robot or process change it?
+        self.behind = False  # a catch-up failed: look again at the next turn
         self.handlers = {
             StartConversation: lambda m: kb.start_conversation(m.person, m.at),
-            Log: lambda m: kb.log(m.conversation_id, m.speaker, m.text, m.acts, m.at),
+            Log: self.log,
             LogReply: lambda m: kb.log(m.conversation_id, ROBOT, m.text, m.acts, m.at),
             Teach: lambda m: self._changed(kb.teach(m.teaching)),
             Confirm: lambda m: self._changed(kb.confirm(m.triple_id, m.person, m.at, m.said)),
@@ -47,6 +53,30 @@ class KnowledgeUpdaterActor(Shell):
             Subscribe: lambda m: self.listeners.append(m.listener),
             CatchUp: lambda m: self.catch_up(),
         }
+
+    def log(self, message: Log) -> int:
+        """Log a person's utterance (every turn), first catching up if the knowledge changed.
+
+        A conversation in progress thus uses what another robot committed, or `kb forget`
+        retracted, from its next turn: the planner is told before the dialogue that asked
+        gets its answer and reasons.
+        """
+        self.follow()
+        return self.kb.log(message.conversation_id, message.speaker, message.text,
+                           message.acts, message.at)
+
+    def follow(self) -> int:
+        """Catch up if the change feed says something changed; returns the triples told."""
+        if not (self.feed.changed() or self.behind):
+            return 0
+        try:
+            told = self.catch_up()
+        except KnowledgeError as exc:  # the turn goes on with what the planner holds
+            log.warning("cannot catch up with the knowledge base: %s", exc)
+            self.behind = True
+            return 0
+        self.behind = False
+        return told
 
     def catch_up(self, known: TripleRecord | None = None) -> int:
         """Another process (a second console, `apprentice kb forget`) may have changed the
@@ -85,4 +115,5 @@ class KnowledgeUpdaterActor(Shell):
 
     def on_stop(self) -> None:
         """Release the database."""
+        self.feed.close()
         self.kb.close()
