@@ -67,7 +67,7 @@ def test_the_shipped_definition_uses_every_action_and_maps_every_outcome() -> No
      "states.ask_solvable.events.yes.then", "unknown state 'ask_solutoin'"),
     ("      thanks: {do: confirm_suggestion}", "      thank: {do: confirm_suggestion}",
      "states.suggested.events.thank", "unknown event 'thank'"),
-    ("  - content          #", "  - contents         #", "events[26]",
+    ("  - content          #", "  - contents         #", "events[27]",
      "the event 'contents' has no recogniser"),
     ("  - content          #", "  #", "events",
      "the event 'content' has a recogniser in nlp/events.py but is not listed"),
