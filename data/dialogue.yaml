@@ -57,6 +57,7 @@ prompts:
   ask_problem: "So what is the problem?"
   ask_why: "I have no solution for this. I am sorry. I would like to understand, why {problem} is a problem."
   ask_solvable: "Is it possible to solve this?"
+  ask_solvable_told: "So {problem} can {effect}. Is it possible to solve this?"
   ask_solvable_known: "I know that {problem} can {effect}, but I do not know how to avoid it. Is it possible to solve this?"
   ask_another: "Is there another way to avoid {cause}?"
   ask_solution: "How?"
@@ -108,6 +109,7 @@ acts:
   ask_why: ask_why
   ask_solvable: ask_solvable
   ask_solvable_known: ask_solvable
+  ask_solvable_told: ask_solvable
   ask_another: ask_solvable
   ask_solution: ask_solution
   learned: learned
@@ -278,6 +280,8 @@ actions:
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}   # known, but without a solution
     new: {say: ask_why, then: ask_why}
+    told: {say: ask_solvable_told, then: ask_solvable}    # its cause in the same sentence
+    not_saved: {say: failed_save}
   consider_statement:      # a statement may still show a known problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}

@@ -35,7 +35,7 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
+synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose}
 

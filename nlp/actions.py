@@ -67,7 +67,7 @@ def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
     return Outcome("known", {"problem": gerund(problem.shown), "effect": effect(triple.cause)})
 
 
-@action("consider_problem", "suggest", "known", "new")
+@action("consider_problem", "suggest", "known", "new", "told", "not_saved")
 def consider_problem(talk: Talk) -> Outcome:
     """A problem was stated: suggest a known solution, or start learning about it."""
     problem = talk.problem_part()
@@ -77,6 +77,15 @@ def consider_problem(talk: Talk) -> Outcome:
     if reasoning.unsolved:
         return _ask_known(talk, problem, reasoning.unsolved[0])
     talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
+    consequence = talk.turn.analysis.consequence
+    if consequence is not None and consequence.key != problem.concept.key:
+        # "It's pouring and I'll get soaked": the cause is said already; it is committed.
+        cause = talk.part(consequence)
+        failed = talk.commit(problem, cause, None)
+        if failed is not None:
+            return failed
+        talk.slots.cause = cause
+        return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(consequence)})
     return Outcome("new", {"problem": gerund(problem.shown)})
 
 

@@ -83,6 +83,7 @@ class Analysis:
     surface: str = ""
     detail: Concept | None = None
     advice: bool = False
+    consequence: Concept | None = None  # "It's pouring and I'll get soaked": what it leads to
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
     person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
@@ -362,11 +363,13 @@ class SemanticAnalyser:
                            self._acts(main))
         if advice:
             problem = maybe = False  # "Drink hot tea." says what to do ("hot" is a discomfort)
+        consequence = self._consequence(clauses, main) if problem else None
         person = main.content.subject if main.content and about_person(main.content) else (
             main.subject if main.subject in ("he", "she", "they") else None)
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
             advice=advice, means=means, maybe_problem=maybe, person=person,
+            consequence=consequence,
             helped=helped,
             negated=main.negated,
             subject=main.subject, predicate=main.predicate, object=main.object,
@@ -396,6 +399,19 @@ class SemanticAnalyser:
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
                    for c in head.children)
+
+    def _consequence(self, clauses: list[Clause], main: Clause) -> Concept | None:
+        """What a problem leads to, said in the same sentence ("It's pouring and I'll get
+        soaked"): a later clause about what will happen."""
+        later = clauses[clauses.index(main) + 1:]
+        for clause in later:
+            if clause.content is None or clause.advice or clause.modality not in (
+                    "will", "would", "might", "could", "can"):
+                continue
+            if clause.negated:
+                return negate(clause.content, unable=clause.modality in ("can", "could"))
+            return clause.content if clause.modality != "can" else None
+        return None
 
     def _reluctant(self, span: Span) -> bool:
         """ "I'd rather not spend money", "I don't want to": not wanting, no failure."""

@@ -207,6 +207,8 @@ def gerund(concept: Concept) -> str:
     if concept.kind == "verb":
         return addressed(inflect_first(concept.phrase, "VBG"))
     if concept.kind == "state":
+        if " " not in concept.phrase and concept.phrase.endswith("ing"):
+            return addressed(concept.phrase)  # "freezing", not "being freezing"
         return addressed(f"being {concept.phrase}")
     return addressed(concept.phrase)
 

@@ -42,7 +42,7 @@ class Normaliser:
         key = self.words_key(text)
         if content is not None and key is not None and (
                 content.key == key or about_person(content)
-                or set(content.key.split()) >= set(key.split())):
+                or set(content.key.split()) >= set(key.split()) - {"able", "unable"}):
             return content  # the whole phrase, said of a person, or a state ("out of order")
         if key is None:
             return None
