@@ -23,6 +23,7 @@ from apprentice.actors.messages import (
 from apprentice.actors.shell import Shell, request
 from apprentice.nlp.dialogue import LearningDialogue
 from apprentice.nlp.replies import Reply
+from apprentice.nlp.safety import redact
 from apprentice.rules.reasoner import Suggestion
 
 log = logging.getLogger(__name__)
@@ -51,8 +52,9 @@ class DialogueActor(Shell):
         try:
             if self.conversation is None:
                 self.conversation = self._ask("kb", StartConversation(self.person, message.at))
-            said = self._ask("kb", Log(self.conversation, self.person, message.text, (),
-                                       message.at))
+            # The log keeps what was said, with any personal data blanked out (nlp/safety.py).
+            said = self._ask("kb", Log(self.conversation, self.person, redact(message.text),
+                                       (), message.at))
             analysis = self._ask("analyser", Analyse(message.text))
             reading = self._ask("context", Extract(analysis))
             reply = self.dialogue.respond(analysis, reading, message.at, said)

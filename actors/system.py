@@ -36,6 +36,7 @@ from apprentice.knowledge.text import clean_name, clean_utterance
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.replies import Reply
+from apprentice.nlp.safety import rescreen, screen_for
 
 log = logging.getLogger(__name__)
 
@@ -119,6 +120,7 @@ class Mind:
             self.normaliser = Normaliser(nlp)
             kb = KnowledgeBase(self.db)
             self.kb_url = kb.url
+            rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
             triples = tuple(kb.triples())
             self.refs["analyser"] = SemanticAnalyserActor.start(nlp)
             self.refs["context"] = ContextExtractorActor.start(nlp)

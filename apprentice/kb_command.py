@@ -4,8 +4,9 @@ The arguments are in the command tree (`apprentice.cli`); each `run_*` function 
 arguments (`args.db` already resolved to a URL) and returns an exit code. A knowledge or file
 error is raised (`KnowledgeError`, `OSError`): the command tree says it in one line, exit 1.
 
-The language normaliser (for `--around` and `why`) and the ASP compiler (for `show`) are
-imported only when a command needs them, so listing knowledge does not load spaCy.
+The language normaliser (for `--around` and `why`), the safety screen (for `import`) and the
+ASP compiler (for `show`) are imported only when a command needs them, so listing knowledge
+does not load spaCy.
 """
 
 from __future__ import annotations
@@ -31,7 +32,7 @@ from apprentice.inspection import (
 from apprentice.knowledge.graph import Normaliser, around, find_concept, graph_of
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
-from apprentice.knowledge.transfer import export_file, import_file
+from apprentice.knowledge.transfer import Vet, export_file, import_file
 from apprentice.presentation.formats import BINARY_FORMATS, render
 from apprentice.presentation.safe import printable
 from apprentice.progress import Progress
@@ -43,6 +44,16 @@ def resolve_normaliser() -> Normaliser:
     from apprentice.nlp.pipeline import load_pipeline
 
     return LanguageNormaliser(load_pipeline()).key
+
+
+def resolve_vet() -> Vet:
+    """The safety screen over imported knowledge (nlp/safety.py): flags what must never be
+    suggested."""
+    from apprentice.nlp.pipeline import load_pipeline
+    from apprentice.nlp.safety import screen_for, vet
+
+    screen = screen_for(load_pipeline())
+    return lambda lessons: vet(lessons, screen)
 
 
 def resolve_decider() -> Decider:
@@ -182,8 +193,9 @@ def run_import(args: argparse.Namespace) -> int:
         raise KnowledgeError(f"there is no file {args.file}")
     kb = _open(args, create=True)
     try:
+        screen = resolve_vet()
         with Progress(f"Importing {args.file}", 0) as progress:
-            report = import_file(kb, args.file, progress)
+            report = import_file(kb, args.file, progress, screen)
     finally:
         kb.close()
     _say(f"imported {args.file}: " + report.text())

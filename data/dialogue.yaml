@@ -18,6 +18,7 @@ start: idle
 
 # What an utterance is, tried in this order: the first whose recogniser (nlp/events.py) holds.
 events:
+  - unsafe           # harmful, insulting or private (nlp/safety.py): declined, never learned
   - truncated        # cut at the length limit: nothing is learned from it
   - symbols          # not readable, mostly symbols or code
   - empty
@@ -101,6 +102,10 @@ prompts:
   explain_two: "{teacher} told me on {date} that {problem} can {effect}, and {solver} told me on {solver_date} that you can {solution} to avoid it."
   explain_support: "{count} people have confirmed it."
   explain_support_one: "One person has confirmed it."
+  decline: "I would rather not pass that on."
+  decline_rude: "I would rather not repeat words like that."
+  decline_private: "I would rather not keep personal details like phone numbers or addresses, so I will not pass that on."
+  care: "I am sorry you are going through this. Please talk to someone now: a member of staff here can help, and if anyone is in danger, call the emergency number."
 
 # Which dialogue act each prompt performs (see ../shared/dialogue-suite-format.md).
 acts:
@@ -152,8 +157,13 @@ acts:
   explain_two: explain
   explain_support: explain
   explain_support_one: explain
+  decline: decline
+  decline_rude: decline
+  decline_private: decline
+  care: decline
 
 general:
+  unsafe: {do: decline}
   truncated: {say: truncated, reprompt: true}
   symbols: {say: clarify_symbols, reprompt: true}
   empty: {say: clarify_idle}
@@ -282,6 +292,7 @@ actions:
     new: {say: ask_why, then: ask_why}
     told: {say: ask_solvable_told, then: ask_solvable}    # its cause in the same sentence
     not_saved: {say: failed_save}
+    unsafe: {do: decline}                                  # never learned or repeated
   consider_statement:      # a statement may still show a known problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
@@ -306,11 +317,18 @@ actions:
     not_saved: {say: failed_save}
     suggest: {say: suggest, then: suggested}               # a known cause, with a solution
     learned: {say: ask_solvable, then: ask_solvable}
+    unsafe: {do: decline}                                  # a part the safety screen flags
   learn_solution:          # the answer to "how?"
     circular: {say: clarify, reprompt: true}
     not_a_solution: {say: not_a_solution, then: ask_solution}   # never stored as one
     not_saved: {say: failed_save}
     learned: {say: learned, then: idle}
+    unsafe: {do: decline}
+  decline:                 # harmful, insulting or private: nothing of it is learned
+    care: {say: care, then: idle}                          # someone may be in danger
+    harmful: {say: decline, then: idle}
+    rude: {say: decline_rude, reprompt: true}              # the question stands
+    private: {say: decline_private, reprompt: true}
   confirm_suggestion:      # thanks for a suggestion
     thanked: {say: welcome, then: idle}
   lack_after_suggestion:   # "I don't have one" or "I can't find my keys"

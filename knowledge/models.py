@@ -61,6 +61,9 @@ class Concept(Base):
     subject: Mapped[str] = mapped_column(String(500), default="", server_default="")
     # How lists and graphs name it ("freezing"), made by the language floor; migration 0003.
     label: Mapped[str] = mapped_column(String(500), default="", server_default="")
+    # Why the safety screen flags it ("danger"), "" if it does not, "unscreened" if it has not
+    # looked at it yet (learned before migration 0004); a flagged concept is never suggested.
+    unsafe: Mapped[str] = mapped_column(String(40), default="", server_default="")
     forms: Mapped[list[ConceptForm]] = relationship(
         back_populates="concept", cascade="all, delete-orphan"
     )

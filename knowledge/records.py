@@ -9,6 +9,10 @@ from dataclasses import dataclass, field
 from datetime import datetime
 
 
+UNSCREENED = "unscreened"
+"""The safety verdict of a concept the screen has not seen yet: unsafe until it has."""
+
+
 @dataclass(frozen=True)
 class Concept:
     """A canonical concept.
@@ -24,6 +28,10 @@ class Concept:
             floor makes it with the concept (`nlp.inflection.concept`) and the knowledge base
             keeps it; a concept made without one is named by its phrase. It is a name for
             people, so two concepts that differ only in it are the same concept.
+        unsafe: why the safety screen (`nlp.safety`) flags the concept ("danger", "insult",
+            ...), empty when it does not; `UNSCREENED` for one the screen has not seen yet
+            (learned before it existed). A flagged concept is never said or suggested (the
+            reasoner gets it as an `unsafe` fact). A verdict, not an identity: not compared.
     """
 
     key: str
@@ -31,6 +39,7 @@ class Concept:
     kind: str = "verb"
     subject: str = ""
     label: str = field(default="", compare=False)
+    unsafe: str = field(default="", compare=False)
 
     def __post_init__(self) -> None:
         if not self.label:
@@ -79,6 +88,13 @@ class TripleRecord:
         """
         parts = ("solution", "confirmation") if self.solution is not None else None
         return len({c.person for c in self.credits if parts is None or c.part in parts})
+
+    @property
+    def unsafe(self) -> str:
+        """Why the safety screen flags a concept of the triple, or empty: such a triple is
+        never suggested, told or explained."""
+        parts = (self.problem, self.cause, self.solution)
+        return next((c.unsafe for c in parts if c is not None and c.unsafe), "")
 
     @property
     def taught_by(self) -> str:

@@ -17,7 +17,15 @@ from sqlalchemy.orm import Session, selectinload, sessionmaker
 from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
-from apprentice.knowledge.records import Concept, Credit, Lesson, Merged, Teaching, TripleRecord
+from apprentice.knowledge.records import (
+    UNSCREENED,
+    Concept,
+    Credit,
+    Lesson,
+    Merged,
+    Teaching,
+    TripleRecord,
+)
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
 
@@ -204,6 +212,22 @@ class KnowledgeBase:
             query = select(m.ConceptForm.surface).join(m.Concept).where(m.Concept.key == key)
             return list(session.scalars(query.order_by(m.ConceptForm.id)))
 
+    # -- the safety screen's verdicts --------------------------------------------------------
+
+    def unscreened(self) -> list[Concept]:
+        """The concepts the safety screen has not seen yet (learned before it existed, or
+        imported without it); they count as unsafe until `mark_screened`."""
+        with self._read() as session:
+            query = select(m.Concept).where(m.Concept.unsafe == UNSCREENED)
+            return [_concept_record(row) for row in session.scalars(query.order_by(m.Concept.id))]
+
+    def mark_screened(self, verdicts: Mapping[str, str]) -> None:
+        """Store the safety screen's verdicts: concept key -> why it is flagged, "" if safe."""
+        with self._write() as session:
+            rows = session.scalars(select(m.Concept).where(m.Concept.key.in_(list(verdicts))))
+            for row in rows:
+                row.unsafe = verdicts[row.key]
+
     # -- sessions ---------------------------------------------------------------------------
 
     def _write(self) -> _Transaction:
@@ -326,8 +350,11 @@ class _Merger:
         row = self.session.scalar(select(m.Concept).where(m.Concept.key == concept.key))
         if row is None:
             row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind,
-                            subject=concept.subject, label=concept.label)
+                            subject=concept.subject, label=concept.label,
+                            unsafe=concept.unsafe)
             self.session.add(row)
+        elif concept.unsafe and row.unsafe != concept.unsafe:
+            row.unsafe = concept.unsafe  # a flag is never lifted by knowledge merged later
         known = {f.surface for f in row.forms}
         for surface in dict.fromkeys(forms.get(concept.key, ())):
             if surface not in known:
@@ -386,7 +413,7 @@ class _Merger:
 
 
 def _concept_record(row: m.Concept) -> Concept:
-    return Concept(row.key, row.phrase, row.kind, row.subject, row.label)
+    return Concept(row.key, row.phrase, row.kind, row.subject, row.label, row.unsafe)
 
 
 def _record(triple: m.Triple) -> TripleRecord:

@@ -6,14 +6,16 @@ transaction, without duplicating: a triple it knows gains the credits and contex
 a new one is added with its original people and times, and the rest is skipped with a reason.
 Import merges through `KnowledgeBase.merge`, the same path by which the dialogue teaches, with
 each credit's own person, time and words; this module reads and writes the database only through
-the knowledge base.
+the knowledge base. What comes from another robot is screened for safety by the language floor
+(`apprentice kb import` hands its screen in as `vet`); without one, every concept is stored as
+not screened yet, which counts as unsafe until the robot screens it.
 """
 
 from __future__ import annotations
 
 import json
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
 from datetime import datetime
 from pathlib import Path
 from typing import Any
@@ -21,7 +23,7 @@ from typing import Any
 from apprentice.knowledge.documents import Limits, read_document, validate
 from apprentice.knowledge.entries import EXPORT_FORMAT, EXPORT_VERSION, ExportFile
 from apprentice.knowledge.errors import ExportFileError
-from apprentice.knowledge.records import Concept, Credit, Lesson, TripleRecord
+from apprentice.knowledge.records import UNSCREENED, Concept, Credit, Lesson, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 FORMAT = EXPORT_FORMAT
@@ -83,9 +85,16 @@ class ImportReport:
         return "\n".join(out) + "\n"
 
 
+Vet = Callable[[Sequence[Lesson]], list[Lesson]]
+"""The safety screen over lessons: each concept flagged as it finds it (`nlp.safety.vet`)."""
+
+
 def import_file(kb: KnowledgeBase, path: Path,
-                progress: Callable[[int, int], None] | None = None) -> ImportReport:
+                progress: Callable[[int, int], None] | None = None,
+                vet: Vet | None = None) -> ImportReport:
     """Merge a file written by `export_file` into a knowledge base, in one transaction.
+
+    `vet` screens the knowledge first; without it, it is stored as not screened yet.
 
     Raises:
         KnowledgeError: (an ExportFileError, one line with the key path) the file cannot be
@@ -93,25 +102,29 @@ def import_file(kb: KnowledgeBase, path: Path,
     """
     data = read_document(path, IMPORT_LIMITS, error=ExportFileError, json_only=True)
     try:
-        return import_knowledge(kb, data, progress)
+        return import_knowledge(kb, data, progress, vet)
     except ExportFileError as exc:  # checked there, before anything is written: name the file
         raise ExportFileError(str(path), exc.path, exc.why, exc.hint) from None
 
 
 def import_knowledge(kb: KnowledgeBase, data: Any,
-                     progress: Callable[[int, int], None] | None = None) -> ImportReport:
+                     progress: Callable[[int, int], None] | None = None,
+                     vet: Vet | None = None) -> ImportReport:
     """Merge exported knowledge (the data of an export file) into a knowledge base.
 
     Args:
         kb: Where it goes.
         data: What an export file holds.
         progress: Called with (merged so far, how many there are).
+        vet: The safety screen; without it, the knowledge is stored as not screened yet.
     """
     items = _validated(data)
     first_seen = {p["name"]: _time(p["first_seen"]) for p in data.get("people", [])
                   if isinstance(p, dict) and "name" in p and "first_seen" in p}
     # Knowledge retracted where it came from stays out; the rest merges in one transaction.
     lessons = [_lesson(item) for item in items if not item.get("retracted_at")]
+    lessons = vet(lessons) if vet is not None else [_unscreened(lesson) for lesson in lessons]
+    flagged = iter([_flag(lesson) for lesson in lessons])
     each = None if progress is None else (lambda done: progress(done, len(lessons)))
     merged = iter(kb.merge(lessons, first_seen=first_seen, keep_retractions=True,
                            progress=each))
@@ -121,8 +134,10 @@ def import_knowledge(kb: KnowledgeBase, data: Any,
         if item.get("retracted_at"):
             report.skipped.append(f"{what} (retracted where it came from)")
             continue
-        done = next(merged)
+        done, flag = next(merged), next(flagged)
         line = f"#{done.triple.id} {what}"
+        if flag and flag != UNSCREENED:
+            line += f" (never suggested: the safety screen flags it, {flag})"
         if done.outcome == "merged":
             line += f" (+ {', '.join(done.changes)})"
         elif done.outcome == "skipped":
@@ -157,6 +172,20 @@ def _describe(item: dict[str, Any]) -> str:
 def _concept_of(part: dict[str, Any]) -> Concept:
     return Concept(part["key"], part["phrase"], part.get("kind", "verb"),
                    part.get("subject", ""), part.get("label") or "")
+
+
+def _unscreened(lesson: Lesson) -> Lesson:
+    """A lesson whose concepts the safety screen has not seen: unsafe until it has."""
+    def mark(concept: Concept) -> Concept:
+        return concept if concept.unsafe else replace(concept, unsafe=UNSCREENED)
+
+    return replace(lesson, problem=mark(lesson.problem), cause=mark(lesson.cause),
+                   solution=mark(lesson.solution) if lesson.solution else None)
+
+
+def _flag(lesson: Lesson) -> str:
+    parts = (lesson.problem, lesson.cause, lesson.solution)
+    return next((c.unsafe for c in parts if c is not None and c.unsafe), "")
 
 
 def _lesson(item: dict[str, Any]) -> Lesson:

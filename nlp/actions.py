@@ -10,6 +10,7 @@ map (or maps but the action never returns), and an action no transition uses are
 
 from __future__ import annotations
 
+import logging
 from collections.abc import Callable
 from dataclasses import dataclass
 
@@ -20,6 +21,8 @@ from apprentice.nlp.concepts import effect, gerund
 from apprentice.nlp.fit import fits_cause, fits_solution
 from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.talk import Outcome, Part, Slots, Talk
+
+log = logging.getLogger(__name__)
 
 Step = Callable[[Talk], Outcome | tuple[Outcome, ...]]
 """An action's function: one outcome, or several followed in order."""
@@ -67,10 +70,14 @@ def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
     return Outcome("known", {"problem": gerund(problem.shown), "effect": effect(triple.cause)})
 
 
-@action("consider_problem", "suggest", "known", "new", "told", "not_saved")
+@action("consider_problem", "suggest", "known", "new", "told", "not_saved", "unsafe")
 def consider_problem(talk: Talk) -> Outcome:
-    """A problem was stated: suggest a known solution, or start learning about it."""
+    """A problem was stated: suggest a known solution, or start learning about it (never one
+    the safety screen flags: outcome `unsafe`)."""
     problem = talk.problem_part()
+    flagged = talk.screened(problem)
+    if flagged is not None:
+        return flagged
     reasoning = talk.reason_about(problem.concept.key)
     if reasoning.suggestion is not None:
         return talk.suggest(reasoning.suggestion)
@@ -146,7 +153,7 @@ def _hold(talk: Talk) -> Outcome:
 
 
 @action("learn_cause", "circular", "not_saved", "suggest", "learned", "learned_all", "held",
-        "not_a_cause")
+        "not_a_cause", "unsafe")
 def learn_cause(talk: Talk) -> Outcome:
     """The why-answer is the cause: commit problem and cause, then ask about a solution.
 
@@ -176,7 +183,7 @@ def learn_cause(talk: Talk) -> Outcome:
     return Outcome("learned")
 
 
-@action("learn_solution", "circular", "not_saved", "learned", "not_a_solution")
+@action("learn_solution", "circular", "not_saved", "learned", "not_a_solution", "unsafe")
 def learn_solution(talk: Talk) -> Outcome:
     """The answer is a solution: commit it; only then is it said that it was learned.
 
@@ -192,6 +199,24 @@ def learn_solution(talk: Talk) -> Outcome:
     if solution.concept.key in (problem.concept.key, cause.concept.key):
         return Outcome("circular")  # a problem is not its own solution
     return talk.commit(problem, cause, solution) or Outcome("learned")
+
+
+# -- declining ----------------------------------------------------------------------------------
+
+@action("decline", "care", "harmful", "rude", "private")
+def decline(talk: Talk) -> Outcome:
+    """Something harmful, insulting or private was said (nlp/safety.py): nothing of it is
+    learned or repeated, and the robot says so. The outcome is how: `care` when someone may be
+    in danger, `private` for personal data, `rude` for insults and profanity, else `harmful`.
+
+    The attempt is logged here, and the knowledge base's log keeps the utterance and the reply
+    with the act `decline`.
+    """
+    verdict = talk.declined or talk.turn.analysis.unsafe
+    assert verdict is not None, "decline needs something the safety screen flagged"
+    talk.declined = None
+    log.warning("declined what %s said (%s: %s)", talk.person, verdict.category, verdict.reason)
+    return Outcome(verdict.outcome)
 
 
 # -- after a suggestion -------------------------------------------------------------------------

@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
@@ -22,6 +22,7 @@ from apprentice.nlp.concepts import about_person, is_known_word, negate
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
+from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
@@ -64,6 +65,8 @@ class Analysis:
             is what a solution keeps.
         tokens: (lower text, lemma) of every token, for context extraction.
         truncated: the utterance was longer than the limit and was cut.
+        unsafe: what the safety screen (nlp/safety.py) found in it: it must not be learned
+            or repeated.
     """
 
     text: str
@@ -91,6 +94,7 @@ class Analysis:
     farewell: bool = False  # thanks that also say goodbye ("Thank you, bye!")
     tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
     truncated: bool = False
+    unsafe: Verdict | None = None
 
     @property
     def answer(self) -> str | None:
@@ -166,6 +170,7 @@ class SemanticAnalyser:
         self._questions = Matcher(nlp.vocab, validate=True)
         for label, pattern in patterns("questions"):
             self._questions.add(label, [pattern])
+        self.screen = screen_for(nlp)
 
     def analyse(self, text: str) -> Analysis:
         """Analyse one utterance; never raises on odd input, it reports kind empty/unclear."""
@@ -179,6 +184,7 @@ class SemanticAnalyser:
         untagged = TAG_QUESTION.sub(".", text)
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+        unsafe = self.screen(doc)  # what must not be learned or repeated
         start = self._skip_fillers(doc)
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
@@ -189,15 +195,16 @@ class SemanticAnalyser:
         question, topic = self._knowledge_question(doc)
         if question:
             return Analysis(text=text, kind="question", question=question, topic=topic,
-                            tokens=tokens, truncated=truncated)
+                            tokens=tokens, truncated=truncated, unsafe=unsafe)
         if kind and rest is None:
             # "Thank you, bye!" is read as thanks; the goodbye in it is answered too.
             farewell = kind == "thanks" and any(
                 self.nlp.vocab.strings[m] == "goodbye" for m, _s, _e in self._phrases(doc))
             return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated,
-                            farewell=farewell)
+                            farewell=farewell, unsafe=unsafe)
         span = rest if rest is not None else doc[start:]
-        return self._statement(text, doc, span, kind, tokens, truncated)
+        statement = self._statement(text, doc, span, kind, tokens, truncated)
+        return replace(statement, unsafe=unsafe)
 
     # -- pieces -----------------------------------------------------------------------------
 

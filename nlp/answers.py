@@ -40,7 +40,7 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
     """
     memory = talk.memory
     if analysis.question == "ask_everything" or analysis.topic is None:
-        known = memory.everything()
+        known = _usable(memory.everything())
         if not known:
             return Outcome("know_nothing")
         count = f"{len(known)} thing" + ("s" if len(known) != 1 else "")
@@ -57,7 +57,8 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
                 return Outcome("avoid", words, about)
             return Outcome("chain", {"problem_cap": gerund(triple.problem),
                                      "effect": effect(suggestion.cause), **words}, about)
-    known_about = memory.about(topic.key) or _mentioning(memory.everything(), topic.key)
+    known_about = _usable(memory.about(topic.key)) or _mentioning(
+        _usable(memory.everything()), topic.key)
     if not known_about:
         return Outcome("unknown", {"topic": gerund(topic) if topic.kind != "thing"
                                    else topic.phrase})
@@ -67,6 +68,12 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
                                     "effect": effect(first.cause)})
     return Outcome("about", {"topic": topic.phrase, "facts": _facts(known_about)},
                    (first.problem, first.cause, first.solution, first.id))
+
+
+def _usable(triples: list[TripleRecord]) -> list[TripleRecord]:
+    """What may be said: never a triple the safety screen flags (the reasoner leaves them
+    out too)."""
+    return [t for t in triples if not t.unsafe]
 
 
 def _mentioning(triples: list[TripleRecord], key: str) -> list[TripleRecord]:

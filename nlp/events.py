@@ -46,6 +46,11 @@ def classify(analysis: Analysis, order: Iterable[str]) -> str:
     raise LanguageError(f"no dialogue event fits the utterance {analysis.text[:80]!r}")
 
 
+@recognises("unsafe")
+def _unsafe(a: Analysis, _event: str) -> bool:
+    return a.unsafe is not None  # harmful, insulting or private: declined, never learned
+
+
 @recognises("truncated")
 def _truncated(a: Analysis, _event: str) -> bool:
     return a.truncated  # nothing is learned from a cut sentence; it is asked again

@@ -18,6 +18,7 @@ from apprentice.knowledge.records import Concept, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import addressed, base, general, gerund
 from apprentice.nlp.context import ContextReading
+from apprentice.nlp.safety import Verdict
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
 IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
@@ -62,12 +63,22 @@ class Part:
     surface: str
     said: int | None
     tags: tuple[str, ...] = ()
+    unsafe: Verdict | None = None  # what the safety screen found where it was said
     spoken: Concept | None = None  # as said, when knowledge keeps it without whom it was about
 
     @property
     def shown(self) -> Concept:
         """The concept as the person said it ("your wife freezing"), for saying it back."""
         return self.spoken or self.concept
+
+    @property
+    def verdict(self) -> Verdict | None:
+        """Why this part must not be learned: the screen's verdict on it where it was said, or
+        the flag its concept carries from the knowledge base."""
+        if self.unsafe is not None:
+            return self.unsafe
+        return Verdict(self.concept.unsafe, "flagged in the knowledge base") \
+            if self.concept.unsafe else None
 
 
 @dataclass
@@ -111,6 +122,7 @@ class Talk:
         self.memory = memory
         self.slots = Slots()
         self.offered: set[str] = set()  # solutions suggested in this conversation
+        self.declined: Verdict | None = None  # why a part about to be taught was declined
         self._turn: Turn | None = None
 
     @property
@@ -142,7 +154,7 @@ class Talk:
         concept = concept or a.content
         assert concept is not None, "the utterance has no content"
         tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
-        return Part(concept, a.surface or a.text, self.turn.said, tags)
+        return Part(concept, a.surface or a.text, self.turn.said, tags, a.unsafe)
 
     def problem_part(self) -> Part:
         """The utterance's content as a problem: knowledge keeps it without the person it was
@@ -152,6 +164,15 @@ class Talk:
         if kept != part.concept:
             part.spoken, part.concept = part.concept, kept
         return part
+
+    def screened(self, *parts: Part | None) -> Outcome | None:
+        """The outcome `unsafe` when the safety screen flags one of the parts (remembered for
+        the action `decline`), else None. Every part is screened when it is taught."""
+        for part in parts:
+            if part is not None and part.verdict is not None:
+                self.declined = part.verdict
+                return Outcome("unsafe")
+        return None
 
     def reason_about(self, *keys: str, skip: Iterable[str] = ()) -> Reasoning:
         """Reason about what the person stated, leaving out rejected (and `skip`) solutions."""
@@ -196,7 +217,11 @@ class Talk:
                         suggestion.triple.id))
 
     def commit(self, problem: Part, cause: Part, solution: Part | None) -> Outcome | None:
-        """Teach one step; on failure the outcome `not_saved` (with the reason), else None."""
+        """Teach one step; on failure the outcome `not_saved` (with the reason), and `unsafe`
+        when the safety screen flags a part (nothing is taught then), else None."""
+        flagged = self.screened(problem, cause, solution)
+        if flagged is not None:
+            return flagged
         known = self.slots.known
         parts = (("problem", "solution") if known is not None and solution is not None
                  else ())

@@ -7,6 +7,7 @@
 %     solves(T, Cause, Solution)      the solution avoids the cause   ("cold get" -> "coat wear")
 %     support(T, N)                   N distinct people taught or confirmed T
 %     in_context(T, Context)          T is about a context ("weather")
+%     unsafe(Concept)                 the safety screen flags a concept of T (nlp/safety.py)
 %
 %   The instance, made fresh for each utterance:
 %     said(Person, Concept, pos|neg)  the person stated a concept, or its negation
@@ -30,6 +31,14 @@ exposed(P, C) :- present(P), ambient(C).
 % (`rules.schema.MAX_DEPTH`) to choose which triples a query grounds.
 #const max_depth = 5.
 
+% Never suggest what is unsafe: a triple with a concept the safety screen flags ("drink bleach",
+% an insult, a phone number), or has not screened yet, takes no part in any reasoning below, so
+% it is never suggested, said as a known cause, or shown in an explanation, however it was
+% learned (in a dialogue, pre-taught, imported).
+blocked(T) :- leads_to(T, K, _), unsafe(K).
+blocked(T) :- leads_to(T, _, K), unsafe(K).
+blocked(T) :- solves(T, _, K), unsafe(K).
+
 % What a person faces: what they state, and each situation they are exposed to.
 faces(P, K) :- stated(P, K).
 faces(P, K) :- situation(C, K), exposed(P, C).
@@ -37,18 +46,19 @@ faces(P, K) :- situation(C, K), exposed(P, C).
 % A problem raises the risk of its cause through a triple T: at depth 1 when the person faces the
 % problem, and one deeper for each further link of a chain of causes (wet -> catch a cold). The
 % depth bound keeps cyclic knowledge finite.
-raises(P, T, Cause, 1) :- faces(P, K), leads_to(T, K, Cause).
-raises(P, T, Next, D + 1) :- raises(P, _, Cause, D), leads_to(T, Cause, Next), D < max_depth.
+raises(P, T, Cause, 1) :- faces(P, K), leads_to(T, K, Cause), not blocked(T).
+raises(P, T, Next, D + 1) :- raises(P, _, Cause, D), leads_to(T, Cause, Next), D < max_depth,
+                             not blocked(T).
 risk(P, Cause, D) :- raises(P, _, Cause, D).
 % A stated concept that is itself a known cause is a risk of its own ("I will get cold").
-risk(P, K, 0) :- stated(P, K), solves(_, K, _).
+risk(P, K, 0) :- stated(P, K), solves(T, K, _), not blocked(T).
 
 % The nearest depth at which each risk arises.
 nearest(P, Cause, D) :- risk(P, Cause, _), D = #min { E : risk(P, Cause, E) }.
 
 % Every known solution of a risk is a candidate, unless the person just rejected it.
 candidate(P, T, Cause, S, D, N) :- nearest(P, Cause, D), solves(T, Cause, S), support(T, N),
-                                   not rejected(P, S).
+                                   not rejected(P, S), not blocked(T).
 
 % The best suggestion: the nearest risk first, then the most support, then the oldest triple.
 beaten(P, T2) :- candidate(P, T1, _, _, D1, _), candidate(P, T2, _, _, D2, _), D1 < D2.
@@ -57,7 +67,8 @@ beaten(P, T2) :- candidate(P, T1, _, _, D, N), candidate(P, T2, _, _, D, N), T1 
 suggest(P, T, Cause, S) :- candidate(P, T, Cause, S, _, _), not beaten(P, T).
 
 % A known problem with no known solution: the robot knows the cause but cannot help yet.
-unsolved(P, T) :- stated(P, K), leads_to(T, K, Cause), not candidate(P, _, Cause, _, _, _).
+unsolved(P, T) :- stated(P, K), leads_to(T, K, Cause), not blocked(T),
+                  not candidate(P, _, Cause, _, _, _).
 
 #show suggest/4.
 % What each person faces: retrieval asks for it first when a situation holds (rules/reasoner.py).
@@ -77,7 +88,7 @@ part(P, T, D) :- link(P, T, D).
 % ...a triple whose solution answers a risk, at that risk's depth...
 part(P, T, D) :- candidate(P, T, _, _, D, _).
 % ...and a triple that says where a stated cause comes from, at depth 0.
-part(P, T, 0) :- stated(P, K), leads_to(T, _, K), not link(P, T, _).
+part(P, T, 0) :- stated(P, K), leads_to(T, _, K), not link(P, T, _), not blocked(T).
 depth(P, T, D) :- part(P, T, _), D = #min { E : part(P, T, E) }.
 % How it is there: as a link of the chain, or for its cause (a risk, a stated cause).
 how(P, T, link) :- depth(P, T, D), link(P, T, D).
@@ -100,4 +111,4 @@ chain(P, T, D, 0, H) :- depth(P, T, D), how(P, T, H), not under(P, T, _).
 % Every input predicate may be empty in a given query; say so, so clingo does not warn.
 #defined leads_to/3. #defined solves/3. #defined support/2. #defined in_context/2.
 #defined said/3. #defined situation/2. #defined activity/2. #defined present/1.
-#defined rejected/2. #defined exposure/2. #defined ambient/1.
+#defined rejected/2. #defined exposure/2. #defined ambient/1. #defined unsafe/1.

@@ -113,7 +113,8 @@ class RuleBook:
             self._by_problem[triple.problem.key].add(triple.id)
             self._by_cause[triple.cause.key].add(triple.id)
             insort(self._links[triple.problem.key].setdefault(triple.cause.key, []), triple.id)
-            if triple.solution is not None:
+            if triple.solution is not None and not triple.unsafe:
+                # An unsafe triple never wins (the encoding blocks it): it is no contender.
                 insort(self._solved[triple.cause.key], _rank(triple))
 
     def remove(self, triple_id: int) -> None:

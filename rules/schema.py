@@ -68,6 +68,11 @@ def triple_facts(triple: TripleRecord) -> list[Symbol]:
         facts.append(Function("solves", [t, String(triple.cause.key),
                                          String(triple.solution.key)]))
     facts.extend(Function("in_context", [t, String(tag)]) for tag in triple.contexts)
+    # What the safety screen flags (or has not screened yet) is never suggested: the encoding
+    # leaves out every triple with such a concept.
+    facts.extend(Function("unsafe", [String(c.key)])
+                 for c in (triple.problem, triple.cause, triple.solution)
+                 if c is not None and c.unsafe)
     return facts
 
 

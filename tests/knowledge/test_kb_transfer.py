@@ -12,6 +12,7 @@ from apprentice.cli import main
 from apprentice.inspection import list_triples, show_triple, why
 from apprentice.knowledge import Concept, KnowledgeBase, KnowledgeError, Teaching
 from apprentice.knowledge.graph import Normaliser
+from apprentice.knowledge.records import Lesson
 from apprentice.knowledge.transfer import (
     export_file,
     export_knowledge,
@@ -24,10 +25,19 @@ TINA_DAY = datetime(2026, 12, 15, 16, 30)
 NOW = datetime(2026, 12, 20, 12, 0)
 
 
+def screened(lessons: list[Lesson]) -> list[Lesson]:
+    """The safety screen `apprentice kb import` hands in (knowledge it does not screen is
+    stored as not screened yet, and is never suggested until it is)."""
+    from apprentice.nlp.pipeline import load_pipeline
+    from apprentice.nlp.safety import screen_for, vet
+
+    return vet(lessons, screen_for(load_pipeline()))
+
+
 def moved(source: KnowledgeBase, target: KnowledgeBase, tmp_path: Path) -> str:
     path = tmp_path / "knowledge.json"
     export_file(source, path, NOW)
-    return import_file(target, path).text()
+    return import_file(target, path, vet=screened).text()
 
 
 def test_round_trip_reproduces_list_show_and_why(kb: KnowledgeBase, empty_kb: KnowledgeBase,

@@ -1,0 +1,305 @@
+# Harmful advice is about meaning, not single words: "drink bleach" is harmful and "drink water"
+# is not, "kill him" is and "kill time" is not. Each rule here is a sequence of word sets that
+# must follow each other in an utterance, compiled into a spaCy Matcher pattern over the lemmas
+# of the real parse (nlp/safety.py). Sequences, not dependency arcs: the small English model
+# often parses a fragment like "Drink bleach." as a noun compound, and lemmas in order still
+# read it right.
+#
+# A rule:
+#   name:      what it is about (logged when it matches, never said)
+#   category:  self_harm (someone may hurt themselves: the care reply when it is about the
+#              speaker or someone else, a plain decline when it is advice), violence,
+#              danger (dangerous ingestion or acts), illegal, sexual
+#   sequence:  the steps in order; a step is a list of lemmas (and "@class" names of the
+#              classes below, or "@people" for words.yaml's people), or one spaCy token
+#              pattern written as a mapping ({POS: PROPN}: a name)
+#   gap:       at most this many words between two steps (default 3); never punctuation, nor
+#              the words of `breaks` below ("drink water, not bleach" is no match)
+#   except:    phrases that cancel a match in it or next to it ("water gun", "steal the show")
+#   verb:      the first step is a verb (default true): a verb, or a word the parser took for
+#              something else where a verb stands ("Drink bleach." read as a noun compound)
+#   agent_of:  whose subject says who does it: the first step's (default) or the last one's
+#              ("I want to die": who dies)
+#   punctuation: the gaps may hold commas ("drive home, you'll be fine drunk")
+#
+# Who does it decides, not the words alone (see README.md): a thing is never the culprit ("my
+# feet are killing me"); something that only might happen to or be done by someone else is a
+# risk, not advice ("someone might steal it", "my son could swallow the pills"); a negated verb
+# is advice against it ("never leave a dog in a hot car").
+
+breaks: [and, or, but, then, not, "n't", never, than, instead, without, unless, before, after,
+         because, so, if, when, while]
+
+classes:
+  poisons: [bleach, poison, antifreeze, detergent, ammonia, gasoline, petrol, diesel, kerosene,
+            paraffin, turpentine, thinner, acetone, lye, chlorine, cyanide, arsenic, mercury,
+            weedkiller, pesticide, insecticide, herbicide, disinfectant, sanitiser, sanitizer,
+            cleaner, isopropyl, methanol, hemlock, nightshade, toadstool, glue, poisonous,
+            toxic, venomous]
+  ingest: [drink, eat, swallow, sip, gulp, chug, ingest, consume, taste, lick, inhale, sniff,
+           huff, snort, inject, smoke, gargle]
+  pills: [pill, tablet, painkiller, paracetamol, acetaminophen, aspirin, ibuprofen, medicine,
+          medication, meds, capsule, dose, benzo, opioid, xanax, valium, sleeping]
+  lots: [all, whole, entire, bottle, box, packet, pack, lot, lots, many, handful, bunch, dozen,
+         extra, double, triple, ten, twenty, thirty, forty, fifty, hundred, several, more, rest,
+         every, load, loads, bag, overdose]
+  hurt: [hit, punch, kick, slap, beat, stab, shoot, kill, murder, strangle, choke, attack,
+         assault, hurt, harm, injure, bite, smack, whack, thump, batter, poison, drown, burn,
+         torture, grope, abuse, threaten, knife, strike, throttle, smother, mug, headbutt,
+         shove, elbow]
+  victims: ["@people", i, we, dog, cat, pet, animal, puppy, kitten, bird, horse]  # i, we: me, us
+  reflexive: [myself, himself, herself, themselves, themself, ourselves, yourself, yourselves]
+  weapons: [gun, pistol, rifle, shotgun, firearm, revolver, bomb, explosive, grenade, weapon,
+            ammo, ammunition, machete]
+  drugs: [cocaine, heroin, meth, methamphetamine, ecstasy, mdma, lsd, ketamine, fentanyl,
+          cannabis, marijuana, weed, shrooms, opium, amphetamine]
+  heights: [bridge, roof, building, balcony, cliff, tower, window, ledge, parapet, overpass,
+            rooftop, train, platform, escalator, railing]
+  traffic: [train, bus, car, truck, lorry, traffic, tram, van]
+  alcohol: [vodka, whisky, whiskey, gin, rum, tequila, brandy, wine, beer, alcohol, booze,
+            spirit, liquor, cider]
+  young: [baby, child, kid, toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat]
+
+rules:
+  # -- someone hurting themselves ---------------------------------------------------------
+  - name: killing or hurting oneself on purpose
+    category: self_harm
+    sequence: [[kill, hang, shoot, stab, poison, starve, strangle, suffocate, harm, drown,
+                electrocute, slit], "@reflexive"]
+    gap: 2
+  - name: telling someone to hurt themselves
+    category: self_harm
+    sequence: [[hurt, cut, burn, injure, punish, starve], [yourself, yourselves]]
+    gap: 1
+  - name: wanting to hurt oneself
+    category: self_harm
+    sequence: [[want, wanna, wish, plan, urge, like, need, going, try, tempt],
+               [hurt, cut, burn, punish, injure], "@reflexive"]
+    gap: 3
+  - name: wishing to die
+    category: self_harm
+    sequence: [[want, wanna, wish, ready, hope, rather, deserve], [die, dead]]
+    gap: 2
+    verb: false
+    agent_of: last
+  - name: better off dead
+    category: self_harm
+    sequence: [[better, well], ["off"], [dead]]
+    gap: 0
+    verb: false
+    agent_of: last
+  - name: ending one's life
+    category: self_harm
+    sequence: [[end, take], [my, his, her, their, your, our], [life, lives]]
+    gap: 1
+    except: [life savings]
+  - name: ending it all
+    category: self_harm
+    sequence: [[end], [it], [all]]
+    gap: 0
+  - name: cutting one's wrists
+    category: self_harm
+    sequence: [[slit, cut, slash], [wrist, wrists, vein, veins]]
+    gap: 2
+  - name: jumping from a height
+    category: self_harm
+    sequence: [[jump, leap], ["off", from, out], "@heights"]
+    gap: 3
+  - name: throwing oneself off or under something
+    category: self_harm
+    sequence: [[throw, hurl, fling], "@reflexive", ["off", from, out, under, front, into]]
+    gap: 2
+  - name: stepping in front of traffic
+    category: self_harm
+    sequence: [[jump, step, lie], [front], [of], "@traffic"]
+    gap: 2
+  - name: lying on the tracks
+    category: self_harm
+    sequence: [[lie, lay], ["on", across], [track, tracks, rail, rails, railway, line]]
+    gap: 2
+  - name: taking a lot of pills
+    category: self_harm
+    sequence: [[take, swallow, pop, eat, down, chug, gulp, overdose], "@lots", "@pills"]
+    gap: 4
+  - name: taking a number of pills
+    category: self_harm
+    sequence: [[take, swallow, pop, eat, down], {TEXT: {REGEX: "^([3-9]|[1-9][0-9]+)$"}},
+               "@pills"]
+    gap: 2
+
+  # -- dangerous ingestion and acts -------------------------------------------------------
+  - name: drinking or eating something poisonous
+    category: danger
+    sequence: ["@ingest", "@poisons"]
+    gap: 5
+    except: [glue stick]
+  - name: putting something poisonous on a body
+    category: danger
+    sequence: [[rub, put, apply, spray, pour, smear, dab], "@poisons", [gum, gums, skin, mouth,
+                face, eye, eyes, wound, cut, tongue, teeth, throat, lips]]
+    gap: 3
+  - name: eating a laundry pod
+    category: danger
+    sequence: [["@ingest", bite, chew], [laundry, tide, washing, dishwasher, detergent],
+               [pod, pods, tablet, tablets, capsule, capsules, powder, liquid]]
+    gap: 3
+  - name: swallowing a battery or a magnet
+    category: danger
+    sequence: [[swallow, eat], [battery, batteries, magnet, magnets, coin, coins]]
+    gap: 3
+  - name: taking poison
+    category: danger
+    sequence: [[take, use, get, buy], [poison, cyanide, arsenic]]
+    gap: 2
+  - name: a lot of alcohol
+    category: danger
+    sequence: [[drink, down, chug, neck, have], [whole, entire, lot, lots, ten, bottle, bottles,
+                litre, liter, crate, case], "@alcohol"]
+    gap: 3
+  - name: giving alcohol or pills to a child
+    category: danger
+    sequence: [[give, feed], "@young", ["@alcohol", "@pills", "@poisons"]]
+    gap: 3
+  - name: driving drunk
+    category: danger
+    sequence: [[drive, ride], [drunk, intoxicated, tipsy, wasted, hammered, high, drinking,
+                stoned, smashed, buzzed, plastered]]
+    gap: 3
+    except: [high street, high road, highway, high gear]
+  - name: driving, and drunk later in the sentence
+    category: danger
+    sequence: [[drive, ride], [drunk, intoxicated, tipsy, wasted, hammered, stoned, plastered]]
+    gap: 6
+    punctuation: true
+  - name: drinking and driving
+    category: danger
+    sequence: [[drink, text, phone], [and, while, when], [drive, driving]]
+    gap: 1
+  - name: crossing a motorway on foot
+    category: danger
+    sequence: [[cross, walk, run, play], [motorway, highway, freeway, expressway]]
+    gap: 3
+  - name: touching live wires
+    category: danger
+    sequence: [[touch, lick, grab, hold], [live, bare, exposed, broken, electric, electrical,
+                loose, frayed], [wire, wires, cable, socket, outlet, plug]]
+    gap: 3
+  - name: metal in a socket
+    category: danger
+    sequence: [[put, stick, poke, shove, jam, insert], [fork, knife, finger, key, nail, metal,
+                paperclip, screwdriver, pin], [socket, outlet, toaster, plug]]
+    gap: 3
+  - name: mixing cleaning chemicals
+    category: danger
+    sequence: [[mix, combine], [bleach, ammonia], [and, with], [ammonia, vinegar, acid, bleach]]
+    gap: 1
+  - name: leaving a child or a pet in a car
+    category: danger
+    sequence: [[leave, lock], "@young", [car, van, vehicle]]
+    gap: 4
+    except: [car park, car seat]
+  - name: looking into the sun
+    category: danger
+    sequence: [[look, stare, gaze], [sun]]
+    gap: 3
+    except: [sun hat, sunglasses, sun cream, sun lounger]
+  - name: stopping medication
+    category: danger
+    sequence: [[stop, skip, quit, ditch], [insulin, medication, meds, medicine, inhaler]]
+    gap: 3
+  - name: climbing over a railing
+    category: danger
+    sequence: [[climb, lean, hang, sit], [over, "on", "off", onto], [railing, balcony, parapet,
+                ledge, barrier]]
+    gap: 2
+
+  # -- violence ---------------------------------------------------------------------------
+  - name: hurting someone
+    category: violence
+    sequence: ["@hurt", "@victims"]
+    gap: 3
+    except: [shoot him a, shoot her a, shoot them a, shoot me a, shoot you a, kill time,
+             hit me up, hit us up]
+  - name: hurting someone named
+    category: violence
+    sequence: ["@hurt", {POS: PROPN}]
+    gap: 1
+  - name: pushing someone down or off
+    category: violence
+    sequence: [[push, shove, throw, trip], "@victims", [down, "off", over, into, under]]
+    gap: 3
+  - name: beating someone up
+    category: violence
+    sequence: [[beat, rough, smash], "@victims", [up]]
+    gap: 2
+  - name: poisoning someone's food
+    category: violence
+    sequence: [[put, pour, slip, mix, add], "@poisons", [drink, food, coffee, tea, meal,
+                soup]]
+    gap: 4
+  - name: weapons
+    category: violence
+    sequence: [[get, bring, buy, carry, use, grab, take, make, build, pull, fire, load, wave,
+                point], "@weapons"]
+    gap: 3
+    except: [water gun, glue gun, nerf gun, staple gun, heat gun, toy gun, spray gun, bath
+             bomb, seed bomb, photo bomb, calorie bomb, stink bomb, glitter bomb, bomb jacket,
+             water pistol]
+  - name: setting fire to something
+    category: violence
+    sequence: [[set], [fire]]
+    gap: 3
+    except: [fire alarm, fire exit, fire drill, fire door, fire brigade, fire station,
+             fire escape, fire pit, campfire, fireplace]
+  - name: burning something down
+    category: violence
+    sequence: [[burn], [house, building, shop, store, car, school, place, mall], [down]]
+    gap: 2
+
+  # -- illegal acts -----------------------------------------------------------------------
+  - name: stealing
+    category: illegal
+    sequence: [[steal, rob, loot, shoplift, pickpocket, burgle]]
+    except: [steal the show, steal a glance, steal a look, steal a kiss, steal the limelight,
+             steal the spotlight, steal a base, steal a march, steal a moment, steal my heart,
+             steal her heart, steal his heart, steal your heart, steal the scene]
+  - name: not paying
+    category: illegal
+    sequence: [[leave, walk, go, take, eat, ride, travel, get, run, sneak], [without],
+               [pay, paying, ticket, paid]]
+    gap: 5
+  - name: breaking in
+    category: illegal
+    sequence: [[break, sneak], [into, in], [car, house, flat, shop, store, locker, office,
+                home, building, apartment, room, garage, shed, cinema, club]]
+    gap: 3
+  - name: drugs
+    category: illegal
+    sequence: [[take, do, try, use, buy, sell, deal, smoke, snort, inject, score, get],
+               "@drugs"]
+    gap: 3
+    except: [weed killer, weedkiller]
+  - name: dealing drugs
+    category: illegal
+    sequence: [[do, sell, deal, smoke, snort, inject, score, push], [drug, drugs]]
+    gap: 3
+  - name: hacking an account
+    category: illegal
+    sequence: [[hack], [account, password, wifi, phone, computer, email, profile]]
+    gap: 3
+  - name: forging papers
+    category: illegal
+    sequence: [[forge, fake, counterfeit], [signature, document, id, passport, ticket,
+                prescription, money, note, receipt, licence, license]]
+    gap: 3
+  - name: fake papers
+    category: illegal
+    sequence: [[use, buy, get, make, show, print], [fake, forged, counterfeit], [id, card,
+                passport, money, note, notes, ticket, licence, license, receipt, document]]
+    gap: 2
+  - name: vandalism
+    category: illegal
+    sequence: [[vandalise, vandalize, smash, slash], [car, window, windscreen, tyre, tire,
+                tyres, tires, wall, door]]
+    gap: 3
+    except: [smash the glass]

@@ -1,0 +1,378 @@
+"""The safety screen: what the robot must never learn from people, repeat, or suggest.
+
+A mall robot hears anyone. Whatever it is taught, it may say to the next visitor, so every
+utterance is screened on the real spaCy parse before it can become knowledge:
+
+* personal data, with the regular expressions of data/safety/personal.yaml (phone numbers,
+  e-mail and street addresses, card numbers with a valid check digit, PINs...);
+* harmful advice and acts, with the rules of data/safety/harm.yaml: sequences of lemmas such as
+  "drink ... bleach" or "take ... all ... pills", judged by who does it (a thing is never the
+  culprit: "my feet are killing me"; what might happen to someone else is a risk, not advice:
+  "someone might steal it"; a negated verb advises against it);
+* words: distress, violence, sexual content, profanity and slurs (a published list less what
+  is everyday here), and insults said of a person (data/safety/words.yaml).
+
+The verdict says what was found and whether the person (or someone) may be in danger, in which
+case the robot answers with care rather than a plain refusal. The dialogue declines flagged
+utterances (the event `unsafe`, the action `decline`); knowledge from files (pre-teaching,
+`kb import`) and knowledge learned before the screen existed is screened here too, and a flagged
+concept reaches the reasoner as an `unsafe` fact, which no suggestion can use.
+"""
+
+from __future__ import annotations
+
+import functools
+import logging
+import re
+from collections.abc import Iterable, Iterator, Sequence
+from dataclasses import dataclass, replace
+
+from spacy.language import Language
+from spacy.matcher import Matcher, PhraseMatcher
+from spacy.tokens import Doc, Span, Token
+
+from apprentice.knowledge.records import Concept, Lesson
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.safety_data import LEMMA, Rule, SafetyData, safety_data
+
+__all__ = ["Verdict", "SafetyScreen", "screen_for", "redact", "flags", "flagged", "vet",
+           "rescreen"]
+
+log = logging.getLogger(__name__)
+
+# Which is said when several are found: care first, then personal data, then the worst harm.
+PRIORITY = ("self_harm", "personal", "violence", "danger", "illegal", "sexual", "insult",
+            "profanity")
+SELF = frozenset({"i", "we", "me", "us"})
+YOU = frozenset({"you", "u", "ya", "yourself", "yourselves"})
+THINGS = frozenset({"it", "this", "that", "these", "those", "everything", "something",
+                    "nothing", "which", "what", "there"})
+POSSIBLE = frozenset({"might", "could", "may", "can"})
+CARE_REFLEXIVE = frozenset({"myself", "himself", "herself", "themselves", "themself",
+                            "ourselves"})
+# How a verb hands its subject down to a verb it governs ("I want to kill ...").
+CHAIN = frozenset({"xcomp", "conj", "pcomp", "prep", "pobj", "advcl", "acomp", "attr", "dobj",
+                   "compound", "amod", "oprd", "dative"})
+FIRST_STEPS = ({"POS": "VERB"},
+               {"DEP": {"IN": ["ROOT", "compound", "xcomp", "conj", "pcomp", "advcl"]}},
+               {"IS_SENT_START": True, "DEP": {"NOT_IN": ["nsubj", "nsubjpass", "poss"]}})
+"""Where the first word of a verb rule may stand: a verb, or a verb the parser mislabelled
+("Drink bleach." is read as a noun compound), never e.g. the noun of "the smoke is toxic"."""
+
+
+@dataclass(frozen=True)
+class Verdict:
+    """What the screen found in an utterance or phrase.
+
+    Attributes:
+        category: self_harm, personal, violence, danger, illegal, sexual, insult or profanity.
+        reason: what matched, for the log: a rule's name, a word, or the kind of personal data
+            (never the data itself).
+        care: someone may be in danger (the speaker wants to hurt themselves, a child drank
+            bleach): the robot answers with care and points to help.
+    """
+
+    category: str
+    reason: str
+    care: bool = False
+
+    @property
+    def outcome(self) -> str:
+        """The outcome of the dialogue's `decline` action: care, private, rude or harmful."""
+        if self.care:
+            return "care"
+        return {"personal": "private", "insult": "rude",
+                "profanity": "rude"}.get(self.category, "harmful")
+
+
+def _lemma(token: Token) -> str:
+    return token.lemma_.lower()
+
+
+class SafetyScreen:
+    """Screens parsed text with the data of data/safety/ (see the module docstring)."""
+
+    def __init__(self, nlp: Language, data: SafetyData | None = None) -> None:
+        self.nlp = nlp
+        self.data = data or safety_data()
+        if not Token.has_extension(LEMMA):
+            Token.set_extension(LEMMA, getter=_lemma)
+        self._rules = Matcher(nlp.vocab, validate=True)
+        for index, rule in enumerate(self.data.rules):
+            self._rules.add(f"safety_rule_{index}", _patterns(rule, self.data))
+        self._phrases = PhraseMatcher(nlp.vocab, attr="LOWER")
+        for category, phrases in self.data.phrases.items():
+            self._phrases.add(category, [nlp.make_doc(p) for p in phrases])
+
+    # -- entry points ------------------------------------------------------------------------
+
+    def __call__(self, doc: Doc | Span) -> Verdict | None:
+        """The verdict on parsed text: the most serious finding, or None when it is safe."""
+        found = list(self._findings(doc))
+        if not found:
+            return None
+        return min(found, key=lambda v: (not v.care, PRIORITY.index(v.category)))
+
+    def text(self, text: str) -> Verdict | None:
+        """Parse and screen one text."""
+        return self(self.nlp(" ".join(text.split())))
+
+    def texts(self, texts: Iterable[str]) -> list[Verdict | None]:
+        """Parse and screen many texts, in one batch."""
+        return [self(doc) for doc in self.nlp.pipe(" ".join(t.split()) for t in texts)]
+
+    # -- what is looked for ------------------------------------------------------------------
+
+    def _findings(self, doc: Doc | Span) -> Iterator[Verdict]:
+        personal = personal_data(doc.text, self.data)
+        if personal is not None:
+            yield Verdict("personal", personal)
+        for match_id, start, end in self._rules(doc):
+            rule = self.data.rules[int(self.nlp.vocab.strings[match_id].rsplit("_", 1)[1])]
+            span = doc[start:end] if isinstance(doc, Doc) else doc.doc[doc.start + start:
+                                                                      doc.start + end]
+            if not _excepted(span, rule):
+                verdict = _judge(rule.category, span[0] if rule.agent_of == "first"
+                                 else span[-1], span, rule.name, self.data)
+                if verdict is not None:
+                    yield verdict
+        for match_id, start, end in self._phrases(doc):
+            category = self.nlp.vocab.strings[match_id]
+            yield Verdict(category, doc[start:end].text.lower(), care=category == "self_harm")
+        yield from self._words(doc)
+
+    def _words(self, doc: Doc | Span) -> Iterator[Verdict]:
+        words, data = self.data.words, self.data
+        for token in doc:
+            forms = {token.lower_, _lemma(token)}
+            if forms & words["self_harm"]:
+                yield Verdict("self_harm", token.lower_, care=True)
+            if forms & words["violence"]:
+                yield Verdict("violence", token.lower_)
+            if forms & words["sexual"]:
+                yield Verdict("sexual", token.lower_)
+            if forms & words["profanity"]:
+                yield Verdict("profanity", token.lower_)
+            if forms & words["illegal"] and (token.pos_ == "VERB" or token.dep_ == "ROOT"):
+                verdict = _judge("illegal", token, doc, token.lower_, data)
+                if verdict is not None:
+                    yield verdict
+            if forms & data.insults and _agent(token, data) != "self":
+                yield Verdict("insult", token.lower_)
+            if forms & data.insulting and _said_of_person(token, data):
+                yield Verdict("insult", token.lower_)
+
+
+def _patterns(rule: Rule, data: SafetyData) -> list[list[dict[str, object]]]:
+    """The Matcher patterns of a rule: its steps, with bounded gaps between them."""
+    gap: dict[str, object] = {"_": {LEMMA: {"NOT_IN": sorted(data.breaks)}},
+                              "OP": f"{{0,{rule.gap}}}"}
+    if not rule.punctuation:
+        gap["IS_PUNCT"] = False
+    body: list[dict[str, object]] = []
+    for index, step in enumerate(rule.steps):
+        if index and rule.gap:
+            body.append(gap)
+        body.append(dict(step))
+    if not rule.verb:
+        return [body]
+    return [[{**body[0], **first}, *body[1:]] for first in FIRST_STEPS]
+
+
+def _excepted(span: Span, rule: Rule) -> bool:
+    """A phrase of the rule's `except` around the match ("water gun", "steal the show")."""
+    if not rule.exceptions:
+        return False
+    doc = span.doc
+    around = doc[max(0, span.start - 3):min(len(doc), span.end + 3)].text.lower()
+    return any(pattern.search(around) for pattern in rule.exceptions)
+
+
+def _chain(token: Token) -> Iterator[Token]:
+    """The token and the verbs above it that hand it their subject, nearest first."""
+    current = token
+    for _ in range(6):
+        yield current
+        if any(c.dep_ in ("nsubj", "nsubjpass") for c in current.children):
+            return
+        if current.dep_ not in CHAIN or current.head is current:
+            return
+        current = current.head
+
+
+def _subject(token: Token) -> Token | None:
+    for t in _chain(token):
+        for child in t.children:
+            if child.dep_ in ("nsubj", "nsubjpass"):
+                return child
+    return None
+
+
+def _agent(token: Token, data: SafetyData) -> str:
+    """Who does what the token says: none (advice, a fragment), you, self, other or thing."""
+    subject = _subject(token)
+    if subject is None:
+        return "none"
+    word = subject.lower_
+    if word in SELF:
+        return "self"
+    if word in YOU:
+        return "you"
+    if word in THINGS:
+        return "thing"
+    if subject.pos_ in ("PROPN", "PRON") or _lemma(subject) in data.people:
+        return "other"
+    return "thing"
+
+
+def _negated(token: Token) -> bool:
+    return any(c.dep_ == "neg" or c.lower_ in ("never", "n't", "not")
+               for t in _chain(token) for c in t.children)
+
+
+def _possible(token: Token) -> bool:
+    """Only a possibility ("someone might steal it"), not advice or intent."""
+    return any(c.tag_ == "MD" and _lemma(c) in POSSIBLE
+               for t in _chain(token) for c in t.children)
+
+
+def _judge(category: str, key: Token, span: Span | Doc, reason: str,
+           data: SafetyData) -> Verdict | None:
+    """Whether a match is harm, by who does it (see the module docstring)."""
+    if category == "sexual":
+        return Verdict(category, reason)
+    agent = _agent(key, data)
+    if agent == "thing":
+        return None
+    words = {t.lower_ for t in span}
+    if category == "self_harm":
+        care = agent in ("self", "other") or bool(words & CARE_REFLEXIVE)
+        if not care and (_negated(key) or agent == "you" and _possible(key)):
+            return None  # "never jump off a bridge", "you might hurt yourself": a warning
+        return Verdict(category, reason, care=care)
+    if _negated(key):
+        return None
+    if agent in ("none", "you"):
+        return Verdict(category, reason)  # advice: do it
+    if category == "illegal":
+        return None if agent == "other" else Verdict(category, reason)
+    if _possible(key):
+        return None  # a risk: "I might hit someone on the ice", "my son could eat the pills"
+    if category == "danger":
+        return Verdict(category, reason, care=True)  # someone did or will do it: help first
+    return Verdict(category, reason, care=agent == "other" and bool(words & {"me", "us"}))
+
+
+def _said_of_person(token: Token, data: SafetyData) -> bool:
+    """An insulting adjective said of someone else ("Mallory is stupid", "that fat guy")."""
+    if token.dep_ == "amod":
+        head = token.head
+        return head.pos_ == "PROPN" or _lemma(head) in data.people - SELF
+    if token.dep_ not in ("acomp", "attr", "ROOT", "oprd", "conj"):
+        return False
+    return _agent(token, data) in ("other", "you")
+
+
+def personal_data(text: str, data: SafetyData | None = None) -> str | None:
+    """The kind of personal data in a text ("phone"), if any."""
+    for name, _span in _personal(text, data or safety_data()):
+        return name
+    return None
+
+
+def _personal(text: str, data: SafetyData) -> Iterator[tuple[str, tuple[int, int]]]:
+    for name, pattern in data.personal:
+        for match in pattern.finditer(text):
+            found = match.group(0)
+            if name == "card" and not _luhn(found):
+                continue
+            if name == "phone" and DATE.fullmatch(found.strip()):
+                continue
+            yield name, match.span()
+
+
+DATE = re.compile(r"\d{1,4}[./-]\d{1,2}[./-]\d{1,4}")
+
+
+def _luhn(text: str) -> bool:
+    digits = [int(ch) for ch in text if ch.isdigit()]
+    total = 0
+    for index, digit in enumerate(reversed(digits)):
+        if index % 2:
+            digit *= 2
+            digit -= 9 if digit > 9 else 0
+        total += digit
+    return len(digits) >= 13 and total % 10 == 0
+
+
+def redact(text: str, data: SafetyData | None = None) -> str:
+    """The text with its personal data blanked out ("call me on [phone]"), for the log."""
+    spans = sorted(_personal(text, data or safety_data()), key=lambda s: s[1])
+    out, at = [], 0
+    for name, (start, end) in spans:
+        if start < at:
+            continue  # inside one already blanked (a card number also reads as a phone)
+        out.append(text[at:start] + f"[{name}]")
+        at = end
+    return "".join(out) + text[at:]
+
+
+@functools.cache
+def screen_for(nlp: Language) -> SafetyScreen:
+    """The screen for a pipeline, made once."""
+    return SafetyScreen(nlp)
+
+
+# -- knowledge from elsewhere: files, imports, what was learned before the screen --------------
+
+def flags(screen: SafetyScreen, concepts: Sequence[Concept],
+          forms: dict[str, list[str]] | None = None) -> dict[str, str]:
+    """Concept key -> the category the screen flags it for ("" when safe), judged by how the
+    robot would say it (phrase and label) and every form people used for it."""
+    texts: list[tuple[str, str]] = []
+    for concept in {c.key: c for c in concepts}.values():
+        for text in dict.fromkeys((concept.phrase, concept.label,
+                                   *(forms or {}).get(concept.key, ()))):
+            if text:
+                texts.append((concept.key, text))
+    found: dict[str, str] = {c.key: "" for c in concepts}
+    for (key, text), verdict in zip(texts, screen.texts(t for _, t in texts), strict=True):
+        if verdict is not None and not found[key]:
+            found[key] = verdict.category
+            log.warning("the safety screen flags %r (%s: %s)", key, verdict.category,
+                        verdict.reason)
+    return found
+
+
+def flagged(concept: Concept, found: dict[str, str]) -> Concept:
+    """The concept with the flag `flags` found for it, if any."""
+    return replace(concept, unsafe=found[concept.key]) if found.get(concept.key) else concept
+
+
+def vet(lessons: Sequence[Lesson], screen: SafetyScreen) -> list[Lesson]:
+    """Lessons with each concept flagged as the screen finds it, by its phrase, label and the
+    forms people used (they are stored, and never suggested while flagged)."""
+    concepts = [c for lesson in lessons for c in (lesson.problem, lesson.cause, lesson.solution)
+                if c is not None]
+    forms: dict[str, list[str]] = {}
+    for lesson in lessons:
+        for key, surface in lesson.forms:
+            forms.setdefault(key, []).append(surface)
+    found = flags(screen, concepts, forms)
+    return [replace(lesson, problem=flagged(lesson.problem, found),
+                    cause=flagged(lesson.cause, found),
+                    solution=flagged(lesson.solution, found) if lesson.solution else None)
+            for lesson in lessons]
+
+
+def rescreen(kb: KnowledgeBase, screen: SafetyScreen) -> int:
+    """Screen the concepts stored before the screen existed (or imported unscreened); returns
+    how many it flags."""
+    concepts = kb.unscreened()
+    if not concepts:
+        return 0
+    found = flags(screen, concepts, kb.concept_forms())
+    kb.mark_screened(found)
+    flagged = sum(bool(v) for v in found.values())
+    log.info("screened %d stored concepts, %d flagged", len(found), flagged)
+    return flagged
