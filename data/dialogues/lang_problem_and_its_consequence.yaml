@@ -22,4 +22,4 @@ sessions:
         expect: {act: sympathize}
 expect_knowledge:
   - {problem: pouring, cause: get soaked, solution: take an umbrella}
-  - {problem: freezing, cause: "not be able to feel my fingers"}
+  - {problem: freezing, cause: "I won't be able to feel my fingers"}
