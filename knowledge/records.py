@@ -8,7 +8,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from datetime import datetime
 
-
 UNSCREENED = "unscreened"
 """The safety verdict of a concept the screen has not seen yet: unsafe until it has."""
 

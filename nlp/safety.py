@@ -307,7 +307,8 @@ def _luhn(text: str) -> bool:
 
 def redact(text: str, data: SafetyData | None = None) -> str:
     """The text with its personal data blanked out ("call me on [phone]"), for the log."""
-    spans = sorted(_personal(text, data or safety_data()), key=lambda s: s[1])
+    spans = sorted(_personal(text, data or safety_data()),
+                   key=lambda s: (s[1][0], -s[1][1]))  # the longest of those starting together
     out, at = [], 0
     for name, (start, end) in spans:
         if start < at:
@@ -336,7 +337,7 @@ def flags(screen: SafetyScreen, concepts: Sequence[Concept],
             if text:
                 texts.append((concept.key, text))
     found: dict[str, str] = {c.key: "" for c in concepts}
-    for (key, text), verdict in zip(texts, screen.texts(t for _, t in texts), strict=True):
+    for (key, _text), verdict in zip(texts, screen.texts(t for _, t in texts), strict=True):
         if verdict is not None and not found[key]:
             found[key] = verdict.category
             log.warning("the safety screen flags %r (%s: %s)", key, verdict.category,

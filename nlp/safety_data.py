@@ -12,9 +12,9 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
-from pydantic import Field, StringConstraints
+from pydantic import BeforeValidator, Field, StringConstraints
 
-from apprentice.knowledge.documents import Many, Regex, Schema, load
+from apprentice.knowledge.documents import Invalid, Many, Regex, Schema, load
 from apprentice.nlp.lexicon import DATA, Key, LexiconFileError
 
 SAFETY = DATA / "safety"
@@ -25,7 +25,17 @@ and "off" in a rule must stay "off"): quote it."""
 Words = Many[Word]
 
 Category = Literal["self_harm", "violence", "danger", "illegal", "sexual"]
-Step = Key | Many[Word] | dict[str, Any]
+
+
+def _no_booleans(value: Any) -> Any:
+    for index, item in enumerate(value if isinstance(value, list) else [value]):
+        if isinstance(item, bool):
+            raise Invalid("YAML reads a bare on/off/yes/no as a boolean, not as the word",
+                          *([index] if isinstance(value, list) else []), hint="quote it")
+    return value
+
+
+Step = Annotated[Key | Many[Word] | dict[str, Any], BeforeValidator(_no_booleans)]
 """A step of a rule: a list of lemmas (and "@class" names), one "@class", or a token pattern."""
 
 

@@ -13,7 +13,6 @@ from pathlib import Path
 from conftest import Conversation
 from safety_corpus import figures, load, run
 
-from apprentice.actors.memory import LocalMemory
 from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.context import ContextExtractor
 
