@@ -135,7 +135,8 @@ def check_phrases(checks: Iterable[Mapping[str, Any]]) -> list[str]:
 @contextmanager
 def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool = True,
                   trace: bool = False,
-                  clock: Callable[[float], datetime] | None = None) -> Iterator[MindLink]:
+                  clock: Callable[[float], datetime] | None = None,
+                  robot: str | None = None) -> Iterator[MindLink]:
     """Pre-teach a scenario's knowledge, start the mind on it, and link it for the body.
 
     Args:
@@ -144,6 +145,7 @@ def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool =
         converse: Whether people's words go to the learning dialogue.
         trace: Print the messages between the mind's actors.
         clock: Simulated seconds to mind time (default: the scenario's day).
+        robot: Which robot of a fleet the body is (recorded with what it learns).
 
     Yields:
         The link; the mind stops (with every actor still running) when the block ends.
@@ -154,20 +156,22 @@ def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool =
             db = str(Path(folder) / "knowledge.sqlite")
         normaliser = Normaliser(load_pipeline())
         preteach(db, scenario.knowledge, normaliser, SimClock(scenario.day).before)
-        mind = stack.enter_context(Mind(db, trace=trace))
+        mind = stack.enter_context(Mind(db, trace=trace, robot=robot))
         yield MindLink(mind, scenario.mall, scenario.weather, scenario.day,
                        check_phrases(scenario.checks), converse, clock)
 
 
-def run_on_mind(path: str | Path, *, db: str | None = None, **options: Any) -> RunResult:
+def run_on_mind(path: str | Path, *, db: str | None = None, robot: str | None = None,
+                **options: Any) -> RunResult:
     """Run a scenario file with the real mind: pre-teach, start the mind, run, check.
 
     Args:
         path: The scenario YAML file.
         db: Knowledge base (path or URL) the scenario's knowledge is taught into and the mind
             runs on; None: a temporary SQLite file.
+        robot: Which robot of a fleet the body is.
         options: Passed on to :func:`apprentice.sim.scenario.run_scenario`.
     """
     scenario = load_scenario(path)
-    with scenario_mind(scenario, db) as link:
+    with scenario_mind(scenario, db, robot=robot) as link:
         return run_scenario(scenario, link=link, **options)

@@ -35,11 +35,13 @@ class DialogueActor(Shell):
 
     name = "dialogue"
 
-    def __init__(self, person: str, refs: dict[str, pykka.ActorRef[Any]]) -> None:
+    def __init__(self, person: str, refs: dict[str, pykka.ActorRef[Any]],
+                 robot: str | None = None) -> None:
         super().__init__()
         self.person = person
         self.refs = refs
-        self.dialogue = LearningDialogue(person, ActorMemory(refs["kb"], refs["planner"]))
+        self.dialogue = LearningDialogue(person, ActorMemory(refs["kb"], refs["planner"]),
+                                         robot=robot)
         self.conversation: int | None = None
         self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last(),
                          Adopt: self.adopt}

@@ -91,11 +91,14 @@ class Mind:
         idle_seconds: A conversation not heard from for this long is ended when another
             person steps up (its actor stopped), so visitors who walk away cost nothing.
         max_open: At most this many conversations stay open; the longest idle ends first.
+        robot: Which robot of a fleet this is (`chat --robot`): recorded with what it learns,
+            and said when another robot explains it ("Max told my colleague at the ...").
     """
 
     def __init__(self, db: str, trace: bool = False, idle_seconds: float = 600.0,
-                 max_open: int = 200) -> None:
+                 max_open: int = 200, robot: str | None = None) -> None:
         self.db = db
+        self.robot = clean_name(robot) if robot else None
         Tracer.enabled = trace
         self.idle_seconds, self.max_open = idle_seconds, max_open
         self.refs: dict[str, pykka.ActorRef[Any]] = {}
@@ -118,7 +121,7 @@ class Mind:
         try:
             nlp = load_pipeline()
             self.normaliser = Normaliser(nlp)
-            kb = KnowledgeBase(self.db)
+            kb = KnowledgeBase(self.db, robot=self.robot)
             self.kb_url = kb.url
             rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
             triples = tuple(kb.triples())
@@ -170,7 +173,7 @@ class Mind:
                 return old
             if old is not None:
                 old.end()
-            ref = DialogueActor.start(person, dict(self.refs))
+            ref = DialogueActor.start(person, dict(self.refs), self.robot)
             self._open[person] = conversation = Conversation(person, ref)
             return conversation
 

@@ -27,7 +27,7 @@ def run_chat(args: argparse.Namespace) -> int:
     interactive = sys.stdin.isatty()
     # Piped output is only the robot's lines; the banner goes to stderr there.
     info = sys.stdout if interactive else sys.stderr
-    with Mind(args.db, trace=args.trace) as mind:
+    with Mind(args.db, trace=args.trace, robot=args.robot) as mind:
         triples = len(mind.known())
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",

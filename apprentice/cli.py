@@ -38,7 +38,7 @@ from pathlib import Path
 from typing import NoReturn
 
 from apprentice import __version__
-from apprentice.settings import default_user, resolve_db, setup_logging
+from apprentice.settings import default_robot, default_user, resolve_db, setup_logging
 
 __all__ = ["FAILURE", "INTERRUPTED", "OK", "USAGE", "UsageError", "build_parser", "main",
            "run_command"]
@@ -140,6 +140,7 @@ def _chat(commands: Subparsers) -> None:
                                "utterance and each reply is printed as 'Robot: <text>'.")
     chat.add_argument("--user", default=default_user(),
                       help="who is talking (default: $APPRENTICE_USER, else Visitor)")
+    _robot_option(chat)
     chat.add_argument("--trace", action="store_true",
                       help="print the messages flowing between actors (to stderr)")
     chat.add_argument("--sim", metavar="SCENARIO",
@@ -221,6 +222,12 @@ def _kb(commands: Subparsers) -> None:
                  language=_always if name == "why" else _never)
 
 
+def _robot_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--robot", metavar="NAME", default=default_robot(),
+                        help="which robot of a fleet this is, recorded with what it learns, "
+                             "e.g. entrance (default: $APPRENTICE_ROBOT, else the host name)")
+
+
 def _sim(commands: Subparsers) -> None:
     sim = commands.add_parser("sim", parents=_options(),
                               help="run a mall scenario in the MuJoCo simulation",
@@ -228,6 +235,7 @@ def _sim(commands: Subparsers) -> None:
                               "check it. Without --db (and $APPRENTICE_DB) the scenario's "
                               "knowledge is taught into a temporary knowledge base.")
     sim.add_argument("scenario", help="scenario YAML file, e.g. data/scenarios/rainy_exit.yaml")
+    _robot_option(sim)
     sim.add_argument("--render", metavar="DIR", help="save PNG frames at key moments here")
     sim.add_argument("--video", metavar="FILE", help="save a .gif (or .mp4) of the run")
     sim.add_argument("--realtime", action="store_true", help="run at wall-clock speed")

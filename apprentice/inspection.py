@@ -66,7 +66,8 @@ def _credit_lines(triple: TripleRecord, indent: str = "  ") -> list[str]:
     for credit in triple.credits:
         said = f'  "{credit.said}"' if credit.said else ""
         part = "confirmed" if credit.part == "confirmation" else credit.part
-        lines.append(f"{indent}{part + ':':11} {credit.person}, {_when(credit.at)}{said}")
+        robot = f", robot {credit.robot}" if credit.robot else ""
+        lines.append(f"{indent}{part + ':':11} {credit.person}, {_when(credit.at)}{robot}{said}")
     return lines
 
 

@@ -13,6 +13,9 @@ Every command resolves its knowledge base with :func:`resolve_db` and sets up lo
     ``~/.local/state/apprentice/log``). The file rotates at 1 MB and keeps 3 old ones.
 ``APPRENTICE_USER``
     Who is talking in ``apprentice chat`` when ``--user`` is not given (default: Visitor).
+``APPRENTICE_ROBOT``
+    Which robot of a fleet this is (``chat``/``sim`` ``--robot``; default: the host name),
+    recorded with everything it learns.
 
 Nothing here imports a floor at module level: the command tree imports this module and must
 answer ``--help`` at once.
@@ -28,17 +31,26 @@ from pathlib import Path
 DB_VARIABLE = "APPRENTICE_DB"
 LOG_DIR_VARIABLE = "APPRENTICE_LOG_DIR"
 USER_VARIABLE = "APPRENTICE_USER"
+ROBOT_VARIABLE = "APPRENTICE_ROBOT"
 LOG_FILE = "apprentice.log"
 LOG_BYTES = 1_000_000  # one file's size before it rotates
 LOG_BACKUPS = 3  # rotated files kept: apprentice.log.1 ... .3
 
-__all__ = ["DB_VARIABLE", "LOG_DIR_VARIABLE", "USER_VARIABLE", "default_user", "log_dir",
+__all__ = ["DB_VARIABLE", "LOG_DIR_VARIABLE", "ROBOT_VARIABLE", "USER_VARIABLE", "default_robot",
+           "default_user", "log_dir",
            "resolve_db", "setup_logging", "shown_url"]
 
 
 def default_user() -> str:
     """Who talks in ``chat`` without ``--user``: ``$APPRENTICE_USER``, else Visitor."""
     return os.environ.get(USER_VARIABLE) or "Visitor"
+
+
+def default_robot() -> str:
+    """Which robot this is without ``--robot``: ``$APPRENTICE_ROBOT``, else the host name."""
+    import socket
+
+    return os.environ.get(ROBOT_VARIABLE) or socket.gethostname().split(".")[0] or "robot"
 
 
 def resolve_db(option: str | None, *, temporary: bool = False) -> str | None:

@@ -156,7 +156,7 @@ def run_sim_chat(args: argparse.Namespace) -> int:
     info = sys.stdout if interactive else sys.stderr
     scenario = load_scenario(args.sim)
     with scenario_mind(scenario, args.db, converse=False, trace=args.trace,
-                       clock=lambda _now: datetime.now()) as link:
+                       clock=lambda _now: datetime.now(), robot=args.robot) as link:
         printer = TimelinePrinter.start(sys.stderr)
         body = EmbodimentActor.start(scenario.path, link, [printer], realtime=True,
                                      console=True)

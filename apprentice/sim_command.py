@@ -26,7 +26,7 @@ def run_cli(args: argparse.Namespace) -> int:
     if args.viewer:
         return _view(args.scenario, args.db)
     # A scenario that cannot be loaded or run raises SimError: one line, exit 1.
-    result = run_on_mind(args.scenario, db=args.db, realtime=args.realtime,
+    result = run_on_mind(args.scenario, db=args.db, robot=args.robot, realtime=args.realtime,
                          render_dir=args.render, video=args.video,
                          on_entry=lambda e: print(e, flush=True))
     print(result.summary())

@@ -17,6 +17,7 @@ from sqlalchemy.engine import make_url
 from sqlalchemy.exc import ArgumentError, SQLAlchemyError
 
 from apprentice.knowledge.errors import KnowledgeError
+from apprentice.knowledge.models import ROBOT_OPTION
 
 log = logging.getLogger(__name__)
 
@@ -25,7 +26,7 @@ BUSY_TIMEOUT_MS = 5_000  # how long a process waits for another's write (or migr
 # Any number that identifies "the apprentice schema migration" to PostgreSQL's advisory locks.
 MIGRATION_LOCK = 0x61707072
 WRITE_OPTION = "apprentice_write"  # execution option of the engine that writes (see `writer`)
-# The advisory lock every writing transaction holds on PostgreSQL (see `_begin_postgresql`).
+# The advisory lock every writing transaction holds on PostgreSQL (see `_lock_before_reading`).
 WRITE_LOCK = 0x61707077
 # The channel a PostgreSQL transaction that changed knowledge NOTIFYs (knowledge.changes listens).
 CHANNEL = "apprentice_knowledge"
@@ -33,6 +34,7 @@ CHANNEL = "apprentice_knowledge"
 _KNOWLEDGE_WRITE = re.compile(
     r'^\s*(?:INSERT\s+INTO|UPDATE|DELETE\s+FROM)\s+"?(?:triple|triple_context|provenance)"?\b',
     re.IGNORECASE)
+_LOG_APPEND = re.compile(r'^\s*INSERT\s+INTO\s+"?log_entry"?\b', re.IGNORECASE)
 
 
 def default_url() -> str:
@@ -75,14 +77,28 @@ def _begin(connection: Connection) -> None:
 
 
 def _begin_postgresql(connection: Connection) -> None:
-    # PostgreSQL's equivalent of BEGIN IMMEDIATE: a writer takes one transaction-scoped
-    # advisory lock before it reads what it will change, so robots teaching the same concept at
-    # once run one after the other (READ COMMITTED: each statement after the lock sees what the
-    # previous writer committed) instead of racing into a unique-constraint violation. Readers
-    # take no lock. The lock ends with the transaction, also when the connection is lost.
     connection.info.pop(CHANNEL, None)
-    if connection.get_execution_options().get(WRITE_OPTION, False):
-        connection.exec_driver_sql(f"SELECT pg_advisory_xact_lock({WRITE_LOCK})")
+    connection.info.pop(WRITE_OPTION, None)
+
+
+def _lock_before_reading(connection: Connection, cursor: Any, statement: str,
+                         *_args: Any) -> None:
+    # PostgreSQL's equivalent of BEGIN IMMEDIATE: a writer takes one transaction-scoped
+    # advisory lock before its first statement that reads or changes knowledge, so robots
+    # teaching the same concept at once run one after the other (READ COMMITTED: every
+    # statement after the lock sees what the previous writer committed) instead of racing into
+    # a unique-constraint violation. Appending to the log needs no lock, so a turn's log entries
+    # never wait for another robot's teaching. The lock ends with the transaction, also when
+    # the connection is lost. Readers take no lock.
+    if WRITE_OPTION in connection.info or _LOG_APPEND.match(statement) or \
+            not connection.get_execution_options().get(WRITE_OPTION, False):
+        return
+    connection.info[WRITE_OPTION] = True
+    lock = cursor.connection.cursor()
+    try:
+        lock.execute(f"SELECT pg_advisory_xact_lock({WRITE_LOCK})")
+    finally:
+        lock.close()
 
 
 def _notify_knowledge_change(connection: Connection, cursor: Any, statement: str,
@@ -101,9 +117,10 @@ def _notify_knowledge_change(connection: Connection, cursor: Any, statement: str
         notify.close()
 
 
-def writer(engine: Engine) -> Engine:
-    """The engine for transactions that write: on SQLite they begin with the write lock held."""
-    return engine.execution_options(**{WRITE_OPTION: True})
+def writer(engine: Engine, robot: str | None = None) -> Engine:
+    """The engine for transactions that write: on SQLite they begin with the write lock held
+    (on PostgreSQL with an advisory lock), and the provenance they insert names `robot`."""
+    return engine.execution_options(**{WRITE_OPTION: True, ROBOT_OPTION: robot})
 
 
 def open_engine(path_or_url: str) -> Engine:
@@ -123,6 +140,7 @@ def open_engine(path_or_url: str) -> Engine:
             event.listen(engine, "begin", _begin)
         elif backend == "postgresql":
             event.listen(engine, "begin", _begin_postgresql)
+            event.listen(engine, "before_cursor_execute", _lock_before_reading)
             event.listen(engine, "after_cursor_execute", _notify_knowledge_change)
         migrate(engine)
     except (SQLAlchemyError, ArgumentError, ImportError, OSError) as exc:

@@ -8,9 +8,18 @@ problem -> cause -> solution triples built from them, and the provenance of ever
 from __future__ import annotations
 
 from datetime import datetime
+from typing import Any
 
 from sqlalchemy import ForeignKey, Index, String, Text, UniqueConstraint
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
+
+ROBOT_OPTION = "apprentice_robot"  # the execution option naming the robot that writes
+
+
+def writing_robot(context: Any) -> str | None:
+    """The robot a connection writes for: its `ROBOT_OPTION` (see `knowledge.db.writer`)."""
+    robot = context.execution_options.get(ROBOT_OPTION)
+    return str(robot) if robot else None
 
 
 class Base(DeclarativeBase):
@@ -123,5 +132,10 @@ class Provenance(Base):
     person_id: Mapped[int] = mapped_column(ForeignKey("person.id"))
     at: Mapped[datetime]
     log_entry_id: Mapped[int | None] = mapped_column(ForeignKey("log_entry.id"), nullable=True)
+    # Which robot of a fleet learned it (`chat --robot`); None when no robot was named (an
+    # import, or knowledge from before migration 0005). Stamped on every row its writer
+    # inserts (see `writing_robot`).
+    robot: Mapped[str | None] = mapped_column(String(200), nullable=True,
+                                              default=writing_robot)
     person: Mapped[Person] = relationship()
     log_entry: Mapped[LogEntry | None] = relationship()

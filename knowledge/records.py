@@ -62,6 +62,7 @@ class Credit:
     part: str  # problem, cause, solution or confirmation
     at: datetime
     said: str | None = None  # the utterance, when it is in the log
+    robot: str | None = None  # the robot of a fleet that learned it (`chat --robot`), if named
 
 
 @dataclass(frozen=True)

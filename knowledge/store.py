@@ -33,11 +33,12 @@ __all__ = ["KnowledgeBase", "KnowledgeError"]
 class KnowledgeBase:
     """Problem -> cause -> solution knowledge with provenance, over any SQLAlchemy URL."""
 
-    def __init__(self, path_or_url: str) -> None:
-        self.url = path_or_url
+    def __init__(self, path_or_url: str, robot: str | None = None) -> None:
+        """Open a knowledge base; `robot` names the robot whose learning it records."""
+        self.url, self.robot = path_or_url, robot
         self.engine: Engine = open_engine(path_or_url)
         self._sessions = sessionmaker(self.engine, expire_on_commit=False)
-        self._writes = sessionmaker(writer(self.engine), expire_on_commit=False)
+        self._writes = sessionmaker(writer(self.engine, robot), expire_on_commit=False)
 
     def close(self) -> None:
         """Release all database connections."""
@@ -424,7 +425,7 @@ def _record(triple: m.Triple) -> TripleRecord:
     assert problem is not None and cause is not None
     credits = tuple(
         Credit(person=p.person.name, part=p.part, at=p.at,
-               said=p.log_entry.text if p.log_entry is not None else None)
+               said=p.log_entry.text if p.log_entry is not None else None, robot=p.robot)
         for p in triple.provenance)
     return TripleRecord(
         id=triple.id, problem=problem, cause=cause, solution=concept(triple.solution),

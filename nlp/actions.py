@@ -265,7 +265,7 @@ def reject_suggestion(talk: Talk) -> Outcome:
 def explain(talk: Talk) -> Outcome | tuple[Outcome, ...]:
     """Explain where the last suggestion came from: who taught it, when."""
     suggestion = talk.slots.suggestion
-    return Outcome("nothing") if suggestion is None else explanation(suggestion)
+    return Outcome("nothing") if suggestion is None else explanation(suggestion, talk.robot)
 
 
 # -- questions and leaving ----------------------------------------------------------------------

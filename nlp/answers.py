@@ -91,8 +91,10 @@ def _facts(triples: list[TripleRecord]) -> str:
     return "; ".join(facts)
 
 
-def explanation(suggestion: Suggestion) -> tuple[Outcome, ...]:
-    """Where a suggestion came from: who taught the problem and the solution, and when.
+def explanation(suggestion: Suggestion, robot: str | None = None) -> tuple[Outcome, ...]:
+    """Where a suggestion came from: who taught the problem and the solution, when, and to
+    which robot: "Max told me", or, learned by another robot of the fleet than `robot`, "Max
+    told my colleague at the entrance".
 
     Outcomes: `taught` (one person taught it all) or `taught_and_solved` (another person gave
     the solution), then `confirmed_once` or `confirmed` when people confirmed it.
@@ -103,11 +105,13 @@ def explanation(suggestion: Suggestion) -> tuple[Outcome, ...]:
     words = {"problem": gerund(triple.problem), "effect": effect(suggestion.cause),
              "solution": base(suggestion.solution),
              "teacher": teacher.person if teacher else "Someone",
+             "listener": _listener(teacher.robot if teacher else None, robot),
              "date": _day(teacher.at) if teacher else "some day"}
     about = (triple.problem, suggestion.cause, suggestion.solution, triple.id)
     if solver is not None and teacher is not None and solver.person != teacher.person:
         told = Outcome("taught_and_solved",
-                       {"solver": solver.person, "solver_date": _day(solver.at), **words}, about)
+                       {"solver": solver.person, "solver_date": _day(solver.at),
+                        "solver_listener": _listener(solver.robot, robot), **words}, about)
     else:
         told = Outcome("taught", words, about)
     confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
@@ -116,6 +120,15 @@ def explanation(suggestion: Suggestion) -> tuple[Outcome, ...]:
     if confirmed:
         return told, Outcome("confirmed", {"count": str(len(confirmed))})
     return (told,)
+
+
+def _listener(learned_by: str | None, robot: str | None) -> str:
+    """Who was told: this robot ("me"), or a colleague named by its place or its name."""
+    if not learned_by or learned_by == robot:
+        return "me"
+    if all(word.isalpha() and word.islower() for word in learned_by.split()):
+        return f"my colleague at the {learned_by}"  # robots named by where they stand
+    return f"my colleague {learned_by}"
 
 
 def _day(at: datetime) -> str:

@@ -31,9 +31,10 @@ __all__ = ["LearningDialogue", "Memory", "Part", "Slots", "Turn"]
 class LearningDialogue:
     """One conversation with one person, turning complaints into knowledge and back."""
 
-    def __init__(self, person: str, memory: Memory, definition: Script | None = None) -> None:
+    def __init__(self, person: str, memory: Memory, definition: Script | None = None,
+                 robot: str | None = None) -> None:
         self.script = definition or script()
-        self.talk = Talk(person, memory)
+        self.talk = Talk(person, memory, robot)
         self.state = self.script.start
         self.out = ReplyBuilder(self.script)
 

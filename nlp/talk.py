@@ -117,9 +117,10 @@ def _polarity(key: str) -> list[tuple[str, bool]]:
 class Talk:
     """One conversation's working memory: who, what is being answered, what was gathered."""
 
-    def __init__(self, person: str, memory: Memory) -> None:
+    def __init__(self, person: str, memory: Memory, robot: str | None = None) -> None:
         self.person = person
         self.memory = memory
+        self.robot = robot  # which robot of a fleet is talking (see `answers.explanation`)
         self.slots = Slots()
         self.offered: set[str] = set()  # solutions suggested in this conversation
         self.declined: Verdict | None = None  # why a part about to be taught was declined
