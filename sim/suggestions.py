@@ -115,7 +115,8 @@ class ConversationSource(Protocol):
 
 def suggestion_text(cause: Concept, solution: Concept) -> str:
     """Word a suggestion with the dialogue's own prompt, as the console says it."""
-    text, _act = script().prompt("suggest", cause=gerund(cause), solution=base(solution))
+    text, _act = script().prompt("suggest", cause=gerund(cause), solution=base(solution),
+                                 you="you")
     return text[:1].upper() + text[1:]
 
 
