@@ -21,6 +21,7 @@ from apprentice.actors.messages import (
     TripleOf,
 )
 from apprentice.actors.shell import Shell, request
+from apprentice.knowledge.errors import KnowledgeError
 from apprentice.nlp.dialogue import LearningDialogue
 from apprentice.nlp.replies import Reply
 from apprentice.nlp.safety import redact
@@ -52,22 +53,36 @@ class DialogueActor(Shell):
     def hear(self, message: Hear) -> Reply:
         """Log the utterance, analyse it, answer it, log the answer."""
         try:
-            if self.conversation is None:
-                self.conversation = self._ask("kb", StartConversation(self.person, message.at))
-            # The log keeps what was said, with any personal data blanked out (nlp/safety.py).
-            said = self._ask("kb", Log(self.conversation, self.person, redact(message.text),
-                                       (), message.at))
+            said = self._log(message)
             analysis = self._ask("analyser", Analyse(message.text))
             reading = self._ask("context", Extract(analysis))
             reply = self.dialogue.respond(analysis, reading, message.at, said)
             # Told, not asked: the log entry need not delay the answer (a failure is logged).
-            self.refs["kb"].tell(LogReply(self.conversation, reply.text, reply.acts, message.at))
+            if self.conversation is not None:
+                self.refs["kb"].tell(LogReply(self.conversation, reply.text, reply.acts,
+                                              message.at))
         except Exception as exc:  # noqa: BLE001 - the person gets words, the log the traceback
             log.exception("the dialogue failed on %r", message.text[:200])
             text, act = self.dialogue.script.prompt("failed", reason=_reason(exc))
             return Reply(text, (act,))
         return reply
 
+
+    def _log(self, message: Hear) -> int | None:
+        """Log the utterance; returns its entry id, or None while the database is away.
+
+        Without the log the robot keeps talking from what it holds in memory (suggestions,
+        explanations); what it would learn gets an apology when it cannot be saved.
+        """
+        try:
+            if self.conversation is None:
+                self.conversation = self._ask("kb", StartConversation(self.person, message.at))
+            # The log keeps what was said, with any personal data blanked out (nlp/safety.py).
+            return self._ask("kb", Log(self.conversation, self.person, redact(message.text),
+                                       (), message.at))
+        except KnowledgeError as exc:
+            log.warning("cannot log %r: %s", message.text[:200], exc)
+            return None
 
     def adopt(self, message: Adopt) -> bool:
         """Take the body's suggestion of a triple as the dialogue's own; False if unknown."""

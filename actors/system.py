@@ -30,6 +30,7 @@ from apprentice.actors.messages import (
 )
 from apprentice.actors.planner import PlannerActor
 from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
+from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.text import clean_name, clean_utterance
@@ -165,7 +166,10 @@ class Mind:
         process (a second console, `apprentice kb forget`) changed it.
         """
         person = clean_name(person)
-        request(self.refs["kb"], CatchUp())
+        try:
+            request(self.refs["kb"], CatchUp())
+        except KnowledgeError as exc:  # the database is away: talk from what is in memory
+            log.warning("cannot catch up with the knowledge base: %s", exc)
         with self._lock:
             self._end_idle()
             old = self._open.get(person)
