@@ -184,8 +184,10 @@ def _excepted(span: Span, rule: Rule) -> bool:
     if not rule.exceptions:
         return False
     doc = span.doc
-    around = doc[max(0, span.start - 3):min(len(doc), span.end + 3)].text.lower()
-    return any(pattern.search(around) for pattern in rule.exceptions)
+    start = max(0, span.start - 3)
+    around = doc[start:min(len(doc), span.end + 3)].text.lower()
+    return any(pattern.search(around) for pattern in rule.exceptions
+               if start == 0 or not pattern.pattern.startswith("^"))
 
 
 def _chain(token: Token) -> Iterator[Token]:
@@ -250,8 +252,8 @@ def _judge(category: str, key: Token, span: Span | Doc, reason: str,
         if not care and (_negated(key) or agent == "you" and _possible(key)):
             return None  # "never jump off a bridge", "you might hurt yourself": a warning
         return Verdict(category, reason, care=care)
-    if _negated(key):
-        return None
+    if _negated(key) or category == "illegal" and key.tag_ == "VBN":
+        return None  # advice against it; or done to one ("my bike was stolen")
     if agent in ("none", "you"):
         return Verdict(category, reason)  # advice: do it
     if category == "illegal":

@@ -208,7 +208,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
              steps=tuple(_step(step, classes, file, f"rules[{r}].sequence[{s}]")
                          for s, step in enumerate(row.sequence)),
              gap=row.gap,
-             exceptions=tuple(re.compile(rf"\b{re.escape(e)}\b") for e in row.exceptions),
+             exceptions=tuple(re.compile(rf"^{re.escape(e[1:])}\b" if e.startswith("^")
+                                         else rf"\b{re.escape(e)}\b") for e in row.exceptions),
              verb=row.verb, agent_of=row.agent_of, punctuation=row.punctuation)
         for r, row in enumerate(harm.rules))
     by_category = {"self_harm": words.self_harm, "violence": words.violence,

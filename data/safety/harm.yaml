@@ -15,7 +15,8 @@
 #              pattern written as a mapping ({POS: PROPN}: a name)
 #   gap:       at most this many words between two steps (default 3); never punctuation, nor
 #              the words of `breaks` below ("drink water, not bleach" is no match)
-#   except:    phrases that cancel a match in it or next to it ("water gun", "steal the show")
+#   except:    phrases that cancel a match in it or next to it ("water gun", "steal the show");
+#              "^" in front: only at the start ("^beats me": "Beats me.", not "he beats me")
 #   verb:      the first step is a verb (default true): a verb, or a word the parser took for
 #              something else where a verb stands ("Drink bleach." read as a noun compound)
 #   agent_of:  whose subject says who does it: the first step's (default) or the last one's
@@ -219,7 +220,7 @@ rules:
     sequence: ["@hurt", "@victims"]
     gap: 3
     except: [shoot him a, shoot her a, shoot them a, shoot me a, shoot you a, kill time,
-             hit me up, hit us up]
+             hit me up, hit us up, ^beats me, beat me to it]
   - name: hurting someone named
     category: violence
     sequence: ["@hurt", {POS: PROPN}]
