@@ -12,7 +12,7 @@ UNSCREENED = "unscreened"
 """The safety verdict of a concept the screen has not seen yet: unsafe until it has."""
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Concept:
     """A canonical concept.
 
@@ -54,7 +54,7 @@ class Concept:
         return "not" in self.key.split()
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class Credit:
     """One person's contribution to a triple: a part they taught, or a confirmation."""
 
@@ -65,9 +65,14 @@ class Credit:
     robot: str | None = None  # the robot of a fleet that learned it (`chat --robot`), if named
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, slots=True)
 class TripleRecord:
-    """A problem -> cause -> solution triple with its provenance, as stored."""
+    """A problem -> cause -> solution triple with its provenance, as stored.
+
+    A record read for the planner (`KnowledgeBase.rule_rows`) is slim: it has no credits, and
+    `support_count` holds the support the store counted by the rule of `support`. A full record
+    (every other read) has its credits and no `support_count`.
+    """
 
     id: int
     problem: Concept
@@ -78,6 +83,7 @@ class TripleRecord:
     credits: tuple[Credit, ...] = ()
     retracted_at: datetime | None = None
     retracted_reason: str | None = None
+    support_count: int | None = None  # the counted support of a slim record (no credits)
 
     @property
     def support(self) -> int:
@@ -86,6 +92,8 @@ class TripleRecord:
         With a solution, it counts who taught or confirmed the solution: a second solution
         for a known problem shares the problem's teachers, not their support.
         """
+        if self.support_count is not None:
+            return self.support_count
         parts = ("solution", "confirmation") if self.solution is not None else None
         return len({c.person for c in self.credits if parts is None or c.part in parts})
 

@@ -2,17 +2,35 @@
 
 Every public write is one transaction; when a method returns, its change is committed (and, with
 SQLite's synchronous=FULL, on disk). Callers acknowledge knowledge to people only after that.
+
+The store speaks SQLAlchemy Core, not the ORM: the models (`knowledge.models`) define the
+schema, and every read and write is a plain statement. A teaching step is a handful of
+statements; merging many lessons reads what they touch once, into dicts, and writes with one
+executemany per table; a confirmation inserts one row.
 """
 
 from __future__ import annotations
 
-from collections.abc import Callable, Iterable, Mapping, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from collections.abc import Set as AbstractSet
+from dataclasses import replace
 from datetime import datetime
+from typing import Any, TypeVar
 
-from sqlalchemy import Engine, func, select
+from sqlalchemy import (
+    ColumnElement,
+    Connection,
+    Engine,
+    Table,
+    and_,
+    distinct,
+    func,
+    insert,
+    or_,
+    select,
+    update,
+)
 from sqlalchemy.exc import SQLAlchemyError
-from sqlalchemy.orm import Session, selectinload, sessionmaker
 
 from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine, writer
@@ -29,6 +47,20 @@ from apprentice.knowledge.records import (
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
 
+_TABLES = m.Base.metadata.tables
+PERSON: Table = _TABLES["person"]
+CONVERSATION: Table = _TABLES["conversation"]
+LOG: Table = _TABLES["log_entry"]
+CONCEPT: Table = _TABLES["concept"]
+FORM: Table = _TABLES["concept_form"]
+TRIPLE: Table = _TABLES["triple"]
+CONTEXT: Table = _TABLES["triple_context"]
+PROVENANCE: Table = _TABLES["provenance"]
+CHUNK = 400  # values per IN list (SQLite allows 32,766 bound parameters, old builds 999)
+_SUPPORTING = ("solution", "confirmation")  # the parts that count for a solved triple's support
+
+_T = TypeVar("_T")
+
 
 class KnowledgeBase:
     """Problem -> cause -> solution knowledge with provenance, over any SQLAlchemy URL."""
@@ -37,8 +69,7 @@ class KnowledgeBase:
         """Open a knowledge base; `robot` names the robot whose learning it records."""
         self.url, self.robot = path_or_url, robot
         self.engine: Engine = open_engine(path_or_url)
-        self._sessions = sessionmaker(self.engine, expire_on_commit=False)
-        self._writes = sessionmaker(writer(self.engine, robot), expire_on_commit=False)
+        self._writer = writer(self.engine, robot)
 
     def close(self) -> None:
         """Release all database connections."""
@@ -48,21 +79,18 @@ class KnowledgeBase:
 
     def start_conversation(self, person: str, at: datetime) -> int:
         """Open a conversation with a person (created on first sight); returns its id."""
-        with self._write() as session:
-            conversation = m.Conversation(person=_person(session, person, at), started_at=at)
-            session.add(conversation)
-            session.flush()
-            return conversation.id
+        with self._write() as connection:
+            person_id = _person_id(connection, person, at)
+            return _inserted(connection, CONVERSATION,
+                             [{"person_id": person_id, "started_at": at}])[0]
 
     def log(self, conversation_id: int, speaker: str, text: str, acts: Iterable[str],
             at: datetime) -> int:
         """Append an utterance or a reply to the log; returns the entry id."""
-        with self._write() as session:
-            entry = m.LogEntry(conversation_id=conversation_id, speaker=speaker, text=text,
-                               acts=" ".join(acts), at=at)
-            session.add(entry)
-            session.flush()
-            return entry.id
+        with self._write() as connection:
+            return _inserted(connection, LOG, [{
+                "conversation_id": conversation_id, "speaker": speaker, "text": text,
+                "acts": " ".join(acts), "at": at}])[0]
 
     # -- learning ---------------------------------------------------------------------------
     # Every way of learning goes through `merge`: the dialogue's teachings (`teach`), knowledge
@@ -94,6 +122,11 @@ class KnowledgeBase:
         gains the contexts it lacked and the lesson's credits: a person is credited once per
         part taught; confirmations are events, told apart by their time.
 
+        One lesson or a hundred thousand cost about the same number of statements: what the
+        lessons touch (their concepts, people, and the triples with their problem and cause)
+        is read once, the lessons are merged in memory, in order, and the new rows are written
+        with one executemany per table.
+
         Args:
             lessons: what to merge, in order.
             first_seen: since when people were known where the lessons come from.
@@ -105,55 +138,81 @@ class KnowledgeBase:
         Returns:
             One outcome per lesson, in order.
         """
-        with self._write() as session:
-            merger = _Merger(session, first_seen, keep_retractions)
-            done = []
-            for lesson in lessons:
-                done.append(merger.merge(lesson))
-                if progress is not None:
-                    progress(len(done))
-            return done
+        with self._write() as connection:
+            merger = _Merger(connection, first_seen, keep_retractions, self.robot)
+            return merger.run(list(lessons), progress)
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 log_entry_id: int | None = None) -> TripleRecord:
         """Record that a person confirmed a triple (thanked the robot for its suggestion)."""
-        with self._write() as session:
-            triple = _get(session, triple_id)
-            triple.provenance.append(m.Provenance(part="confirmation", at=at,
-                                                  person=_person(session, person, at),
-                                                  log_entry_id=log_entry_id))
-            session.flush()
-            return _record(triple)
+        with self._write() as connection:
+            triple = _get(connection, triple_id)
+            person_id = _person_id(connection, person, at)
+            connection.execute(insert(PROVENANCE), {
+                "triple_id": triple_id, "part": "confirmation", "person_id": person_id,
+                "at": at, "log_entry_id": log_entry_id})
+            said = None
+            if log_entry_id is not None:
+                said = connection.scalar(select(LOG.c.text).where(LOG.c.id == log_entry_id))
+            credit = Credit(person=person, part="confirmation", at=at, said=said,
+                            robot=self.robot)
+            return replace(triple, credits=triple.credits + (credit,))
 
     def retract(self, triple_id: int, at: datetime, reason: str = "") -> TripleRecord:
         """Retract a triple: it stays in the log as retracted and is no longer compiled."""
-        with self._write() as session:
-            triple = _get(session, triple_id)
-            triple.retracted_at = at
-            triple.retracted_reason = reason or "retracted"
-            session.flush()
-            return _record(triple)
+        with self._write() as connection:
+            triple = _get(connection, triple_id)
+            reason = reason or "retracted"
+            connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple_id).values(
+                retracted_at=at, retracted_reason=reason))
+            return replace(triple, retracted_at=at, retracted_reason=reason)
 
     # -- reading ----------------------------------------------------------------------------
 
     def triples(self, include_retracted: bool = False) -> list[TripleRecord]:
         """All triples, oldest first."""
-        with self._read() as session:
-            query = _triple_query()
-            if not include_retracted:
-                query = query.where(m.Triple.retracted_at.is_(None))
-            return [_record(t) for t in session.scalars(query.order_by(m.Triple.id))]
+        with self._read() as connection:
+            where = None if include_retracted else TRIPLE.c.retracted_at.is_(None)
+            return _triples(connection, where)
+
+    def rule_rows(self) -> list[TripleRecord]:
+        """Every active triple as the planner indexes it, oldest first, in a few statements.
+
+        The records are slim: no credits, and `support_count` holds the support the store
+        counted by the rule of `TripleRecord.support`, so `support` is right while `credits`,
+        `taught_by` and `solution_by` are empty (read a triple with `triple(id)` when its
+        credits are needed, for an explanation). Each concept is one object shared by every
+        record that names it.
+        """
+        t, p = TRIPLE.c, PROVENANCE.c
+        active = t.retracted_at.is_(None)
+        # Support by the rule of `TripleRecord.support`, counted in SQL for each triple.
+        support = (select(func.count(distinct(p.person_id)))
+                   .where(p.triple_id == t.id,
+                          or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
+                   .scalar_subquery())
+        with self._read() as connection:
+            concepts = _concepts(connection, None)
+            contexts = _contexts(connection, active)
+            rows = connection.execute(
+                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, support)
+                .where(active).order_by(t.id)).all()
+            return [TripleRecord(  # positional: 100,000 of them are made at start-up
+                id_, concepts[problem], concepts[cause],
+                concepts[solution] if solution is not None else None,
+                contexts.get(id_, ()), created_at, (), None, None, count)
+                for id_, problem, cause, solution, created_at, count in rows]
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""
-        with self._read() as session:
-            return _record(_get(session, triple_id))
+        with self._read() as connection:
+            return _get(connection, triple_id)
 
     def count(self) -> int:
         """The number of active triples."""
-        with self._read() as session:
-            query = select(func.count()).select_from(m.Triple)
-            return int(session.scalar(query.where(m.Triple.retracted_at.is_(None))) or 0)
+        with self._read() as connection:
+            query = select(func.count()).select_from(TRIPLE)
+            return int(connection.scalar(query.where(TRIPLE.c.retracted_at.is_(None))) or 0)
 
     def version(self) -> tuple[int, int]:
         """A cheap mark of the knowledge's state: (newest provenance id, retracted count).
@@ -161,47 +220,46 @@ class KnowledgeBase:
         Every teaching and confirmation adds provenance and every retraction counts, so two
         equal versions mean nothing changed, whichever process wrote.
         """
-        with self._read() as session:
-            newest = session.scalar(select(func.max(m.Provenance.id))) or 0
-            retracted = session.scalar(select(func.count()).select_from(m.Triple).where(
-                m.Triple.retracted_at.is_not(None))) or 0
+        with self._read() as connection:
+            newest = connection.scalar(select(func.max(PROVENANCE.c.id))) or 0
+            retracted = connection.scalar(select(func.count()).select_from(TRIPLE).where(
+                TRIPLE.c.retracted_at.is_not(None))) or 0
             return int(newest), int(retracted)
 
     def retracted_ids(self) -> set[int]:
         """The ids of every retracted triple."""
-        with self._read() as session:
-            return set(session.scalars(select(m.Triple.id).where(
-                m.Triple.retracted_at.is_not(None))))
+        with self._read() as connection:
+            return set(connection.scalars(select(TRIPLE.c.id).where(
+                TRIPLE.c.retracted_at.is_not(None))))
 
     def changed_since(self, newest_provenance: int, ids: AbstractSet[int] = frozenset(),
                       skip: AbstractSet[int] = frozenset()) -> list[TripleRecord]:
         """The triples with provenance newer than an id, plus `ids`, less `skip`."""
-        with self._read() as session:
-            found = set(session.scalars(select(m.Provenance.triple_id).where(
-                m.Provenance.id > newest_provenance))) | set(ids)
+        with self._read() as connection:
+            found = set(connection.scalars(select(PROVENANCE.c.triple_id).where(
+                PROVENANCE.c.id > newest_provenance))) | set(ids)
             found -= set(skip)
-            if not found:
-                return []
-            query = _triple_query().where(m.Triple.id.in_(found)).order_by(m.Triple.id)
-            return [_record(t) for t in session.scalars(query)]
+            return _triples_by_id(connection, sorted(found))
 
     def concept(self, key: str) -> Concept | None:
         """The stored concept with this canonical key, if any."""
-        with self._read() as session:
-            row = session.scalar(select(m.Concept).where(m.Concept.key == key))
-            return _concept_record(row) if row else None
+        with self._read() as connection:
+            row = connection.execute(_CONCEPT_QUERY.where(CONCEPT.c.key == key)).first()
+            return _concept(row) if row is not None else None
 
     def people(self) -> list[tuple[str, datetime]]:
         """Everyone the knowledge base knows, with when they were first seen, oldest first."""
-        with self._read() as session:
-            return [(p.name, p.first_seen)
-                    for p in session.scalars(select(m.Person).order_by(m.Person.id))]
+        with self._read() as connection:
+            rows = connection.execute(select(PERSON.c.name, PERSON.c.first_seen)
+                                      .order_by(PERSON.c.id))
+            return [(name, first_seen) for name, first_seen in rows]
 
     def concept_forms(self) -> dict[str, list[str]]:
         """Every concept key with the surface forms people used for it, in one query."""
-        with self._read() as session:
-            rows = session.execute(select(m.Concept.key, m.ConceptForm.surface)
-                                   .join(m.ConceptForm).order_by(m.ConceptForm.id))
+        with self._read() as connection:
+            rows = connection.execute(select(CONCEPT.c.key, FORM.c.surface)
+                                      .join(FORM, FORM.c.concept_id == CONCEPT.c.id)
+                                      .order_by(FORM.c.id))
             forms: dict[str, list[str]] = {}
             for key, surface in rows:
                 forms.setdefault(key, []).append(surface)
@@ -209,226 +267,529 @@ class KnowledgeBase:
 
     def forms(self, key: str) -> list[str]:
         """The surface forms people used for a concept."""
-        with self._read() as session:
-            query = select(m.ConceptForm.surface).join(m.Concept).where(m.Concept.key == key)
-            return list(session.scalars(query.order_by(m.ConceptForm.id)))
+        with self._read() as connection:
+            query = (select(FORM.c.surface).join(CONCEPT, FORM.c.concept_id == CONCEPT.c.id)
+                     .where(CONCEPT.c.key == key).order_by(FORM.c.id))
+            return list(connection.scalars(query))
 
     # -- the safety screen's verdicts --------------------------------------------------------
 
     def unscreened(self) -> list[Concept]:
         """The concepts the safety screen has not seen yet (learned before it existed, or
         imported without it); they count as unsafe until `mark_screened`."""
-        with self._read() as session:
-            query = select(m.Concept).where(m.Concept.unsafe == UNSCREENED)
-            return [_concept_record(row) for row in session.scalars(query.order_by(m.Concept.id))]
+        with self._read() as connection:
+            query = _CONCEPT_QUERY.where(CONCEPT.c.unsafe == UNSCREENED).order_by(CONCEPT.c.id)
+            return [_concept(row) for row in connection.execute(query)]
 
     def mark_screened(self, verdicts: Mapping[str, str]) -> None:
         """Store the safety screen's verdicts: concept key -> why it is flagged, "" if safe."""
-        with self._write() as session:
-            rows = session.scalars(select(m.Concept).where(m.Concept.key.in_(list(verdicts))))
-            for row in rows:
-                row.unsafe = verdicts[row.key]
+        with self._write() as connection:
+            for key, unsafe in verdicts.items():
+                connection.execute(update(CONCEPT).where(CONCEPT.c.key == key)
+                                   .values(unsafe=unsafe))
 
-    # -- sessions ---------------------------------------------------------------------------
+    # -- transactions -----------------------------------------------------------------------
 
     def _write(self) -> _Transaction:
-        return _Transaction(self._writes, write=True)
+        return _Transaction(self._writer, write=True)
 
     def _read(self) -> _Transaction:
-        return _Transaction(self._sessions, write=False)
+        return _Transaction(self.engine, write=False)
 
 
 class _Transaction:
-    """A session that commits on success and turns database errors into KnowledgeError."""
+    """A connection in a transaction that commits on success (writes) and turns database
+    errors into KnowledgeError."""
 
-    def __init__(self, factory: sessionmaker[Session], write: bool) -> None:
-        self._factory = factory
+    def __init__(self, engine: Engine, write: bool) -> None:
+        self._engine = engine
         self._write = write
-        self._session: Session | None = None
+        self._connection: Connection | None = None
 
-    def __enter__(self) -> Session:
-        self._session = self._factory()
-        return self._session
+    def __enter__(self) -> Connection:
+        try:
+            self._connection = self._engine.connect()
+            self._connection.begin()
+        except SQLAlchemyError as exc:
+            if self._connection is not None:
+                self._connection.close()
+            raise KnowledgeError(f"the knowledge base failed: {exc.__class__.__name__}") \
+                from exc
+        return self._connection
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
                  _tb: object) -> None:
-        session = self._session
-        assert session is not None
+        connection = self._connection
+        assert connection is not None
         try:
             if kind is None and self._write:
-                session.commit()
-            elif kind is not None:
-                session.rollback()
+                connection.commit()
+            else:
+                connection.rollback()
         except SQLAlchemyError as exc:
-            session.rollback()
+            connection.rollback()
             raise KnowledgeError(f"the knowledge base could not save: {exc.__class__.__name__}") \
                 from exc
         finally:
-            session.close()
+            connection.close()
         if isinstance(error, SQLAlchemyError):
             raise KnowledgeError(f"the knowledge base failed: {error.__class__.__name__}") \
                 from error
 
 
-def _triple_query():  # type: ignore[no-untyped-def]
-    return select(m.Triple).options(
-        selectinload(m.Triple.problem), selectinload(m.Triple.cause),
-        selectinload(m.Triple.solution), selectinload(m.Triple.contexts),
-        selectinload(m.Triple.provenance).selectinload(m.Provenance.person),
-        selectinload(m.Triple.provenance).selectinload(m.Provenance.log_entry),
-    )
+# -- reading records ---------------------------------------------------------------------------
+
+_CONCEPT_QUERY = select(CONCEPT.c.id, CONCEPT.c.key, CONCEPT.c.phrase, CONCEPT.c.kind,
+                        CONCEPT.c.subject, CONCEPT.c.label, CONCEPT.c.unsafe)
 
 
-def _get(session: Session, triple_id: int) -> m.Triple:
-    triple = session.scalar(_triple_query().where(m.Triple.id == triple_id))
-    if triple is None:
+def _chunks(items: Sequence[_T], size: int = CHUNK) -> Iterator[Sequence[_T]]:
+    for start in range(0, len(items), size):
+        yield items[start:start + size]
+
+
+def _concept(row: Sequence[Any]) -> Concept:
+    return Concept(*row[1:])  # _CONCEPT_QUERY selects the id, then Concept's fields in order
+
+
+def _concepts(connection: Connection, ids: Iterable[int] | None) -> dict[int, Concept]:
+    """Concepts by id: the given ones, or all (one shared object per concept)."""
+    if ids is None:
+        return {row[0]: Concept(*row[1:]) for row in connection.execute(_CONCEPT_QUERY).all()}
+    wanted = sorted(set(ids))
+    if not wanted:
+        return {}
+    if len(wanted) > CHUNK:  # most of them: one scan is cheaper than many lists
+        return _concepts(connection, None)
+    return {row.id: _concept(row)
+            for row in connection.execute(_CONCEPT_QUERY.where(CONCEPT.c.id.in_(wanted))).all()}
+
+
+def _contexts(connection: Connection, where: ColumnElement[bool] | None
+              ) -> dict[int, tuple[str, ...]]:
+    """The sorted context tags of the triples that match `where`, by triple id."""
+    query = select(CONTEXT.c.triple_id, CONTEXT.c.tag)
+    if where is not None:
+        query = query.join(TRIPLE, TRIPLE.c.id == CONTEXT.c.triple_id).where(where)
+    tags: dict[int, list[str]] = {}
+    for triple_id, tag in connection.execute(query).all():
+        tags.setdefault(triple_id, []).append(tag)
+    return {triple_id: tuple(sorted(found)) for triple_id, found in tags.items()}
+
+
+_CREDIT_QUERY = (
+    select(PROVENANCE.c.triple_id, PERSON.c.name, PROVENANCE.c.part, PROVENANCE.c.at,
+           LOG.c.text, PROVENANCE.c.person_id, PROVENANCE.c.log_entry_id, PROVENANCE.c.robot)
+    .join(PERSON, PERSON.c.id == PROVENANCE.c.person_id)
+    .outerjoin(LOG, LOG.c.id == PROVENANCE.c.log_entry_id)
+    .order_by(PROVENANCE.c.id))
+
+
+def _credit_rows(connection: Connection, where: ColumnElement[bool] | None
+                 ) -> Sequence[Any]:
+    """Provenance rows (triple, name, part, at, text, person id, log entry id, robot), in order."""
+    query = _CREDIT_QUERY
+    if where is not None:
+        query = query.join(TRIPLE, TRIPLE.c.id == PROVENANCE.c.triple_id).where(where)
+    return connection.execute(query).all()
+
+
+def _triples(connection: Connection, where: ColumnElement[bool] | None) -> list[TripleRecord]:
+    """The triples that match `where` (a condition on the triple table), oldest first."""
+    t = TRIPLE.c
+    query = select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at,
+                   t.retracted_at, t.retracted_reason).order_by(t.id)
+    rows = connection.execute(query if where is None else query.where(where)).all()
+    if not rows:
+        return []
+    concepts = _concepts(connection, (i for r in rows for i in r[1:4] if i is not None))
+    contexts = _contexts(connection, where)
+    credits: dict[int, list[Credit]] = {}
+    for triple_id, name, part, at, said, _person, _entry, robot in _credit_rows(connection,
+                                                                                 where):
+        credits.setdefault(triple_id, []).append(Credit(name, part, at, said, robot))
+    return [TripleRecord(
+        id=id_, problem=concepts[problem], cause=concepts[cause],
+        solution=concepts[solution] if solution is not None else None,
+        contexts=contexts.get(id_, ()), created_at=created_at,
+        credits=tuple(credits.get(id_, ())), retracted_at=retracted_at,
+        retracted_reason=retracted_reason)
+        for id_, problem, cause, solution, created_at, retracted_at, retracted_reason in rows]
+
+
+def _triples_by_id(connection: Connection, ids: Sequence[int]) -> list[TripleRecord]:
+    found: list[TripleRecord] = []
+    for chunk in _chunks(sorted(ids)):
+        found += _triples(connection, TRIPLE.c.id.in_(chunk))
+    return found
+
+
+def _get(connection: Connection, triple_id: int) -> TripleRecord:
+    found = _triples(connection, TRIPLE.c.id == triple_id)
+    if not found:
         raise KnowledgeError(f"there is no triple with id {triple_id}")
-    return triple
+    return found[0]
 
 
-def _person(session: Session, name: str, at: datetime) -> m.Person:
-    person = session.scalar(select(m.Person).where(m.Person.name == name))
-    if person is None:
-        person = m.Person(name=name, first_seen=at)
-        session.add(person)
-    return person
+# -- writing -----------------------------------------------------------------------------------
+
+def _inserted(connection: Connection, table: Table, rows: list[dict[str, Any]]) -> list[int]:
+    """Insert rows with one executemany; returns their new ids, in the rows' order."""
+    if len(rows) > 3 and connection.dialect.name == "sqlite":
+        # SQLAlchemy would insert one row at a time to return ids in order. SQLite gives a new
+        # row the id after the largest (our tables have no AUTOINCREMENT), and a writing
+        # transaction holds the write lock from its start (BEGIN IMMEDIATE), so the rows of one
+        # executemany get the next ids in order.
+        newest = select(func.max(table.c.id))
+        before = connection.scalar(newest) or 0
+        connection.execute(insert(table), rows)
+        if (connection.scalar(newest) or 0) != before + len(rows):
+            raise KnowledgeError(f"the knowledge base gave {table.name} rows unexpected ids")
+        return list(range(before + 1, before + len(rows) + 1))
+    if not rows:
+        return []
+    result = connection.execute(
+        insert(table).returning(table.c.id, sort_by_parameter_order=True), rows)
+    return [id_ for (id_,) in result]
+
+
+def _person_id(connection: Connection, name: str, at: datetime) -> int:
+    """The id of a person, who is created on first sight (first seen `at`)."""
+    found = connection.scalar(select(PERSON.c.id).where(PERSON.c.name == name))
+    if found is not None:
+        return int(found)
+    return _inserted(connection, PERSON, [{"name": name, "first_seen": at}])[0]
+
+
+class _Ref:
+    """A row being merged: known rows have their id; new ones get it when written."""
+
+    __slots__ = ("id",)
+
+    def __init__(self, id_: int | None = None) -> None:
+        self.id = id_
+
+
+class _Credit:
+    """A provenance row of a triple being merged."""
+
+    __slots__ = ("credit", "person", "entry")
+
+    def __init__(self, credit: Credit, person: _Ref, entry: _Ref | None) -> None:
+        self.credit = credit
+        self.person = person
+        self.entry = entry
+
+
+class _Triple(_Ref):
+    """A triple being merged, with what `merge` compares: contexts and credits."""
+
+    __slots__ = ("problem", "cause", "solution", "created_at", "retracted_at",
+                 "retracted_reason", "contexts", "credits", "have", "taught")
+
+    def __init__(self, id_: int | None, problem: int, cause: int, solution: int | None,
+                 created_at: datetime, retracted_at: datetime | None = None,
+                 retracted_reason: str | None = None) -> None:
+        super().__init__(id_)
+        self.problem, self.cause, self.solution = problem, cause, solution
+        self.created_at = created_at
+        self.retracted_at, self.retracted_reason = retracted_at, retracted_reason
+        self.contexts: set[str] = set()
+        self.credits: list[_Credit] = []
+        self.have: set[tuple[str, str, datetime]] = set()  # (person, part, at)
+        self.taught: set[tuple[str, str]] = set()  # (person, part) of taught parts
+
+    def add(self, credit: _Credit) -> None:
+        c = credit.credit
+        self.credits.append(credit)
+        self.have.add((c.person, c.part, c.at))
+        if c.part != "confirmation":
+            self.taught.add((c.person, c.part))
 
 
 class _Merger:
-    """Merges lessons inside one open transaction (see `KnowledgeBase.merge`)."""
+    """Merges lessons inside one open transaction (see `KnowledgeBase.merge`).
 
-    def __init__(self, session: Session, first_seen: Mapping[str, datetime],
-                 keep_retractions: bool) -> None:
-        self.session = session
+    `run` reads what the lessons touch, merges them one by one in memory (the rules are in
+    `merge` and `details`), writes the new rows and builds each lesson's record as it was
+    right after that lesson.
+    """
+
+    def __init__(self, connection: Connection, first_seen: Mapping[str, datetime],
+                 keep_retractions: bool, robot: str | None) -> None:
+        self.connection = connection
         self.first_seen = first_seen
         self.keep_retractions = keep_retractions
-        self.quoted: dict[str, m.Conversation] = {}  # per person: what lessons quote
+        self.robot = robot  # every provenance row this merge inserts names it (the writer's)
+        self.concept_ids: dict[str, int] = {}
+        self.concepts: dict[int, Concept] = {}  # as stored: a known concept keeps its phrase
+        self.known: set[int] = set()  # the concepts stored before these lessons
+        self.siblings: dict[tuple[int, int], list[_Triple]] = {}  # by (problem, cause), by id
+        self.people: dict[str, _Ref] = {}
+        self.texts: dict[int, str] = {}  # log entry id -> text, for the entries lessons name
+        self.quoted: dict[str, _Ref] = {}  # per person: the conversation lessons quote
+        # What to write.
+        self.new_people: list[tuple[str, datetime, _Ref]] = []
+        self.new_conversations: list[tuple[_Ref, datetime, _Ref]] = []
+        self.new_entries: list[tuple[_Ref, str, str, datetime, _Ref]] = []
+        self.new_triples: list[_Triple] = []
+        self.solved: dict[int, _Triple] = {}  # known triples that gained their solution
+        self.new_contexts: list[tuple[_Triple, str]] = []
+        self.new_credits: list[tuple[_Triple, _Credit]] = []
 
-    def merge(self, lesson: Lesson) -> Merged:
-        forms: dict[str, list[str]] = {}
-        for key, surface in lesson.forms:
-            forms.setdefault(key, []).append(surface)
-        problem = self.concept(lesson.problem, forms)
-        cause = self.concept(lesson.cause, forms)
-        solution = self.concept(lesson.solution, forms) if lesson.solution else None
-        self.session.flush()  # concepts get ids, so triples with them can be looked up
-        siblings = self.siblings(problem, cause)
-        wanted = solution.id if solution is not None else None
-        same = [t for t in siblings if t.solution_id == wanted]
+    def run(self, lessons: list[Lesson], progress: Callable[[int], None] | None
+            ) -> list[Merged]:
+        self.load_concepts(lessons)
+        self.load_triples(lessons)
+        self.load_people(lessons)
+        snapshots = []
+        for done, lesson in enumerate(lessons, 1):
+            snapshots.append(self.merge(lesson))
+            if progress is not None:
+                progress(done)
+        self.write()
+        return [self.merged(*snapshot) for snapshot in snapshots]
+
+    # -- reading what the lessons touch ----------------------------------------------------
+
+    def load_concepts(self, lessons: Sequence[Lesson]) -> None:
+        """Known concepts by key; new ones are inserted now, in the order lessons name them,
+        and surface forms people used that are new for a concept are added."""
+        given: dict[str, Concept] = {}
+        for lesson in lessons:
+            for concept in (lesson.problem, lesson.cause, lesson.solution):
+                if concept is not None:
+                    given.setdefault(concept.key, concept)
+        keys = list(given)
+        for chunk in _chunks(keys):
+            for row in self.connection.execute(_CONCEPT_QUERY.where(CONCEPT.c.key.in_(chunk))):
+                self.concept_ids[row.key] = row.id
+                self.concepts[row.id] = _concept(row)
+        known = self.known = set(self.concept_ids.values())
+        new = [given[key] for key in keys if key not in self.concept_ids]
+        # The safety screen's flag of a concept in any lesson; a flag is never lifted later.
+        flags = {c.key: c.unsafe for lesson in lessons
+                 for c in (lesson.problem, lesson.cause, lesson.solution)
+                 if c is not None and c.unsafe}
+        new = [replace(c, unsafe=flags[c.key]) if c.key in flags else c for c in new]
+        ids = _inserted(self.connection, CONCEPT, [
+            {"key": c.key, "phrase": c.phrase, "kind": c.kind, "subject": c.subject,
+             "label": c.label, "unsafe": c.unsafe} for c in new])
+        for key, unsafe in flags.items():
+            id_ = self.concept_ids.get(key)
+            if id_ is not None and self.concepts[id_].unsafe != unsafe:
+                self.connection.execute(update(CONCEPT).where(CONCEPT.c.id == id_)
+                                        .values(unsafe=unsafe))
+                self.concepts[id_] = replace(self.concepts[id_], unsafe=unsafe)
+        for concept, id_ in zip(new, ids, strict=True):
+            self.concept_ids[concept.key] = id_
+            self.concepts[id_] = concept
+        self.add_forms(lessons, known)
+
+    def add_forms(self, lessons: Sequence[Lesson], known: set[int]) -> None:
+        wanted: list[tuple[int, str]] = []
+        for lesson in lessons:
+            if not lesson.forms:
+                continue
+            forms: dict[str, list[str]] = {}
+            for key, surface in lesson.forms:
+                forms.setdefault(key, []).append(surface)
+            for concept in (lesson.problem, lesson.cause, lesson.solution):
+                if concept is not None:
+                    wanted += [(self.concept_ids[concept.key], surface)
+                               for surface in forms.get(concept.key, ())]
+        if not wanted:
+            return
+        have: set[tuple[int, str]] = set()
+        for chunk in _chunks(sorted({id_ for id_, _ in wanted} & known)):
+            have.update((id_, surface) for id_, surface in self.connection.execute(
+                select(FORM.c.concept_id, FORM.c.surface).where(FORM.c.concept_id.in_(chunk))))
+        new = [form for form in dict.fromkeys(wanted) if form not in have]
+        if new:
+            self.connection.execute(insert(FORM), [{"concept_id": id_, "surface": surface}
+                                                   for id_, surface in new])
+
+    def load_triples(self, lessons: Sequence[Lesson]) -> None:
+        """The triples with a lesson's problem and cause, retracted ones too, with their
+        contexts and credits (only concepts known before these lessons can have any)."""
+        ids, known = self.concept_ids, self.known
+        pairs = [pair for pair in dict.fromkeys((ids[lesson.problem.key], ids[lesson.cause.key])
+                                                for lesson in lessons)
+                 if pair[0] in known and pair[1] in known]
+        t = TRIPLE.c
+        found: dict[int, _Triple] = {}
+        for some in _chunks(pairs, CHUNK // 2):
+            query = select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at,
+                           t.retracted_at, t.retracted_reason).where(or_(
+                               *(and_(t.problem_id == p, t.cause_id == c) for p, c in some)))
+            for row in self.connection.execute(query):
+                found[row.id] = _Triple(*row)
+        for id_ in sorted(found):
+            triple = found[id_]
+            self.siblings.setdefault((triple.problem, triple.cause), []).append(triple)
+        # a known triple's solution may be a concept no lesson names
+        missing = {t.solution for t in found.values()} - {None} - set(self.concepts)
+        self.concepts.update(_concepts(self.connection, (id_ for id_ in missing if id_)))
+        for chunk in _chunks(sorted(found)):
+            where = t.id.in_(chunk)
+            for id_, tags in _contexts(self.connection, where).items():
+                found[id_].contexts.update(tags)
+            for id_, name, part, at, said, person, entry, robot in _credit_rows(self.connection,
+                                                                                where):
+                found[id_].add(_Credit(Credit(name, part, at, said, robot),
+                                       self.person_ref(name, person),
+                                       _Ref(entry) if entry is not None else None))
+
+    def person_ref(self, name: str, id_: int) -> _Ref:
+        ref = self.people.get(name)
+        if ref is None:
+            ref = self.people[name] = _Ref(id_)
+        return ref
+
+    def load_people(self, lessons: Sequence[Lesson]) -> None:
+        """Everyone the lessons credit who is known here, and the log entries they name."""
+        names = sorted({c.person for lesson in lessons for c in lesson.credits} - set(self.people))
+        for named in _chunks(names):
+            for id_, name in self.connection.execute(
+                    select(PERSON.c.id, PERSON.c.name).where(PERSON.c.name.in_(named))):
+                self.person_ref(name, id_)
+        entries = sorted({id_ for lesson in lessons for _part, id_ in lesson.logged})
+        for chunk in _chunks(entries):
+            self.texts.update(self.connection.execute(  # type: ignore[arg-type]
+                select(LOG.c.id, LOG.c.text).where(LOG.c.id.in_(chunk))).all())
+
+    # -- merging, in memory ----------------------------------------------------------------
+
+    def merge(self, lesson: Lesson) -> tuple[Any, ...]:
+        """Merge one lesson; returns what its outcome will be made of (see `merged`)."""
+        problem = self.concept_ids[lesson.problem.key]
+        cause = self.concept_ids[lesson.cause.key]
+        solution = self.concept_ids[lesson.solution.key] if lesson.solution else None
+        siblings = self.siblings.setdefault((problem, cause), [])
+        same = [t for t in siblings if t.solution == solution]
         if self.keep_retractions and same and all(t.retracted_at is not None for t in same):
-            return Merged("skipped", _record(same[0]), reason="retracted here")
+            return self.snapshot("skipped", same[0], reason="retracted here")
         active = [t for t in siblings if t.retracted_at is None]
         same = [t for t in same if t.retracted_at is None]
-        unsolved = [t for t in active if t.solution_id is None]
+        unsolved = [t for t in active if t.solution is None]
         found = same or (unsolved if solution is not None else active)
         if not found:
-            triple = m.Triple(problem=problem, cause=cause, solution=solution,
-                              created_at=lesson.created_at)
-            self.session.add(triple)
+            triple = _Triple(None, problem, cause, solution, lesson.created_at)
+            siblings.append(triple)
+            self.new_triples.append(triple)
             if active:  # a new solution for a known problem keeps who taught the problem
-                triple.provenance.extend(
-                    m.Provenance(part=p.part, person=p.person, at=p.at,
-                                 log_entry_id=p.log_entry_id)
-                    for p in active[0].provenance if p.part in ("problem", "cause"))
+                for credit in active[0].credits:
+                    if credit.credit.part in ("problem", "cause"):
+                        copied = _Credit(replace(credit.credit, robot=self.robot),
+                                         credit.person, credit.entry)
+                        triple.add(copied)
+                        self.new_credits.append((triple, copied))
             self.details(triple, lesson)
-            self.session.flush()
-            return Merged("added", _record(triple))
+            return self.snapshot("added", triple)
         triple = found[0]
         changes = self.details(triple, lesson)
         if triple.solution is None and solution is not None:
             triple.solution = solution
+            if triple.id is not None:
+                self.solved[triple.id] = triple
             changes.insert(0, "its solution")
-        self.session.flush()
         if not changes:
-            return Merged("skipped", _record(triple), reason="already known")
-        return Merged("merged", _record(triple), tuple(changes))
+            return self.snapshot("skipped", triple, reason="already known")
+        return self.snapshot("merged", triple, tuple(changes))
 
-    def person(self, name: str, at: datetime) -> m.Person:
-        return _person(self.session, name, min(self.first_seen.get(name, at), at))
-
-    def concept(self, concept: Concept, forms: Mapping[str, Sequence[str]]) -> m.Concept:
-        """The row of a concept: one known here keeps its phrase; forms are added."""
-        row = self.session.scalar(select(m.Concept).where(m.Concept.key == concept.key))
-        if row is None:
-            row = m.Concept(key=concept.key, phrase=concept.phrase, kind=concept.kind,
-                            subject=concept.subject, label=concept.label,
-                            unsafe=concept.unsafe)
-            self.session.add(row)
-        elif concept.unsafe and row.unsafe != concept.unsafe:
-            row.unsafe = concept.unsafe  # a flag is never lifted by knowledge merged later
-        known = {f.surface for f in row.forms}
-        for surface in dict.fromkeys(forms.get(concept.key, ())):
-            if surface not in known:
-                row.forms.append(m.ConceptForm(surface=surface))
-                known.add(surface)
-        return row
-
-    def siblings(self, problem: m.Concept, cause: m.Concept) -> list[m.Triple]:
-        """The triples with this problem and cause, retracted ones too, oldest first."""
-        if problem.id is None or cause.id is None:
-            return []
-        return list(self.session.scalars(_triple_query().where(
-            m.Triple.problem_id == problem.id, m.Triple.cause_id == cause.id)
-            .order_by(m.Triple.id)))
-
-    def details(self, triple: m.Triple, lesson: Lesson) -> list[str]:
+    def details(self, triple: _Triple, lesson: Lesson) -> list[str]:
         """Add the contexts and credits of a lesson that a triple lacks; say which."""
         changes = []
-        known = {c.tag for c in triple.contexts}
-        new_tags = [t for t in dict.fromkeys(lesson.contexts) if t not in known]
-        triple.contexts.extend(m.TripleContext(tag=t) for t in new_tags)
+        new_tags = [t for t in dict.fromkeys(lesson.contexts) if t not in triple.contexts]
+        triple.contexts.update(new_tags)
+        self.new_contexts += [(triple, tag) for tag in new_tags]
         changes += [f"context {t}" for t in new_tags]
-        have = {(p.person.name, p.part, p.at) for p in triple.provenance}
-        taught = {(p.person.name, p.part) for p in triple.provenance if p.part != "confirmation"}
         logged = dict(lesson.logged)
         for credit in lesson.credits:
             who, part, at = credit.person, credit.part, credit.at
-            if (who, part, at) in have or (part != "confirmation" and (who, part) in taught):
+            if (who, part, at) in triple.have or (
+                    part != "confirmation" and (who, part) in triple.taught):
                 continue
             person = self.person(who, at)
-            provenance = m.Provenance(part=part, person=person, at=at)
             if part in logged:
-                provenance.log_entry_id = logged[part]
+                entry: _Ref | None = _Ref(logged[part])
+                said = self.texts.get(logged[part])
             else:
-                provenance.log_entry = self.said(person, credit.said, at)
-            triple.provenance.append(provenance)
-            have.add((who, part, at))
-            taught.add((who, part))
+                entry = self.said(person, who, credit.said, at)
+                said = credit.said if entry is not None else None
+            added = _Credit(Credit(who, part, at, said, self.robot), person, entry)
+            triple.add(added)
+            self.new_credits.append((triple, added))
             changes.append(f"{part} by {who}")
         return changes
 
-    def said(self, person: m.Person, text: str | None, at: datetime) -> m.LogEntry | None:
+    def person(self, name: str, at: datetime) -> _Ref:
+        ref = self.people.get(name)
+        if ref is None:
+            ref = self.people[name] = _Ref()
+            self.new_people.append((name, min(self.first_seen.get(name, at), at), ref))
+        return ref
+
+    def said(self, person: _Ref, name: str, text: str | None, at: datetime) -> _Ref | None:
         """A log entry for an utterance a lesson quotes, so `kb show` can quote it too."""
         if not text:
             return None
-        conversation = self.quoted.get(person.name)
+        conversation = self.quoted.get(name)
         if conversation is None:  # one conversation per person holds what is quoted
-            conversation = m.Conversation(person=person, started_at=at)
-            self.session.add(conversation)
-            self.session.flush()
-            self.quoted[person.name] = conversation
-        entry = m.LogEntry(conversation_id=conversation.id, speaker=person.name, text=text,
-                           acts="imported", at=at)
-        self.session.add(entry)
+            conversation = self.quoted[name] = _Ref()
+            self.new_conversations.append((person, at, conversation))
+        entry = _Ref()
+        self.new_entries.append((conversation, name, text, at, entry))
         return entry
 
+    # -- writing and answering -------------------------------------------------------------
 
-def _concept_record(row: m.Concept) -> Concept:
-    return Concept(row.key, row.phrase, row.kind, row.subject, row.label, row.unsafe)
+    def write(self) -> None:
+        """Insert the new rows (each table with one executemany) and fill in their ids."""
+        def assign(refs: Sequence[_Ref], table: Table, rows: list[dict[str, Any]]) -> None:
+            for ref, id_ in zip(refs, _inserted(self.connection, table, rows), strict=True):
+                ref.id = id_
 
+        assign([ref for *_, ref in self.new_people], PERSON,
+               [{"name": name, "first_seen": at} for name, at, _ in self.new_people])
+        assign([ref for *_, ref in self.new_conversations], CONVERSATION,
+               [{"person_id": person.id, "started_at": at}
+                for person, at, _ in self.new_conversations])
+        assign([ref for *_, ref in self.new_entries], LOG,
+               [{"conversation_id": conversation.id, "speaker": name, "text": text,
+                 "acts": "imported", "at": at}
+                for conversation, name, text, at, _ in self.new_entries])
+        assign(self.new_triples, TRIPLE, [
+            {"problem_id": t.problem, "cause_id": t.cause, "solution_id": t.solution,
+             "created_at": t.created_at, "retracted_at": None, "retracted_reason": None}
+            for t in self.new_triples])
+        for triple in self.solved.values():
+            self.connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple.id).values(
+                solution_id=triple.solution))
+        if self.new_contexts:
+            self.connection.execute(insert(CONTEXT), [{"triple_id": t.id, "tag": tag}
+                                                      for t, tag in self.new_contexts])
+        if self.new_credits:
+            self.connection.execute(insert(PROVENANCE), [
+                {"triple_id": t.id, "part": c.credit.part, "person_id": c.person.id,
+                 "at": c.credit.at, "log_entry_id": c.entry.id if c.entry else None}
+                for t, c in self.new_credits])
 
-def _record(triple: m.Triple) -> TripleRecord:
-    def concept(row: m.Concept | None) -> Concept | None:
-        return _concept_record(row) if row is not None else None
+    def snapshot(self, outcome: str, triple: _Triple, changes: tuple[str, ...] = (),
+                 reason: str = "") -> tuple[Any, ...]:
+        """What a lesson's outcome shows: the triple as it is right now."""
+        return (outcome, triple, triple.solution, tuple(sorted(triple.contexts)),
+                len(triple.credits), changes, reason)
 
-    problem, cause = concept(triple.problem), concept(triple.cause)
-    assert problem is not None and cause is not None
-    credits = tuple(
-        Credit(person=p.person.name, part=p.part, at=p.at,
-               said=p.log_entry.text if p.log_entry is not None else None, robot=p.robot)
-        for p in triple.provenance)
-    return TripleRecord(
-        id=triple.id, problem=problem, cause=cause, solution=concept(triple.solution),
-        contexts=tuple(sorted(c.tag for c in triple.contexts)), created_at=triple.created_at,
-        credits=credits, retracted_at=triple.retracted_at,
-        retracted_reason=triple.retracted_reason)
+    def merged(self, outcome: str, triple: _Triple, solution: int | None,
+               contexts: tuple[str, ...], credits: int, changes: tuple[str, ...],
+               reason: str) -> Merged:
+        assert triple.id is not None
+        record = TripleRecord(
+            id=triple.id, problem=self.concepts[triple.problem],
+            cause=self.concepts[triple.cause],
+            solution=self.concepts[solution] if solution is not None else None,
+            contexts=contexts, created_at=triple.created_at,
+            credits=tuple(c.credit for c in triple.credits[:credits]),
+            retracted_at=triple.retracted_at, retracted_reason=triple.retracted_reason)
+        return Merged(outcome, record, changes, reason)

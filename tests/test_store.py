@@ -183,3 +183,119 @@ def test_teachers_on_separate_connections_teaching_at_once_make_one_triple(db_pa
     assert triple.support == len(bases)
     for base in bases:
         base.close()
+
+
+# -- the fast paths: one merge for many lessons, few statements, the planner's slim read ------
+
+def _lessons() -> list:  # type: ignore[type-arg]
+    """Lessons that exercise every rule of `merge`: shared problems and causes, a second
+    solution, unsolved then solved, taught twice, quoted and logged utterances, forms,
+    confirmations and contexts."""
+    import sys
+
+    from apprentice.knowledge.records import Credit, Lesson
+
+    sys.path.insert(0, str(Path(__file__).resolve().parent.parent / "bench"))
+    from shape import teachings  # the benchmark's realistic knowledge
+
+    lessons = [t.lesson() for t in teachings(300, seed=3, people=12)]
+    later = AT.replace(hour=15)
+    queue, bus = Concept("queue", "queue", "thing"), Concept("bus miss", "miss the bus")
+    lessons += [
+        Lesson(queue, bus, None, AT, ("temperature",), (
+            Credit("Lena", "problem", AT, "It is freezing."), Credit("Lena", "cause", AT)),
+            forms=(("queue", "The queue"), ("bus miss", "I miss the bus"))),
+        Lesson(queue, bus, COAT, later, ("body",), (
+            Credit("Omar", "solution", later, "Wear a coat."),
+            Credit("Tina", "confirmation", later)), forms=(("queue", "This queue"),)),
+        Lesson(queue, bus, Concept("scarf wear", "wear a scarf"), later, (), (
+            Credit("Omar", "solution", later),)),
+        Lesson(queue, bus, COAT, later, (), (Credit("Tina", "confirmation", later),
+                                               Credit("Ann", "confirmation", later))),
+        Lesson(queue, bus, None, later, ("temperature",), (Credit("Lena", "problem", later),)),
+    ]
+    return lessons
+
+
+def test_many_lessons_merged_at_once_are_merged_as_one_by_one(tmp_path: Path) -> None:
+    lessons = _lessons()
+    at_once, one_by_one = (KnowledgeBase(str(tmp_path / f"{name}.sqlite"))
+                           for name in ("batch", "single"))
+    batch = at_once.merge(lessons)
+    single = [merged for lesson in lessons for merged in one_by_one.merge([lesson])]
+    assert [m.outcome for m in batch].count("added") > 200
+    assert {m.outcome for m in batch} == {"added", "merged", "skipped"}
+    assert batch == single  # each outcome shows the triple as it was right after its lesson
+    assert at_once.triples(include_retracted=True) == one_by_one.triples(include_retracted=True)
+    assert at_once.concept_forms() == one_by_one.concept_forms()
+    assert at_once.people() == one_by_one.people()
+    [scarf] = [t for t in at_once.triples() if t.solution and t.solution.key == "scarf wear"]
+    assert [(c.person, c.part) for c in scarf.credits] == [  # who taught the problem, kept
+        ("Lena", "problem"), ("Lena", "cause"), ("Omar", "solution")]
+    for base in (at_once, one_by_one):
+        base.close()
+
+
+def _statements(kb: KnowledgeBase) -> list[str]:
+    from sqlalchemy import event
+
+    seen: list[str] = []
+    event.listen(kb.engine, "before_cursor_execute",
+                 lambda _c, _cur, statement, *_a: seen.append(statement))
+    return seen
+
+
+def test_a_teaching_step_is_a_handful_of_statements_and_a_batch_is_not_many_more(
+        kb: KnowledgeBase) -> None:
+    seen = _statements(kb)
+    conversation = kb.start_conversation("Max", AT)
+    said = kb.log(conversation, "Max", "It is freezing.", (), AT)
+    seen.clear()
+    first = kb.teach(Teaching("Max", FREEZE, COLD, None, AT, ("temperature",),
+                              (("problem", "It is freezing"),), (("problem", said),)))
+    assert len(seen) <= 10, seen
+    seen.clear()
+    done = kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT, parts=("solution",)))
+    assert len(seen) <= 12, seen
+    assert done.id == first.id and done.credits[0].said == "It is freezing."
+    seen.clear()
+    kb.merge(_lessons())  # hundreds of lessons: one executemany per table
+    assert len(seen) <= 30, len(seen)
+
+
+def test_a_confirmation_costs_the_same_statements_however_many_came_before(
+        kb: KnowledgeBase) -> None:
+    triple = kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT))
+    seen = _statements(kb)
+    counts = []
+    for i in range(40):
+        seen.clear()
+        confirmed = kb.confirm(triple.id, f"Visitor{i}", AT.replace(minute=i))
+        counts.append(len(seen))
+    assert set(counts) == {counts[0]} and counts[0] <= 8
+    assert confirmed.support == 41 and kb.triple(triple.id) == confirmed
+
+
+def test_the_planner_reads_every_active_triple_with_its_support_and_shared_concepts(
+        kb: KnowledgeBase) -> None:
+    kb.merge(_lessons())
+    wrong = kb.teach(Teaching("Bob", FREEZE, Concept("hot get", "get hot"), COAT, AT))
+    kb.retract(wrong.id, AT, "wrong")
+    kb.confirm(kb.triples()[0].id, "Visitor", AT)
+    dark, trip = Concept("dark", "dark", "state"), Concept("trip", "trip")
+    for person in ("Bob", "Eve"):  # unsolved: everyone who taught it supports it
+        unsolved = kb.teach(Teaching(person, dark, trip, None, AT, parts=("problem",)))
+    full = kb.triples()
+    slim = kb.rule_rows()
+    assert [t.id for t in slim] == [t.id for t in full] and wrong.id not in {t.id for t in slim}
+    for row, record in zip(slim, full, strict=True):
+        assert (row.problem, row.cause, row.solution, row.contexts, row.created_at) == (
+            record.problem, record.cause, record.solution, record.contexts, record.created_at)
+        assert row.support == record.support and row.credits == ()
+    assert [t.support for t in slim if t.id == unsolved.id] == [2]
+    assert {t.support for t in slim} >= {1, 2}
+    by_key: dict[str, Concept] = {}
+    for row in slim:
+        for concept in (row.problem, row.cause, row.solution):
+            if concept is not None:
+                assert by_key.setdefault(concept.key, concept) is concept  # one object each
