@@ -112,9 +112,10 @@ class RuleBook:
             self.triples[triple.id] = triple
             self._by_problem[triple.problem.key].add(triple.id)
             self._by_cause[triple.cause.key].add(triple.id)
+            if triple.unsafe:
+                return  # the encoding blocks it: no link of a chain, no contender, not unsolved
             insort(self._links[triple.problem.key].setdefault(triple.cause.key, []), triple.id)
-            if triple.solution is not None and not triple.unsafe:
-                # An unsafe triple never wins (the encoding blocks it): it is no contender.
+            if triple.solution is not None:
                 insort(self._solved[triple.cause.key], _rank(triple))
 
     def remove(self, triple_id: int) -> None:

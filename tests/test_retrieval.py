@@ -16,6 +16,7 @@ from apprentice.rules.schema import Exposure, Situation
 AT = datetime(2026, 12, 14, 9)
 WORDS = [f"c{i}" for i in range(14)]
 SOLUTIONS = [f"s{i}" for i in range(6)]
+UNSAFE = "s5"  # a solution the safety screen flags
 
 
 def _knowledge(rng: random.Random, size: int) -> list[TripleRecord]:
@@ -25,8 +26,9 @@ def _knowledge(rng: random.Random, size: int) -> list[TripleRecord]:
         solution = rng.choice(SOLUTIONS) if rng.random() < 0.6 else None
         credits = tuple(Credit(f"p{n}", "solution" if solution else "cause",
                                AT + timedelta(minutes=n)) for n in range(rng.randint(1, 3)))
+        flag = "danger" if solution == UNSAFE else ""  # the screen's verdict is per concept
         triples.append(TripleRecord(tid, Concept(problem, problem), Concept(cause, cause),
-                                    Concept(solution, solution) if solution else None,
+                                    Concept(solution, solution, unsafe=flag) if solution else None,
                                     ("weather",) if rng.random() < 0.2 else (), AT, credits))
     return triples
 
