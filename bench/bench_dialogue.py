@@ -32,14 +32,21 @@ AT = datetime(2026, 12, 1, 9)
 
 
 def fill(path: str, size: int) -> float:
-    """Pre-fill a knowledge base with `size` synthetic triples; returns the seconds it took."""
+    """Pre-fill a knowledge base with `size` synthetic triples; returns the seconds it took.
+
+    The filler is reachable from the measured utterances: every filler triple is another
+    problem that makes you get cold, so Tina's "I am freezing." (freezing -> getting cold)
+    grounds all of them. None is solved yet (the robot would otherwise suggest a way to avoid
+    getting cold as soon as Max says it) and none is about freezing itself, so Max is still
+    asked why freezing is a problem and taught how to avoid getting cold.
+    """
     started = time.perf_counter()
     kb = KnowledgeBase(path)
+    cold = Concept("cold get", "get cold")
     kb.teach_many(
         Teaching(person=f"teacher{i % 50}", problem=Concept(f"problem{i}", f"have problem{i}"),
-                 cause=Concept(f"cause{i}", f"get cause{i}"),
-                 solution=Concept(f"solution{i}", f"do solution{i}") if i % 3 else None,
-                 at=AT, contexts=("weather",) if i % 7 == 0 else ())
+                 cause=cold, solution=None, at=AT,
+                 contexts=("temperature",) if i % 7 == 0 else ())
         for i in range(size))
     kb.close()
     return time.perf_counter() - started
