@@ -78,8 +78,8 @@ class Robot:
         self.lock = threading.Lock()
         self.mailboxes = [queue.Queue[tuple[str, float]]() for _ in range(conversations)]
 
-    def hear(self, conversation: Any, line: str) -> Any:
-        if self.think:
+    def hear(self, conversation: Any, line: str, think: bool = True) -> Any:
+        if think and self.think:
             time.sleep(self.think)  # the visitor reads the reply and types the next line
         started = time.perf_counter()
         reply = conversation.hear(line, datetime.now())
@@ -103,10 +103,18 @@ class Robot:
             attempt += 1
             person = f"Teacher{self.index}x{slot}x{round_}x{attempt}"
             conversation = self.talk(person)
-            replies = [self.hear(conversation, line) for line in (
-                f"Oh no, I can't find my {what}!", f"I will lose my {what}.", "Yes.", SOLUTION)]
+            # Answer what the robot asks: after an outage it may already know the problem and
+            # its cause (saved before the solution could not be), and asks only what is missing.
+            answers = {"ask_why": f"I will lose my {what}.", "ask_solvable": "Yes.",
+                       "ask_solution": SOLUTION}
+            reply = self.hear(conversation, f"Oh no, I can't find my {what}!")
+            for _ in range(4):
+                act = next((a for a in reply.acts if a in answers), None)
+                if act is None:
+                    break
+                reply = self.hear(conversation, answers[act])
             conversation.end()
-            if "learned" in replies[-1].acts:
+            if "learned" in reply.acts:
                 self.outbox.put(("ack", self.index, slot, round_, what, person, time.time()))
                 return
             time.sleep(RETRY_SECONDS)  # an apology somewhere: teach it again
@@ -121,7 +129,8 @@ class Robot:
         tries = 0
         while time.time() - acknowledged < USE_DEADLINE:
             tries += 1
-            reply = self.hear(visitor, f"I cannot find my {what}.")
+            # The visitor is waiting with the words ready: no thinking inside the measurement.
+            reply = self.hear(visitor, f"I cannot find my {what}.", think=tries > 1)
             if "suggest" in reply.acts and what.split()[1] in reply.text:
                 with self.lock:
                     self.uses.append(time.time() - acknowledged)
