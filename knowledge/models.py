@@ -99,7 +99,8 @@ class Triple(Base):
     cause_id: Mapped[int] = mapped_column(ForeignKey("concept.id"))
     solution_id: Mapped[int | None] = mapped_column(ForeignKey("concept.id"), nullable=True)
     created_at: Mapped[datetime]
-    retracted_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    # Indexed (migration 0006): the knowledge's version counts the retracted ones.
+    retracted_at: Mapped[datetime | None] = mapped_column(nullable=True, index=True)
     retracted_reason: Mapped[str | None] = mapped_column(Text, nullable=True)
     problem: Mapped[Concept] = relationship(foreign_keys=[problem_id])
     cause: Mapped[Concept] = relationship(foreign_keys=[cause_id])
