@@ -680,7 +680,8 @@ class _Merger:
             if active:  # a new solution for a known problem keeps who taught the problem
                 for credit in active[0].credits:
                     if credit.credit.part in ("problem", "cause"):
-                        copied = _Credit(replace(credit.credit, robot=self.robot),
+                        c = credit.credit  # the copy is this robot's row (its writer's)
+                        copied = _Credit(Credit(c.person, c.part, c.at, c.said, self.robot),
                                          credit.person, credit.entry)
                         triple.add(copied)
                         self.new_credits.append((triple, copied))
