@@ -257,6 +257,8 @@ def main() -> None:
     parser.add_argument("--fault", action="store_true",
                         help="stop the PostgreSQL server mid-run for a few seconds")
     parser.add_argument("--outage", type=float, default=3.0, help="seconds it stays away")
+    parser.add_argument("--fault-after", type=float, default=8.0,
+                        help="seconds into the run the server is stopped")
     args = parser.parse_args()
     if args.robots * args.conversations * args.rounds > 64 * args.conversations or \
             args.robots * args.conversations * args.rounds > len(COLOURS) * len(THINGS):
@@ -275,7 +277,7 @@ def main() -> None:
                 url = server.create_database("fleet")
                 if args.fault:
                     def fault(server: Any = server) -> None:
-                        time.sleep(20)  # well into the run (after spaCy and the first turns)
+                        time.sleep(args.fault_after)  # into the run, after the first turns
                         server.stop("immediate")
                         print(f"  [fault] PostgreSQL stopped for {args.outage:.0f} s",
                               flush=True)
