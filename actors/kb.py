@@ -14,6 +14,7 @@ from apprentice.actors.messages import (
     ListTriples,
     Log,
     LogReply,
+    ReadTriple,
     Retract,
     StartConversation,
     Subscribe,
@@ -50,6 +51,7 @@ class KnowledgeUpdaterActor(Shell):
             Confirm: lambda m: self._changed(kb.confirm(m.triple_id, m.person, m.at, m.said)),
             Retract: lambda m: self._changed(kb.retract(m.triple_id, m.at, m.reason)),
             ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
+            ReadTriple: lambda m: kb.triple(m.triple_id),
             Subscribe: lambda m: self.listeners.append(m.listener),
             CatchUp: lambda m: self.catch_up(),
         }

@@ -12,7 +12,15 @@ from typing import Any
 
 import pykka
 
-from apprentice.actors.messages import About, Confirm, Everything, Observe, Reason, Teach
+from apprentice.actors.messages import (
+    About,
+    Confirm,
+    Everything,
+    Observe,
+    ReadTriple,
+    Reason,
+    Teach,
+)
 from apprentice.actors.shell import request
 from apprentice.knowledge.records import Teaching, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
@@ -26,7 +34,7 @@ class LocalMemory:
 
     def __init__(self, kb: KnowledgeBase, planner: Planner | None = None) -> None:
         self.kb = kb
-        self.planner = planner or Planner(kb.triples(), context_lexicon().exposure)
+        self.planner = planner or Planner(kb.rule_rows(), context_lexicon().exposure)
 
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching, then let the planner know."""
@@ -57,6 +65,10 @@ class LocalMemory:
     def everything(self) -> list[TripleRecord]:
         """All active triples."""
         return sorted(self.planner.book.triples.values(), key=lambda t: t.id)
+
+    def credited(self, triple: TripleRecord) -> TripleRecord:
+        """The triple with its credits (the planner's records may be slim)."""
+        return self.kb.triple(triple.id) if triple.slim else triple
 
 
 class ActorMemory:
@@ -92,3 +104,7 @@ class ActorMemory:
     def everything(self) -> list[TripleRecord]:
         """All active triples."""
         return list(request(self.planner, Everything()))
+
+    def credited(self, triple: TripleRecord) -> TripleRecord:
+        """The triple with its credits (the planner's records may be slim)."""
+        return request(self.kb, ReadTriple(triple.id)) if triple.slim else triple

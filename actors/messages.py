@@ -127,6 +127,14 @@ class ListTriples(Request[tuple[TripleRecord, ...]]):
 
 
 @dataclass(frozen=True)
+class ReadTriple(Request[TripleRecord]):
+    """One triple with its credits, read from the knowledge base (for an explanation: the
+    planner holds slim records)."""
+
+    triple_id: int
+
+
+@dataclass(frozen=True)
 class CatchUp(Request[int]):
     """Tell listeners of what other processes changed in the knowledge base; answered with
     the number of triples that changed."""

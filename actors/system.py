@@ -125,7 +125,7 @@ class Mind:
             kb = KnowledgeBase(self.db, robot=self.robot)
             self.kb_url = kb.url
             rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
-            triples = tuple(kb.triples())
+            triples = tuple(kb.rule_rows())  # slim: credits are read when explained
             self.refs["analyser"] = SemanticAnalyserActor.start(nlp)
             self.refs["context"] = ContextExtractorActor.start(nlp)
             self.refs["planner"] = PlannerActor.start(triples)

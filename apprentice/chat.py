@@ -21,7 +21,7 @@ def run_chat(args: argparse.Namespace) -> int:
     Raises:
         KeyboardInterrupt: on Ctrl-C, after every actor stopped (the command exits 130).
     """
-    from apprentice.recorder import Recorder
+    from apprentice.recorder import Recorder, known_now
     from apprentice.settings import shown_url
 
     interactive = sys.stdin.isatty()
@@ -32,7 +32,7 @@ def run_chat(args: argparse.Namespace) -> int:
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",
               file=info, flush=True)
-        console = Console(mind, args.user, recorder=Recorder(mind.known()))
+        console = Console(mind, args.user, recorder=Recorder(known_now(mind)))
         frontend = ConsoleFrontend.start(console)
         if interactive:
             line_history()

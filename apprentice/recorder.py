@@ -7,16 +7,19 @@ golden transcript: trim it by hand and commit it.
 from __future__ import annotations
 
 import re
-from collections.abc import Iterable
+from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
 from datetime import date, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import yaml
 
 from apprentice.knowledge.records import TripleRecord
 from apprentice.nlp.replies import Reply
+
+if TYPE_CHECKING:
+    from apprentice.actors.system import Mind
 
 DATE = re.compile(r"\b\d{1,2}\\ [A-Z][a-z]+\\ \d{4}\b")  # "14 December 2026", escaped
 
@@ -51,6 +54,12 @@ def _explained(text: str) -> str:
     return "^" + DATE.sub(r"\\d{1,2} \\w+ \\d{4}", re.escape(first))
 
 
+def known_now(mind: Mind) -> Callable[[], list[TripleRecord]]:
+    """What `mind` knows now, to be read in full (with credits) when a recording is saved."""
+    ids = {t.id for t in mind.known()}
+    return lambda: [t for t in mind.triples() if t.id in ids]
+
+
 @dataclass
 class RecordedSession:
     """One speaker's stretch of the conversation."""
@@ -64,10 +73,10 @@ class RecordedSession:
 class Recorder:
     """Collects sessions, world changes and turns as they happen."""
 
-    def __init__(self, known: Iterable[TripleRecord] = ()) -> None:
-        # What the robot knew when recording began: a suite starts on an empty knowledge base,
-        # so the saved suite pre-teaches it.
-        self.known = [fact for t in known for fact in _facts(t)]
+    def __init__(self, known: Callable[[], Iterable[TripleRecord]] = tuple) -> None:
+        # What the robot knew when recording began, read with its credits only when saved (a
+        # suite starts on an empty knowledge base, so the saved suite pre-teaches it).
+        self._known = known
         self.sessions: list[RecordedSession] = []
         self._first_day: date | None = None
         self._pending_world: dict[str, str | None] = {}
@@ -110,8 +119,9 @@ class Recorder:
             sessions.append(doc)
         suite: dict[str, Any] = {"name": name,
                                  "description": "Recorded in the console with /save."}
-        if self.known:
-            suite["knowledge"] = self.known
+        known = [fact for t in self._known() for fact in _facts(t)]
+        if known:
+            suite["knowledge"] = known
         suite["sessions"] = sessions
         return suite
 

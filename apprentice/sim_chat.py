@@ -148,7 +148,7 @@ def run_sim_chat(args: argparse.Namespace) -> int:
         KeyboardInterrupt: On Ctrl-C, after the body and the mind stopped.
     """
     from apprentice.actors.body_link import scenario_mind
-    from apprentice.recorder import Recorder
+    from apprentice.recorder import Recorder, known_now
     from apprentice.settings import shown_url
     from apprentice.sim.scenario import load_scenario
 
@@ -167,7 +167,7 @@ def run_sim_chat(args: argparse.Namespace) -> int:
             _print(f"Apprentice in the mall ({scenario.name}): {where} ({triples} triple"
                    f"{'' if triples == 1 else 's'}). You speak for the person the robot faces "
                    f"(else {args.user}). /help lists commands.", info)
-            console = Console(link.mind, args.user, recorder=Recorder(link.mind.known()))
+            console = Console(link.mind, args.user, recorder=Recorder(known_now(link.mind)))
             chat = SimConsole(console, body, scenario.mall, args.user)
             if interactive:
                 line_history()

@@ -98,6 +98,11 @@ class TripleRecord:
         return len({c.person for c in self.credits if parts is None or c.part in parts})
 
     @property
+    def slim(self) -> bool:
+        """True for a planner's record, read without its credits (see `rule_rows`)."""
+        return self.support_count is not None
+
+    @property
     def unsafe(self) -> str:
         """Why the safety screen flags a concept of the triple, or empty: such a triple is
         never suggested, told or explained."""

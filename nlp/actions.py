@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError
 from apprentice.knowledge.records import TripleRecord
@@ -265,7 +265,10 @@ def reject_suggestion(talk: Talk) -> Outcome:
 def explain(talk: Talk) -> Outcome | tuple[Outcome, ...]:
     """Explain where the last suggestion came from: who taught it, when."""
     suggestion = talk.slots.suggestion
-    return Outcome("nothing") if suggestion is None else explanation(suggestion, talk.robot)
+    if suggestion is None:
+        return Outcome("nothing")
+    credited = replace(suggestion, triple=talk.memory.credited(suggestion.triple))
+    return explanation(credited, talk.robot)
 
 
 # -- questions and leaving ----------------------------------------------------------------------

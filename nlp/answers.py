@@ -11,7 +11,7 @@ from datetime import datetime
 from apprentice.knowledge.records import TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import base, effect, gerund
-from apprentice.nlp.talk import Outcome, Talk
+from apprentice.nlp.talk import Memory, Outcome, Talk
 from apprentice.rules.reasoner import Suggestion
 
 MAX_FACTS = 3
@@ -44,7 +44,7 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
         if not known:
             return Outcome("know_nothing")
         count = f"{len(known)} thing" + ("s" if len(known) != 1 else "")
-        return Outcome("everything", {"count": count, "facts": _facts(known)})
+        return Outcome("everything", {"count": count, "facts": _facts(memory, known)})
     topic = analysis.topic
     if analysis.question == "ask_solution":
         suggestion = talk.reason_about(topic.key).suggestion
@@ -66,7 +66,7 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
     if analysis.question == "ask_solution":
         return Outcome("unsolved", {"problem": gerund(first.problem),
                                     "effect": effect(first.cause)})
-    return Outcome("about", {"topic": topic.phrase, "facts": _facts(known_about)},
+    return Outcome("about", {"topic": topic.phrase, "facts": _facts(memory, known_about)},
                    (first.problem, first.cause, first.solution, first.id))
 
 
@@ -84,8 +84,8 @@ def _mentioning(triples: list[TripleRecord], key: str) -> list[TripleRecord]:
                    for part in (t.problem, t.cause, t.solution))]
 
 
-def _facts(triples: list[TripleRecord]) -> str:
-    facts = [fact(t) for t in triples[:MAX_FACTS]]
+def _facts(memory: Memory, triples: list[TripleRecord]) -> str:
+    facts = [fact(memory.credited(t)) for t in triples[:MAX_FACTS]]
     if len(triples) > MAX_FACTS:
         facts.append(f"and {len(triples) - MAX_FACTS} more")
     return "; ".join(facts)

@@ -11,7 +11,7 @@ from apprentice.actors.system import Mind
 from apprentice.console import Console
 from apprentice.knowledge.records import Concept, Teaching
 from apprentice.knowledge.store import KnowledgeBase
-from apprentice.recorder import Recorder
+from apprentice.recorder import Recorder, known_now
 from apprentice.suite_command import run_command
 
 SPRING = datetime(2027, 3, 5, 15, 30)  # not the suite clock's day 1
@@ -29,7 +29,7 @@ def test_recorded_on_another_day_with_two_teachers_and_support(tmp_path: Path) -
     kb.confirm(coat.id, "Tina", SPRING)
     kb.close()
     with Mind(db) as mind:
-        console = Console(mind, "Ben", clock=lambda: SPRING, recorder=Recorder(mind.triples()))
+        console = Console(mind, "Ben", clock=lambda: SPRING, recorder=Recorder(known_now(mind)))
         suggestion = console.handle("I am freezing.").reply
         explained = console.handle("Why?").reply
         console.handle(f"/save {saved}")
