@@ -106,8 +106,9 @@ class TripleRecord:
     def unsafe(self) -> str:
         """Why the safety screen flags a concept of the triple, or empty: such a triple is
         never suggested, told or explained."""
-        parts = (self.problem, self.cause, self.solution)
-        return next((c.unsafe for c in parts if c is not None and c.unsafe), "")
+        # Written out: it is asked of every triple at start-up.
+        return (self.problem.unsafe or self.cause.unsafe
+                or (self.solution.unsafe if self.solution is not None else ""))
 
     @property
     def taught_by(self) -> str:

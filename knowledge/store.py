@@ -186,22 +186,23 @@ class KnowledgeBase:
         """
         t, p = TRIPLE.c, PROVENANCE.c
         active = t.retracted_at.is_(None)
-        # Support by the rule of `TripleRecord.support`, counted in SQL for each triple.
-        support = (select(func.count(distinct(p.person_id)))
-                   .where(p.triple_id == t.id,
-                          or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
-                   .scalar_subquery())
+        # Support by the rule of `TripleRecord.support`, counted in SQL in one grouped scan.
+        support = (select(p.triple_id, func.count(distinct(p.person_id)))
+                   .join(TRIPLE, t.id == p.triple_id)
+                   .where(active, or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
+                   .group_by(p.triple_id))
         with self._read() as connection:
             concepts = _concepts(connection, None)
             contexts = _contexts(connection, active)
+            counts = dict(connection.execute(support).all())
             rows = connection.execute(
-                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, support)
+                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at)
                 .where(active).order_by(t.id)).all()
             return [TripleRecord(  # positional: 100,000 of them are made at start-up
                 id_, concepts[problem], concepts[cause],
                 concepts[solution] if solution is not None else None,
-                contexts.get(id_, ()), created_at, (), None, None, count)
-                for id_, problem, cause, solution, created_at, count in rows]
+                contexts.get(id_, ()), created_at, (), None, None, counts.get(id_, 0))
+                for id_, problem, cause, solution, created_at in rows]
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""

@@ -14,7 +14,8 @@ from __future__ import annotations
 
 import functools
 import logging
-from bisect import bisect_left, insort
+from bisect import bisect_left
+from bisect import insort as _insort
 from collections import defaultdict
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -100,23 +101,45 @@ class RuleBook:
         self._by_cause: dict[str, set[int]] = defaultdict(set)
         self._links: dict[str, dict[str, list[int]]] = defaultdict(dict)  # problem → cause → ids
         self._solved: dict[str, list[tuple[int, int]]] = defaultdict(list)  # (-support, id)
+        self._by_solution: dict[str, set[int]] = defaultdict(set)
         self._firsts: dict[str, _Links] = {}  # summaries, dropped whenever knowledge changes
+        self._load(triples)
+
+    def _load(self, triples: Iterable[TripleRecord]) -> None:
+        """Index many triples at once: appended, then each list sorted once (start-up)."""
         for triple in triples:
-            self.update(triple)
+            if not triple.active:
+                continue
+            if triple.id in self.triples:
+                self.update(triple)
+                continue
+            self._index(triple, insort=False)
+        for links in self._links.values():
+            for ids in links.values():
+                ids.sort()
+        for ranked in self._solved.values():
+            ranked.sort()
 
     def update(self, triple: TripleRecord) -> None:
         """Add, change or (when retracted) remove a triple."""
         self.remove(triple.id)
-        self._firsts.clear()
         if triple.active:
-            self.triples[triple.id] = triple
-            self._by_problem[triple.problem.key].add(triple.id)
-            self._by_cause[triple.cause.key].add(triple.id)
-            if triple.unsafe:
-                return  # the encoding blocks it: no link of a chain, no contender, not unsolved
-            insort(self._links[triple.problem.key].setdefault(triple.cause.key, []), triple.id)
-            if triple.solution is not None:
-                insort(self._solved[triple.cause.key], _rank(triple))
+            self._index(triple, insort=True)
+
+    def _index(self, triple: TripleRecord, insort: bool) -> None:
+        """Add an active triple to every index (kept sorted with `insort`)."""
+        self.triples[triple.id] = triple
+        problem, cause = triple.problem.key, triple.cause.key
+        self._by_problem[problem].add(triple.id)
+        self._by_cause[cause].add(triple.id)
+        if triple.solution is not None:
+            self._by_solution[triple.solution.key].add(triple.id)
+        if triple.unsafe:
+            return  # the encoding blocks it: no link of a chain, no contender, not unsolved
+        ids, add = self._links[problem].setdefault(cause, []), (_insort if insort else list.append)
+        add(ids, triple.id)
+        if triple.solution is not None:
+            add(self._solved[cause], _rank(triple))
 
     def remove(self, triple_id: int) -> None:
         """Forget a triple."""
@@ -125,6 +148,8 @@ class RuleBook:
         if old is not None:
             self._by_problem[old.problem.key].discard(triple_id)
             self._by_cause[old.cause.key].discard(triple_id)
+            if old.solution is not None:
+                self._by_solution[old.solution.key].discard(triple_id)
             links = self._links[old.problem.key]
             ids = links.get(old.cause.key, [])
             if triple_id in ids:
@@ -139,8 +164,8 @@ class RuleBook:
 
     def about(self, key: str) -> list[TripleRecord]:
         """Triples in which a concept is the problem, the cause or the solution."""
-        found = self._by_problem.get(key, set()) | self._by_cause.get(key, set())
-        found |= {t.id for t in self.triples.values() if t.solution and t.solution.key == key}
+        found = (self._by_problem.get(key, set()) | self._by_cause.get(key, set())
+                 | self._by_solution.get(key, set()))
         return [self.triples[i] for i in sorted(found)]
 
     def relevant(self, keys: Iterable[str]) -> list[TripleRecord]:
