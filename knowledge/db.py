@@ -26,6 +26,7 @@ BUSY_TIMEOUT_MS = 5_000  # how long a process waits for another's write (or migr
 # Any number that identifies "the apprentice schema migration" to PostgreSQL's advisory locks.
 MIGRATION_LOCK = 0x61707072
 WRITE_OPTION = "apprentice_write"  # execution option of the engine that writes (see `writer`)
+LOG_OPTION = "apprentice_log"  # execution option of the engine that appends to the log
 # The advisory lock every writing transaction holds on PostgreSQL (see `_lock_before_reading`).
 WRITE_LOCK = 0x61707077
 # The channel a PostgreSQL transaction that changed knowledge NOTIFYs (knowledge.changes listens).
@@ -51,7 +52,7 @@ def as_url(path_or_url: str) -> str:
     return f"sqlite:///{Path(path_or_url).expanduser().resolve()}"
 
 
-def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
+def _sqlite_pragmas(dbapi_connection: Any, _record: Any, synchronous: str = "FULL") -> None:
     # WAL + synchronous=FULL: an acknowledged commit survives a killed process and a power loss,
     # and readers never block the writer. Set on every connection, since pragmas are per connection.
     # The busy timeout comes first: switching a new file to WAL needs a lock that another
@@ -59,7 +60,7 @@ def _sqlite_pragmas(dbapi_connection: Any, _record: Any) -> None:
     cursor = dbapi_connection.cursor()
     cursor.execute(f"PRAGMA busy_timeout={BUSY_TIMEOUT_MS}")
     cursor.execute("PRAGMA journal_mode=WAL")
-    cursor.execute("PRAGMA synchronous=FULL")
+    cursor.execute(f"PRAGMA synchronous={synchronous}")
     cursor.execute("PRAGMA foreign_keys=ON")
     cursor.close()
     # We delimit transactions ourselves (`_begin`): Python's sqlite3 would otherwise run
@@ -79,6 +80,9 @@ def _begin(connection: Connection) -> None:
 def _begin_postgresql(connection: Connection) -> None:
     connection.info.pop(CHANNEL, None)
     connection.info.pop(WRITE_OPTION, None)
+    if connection.get_execution_options().get(LOG_OPTION, False):
+        # As on SQLite: a log entry's commit does not wait for the server's disk flush.
+        connection.exec_driver_sql("SET LOCAL synchronous_commit TO OFF")
 
 
 def _lock_before_reading(connection: Connection, cursor: Any, statement: str,
@@ -121,6 +125,27 @@ def writer(engine: Engine, robot: str | None = None) -> Engine:
     """The engine for transactions that write: on SQLite they begin with the write lock held
     (on PostgreSQL with an advisory lock), and the provenance they insert names `robot`."""
     return engine.execution_options(**{WRITE_OPTION: True, ROBOT_OPTION: robot})
+
+
+def appender(engine: Engine) -> Engine:
+    """The engine for appending to the utterance log: its commits do not wait for the disk, so
+    a turn costs at most one synced commit, and that one is for knowledge.
+
+    What was said is a log, not knowledge. A killed process loses nothing either way; a power
+    cut may lose the last lines, and the next knowledge commit's sync makes them durable too
+    (SQLite's WAL and PostgreSQL's WAL are flushed in order). On SQLite the log has
+    connections of its own (synchronous=NORMAL); on PostgreSQL each log transaction turns off
+    `synchronous_commit` for itself.
+    """
+    if engine.dialect.name != "sqlite":
+        return engine.execution_options(**{LOG_OPTION: True})
+    if engine.url.database in (None, "", ":memory:"):
+        return writer(engine)  # one database per connection pool: nothing to sync anyway
+    log_engine = create_engine(engine.url)
+    event.listen(log_engine, "connect",
+                 lambda connection, record: _sqlite_pragmas(connection, record, "NORMAL"))
+    event.listen(log_engine, "begin", _begin)
+    return writer(log_engine)
 
 
 def open_engine(path_or_url: str) -> Engine:

@@ -33,7 +33,7 @@ from sqlalchemy import (
 from sqlalchemy.exc import SQLAlchemyError
 
 from apprentice.knowledge import models as m
-from apprentice.knowledge.db import open_engine, writer
+from apprentice.knowledge.db import appender, open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import (
     UNSCREENED,
@@ -70,10 +70,12 @@ class KnowledgeBase:
         self.url, self.robot = path_or_url, robot
         self.engine: Engine = open_engine(path_or_url)
         self._writer = writer(self.engine, robot)
+        self._appender = appender(self.engine)
 
     def close(self) -> None:
         """Release all database connections."""
         self.engine.dispose()
+        self._appender.dispose()
 
     # -- people, conversations, log ----------------------------------------------------------
 
@@ -86,8 +88,12 @@ class KnowledgeBase:
 
     def log(self, conversation_id: int, speaker: str, text: str, acts: Iterable[str],
             at: datetime) -> int:
-        """Append an utterance or a reply to the log; returns the entry id."""
-        with self._write() as connection:
+        """Append an utterance or a reply to the log; returns the entry id.
+
+        The commit does not wait for the disk (see `knowledge.db.appender`); the next commit of
+        knowledge does, and makes the entry durable with it.
+        """
+        with _Transaction(self._appender, write=True) as connection:
             return _inserted(connection, LOG, [{
                 "conversation_id": conversation_id, "speaker": speaker, "text": text,
                 "acts": " ".join(acts), "at": at}])[0]
@@ -194,7 +200,7 @@ class KnowledgeBase:
         with self._read() as connection:
             concepts = _concepts(connection, None)
             contexts = _contexts(connection, active)
-            counts = dict(connection.execute(support).all())
+            counts: dict[int, int] = dict(connection.execute(support).all())
             rows = connection.execute(
                 select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at)
                 .where(active).order_by(t.id)).all()

@@ -13,7 +13,7 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import text
 
-from apprentice.knowledge.db import BUSY_TIMEOUT_MS, MIGRATIONS
+from apprentice.knowledge.db import BUSY_TIMEOUT_MS, MIGRATIONS, appender, writer
 from apprentice.knowledge.models import Base
 from apprentice.knowledge.records import Concept, Teaching
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
@@ -299,3 +299,22 @@ def test_the_planner_reads_every_active_triple_with_its_support_and_shared_conce
         for concept in (row.problem, row.cause, row.solution):
             if concept is not None:
                 assert by_key.setdefault(concept.key, concept) is concept  # one object each
+
+
+def test_only_knowledge_waits_for_the_disk_the_log_of_what_was_said_does_not(
+        kb: KnowledgeBase) -> None:
+    # A turn costs at most one synced commit: the log is appended with synchronous=NORMAL (a
+    # killed process still loses nothing in WAL mode), knowledge is committed with FULL.
+    def synchronous(engine: object) -> int:
+        with engine.connect() as connection:  # type: ignore[attr-defined]
+            return int(connection.exec_driver_sql("PRAGMA synchronous").scalar())
+
+    assert synchronous(writer(kb.engine)) == 2  # FULL
+    log = appender(kb.engine)
+    assert synchronous(log) == 1  # NORMAL
+    conversation = kb.start_conversation("Max", AT)
+    said = kb.log(conversation, "Max", "It is freezing.", (), AT)
+    triple = kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT, parts=("problem",),
+                               said=(("problem", said),)))
+    assert triple.credits[0].said == "It is freezing."
+    log.dispose()
