@@ -33,7 +33,7 @@ from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept, Lesson
 from apprentice.knowledge.store import KnowledgeBase
-from apprentice.nlp.safety_data import LEMMA, Rule, SafetyData, safety_data
+from apprentice.nlp.safety_data import Rule, SafetyData, lemma_in, safety_data
 
 __all__ = ["Verdict", "SafetyScreen", "screen_for", "redact", "flags", "flagged", "vet",
            "rescreen"]
@@ -95,8 +95,6 @@ class SafetyScreen:
     def __init__(self, nlp: Language, data: SafetyData | None = None) -> None:
         self.nlp = nlp
         self.data = data or safety_data()
-        if not Token.has_extension(LEMMA):
-            Token.set_extension(LEMMA, getter=_lemma)
         self._rules = Matcher(nlp.vocab, validate=True)
         for index, rule in enumerate(self.data.rules):
             self._rules.add(f"safety_rule_{index}", _patterns(rule, self.data))
@@ -165,8 +163,7 @@ class SafetyScreen:
 
 def _patterns(rule: Rule, data: SafetyData) -> list[list[dict[str, object]]]:
     """The Matcher patterns of a rule: its steps, with bounded gaps between them."""
-    gap: dict[str, object] = {"_": {LEMMA: {"NOT_IN": sorted(data.breaks)}},
-                              "OP": f"{{0,{rule.gap}}}"}
+    gap: dict[str, object] = {**lemma_in(data.breaks, "NOT_IN"), "OP": f"{{0,{rule.gap}}}"}
     if not rule.punctuation:
         gap["IS_PUNCT"] = False
     body: list[dict[str, object]] = []

@@ -7,6 +7,7 @@ one, once per process. What the screen does with them is nlp/safety.py.
 from __future__ import annotations
 
 import functools
+from collections.abc import Iterable
 import re
 from dataclasses import dataclass
 from pathlib import Path
@@ -133,8 +134,16 @@ class SafetyData:
     source: str
 
 
-LEMMA = "apprentice_lemma"
-"""The token extension the rules match on: the lemma, lower case."""
+def lemma_in(words: Iterable[str], op: str = "IN") -> dict[str, Any]:
+    """A token pattern: the lemma, in any of its usual cases, is (`IN`) or is not (`NOT_IN`)
+    one of some lower-case words.
+
+    spaCy's lemmas are lower case except for proper nouns and "I"; listing the capitalised and
+    upper-case forms matches "Bleach" and "BLEACH" on the built-in attribute, which is several
+    times cheaper for the Matcher than a custom extension.
+    """
+    forms = {form for word in words for form in (word, word.capitalize(), word.upper())}
+    return {"LEMMA": {op: sorted(forms)}}
 
 
 def _split(entries: tuple[str, ...]) -> tuple[frozenset[str], tuple[str, ...]]:
@@ -160,7 +169,7 @@ def _step(step: Any, classes: dict[str, tuple[str, ...]], file: str,
             raise LexiconFileError(file, where, f"a step matches one word, not {item!r}")
         else:
             words.add(item.lower())
-    return {"_": {LEMMA: {"IN": sorted(words)}}}
+    return lemma_in(words)
 
 
 def _classes(harm: HarmFile, people: tuple[str, ...]) -> dict[str, tuple[str, ...]]:
