@@ -43,6 +43,8 @@ from apprentice.rules.schema import (
 log = logging.getLogger(__name__)
 
 SOLVE_SECONDS = 1.0  # the longest a turn waits for the solver; then the turn goes on without it
+# Up to this many facts the solve is synchronous: a thread to time it would cost more than it.
+SYNC_FACTS = 2_000
 # More triples than this are not ground to check a staged answer: the check would cost a turn.
 CHECK_LIMIT = 5_000
 
@@ -423,8 +425,9 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
         with clingo.ast.ProgramBuilder(control) as builder:
             for statement in _encoding(explain):
                 builder.add(statement)
+        count = 0
         with control.backend() as backend:
-            for fact in facts:
+            for count, fact in enumerate(facts, 1):
                 backend.add_rule([backend.add_atom(fact)])
         control.ground([("base", []), *([("explain", [])] if explain else [])])
         shown: list[Symbol] = []
@@ -433,11 +436,14 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
             # A Model is valid only inside this callback: copy the symbols out.
             shown.extend(model.symbols(shown=True))
 
-        with control.solve(on_model=on_model, async_=True) as handle:
-            if not handle.wait(SOLVE_SECONDS):
-                handle.cancel()
-                raise RuleError("the reasoner took too long")
-            result = handle.get()
+        if count <= SYNC_FACTS:  # a small program solves in microseconds: no solving thread
+            result = control.solve(on_model=on_model)
+        else:
+            with control.solve(on_model=on_model, async_=True) as handle:
+                if not handle.wait(SOLVE_SECONDS):
+                    handle.cancel()
+                    raise RuleError("the reasoner took too long")
+                result = handle.get()
     except RuntimeError as exc:
         raise RuleError(f"the reasoner failed: {exc}") from exc
     if not result.satisfiable:
