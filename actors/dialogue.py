@@ -3,7 +3,8 @@
 from __future__ import annotations
 
 import logging
-from typing import Any, TypeVar
+from collections.abc import Callable
+from typing import Any, TypeVar, cast
 
 import pykka
 
@@ -20,7 +21,7 @@ from apprentice.actors.messages import (
     StartConversation,
     TripleOf,
 )
-from apprentice.actors.shell import Shell, request
+from apprentice.actors.shell import ASK_TIMEOUT, Shell, request
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.nlp.dialogue import LearningDialogue
 from apprentice.nlp.replies import Reply
@@ -53,10 +54,10 @@ class DialogueActor(Shell):
     def hear(self, message: Hear) -> Reply:
         """Log the utterance, analyse it, answer it, log the answer."""
         try:
-            said = self._log(message)
+            logging_it = self._log(message)  # committed while the utterance is parsed
             analysis = self._ask("analyser", Analyse(message.text))
             reading = self._ask("context", Extract(analysis))
-            reply = self.dialogue.respond(analysis, reading, message.at, said)
+            reply = self.dialogue.respond(analysis, reading, message.at, logging_it())
             # Told, not asked: the log entry need not delay the answer (a failure is logged).
             if self.conversation is not None:
                 self.refs["kb"].tell(LogReply(self.conversation, reply.text, reply.acts,
@@ -68,21 +69,32 @@ class DialogueActor(Shell):
         return reply
 
 
-    def _log(self, message: Hear) -> int | None:
-        """Log the utterance; returns its entry id, or None while the database is away.
+    def _log(self, message: Hear) -> Callable[[], int | None]:
+        """Start logging the utterance; the function returned waits for its entry id, or
+        gives None while the database is away.
 
         Without the log the robot keeps talking from what it holds in memory (suggestions,
         explanations); what it would learn gets an apology when it cannot be saved.
         """
+        def failed(exc: KnowledgeError) -> Callable[[], None]:
+            log.warning("cannot log %r: %s", message.text[:200], exc)
+            return lambda: None
+
         try:
             if self.conversation is None:
                 self.conversation = self._ask("kb", StartConversation(self.person, message.at))
-            # The log keeps what was said, with any personal data blanked out (nlp/safety.py).
-            return self._ask("kb", Log(self.conversation, self.person, redact(message.text),
-                                       (), message.at))
         except KnowledgeError as exc:
-            log.warning("cannot log %r: %s", message.text[:200], exc)
-            return None
+            return failed(exc)
+        # The log keeps what was said, with any personal data blanked out (nlp/safety.py).
+        entry = Log(self.conversation, self.person, redact(message.text), (), message.at)
+        future = self.refs["kb"].ask(entry, block=False)
+
+        def said() -> int | None:
+            try:
+                return cast(int, future.get(timeout=ASK_TIMEOUT))
+            except KnowledgeError as exc:
+                return failed(exc)()
+        return said
 
     def adopt(self, message: Adopt) -> bool:
         """Take the body's suggestion of a triple as the dialogue's own; False if unknown."""

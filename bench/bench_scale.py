@@ -12,7 +12,11 @@ For each size, in a fresh process (so start-up and RSS are the mind's own):
   parse of the same utterances; prints median and p99 of all turns and of reasoning turns
   (replies that suggest or tell), their ratio to the bare parse, and RSS;
 - talks to the one mind from 100 threads at once (`Mind.talk(person)`: one conversation each),
-  1,000 conversations in all, and checks that every visitor got the replies of its own script.
+  1,000 conversations in all, and checks that every visitor got the replies of its own script:
+  the throughput at saturation, next to the bare parser's ceiling;
+- then 100 visitors at once who pause between turns as people do, speaking in all at half that
+  throughput: the latency each of them feels (p99 target 250 ms). With no pause, 100 people
+  waiting on one parser wait ~100 turns' time whatever the mind does.
 
     .venv/bin/python bench/bench_scale.py [--sizes 100,10000,100000] [--reps 30] [--runs 1000]
 
@@ -45,6 +49,8 @@ VISIT = [("I am freezing.", None), ("Thank you.", None), ("It is raining and I h
          ("I'm starving.", None), ("I am so tired.", None),
          ("I'm going out.", ("weather", "rain")), ("Thank you.", None)]
 REASONING = {"suggest", "tell"}
+# The paced crowd speaks at this share of the throughput the mind reaches at saturation.
+PACE = 0.5
 # Scripts of the concurrent visitors: different kinds of turns, so crossed wires show.
 SCRIPTS = [["I am freezing.", "Thank you."], ["Hello.", "How are you?"],
            ["I'm starving.", "Thank you."], ["It is so annoying.", "No."],
@@ -125,6 +131,7 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
             mind.perceive("weather", None)
         rss = _rss_mb()
         crowd = concurrent(mind, runs, visitors)
+        crowd.update(paced(mind, visitors, crowd["crowd_rate"] * PACE, runs))
         ceiling = _parse_rate(nlp)
     finally:
         mind.stop()
@@ -189,6 +196,41 @@ def concurrent(mind: Any, runs: int, visitors: int) -> dict[str, float]:
             "crowd_rate": len(times) / seconds, "crossed": len(crossed)}
 
 
+def paced(mind: Any, visitors: int, rate: float, turns: int) -> dict[str, float]:
+    """`visitors` people in the mall at once, each pausing between turns as people do (an
+    exponential pause), so that together they say `rate` utterances a second: the latency a
+    visitor feels at that load (`concurrent` measures the mind at saturation instead)."""
+    import random
+
+    pause = visitors / rate  # each visitor's mean pause, for `rate` turns/s in all
+    times: list[float] = []
+    lock = threading.Lock()
+    per_visitor = max(1, turns // visitors)
+
+    def visitor(number: int) -> None:
+        chance = random.Random(number)
+        script = SCRIPTS[number % len(SCRIPTS)]
+        talk = mind.talk(f"paced{number}", resume=False)
+        time.sleep(chance.uniform(0, pause))  # people arrive spread out, not all at once
+        for turn in range(per_visitor):
+            began = time.perf_counter()
+            talk.hear(script[turn % len(script)], AT + timedelta(seconds=turn))
+            took = (time.perf_counter() - began) * 1000
+            with lock:
+                times.append(took)
+            time.sleep(chance.expovariate(1 / pause))
+        talk.end()
+
+    threads = [threading.Thread(target=visitor, args=(n,)) for n in range(visitors)]
+    began = time.perf_counter()
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return {"paced_offered": rate, "paced_rate": len(times) / (time.perf_counter() - began),
+            "paced_median_ms": statistics.median(times), "paced_p99_ms": _pct(times, 0.99)}
+
+
 def one(size: int, reps: int, runs: int, visitors: int) -> dict[str, Any]:
     with tempfile.TemporaryDirectory() as folder:
         path = str(Path(folder) / f"kb{size}.sqlite")
@@ -232,17 +274,21 @@ def main() -> None:
               f"{args.visitors} visitors: median {row['crowd_median_ms']:.1f} ms p99 "
               f"{row['crowd_p99_ms']:.1f}, {row['crowd_rate']:.0f} turns/s (parser ceiling "
               f"{row['parse_ceiling']:.0f}/s), crossed {row['crossed']} in "
-              f"{row['crowd_conversations']}", flush=True)
+              f"{row['crowd_conversations']}; paced at {row['paced_offered']:.0f} turns/s: "
+              f"median {row['paced_median_ms']:.1f} ms p99 {row['paced_p99_ms']:.1f}",
+              flush=True)
     print()
     print(f"{'triples':>8} {'import/s':>8} {'teach ms':>8} {'start s':>7} {'rss MB':>6} "
           f"{'turn ms':>7} {'p99':>6} {'reason ms':>9} {'p99':>6} {'x parse':>7} "
-          f"{'crowd p99':>9} {'turns/s':>7} {'ceiling':>7} {'crossed':>7}")
+          f"{'crowd p99':>9} {'turns/s':>7} {'ceiling':>7} {'crossed':>7} {'paced/s':>7} "
+          f"{'paced p99':>9}")
     for r in rows:
         print(f"{r['size']:>8} {r['import_rate']:>8.0f} {r['teach_ms']:>8.1f} "
               f"{r['startup_s']:>7.2f} {r['rss_mb']:>6.0f} {r['median_ms']:>7.1f} "
               f"{r['p99_ms']:>6.1f} {r['reasoning_median_ms']:>9.1f} "
               f"{r['reasoning_p99_ms']:>6.1f} {r['ratio']:>7.2f} {r['crowd_p99_ms']:>9.1f} "
-              f"{r['crowd_rate']:>7.0f} {r['parse_ceiling']:>7.0f} {r['crossed']:>7}")
+              f"{r['crowd_rate']:>7.0f} {r['parse_ceiling']:>7.0f} {r['crossed']:>7} "
+              f"{r['paced_offered']:>7.0f} {r['paced_p99_ms']:>9.1f}")
     last = rows[-1]
     print(f"{last['size']} triples: reasoning median {last['reasoning_median_ms']:.1f} ms = "
           f"{last['ratio']:.2f}x bare parse, p99 {last['reasoning_p99_ms']:.1f} ms, start-up "
