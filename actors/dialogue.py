@@ -94,5 +94,5 @@ class DialogueActor(Shell):
 
 
 def _reason(exc: Exception) -> str:
-    text = str(exc).strip() or exc.__class__.__name__
+    text = getattr(exc, "spoken", None) or str(exc).strip() or exc.__class__.__name__
     return text if len(text) < 120 else text[:117] + "..."

@@ -11,9 +11,12 @@ from apprentice.actors.system import Mind
 from apprentice.console import Console, ConsoleFrontend
 from apprentice.lines import line_history, read_lines
 
+APOLOGY = "apologize"  # the act of the replies to a failure (data/dialogue.yaml)
+
 
 def run_chat(args: argparse.Namespace) -> int:
-    """Run the console until /quit or end of input.
+    """Run the console until /quit or end of input; 1 if the robot had to apologise for a
+    failure (a read-only or full knowledge base ...), else 0.
 
     Args:
         args: The ``chat`` arguments; ``args.db`` is the resolved knowledge base URL.
@@ -36,11 +39,13 @@ def run_chat(args: argparse.Namespace) -> int:
         frontend = ConsoleFrontend.start(console)
         if interactive:
             line_history()
+        unsaved = 0  # replies that apologise: what was said then is not kept
         try:
             for text in read_lines(interactive, lambda: f"{console.person}> ", sys.stdin):
                 out: Output = request(frontend, Line(text), ASK_TIMEOUT * 4)
                 for line in out.lines:
                     print(line, flush=True)
+                unsaved += out.reply is not None and APOLOGY in out.reply.acts
                 if out.done:
                     break
         except KeyboardInterrupt:
@@ -49,4 +54,9 @@ def run_chat(args: argparse.Namespace) -> int:
             raise
         finally:
             frontend.stop()
+    if unsaved:
+        print(f"apprentice: {unsaved} time{'' if unsaved == 1 else 's'} the robot could not "
+              "save or answer what it heard (its replies say why; the log file has details)",
+              file=sys.stderr)
+        return 1
     return 0

@@ -87,7 +87,7 @@ def _loadable(scenario: str | None) -> bool:
 
 def _command(parser: argparse.ArgumentParser, run: str | Callable[[argparse.Namespace], str], *,
              language: Predicate = _never,
-             temporary_db: Predicate = _never) -> None:
+             temporary_db: Predicate = _never, check: str | None = None) -> None:
     """What a parsed command does: its run function and what ``main`` prepares for it.
 
     Args:
@@ -97,8 +97,10 @@ def _command(parser: argparse.ArgumentParser, run: str | Callable[[argparse.Name
         language: Whether the command needs the language model (loaded first, with a line on
             stderr saying so).
         temporary_db: Whether the command's default knowledge base is a temporary one.
+        check: ``"module:function"`` refusing options that cannot be honoured (a UsageError),
+            called before anything else, so they are refused before long work starts.
     """
-    parser.set_defaults(run=run, language=language, temporary_db=temporary_db)
+    parser.set_defaults(run=run, language=language, temporary_db=temporary_db, check=check)
 
 
 def _options(db: bool = True) -> list[argparse.ArgumentParser]:
@@ -175,7 +177,8 @@ def _test(commands: Subparsers) -> None:
     test.add_argument("--update", action="store_true",
                       help="rewrite each suite's expectations from this run (golden update)")
     # With -j N the worker processes load the model, not this one.
-    _command(test, "apprentice.suite_command:run_command", language=lambda args: args.jobs <= 1)
+    _command(test, "apprentice.suite_command:run_command", language=lambda args: args.jobs <= 1,
+             check="apprentice.preflight:check_test")
 
 
 def _graph(commands: Subparsers) -> None:
@@ -187,7 +190,8 @@ def _graph(commands: Subparsers) -> None:
     graph.add_argument("--around", metavar="CONCEPT",
                        help="only the neighbourhood of this concept (matched like the dialogue)")
     graph.add_argument("--depth", type=int, default=2, help="how far --around reaches")
-    _command(graph, "apprentice.kb_command:run_graph", language=lambda args: bool(args.around))
+    _command(graph, "apprentice.kb_command:run_graph", language=lambda args: bool(args.around),
+             check="apprentice.preflight:check_graph")
 
 
 KB_COMMANDS = (("list", "a table of the learned triples"),
@@ -242,7 +246,7 @@ def _sim(commands: Subparsers) -> None:
     sim.add_argument("--viewer", action="store_true",
                      help="open MuJoCo's interactive viewer (needs a display)")
     _command(sim, "apprentice.sim_command:run_cli", language=lambda args: _loadable(args.scenario),
-             temporary_db=_always)
+             temporary_db=_always, check="apprentice.preflight:check_sim")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -269,14 +273,14 @@ def run_command(args: argparse.Namespace, log_file: Path | None = None) -> int:
     """Run a parsed command: resolve its knowledge base, load what it needs, turn errors into
     the exit codes and lines of the module docstring."""
     try:
+        if getattr(args, "check", None):
+            _function(args.check)(args)
         if hasattr(args, "db"):
             args.db = resolve_db(args.db, temporary=args.temporary_db(args))
         if args.language(args):
             _load_language()
         target = args.run(args) if callable(args.run) else args.run
-        module, _, function = target.partition(":")
-        run = getattr(importlib.import_module(module), function)
-        return int(run(args) or OK)
+        return int(_function(target)(args) or OK)
     except KeyboardInterrupt:
         return _interrupted()
     except UsageError as exc:
@@ -287,6 +291,12 @@ def run_command(args: argparse.Namespace, log_file: Path | None = None) -> int:
         return FAILURE
     except Exception as exc:  # noqa: BLE001 - every failure leaves as an exit code
         return _failed(args, exc, log_file)
+
+
+def _function(target: str) -> Callable[[argparse.Namespace], int | None]:
+    """The function a ``"module:function"`` names, imported now."""
+    module, _, function = target.partition(":")
+    return getattr(importlib.import_module(module), function)  # type: ignore[no-any-return]
 
 
 def _failed(args: argparse.Namespace, exc: Exception, log_file: Path | None) -> int:

@@ -89,7 +89,7 @@ prompts:
   truncated: "That was a long message; I read only the first {limit} characters, so I will not learn from it. Please say it in fewer words."
   why_learning: "I am asking so that I can help the next person who has the same problem."
   nothing_to_explain: "I have not suggested anything yet."
-  failed_save: "I am sorry, I could not save that because {reason}. Could you tell me again in a moment?"
+  failed_save: "I am sorry, I could not save that. I cannot remember new things right now: {reason}. Could you tell me again later?"
   failed: "I am sorry, something went wrong inside me ({reason}). Let us go on."
   tell_solution: "{problem_cap} can {effect}. In order to avoid {cause_gerund}, you should {solution}."
   tell_avoid: "In order to avoid {cause_gerund}, you should {solution}."

@@ -16,7 +16,7 @@ from sqlalchemy import Connection, Engine, create_engine, event, text
 from sqlalchemy.engine import make_url
 from sqlalchemy.exc import ArgumentError, SQLAlchemyError
 
-from apprentice.knowledge.errors import KnowledgeError
+from apprentice.knowledge.faults import knowledge_fault
 from apprentice.knowledge.models import ROBOT_OPTION
 
 log = logging.getLogger(__name__)
@@ -127,7 +127,8 @@ def open_engine(path_or_url: str) -> Engine:
     """Create the engine for a knowledge base and bring its schema up to date.
 
     Raises:
-        KnowledgeError: the URL is not valid, or the database cannot be reached or migrated.
+        KnowledgeFault: the URL is not valid, or the database cannot be reached or migrated
+            (the message says why: read-only, damaged, ...).
     """
     try:
         url = make_url(as_url(path_or_url))
@@ -144,9 +145,7 @@ def open_engine(path_or_url: str) -> Engine:
             event.listen(engine, "after_cursor_execute", _notify_knowledge_change)
         migrate(engine)
     except (SQLAlchemyError, ArgumentError, ImportError, OSError) as exc:
-        reason = str(getattr(exc, "orig", None) or exc).strip().splitlines()[0]
-        raise KnowledgeError(f"cannot open the knowledge base {_shown(path_or_url)}: "
-                             f"{reason}") from exc
+        raise knowledge_fault(exc, opening=_shown(path_or_url)) from exc
     return engine
 
 

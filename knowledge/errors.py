@@ -6,6 +6,7 @@ the command line), never swallowed.
 
     ApprenticeError
      ├── KnowledgeError   the knowledge base (knowledge/)
+     │    └── KnowledgeFault  the database cannot do it now: read-only, full, locked ...
      ├── LanguageError    the pipeline and the language data (nlp/)
      ├── RuleError        the ASP solver (rules/)
      ├── SimError         the simulated body (sim/)
@@ -22,7 +23,7 @@ caller names, so a bad scenario is still a SimError to the code that runs scenar
 
 from __future__ import annotations
 
-__all__ = ["ApprenticeError", "KnowledgeError", "LanguageError", "RuleError", "SimError",
+__all__ = ["ApprenticeError", "KnowledgeError", "KnowledgeFault", "LanguageError", "RuleError", "SimError",
            "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError"]
 
 
@@ -32,6 +33,23 @@ class ApprenticeError(Exception):
 
 class KnowledgeError(ApprenticeError):
     """A knowledge-base operation failed; the message says what, in words."""
+
+
+class KnowledgeFault(KnowledgeError):
+    """The database under the knowledge base cannot do its job (knowledge/faults.py names why).
+
+    Attributes:
+        fault: what is wrong: read_only, full, locked, corrupt, gone, cannot_open, unreachable
+            or failed.
+        spoken: the reason as the robot says it to a person ("my memory is read-only").
+    """
+
+    def __init__(self, message: str, fault: str, spoken: str) -> None:
+        super().__init__(message)
+        self.fault, self.spoken = fault, spoken
+
+    def __reduce__(self) -> tuple[type[KnowledgeFault], tuple[str, str, str]]:
+        return self.__class__, (str(self), self.fault, self.spoken)
 
 
 class LanguageError(ApprenticeError):

@@ -35,6 +35,7 @@ from sqlalchemy.exc import SQLAlchemyError
 from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
+from apprentice.knowledge.faults import FileWatch, knowledge_fault
 from apprentice.knowledge.records import (
     UNSCREENED,
     Concept,
@@ -70,6 +71,7 @@ class KnowledgeBase:
         self.url, self.robot = path_or_url, robot
         self.engine: Engine = open_engine(path_or_url)
         self._writer = writer(self.engine, robot)
+        self._watch = FileWatch(self.engine)  # a file deleted while open is not written to
 
     def close(self) -> None:
         """Release all database connections."""
@@ -291,30 +293,31 @@ class KnowledgeBase:
     # -- transactions -----------------------------------------------------------------------
 
     def _write(self) -> _Transaction:
-        return _Transaction(self._writer, write=True)
+        return _Transaction(self._writer, write=True, watch=self._watch)
 
     def _read(self) -> _Transaction:
-        return _Transaction(self.engine, write=False)
+        return _Transaction(self.engine, write=False, watch=self._watch)
 
 
 class _Transaction:
     """A connection in a transaction that commits on success (writes) and turns database
-    errors into KnowledgeError."""
+    errors into a KnowledgeFault that says what is wrong (read-only, full, locked ...)."""
 
-    def __init__(self, engine: Engine, write: bool) -> None:
+    def __init__(self, engine: Engine, write: bool, watch: FileWatch) -> None:
         self._engine = engine
         self._write = write
+        self._watch = watch
         self._connection: Connection | None = None
 
     def __enter__(self) -> Connection:
+        self._watch.check()  # before connecting: SQLite would create an empty file
         try:
             self._connection = self._engine.connect()
             self._connection.begin()
         except SQLAlchemyError as exc:
             if self._connection is not None:
                 self._connection.close()
-            raise KnowledgeError(f"the knowledge base failed: {exc.__class__.__name__}") \
-                from exc
+            raise knowledge_fault(exc) from exc
         return self._connection
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
@@ -328,13 +331,13 @@ class _Transaction:
                 connection.rollback()
         except SQLAlchemyError as exc:
             connection.rollback()
-            raise KnowledgeError(f"the knowledge base could not save: {exc.__class__.__name__}") \
-                from exc
+            raise knowledge_fault(exc) from exc
         finally:
             connection.close()
         if isinstance(error, SQLAlchemyError):
-            raise KnowledgeError(f"the knowledge base failed: {error.__class__.__name__}") \
-                from error
+            raise knowledge_fault(error) from error
+        if kind is None and self._write:
+            self._watch.check()  # committed into a file deleted meanwhile: that is not saved
 
 
 # -- reading records ---------------------------------------------------------------------------

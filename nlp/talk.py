@@ -239,5 +239,6 @@ class Talk:
         try:
             self.slots.known = self.memory.teach(teaching)
         except (KnowledgeError, RuleError) as exc:
-            return Outcome("not_saved", {"reason": str(exc)})
+            # A database fault has a reason in words ("my memory is read-only").
+            return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
         return None
