@@ -24,8 +24,11 @@ def run_chat(args: argparse.Namespace) -> int:
     Raises:
         KeyboardInterrupt: on Ctrl-C, after every actor stopped (the command exits 130).
     """
+    from apprentice.kb_command import prune_at_start
     from apprentice.recorder import Recorder
     from apprentice.settings import shown_url
+
+    prune_at_start(args.db, args.log_retention)  # what is older than the retention goes
 
     interactive = sys.stdin.isatty()
     # Piped output is only the robot's lines; the banner goes to stderr there.

@@ -23,7 +23,7 @@ An unexpected exception is a bug: ``apprentice: internal error: <Type>: <message
 
 Environment variables (see :mod:`apprentice.settings`): ``APPRENTICE_DB`` (the knowledge base
 when ``--db`` is not given), ``APPRENTICE_LOG_DIR`` (the log file's folder), ``APPRENTICE_USER``
-(``chat --user``); ``MUJOCO_GL=egl`` renders the simulation without a display.
+(``chat --user``), ``APPRENTICE_LOG_RETENTION`` (``--log-retention``); ``MUJOCO_GL=egl`` renders the simulation without a display.
 """
 
 from __future__ import annotations
@@ -38,7 +38,14 @@ from pathlib import Path
 from typing import NoReturn
 
 from apprentice import __version__
-from apprentice.settings import default_robot, default_user, resolve_db, setup_logging
+from apprentice.settings import (
+    default_retention,
+    default_robot,
+    default_user,
+    resolve_db,
+    retention_days,
+    setup_logging,
+)
 
 __all__ = ["FAILURE", "INTERRUPTED", "OK", "USAGE", "UsageError", "build_parser", "main",
            "run_command"]
@@ -143,6 +150,7 @@ def _chat(commands: Subparsers) -> None:
     chat.add_argument("--user", default=default_user(),
                       help="who is talking (default: $APPRENTICE_USER, else Visitor)")
     _robot_option(chat)
+    _retention_option(chat)
     chat.add_argument("--trace", action="store_true",
                       help="print the messages flowing between actors (to stderr)")
     chat.add_argument("--sim", metavar="SCENARIO",
@@ -200,7 +208,9 @@ KB_COMMANDS = (("list", "a table of the learned triples"),
                ("stats", "counts, most supported, never confirmed"),
                ("forget", "retract a triple"),
                ("export", "write the knowledge to a JSON file"),
-               ("import", "merge a JSON file into the knowledge"))
+               ("import", "merge a JSON file into the knowledge"),
+               ("erase-person", "erase what a person said, and their name"),
+               ("prune-log", "delete what the log holds beyond the retention"))
 
 
 def _kb(commands: Subparsers) -> None:
@@ -215,15 +225,28 @@ def _kb(commands: Subparsers) -> None:
             sub.add_argument("--all", action="store_true", help="include retracted triples")
         elif name in ("show", "forget"):
             sub.add_argument("id", type=int, help="the triple id (see kb list)")
-        if name == "forget":
+        if name in ("forget", "erase-person"):
             sub.add_argument("--yes", action="store_true", help="do not ask for confirmation")
+        if name == "forget":
             sub.add_argument("--reason", default="", help="why it is forgotten (kept in the log)")
+        elif name == "erase-person":
+            sub.add_argument("name", help="the person, as the robot knows them (see kb stats)")
+        elif name == "prune-log":
+            _retention_option(sub)
         elif name == "why":
             sub.add_argument("text", nargs="+", help='what a person says, e.g. "I am freezing"')
         elif name in ("export", "import"):
             sub.add_argument("file", type=Path)
-        _command(sub, f"apprentice.kb_command:run_{name}",
+        _command(sub, f"apprentice.kb_command:run_{name.replace('-', '_')}",
                  language=_always if name == "why" else _never)
+
+
+def _retention_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--log-retention", metavar="DAYS", type=retention_days,
+                        default=default_retention(),
+                        help="days the log keeps what was said; older entries are deleted "
+                             "(default: $APPRENTICE_LOG_RETENTION, else 30; 'forever' keeps "
+                             "everything)")
 
 
 def _robot_option(parser: argparse.ArgumentParser) -> None:

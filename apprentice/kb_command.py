@@ -12,9 +12,10 @@ does not load spaCy.
 from __future__ import annotations
 
 import argparse
+import logging
 import sys
 from collections.abc import Sequence
-from datetime import datetime
+from datetime import datetime, timedelta
 from pathlib import Path
 
 from sqlalchemy.engine import make_url
@@ -30,12 +31,15 @@ from apprentice.inspection import (
     why,
 )
 from apprentice.knowledge.graph import Normaliser, around, find_concept, graph_of
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import Erasure, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.knowledge.transfer import Vet, export_file, import_file
 from apprentice.presentation.formats import BINARY_FORMATS, render
 from apprentice.presentation.safe import printable
 from apprentice.progress import Progress
+from apprentice.settings import RETENTION_VARIABLE
+
+log = logging.getLogger(__name__)
 
 
 def resolve_normaliser() -> Normaliser:
@@ -200,3 +204,74 @@ def run_import(args: argparse.Namespace) -> int:
         kb.close()
     _say(f"imported {args.file}: " + report.text())
     return 0
+
+
+def run_erase_person(args: argparse.Namespace) -> int:
+    """`kb erase-person NAME`: erase what they said and their name, after asking unless
+    --yes; 1 if no one has that name (or the answer is no)."""
+    from apprentice.knowledge.text import clean_name
+
+    name = clean_name(args.name)
+    kb = _open(args)
+    try:
+        found = kb.erase_person(name, dry_run=True)
+        if found is None:
+            raise KnowledgeError(f"no one called {name!r} is known here (kb stats lists "
+                                 "those who taught)")
+        if not args.yes and not _ask(f"Erase {_erasure(found)}?"):
+            _say("Nothing was erased.\n")
+            return 1
+        erased = kb.erase_person(name)
+    finally:
+        kb.close()
+    assert erased is not None
+    one = erased.triples == 1
+    _say(f"Erased {_erasure(erased)}. {erased.triples} triple{'' if one else 's'} "
+         f"keep{'s' if one else ''} the support they gave, credited to {erased.marker!r}.\n")
+    return 0
+
+
+def _erasure(erasure: Erasure) -> str:
+    return (f"what {erasure.name} said ({erasure.entries} log entr"
+            f"{'y' if erasure.entries == 1 else 'ies'} in {erasure.conversations} "
+            f"conversation{'' if erasure.conversations == 1 else 's'}) and their name")
+
+
+def run_prune_log(args: argparse.Namespace) -> int:
+    """`kb prune-log`: delete the log entries older than the retention."""
+    if args.log_retention is None:
+        print("the log is kept forever (--log-retention forever); nothing to delete")
+        return 0
+    kb = _open(args)
+    try:
+        deleted = prune_log(kb, args.log_retention)
+    finally:
+        kb.close()
+    print(f"deleted {deleted} log entr{'y' if deleted == 1 else 'ies'} older than "
+          f"{args.log_retention} day{'' if args.log_retention == 1 else 's'}")
+    return 0
+
+
+def prune_log(kb: KnowledgeBase, days: int | None, now: datetime | None = None) -> int:
+    """Delete what the log holds beyond `days` (None: nothing); returns how many entries."""
+    if days is None:
+        return 0
+    return kb.prune_log((now or datetime.now()) - timedelta(days=days))
+
+
+def prune_at_start(url: str, days: int | None) -> None:
+    """`chat` starting: apply the retention. A knowledge base that cannot be written (or
+    opened) is reported when it matters, by the dialogue; here only in the log."""
+    if days is None:
+        return
+    try:
+        kb = KnowledgeBase(url)
+        try:
+            deleted = prune_log(kb, days)
+        finally:
+            kb.close()
+    except KnowledgeError as exc:
+        log.warning("cannot apply the log retention (%s=%s): %s", RETENTION_VARIABLE, days, exc)
+        return
+    if deleted:
+        log.info("deleted %d log entries older than %d days", deleted, days)

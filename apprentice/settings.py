@@ -16,6 +16,10 @@ Every command resolves its knowledge base with :func:`resolve_db` and sets up lo
 ``APPRENTICE_ROBOT``
     Which robot of a fleet this is (``chat``/``sim`` ``--robot``; default: the host name),
     recorded with everything it learns.
+``APPRENTICE_LOG_RETENTION``
+    How many days the utterance log keeps what was said (``--log-retention``; default 30;
+    ``forever`` keeps it all). ``chat`` deletes older entries when it starts, ``kb prune-log``
+    on demand.
 
 Nothing here imports a floor at module level: the command tree imports this module and must
 answer ``--help`` at once.
@@ -32,12 +36,16 @@ DB_VARIABLE = "APPRENTICE_DB"
 LOG_DIR_VARIABLE = "APPRENTICE_LOG_DIR"
 USER_VARIABLE = "APPRENTICE_USER"
 ROBOT_VARIABLE = "APPRENTICE_ROBOT"
+RETENTION_VARIABLE = "APPRENTICE_LOG_RETENTION"
+DEFAULT_RETENTION = "30"  # days the utterance log keeps what was said
+FOREVER = "forever"
 LOG_FILE = "apprentice.log"
 LOG_BYTES = 1_000_000  # one file's size before it rotates
 LOG_BACKUPS = 3  # rotated files kept: apprentice.log.1 ... .3
 
-__all__ = ["DB_VARIABLE", "LOG_DIR_VARIABLE", "ROBOT_VARIABLE", "USER_VARIABLE", "default_robot",
-           "default_user", "log_dir",
+__all__ = ["DB_VARIABLE", "LOG_DIR_VARIABLE", "RETENTION_VARIABLE", "ROBOT_VARIABLE",
+           "USER_VARIABLE", "default_retention", "default_robot", "default_user", "log_dir",
+           "retention_days",
            "resolve_db", "setup_logging", "shown_url"]
 
 
@@ -51,6 +59,29 @@ def default_robot() -> str:
     import socket
 
     return os.environ.get(ROBOT_VARIABLE) or socket.gethostname().split(".")[0] or "robot"
+
+
+def default_retention() -> str:
+    """The log retention without ``--log-retention``: ``$APPRENTICE_LOG_RETENTION``, else 30."""
+    return os.environ.get(RETENTION_VARIABLE) or DEFAULT_RETENTION
+
+
+def retention_days(text: str) -> int | None:
+    """A retention setting as days (None: forever); the option's type, so a bad value, also
+    in the environment variable, is a usage error.
+
+    Raises:
+        ValueError: not a whole number of days from 1 up, nor ``forever``.
+    """
+    if text.strip().lower() == FOREVER:
+        return None
+    days = int(text)
+    if days < 1:
+        raise ValueError(f"{days} days")
+    return days
+
+
+retention_days.__name__ = "number of days (or 'forever')"  # how argparse names a bad value
 
 
 def resolve_db(option: str | None, *, temporary: bool = False) -> str | None:

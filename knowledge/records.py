@@ -197,3 +197,23 @@ class Merged:
     triple: TripleRecord
     changes: tuple[str, ...] = ()
     reason: str = ""
+
+
+@dataclass(frozen=True)
+class Erasure:
+    """What erasing a person removes (`KnowledgeBase.erase_person`), or would remove.
+
+    Attributes:
+        name: who was erased.
+        marker: the anonymous name that stands for them in provenance now ("someone #4"),
+            so the support they gave still counts one distinct person.
+        entries: the log entries removed: what they said and the robot's replies to them.
+        conversations: their conversations removed.
+        triples: the triples whose provenance named them (and now names the marker).
+    """
+
+    name: str
+    marker: str
+    entries: int
+    conversations: int
+    triples: int

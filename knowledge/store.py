@@ -23,7 +23,9 @@ from sqlalchemy import (
     Engine,
     Table,
     and_,
+    delete,
     distinct,
+    exists,
     func,
     insert,
     or_,
@@ -36,10 +38,12 @@ from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.faults import FileWatch, knowledge_fault
+from apprentice.knowledge.text import bounded
 from apprentice.knowledge.records import (
     UNSCREENED,
     Concept,
     Credit,
+    Erasure,
     Lesson,
     Merged,
     Teaching,
@@ -91,8 +95,50 @@ class KnowledgeBase:
         """Append an utterance or a reply to the log; returns the entry id."""
         with self._write() as connection:
             return _inserted(connection, LOG, [{
-                "conversation_id": conversation_id, "speaker": speaker, "text": text,
+                "conversation_id": conversation_id, "speaker": speaker, "text": bounded(text),
                 "acts": " ".join(acts), "at": at}])[0]
+
+    # -- privacy: how long the log is kept, and forgetting a person ----------------------------
+
+    def prune_log(self, before: datetime) -> int:
+        """Delete the log entries older than `before` (the retention setting), and the
+        conversations they leave empty; returns how many entries were deleted.
+
+        Credits that quoted a deleted entry keep who and when, not the words.
+        """
+        with self._write() as connection:
+            old = select(LOG.c.id).where(LOG.c.at < before)
+            if connection.scalar(old.limit(1)) is None:
+                return 0
+            return _remove_entries(connection, LOG.c.at < before, CONVERSATION.c.started_at
+                                   < before)
+
+    def erase_person(self, name: str, dry_run: bool = False) -> Erasure | None:
+        """Erase what a person said and their name; None if no one has that name.
+
+        Their log entries and conversations (what they said, and the robot's replies to them)
+        are deleted; their person row is renamed to an anonymous marker ("someone #4"), so
+        the triples they taught or confirmed keep their support, credited to the marker.
+        What they taught stays knowledge. With `dry_run`, nothing changes: the answer says
+        what would be erased.
+        """
+        with (self._read() if dry_run else self._write()) as connection:
+            person_id = connection.scalar(select(PERSON.c.id).where(PERSON.c.name == name))
+            if person_id is None:
+                return None
+            theirs = select(CONVERSATION.c.id).where(CONVERSATION.c.person_id == person_id)
+            said = LOG.c.conversation_id.in_(theirs)  # their words and the replies to them
+            entries = int(connection.scalar(select(func.count()).where(said)) or 0)
+            conversations = int(connection.scalar(
+                select(func.count()).select_from(theirs.subquery())) or 0)
+            triples = int(connection.scalar(select(func.count(distinct(PROVENANCE.c.triple_id)))
+                                            .where(PROVENANCE.c.person_id == person_id)) or 0)
+            marker = _marker(connection, person_id)
+            if not dry_run:
+                _remove_entries(connection, said, CONVERSATION.c.person_id == person_id)
+                connection.execute(update(PERSON).where(PERSON.c.id == person_id)
+                                   .values(name=marker))
+            return Erasure(name, marker, entries, conversations, triples)
 
     # -- learning ---------------------------------------------------------------------------
     # Every way of learning goes through `merge`: the dialogue's teachings (`teach`), knowledge
@@ -164,7 +210,7 @@ class KnowledgeBase:
         """Retract a triple: it stays in the log as retracted and is no longer compiled."""
         with self._write() as connection:
             triple = _get(connection, triple_id)
-            reason = reason or "retracted"
+            reason = bounded(reason or "retracted", 500)
             connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple_id).values(
                 retracted_at=at, retracted_reason=reason))
             return replace(triple, retracted_at=at, retracted_reason=reason)
@@ -456,6 +502,29 @@ def _inserted(connection: Connection, table: Table, rows: list[dict[str, Any]]) 
     return [id_ for (id_,) in result]
 
 
+def _remove_entries(connection: Connection, entries: ColumnElement[bool],
+                    conversations: ColumnElement[bool]) -> int:
+    """Delete the log entries that match, after unlinking the credits that quote them, and
+    the matching conversations left without entries; returns how many entries went."""
+    gone = select(LOG.c.id).where(entries)
+    connection.execute(update(PROVENANCE).where(PROVENANCE.c.log_entry_id.in_(gone))
+                       .values(log_entry_id=None))
+    deleted = connection.execute(delete(LOG).where(entries)).rowcount
+    connection.execute(delete(CONVERSATION).where(
+        conversations, ~exists().where(LOG.c.conversation_id == CONVERSATION.c.id)))
+    return int(deleted)
+
+
+def _marker(connection: Connection, person_id: int) -> str:
+    """An anonymous name for a person, unique: "someone #<id>"."""
+    marker, again = f"someone #{person_id}", 1
+    while connection.scalar(select(PERSON.c.id).where(PERSON.c.name == marker,
+                                                      PERSON.c.id != person_id)) is not None:
+        again += 1
+        marker = f"someone #{person_id}.{again}"
+    return marker
+
+
 def _person_id(connection: Connection, name: str, at: datetime) -> int:
     """The id of a person, who is created on first sight (first seen `at`)."""
     found = connection.scalar(select(PERSON.c.id).where(PERSON.c.name == name))
@@ -743,7 +812,7 @@ class _Merger:
             conversation = self.quoted[name] = _Ref()
             self.new_conversations.append((person, at, conversation))
         entry = _Ref()
-        self.new_entries.append((conversation, name, text, at, entry))
+        self.new_entries.append((conversation, name, bounded(text), at, entry))
         return entry
 
     # -- writing and answering -------------------------------------------------------------

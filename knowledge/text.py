@@ -10,10 +10,12 @@ from __future__ import annotations
 import re
 import unicodedata
 
-__all__ = ["MAX_UTTERANCE", "MAX_NAME", "clean_utterance", "clean_name"]
+__all__ = ["MAX_UTTERANCE", "MAX_NAME", "MAX_STORED", "bounded", "clean_utterance",
+           "clean_name"]
 
 MAX_UTTERANCE = 2_000  # characters kept of one utterance (the dialogue reads fewer, and says so)
 MAX_NAME = 60  # characters of a person's name
+MAX_STORED = MAX_UTTERANCE  # characters the knowledge base stores of any one text it logs
 
 # C0/C1 controls (tab and newlines become spaces first), and the format characters that
 # reorder or hide text (bidi overrides and isolates, zero-width spaces, BOM).
@@ -34,6 +36,13 @@ def _clean(text: str, limit: int) -> str:
 def clean_utterance(text: str, limit: int = MAX_UTTERANCE) -> str:
     """An utterance as the robot reads it: NFC, one line, no control characters, bounded."""
     return _clean(text, limit)
+
+
+def bounded(text: str, limit: int = MAX_STORED) -> str:
+    """Text as the knowledge base stores it: at most `limit` characters, a longer one cut
+    with "…" (whichever way it came: the dialogue, an import, a reason given on the command
+    line)."""
+    return text if len(text) <= limit else text[:limit - 1] + "…"
 
 
 def clean_name(name: str, limit: int = MAX_NAME) -> str:
