@@ -23,7 +23,8 @@ An unexpected exception is a bug: ``apprentice: internal error: <Type>: <message
 
 Environment variables (see :mod:`apprentice.settings`): ``APPRENTICE_DB`` (the knowledge base
 when ``--db`` is not given), ``APPRENTICE_LOG_DIR`` (the log file's folder), ``APPRENTICE_USER``
-(``chat --user``), ``APPRENTICE_LOG_RETENTION`` (``--log-retention``); ``MUJOCO_GL=egl`` renders the simulation without a display.
+(``chat --user``), ``APPRENTICE_LOG_RETENTION`` (``--log-retention``); ``MUJOCO_GL=egl``
+renders the simulation without a display.
 """
 
 from __future__ import annotations

@@ -155,6 +155,10 @@ def run_sim_chat(args: argparse.Namespace) -> int:
     interactive = sys.stdin.isatty()
     info = sys.stdout if interactive else sys.stderr
     scenario = load_scenario(args.sim)
+    if args.db:  # a temporary knowledge base has no old log
+        from apprentice.kb_command import prune_at_start
+
+        prune_at_start(args.db, args.log_retention)
     with scenario_mind(scenario, args.db, converse=False, trace=args.trace,
                        clock=lambda _now: datetime.now(), robot=args.robot) as link:
         printer = TimelinePrinter.start(sys.stderr)

@@ -23,8 +23,8 @@ caller names, so a bad scenario is still a SimError to the code that runs scenar
 
 from __future__ import annotations
 
-__all__ = ["ApprenticeError", "KnowledgeError", "KnowledgeFault", "LanguageError", "RuleError", "SimError",
-           "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError"]
+__all__ = ["ApprenticeError", "KnowledgeError", "KnowledgeFault", "LanguageError", "RuleError",
+           "SimError", "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError"]
 
 
 class ApprenticeError(Exception):

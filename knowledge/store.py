@@ -38,7 +38,6 @@ from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.faults import FileWatch, knowledge_fault
-from apprentice.knowledge.text import bounded
 from apprentice.knowledge.records import (
     UNSCREENED,
     Concept,
@@ -49,6 +48,7 @@ from apprentice.knowledge.records import (
     Teaching,
     TripleRecord,
 )
+from apprentice.knowledge.text import bounded
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
 

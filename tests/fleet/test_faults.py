@@ -37,7 +37,8 @@ def test_a_robot_keeps_talking_while_postgresql_is_away_and_recovers_by_itself(
         assert tina.hear("I am freezing.", AT).text == TINA_REPLY  # from what it holds
         anna = mind.talk("Anna")
         away = [anna.hear(line, AT).text for line in RAIN_LINES]
-        assert any("could not save" in text for text in away), away
+        assert any("could not save that. I cannot remember new things right now: I cannot "
+                   "reach my memory" in text for text in away), away
         assert not any("good to know" in text for text in away)
         own_server.start()
         anna = mind.talk("Anna", resume=False)
