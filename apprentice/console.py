@@ -14,6 +14,7 @@ from apprentice.actors.shell import Shell
 from apprentice.actors.system import Mind
 from apprentice.inspection import list_triples, why
 from apprentice.kb_command import resolve_decider
+from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.recorder import Recorder
 
@@ -58,7 +59,10 @@ class Console:
         stripped = text.strip()
         if stripped.startswith("/") and stripped.split()[0].lower() in self.commands:
             name, _, rest = stripped.partition(" ")
-            return self.commands[name.lower()](rest.strip())
+            try:
+                return self.commands[name.lower()](rest.strip())
+            except KnowledgeError as exc:  # /kb, /why: the knowledge base is read-only, gone...
+                return Output((f"(Cannot read the knowledge base: {exc}.)",))
         at = self.clock()
         reply = self.mind.hear(text, at)
         if "suggest" in reply.acts:

@@ -39,8 +39,8 @@ class KnowledgeFault(KnowledgeError):
     """The database under the knowledge base cannot do its job (knowledge/faults.py names why).
 
     Attributes:
-        fault: what is wrong: read_only, full, locked, corrupt, gone, cannot_open, unreachable
-            or failed.
+        fault: what is wrong: read_only, full, locked, corrupt, gone, io, cannot_open,
+            unreachable or failed (the keys of knowledge.faults.FAULTS).
         spoken: the reason as the robot says it to a person ("my memory is read-only").
     """
 

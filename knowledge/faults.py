@@ -26,13 +26,14 @@ FAULTS: dict[str, tuple[str, str]] = {
     "locked": ("is locked by another program", "another program is holding my memory"),
     "corrupt": ("is damaged, or is not a knowledge base", "my memory is damaged"),
     "gone": ("was deleted or replaced while in use", "my memory has gone missing"),
+    "io": ("cannot be read or written (a disk error)", "I cannot read or write my memory"),
     "cannot_open": ("cannot be opened (its file or folder is missing or not accessible)",
                     "I cannot open my memory"),
     "unreachable": ("cannot be reached", "I cannot reach my memory"),
     "failed": ("failed", "my memory failed"),
 }
 # SQLite's primary result codes (the low byte of the extended code).
-_SQLITE = {5: "locked", 6: "locked", 8: "read_only", 11: "corrupt", 13: "full",
+_SQLITE = {5: "locked", 6: "locked", 8: "read_only", 10: "io", 11: "corrupt", 13: "full",
            14: "cannot_open", 26: "corrupt"}
 # PostgreSQL's SQLSTATE classes and codes.
 _POSTGRESQL = {"53100": "full", "25006": "read_only", "55P03": "locked", "XX001": "corrupt",

@@ -226,3 +226,21 @@ def test_an_mp4_without_its_encoder_is_refused_before_the_simulation(
     assert cli.main(["sim", str(SCENARIO), "--video", str(tmp_path / "x.mp4")]) == cli.USAGE
     captured = capsys.readouterr()
     assert "needs imageio[ffmpeg]" in captured.err and captured.out == ""
+
+
+def test_the_console_says_in_words_that_its_knowledge_base_vanished(
+        taught: Path, nlp) -> None:  # type: ignore[no-untyped-def]
+    from apprentice.actors.system import Mind
+    from apprentice.console import Console
+
+    with Mind(str(taught)) as mind:
+        console = Console(mind, "Ann", clock=lambda: AT)
+        assert "freezing" in " ".join(console.handle("/kb").lines)
+        for suffix in ("", "-wal", "-shm"):
+            Path(f"{taught}{suffix}").unlink(missing_ok=True)
+        [line] = console.handle("/kb").lines
+        assert line.startswith("(Cannot read the knowledge base: the knowledge base was deleted")
+        console.handle("I am hungry")
+        reply = console.handle("Because I did not eat").lines[-1]
+        assert "I cannot remember new things right now: my memory has gone missing" in reply
+    assert not taught.exists()
