@@ -46,6 +46,10 @@ def log_texts(kb: KnowledgeBase) -> list[str]:
 
 @pytest.fixture
 def visited(kb: KnowledgeBase) -> KnowledgeBase:
+    return visit(kb)
+
+
+def visit(kb: KnowledgeBase) -> KnowledgeBase:
     """Ann taught freezing -> cold long ago (quoted), Bob confirmed it lately, Cy chatted."""
     entry = said(kb, "Ann", "I am freezing", OLD)
     [merged] = kb.merge([Teaching("Ann", FREEZING, COLD, COAT, OLD).lesson()])
@@ -151,3 +155,17 @@ def test_kb_prune_log_and_its_setting(visited: KnowledgeBase, monkeypatch: pytes
     monkeypatch.setenv("APPRENTICE_LOG_RETENTION", "soon")
     assert cli.main(["kb", "prune-log", "--db", db]) == cli.USAGE
     assert "invalid number of days" in capsys.readouterr().err
+
+
+def test_retention_and_erasure_on_postgresql(pg_url: str) -> None:
+    kb = visit(KnowledgeBase(pg_url))
+    try:
+        assert kb.prune_log(NOW - timedelta(days=30)) == 2
+        erased = kb.erase_person("Bob")
+        assert erased is not None and (erased.entries, erased.conversations) == (2, 1)
+        assert log_texts(kb) == ["hello", "You said: hello"]
+        [triple] = kb.triples()
+        assert triple.support == 2
+        assert {c.person for c in triple.credits} == {"Ann", erased.marker}
+    finally:
+        kb.close()
