@@ -35,7 +35,7 @@ from sqlalchemy import (
 from sqlalchemy.exc import SQLAlchemyError
 
 from apprentice.knowledge import models as m
-from apprentice.knowledge.db import open_engine, writer
+from apprentice.knowledge.db import appender, open_engine, writer
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.faults import FileWatch, knowledge_fault
 from apprentice.knowledge.records import (
@@ -75,11 +75,13 @@ class KnowledgeBase:
         self.url, self.robot = path_or_url, robot
         self.engine: Engine = open_engine(path_or_url)
         self._writer = writer(self.engine, robot)
+        self._appender = appender(self.engine)
         self._watch = FileWatch(self.engine)  # a file deleted while open is not written to
 
     def close(self) -> None:
         """Release all database connections."""
         self.engine.dispose()
+        self._appender.dispose()
 
     # -- people, conversations, log ----------------------------------------------------------
 
@@ -92,8 +94,12 @@ class KnowledgeBase:
 
     def log(self, conversation_id: int, speaker: str, text: str, acts: Iterable[str],
             at: datetime) -> int:
-        """Append an utterance or a reply to the log; returns the entry id."""
-        with self._write() as connection:
+        """Append an utterance or a reply to the log; returns the entry id.
+
+        The commit does not wait for the disk (see `knowledge.db.appender`); the next commit of
+        knowledge does, and makes the entry durable with it.
+        """
+        with _Transaction(self._appender, write=True, watch=self._watch) as connection:
             return _inserted(connection, LOG, [{
                 "conversation_id": conversation_id, "speaker": speaker, "text": bounded(text),
                 "acts": " ".join(acts), "at": at}])[0]
@@ -234,22 +240,23 @@ class KnowledgeBase:
         """
         t, p = TRIPLE.c, PROVENANCE.c
         active = t.retracted_at.is_(None)
-        # Support by the rule of `TripleRecord.support`, counted in SQL for each triple.
-        support = (select(func.count(distinct(p.person_id)))
-                   .where(p.triple_id == t.id,
-                          or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
-                   .scalar_subquery())
+        # Support by the rule of `TripleRecord.support`, counted in SQL in one grouped scan.
+        support = (select(p.triple_id, func.count(distinct(p.person_id)))
+                   .join(TRIPLE, t.id == p.triple_id)
+                   .where(active, or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
+                   .group_by(p.triple_id))
         with self._read() as connection:
             concepts = _concepts(connection, None)
             contexts = _contexts(connection, active)
+            counts: dict[int, int] = dict(connection.execute(support).all())
             rows = connection.execute(
-                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, support)
+                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at)
                 .where(active).order_by(t.id)).all()
             return [TripleRecord(  # positional: 100,000 of them are made at start-up
                 id_, concepts[problem], concepts[cause],
                 concepts[solution] if solution is not None else None,
-                contexts.get(id_, ()), created_at, (), None, None, count)
-                for id_, problem, cause, solution, created_at, count in rows]
+                contexts.get(id_, ()), created_at, (), None, None, counts.get(id_, 0))
+                for id_, problem, cause, solution, created_at in rows]
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""
