@@ -231,7 +231,8 @@ def _kb(commands: Subparsers) -> None:
         if name == "forget":
             sub.add_argument("--reason", default="", help="why it is forgotten (kept in the log)")
         elif name == "erase-person":
-            sub.add_argument("name", help="the person, as the robot knows them (see kb stats)")
+            sub.add_argument("name", metavar="NAME",
+                             help="the person, as the robot knows them (see kb stats)")
         elif name == "prune-log":
             _retention_option(sub)
         elif name == "why":

@@ -55,7 +55,7 @@ import sys
 from apprentice.cli import main
 for argv in (["chat"], ["rules"], ["test"], ["graph"], ["kb"], ["sim"],
              *(["kb", name] for name in ("list", "show", "why", "stats", "forget", "export",
-                                          "import"))):
+                                          "import", "erase-person", "prune-log"))):
     assert main([*argv, "--help"]) == 0, argv
 print(" ".join(sorted(sys.modules)))
 """
