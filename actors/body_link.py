@@ -10,7 +10,9 @@ mind is started on that knowledge base, and the body
   speaker, ``hear`` the words, say the reply).
 
 Both go downward only: the mind's actors never wait on the body. :func:`scenario_mind` opens it
-all for one scenario, on a temporary SQLite file unless a database is given.
+all for one scenario, on a temporary SQLite file unless a database is given;
+:func:`run_fleet_on_mind` starts one mind per robot of a fleet scenario, all on one knowledge
+base, each with its robot's name.
 """
 
 from __future__ import annotations
@@ -31,10 +33,13 @@ from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.preteach import preteach
 from apprentice.rules.mall.mallmap import MallMap
 from apprentice.rules.reasoner import Reasoning
-from apprentice.sim.scenario import RunResult, Scenario, load_scenario, run_scenario
+from apprentice.sim.events import TimelineEntry
+from apprentice.sim.fleet import FleetRunResult, run_fleet
+from apprentice.sim.scenario import RunResult, Scenario, load_fleet, load_scenario, run_scenario
 from apprentice.sim.suggestions import LearnedSuggestions, SimClock, SpokenReply, item_for
 
-__all__ = ["preteach", "MindConversation", "MindLink", "scenario_mind", "run_on_mind"]
+__all__ = ["preteach", "MindConversation", "MindLink", "scenario_mind", "run_on_mind",
+           "run_fleet_on_mind"]
 
 
 class MindConversation:
@@ -151,14 +156,20 @@ def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool =
         The link; the mind stops (with every actor still running) when the block ends.
     """
     with ExitStack() as stack:
-        if db is None:
-            folder = stack.enter_context(TemporaryDirectory(prefix="apprentice-sim-"))
-            db = str(Path(folder) / "knowledge.sqlite")
-        normaliser = Normaliser(load_pipeline())
-        preteach(db, scenario.knowledge, normaliser, SimClock(scenario.day).before)
+        db = _taught(stack, scenario, db)
         mind = stack.enter_context(Mind(db, trace=trace, robot=robot))
         yield MindLink(mind, scenario.mall, scenario.weather, scenario.day,
                        check_phrases(scenario.checks), converse, clock)
+
+
+def _taught(stack: ExitStack, scenario: Scenario, db: str | None) -> str:
+    """The knowledge base ``db`` (None: a temporary SQLite file, removed with ``stack``) with
+    the scenario's knowledge pre-taught."""
+    if db is None:
+        folder = stack.enter_context(TemporaryDirectory(prefix="apprentice-sim-"))
+        db = str(Path(folder) / "knowledge.sqlite")
+    preteach(db, scenario.knowledge, Normaliser(load_pipeline()), SimClock(scenario.day).before)
+    return db
 
 
 def run_on_mind(path: str | Path, *, db: str | None = None, robot: str | None = None,
@@ -175,3 +186,28 @@ def run_on_mind(path: str | Path, *, db: str | None = None, robot: str | None = 
     scenario = load_scenario(path)
     with scenario_mind(scenario, db, robot=robot) as link:
         return run_scenario(scenario, link=link, **options)
+
+
+def run_fleet_on_mind(path: str | Path, *, db: str | None = None, realtime: bool = False,
+                      on_entry: Callable[[str, TimelineEntry], None] | None = None,
+                      ) -> FleetRunResult:
+    """Run a fleet scenario file: one mind per robot, named as the robot, on one knowledge base.
+
+    The scenario's knowledge is pre-taught once; each robot's body is linked to its own mind
+    and the bodies run in lockstep (:func:`apprentice.sim.fleet.run_fleet`).
+
+    Args:
+        path: The scenario YAML file (``robots:``; a one-robot file runs as a fleet of one).
+        db: Knowledge base (path or URL) all robots share; None: a temporary SQLite file.
+        realtime: Pace the run to the wall clock.
+        on_entry: Called with the robot's name and each timeline entry as it happens.
+    """
+    scenarios = load_fleet(path)
+    with ExitStack() as stack:
+        db = _taught(stack, scenarios[0], db)
+        links = []
+        for scenario in scenarios:
+            mind = stack.enter_context(Mind(db, robot=scenario.robot_name))
+            links.append(MindLink(mind, scenario.mall, scenario.weather, scenario.day,
+                                  check_phrases(scenario.checks)))
+        return run_fleet(scenarios, links, realtime=realtime, on_entry=on_entry)

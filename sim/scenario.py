@@ -29,7 +29,7 @@ from apprentice.sim.executive import Executive
 from apprentice.sim.goals import GoalChooser
 from apprentice.sim.people import Leg, PersonScript
 from apprentice.sim.perception import Percept
-from apprentice.sim.scenario_file import PersonFile, ScenarioFile
+from apprentice.sim.scenario_file import PersonFile, RobotFile, ScenarioFile
 from apprentice.sim.suggestions import ConversationSource, SuggestionSource
 from apprentice.sim.world import World
 
@@ -38,6 +38,7 @@ __all__ = [
     "ScenarioSession",
     "RunResult",
     "load_scenario",
+    "load_fleet",
     "run_scenario",
     "shipped_scenarios",
     "TICK",
@@ -62,6 +63,7 @@ class Scenario:
     people: tuple[PersonScript, ...]
     knowledge: tuple[ScenarioKnowledge, ...]
     checks: tuple[Mapping[str, Any], ...]  # as written in the file, checked (sim.checks)
+    robot_name: str | None = None  # one robot of a fleet scenario (``robots:``)
 
 
 @dataclass
@@ -90,18 +92,25 @@ class RunResult:
     def summary(self) -> str:
         """Return the check results, the speed of the run and the files written."""
         sim_time = self.samples[-1].time if self.samples else 0.0
-        lines = []
-        lines.append(f"checks ({sum(c.passed for c in self.checks)}/{len(self.checks)} passed):")
-        lines += [f"  {c}" for c in self.checks]
         speed = sim_time / self.wall_seconds if self.wall_seconds else math.inf
-        lines.append(f"knowledge base after the run: {len(self.triples)} triple(s)")
+        lines = [*self.check_lines(), *self.knowledge_lines(),
+                 f"simulated {sim_time:.1f}s in {self.wall_seconds:.2f}s ({speed:.0f}x)"]
+        lines += [f"frame: {p}" for p in self.frames]
+        return "\n".join(lines)
+
+    def check_lines(self) -> list[str]:
+        """The check results: a count, then one line per check."""
+        passed = sum(c.passed for c in self.checks)
+        return [f"checks ({passed}/{len(self.checks)} passed):", *(f"  {c}" for c in self.checks)]
+
+    def knowledge_lines(self) -> list[str]:
+        """The knowledge base after the run, one line per triple."""
+        lines = [f"knowledge base after the run: {len(self.triples)} triple(s)"]
         for t in self.triples:
             solution = t.solution.phrase if t.solution else "?"
             lines.append(f"  #{t.id} {t.problem.phrase} -> {t.cause.phrase} -> {solution} "
                          f"(taught by {t.taught_by}; support {t.support})")
-        lines.append(f"simulated {sim_time:.1f}s in {self.wall_seconds:.2f}s ({speed:.0f}x)")
-        lines += [f"frame: {p}" for p in self.frames]
-        return "\n".join(lines)
+        return lines
 
 
 def _xy(mall: MallMap, place: str | tuple[float, float], file: str,
@@ -143,28 +152,56 @@ def _map_file(path: Path, name: str) -> Path:
 
 
 def load_scenario(path: str | Path) -> Scenario:
-    """Load and validate a scenario file (schema: sim.scenario_file.ScenarioFile).
+    """Load and validate a scenario file of one robot (schema: sim.scenario_file.ScenarioFile).
 
     Raises:
         ScenarioFileError: (a ScenarioError) If the file, or the map it names, cannot be read
-            or is not valid, or names places the map does not have: one line with the key path.
+            or is not valid, or names places the map does not have: one line with the key path;
+            also for a fleet scenario (``robots:``), which :func:`load_fleet` loads.
+    """
+    scenarios = load_fleet(path)
+    if len(scenarios) > 1:
+        raise ScenarioFileError(str(path), "robots", f"this scenario is a fleet of "
+                                f"{len(scenarios)} robots", "run it with `apprentice sim`")
+    return scenarios[0]
+
+
+def load_fleet(path: str | Path) -> tuple[Scenario, ...]:
+    """Load and validate a scenario file: one :class:`Scenario` per robot.
+
+    A one-robot file gives one; a fleet file (``robots:``) gives one per robot, each with its
+    name, its start, its people, and the file's checks followed by its own.
+
+    Raises:
+        ScenarioFileError: As :func:`load_scenario`.
     """
     path = Path(path)
     file = str(path)
     data = read_document(path, error=ScenarioFileError)
     raw = validate(ScenarioFile, data, file, error=ScenarioFileError)
     mall = load_map(_map_file(path, raw.map)) if raw.map is not None else load_map()
-    robot = raw.robot
-    rx, ry = _xy(mall, robot.at if robot.at is not None else (robot.x, robot.y), file,
-                 "robot", "at")
-    ox, oy = robot.offset
-    return Scenario(
+    checks = tuple(data.get("checks") or ())  # as written (checked): reports quote them
+    people = {p.name: _person(mall, p, file, i) for i, p in enumerate(raw.people)}
+    scenario = Scenario(
         name=raw.name or path.stem, path=path, mall=mall, weather=raw.weather, day=raw.day,
-        duration=raw.duration, robot=(rx + ox, ry + oy, math.radians(robot.yaw)),
-        people=tuple(_person(mall, p, file, i) for i, p in enumerate(raw.people)),
-        knowledge=raw.knowledge,
-        checks=tuple(data.get("checks") or ()),  # as written (checked): reports quote them
-    )
+        duration=raw.duration, robot=_pose(mall, raw.robot, file, "robot"),
+        people=tuple(people.values()), knowledge=raw.knowledge, checks=checks)
+    if not raw.robots:
+        return (scenario,)
+    return tuple(dataclasses.replace(
+        scenario, robot=_pose(mall, robot, file, "robots", index),
+        people=tuple(people[name] for name in robot.people), robot_name=robot.name,
+        checks=checks + tuple(data["robots"][index].get("checks") or ()))
+        for index, robot in enumerate(raw.robots))
+
+
+def _pose(mall: MallMap, robot: RobotFile, file: str,
+          *at: str | int) -> tuple[float, float, float]:
+    """Where a robot starts: its place (or x, y) moved by its offset, and its heading."""
+    rx, ry = _xy(mall, robot.at if robot.at is not None else (robot.x, robot.y), file,
+                 *at, "at")
+    ox, oy = robot.offset
+    return (rx + ox, ry + oy, math.radians(robot.yaw))
 
 
 class MindSide(Protocol):

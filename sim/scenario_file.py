@@ -15,6 +15,16 @@
         replies: ["Oh, thank you!", null]
     checks: [{said_to: Tina, matches: umbrella, within: 30}]
 
+Instead of ``robot``, a fleet scenario places two or more named robots, each a body of its own
+in its own part of the mall, all on one knowledge base (``data/scenarios/two_robots.yaml``)::
+
+    robots:
+      - {name: entrance, at: entrance_hall, people: [Max], checks: [...]}
+      - {name: exit, at: exit_hall, yaw: 180, people: [Tina]}
+
+Each person is in exactly one robot's ``people``; a robot's ``checks`` are about that body, the
+top-level ``checks`` hold for every body.
+
 Whether the places it names are on the map is checked when the map is known
 (``sim.scenario.load_scenario``).
 """
@@ -30,11 +40,12 @@ from apprentice.knowledge.entries import ScenarioKnowledge, Tag
 from apprentice.rules.mall.mallmap import MapName
 from apprentice.sim.checks import CheckSpec
 
-__all__ = ["ScenarioFile", "PersonFile", "LegFile", "LineFile", "RobotFile", "Place",
-           "MAX_DURATION", "MAX_PEOPLE"]
+__all__ = ["ScenarioFile", "PersonFile", "LegFile", "LineFile", "RobotFile", "FleetRobotFile",
+           "Place", "MAX_DURATION", "MAX_PEOPLE", "MAX_ROBOTS"]
 
 MAX_DURATION = 3600.0  # s of simulated time: a scenario is a scene, not a day
 MAX_PEOPLE = 100  # each person is a body in the MuJoCo model
+MAX_ROBOTS = 8  # each robot is a MuJoCo model and a running mind
 
 
 def _place(value: Any) -> Any:
@@ -93,6 +104,15 @@ class RobotFile(Schema):
     yaw: float = 0.0
 
 
+class FleetRobotFile(RobotFile):
+    """One robot of a fleet scenario: its name (recorded with what it learns), where it
+    starts, the people in its part of the mall, and the checks about this body."""
+
+    name: Tag
+    people: Many[Tag] = ()
+    checks: Many[CheckSpec] = ()
+
+
 class ScenarioFile(Schema):
     """A whole scenario file."""
 
@@ -102,6 +122,7 @@ class ScenarioFile(Schema):
     day: Annotated[int, Field(ge=1)] = 1
     duration: Annotated[float, Field(gt=0, le=MAX_DURATION)] = 60.0
     robot: RobotFile = RobotFile()
+    robots: Annotated[Many[FleetRobotFile], Field(max_length=MAX_ROBOTS)] = ()
     people: Annotated[Many[PersonFile], Field(max_length=MAX_PEOPLE)] = ()
     knowledge: Many[ScenarioKnowledge] = ()
     checks: Many[CheckSpec] = ()
@@ -114,4 +135,33 @@ class ScenarioFile(Schema):
                 raise Invalid(f"a second person called {person.name!r} (names tell people "
                               "apart)", "people", index, "name")
             seen.add(person.name)
+        return self._fleet_valid(seen)
+
+    def _fleet_valid(self, people: set[str]) -> ScenarioFile:
+        """A fleet: two robots or more, named apart, each person with exactly one of them."""
+        if not self.robots:
+            return self
+        if "robot" in self.model_fields_set:
+            raise Invalid("a scenario places one robot (robot) or a fleet (robots), not both",
+                          "robot")
+        if len(self.robots) < 2:
+            raise Invalid("a fleet is two robots or more (one robot is `robot:`)", "robots")
+        names: set[str] = set()
+        placed: dict[str, str] = {}
+        for index, robot in enumerate(self.robots):
+            if robot.name in names:
+                raise Invalid(f"a second robot called {robot.name!r}", "robots", index, "name")
+            names.add(robot.name)
+            for number, name in enumerate(robot.people):
+                where = ("robots", index, "people", number)
+                if name not in people:
+                    raise Invalid(f"no person called {name!r} in people", *where)
+                if name in placed:
+                    raise Invalid(f"{name!r} is already with robot {placed[name]!r} (a "
+                                  "person is in one robot's part of the mall)", *where)
+                placed[name] = robot.name
+        for index, person in enumerate(self.people):
+            if person.name not in placed:
+                raise Invalid(f"{person.name!r} is in no robot's people (each robot simulates "
+                              "its own part of the mall)", "people", index, "name")
         return self

@@ -13,7 +13,7 @@ import yaml
 from apprentice.knowledge.errors import ScenarioError, ScenarioFileError, SimError
 from apprentice.rules.mall.mallmap import DEFAULT_MAP, load_map
 from apprentice.sim.checks import evaluate
-from apprentice.sim.scenario import SCENARIO_DIR, load_scenario
+from apprentice.sim.scenario import SCENARIO_DIR, load_fleet, load_scenario
 
 RAINY = yaml.safe_load((SCENARIO_DIR / "rainy_exit.yaml").read_text())
 MALL = yaml.safe_load(DEFAULT_MAP.read_text())
@@ -70,13 +70,60 @@ def person(raw: Any) -> dict[str, Any]:
      "checks[10].matches", "not a valid regular expression"),
     (lambda r: r["checks"].append({"did_not_move_while_crowded": False}),
      "checks[10].did_not_move_while_crowded", "expected True, got False"),
-    (lambda r: r.update(robots=[]), "robots", "unknown key"),
+    (lambda r: r.update(robotz=[]), "robotz", "unknown key"),
+    (lambda r: r.update(robots=[{"name": "exit", "people": ["Tina"]}]), "robot",
+     "a scenario places one robot (robot) or a fleet (robots), not both"),
 ])
 def test_a_bad_scenario_names_the_key_path(tmp_path: Path, change: Any, path: str,
                                            why: str) -> None:
     error = scenario_error(tmp_path, change)
     assert (error.path, error.why[:len(why)]) == (path, why), str(error)
     assert isinstance(error, ScenarioError) and isinstance(error, SimError)
+
+
+TWO = yaml.safe_load((SCENARIO_DIR / "two_robots.yaml").read_text())
+
+
+def robots(raw: Any) -> list[dict[str, Any]]:
+    listed: list[dict[str, Any]] = raw["robots"]
+    return listed
+
+
+@pytest.mark.parametrize(("change", "path", "why"), [
+    (lambda r: robots(r).pop(), "robots", "a fleet is two robots or more"),
+    (lambda r: robots(r)[1].update(name="entrance"), "robots[1].name",
+     "a second robot called 'entrance'"),
+    (lambda r: robots(r)[1]["people"].append("Anna"), "robots[1].people[1]",
+     "no person called 'Anna' in people"),
+    (lambda r: robots(r)[1]["people"].append("Max"), "robots[1].people[1]",
+     "'Max' is already with robot 'entrance'"),
+    (lambda r: robots(r)[1].update(people=[]), "people[1].name",
+     "'Tina' is in no robot's people"),
+    (lambda r: robots(r)[0].update(at="roof"), "robots[0].at", "unknown location 'roof'"),
+    (lambda r: robots(r)[1]["checks"].append({"faced": "Tina", "matches": "x"}),
+     "robots[1].checks[8].matches", "not an option of a faced check"),
+])
+def test_a_bad_fleet_scenario_names_the_key_path(tmp_path: Path, change: Any, path: str,
+                                                 why: str) -> None:
+    raw = copy.deepcopy(TWO)
+    raw["map"] = str(DEFAULT_MAP)
+    change(raw)
+    with pytest.raises(ScenarioFileError) as caught:
+        load_fleet(write(tmp_path, "s.yaml", raw))
+    assert (caught.value.path, caught.value.why[:len(why)]) == (path, why), str(caught.value)
+
+
+def test_a_fleet_scenario_is_one_scenario_per_robot() -> None:
+    entrance, exit_ = load_fleet(SCENARIO_DIR / "two_robots.yaml")
+    assert (entrance.robot_name, exit_.robot_name) == ("entrance", "exit")
+    assert [p.name for p in entrance.people] == ["Max"]
+    assert [p.name for p in exit_.people] == ["Tina"]
+    assert entrance.robot[:2] == load_map().xy("entrance_hall")
+    # the file's checks hold for every body, each robot's own only for it
+    assert entrance.checks[:2] == exit_.checks[:2] == tuple(TWO["checks"])
+    assert entrance.checks[2:] == tuple(TWO["robots"][0]["checks"])
+    with pytest.raises(ScenarioFileError, match="a fleet of 2 robots"):
+        load_scenario(SCENARIO_DIR / "two_robots.yaml")  # one body only: chat --sim, --viewer
 
 
 def test_checks_handed_to_evaluate_are_checked_too() -> None:
