@@ -23,6 +23,7 @@ from __future__ import annotations
 
 import argparse
 import multiprocessing
+import os
 import queue
 import sys
 import tempfile
@@ -59,7 +60,7 @@ def percentile(values: list[float], share: float) -> float:
 
 
 class Robot:
-    """One robot process: a Mind and its conversation threads."""
+    """One robot process: a Mind, and per slot a teacher thread and a visitor thread."""
 
     def __init__(self, index: int, url: str, robots: int, conversations: int, rounds: int,
                  inbox: Any, outbox: Any, think: float) -> None:
@@ -71,10 +72,14 @@ class Robot:
         self.mind = Mind(url, max_open=4 * conversations + 10).start()
         self.turns: list[float] = []
         self.failed = 0
-        self.uses: list[float] = []
+        self.uses: list[float] = []  # acknowledgement on one robot -> suggestion on this one
+        self.transits: list[float] = []  # of which: the acknowledgement reaching the visitor
+        self.use_turns: list[float] = []  # of which: the visitor's turn that got it
         self.retried = 0
         self.never = 0
         self.unlearned = 0
+        self.unacknowledged = 0  # saved, though the teacher heard an apology (see teach)
+        self.stories: list[str] = []  # what the robot said in each case counted as never/unlearned
         self.lock = threading.Lock()
         self.mailboxes = [queue.Queue[tuple[str, float]]() for _ in range(conversations)]
 
@@ -98,9 +103,8 @@ class Robot:
 
     def teach(self, slot: int, round_: int) -> None:
         what = thing(self.index, slot, round_, self.robots, self.conversations)
-        attempt = 0
-        while attempt < MAX_ATTEMPTS:
-            attempt += 1
+        said: list[str] = []
+        for attempt in range(1, MAX_ATTEMPTS + 1):
             person = f"Teacher{self.index}x{slot}x{round_}x{attempt}"
             conversation = self.talk(person)
             # Answer what the robot asks: after an outage it may already know the problem and
@@ -108,11 +112,21 @@ class Robot:
             answers = {"ask_why": f"I will lose my {what}.", "ask_solvable": "Yes.",
                        "ask_solution": SOLUTION}
             reply = self.hear(conversation, f"Oh no, I can't find my {what}!")
+            if "suggest" in reply.acts and what in reply.text:
+                # An earlier attempt was committed, but the server went away before the commit
+                # was confirmed: the robot apologised (it acknowledges nothing it has not seen
+                # committed), and now it knows. Saved, not acknowledged: not counted as missing.
+                conversation.end()
+                with self.lock:
+                    self.unacknowledged += 1
+                self.outbox.put(("known", self.index, slot, round_, what, time.time()))
+                return
             for _ in range(4):
                 act = next((a for a in reply.acts if a in answers), None)
                 if act is None:
                     break
                 reply = self.hear(conversation, answers[act])
+            said.append(f"{reply.text[:70]!r} {reply.acts}")
             conversation.end()
             if "learned" in reply.acts:
                 self.outbox.put(("ack", self.index, slot, round_, what, person, time.time()))
@@ -120,33 +134,45 @@ class Robot:
             time.sleep(RETRY_SECONDS)  # an apology somewhere: teach it again
         with self.lock:
             self.unlearned += 1
+            self.stories.append(f"unlearned {what!r} on robot {self.index}: {said[:3]} ...")
         self.outbox.put(("unlearned", self.index, slot, round_, what))
 
-    def use(self, visitor: Any, slot: int, round_: int) -> None:
+    def use(self, visitor: Any, slot: int) -> None:
         what, acknowledged = self.mailboxes[slot].get(timeout=600)
         if not what:  # the teacher gave up
             return
+        arrived = time.time()
         tries = 0
+        said: list[str] = []
         while time.time() - acknowledged < USE_DEADLINE:
             tries += 1
             # The visitor is waiting with the words ready: no thinking inside the measurement.
+            started = time.perf_counter()
             reply = self.hear(visitor, f"I cannot find my {what}.", think=tries > 1)
+            said.append(f"{time.time() - acknowledged:.1f}s {reply.text[:70]!r} {reply.acts}")
             if "suggest" in reply.acts and what.split()[1] in reply.text:
                 with self.lock:
                     self.uses.append(time.time() - acknowledged)
+                    self.transits.append(arrived - acknowledged)
+                    self.use_turns.append(time.perf_counter() - started)
                     self.retried += tries > 1
                 self.hear(visitor, "Thank you.")
                 return
             self.hear(visitor, "Goodbye.")  # not known yet here: end that exchange, ask again
         with self.lock:
             self.never += 1
+            self.stories.append(f"never {what!r} on robot {self.index}: {said[:4]} ...")
 
-    def conversation(self, slot: int) -> None:
+    def teacher(self, slot: int) -> None:
+        for round_ in range(self.rounds):
+            self.teach(slot, round_)
+
+    def visitor(self, slot: int) -> None:
+        # Its own thread, so it is waiting (its conversation open) whenever the knowledge comes.
         for round_ in range(self.rounds):
             visitor = self.talk(f"Visitor{self.index}x{slot}x{round_}")
             self.hear(visitor, "Hello.")  # in progress before the knowledge exists
-            self.teach(slot, round_)
-            self.use(visitor, slot, round_)
+            self.use(visitor, slot)
             visitor.end()
 
     def run(self) -> None:
@@ -154,14 +180,15 @@ class Robot:
         assert self.inbox.get() == "go"
         router = threading.Thread(target=self.route, daemon=True)
         router.start()
-        threads = [threading.Thread(target=self.conversation, args=(slot,))
-                   for slot in range(self.conversations)]
+        threads = [threading.Thread(target=work, args=(slot,))
+                   for slot in range(self.conversations) for work in (self.teacher, self.visitor)]
         for thread in threads:
             thread.start()
         for thread in threads:
             thread.join()
         self.outbox.put(("done", self.index, self.turns, self.failed, self.uses, self.retried,
-                         self.never, self.unlearned))
+                         self.never, self.unlearned, self.stories, self.transits,
+                         self.use_turns, self.unacknowledged))
         self.mind.stop()
 
     def route(self) -> None:
@@ -172,9 +199,12 @@ class Robot:
 
 def robot_main(index: int, url: str, robots: int, conversations: int, rounds: int,
                inbox: Any, outbox: Any, think: float) -> None:
-    import logging
+    from apprentice.settings import LOG_DIR_VARIABLE, setup_logging
 
-    logging.disable(logging.WARNING)  # an outage logs a warning per turn and connection
+    # Each robot logs (an outage logs a warning per turn and connection) into a folder of its
+    # own under the run's temporary folder (APPRENTICE_LOG_DIR, set by main), never the user's.
+    os.environ[LOG_DIR_VARIABLE] = str(Path(os.environ[LOG_DIR_VARIABLE]) / f"robot{index}")
+    setup_logging(verbose=False)
     Robot(index, url, robots, conversations, rounds, inbox, outbox, think).run()
 
 
@@ -209,6 +239,9 @@ def run(url: str, robots: int, conversations: int, rounds: int, think: float = 0
             _, robot, slot, _round, what, person, at = message
             acknowledged.append((person, what))
             inboxes[(robot + 1) % robots].put((slot, what, at))
+        elif message[0] == "known":
+            _, robot, slot, _round, what, at = message
+            inboxes[(robot + 1) % robots].put((slot, what, at))
         elif message[0] == "unlearned":
             inboxes[(message[1] + 1) % robots].put((message[2], "", 0.0))
         elif message[0] == "done":
@@ -228,6 +261,8 @@ def run(url: str, robots: int, conversations: int, rounds: int, think: float = 0
     misfiled = [(person, what) for person, what in acknowledged if person in credited and
                 not any(p == person and all(word in key.split() for word in what.split())
                         for p, key in solved)]
+    for story in (story for r in results for story in r[8]):
+        print(f"  {story}", file=sys.stderr)
     for person, what in missing:
         print(f"  missing: {person} taught '{what}'", file=sys.stderr)
     for person, what in misfiled:
@@ -235,9 +270,14 @@ def run(url: str, robots: int, conversations: int, rounds: int, think: float = 0
         print(f"  misfiled: {person} taught '{what}', stored as {keys}", file=sys.stderr)
     turns = [t for r in results for t in r[2]]
     uses = [u for r in results for u in r[4]]
+    transits = [u for r in results for u in r[9]]
+    use_turns = [u for r in results for u in r[10]]
     return {"turns": len(turns), "seconds": elapsed, "turns/s": len(turns) / elapsed,
             "p50": percentile(turns, 0.5), "p99": percentile(turns, 0.99),
             "use p50": percentile(uses, 0.5), "use p99": percentile(uses, 0.99),
+            "transit p99": percentile(transits, 0.99), "use turn p50": percentile(use_turns, 0.5),
+            "use turn p99": percentile(use_turns, 0.99),
+            "unacknowledged": sum(r[11] for r in results),
             "use max": max(uses, default=float("nan")), "uses": len(uses),
             "retried": sum(r[5] for r in results), "never": sum(r[6] for r in results),
             "failed turns": sum(r[3] for r in results), "acknowledged": len(acknowledged),
@@ -259,6 +299,9 @@ def main() -> None:
     parser.add_argument("--outage", type=float, default=3.0, help="seconds it stays away")
     parser.add_argument("--fault-after", type=float, default=8.0,
                         help="seconds into the run the server is stopped")
+    parser.add_argument("--logs", metavar="DIR",
+                        help="keep each robot's apprentice.log in DIR/<backend>/robot<i> "
+                             "(default: in the run's temporary folder, removed afterwards)")
     args = parser.parse_args()
     if args.robots * args.conversations * args.rounds > 64 * args.conversations or \
             args.robots * args.conversations * args.rounds > len(COLOURS) * len(THINGS):
@@ -266,8 +309,13 @@ def main() -> None:
     print(f"{args.robots} robots x {args.conversations} conversations x {args.rounds} rounds "
           f"(each round: greet 1 turn, teach 4 turns, use 2 turns); {args.think:g} s "
           "thinking before each line")
+    from apprentice.settings import LOG_DIR_VARIABLE
+
     for backend in args.backends:
         with tempfile.TemporaryDirectory() as folder:
+            # The robots' log files: never in the user's log folder (see robot_main).
+            logs = Path(args.logs) if args.logs else Path(folder) / "log"
+            os.environ[LOG_DIR_VARIABLE] = str(logs / backend)
             fault = None
             server = None
             if backend == "postgresql":
@@ -297,9 +345,13 @@ def main() -> None:
               f"p99 {figures['p99'] * 1000:.0f} ms; commit-to-use on another robot "
               f"p50 {figures['use p50'] * 1000:.0f} ms, p99 {figures['use p99'] * 1000:.0f} ms, "
               f"max {figures['use max'] * 1000:.0f} ms ({figures['uses']} uses, "
-              f"{figures['retried']} needed a second try, {figures['never']} never); "
+              f"{figures['retried']} needed a second try, {figures['never']} never; "
+              f"acknowledgement to the waiting visitor p99 {figures['transit p99'] * 1000:.0f} "
+              f"ms, the visitor's turn p50 {figures['use turn p50'] * 1000:.0f} ms, p99 "
+              f"{figures['use turn p99'] * 1000:.0f} ms); "
               f"failed turns {figures['failed turns']}; acknowledged teachings "
-              f"{figures['acknowledged']} ({figures['unlearned']} given up), "
+              f"{figures['acknowledged']} ({figures['unlearned']} given up, "
+              f"{figures['unacknowledged']} saved though the teacher heard an apology), "
               f"missing {figures['missing']} (and {figures['misfiled']} stored under another "
               f"problem)", flush=True)
 
