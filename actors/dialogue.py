@@ -59,7 +59,7 @@ class DialogueActor(Shell):
             reply = self.dialogue.respond(analysis, reading, message.at, said)
             # Told, not asked: the log entry need not delay the answer (a failure is logged).
             if self.conversation is not None:
-                self.refs["kb"].tell(LogReply(self.conversation, reply.text, reply.acts,
+                self.refs["log"].tell(LogReply(self.conversation, reply.text, reply.acts,
                                               message.at))
         except Exception as exc:  # noqa: BLE001 - the person gets words, the log the traceback
             log.exception("the dialogue failed on %r", message.text[:200])
@@ -76,9 +76,9 @@ class DialogueActor(Shell):
         """
         try:
             if self.conversation is None:
-                self.conversation = self._ask("kb", StartConversation(self.person, message.at))
+                self.conversation = self._ask("log", StartConversation(self.person, message.at))
             # The log keeps what was said, with any personal data blanked out (nlp/safety.py).
-            return self._ask("kb", Log(self.conversation, self.person, redact(message.text),
+            return self._ask("log", Log(self.conversation, self.person, redact(message.text),
                                        (), message.at))
         except KnowledgeError as exc:
             log.warning("cannot log %r: %s", message.text[:200], exc)

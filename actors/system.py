@@ -14,7 +14,7 @@ import pykka.debug
 
 from apprentice.actors.analysers import ContextExtractorActor, SemanticAnalyserActor
 from apprentice.actors.dialogue import DialogueActor
-from apprentice.actors.kb import KnowledgeUpdaterActor
+from apprentice.actors.kb import Follower, KnowledgeUpdaterActor, LogActor
 from apprentice.actors.messages import (
     Adopt,
     CatchUp,
@@ -129,7 +129,9 @@ class Mind:
             self.refs["analyser"] = SemanticAnalyserActor.start(nlp)
             self.refs["context"] = ContextExtractorActor.start(nlp)
             self.refs["planner"] = PlannerActor.start(triples)
-            self.refs["kb"] = KnowledgeUpdaterActor.start(kb, [self.refs["planner"]])
+            follower = Follower(kb, [self.refs["planner"]])
+            self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
+            self.refs["log"] = LogActor.start(kb, follower)
             for ref in self.refs.values():
                 ref.ask(Ping(), timeout=ASK_TIMEOUT)
         except Exception:

@@ -79,7 +79,7 @@ def test_trace_prints_messages_between_actors(db_path: str) -> None:
         Tracer.enabled = False
     out = stream.getvalue()
     for line in ("→ dialogue: Hear(", "→ semantic-analyser: Analyse(", "→ context-extractor:",
-                 "→ kb-updater: Log(", "→ planner: Reason("):
+                 "→ log: Log(", "→ planner: Reason("):
         assert line in out
 
 
