@@ -120,6 +120,7 @@ class LogActor(Shell):
             StartConversation: lambda m: kb.start_conversation(m.person, m.at),
             Log: self.log,
             LogReply: lambda m: kb.log(m.conversation_id, ROBOT, m.text, m.acts, m.at),
+            CatchUp: lambda m: follower.catch_up(),  # a new conversation, not behind teaching
         }
 
     def log(self, message: Log) -> int:
@@ -148,7 +149,6 @@ class KnowledgeUpdaterActor(Shell):
             Retract: lambda m: self._changed(kb.retract(m.triple_id, m.at, m.reason)),
             ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
             Subscribe: lambda m: follower.subscribe(m.listener),
-            CatchUp: lambda m: follower.catch_up(),
         }
 
     def _changed(self, triple: TripleRecord) -> TripleRecord:

@@ -169,7 +169,7 @@ class Mind:
         """
         person = clean_name(person)
         try:
-            request(self.refs["kb"], CatchUp())
+            request(self.refs["log"], CatchUp())
         except KnowledgeError as exc:  # the database is away: talk from what is in memory
             log.warning("cannot catch up with the knowledge base: %s", exc)
         with self._lock:

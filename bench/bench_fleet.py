@@ -2,21 +2,25 @@
 
 Every robot is a process with its own `Mind` (all actors, spaCy, clingo) on one knowledge base: a
 throwaway PostgreSQL server (started from the installed binaries, tests/pg_server.py) or one
-SQLite file. Each robot holds `--conversations` conversations at once, one thread each. In each
-round a conversation teaches a new problem -> cause -> solution ("I can't find my red
-umbrella" -> "I will lose my red umbrella" -> "Ask at the information desk"), and a visitor
-whose conversation is already open on the *next* robot says that problem as soon as the teacher
-heard "OK, good to know." (the acknowledgement travels through this benchmark's queues):
-the time from that acknowledgement to the other robot's suggestion is the commit-to-use
-latency. That visitor then thanks the robot (a confirmation, another write).
+SQLite file. Each robot holds `--conversations` slots at once, each a teacher thread and a
+visitor thread. In each round a slot's teacher teaches a new problem -> cause -> solution ("I
+can't find my red umbrella" -> "I will lose my red umbrella" -> "Ask at the information desk"),
+and the visitor of that slot on the *next* robot, whose conversation is already open and who is
+waiting, says that problem as soon as the teacher heard "OK, good to know." (the
+acknowledgement travels through this benchmark's queues): the time from that acknowledgement to
+the other robot's suggestion is the commit-to-use latency, printed with its parts (the
+acknowledgement reaching the visitor, the visitor's turn). That visitor then thanks the robot
+(a confirmation, another write).
 
 Printed per backend: turns/s, p50/p99 turn latency, p50/p99/max commit-to-use latency, uses
 that needed a second try, turns that failed, and acknowledged teachings missing from the
-knowledge base at the end (must be 0). With `--fault`, the PostgreSQL server is stopped in the
-middle of the run and started again; robots apologise while it is away and go on by themselves.
+knowledge base at the end (must be 0); on stderr, what the robot said in every case counted as
+never served or given up. With `--fault`, the PostgreSQL server is stopped in the middle of the
+run and started again; robots apologise while it is away and go on by themselves. Each robot
+logs into the run's temporary folder (`--logs DIR` keeps the files), never the user's.
 
     .venv/bin/python bench/bench_fleet.py [--robots 4] [--conversations 25] [--rounds 2]
-        [--backends postgresql sqlite] [--fault]
+        [--backends postgresql sqlite] [--fault] [--logs DIR]
 """
 
 from __future__ import annotations
