@@ -6,6 +6,7 @@ import logging
 import signal
 import threading
 import time
+from concurrent.futures import ThreadPoolExecutor
 from datetime import datetime
 from typing import Any
 
@@ -120,14 +121,11 @@ class Mind:
             except ValueError:
                 pass  # not the main thread (e.g. under a test runner's worker)
         try:
-            nlp = load_pipeline()
-            self.normaliser = Normaliser(nlp)
             kb = KnowledgeBase(self.db, robot=self.robot)
             self.kb_url = kb.url
-            rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
-            triples = tuple(kb.rule_rows())  # slim: credits are read when explained
-            self.refs["analyser"] = SemanticAnalyserActor.start(nlp)
-            self.refs["context"] = ContextExtractorActor.start(nlp)
+            triples = self._knowledge(kb)
+            self.refs["analyser"] = SemanticAnalyserActor.start(load_pipeline())
+            self.refs["context"] = ContextExtractorActor.start(load_pipeline())
             self.refs["planner"] = PlannerActor.start(triples)
             follower = Follower(kb, [self.refs["planner"]])
             self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
@@ -138,6 +136,20 @@ class Mind:
             self.stop()
             raise
         return self
+
+    def _knowledge(self, kb: KnowledgeBase) -> tuple[TripleRecord, ...]:
+        """Load the language model and, meanwhile, the triples the planner indexes (slim:
+        credits are read when explained); the database's reads overlap the model's."""
+        with ThreadPoolExecutor(1, thread_name_prefix="knowledge-read") as pool:
+            reading = pool.submit(kb.rule_rows)
+            nlp = load_pipeline()
+            self.normaliser = Normaliser(nlp)
+            unscreened = bool(kb.unscreened())
+            rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
+            triples = tuple(reading.result())
+        if unscreened:  # the verdicts were read before the screen gave them
+            triples = tuple(kb.rule_rows())
+        return triples
 
     def __enter__(self) -> Mind:
         return self.start()
