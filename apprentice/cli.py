@@ -218,6 +218,10 @@ def _kb(commands: Subparsers) -> None:
             sub.add_argument("text", nargs="+", help='what a person says, e.g. "I am freezing"')
         elif name in ("export", "import"):
             sub.add_argument("file", type=Path)
+        if name == "import":
+            sub.add_argument("--vouch", action="store_true",
+                             help="keep each credit's own source in support (your own backup); "
+                                  "without it the file counts as one source")
         _command(sub, f"apprentice.kb_command:run_{name}",
                  language=_always if name == "why" else _never)
 

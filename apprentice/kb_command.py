@@ -195,7 +195,7 @@ def run_import(args: argparse.Namespace) -> int:
     try:
         screen = resolve_vet()
         with Progress(f"Importing {args.file}", 0) as progress:
-            report = import_file(kb, args.file, progress, screen)
+            report = import_file(kb, args.file, progress, screen, vouched=args.vouch)
     finally:
         kb.close()
     _say(f"imported {args.file}: " + report.text())

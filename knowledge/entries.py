@@ -120,6 +120,10 @@ class ExportedCredit(Schema):
     part: Literal["problem", "cause", "solution", "confirmation"]
     at: Time
     said: str | None = None
+    # The source it counted as where it was learned (a console session), if not the person;
+    # used only by an import an operator vouches for (`kb import --vouch`).
+    channel: Annotated[str, StringConstraints(min_length=1, max_length=200),
+                       AfterValidator(_printable)] | None = None
 
 
 class ExportedTriple(Schema):

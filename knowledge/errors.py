@@ -6,6 +6,7 @@ the command line), never swallowed.
 
     ApprenticeError
      ├── KnowledgeError   the knowledge base (knowledge/)
+     │    └── Declined       the trust policy will not learn this now (knowledge/trust.py)
      ├── LanguageError    the pipeline and the language data (nlp/)
      ├── RuleError        the ASP solver (rules/)
      ├── SimError         the simulated body (sim/)
@@ -13,6 +14,7 @@ the command line), never swallowed.
      └── DocumentError    a file people hand us: file, key path, why, a hint
           ├── ExportFileError    a knowledge export being imported (also a KnowledgeError)
           ├── ScenarioFileError  a scenario or map file (also a ScenarioError)
+          ├── TrustFileError     a trust policy file (also a KnowledgeError)
           ├── LexiconFileError   a language data file (nlp/lexicon.py; also a LanguageError)
           └── SuiteError         a dialogue suite file (apprentice/suite_format.py)
 
@@ -23,7 +25,8 @@ caller names, so a bad scenario is still a SimError to the code that runs scenar
 from __future__ import annotations
 
 __all__ = ["ApprenticeError", "KnowledgeError", "LanguageError", "RuleError", "SimError",
-           "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError"]
+           "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError",
+           "TrustFileError", "Declined"]
 
 
 class ApprenticeError(Exception):
@@ -79,3 +82,23 @@ class ExportFileError(DocumentError, KnowledgeError):
 
 class ScenarioFileError(DocumentError, ScenarioError):
     """A scenario file, or the map it names, is not valid."""
+
+
+class TrustFileError(DocumentError, KnowledgeError):
+    """A trust policy file (`data/trust.yaml`, `$APPRENTICE_TRUST`) is not valid."""
+
+
+class Declined(KnowledgeError):
+    """The trust policy will not let this person teach or confirm now (nothing was stored).
+
+    Args:
+        reason: ``banned`` (an operator banned the person) or ``limited`` (the source taught
+            its hourly allowance already).
+    """
+
+    def __init__(self, reason: str, person: str) -> None:
+        super().__init__(f"the trust policy declines what {person} teaches ({reason})")
+        self.reason, self.person = reason, person
+
+    def __reduce__(self) -> tuple[type[Declined], tuple[str, str]]:
+        return self.__class__, (self.reason, self.person)

@@ -102,6 +102,9 @@ class Triple(Base):
     # Indexed (migration 0006): the knowledge's version counts the retracted ones.
     retracted_at: Mapped[datetime | None] = mapped_column(nullable=True, index=True)
     retracted_reason: Mapped[str | None] = mapped_column(Text, nullable=True)
+    # An operator's review (`kb approve`, migration 0007); None while unreviewed.
+    approved_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    approved_by: Mapped[str | None] = mapped_column(String(200), nullable=True)
     problem: Mapped[Concept] = relationship(foreign_keys=[problem_id])
     cause: Mapped[Concept] = relationship(foreign_keys=[cause_id])
     solution: Mapped[Concept | None] = relationship(foreign_keys=[solution_id])
@@ -123,7 +126,8 @@ class Provenance(Base):
     """Who supplied which part of a triple, when, and in which logged utterance.
 
     `part` is one of problem, cause, solution (teaching) or confirmation (thanks after a
-    suggestion). Support is the number of distinct people over all rows of a triple.
+    suggestion). Support is the number of distinct sources over the rows that count (see
+    `knowledge.records.TripleRecord.support`): a row's `channel`, else its person.
     """
 
     __tablename__ = "provenance"
@@ -138,5 +142,9 @@ class Provenance(Base):
     # inserts (see `writing_robot`).
     robot: Mapped[str | None] = mapped_column(String(200), nullable=True,
                                               default=writing_robot)
+    # The source the row counts as (migration 0007): one console session of `apprentice chat`
+    # ("console entrance 3f2a9c1e"), one import ("import robot-a.json"); None when the person
+    # is the source (a suite's people, someone the body sees, rows from before 0007).
+    channel: Mapped[str | None] = mapped_column(String(200), nullable=True)
     person: Mapped[Person] = relationship()
     log_entry: Mapped[LogEntry | None] = relationship()

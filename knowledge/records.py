@@ -8,6 +8,11 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from datetime import datetime
 
+IMPORTED = "import "
+"""How the channel of an imported credit starts: "import robot-a.json" (`knowledge.transfer`)."""
+CONSOLE = "console "
+"""How the channel of a console session starts: "console entrance 3f2a9c1e"."""
+
 UNSCREENED = "unscreened"
 """The safety verdict of a concept the screen has not seen yet: unsafe until it has."""
 
@@ -63,6 +68,13 @@ class Credit:
     at: datetime
     said: str | None = None  # the utterance, when it is in the log
     robot: str | None = None  # the robot of a fleet that learned it (`chat --robot`), if named
+    channel: str | None = None  # the source it counts as, when not the person (`source`)
+
+    @property
+    def source(self) -> str:
+        """The independent source this credit counts as in support: its channel (one console
+        session, one import), else its person. Names typed at one console are one source."""
+        return self.channel or f"person {self.person}"
 
 
 @dataclass(frozen=True, slots=True)
@@ -84,18 +96,46 @@ class TripleRecord:
     retracted_at: datetime | None = None
     retracted_reason: str | None = None
     support_count: int | None = None  # the counted support of a slim record (no credits)
+    approved_at: datetime | None = None  # an operator's review (`kb approve`)
+    approved_by: str | None = None
 
     @property
     def support(self) -> int:
-        """How many distinct people taught or confirmed this triple.
+        """How many independent sources taught or confirmed this triple (`Credit.source`:
+        a person, or one console session or import however many names it typed).
 
         With a solution, it counts who taught or confirmed the solution: a second solution
         for a known problem shares the problem's teachers, not their support.
         """
         if self.support_count is not None:
             return self.support_count
+        return len({c.source for c in self.supporting()})
+
+    def supporting(self) -> tuple[Credit, ...]:
+        """The credits support counts: with a solution, who taught or confirmed it."""
         parts = ("solution", "confirmation") if self.solution is not None else None
-        return len({c.person for c in self.credits if parts is None or c.part in parts})
+        return tuple(c for c in self.credits if parts is None or c.part in parts)
+
+    @property
+    def support_words(self) -> str:
+        """How well supported, in words: "2 people", or, when a source spoke for several names,
+        "1 source: 3 names typed at one console", "2 sources: 1 person; imported from a.json"."""
+        names: dict[str, set[str]] = {}
+        for credit in self.supporting():
+            names.setdefault(credit.source, set()).add(credit.person)
+        count = len(names)
+        if all(len(who) == 1 and not source.startswith(IMPORTED)
+               for source, who in names.items()):
+            return f"{count} {'person' if count == 1 else 'people'}"
+        people = sum(1 for source in names if source.startswith("person "))
+        parts = [f"{people} {'person' if people == 1 else 'people'}"] if people else []
+        for source, who in sorted(names.items()):
+            if source.startswith(IMPORTED):
+                parts.append(f"imported from {source.removeprefix(IMPORTED)}")
+            elif not source.startswith("person "):
+                parts.append(f"{len(who)} name{'s' if len(who) != 1 else ''} typed at one "
+                             "console")
+        return f"{count} {'source' if count == 1 else 'sources'}: " + "; ".join(parts)
 
     @property
     def unsafe(self) -> str:

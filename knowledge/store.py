@@ -26,6 +26,7 @@ from sqlalchemy import (
     distinct,
     func,
     insert,
+    literal,
     or_,
     select,
     update,
@@ -34,7 +35,7 @@ from sqlalchemy.exc import SQLAlchemyError
 
 from apprentice.knowledge import models as m
 from apprentice.knowledge.db import open_engine, writer
-from apprentice.knowledge.errors import KnowledgeError
+from apprentice.knowledge.errors import Declined, KnowledgeError
 from apprentice.knowledge.records import (
     UNSCREENED,
     Concept,
@@ -44,6 +45,7 @@ from apprentice.knowledge.records import (
     Teaching,
     TripleRecord,
 )
+from apprentice.knowledge.trust import WINDOW, TrustPolicy
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
 
@@ -65,9 +67,19 @@ _T = TypeVar("_T")
 class KnowledgeBase:
     """Problem -> cause -> solution knowledge with provenance, over any SQLAlchemy URL."""
 
-    def __init__(self, path_or_url: str, robot: str | None = None) -> None:
-        """Open a knowledge base; `robot` names the robot whose learning it records."""
-        self.url, self.robot = path_or_url, robot
+    def __init__(self, path_or_url: str, robot: str | None = None, channel: str | None = None,
+                 trust: TrustPolicy | None = None) -> None:
+        """Open a knowledge base.
+
+        Args:
+            path_or_url: A SQLite file or any SQLAlchemy URL.
+            robot: The robot whose learning it records.
+            channel: The source everything taught or confirmed here counts as, when not its
+                person (one console session: names typed at it are one source).
+            trust: The trust policy `teach` and `confirm` apply (knowledge/trust.py); None
+                applies none (suites' pre-teaching, imports and commands merge directly).
+        """
+        self.url, self.robot, self.channel, self.trust = path_or_url, robot, channel, trust
         self.engine: Engine = open_engine(path_or_url)
         self._writer = writer(self.engine, robot)
 
@@ -103,8 +115,40 @@ class KnowledgeBase:
         filled in, the same solution gains support, and a different solution makes a new triple
         sharing problem and cause (see `merge`).
         """
-        [merged] = self.merge([teaching.lesson()])
-        return merged.triple
+        lesson = teaching.lesson()
+        with self._write() as connection:
+            if self.trust is not None:
+                self._admit(connection, teaching)
+            [merged] = _Merger(connection, {}, False, self.robot, self.channel).run([lesson],
+                                                                                    None)
+            return merged.triple
+
+    def _admit(self, connection: Connection, teaching: Teaching) -> None:
+        """Raise `Declined` when the trust policy does not let this teaching be learned: a
+        banned person, or a source that taught `teachings_per_hour` other triples in the last
+        hour (completing a triple it is teaching now is never refused)."""
+        policy, person = self.trust, teaching.person
+        assert policy is not None
+        if policy.is_banned(person):
+            raise Declined("banned", person)
+        if not policy.teachings_per_hour or policy.is_trusted(person):
+            return
+        p, t = PROVENANCE.c, TRIPLE.c
+        source = (p.channel == self.channel if self.channel else and_(
+            p.channel.is_(None), p.person_id == select(PERSON.c.id).where(
+                PERSON.c.name == person).scalar_subquery()))
+        recent = connection.execute(
+            select(p.triple_id, t.problem_id, t.cause_id).distinct()
+            .join(TRIPLE, TRIPLE.c.id == p.triple_id)
+            .where(source, p.part.in_(("problem", "cause", "solution")),
+                   p.at > teaching.at - WINDOW)).all()
+        if len(recent) < policy.teachings_per_hour:
+            return
+        ids = dict(connection.execute(select(CONCEPT.c.key, CONCEPT.c.id).where(
+            CONCEPT.c.key.in_((teaching.problem.key, teaching.cause.key)))).all())
+        pair = (ids.get(teaching.problem.key), ids.get(teaching.cause.key))
+        if pair not in {(problem, cause) for _, problem, cause in recent}:
+            raise Declined("limited", person)
 
     def teach_many(self, teachings: Iterable[Teaching]) -> list[Merged]:
         """Commit many teachings in one transaction (suites, scenarios, benchmarks)."""
@@ -139,24 +183,35 @@ class KnowledgeBase:
             One outcome per lesson, in order.
         """
         with self._write() as connection:
-            merger = _Merger(connection, first_seen, keep_retractions, self.robot)
+            merger = _Merger(connection, first_seen, keep_retractions, self.robot,
+                             self.channel)
             return merger.run(list(lessons), progress)
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 log_entry_id: int | None = None) -> TripleRecord:
         """Record that a person confirmed a triple (thanked the robot for its suggestion)."""
+        if self.trust is not None and self.trust.is_banned(person):
+            raise Declined("banned", person)
         with self._write() as connection:
             triple = _get(connection, triple_id)
             person_id = _person_id(connection, person, at)
             connection.execute(insert(PROVENANCE), {
                 "triple_id": triple_id, "part": "confirmation", "person_id": person_id,
-                "at": at, "log_entry_id": log_entry_id})
+                "at": at, "log_entry_id": log_entry_id, "channel": self.channel})
             said = None
             if log_entry_id is not None:
                 said = connection.scalar(select(LOG.c.text).where(LOG.c.id == log_entry_id))
             credit = Credit(person=person, part="confirmation", at=at, said=said,
-                            robot=self.robot)
+                            robot=self.robot, channel=self.channel)
             return replace(triple, credits=triple.credits + (credit,))
+
+    def approve(self, triple_id: int, by: str, at: datetime) -> TripleRecord:
+        """Record that an operator reviewed a triple and approved it (`kb approve`)."""
+        with self._write() as connection:
+            triple = _get(connection, triple_id)
+            connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple_id).values(
+                approved_at=at, approved_by=by))
+            return replace(triple, approved_at=at, approved_by=by)
 
     def retract(self, triple_id: int, at: datetime, reason: str = "") -> TripleRecord:
         """Retract a triple: it stays in the log as retracted and is no longer compiled."""
@@ -186,8 +241,11 @@ class KnowledgeBase:
         """
         t, p = TRIPLE.c, PROVENANCE.c
         active = t.retracted_at.is_(None)
-        # Support by the rule of `TripleRecord.support`, counted in SQL for each triple.
-        support = (select(func.count(distinct(p.person_id)))
+        # Support by the rule of `TripleRecord.support` (distinct `Credit.source`s: the
+        # channel, else the person), counted in SQL for each triple.
+        source = func.coalesce(p.channel, literal("person ") + PERSON.c.name)
+        support = (select(func.count(distinct(source)))
+                   .join_from(PROVENANCE, PERSON, PERSON.c.id == p.person_id)
                    .where(p.triple_id == t.id,
                           or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
                    .scalar_subquery())
@@ -379,7 +437,8 @@ def _contexts(connection: Connection, where: ColumnElement[bool] | None
 
 _CREDIT_QUERY = (
     select(PROVENANCE.c.triple_id, PERSON.c.name, PROVENANCE.c.part, PROVENANCE.c.at,
-           LOG.c.text, PROVENANCE.c.person_id, PROVENANCE.c.log_entry_id, PROVENANCE.c.robot)
+           LOG.c.text, PROVENANCE.c.person_id, PROVENANCE.c.log_entry_id, PROVENANCE.c.robot,
+           PROVENANCE.c.channel)
     .join(PERSON, PERSON.c.id == PROVENANCE.c.person_id)
     .outerjoin(LOG, LOG.c.id == PROVENANCE.c.log_entry_id)
     .order_by(PROVENANCE.c.id))
@@ -387,7 +446,8 @@ _CREDIT_QUERY = (
 
 def _credit_rows(connection: Connection, where: ColumnElement[bool] | None
                  ) -> Sequence[Any]:
-    """Provenance rows (triple, name, part, at, text, person id, log entry id, robot), in order."""
+    """Provenance rows (triple, name, part, at, text, person id, log entry id, robot,
+    channel), in order."""
     query = _CREDIT_QUERY
     if where is not None:
         query = query.join(TRIPLE, TRIPLE.c.id == PROVENANCE.c.triple_id).where(where)
@@ -398,23 +458,25 @@ def _triples(connection: Connection, where: ColumnElement[bool] | None) -> list[
     """The triples that match `where` (a condition on the triple table), oldest first."""
     t = TRIPLE.c
     query = select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at,
-                   t.retracted_at, t.retracted_reason).order_by(t.id)
+                   t.retracted_at, t.retracted_reason, t.approved_at,
+                   t.approved_by).order_by(t.id)
     rows = connection.execute(query if where is None else query.where(where)).all()
     if not rows:
         return []
     concepts = _concepts(connection, (i for r in rows for i in r[1:4] if i is not None))
     contexts = _contexts(connection, where)
     credits: dict[int, list[Credit]] = {}
-    for triple_id, name, part, at, said, _person, _entry, robot in _credit_rows(connection,
-                                                                                 where):
-        credits.setdefault(triple_id, []).append(Credit(name, part, at, said, robot))
+    for triple_id, name, part, at, said, _person, _entry, robot, channel in _credit_rows(
+            connection, where):
+        credits.setdefault(triple_id, []).append(Credit(name, part, at, said, robot, channel))
     return [TripleRecord(
         id=id_, problem=concepts[problem], cause=concepts[cause],
         solution=concepts[solution] if solution is not None else None,
         contexts=contexts.get(id_, ()), created_at=created_at,
         credits=tuple(credits.get(id_, ())), retracted_at=retracted_at,
-        retracted_reason=retracted_reason)
-        for id_, problem, cause, solution, created_at, retracted_at, retracted_reason in rows]
+        retracted_reason=retracted_reason, approved_at=approved_at, approved_by=approved_by)
+        for (id_, problem, cause, solution, created_at, retracted_at, retracted_reason,
+             approved_at, approved_by) in rows]
 
 
 def _triples_by_id(connection: Connection, ids: Sequence[int]) -> list[TripleRecord]:
@@ -485,15 +547,18 @@ class _Triple(_Ref):
     """A triple being merged, with what `merge` compares: contexts and credits."""
 
     __slots__ = ("problem", "cause", "solution", "created_at", "retracted_at",
-                 "retracted_reason", "contexts", "credits", "have", "taught")
+                 "retracted_reason", "approved_at", "approved_by", "contexts", "credits", "have",
+                 "taught")
 
     def __init__(self, id_: int | None, problem: int, cause: int, solution: int | None,
                  created_at: datetime, retracted_at: datetime | None = None,
-                 retracted_reason: str | None = None) -> None:
+                 retracted_reason: str | None = None, approved_at: datetime | None = None,
+                 approved_by: str | None = None) -> None:
         super().__init__(id_)
         self.problem, self.cause, self.solution = problem, cause, solution
         self.created_at = created_at
         self.retracted_at, self.retracted_reason = retracted_at, retracted_reason
+        self.approved_at, self.approved_by = approved_at, approved_by
         self.contexts: set[str] = set()
         self.credits: list[_Credit] = []
         self.have: set[tuple[str, str, datetime]] = set()  # (person, part, at)
@@ -516,11 +581,12 @@ class _Merger:
     """
 
     def __init__(self, connection: Connection, first_seen: Mapping[str, datetime],
-                 keep_retractions: bool, robot: str | None) -> None:
+                 keep_retractions: bool, robot: str | None, channel: str | None = None) -> None:
         self.connection = connection
         self.first_seen = first_seen
         self.keep_retractions = keep_retractions
         self.robot = robot  # every provenance row this merge inserts names it (the writer's)
+        self.channel = channel  # the source of credits that name none (the writer's)
         self.concept_ids: dict[str, int] = {}
         self.concepts: dict[int, Concept] = {}  # as stored: a known concept keeps its phrase
         self.known: set[int] = set()  # the concepts stored before these lessons
@@ -620,7 +686,8 @@ class _Merger:
         found: dict[int, _Triple] = {}
         for some in _chunks(pairs, CHUNK // 2):
             query = select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at,
-                           t.retracted_at, t.retracted_reason).where(or_(
+                           t.retracted_at, t.retracted_reason, t.approved_at,
+                           t.approved_by).where(or_(
                                *(and_(t.problem_id == p, t.cause_id == c) for p, c in some)))
             for row in self.connection.execute(query):
                 found[row.id] = _Triple(*row)
@@ -634,9 +701,9 @@ class _Merger:
             where = t.id.in_(chunk)
             for id_, tags in _contexts(self.connection, where).items():
                 found[id_].contexts.update(tags)
-            for id_, name, part, at, said, person, entry, robot in _credit_rows(self.connection,
-                                                                                where):
-                found[id_].add(_Credit(Credit(name, part, at, said, robot),
+            for id_, name, part, at, said, person, entry, robot, channel in _credit_rows(
+                    self.connection, where):
+                found[id_].add(_Credit(Credit(name, part, at, said, robot, channel),
                                        self.person_ref(name, person),
                                        _Ref(entry) if entry is not None else None))
 
@@ -681,7 +748,8 @@ class _Merger:
                 for credit in active[0].credits:
                     if credit.credit.part in ("problem", "cause"):
                         c = credit.credit  # the copy is this robot's row (its writer's)
-                        copied = _Credit(Credit(c.person, c.part, c.at, c.said, self.robot),
+                        copied = _Credit(Credit(c.person, c.part, c.at, c.said, self.robot,
+                                                c.channel),
                                          credit.person, credit.entry)
                         triple.add(copied)
                         self.new_credits.append((triple, copied))
@@ -718,7 +786,8 @@ class _Merger:
             else:
                 entry = self.said(person, who, credit.said, at)
                 said = credit.said if entry is not None else None
-            added = _Credit(Credit(who, part, at, said, self.robot), person, entry)
+            added = _Credit(Credit(who, part, at, said, self.robot,
+                                   credit.channel or self.channel), person, entry)
             triple.add(added)
             self.new_credits.append((triple, added))
             changes.append(f"{part} by {who}")
@@ -773,7 +842,8 @@ class _Merger:
         if self.new_credits:
             self.connection.execute(insert(PROVENANCE), [
                 {"triple_id": t.id, "part": c.credit.part, "person_id": c.person.id,
-                 "at": c.credit.at, "log_entry_id": c.entry.id if c.entry else None}
+                 "at": c.credit.at, "log_entry_id": c.entry.id if c.entry else None,
+                 "channel": c.credit.channel}
                 for t, c in self.new_credits])
 
     def snapshot(self, outcome: str, triple: _Triple, changes: tuple[str, ...] = (),
@@ -792,5 +862,6 @@ class _Merger:
             solution=self.concepts[solution] if solution is not None else None,
             contexts=contexts, created_at=triple.created_at,
             credits=tuple(c.credit for c in triple.credits[:credits]),
-            retracted_at=triple.retracted_at, retracted_reason=triple.retracted_reason)
+            retracted_at=triple.retracted_at, retracted_reason=triple.retracted_reason,
+            approved_at=triple.approved_at, approved_by=triple.approved_by)
         return Merged(outcome, record, changes, reason)

@@ -9,6 +9,12 @@ each credit's own person, time and words; this module reads and writes the datab
 the knowledge base. What comes from another robot is screened for safety by the language floor
 (`apprentice kb import` hands its screen in as `vet`); without one, every concept is stored as
 not screened yet, which counts as unsafe until the robot screens it.
+
+A file is a claim, not a witness: every credit imported from one file counts as one source in
+support (its channel is "import FILE"), however many people and confirmations it names, so an
+edited export cannot outweigh what this robot's own visitors confirmed. An operator restoring
+their own backup may vouch for it (`kb import --vouch`): then each credit keeps the source it
+had where it was learned (its person, or its console session).
 """
 
 from __future__ import annotations
@@ -23,7 +29,14 @@ from typing import Any
 from apprentice.knowledge.documents import Limits, read_document, validate
 from apprentice.knowledge.entries import EXPORT_FORMAT, EXPORT_VERSION, ExportFile
 from apprentice.knowledge.errors import ExportFileError
-from apprentice.knowledge.records import UNSCREENED, Concept, Credit, Lesson, TripleRecord
+from apprentice.knowledge.records import (
+    IMPORTED,
+    UNSCREENED,
+    Concept,
+    Credit,
+    Lesson,
+    TripleRecord,
+)
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 FORMAT = EXPORT_FORMAT
@@ -47,8 +60,8 @@ def _triple(t: TripleRecord, forms: dict[str, list[str]]) -> dict[str, Any]:
         "created_at": t.created_at.isoformat(),
         "retracted_at": t.retracted_at.isoformat() if t.retracted_at else None,
         "retracted_reason": t.retracted_reason,
-        "credits": [{"person": c.person, "part": c.part, "at": c.at.isoformat(), "said": c.said}
-                    for c in t.credits]}
+        "credits": [{"person": c.person, "part": c.part, "at": c.at.isoformat(), "said": c.said,
+                     "channel": c.channel} for c in t.credits]}
 
 
 def export_knowledge(kb: KnowledgeBase, at: datetime) -> dict[str, Any]:
@@ -91,10 +104,11 @@ Vet = Callable[[Sequence[Lesson]], list[Lesson]]
 
 def import_file(kb: KnowledgeBase, path: Path,
                 progress: Callable[[int, int], None] | None = None,
-                vet: Vet | None = None) -> ImportReport:
+                vet: Vet | None = None, vouched: bool = False) -> ImportReport:
     """Merge a file written by `export_file` into a knowledge base, in one transaction.
 
-    `vet` screens the knowledge first; without it, it is stored as not screened yet.
+    `vet` screens the knowledge first; without it, it is stored as not screened yet. The
+    file counts as one source named by its file name, unless `vouched` (see the module).
 
     Raises:
         KnowledgeError: (an ExportFileError, one line with the key path) the file cannot be
@@ -102,14 +116,14 @@ def import_file(kb: KnowledgeBase, path: Path,
     """
     data = read_document(path, IMPORT_LIMITS, error=ExportFileError, json_only=True)
     try:
-        return import_knowledge(kb, data, progress, vet)
+        return import_knowledge(kb, data, progress, vet, None if vouched else path.name[:150])
     except ExportFileError as exc:  # checked there, before anything is written: name the file
         raise ExportFileError(str(path), exc.path, exc.why, exc.hint) from None
 
 
 def import_knowledge(kb: KnowledgeBase, data: Any,
                      progress: Callable[[int, int], None] | None = None,
-                     vet: Vet | None = None) -> ImportReport:
+                     vet: Vet | None = None, source: str | None = "a file") -> ImportReport:
     """Merge exported knowledge (the data of an export file) into a knowledge base.
 
     Args:
@@ -117,12 +131,15 @@ def import_knowledge(kb: KnowledgeBase, data: Any,
         data: What an export file holds.
         progress: Called with (merged so far, how many there are).
         vet: The safety screen; without it, the knowledge is stored as not screened yet.
+        source: What every credit counts as in support ("import <source>"); None: each keeps
+            the source the file says it had (an import an operator vouches for).
     """
     items = _validated(data)
     first_seen = {p["name"]: _time(p["first_seen"]) for p in data.get("people", [])
                   if isinstance(p, dict) and "name" in p and "first_seen" in p}
     # Knowledge retracted where it came from stays out; the rest merges in one transaction.
-    lessons = [_lesson(item) for item in items if not item.get("retracted_at")]
+    channel = None if source is None else IMPORTED + source
+    lessons = [_lesson(item, channel) for item in items if not item.get("retracted_at")]
     lessons = vet(lessons) if vet is not None else [_unscreened(lesson) for lesson in lessons]
     flagged = iter([_flag(lesson) for lesson in lessons])
     each = None if progress is None else (lambda done: progress(done, len(lessons)))
@@ -188,13 +205,15 @@ def _flag(lesson: Lesson) -> str:
     return next((c.unsafe for c in parts if c is not None and c.unsafe), "")
 
 
-def _lesson(item: dict[str, Any]) -> Lesson:
-    """One triple of the file as a lesson: its concepts, contexts and every credit as given."""
+def _lesson(item: dict[str, Any], channel: str | None) -> Lesson:
+    """One triple of the file as a lesson: its concepts, contexts and every credit as given,
+    each counting as `channel` (else as the source the file gives it)."""
     parts = [item[p] for p in ("problem", "cause", "solution") if item[p] is not None]
     return Lesson(
         problem=_concept_of(item["problem"]), cause=_concept_of(item["cause"]),
         solution=_concept_of(item["solution"]) if item["solution"] else None,
         created_at=_time(item["created_at"]), contexts=tuple(item.get("contexts", [])),
-        credits=tuple(Credit(c["person"], c["part"], _time(c["at"]), c.get("said"))
+        credits=tuple(Credit(c["person"], c["part"], _time(c["at"]), c.get("said"),
+                             channel=channel or c.get("channel"))
                       for c in item["credits"]),
         forms=tuple((p["key"], f) for p in parts for f in p.get("forms", [])))

@@ -34,10 +34,13 @@ def screened(lessons: list[Lesson]) -> list[Lesson]:
     return vet(lessons, screen_for(load_pipeline()))
 
 
-def moved(source: KnowledgeBase, target: KnowledgeBase, tmp_path: Path) -> str:
+def moved(source: KnowledgeBase, target: KnowledgeBase, tmp_path: Path,
+          vouched: bool = True) -> str:
+    """Export and import, vouched for by the operator (each credit keeps its source) unless
+    said otherwise: an unvouched file is one source (tests/test_trust.py)."""
     path = tmp_path / "knowledge.json"
     export_file(source, path, NOW)
-    return import_file(target, path, vet=screened).text()
+    return import_file(target, path, vet=screened, vouched=vouched).text()
 
 
 def test_round_trip_reproduces_list_show_and_why(kb: KnowledgeBase, empty_kb: KnowledgeBase,
@@ -58,7 +61,7 @@ def test_round_trip_of_fifty_triples_through_the_command(many_kb: KnowledgeBase,
     source, target = many_kb.url, tmp_path / "b.sqlite"
     path = tmp_path / "k.json"
     assert main(["kb", "export", str(path), "--db", str(source)]) == 0
-    assert main(["kb", "import", str(path), "--db", str(target)]) == 0
+    assert main(["kb", "import", str(path), "--vouch", "--db", str(target)]) == 0
     assert "added 50, merged 0, skipped 0" in capsys.readouterr().out
     main(["kb", "list", "--db", str(source)])
     before = capsys.readouterr().out
@@ -131,7 +134,8 @@ def test_export_marks_retractions_and_keeps_provenance(kb: KnowledgeBase) -> Non
     assert by_id[2]["retracted_reason"] == "wrong"
     assert by_id[1]["retracted_at"] is None
     assert by_id[1]["credits"][0] == {"person": "Max", "part": "problem",
-                                      "at": "2026-12-14T10:00:00", "said": "It is freezing."}
+                                      "at": "2026-12-14T10:00:00", "said": "It is freezing.",
+                                      "channel": None}
     assert by_id[1]["problem"]["forms"] == ["It is freezing."]
     assert {p["name"] for p in data["people"]} == {"Max", "Tina", "Ann", "Bob"}
 
