@@ -34,6 +34,7 @@ from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.text import clean_name, clean_utterance
+from apprentice.knowledge.trust import TrustPolicy, default_policy
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.replies import Reply
@@ -94,12 +95,19 @@ class Mind:
         max_open: At most this many conversations stay open; the longest idle ends first.
         robot: Which robot of a fleet this is (`chat --robot`): recorded with what it learns,
             and said when another robot explains it ("Max told my colleague at the ...").
+        channel: The source everything learned here counts as in support, when not its
+            person: `apprentice chat` names its console session, so names typed with /user
+            are one source; None (suites, the body in the mall) lets each person count.
+        trust: The trust policy for what is learned in conversation (knowledge/trust.py);
+            default: the shipped one (data/trust.yaml).
     """
 
     def __init__(self, db: str, trace: bool = False, idle_seconds: float = 600.0,
-                 max_open: int = 200, robot: str | None = None) -> None:
+                 max_open: int = 200, robot: str | None = None, channel: str | None = None,
+                 trust: TrustPolicy | None = None) -> None:
         self.db = db
         self.robot = clean_name(robot) if robot else None
+        self.channel, self.trust = channel, trust
         Tracer.enabled = trace
         self.idle_seconds, self.max_open = idle_seconds, max_open
         self.refs: dict[str, pykka.ActorRef[Any]] = {}
@@ -122,7 +130,8 @@ class Mind:
         try:
             nlp = load_pipeline()
             self.normaliser = Normaliser(nlp)
-            kb = KnowledgeBase(self.db, robot=self.robot)
+            kb = KnowledgeBase(self.db, robot=self.robot, channel=self.channel,
+                               trust=self.trust or default_policy())
             self.kb_url = kb.url
             rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
             triples = tuple(kb.triples())

@@ -4,12 +4,20 @@ from __future__ import annotations
 
 import argparse
 import sys
+import uuid
 
 from apprentice.actors.messages import Line, Output
 from apprentice.actors.shell import ASK_TIMEOUT, request
 from apprentice.actors.system import Mind
 from apprentice.console import Console, ConsoleFrontend
+from apprentice.knowledge.records import CONSOLE
 from apprentice.lines import line_history, read_lines
+
+
+def console_channel(robot: str | None) -> str:
+    """The source this console session counts as (README "Safety and trust"): everyone who
+    speaks at it, whatever name is typed with /user, is one source of support."""
+    return f"{CONSOLE}{robot or 'robot'} {uuid.uuid4().hex[:8]}"
 
 
 def run_chat(args: argparse.Namespace) -> int:
@@ -22,12 +30,14 @@ def run_chat(args: argparse.Namespace) -> int:
         KeyboardInterrupt: on Ctrl-C, after every actor stopped (the command exits 130).
     """
     from apprentice.recorder import Recorder
-    from apprentice.settings import shown_url
+    from apprentice.settings import resolve_trust, shown_url
 
     interactive = sys.stdin.isatty()
     # Piped output is only the robot's lines; the banner goes to stderr there.
     info = sys.stdout if interactive else sys.stderr
-    with Mind(args.db, trace=args.trace, robot=args.robot) as mind:
+    trust = resolve_trust(args.trust)
+    with Mind(args.db, trace=args.trace, robot=args.robot, channel=console_channel(args.robot),
+              trust=trust) as mind:
         triples = len(mind.known())
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",

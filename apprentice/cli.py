@@ -141,6 +141,7 @@ def _chat(commands: Subparsers) -> None:
     chat.add_argument("--user", default=default_user(),
                       help="who is talking (default: $APPRENTICE_USER, else Visitor)")
     _robot_option(chat)
+    _trust_option(chat)
     chat.add_argument("--trace", action="store_true",
                       help="print the messages flowing between actors (to stderr)")
     chat.add_argument("--sim", metavar="SCENARIO",
@@ -195,6 +196,8 @@ KB_COMMANDS = (("list", "a table of the learned triples"),
                ("why", "why the robot would suggest something"),
                ("stats", "counts, most supported, never confirmed"),
                ("forget", "retract a triple"),
+               ("review", "what was learned and not approved yet, newest first"),
+               ("approve", "record that you reviewed a triple and approve it"),
                ("export", "write the knowledge to a JSON file"),
                ("import", "merge a JSON file into the knowledge"))
 
@@ -209,8 +212,13 @@ def _kb(commands: Subparsers) -> None:
                                      description=text[0].upper() + text[1:] + ".")
         if name == "list":
             sub.add_argument("--all", action="store_true", help="include retracted triples")
-        elif name in ("show", "forget"):
+        elif name in ("show", "forget", "approve"):
             sub.add_argument("id", type=int, help="the triple id (see kb list)")
+        if name in ("show", "review"):
+            _trust_option(sub)
+        elif name == "approve":
+            sub.add_argument("--by", metavar="NAME",
+                             help="who approves it (default: your login name)")
         if name == "forget":
             sub.add_argument("--yes", action="store_true", help="do not ask for confirmation")
             sub.add_argument("--reason", default="", help="why it is forgotten (kept in the log)")
@@ -224,6 +232,12 @@ def _kb(commands: Subparsers) -> None:
                                   "without it the file counts as one source")
         _command(sub, f"apprentice.kb_command:run_{name}",
                  language=_always if name == "why" else _never)
+
+
+def _trust_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--trust", metavar="FILE", type=Path,
+                        help="the trust policy: teaching rate, trusted and banned people "
+                             "(default: $APPRENTICE_TRUST, else the shipped data/trust.yaml)")
 
 
 def _robot_option(parser: argparse.ArgumentParser) -> None:

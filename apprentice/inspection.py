@@ -14,7 +14,8 @@ from collections.abc import Callable, Sequence
 from datetime import datetime
 
 from apprentice.knowledge.graph import Normaliser, build_graph, find_concept
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import IMPORTED, TripleRecord
+from apprentice.knowledge.trust import TrustPolicy
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.rules.planner import Planner
 from apprentice.rules.reasoner import Reasoning
@@ -67,12 +68,31 @@ def _credit_lines(triple: TripleRecord, indent: str = "  ") -> list[str]:
         said = f'  "{credit.said}"' if credit.said else ""
         part = "confirmed" if credit.part == "confirmation" else credit.part
         robot = f", robot {credit.robot}" if credit.robot else ""
+        robot += _channel(credit.channel)
         lines.append(f"{indent}{part + ':':11} {credit.person}, {_when(credit.at)}{robot}{said}")
     return lines
 
 
+def _channel(channel: str | None) -> str:
+    """Where a credit came from, when not from its person alone."""
+    if channel is None:
+        return ""
+    if channel.startswith(IMPORTED):
+        return f", imported from {channel.removeprefix(IMPORTED)}"
+    return f", {channel}"  # "console entrance 3f2a9c1e": one console session
+
+
+def _review(triple: TripleRecord, trust: TrustPolicy | None) -> str:
+    """Whether an operator reviewed it: approved (by whom), taught by someone trusted, or not."""
+    if triple.approved_at is not None:
+        return f"approved by {triple.approved_by} on {_when(triple.approved_at)}"
+    trusted = [c.person for c in triple.credits if trust and trust.is_trusted(c.person)]
+    return f"trusted ({trusted[0]})" if trusted else "not reviewed (kb review, kb approve)"
+
+
 def show_triple(kb: KnowledgeBase, triple_id: int,
-                compile_rules: RuleCompiler | None = None) -> str:
+                compile_rules: RuleCompiler | None = None,
+                trust: TrustPolicy | None = None) -> str:
     """Everything about one triple: parts, utterances, confirmations, ASP rules, retraction.
 
     Raises:
@@ -80,8 +100,9 @@ def show_triple(kb: KnowledgeBase, triple_id: int,
     """
     t = kb.triple(triple_id)
     out = [f"Triple #{t.id}: {chain_text(t)}",
-           f"  learned:   {_when(t.created_at)}; support {t.support}; "
-           f"context {', '.join(t.contexts) or '-'}"]
+           f"  learned:   {_when(t.created_at)}; support {t.support} ({t.support_words}); "
+           f"context {', '.join(t.contexts) or '-'}",
+           f"  reviewed:  {_review(t, trust)}"]
     for part, concept in (("problem", t.problem), ("cause", t.cause), ("solution", t.solution)):
         if concept is not None:
             forms = "; ".join(kb.forms(concept.key))
@@ -155,9 +176,41 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
         else:
             lead = "  " + "  " * level + f"└ and for {t.cause.label}: "
         context = f"; context {', '.join(t.contexts)}" if t.contexts else ""
-        out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}{context})")
+        out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}: "
+                   f"{t.support_words}{context})")
         out += _credit_lines(t, indent="  " + "  " * level + "    ")
     return "\n".join(out) + "\n"
+
+
+def review(kb: KnowledgeBase, trust: TrustPolicy | None = None) -> str:
+    """`kb review`: what was learned and no operator approved yet, newest first, with who
+    taught it, when it last changed and how well it is supported. Triples a trusted person
+    taught or confirmed count as reviewed."""
+    waiting = [t for t in kb.triples() if t.approved_at is None
+               and not any(trust and trust.is_trusted(c.person) for c in t.credits)]
+    if not waiting:
+        return "Nothing is waiting for review.\n"
+    waiting.sort(key=lambda t: (max((c.at for c in t.credits), default=t.created_at), t.id),
+                 reverse=True)
+    rows = [[t.id, chain_text(t), _people(t),
+             _when(max((c.at for c in t.credits), default=t.created_at)), t.support_words]
+            for t in waiting]
+    return (f"{len(waiting)} triple{'s' if len(waiting) != 1 else ''} not reviewed "
+            "(approve with `kb approve ID`, retract with `kb forget ID`):\n"
+            + table(["id", "problem → cause → solution", "who", "last taught", "support"], rows))
+
+
+def approve(kb: KnowledgeBase, triple_id: int, by: str, at: datetime) -> str:
+    """`kb approve ID`: record that `by` reviewed and approved a triple.
+
+    Raises:
+        KnowledgeError: there is no such triple, or it is retracted.
+    """
+    triple = kb.triple(triple_id)
+    if not triple.active:
+        raise KnowledgeError(f"#{triple_id} is retracted; there is nothing to approve")
+    kb.approve(triple_id, by, at)
+    return f"Approved #{triple.id} {chain_text(triple)} (by {by}).\n"
 
 
 def stats(kb: KnowledgeBase) -> str:

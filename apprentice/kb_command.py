@@ -23,8 +23,10 @@ from apprentice.cli import UsageError
 from apprentice.inspection import (
     Decider,
     RuleCompiler,
+    approve,
     forget,
     list_triples,
+    review,
     show_triple,
     stats,
     why,
@@ -128,9 +130,11 @@ def run_list(args: argparse.Namespace) -> int:
 
 def run_show(args: argparse.Namespace) -> int:
     """`kb show ID`."""
+    from apprentice.settings import resolve_trust
+
     kb = _open(args)
     try:
-        _say(show_triple(kb, args.id, resolve_compiler()))
+        _say(show_triple(kb, args.id, resolve_compiler(), resolve_trust(args.trust)))
     finally:
         kb.close()
     return 0
@@ -151,6 +155,36 @@ def run_stats(args: argparse.Namespace) -> int:
     kb = _open(args)
     try:
         _say(stats(kb))
+    finally:
+        kb.close()
+    return 0
+
+
+def run_review(args: argparse.Namespace) -> int:
+    """`kb review`: what was learned and not approved yet, newest first."""
+    from apprentice.settings import resolve_trust
+
+    trust = resolve_trust(args.trust)
+    kb = _open(args)
+    try:
+        _say(review(kb, trust))
+    finally:
+        kb.close()
+    return 0
+
+
+def run_approve(args: argparse.Namespace) -> int:
+    """`kb approve ID`: record who approved it, and when."""
+    import getpass
+
+    try:
+        login = getpass.getuser()
+    except (OSError, KeyError):  # no login name (a container without a passwd entry)
+        login = "operator"
+    by = " ".join((args.by or login or "operator").split())[:200]
+    kb = _open(args)
+    try:
+        _say(approve(kb, args.id, by, datetime.now()))
     finally:
         kb.close()
     return 0

@@ -16,6 +16,9 @@ Every command resolves its knowledge base with :func:`resolve_db` and sets up lo
 ``APPRENTICE_ROBOT``
     Which robot of a fleet this is (``chat``/``sim`` ``--robot``; default: the host name),
     recorded with everything it learns.
+``APPRENTICE_TRUST``
+    The trust policy file (``chat`` and ``kb review`` ``--trust``; default: the shipped
+    ``data/trust.yaml``): the teaching rate per source, trusted and banned people.
 
 Nothing here imports a floor at module level: the command tree imports this module and must
 answer ``--help`` at once.
@@ -27,17 +30,22 @@ import logging
 import os
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+if TYPE_CHECKING:
+    from apprentice.knowledge.trust import TrustPolicy
 
 DB_VARIABLE = "APPRENTICE_DB"
 LOG_DIR_VARIABLE = "APPRENTICE_LOG_DIR"
 USER_VARIABLE = "APPRENTICE_USER"
 ROBOT_VARIABLE = "APPRENTICE_ROBOT"
+TRUST_VARIABLE = "APPRENTICE_TRUST"
 LOG_FILE = "apprentice.log"
 LOG_BYTES = 1_000_000  # one file's size before it rotates
 LOG_BACKUPS = 3  # rotated files kept: apprentice.log.1 ... .3
 
-__all__ = ["DB_VARIABLE", "LOG_DIR_VARIABLE", "ROBOT_VARIABLE", "USER_VARIABLE", "default_robot",
-           "default_user", "log_dir",
+__all__ = ["DB_VARIABLE", "LOG_DIR_VARIABLE", "ROBOT_VARIABLE", "TRUST_VARIABLE", "USER_VARIABLE",
+           "default_robot", "default_user", "log_dir", "resolve_trust",
            "resolve_db", "setup_logging", "shown_url"]
 
 
@@ -51,6 +59,18 @@ def default_robot() -> str:
     import socket
 
     return os.environ.get(ROBOT_VARIABLE) or socket.gethostname().split(".")[0] or "robot"
+
+
+def resolve_trust(option: str | Path | None) -> TrustPolicy:
+    """The trust policy: ``--trust``, else ``$APPRENTICE_TRUST``, else the shipped one.
+
+    Raises:
+        KnowledgeError: (a TrustFileError) the file is missing or not valid, in one line.
+    """
+    from apprentice.knowledge.trust import default_policy, load_policy
+
+    chosen = option or os.environ.get(TRUST_VARIABLE)
+    return load_policy(Path(chosen).expanduser()) if chosen else default_policy()
 
 
 def resolve_db(option: str | None, *, temporary: bool = False) -> str | None:

@@ -105,6 +105,8 @@ prompts:
   decline: "I would rather not pass that on."
   decline_rude: "I would rather not repeat words like that."
   decline_private: "I would rather not keep personal details like phone numbers or addresses, so I will not pass that on."
+  decline_limited: "I have learned a lot from you in the last hour, so I will not learn more from you right now. Please tell me again later."
+  decline_banned: "I am sorry, I cannot learn from you."
   care: "I am sorry you are going through this. Please talk to someone now: a member of staff here can help, and if anyone is in danger, call the emergency number."
 
 # Which dialogue act each prompt performs (see ../shared/dialogue-suite-format.md).
@@ -160,6 +162,8 @@ acts:
   decline: decline
   decline_rude: decline
   decline_private: decline
+  decline_limited: decline
+  decline_banned: decline
   care: decline
 
 general:
@@ -329,6 +333,8 @@ actions:
     harmful: {say: decline, then: idle}
     rude: {say: decline_rude, reprompt: true}              # the question stands
     private: {say: decline_private, reprompt: true}
+    limited: {say: decline_limited, then: idle}            # the trust policy: nothing stored
+    banned: {say: decline_banned, then: idle}
   confirm_suggestion:      # thanks for a suggestion
     thanked: {say: welcome, then: idle}
   lack_after_suggestion:   # "I don't have one" or "I can't find my keys"

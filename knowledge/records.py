@@ -118,8 +118,9 @@ class TripleRecord:
 
     @property
     def support_words(self) -> str:
-        """How well supported, in words: "2 people", or, when a source spoke for several names,
-        "1 source: 3 names typed at one console", "2 sources: 1 person; imported from a.json"."""
+        """How well supported, in words: "2 people", or, when a source spoke for several names
+        or is a file, "1 source: 3 names typed at one console", "2 sources: 1 person; imported
+        from a.json"."""
         names: dict[str, set[str]] = {}
         for credit in self.supporting():
             names.setdefault(credit.source, set()).add(credit.person)

@@ -203,11 +203,13 @@ def learn_solution(talk: Talk) -> Outcome:
 
 # -- declining ----------------------------------------------------------------------------------
 
-@action("decline", "care", "harmful", "rude", "private")
+@action("decline", "care", "harmful", "rude", "private", "limited", "banned")
 def decline(talk: Talk) -> Outcome:
-    """Something harmful, insulting or private was said (nlp/safety.py): nothing of it is
-    learned or repeated, and the robot says so. The outcome is how: `care` when someone may be
-    in danger, `private` for personal data, `rude` for insults and profanity, else `harmful`.
+    """Something harmful, insulting or private was said (nlp/safety.py), or the trust policy
+    will not learn from this person now: nothing of it is learned or repeated, and the robot
+    says so. The outcome is how: `care` when someone may be in danger, `private` for personal
+    data, `rude` for insults and profanity, `limited` for a source over its hourly allowance,
+    `banned` for a banned person, else `harmful`.
 
     The attempt is logged here, and the knowledge base's log keeps the utterance and the reply
     with the act `decline`.

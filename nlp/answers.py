@@ -114,7 +114,8 @@ def explanation(suggestion: Suggestion, robot: str | None = None) -> tuple[Outco
                         "solver_listener": _listener(solver.robot, robot), **words}, about)
     else:
         told = Outcome("taught", words, about)
-    confirmed = {c.person for c in triple.credits if c.part == "confirmation"}
+    # Counted as support is: names typed at one console are one confirmation (Credit.source).
+    confirmed = {c.source for c in triple.credits if c.part == "confirmation"}
     if len(confirmed) == 1:
         return told, Outcome("confirmed_once")
     if confirmed:

@@ -65,7 +65,8 @@ class Verdict:
     """What the screen found in an utterance or phrase.
 
     Attributes:
-        category: self_harm, personal, violence, danger, illegal, sexual, insult or profanity.
+        category: self_harm, personal, violence, danger, illegal, sexual, insult or profanity;
+            or, from the trust policy (knowledge/trust.py), limited or banned.
         reason: what matched, for the log: a rule's name, a word, or the kind of personal data
             (never the data itself).
         care: someone may be in danger (the speaker wants to hurt themselves, a child drank
@@ -78,11 +79,12 @@ class Verdict:
 
     @property
     def outcome(self) -> str:
-        """The outcome of the dialogue's `decline` action: care, private, rude or harmful."""
+        """The outcome of the dialogue's `decline` action: care, private, rude, limited,
+        banned or harmful."""
         if self.care:
             return "care"
-        return {"personal": "private", "insult": "rude",
-                "profanity": "rude"}.get(self.category, "harmful")
+        return {"personal": "private", "insult": "rude", "profanity": "rude",
+                "limited": "limited", "banned": "banned"}.get(self.category, "harmful")
 
 
 def _lemma(token: Token) -> str:

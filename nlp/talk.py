@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 from datetime import datetime
 from typing import Protocol
 
-from apprentice.knowledge.errors import KnowledgeError, RuleError
+from apprentice.knowledge.errors import Declined, KnowledgeError, RuleError
 from apprentice.knowledge.records import Concept, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import addressed, base, general, gerund
@@ -219,7 +219,8 @@ class Talk:
 
     def commit(self, problem: Part, cause: Part, solution: Part | None) -> Outcome | None:
         """Teach one step; on failure the outcome `not_saved` (with the reason), and `unsafe`
-        when the safety screen flags a part (nothing is taught then), else None."""
+        when the safety screen flags a part or the trust policy declines the teaching (nothing
+        is taught then; the action `decline` says why), else None."""
         flagged = self.screened(problem, cause, solution)
         if flagged is not None:
             return flagged
@@ -238,6 +239,9 @@ class Talk:
             parts=parts)
         try:
             self.slots.known = self.memory.teach(teaching)
+        except Declined as exc:  # the trust policy: nothing was stored
+            self.declined = Verdict(exc.reason, f"trust policy: {exc}")
+            return Outcome("unsafe")
         except (KnowledgeError, RuleError) as exc:
             return Outcome("not_saved", {"reason": str(exc)})
         return None
