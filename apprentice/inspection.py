@@ -15,8 +15,8 @@ from datetime import datetime
 
 from apprentice.knowledge.graph import Normaliser, build_graph, find_concept
 from apprentice.knowledge.records import IMPORTED, TripleRecord
-from apprentice.knowledge.trust import TrustPolicy
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.knowledge.trust import TrustPolicy
 from apprentice.rules.planner import Planner
 from apprentice.rules.reasoner import Reasoning
 from apprentice.rules.schema import Exposure, Situation
@@ -86,7 +86,7 @@ def _review(triple: TripleRecord, trust: TrustPolicy | None) -> str:
     """Whether an operator reviewed it: approved (by whom), taught by someone trusted, or not."""
     if triple.approved_at is not None:
         return f"approved by {triple.approved_by} on {_when(triple.approved_at)}"
-    trusted = [c.person for c in triple.credits if trust and trust.is_trusted(c.person)]
+    trusted = [c.person for c in triple.supporting() if trust and trust.is_trusted(c.person)]
     return f"trusted ({trusted[0]})" if trusted else "not reviewed (kb review, kb approve)"
 
 
@@ -185,9 +185,9 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
 def review(kb: KnowledgeBase, trust: TrustPolicy | None = None) -> str:
     """`kb review`: what was learned and no operator approved yet, newest first, with who
     taught it, when it last changed and how well it is supported. Triples a trusted person
-    taught or confirmed count as reviewed."""
+    supports (taught their solution, or confirmed them) count as reviewed."""
     waiting = [t for t in kb.triples() if t.approved_at is None
-               and not any(trust and trust.is_trusted(c.person) for c in t.credits)]
+               and not any(trust and trust.is_trusted(c.person) for c in t.supporting())]
     if not waiting:
         return "Nothing is waiting for review.\n"
     waiting.sort(key=lambda t: (max((c.at for c in t.credits), default=t.created_at), t.id),
