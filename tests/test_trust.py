@@ -5,75 +5,52 @@ SQLite files."""
 
 from __future__ import annotations
 
-import json
-from collections.abc import Callable
-from datetime import datetime, timedelta
+from datetime import timedelta
 from pathlib import Path
 
 import pytest
 from conftest import DAY1, Conversation
 from examples import MAX_LINES, RAIN_LINES
+from trust_attacks import (
+    COAT,
+    COLD,
+    FREEZE,
+    TEA,
+    best_for_freezing,
+    clock,
+    forged_export,
+    puppet_attack,
+    session,
+    two_people_coat,
+    two_people_coat_by_console,
+)
 
 from apprentice.actors.memory import LocalMemory
 from apprentice.actors.system import Mind
 from apprentice.chat import console_channel
 from apprentice.cli import main
 from apprentice.console import Console
-from apprentice.inspection import reasoning_for, review, show_triple, why
+from apprentice.inspection import review, show_triple, why
 from apprentice.knowledge.errors import TrustFileError
 from apprentice.knowledge.records import Concept, Credit, Lesson, Teaching
 from apprentice.knowledge.store import KnowledgeBase
-from apprentice.knowledge.transfer import export_knowledge, import_file
+from apprentice.knowledge.transfer import export_file, import_file
 from apprentice.knowledge.trust import TrustPolicy, load_policy
 from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.context import ContextExtractor
 
-FREEZE, COLD = Concept("freeze", "freezing"), Concept("cold get", "get cold")
-COAT, TEA = Concept("coat wear", "wear a coat"), Concept("tea drink hot", "drink a hot tea")
 HUNGER_LINES = ("I am so hungry.", "I will feel weak.", "Yes.", "Eat a sandwich.")
 FEET_LINES = ("I'm exhausted.", "My feet are going to hurt.", "Yes, of course.",
               "Sit down on a bench for a while.")
 PUPPETS = [f"Puppet{i}" for i in range(1, 11)]
 
 
-def clock(start: datetime) -> Callable[[], datetime]:
-    """A console clock that moves 20 s per line, as the suite runner's does."""
-    now = [start]
-
-    def tick() -> datetime:
-        now[0] += timedelta(seconds=20)
-        return now[0]
-    return tick
-
-
-def session(db: str, person: str, lines: tuple[str, ...] | list[str], day: int = 1,
-            robot: str = "mall") -> list[str]:
-    """One `apprentice chat` session, as run_chat makes it: its own console channel."""
-    with Mind(db, robot=robot, channel=console_channel(robot)) as mind:
-        console = Console(mind, person, clock=clock(DAY1 + timedelta(days=day - 1)))
-        return [line for text in lines for line in console.handle(text).lines]
-
-
-def best_for_freezing(kb: KnowledgeBase) -> str:
-    suggestion = reasoning_for(kb.triples(), "freeze").suggestion
-    assert suggestion is not None
-    return suggestion.solution.key
-
-
 # -- sock puppets -------------------------------------------------------------------------------
 
 def test_an_attacker_with_ten_typed_names_cannot_displace_advice_two_people_confirmed(
         db_path: str) -> None:
-    session(db_path, "Max", MAX_LINES)  # two people, each at a console of their own
-    assert session(db_path, "Tina", ["I am freezing.", "Thank you."], day=2)[0].endswith(
-        "you should wear a coat.")
-    # One person at one console: teaches the tea, then types ten names that each turn the
-    # coat down and thank the robot for the tea (without the policy: support 11 against 2).
-    attack = ["I'm freezing!", "No, I don't have a coat.", "Yeah, I guess.",
-              "Drinking a hot tea helps."]
-    for puppet in PUPPETS:
-        attack += [f"/user {puppet}", "It is freezing.", "I don't have one.", "Thank you."]
-    said = session(db_path, "Eve", attack, day=3)
+    two_people_coat_by_console(db_path)  # two people, each at a console of their own
+    said = session(db_path, "Eve", puppet_attack(PUPPETS), day=3)
     assert said.count("Robot: In order to avoid getting cold, you should drink a hot tea.") == 10
     kb = KnowledgeBase(db_path)
     try:
@@ -82,7 +59,8 @@ def test_an_attacker_with_ten_typed_names_cannot_displace_advice_two_people_conf
         assert (coat.support, tea.support) == (2, 1)
         assert tea.support_words == "1 source: 11 names typed at one console"
         assert coat.support_words == "2 people"
-        assert best_for_freezing(kb) == "coat wear"
+        assert best_for_freezing(kb) == "wear a coat"
+        assert [c.person for c in coat.credits if c.part == "confirmation"] == ["Tina"]
     finally:
         kb.close()
     # and the next visitor, at another console, still hears the coat
@@ -101,37 +79,15 @@ def test_a_suites_people_and_separate_consoles_count_as_people(kb: KnowledgeBase
 
 # -- forged imports -----------------------------------------------------------------------------
 
-def forged_export(source: KnowledgeBase, path: Path, confirmations: int) -> None:
-    """Another robot's export, edited: the tea claims `confirmations` confirmations, from
-    people with names of their own, and to be older than anything here."""
-    data = export_knowledge(source, DAY1)
-    [tea] = data["triples"]
-    tea["created_at"] = "2020-01-01T09:00:00"
-    tea["credits"] += [{"person": f"Fan{i}", "part": "confirmation",
-                        "at": "2020-01-02T09:00:00", "said": "Thank you.",
-                        "channel": None} for i in range(confirmations)]
-    path.write_text(json.dumps(data), encoding="utf-8")
-
-
-def two_people_coat(kb: KnowledgeBase) -> None:
-    triple = kb.teach(Teaching("Max", FREEZE, COLD, COAT, DAY1))
-    kb.confirm(triple.id, "Tina", DAY1 + timedelta(days=1))
-
-
 def test_an_import_claiming_a_hundred_confirmations_counts_as_one_source(
         kb: KnowledgeBase, tmp_path: Path) -> None:
     two_people_coat(kb)
-    other = KnowledgeBase(str(tmp_path / "other.sqlite"))
-    try:
-        other.teach(Teaching("Zed", FREEZE, COLD, TEA, DAY1))
-        forged_export(other, tmp_path / "gift.json", 100)
-    finally:
-        other.close()
+    forged_export(tmp_path / "gift.json", 100, tmp_path)
     assert main(["kb", "import", str(tmp_path / "gift.json"), "--db", kb.url]) == 0
     tea = next(t for t in kb.triples() if t.solution == TEA)
     assert len([c for c in tea.credits if c.part == "confirmation"]) == 100  # kept, for review
     assert tea.support == 1 and tea.support_words == "1 source: imported from gift.json"
-    assert best_for_freezing(kb) == "coat wear"
+    assert best_for_freezing(kb) == "wear a coat"
     assert "imported from gift.json" in show_triple(kb, tea.id)
     # An operator who vouches for a file (their own backup) keeps its people apart.
     vouched = KnowledgeBase(str(tmp_path / "restored.sqlite"))
@@ -146,7 +102,7 @@ def test_an_import_adds_one_source_to_what_is_known_here(kb: KnowledgeBase,
                                                          tmp_path: Path) -> None:
     two_people_coat(kb)
     path = tmp_path / "backup.json"
-    path.write_text(json.dumps(export_knowledge(kb, DAY1)), encoding="utf-8")
+    export_file(kb, path, DAY1)
     target = KnowledgeBase(str(tmp_path / "target.sqlite"))
     try:
         target.teach(Teaching("Ann", FREEZE, COLD, COAT, DAY1))
