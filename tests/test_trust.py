@@ -31,7 +31,7 @@ from apprentice.chat import console_channel
 from apprentice.cli import main
 from apprentice.console import Console
 from apprentice.inspection import review, show_triple, why
-from apprentice.knowledge.errors import TrustFileError
+from apprentice.knowledge.errors import Declined, TrustFileError
 from apprentice.knowledge.records import Concept, Credit, Lesson, Teaching
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.transfer import export_file, import_file
@@ -224,8 +224,9 @@ def test_a_bad_policy_file_is_one_line_naming_the_key(tmp_path: Path,
     assert err.startswith("apprentice: ") and "baned" in err and err.count("\n") == 1
 
 
-def test_support_counts_sources_in_sql_as_in_the_records(kb: KnowledgeBase) -> None:
-    """The planner's slim rows count support in SQL by the same rule as the records."""
+def counted_the_same_way(kb: KnowledgeBase) -> None:
+    """The planner's slim rows count support in SQL by the same rule as the records, and the
+    rate limit counts a console's names together."""
     lesson = Lesson(FREEZE, COLD, TEA, DAY1, credits=(
         Credit("Eve", "solution", DAY1, channel="console mall 1"),
         *(Credit(p, "confirmation", DAY1, channel="console mall 1") for p in PUPPETS),
@@ -233,3 +234,23 @@ def test_support_counts_sources_in_sql_as_in_the_records(kb: KnowledgeBase) -> N
     kb.merge([lesson])
     [full], [slim] = kb.triples(), kb.rule_rows()
     assert full.support == slim.support == 2
+    limited = KnowledgeBase(kb.url, channel="console mall 1",
+                            trust=TrustPolicy(teachings_per_hour=1))
+    try:
+        with pytest.raises(Declined, match="limited"):
+            limited.teach(Teaching("Mia", Concept("rain", "raining"),
+                                   Concept("wet get", "get wet"), None, DAY1))
+    finally:
+        limited.close()
+
+
+def test_support_counts_sources_in_sql_as_in_the_records(kb: KnowledgeBase) -> None:
+    counted_the_same_way(kb)
+
+
+def test_support_counts_sources_on_postgresql(pg_url: str) -> None:
+    kb = KnowledgeBase(pg_url)
+    try:
+        counted_the_same_way(kb)
+    finally:
+        kb.close()
