@@ -128,14 +128,15 @@ class TripleRecord:
         if all(len(who) == 1 and not source.startswith(IMPORTED)
                for source, who in names.items()):
             return f"{count} {'person' if count == 1 else 'people'}"
-        people = sum(1 for source in names if source.startswith("person "))
+        # A person, or a console at which one name spoke, is one person.
+        people = sum(1 for source, who in names.items()
+                     if len(who) == 1 and not source.startswith(IMPORTED))
         parts = [f"{people} {'person' if people == 1 else 'people'}"] if people else []
         for source, who in sorted(names.items()):
             if source.startswith(IMPORTED):
                 parts.append(f"imported from {source.removeprefix(IMPORTED)}")
-            elif not source.startswith("person "):
-                parts.append(f"{len(who)} name{'s' if len(who) != 1 else ''} typed at one "
-                             "console")
+            elif len(who) > 1:
+                parts.append(f"{len(who)} names typed at one console")
         return f"{count} {'source' if count == 1 else 'sources'}: " + "; ".join(parts)
 
     @property
