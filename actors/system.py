@@ -14,7 +14,7 @@ import pykka.debug
 
 from apprentice.actors.analysers import ContextExtractorActor, SemanticAnalyserActor
 from apprentice.actors.dialogue import DialogueActor
-from apprentice.actors.kb import KnowledgeUpdaterActor
+from apprentice.actors.kb import Follower, KnowledgeUpdaterActor, LogActor
 from apprentice.actors.messages import (
     Adopt,
     CatchUp,
@@ -134,11 +134,13 @@ class Mind:
                                trust=self.trust or default_policy())
             self.kb_url = kb.url
             rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
-            triples = tuple(kb.triples())
+            triples = tuple(kb.rule_rows())  # slim: credits are read when explained
             self.refs["analyser"] = SemanticAnalyserActor.start(nlp)
             self.refs["context"] = ContextExtractorActor.start(nlp)
             self.refs["planner"] = PlannerActor.start(triples)
-            self.refs["kb"] = KnowledgeUpdaterActor.start(kb, [self.refs["planner"]])
+            follower = Follower(kb, [self.refs["planner"]])
+            self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
+            self.refs["log"] = LogActor.start(kb, follower)
             for ref in self.refs.values():
                 ref.ask(Ping(), timeout=ASK_TIMEOUT)
         except Exception:
@@ -176,7 +178,7 @@ class Mind:
         """
         person = clean_name(person)
         try:
-            request(self.refs["kb"], CatchUp())
+            request(self.refs["log"], CatchUp())
         except KnowledgeError as exc:  # the database is away: talk from what is in memory
             log.warning("cannot catch up with the knowledge base: %s", exc)
         with self._lock:

@@ -23,7 +23,8 @@ An unexpected exception is a bug: ``apprentice: internal error: <Type>: <message
 
 Environment variables (see :mod:`apprentice.settings`): ``APPRENTICE_DB`` (the knowledge base
 when ``--db`` is not given), ``APPRENTICE_LOG_DIR`` (the log file's folder), ``APPRENTICE_USER``
-(``chat --user``); ``MUJOCO_GL=egl`` renders the simulation without a display.
+(``chat --user``), ``APPRENTICE_LOG_RETENTION`` (``--log-retention``); ``MUJOCO_GL=egl``
+renders the simulation without a display.
 """
 
 from __future__ import annotations
@@ -38,7 +39,14 @@ from pathlib import Path
 from typing import NoReturn
 
 from apprentice import __version__
-from apprentice.settings import default_robot, default_user, resolve_db, setup_logging
+from apprentice.settings import (
+    default_retention,
+    default_robot,
+    default_user,
+    resolve_db,
+    retention_days,
+    setup_logging,
+)
 
 __all__ = ["FAILURE", "INTERRUPTED", "OK", "USAGE", "UsageError", "build_parser", "main",
            "run_command"]
@@ -87,7 +95,7 @@ def _loadable(scenario: str | None) -> bool:
 
 def _command(parser: argparse.ArgumentParser, run: str | Callable[[argparse.Namespace], str], *,
              language: Predicate = _never,
-             temporary_db: Predicate = _never) -> None:
+             temporary_db: Predicate = _never, check: str | None = None) -> None:
     """What a parsed command does: its run function and what ``main`` prepares for it.
 
     Args:
@@ -97,8 +105,10 @@ def _command(parser: argparse.ArgumentParser, run: str | Callable[[argparse.Name
         language: Whether the command needs the language model (loaded first, with a line on
             stderr saying so).
         temporary_db: Whether the command's default knowledge base is a temporary one.
+        check: ``"module:function"`` refusing options that cannot be honoured (a UsageError),
+            called before anything else, so they are refused before long work starts.
     """
-    parser.set_defaults(run=run, language=language, temporary_db=temporary_db)
+    parser.set_defaults(run=run, language=language, temporary_db=temporary_db, check=check)
 
 
 def _options(db: bool = True) -> list[argparse.ArgumentParser]:
@@ -141,6 +151,7 @@ def _chat(commands: Subparsers) -> None:
     chat.add_argument("--user", default=default_user(),
                       help="who is talking (default: $APPRENTICE_USER, else Visitor)")
     _robot_option(chat)
+    _retention_option(chat)
     _trust_option(chat)
     chat.add_argument("--trace", action="store_true",
                       help="print the messages flowing between actors (to stderr)")
@@ -176,7 +187,8 @@ def _test(commands: Subparsers) -> None:
     test.add_argument("--update", action="store_true",
                       help="rewrite each suite's expectations from this run (golden update)")
     # With -j N the worker processes load the model, not this one.
-    _command(test, "apprentice.suite_command:run_command", language=lambda args: args.jobs <= 1)
+    _command(test, "apprentice.suite_command:run_command", language=lambda args: args.jobs <= 1,
+             check="apprentice.preflight:check_test")
 
 
 def _graph(commands: Subparsers) -> None:
@@ -188,7 +200,8 @@ def _graph(commands: Subparsers) -> None:
     graph.add_argument("--around", metavar="CONCEPT",
                        help="only the neighbourhood of this concept (matched like the dialogue)")
     graph.add_argument("--depth", type=int, default=2, help="how far --around reaches")
-    _command(graph, "apprentice.kb_command:run_graph", language=lambda args: bool(args.around))
+    _command(graph, "apprentice.kb_command:run_graph", language=lambda args: bool(args.around),
+             check="apprentice.preflight:check_graph")
 
 
 KB_COMMANDS = (("list", "a table of the learned triples"),
@@ -199,7 +212,9 @@ KB_COMMANDS = (("list", "a table of the learned triples"),
                ("review", "what was learned and not approved yet, newest first"),
                ("approve", "record that you reviewed a triple and approve it"),
                ("export", "write the knowledge to a JSON file"),
-               ("import", "merge a JSON file into the knowledge"))
+               ("import", "merge a JSON file into the knowledge"),
+               ("erase-person", "erase what a person said, and their name"),
+               ("prune-log", "delete what the log holds beyond the retention"))
 
 
 def _kb(commands: Subparsers) -> None:
@@ -219,9 +234,15 @@ def _kb(commands: Subparsers) -> None:
         elif name == "approve":
             sub.add_argument("--by", metavar="NAME",
                              help="who approves it (default: your login name)")
-        if name == "forget":
+        if name in ("forget", "erase-person"):
             sub.add_argument("--yes", action="store_true", help="do not ask for confirmation")
+        if name == "forget":
             sub.add_argument("--reason", default="", help="why it is forgotten (kept in the log)")
+        elif name == "erase-person":
+            sub.add_argument("name", metavar="NAME",
+                             help="the person, as the robot knows them (see kb stats)")
+        elif name == "prune-log":
+            _retention_option(sub)
         elif name == "why":
             sub.add_argument("text", nargs="+", help='what a person says, e.g. "I am freezing"')
         elif name in ("export", "import"):
@@ -230,8 +251,16 @@ def _kb(commands: Subparsers) -> None:
             sub.add_argument("--vouch", action="store_true",
                              help="keep each credit's own source in support (your own backup); "
                                   "without it the file counts as one source")
-        _command(sub, f"apprentice.kb_command:run_{name}",
+        _command(sub, f"apprentice.kb_command:run_{name.replace('-', '_')}",
                  language=_always if name == "why" else _never)
+
+
+def _retention_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--log-retention", metavar="DAYS", type=retention_days,
+                        default=default_retention(),
+                        help="days the log keeps what was said; older entries are deleted "
+                             "(default: $APPRENTICE_LOG_RETENTION, else 30; 'forever' keeps "
+                             "everything)")
 
 
 def _trust_option(parser: argparse.ArgumentParser) -> None:
@@ -260,7 +289,7 @@ def _sim(commands: Subparsers) -> None:
     sim.add_argument("--viewer", action="store_true",
                      help="open MuJoCo's interactive viewer (needs a display)")
     _command(sim, "apprentice.sim_command:run_cli", language=lambda args: _loadable(args.scenario),
-             temporary_db=_always)
+             temporary_db=_always, check="apprentice.preflight:check_sim")
 
 
 def main(argv: Sequence[str] | None = None) -> int:
@@ -287,14 +316,14 @@ def run_command(args: argparse.Namespace, log_file: Path | None = None) -> int:
     """Run a parsed command: resolve its knowledge base, load what it needs, turn errors into
     the exit codes and lines of the module docstring."""
     try:
+        if getattr(args, "check", None):
+            _function(args.check)(args)
         if hasattr(args, "db"):
             args.db = resolve_db(args.db, temporary=args.temporary_db(args))
         if args.language(args):
             _load_language()
         target = args.run(args) if callable(args.run) else args.run
-        module, _, function = target.partition(":")
-        run = getattr(importlib.import_module(module), function)
-        return int(run(args) or OK)
+        return int(_function(target)(args) or OK)
     except KeyboardInterrupt:
         return _interrupted()
     except UsageError as exc:
@@ -305,6 +334,12 @@ def run_command(args: argparse.Namespace, log_file: Path | None = None) -> int:
         return FAILURE
     except Exception as exc:  # noqa: BLE001 - every failure leaves as an exit code
         return _failed(args, exc, log_file)
+
+
+def _function(target: str) -> Callable[[argparse.Namespace], int | None]:
+    """The function a ``"module:function"`` names, imported now."""
+    module, _, function = target.partition(":")
+    return getattr(importlib.import_module(module), function)  # type: ignore[no-any-return]
 
 
 def _failed(args: argparse.Namespace, exc: Exception, log_file: Path | None) -> int:

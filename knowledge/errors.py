@@ -6,6 +6,7 @@ the command line), never swallowed.
 
     ApprenticeError
      ├── KnowledgeError   the knowledge base (knowledge/)
+     │    ├── KnowledgeFault  the database cannot do it now: read-only, full, locked ...
      │    └── Declined       the trust policy will not learn this now (knowledge/trust.py)
      ├── LanguageError    the pipeline and the language data (nlp/)
      ├── RuleError        the ASP solver (rules/)
@@ -24,8 +25,8 @@ caller names, so a bad scenario is still a SimError to the code that runs scenar
 
 from __future__ import annotations
 
-__all__ = ["ApprenticeError", "KnowledgeError", "LanguageError", "RuleError", "SimError",
-           "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError",
+__all__ = ["ApprenticeError", "KnowledgeError", "KnowledgeFault", "LanguageError", "RuleError",
+           "SimError", "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError",
            "TrustFileError", "Declined"]
 
 
@@ -35,6 +36,23 @@ class ApprenticeError(Exception):
 
 class KnowledgeError(ApprenticeError):
     """A knowledge-base operation failed; the message says what, in words."""
+
+
+class KnowledgeFault(KnowledgeError):
+    """The database under the knowledge base cannot do its job (knowledge/faults.py names why).
+
+    Attributes:
+        fault: what is wrong: read_only, full, locked, corrupt, gone, io, cannot_open,
+            unreachable or failed (the keys of knowledge.faults.FAULTS).
+        spoken: the reason as the robot says it to a person ("my memory is read-only").
+    """
+
+    def __init__(self, message: str, fault: str, spoken: str) -> None:
+        super().__init__(message)
+        self.fault, self.spoken = fault, spoken
+
+    def __reduce__(self) -> tuple[type[KnowledgeFault], tuple[str, str, str]]:
+        return self.__class__, (str(self), self.fault, self.spoken)
 
 
 class LanguageError(ApprenticeError):

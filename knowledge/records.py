@@ -140,11 +140,17 @@ class TripleRecord:
         return f"{count} {'source' if count == 1 else 'sources'}: " + "; ".join(parts)
 
     @property
+    def slim(self) -> bool:
+        """True for a planner's record, read without its credits (see `rule_rows`)."""
+        return self.support_count is not None
+
+    @property
     def unsafe(self) -> str:
         """Why the safety screen flags a concept of the triple, or empty: such a triple is
         never suggested, told or explained."""
-        parts = (self.problem, self.cause, self.solution)
-        return next((c.unsafe for c in parts if c is not None and c.unsafe), "")
+        # Written out: it is asked of every triple at start-up.
+        return (self.problem.unsafe or self.cause.unsafe
+                or (self.solution.unsafe if self.solution is not None else ""))
 
     @property
     def taught_by(self) -> str:
@@ -239,3 +245,23 @@ class Merged:
     triple: TripleRecord
     changes: tuple[str, ...] = ()
     reason: str = ""
+
+
+@dataclass(frozen=True)
+class Erasure:
+    """What erasing a person removes (`KnowledgeBase.erase_person`), or would remove.
+
+    Attributes:
+        name: who was erased.
+        marker: the anonymous name that stands for them in provenance now ("someone #4"),
+            so the support they gave still counts one distinct person.
+        entries: the log entries removed: what they said and the robot's replies to them.
+        conversations: their conversations removed.
+        triples: the triples whose provenance named them (and now names the marker).
+    """
+
+    name: str
+    marker: str
+    entries: int
+    conversations: int
+    triples: int

@@ -23,7 +23,9 @@ from sqlalchemy import (
     Engine,
     Table,
     and_,
+    delete,
     distinct,
+    exists,
     func,
     insert,
     literal,
@@ -34,17 +36,20 @@ from sqlalchemy import (
 from sqlalchemy.exc import SQLAlchemyError
 
 from apprentice.knowledge import models as m
-from apprentice.knowledge.db import open_engine, writer
+from apprentice.knowledge.db import appender, open_engine, writer
 from apprentice.knowledge.errors import Declined, KnowledgeError
+from apprentice.knowledge.faults import FileWatch, knowledge_fault
 from apprentice.knowledge.records import (
     UNSCREENED,
     Concept,
     Credit,
+    Erasure,
     Lesson,
     Merged,
     Teaching,
     TripleRecord,
 )
+from apprentice.knowledge.text import bounded
 from apprentice.knowledge.trust import WINDOW, TrustPolicy
 
 __all__ = ["KnowledgeBase", "KnowledgeError"]
@@ -82,10 +87,13 @@ class KnowledgeBase:
         self.url, self.robot, self.channel, self.trust = path_or_url, robot, channel, trust
         self.engine: Engine = open_engine(path_or_url)
         self._writer = writer(self.engine, robot)
+        self._appender = appender(self.engine)
+        self._watch = FileWatch(self.engine)  # a file deleted while open is not written to
 
     def close(self) -> None:
         """Release all database connections."""
         self.engine.dispose()
+        self._appender.dispose()
 
     # -- people, conversations, log ----------------------------------------------------------
 
@@ -98,11 +106,57 @@ class KnowledgeBase:
 
     def log(self, conversation_id: int, speaker: str, text: str, acts: Iterable[str],
             at: datetime) -> int:
-        """Append an utterance or a reply to the log; returns the entry id."""
-        with self._write() as connection:
+        """Append an utterance or a reply to the log; returns the entry id.
+
+        The commit does not wait for the disk (see `knowledge.db.appender`); the next commit of
+        knowledge does, and makes the entry durable with it.
+        """
+        with _Transaction(self._appender, write=True, watch=self._watch) as connection:
             return _inserted(connection, LOG, [{
-                "conversation_id": conversation_id, "speaker": speaker, "text": text,
+                "conversation_id": conversation_id, "speaker": speaker, "text": bounded(text),
                 "acts": " ".join(acts), "at": at}])[0]
+
+    # -- privacy: how long the log is kept, and forgetting a person ----------------------------
+
+    def prune_log(self, before: datetime) -> int:
+        """Delete the log entries older than `before` (the retention setting), and the
+        conversations they leave empty; returns how many entries were deleted.
+
+        Credits that quoted a deleted entry keep who and when, not the words.
+        """
+        with self._write() as connection:
+            old = select(LOG.c.id).where(LOG.c.at < before)
+            if connection.scalar(old.limit(1)) is None:
+                return 0
+            return _remove_entries(connection, LOG.c.at < before, CONVERSATION.c.started_at
+                                   < before)
+
+    def erase_person(self, name: str, dry_run: bool = False) -> Erasure | None:
+        """Erase what a person said and their name; None if no one has that name.
+
+        Their log entries and conversations (what they said, and the robot's replies to them)
+        are deleted; their person row is renamed to an anonymous marker ("someone #4"), so
+        the triples they taught or confirmed keep their support, credited to the marker.
+        What they taught stays knowledge. With `dry_run`, nothing changes: the answer says
+        what would be erased.
+        """
+        with (self._read() if dry_run else self._write()) as connection:
+            person_id = connection.scalar(select(PERSON.c.id).where(PERSON.c.name == name))
+            if person_id is None:
+                return None
+            theirs = select(CONVERSATION.c.id).where(CONVERSATION.c.person_id == person_id)
+            said = LOG.c.conversation_id.in_(theirs)  # their words and the replies to them
+            entries = int(connection.scalar(select(func.count()).where(said)) or 0)
+            conversations = int(connection.scalar(
+                select(func.count()).select_from(theirs.subquery())) or 0)
+            triples = int(connection.scalar(select(func.count(distinct(PROVENANCE.c.triple_id)))
+                                            .where(PROVENANCE.c.person_id == person_id)) or 0)
+            marker = _marker(connection, person_id)
+            if not dry_run:
+                _remove_entries(connection, said, CONVERSATION.c.person_id == person_id)
+                connection.execute(update(PERSON).where(PERSON.c.id == person_id)
+                                   .values(name=marker))
+            return Erasure(name, marker, entries, conversations, triples)
 
     # -- learning ---------------------------------------------------------------------------
     # Every way of learning goes through `merge`: the dialogue's teachings (`teach`), knowledge
@@ -217,7 +271,7 @@ class KnowledgeBase:
         """Retract a triple: it stays in the log as retracted and is no longer compiled."""
         with self._write() as connection:
             triple = _get(connection, triple_id)
-            reason = reason or "retracted"
+            reason = bounded(reason or "retracted", 500)
             connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple_id).values(
                 retracted_at=at, retracted_reason=reason))
             return replace(triple, retracted_at=at, retracted_reason=reason)
@@ -242,24 +296,25 @@ class KnowledgeBase:
         t, p = TRIPLE.c, PROVENANCE.c
         active = t.retracted_at.is_(None)
         # Support by the rule of `TripleRecord.support` (distinct `Credit.source`s: the
-        # channel, else the person), counted in SQL for each triple.
+        # channel, else the person), counted in SQL in one grouped scan.
         source = func.coalesce(p.channel, literal("person ") + PERSON.c.name)
-        support = (select(func.count(distinct(source)))
-                   .join_from(PROVENANCE, PERSON, PERSON.c.id == p.person_id)
-                   .where(p.triple_id == t.id,
-                          or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
-                   .scalar_subquery())
+        support = (select(p.triple_id, func.count(distinct(source)))
+                   .join(TRIPLE, t.id == p.triple_id)
+                   .join(PERSON, PERSON.c.id == p.person_id)
+                   .where(active, or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
+                   .group_by(p.triple_id))
         with self._read() as connection:
             concepts = _concepts(connection, None)
             contexts = _contexts(connection, active)
+            counts: dict[int, int] = dict(connection.execute(support).all())
             rows = connection.execute(
-                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, support)
+                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at)
                 .where(active).order_by(t.id)).all()
             return [TripleRecord(  # positional: 100,000 of them are made at start-up
                 id_, concepts[problem], concepts[cause],
                 concepts[solution] if solution is not None else None,
-                contexts.get(id_, ()), created_at, (), None, None, count)
-                for id_, problem, cause, solution, created_at, count in rows]
+                contexts.get(id_, ()), created_at, (), None, None, counts.get(id_, 0))
+                for id_, problem, cause, solution, created_at in rows]
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""
@@ -349,30 +404,31 @@ class KnowledgeBase:
     # -- transactions -----------------------------------------------------------------------
 
     def _write(self) -> _Transaction:
-        return _Transaction(self._writer, write=True)
+        return _Transaction(self._writer, write=True, watch=self._watch)
 
     def _read(self) -> _Transaction:
-        return _Transaction(self.engine, write=False)
+        return _Transaction(self.engine, write=False, watch=self._watch)
 
 
 class _Transaction:
     """A connection in a transaction that commits on success (writes) and turns database
-    errors into KnowledgeError."""
+    errors into a KnowledgeFault that says what is wrong (read-only, full, locked ...)."""
 
-    def __init__(self, engine: Engine, write: bool) -> None:
+    def __init__(self, engine: Engine, write: bool, watch: FileWatch) -> None:
         self._engine = engine
         self._write = write
+        self._watch = watch
         self._connection: Connection | None = None
 
     def __enter__(self) -> Connection:
+        self._watch.check()  # before connecting: SQLite would create an empty file
         try:
             self._connection = self._engine.connect()
             self._connection.begin()
         except SQLAlchemyError as exc:
             if self._connection is not None:
                 self._connection.close()
-            raise KnowledgeError(f"the knowledge base failed: {exc.__class__.__name__}") \
-                from exc
+            raise knowledge_fault(exc) from exc
         return self._connection
 
     def __exit__(self, kind: type[BaseException] | None, error: BaseException | None,
@@ -386,13 +442,13 @@ class _Transaction:
                 connection.rollback()
         except SQLAlchemyError as exc:
             connection.rollback()
-            raise KnowledgeError(f"the knowledge base could not save: {exc.__class__.__name__}") \
-                from exc
+            raise knowledge_fault(exc) from exc
         finally:
             connection.close()
         if isinstance(error, SQLAlchemyError):
-            raise KnowledgeError(f"the knowledge base failed: {error.__class__.__name__}") \
-                from error
+            raise knowledge_fault(error) from error
+        if kind is None and self._write:
+            self._watch.check()  # committed into a file deleted meanwhile: that is not saved
 
 
 # -- reading records ---------------------------------------------------------------------------
@@ -513,6 +569,29 @@ def _inserted(connection: Connection, table: Table, rows: list[dict[str, Any]]) 
     result = connection.execute(
         insert(table).returning(table.c.id, sort_by_parameter_order=True), rows)
     return [id_ for (id_,) in result]
+
+
+def _remove_entries(connection: Connection, entries: ColumnElement[bool],
+                    conversations: ColumnElement[bool]) -> int:
+    """Delete the log entries that match, after unlinking the credits that quote them, and
+    the matching conversations left without entries; returns how many entries went."""
+    gone = select(LOG.c.id).where(entries)
+    connection.execute(update(PROVENANCE).where(PROVENANCE.c.log_entry_id.in_(gone))
+                       .values(log_entry_id=None))
+    deleted = connection.execute(delete(LOG).where(entries)).rowcount
+    connection.execute(delete(CONVERSATION).where(
+        conversations, ~exists().where(LOG.c.conversation_id == CONVERSATION.c.id)))
+    return int(deleted)
+
+
+def _marker(connection: Connection, person_id: int) -> str:
+    """An anonymous name for a person, unique: "someone #<id>"."""
+    marker, again = f"someone #{person_id}", 1
+    while connection.scalar(select(PERSON.c.id).where(PERSON.c.name == marker,
+                                                      PERSON.c.id != person_id)) is not None:
+        again += 1
+        marker = f"someone #{person_id}.{again}"
+    return marker
 
 
 def _person_id(connection: Connection, name: str, at: datetime) -> int:
@@ -809,7 +888,7 @@ class _Merger:
             conversation = self.quoted[name] = _Ref()
             self.new_conversations.append((person, at, conversation))
         entry = _Ref()
-        self.new_entries.append((conversation, name, text, at, entry))
+        self.new_entries.append((conversation, name, bounded(text), at, entry))
         return entry
 
     # -- writing and answering -------------------------------------------------------------

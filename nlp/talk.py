@@ -38,6 +38,7 @@ class Memory(Protocol):
     def observe(self, context: str, value: str, at: datetime) -> None: ...
     def about(self, key: str) -> list[TripleRecord]: ...
     def everything(self) -> list[TripleRecord]: ...
+    def credited(self, triple: TripleRecord) -> TripleRecord: ...
 
 
 @dataclass(frozen=True)
@@ -243,5 +244,6 @@ class Talk:
             self.declined = Verdict(exc.reason, f"trust policy: {exc}")
             return Outcome("unsafe")
         except (KnowledgeError, RuleError) as exc:
-            return Outcome("not_saved", {"reason": str(exc)})
+            # A database fault has a reason in words ("my memory is read-only").
+            return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
         return None
