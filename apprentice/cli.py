@@ -152,6 +152,7 @@ def _chat(commands: Subparsers) -> None:
                       help="who is talking (default: $APPRENTICE_USER, else Visitor)")
     _robot_option(chat)
     _retention_option(chat)
+    _trust_option(chat)
     chat.add_argument("--trace", action="store_true",
                       help="print the messages flowing between actors (to stderr)")
     chat.add_argument("--sim", metavar="SCENARIO",
@@ -208,6 +209,8 @@ KB_COMMANDS = (("list", "a table of the learned triples"),
                ("why", "why the robot would suggest something"),
                ("stats", "counts, most supported, never confirmed"),
                ("forget", "retract a triple"),
+               ("review", "what was learned and not approved yet, newest first"),
+               ("approve", "record that you reviewed a triple and approve it"),
                ("export", "write the knowledge to a JSON file"),
                ("import", "merge a JSON file into the knowledge"),
                ("erase-person", "erase what a person said, and their name"),
@@ -224,8 +227,13 @@ def _kb(commands: Subparsers) -> None:
                                      description=text[0].upper() + text[1:] + ".")
         if name == "list":
             sub.add_argument("--all", action="store_true", help="include retracted triples")
-        elif name in ("show", "forget"):
+        elif name in ("show", "forget", "approve"):
             sub.add_argument("id", type=int, help="the triple id (see kb list)")
+        if name in ("show", "review"):
+            _trust_option(sub)
+        elif name == "approve":
+            sub.add_argument("--by", metavar="NAME",
+                             help="who approves it (default: your login name)")
         if name in ("forget", "erase-person"):
             sub.add_argument("--yes", action="store_true", help="do not ask for confirmation")
         if name == "forget":
@@ -239,6 +247,10 @@ def _kb(commands: Subparsers) -> None:
             sub.add_argument("text", nargs="+", help='what a person says, e.g. "I am freezing"')
         elif name in ("export", "import"):
             sub.add_argument("file", type=Path)
+        if name == "import":
+            sub.add_argument("--vouch", action="store_true",
+                             help="keep each credit's own source in support (your own backup); "
+                                  "without it the file counts as one source")
         _command(sub, f"apprentice.kb_command:run_{name.replace('-', '_')}",
                  language=_always if name == "why" else _never)
 
@@ -249,6 +261,12 @@ def _retention_option(parser: argparse.ArgumentParser) -> None:
                         help="days the log keeps what was said; older entries are deleted "
                              "(default: $APPRENTICE_LOG_RETENTION, else 30; 'forever' keeps "
                              "everything)")
+
+
+def _trust_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument("--trust", metavar="FILE", type=Path,
+                        help="the trust policy: teaching rate, trusted and banned people "
+                             "(default: $APPRENTICE_TRUST, else the shipped data/trust.yaml)")
 
 
 def _robot_option(parser: argparse.ArgumentParser) -> None:
