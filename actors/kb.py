@@ -15,9 +15,11 @@ from apprentice.actors.messages import (
     CatchUp,
     Confirm,
     KnowledgeChanged,
+    LearnMeaning,
     ListTriples,
     Log,
     LogReply,
+    Meaning,
     ReadTriple,
     Retract,
     StartConversation,
@@ -151,6 +153,9 @@ class KnowledgeUpdaterActor(Shell):
             ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
             ReadTriple: lambda m: kb.triple(m.triple_id),
             Subscribe: lambda m: follower.subscribe(m.listener),
+            LearnMeaning: lambda m: kb.learn_meaning(m.phrase_key, m.phrase, m.concept_key,
+                                                     m.person, m.at),
+            Meaning: lambda m: kb.meaning(m.phrase_key),
         }
 
     def _changed(self, triple: TripleRecord) -> TripleRecord:

@@ -16,13 +16,15 @@ from apprentice.actors.messages import (
     About,
     Confirm,
     Everything,
+    LearnMeaning,
+    Meaning,
     Observe,
     ReadTriple,
     Reason,
     Teach,
 )
 from apprentice.actors.shell import request
-from apprentice.knowledge.records import Teaching, TripleRecord
+from apprentice.knowledge.records import Concept, Teaching, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.nlp.lexicon import context_lexicon
 from apprentice.rules.planner import Planner
@@ -70,6 +72,16 @@ class LocalMemory:
         """The triple with its credits (the planner's records may be slim)."""
         return self.kb.triple(triple.id) if triple.slim else triple
 
+    def meaning(self, phrase_key: str) -> Concept | None:
+        """The known concept a phrase was learned to mean, if any."""
+        found = self.kb.meaning(phrase_key)
+        return found.concept if found is not None else None
+
+    def learn_meaning(self, phrase_key: str, phrase: str, concept_key: str, person: str,
+                      at: datetime) -> None:
+        """Commit that a phrase means a known concept."""
+        self.kb.learn_meaning(phrase_key, phrase, concept_key, person, at)
+
 
 class ActorMemory:
     """A Memory that asks the KB-updater and planner actors (both below the dialogue)."""
@@ -108,3 +120,13 @@ class ActorMemory:
     def credited(self, triple: TripleRecord) -> TripleRecord:
         """The triple with its credits (the planner's records may be slim)."""
         return request(self.kb, ReadTriple(triple.id)) if triple.slim else triple
+
+    def meaning(self, phrase_key: str) -> Concept | None:
+        """The known concept a phrase was learned to mean, if any."""
+        found = request(self.kb, Meaning(phrase_key))
+        return found.concept if found is not None else None
+
+    def learn_meaning(self, phrase_key: str, phrase: str, concept_key: str, person: str,
+                      at: datetime) -> None:
+        """Commit that a phrase means a known concept; returns once it is committed."""
+        request(self.kb, LearnMeaning(phrase_key, phrase, concept_key, person, at))

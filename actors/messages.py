@@ -16,7 +16,7 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any, Generic, TypeVar
 
-from apprentice.knowledge.records import Teaching, TripleRecord
+from apprentice.knowledge.records import Equivalence, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.replies import Reply
@@ -108,6 +108,25 @@ class Confirm(Request[TripleRecord]):
     person: str
     at: datetime
     said: int | None
+
+
+@dataclass(frozen=True)
+class LearnMeaning(Request[Equivalence]):
+    """Store that a phrase means a known concept ("Do you mean like being cold?" - "Yes.");
+    answered with the `Equivalence` once it is committed."""
+
+    phrase_key: str
+    phrase: str
+    concept_key: str
+    person: str
+    at: datetime
+
+
+@dataclass(frozen=True)
+class Meaning(Request["Equivalence | None"]):
+    """What a phrase key was learned to mean, if anything."""
+
+    phrase_key: str
 
 
 @dataclass(frozen=True)

@@ -83,6 +83,7 @@ prompts:
   clarify: "Sorry, I did not understand that."
   advice_before_why: "That sounds like a way to solve it, and I will ask about that next. But why is {problem} a problem?"
   ask_is_problem: "Is that a problem for you?"
+  check_meaning: "Do you mean like {meaning}?"
   not_a_solution: "I am not sure that is a way to solve it. What could one do about it?"
   clarify_idle: "Sorry, I did not understand that. Could you say it in other words?"
   clarify_symbols: "Sorry, I can only read words, not symbols or code."
@@ -138,6 +139,7 @@ acts:
   clarify: clarify
   advice_before_why: ask_why
   ask_is_problem: ask_bothered
+  check_meaning: check_meaning
   not_a_solution: clarify
   clarify_idle: clarify
   clarify_symbols: clarify
@@ -223,6 +225,12 @@ states:
       "no": {say: no_problem, then: idle}
       dont_know: {say: no_problem, then: idle}
       complaint: {do: consider_held_problem}
+  check_meaning:      # "Do you mean like being cold?": the phrase is close to a known concept
+    prompt: check_meaning
+    events:
+      "yes": {do: accept_meaning}
+      "no": {do: consider_held_problem}   # a new problem of its own: the robot asks why
+      dont_know: {do: consider_held_problem}
   ask_problem:
     prompt: ask_problem
     events:
@@ -291,22 +299,32 @@ actions:
     known: {say: ask_solvable_known, then: ask_solvable}   # known, but without a solution
     new: {say: ask_why, then: ask_why}
     told: {say: ask_solvable_told, then: ask_solvable}    # its cause in the same sentence
+    check: {say: check_meaning, then: check_meaning}       # close to a known problem
     not_saved: {say: failed_save}
     unsafe: {do: decline}                                  # never learned or repeated
   consider_statement:      # a statement may still show a known problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
     activity: {say: nice_time}                             # "I am going out"
+    check: {say: check_meaning, then: check_meaning}
     statement: {say: chat_statement}
   consider_possible_problem:   # it may be a problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
     ask: {say: ask_is_problem, then: ask_is_problem}
+    check: {say: check_meaning, then: check_meaning}
   consider_held_problem:   # yes, it is a problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
     new: {say: [ask_why], then: ask_why}
     nothing_held: {say: chat_ok, then: idle}
+  accept_meaning:          # yes, the phrase means the known concept: stored, then considered
+    suggest: {say: suggest, then: suggested}
+    known: {then: ask_solvable, say: ask_solvable_known}
+    new: {then: ask_why, say: ask_why}
+    nothing_held: {then: idle, say: chat_ok}
+    not_saved: {then: idle, say: failed_save}
+    unsafe: {do: decline}
   hold_solution:           # a way to solve it, given before the robot asked for one
     held: {say: advice_before_why, then: ask_why}
   learn_cause:             # the answer to "why is it a problem?"

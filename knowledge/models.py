@@ -140,3 +140,22 @@ class Provenance(Base):
                                               default=writing_robot)
     person: Mapped[Person] = relationship()
     log_entry: Mapped[LogEntry | None] = relationship()
+
+
+class ConceptEquivalence(Base):
+    """A phrase a person said that means a known concept ("parky" means being cold): learned
+    when the robot asked "Do you mean like being cold?" and the person said yes (migration
+    0007). The key is the phrase's canonical key; every later phrase with it meets the concept.
+    """
+
+    __tablename__ = "concept_equivalence"
+    id: Mapped[int] = mapped_column(primary_key=True)
+    phrase_key: Mapped[str] = mapped_column(String(500), unique=True)
+    phrase: Mapped[str] = mapped_column(String(500))  # how it was said ("being parky")
+    concept_id: Mapped[int] = mapped_column(ForeignKey("concept.id"))
+    person_id: Mapped[int] = mapped_column(ForeignKey("person.id"))
+    at: Mapped[datetime]
+    robot: Mapped[str | None] = mapped_column(String(200), nullable=True,
+                                              default=writing_robot)
+    concept: Mapped[Concept] = relationship()
+    person: Mapped[Person] = relationship()

@@ -223,3 +223,26 @@ class Erasure:
     entries: int
     conversations: int
     triples: int
+
+
+@dataclass(frozen=True)
+class Equivalence:
+    """A phrase learned to mean a known concept ("parky" means being cold).
+
+    Attributes:
+        id: its id, for `kb forget --word ID`.
+        phrase_key: the canonical key of the phrase; a phrase with it meets `concept`.
+        phrase: how the person said it ("being parky").
+        concept: the known concept it means.
+        person: who said yes to "Do you mean like ...?".
+        at: when.
+        robot: which robot of a fleet asked, if one was named.
+    """
+
+    id: int
+    phrase_key: str
+    phrase: str
+    concept: Concept
+    person: str
+    at: datetime
+    robot: str | None = None

@@ -42,6 +42,7 @@ from apprentice.knowledge.records import (
     UNSCREENED,
     Concept,
     Credit,
+    Equivalence,
     Erasure,
     Lesson,
     Merged,
@@ -61,6 +62,7 @@ FORM: Table = _TABLES["concept_form"]
 TRIPLE: Table = _TABLES["triple"]
 CONTEXT: Table = _TABLES["triple_context"]
 PROVENANCE: Table = _TABLES["provenance"]
+EQUIVALENCE: Table = _TABLES["concept_equivalence"]
 CHUNK = 400  # values per IN list (SQLite allows 32,766 bound parameters, old builds 999)
 _SUPPORTING = ("solution", "confirmation")  # the parts that count for a solved triple's support
 
@@ -327,6 +329,47 @@ class KnowledgeBase:
                      .where(CONCEPT.c.key == key).order_by(FORM.c.id))
             return list(connection.scalars(query))
 
+    # -- language learned from conversation: "Do you mean like being cold?" - "Yes." ---------
+
+    def learn_meaning(self, phrase_key: str, phrase: str, concept_key: str, person: str,
+                      at: datetime) -> Equivalence:
+        """Store that a phrase means a known concept, as `person` said at `at`; a phrase
+        already learned keeps what it meant first. Raises KnowledgeError for an unknown
+        concept."""
+        with self._write() as connection:
+            known = _equivalences(connection, EQUIVALENCE.c.phrase_key == phrase_key)
+            if known:
+                return known[0]
+            concept_id = connection.scalar(select(CONCEPT.c.id)
+                                           .where(CONCEPT.c.key == concept_key))
+            if concept_id is None:
+                raise KnowledgeError(f"no concept {concept_key!r} is known")
+            [id_] = _inserted(connection, EQUIVALENCE, [{
+                "phrase_key": phrase_key, "phrase": bounded(phrase, 500),
+                "concept_id": concept_id, "person_id": _person_id(connection, person, at),
+                "at": at}])
+            return _equivalences(connection, EQUIVALENCE.c.id == id_)[0]
+
+    def meaning(self, phrase_key: str) -> Equivalence | None:
+        """What a phrase was learned to mean, if it was."""
+        with self._read() as connection:
+            found = _equivalences(connection, EQUIVALENCE.c.phrase_key == phrase_key)
+            return found[0] if found else None
+
+    def equivalences(self) -> list[Equivalence]:
+        """Every phrase learned to mean a known concept, oldest first."""
+        with self._read() as connection:
+            return _equivalences(connection, None)
+
+    def forget_meaning(self, equivalence_id: int) -> Equivalence | None:
+        """Remove a learned phrase; what it was, or None if there is no such id."""
+        with self._write() as connection:
+            found = _equivalences(connection, EQUIVALENCE.c.id == equivalence_id)
+            if found:
+                connection.execute(delete(EQUIVALENCE).where(EQUIVALENCE.c.id
+                                                             == equivalence_id))
+            return found[0] if found else None
+
     # -- the safety screen's verdicts --------------------------------------------------------
 
     def unscreened(self) -> list[Concept]:
@@ -406,6 +449,18 @@ def _chunks(items: Sequence[_T], size: int = CHUNK) -> Iterator[Sequence[_T]]:
 
 def _concept(row: Sequence[Any]) -> Concept:
     return Concept(*row[1:])  # _CONCEPT_QUERY selects the id, then Concept's fields in order
+
+
+def _equivalences(connection: Connection, where: ColumnElement[bool] | None
+                  ) -> list[Equivalence]:
+    query = (select(EQUIVALENCE.c.id, EQUIVALENCE.c.phrase_key, EQUIVALENCE.c.phrase,
+                    EQUIVALENCE.c.concept_id, PERSON.c.name, EQUIVALENCE.c.at,
+                    EQUIVALENCE.c.robot)
+             .join(PERSON, PERSON.c.id == EQUIVALENCE.c.person_id).order_by(EQUIVALENCE.c.id))
+    rows = connection.execute(query if where is None else query.where(where)).all()
+    concepts = _concepts(connection, {row.concept_id for row in rows})
+    return [Equivalence(row.id, row.phrase_key, row.phrase, concepts[row.concept_id], row.name,
+                        row.at, row.robot) for row in rows]
 
 
 def _concepts(connection: Connection, ids: Iterable[int] | None) -> dict[int, Concept]:

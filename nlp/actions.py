@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import Concept, TripleRecord
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, gerund
 from apprentice.nlp.fit import fits_cause, fits_solution
@@ -70,7 +70,13 @@ def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
     return Outcome("known", {"problem": gerund(problem.shown), "effect": effect(triple.cause)})
 
 
-@action("consider_problem", "suggest", "known", "new", "told", "not_saved", "unsafe")
+def _check(talk: Talk, part: Part, meant: Concept) -> Outcome:
+    """A phrase close to a known problem: ask whether it means it (outcome `check`)."""
+    talk.slots = Slots(held=part, meant=meant, suggestion=talk.slots.suggestion)
+    return Outcome("check", {"meaning": gerund(meant)})
+
+
+@action("consider_problem", "suggest", "known", "new", "told", "not_saved", "unsafe", "check")
 def consider_problem(talk: Talk) -> Outcome:
     """A problem was stated: suggest a known solution, or start learning about it (never one
     the safety screen flags: outcome `unsafe`)."""
@@ -83,8 +89,11 @@ def consider_problem(talk: Talk) -> Outcome:
         return talk.suggest(reasoning.suggestion)
     if reasoning.unsolved:
         return _ask_known(talk, problem, reasoning.unsolved[0])
-    talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
     consequence = talk.turn.analysis.consequence
+    meant = talk.close_to(problem) if consequence is None else None
+    if meant is not None:
+        return _check(talk, problem, meant)
+    talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
     if consequence is not None and consequence.key != problem.concept.key:
         # "It's pouring and I'll get soaked": the cause is said already; it is committed.
         cause = talk.part(consequence)
@@ -96,7 +105,7 @@ def consider_problem(talk: Talk) -> Outcome:
     return Outcome("new", {"problem": gerund(problem.shown)})
 
 
-@action("consider_statement", "suggest", "known", "activity", "statement")
+@action("consider_statement", "suggest", "known", "activity", "statement", "check")
 def consider_statement(talk: Talk) -> Outcome:
     """A statement that is not a complaint: it may still show a known problem."""
     return _statement(talk)
@@ -104,22 +113,26 @@ def consider_statement(talk: Talk) -> Outcome:
 
 def _statement(talk: Talk) -> Outcome:
     content = talk.turn.analysis.content
-    keys = [content.key] if content else []
+    meant = talk.meant(content) if content else None
+    keys = [(meant or content).key] if content else []
     reasoning = talk.reason_about(*keys)
     suggestion = talk.unasked(reasoning, *keys)
     if suggestion is not None:
         return talk.suggest(suggestion)
     if reasoning.unsolved and content is not None:
         return _ask_known(talk, talk.problem_part(), reasoning.unsolved[0])
+    close = talk.close_to(talk.problem_part()) if content and not meant else None
+    if close is not None:
+        return _check(talk, talk.problem_part(), close)
     return Outcome("activity" if talk.turn.reading.activities else "statement")
 
 
-@action("consider_possible_problem", "suggest", "known", "ask")
+@action("consider_possible_problem", "suggest", "known", "ask", "check")
 def consider_possible_problem(talk: Talk) -> Outcome:
     """It may be a problem ("I left my umbrella on the bus"): a known one gets its solution,
     else the robot asks whether it is a problem, holding what was said (outcome `ask`)."""
     outcome = _statement(talk)
-    if outcome.name in ("suggest", "known"):
+    if outcome.name in ("suggest", "known", "check"):
         return outcome
     talk.slots = Slots(held=talk.problem_part(), suggestion=talk.slots.suggestion)
     return Outcome("ask", {"problem": gerund(talk.slots.held.shown)})  # type: ignore[union-attr]
@@ -131,13 +144,37 @@ def consider_held_problem(talk: Talk) -> Outcome:
     held = talk.slots.held
     if held is None:
         return Outcome("nothing_held")
-    reasoning = talk.reason_about(held.concept.key)
+    return _consider(talk, held)
+
+
+def _consider(talk: Talk, problem: Part) -> Outcome:
+    """A problem: its known solution (`suggest`), known without one (`known`), or `new`."""
+    reasoning = talk.reason_about(problem.concept.key)
     if reasoning.suggestion is not None:
         return talk.suggest(reasoning.suggestion)
     if reasoning.unsolved:
-        return _ask_known(talk, held, reasoning.unsolved[0])
-    talk.slots = Slots(problem=held, suggestion=talk.slots.suggestion)
-    return Outcome("new", {"problem": gerund(held.shown)})
+        return _ask_known(talk, problem, reasoning.unsolved[0])
+    talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
+    return Outcome("new", {"problem": gerund(problem.shown)})
+
+
+@action("accept_meaning", "suggest", "known", "new", "not_saved", "nothing_held", "unsafe")
+def accept_meaning(talk: Talk) -> Outcome:
+    """Yes, the phrase means the known concept: the equivalence is committed (who said so,
+    when), then the problem is the known one, and its solution is suggested if it has one.
+    A phrase the safety screen flags is never stored (outcome `unsafe`)."""
+    held, meant = talk.slots.held, talk.slots.meant
+    if held is None or meant is None:
+        return Outcome("nothing_held")
+    flagged = talk.screened(held)
+    if flagged is not None:
+        return flagged
+    try:
+        talk.memory.learn_meaning(held.concept.key, held.concept.label, meant.key,
+                                  talk.person, talk.turn.at)
+    except KnowledgeError as exc:
+        return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
+    return _consider(talk, replace(held, concept=meant, spoken=held.shown))
 
 
 @action("hold_solution", "held")

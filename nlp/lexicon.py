@@ -7,6 +7,7 @@ Each file has a schema (LexiconFile, ContextsFile, PatternRow) checked by knowle
 
 from __future__ import annotations
 
+import dataclasses
 import functools
 import re
 from dataclasses import dataclass
@@ -66,6 +67,7 @@ class Lexicon:
     wrong_states: frozenset[str] = frozenset()
     people: frozenset[str] = frozenset()
     good_states: frozenset[str] = frozenset()
+    close: dict[str, str] = dataclasses.field(default_factory=dict)  # word -> close canonical
 
 
 @dataclass(frozen=True)
@@ -124,6 +126,7 @@ class WordNetFile(Schema):
     wrong_states: Words
     people: Words
     good_states: Words = ()
+    close: dict[Word, Words] = {}
 
 
 class ContextsFile(Schema):
@@ -179,6 +182,8 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
         people=frozenset(derived.people) if derived else frozenset(),
         good_states=frozenset(derived.good_states) if derived else frozenset(),
+        close={word: canonical for canonical, words in (derived.close.items() if derived
+                                                        else ()) for word in words},
         body=frozenset(doc.body), failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         synonyms=synonyms, complaint_words=frozenset(doc.complaint_words),

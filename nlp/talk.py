@@ -18,6 +18,7 @@ from apprentice.knowledge.records import Concept, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import addressed, base, general, gerund
 from apprentice.nlp.context import ContextReading
+from apprentice.nlp.meaning import close_keys
 from apprentice.nlp.safety import Verdict
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
@@ -39,6 +40,9 @@ class Memory(Protocol):
     def about(self, key: str) -> list[TripleRecord]: ...
     def everything(self) -> list[TripleRecord]: ...
     def credited(self, triple: TripleRecord) -> TripleRecord: ...
+    def meaning(self, phrase_key: str) -> Concept | None: ...
+    def learn_meaning(self, phrase_key: str, phrase: str, concept_key: str, person: str,
+                      at: datetime) -> None: ...
 
 
 @dataclass(frozen=True)
@@ -93,6 +97,7 @@ class Slots:
     rejected: list[str] = field(default_factory=list)
     held: Part | None = None  # a possible problem the robot asked about ("Is that a problem?")
     solution: Part | None = None  # a way to solve it, said before the robot asked for one
+    meant: Concept | None = None  # the known concept `held` may mean ("Do you mean like...?")
 
 
 @dataclass
@@ -165,7 +170,26 @@ class Talk:
         kept = general(part.concept)
         if kept != part.concept:
             part.spoken, part.concept = part.concept, kept
+        meant = self.meant(part.concept)
+        if meant is not None:  # a phrase learned to mean a known concept ("parky": cold)
+            part.spoken, part.concept = part.shown, meant
         return part
+
+    def meant(self, concept: Concept) -> Concept | None:
+        """The known concept a phrase was learned to mean (nlp/meaning.py), if any; none
+        when the memory cannot say (the conversation goes on as with a new phrase)."""
+        try:
+            return self.memory.meaning(concept.key)
+        except KnowledgeError:
+            return None
+
+    def close_to(self, part: Part) -> Concept | None:
+        """A known problem that the part may mean but that it is not (nlp/meaning.py)."""
+        for key in close_keys(part.concept.key):
+            for triple in self.memory.about(key):
+                if triple.problem.key == key and not triple.problem.unsafe:
+                    return triple.problem
+        return None
 
     def screened(self, *parts: Part | None) -> Outcome | None:
         """The outcome `unsafe` when the safety screen flags one of the parts (remembered for

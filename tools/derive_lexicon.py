@@ -113,6 +113,36 @@ NOT_PEOPLE = {"bastard", "filicide", "cuckold", "date", "chief", "fry", "familia
               "nurseling", "nursling", "suckling", "yearling", "sib", "orphan", "honeymooner"}
 
 
+# Close but kept apart: the words of a canonical word's senses and of all their "similar to"
+# satellites that do not key as it. Someone saying one ("I'm parky") when only the canonical
+# concept is known is asked "Do you mean like being cold?" (nlp/meaning.py). Reviewed out: words
+# with another everyday sense, or that name a condition rather than a feeling.
+NOT_CLOSE = {"bleak", "crisp", "cutting", "raw", "snappy", "polar", "black", "fussy", "sore",
+             "big", "vocal", "dead", "empty", "light", "green", "funny", "numb", "hunted",
+             "autistic", "diabetic", "spastic", "paralytic", "paraplegic", "palsied", "gouty",
+             "consumptive", "rachitic", "scrofulous", "tubercular", "tuberculous", "bronchitic",
+             "hallucinating", "delirious", "offensive", "loathsome", "nauseating", "noisome",
+             "sickening", "vile", "unwholesome", "washed", "sticky", "tacky", "sloppy",
+             "steaming", "steamy", "reeking", "rainy", "showery", "drizzly", "misty", "humid",
+             "muggy", "boggy", "marshy", "miry", "quaggy", "sloughy", "swampy", "mucky",
+             "muddy", "squashy", "watery", "rheumy", "bittersweet", "tragic", "tragical",
+             "tragicomic", "tragicomical", "pensive", "clarion", "earthshaking", "shattering",
+             "shouted", "yelled", "alone", "lone", "unaccompanied", "bored", "drawn", "spent",
+             "worn", "ragged", "raddled", "flagging", "drooping", "beat", "careworn", "haggard",
+             "mad", "black", "smoldering", "smouldering", "provoked", "aggravated", "upset",
+             "stricken", "afflicted", "recovering", "convalescent", "peaked", "seedy", "livery",
+             "faint", "swooning", "refrigerant", "refrigerated", "refrigerating",
+             "frigorific", "algid", "acold", "frore", "hangdog", "shocked", "aghast",
+             "appalled", "dismayed", "horrified", "esurient", "aweary", "sudate",
+             "umbrageous", "ireful", "crabbed", "supperless", "xenophobic", "hydrophobic",
+             "shitless", "triskaidekaphobic", "mysophobic", "algophobic", "aquaphobic",
+             "acrophobic", "agoraphobic", "claustrophobic", "rickety", "paralyzed", "bedfast",
+             "bedrid", "bedridden", "heatless", "besprent", "aguish", "liverish"}
+# Everyday words WordNet files elsewhere that are close to a canonical word.
+CLOSE_EXTRA = {"freeze": "cold", "frozen": "cold", "shivery": "cold", "knackered": "tired",
+               "starve": "hungry", "soaked": "wet", "drenched": "wet"}
+
+
 class WordNet:
     def __init__(self, root: Path) -> None:
         self.root = root
@@ -195,6 +225,7 @@ def main() -> None:
     for word, n in PEOPLE_ROOTS:
         for synset in wn.hyponyms(wn.sense(word, "noun", n), depth=1):
             people.update(w for w in wn.words(synset) if len(w) > 2 and w not in NOT_PEOPLE)
+    close = _close(wn, synonyms)
     groups: dict[str, list[str]] = defaultdict(list)
     for word, canonical in synonyms.items():
         groups[canonical].append(word)
@@ -206,7 +237,28 @@ def main() -> None:
     out.append(f"wrong_states: [{', '.join(wrong)}]")
     out.append(f"people: [{', '.join(sorted(people))}]")
     out.append(f"good_states: [{', '.join(sorted(good))}]")
+    near: dict[str, list[str]] = defaultdict(list)
+    for word, canonical in close.items():
+        near[canonical].append(word)
+    out.append("close:")
+    for canonical in sorted(near):
+        out.append(f"  {canonical}: [{', '.join(sorted(near[canonical]))}]")
     print("\n".join(out))
+
+
+def _close(wn: WordNet, synonyms: dict[str, str]) -> dict[str, str]:
+    """Words close to a canonical word but kept apart from it: word -> canonical."""
+    canonicals = {canonical for canonical, _, _ in SYNONYMS}
+    close: dict[str, str] = {}
+    for canonical, senses, _ in SYNONYMS:
+        for word, pos, number in senses:
+            synset = wn.sense(word, pos, number)
+            for near in [synset, *wn.related(synset, "&")]:
+                for member in wn.words(near):
+                    if member not in synonyms and member not in canonicals | NOT_CLOSE:
+                        close.setdefault(member, canonical)
+    close.update(CLOSE_EXTRA)
+    return close
 
 
 if __name__ == "__main__":
