@@ -207,11 +207,22 @@ KB_COMMANDS = (("list", "a table of the learned triples"),
                ("show", "everything about one triple"),
                ("why", "why the robot would suggest something"),
                ("stats", "counts, most supported, never confirmed"),
-               ("forget", "retract a triple"),
+               ("words", "the phrases learned to mean a known concept"),
+               ("forget", "retract a triple, or forget a learned phrase (wID)"),
                ("export", "write the knowledge to a JSON file"),
                ("import", "merge a JSON file into the knowledge"),
                ("erase-person", "erase what a person said, and their name"),
                ("prune-log", "delete what the log holds beyond the retention"))
+
+
+def _forget_id(text: str) -> int | str:
+    """A triple id (12, #12), or a learned phrase's id as "w12"."""
+    word = text.strip().lower().removeprefix("#")
+    digits = word.removeprefix("w")
+    if not digits.isdigit():
+        raise argparse.ArgumentTypeError(f"{text!r} is not a triple id (12) or a learned "
+                                         "phrase's id (w12)")
+    return word if word.startswith("w") else int(digits)
 
 
 def _kb(commands: Subparsers) -> None:
@@ -224,8 +235,12 @@ def _kb(commands: Subparsers) -> None:
                                      description=text[0].upper() + text[1:] + ".")
         if name == "list":
             sub.add_argument("--all", action="store_true", help="include retracted triples")
-        elif name in ("show", "forget"):
+        elif name == "show":
             sub.add_argument("id", type=int, help="the triple id (see kb list)")
+        elif name == "forget":
+            sub.add_argument("id", type=_forget_id,
+                             help="the triple id (see kb list), or w and the id of a learned "
+                                  "phrase (see kb words), e.g. w3")
         if name in ("forget", "erase-person"):
             sub.add_argument("--yes", action="store_true", help="do not ask for confirmation")
         if name == "forget":

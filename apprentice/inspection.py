@@ -14,7 +14,7 @@ from collections.abc import Callable, Sequence
 from datetime import datetime
 
 from apprentice.knowledge.graph import Normaliser, build_graph, find_concept
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import Equivalence, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.rules.planner import Planner
 from apprentice.rules.reasoner import Reasoning
@@ -53,6 +53,41 @@ def list_triples(kb: KnowledgeBase, include_retracted: bool = False) -> str:
     rows = [[t.id, chain_text(t) + ("" if t.active else "  (retracted)"), _people(t),
              _when(t.created_at), t.support, ", ".join(t.contexts) or "-"] for t in triples]
     return table(["id", "problem → cause → solution", "who", "when", "support", "context"], rows)
+
+
+def list_words(kb: KnowledgeBase) -> str:
+    """The `kb words` table: the phrases learned to mean a known concept, with who said so."""
+    words = kb.equivalences()
+    if not words:
+        return "The robot has learned no phrases yet.\n"
+    rows = [[f"w{w.id}", w.phrase, w.concept.label, w.person, _when(w.at), w.robot or "-"]
+            for w in words]
+    return table(["id", "phrase", "means", "who", "when", "robot"], rows)
+
+
+def word_text(word: Equivalence, meaning: str) -> str:
+    """ "'parky' means being cold: Ada said so on 14 December 2026" (`meaning` as said)."""
+    robot = f" (to {word.robot})" if word.robot else ""
+    return (f"'{word.phrase}' means {meaning}: {word.person} said so{robot} on "
+            f"{word.at.day} {word.at:%B %Y}")
+
+
+def forget_word(kb: KnowledgeBase, word_id: int,
+                confirm: Callable[[str], bool] | None = None) -> tuple[bool, str]:
+    """Forget a learned phrase after asking (unless `confirm` is None): from then on it is
+    a new phrase again, and the robot asks what it means.
+
+    Raises:
+        KnowledgeError: there is no such phrase.
+    """
+    found = [w for w in kb.equivalences() if w.id == word_id]
+    if not found:
+        raise KnowledgeError(f"there is no learned phrase w{word_id} (kb words lists them)")
+    text = word_text(found[0], found[0].concept.label)
+    if confirm is not None and not confirm(f"Forget w{word_id}: {text}?"):
+        return False, "Nothing was forgotten.\n"
+    kb.forget_meaning(word_id)
+    return True, f"Forgot w{word_id}: {text}. The robot will ask again what it means.\n"
 
 
 def _people(triple: TripleRecord) -> str:
@@ -122,6 +157,10 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
     """
     triples = kb.triples()
     graph = build_graph(triples)
+    word = _learned_word(kb, text, normalise)
+    if word is not None:  # a phrase learned to mean a known concept: explain that concept
+        meant = word.concept.key
+        normalise = lambda _text: meant  # noqa: E731
     try:
         node = find_concept(graph, text, normalise)
     except KnowledgeError:
@@ -144,6 +183,7 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
     else:
         suggestion = "nothing yet"
     out = [f'"{text}" is understood as: {graph.nodes[node]["label"]}  [key {key!r}]',
+           *([_word_line(word)] if word is not None else []),
            "The robot would suggest: " + suggestion, "Because:"]
     top = min(link.depth for link in chain)
     for link in chain:
@@ -158,6 +198,19 @@ def why(kb: KnowledgeBase, text: str, normalise: Normaliser | None = None,
         out.append(f"{lead}#{t.id} {chain_text(t)}   (support {t.support}{context})")
         out += _credit_lines(t, indent="  " + "  " * level + "    ")
     return "\n".join(out) + "\n"
+
+
+def _learned_word(kb: KnowledgeBase, text: str,
+                  normalise: Normaliser | None) -> Equivalence | None:
+    """The phrase learned to mean a known concept that the text is, if any."""
+    key = normalise(text) if normalise else None
+    return kb.meaning(key) if key else None
+
+
+def _word_line(word: Equivalence) -> str:
+    from apprentice.nlp.concepts import gerund  # the language floor: loaded for `why` only
+
+    return f"  because {word_text(word, gerund(word.concept))} (w{word.id})"
 
 
 def stats(kb: KnowledgeBase) -> str:

@@ -14,7 +14,7 @@ from __future__ import annotations
 import argparse
 import logging
 import sys
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 from datetime import datetime, timedelta
 from pathlib import Path
 
@@ -25,7 +25,9 @@ from apprentice.inspection import (
     Decider,
     RuleCompiler,
     forget,
+    forget_word,
     list_triples,
+    list_words,
     show_triple,
     stats,
     why,
@@ -130,6 +132,21 @@ def run_list(args: argparse.Namespace) -> int:
     return 0
 
 
+def _report(args: argparse.Namespace, text: Callable[[KnowledgeBase], str]) -> int:
+    """Say what `text` finds in the knowledge base."""
+    kb = _open(args)
+    try:
+        _say(text(kb))
+    finally:
+        kb.close()
+    return 0
+
+
+def run_words(args: argparse.Namespace) -> int:
+    """`kb words`."""
+    return _report(args, list_words)
+
+
 def run_show(args: argparse.Namespace) -> int:
     """`kb show ID`."""
     kb = _open(args)
@@ -152,12 +169,7 @@ def run_why(args: argparse.Namespace) -> int:
 
 def run_stats(args: argparse.Namespace) -> int:
     """`kb stats`."""
-    kb = _open(args)
-    try:
-        _say(stats(kb))
-    finally:
-        kb.close()
-    return 0
+    return _report(args, stats)
 
 
 def _ask(question: str) -> bool:
@@ -169,11 +181,15 @@ def _ask(question: str) -> bool:
 
 
 def run_forget(args: argparse.Namespace) -> int:
-    """`kb forget ID`: retract after asking, unless --yes."""
+    """`kb forget ID`: retract after asking, unless --yes; `kb forget wID` forgets a learned
+    phrase."""
     kb = _open(args)
+    confirm = None if args.yes else _ask
     try:
-        done, message = forget(kb, args.id, datetime.now(), args.reason,
-                               confirm=None if args.yes else _ask)
+        if isinstance(args.id, str):
+            done, message = forget_word(kb, int(args.id[1:]), confirm)
+        else:
+            done, message = forget(kb, args.id, datetime.now(), args.reason, confirm)
     finally:
         kb.close()
     _say(message)

@@ -7,8 +7,8 @@ one, once per process. What the screen does with them is nlp/safety.py.
 from __future__ import annotations
 
 import functools
-from collections.abc import Iterable
 import re
+from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Annotated, Any, Literal

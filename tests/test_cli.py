@@ -54,8 +54,8 @@ def test_every_subcommands_help_is_built_without_importing_a_floor() -> None:
 import sys
 from apprentice.cli import main
 for argv in (["chat"], ["rules"], ["test"], ["graph"], ["kb"], ["sim"],
-             *(["kb", name] for name in ("list", "show", "why", "stats", "forget", "export",
-                                          "import", "erase-person", "prune-log"))):
+             *(["kb", name] for name in ("list", "show", "why", "stats", "words", "forget",
+                                          "export", "import", "erase-person", "prune-log"))):
     assert main([*argv, "--help"]) == 0, argv
 print(" ".join(sorted(sys.modules)))
 """

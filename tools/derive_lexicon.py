@@ -129,7 +129,7 @@ NOT_CLOSE = {"bleak", "crisp", "cutting", "raw", "snappy", "polar", "black", "fu
              "tragicomic", "tragicomical", "pensive", "clarion", "earthshaking", "shattering",
              "shouted", "yelled", "alone", "lone", "unaccompanied", "bored", "drawn", "spent",
              "worn", "ragged", "raddled", "flagging", "drooping", "beat", "careworn", "haggard",
-             "mad", "black", "smoldering", "smouldering", "provoked", "aggravated", "upset",
+             "mad", "smoldering", "smouldering", "provoked", "aggravated", "upset",
              "stricken", "afflicted", "recovering", "convalescent", "peaked", "seedy", "livery",
              "faint", "swooning", "refrigerant", "refrigerated", "refrigerating",
              "frigorific", "algid", "acold", "frore", "hangdog", "shocked", "aghast",

@@ -1,0 +1,153 @@
+"""Language learned from conversation: "Do you mean like being cold?" - the check, the stored
+equivalence (store and migration), and `kb words` / `kb why` / `kb forget wID`."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+from alembic import command
+from alembic.config import Config
+from conftest import Conversation
+from sqlalchemy import create_engine, inspect
+
+from apprentice.knowledge.db import MIGRATIONS
+from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
+from apprentice.nlp.meaning import close_keys
+
+AT = datetime(2026, 12, 14, 9)
+COLD = ("I am cold.", "I will get ill.", "Yes.", "Drink a hot tea.")
+
+
+def teach_cold(talk: Conversation) -> None:
+    assert talk.meet("Eli").script(*COLD)[-1].acts == ("learned",)
+
+
+# -- the measure --------------------------------------------------------------------------------
+
+def test_a_word_wordnet_puts_beside_a_canonical_word_may_mean_it() -> None:
+    assert close_keys("parky") == ["cold"]
+    assert "cold" in close_keys("feel shivery")  # "I feel cold" keys as cold
+    assert close_keys("foot parky") == ["cold foot"]
+
+
+def test_unrelated_and_negated_phrases_may_mean_nothing_known() -> None:
+    assert close_keys("bored") == []
+    assert close_keys("cold") == []  # the canonical word itself is no near miss
+    assert close_keys("parky not") == []
+    assert close_keys("lift order out") == []
+
+
+# -- the dialogue -------------------------------------------------------------------------------
+
+def test_yes_stores_who_said_it_and_when_and_the_next_person_is_not_asked(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_cold(talk)
+    check = talk.meet("Ada", day=2).say("I'm so parky.")
+    assert (check.text, check.acts) == ("Do you mean like being cold?", ("check_meaning",))
+    assert kb.equivalences() == []  # nothing is stored before the yes
+    reply = talk.say("Yes.")
+    assert reply.acts == ("suggest",) and "drink a hot tea" in reply.text
+    [word] = kb.equivalences()
+    assert (word.phrase_key, word.phrase, word.concept.key, word.person) == (
+        "parky", "parky", "cold", "Ada")
+    assert word.at.date() == datetime(2026, 12, 15).date()
+    again = talk.meet("Ben", day=3).say("It is really parky.")
+    assert again.acts == ("suggest",) and "drink a hot tea" in again.text
+
+
+def test_no_makes_it_a_new_problem_and_stores_nothing(talk: Conversation,
+                                                      kb: KnowledgeBase) -> None:
+    teach_cold(talk)
+    talk.meet("Cy", day=2)
+    assert talk.say("I feel shivery.").acts == ("check_meaning",)
+    reply = talk.say("No.")
+    assert reply.acts == ("ask_why",) and "why feeling shivery is a problem" in reply.text
+    assert kb.equivalences() == []
+    assert talk.meet("Dee", day=3).say("I feel shivery.").acts == ("check_meaning",)
+
+
+def test_nothing_close_known_means_no_check(talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_cold(talk)
+    # Close to tired, which nobody taught: the usual question, no check.
+    assert talk.meet("Fay").say("I'm so whacked.").acts != ("check_meaning",)
+    # Unrelated to anything known: no check either.
+    reply = talk.meet("Gus").say("The lift is out of order.")
+    assert "check_meaning" not in reply.acts and "ask_why" in reply.acts
+    assert kb.equivalences() == []
+
+
+def test_a_known_phrase_is_never_checked(talk: Conversation) -> None:
+    teach_cold(talk)
+    assert talk.meet("Hal").say("I am cold.").acts == ("suggest",)
+
+
+# -- the store ----------------------------------------------------------------------------------
+
+def test_the_store_keeps_forgets_and_refuses_an_unknown_concept(talk: Conversation,
+                                                                db_path: str) -> None:
+    teach_cold(talk)
+    kb = KnowledgeBase(db_path, robot="atrium")
+    try:
+        first = kb.learn_meaning("parky", "parky", "cold", "Ada", AT)
+        assert (first.robot, kb.meaning("parky")) == ("atrium", first)
+        # A phrase already learned keeps what it meant first.
+        assert kb.learn_meaning("parky", "parky", "hungry", "Bo", AT) == first
+        with pytest.raises(KnowledgeError, match="no concept"):
+            kb.learn_meaning("peckish thing", "peckish thing", "no such concept", "Bo", AT)
+        assert kb.forget_meaning(first.id) == first
+        assert (kb.meaning("parky"), kb.equivalences(), kb.forget_meaning(first.id)) == (
+            None, [], None)
+    finally:
+        kb.close()
+
+
+def test_migration_0007_adds_and_removes_the_table(tmp_path: Path) -> None:
+    path = tmp_path / "old.sqlite"
+    engine = create_engine(f"sqlite:///{path}")
+    config = Config()
+    config.set_main_option("script_location", str(MIGRATIONS))
+    with engine.begin() as connection:
+        config.attributes["connection"] = connection
+        command.upgrade(config, "0006")
+        assert "concept_equivalence" not in inspect(connection).get_table_names()
+        command.upgrade(config, "0007")
+        columns = {c["name"] for c in inspect(connection).get_columns("concept_equivalence")}
+        assert columns == {"id", "phrase_key", "phrase", "concept_id", "person_id", "at",
+                           "robot"}
+        command.downgrade(config, "0006")
+        assert "concept_equivalence" not in inspect(connection).get_table_names()
+    engine.dispose()
+    kb = KnowledgeBase(str(path))  # opening it upgrades it again
+    assert kb.equivalences() == []
+    kb.close()
+
+
+# -- kb words, kb why, kb forget wID ------------------------------------------------------------
+
+def _kb(*argv: str) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "apprentice", "kb", *argv], capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_kb_words_why_and_forget(talk: Conversation, kb: KnowledgeBase, db_path: str) -> None:
+    teach_cold(talk)
+    talk.meet("Ada").script("I'm so parky.", "Yes.")
+    words = _kb("words", "--db", db_path)
+    assert words.returncode == 0 and "w1" in words.stdout and "parky" in words.stdout
+    assert "Ada" in words.stdout
+    why = _kb("why", "I am parky", "--db", db_path)
+    assert why.returncode == 0, why.stderr
+    assert "'parky' means being cold: Ada said so on 14 December 2026" in why.stdout
+    assert "drink a hot tea" in why.stdout
+    wrong = _kb("forget", "wx", "--db", db_path)
+    assert wrong.returncode == 2 and wrong.stderr.count("\n") == 1
+    missing = _kb("forget", "w9", "--yes", "--db", db_path)
+    assert missing.returncode == 1 and "no learned phrase w9" in missing.stderr
+    forgot = _kb("forget", "w1", "--yes", "--db", db_path)
+    assert forgot.returncode == 0 and "Forgot w1" in forgot.stdout
+    assert kb.equivalences() == [] and len(kb.triples()) == 1  # the triple stays
+    assert talk.meet("Ben", day=2).say("I am parky.").acts == ("check_meaning",)
