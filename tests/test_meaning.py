@@ -14,6 +14,7 @@ from alembic.config import Config
 from conftest import Conversation
 from sqlalchemy import create_engine, inspect
 
+from apprentice.actors.system import Mind
 from apprentice.knowledge.db import MIGRATIONS
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.nlp.meaning import close_keys
@@ -83,6 +84,35 @@ def test_nothing_close_known_means_no_check(talk: Conversation, kb: KnowledgeBas
 def test_a_known_phrase_is_never_checked(talk: Conversation) -> None:
     teach_cold(talk)
     assert talk.meet("Hal").say("I am cold.").acts == ("suggest",)
+
+
+def test_through_the_actors_on_postgresql_a_yes_serves_the_next_robot(pg_url: str) -> None:
+    with Mind(pg_url, robot="atrium") as mind:
+        mind.meet("Eli")
+        assert [mind.hear(line, AT).acts for line in COLD][-1] == ("learned",)
+        mind.meet("Ada")
+        assert mind.hear("I'm so parky.", AT).text == "Do you mean like being cold?"
+        assert "drink a hot tea" in mind.hear("Yes.", AT).text
+    with Mind(pg_url, robot="gate") as mind:  # another robot on the same knowledge
+        mind.meet("Ben")
+        reply = mind.hear("I am parky.", AT)
+        assert reply.acts == ("suggest",) and "drink a hot tea" in reply.text
+    kb = KnowledgeBase(pg_url)
+    try:
+        [word] = kb.equivalences()
+        assert (word.person, word.robot, word.concept.key) == ("Ada", "atrium", "cold")
+    finally:
+        kb.close()
+
+
+def test_erasing_the_person_keeps_the_phrase_credited_to_a_marker(talk: Conversation,
+                                                                   kb: KnowledgeBase) -> None:
+    teach_cold(talk)
+    talk.meet("Ada").script("I'm so parky.", "Yes.")
+    erased = kb.erase_person("Ada")
+    assert erased is not None
+    [word] = kb.equivalences()
+    assert (word.person, word.concept.key) == (erased.marker, "cold")
 
 
 # -- the store ----------------------------------------------------------------------------------
