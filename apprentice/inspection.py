@@ -67,7 +67,7 @@ def list_words(kb: KnowledgeBase) -> str:
 
 def word_text(word: Equivalence, meaning: str) -> str:
     """ "'parky' means being cold: Ada said so on 14 December 2026" (`meaning` as said)."""
-    robot = f" (to {word.robot})" if word.robot else ""
+    robot = f" to robot {word.robot}" if word.robot else ""
     return (f"'{word.phrase}' means {meaning}: {word.person} said so{robot} on "
             f"{word.at.day} {word.at:%B %Y}")
 
