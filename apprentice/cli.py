@@ -208,13 +208,24 @@ KB_COMMANDS = (("list", "a table of the learned triples"),
                ("show", "everything about one triple"),
                ("why", "why the robot would suggest something"),
                ("stats", "counts, most supported, never confirmed"),
-               ("forget", "retract a triple"),
+               ("words", "the phrases learned to mean a known concept"),
+               ("forget", "retract a triple, or forget a learned phrase (wID)"),
                ("review", "what was learned and not approved yet, newest first"),
                ("approve", "record that you reviewed a triple and approve it"),
                ("export", "write the knowledge to a JSON file"),
                ("import", "merge a JSON file into the knowledge"),
                ("erase-person", "erase what a person said, and their name"),
                ("prune-log", "delete what the log holds beyond the retention"))
+
+
+def _forget_id(text: str) -> int | str:
+    """A triple id (12, #12), or a learned phrase's id as "w12"."""
+    word = text.strip().lower().removeprefix("#")
+    digits = word.removeprefix("w")
+    if not digits.isdigit():
+        raise argparse.ArgumentTypeError(f"{text!r} is not a triple id (12) or a learned "
+                                         "phrase's id (w12)")
+    return word if word.startswith("w") else int(digits)
 
 
 def _kb(commands: Subparsers) -> None:
@@ -227,8 +238,12 @@ def _kb(commands: Subparsers) -> None:
                                      description=text[0].upper() + text[1:] + ".")
         if name == "list":
             sub.add_argument("--all", action="store_true", help="include retracted triples")
-        elif name in ("show", "forget", "approve"):
+        elif name in ("show", "approve"):
             sub.add_argument("id", type=int, help="the triple id (see kb list)")
+        elif name == "forget":
+            sub.add_argument("id", type=_forget_id,
+                             help="the triple id (see kb list), or w and the id of a learned "
+                                  "phrase (see kb words), e.g. w3")
         if name in ("show", "review"):
             _trust_option(sub)
         elif name == "approve":
