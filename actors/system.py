@@ -174,7 +174,7 @@ class Mind:
             for conversation in conversations:
                 conversation.end()
             for name in reversed(list(self.refs)):
-                self.refs[name].stop()
+                _stop(name, self.refs[name])
         finally:
             self.refs.clear()
             self._current = None
@@ -279,3 +279,18 @@ class Mind:
     def program(self) -> str:
         """The ASP program of all knowledge."""
         return request(self.refs["planner"], Program(), ASK_TIMEOUT)
+
+
+STOP_SECONDS = 5.0
+
+
+def _stop(name: str, ref: pykka.ActorRef[Any]) -> None:
+    """Stop one actor; ask again if its answer does not come (seen, rarely, when Ctrl-C lands
+    while the console starts: the actor idles with the stop unanswered)."""
+    for _ in range(3):
+        try:
+            ref.stop(timeout=STOP_SECONDS)
+            return
+        except pykka.Timeout:
+            log.warning("the %s actor did not answer its stop; asking again", name)
+
