@@ -264,24 +264,31 @@ def _check_size(children: Callable[[Any], list[Any]], root: Any, file: str, limi
 
     Sizes are counted per node and memoised, so a "billion laughs" bomb is measured in time
     linear in its text, before any value is built; a node that contains itself is too deep.
+    Only containers are stacked and memoised (a scalar counts 1), so a flat list of millions
+    of values costs no more than the list itself.
     """
     size: dict[int, int] = {}
-    stack: list[tuple[Any, int, bool]] = [(root, 1, False)]
+    # (node, depth, None) to measure; (node, depth, its containers) once they are measured.
+    stack: list[tuple[Any, int, list[Any] | None]] = [(root, 1, None)]
     while stack:
-        node, depth, done = stack.pop()
+        node, depth, nested = stack.pop()
+        if nested is not None:
+            kids = children(node)
+            size[id(node)] = 1 + len(kids) - len(nested) + sum(size[id(k)] for k in nested)
+            if size[id(node)] > limits.max_values:
+                raise error(file, "", f"more than {limits.max_values:,} values once aliases "
+                                      "are expanded (refused unexpanded)")
+            continue
         if depth > limits.max_depth:
             raise error(file, "", f"nested deeper than {limits.max_depth} levels")
         if id(node) in size:
             continue
         kids = children(node)
-        if done or not kids:
-            size[id(node)] = 1 + sum(size.get(id(k), 1) for k in kids)
-            if size[id(node)] > limits.max_values:
-                raise error(file, "", f"more than {limits.max_values:,} values once aliases "
-                                      "are expanded (refused unexpanded)")
-            continue
-        stack.append((node, depth, True))
-        stack.extend((k, depth + 1, False) for k in kids if id(k) not in size)
+        if kids and depth >= limits.max_depth:  # its children, scalars too, are deeper
+            raise error(file, "", f"nested deeper than {limits.max_depth} levels")
+        nested = [k for k in kids if children(k)]
+        stack.append((node, depth, nested))
+        stack.extend((k, depth + 1, None) for k in nested if id(k) not in size)
 
 
 def _check_keys(root: Any, file: str, error: type[DocumentError]) -> None:

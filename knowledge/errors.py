@@ -22,6 +22,8 @@ caller names, so a bad scenario is still a SimError to the code that runs scenar
 
 from __future__ import annotations
 
+import re
+
 __all__ = ["ApprenticeError", "KnowledgeError", "LanguageError", "RuleError", "SimError",
            "ScenarioError", "DocumentError", "ExportFileError", "ScenarioFileError"]
 
@@ -54,8 +56,9 @@ class DocumentError(ApprenticeError):
     """A file people hand us is not valid: one line with the file, the key path, why, a hint."""
 
     def __init__(self, file: str, path: str, why: str, hint: str | None = None) -> None:
-        # Bounded: what a file holds (a megabyte-long key) must not make the line endless.
-        self.file, self.path, self.why = file, _capped(path, 200), _capped(why, 500)
+        # Bounded: what a file holds (a megabyte-long key) must not make the line endless, and
+        # escape codes in its keys or values are shown, not obeyed by the terminal.
+        self.file, self.path, self.why = _shown(file), _capped(path, 200), _capped(why, 500)
         self.hint = None if hint is None else _capped(hint, 200)
         super().__init__(f"{file}: {self.detail}".replace("\n", " "))  # always one line
 
@@ -69,7 +72,17 @@ class DocumentError(ApprenticeError):
         return self.__class__, (self.file, self.path, self.why, self.hint)
 
 
+# Controls, bidirectional overrides and isolates, and lone surrogates: shown as escapes.
+_UNPRINTABLE = re.compile("[\x00-\x1f\x7f-\x9f\u200e\u200f\u202a-\u202e\u2066-\u2069"
+                          "\ud800-\udfff]")
+
+
+def _shown(text: str) -> str:
+    return _UNPRINTABLE.sub(lambda m: m.group().encode("unicode_escape").decode("ascii"), text)
+
+
 def _capped(text: str, limit: int) -> str:
+    text = _shown(text)
     return text if len(text) <= limit else text[:limit - 1] + "…"
 
 

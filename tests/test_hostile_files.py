@@ -122,6 +122,7 @@ def test_a_3_mb_file_is_refused_in_one_line(loader: str, big_file: Path,
     ("alias_bomb.yaml", "scenario", "", "more than 200,000 values once aliases are expanded "
                                         "(refused unexpanded)"),
     ("duplicate_keys.yaml", "map", "line 2, column 1", "the key 'name' is given twice"),
+    ("escape_codes.yaml", "scenario", "\\x1b]0;owned\\x07\\x1b[2J\\u202eeman", "unknown key"),
 ])
 def test_the_line_says_where_and_why(name: str, loader: str, path: str, why: str,
                                      kb: KnowledgeBase) -> None:

@@ -9,6 +9,7 @@ the full provenance is in the other formats.
 from __future__ import annotations
 
 import io
+import warnings
 
 import matplotlib
 import networkx as nx
@@ -55,7 +56,10 @@ def draw(graph: nx.MultiDiGraph, fmt: str) -> bytes | str:
     _title_and_legend(figure, graph)
     out = io.BytesIO()
     # svg.fonttype none keeps SVG labels as <text>: searchable, and parseable by tests
-    with matplotlib.rc_context({"svg.fonttype": "none"}):
+    # A glyph the font lacks (an emoji someone typed) is drawn as a box, not warned about in
+    # lines of Python on the person's terminal.
+    with matplotlib.rc_context({"svg.fonttype": "none"}), warnings.catch_warnings():
+        warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font", UserWarning)
         figure.savefig(out, format=fmt, dpi=130, facecolor="white")
     return out.getvalue() if fmt == "png" else out.getvalue().decode("utf-8")
 

@@ -157,6 +157,26 @@ def test_too_many_values_are_refused() -> None:
         parse_text("[" + ", ".join(["1"] * 200) + "]", "many", limits=Limits(max_values=100))
 
 
+@pytest.mark.parametrize("json_only", [False, True])
+def test_the_depth_limit_counts_scalars_and_a_flat_list_is_one_level(json_only: bool) -> None:
+    limits = Limits(max_depth=3, max_values=10_000)
+    parse_text("[[[]], [1, 2], " + ", ".join(["3"] * 5_000) + "]", "flat", json_only=json_only,
+               limits=limits)
+    with pytest.raises(DocumentError, match="nested deeper than 3 levels"):
+        parse_text("[[[[]]]]", "deep", json_only=json_only, limits=limits)
+    with pytest.raises(DocumentError, match="nested deeper than 3 levels"):
+        parse_text("[[1, [2]]]", "deep", json_only=json_only, limits=limits)
+    with pytest.raises(DocumentError, match="more than 10,000 values"):
+        parse_text("[[" + ", ".join(["1"] * 10_000) + "]]", "many", json_only=json_only,
+                   limits=limits)
+
+
+def test_escape_codes_in_a_key_are_shown_not_obeyed() -> None:
+    error = fails('"\\e]0;owned\\a\\u202e": 1')
+    assert error.path == "\\x1b]0;owned\\x07\\u202e"
+    assert "\x1b" not in str(error) and "\u202e" not in str(error)
+
+
 def test_text_that_is_not_utf8_or_has_control_characters(tmp_path: Path) -> None:
     latin = tmp_path / "latin.yaml"
     latin.write_bytes("name: caf\xe9\n".encode("latin-1"))

@@ -1,0 +1,3 @@
+﻿name: [1, 2]
+sessions: 7
+format: {}
