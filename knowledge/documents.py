@@ -174,7 +174,7 @@ def parse_text(text: str, file: str, *, json_only: bool = False,
     try:
         if json_only:
             data = json.loads(text, object_pairs_hook=_unique_keys)
-            _check_size(_json_children, data, file, limits, error)
+            _check_size(_json_children, (list, dict), data, file, limits, error)
             return data
         return _parse_yaml(text, file, limits, error)
     except RecursionError:
@@ -235,7 +235,8 @@ def _parse_yaml(text: str, file: str, limits: Limits, error: type[DocumentError]
         node = loader.get_single_node()
         if node is None:
             return None
-        _check_size(_yaml_children, node, file, limits, error)
+        _check_size(_yaml_children, (yaml.SequenceNode, yaml.MappingNode), node, file, limits,
+                    error)
         _check_keys(node, file, error)
         return loader.construct_document(node)
     finally:
@@ -258,8 +259,8 @@ def _json_children(value: Any) -> list[Any]:
     return []
 
 
-def _check_size(children: Callable[[Any], list[Any]], root: Any, file: str, limits: Limits,
-                error: type[DocumentError]) -> None:
+def _check_size(children: Callable[[Any], list[Any]], containers: tuple[type, ...], root: Any,
+                file: str, limits: Limits, error: type[DocumentError]) -> None:
     """Refuse a tree that is too deep, or too large once aliases are expanded.
 
     Sizes are counted per node and memoised, so a "billion laughs" bomb is measured in time
@@ -286,7 +287,7 @@ def _check_size(children: Callable[[Any], list[Any]], root: Any, file: str, limi
         kids = children(node)
         if kids and depth >= limits.max_depth:  # its children, scalars too, are deeper
             raise error(file, "", f"nested deeper than {limits.max_depth} levels")
-        nested = [k for k in kids if children(k)]
+        nested = [k for k in kids if isinstance(k, containers) and children(k)]
         stack.append((node, depth, nested))
         stack.extend((k, depth + 1, None) for k in nested if id(k) not in size)
 
