@@ -118,8 +118,9 @@ def _box(axes: object, centre: tuple[float, float], width: float, data: dict[str
         (x - width / 2, y - BOX_H / 2), width, BOX_H, boxstyle="round,pad=0,rounding_size=0.08",
         facecolor=COLOURS[kind], edgecolor=COLOURS["problem"] if chain else "#333333",
         linewidth=2.2 if chain else 0.8, zorder=2))
+    # parse_math off: a label with two dollar signs is what someone said, not mathtext
     axes.text(x, y, str(data["label"]), ha="center", va="center", fontsize=FONT,  # type: ignore[attr-defined]
-              zorder=3, color="#111111")
+              zorder=3, color="#111111", parse_math=False)
 
 
 def _title_and_legend(figure: Figure, graph: nx.MultiDiGraph) -> None:

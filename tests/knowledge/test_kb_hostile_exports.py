@@ -68,6 +68,20 @@ def test_every_export_of_hostile_text_parses_back(seed: int) -> None:
     text.encode("utf-8")
 
 
+@pytest.mark.parametrize("fmt", ["png", "svg"])
+def test_dollar_signs_are_drawn_as_said_not_read_as_mathtext(fmt: str) -> None:
+    said = ["${x}']sleep{'lost", "$\\frac{", "costs $5 or $6", "$$", "^_^ $_$"]
+    triples = [TripleRecord(i + 1, Concept(f"p{i}", text), Concept(f"c{i}", "get cold"), None,
+                            (), AT, (Credit("Max", "problem", AT),))
+               for i, text in enumerate(said)]
+    picture = render(build_graph(triples, {}), fmt)
+    if fmt == "svg":
+        shown = "".join(ET.fromstring(str(picture).encode("utf-8")).itertext())
+        assert all(text in shown for text in said), shown
+    else:
+        assert isinstance(picture, bytes) and picture.startswith(b"\x89PNG")
+
+
 def test_kb_commands_show_escape_codes_instead_of_obeying_them(tmp_path, capsys) -> None:  # type: ignore[no-untyped-def]
     from apprentice.cli import main
     from apprentice.knowledge.records import Teaching
