@@ -147,8 +147,8 @@ def visitors(sizes: argparse.Namespace) -> list[str]:
                                 ("rss MB", [round(s.rss_mb) for s in samples], rss)):
         lines.append(f"{what}: first {values[0]}, last {values[-1]}, max {max(values)}; "
                      f"max/first {ratio:.3f} (target <= 1.10: {_verdict(ratio <= 1.10)})")
-    lines.append(f"{sizes.visitors} visitors in {seconds:.1f} s; threads before the first "
-                 f"{before}, after the Mind stopped {threading.active_count()}")
+    lines.append(f"{sizes.visitors} visitors in {seconds:.1f} s; threads with the Mind running "
+                 f"before any visitor {before}, once it stopped {threading.active_count()}")
     return [*lines, f"visitors: {_verdict(threads <= 1.10 and rss <= 1.10)}"]
 
 

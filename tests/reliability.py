@@ -96,6 +96,12 @@ def revision(path: Path) -> str | None:
     return str(row[0]) if row else None
 
 
+def remove(path: Path) -> None:
+    """A SQLite file and its write-ahead log."""
+    for part in (path, path.with_name(path.name + "-wal"), path.with_name(path.name + "-shm")):
+        part.unlink(missing_ok=True)
+
+
 def opening(path: Path, kill_after: float | None = None) -> tuple[bool, float]:
     """Open ``path`` in a new process; SIGKILL it ``kill_after`` seconds after it is ready (None:
     let it finish). Returns whether it finished and how long it ran after being ready."""
@@ -146,7 +152,7 @@ def kill_trials(folder: Path, trials: int, seed: int, template: Path | None = No
             figures.between += 1
             figures.problems.append(f"{path.name}: revision {revision(path)}")
         _reopen(path, triples, figures)
-        path.unlink(missing_ok=True)
+        remove(path)
     return figures
 
 
@@ -156,7 +162,7 @@ def _open_seconds(folder: Path, template: Path | None) -> float:
         shutil.copyfile(template, path)
     finished, seconds = opening(path)
     assert finished and revision(path) == HEAD
-    path.unlink()
+    remove(path)
     return seconds
 
 
@@ -193,7 +199,7 @@ def race_trials(folder: Path, trials: int, processes: int = 4) -> list[str]:
                                 + (err.strip().splitlines() or ["?"])[-1])
         if revision(path) != HEAD:
             failures.append(f"trial {trial}: revision {revision(path)}")
-        path.unlink(missing_ok=True)
+        remove(path)
     return failures
 
 
