@@ -9,6 +9,7 @@ the full provenance is in the other formats.
 from __future__ import annotations
 
 import io
+import warnings
 
 import matplotlib
 import networkx as nx
@@ -55,7 +56,10 @@ def draw(graph: nx.MultiDiGraph, fmt: str) -> bytes | str:
     _title_and_legend(figure, graph)
     out = io.BytesIO()
     # svg.fonttype none keeps SVG labels as <text>: searchable, and parseable by tests
-    with matplotlib.rc_context({"svg.fonttype": "none"}):
+    # A glyph the font lacks (an emoji someone typed) is drawn as a box, not warned about in
+    # lines of Python on the person's terminal.
+    with matplotlib.rc_context({"svg.fonttype": "none"}), warnings.catch_warnings():
+        warnings.filterwarnings("ignore", r"Glyph \d+ .* missing from font", UserWarning)
         figure.savefig(out, format=fmt, dpi=130, facecolor="white")
     return out.getvalue() if fmt == "png" else out.getvalue().decode("utf-8")
 
@@ -114,8 +118,9 @@ def _box(axes: object, centre: tuple[float, float], width: float, data: dict[str
         (x - width / 2, y - BOX_H / 2), width, BOX_H, boxstyle="round,pad=0,rounding_size=0.08",
         facecolor=COLOURS[kind], edgecolor=COLOURS["problem"] if chain else "#333333",
         linewidth=2.2 if chain else 0.8, zorder=2))
+    # parse_math off: a label with two dollar signs is what someone said, not mathtext
     axes.text(x, y, str(data["label"]), ha="center", va="center", fontsize=FONT,  # type: ignore[attr-defined]
-              zorder=3, color="#111111")
+              zorder=3, color="#111111", parse_math=False)
 
 
 def _title_and_legend(figure: Figure, graph: nx.MultiDiGraph) -> None:
