@@ -20,6 +20,7 @@ import random
 import re
 import shutil
 import signal
+import statistics
 import sqlite3
 import subprocess
 import sys
@@ -137,10 +138,11 @@ class KillFigures:
 def kill_trials(folder: Path, trials: int, seed: int, template: Path | None = None,
                 triples: int = 0) -> KillFigures:
     """Kill processes opening a copy of ``template`` (None: a new file) at random moments, spread
-    over how long an undisturbed open takes; then open every file with the real store."""
+    over how long an undisturbed open typically takes (the median of three, so that one slow
+    open does not put most kills after the end); then open every file with the real store."""
     rng, figures = random.Random(seed), KillFigures()
     start = revision(template) if template else None
-    window = _open_seconds(folder, template) * 1.3
+    window = statistics.median(_open_seconds(folder, template) for _ in range(3)) * 0.9
     for trial in range(trials):
         path = folder / f"kill{seed}-{trial}.sqlite"
         if template is not None:
