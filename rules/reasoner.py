@@ -427,8 +427,9 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
                 builder.add(statement)
         count = 0
         with control.backend() as backend:
-            for count, fact in enumerate(facts, 1):
+            for fact in facts:
                 backend.add_rule([backend.add_atom(fact)])
+                count += 1
         control.ground([("base", []), *([("explain", [])] if explain else [])])
         shown: list[Symbol] = []
 

@@ -20,8 +20,8 @@ import random
 import re
 import shutil
 import signal
-import statistics
 import sqlite3
+import statistics
 import subprocess
 import sys
 import threading
