@@ -155,6 +155,17 @@ def _parse_rate(nlp: Any) -> float:
     return len(lines) / (time.perf_counter() - began)
 
 
+def _together(visitor: Any, visitors: int) -> float:
+    """Run `visitor(n)` for n in range(visitors), each on a thread of its own; the seconds."""
+    threads = [threading.Thread(target=visitor, args=(n,)) for n in range(visitors)]
+    began = time.perf_counter()
+    for thread in threads:
+        thread.start()
+    for thread in threads:
+        thread.join()
+    return time.perf_counter() - began
+
+
 def concurrent(mind: Any, runs: int, visitors: int) -> dict[str, float]:
     """`visitors` threads, `runs` conversations in all, each visitor following its script."""
     expected = {}
@@ -182,13 +193,7 @@ def concurrent(mind: Any, runs: int, visitors: int) -> dict[str, float]:
                         crossed.append(f"crowd{number} {line!r}: {reply.acts} != {acts}")
             talk.end()
 
-    threads = [threading.Thread(target=visitor, args=(n,)) for n in range(visitors)]
-    began = time.perf_counter()
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join()
-    seconds = time.perf_counter() - began
+    seconds = _together(visitor, visitors)
     for line in crossed[:5]:
         print("  crossed:", line, file=sys.stderr)
     return {"crowd_conversations": (runs // visitors) * visitors,
@@ -221,13 +226,8 @@ def paced(mind: Any, visitors: int, rate: float, turns: int) -> dict[str, float]
             time.sleep(chance.expovariate(1 / pause))
         talk.end()
 
-    threads = [threading.Thread(target=visitor, args=(n,)) for n in range(visitors)]
-    began = time.perf_counter()
-    for thread in threads:
-        thread.start()
-    for thread in threads:
-        thread.join()
-    return {"paced_offered": rate, "paced_rate": len(times) / (time.perf_counter() - began),
+    seconds = _together(visitor, visitors)
+    return {"paced_offered": rate, "paced_rate": len(times) / seconds,
             "paced_median_ms": statistics.median(times), "paced_p99_ms": _pct(times, 0.99)}
 
 
