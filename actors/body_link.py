@@ -28,6 +28,7 @@ from apprentice.actors.messages import Perceive, Reason
 from apprentice.actors.shell import request
 from apprentice.actors.system import Mind
 from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.trust import TrustPolicy
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.preteach import preteach
@@ -141,7 +142,8 @@ def check_phrases(checks: Iterable[Mapping[str, Any]]) -> list[str]:
 def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool = True,
                   trace: bool = False,
                   clock: Callable[[float], datetime] | None = None,
-                  robot: str | None = None) -> Iterator[MindLink]:
+                  robot: str | None = None, channel: str | None = None,
+                  trust: TrustPolicy | None = None) -> Iterator[MindLink]:
     """Pre-teach a scenario's knowledge, start the mind on it, and link it for the body.
 
     Args:
@@ -151,13 +153,16 @@ def scenario_mind(scenario: Scenario, db: str | None = None, *, converse: bool =
         trace: Print the messages between the mind's actors.
         clock: Simulated seconds to mind time (default: the scenario's day).
         robot: Which robot of a fleet the body is (recorded with what it learns).
+        channel: The source what is taught counts as (a console session); None: per person.
+        trust: The trust policy; None: the shipped one.
 
     Yields:
         The link; the mind stops (with every actor still running) when the block ends.
     """
     with ExitStack() as stack:
         db = _taught(stack, scenario, db)
-        mind = stack.enter_context(Mind(db, trace=trace, robot=robot))
+        mind = stack.enter_context(Mind(db, trace=trace, robot=robot, channel=channel,
+                                        trust=trust))
         yield MindLink(mind, scenario.mall, scenario.weather, scenario.day,
                        check_phrases(scenario.checks), converse, clock)
 

@@ -148,8 +148,9 @@ def run_sim_chat(args: argparse.Namespace) -> int:
         KeyboardInterrupt: On Ctrl-C, after the body and the mind stopped.
     """
     from apprentice.actors.body_link import scenario_mind
+    from apprentice.chat import console_channel
     from apprentice.recorder import Recorder, known_now
-    from apprentice.settings import shown_url
+    from apprentice.settings import resolve_trust, shown_url
     from apprentice.sim.scenario import load_scenario
 
     interactive = sys.stdin.isatty()
@@ -160,7 +161,9 @@ def run_sim_chat(args: argparse.Namespace) -> int:
 
         prune_at_start(args.db, args.log_retention)
     with scenario_mind(scenario, args.db, converse=False, trace=args.trace,
-                       clock=lambda _now: datetime.now(), robot=args.robot) as link:
+                       clock=lambda _now: datetime.now(), robot=args.robot,
+                       channel=console_channel(args.robot),
+                       trust=resolve_trust(args.trust)) as link:
         printer = TimelinePrinter.start(sys.stderr)
         body = EmbodimentActor.start(scenario.path, link, [printer], realtime=True,
                                      console=True)

@@ -102,3 +102,20 @@ def test_a_console_suggestion_is_shown_where_to_buy_and_the_way_is_guided() -> N
     session.advance(1.0)
     assert any(e.kind == "planned" and e.text.startswith('guide("Tina"')
                for e in executive.timeline)
+
+
+def test_chat_in_the_mall_follows_the_trust_policy_given_with_trust(tmp_path: Path) -> None:
+    db = tmp_path / "mall.sqlite"
+    policy = tmp_path / "policy.yaml"
+    policy.write_text("banned: [Max]\n", encoding="utf-8")
+    run = subprocess.run([*APPRENTICE, "chat", "--sim", str(FREEZING), "--db", str(db),
+                          "--trust", str(policy)],
+                         input="".join(f"{line}\n" for line in MAX_LINES), capture_output=True,
+                         text=True, timeout=120, env=ENV)
+    assert run.returncode == 0, run.stderr
+    assert "Robot: I am sorry, I cannot learn from you." in run.stdout.splitlines()
+    kb = KnowledgeBase(str(db))
+    try:
+        assert kb.count() == 0
+    finally:
+        kb.close()
