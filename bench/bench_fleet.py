@@ -29,6 +29,7 @@ import argparse
 import multiprocessing
 import os
 import queue
+import random
 import sys
 import tempfile
 import threading
@@ -85,11 +86,18 @@ class Robot:
         self.unacknowledged = 0  # saved, though the teacher heard an apology (see teach)
         self.stories: list[str] = []  # what the robot said in each case counted as never/unlearned
         self.lock = threading.Lock()
+        self.random = random.Random(index)  # the same pauses on every run
         self.mailboxes = [queue.Queue[tuple[str, float]]() for _ in range(conversations)]
+
+    def pause(self) -> float:
+        """Seconds a person takes to read a reply and say the next line: `think` on average,
+        between half and one and a half times it, so people do not speak in step."""
+        with self.lock:
+            return self.think * self.random.uniform(0.5, 1.5)
 
     def hear(self, conversation: Any, line: str, think: bool = True) -> Any:
         if think and self.think:
-            time.sleep(self.think)  # the visitor reads the reply and types the next line
+            time.sleep(self.pause())  # the person reads the reply and says the next line
         started = time.perf_counter()
         reply = conversation.hear(line, datetime.now())
         with self.lock:
@@ -168,6 +176,9 @@ class Robot:
             self.stories.append(f"never {what!r} on robot {self.index}: {said[:4]} ...")
 
     def teacher(self, slot: int) -> None:
+        with self.lock:  # people arrive one by one, not all in the same instant
+            arrival = self.random.uniform(0, self.think * 2)
+        time.sleep(arrival)
         for round_ in range(self.rounds):
             self.teach(slot, round_)
 
@@ -296,8 +307,10 @@ def main() -> None:
     parser.add_argument("--rounds", type=int, default=2)
     parser.add_argument("--backends", nargs="+", default=["postgresql", "sqlite"],
                         choices=["postgresql", "sqlite"])
-    parser.add_argument("--think", type=float, default=1.0,
-                        help="seconds a visitor takes before each line (0: as fast as possible)")
+    parser.add_argument("--think", type=float, default=3.0,
+                        help="seconds a person takes on average to read a reply and say the "
+                             "next line, drawn between half and 1.5 times it (0: as fast as "
+                             "possible)")
     parser.add_argument("--fault", action="store_true",
                         help="stop the PostgreSQL server mid-run for a few seconds")
     parser.add_argument("--outage", type=float, default=3.0, help="seconds it stays away")
@@ -312,7 +325,7 @@ def main() -> None:
         parser.error("too many teachings for the distinct things this benchmark can name")
     print(f"{args.robots} robots x {args.conversations} conversations x {args.rounds} rounds "
           f"(each round: greet 1 turn, teach 4 turns, use 2 turns); {args.think:g} s "
-          "thinking before each line")
+          "on average before each line")
     from apprentice.settings import LOG_DIR_VARIABLE
 
     for backend in args.backends:
