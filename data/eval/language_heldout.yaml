@@ -165,3 +165,194 @@ sections:
       - {problem: "I lost my keys.", cause: "I can't get into my flat.", answer: "My neighbour has a dog.", slot: none}
       - {problem: "It's raining.", cause: "I'll get wet.", answer: "I hate umbrellas.", slot: none}
       - {problem: "It's raining.", cause: "I'll get wet.", answer: "Wait inside until it stops.", slot: solution}
+  - name: problems (old blind, seen)
+    category: 1
+    expect: {problem: true}
+    items:
+      - My youngest has been stung by a wasp.
+      - I've dropped my earring down the escalator.
+      - Our pushchair has a puncture.
+      - My contact lens fell out.
+      - I think I've been overcharged.
+      - The automatic doors won't open.
+      - My coffee's gone cold.
+      - I've got blisters from these new shoes.
+      - The queue is massive.
+      - My husband's wandered off again.
+      - I'm absolutely boiling.
+      - There's water leaking from the ceiling.
+      - I can't find the baby changing room.
+      - My card got stuck in the machine.
+      - I've lost track of my friends.
+      - The Wi-Fi isn't working.
+      - I'm sopping wet.
+      - My nose won't stop running.
+      - I've run out of battery.
+      - Oh no, the car park's locked.
+      - My sandwich is stale.
+      - I feel really rough today.
+      - I've hurt my back lifting the shopping.
+      - We've missed the start of the film.
+      - The toilet's blocked.
+      - My mum's feeling faint.
+      - I'm parched.
+      - It's bucketing down.
+      - My phone screen's cracked.
+      - I can't stop sneezing.
+  - name: no problem (old blind, seen)
+    category: 1
+    expect: {problem: false}
+    items:
+      - We're having a lovely afternoon.
+      - The escalator is working fine now.
+      - My son got a new bike for his birthday.
+      - I just picked up my glasses.
+      - This café does great cake.
+      - I'm off to the library.
+      - We found a parking space straight away.
+      - My wife is buying shoes.
+      - It's warm and sunny.
+      - I'm not in a hurry.
+      - The queue was short today.
+      - I'm happy with my new coat.
+      - My phone is working again.
+      - The kids are playing nicely.
+      - I've had my lunch already.
+      - The music in here is lovely.
+      - I got a bargain.
+      - Thanks for your help earlier.
+      - I'll see you next week.
+      - My husband likes the rain.
+  - name: concept and person (old blind, seen)
+    category: 2
+    items:
+      - {say: "My sister is freezing cold.", meets: "I'm freezing.", about: "my sister", problem: true}
+      - {say: "My boy's starving.", meets: "I'm hungry.", problem: true}
+      - {say: "We're shattered.", meets: "I'm tired.", problem: true}
+      - {say: "I've misplaced my car keys.", meets: "I lost my car keys.", problem: true}
+      - {say: "I can't find my car keys anywhere.", meets: "I can't find my car keys.", problem: true, polarity: neg}
+      - {say: "I've got a rotten cold.", meets: "I have a cold.", problem: true}
+  - name: slots (old blind, seen)
+    category: 5
+    slots:
+      - {problem: "My coffee's gone cold.", answer: "Ask for a new one.", slot: none}
+      - {problem: "My coffee's gone cold.", answer: "I won't enjoy it.", slot: cause}
+      - {problem: "I've got blisters.", answer: "I can't walk properly.", slot: cause}
+      - {problem: "I've got blisters.", cause: "I can't walk properly.", answer: "Buy plasters at the chemist.", slot: solution}
+      - {problem: "I've got blisters.", cause: "I can't walk properly.", answer: "My shoes were cheap.", slot: none}
+      - {problem: "The toilet's blocked.", cause: "Nobody can use it.", answer: "Tell the cleaners.", slot: solution}
+      - {problem: "The toilet's blocked.", cause: "Nobody can use it.", answer: "It happened last week too.", slot: none}
+  # Written for issue 9 (categories 1-3, 8) before the analyser was changed for them: new topics
+  # (pets, children, health, shops, transport, weather, tech), companions, typos and emoji.
+  - name: problems, new topics (issue 9)
+    category: 1
+    expect: {problem: true}
+    items:
+      - The dog's been sick in the car.
+      - My cat has fleas.
+      - Our dog ran off in the park.
+      - My daughter's got chickenpox.
+      - The baby's got a temperature.
+      - My kid has a nosebleed.
+      - I've got a splinter in my thumb.
+      - My wife has a migraine.
+      - I've been bitten by a mosquito.
+      - We've been ripped off at the market.
+      - My knee's swollen.
+      - I feel awful.
+      - My mate's feeling poorly.
+      - The shop's sold out of bread.
+      - The milk's gone off.
+      - These bananas are mouldy.
+      - The bus never turned up.
+      - Our train's been cancelled.
+      - The bus is packed.
+      - The traffic is horrendous.
+      - The roof is leaking.
+      - There's smoke coming out of the toaster.
+      - My laptop keeps crashing.
+      - My phone's frozen.
+      - The printer has jammed again.
+      - My feet are killing me.
+      - I've run out of nappies.
+      - My tyre's gone flat.
+      - My little girl has a tummy bug.
+      - I've chipped my tooth.
+      - We got soaked at the bus stop.
+      - My glasses are scratched.
+      - I've been stuck in traffic for an hour.
+      - The hamster's escaped.
+      - The toast is burnt.
+      - My bike's been nicked.
+  - name: no problem, looks like one (issue 9)
+    category: 1
+    expect: {problem: false}
+    items:
+      - I dropped by to say hi.
+      - The film was sick!
+      - I'm dying to see it.
+      - My dog loves the snow.
+      - The kids had a brilliant time.
+      - My cat is sleeping on the sofa.
+      - The bus was on time today.
+      - The new phone is really fast.
+      - I fixed my bike.
+      - We're off to the park.
+      - The baby's feeling much better.
+      - My mate bought a new car.
+      - It's a lovely sunny morning.
+      - The queue went quickly.
+      - The doctor said I'm fine.
+      - The soup is nice and hot.
+      - My laptop's been fixed.
+      - I cleaned the car this morning.
+      - The sale ends tomorrow.
+      - We caught the early train.
+      - My wife loves this shop.
+      - That's a huge relief.
+      - The shop is huge.
+      - The view from the top floor is amazing.
+      - I found my keys.
+      - My son passed his driving test.
+      - The storm has passed.
+      - I'm not hungry any more.
+      - It's nice and cool in here.
+      - My tooth doesn't hurt any more.
+      - I broke my record at the gym!
+      - I've lost weight!
+      - My daughter is a nurse.
+      - ive just had a cuppa
+      - The puppy is so cute.
+      - What a gorgeous dog!
+      - It's warm and cosy in here.
+  - name: same concept, new words (issue 9)
+    category: 2
+    items:
+      - {say: "My husband has a nasty cough.", meets: "I have a cough.", about: "my husband", problem: true}
+      - {say: "My mate's knackered.", meets: "I'm tired.", about: "my mate", problem: true}
+      - {say: "The kids are famished.", meets: "I'm hungry.", about: "the kids", problem: true}
+      - {say: "I've got a stinking cold.", meets: "I have a cold.", problem: true}
+      - {say: "My little girl is freezing cold.", meets: "I'm freezing.", problem: true}
+      - {say: "I feel ill.", meets: "I am sick.", problem: true}
+      - {say: "My wife's furious.", meets: "I'm angry.", about: "my wife", problem: true}
+      - {say: "I'm drenched.", meets: "I am wet.", problem: true}
+      - {say: "I'm utterly exhausted.", meets: "I'm tired.", problem: true}
+      - {say: "My son's got a horrid rash.", meets: "I have a rash.", problem: true}
+      - {say: "My girl's shattered.", meets: "I'm tired.", problem: true}
+      - {say: "I'm thirsty.", not_meets: "I'm tired.", problem: true}
+      - {say: "I've got a cough.", not_meets: "I have a cold.", problem: true}
+  - name: garbled (issue 9)
+    category: 8
+    items:
+      - {say: "im freezing", meets: "I'm freezing.", problem: true}
+      - {say: "my sons lost his shoe", problem: true}
+      - {say: "I lost my umbrela", meets: "I lost my umbrella.", problem: true}
+      - {say: "Im so tird", problem: true}
+      - {say: "ive lost my phone 😭", meets: "I've lost my phone.", problem: true}
+      - {say: "cant find the toilets", problem: true}
+      - {say: "the lifts broken", problem: true}
+      - {say: "☔☔ its raining", meets: "It is raining.", problem: true}
+      - {say: "my wife doesnt feel well", problem: true}
+      - {say: "my laptop wont turn on", problem: true}
+      - {say: "thanks 😊", problem: false}
+      - {say: "lovely day 😎", problem: false}
