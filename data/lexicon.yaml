@@ -20,6 +20,12 @@ body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, e
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish]
 
+# Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
+# ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
+# done to someone ("my bike's been nicked", "pinched": stolen).
+ailments: [temperature, bug, lurgy, runs, trots, sniffles]
+harms: [nick, pinch]
+
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,
   big, heavy, splitting, pounding, raging, awful, stinking, wee, tiny, little]
@@ -37,7 +43,9 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
 # Only the canonical key changes; the robot still says the words as the person said them.
 synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
-  drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose}
+  drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
+  # British: "shattered" is tired (WordNet has only the sense "broken").
+  shattered: tired}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

@@ -23,6 +23,7 @@ from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.safety import Verdict, screen_for
+from apprentice.nlp.situations import pleasant, shape, verb_clitic, visit
 from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
@@ -183,6 +184,8 @@ class SemanticAnalyser:
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = TAG_QUESTION.sub(".", text)
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
+        if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
+            doc = self.nlp(clitic)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated
         start = self._skip_fillers(doc)
@@ -352,6 +355,7 @@ class SemanticAnalyser:
             liked = head is not None and not complaint and (
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
+                or pleasant(main)  # "It's warm and sunny"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             problem = kind != "question" and not liked and (
@@ -399,7 +403,8 @@ class SemanticAnalyser:
             return False
         if negated:
             return any(c.dep_ == "expl" for c in head.children) or any(
-                d.lower_ == "any" for c in head.children for d in c.children)
+                d.lower_ == "any" and c.lower_ != "more"  # "not hungry any more" is fine
+                for c in head.children for d in c.children)
         if any(c.dep_ == "expl" for c in head.children) and any(
                 t.lower_ in ("nowhere", "nothing", "nobody", "none") for t in head.subtree):
             return True
@@ -459,7 +464,7 @@ class SemanticAnalyser:
         past = head.tag_ in ("VBD", "VBN") or any(c.dep_ == "aux" and c.lemma_ == "have"
                                                   for c in head.children) or (
             head.tag_ == "VBP" and lemma is not None and lemma != head.lower_)
-        if head.pos_ == "VERB" and past and clause.subject != "you" and (
+        if head.pos_ == "VERB" and past and clause.subject != "you" and not visit(head) and (
                 head.lemma_ in words.mishaps or lemma in words.mishaps):
             return "problem"  # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk"
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
@@ -486,7 +491,7 @@ class SemanticAnalyser:
             return "maybe"  # "I left my umbrella on the bus"
         if past and possessed and thing:
             return "maybe"  # "The machine ate my card"
-        return None
+        return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
 
     def _means(self, span: Span) -> bool:
         """ "By wearing a coat.", "With an umbrella.": the means to an end, a way to solve it."""

@@ -89,9 +89,19 @@ def is_content(token: Token) -> bool:
     if token.dep_ == "amod" and token.lower_ in lexicon().degree and \
             token.head.pos_ in ("NOUN", "PROPN"):
         return False  # "a nasty cough" is "a cough"
+    if token.dep_ in ("amod", "compound") and _rates_ailment(token):
+        return False  # "a rotten cold", "a horrid rash" are "a cold", "a rash"
     if token.lower_ in lexicon().intensifiers and token.dep_ in ("advmod", "amod", "npadvmod"):
         return False  # "dead tired" drops "dead"; "my phone is dead" keeps it
     return any(ch.isalnum() for ch in token.text)
+
+
+def _rates_ailment(token: Token) -> bool:
+    """An evaluative word before an ailment ("rotten" in "a rotten cold")."""
+    words = lexicon()
+    return token.head.lemma_.lower() in words.ailments and (
+        token.lower_ in words.negative or token.lower_ in words.bad_states
+        or token.lower_ in words.degree)
 
 
 def _links_state(token: Token) -> bool:
@@ -109,8 +119,14 @@ def is_person(tokens: Sequence[Token]) -> bool:
 
 
 def make_key(tokens: Iterable[Token]) -> str:
-    """The canonical key of some tokens: their content lemmas, sorted, without duplicates."""
-    return " ".join(sorted({key_lemma(t) for t in tokens if is_content(t)}))
+    """The canonical key of some tokens: their content lemmas, sorted, without duplicates.
+
+    A canonical word goes when a stronger word close to it is there: "freezing cold" is
+    "freezing" (WordNet's `close:` words, data/wordnet.yaml), as "boiling hot" would be.
+    """
+    lemmas = {key_lemma(t) for t in tokens if is_content(t)}
+    close = lexicon().close
+    return " ".join(sorted(lemmas - {close[w] for w in lemmas if w in close}))
 
 
 def concept_from(head: Token, tokens: Sequence[Token],

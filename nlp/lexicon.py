@@ -68,6 +68,17 @@ class Lexicon:
     people: frozenset[str] = frozenset()
     good_states: frozenset[str] = frozenset()
     close: dict[str, str] = dataclasses.field(default_factory=dict)  # word -> close canonical
+    ailments: frozenset[str] = frozenset()  # "a migraine", "a puncture", "fleas"
+    harms: frozenset[str] = frozenset()  # "been overcharged", "been stung", "rip_off"
+    strays: frozenset[str] = frozenset()  # "escaped", "run_off"
+    stray_off: frozenset[str] = frozenset()  # "wander" with off/away
+    visits: frozenset[str] = frozenset()  # "drop_by": no mishap
+    bad_states: frozenset[str] = frozenset()  # antonyms of good states ("stale", "unwell")
+    burdens: frozenset[str] = frozenset()  # what one puts up with ("queue", "wait", "bill")
+    excess: frozenset[str] = frozenset()  # a lot of it ("massive", "endless")
+    # Derived from VADER (data/valence.yaml, tools/derive_valence.py):
+    negative: frozenset[str] = frozenset()
+    positive: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -116,6 +127,8 @@ class LexiconFile(Schema):
     dismay: Words = ()
     body: Words = ()
     failures: Words = ()
+    ailments: Words = ()
+    harms: Words = ()
 
 
 class WordNetFile(Schema):
@@ -127,6 +140,21 @@ class WordNetFile(Schema):
     people: Words
     good_states: Words = ()
     close: dict[Word, Words] = {}
+    ailments: Words = ()
+    harms: Words = ()
+    strays: Words = ()
+    stray_off: Words = ()
+    visits: Words = ()
+    bad_states: Words = ()
+    burdens: Words = ()
+    excess: Words = ()
+
+
+class ValenceFile(Schema):
+    """The schema of data/valence.yaml, derived from VADER by tools/derive_valence.py."""
+
+    negative: Words
+    positive: Words
 
 
 class ContextsFile(Schema):
@@ -163,8 +191,9 @@ def _load_yaml(name: str) -> dict[str, Any]:
 # --- loading ------------------------------------------------------------------------------------
 
 def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
-                 wordnet: str | Path | None = DATA / "wordnet.yaml") -> Lexicon:
-    """The word classes of a lexicon file, validated, with those derived from WordNet.
+                 wordnet: str | Path | None = DATA / "wordnet.yaml",
+                 valence: str | Path | None = DATA / "valence.yaml") -> Lexicon:
+    """The word classes of a lexicon file, validated, with those derived from WordNet and VADER.
 
     The lexicon's own synonyms win over WordNet's.
 
@@ -176,7 +205,16 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
     synonyms = {word: canonical for canonical, words in (derived.synonyms.items() if derived
                                                           else ()) for word in words}
     synonyms.update(doc.synonyms)
+    rated = load(ValenceFile, valence, error=LexiconFileError) if valence else None
+    situations = {name: frozenset(getattr(derived, name)) if derived else frozenset()
+                  for name in ("ailments", "harms", "strays", "stray_off", "visits",
+                               "bad_states", "burdens", "excess")}
+    situations["ailments"] |= frozenset(doc.ailments)  # everyday senses WordNet lacks
+    situations["harms"] |= frozenset(doc.harms)
     return Lexicon(
+        **situations,
+        negative=frozenset(rated.negative) if rated else frozenset(),
+        positive=frozenset(rated.positive) if rated else frozenset(),
         degree=frozenset(doc.degree), dismay=doc.dismay,
         mishaps=frozenset(derived.mishaps) if derived else frozenset(),
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),

@@ -95,6 +95,20 @@ NOT_WRONG = KEEP_APART - {"dead", "full", "down"} | {
     "funky", "gluey", "glutinous", "gummy", "mucilaginous", "viscid", "viscous", "pasty",
     "noisome", "fetid", "foetid", "off", "fidgety", "fretful", "lacerate", "unkept", "mussy",
     "busy", "wet"}
+# Good states whose antonyms are bad states ("fresh" -> "stale"): not sizes ("great" -> "small").
+BAD_OF = [sense for sense in GOOD if sense not in (("great", 1), ("quiet", 1))] + [("fresh", 1)]
+# Antonyms of good states that are no trouble in everyday talk, or mean something else.
+NOT_BAD = {"loud", "noisy", "plain", "homely", "ordinary", "simple", "unused", "used", "old",
+           "hot", "light", "funny", "negative", "sharp", "tough", "mean", "tart", "acid",
+           "atomic", "bantam", "rubber", "lesser", "pensive", "naughty", "sorry", "wild",
+           "desperate", "bitter", "elfin", "elflike", "gnomish", "midget", "micro", "pocketable",
+           "diminutive", "bittie", "bitty", "wee", "weensy", "weeny", "teensy", "teentsy",
+           "teeny", "tiny", "little", "littler", "small", "smaller", "smallish", "petite", "slim",
+           "slender", "lean", "puny", "runty", "shrimpy", "undersize", "undersized", "miniature",
+           "minute", "minuscule", "miniscule", "infinitesimal", "microscopic", "microscopical",
+           "subatomic", "lilliputian", "dinky", "dwarfish", "uncool", "riotous", "severe",
+           "autistic", "diabetic", "spastic", "paralytic", "paraplegic", "gouty", "convalescent",
+           "recovering", "suicidal", "grotesque", "chanceful", "breakneck", "heavyhearted"}
 NOT_PEOPLE = {"bastard", "filicide", "cuckold", "date", "chief", "fry", "familiar", "fellow",
               "escort", "baas", "gaffer", "ganger", "foreman", "buster", "brat", "babe", "boy",
               "girl", "eldest", "firstborn", "associate", "companion", "consort", "adopter",
@@ -143,6 +157,36 @@ CLOSE_EXTRA = {"freeze": "cold", "frozen": "cold", "shivery": "cold", "knackered
                "starve": "hungry", "soaked": "wet", "drenched": "wet"}
 
 
+# Noun senses of an ailment or mishap one can have ("got a migraine", "has a puncture", "has
+# fleas"): their hyponyms, keeping a word only when its most frequent sense is among them.
+AILMENTS = [("illness", 1), ("symptom", 1), ("injury", 1), ("pain", 1), ("mishap", 1),
+            ("ectoparasite", 1), ("infection", 1), ("wound", 1), ("misadventure", 1)]
+# Verb senses of harm done to someone ("I've been overcharged", "been stung", "been ripped off").
+HARMS = [("cheat", 1), ("injure", 1), ("bite", 1), ("sting", 1), ("rob", 1), ("attack", 1),
+         ("overcharge", 1), ("steal", 1), ("hurt", 1), ("insult", 1), ("scratch", 1)]
+NOT_HARMS = {"beat", "juggle", "short", "turn", "grass", "pull", "skin", "hit", "strike", "stroke",
+             "surprise", "occupy", "gas", "storm", "ebb", "chop", "slice", "pepper", "zap",
+             "rack", "squeeze", "wring", "hook", "plume", "soak", "pluck", "bleed", "nip",
+             "snap", "nibble", "gnaw", "surround", "circumvent", "retaliate", "shell"}
+# Going astray, said of someone else or a pet: alone ("the hamster's escaped") or with off/away
+# (STRAY_OFF: "wandered off").
+STRAYS = [("escape", 1), ("go_off", 1), ("run_away", 1)]
+STRAY_OFF = [("wander", 1)]
+# What one has to put up with, so that more of it is a problem ("The queue is massive", "The
+# bill is enormous"), and the adjectives of size and length that say there is a lot of it.
+BURDENS = [("queue", 1), ("delay", 1), ("wait", 2), ("traffic", 1), ("price", 1), ("price", 2),
+           ("cost", 1), ("bill", 2), ("fee", 1), ("fare", 1), ("crowd", 1)]
+EXCESS = [("large", 1), ("long", 1), ("long", 2)]
+NOT_EXCESS = {"great", "double", "deep", "broad", "wide", "spacious", "epic", "heroic", "far",
+              "stretch", "oblong", "polysyllabic", "sesquipedalian", "durable", "perennial",
+              "lasting", "chronic", "continuing", "extended", "extendible", "extendable",
+              "semipermanent", "longitudinal", "eternal", "agelong", "bimestrial", "ample",
+              "cosmic", "puffy", "bouffant", "lank", "elongate", "elongated", "lengthened",
+              "overnight"}
+# Visits: "I dropped by" is no mishap although "drop" is one.
+VISITS = [("visit", 1), ("drop_by", 1), ("pop_in", 1)]
+
+
 class WordNet:
     def __init__(self, root: Path) -> None:
         self.root = root
@@ -173,6 +217,15 @@ class WordNet:
         """The synset of a word's sense; the word itself when WordNet lacks that sense."""
         offsets = self.index.get((word, pos), [])
         return (pos, offsets[number - 1]) if len(offsets) >= number else word
+
+    def all_words(self, synset: tuple[str, int] | str) -> list[str]:
+        """The words of a synset, phrasal verbs too ("rip_off")."""
+        return [synset] if isinstance(synset, str) else list(self.data[synset][0])
+
+    def first(self, word: str, pos: str) -> tuple[str, int] | None:
+        """The most frequent sense of a word."""
+        offsets = self.index.get((word, pos), [])
+        return (pos, offsets[0]) if offsets else None
 
     def words(self, synset: tuple[str, int] | str) -> list[str]:
         if isinstance(synset, str):
@@ -221,11 +274,13 @@ def main() -> None:
         for similar in wn.related(synset, "&"):
             good.update(wn.words(similar))
     good -= NOT_GOOD
-    people: set[str] = set(PEOPLE_EXTRA) | {"child", "partner", "boss", "kid"}
+    people: set[str] = set(PEOPLE_EXTRA) | {"child", "partner", "boss", "kid", "boy", "girl", "lad",
+                          "lass"}
     for word, n in PEOPLE_ROOTS:
         for synset in wn.hyponyms(wn.sense(word, "noun", n), depth=1):
             people.update(w for w in wn.words(synset) if len(w) > 2 and w not in NOT_PEOPLE)
     close = _close(wn, synonyms)
+    extra = _situations(wn, good)
     groups: dict[str, list[str]] = defaultdict(list)
     for word, canonical in synonyms.items():
         groups[canonical].append(word)
@@ -243,7 +298,42 @@ def main() -> None:
     out.append("close:")
     for canonical in sorted(near):
         out.append(f"  {canonical}: [{', '.join(sorted(near[canonical]))}]")
+    for name, words in extra.items():
+        out.append(f"{name}: [{', '.join(sorted(words))}]")
     print("\n".join(out))
+
+
+def _tree(wn: WordNet, roots: list[tuple[str, int]], pos: str, depth: int) -> set[tuple[str, int] | str]:
+    return {s for word, n in roots for s in wn.hyponyms(wn.sense(word, pos, n), depth=depth)}
+
+
+def _situations(wn: WordNet, good: set[str]) -> dict[str, set[str]]:
+    """Ailments, harms, strays, visits and bad states: the word classes of nlp/situations.py."""
+    ailing = _tree(wn, AILMENTS, "noun", 6)
+    ailments = {w for s in ailing for w in wn.words(s) if wn.first(w, "noun") in ailing}
+    harmful = _tree(wn, HARMS, "verb", 3)
+    harms = {w for s in harmful for w in wn.all_words(s)
+             if "_" in w or wn.first(w, "verb") in harmful} - NOT_HARMS
+    straying = {wn.sense(word, "verb", n) for word, n in STRAYS}
+    strays = {w for s in straying for w in wn.all_words(s)
+              if "_" in w or wn.first(w, "verb") in straying}
+    burdens = {w for word, n in BURDENS
+               for w in wn.words(wn.sense(word, "noun", n))} - {"menu", "hold", "terms", "account"}
+    excess = {w for word, n in EXCESS for s in [wn.sense(word, "adj", n)]
+              for near in [s, *wn.related(s, "&")] for w in wn.words(near)} - NOT_EXCESS
+    stray_off = {w for word, n in STRAY_OFF for w in wn.words(wn.sense(word, "verb", n))}
+    visits = {w for s in _tree(wn, VISITS, "verb", 1) for w in wn.all_words(s) if "_" in w}
+    bad: set[str] = set()
+    for word, n in BAD_OF:  # the antonyms of good states and their "similar to" satellites
+        synset = wn.sense(word, "adj", n)
+        for near in [synset, *wn.related(synset, "&")]:
+            for opposite in wn.related(near, "!"):
+                for far in [opposite, *wn.related(opposite, "&")]:
+                    bad.update(wn.words(far))
+    bad -= good | KEEP_APART | NOT_BAD
+    return {"ailments": ailments, "harms": harms, "strays": strays, "stray_off": stray_off,
+            "visits": visits, "bad_states": bad, "burdens": burdens,
+            "excess": excess}
 
 
 def _close(wn: WordNet, synonyms: dict[str, str]) -> dict[str, str]:

@@ -1,0 +1,136 @@
+"""Situations that are problems by their structure and the lexical class of their words.
+
+The semantic analyser (nlp/analysis.py) asks `shape` when no complaint word, discomfort or
+mishap made a clause a problem, and `pleasant` before it reads a state as one. The word classes
+come from real resources, derived once into data/ (tools/derive_lexicon.py from WordNet 3.0,
+tools/derive_valence.py from VADER), with a few everyday British senses in data/lexicon.yaml:
+
+- having an ailment or mishap ("Our pushchair has a puncture", "My cat has fleas");
+- a harm done to someone, in the passive ("I've been overcharged", "been stung by a wasp");
+- someone or a pet gone astray ("My husband's wandered off", "The hamster's escaped");
+- a leak or breakdown said with "there is" ("There's water leaking from the ceiling");
+- a bad state of someone or something ("My sandwich is stale", "I feel awful");
+- a lot of what one has to put up with ("The queue is massive", "The wait is endless").
+
+`verb_clitic` reads "'s" after a noun as "is" or "has" when the parse took it for a possessive
+("My boy's starving", "My husband's wandered off").
+"""
+
+from __future__ import annotations
+
+from spacy.tokens import Doc, Token
+
+from apprentice.nlp.clauses import Clause
+from apprentice.nlp.concepts import LINKING
+from apprentice.nlp.lexicon import Lexicon, lexicon
+
+HAVING = frozenset({"have", "get", "got", "catch", "develop"})
+AWAY = frozenset({"off", "away"})
+STATE_DEPS = frozenset({"acomp", "attr", "oprd", "conj", "ROOT", "ccomp", "xcomp"})
+
+
+def shape(clause: Clause) -> str | None:
+    """ "problem" when the clause states one of the situations above, else None."""
+    head, words = clause.head, lexicon()
+    if head is None or clause.negated or clause.subject == "you":
+        return None
+    if head.lemma_ in HAVING and any(_ailment(c, words) for c in head.children
+                                     if c.dep_ == "dobj"):
+        return "problem"
+    if _passive(head) and (head.lemma_ in words.harms or _phrasal(head) in words.harms):
+        return "problem"
+    if clause.subject not in ("i", "we") and _astray(head, words):
+        return "problem"
+    if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
+            a.dep_ == "acl" and a.lemma_ in words.failures | words.mishaps
+            for c in head.children if c.dep_ == "attr" for a in c.children):
+        return "problem"  # "There's water leaking from the ceiling"
+    states = _states(head)
+    if any(s in words.bad_states or s in words.negative for s in states):
+        return "problem"
+    subject = clause.subject_token
+    if subject is not None and subject.lemma_.lower() in words.burdens and \
+            any(s in words.excess for s in states):
+        return "problem"  # "The queue is massive"
+    return None
+
+
+def pleasant(clause: Clause) -> bool:
+    """The state is a pleasant one: a positive word and no negative one ("It's warm and
+    sunny", "nice and cool", "The puppy is so cute")."""
+    words = lexicon()
+    states = _states(clause.head) if clause.head is not None and not clause.negated else set()
+    good = states & (words.positive | words.good_states)
+    bad = states & (words.negative | words.bad_states | words.wrong_states | words.discomfort
+                    - words.positive - words.good_states)
+    return bool(good) and not bad - {"warm", "hot", "cool"}
+
+
+def verb_clitic(doc: Doc) -> str | None:
+    """The text with "'s" read as "is" or "has" where the parse took it for a possessive, or
+    None when there is none: "My boy's starving" -> "My boy is starving"."""
+    for token in doc:
+        owner = token.head
+        if token.tag_ != "POS" or token.lower_ not in ("'s", "s") or token.i + 1 >= len(doc):
+            continue
+        after = doc[token.i + 1]
+        root = owner.head
+        possessive = owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
+            root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
+            and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
+        if possessive or after.is_punct:
+            continue
+        verb = "has" if after.lower_ in ("got", "been") or (
+            after.tag_ in ("VBN", "VBD") and after.pos_ == "VERB") else "is"
+        start = token.idx
+        return doc.text[:start].rstrip() + f" {verb}" + doc.text[start + len(token.text):]
+    return None
+
+
+def visit(head: Token) -> bool:
+    """ "I dropped by", "popped in": a visit, no mishap."""
+    return _phrasal(head) in lexicon().visits
+
+
+def _states(head: Token) -> set[str]:
+    """The words of the state a clause says: the head adjective, its conjoined adjectives and,
+    after a linking verb, its adverb ("feel poorly")."""
+    found = {head.lower_} if head.pos_ == "ADJ" and head.dep_ in STATE_DEPS else set()
+    for child in head.children:
+        if child.dep_ in ("acomp", "oprd") or (child.dep_ == "attr" and child.pos_ == "ADJ") or (
+                child.dep_ == "advmod" and head.lemma_ in LINKING and child.pos_ == "ADV"):
+            found.add(child.lower_)
+            found.update(c.lower_ for c in child.children
+                         if c.dep_ == "conj" and c.pos_ == "ADJ")
+        elif child.dep_ == "conj" and child.pos_ == "ADJ" and head.pos_ == "ADJ":
+            found.add(child.lower_)
+    return found
+
+
+def _ailment(token: Token, words: Lexicon) -> bool:
+    if token.lemma_.lower() in words.ailments or token.lower_ in words.ailments:
+        return True
+    return any(c.dep_ == "compound" and c.lemma_.lower() in words.ailments
+               for c in token.children)
+
+
+def _passive(head: Token) -> bool:
+    return head.tag_ == "VBN" and any(c.dep_ in ("auxpass", "nsubjpass") for c in head.children)
+
+
+def _phrasal(head: Token) -> str:
+    particle = next((c.lower_ for c in head.children if c.dep_ == "prt" or (
+        c.dep_ in ("advmod", "prep") and c.lower_ in ("by", "in") and not list(c.children))),
+        None)
+    return f"{head.lemma_.lower()}_{particle}" if particle else head.lemma_.lower()
+
+
+def _astray(head: Token, words: Lexicon) -> bool:
+    """Gone astray: "escaped", "run off", "wandered off"."""
+    if head.pos_ != "VERB":
+        return False
+    phrasal = _phrasal(head)
+    if phrasal in words.strays or (phrasal == head.lemma_ and head.lemma_ in words.strays):
+        return True
+    return head.lemma_ in words.stray_off and any(c.dep_ in ("prt", "advmod") and
+                                                  c.lower_ in AWAY for c in head.children)
