@@ -18,12 +18,12 @@ from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
-from apprentice.nlp.concepts import about_person, is_known_word, negate
+from apprentice.nlp.concepts import LINKING, about_person, is_known_word, negate
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.safety import Verdict, screen_for
-from apprentice.nlp.situations import pleasant, shape, verb_clitic, visit
+from apprentice.nlp.situations import eased, never_came, pleasant, shape, verb_clitic, visit
 from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
@@ -320,12 +320,15 @@ class SemanticAnalyser:
         is_question = TAG_QUESTION.sub(".", text).rstrip().endswith("?") or (
             len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT"))
         kind = answer or ("question" if is_question else "statement")
+        unwell = self._unwell(span) if kind == "statement" else None
+        if unwell is not None and (main is None or main.content is None or set(
+                main.content.key.split()) <= {"not", *LINKING}):  # "doesnt feel well"
+            person = main.content.subject if main and main.content and about_person(
+                main.content) else None
+            return Analysis(text=text, kind=kind, problem=True, lack=True, negated=True,
+                            content=unwell, detail=unwell, surface=unwell.phrase,
+                            person=person, tokens=tokens, truncated=truncated)
         if main is None:
-            unwell = self._unwell(span) if kind == "statement" else None
-            if unwell is not None:  # "I don't feel well": a good state, negated
-                return Analysis(text=text, kind=kind, problem=True, lack=True, negated=True,
-                                content=unwell, detail=unwell, surface=unwell.phrase,
-                                tokens=tokens, truncated=truncated)
             return Analysis(text=text, kind=kind, complaint=complaint, tokens=tokens,
                             truncated=truncated, negated=any(c.negated for c in clauses))
         content = main.content
@@ -333,9 +336,9 @@ class SemanticAnalyser:
         lack = main.negated and (main.modality in ("can", "could") or
                                  main.predicate in self.lexicon.lacks)
         # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
-        failure = main.negated and not lack and main.modality in ("will", "would") and \
-            content is not None and content.kind == "verb" and not self._discomfort(main) \
-            and not self._reluctant(span)
+        failure = (main.negated and not lack and main.modality in ("will", "would") and
+                   content is not None and content.kind == "verb" and not self._discomfort(main)
+                   and not self._reluctant(span)) or never_came(main)  # "never turned up"
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
@@ -355,7 +358,7 @@ class SemanticAnalyser:
             liked = head is not None and not complaint and (
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
-                or pleasant(main)  # "It's warm and sunny"
+                or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             problem = kind != "question" and not liked and (

@@ -22,9 +22,12 @@ from spacy.tokens import Doc, Token
 
 from apprentice.nlp.clauses import Clause
 from apprentice.nlp.concepts import LINKING
+from apprentice.nlp.inflection import is_known_word, verb_lemma
 from apprentice.nlp.lexicon import Lexicon, lexicon
 
 HAVING = frozenset({"have", "get", "got", "catch", "develop"})
+# Verbs of a trouble easing: "The storm has passed", "The pain has eased" is good news.
+EASING = frozenset({"pass", "ease", "clear", "subside", "abate", "stop", "end", "lift", "go"})
 AWAY = frozenset({"off", "away"})
 STATE_DEPS = frozenset({"acomp", "attr", "oprd", "conj", "ROOT", "ccomp", "xcomp"})
 
@@ -34,25 +37,46 @@ def shape(clause: Clause) -> str | None:
     head, words = clause.head, lexicon()
     if head is None or clause.negated or clause.subject == "you":
         return None
-    if head.lemma_ in HAVING and any(_ailment(c, words) for c in head.children
-                                     if c.dep_ == "dobj"):
-        return "problem"
-    if _passive(head) and (head.lemma_ in words.harms or _phrasal(head) in words.harms):
+    if head.lemma_ in HAVING and any(_ailment(c, words) or _damaged(c, words)
+                                     for c in head.children if c.dep_ == "dobj"):
+        return "problem"  # "has a puncture", "has a broken wheel"
+    if head.lemma_ == "sell" and any(c.lower_ == "out" for c in head.children):
+        return "problem"  # "The shop's sold out of bread"
+    if _passive(head) and ({head.lemma_, verb_lemma(head.lower_), _phrasal(head)} & words.harms):
         return "problem"
     if clause.subject not in ("i", "we") and _astray(head, words):
         return "problem"
     if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
-            a.dep_ == "acl" and a.lemma_ in words.failures | words.mishaps
-            for c in head.children if c.dep_ == "attr" for a in c.children):
+            a.lemma_ in words.failures | words.mishaps and a.tag_ == "VBG"
+            for c in head.children if c.dep_ == "attr" for a in (c, *c.children)):
         return "problem"  # "There's water leaking from the ceiling"
     states = _states(head)
-    if any(s in words.bad_states or s in words.negative for s in states):
-        return "problem"
+    if any(s in words.bad_states or s in words.negative or _over(s, words) for s in states):
+        return "problem"  # "stale", "awful", "overcrowded"
+    if states and any(c.dep_ == "advmod" and c.lower_ in words.negative for h in (head, *(
+            c for c in head.children if c.dep_ == "acomp")) for c in h.children):
+        return "problem"  # "horribly crowded"
     subject = clause.subject_token
     if subject is not None and subject.lemma_.lower() in words.burdens and \
             any(s in words.excess for s in states):
         return "problem"  # "The queue is massive"
     return None
+
+
+def never_came(clause: Clause) -> bool:
+    """ "The bus never turned up", "He never called back": what should have happened did not."""
+    head = clause.head
+    return head is not None and head.tag_ == "VBD" and clause.subject not in ("i", "we") and \
+        any(c.lower_ == "never" for c in head.children)
+
+
+def eased(clause: Clause) -> bool:
+    """A trouble that has passed: "The storm has passed", "The rain has cleared"."""
+    head, subject, words = clause.head, clause.subject_token, lexicon()
+    return head is not None and subject is not None and head.lemma_ in EASING and \
+        not clause.negated and not any(c.dep_ == "dobj" for c in head.children) and (
+            subject.lemma_.lower() in words.discomfort | words.ailments | words.negative
+            | words.burdens)  # "The queue's gone down"
 
 
 def pleasant(clause: Clause) -> bool:
@@ -80,8 +104,9 @@ def verb_clitic(doc: Doc) -> str | None:
             and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
         if possessive or after.is_punct:
             continue
-        verb = "has" if after.lower_ in ("got", "been") or (
-            after.tag_ in ("VBN", "VBD") and after.pos_ == "VERB") else "is"
+        verb = "has" if after.lower_ in ("got", "been") or (after.pos_ == "VERB" and (
+            after.tag_ in ("VBN", "VBD") or (after.tag_ == "VB" and not after.lower_.endswith(
+                "ing")))) else "is"
         start = token.idx
         return doc.text[:start].rstrip() + f" {verb}" + doc.text[start + len(token.text):]
     return None
@@ -107,11 +132,23 @@ def _states(head: Token) -> set[str]:
     return found
 
 
+def _over(word: str, words: Lexicon) -> bool:
+    """ "overcrowded", "overpriced", "overcooked": too much of a state."""
+    rest = word[4:] if word.startswith("over") else ""
+    return len(rest) > 3 and (is_known_word(rest) or rest in words.wrong_states)
+
+
 def _ailment(token: Token, words: Lexicon) -> bool:
     if token.lemma_.lower() in words.ailments or token.lower_ in words.ailments:
         return True
     return any(c.dep_ == "compound" and c.lemma_.lower() in words.ailments
                for c in token.children)
+
+
+def _damaged(token: Token, words: Lexicon) -> bool:
+    return any(c.dep_ == "amod" and (c.lower_ in words.wrong_states | words.bad_states
+                                     or c.lower_ in words.negative or (
+        c.tag_ == "VBN" and verb_lemma(c.lower_) in words.mishaps)) for c in token.children)
 
 
 def _passive(head: Token) -> bool:
@@ -120,8 +157,8 @@ def _passive(head: Token) -> bool:
 
 def _phrasal(head: Token) -> str:
     particle = next((c.lower_ for c in head.children if c.dep_ == "prt" or (
-        c.dep_ in ("advmod", "prep") and c.lower_ in ("by", "in") and not list(c.children))),
-        None)
+        c.dep_ in ("advmod", "prep") and c.lower_ in ("by", "in", "off", "away")
+        and not list(c.children))), None)
     return f"{head.lemma_.lower()}_{particle}" if particle else head.lemma_.lower()
 
 

@@ -54,7 +54,8 @@ MISHAPS = [("drop", 1), ("spill", 1), ("forget", 1), ("forget", 2), ("lose", 1),
            ("smash", 1), ("crack", 1), ("ruin", 1), ("scratch", 1), ("sprain", 1), ("twist", 5),
            ("bump", 1), ("injure", 1), ("hurt", 1), ("damage", 1), ("misplace", 1),
            ("spoil", 1), ("leak", 1), ("bang", 1), ("steal", 1), ("splash", 2), ("sting", 1),
-           ("choke", 1), ("faint", 1), ("wreck", 1)]
+           ("choke", 1), ("faint", 1), ("wreck", 1), ("chip", 2),
+           ("bruise", 1), ("scald", 1), ("dent", 1), ("shatter", 1), ("stub", 1)]
 # Adjectives of a state that is wrong ("The lift is broken", "My phone is dead").
 WRONG = [("broken", 1), ("broken", 4), ("late", 1), ("closed", 1), ("empty", 1), ("flat", 5),
          ("stuck", 1), ("dirty", 1), ("lost", 1), ("missing", 1), ("damaged", 1), ("sick", 1),
@@ -89,7 +90,7 @@ NOT_MISHAPS = {"get", "go", "have", "take", "make", "come", "leave", "give", "pu
                "bury", "check", "fire", "fret", "nail", "rub", "smart", "turn", "squish",
                "squelch", "slop", "slosh", "wrack", "rick", "wrick", "bollocks", "bollix",
                "bodge", "bobble", "muff", "flub", "fluff", "snap", "conk", "slam", "bite",
-               "knock", "ache", "chafe", "destroy", "bumble"}
+               "knock", "ache", "chafe", "destroy", "bumble", "whip"}
 NOT_WRONG = KEEP_APART - {"dead", "full", "down"} | {
     "antsy", "conceited", "egotistic", "egotistical", "feeble", "vain", "sensitive", "tender",
     "funky", "gluey", "glutinous", "gummy", "mucilaginous", "viscid", "viscous", "pasty",
@@ -161,6 +162,12 @@ CLOSE_EXTRA = {"freeze": "cold", "frozen": "cold", "shivery": "cold", "knackered
 # fleas"): their hyponyms, keeping a word only when its most frequent sense is among them.
 AILMENTS = [("illness", 1), ("symptom", 1), ("injury", 1), ("pain", 1), ("mishap", 1),
             ("ectoparasite", 1), ("infection", 1), ("wound", 1), ("misadventure", 1)]
+# Of these, every word whatever its first sense: "tick" is first the sound, but a dog with ticks
+# has parasites.
+DISEASES = [("illness", 1), ("ectoparasite", 1), ("infection", 1)]
+NOT_AILMENTS = {"add", "amd", "cf", "dle", "dm", "bends", "bighead", "blackheart", "bunt",
+                "mouse", "breakdown", "collapse", "depression", "drop", "blast", "smut", "rust",
+                "scab", "wilt", "crown", "curl", "leak", "spot", "ms"}
 # Verb senses of harm done to someone ("I've been overcharged", "been stung", "been ripped off").
 HARMS = [("cheat", 1), ("injure", 1), ("bite", 1), ("sting", 1), ("rob", 1), ("attack", 1),
          ("overcharge", 1), ("steal", 1), ("hurt", 1), ("insult", 1), ("scratch", 1)]
@@ -310,7 +317,9 @@ def _tree(wn: WordNet, roots: list[tuple[str, int]], pos: str, depth: int) -> se
 def _situations(wn: WordNet, good: set[str]) -> dict[str, set[str]]:
     """Ailments, harms, strays, visits and bad states: the word classes of nlp/situations.py."""
     ailing = _tree(wn, AILMENTS, "noun", 6)
+    diseased = _tree(wn, DISEASES, "noun", 6)  # words of another first sense too ("ticks")
     ailments = {w for s in ailing for w in wn.words(s) if wn.first(w, "noun") in ailing}
+    ailments |= {w for s in diseased for w in wn.words(s)} - NOT_AILMENTS
     harmful = _tree(wn, HARMS, "verb", 3)
     harms = {w for s in harmful for w in wn.all_words(s)
              if "_" in w or wn.first(w, "verb") in harmful} - NOT_HARMS
