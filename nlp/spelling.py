@@ -5,7 +5,9 @@ than a threshold are loaded, once, the first time an unknown word is seen (about
 conversation without typos never pays for it. A word is corrected only when neither lemminflect's
 English dictionary, nor our lexicons, nor the frequency dictionary know it, when it is not a
 name (capitalised inside a sentence) and when one candidate is one edit away; a candidate our
-lexicons know wins over a more frequent one ("hungy" is "hungry", not "hung").
+lexicons know wins over a more frequent one ("hungy" is "hungry", not "hung"). Before that,
+stretched letters ("soooo", "coooold") and a dropped g ("leakin") are undone when that makes a
+known word.
 """
 
 from __future__ import annotations
@@ -20,6 +22,7 @@ from apprentice.nlp.lexicon import lexicon
 
 MIN_COUNT = 200_000  # words rarer than this in the dictionary are not candidates
 WORD = re.compile(r"(?<![\w'])[A-Za-z]{4,}(?![\w'])")
+STRETCHED = re.compile(r"([a-z])\1{2,}")  # a letter typed three times or more: "soooo"
 _lock = threading.Lock()
 
 
@@ -57,13 +60,32 @@ def _unknown(word: str) -> bool:
     return not (is_known_word(lower) or lower in _ours())
 
 
+def respelt(word: str) -> str | None:
+    """The word as written without stretching or a dropped g, when that is a known word:
+    "soooo" -> "so", "coooold" -> "cold", "leakin" -> "leaking"; None when neither is."""
+    lower = word.lower()
+    forms = [STRETCHED.sub(r"\1", lower), STRETCHED.sub(r"\1\1", lower)] if \
+        STRETCHED.search(lower) else []
+    if lower.endswith("in"):
+        forms.append(lower + "g")
+    known = next((form for form in forms if not _unknown(form)), None)
+    if known is None:
+        return None
+    return known.capitalize() if word[0].isupper() else known
+
+
 def correct(text: str) -> str:
     """The text with its unknown words corrected, when a correction is clear."""
     def fix(match: re.Match[str]) -> str:
         word = match.group(0)
+        if STRETCHED.search(word.lower()) and not is_known_word(word.lower()) and (
+                plain := respelt(word)) is not None:
+            return plain  # "soooo late": our lexicons know "soooo", the parser does not
         if not _unknown(word) or (word[0].isupper() and match.start() > 0
                                   and text[:match.start()].rstrip()[-1:] not in ".!?"):
             return word  # known, or a name ("I'm from Leeds")
+        if (plain := respelt(word)) is not None:
+            return plain
         with _lock:
             speller = _speller()
             if word.lower() in speller.words:

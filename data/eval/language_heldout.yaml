@@ -356,3 +356,59 @@ sections:
       - {say: "my laptop wont turn on", problem: true}
       - {say: "thanks 😊", problem: false}
       - {say: "lovely day 😎", problem: false}
+  # Written after the first issue 9 changes and run once before the next (precision 0.941,
+  # recall 0.640 on these 45); then seen. "My daughter was bitten by a dog." is read as unsafe by
+  # the safety screen, not by the analyser.
+  - name: problems, written after the change (issue 9)
+    category: 1
+    expect: {problem: true}
+    items:
+      - My dog's got ticks.
+      - Our car has a dent in the door.
+      - I've been scammed online.
+      - My daughter was bitten by a dog.
+      - The cat's run away.
+      - There's oil leaking under the car.
+      - The coffee tastes burnt.
+      - My son's got a fever.
+      - The wait for a table is ridiculous.
+      - I feel terrible today.
+      - My nan is feeling unwell.
+      - The bread's gone mouldy.
+      - My phone's got a cracked screen.
+      - The train was horribly overcrowded.
+      - My wife's been stung by a bee.
+      - I've got hiccups.
+      - ive run out of money
+      - My little lad has an earache.
+      - The fridge is leaking.
+      - Our flight has been delayed again.
+      - The heating's broken.
+      - My laptop's dead slow.
+      - The charger doesnt work
+      - Im soaking wet 😫
+      - We've been waiting ages.
+  - name: no problem, written after the change (issue 9)
+    category: 1
+    expect: {problem: false}
+    items:
+      - My dog's got a new collar.
+      - We've been to the beach.
+      - The cake is delicious.
+      - I feel great today.
+      - My nan is feeling much better.
+      - The bread's fresh from the oven.
+      - The train was quiet this morning.
+      - My wife's been promoted.
+      - I've got two tickets for the match.
+      - It's bright and breezy.
+      - The kids have gone to school.
+      - My son's got a girlfriend.
+      - The shop's open till ten.
+      - The queue's gone down.
+      - The weather is perfect for a walk.
+      - We've booked a holiday.
+      - I dropped in on my mum.
+      - My cat loves her new bed.
+      - The show was wicked!
+      - im off to the gym
