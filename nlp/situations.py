@@ -18,6 +18,8 @@ tools/derive_valence.py from VADER), with a few everyday British senses in data/
 
 from __future__ import annotations
 
+import functools
+
 from spacy.tokens import Doc, Token
 
 from apprentice.nlp.clauses import Clause
@@ -47,14 +49,15 @@ def shape(clause: Clause) -> str | None:
     if clause.subject not in ("i", "we") and _astray(head, words):
         return "problem"
     if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
-            a.lemma_ in words.failures | words.mishaps and a.tag_ == "VBG"
+            (a.lemma_ in words.failures or a.lemma_ in words.mishaps) and a.tag_ == "VBG"
             for c in head.children if c.dep_ == "attr" for a in (c, *c.children)):
         return "problem"  # "There's water leaking from the ceiling"
     states = _states(head)
     if any(s in words.bad_states or s in words.negative or _over(s, words) for s in states):
         return "problem"  # "stale", "awful", "overcrowded"
-    if states and any(c.dep_ == "advmod" and c.lower_ in words.negative for h in (head, *(
-            c for c in head.children if c.dep_ == "acomp")) for c in h.children):
+    modified = [head, *(c for c in head.children if c.dep_ == "acomp")]
+    if states and any(m.dep_ == "advmod" and m.lower_ in words.negative
+                      for h in modified for m in h.children):
         return "problem"  # "horribly crowded"
     subject = clause.subject_token
     if subject is not None and subject.lemma_.lower() in words.burdens and \
@@ -72,11 +75,10 @@ def never_came(clause: Clause) -> bool:
 
 def eased(clause: Clause) -> bool:
     """A trouble that has passed: "The storm has passed", "The rain has cleared"."""
-    head, subject, words = clause.head, clause.subject_token, lexicon()
+    head, subject = clause.head, clause.subject_token
     return head is not None and subject is not None and head.lemma_ in EASING and \
-        not clause.negated and not any(c.dep_ == "dobj" for c in head.children) and (
-            subject.lemma_.lower() in words.discomfort | words.ailments | words.negative
-            | words.burdens)  # "The queue's gone down"
+        not clause.negated and not any(c.dep_ == "dobj" for c in head.children) and \
+        subject.lemma_.lower() in _troubles()  # "The queue's gone down"
 
 
 def pleasant(clause: Clause) -> bool:
@@ -85,9 +87,22 @@ def pleasant(clause: Clause) -> bool:
     words = lexicon()
     states = _states(clause.head) if clause.head is not None and not clause.negated else set()
     good = states & (words.positive | words.good_states)
-    bad = states & (words.negative | words.bad_states | words.wrong_states | words.discomfort
-                    - words.positive - words.good_states)
+    bad = states & _unpleasant()
     return bool(good) and not bad - {"warm", "hot", "cool"}
+
+
+@functools.cache
+def _unpleasant() -> frozenset[str]:
+    words = lexicon()
+    return words.negative | words.bad_states | words.wrong_states | (
+        words.discomfort - words.positive - words.good_states)
+
+
+@functools.cache
+def _troubles() -> frozenset[str]:
+    """What can ease: "the storm", "the pain", "the queue"."""
+    words = lexicon()
+    return words.discomfort | words.ailments | words.negative | words.burdens
 
 
 def verb_clitic(doc: Doc) -> str | None:

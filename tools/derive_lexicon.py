@@ -310,7 +310,8 @@ def main() -> None:
     print("\n".join(out))
 
 
-def _tree(wn: WordNet, roots: list[tuple[str, int]], pos: str, depth: int) -> set[tuple[str, int] | str]:
+def _tree(wn: WordNet, roots: list[tuple[str, int]], pos: str,
+          depth: int) -> set[tuple[str, int] | str]:
     return {s for word, n in roots for s in wn.hyponyms(wn.sense(word, pos, n), depth=depth)}
 
 

@@ -34,8 +34,8 @@ def main() -> None:
             negative.append(word)
         elif float(mean) >= THRESHOLD:
             positive.append(word)
-    print("# Derived from VADER's vader_lexicon.txt (vaderSentiment 3.3.2) by tools/derive_valence.py;")
-    print("# do not edit by hand. VADER licence (MIT): data/VADER-LICENSE.")
+    print("# Derived from VADER's vader_lexicon.txt (vaderSentiment 3.3.2) by")
+    print("# tools/derive_valence.py; do not edit by hand. Licence (MIT): data/VADER-LICENSE.")
     print(f"negative: [{', '.join(sorted(negative))}]")
     print(f"positive: [{', '.join(sorted(positive))}]")
 
