@@ -179,8 +179,9 @@ def _phrasal(head: Token) -> str:
 
 def _astray(head: Token, words: Lexicon) -> bool:
     """Gone astray: "escaped", "run off", "wandered off"."""
-    if head.pos_ != "VERB":
-        return False
+    if head.pos_ != "VERB" or any(c.dep_ in ("xcomp", "advcl") or (
+            c.dep_ == "prep" and c.lower_ in ("to", "for")) for c in head.children):
+        return False  # "The kids ran off to play", "went off to the shops": gone on purpose
     phrasal = _phrasal(head)
     if phrasal in words.strays or (phrasal == head.lemma_ and head.lemma_ in words.strays):
         return True

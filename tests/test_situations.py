@@ -47,6 +47,8 @@ def test_problems_from_structure(analyser: SemanticAnalyser, text: str) -> None:
     "The shop is huge.",                      # size of what is no burden
     "I'm not hungry any more.",
     "My dog loves the snow.",
+    "The kids ran off to play.",              # gone on purpose, not astray
+    "My husband went off to get the car.",
 ])
 def test_looks_like_a_problem_but_is_none(analyser: SemanticAnalyser, text: str) -> None:
     assert not detected(analyser, text)
