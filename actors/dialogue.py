@@ -11,19 +11,19 @@ import pykka
 from apprentice.actors.memory import ActorMemory
 from apprentice.actors.messages import (
     Adopt,
-    Analyse,
     ExplainLast,
-    Extract,
     Hear,
     Log,
     LogReply,
     Request,
     StartConversation,
     TripleOf,
+    Understand,
 )
 from apprentice.actors.shell import ASK_TIMEOUT, Shell, request
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.nlp.dialogue import LearningDialogue
+from apprentice.nlp.meaning import Meanings
 from apprentice.nlp.replies import Reply
 from apprentice.nlp.safety import redact
 from apprentice.rules.reasoner import Suggestion
@@ -37,13 +37,13 @@ class DialogueActor(Shell):
 
     name = "dialogue"
 
-    def __init__(self, person: str, refs: dict[str, pykka.ActorRef[Any]],
+    def __init__(self, person: str, refs: dict[str, pykka.ActorRef[Any]], meanings: Meanings,
                  robot: str | None = None) -> None:
         super().__init__()
         self.person = person
         self.refs = refs
-        self.dialogue = LearningDialogue(person, ActorMemory(refs["kb"], refs["planner"]),
-                                         robot=robot)
+        memory = ActorMemory(refs["kb"], refs["planner"], meanings)
+        self.dialogue = LearningDialogue(person, memory, robot=robot)
         self.conversation: int | None = None
         self.handlers = {Hear: self.hear, ExplainLast: lambda m: self.dialogue.explain_last(),
                          Adopt: self.adopt}
@@ -55,8 +55,7 @@ class DialogueActor(Shell):
         """Log the utterance, analyse it, answer it, log the answer."""
         try:
             logging_it = self._log(message)  # committed while the utterance is parsed
-            analysis = self._ask("analyser", Analyse(message.text))
-            reading = self._ask("context", Extract(analysis))
+            analysis, reading = self._ask("analyser", Understand(message.text))
             reply = self.dialogue.respond(analysis, reading, message.at, logging_it())
             # Told, not asked: the log entry need not delay the answer (a failure is logged).
             if self.conversation is not None:

@@ -19,7 +19,6 @@ from apprentice.actors.messages import (
     ListTriples,
     Log,
     LogReply,
-    Meaning,
     ReadTriple,
     Retract,
     StartConversation,
@@ -29,8 +28,9 @@ from apprentice.actors.messages import (
 from apprentice.actors.shell import Shell
 from apprentice.knowledge.changes import ChangeFeed
 from apprentice.knowledge.errors import KnowledgeError
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import Equivalence, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.meaning import Meanings
 
 ROBOT = "Robot"  # the speaker of the robot's own lines in the log
 log = logging.getLogger(__name__)
@@ -41,7 +41,8 @@ class Follower:
     date; safe from two actors at once (catch-ups run one at a time).
 
     The KB updater catches up through it after each of its own writes, the log actor before
-    each turn, when the change feed says something changed.
+    each turn, when the change feed says something changed. It keeps `meanings` (the learned
+    phrases every dialogue looks up in memory) as fresh as the planner's triples.
     """
 
     def __init__(self, kb: KnowledgeBase, listeners: list[pykka.ActorRef[Any]]) -> None:
@@ -49,6 +50,8 @@ class Follower:
         self.listeners = list(listeners)
         self.version = kb.version()  # what this process has told its listeners about
         self.retracted = kb.retracted_ids()
+        self.meanings_mark = kb.meanings_mark()
+        self.meanings = Meanings(kb.equivalences())
         self.feed = ChangeFeed.open(kb.engine)  # did another robot or process change it?
         self.behind = False  # a catch-up failed: look again at the next turn
         self._lock = threading.RLock()
@@ -83,6 +86,7 @@ class Follower:
                 self._tell(known)
                 if not known.active:
                     self.retracted.add(known.id)
+            self._follow_meanings()
             version = self.kb.version()
             if version == self.version:
                 return 0
@@ -96,6 +100,19 @@ class Follower:
             for triple in changed:
                 self._tell(triple)
             return len(changed)
+
+    def learned_meaning(self, equivalence: Equivalence) -> Equivalence:
+        """This robot committed a learned phrase: every dialogue knows it from now on."""
+        with self._lock:
+            self.meanings.learned(equivalence)
+            return equivalence
+
+    def _follow_meanings(self) -> None:
+        """Load the learned phrases again if another process added or forgot one."""
+        mark = self.kb.meanings_mark()
+        if mark != self.meanings_mark:
+            self.meanings.load(self.kb.equivalences())
+            self.meanings_mark = mark
 
     def _tell(self, triple: TripleRecord) -> None:
         for listener in self.listeners:
@@ -153,9 +170,8 @@ class KnowledgeUpdaterActor(Shell):
             ListTriples: lambda m: tuple(kb.triples(m.include_retracted)),
             ReadTriple: lambda m: kb.triple(m.triple_id),
             Subscribe: lambda m: follower.subscribe(m.listener),
-            LearnMeaning: lambda m: kb.learn_meaning(m.phrase_key, m.phrase, m.concept_key,
-                                                     m.person, m.at),
-            Meaning: lambda m: kb.meaning(m.phrase_key),
+            LearnMeaning: lambda m: follower.learned_meaning(kb.learn_meaning(
+                m.phrase_key, m.phrase, m.concept_key, m.person, m.at)),
         }
 
     def _changed(self, triple: TripleRecord) -> TripleRecord:

@@ -17,7 +17,6 @@ from apprentice.actors.messages import (
     Confirm,
     Everything,
     LearnMeaning,
-    Meaning,
     Observe,
     ReadTriple,
     Reason,
@@ -27,6 +26,7 @@ from apprentice.actors.shell import request
 from apprentice.knowledge.records import Concept, Teaching, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.nlp.lexicon import context_lexicon
+from apprentice.nlp.meaning import Meanings
 from apprentice.rules.planner import Planner
 from apprentice.rules.reasoner import Reasoning
 
@@ -84,11 +84,14 @@ class LocalMemory:
 
 
 class ActorMemory:
-    """A Memory that asks the KB-updater and planner actors (both below the dialogue)."""
+    """A Memory that asks the KB-updater and planner actors (both below the dialogue), and
+    looks learned phrases up in `meanings`, which the KB actors keep fresh (no hop, no read)."""
 
-    def __init__(self, kb: pykka.ActorRef[Any], planner: pykka.ActorRef[Any]) -> None:
+    def __init__(self, kb: pykka.ActorRef[Any], planner: pykka.ActorRef[Any],
+                 meanings: Meanings) -> None:
         self.kb = kb
         self.planner = planner
+        self.meanings = meanings
 
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching; returns once it is committed."""
@@ -123,8 +126,7 @@ class ActorMemory:
 
     def meaning(self, phrase_key: str) -> Concept | None:
         """The known concept a phrase was learned to mean, if any."""
-        found = request(self.kb, Meaning(phrase_key))
-        return found.concept if found is not None else None
+        return self.meanings.get(phrase_key)
 
     def learn_meaning(self, phrase_key: str, phrase: str, concept_key: str, person: str,
                       at: datetime) -> None:

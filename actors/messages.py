@@ -4,8 +4,7 @@ Pykka does not copy messages, so they hold only immutable values. Requests (answ
 `ask`) flow downward, from the console to a dialogue, from a dialogue to the analysers, the KB
 updater and the planner. Events (`tell`) flow to listeners and never wait for an answer.
 
-    console ─Hear─▶ dialogue ─Analyse─▶ semantic analyser
-                       │ ─Extract─▶ context extractor
+    console ─Hear─▶ dialogue ─Understand─▶ semantic analyser (and context extractor)
                        │ ─Teach/Confirm/Log─▶ KB updater ─KnowledgeChanged (tell)─▶ planner
                        └─Reason/Observe/About─▶ planner
 """
@@ -48,17 +47,11 @@ class Ping(Request[bool]):
 
 
 @dataclass(frozen=True)
-class Analyse(Request[Analysis]):
-    """Analyse one utterance; answered with an `Analysis`."""
+class Understand(Request[tuple[Analysis, ContextReading]]):
+    """Analyse one utterance and read its contexts; answered with the `Analysis` and the
+    `ContextReading`, in one hop."""
 
     text: str
-
-
-@dataclass(frozen=True)
-class Extract(Request[ContextReading]):
-    """Read the contexts of an analysed utterance; answered with a `ContextReading`."""
-
-    analysis: Analysis
 
 
 # --- KB updater ----------------------------------------------------------------------------
@@ -120,13 +113,6 @@ class LearnMeaning(Request[Equivalence]):
     concept_key: str
     person: str
     at: datetime
-
-
-@dataclass(frozen=True)
-class Meaning(Request["Equivalence | None"]):
-    """What a phrase key was learned to mean, if anything."""
-
-    phrase_key: str
 
 
 @dataclass(frozen=True)

@@ -13,7 +13,7 @@ from typing import Any
 import pykka
 import pykka.debug
 
-from apprentice.actors.analysers import ContextExtractorActor, SemanticAnalyserActor
+from apprentice.actors.analysers import SemanticAnalyserActor
 from apprentice.actors.dialogue import DialogueActor
 from apprentice.actors.kb import Follower, KnowledgeUpdaterActor, LogActor
 from apprentice.actors.messages import (
@@ -134,9 +134,8 @@ class Mind:
             self.kb_url = kb.url
             triples = self._knowledge(kb)
             self.refs["analyser"] = SemanticAnalyserActor.start(load_pipeline())
-            self.refs["context"] = ContextExtractorActor.start(load_pipeline())
             self.refs["planner"] = PlannerActor.start(triples)
-            follower = Follower(kb, [self.refs["planner"]])
+            self.follower = follower = Follower(kb, [self.refs["planner"]])
             self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
             self.refs["log"] = LogActor.start(kb, follower)
             for ref in self.refs.values():
@@ -200,7 +199,8 @@ class Mind:
                 return old
             if old is not None:
                 old.end()
-            ref = DialogueActor.start(person, dict(self.refs), self.robot)
+            ref = DialogueActor.start(person, dict(self.refs), self.follower.meanings,
+                                      self.robot)
             self._open[person] = conversation = Conversation(person, ref)
             return conversation
 

@@ -31,10 +31,11 @@ LOG_OPTION = "apprentice_log"  # execution option of the engine that appends to 
 WRITE_LOCK = 0x61707077
 # The channel a PostgreSQL transaction that changed knowledge NOTIFYs (knowledge.changes listens).
 CHANNEL = "apprentice_knowledge"
-# Statements that change knowledge (triples, their contexts and provenance), not the log.
+# Statements that change knowledge (triples, their contexts and provenance, learned phrases),
+# not the log.
 _KNOWLEDGE_WRITE = re.compile(
-    r'^\s*(?:INSERT\s+INTO|UPDATE|DELETE\s+FROM)\s+"?(?:triple|triple_context|provenance)"?\b',
-    re.IGNORECASE)
+    r'^\s*(?:INSERT\s+INTO|UPDATE|DELETE\s+FROM)\s+'
+    r'"?(?:triple|triple_context|provenance|concept_equivalence)"?\b', re.IGNORECASE)
 _LOG_APPEND = re.compile(r'^\s*INSERT\s+INTO\s+"?log_entry"?\b', re.IGNORECASE)
 
 

@@ -419,6 +419,14 @@ class KnowledgeBase:
         with self._read() as connection:
             return _equivalences(connection, None)
 
+    def meanings_mark(self) -> tuple[int, int]:
+        """A cheap mark of the learned phrases: (how many, the newest id). Phrases are only
+        added and deleted, so two equal marks mean the same phrases."""
+        with self._read() as connection:
+            count, newest = connection.execute(select(func.count(), func.max(EQUIVALENCE.c.id))
+                                               .select_from(EQUIVALENCE)).one()
+            return int(count), int(newest or 0)
+
     def forget_meaning(self, equivalence_id: int) -> Equivalence | None:
         """Remove a learned phrase; what it was, or None if there is no such id."""
         with self._write() as connection:

@@ -11,8 +11,45 @@ word, can make a known problem's key, so the robot never asks about unrelated th
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Mapping
+
+from apprentice.knowledge.records import Concept, Equivalence
 from apprentice.nlp.concepts import LINKING
 from apprentice.nlp.lexicon import lexicon
+
+
+class Meanings:
+    """What the learned phrases mean, held in memory, so a turn looks a phrase up without a
+    database read (every problem a person states is looked up).
+
+    Kept fresh by whoever writes or follows the knowledge base (`actors.kb.Follower`): `learned`
+    after this robot commits one, `load` when the change feed shows another process changed
+    them (`kb forget --word`, another robot). Readers on other threads need no lock: each
+    change replaces the whole mapping, so a reader sees the old one or the new one.
+    """
+
+    def __init__(self, equivalences: Iterable[Equivalence] = ()) -> None:
+        self._by_key: Mapping[str, Concept] = {}
+        self.load(equivalences)
+
+    def get(self, phrase_key: str) -> Concept | None:
+        """The known concept a phrase was learned to mean, if any."""
+        return self._by_key.get(phrase_key)
+
+    def load(self, equivalences: Iterable[Equivalence]) -> None:
+        """Hold exactly these phrases (oldest first: a phrase keeps what it meant first)."""
+        by_key: dict[str, Concept] = {}
+        for equivalence in equivalences:
+            by_key.setdefault(equivalence.phrase_key, equivalence.concept)
+        self._by_key = by_key
+
+    def learned(self, equivalence: Equivalence) -> None:
+        """One phrase was committed (a phrase already held keeps its meaning, as stored)."""
+        if equivalence.phrase_key not in self._by_key:
+            self._by_key = {**self._by_key, equivalence.phrase_key: equivalence.concept}
+
+    def __len__(self) -> int:
+        return len(self._by_key)
 
 
 def close_keys(key: str) -> list[str]:

@@ -105,6 +105,22 @@ def test_through_the_actors_on_postgresql_a_yes_serves_the_next_robot(pg_url: st
         kb.close()
 
 
+def test_a_phrase_another_running_robot_learns_serves_this_one_from_its_next_turn(
+        pg_url: str) -> None:
+    # Dialogues look learned phrases up in memory (nlp.meaning.Meanings): the change feed
+    # must bring in what another robot learned while both run.
+    with Mind(pg_url, robot="atrium") as atrium, Mind(pg_url, robot="gate") as gate:
+        atrium.meet("Eli")
+        assert [atrium.hear(line, AT).acts for line in COLD][-1] == ("learned",)
+        atrium.meet("Ben")  # a conversation in progress while the other robot learns
+        assert atrium.hear("Hello.", AT).text
+        gate.meet("Ada")
+        assert gate.hear("I'm so parky.", AT).acts == ("check_meaning",)
+        assert "drink a hot tea" in gate.hear("Yes.", AT).text
+        reply = atrium.hear("I am parky.", AT)
+        assert reply.acts == ("suggest",) and "drink a hot tea" in reply.text
+
+
 def test_erasing_the_person_keeps_the_phrase_credited_to_a_marker(talk: Conversation,
                                                                    kb: KnowledgeBase) -> None:
     teach_cold(talk)

@@ -78,7 +78,7 @@ def test_trace_prints_messages_between_actors(db_path: str) -> None:
     finally:
         Tracer.enabled = False
     out = stream.getvalue()
-    for line in ("→ dialogue: Hear(", "→ semantic-analyser: Analyse(", "→ context-extractor:",
+    for line in ("→ dialogue: Hear(", "→ semantic-analyser: Understand(",
                  "→ log: Log(", "→ planner: Reason("):
         assert line in out
 
