@@ -218,7 +218,7 @@ class RuleBook:
         via: dict[str, tuple[str, int]] = {}  # a cause reached → the key and link reaching it
         level = [k for k in stated if k in self._solved]  # depth 0: a stated cause
         for depth in range(MAX_DEPTH + 1):
-            best = [b for b in (self._best(c, refused) for c in level) if b is not None]
+            best = self._bests(level, refused)
             if best:
                 ranked = tuple(tid for _, tid in nsmallest(top, best))
                 for tid in ranked:
@@ -265,6 +265,23 @@ class RuleBook:
                     unsolved.extend(ids)
             summary = self._firsts[key] = _Links(best, tuple(unsolved))
         return summary
+
+    def _bests(self, causes: Iterable[str], refused: set[str]) -> list[tuple[int, int]]:
+        """Each cause's most preferred solved triple whose solution was not refused."""
+        solved, triples = self._solved, self.triples  # a level may hold a thousand causes
+        firsts = [(ranked[0], cause) for cause in causes if (ranked := solved.get(cause))]
+        if not refused:
+            return [first for first, _ in firsts]
+        found = []
+        for first, cause in firsts:
+            solution = triples[first[1]].solution
+            if solution is None or solution.key in refused:  # rare: look further down
+                best = self._best(cause, refused)
+                if best is not None:
+                    found.append(best)
+            else:
+                found.append(first)
+        return found
 
     def _best(self, cause: str, refused: set[str]) -> tuple[int, int] | None:
         """The cause's most preferred solved triple whose solution was not refused."""
@@ -378,7 +395,7 @@ class Reasoner:
         the situations that matter to them (a small solve, only when a situation holds)."""
         if not situation.world:
             return stated
-        shown = solve([*self.static, *situation_facts(situation)])
+        shown = solve([*self.static, *situation_facts(situation)], only="faces")
         faced = [s.arguments[1].string for s in shown if s.match("faces", 2)]
         return list(dict.fromkeys([*stated, *faced]))
 
@@ -410,12 +427,15 @@ def follow_chains(links: Iterable[tuple[int, str, str]],
     return found
 
 
-def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
+def solve(facts: Iterable[Symbol], explain: bool = False,
+          only: str | None = None) -> list[Symbol]:
     """Ground and solve the encoding with some facts; the shown atoms of its one answer set.
 
     Args:
         facts: the instance and the knowledge.
         explain: also ground the encoding's `explain` part (the chain).
+        only: ground only the rules this predicate depends on, and show it alone (the
+            encoding's answer for that predicate, at a fraction of the grounding).
 
     Raises:
         RuleError: clingo failed, or the program has no answer set.
@@ -423,7 +443,7 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
     try:
         control = clingo.Control(["--warn=none"], logger=_clingo_log)
         with clingo.ast.ProgramBuilder(control) as builder:
-            for statement in _encoding(explain):
+            for statement in _encoding(explain) if only is None else _encoding_of(only):
                 builder.add(statement)
         count = 0
         with control.backend() as backend:
@@ -467,6 +487,48 @@ def _encoding(explain: bool) -> tuple[clingo.ast.AST, ...]:
 
     clingo.ast.parse_files([str(ENCODING)], keep)
     return tuple(statements)
+
+
+@functools.cache
+def _encoding_of(predicate: str) -> tuple[clingo.ast.AST, ...]:
+    """The encoding's rules that `predicate` depends on (its `base` part), showing `predicate`
+    alone: what a person faces is answered without grounding the ranking."""
+    statements = _encoding(False)
+    rules: dict[str, list[clingo.ast.AST]] = defaultdict(list)
+    for statement in statements:
+        if statement.ast_type == clingo.ast.ASTType.Rule:
+            rules[statement.head.atom.symbol.name].append(statement)
+    needed, frontier = {predicate}, [predicate]
+    while frontier:
+        for rule in rules.get(frontier.pop(), ()):
+            for name in _Predicates.of(rule.body) - needed:
+                needed.add(name)
+                frontier.append(name)
+    kept = (clingo.ast.ASTType.Program, clingo.ast.ASTType.Definition, clingo.ast.ASTType.Defined)
+    return tuple(s for s in statements if s.ast_type in kept
+                 or (s.ast_type == clingo.ast.ASTType.Rule
+                     and s.head.atom.symbol.name in needed)
+                 or (s.ast_type == clingo.ast.ASTType.ShowSignature and s.name == predicate))
+
+
+class _Predicates(clingo.ast.Transformer):
+    """Collects the names of the predicates some statements' atoms use."""
+
+    def __init__(self) -> None:
+        self.names: set[str] = set()
+
+    @classmethod
+    def of(cls, body: Iterable[clingo.ast.AST]) -> set[str]:
+        """The predicate names in a rule body."""
+        found = cls()
+        for literal in body:
+            found(literal)
+        return found.names
+
+    def visit_SymbolicAtom(self, atom: clingo.ast.AST) -> clingo.ast.AST:  # noqa: N802
+        if atom.symbol.ast_type == clingo.ast.ASTType.Function:
+            self.names.add(atom.symbol.name)
+        return atom
 
 
 def _clingo_log(code: clingo.MessageCode, message: str) -> None:

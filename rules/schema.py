@@ -172,12 +172,14 @@ class Answer:
 def read_answer(symbols: Iterable[Symbol]) -> Answer:
     """Read the shown atoms of an answer set."""
     shown = list(symbols)
-    depths = {(s.arguments[0].string, s.arguments[1].number): s.arguments[4].number
-              for s in shown if s.match("candidate", 6)}
-    suggested = [(s.arguments[0].string, s.arguments[1].number) for s in shown
-                 if s.match("suggest", 4)]
+    by_name: dict[str, list[list[Symbol]]] = {}  # each symbol's name and arguments read once
+    for s in shown:
+        by_name.setdefault(s.name, []).append(s.arguments)
+    depths = {(a[0].string, a[1].number): a[4].number for a in by_name.get("candidate", ())
+              if len(a) == 6}
+    suggested = [(a[0].string, a[1].number) for a in by_name.get("suggest", ()) if len(a) == 4]
     return Answer(
         suggested=tuple((person, t, depths[person, t]) for person, t in suggested),
-        unsolved=tuple(sorted((s.arguments[0].string, s.arguments[1].number) for s in shown
-                              if s.match("unsolved", 2))),
-        chain=tuple(chain_atoms(shown)))
+        unsolved=tuple(sorted((a[0].string, a[1].number) for a in by_name.get("unsolved", ())
+                              if len(a) == 2)),
+        chain=tuple(chain_atoms(shown)) if "chain" in by_name else ())

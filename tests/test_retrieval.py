@@ -5,13 +5,14 @@ solutions, situations and exposure)."""
 from __future__ import annotations
 
 import random
+from dataclasses import replace
 from datetime import datetime, timedelta
 
 import pytest
 
 from apprentice.knowledge.records import Concept, Credit, TripleRecord
-from apprentice.rules.reasoner import Reasoner, RuleBook
-from apprentice.rules.schema import Exposure, Situation
+from apprentice.rules.reasoner import Reasoner, RuleBook, solve
+from apprentice.rules.schema import Exposure, Situation, exposure_facts, situation_facts
 
 AT = datetime(2026, 12, 14, 9)
 WORDS = [f"c{i}" for i in range(14)]
@@ -79,3 +80,16 @@ def test_a_popular_problem_grounds_a_handful_of_triples_not_all_it_reaches() -> 
     answer = Reasoner(book, Exposure()).reason(situation)
     best = min(triples, key=lambda t: (-t.support, t.id))
     assert answer.suggestion is not None and answer.suggestion.triple.id == best.id
+
+
+def test_what_a_person_faces_is_the_full_encodings_answer() -> None:
+    # `_faced` grounds only the rules `faces` depends on (`solve(..., only="faces")`).
+    rng = random.Random(5)
+    static = exposure_facts(Exposure((("weather", "going_out"),), ("noise",)))
+    for _ in range(60):
+        situation = _situation(rng)
+        if rng.random() < 0.3:
+            situation = replace(situation, world=(*situation.world, ("noise", "loud")))
+        facts = [*static, *situation_facts(situation)]
+        full = sorted(str(s) for s in solve(facts) if s.match("faces", 2))
+        assert sorted(map(str, solve(facts, only="faces"))) == full, situation
