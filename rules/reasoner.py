@@ -206,10 +206,9 @@ class RuleBook:
         """
         refused, stated = set(rejected), list(dict.fromkeys(stated))
         roots = list(dict.fromkeys(sources))
-        if not refused:
-            quick = self._one_link(roots, stated, top)
-            if quick is not None:
-                return quick
+        quick = self._one_link(roots, stated, refused, top)
+        if quick is not None:
+            return quick
         found: set[int] = set()
         for key in stated:  # what the encoding may call unsolved
             for cause, ids in self._links.get(key, {}).items():
@@ -236,16 +235,19 @@ class RuleBook:
             level = reached
         return Contenders(tuple(self.triples[i] for i in sorted(found)), ())
 
-    def _one_link(self, roots: list[str], stated: list[str], top: int) -> Contenders | None:
-        """The contenders when nothing was refused and the best lie within one link: read
-        from a summary of each concept's links, kept until the knowledge changes."""
+    def _one_link(self, roots: list[str], stated: list[str], refused: set[str],
+                  top: int) -> Contenders | None:
+        """The contenders when the best lie within one link: read from a summary of each
+        concept's links, kept until the knowledge changes."""
         firsts = {key: self._first(key) for key in roots}
         if any(key in self._solved and self._solved[key] for key in stated):
             return None  # a stated cause (depth 0) comes first: the general way handles it
-        best = sorted((f.best, key) for key, f in firsts.items() if f.best is not None)[:top]
+        bests = ((self._usable(f, refused), key) for key, f in firsts.items())
+        best = sorted(b for b in bests if b[0] is not None)[:top]
         if not best:
             return None
         found = {tid for key in stated for tid in firsts[key].unsolved}
+        found.update(self._refused_out(stated, refused))
         for (_, tid, cause), key in best:
             found.update((tid, self._links[key][cause][0]))
         return Contenders(tuple(self.triples[i] for i in sorted(found)),
@@ -254,17 +256,45 @@ class RuleBook:
     def _first(self, key: str) -> _Links:
         summary = self._firsts.get(key)
         if summary is None:
-            best: tuple[int, int, str] | None = None
+            ordered: list[tuple[int, int, str]] = []
             unsolved: list[int] = []
             for cause, ids in self._links.get(key, {}).items():
                 ranked = self._solved.get(cause)
                 if ranked:
-                    mine = (*ranked[0], cause)
-                    best = mine if best is None or mine < best else best
+                    ordered.append((*ranked[0], cause))
                 else:
                     unsolved.extend(ids)
-            summary = self._firsts[key] = _Links(best, tuple(unsolved))
+            ordered.sort()
+            summary = self._firsts[key] = _Links(ordered[0] if ordered else None,
+                                                 tuple(unsolved), tuple(ordered))
         return summary
+
+    def _usable(self, links: _Links, refused: set[str]) -> tuple[int, int, str] | None:
+        """The best solved triple one link away whose solution was not refused: causes are
+        taken best first, and none after one whose first is worse than the best found."""
+        if not refused:
+            return links.best
+        best: tuple[int, int, str] | None = None
+        for first in links.ordered:
+            if best is not None and best <= first:
+                break  # this cause's best, and every later one's, is no better
+            rank = self._best(first[2], refused)
+            if rank is not None and (best is None or (*rank, first[2]) < best):
+                best = (*rank, first[2])
+        return best
+
+    def _refused_out(self, stated: list[str], refused: set[str]) -> set[int]:
+        """The links of stated problems to causes whose every solution was refused (the
+        encoding calls those problems unsolved, as the causes without a solution)."""
+        found: set[int] = set()
+        for solution in refused:
+            for tid in self._by_solution.get(solution, ()):
+                cause = self.triples[tid].cause.key
+                for key in stated:
+                    ids = self._links.get(key, {}).get(cause)
+                    if ids and self._best(cause, refused) is None:
+                        found.update(ids)
+        return found
 
     def _bests(self, causes: Iterable[str], refused: set[str]) -> list[tuple[int, int]]:
         """Each cause's most preferred solved triple whose solution was not refused."""
@@ -309,11 +339,12 @@ def _rank(triple: TripleRecord) -> tuple[int, int]:
 
 @dataclass(frozen=True)
 class _Links:
-    """A concept's links in short: its best solved triple one link away (rank, id, cause) and
-    the links whose cause has no solution."""
+    """A concept's links in short: its best solved triple one link away (rank, id, cause),
+    the links whose cause has no solution, and each solved cause's best, best first."""
 
     best: tuple[int, int, str] | None
     unsolved: tuple[int, ...]
+    ordered: tuple[tuple[int, int, str], ...]
 
 
 @dataclass(frozen=True)
