@@ -242,8 +242,8 @@ class RuleBook:
         firsts = {key: self._first(key) for key in roots}
         if any(key in self._solved and self._solved[key] for key in stated):
             return None  # a stated cause (depth 0) comes first: the general way handles it
-        bests = ((self._usable(f, refused), key) for key, f in firsts.items())
-        best = sorted(b for b in bests if b[0] is not None)[:top]
+        usable = ((self._usable(f, refused), key) for key, f in firsts.items())
+        best = sorted((b, key) for b, key in usable if b is not None)[:top]
         if not best:
             return None
         found = {tid for key in stated for tid in firsts[key].unsolved}
