@@ -206,10 +206,9 @@ class RuleBook:
         """
         refused, stated = set(rejected), list(dict.fromkeys(stated))
         roots = list(dict.fromkeys(sources))
-        if not refused:
-            quick = self._one_link(roots, stated, top)
-            if quick is not None:
-                return quick
+        quick = self._one_link(roots, stated, refused, top)
+        if quick is not None:
+            return quick
         found: set[int] = set()
         for key in stated:  # what the encoding may call unsolved
             for cause, ids in self._links.get(key, {}).items():
@@ -218,7 +217,7 @@ class RuleBook:
         via: dict[str, tuple[str, int]] = {}  # a cause reached → the key and link reaching it
         level = [k for k in stated if k in self._solved]  # depth 0: a stated cause
         for depth in range(MAX_DEPTH + 1):
-            best = [b for b in (self._best(c, refused) for c in level) if b is not None]
+            best = self._bests(level, refused)
             if best:
                 ranked = tuple(tid for _, tid in nsmallest(top, best))
                 for tid in ranked:
@@ -236,16 +235,19 @@ class RuleBook:
             level = reached
         return Contenders(tuple(self.triples[i] for i in sorted(found)), ())
 
-    def _one_link(self, roots: list[str], stated: list[str], top: int) -> Contenders | None:
-        """The contenders when nothing was refused and the best lie within one link: read
-        from a summary of each concept's links, kept until the knowledge changes."""
+    def _one_link(self, roots: list[str], stated: list[str], refused: set[str],
+                  top: int) -> Contenders | None:
+        """The contenders when the best lie within one link: read from a summary of each
+        concept's links, kept until the knowledge changes."""
         firsts = {key: self._first(key) for key in roots}
         if any(key in self._solved and self._solved[key] for key in stated):
             return None  # a stated cause (depth 0) comes first: the general way handles it
-        best = sorted((f.best, key) for key, f in firsts.items() if f.best is not None)[:top]
+        usable = ((self._usable(f, refused), key) for key, f in firsts.items())
+        best = sorted((b, key) for b, key in usable if b is not None)[:top]
         if not best:
             return None
         found = {tid for key in stated for tid in firsts[key].unsolved}
+        found.update(self._refused_out(stated, refused))
         for (_, tid, cause), key in best:
             found.update((tid, self._links[key][cause][0]))
         return Contenders(tuple(self.triples[i] for i in sorted(found)),
@@ -254,17 +256,62 @@ class RuleBook:
     def _first(self, key: str) -> _Links:
         summary = self._firsts.get(key)
         if summary is None:
-            best: tuple[int, int, str] | None = None
+            ordered: list[tuple[int, int, str]] = []
             unsolved: list[int] = []
             for cause, ids in self._links.get(key, {}).items():
                 ranked = self._solved.get(cause)
                 if ranked:
-                    mine = (*ranked[0], cause)
-                    best = mine if best is None or mine < best else best
+                    ordered.append((*ranked[0], cause))
                 else:
                     unsolved.extend(ids)
-            summary = self._firsts[key] = _Links(best, tuple(unsolved))
+            ordered.sort()
+            summary = self._firsts[key] = _Links(ordered[0] if ordered else None,
+                                                 tuple(unsolved), tuple(ordered))
         return summary
+
+    def _usable(self, links: _Links, refused: set[str]) -> tuple[int, int, str] | None:
+        """The best solved triple one link away whose solution was not refused: causes are
+        taken best first, and none after one whose first is worse than the best found."""
+        if not refused:
+            return links.best
+        best: tuple[int, int, str] | None = None
+        for first in links.ordered:
+            if best is not None and best <= first:
+                break  # this cause's best, and every later one's, is no better
+            rank = self._best(first[2], refused)
+            if rank is not None and (best is None or (*rank, first[2]) < best):
+                best = (*rank, first[2])
+        return best
+
+    def _refused_out(self, stated: list[str], refused: set[str]) -> set[int]:
+        """The links of stated problems to causes whose every solution was refused (the
+        encoding calls those problems unsolved, as the causes without a solution)."""
+        found: set[int] = set()
+        for solution in refused:
+            for tid in self._by_solution.get(solution, ()):
+                cause = self.triples[tid].cause.key
+                for key in stated:
+                    ids = self._links.get(key, {}).get(cause)
+                    if ids and self._best(cause, refused) is None:
+                        found.update(ids)
+        return found
+
+    def _bests(self, causes: Iterable[str], refused: set[str]) -> list[tuple[int, int]]:
+        """Each cause's most preferred solved triple whose solution was not refused."""
+        solved, triples = self._solved, self.triples  # a level may hold a thousand causes
+        firsts = [(ranked[0], cause) for cause in causes if (ranked := solved.get(cause))]
+        if not refused:
+            return [first for first, _ in firsts]
+        found = []
+        for first, cause in firsts:
+            solution = triples[first[1]].solution
+            if solution is None or solution.key in refused:  # rare: look further down
+                best = self._best(cause, refused)
+                if best is not None:
+                    found.append(best)
+            else:
+                found.append(first)
+        return found
 
     def _best(self, cause: str, refused: set[str]) -> tuple[int, int] | None:
         """The cause's most preferred solved triple whose solution was not refused."""
@@ -292,11 +339,12 @@ def _rank(triple: TripleRecord) -> tuple[int, int]:
 
 @dataclass(frozen=True)
 class _Links:
-    """A concept's links in short: its best solved triple one link away (rank, id, cause) and
-    the links whose cause has no solution."""
+    """A concept's links in short: its best solved triple one link away (rank, id, cause),
+    the links whose cause has no solution, and each solved cause's best, best first."""
 
     best: tuple[int, int, str] | None
     unsolved: tuple[int, ...]
+    ordered: tuple[tuple[int, int, str], ...]
 
 
 @dataclass(frozen=True)
@@ -378,7 +426,7 @@ class Reasoner:
         the situations that matter to them (a small solve, only when a situation holds)."""
         if not situation.world:
             return stated
-        shown = solve([*self.static, *situation_facts(situation)])
+        shown = solve([*self.static, *situation_facts(situation)], only="faces")
         faced = [s.arguments[1].string for s in shown if s.match("faces", 2)]
         return list(dict.fromkeys([*stated, *faced]))
 
@@ -410,12 +458,15 @@ def follow_chains(links: Iterable[tuple[int, str, str]],
     return found
 
 
-def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
+def solve(facts: Iterable[Symbol], explain: bool = False,
+          only: str | None = None) -> list[Symbol]:
     """Ground and solve the encoding with some facts; the shown atoms of its one answer set.
 
     Args:
         facts: the instance and the knowledge.
         explain: also ground the encoding's `explain` part (the chain).
+        only: ground only the rules this predicate depends on, and show it alone (the
+            encoding's answer for that predicate, at a fraction of the grounding).
 
     Raises:
         RuleError: clingo failed, or the program has no answer set.
@@ -423,7 +474,7 @@ def solve(facts: Iterable[Symbol], explain: bool = False) -> list[Symbol]:
     try:
         control = clingo.Control(["--warn=none"], logger=_clingo_log)
         with clingo.ast.ProgramBuilder(control) as builder:
-            for statement in _encoding(explain):
+            for statement in _encoding(explain) if only is None else _encoding_of(only):
                 builder.add(statement)
         count = 0
         with control.backend() as backend:
@@ -467,6 +518,48 @@ def _encoding(explain: bool) -> tuple[clingo.ast.AST, ...]:
 
     clingo.ast.parse_files([str(ENCODING)], keep)
     return tuple(statements)
+
+
+@functools.cache
+def _encoding_of(predicate: str) -> tuple[clingo.ast.AST, ...]:
+    """The encoding's rules that `predicate` depends on (its `base` part), showing `predicate`
+    alone: what a person faces is answered without grounding the ranking."""
+    statements = _encoding(False)
+    rules: dict[str, list[clingo.ast.AST]] = defaultdict(list)
+    for statement in statements:
+        if statement.ast_type == clingo.ast.ASTType.Rule:
+            rules[statement.head.atom.symbol.name].append(statement)
+    needed, frontier = {predicate}, [predicate]
+    while frontier:
+        for rule in rules.get(frontier.pop(), ()):
+            for name in _Predicates.of(rule.body) - needed:
+                needed.add(name)
+                frontier.append(name)
+    kept = (clingo.ast.ASTType.Program, clingo.ast.ASTType.Definition, clingo.ast.ASTType.Defined)
+    return tuple(s for s in statements if s.ast_type in kept
+                 or (s.ast_type == clingo.ast.ASTType.Rule
+                     and s.head.atom.symbol.name in needed)
+                 or (s.ast_type == clingo.ast.ASTType.ShowSignature and s.name == predicate))
+
+
+class _Predicates(clingo.ast.Transformer):
+    """Collects the names of the predicates some statements' atoms use."""
+
+    def __init__(self) -> None:
+        self.names: set[str] = set()
+
+    @classmethod
+    def of(cls, body: Iterable[clingo.ast.AST]) -> set[str]:
+        """The predicate names in a rule body."""
+        found = cls()
+        for literal in body:
+            found(literal)
+        return found.names
+
+    def visit_SymbolicAtom(self, atom: clingo.ast.AST) -> clingo.ast.AST:  # noqa: N802
+        if atom.symbol.ast_type == clingo.ast.ASTType.Function:
+            self.names.add(atom.symbol.name)
+        return atom
 
 
 def _clingo_log(code: clingo.MessageCode, message: str) -> None:
