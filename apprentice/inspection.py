@@ -14,7 +14,7 @@ from collections.abc import Callable, Sequence
 from datetime import datetime
 
 from apprentice.knowledge.graph import Normaliser, build_graph, find_concept
-from apprentice.knowledge.records import IMPORTED, Equivalence, TripleRecord
+from apprentice.knowledge.records import CONSEQUENCE, IMPORTED, ORIGIN, Equivalence, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 from apprentice.knowledge.trust import TrustPolicy
 from apprentice.rules.planner import Planner
@@ -27,14 +27,22 @@ RuleCompiler = Callable[[TripleRecord], str]
 Decider = Callable[[Sequence[TripleRecord], str], Reasoning]
 
 
+# What a triple's cause is to its problem, in words (`kb show`).
+RELATION_WORDS = {CONSEQUENCE: "consequence (what the problem leads to)",
+                  ORIGIN: "origin (where the problem came from)"}
+
+
 def _when(at: datetime) -> str:
     return at.strftime("%Y-%m-%d %H:%M")
 
 
 def chain_text(triple: TripleRecord) -> str:
-    """problem → cause → solution, as the robot would say each part."""
+    """problem → cause → solution, as the robot would say each part; a cause that is where
+    the problem came from (its origin) is shown with ← : "my back hurting ← carrying heavy
+    bags → use a trolley"."""
     solution = triple.solution.label if triple.solution else "?"
-    return f"{triple.problem.label} → {triple.cause.label} → {solution}"
+    arrow = "←" if triple.origin else "→"
+    return f"{triple.problem.label} {arrow} {triple.cause.label} → {solution}"
 
 
 def table(header: Sequence[str], rows: Sequence[Sequence[object]]) -> str:
@@ -137,7 +145,8 @@ def show_triple(kb: KnowledgeBase, triple_id: int,
     out = [f"Triple #{t.id}: {chain_text(t)}",
            f"  learned:   {_when(t.created_at)}; support {t.support} ({t.support_words}); "
            f"context {', '.join(t.contexts) or '-'}",
-           f"  reviewed:  {_review(t, trust)}"]
+           f"  reviewed:  {_review(t, trust)}",
+           f"  relation:  {RELATION_WORDS[t.relation]}"]
     for part, concept in (("problem", t.problem), ("cause", t.cause), ("solution", t.solution)):
         if concept is not None:
             forms = "; ".join(kb.forms(concept.key))

@@ -126,18 +126,18 @@ class Checker:
             concept: Concept | None = getattr(triple, part)
             if concept is None or concept.key != self.key(wanted):
                 return False
-        return True
+        return fact.relation is None or fact.relation == triple.relation
 
 
 def describe(fact: Fact) -> str:
     """A knowledge pattern as the suite wrote it."""
-    fields = [f"{p}: {getattr(fact, p)}" for p in ("problem", "cause", "solution")
+    fields = [f"{p}: {getattr(fact, p)}" for p in ("problem", "cause", "solution", "relation")
               if getattr(fact, p) is not None]
     return "{" + ", ".join(fields) + "}"
 
 
 def _held(triples: list[TripleRecord]) -> tuple[str, ...]:
-    return tuple(f"#{t.id} {t.problem.label} → {t.cause.label} → "
+    return tuple(f"#{t.id} {t.problem.label} {'←' if t.origin else '→'} {t.cause.label} → "
                  f"{t.solution.label if t.solution else '(no solution)'}" for t in triples)
 
 

@@ -53,6 +53,9 @@ signals:
   - explain_last     # the console's /why
   - adopted          # the body made a suggestion; the dialogue takes it as its own
 
+# A prompt NAME may have a variant NAME_origin, said instead when what it is about is an origin
+# (where the problem came from: "My back hurts" <- "I carried heavy bags") rather than a
+# consequence (what it leads to), so that the words fit the relation learned (nlp/script.py).
 prompts:
   ask_bothered: "Is something bothering you?"
   ask_problem: "So what is the problem?"
@@ -60,10 +63,15 @@ prompts:
   ask_solvable: "Is it possible to solve this?"
   ask_solvable_told: "So {problem} can {effect}. Is it possible to solve this?"
   ask_solvable_known: "I know that {problem} can {effect}, but I do not know how to avoid it. Is it possible to solve this?"
+  ask_solvable_origin: "So it comes from {cause}. Is it possible to solve this?"
+  ask_solvable_told_origin: "So it comes from {cause}. Is it possible to solve this?"
+  ask_solvable_known_origin: "I know that {problem} can come from {cause}, but I do not know what helps yet. Is it possible to solve this?"
   ask_another: "Is there another way to avoid {cause}?"
+  ask_another_origin: "Is there another way to help when it comes from {cause}?"
   ask_solution: "How?"
   learned: "OK, good to know."
   suggest: "In order to avoid {cause}, {you} should {solution}."
+  suggest_origin: "If it comes from {cause}, {you} should {solution}."
   welcome: "You're welcome."
   glad: "Good to hear."
   greet: "Hello! How can I help you?"
@@ -93,14 +101,19 @@ prompts:
   failed_save: "I am sorry, I could not save that. I cannot remember new things right now: {reason}. Could you tell me again later?"
   failed: "I am sorry, something went wrong inside me ({reason}). Let us go on."
   tell_solution: "{problem_cap} can {effect}. In order to avoid {cause_gerund}, you should {solution}."
+  tell_solution_origin: "{problem_cap} can come from {cause_gerund}. If it does, you should {solution}."
   tell_avoid: "In order to avoid {cause_gerund}, you should {solution}."
+  tell_avoid_origin: "If it comes from {cause_gerund}, you should {solution}."
   tell_unsolved: "I know that {problem} can {effect}, but I do not know how to avoid it yet."
+  tell_unsolved_origin: "I know that {problem} can come from {cause_gerund}, but I do not know what helps yet."
   tell_unknown: "I do not know anything about {topic} yet."
   tell_about: "Here is what I know about {topic}: {facts}."
   tell_nothing: "I have not learned anything yet."
   tell_everything: "I know {count}: {facts}."
   explain_one: "{teacher} told {listener} on {date} that {problem} can {effect}, and that you can {solution} to avoid it."
   explain_two: "{teacher} told {listener} on {date} that {problem} can {effect}, and {solver} told {solver_listener} on {solver_date} that you can {solution} to avoid it."
+  explain_one_origin: "{teacher} told {listener} on {date} that {problem} can come from {cause}, and that you can {solution} to keep that from happening."
+  explain_two_origin: "{teacher} told {listener} on {date} that {problem} can come from {cause}, and {solver} told {solver_listener} on {solver_date} that you can {solution} to keep that from happening."
   explain_support: "{count} people have confirmed it."
   explain_support_one: "One person has confirmed it."
   decline: "I would rather not pass that on."
@@ -118,10 +131,15 @@ acts:
   ask_solvable: ask_solvable
   ask_solvable_known: ask_solvable
   ask_solvable_told: ask_solvable
+  ask_solvable_origin: ask_solvable
+  ask_solvable_told_origin: ask_solvable
+  ask_solvable_known_origin: ask_solvable
   ask_another: ask_solvable
+  ask_another_origin: ask_solvable
   ask_solution: ask_solution
   learned: learned
   suggest: suggest
+  suggest_origin: suggest
   welcome: welcome
   glad: chat
   greet: chat
@@ -151,14 +169,19 @@ acts:
   failed_save: apologize
   failed: apologize
   tell_solution: tell
+  tell_solution_origin: tell
   tell_avoid: tell
+  tell_avoid_origin: tell
   tell_unsolved: tell
+  tell_unsolved_origin: tell
   tell_unknown: tell
   tell_about: tell
   tell_nothing: tell
   tell_everything: tell
   explain_one: explain
   explain_two: explain
+  explain_one_origin: explain
+  explain_two_origin: explain
   explain_support: explain
   explain_support_one: explain
   decline: decline
@@ -334,11 +357,11 @@ actions:
   learn_cause:             # the answer to "why is it a problem?"
     circular: {say: clarify, reprompt: true}               # the problem as its own cause
     held: {say: advice_before_why, then: ask_why}          # a way to solve it, kept
-    not_a_cause: {say: clarify, reprompt: true}
+    not_a_cause: {say: clarify, reprompt: true}            # a question, or another problem
     learned_all: {say: learned, then: idle}                # the way given earlier, too
     not_saved: {say: failed_save}
     suggest: {say: suggest, then: suggested}               # a known cause, with a solution
-    learned: {say: ask_solvable, then: ask_solvable}
+    learned: {say: ask_solvable, then: ask_solvable}       # an origin, too: "So it comes from..."
     unsafe: {do: decline}                                  # a part the safety screen flags
   learn_solution:          # the answer to "how?"
     circular: {say: clarify, reprompt: true}

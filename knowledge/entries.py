@@ -59,6 +59,8 @@ class KnowledgePattern(Schema):
     problem: Phrase | None = None
     cause: Phrase | None = None
     solution: Phrase | None = None
+    # What the cause is to the problem: what it leads to, or where it came from.
+    relation: Literal["consequence", "origin"] | None = None
 
 
 class KnowledgeEntry(KnowledgePattern):
@@ -66,8 +68,9 @@ class KnowledgeEntry(KnowledgePattern):
 
     ``solution`` may be left out (a known problem with no known solution); ``context`` is a list
     of context tags (one tag may be written without the list); ``taught_by`` defaults to the
-    format's own name (``suite`` in a dialogue suite). An entry is also a pattern that matches
-    what it teaches.
+    format's own name (``suite`` in a dialogue suite); ``relation`` (``consequence`` unless it
+    says ``origin``) is what the cause is to the problem. An entry is also a pattern that
+    matches what it teaches.
     """
 
     problem: Phrase
@@ -133,6 +136,9 @@ class ExportedTriple(Schema):
     problem: ExportedConcept
     cause: ExportedConcept
     solution: ExportedConcept | None
+    # What the cause is to the problem; files from before relations were kept lack it, and
+    # everything in them was taught as a consequence.
+    relation: Literal["consequence", "origin"] = "consequence"
     contexts: list[Tag] = []
     created_at: Time
     retracted_at: Time | None = None

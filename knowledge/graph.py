@@ -11,7 +11,9 @@ links two triples into a chain (rain -> get wet -> catch a cold).
 
 Edges (a ``MultiDiGraph``, one edge per triple, so provenance is never merged away):
 
-- ``causes``: problem -> cause
+- ``causes``: problem -> cause, with the triple's ``relation`` (``consequence``: what the
+  problem leads to; ``origin``: where it came from) and a ``label`` saying it ("leads to",
+  "comes from"); an origin links no chain
 - ``solved_by``: cause -> solution, with the triple id and its problem key
 - ``in_context``: problem -> context
 - ``taught_by``: concept -> person, with the part, the time and the triple's support
@@ -24,13 +26,15 @@ from collections.abc import Callable, Iterable, Mapping
 
 import networkx as nx
 
-from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 # The order roles are preferred in when a concept plays several: a chain link (cause of one
 # triple, problem of another) is drawn as a cause, since that is where the chain turns.
 ROLE_ORDER = ("solution", "cause", "problem")
 CONCEPT_EDGES = ("causes", "solved_by")
+# How a cause edge says what the cause is to the problem.
+RELATION_LABELS = {CONSEQUENCE: "leads to", ORIGIN: "comes from"}
 
 Normaliser = Callable[[str], "str | None"]
 
@@ -92,7 +96,8 @@ def _add_triple(graph: nx.MultiDiGraph, triple: TripleRecord,
     tid, support = triple.id, triple.support
     problem = _add_concept(graph, triple.problem, "problem", forms)
     cause = _add_concept(graph, triple.cause, "cause", forms)
-    graph.add_edge(problem, cause, key=f"causes/{tid}", kind="causes", triple=tid)
+    graph.add_edge(problem, cause, key=f"causes/{tid}", kind="causes", triple=tid,
+                   relation=triple.relation, label=RELATION_LABELS[triple.relation])
     parts = {"problem": problem, "cause": cause}
     last = cause
     if triple.solution is not None:

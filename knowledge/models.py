@@ -105,6 +105,10 @@ class Triple(Base):
     # An operator's review (`kb approve`, migration 0007); None while unreviewed.
     approved_at: Mapped[datetime | None] = mapped_column(nullable=True)
     approved_by: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    # What the cause is to the problem (migration 0009): "consequence", what it leads to ("I
+    # will get cold"), or "origin", where it came from ("I carried heavy bags").
+    relation: Mapped[str] = mapped_column(String(20), default="consequence",
+                                          server_default="consequence")
     problem: Mapped[Concept] = relationship(foreign_keys=[problem_id])
     cause: Mapped[Concept] = relationship(foreign_keys=[cause_id])
     solution: Mapped[Concept | None] = relationship(foreign_keys=[solution_id])

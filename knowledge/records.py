@@ -13,6 +13,12 @@ IMPORTED = "import "
 CONSOLE = "console "
 """How the channel of a console session starts: "console entrance 3f2a9c1e"."""
 
+CONSEQUENCE = "consequence"
+"""The relation of a cause that a problem leads to ("It is freezing" -> "I will get cold")."""
+ORIGIN = "origin"
+"""The relation of a cause a problem came from ("My back hurts" <- "I carried heavy bags")."""
+RELATIONS = (CONSEQUENCE, ORIGIN)
+
 UNSCREENED = "unscreened"
 """The safety verdict of a concept the screen has not seen yet: unsafe until it has."""
 
@@ -98,6 +104,12 @@ class TripleRecord:
     support_count: int | None = None  # the counted support of a slim record (no credits)
     approved_at: datetime | None = None  # an operator's review (`kb approve`)
     approved_by: str | None = None
+    relation: str = CONSEQUENCE  # what the cause is to the problem: its consequence or origin
+
+    @property
+    def origin(self) -> bool:
+        """True when the cause is where the problem came from, not what it leads to."""
+        return self.relation == ORIGIN
 
     @property
     def support(self) -> int:
@@ -184,6 +196,7 @@ class Teaching:
     surfaces: tuple[tuple[str, str], ...] = ()  # (part, surface text)
     said: tuple[tuple[str, int], ...] = field(default=())
     parts: tuple[str, ...] = ()  # the parts this person supplied; empty means all given ones
+    relation: str = CONSEQUENCE  # the cause is the problem's consequence, or its origin
 
     def supplied(self) -> tuple[str, ...]:
         """The parts this teaching credits to its person."""
@@ -200,7 +213,7 @@ class Teaching:
             credits=tuple(Credit(self.person, part, self.at) for part in self.supplied()),
             forms=tuple((key, text) for part, text in self.surfaces
                         if (key := keys.get(part)) is not None),
-            logged=self.said)
+            logged=self.said, relation=self.relation)
 
 
 @dataclass(frozen=True)
@@ -216,6 +229,8 @@ class Lesson:
             to quote when it is not in this knowledge base's log yet.
         forms: (concept key, surface form) pairs people used.
         logged: part -> the id of the log entry where it was said, when it is in the log.
+        relation: what the cause is to the problem (`CONSEQUENCE` or `ORIGIN`); lessons that
+            differ only in it are different triples.
     """
 
     problem: Concept
@@ -226,6 +241,7 @@ class Lesson:
     credits: tuple[Credit, ...] = ()
     forms: tuple[tuple[str, str], ...] = ()
     logged: tuple[tuple[str, int], ...] = ()
+    relation: str = CONSEQUENCE
 
 
 @dataclass(frozen=True)

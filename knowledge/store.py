@@ -40,6 +40,7 @@ from apprentice.knowledge.db import appender, open_engine, writer
 from apprentice.knowledge.errors import Declined, KnowledgeError
 from apprentice.knowledge.faults import FileWatch, knowledge_fault
 from apprentice.knowledge.records import (
+    CONSEQUENCE,
     UNSCREENED,
     Concept,
     Credit,
@@ -310,13 +311,14 @@ class KnowledgeBase:
             contexts = _contexts(connection, active)
             counts: dict[int, int] = dict(connection.execute(support).all())
             rows = connection.execute(
-                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at)
+                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, t.relation)
                 .where(active).order_by(t.id)).all()
             return [TripleRecord(  # positional: 100,000 of them are made at start-up
                 id_, concepts[problem], concepts[cause],
                 concepts[solution] if solution is not None else None,
-                contexts.get(id_, ()), created_at, (), None, None, counts.get(id_, 0))
-                for id_, problem, cause, solution, created_at in rows]
+                contexts.get(id_, ()), created_at, (), None, None, counts.get(id_, 0), None,
+                None, relation)
+                for id_, problem, cause, solution, created_at, relation in rows]
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""
@@ -570,7 +572,7 @@ def _triples(connection: Connection, where: ColumnElement[bool] | None) -> list[
     t = TRIPLE.c
     query = select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at,
                    t.retracted_at, t.retracted_reason, t.approved_at,
-                   t.approved_by).order_by(t.id)
+                   t.approved_by, t.relation).order_by(t.id)
     rows = connection.execute(query if where is None else query.where(where)).all()
     if not rows:
         return []
@@ -585,9 +587,10 @@ def _triples(connection: Connection, where: ColumnElement[bool] | None) -> list[
         solution=concepts[solution] if solution is not None else None,
         contexts=contexts.get(id_, ()), created_at=created_at,
         credits=tuple(credits.get(id_, ())), retracted_at=retracted_at,
-        retracted_reason=retracted_reason, approved_at=approved_at, approved_by=approved_by)
+        retracted_reason=retracted_reason, approved_at=approved_at, approved_by=approved_by,
+        relation=relation)
         for (id_, problem, cause, solution, created_at, retracted_at, retracted_reason,
-             approved_at, approved_by) in rows]
+             approved_at, approved_by, relation) in rows]
 
 
 def _triples_by_id(connection: Connection, ids: Sequence[int]) -> list[TripleRecord]:
@@ -681,14 +684,15 @@ class _Triple(_Ref):
     """A triple being merged, with what `merge` compares: contexts and credits."""
 
     __slots__ = ("problem", "cause", "solution", "created_at", "retracted_at",
-                 "retracted_reason", "approved_at", "approved_by", "contexts", "credits", "have",
-                 "taught")
+                 "retracted_reason", "approved_at", "approved_by", "relation", "contexts",
+                 "credits", "have", "taught")
 
     def __init__(self, id_: int | None, problem: int, cause: int, solution: int | None,
                  created_at: datetime, retracted_at: datetime | None = None,
                  retracted_reason: str | None = None, approved_at: datetime | None = None,
-                 approved_by: str | None = None) -> None:
+                 approved_by: str | None = None, relation: str = CONSEQUENCE) -> None:
         super().__init__(id_)
+        self.relation = relation
         self.problem, self.cause, self.solution = problem, cause, solution
         self.created_at = created_at
         self.retracted_at, self.retracted_reason = retracted_at, retracted_reason
@@ -724,7 +728,8 @@ class _Merger:
         self.concept_ids: dict[str, int] = {}
         self.concepts: dict[int, Concept] = {}  # as stored: a known concept keeps its phrase
         self.known: set[int] = set()  # the concepts stored before these lessons
-        self.siblings: dict[tuple[int, int], list[_Triple]] = {}  # by (problem, cause), by id
+        # by (problem, cause, relation), by id
+        self.siblings: dict[tuple[int, int, str], list[_Triple]] = {}
         self.people: dict[str, _Ref] = {}
         self.texts: dict[int, str] = {}  # log entry id -> text, for the entries lessons name
         self.quoted: dict[str, _Ref] = {}  # per person: the conversation lessons quote
@@ -821,13 +826,14 @@ class _Merger:
         for some in _chunks(pairs, CHUNK // 2):
             query = select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at,
                            t.retracted_at, t.retracted_reason, t.approved_at,
-                           t.approved_by).where(or_(
+                           t.approved_by, t.relation).where(or_(
                                *(and_(t.problem_id == p, t.cause_id == c) for p, c in some)))
             for row in self.connection.execute(query):
                 found[row.id] = _Triple(*row)
         for id_ in sorted(found):
             triple = found[id_]
-            self.siblings.setdefault((triple.problem, triple.cause), []).append(triple)
+            self.siblings.setdefault((triple.problem, triple.cause, triple.relation),
+                                     []).append(triple)
         # a known triple's solution may be a concept no lesson names
         missing = {t.solution for t in found.values()} - {None} - set(self.concepts)
         self.concepts.update(_concepts(self.connection, (id_ for id_ in missing if id_)))
@@ -866,7 +872,8 @@ class _Merger:
         problem = self.concept_ids[lesson.problem.key]
         cause = self.concept_ids[lesson.cause.key]
         solution = self.concept_ids[lesson.solution.key] if lesson.solution else None
-        siblings = self.siblings.setdefault((problem, cause), [])
+        # A consequence and an origin are different relations: never one triple.
+        siblings = self.siblings.setdefault((problem, cause, lesson.relation), [])
         same = [t for t in siblings if t.solution == solution]
         if self.keep_retractions and same and all(t.retracted_at is not None for t in same):
             return self.snapshot("skipped", same[0], reason="retracted here")
@@ -875,7 +882,8 @@ class _Merger:
         unsolved = [t for t in active if t.solution is None]
         found = same or (unsolved if solution is not None else active)
         if not found:
-            triple = _Triple(None, problem, cause, solution, lesson.created_at)
+            triple = _Triple(None, problem, cause, solution, lesson.created_at,
+                             relation=lesson.relation)
             siblings.append(triple)
             self.new_triples.append(triple)
             if active:  # a new solution for a known problem keeps who taught the problem
@@ -965,7 +973,8 @@ class _Merger:
                 for conversation, name, text, at, _ in self.new_entries])
         assign(self.new_triples, TRIPLE, [
             {"problem_id": t.problem, "cause_id": t.cause, "solution_id": t.solution,
-             "created_at": t.created_at, "retracted_at": None, "retracted_reason": None}
+             "created_at": t.created_at, "retracted_at": None, "retracted_reason": None,
+             "relation": t.relation}
             for t in self.new_triples])
         for triple in self.solved.values():
             self.connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple.id).values(
@@ -997,5 +1006,6 @@ class _Merger:
             contexts=contexts, created_at=triple.created_at,
             credits=tuple(c.credit for c in triple.credits[:credits]),
             retracted_at=triple.retracted_at, retracted_reason=triple.retracted_reason,
-            approved_at=triple.approved_at, approved_by=triple.approved_by)
+            approved_at=triple.approved_at, approved_by=triple.approved_by,
+            relation=triple.relation)
         return Merged(outcome, record, changes, reason)

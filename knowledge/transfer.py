@@ -30,7 +30,9 @@ from apprentice.knowledge.documents import Limits, read_document, validate
 from apprentice.knowledge.entries import EXPORT_FORMAT, EXPORT_VERSION, ExportFile
 from apprentice.knowledge.errors import ExportFileError
 from apprentice.knowledge.records import (
+    CONSEQUENCE,
     IMPORTED,
+    ORIGIN,
     UNSCREENED,
     Concept,
     Credit,
@@ -56,7 +58,8 @@ def _concept(concept: Concept | None, forms: dict[str, list[str]]) -> dict[str, 
 def _triple(t: TripleRecord, forms: dict[str, list[str]]) -> dict[str, Any]:
     return {
         "id": t.id, "problem": _concept(t.problem, forms), "cause": _concept(t.cause, forms),
-        "solution": _concept(t.solution, forms), "contexts": list(t.contexts),
+        "solution": _concept(t.solution, forms), "relation": t.relation,
+        "contexts": list(t.contexts),
         "created_at": t.created_at.isoformat(),
         "retracted_at": t.retracted_at.isoformat() if t.retracted_at else None,
         "retracted_reason": t.retracted_reason,
@@ -182,7 +185,8 @@ def _validated(data: Any, file: str = "the exported knowledge") -> list[dict[str
 
 def _describe(item: dict[str, Any]) -> str:
     solution = _concept_of(item["solution"]).label if item["solution"] else "?"
-    return (f"{_concept_of(item['problem']).label} → {_concept_of(item['cause']).label} → "
+    arrow = "←" if item.get("relation") == ORIGIN else "→"
+    return (f"{_concept_of(item['problem']).label} {arrow} {_concept_of(item['cause']).label} → "
             f"{solution}")
 
 
@@ -216,4 +220,5 @@ def _lesson(item: dict[str, Any], channel: str | None) -> Lesson:
         credits=tuple(Credit(c["person"], c["part"], _time(c["at"]), c.get("said"),
                              channel=channel or c.get("channel"))
                       for c in item["credits"]),
-        forms=tuple((p["key"], f) for p in parts for f in p.get("forms", [])))
+        forms=tuple((p["key"], f) for p in parts for f in p.get("forms", [])),
+        relation=item.get("relation") or CONSEQUENCE)  # files from before 0009: consequences

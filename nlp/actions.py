@@ -15,10 +15,10 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError
-from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.knowledge.records import ORIGIN, Concept, TripleRecord
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, gerund
-from apprentice.nlp.fit import fits_cause, fits_solution
+from apprentice.nlp.fit import another_problem, cause_relation, fits_cause, fits_solution
 from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.talk import Outcome, Part, Slots, Talk
 
@@ -66,7 +66,7 @@ def action(name: str, *outcomes: str) -> Callable[[Step], Step]:
 def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
     """A known problem without a solution: ask whether it can be solved (outcome `known`)."""
     talk.slots = Slots(problem=problem, cause=Part(triple.cause, triple.cause.phrase, None),
-                       known=triple, suggestion=talk.slots.suggestion)
+                       known=triple, suggestion=talk.slots.suggestion, relation=triple.relation)
     return Outcome("known", {"problem": gerund(problem.shown), "effect": effect(triple.cause)})
 
 
@@ -89,8 +89,10 @@ def consider_problem(talk: Talk) -> Outcome:
         return talk.suggest(reasoning.suggestion)
     if reasoning.unsolved:
         return _ask_known(talk, problem, reasoning.unsolved[0])
+    # What it leads to, or where it came from, said in the same sentence.
     consequence = talk.turn.analysis.consequence
-    meant = talk.close_to(problem) if consequence is None else None
+    origin = talk.turn.analysis.came_from if consequence is None else None
+    meant = talk.close_to(problem) if consequence is None and origin is None else None
     if meant is not None:
         return _check(talk, problem, meant)
     talk.slots = Slots(problem=problem, suggestion=talk.slots.suggestion)
@@ -102,6 +104,14 @@ def consider_problem(talk: Talk) -> Outcome:
             return failed
         talk.slots.cause = cause
         return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(consequence)})
+    if origin is not None and origin.key != problem.concept.key:
+        # "My back hurts from carrying heavy bags": where it came from; committed as an origin.
+        cause = talk.part(origin)
+        failed = talk.commit(problem, cause, None, ORIGIN)
+        if failed is not None:
+            return failed
+        talk.slots.cause, talk.slots.relation = cause, ORIGIN
+        return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(origin)})
     return Outcome("new", {"problem": gerund(problem.shown)})
 
 
@@ -194,26 +204,32 @@ def _hold(talk: Talk) -> Outcome:
 def learn_cause(talk: Talk) -> Outcome:
     """The why-answer is the cause: commit problem and cause, then ask about a solution.
 
+    The cause is what the problem leads to, or where it came from ("I carried heavy bags."):
+    it is committed as that relation (`fit.cause_relation`), and the robot goes on to the
+    solution either way; what it says then fits the relation.
+
     A way to solve it ("Wearing a coat helps") is kept for the solution step (outcome `held`),
-    a question is no cause (`not_a_cause`); with a way to solve it already given, the whole
+    a question is no cause (`not_a_cause`), nor is a problem of its own with its own origin
+    ("My feet hurt after all this walking."); with a way to solve it already given, the whole
     triple is committed (`learned_all`).
     """
     problem = talk.slots.problem
     assert problem is not None, "learn_cause needs a problem"
-    if not fits_cause(talk.turn.analysis):
-        if talk.turn.analysis.kind == "question":
+    a = talk.turn.analysis
+    if not fits_cause(a):
+        if a.kind == "question" or another_problem(a):
             return Outcome("not_a_cause")
         return _hold(talk)
-    cause = talk.part()
+    cause, relation = talk.part(), cause_relation(a)
     if cause.concept.key == problem.concept.key:
         return Outcome("circular")  # "It is freezing because it is freezing" explains nothing
     held = talk.slots.solution
     if held is not None and held.concept.key not in (problem.concept.key, cause.concept.key):
-        return talk.commit(problem, cause, held) or Outcome("learned_all")
-    failed = talk.commit(problem, cause, None)
+        return talk.commit(problem, cause, held, relation) or Outcome("learned_all")
+    failed = talk.commit(problem, cause, None, relation)
     if failed is not None:
         return failed
-    talk.slots.cause = cause
+    talk.slots.cause, talk.slots.relation = cause, relation
     reasoning = talk.reason_about(problem.concept.key)
     if reasoning.suggestion is not None:  # the cause is a known one, with a solution
         return talk.suggest(reasoning.suggestion)

@@ -22,6 +22,7 @@ from apprentice.nlp.concepts import about_person, is_known_word, negate
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
+from apprentice.nlp.origin import happened_before, own_origin
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.spelling import correct
 
@@ -87,6 +88,8 @@ class Analysis:
     detail: Concept | None = None
     advice: bool = False
     consequence: Concept | None = None  # "It's pouring and I'll get soaked": what it leads to
+    before: bool = False  # it happened before now: an origin, as a why-answer (nlp/origin.py)
+    came_from: Concept | None = None  # "My feet hurt after all this walking": its own origin
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
     person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
@@ -377,6 +380,7 @@ class SemanticAnalyser:
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
             advice=advice, means=means, maybe_problem=maybe, person=person,
             consequence=consequence,
+            before=happened_before(main), came_from=own_origin(main),
             helped=helped,
             negated=main.negated,
             subject=main.subject, predicate=main.predicate, object=main.object,

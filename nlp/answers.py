@@ -24,7 +24,12 @@ EXPLANATIONS = ("taught", "taught_and_solved", "confirmed_once", "confirmed")
 
 
 def fact(triple: TripleRecord) -> str:
-    """One triple in words, with who taught it."""
+    """One triple in words, with who taught it; an origin is said as one ("can come from")."""
+    if triple.origin:
+        text = f"{gerund(triple.problem)} can come from {gerund(triple.cause)}"
+        if triple.solution is not None:
+            text += f", and you can {base(triple.solution)} to keep that from happening"
+        return f"{text} ({triple.taught_by} told me)"
     text = f"{gerund(triple.problem)} can {effect(triple.cause)}"
     if triple.solution is not None:
         text += f", and you can {base(triple.solution)} to avoid it"
@@ -51,10 +56,10 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
         if suggestion is not None:
             triple = suggestion.triple
             words = {"cause_gerund": gerund(suggestion.cause),
-                     "solution": base(suggestion.solution)}
+                     "solution": base(suggestion.solution), "relation": triple.relation}
             about = (triple.problem, suggestion.cause, suggestion.solution, triple.id)
-            if suggestion.depth == 0:
-                return Outcome("avoid", words, about)
+            if suggestion.depth == 0 or (triple.origin and triple.problem.key == topic.key):
+                return Outcome("avoid", words, about)  # "If it comes from ..., you should"
             return Outcome("chain", {"problem_cap": gerund(triple.problem),
                                      "effect": effect(suggestion.cause), **words}, about)
     known_about = _usable(memory.about(topic.key)) or _mentioning(
@@ -65,7 +70,9 @@ def answer(talk: Talk, analysis: Analysis) -> Outcome:
     first = known_about[0]
     if analysis.question == "ask_solution":
         return Outcome("unsolved", {"problem": gerund(first.problem),
-                                    "effect": effect(first.cause)})
+                                    "effect": effect(first.cause),
+                                    "cause_gerund": gerund(first.cause),
+                                    "relation": first.relation})
     return Outcome("about", {"topic": topic.phrase, "facts": _facts(memory, known_about)},
                    (first.problem, first.cause, first.solution, first.id))
 
@@ -103,6 +110,7 @@ def explanation(suggestion: Suggestion, robot: str | None = None) -> tuple[Outco
     teacher = next((c for c in triple.credits if c.part in ("problem", "cause")), None)
     solver = triple.solution_by
     words = {"problem": gerund(triple.problem), "effect": effect(suggestion.cause),
+             "cause": gerund(suggestion.cause), "relation": triple.relation,
              "solution": base(suggestion.solution),
              "teacher": teacher.person if teacher else "Someone",
              "listener": _listener(teacher.robot if teacher else None, robot),

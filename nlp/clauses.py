@@ -58,6 +58,7 @@ class Clause:
     head: Token | None = field(default=None, compare=False)  # the token carrying the content
     subject_token: Token | None = field(default=None, compare=False)
     helped: bool = False  # "Wearing a coat helps": the subject is a way to solve it
+    top: Token | None = field(default=None, compare=False)  # the clause's head, as parsed
 
 
 def _unwrap(head: Token) -> Token:
@@ -72,6 +73,8 @@ def _unwrap(head: Token) -> Token:
             head = kids["xcomp"]
         elif head.pos_ == "ADP" and ("pcomp" in kids or "pobj" in kids):
             head = kids.get("pcomp") or kids["pobj"]
+        elif head.lower_ == "because" and "pcomp" in kids and "pobj" in kids:
+            head = kids["pobj"]  # "Because of the heavy bags."
         else:
             break
     return head
@@ -218,7 +221,7 @@ def read_clause(clause_head: Token) -> Clause:
         negated=_is_negated(head, clause_head), modality=modality, content=content,
         surface=surface, detail=detail, evaluative=evaluative, intensified=intensified,
         advice=_is_advice(head, subject, modality), head=head, subject_token=subject_token,
-        helped=helped is not None)
+        helped=helped is not None, top=clause_head)
 
 
 def _out_of(head: Token) -> list[Token] | None:

@@ -9,6 +9,7 @@ keeps a way to solve it for the solution step, and asks again otherwise.
 
 from __future__ import annotations
 
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.lexicon import lexicon
 
@@ -47,6 +48,20 @@ def fits_solution(a: Analysis) -> bool:
 
 
 def fits_cause(a: Analysis) -> bool:
-    """True when the answer can be a cause: not a way to solve it, not a question."""
+    """True when the answer can be a cause: not a way to solve it, not a question, and not a
+    problem of its own with where it came from ("My feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not (
-        a.advice or a.means or a.helped)
+        a.advice or a.means or a.helped) and not another_problem(a)
+
+
+def another_problem(a: Analysis) -> bool:
+    """The answer states a problem of its own and where that came from ("My feet hurt after
+    all this walking."): it says neither what the asked problem leads to nor its origin."""
+    return a.came_from is not None and not a.before
+
+
+def cause_relation(a: Analysis) -> str:
+    """What a why-answer says the cause is to the problem: its origin when it tells what
+    happened before ("I carried heavy bags.", "From carrying the shopping."; the rule is in
+    nlp/origin.py), else what it leads to, its consequence ("I will get cold.")."""
+    return ORIGIN if a.before else CONSEQUENCE

@@ -15,7 +15,7 @@ from datetime import datetime
 
 from apprentice.knowledge.entries import KnowledgeEntry
 from apprentice.knowledge.errors import LanguageError
-from apprentice.knowledge.records import Teaching
+from apprentice.knowledge.records import CONSEQUENCE, Teaching
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.safety import flagged, flags, screen_for
@@ -76,4 +76,5 @@ def _teaching(entry: KnowledgeEntry, normaliser: Normaliser, at: datetime) -> Te
             ("problem", entry.problem), ("cause", entry.cause), ("solution", entry.solution))
             if text is not None)
         raise LanguageError(f"cannot read knowledge {{{written}}} as concepts")
-    return Teaching(entry.taught_by, problem, cause, solution, at, tuple(entry.context))
+    return Teaching(entry.taught_by, problem, cause, solution, at, tuple(entry.context),
+                    relation=entry.relation or CONSEQUENCE)

@@ -25,6 +25,7 @@ from pydantic import Field, field_validator, model_validator
 
 from apprentice.knowledge.documents import Schema, read_document, validate
 from apprentice.knowledge.errors import DocumentError, LanguageError
+from apprentice.knowledge.records import RELATIONS
 from apprentice.nlp.actions import ACTIONS
 from apprentice.nlp.events import RECOGNISERS, SIGNALS
 
@@ -118,7 +119,15 @@ class Script(Schema):
         return transition.outcomes.get(outcome) or self.actions[transition.do][outcome]
 
     def prompt(self, name: str, **slots: str) -> tuple[str, str]:
-        """(text, act) of a prompt with its slots filled."""
+        """(text, act) of a prompt with its slots filled.
+
+        A prompt may have a variant for knowledge of one relation, named after it
+        (`suggest_origin`): said instead when the slot `relation` is that relation, so that
+        what the robot says fits what it learned ("If it comes from carrying heavy bags, ...").
+        """
+        variant = f"{name}_{slots.get('relation')}"  # "suggest_origin" for an origin
+        if variant in self.prompts:
+            name = variant
         return self.prompts[name].format(**slots), self.acts[name]
 
 
@@ -300,6 +309,7 @@ class _Checker:
                 raise self.fail("actions", f"what follows the outcomes of {name!r} is missing")
         said = {p for t in every for p in t.say} | self.code.prompts
         said |= {s.prompt for s in d.states.values() if s.prompt}
+        said |= {f"{p}_{relation}" for p in said for relation in RELATIONS}  # variants
         for name in d.prompts:
             if name not in said:
                 raise self.fail(f"prompts.{name}", "no transition says this prompt")

@@ -14,7 +14,7 @@ from datetime import datetime
 from typing import Protocol
 
 from apprentice.knowledge.errors import Declined, KnowledgeError, RuleError
-from apprentice.knowledge.records import Concept, Teaching, TripleRecord
+from apprentice.knowledge.records import CONSEQUENCE, Concept, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import addressed, base, general, gerund
 from apprentice.nlp.context import ContextReading
@@ -98,6 +98,7 @@ class Slots:
     held: Part | None = None  # a possible problem the robot asked about ("Is that a problem?")
     solution: Part | None = None  # a way to solve it, said before the robot asked for one
     meant: Concept | None = None  # the known concept `held` may mean ("Do you mean like...?")
+    relation: str = CONSEQUENCE  # what `cause` is to `problem`: its consequence or its origin
 
 
 @dataclass
@@ -153,6 +154,8 @@ class Talk:
             words["problem"] = gerund(self.slots.problem.shown)
         if self.slots.cause:
             words["cause"] = gerund(self.slots.cause.concept)
+        # A prompt may have a variant for an origin (nlp/script.py: `Script.prompt`).
+        words["relation"] = self.slots.relation
         return words
 
     def part(self, concept: Concept | None = None) -> Part:
@@ -227,7 +230,7 @@ class Talk:
         triple = suggestion.triple
         self.slots = Slots(problem=Part(triple.problem, triple.problem.phrase, None),
                            cause=Part(suggestion.cause, suggestion.cause.phrase, None),
-                           known=triple, suggestion=suggestion)
+                           known=triple, suggestion=suggestion, relation=triple.relation)
 
     def suggest(self, suggestion: Suggestion) -> Outcome:
         """Make a suggestion: remember it, and the outcome `suggest` that says it."""
@@ -237,15 +240,20 @@ class Talk:
         self.slots.rejected = rejected
         person = self._turn.analysis.person if self._turn is not None else None
         return Outcome("suggest", {"cause": gerund(suggestion.cause),
+                                   "relation": suggestion.triple.relation,
                                    "solution": base(suggestion.solution),
                                    "you": addressed(person) if person else "you"},
                        (suggestion.triple.problem, suggestion.cause, suggestion.solution,
                         suggestion.triple.id))
 
-    def commit(self, problem: Part, cause: Part, solution: Part | None) -> Outcome | None:
+    def commit(self, problem: Part, cause: Part, solution: Part | None,
+               relation: str | None = None) -> Outcome | None:
         """Teach one step; on failure the outcome `not_saved` (with the reason), and `unsafe`
         when the safety screen flags a part or the trust policy declines the teaching (nothing
-        is taught then; the action `decline` says why), else None."""
+        is taught then; the action `decline` says why), else None.
+
+        `relation` is what the cause is to the problem (by default the one gathered so far):
+        a consequence or an origin."""
         flagged = self.screened(problem, cause, solution)
         if flagged is not None:
             return flagged
@@ -261,7 +269,7 @@ class Talk:
             contexts=tuple(sorted({*problem.tags, *cause.tags})),
             surfaces=tuple((name, p.surface) for name, p in named),
             said=tuple((name, p.said) for name, p in named if p.said is not None),
-            parts=parts)
+            parts=parts, relation=relation or self.slots.relation)
         try:
             self.slots.known = self.memory.teach(teaching)
         except Declined as exc:  # the trust policy: nothing was stored

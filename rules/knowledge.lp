@@ -4,7 +4,12 @@
 %
 %   Knowledge, compiled from the knowledge base (one block per triple T, see `apprentice rules`):
 %     leads_to(T, Problem, Cause)     the problem makes the cause happen ("freeze" -> "cold get")
-%     solves(T, Cause, Solution)      the solution avoids the cause   ("cold get" -> "coat wear")
+%     comes_from(T, Problem, Origin)  the problem came from the origin, which happened before it
+%                                     ("back hurt" <- "bag carry heavy"); a triple T has
+%                                     leads_to or comes_from, never both
+%     solves(T, Cause, Solution)      the solution avoids the cause   ("cold get" -> "coat wear"),
+%                                     or keeps the origin from happening ("bag carry heavy" ->
+%                                     "trolley use")
 %     support(T, N)                   N distinct people taught or confirmed T
 %     in_context(T, Context)          T is about a context ("weather")
 %     unsafe(Concept)                 the safety screen flags a concept of T (nlp/safety.py)
@@ -38,6 +43,8 @@ exposed(P, C) :- present(P), ambient(C).
 blocked(T) :- leads_to(T, K, _), unsafe(K).
 blocked(T) :- leads_to(T, _, K), unsafe(K).
 blocked(T) :- solves(T, _, K), unsafe(K).
+blocked(T) :- comes_from(T, K, _), unsafe(K).
+blocked(T) :- comes_from(T, _, K), unsafe(K).
 
 % What a person faces: what they state, and each situation they are exposed to.
 faces(P, K) :- stated(P, K).
@@ -52,6 +59,12 @@ raises(P, T, Next, D + 1) :- raises(P, _, Cause, D), leads_to(T, Cause, Next), D
 risk(P, Cause, D) :- raises(P, _, Cause, D).
 % A stated concept that is itself a known cause is a risk of its own ("I will get cold").
 risk(P, K, 0) :- stated(P, K), solves(T, K, _), not blocked(T).
+% Where a problem the person faces came from is worth avoiding too, one link away like its
+% consequence: what keeps the origin from happening helps against the problem ("My back hurts":
+% carrying heavy bags -> use a trolley). An origin is no consequence: it raises nothing, so no
+% chain goes on from it, and a problem that is only at risk (reached through a chain) has not
+% happened, so its origins do not count.
+risk(P, Origin, 1) :- faces(P, K), comes_from(T, K, Origin), not blocked(T).
 
 % The nearest depth at which each risk arises.
 nearest(P, Cause, D) :- risk(P, Cause, _), D = #min { E : risk(P, Cause, E) }.
@@ -69,6 +82,8 @@ suggest(P, T, Cause, S) :- candidate(P, T, Cause, S, _, _), not beaten(P, T).
 % A known problem with no known solution: the robot knows the cause but cannot help yet.
 unsolved(P, T) :- stated(P, K), leads_to(T, K, Cause), not blocked(T),
                   not candidate(P, _, Cause, _, _, _).
+unsolved(P, T) :- stated(P, K), comes_from(T, K, Origin), not blocked(T),
+                  not candidate(P, _, Origin, _, _, _).
 
 #show suggest/4.
 % What each person faces: retrieval asks for it first when a situation holds (rules/reasoner.py).
@@ -96,8 +111,11 @@ how(P, T, cause) :- depth(P, T, D), not link(P, T, D).
 % A link one step deeper continues the oldest link whose cause is its problem...
 continues(P, T, F) :- how(P, T, link), depth(P, T, D), D > 1, leads_to(T, K, _),
                       F = #min { G : how(P, G, link), depth(P, G, D - 1), leads_to(G, _, K) }.
-% ...and a triple there for a risk stands beside the oldest link that raised it.
+% ...and a triple there for a risk stands beside the oldest link that raised it; a risk that is
+% the origin of a faced problem was raised by no link, and its triple stands at the top.
+raised_at(P, Cause, D) :- how(P, G, link), depth(P, G, D), leads_to(G, _, Cause).
 beside(P, T, L) :- how(P, T, cause), depth(P, T, D), D > 0, solves(T, Cause, _),
+                   raised_at(P, Cause, D),
                    L = #min { G : how(P, G, link), depth(P, G, D), leads_to(G, _, Cause) }.
 under(P, T, F) :- continues(P, T, F).
 under(P, T, F) :- beside(P, T, L), continues(P, L, F).
@@ -109,6 +127,6 @@ chain(P, T, D, 0, H) :- depth(P, T, D), how(P, T, H), not under(P, T, _).
 #program base.
 
 % Every input predicate may be empty in a given query; say so, so clingo does not warn.
-#defined leads_to/3. #defined solves/3. #defined support/2. #defined in_context/2.
+#defined leads_to/3. #defined comes_from/3. #defined solves/3. #defined support/2. #defined in_context/2.
 #defined said/3. #defined situation/2. #defined activity/2. #defined present/1.
 #defined rejected/2. #defined exposure/2. #defined ambient/1. #defined unsafe/1.

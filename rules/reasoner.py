@@ -102,6 +102,8 @@ class RuleBook:
         self._by_problem: dict[str, set[int]] = defaultdict(set)
         self._by_cause: dict[str, set[int]] = defaultdict(set)
         self._links: dict[str, dict[str, list[int]]] = defaultdict(dict)  # problem → cause → ids
+        # problem → origin → ids: where a faced problem came from, one link away (no chain)
+        self._origins: dict[str, dict[str, list[int]]] = defaultdict(dict)
         self._solved: dict[str, list[tuple[int, int]]] = defaultdict(list)  # (-support, id)
         self._by_solution: dict[str, set[int]] = defaultdict(set)
         self._firsts: dict[str, _Links] = {}  # summaries, dropped whenever knowledge changes
@@ -116,7 +118,7 @@ class RuleBook:
                 self.update(triple)
                 continue
             self._index(triple, insort=False)
-        for links in self._links.values():
+        for links in (*self._links.values(), *self._origins.values()):
             for ids in links.values():
                 ids.sort()
         for ranked in self._solved.values():
@@ -138,7 +140,8 @@ class RuleBook:
             self._by_solution[triple.solution.key].add(triple.id)
         if triple.unsafe:
             return  # the encoding blocks it: no link of a chain, no contender, not unsolved
-        ids, add = self._links[problem].setdefault(cause, []), (_insort if insort else list.append)
+        links = self._origins if triple.origin else self._links
+        ids, add = links[problem].setdefault(cause, []), (_insort if insort else list.append)
         add(ids, triple.id)
         if triple.solution is not None:
             add(self._solved[cause], _rank(triple))
@@ -152,7 +155,7 @@ class RuleBook:
             self._by_cause[old.cause.key].discard(triple_id)
             if old.solution is not None:
                 self._by_solution[old.solution.key].discard(triple_id)
-            links = self._links[old.problem.key]
+            links = (self._origins if old.origin else self._links)[old.problem.key]
             ids = links.get(old.cause.key, [])
             if triple_id in ids:
                 ids.remove(triple_id)
@@ -212,7 +215,7 @@ class RuleBook:
                 return quick
         found: set[int] = set()
         for key in stated:  # what the encoding may call unsolved
-            for cause, ids in self._links.get(key, {}).items():
+            for cause, ids in self._one_step(key, True):
                 if self._best(cause, refused) is None:
                     found.update(ids)
         via: dict[str, tuple[str, int]] = {}  # a cause reached → the key and link reaching it
@@ -229,7 +232,7 @@ class RuleBook:
                 break
             reached: list[str] = []
             for key in level if depth else roots:
-                for cause, ids in self._links.get(key, {}).items():
+                for cause, ids in self._one_step(key, not depth):
                     if cause not in via:
                         via[cause] = (key, ids[0])
                         reached.append(cause)
@@ -247,7 +250,8 @@ class RuleBook:
             return None
         found = {tid for key in stated for tid in firsts[key].unsolved}
         for (_, tid, cause), key in best:
-            found.update((tid, self._links[key][cause][0]))
+            link = self._links[key].get(cause) or self._origins[key][cause]
+            found.update((tid, link[0]))
         return Contenders(tuple(self.triples[i] for i in sorted(found)),
                           tuple(b[0][1] for b in best))
 
@@ -256,7 +260,7 @@ class RuleBook:
         if summary is None:
             best: tuple[int, int, str] | None = None
             unsolved: list[int] = []
-            for cause, ids in self._links.get(key, {}).items():
+            for cause, ids in self._one_step(key, True):
                 ranked = self._solved.get(cause)
                 if ranked:
                     mine = (*ranked[0], cause)
@@ -265,6 +269,14 @@ class RuleBook:
                     unsolved.extend(ids)
             summary = self._firsts[key] = _Links(best, tuple(unsolved))
         return summary
+
+    def _one_step(self, key: str, faced: bool) -> list[tuple[str, list[int]]]:
+        """The causes one link from a concept, with the ids of the links: its consequences,
+        and, when the person faces it (not only at risk of it), where it came from."""
+        steps = list(self._links.get(key, {}).items())
+        if faced:
+            steps += self._origins.get(key, {}).items()
+        return steps
 
     def _best(self, cause: str, refused: set[str]) -> tuple[int, int] | None:
         """The cause's most preferred solved triple whose solution was not refused."""

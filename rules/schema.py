@@ -60,9 +60,12 @@ class Situation:
 
 
 def triple_facts(triple: TripleRecord) -> list[Symbol]:
-    """The facts compiled from one active triple."""
+    """The facts compiled from one active triple: `leads_to` for a consequence, `comes_from`
+    for an origin, then its solution, support, contexts and safety flags."""
     t = Number(triple.id)
-    facts = [Function("leads_to", [t, String(triple.problem.key), String(triple.cause.key)]),
+    # What the cause is to the problem: what it leads to, or where it came from (its origin).
+    relation = "comes_from" if triple.origin else "leads_to"
+    facts = [Function(relation, [t, String(triple.problem.key), String(triple.cause.key)]),
              Function("support", [t, Number(max(triple.support, 1))])]
     if triple.solution is not None:
         facts.append(Function("solves", [t, String(triple.cause.key),

@@ -16,6 +16,7 @@ from typing import Any
 import networkx as nx
 
 from apprentice.knowledge.graph import CONCEPT_EDGES, concept_id, counts
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN
 from apprentice.presentation.safe import clean_graph, printable
 from apprentice.rules.reasoner import follow_chains
 
@@ -75,6 +76,7 @@ def _triple_lines(graph: nx.MultiDiGraph) -> dict[str, list[dict[str, Any]]]:
         who = sorted(teachers.get(tid, []), key=lambda t: (t[3] != "solution", t[0]))
         rows.setdefault(problem, []).append({
             "triple": tid, "cause": cause, "solution": solution,
+            "relation": data.get("relation", CONSEQUENCE),
             "teacher": who[0][1] if who else "unknown",
             "day": _day(who[0][0]) if who else "", "support": who[0][2] if who else 0,
             "contexts": sorted(contexts.get(tid, []))})
@@ -109,7 +111,9 @@ def to_text(graph: nx.MultiDiGraph) -> str:
                        for problem, lines in _triple_lines(graph).items() for r in lines))
     label = {n: d["label"] for n, d in graph.nodes(data=True)}
     key = {n: d.get("concept_key", n) for n, d in graph.nodes(data=True)}
-    links = [(tid, key[p], key[str(r["cause"])]) for tid, (p, r) in rows.items()]
+    # Where a problem came from links no chain: the reasoner follows consequences only.
+    links = [(tid, key[p], key[str(r["cause"])]) for tid, (p, r) in rows.items()
+             if r["relation"] != ORIGIN]
     out = [_summary_line(graph), ""]
     shown: set[int] = set()
     while len(shown) < len(rows):
@@ -136,7 +140,8 @@ def to_text(graph: nx.MultiDiGraph) -> str:
 def _tree_line(label: dict[str, str], problem: str, row: dict[str, Any], level: int) -> str:
     solution = label[str(row["solution"])] if row["solution"] else "? (no solution yet)"
     prefix = "  " * level + ("└ " if level else "")
-    text = f"{prefix}{label[problem]} → {label[str(row['cause'])]} → {solution}"
+    arrow = "←" if row["relation"] == ORIGIN else "→"  # an origin came before the problem
+    text = f"{prefix}{label[problem]} {arrow} {label[str(row['cause'])]} → {solution}"
     tail = f"   ({row['teacher']}, {row['day']}; support {row['support'] or 0})"
     tags = f"  [{', '.join(row['contexts'])}]" if row["contexts"] else ""
     return text + tail + tags
@@ -195,7 +200,8 @@ def to_dot(graph: nx.MultiDiGraph) -> str:
         lines.append(f"  {_quote(node)} [label={_quote(data['label'])}, kind={_quote(data['kind'])}"
                      f", fillcolor={_quote(DOT_COLOURS[data['kind']])}];")
     for u, v, data in graph.edges(data=True):
-        label = data["kind"] if data["kind"] not in CONCEPT_EDGES else ""
+        label = data["kind"] if data["kind"] not in CONCEPT_EDGES else (
+            "comes from" if data.get("relation") == ORIGIN else "")
         extra = f", label={_quote(label)}, fontsize=9" if label else ""
         lines.append(f"  {_quote(u)} -> {_quote(v)} [kind={_quote(data['kind'])}, "
                      f"triple={data['triple']}, style={DOT_EDGE_STYLES[data['kind']]}{extra}];")

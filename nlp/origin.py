@@ -1,0 +1,113 @@
+"""Where a problem came from, or what it leads to: the time of a why-answer, read from its parse.
+
+Asked why a problem is a problem, people give what it leads to, its consequence ("I will get
+cold.", "I can't get home.", "Because I'll be late."), or where it came from, its origin ("I
+carried heavy bags.", "I've been walking all day.", "From carrying the shopping."). Both are
+causes; they are different relations, and the robot must say back the one it learned.
+
+The rule is structural, not a word list: an answer is an origin when its content happened
+before now, that is
+
+- its clause is in the past or the perfect, with no modal ("I carried", "I've been walking",
+  "I didn't sleep last night", "I had to stand for hours", "It was cold all night");
+- or it is a phrase of where something came from: "from" or "after" with what happened ("From
+  carrying all the shopping.", "After all this walking."), or "because of" ("Because of the
+  heavy bags.").
+
+Anything with a modal ("will", "can", "might", "would"...), or in the present, is what the
+problem leads to, as before. Two exceptions keep results where they belong: becoming a state in
+the past ("I got soaked.", "I got cold.") is a consequence that has already come, and "have
+got" is the present of "have" ("I've got no umbrella.").
+
+A present clause that names where *it* came from ("My feet hurt after all this walking.")
+states a problem of its own with its own origin, not the reason why the asked problem is one:
+`own_origin` reads that origin, and the dialogue does not store the answer as a cause.
+
+Limits: a consequence that already happened and is told in the past tense ("The train is late."
+-> "I missed my connection.") reads as an origin.
+"""
+
+from __future__ import annotations
+
+from spacy.tokens import Token
+
+from apprentice.knowledge.records import Concept
+from apprentice.nlp.clauses import TIME_NOUNS, Clause, read_clause
+
+# Prepositions that open a phrase of where something came from ("from the cold").
+ORIGIN_MARKERS = frozenset({"from", "after"})
+# Verbs of becoming: in the past, with a state, they say a result came ("I got soaked").
+BECOMING = frozenset({"get", "become", "turn", "grow", "go"})
+# Words of a time before now ("yesterday", "last night", "two hours ago").
+PAST_TIMES = frozenset({"yesterday", "ago", "last", "earlier"})
+
+
+def _verbs(clause: Clause) -> list[Token]:
+    """The verbs that carry the clause's tense: its own head, the content head, their
+    auxiliaries."""
+    heads = [t for t in (clause.top, clause.head) if t is not None]
+    tokens = list(dict.fromkeys(heads))
+    tokens += [c for t in heads for c in t.children if c.dep_ in ("aux", "auxpass")]
+    return tokens
+
+
+def _marker(top: Token) -> bool:
+    """The clause is a phrase of where something came from: "From carrying the shopping.",
+    "After all this walking.", "Because of the heavy bags."."""
+    if top.pos_ != "ADP" and top.lower_ != "because":
+        return False
+    if top.lower_ in ORIGIN_MARKERS:
+        return any(c.dep_ in ("pobj", "pcomp") for c in top.children)
+    return top.lower_ == "because" and any(c.lower_ == "of" for c in top.children)
+
+
+def _result(clause: Clause, verbs: list[Token]) -> bool:
+    """Becoming a state in the past: a consequence already come ("I got soaked")."""
+    head = clause.head
+    if head is None:
+        return False
+    if any(t.dep_ == "auxpass" and t.lemma_ == "get" for t in verbs):
+        return True  # "I got soaked", "I got caught in the rain"
+    return head.lemma_ in BECOMING and any(c.dep_ in ("acomp", "oprd") for c in head.children)
+
+
+def _past_time(clause: Clause) -> bool:
+    """A time before now is named ("I couldn't sleep last night")."""
+    heads = [t for t in (clause.top, clause.head) if t is not None]
+    return any(d.lower_ in PAST_TIMES for t in heads for c in t.children
+               if c.dep_ in ("npadvmod", "advmod") for d in c.subtree)
+
+
+def happened_before(clause: Clause) -> bool:
+    """True when the clause tells what happened before now: the past or the perfect without a
+    modal, or a phrase of where something came from (see the module's rule)."""
+    if clause.top is not None and _marker(clause.top):
+        return True
+    verbs = _verbs(clause)
+    if clause.modality is not None:
+        # "I couldn't sleep last night": a past ability; "I can't get home": what follows.
+        return clause.modality == "could" and _past_time(clause)
+    if _result(clause, verbs):
+        return False
+    perfect = any(t.lemma_ == "have" and t.dep_ == "aux" for t in verbs)
+    if perfect and clause.head is not None and clause.head.lemma_ == "get" and not any(
+            t.lower_ == "been" for t in verbs):
+        return False  # "I've got no umbrella" is the present of "have"
+    return perfect or any(t.tag_ == "VBD" for t in verbs)
+
+
+def own_origin(clause: Clause) -> Concept | None:
+    """Where a present clause says its own content came from ("My feet hurt after all this
+    walking": walking), or None."""
+    head = clause.head
+    if head is None or clause.modality is not None:
+        return None
+    # "I'm exhausted from all the walking": the phrase may hang under the state.
+    states = [c for c in head.children if c.dep_ in ("acomp", "attr")]
+    for prep in [c for t in (head, *states) for c in t.children]:
+        if prep.dep_ != "prep" or prep.lower_ not in ORIGIN_MARKERS:
+            continue
+        objects = [c for c in prep.children if c.dep_ in ("pobj", "pcomp")]
+        if objects and all(o.lower_ not in TIME_NOUNS for o in objects):
+            return read_clause(prep).content
+    return None

@@ -1,0 +1,156 @@
+"""Why-answers that say where a problem came from (its origin) or what it leads to (its
+consequence): the classification on the real pipeline, storage, export, ASP and the words."""
+
+from __future__ import annotations
+
+import json
+from datetime import datetime
+from pathlib import Path
+
+import pytest
+
+from apprentice.knowledge.graph import build_graph
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept, Teaching
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.knowledge.transfer import export_file, import_file
+from apprentice.nlp.analysis import SemanticAnalyser
+from apprentice.nlp.fit import another_problem, cause_relation, fits_cause
+from apprentice.rules.reasoner import Reasoner, RuleBook
+from apprentice.rules.schema import Exposure, Situation, triple_facts
+
+AT = datetime(2026, 12, 14, 9)
+BACK = Concept("back hurt", "my back hurts", "state")
+BAGS = Concept("bag carry heavy", "carry heavy bags")
+TROLLEY = Concept("trolley use", "use a trolley")
+
+
+@pytest.mark.parametrize("text", [
+    "I carried heavy bags.",
+    "I've been walking all day.",
+    "From carrying all the shopping.",
+    "Because I slept badly.",
+    "After all this walking.",
+    "I didn't sleep last night.",
+    "I had to stand for hours.",
+    "I was out in the rain all day.",
+    "Because of the heavy bags.",
+    "I lifted a heavy box yesterday.",
+    "I couldn't sleep last night.",
+    "I sat at my desk all day.",
+    "Well, I ate something bad at lunch.",
+    "I have been sitting on the train since six.",
+    "From the cold.",
+    "We walked all the way from the station.",
+])
+def test_what_happened_before_is_an_origin(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert fits_cause(a)
+    assert cause_relation(a) == ORIGIN
+
+
+@pytest.mark.parametrize("text", [
+    "I will get cold.",
+    "I can't get home.",
+    "Because I'll be late.",
+    "I might get ill.",
+    "I won't catch my flight.",
+    "My hands are numb.",
+    "I'm going to miss my bus.",
+    "I would faint.",
+    "I can't carry my bags.",
+    "I got soaked.",
+    "I've got no umbrella.",
+    "Then I'll be grumpy all day.",
+    "Because I have to walk home.",
+])
+def test_what_follows_is_a_consequence(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert fits_cause(a)
+    assert cause_relation(a) == CONSEQUENCE
+
+
+@pytest.mark.parametrize("text", [
+    "My feet hurt after all this walking.",
+    "I'm exhausted from all the walking.",
+    "My head hurts after the loud music.",
+    "I am soaked from the rain.",
+])
+def test_another_problem_with_its_own_origin_is_no_cause(analyser: SemanticAnalyser,
+                                                         text: str) -> None:
+    a = analyser.analyse(text)
+    assert another_problem(a) and not fits_cause(a)
+    assert a.came_from is not None
+
+
+def test_a_time_after_from_is_no_origin(analyser: SemanticAnalyser) -> None:
+    """ "for a while", "after a minute" only say when: no origin of its own."""
+    assert analyser.analyse("My back hurts after a while.").came_from is None
+
+
+def _teach(kb: KnowledgeBase, relation: str, person: str = "Max") -> int:
+    return kb.teach(Teaching(person, BACK, BAGS, TROLLEY, AT, relation=relation)).id
+
+
+def test_an_origin_and_a_consequence_of_the_same_pair_are_two_triples(
+        kb: KnowledgeBase) -> None:
+    first, second = _teach(kb, ORIGIN), _teach(kb, CONSEQUENCE, "Ann")
+    assert first != second
+    relations = {t.id: t.relation for t in kb.triples()}
+    assert relations == {first: ORIGIN, second: CONSEQUENCE}
+    assert {t.relation for t in kb.rule_rows()} == {ORIGIN, CONSEQUENCE}
+    assert _teach(kb, ORIGIN, "Bob") == first  # taught again: support, not a new triple
+    assert kb.triple(first).support == 2
+
+
+def test_export_keeps_the_relation_and_old_files_read_as_consequences(
+        kb: KnowledgeBase, tmp_path: Path) -> None:
+    _teach(kb, ORIGIN)
+    path = tmp_path / "export.json"
+    export_file(kb, path, AT)
+    data = json.loads(path.read_text())
+    assert data["triples"][0]["relation"] == ORIGIN
+    other = KnowledgeBase(str(tmp_path / "other.sqlite"))
+    try:
+        import_file(other, path)
+        assert [t.relation for t in other.triples()] == [ORIGIN]
+        del data["triples"][0]["relation"]  # a file from before relations were kept
+        old = tmp_path / "old.json"
+        old.write_text(json.dumps(data))
+        third = KnowledgeBase(str(tmp_path / "third.sqlite"))
+        try:
+            import_file(third, old)
+            assert [t.relation for t in third.triples()] == [CONSEQUENCE]
+        finally:
+            third.close()
+    finally:
+        other.close()
+
+
+def test_the_graph_labels_an_origin_edge(kb: KnowledgeBase) -> None:
+    _teach(kb, ORIGIN)
+    graph = build_graph(kb.triples())
+    [edge] = [d for _u, _v, d in graph.edges(data=True) if d["kind"] == "causes"]
+    assert edge["relation"] == ORIGIN and edge["label"] == "comes from"
+
+
+def test_asp_says_comes_from_and_suggests_the_origin_one_link_away(kb: KnowledgeBase) -> None:
+    triple = kb.triple(_teach(kb, ORIGIN))
+    names = {f.name for f in triple_facts(triple)}
+    assert "comes_from" in names and "leads_to" not in names
+    reasoner = Reasoner(RuleBook(kb.rule_rows()), Exposure())
+    reasoning = reasoner.reason(Situation("Tina", said=(("back hurt", True),)), explain=True)
+    assert reasoning.suggestion is not None
+    assert reasoning.suggestion.triple.id == triple.id and reasoning.suggestion.depth == 1
+    assert [link.triple.id for link in reasoning.chain] == [triple.id]
+
+
+def test_no_chain_goes_on_from_an_origin(kb: KnowledgeBase) -> None:
+    """Where a problem came from is no risk that leads further: back hurt <- carry heavy bags,
+    and carrying heavy bags leads to tired arms, does not make tired arms a risk of a sore back."""
+    kb.teach(Teaching("Max", BACK, BAGS, None, AT, relation=ORIGIN))
+    arms = Concept("arm tired", "tired arms", "state")
+    kb.teach(Teaching("Ann", BAGS, arms, Concept("rest", "rest"), AT))
+    reasoner = Reasoner(RuleBook(kb.rule_rows()), Exposure())
+    reasoning = reasoner.reason(Situation("Tina", said=(("back hurt", True),)))
+    assert reasoning.suggestion is None
+    assert [t.relation for t in reasoning.unsolved] == [ORIGIN]
