@@ -24,49 +24,29 @@ BAGS = Concept("bag carry heavy", "carry heavy bags")
 TROLLEY = Concept("trolley use", "use a trolley")
 
 
-@pytest.mark.parametrize("text", [
-    "I carried heavy bags.",
-    "I've been walking all day.",
-    "From carrying all the shopping.",
-    "Because I slept badly.",
-    "After all this walking.",
-    "I didn't sleep last night.",
-    "I had to stand for hours.",
-    "I was out in the rain all day.",
-    "Because of the heavy bags.",
-    "I lifted a heavy box yesterday.",
-    "I couldn't sleep last night.",
-    "I sat at my desk all day.",
-    "Well, I ate something bad at lunch.",
-    "I have been sitting on the train since six.",
-    "From the cold.",
-    "We walked all the way from the station.",
-])
-def test_what_happened_before_is_an_origin(analyser: SemanticAnalyser, text: str) -> None:
-    a = analyser.analyse(text)
-    assert fits_cause(a)
-    assert cause_relation(a) == ORIGIN
+ORIGINS = """I carried heavy bags. | I've been walking all day. | From carrying all the shopping.
+Because I slept badly. | After all this walking. | I didn't sleep last night.
+I had to stand for hours. | I was out in the rain all day. | Because of the heavy bags.
+I lifted a heavy box yesterday. | I couldn't sleep last night. | I sat at my desk all day.
+Well, I ate something bad at lunch. | I have been sitting on the train since six.
+From the cold. | We walked all the way from the station."""
+CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
+I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
+I can't carry my bags. | I got soaked. | I've got no umbrella. | Then I'll be grumpy all day.
+Because I have to walk home."""
 
 
-@pytest.mark.parametrize("text", [
-    "I will get cold.",
-    "I can't get home.",
-    "Because I'll be late.",
-    "I might get ill.",
-    "I won't catch my flight.",
-    "My hands are numb.",
-    "I'm going to miss my bus.",
-    "I would faint.",
-    "I can't carry my bags.",
-    "I got soaked.",
-    "I've got no umbrella.",
-    "Then I'll be grumpy all day.",
-    "Because I have to walk home.",
-])
-def test_what_follows_is_a_consequence(analyser: SemanticAnalyser, text: str) -> None:
+def _said(texts: str, relation: str) -> list[tuple[str, str]]:
+    return [(t.strip(), relation) for t in texts.replace("\n", " | ").split(" | ")]
+
+
+@pytest.mark.parametrize(("text", "relation"),
+                         _said(ORIGINS, ORIGIN) + _said(CONSEQUENCES, CONSEQUENCE))
+def test_what_happened_before_is_an_origin_what_follows_a_consequence(
+        analyser: SemanticAnalyser, text: str, relation: str) -> None:
     a = analyser.analyse(text)
     assert fits_cause(a)
-    assert cause_relation(a) == CONSEQUENCE
+    assert cause_relation(a) == relation
 
 
 @pytest.mark.parametrize("text", [
