@@ -10,7 +10,9 @@ wrap). It prints:
 - polarity and person: negation kept, and whom it is about;
 - false suggestions: utterances that state no problem but got a suggestion, with a knowledge
   base that knows a dozen everyday problems;
-- wrong slots: answers stored as a cause or solution when they were not one (slot tests).
+- wrong slots: answers stored as a cause or solution when they were not one (slot tests); a
+  cause stored with the wrong relation (where the problem came from, slot `origin`, kept as what
+  it leads to, slot `cause`, or the reverse) is a wrong slot too.
 
     .venv/bin/python bench/bench_language.py [--verbose] [--set data/eval/language.yaml]
 """
@@ -211,13 +213,14 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
             answer = {bench.key(test["answer"]), said.detail.key if said.detail else None}
             stored = set()
             for triple in kb.triples():
+                cause = "origin" if triple.origin else "cause"  # the relation it was kept as
                 if triple.cause.key in answer and not test.get("cause"):
-                    stored.add("cause")
+                    stored.add(cause)
                 if triple.solution is not None and triple.solution.key in answer:
                     stored.add("solution")
                 if test.get("cause") and triple.cause.key in answer and \
                         triple.cause.key != bench.key(test["cause"]):
-                    stored.add("cause")
+                    stored.add(cause)
             expected = test["slot"]
             bad = stored - {expected}
             wrong += bool(bad)

@@ -16,8 +16,9 @@ before now, that is
 
 Anything with a modal ("will", "can", "might", "would"...), or in the present, is what the
 problem leads to, as before. Two exceptions keep results where they belong: becoming a state in
-the past ("I got soaked.", "I got cold.") is a consequence that has already come, and "have
-got" is the present of "have" ("I've got no umbrella.").
+the past, with nothing more ("I got soaked.", "I got cold."), is a consequence that has already
+come (with where or when, "I got stuck in traffic.", it is an event: an origin), and "have got"
+is the present of "have" ("I've got no umbrella.").
 
 A present clause that names where *it* came from ("My feet hurt after all this walking.")
 states a problem of its own with its own origin, not the reason why the asked problem is one:
@@ -62,13 +63,18 @@ def _marker(top: Token) -> bool:
 
 
 def _result(clause: Clause, verbs: list[Token]) -> bool:
-    """Becoming a state in the past: a consequence already come ("I got soaked")."""
+    """Becoming a state in the past, and nothing more: a consequence already come ("I got
+    soaked.", "I got cold."). Said with where or when ("I got stuck in traffic.", "I got
+    caught in the rain."), it is an event that happened: an origin."""
     head = clause.head
     if head is None:
         return False
+    states = [c for c in head.children if c.dep_ in ("acomp", "oprd")]
+    if any(c.dep_ in ("prep", "npadvmod") for t in (head, *states) for c in t.children):
+        return False
     if any(t.dep_ == "auxpass" and t.lemma_ == "get" for t in verbs):
-        return True  # "I got soaked", "I got caught in the rain"
-    return head.lemma_ in BECOMING and any(c.dep_ in ("acomp", "oprd") for c in head.children)
+        return True  # "I got soaked"
+    return head.lemma_ in BECOMING and bool(states)
 
 
 def _past_time(clause: Clause) -> bool:

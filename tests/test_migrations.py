@@ -90,3 +90,26 @@ def test_four_processes_opening_one_new_file_at_once_all_succeed(tmp_path: Path)
         results = [p.communicate(timeout=120) for p in processes]
         assert [p.returncode for p in processes] == [0, 0, 0, 0], [err for _, err in results]
         assert _revision(path) == HEAD
+
+
+def test_0009_reads_every_older_triple_as_a_consequence_and_downgrades(tmp_path: Path) -> None:
+    path = tmp_path / "old.sqlite"
+    _old_base(path, concepts=2)
+    kb = KnowledgeBase(str(path))
+    try:
+        assert [t.relation for t in kb.triples()] == ["consequence"]
+    finally:
+        kb.close()
+    engine = create_engine(f"sqlite:///{path}")
+    config = Config()
+    config.set_main_option("script_location", str(MIGRATIONS))
+    with engine.begin() as connection:
+        config.attributes["connection"] = connection
+        command.downgrade(config, "0008")
+        columns = {row[1] for row in connection.execute(text("PRAGMA table_info(triple)"))}
+        assert "relation" not in columns
+        assert connection.execute(text("SELECT count(*) FROM triple")).scalar() == 1
+    engine.dispose()
+    assert _revision(path) == "0008"
+    KnowledgeBase(str(path)).close()  # and up again, to the head
+    assert _revision(path) == HEAD == "0009"

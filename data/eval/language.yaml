@@ -7,7 +7,8 @@
 #   meets: a phrase whose concept it must be     not_meets: a phrase it must not be
 #   polarity: pos/neg             about: whom it is about, when not the speaker ("my wife")
 # Slot tests (section `slots`) set up a learning dialogue and give one answer:
-#   problem / cause: said first;  answer: the answer;  slot: cause, solution or none.
+#   problem / cause: said first;  answer: the answer;  slot: cause (a consequence: what the
+#   problem leads to), origin (where it came from), solution or none.
 sections:
   - name: mishaps
     category: 1
@@ -336,6 +337,41 @@ sections:
       - {say: "My feet are sore 😣", problem: true}
       - {say: "wont stop raining", problem: true, polarity: neg}
       - {say: "I lost my keys!!!", meets: "I lost my keys.", problem: true}
+  - name: origins and consequences
+    category: 9
+    # Asked why a problem is a problem, people say where it came from (slot: origin) or what
+    # it leads to (slot: cause, a consequence). A cause stored with the other relation is a
+    # wrong slot; a problem of its own with its own origin is neither (slot: none).
+    slots:
+      - {problem: "My back hurts.", answer: "I carried heavy bags.", slot: origin}
+      - {problem: "My back hurts.", answer: "From carrying all the shopping.", slot: origin}
+      - {problem: "My back hurts.", answer: "Because I lifted a heavy box.", slot: origin}
+      - {problem: "My feet hurt.", answer: "I've been walking all day.", slot: origin}
+      - {problem: "My feet hurt.", answer: "After all this walking.", slot: origin}
+      - {problem: "I'm so tired.", answer: "Because I slept badly.", slot: origin}
+      - {problem: "I'm tired.", answer: "I didn't sleep last night.", slot: origin}
+      - {problem: "I have a headache.", answer: "I stared at my screen all morning.", slot: origin}
+      - {problem: "My stomach hurts.", answer: "I ate too much cake.", slot: origin}
+      - {problem: "I'm exhausted.", answer: "I've been standing since six.", slot: origin}
+      - {problem: "My legs are sore.", answer: "I ran a marathon yesterday.", slot: origin}
+      - {problem: "I'm sunburnt.", answer: "I sat in the sun for hours.", slot: origin}
+      - {problem: "My hands are freezing.", answer: "I forgot my gloves at home.", slot: origin}
+      - {problem: "I'm soaked.", answer: "I got caught in the rain.", slot: origin}
+      - {problem: "I'm late.", answer: "I got stuck in traffic.", slot: origin}
+      - {problem: "I feel sick.", answer: "I ate something bad at lunch.", slot: origin}
+      - {problem: "My eyes hurt.", answer: "From reading in the dark.", slot: origin}
+      - {problem: "I'm starving.", answer: "I skipped breakfast.", slot: origin}
+      - {problem: "My knee hurts.", answer: "I fell off my bike last week.", slot: origin}
+      - {problem: "My throat is sore.", answer: "Because of all the shouting at the match.", slot: origin}
+      - {problem: "My back hurts.", answer: "I can't carry my shopping.", slot: cause}
+      - {problem: "My back hurts.", answer: "I won't be able to work.", slot: cause}
+      - {problem: "My feet hurt.", answer: "I can't walk home.", slot: cause}
+      - {problem: "I'm so tired.", answer: "I might fall asleep on the bus.", slot: cause}
+      - {problem: "I'm late.", answer: "I'll miss my train.", slot: cause}
+      - {problem: "I have a headache.", answer: "I won't be able to concentrate.", slot: cause}
+      - {problem: "It is freezing.", answer: "I got cold.", slot: cause}
+      - {problem: "It is freezing.", answer: "My feet hurt after all this walking.", slot: none}
+      - {problem: "I'm tired.", answer: "My head hurts after the loud music.", slot: none}
   - name: slots
     category: 5
     slots:
