@@ -25,7 +25,8 @@ def triple_rules(triple: TripleRecord) -> str:
     """The ASP block of one triple: a comment naming who taught it and when, then its facts."""
     when = triple.created_at.strftime("%Y-%m-%d %H:%M")
     solution = triple.solution.label if triple.solution else "(no solution yet)"
-    head = _comment(f"% #{triple.id} {triple.problem.label} -> {triple.cause.label} -> "
+    arrow = "<-" if triple.origin else "->"  # an origin came before its problem
+    head = _comment(f"% #{triple.id} {triple.problem.label} {arrow} {triple.cause.label} -> "
                     f"{solution}; taught by {triple.taught_by} on {when}; "
                     f"support {triple.support}")
     return "\n".join([head, *facts_text(triple_facts(triple))])
