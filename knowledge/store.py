@@ -829,7 +829,7 @@ class _Merger:
                            t.approved_by, t.relation).where(or_(
                                *(and_(t.problem_id == p, t.cause_id == c) for p, c in some)))
             for row in self.connection.execute(query):
-                found[row.id] = _Triple(*row)
+                found[row.id] = _Triple(*row[:9], relation=row.relation)
         for id_ in sorted(found):
             triple = found[id_]
             self.siblings.setdefault((triple.problem, triple.cause, triple.relation),
