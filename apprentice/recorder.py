@@ -31,6 +31,8 @@ def _facts(triple: TripleRecord) -> list[dict[str, Any]]:
     entry, and each person who confirmed the triple teaches it once more (support counts them).
     """
     base: dict[str, Any] = {"problem": triple.problem.phrase, "cause": triple.cause.phrase}
+    if triple.origin:  # where the problem came from; a consequence needs no word
+        base["relation"] = triple.relation
     full = dict(base, solution=triple.solution.phrase) if triple.solution else dict(base)
     if triple.contexts:
         base["context"] = full["context"] = list(triple.contexts)

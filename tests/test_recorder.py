@@ -38,3 +38,22 @@ def test_recorded_on_another_day_with_two_teachers_and_support(tmp_path: Path) -
     out = io.StringIO()
     args = argparse.Namespace(paths=[str(saved)], junit_xml=None, jobs=1, update=False)
     assert run_command(args, out) == 0, out.getvalue()
+
+
+def test_a_recorded_origin_replays_as_an_origin(tmp_path: Path) -> None:
+    db, saved = str(tmp_path / "kb.sqlite"), tmp_path / "saved.yaml"
+    kb = KnowledgeBase(db)
+    kb.teach(Teaching("Max", Concept("back hurt", "my back hurts", "state"),
+                      Concept("bag carry heavy", "carry heavy bags"),
+                      Concept("trolley use", "use a trolley"), SPRING, relation="origin"))
+    kb.close()
+    with Mind(db) as mind:
+        console = Console(mind, "Ben", clock=lambda: SPRING, recorder=Recorder(known_now(mind)))
+        suggestion = console.handle("My back hurts.").reply
+        console.handle(f"/save {saved}")
+    assert suggestion and suggestion.text == ("If it comes from carrying heavy bags, you should "
+                                              "use a trolley.")
+    assert "relation: origin" in saved.read_text()
+    out = io.StringIO()
+    args = argparse.Namespace(paths=[str(saved)], junit_xml=None, jobs=1, update=False)
+    assert run_command(args, out) == 0, out.getvalue()
