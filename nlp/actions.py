@@ -230,7 +230,9 @@ def learn_cause(talk: Talk) -> Outcome:
     if failed is not None:
         return failed
     talk.slots.cause, talk.slots.relation = cause, relation
-    reasoning = talk.reason_about(problem.concept.key)
+    # An origin the person tells is what they face too ("I haven't eaten since breakfast").
+    faced = (problem.concept.key, *([cause.concept.key] if relation == ORIGIN else []))
+    reasoning = talk.reason_about(*faced)
     if reasoning.suggestion is not None:  # the cause is a known one, with a solution
         return talk.suggest(reasoning.suggestion)
     return Outcome("learned")

@@ -215,10 +215,11 @@ class RuleBook:
                 return quick
         found: set[int] = set()
         for key in stated:  # what the encoding may call unsolved
-            for cause, ids in self._one_step(key, True):
+            for cause, ids in self._one_step(key):
                 if self._best(cause, refused) is None:
                     found.update(ids)
         via: dict[str, tuple[str, int]] = {}  # a cause reached → the key and link reaching it
+        ends: set[str] = set()  # causes reached only as origins: a chain stops there
         level = [k for k in stated if k in self._solved]  # depth 0: a stated cause
         for depth in range(MAX_DEPTH + 1):
             best = [b for b in (self._best(c, refused) for c in level) if b is not None]
@@ -231,11 +232,17 @@ class RuleBook:
             if depth == MAX_DEPTH:
                 break
             reached: list[str] = []
-            for key in level if depth else roots:
-                for cause, ids in self._one_step(key, not depth):
-                    if cause not in via:
-                        via[cause] = (key, ids[0])
-                        reached.append(cause)
+            # Consequences first: a concept some link raises goes on; one reached only as the
+            # origin of a faced problem (depth 0 → 1) raises nothing, so no chain goes on from it.
+            for origins in (False, True) if not depth else (False,):
+                for key in [k for k in (level if depth else roots) if k not in ends]:
+                    links = self._origins if origins else self._links
+                    for cause, ids in links.get(key, {}).items():
+                        if cause not in via:
+                            via[cause] = (key, ids[0])
+                            reached.append(cause)
+                            if origins:
+                                ends.add(cause)
             level = reached
         return Contenders(tuple(self.triples[i] for i in sorted(found)), ())
 
@@ -260,7 +267,7 @@ class RuleBook:
         if summary is None:
             best: tuple[int, int, str] | None = None
             unsolved: list[int] = []
-            for cause, ids in self._one_step(key, True):
+            for cause, ids in self._one_step(key):
                 ranked = self._solved.get(cause)
                 if ranked:
                     mine = (*ranked[0], cause)
@@ -270,13 +277,10 @@ class RuleBook:
             summary = self._firsts[key] = _Links(best, tuple(unsolved))
         return summary
 
-    def _one_step(self, key: str, faced: bool) -> list[tuple[str, list[int]]]:
-        """The causes one link from a concept, with the ids of the links: its consequences,
-        and, when the person faces it (not only at risk of it), where it came from."""
-        steps = list(self._links.get(key, {}).items())
-        if faced:
-            steps += self._origins.get(key, {}).items()
-        return steps
+    def _one_step(self, key: str) -> list[tuple[str, list[int]]]:
+        """The causes one link from a concept the person faces, with the ids of the links:
+        its consequences, then where it came from."""
+        return [*self._links.get(key, {}).items(), *self._origins.get(key, {}).items()]
 
     def _best(self, cause: str, refused: set[str]) -> tuple[int, int] | None:
         """The cause's most preferred solved triple whose solution was not refused."""

@@ -124,9 +124,11 @@ def test_asp_says_comes_from_and_suggests_the_origin_one_link_away(kb: Knowledge
     assert [link.triple.id for link in reasoning.chain] == [triple.id]
 
 
-def test_no_chain_goes_on_from_an_origin(kb: KnowledgeBase) -> None:
+def test_no_chain_goes_on_from_an_origin(kb: KnowledgeBase,
+                                         caplog: pytest.LogCaptureFixture) -> None:
     """Where a problem came from is no risk that leads further: back hurt <- carry heavy bags,
-    and carrying heavy bags leads to tired arms, does not make tired arms a risk of a sore back."""
+    and carrying heavy bags leads to tired arms, does not make tired arms a risk of a sore back
+    (and retrieval agrees with the encoding: it does not offer the rest for tired arms)."""
     kb.teach(Teaching("Max", BACK, BAGS, None, AT, relation=ORIGIN))
     arms = Concept("arm tired", "tired arms", "state")
     kb.teach(Teaching("Ann", BAGS, arms, Concept("rest", "rest"), AT))
@@ -134,3 +136,4 @@ def test_no_chain_goes_on_from_an_origin(kb: KnowledgeBase) -> None:
     reasoning = reasoner.reason(Situation("Tina", said=(("back hurt", True),)))
     assert reasoning.suggestion is None
     assert [t.relation for t in reasoning.unsolved] == [ORIGIN]
+    assert "was not chosen" not in caplog.text
