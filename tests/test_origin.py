@@ -15,6 +15,7 @@ from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.transfer import export_file, import_file
 from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.fit import another_problem, cause_relation, fits_cause
+from apprentice.presentation.formats import render
 from apprentice.rules.reasoner import Reasoner, RuleBook
 from apprentice.rules.schema import Exposure, Situation, triple_facts
 
@@ -137,3 +138,22 @@ def test_no_chain_goes_on_from_an_origin(kb: KnowledgeBase,
     assert reasoning.suggestion is None
     assert [t.relation for t in reasoning.unsolved] == [ORIGIN]
     assert "was not chosen" not in caplog.text
+
+
+def test_every_picture_of_the_graph_shows_an_origin(kb: KnowledgeBase) -> None:
+    """Origins beside chains, and an origin's cause that is another origin's problem: the text
+    tree shows each triple once (and ends), every format renders."""
+    _teach(kb, ORIGIN)
+    kb.teach(Teaching("Ann", BAGS, Concept("car not have", "not have a car"), None, AT,
+                      relation=ORIGIN))
+    kb.teach(Teaching("Bob", BACK, Concept("work not", "not work"), None, AT))
+    graph = build_graph(kb.triples())
+    text = render(graph, "text")
+    assert isinstance(text, str)
+    assert "my back hurts ← carry heavy bags → use a trolley" in text
+    assert "carry heavy bags ← not have a car" in text
+    assert "my back hurts → not work" in text
+    assert len([line for line in text.splitlines() if "(" in line and "support" in line]) == 3
+    assert 'label="comes from"' in str(render(graph, "dot"))
+    for fmt in ("json", "graphml", "gexf", "html"):
+        assert render(graph, fmt)

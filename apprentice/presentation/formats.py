@@ -132,6 +132,11 @@ def to_text(graph: nx.MultiDiGraph) -> str:
                     continue
                 shown.add(tid)
                 out.append(_tree_line(label, *rows[tid], depth - 1))
+            # Where the problem came from, beside its chain: an origin continues none.
+            for tid, (problem, row) in left.items():
+                if problem == origin and row["relation"] == ORIGIN and tid not in shown:
+                    shown.add(tid)
+                    out.append(_tree_line(label, problem, row, 0))
     if not rows:
         out.append("(nothing learned yet)")
     return "\n".join(out) + "\n"
