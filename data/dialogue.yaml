@@ -39,6 +39,7 @@ events:
   - "yes"            # answers (a `yes` with content after it is content)
   - "no"
   - dont_know
+  - lesson           # a lesson in one sentence ("When it snows, ..., so wear boots", nlp/oneshot.py)
   - complaint        # a complaint with no content ("It is so annoying")
   - other            # anything else without content
   - lack             # a problem that is a lack ("I can't find my keys", "I don't have one")
@@ -63,6 +64,9 @@ prompts:
   ask_another: "Is there another way to avoid {cause}?"
   ask_solution: "How?"
   learned: "OK, good to know."
+  lesson_learned: "So {condition}, {consequence}, and you should {solution}. Thank you, I will remember that."
+  lesson_learned_advice: "So {condition}, you can {solution}. Thank you, I will remember that."
+  lesson_ask_why: "So {condition}, you can {solution}. I would like to understand: why is {problem} a problem?"
   suggest: "In order to avoid {cause}, {you} should {solution}."
   welcome: "You're welcome."
   glad: "Good to hear."
@@ -121,6 +125,9 @@ acts:
   ask_another: ask_solvable
   ask_solution: ask_solution
   learned: learned
+  lesson_learned: learned
+  lesson_learned_advice: learned
+  lesson_ask_why: ask_why
   suggest: suggest
   welcome: welcome
   glad: chat
@@ -191,6 +198,7 @@ general:
   "no": {say: chat_ok, then: idle}
   dont_know: {say: chat_ok, then: idle}
   complaint: {say: ask_bothered, then: ask_bothered}
+  lesson: {do: learn_lesson}
   other: {do: consider_statement}
   lack: {do: consider_problem}
   problem: {do: consider_problem}
@@ -260,6 +268,7 @@ states:
       unsure: {do: learn_cause}
       content: {do: learn_cause}
       advice: {do: hold_solution}     # a way to solve it: kept for the solution step
+      lesson: {do: answer_with_lesson}
   ask_solvable:
     prompt: ask_solvable
     events:
@@ -268,6 +277,7 @@ states:
       "no": {say: sympathize, then: idle}
       dont_know: {say: sympathize_later, then: idle}
       lack: {say: sympathize, then: idle}
+      lesson: {do: answer_with_lesson}
       problem: {do: learn_solution}
       unsure: {do: learn_solution}
       content: {do: learn_solution}
@@ -280,6 +290,7 @@ states:
       "no": {say: sympathize_later, then: idle}
       dont_know: {say: sympathize_later, then: idle}
       lack: {say: sympathize_later, then: idle}
+      lesson: {do: answer_with_lesson}
       problem: {do: learn_solution}
       unsure: {do: learn_solution}
       content: {do: learn_solution}
@@ -346,6 +357,22 @@ actions:
     not_saved: {say: failed_save}
     learned: {say: learned, then: idle}
     unsafe: {do: decline}
+  learn_lesson:            # a lesson in one sentence: committed, then said back
+    learned: {say: lesson_learned, then: idle}             # condition, consequence and advice
+    learned_advice: {say: lesson_learned_advice, then: idle}   # advice for a known problem
+    told: {say: ask_solvable_told, then: ask_solvable}     # a consequence without advice
+    ask_why: {say: lesson_ask_why, then: ask_why}          # advice kept; the cause is asked
+    not_saved: {say: failed_save, then: idle}
+    unsafe: {do: decline}                                  # a part the screen or trust declines
+  answer_with_lesson:      # a lesson as the answer to why / how: about this problem, or only an answer
+    learned: {say: lesson_learned, then: idle}
+    learned_advice: {say: lesson_learned_advice, then: idle}
+    told: {say: ask_solvable_told, then: ask_solvable}
+    ask_why: {say: lesson_ask_why, then: ask_why}
+    not_saved: {say: failed_save, then: idle}
+    unsafe: {do: decline}
+    cause: {do: learn_cause}                               # about another problem: the answer
+    solution: {do: learn_solution}
   decline:                 # harmful, insulting or private: nothing of it is learned
     care: {say: care, then: idle}                          # someone may be in danger
     harmful: {say: decline, then: idle}

@@ -16,10 +16,12 @@ from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError
 from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
-from apprentice.nlp.concepts import effect, gerund
+from apprentice.nlp.concepts import effect, general, gerund
 from apprentice.nlp.fit import fits_cause, fits_solution
 from apprentice.nlp.lexicon import lexicon
+from apprentice.nlp.oneshot import lesson_words
 from apprentice.nlp.talk import Outcome, Part, Slots, Talk
 
 log = logging.getLogger(__name__)
@@ -236,6 +238,81 @@ def learn_solution(talk: Talk) -> Outcome:
     if solution.concept.key in (problem.concept.key, cause.concept.key):
         return Outcome("circular")  # a problem is not its own solution
     return talk.commit(problem, cause, solution) or Outcome("learned")
+
+
+# -- one-sentence teaching ---------------------------------------------------------------------
+
+LESSON_OUTCOMES = ("learned", "learned_advice", "told", "ask_why", "not_saved", "unsafe")
+
+
+@action("learn_lesson", *LESSON_OUTCOMES)
+def learn_lesson(talk: Talk) -> Outcome:
+    """A lesson in one sentence (nlp/oneshot.py): the condition is the problem, the consequence
+    its cause, the advice its solution. What was said is committed first (through the safety
+    screen and the trust policy, as dialogue teaching is), then acknowledged (`learned`). Advice
+    without a consequence completes a known problem (`learned_advice`), or is kept while the
+    robot asks why the problem is one (`ask_why`); a consequence without advice is committed and
+    the robot asks whether it can be solved (`told`)."""
+    return _lesson(talk)
+
+
+def _lesson(talk: Talk) -> Outcome:
+    lesson = talk.turn.analysis.lesson
+    assert lesson is not None, "learn_lesson needs a lesson"
+    problem = _lesson_part(talk, lesson.condition)
+    kept = general(problem.concept)
+    if kept != problem.concept:
+        problem.spoken, problem.concept = problem.concept, kept
+    cause = _lesson_part(talk, lesson.consequence) if lesson.consequence else None
+    solution = _lesson_part(talk, lesson.advice, detail=True) if lesson.advice else None
+    flagged = talk.screened(problem, cause, solution)
+    if flagged is not None:
+        return flagged
+    gathered = talk.slots
+    if gathered.problem is not None and gathered.problem.concept.key == problem.concept.key:
+        # About the problem being talked about ("Why is being cold a problem?" - "When you're
+        # cold you get ill."): what it adds completes what was gathered.
+        problem, cause = gathered.problem, cause or gathered.cause
+        solution = solution or gathered.solution
+    words = lesson_words(lesson, solution.concept if solution else None)
+    talk.slots = Slots(problem=problem, solution=solution, suggestion=gathered.suggestion)
+    if cause is None:
+        known = next((t for t in talk.memory.about(problem.concept.key)
+                      if t.problem.key == problem.concept.key and not t.problem.unsafe), None)
+        if known is None:
+            return Outcome("ask_why", {**words, "problem": gerund(problem.shown)})
+        talk.slots.known = known
+        cause = Part(known.cause, known.cause.phrase, None)
+    failed = talk.commit(problem, cause, solution)
+    if failed is not None:
+        return failed
+    talk.slots.cause = cause
+    if solution is None:
+        return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(cause.concept)})
+    return Outcome("learned" if "consequence" in words else "learned_advice", words)
+
+
+@action("answer_with_lesson", *LESSON_OUTCOMES, "cause", "solution")
+def answer_with_lesson(talk: Talk) -> Outcome:
+    """A lesson said as the answer to a question about the problem being talked about: it
+    completes that problem when its condition is that problem; else it is only the answer,
+    read as answers are (outcome `cause` or `solution`: "I always get a headache when I skip
+    meals" answers why not eating is a problem)."""
+    lesson, problem = talk.turn.analysis.lesson, talk.slots.problem
+    assert lesson is not None and problem is not None, "answer_with_lesson needs both"
+    condition = lesson.condition.content
+    if condition is not None and general(condition).key == problem.concept.key:
+        return _lesson(talk)
+    return Outcome("cause" if talk.slots.cause is None else "solution")
+
+
+def _lesson_part(talk: Talk, piece: Analysis, detail: bool = False) -> Part:
+    """One piece of a lesson as a part: its concept (with its modifiers, for a solution)."""
+    concept = (piece.detail if detail else None) or piece.content
+    assert concept is not None, "a lesson's piece has content"
+    part = talk.part(concept)
+    part.surface = piece.surface or piece.text
+    return part
 
 
 # -- declining ----------------------------------------------------------------------------------

@@ -19,9 +19,11 @@ from spacy.tokens import Doc, Span, Token
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
 from apprentice.nlp.concepts import about_person, is_known_word, negate
+from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
+from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.spelling import correct
 
@@ -95,6 +97,7 @@ class Analysis:
     tokens: tuple[tuple[str, str], ...] = field(default=(), repr=False)
     truncated: bool = False
     unsafe: Verdict | None = None
+    lesson: Lesson | None = None  # "When it snows, ... so wear boots": a lesson in one sentence
 
     @property
     def answer(self) -> str | None:
@@ -171,9 +174,13 @@ class SemanticAnalyser:
         for label, pattern in patterns("questions"):
             self._questions.add(label, [pattern])
         self.screen = screen_for(nlp)
+        self.idioms = IdiomReader(nlp)
 
-    def analyse(self, text: str) -> Analysis:
-        """Analyse one utterance; never raises on odd input, it reports kind empty/unclear."""
+    def analyse(self, text: str, lessons: bool = True) -> Analysis:
+        """Analyse one utterance; never raises on odd input, it reports kind empty/unclear.
+
+        With `lessons`, a statement that teaches in one sentence carries its `Lesson`.
+        """
         text, truncated = clean(text, self.lexicon.max_chars)
         if not any(ch.isalnum() for ch in text):
             return Analysis(text=text, kind="empty" if not text else "unclear",
@@ -184,7 +191,11 @@ class SemanticAnalyser:
         untagged = TAG_QUESTION.sub(".", text)
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
-        unsafe = self.screen(doc)  # what must not be learned or repeated
+        unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
+        plain = self.idioms.plain(doc)  # "I can't bear this noise": read as "I hate ..."
+        if plain is not None:
+            doc = self.nlp(plain)
+            tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         start = self._skip_fillers(doc)
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
@@ -204,7 +215,13 @@ class SemanticAnalyser:
                             farewell=farewell, unsafe=unsafe)
         span = rest if rest is not None else doc[start:]
         statement = self._statement(text, doc, span, kind, tokens, truncated)
-        return replace(statement, unsafe=unsafe)
+        lesson = read_lesson(doc, self._piece) if lessons and statement.kind == "statement" \
+            else None
+        return replace(statement, unsafe=unsafe, lesson=lesson)
+
+    def _piece(self, text: str) -> Analysis:
+        """One clause of a lesson, read as an utterance of its own."""
+        return self.analyse(text, lessons=False)
 
     # -- pieces -----------------------------------------------------------------------------
 
@@ -315,7 +332,8 @@ class SemanticAnalyser:
             for t in span)
         main = next((c for c in clauses if c.content is not None), None)
         is_question = TAG_QUESTION.sub(".", text).rstrip().endswith("?") or (
-            len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT"))
+            len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT")
+            and not opens_condition(span[0]))  # "When it rains I get wet." asks nothing
         kind = answer or ("question" if is_question else "statement")
         if main is None:
             unwell = self._unwell(span) if kind == "statement" else None

@@ -99,6 +99,11 @@ def _answer(a: Analysis, event: str) -> bool:
     return a.answer == event
 
 
+@recognises("lesson")
+def _lesson(a: Analysis, _event: str) -> bool:
+    return a.lesson is not None  # "When it snows, the pavement gets slippery, so wear boots"
+
+
 @recognises("complaint")
 def _complaint(a: Analysis, _event: str) -> bool:
     return a.content is None and a.complaint

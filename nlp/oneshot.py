@@ -1,0 +1,224 @@
+"""One-sentence teaching: a condition with its consequence and/or advice, in one utterance.
+
+"When it snows, the pavement gets slippery, so wear boots with a good grip." teaches a whole
+triple: the condition is the problem (snowing), the consequence its cause (the pavement getting
+slippery), the advice its solution (wear boots with a good grip). "If you're tired, you can sit
+on a bench." gives problem and solution; "Whenever I'm cold I drink a hot tea." says what the
+speaker does about it, which is advice too.
+
+The parse finds the conditional clause ("if", "when", "whenever", "once", "every time"); the
+condition and the rest, cut at its connectives ("so", "then", "and", "because"), are each read
+by the analyser as an utterance of their own, so a condition gets the concept the next person
+gets when they say it plainly ("It's snowing."). A conditional that is no lesson teaches
+nothing: one whose condition and consequence are no problem ("If you see my wife, tell her I'm
+here.", "When I'm happy, I sing."), a wish ("If only it were Friday."), a question.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import TYPE_CHECKING
+
+from spacy.tokens import Doc, Token
+
+from apprentice.nlp.concepts import addressed, base
+from apprentice.nlp.inflection import verb_lemma
+from apprentice.nlp.lexicon import lexicon
+
+if TYPE_CHECKING:  # the analyser reads the pieces; this module only sorts them
+    from apprentice.knowledge.records import Concept
+    from apprentice.nlp.analysis import Analysis
+
+__all__ = ["Lesson", "lesson_words", "opens_condition", "read_lesson"]
+
+# Words that open a condition, and words before one that make it no condition ("as if").
+MARKERS = frozenset({"if", "when", "whenever", "once"})
+NOT_CONDITIONS = frozenset({"as", "what", "only"})
+# Words that join the rest's clauses; a piece never starts or ends with one.
+CONNECTIVES = frozenset({"so", "then", "and", "but", "because", "cos", "'cause", "therefore"})
+# Who does what a remedy says: the speaker, the listener, anyone.
+DOERS = frozenset({"i", "we", "you", "one", "people", "someone", "everyone"})
+# What may come of a condition: what will or may happen, or what one gets.
+LIKELY = frozenset({"will", "would", "might", "may", "could", "can", "must"})
+# Verbs of becoming and being: what one becomes is a consequence, not something one does.
+STATES = frozenset({"get", "be", "feel", "become", "go", "turn", "grow", "stay", "seem",
+                    "look", "catch", "fall"})
+LIKING = frozenset({"love", "like", "enjoy", "adore", "prefer", "fancy", "hate"})
+
+
+@dataclass(frozen=True)
+class Lesson:
+    """What one sentence teaches.
+
+    Attributes:
+        marker: the word that opened the condition ("when", "if").
+        condition: the condition read as an utterance of its own ("it snows"): the problem.
+        consequence: what follows from it, if said ("the pavement gets slippery"): the cause.
+        advice: what to do about it, if said ("wear boots with a good grip"): the solution.
+    """
+
+    marker: str
+    condition: Analysis
+    consequence: Analysis | None
+    advice: Analysis | None
+
+
+def read_lesson(doc: Doc, analyse: Callable[[str], Analysis]) -> Lesson | None:
+    """The lesson a parsed utterance teaches, or None; `analyse` reads each piece."""
+    if doc.text.rstrip().endswith("?"):
+        return None
+    marker = next((t for t in doc if opens_condition(t)), None)
+    if marker is None:
+        return None
+    inside = _condition(marker)
+    said = _pieces([t for t in doc if t.i in inside and t != marker])
+    if not said:
+        return None
+    condition = analyse(said[0])
+    if condition.content is None or condition.advice or condition.kind != "statement":
+        return None
+    consequence = advice = None
+    for piece in [*said[1:], *_pieces([t for t in doc if t.i not in inside])]:
+        read = analyse(piece)
+        if read.content is None or read.kind != "statement":
+            continue
+        if advice is None and _advises(read):
+            advice = read
+        elif consequence is None and (_troubles(read) or advice is None and _follows(read)):
+            consequence = read  # after the advice only a problem ("..., because you'll get cold")
+    if advice is None and consequence is None:
+        return None
+    if not (_troubles(condition) or consequence is not None and _troubles(consequence)):
+        return None  # "If you see my wife, tell her I'm here." teaches nothing
+    return Lesson(marker.lower_, condition, consequence, advice)
+
+
+def lesson_words(lesson: Lesson, solution: Concept | None) -> dict[str, str]:
+    """The words a reply says a lesson back with: the condition and consequence as said, to
+    the person ("when it snows", "the pavement gets slippery", "if you're cold"), and the
+    solution in its base form ("wear boots with a good grip")."""
+    words = {"condition": f"{lesson.marker} {_said_back(lesson.condition.text)}"}
+    if lesson.consequence is not None:
+        words["consequence"] = _said_back(lesson.consequence.text)
+    if solution is not None:
+        words["solution"] = base(solution)
+    return words
+
+
+def _said_back(text: str) -> str:
+    """A piece as the robot says it back: "I'm cold." -> "you're cold"."""
+    text = text.rstrip(".!?")
+    if not (text.startswith("I ") or text.startswith("I'")):
+        text = text[:1].lower() + text[1:]
+    return addressed(text)
+
+
+def opens_condition(token: Token) -> bool:
+    """ "if" / "when" opening a condition, not "as if", "if only", a past event ("It was
+    raining when I arrived") or a counterfactual ("If I had known..."); "When I'm tired I get
+    grumpy" asks nothing."""
+    if token.lower_ not in MARKERS or token.dep_ not in ("mark", "advmod"):
+        return False
+    head = token.head
+    first = all(t.is_punct or t.pos_ == "INTJ" for t in token.doc[:token.i])
+    if head.dep_ != "advcl" and not (head.dep_ == "ROOT" and first and _results(head)):
+        return False  # "If I'm thirsty I'll drink some water" is parsed with "I'm" as the root
+    if head.tag_ == "VBD" or any(c.tag_ == "VBD" and c.dep_ in ("aux", "auxpass")
+                                 for c in head.children):
+        return False
+    before = token.nbor(-1).lower_ if token.i > 0 else ""
+    after = token.nbor(1).lower_ if token.i + 1 < len(token.doc) else ""
+    return before not in NOT_CONDITIONS and after not in NOT_CONDITIONS
+
+
+def _results(head: Token) -> list[Token]:
+    """The clauses a sentence-initial condition parsed as the root leads to ("I'm tired" with
+    "I get grumpy" under "tired")."""
+    found = [t for t in head.subtree if t.dep_ in ("ccomp", "conj", "parataxis") and t.i > head.i
+             and t.pos_ in ("VERB", "AUX")]
+    return [t for t in found if not any(a in found for a in t.ancestors)]
+
+
+def _condition(marker: Token) -> set[int]:
+    """The indexes of the condition's tokens: its clause, without what it leads to."""
+    inside = {t.i for t in marker.head.subtree}
+    for result in _results(marker.head):
+        inside -= {t.i for t in result.subtree}
+    return inside
+
+
+def _pieces(tokens: list[Token]) -> list[str]:
+    """The rest of the sentence cut into clauses at its connectives."""
+    pieces: list[list[Token]] = [[]]
+    for token in tokens:
+        if _joins(token):
+            pieces.append([])
+        elif not token.is_punct or pieces[-1]:
+            pieces[-1].append(token)
+    return [_sentence(text) for piece in pieces if (text := _text(piece))]
+
+
+def _sentence(text: str) -> str:
+    """A piece as an utterance of its own: "wear boots" is read as "Wear boots."."""
+    return text[0].upper() + text[1:] + ("" if text[-1] in ".!?" else ".")
+
+
+def _joins(token: Token) -> bool:
+    """A connective between two clauses ("..., so wear boots"), not inside a phrase ("boots
+    and gloves", "so slippery")."""
+    if token.lower_ not in CONNECTIVES:
+        return False
+    if token.lower_ in ("and", "but"):
+        return token.dep_ == "cc" and token.head.pos_ in ("VERB", "AUX")
+    return token.head.pos_ in ("VERB", "AUX") or token.dep_ in ("mark", "cc")
+
+
+def _text(tokens: list[Token]) -> str:
+    """The words of some tokens as said, without punctuation at the edges."""
+    while tokens and (tokens[-1].is_punct or tokens[-1].lower_ in CONNECTIVES):
+        tokens = tokens[:-1]
+    while tokens and (tokens[0].is_punct or tokens[0].lower_ in CONNECTIVES):
+        tokens = tokens[1:]
+    return "".join(t.text_with_ws for t in tokens).strip()
+
+
+def _advises(a: Analysis) -> bool:
+    """The piece says what to do: advice ("wear boots", "you can sit on a bench"), a means,
+    or what one does about it ("I drink a hot tea", "I'll take an umbrella")."""
+    if a.advice or a.means or a.helped:
+        return True
+    content, words = a.content, lexicon()
+    if content is None or a.negated:
+        return False
+    first = a.tokens[0][0] if a.tokens else ""
+    if a.subject is None and a.modality is None and not a.problem and len(a.tokens) > 2 and \
+            verb_lemma(first) == first:
+        return True  # "Use earplugs.", tagged as a noun
+    if content.kind != "verb" or a.subject not in DOERS:
+        return False
+    verbs = {lemma for _, lemma in a.tokens}
+    if a.predicate in STATES or verbs & LIKING or a.predicate in words.mishaps | words.failures:
+        return False
+    does = a.object is not None or (a.detail is not None and a.detail.key != content.key)
+    if a.modality in ("will", "would"):
+        return a.object is not None and not a.problem  # "I'll take an umbrella"
+    return a.modality in (None, "can", "could", "should", "must", "might") and (
+        does or len(content.key.split()) > 1)
+
+
+def _follows(a: Analysis) -> bool:
+    """The piece says what comes of the condition: a problem, or what will or may happen, or
+    what one gets ("the pavement gets slippery"); not a plain fact ("the café is upstairs")."""
+    content = a.content
+    if content is None:
+        return False
+    words = set(content.key.split())
+    if {lemma for _, lemma in a.tokens} & LIKING or words & lexicon().good_states:
+        return _troubles(a)  # "you'll love the food court", "you'll be fine"
+    return _troubles(a) or a.modality in LIKELY or "get" in words
+
+
+def _troubles(a: Analysis) -> bool:
+    """The piece states a problem, or may ("it snows", "you're tired")."""
+    return a.problem or a.lack or a.maybe_problem or a.complaint
