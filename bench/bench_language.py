@@ -10,7 +10,9 @@ wrap). It prints:
 - polarity and person: negation kept, and whom it is about;
 - false suggestions: utterances that state no problem but got a suggestion, with a knowledge
   base that knows a dozen everyday problems;
-- wrong slots: answers stored as a cause or solution when they were not one (slot tests).
+- wrong slots: answers stored as a cause or solution when they were not one (slot tests);
+- one-sentence teaching: lessons in one sentence learned right, and triples learned wrong
+  (lesson tests: a triple stored that was not the one taught, or from a sentence teaching none).
 
     .venv/bin/python bench/bench_language.py [--verbose] [--set data/eval/language.yaml]
 """
@@ -74,17 +76,19 @@ class Item:
     about: str | None = None
 
 
-def read(path: Path) -> tuple[list[Item], list[dict[str, Any]]]:
+def read(path: Path) -> tuple[list[Item], list[dict[str, Any]], list[dict[str, Any]]]:
     doc = yaml.safe_load(path.read_text())
     items: list[Item] = []
     slots: list[dict[str, Any]] = []
+    lessons: list[dict[str, Any]] = []
     for section in doc["sections"]:
         defaults = section.get("expect", {})
         for raw in section.get("items", []):
             fields = {**defaults, **({"say": raw} if isinstance(raw, str) else raw)}
             items.append(Item(section=section["name"], **fields))
         slots.extend(section.get("slots", []))
-    return items, slots
+        lessons.extend(section.get("lessons", []))
+    return items, slots, lessons
 
 
 class Bench:
@@ -132,7 +136,7 @@ def main() -> None:
 
 def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
     """Measure one evaluation file and print its numbers (and, verbose, every miss)."""
-    items, slot_tests = read(path)
+    items, slot_tests, lesson_tests = read(path)
     started = time.perf_counter()
     misses: list[str] = []
 
@@ -227,6 +231,8 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
                               f" stored {sorted(stored) or 'nothing'}")
             kb.close()
 
+    taught, learned_wrong = lessons(bench, lesson_tests, misses)
+
     precision = tp / (tp + fp) if tp + fp else 1.0
     recall = tp / (tp + fn) if tp + fn else 1.0
     print(f"language evaluation set: {path.name}, {len(items)} utterances, "
@@ -243,9 +249,40 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
           f"({suggested}/{unrelated} utterances stating no problem)")
     print(f"  wrong slot          rate {wrong / max(slot_all, 1):.3f}  ({wrong}/{slot_all});"
           f"  right slot {right}/{slot_all}")
+    if lesson_tests:
+        print(f"  one-sentence        right {taught}/{len(lesson_tests)};"
+              f"  triples learned wrong {learned_wrong}")
     if verbose:
         for miss in misses:
             print("  -", miss)
+
+
+def lessons(bench: Bench, tests: list[dict[str, Any]], misses: list[str]) -> tuple[int, int]:
+    """Lesson tests: how many were learned as taught, and how many triples were learned wrong."""
+    right = wrong = 0
+    for test in tests:
+        kb, memory = bench.fresh(known=False)
+        dialogue = LearningDialogue("Teacher", memory)
+        at = AT
+        for line in [test["say"], *([test["then"]] if test.get("then") else [])]:
+            at += timedelta(seconds=20)
+            bench.say(dialogue, line, at)
+        stored = [(t.problem.key, t.cause.key, t.solution.key if t.solution else None)
+                  for t in kb.triples()]
+        kb.close()
+        if test.get("learns") == "none":
+            expected = None
+        else:
+            solution = bench.analyser.analyse(test["solution"]) if test.get("solution") else None
+            expected = (bench.key(test["problem"]), bench.key(test["cause"]),
+                        (solution.detail or solution.content).key  # type: ignore[union-attr]
+                        if solution else None)
+        bad = [t for t in stored if t != expected]
+        wrong += len(bad)
+        right += expected is not None and expected in stored or expected is None and not stored
+        if bad or (expected is not None and expected not in stored):
+            misses.append(f"lesson: {test['say']!r} expected {expected}, stored {stored}")
+    return right, wrong
 
 
 if __name__ == "__main__":

@@ -18,7 +18,7 @@
 idioms:
   # -- the thing one cannot put up with is the problem ------------------------------------------
   - says: "can not bear|stand|stick|abide"
-    then: [DET, PRON, NOUN, PROPN, VERB, ADJ, NUM]
+    then: [DET, PRON, NOUN, PROPN, VERB, ADJ, NUM, PART]
     means: "hate"
     example: "I can't bear this noise."
     plain: "I hate this noise."
@@ -26,6 +26,11 @@ idioms:
     means: "hate"
     example: "I'm fed up with the queues."
     plain: "I hate the queues."
+  - says: "feed up"
+    then: [PUNCT, END]
+    means: "annoyed"
+    example: "I'm so fed up!"
+    plain: "I'm so annoyed!"
   - says: "be? sick and tired of"
     means: "hate"
     example: "I'm sick and tired of waiting."
@@ -167,8 +172,3 @@ idioms:
     means: "broken"
     example: "The lift is on the blink."
     plain: "The lift is broken."
-  - says: "feed up"
-    then: [PUNCT, END]
-    means: "annoyed"
-    example: "I'm so fed up!"
-    plain: "I'm so annoyed!"

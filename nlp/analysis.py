@@ -23,7 +23,7 @@ from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
-from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson
+from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.spelling import correct
 
@@ -215,9 +215,14 @@ class SemanticAnalyser:
                             farewell=farewell, unsafe=unsafe)
         span = rest if rest is not None else doc[start:]
         statement = self._statement(text, doc, span, kind, tokens, truncated)
-        lesson = read_lesson(doc, self._piece) if lessons and statement.kind == "statement" \
-            else None
-        return replace(statement, unsafe=unsafe, lesson=lesson)
+        if lessons and statement.kind == "statement":
+            lesson = read_lesson(doc, self._piece)
+            if lesson is not None:
+                return replace(statement, unsafe=unsafe, lesson=lesson)
+            stated = unconditional(doc)  # "If you're hungry, the café is upstairs."
+            if stated is not None:
+                return replace(self._piece(stated), text=text, unsafe=unsafe, truncated=truncated)
+        return replace(statement, unsafe=unsafe)
 
     def _piece(self, text: str) -> Analysis:
         """One clause of a lesson, read as an utterance of its own."""

@@ -10,8 +10,10 @@ The parse finds the conditional clause ("if", "when", "whenever", "once", "every
 condition and the rest, cut at its connectives ("so", "then", "and", "because"), are each read
 by the analyser as an utterance of their own, so a condition gets the concept the next person
 gets when they say it plainly ("It's snowing."). A conditional that is no lesson teaches
-nothing: one whose condition and consequence are no problem ("If you see my wife, tell her I'm
-here.", "When I'm happy, I sing."), a wish ("If only it were Friday."), a question.
+nothing: one whose condition is no problem (unless advice avoids a problem it leads to: "If you
+walk in the rain you'll get wet, so take an umbrella"), such as "If you see my wife, tell her
+I'm here." or "When I'm happy, I sing.", a wish ("If only it were Friday."), a question; and
+what it states is read without its condition, which is only supposed (`unconditional`).
 """
 
 from __future__ import annotations
@@ -30,7 +32,7 @@ if TYPE_CHECKING:  # the analyser reads the pieces; this module only sorts them
     from apprentice.knowledge.records import Concept
     from apprentice.nlp.analysis import Analysis
 
-__all__ = ["Lesson", "lesson_words", "opens_condition", "read_lesson"]
+__all__ = ["Lesson", "lesson_words", "opens_condition", "read_lesson", "unconditional"]
 
 # Words that open a condition, and words before one that make it no condition ("as if").
 MARKERS = frozenset({"if", "when", "whenever", "once"})
@@ -89,9 +91,22 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Analysis]) -> Lesson | None:
             consequence = read  # after the advice only a problem ("..., because you'll get cold")
     if advice is None and consequence is None:
         return None
-    if not (_troubles(condition) or consequence is not None and _troubles(consequence)):
+    if not (_troubles(condition) or advice is not None and consequence is not None
+            and _troubles(consequence)):
         return None  # "If you see my wife, tell her I'm here." teaches nothing
     return Lesson(marker.lower_, condition, consequence, advice)
+
+
+def unconditional(doc: Doc) -> str | None:
+    """What a conditional that is no lesson states, without its condition ("If you're hungry,
+    the food court is upstairs." states "The food court is upstairs."): a condition is only
+    supposed. None without a condition, or with nothing else."""
+    marker = next((t for t in doc if opens_condition(t)), None)
+    if marker is None:
+        return None
+    inside = _condition(marker)
+    rest = _text([t for t in doc if t.i not in inside])
+    return _sentence(rest) if rest else None
 
 
 def lesson_words(lesson: Lesson, solution: Concept | None) -> dict[str, str]:

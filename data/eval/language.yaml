@@ -336,6 +336,81 @@ sections:
       - {say: "My feet are sore 😣", problem: true}
       - {say: "wont stop raining", problem: true, polarity: neg}
       - {say: "I lost my keys!!!", meets: "I lost my keys.", problem: true}
+  - name: idioms
+    category: 2
+    items:
+      - {say: "I can't bear this noise.", meets: "The noise is annoying.", problem: true}
+      - {say: "I can't stand the cold.", meets: "I hate the cold.", problem: true}
+      - {say: "My wife can't stand the queues.", meets: "I hate the queues.", problem: true}
+      - {say: "I'm fed up with the queue.", meets: "The queue is annoying.", problem: true}
+      - {say: "I'm sick and tired of waiting.", meets: "I hate waiting.", problem: true}
+      - {say: "I've had enough of this music.", meets: "The music is annoying.", problem: true}
+      - {say: "This beeping is driving me mad.", meets: "The beeping is annoying.", problem: true}
+      - {say: "The noise is driving me up the wall.", meets: "The noise is annoying.", problem: true}
+      - {say: "The kids are doing my head in.", meets: "The kids are annoying.", problem: true}
+      - {say: "It's raining cats and dogs.", meets: "It's raining.", problem: true}
+      - {say: "It's bucketing down out there.", meets: "It is raining.", problem: true}
+      - {say: "It's chucking it down.", meets: "It's raining.", problem: true}
+      - {say: "It's brass monkeys today.", meets: "It is freezing.", problem: true}
+      - {say: "I'm freezing my toes off.", meets: "I am freezing.", problem: true}
+      - {say: "I'm a bit under the weather.", meets: "I feel ill.", problem: true}
+      - {say: "My husband is under the weather.", meets: "I'm ill.", about: "my husband", problem: true}
+      - {say: "I'm dead on my feet.", meets: "I'm tired.", problem: true}
+      - {say: "I'm on my last legs.", meets: "I'm tired.", problem: true}
+      - {say: "I could eat a horse.", meets: "I am hungry.", problem: true}
+      - {say: "I've got a frog in my throat.", meets: "I've got a sore throat.", problem: true}
+      - {say: "My back is killing me.", meets: "My back hurts.", problem: true}
+      - {say: "I'm sweating buckets.", meets: "I'm hot.", problem: true}
+      - {say: "I'm bored stiff.", meets: "I'm bored.", problem: true}
+      - {say: "I'm running late.", meets: "I'm late.", problem: true}
+      - {say: "The card machine has given up the ghost.", meets: "The card machine is broken.", problem: true}
+      - {say: "I can't stand up.", not_meets: "I hate up.", problem: true, polarity: neg}
+      - {say: "I'm over the moon.", problem: false}
+      - {say: "We're on cloud nine today.", problem: false}
+      - {say: "I'm right as rain now.", problem: false, not_meets: "It's raining."}
+      - {say: "That was a piece of cake.", problem: false}
+      - {say: "I'm tickled pink with my new coat.", problem: false}
+  - name: conditionals that teach nothing
+    category: 7
+    expect: {problem: false}
+    items:
+      - If you see my wife, tell her I'm here.
+      - If only it were Friday.
+      - When I'm happy, I sing.
+      - If you're hungry, the food court is upstairs.
+      - Call me when you're ready.
+      - If you want, I can help.
+      - If I had known, I would have come earlier.
+      - When you get to the top, turn left.
+      - If you like shoes, the sale is on.
+      - When my daughter visits, we go to the cinema.
+  - name: one-sentence teaching
+    category: 7
+    # Lesson tests: `say` in one sentence (then `then`, the answer to a why, if given) on an
+    # empty knowledge base; the triple that must be learned (phrases, compared as concepts),
+    # or `learns: none`.
+    lessons:
+      - {say: "When it snows, the pavement gets slippery, so wear boots with a good grip.", problem: "It's snowing.", cause: "The pavement will get slippery.", solution: "Wear boots with a good grip."}
+      - {say: "If it rains you'll get wet, so take an umbrella.", problem: "It is raining.", cause: "I will get wet.", solution: "Take an umbrella."}
+      - {say: "If you're tired, you can sit on a bench.", then: "I might fall asleep.", problem: "I'm tired.", cause: "I will fall asleep.", solution: "Sit on a bench."}
+      - {say: "Whenever I'm cold I drink a hot tea.", then: "I might get ill.", problem: "I am cold.", cause: "I will get ill.", solution: "Drink a hot tea."}
+      - {say: "You should wear a coat when it's freezing, because you'll get cold.", problem: "It is freezing.", cause: "I will get cold.", solution: "Wear a coat."}
+      - {say: "If the train is late, you'll miss your flight, so take a taxi.", problem: "The train is late.", cause: "I will miss my flight.", solution: "Take a taxi."}
+      - {say: "Once you're hungry you get grumpy, so eat a snack.", problem: "I'm hungry.", cause: "I get grumpy.", solution: "Eat a snack."}
+      - {say: "When it's hot, drink plenty of water, and stay in the shade.", then: "You can get dehydrated.", problem: "It's hot.", cause: "I will get dehydrated.", solution: "Drink plenty of water."}
+      - {say: "If your feet hurt, take the lift at the end of the hall.", then: "I can't walk.", problem: "My feet hurt.", cause: "I can't walk.", solution: "Take the lift at the end of the hall."}
+      - {say: "When I'm tired I get grumpy.", problem: "I'm tired.", cause: "I get grumpy."}
+      - {say: "I get wet when it rains.", problem: "It's raining.", cause: "I will get wet."}
+      - {say: "When you can't find your keys, ask at the information desk.", then: "I can't get home.", problem: "I can't find my keys.", cause: "I can't get home.", solution: "Ask at the information desk."}
+      - {say: "If it's bucketing down, you'll get soaked, so take an umbrella.", problem: "It's raining.", cause: "I'll get soaked.", solution: "Take an umbrella."}
+      - {say: "If you see my wife, tell her I'm here.", learns: none}
+      - {say: "If only it were Friday.", learns: none}
+      - {say: "When I'm happy, I sing.", learns: none}
+      - {say: "If you're hungry, the food court is upstairs.", learns: none}
+      - {say: "It was raining when I arrived.", learns: none}
+      - {say: "If I had an umbrella, I wouldn't get wet.", learns: none}
+      - {say: "When is the shop open?", learns: none}
+      - {say: "If you're hungry, you'll love the food court.", learns: none}
   - name: slots
     category: 5
     slots:
