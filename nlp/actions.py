@@ -16,12 +16,11 @@ from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError
 from apprentice.knowledge.records import Concept, TripleRecord
-from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, general, gerund
 from apprentice.nlp.fit import fits_cause, fits_solution
 from apprentice.nlp.lexicon import lexicon
-from apprentice.nlp.oneshot import lesson_words
+from apprentice.nlp.oneshot import Piece, lesson_words
 from apprentice.nlp.talk import Outcome, Part, Slots, Talk
 
 log = logging.getLogger(__name__)
@@ -306,7 +305,7 @@ def answer_with_lesson(talk: Talk) -> Outcome:
     return Outcome("cause" if talk.slots.cause is None else "solution")
 
 
-def _lesson_part(talk: Talk, piece: Analysis, detail: bool = False) -> Part:
+def _lesson_part(talk: Talk, piece: Piece, detail: bool = False) -> Part:
     """One piece of a lesson as a part: its concept (with its modifiers, for a solution)."""
     concept = (piece.detail if detail else None) or piece.content
     assert concept is not None, "a lesson's piece has content"

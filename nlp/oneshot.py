@@ -20,19 +20,16 @@ from __future__ import annotations
 
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import TYPE_CHECKING
+from typing import Protocol
 
 from spacy.tokens import Doc, Token
 
+from apprentice.knowledge.records import Concept
 from apprentice.nlp.concepts import addressed, base
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon
 
-if TYPE_CHECKING:  # the analyser reads the pieces; this module only sorts them
-    from apprentice.knowledge.records import Concept
-    from apprentice.nlp.analysis import Analysis
-
-__all__ = ["Lesson", "lesson_words", "opens_condition", "read_lesson", "unconditional"]
+__all__ = ["Lesson", "Piece", "lesson_words", "opens_condition", "read_lesson", "unconditional"]
 
 # Words that open a condition, and words before one that make it no condition ("as if").
 MARKERS = frozenset({"if", "when", "whenever", "once"})
@@ -49,6 +46,47 @@ STATES = frozenset({"get", "be", "feel", "become", "go", "turn", "grow", "stay",
 LIKING = frozenset({"love", "like", "enjoy", "adore", "prefer", "fancy", "hate"})
 
 
+class Piece(Protocol):
+    """What this module reads of a clause the analyser read (an `analysis.Analysis`)."""
+
+    @property
+    def text(self) -> str: ...
+    @property
+    def kind(self) -> str: ...
+    @property
+    def content(self) -> Concept | None: ...
+    @property
+    def detail(self) -> Concept | None: ...
+    @property
+    def surface(self) -> str: ...
+    @property
+    def subject(self) -> str | None: ...
+    @property
+    def predicate(self) -> str | None: ...
+    @property
+    def object(self) -> str | None: ...
+    @property
+    def modality(self) -> str | None: ...
+    @property
+    def tokens(self) -> tuple[tuple[str, str], ...]: ...
+    @property
+    def problem(self) -> bool: ...
+    @property
+    def lack(self) -> bool: ...
+    @property
+    def maybe_problem(self) -> bool: ...
+    @property
+    def complaint(self) -> bool: ...
+    @property
+    def negated(self) -> bool: ...
+    @property
+    def advice(self) -> bool: ...
+    @property
+    def means(self) -> bool: ...
+    @property
+    def helped(self) -> bool: ...
+
+
 @dataclass(frozen=True)
 class Lesson:
     """What one sentence teaches.
@@ -61,12 +99,12 @@ class Lesson:
     """
 
     marker: str
-    condition: Analysis
-    consequence: Analysis | None
-    advice: Analysis | None
+    condition: Piece
+    consequence: Piece | None
+    advice: Piece | None
 
 
-def read_lesson(doc: Doc, analyse: Callable[[str], Analysis]) -> Lesson | None:
+def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
     """The lesson a parsed utterance teaches, or None; `analyse` reads each piece."""
     if doc.text.rstrip().endswith("?"):
         return None
@@ -198,7 +236,7 @@ def _text(tokens: list[Token]) -> str:
     return "".join(t.text_with_ws for t in tokens).strip()
 
 
-def _advises(a: Analysis) -> bool:
+def _advises(a: Piece) -> bool:
     """The piece says what to do: advice ("wear boots", "you can sit on a bench"), a means,
     or what one does about it ("I drink a hot tea", "I'll take an umbrella")."""
     if a.advice or a.means or a.helped:
@@ -222,7 +260,7 @@ def _advises(a: Analysis) -> bool:
         does or len(content.key.split()) > 1)
 
 
-def _follows(a: Analysis) -> bool:
+def _follows(a: Piece) -> bool:
     """The piece says what comes of the condition: a problem, or what will or may happen, or
     what one gets ("the pavement gets slippery"); not a plain fact ("the café is upstairs")."""
     content = a.content
@@ -234,6 +272,6 @@ def _follows(a: Analysis) -> bool:
     return _troubles(a) or a.modality in LIKELY or "get" in words
 
 
-def _troubles(a: Analysis) -> bool:
+def _troubles(a: Piece) -> bool:
     """The piece states a problem, or may ("it snows", "you're tired")."""
     return a.problem or a.lack or a.maybe_problem or a.complaint
