@@ -66,7 +66,7 @@ prompts:
   learned: "OK, good to know."
   lesson_learned: "So {condition}, {consequence}, and you should {solution}. Thank you, I will remember that."
   lesson_learned_advice: "So {condition}, you can {solution}. Thank you, I will remember that."
-  lesson_ask_why: "So {condition}, you can {solution}. I would like to understand: why is {problem} a problem?"
+  lesson_ask_why: "So {condition}, you can {solution}. I would like to understand, why {problem} is a problem."
   suggest: "In order to avoid {cause}, {you} should {solution}."
   welcome: "You're welcome."
   glad: "Good to hear."

@@ -119,7 +119,7 @@ def test_advice_without_a_consequence_asks_why_and_commits_only_the_whole(
     reply = talk.meet("Cy").say("If you're tired, you can sit on a bench.")
     assert reply.acts == ("ask_why",)
     assert reply.text.startswith("So if you're tired, you can sit on a bench.")
-    assert "why is being tired a problem?" in reply.text
+    assert reply.text.endswith("I would like to understand, why being tired is a problem.")
     assert kb.triples() == []  # nothing is stored before the cause is known
     assert talk.say("I might fall asleep.").acts == ("learned",)
     [triple] = kb.triples()

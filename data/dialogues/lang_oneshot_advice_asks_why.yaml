@@ -7,7 +7,7 @@ sessions:
   - speaker: Cy
     turns:
       - say: If you're tired, you can sit on a bench.
-        expect: {act: ask_why, matches: "^So if you're tired, you can sit on a bench\\..*why is being tired a problem\\?$"}
+        expect: {act: ask_why, matches: "^So if you're tired, you can sit on a bench\\..*why being tired is a problem\\.$"}
       - say: I might fall asleep.
         expect: {act: learned, not_act: ask_solvable}
   - speaker: Di
