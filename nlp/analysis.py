@@ -18,13 +18,14 @@ from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
-from apprentice.nlp.concepts import about_person, is_known_word, negate
+from apprentice.nlp.concepts import LINKING, about_person, is_known_word, negate
 from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
 from apprentice.nlp.safety import Verdict, screen_for
+from apprentice.nlp.situations import eased, never_came, pleasant, shape, verb_clitic, visit
 from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
@@ -119,7 +120,9 @@ BARE_CONTRACTIONS = {
     "wasnt": "wasn't", "werent": "weren't", "havent": "haven't", "hasnt": "hasn't",
     "couldnt": "couldn't", "shouldnt": "shouldn't", "wouldnt": "wouldn't", "youre": "you're",
     "theyre": "they're", "thats": "that's", "whats": "what's",
-    "youve": "you've", "weve": "we've", "theyve": "they've"
+    "youve": "you've", "weve": "we've", "theyve": "they've", "theres": "there's",
+    "shes": "she's", "itll": "it'll", "youll": "you'll", "theyll": "they'll",
+    "wouldve": "would've", "couldve": "could've", "shouldve": "should've", "aint": "ain't"
 }
 BARE = re.compile(r"\b(" + "|".join(BARE_CONTRACTIONS) + r")\b", re.IGNORECASE)
 # Emoji and other pictographs say how one feels, not what about: they are not words.
@@ -190,6 +193,8 @@ class SemanticAnalyser:
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = TAG_QUESTION.sub(".", text)
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
+        if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
+            doc = self.nlp(clitic)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         plain = self.idioms.plain(doc)  # "I can't bear this noise": read as "I hate ..."
@@ -340,12 +345,15 @@ class SemanticAnalyser:
             len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT")
             and not opens_condition(span[0]))  # "When it rains I get wet." asks nothing
         kind = answer or ("question" if is_question else "statement")
+        unwell = self._unwell(span) if kind == "statement" else None
+        if unwell is not None and (main is None or main.content is None or set(
+                main.content.key.split()) <= {"not", *LINKING}):  # "doesnt feel well"
+            person = main.content.subject if main and main.content and about_person(
+                main.content) else None
+            return Analysis(text=text, kind=kind, problem=True, lack=True, negated=True,
+                            content=unwell, detail=unwell, surface=unwell.phrase,
+                            person=person, tokens=tokens, truncated=truncated)
         if main is None:
-            unwell = self._unwell(span) if kind == "statement" else None
-            if unwell is not None:  # "I don't feel well": a good state, negated
-                return Analysis(text=text, kind=kind, problem=True, lack=True, negated=True,
-                                content=unwell, detail=unwell, surface=unwell.phrase,
-                                tokens=tokens, truncated=truncated)
             return Analysis(text=text, kind=kind, complaint=complaint, tokens=tokens,
                             truncated=truncated, negated=any(c.negated for c in clauses))
         content = main.content
@@ -353,9 +361,9 @@ class SemanticAnalyser:
         lack = main.negated and (main.modality in ("can", "could") or
                                  main.predicate in self.lexicon.lacks)
         # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
-        failure = main.negated and not lack and main.modality in ("will", "would") and \
-            content is not None and content.kind == "verb" and not self._discomfort(main) \
-            and not self._reluctant(span)
+        failure = (main.negated and not lack and main.modality in ("will", "would") and
+                   content is not None and content.kind == "verb" and not self._discomfort(main)
+                   and not self._reluctant(span)) or never_came(main)  # "never turned up"
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
@@ -375,6 +383,7 @@ class SemanticAnalyser:
             liked = head is not None and not complaint and (
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
+                or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             problem = kind != "question" and not liked and (
@@ -422,7 +431,8 @@ class SemanticAnalyser:
             return False
         if negated:
             return any(c.dep_ == "expl" for c in head.children) or any(
-                d.lower_ == "any" for c in head.children for d in c.children)
+                d.lower_ == "any" and c.lower_ != "more"  # "not hungry any more" is fine
+                for c in head.children for d in c.children)
         if any(c.dep_ == "expl" for c in head.children) and any(
                 t.lower_ in ("nowhere", "nothing", "nobody", "none") for t in head.subtree):
             return True
@@ -482,7 +492,7 @@ class SemanticAnalyser:
         past = head.tag_ in ("VBD", "VBN") or any(c.dep_ == "aux" and c.lemma_ == "have"
                                                   for c in head.children) or (
             head.tag_ == "VBP" and lemma is not None and lemma != head.lower_)
-        if head.pos_ == "VERB" and past and clause.subject != "you" and (
+        if head.pos_ == "VERB" and past and clause.subject != "you" and not visit(head) and (
                 head.lemma_ in words.mishaps or lemma in words.mishaps):
             return "problem"  # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk"
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
@@ -509,7 +519,7 @@ class SemanticAnalyser:
             return "maybe"  # "I left my umbrella on the bus"
         if past and possessed and thing:
             return "maybe"  # "The machine ate my card"
-        return None
+        return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
 
     def _means(self, span: Span) -> bool:
         """ "By wearing a coat.", "With an umbrella.": the means to an end, a way to solve it."""

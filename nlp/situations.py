@@ -1,0 +1,189 @@
+"""Situations that are problems by their structure and the lexical class of their words.
+
+The semantic analyser (nlp/analysis.py) asks `shape` when no complaint word, discomfort or
+mishap made a clause a problem, and `pleasant` before it reads a state as one. The word classes
+come from real resources, derived once into data/ (tools/derive_lexicon.py from WordNet 3.0,
+tools/derive_valence.py from VADER), with a few everyday British senses in data/lexicon.yaml:
+
+- having an ailment or mishap ("Our pushchair has a puncture", "My cat has fleas");
+- a harm done to someone, in the passive ("I've been overcharged", "been stung by a wasp");
+- someone or a pet gone astray ("My husband's wandered off", "The hamster's escaped");
+- a leak or breakdown said with "there is" ("There's water leaking from the ceiling");
+- a bad state of someone or something ("My sandwich is stale", "I feel awful");
+- a lot of what one has to put up with ("The queue is massive", "The wait is endless").
+
+`verb_clitic` reads "'s" after a noun as "is" or "has" when the parse took it for a possessive
+("My boy's starving", "My husband's wandered off").
+"""
+
+from __future__ import annotations
+
+import functools
+
+from spacy.tokens import Doc, Token
+
+from apprentice.nlp.clauses import Clause
+from apprentice.nlp.concepts import LINKING
+from apprentice.nlp.inflection import is_known_word, verb_lemma
+from apprentice.nlp.lexicon import Lexicon, lexicon
+
+HAVING = frozenset({"have", "get", "got", "catch", "develop"})
+# Verbs of a trouble easing: "The storm has passed", "The pain has eased" is good news.
+EASING = frozenset({"pass", "ease", "clear", "subside", "abate", "stop", "end", "lift", "go"})
+AWAY = frozenset({"off", "away"})
+STATE_DEPS = frozenset({"acomp", "attr", "oprd", "conj", "ROOT", "ccomp", "xcomp"})
+
+
+def shape(clause: Clause) -> str | None:
+    """ "problem" when the clause states one of the situations above, else None."""
+    head, words = clause.head, lexicon()
+    if head is None or clause.negated or clause.subject == "you":
+        return None
+    if head.lemma_ in HAVING and any(_ailment(c, words) or _damaged(c, words)
+                                     for c in head.children if c.dep_ == "dobj"):
+        return "problem"  # "has a puncture", "has a broken wheel"
+    if head.lemma_ == "sell" and any(c.lower_ == "out" for c in head.children):
+        return "problem"  # "The shop's sold out of bread"
+    if _passive(head) and ({head.lemma_, verb_lemma(head.lower_), _phrasal(head)} & words.harms):
+        return "problem"
+    if clause.subject not in ("i", "we") and _astray(head, words):
+        return "problem"
+    if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
+            (a.lemma_ in words.failures or a.lemma_ in words.mishaps) and a.tag_ == "VBG"
+            for c in head.children if c.dep_ == "attr" for a in (c, *c.children)):
+        return "problem"  # "There's water leaking from the ceiling"
+    states = _states(head)
+    if any(s in words.bad_states or s in words.negative or _over(s, words) for s in states):
+        return "problem"  # "stale", "awful", "overcrowded"
+    modified = [head, *(c for c in head.children if c.dep_ == "acomp")]
+    if states and any(m.dep_ == "advmod" and m.lower_ in words.negative
+                      for h in modified for m in h.children):
+        return "problem"  # "horribly crowded"
+    subject = clause.subject_token
+    if subject is not None and subject.lemma_.lower() in words.burdens and \
+            any(s in words.excess for s in states):
+        return "problem"  # "The queue is massive"
+    return None
+
+
+def never_came(clause: Clause) -> bool:
+    """ "The bus never turned up", "He never called back": what should have happened did not."""
+    head = clause.head
+    return head is not None and head.tag_ == "VBD" and clause.subject not in ("i", "we") and \
+        any(c.lower_ == "never" for c in head.children)
+
+
+def eased(clause: Clause) -> bool:
+    """A trouble that has passed: "The storm has passed", "The rain has cleared"."""
+    head, subject = clause.head, clause.subject_token
+    return head is not None and subject is not None and head.lemma_ in EASING and \
+        not clause.negated and not any(c.dep_ == "dobj" for c in head.children) and \
+        subject.lemma_.lower() in _troubles()  # "The queue's gone down"
+
+
+def pleasant(clause: Clause) -> bool:
+    """The state is a pleasant one: a positive word and no negative one ("It's warm and
+    sunny", "nice and cool", "The puppy is so cute")."""
+    words = lexicon()
+    states = _states(clause.head) if clause.head is not None and not clause.negated else set()
+    good = states & (words.positive | words.good_states)
+    bad = states & _unpleasant()
+    return bool(good) and not bad - {"warm", "hot", "cool"}
+
+
+@functools.cache
+def _unpleasant() -> frozenset[str]:
+    words = lexicon()
+    return words.negative | words.bad_states | words.wrong_states | (
+        words.discomfort - words.positive - words.good_states)
+
+
+@functools.cache
+def _troubles() -> frozenset[str]:
+    """What can ease: "the storm", "the pain", "the queue"."""
+    words = lexicon()
+    return words.discomfort | words.ailments | words.negative | words.burdens
+
+
+def verb_clitic(doc: Doc) -> str | None:
+    """The text with "'s" read as "is" or "has" where the parse took it for a possessive, or
+    None when there is none: "My boy's starving" -> "My boy is starving"."""
+    for token in doc:
+        owner = token.head
+        if token.tag_ != "POS" or token.lower_ not in ("'s", "s") or token.i + 1 >= len(doc):
+            continue
+        after = doc[token.i + 1]
+        root = owner.head
+        possessive = owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
+            root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
+            and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
+        if possessive or after.is_punct:
+            continue
+        verb = "has" if after.lower_ in ("got", "been") or (after.pos_ == "VERB" and (
+            after.tag_ in ("VBN", "VBD") or (after.tag_ == "VB" and not after.lower_.endswith(
+                "ing")))) else "is"
+        start = token.idx
+        return doc.text[:start].rstrip() + f" {verb}" + doc.text[start + len(token.text):]
+    return None
+
+
+def visit(head: Token) -> bool:
+    """ "I dropped by", "popped in": a visit, no mishap."""
+    return _phrasal(head) in lexicon().visits
+
+
+def _states(head: Token) -> set[str]:
+    """The words of the state a clause says: the head adjective, its conjoined adjectives and,
+    after a linking verb, its adverb ("feel poorly")."""
+    found = {head.lower_} if head.pos_ == "ADJ" and head.dep_ in STATE_DEPS else set()
+    for child in head.children:
+        if child.dep_ in ("acomp", "oprd") or (child.dep_ == "attr" and child.pos_ == "ADJ") or (
+                child.dep_ == "advmod" and head.lemma_ in LINKING and child.pos_ == "ADV"):
+            found.add(child.lower_)
+            found.update(c.lower_ for c in child.children
+                         if c.dep_ == "conj" and c.pos_ == "ADJ")
+        elif child.dep_ == "conj" and child.pos_ == "ADJ" and head.pos_ == "ADJ":
+            found.add(child.lower_)
+    return found
+
+
+def _over(word: str, words: Lexicon) -> bool:
+    """ "overcrowded", "overpriced", "overcooked": too much of a state."""
+    rest = word[4:] if word.startswith("over") else ""
+    return len(rest) > 3 and (is_known_word(rest) or rest in words.wrong_states)
+
+
+def _ailment(token: Token, words: Lexicon) -> bool:
+    if token.lemma_.lower() in words.ailments or token.lower_ in words.ailments:
+        return True
+    return any(c.dep_ == "compound" and c.lemma_.lower() in words.ailments
+               for c in token.children)
+
+
+def _damaged(token: Token, words: Lexicon) -> bool:
+    return any(c.dep_ == "amod" and (c.lower_ in words.wrong_states | words.bad_states
+                                     or c.lower_ in words.negative or (
+        c.tag_ == "VBN" and verb_lemma(c.lower_) in words.mishaps)) for c in token.children)
+
+
+def _passive(head: Token) -> bool:
+    return head.tag_ == "VBN" and any(c.dep_ in ("auxpass", "nsubjpass") for c in head.children)
+
+
+def _phrasal(head: Token) -> str:
+    particle = next((c.lower_ for c in head.children if c.dep_ == "prt" or (
+        c.dep_ in ("advmod", "prep") and c.lower_ in ("by", "in", "off", "away")
+        and not list(c.children))), None)
+    return f"{head.lemma_.lower()}_{particle}" if particle else head.lemma_.lower()
+
+
+def _astray(head: Token, words: Lexicon) -> bool:
+    """Gone astray: "escaped", "run off", "wandered off"."""
+    if head.pos_ != "VERB" or any(c.dep_ in ("xcomp", "advcl") or (
+            c.dep_ == "prep" and c.lower_ in ("to", "for")) for c in head.children):
+        return False  # "The kids ran off to play", "went off to the shops": gone on purpose
+    phrasal = _phrasal(head)
+    if phrasal in words.strays or (phrasal == head.lemma_ and head.lemma_ in words.strays):
+        return True
+    return head.lemma_ in words.stray_off and any(c.dep_ in ("prt", "advmod") and
+                                                  c.lower_ in AWAY for c in head.children)
