@@ -252,12 +252,14 @@ def _subject_phrase(subject: Token | None) -> list[Token]:
 
 
 def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
-    """An imperative, or "you should/could ...": the person says what to do."""
+    """An imperative, "you should/could ..." or "I/we should ...": what to do."""
     if head.pos_ != "VERB" or head.lemma_ == "be":
         return False
     if subject is None:
         return head.tag_ == "VB" and not any(c.dep_ in ("aux", "auxpass") and c.tag_ == "MD"
                                              for c in head.children)
+    if subject in ("i", "we") and modality == "should":  # "I should get some water"
+        return head.tag_ == "VB"  # not a regret: "I should have brought an umbrella"
     return subject == "you" and modality in ("should", "could", "can", "must", "might")
 
 

@@ -266,7 +266,9 @@ def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-de
 @pytest.mark.parametrize(("text", "advice"), [
     ("Drink hot tea.", True), ("You should wear a coat", True), ("Take an umbrella!", True),
     ("Get cold.", False), ("I will get cold.", False), ("It is freezing.", False),
-    ("Don't go out.", False),
+    ("Don't go out.", False), ("I should get some water.", True),
+    ("We should take a taxi.", True), ("I should have brought an umbrella.", False),
+    ("I should be fine.", False),
 ])
 def test_advice(analyser: SemanticAnalyser, text: str, advice: bool) -> None:
     assert analyser.analyse(text).advice is advice
