@@ -105,6 +105,9 @@ class Triple(Base):
     # An operator's review (`kb approve`, migration 0007); None while unreviewed.
     approved_at: Mapped[datetime | None] = mapped_column(nullable=True)
     approved_by: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    # How many independent sources support it (`TripleRecord.support`, migration 0009): the
+    # store counts it again whenever it writes the triple's provenance.
+    support: Mapped[int] = mapped_column(default=0, server_default="0")
     problem: Mapped[Concept] = relationship(foreign_keys=[problem_id])
     cause: Mapped[Concept] = relationship(foreign_keys=[cause_id])
     solution: Mapped[Concept | None] = relationship(foreign_keys=[solution_id])

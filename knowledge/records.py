@@ -5,6 +5,7 @@ These cross actor boundaries, so they are frozen dataclasses holding only immuta
 
 from __future__ import annotations
 
+from collections.abc import Iterable
 from dataclasses import dataclass, field
 from datetime import datetime
 
@@ -77,6 +78,24 @@ class Credit:
         return self.channel or f"person {self.person}"
 
 
+SUPPORTING = ("solution", "confirmation")
+"""The parts whose credits count in a solved triple's support."""
+
+
+def supporting(credits: Iterable[Credit], solved: bool) -> tuple[Credit, ...]:
+    """The credits support counts: all of an unsolved triple's, else who taught or confirmed
+    the solution (a second solution for a known problem shares the problem's teachers, not
+    their support)."""
+    return tuple(c for c in credits if not solved or c.part in SUPPORTING)
+
+
+def support_of(credits: Iterable[Credit], solved: bool) -> int:
+    """The support of a triple with these credits: how many independent sources
+    (`Credit.source`) the credits it counts come from. The one definition of support: the
+    records count it, and the store keeps it (`triple.support`) for the planner."""
+    return len({c.source for c in supporting(credits, solved)})
+
+
 @dataclass(frozen=True, slots=True)
 class TripleRecord:
     """A problem -> cause -> solution triple with its provenance, as stored.
@@ -109,12 +128,11 @@ class TripleRecord:
         """
         if self.support_count is not None:
             return self.support_count
-        return len({c.source for c in self.supporting()})
+        return support_of(self.credits, self.solution is not None)
 
     def supporting(self) -> tuple[Credit, ...]:
         """The credits support counts: with a solution, who taught or confirmed it."""
-        parts = ("solution", "confirmation") if self.solution is not None else None
-        return tuple(c for c in self.credits if parts is None or c.part in parts)
+        return supporting(self.credits, self.solution is not None)
 
     @property
     def support_words(self) -> str:

@@ -23,12 +23,12 @@ from sqlalchemy import (
     Engine,
     Table,
     and_,
+    bindparam,
     delete,
     distinct,
     exists,
     func,
     insert,
-    literal,
     or_,
     select,
     update,
@@ -49,6 +49,7 @@ from apprentice.knowledge.records import (
     Merged,
     Teaching,
     TripleRecord,
+    support_of,
 )
 from apprentice.knowledge.text import bounded
 from apprentice.knowledge.trust import WINDOW, TrustPolicy
@@ -66,7 +67,6 @@ CONTEXT: Table = _TABLES["triple_context"]
 PROVENANCE: Table = _TABLES["provenance"]
 EQUIVALENCE: Table = _TABLES["concept_equivalence"]
 CHUNK = 400  # values per IN list (SQLite allows 32,766 bound parameters, old builds 999)
-_SUPPORTING = ("solution", "confirmation")  # the parts that count for a solved triple's support
 
 _T = TypeVar("_T")
 
@@ -259,7 +259,11 @@ class KnowledgeBase:
                 said = connection.scalar(select(LOG.c.text).where(LOG.c.id == log_entry_id))
             credit = Credit(person=person, part="confirmation", at=at, said=said,
                             robot=self.robot, channel=self.channel)
-            return replace(triple, credits=triple.credits + (credit,))
+            confirmed = replace(triple, credits=triple.credits + (credit,))
+            if confirmed.support != triple.support:  # a source new to it: the kept count
+                connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple_id).values(
+                    support=confirmed.support))
+            return confirmed
 
     def approve(self, triple_id: int, by: str, at: datetime) -> TripleRecord:
         """Record that an operator reviewed a triple and approved it (`kb approve`)."""
@@ -290,33 +294,24 @@ class KnowledgeBase:
         """Every active triple as the planner indexes it, oldest first, in a few statements.
 
         The records are slim: no credits, and `support_count` holds the support the store
-        counted by the rule of `TripleRecord.support`, so `support` is right while `credits`,
-        `taught_by` and `solution_by` are empty (read a triple with `triple(id)` when its
-        credits are needed, for an explanation). Each concept is one object shared by every
-        record that names it.
+        keeps (`triple.support`, counted by the rule of `TripleRecord.support` whenever the
+        provenance changes), so `support` is right while `credits`, `taught_by` and
+        `solution_by` are empty (read a triple with `triple(id)` when its credits are needed,
+        for an explanation). Each concept is one object shared by every record that names it.
         """
-        t, p = TRIPLE.c, PROVENANCE.c
+        t = TRIPLE.c
         active = t.retracted_at.is_(None)
-        # Support by the rule of `TripleRecord.support` (distinct `Credit.source`s: the
-        # channel, else the person), counted in SQL in one grouped scan.
-        source = func.coalesce(p.channel, literal("person ") + PERSON.c.name)
-        support = (select(p.triple_id, func.count(distinct(source)))
-                   .join(TRIPLE, t.id == p.triple_id)
-                   .join(PERSON, PERSON.c.id == p.person_id)
-                   .where(active, or_(t.solution_id.is_(None), p.part.in_(_SUPPORTING)))
-                   .group_by(p.triple_id))
         with self._read() as connection:
             concepts = _concepts(connection, None)
             contexts = _contexts(connection, active)
-            counts: dict[int, int] = dict(connection.execute(support).all())
             rows = connection.execute(
-                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at)
+                select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, t.support)
                 .where(active).order_by(t.id)).all()
             return [TripleRecord(  # positional: 100,000 of them are made at start-up
                 id_, concepts[problem], concepts[cause],
                 concepts[solution] if solution is not None else None,
-                contexts.get(id_, ()), created_at, (), None, None, counts.get(id_, 0))
-                for id_, problem, cause, solution, created_at in rows]
+                contexts.get(id_, ()), created_at, (), None, None, support)
+                for id_, problem, cause, solution, created_at, support in rows]
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""
@@ -698,6 +693,10 @@ class _Triple(_Ref):
         self.have: set[tuple[str, str, datetime]] = set()  # (person, part, at)
         self.taught: set[tuple[str, str]] = set()  # (person, part) of taught parts
 
+    def support(self) -> int:
+        """Its support now, by the rule of `TripleRecord.support` (`support_of`)."""
+        return support_of((c.credit for c in self.credits), self.solution is not None)
+
     def add(self, credit: _Credit) -> None:
         c = credit.credit
         self.credits.append(credit)
@@ -965,11 +964,20 @@ class _Merger:
                 for conversation, name, text, at, _ in self.new_entries])
         assign(self.new_triples, TRIPLE, [
             {"problem_id": t.problem, "cause_id": t.cause, "solution_id": t.solution,
-             "created_at": t.created_at, "retracted_at": None, "retracted_reason": None}
+             "created_at": t.created_at, "retracted_at": None, "retracted_reason": None,
+             "support": t.support()}
             for t in self.new_triples])
         for triple in self.solved.values():
             self.connection.execute(update(TRIPLE).where(TRIPLE.c.id == triple.id).values(
-                solution_id=triple.solution))
+                solution_id=triple.solution, support=triple.support()))
+        new = {id(t) for t in self.new_triples}
+        credited = {t.id: t for t, _ in self.new_credits
+                    if id(t) not in new and t.id not in self.solved}
+        if credited:  # known triples that gained credits: the support the store keeps
+            self.connection.execute(
+                update(TRIPLE).where(TRIPLE.c.id == bindparam("triple_id"))
+                .values(support=bindparam("counted")),
+                [{"triple_id": id_, "counted": t.support()} for id_, t in credited.items()])
         if self.new_contexts:
             self.connection.execute(insert(CONTEXT), [{"triple_id": t.id, "tag": tag}
                                                       for t, tag in self.new_contexts])

@@ -10,6 +10,7 @@ import sqlite3
 import subprocess
 import sys
 import time
+from datetime import datetime
 from pathlib import Path
 
 from alembic import command
@@ -18,6 +19,7 @@ from alembic.script import ScriptDirectory
 from sqlalchemy import create_engine, text
 
 from apprentice.knowledge.db import MIGRATIONS
+from apprentice.knowledge.records import Concept, Teaching
 from apprentice.knowledge.store import KnowledgeBase
 
 HEAD = ScriptDirectory(str(MIGRATIONS)).get_current_head()
@@ -90,3 +92,35 @@ def test_four_processes_opening_one_new_file_at_once_all_succeed(tmp_path: Path)
         results = [p.communicate(timeout=120) for p in processes]
         assert [p.returncode for p in processes] == [0, 0, 0, 0], [err for _, err in results]
         assert _revision(path) == HEAD
+
+
+def test_the_support_revision_counts_what_existing_knowledge_has(tmp_path: Path) -> None:
+    path = tmp_path / "before-support.sqlite"
+    kb = KnowledgeBase(str(path))
+    console = KnowledgeBase(kb.url, channel="console hall 1")
+    at = datetime(2026, 12, 14, 9)
+    freeze, cold = Concept("freeze", "freeze"), Concept("cold get", "get cold")
+    kb.teach(Teaching("Lena", freeze, cold, None, at))
+    kb.teach(Teaching("Omar", freeze, cold, None, at))
+    solved = kb.teach(Teaching("Max", Concept("rain", "raining"), Concept("wet get", "get wet"),
+                               Concept("umbrella take", "take an umbrella"), at))
+    for name in ("Ann", "Bea"):
+        console.confirm(solved.id, name, at)
+    kb.confirm(solved.id, "Ann", at)
+    expected = {record.id: record.support for record in kb.triples()}
+    console.close()
+    kb.close()
+    config = Config()
+    config.set_main_option("script_location", str(MIGRATIONS))
+    engine = create_engine(f"sqlite:///{path}")
+    with engine.begin() as connection:
+        config.attributes["connection"] = connection
+        command.downgrade(config, "0008")
+    engine.dispose()
+    assert _revision(path) == "0008"
+    reopened = KnowledgeBase(str(path))  # upgrades, counting the support of what it holds
+    try:
+        assert _revision(path) == HEAD
+        assert {row.id: row.support for row in reopened.rule_rows()} == expected == {1: 2, 2: 3}
+    finally:
+        reopened.close()

@@ -15,7 +15,7 @@ from sqlalchemy import text
 
 from apprentice.knowledge.db import BUSY_TIMEOUT_MS, MIGRATIONS, appender, writer
 from apprentice.knowledge.models import Base
-from apprentice.knowledge.records import Concept, Teaching
+from apprentice.knowledge.records import Concept, Credit, Lesson, Teaching
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
 
 AT = datetime(2026, 12, 14, 9)
@@ -272,7 +272,8 @@ def test_a_confirmation_costs_the_same_statements_however_many_came_before(
         seen.clear()
         confirmed = kb.confirm(triple.id, f"Visitor{i}", AT.replace(minute=i))
         counts.append(len(seen))
-    assert set(counts) == {counts[0]} and counts[0] <= 8
+    # 9: reading the triple, the person, the row, and the support the store keeps
+    assert set(counts) == {counts[0]} and counts[0] <= 9
     assert confirmed.support == 41 and kb.triple(triple.id) == confirmed
 
 
@@ -299,6 +300,41 @@ def test_the_planner_reads_every_active_triple_with_its_support_and_shared_conce
         for concept in (row.problem, row.cause, row.solution):
             if concept is not None:
                 assert by_key.setdefault(concept.key, concept) is concept  # one object each
+
+
+def _kept_support(kb: KnowledgeBase) -> dict[int, int]:
+    """The support the store keeps, checked against the records' own count (`support`)."""
+    kept = {row.id: row.support for row in kb.rule_rows()}
+    assert kept == {record.id: record.support for record in kb.triples()}
+    return kept
+
+
+def test_the_support_the_store_keeps_follows_every_write_that_changes_it(
+        tmp_path: Path) -> None:
+    kb = KnowledgeBase(str(tmp_path / "support.sqlite"))
+    console = KnowledgeBase(kb.url, channel="console hall 1")
+    try:
+        first = kb.teach(Teaching("Lena", FREEZE, COLD, None, AT, ("temperature",)))
+        kb.teach(Teaching("Omar", FREEZE, COLD, None, AT))
+        assert _kept_support(kb) == {first.id: 2}  # unsolved: everyone who taught it
+        kb.teach(Teaching("Tina", FREEZE, COLD, COAT, AT, parts=("solution",)))
+        assert _kept_support(kb) == {first.id: 1}  # solved: who taught the solution
+        kb.confirm(first.id, "Omar", AT)
+        kb.confirm(first.id, "Omar", AT)  # the same person again: the same source
+        assert _kept_support(kb) == {first.id: 2}
+        for name in ("Ann", "Bea", "Cid"):  # names typed at one console: one source
+            console.confirm(first.id, name, AT)
+        assert _kept_support(kb) == {first.id: 3}
+        kb.erase_person("Tina")  # the marker keeps her support
+        kb.merge([Lesson(FREEZE, COLD, COAT, AT, credits=(
+            Credit("Robot", "confirmation", AT, channel="import other.json"),))])
+        second = kb.teach(Teaching("Max", FREEZE, COLD, Concept("tea drink", "drink tea"), AT))
+        assert _kept_support(kb) == {first.id: 4, second.id: 1}
+        kb.retract(second.id, AT, "wrong")
+        assert _kept_support(kb) == {first.id: 4}
+    finally:
+        console.close()
+        kb.close()
 
 
 def test_only_knowledge_waits_for_the_disk_the_log_of_what_was_said_does_not(
