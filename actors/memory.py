@@ -36,7 +36,7 @@ class LocalMemory:
 
     def __init__(self, kb: KnowledgeBase, planner: Planner | None = None) -> None:
         self.kb = kb
-        self.planner = planner or Planner(kb.rule_rows(), context_lexicon().exposure)
+        self.planner = planner or Planner(kb.rule_table(), context_lexicon().exposure)
 
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching, then let the planner know."""

@@ -217,6 +217,12 @@ class Everything(Request[tuple[TripleRecord, ...]]):
 
 
 @dataclass(frozen=True)
+class KnownIds(Request[frozenset[int]]):
+    """The ids of the active triples the planner reasons with (no records made: a count, or
+    what to read in full later); answered with a frozenset."""
+
+
+@dataclass(frozen=True)
 class Program(Request[str]):
     """The ASP program text solved for a situation (or for all knowledge); answered with str."""
 

@@ -6,6 +6,7 @@ from apprentice.actors.messages import (
     About,
     Everything,
     KnowledgeChanged,
+    KnownIds,
     Observe,
     Perceive,
     Program,
@@ -14,7 +15,7 @@ from apprentice.actors.messages import (
     WorldNow,
 )
 from apprentice.actors.shell import Shell
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import RuleTable, TripleRecord
 from apprentice.nlp.lexicon import context_lexicon
 from apprentice.rules.planner import Planner
 
@@ -24,7 +25,7 @@ class PlannerActor(Shell):
 
     name = "planner"
 
-    def __init__(self, triples: tuple[TripleRecord, ...]) -> None:
+    def __init__(self, triples: tuple[TripleRecord, ...] | RuleTable) -> None:
         super().__init__()
         self.planner = p = Planner(triples, context_lexicon().exposure)
         self.handlers = {
@@ -34,6 +35,7 @@ class PlannerActor(Shell):
             Perceive: lambda m: p.world.perceive(m.context, m.value),
             About: lambda m: tuple(p.book.about(m.key)),
             Everything: lambda m: tuple(sorted(p.book.triples.values(), key=lambda t: t.id)),
+            KnownIds: lambda m: frozenset(p.book.triples),
             Program: lambda m: p.program(m.situation),
             WorldNow: lambda m: p.world.facts(m.at.date()),
             TripleOf: lambda m: p.book.triples.get(m.triple_id),

@@ -2,11 +2,14 @@
 
 from __future__ import annotations
 
+import gc
 import logging
 import signal
 import threading
 import time
+from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
+from contextlib import contextmanager
 from datetime import datetime
 from typing import Any
 
@@ -22,6 +25,7 @@ from apprentice.actors.messages import (
     Everything,
     ExplainLast,
     Hear,
+    KnownIds,
     ListTriples,
     Perceive,
     Ping,
@@ -32,7 +36,7 @@ from apprentice.actors.messages import (
 from apprentice.actors.planner import PlannerActor
 from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
 from apprentice.knowledge.errors import KnowledgeError
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import RuleTable, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.text import clean_name, clean_utterance
 from apprentice.knowledge.trust import TrustPolicy, default_policy
@@ -132,10 +136,11 @@ class Mind:
             kb = KnowledgeBase(self.db, robot=self.robot, channel=self.channel,
                                trust=self.trust or default_policy())
             self.kb_url = kb.url
-            triples = self._knowledge(kb)
-            self.refs["analyser"] = SemanticAnalyserActor.start(load_pipeline())
-            self.refs["context"] = ContextExtractorActor.start(load_pipeline())
-            self.refs["planner"] = PlannerActor.start(triples)
+            with _lasting():  # the model, the triples and the planner's indexes
+                triples = self._knowledge(kb)
+                self.refs["analyser"] = SemanticAnalyserActor.start(load_pipeline())
+                self.refs["context"] = ContextExtractorActor.start(load_pipeline())
+                self.refs["planner"] = PlannerActor.start(triples)
             follower = Follower(kb, [self.refs["planner"]])
             self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
             self.refs["log"] = LogActor.start(kb, follower)
@@ -146,19 +151,20 @@ class Mind:
             raise
         return self
 
-    def _knowledge(self, kb: KnowledgeBase) -> tuple[TripleRecord, ...]:
-        """Load the language model and, meanwhile, the triples the planner indexes (slim:
-        credits are read when explained); the database's reads overlap the model's."""
+    def _knowledge(self, kb: KnowledgeBase) -> RuleTable:
+        """Load the language model and, meanwhile, the triples the planner indexes (as rows:
+        records are made when a query needs them, credits read when explained); the
+        database's reads overlap the model's."""
         with ThreadPoolExecutor(1, thread_name_prefix="knowledge-read") as pool:
-            reading = pool.submit(kb.rule_rows)
+            reading = pool.submit(kb.rule_table)
             nlp = load_pipeline()
             self.normaliser = Normaliser(nlp)
-            unscreened = bool(kb.unscreened())
-            rescreen(kb, screen_for(nlp))  # what was learned before the safety screen existed
-            triples = tuple(reading.result())
+            unscreened = kb.unscreened()  # learned before the safety screen existed
+            rescreen(kb, screen_for(nlp), unscreened)
+            table = reading.result()
         if unscreened:  # the verdicts were read before the screen gave them
-            triples = tuple(kb.rule_rows())
-        return triples
+            table = kb.rule_table()
+        return table
 
     def __enter__(self) -> Mind:
         return self.start()
@@ -179,6 +185,7 @@ class Mind:
             self.refs.clear()
             self._current = None
             pykka.ActorRegistry.stop_all()
+            gc.unfreeze()  # what `_lasting` froze may be garbage now
 
     # -- talking ---------------------------------------------------------------------------
 
@@ -272,6 +279,10 @@ class Mind:
         """The active triples the planner reasons with (in memory: no database read)."""
         return request(self.refs["planner"], Everything(), ASK_TIMEOUT)
 
+    def known_ids(self) -> frozenset[int]:
+        """The ids of the triples :meth:`known` returns, without making their records."""
+        return request(self.refs["planner"], KnownIds(), ASK_TIMEOUT)
+
     def triples(self) -> tuple[TripleRecord, ...]:
         """The knowledge base's active triples (read from the database)."""
         return request(self.refs["kb"], ListTriples(), ASK_TIMEOUT)
@@ -282,6 +293,23 @@ class Mind:
 
 
 STOP_SECONDS = 5.0
+
+
+@contextmanager
+def _lasting() -> Iterator[None]:
+    """Build objects that last as long as the mind without the cycle collector: start-up makes
+    hundreds of thousands (the language model, 100,000 triples and their indexes) and the
+    collector would scan them again and again (a third of the load's time). Afterwards they
+    are frozen (`gc.freeze`): no later collection scans them during a turn; `Mind.stop`
+    unfreezes them."""
+    enabled = gc.isenabled()
+    gc.disable()
+    try:
+        yield
+    finally:
+        gc.freeze()
+        if enabled:
+            gc.enable()
 
 
 def _stop(name: str, ref: pykka.ActorRef[Any]) -> None:

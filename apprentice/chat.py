@@ -44,11 +44,12 @@ def run_chat(args: argparse.Namespace) -> int:
     trust = resolve_trust(args.trust)
     with Mind(args.db, trace=args.trace, robot=args.robot, channel=console_channel(args.robot),
               trust=trust) as mind:
-        triples = len(mind.known())
+        known = mind.known_ids()  # the banner's count and the recorder's start: one question
+        triples = len(known)
         print(f"Apprentice: knowledge base {shown_url(mind.kb_url)} ({triples} triple"
               f"{'' if triples == 1 else 's'}). Talking as {args.user}. /help lists commands.",
               file=info, flush=True)
-        console = Console(mind, args.user, recorder=Recorder(known_now(mind)))
+        console = Console(mind, args.user, recorder=Recorder(known_now(mind, known)))
         frontend = ConsoleFrontend.start(console)
         if interactive:
             line_history()

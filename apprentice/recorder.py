@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import re
 from collections.abc import Callable, Iterable
+from collections.abc import Set as AbstractSet
 from dataclasses import dataclass, field
 from datetime import date, datetime
 from pathlib import Path
@@ -54,10 +55,12 @@ def _explained(text: str) -> str:
     return "^" + DATE.sub(r"\\d{1,2} \\w+ \\d{4}", re.escape(first))
 
 
-def known_now(mind: Mind) -> Callable[[], list[TripleRecord]]:
-    """What `mind` knows now, to be read in full (with credits) when a recording is saved."""
-    ids = {t.id for t in mind.known()}
-    return lambda: [t for t in mind.triples() if t.id in ids]
+def known_now(mind: Mind, ids: AbstractSet[int] | None = None
+              ) -> Callable[[], list[TripleRecord]]:
+    """What `mind` knows now (`ids`, when already asked for), to be read in full (with
+    credits) when a recording is saved."""
+    known = mind.known_ids() if ids is None else ids
+    return lambda: [t for t in mind.triples() if t.id in known]
 
 
 @dataclass

@@ -166,12 +166,13 @@ def run_sim_chat(args: argparse.Namespace) -> int:
                                      console=True)
         link.mind.subscribe(body)  # what the console teaches reaches the body's suggestions
         try:
-            triples = len(link.mind.known())
+            known = link.mind.known_ids()
+            triples = len(known)
             where = shown_url(link.mind.kb_url) if args.db else "a temporary knowledge base"
             _print(f"Apprentice in the mall ({scenario.name}): {where} ({triples} triple"
                    f"{'' if triples == 1 else 's'}). You speak for the person the robot faces "
                    f"(else {args.user}). /help lists commands.", info)
-            console = Console(link.mind, args.user, recorder=Recorder(known_now(link.mind)))
+            console = Console(link.mind, args.user, recorder=Recorder(known_now(link.mind, known)))
             chat = SimConsole(console, body, scenario.mall, args.user)
             if interactive:
                 line_history()

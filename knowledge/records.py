@@ -5,7 +5,7 @@ These cross actor boundaries, so they are frozen dataclasses holding only immuta
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from datetime import datetime
 
@@ -184,6 +184,38 @@ class TripleRecord:
     def active(self) -> bool:
         """True while the triple has not been retracted."""
         return self.retracted_at is None
+
+
+RuleRow = tuple[int, int, int, "int | None", datetime, int]
+"""A triple as the planner indexes it: id, problem, cause and solution concept ids, when it
+was created, its support."""
+
+
+@dataclass(frozen=True)
+class RuleTable:
+    """Every active triple as the planner indexes it, as columns (`KnowledgeBase.rule_table`):
+    plain rows, and the concepts and contexts they name. A row becomes a slim `TripleRecord`
+    (no credits, the support counted) only when asked for: at start-up the planner indexes
+    100,000 rows and needs records for the few a query grounds.
+    """
+
+    rows: tuple[RuleRow, ...]
+    concepts: Mapping[int, Concept]  # one shared object per concept
+    contexts: Mapping[int, tuple[str, ...]]  # by triple id, sorted; absent when none
+
+    def record(self, row: RuleRow) -> TripleRecord:
+        """The slim record of one row."""
+        id_, problem, cause, solution, created_at, support = row
+        concepts = self.concepts
+        return TripleRecord(id_, concepts[problem], concepts[cause],
+                            concepts[solution] if solution is not None else None,
+                            self.contexts.get(id_, ()), created_at, (), None, None, support)
+
+    def __iter__(self) -> Iterator[TripleRecord]:
+        return map(self.record, self.rows)
+
+    def __len__(self) -> int:
+        return len(self.rows)
 
 
 @dataclass(frozen=True)

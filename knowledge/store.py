@@ -47,6 +47,7 @@ from apprentice.knowledge.records import (
     Erasure,
     Lesson,
     Merged,
+    RuleTable,
     Teaching,
     TripleRecord,
     support_of,
@@ -299,6 +300,11 @@ class KnowledgeBase:
         `solution_by` are empty (read a triple with `triple(id)` when its credits are needed,
         for an explanation). Each concept is one object shared by every record that names it.
         """
+        return list(self.rule_table())
+
+    def rule_table(self) -> RuleTable:
+        """What `rule_rows` reads, as columns: rows that become records when asked for (the
+        planner's start-up indexes them without making 100,000 records)."""
         t = TRIPLE.c
         active = t.retracted_at.is_(None)
         with self._read() as connection:
@@ -307,11 +313,7 @@ class KnowledgeBase:
             rows = connection.execute(
                 select(t.id, t.problem_id, t.cause_id, t.solution_id, t.created_at, t.support)
                 .where(active).order_by(t.id)).all()
-            return [TripleRecord(  # positional: 100,000 of them are made at start-up
-                id_, concepts[problem], concepts[cause],
-                concepts[solution] if solution is not None else None,
-                contexts.get(id_, ()), created_at, (), None, None, support)
-                for id_, problem, cause, solution, created_at, support in rows]
+            return RuleTable(tuple(rows), concepts, contexts)
 
     def triple(self, triple_id: int) -> TripleRecord:
         """One triple by id (retracted ones included)."""

@@ -367,10 +367,11 @@ def vet(lessons: Sequence[Lesson], screen: SafetyScreen) -> list[Lesson]:
             for lesson in lessons]
 
 
-def rescreen(kb: KnowledgeBase, screen: SafetyScreen) -> int:
+def rescreen(kb: KnowledgeBase, screen: SafetyScreen,
+             concepts: Sequence[Concept] | None = None) -> int:
     """Screen the concepts stored before the screen existed (or imported unscreened); returns
-    how many it flags."""
-    concepts = kb.unscreened()
+    how many it flags. `concepts`: those `kb.unscreened()` gave, when already read."""
+    concepts = kb.unscreened() if concepts is None else concepts
     if not concepts:
         return 0
     found = flags(screen, concepts, kb.concept_forms())

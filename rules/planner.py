@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Iterable
 from datetime import datetime
 
-from apprentice.knowledge.records import Concept, Credit, TripleRecord
+from apprentice.knowledge.records import Concept, Credit, RuleTable, TripleRecord
 from apprentice.rules.reasoner import Reasoner, Reasoning, RuleBook
 from apprentice.rules.schema import Exposure, Situation
 from apprentice.rules.world import World
@@ -14,7 +14,7 @@ from apprentice.rules.world import World
 class Planner:
     """Chooses suggestions from learned knowledge and the situation of the day."""
 
-    def __init__(self, triples: Iterable[TripleRecord], exposure: Exposure) -> None:
+    def __init__(self, triples: Iterable[TripleRecord] | RuleTable, exposure: Exposure) -> None:
         self.book = RuleBook(triples)
         self.world = World()
         self.reasoner = Reasoner(self.book, exposure)

@@ -17,7 +17,7 @@ import logging
 from bisect import bisect_left
 from bisect import insort as _insort
 from collections import defaultdict
-from collections.abc import Iterable, Sequence
+from collections.abc import Iterable, Iterator, MutableMapping, Sequence
 from dataclasses import dataclass
 from heapq import nsmallest
 
@@ -26,7 +26,7 @@ import clingo.ast
 from clingo import Symbol
 
 from apprentice.knowledge.errors import RuleError
-from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.knowledge.records import Concept, RuleRow, RuleTable, TripleRecord
 from apprentice.rules.compiler import program_text
 from apprentice.rules.schema import (
     ENCODING,
@@ -97,25 +97,43 @@ class RuleBook:
     few triples that can win instead of every triple reachable (see :meth:`contenders`).
     """
 
-    def __init__(self, triples: Iterable[TripleRecord] = ()) -> None:
-        self.triples: dict[int, TripleRecord] = {}
+    def __init__(self, triples: Iterable[TripleRecord] | RuleTable = ()) -> None:
+        self.triples = _Records()
         self._by_problem: dict[str, set[int]] = defaultdict(set)
         self._by_cause: dict[str, set[int]] = defaultdict(set)
         self._links: dict[str, dict[str, list[int]]] = defaultdict(dict)  # problem → cause → ids
         self._solved: dict[str, list[tuple[int, int]]] = defaultdict(list)  # (-support, id)
         self._by_solution: dict[str, set[int]] = defaultdict(set)
         self._firsts: dict[str, _Links] = {}  # summaries, dropped whenever knowledge changes
-        self._load(triples)
+        if isinstance(triples, RuleTable):
+            self._load_table(triples)
+        else:
+            self._load(triples)
 
     def _load(self, triples: Iterable[TripleRecord]) -> None:
-        """Index many triples at once: appended, then each list sorted once (start-up)."""
+        """Index many triples at once: appended, then each list sorted once."""
         for triple in triples:
             if not triple.active:
                 continue
             if triple.id in self.triples:
                 self.update(triple)
                 continue
-            self._index(triple, insort=False)
+            self.triples[triple.id] = triple
+            self._index(triple.id, triple.problem, triple.cause, triple.solution,
+                        triple.support, insort=False)
+        self._sort()
+
+    def _load_table(self, table: RuleTable) -> None:
+        """Index the planner's rows (start-up): a row becomes a record only when asked for."""
+        self.triples = _Records(table)
+        concepts = table.concepts
+        for id_, problem, cause, solution, _, support in table.rows:
+            self._index(id_, concepts[problem], concepts[cause],
+                        concepts[solution] if solution is not None else None, support,
+                        insort=False)
+        self._sort()
+
+    def _sort(self) -> None:
         for links in self._links.values():
             for ids in links.values():
                 ids.sort()
@@ -126,22 +144,27 @@ class RuleBook:
         """Add, change or (when retracted) remove a triple."""
         self.remove(triple.id)
         if triple.active:
-            self._index(triple, insort=True)
+            self.triples[triple.id] = triple
+            self._index(triple.id, triple.problem, triple.cause, triple.solution,
+                        triple.support, insort=True)
 
-    def _index(self, triple: TripleRecord, insort: bool) -> None:
+    def _index(self, id_: int, problem: Concept, cause: Concept, solution: Concept | None,
+               support: int, insort: bool) -> None:
         """Add an active triple to every index (kept sorted with `insort`)."""
-        self.triples[triple.id] = triple
-        problem, cause = triple.problem.key, triple.cause.key
-        self._by_problem[problem].add(triple.id)
-        self._by_cause[cause].add(triple.id)
-        if triple.solution is not None:
-            self._by_solution[triple.solution.key].add(triple.id)
-        if triple.unsafe:
+        self._by_problem[problem.key].add(id_)
+        self._by_cause[cause.key].add(id_)
+        if solution is not None:
+            self._by_solution[solution.key].add(id_)
+        if problem.unsafe or cause.unsafe or (solution is not None and solution.unsafe):
             return  # the encoding blocks it: no link of a chain, no contender, not unsolved
-        ids, add = self._links[problem].setdefault(cause, []), (_insort if insort else list.append)
-        add(ids, triple.id)
-        if triple.solution is not None:
-            add(self._solved[cause], _rank(triple))
+        links = self._links[problem.key]
+        ids = links.get(cause.key)
+        if ids is None:
+            ids = links[cause.key] = []
+        add = _insort if insort else list.append
+        add(ids, id_)
+        if solution is not None:
+            add(self._solved[cause.key], _rank(support, id_))
 
     def remove(self, triple_id: int) -> None:
         """Forget a triple."""
@@ -160,7 +183,7 @@ class RuleBook:
                 links.pop(old.cause.key, None)
             if old.solution is not None:
                 ranked = self._solved[old.cause.key]
-                index = bisect_left(ranked, _rank(old))
+                index = bisect_left(ranked, _rank(old.support, old.id))
                 if index < len(ranked) and ranked[index][1] == triple_id:
                     del ranked[index]
 
@@ -285,9 +308,45 @@ class RuleBook:
         return path
 
 
-def _rank(triple: TripleRecord) -> tuple[int, int]:
+def _rank(support: int, triple_id: int) -> tuple[int, int]:
     """The encoding's order of preference among solved triples of one risk."""
-    return (-max(triple.support, 1), triple.id)
+    return (-max(support, 1), triple_id)
+
+
+class _Records(MutableMapping[int, TripleRecord]):
+    """The book's triples by id. Those indexed from a `RuleTable` stay rows until asked for
+    (then each becomes its record once); those added later are records."""
+
+    def __init__(self, table: RuleTable | None = None) -> None:
+        self._table = table
+        self._rows: dict[int, RuleRow] = {row[0]: row for row in table.rows} if table else {}
+        self._made: dict[int, TripleRecord] = {}
+
+    def __getitem__(self, triple_id: int) -> TripleRecord:
+        found = self._made.get(triple_id)
+        if found is None:
+            row = self._rows.pop(triple_id)  # KeyError: not a triple of the book
+            assert self._table is not None
+            found = self._made[triple_id] = self._table.record(row)
+        return found
+
+    def __setitem__(self, triple_id: int, triple: TripleRecord) -> None:
+        self._rows.pop(triple_id, None)
+        self._made[triple_id] = triple
+
+    def __delitem__(self, triple_id: int) -> None:
+        if self._rows.pop(triple_id, None) is None:
+            del self._made[triple_id]
+
+    def __contains__(self, triple_id: object) -> bool:
+        return triple_id in self._made or triple_id in self._rows
+
+    def __iter__(self) -> Iterator[int]:
+        yield from list(self._made)
+        yield from list(self._rows)
+
+    def __len__(self) -> int:
+        return len(self._made) + len(self._rows)
 
 
 @dataclass(frozen=True)

@@ -6,11 +6,13 @@ from __future__ import annotations
 
 import random
 from datetime import datetime, timedelta
+from pathlib import Path
 
 import pytest
 
-from apprentice.knowledge.records import Concept, Credit, TripleRecord
-from apprentice.rules.reasoner import Reasoner, RuleBook
+from apprentice.knowledge.records import Concept, Credit, Lesson, Teaching, TripleRecord
+from apprentice.knowledge.store import KnowledgeBase
+from apprentice.rules.reasoner import Reasoner, Reasoning, RuleBook
 from apprentice.rules.schema import Exposure, Situation
 
 AT = datetime(2026, 12, 14, 9)
@@ -79,3 +81,47 @@ def test_a_popular_problem_grounds_a_handful_of_triples_not_all_it_reaches() -> 
     answer = Reasoner(book, Exposure()).reason(situation)
     best = min(triples, key=lambda t: (-t.support, t.id))
     assert answer.suggestion is not None and answer.suggestion.triple.id == best.id
+
+
+def test_a_book_indexed_from_the_stores_rows_answers_as_one_from_full_records(
+        tmp_path: Path) -> None:
+    # Start-up indexes rows and makes records only when asked for; the answers must not change,
+    # before or after knowledge changes (a retraction, a new triple, a confirmation).
+    rng = random.Random(5)
+    kb = KnowledgeBase(str(tmp_path / "rows.sqlite"))
+    try:
+        kb.merge(Lesson(t.problem, t.cause, t.solution, t.created_at, t.contexts, t.credits)
+                 for t in _knowledge(rng, 60))
+        from_rows, from_records = RuleBook(kb.rule_table()), RuleBook(kb.triples())
+        exposure, suggested = Exposure((("weather", "going_out"),)), 0
+        for step in range(3):
+            for _ in range(100):
+                situation = _situation(rng)
+                answer = _ids(Reasoner(from_rows, exposure).reason(situation, explain=True))
+                assert answer == _ids(Reasoner(from_records, exposure).reason(situation, True))
+                suggested += answer[0] is not None
+            changed = [kb.retract(kb.triples()[step].id, AT),
+                       kb.teach(Teaching("Eve", Concept("c1", "c1"), Concept("c9", "c9"),
+                                         Concept("s2", "s2"), AT)),
+                       kb.confirm(kb.triples()[-1 - step].id, f"fan{step}", AT)]
+            for triple in changed:
+                from_rows.update(triple)
+                from_records.update(triple)
+        assert suggested >= 50  # most situations reach a solution
+        assert sorted(map(_parts, from_rows.triples.values())) == sorted(
+            map(_parts, from_records.triples.values()))
+    finally:
+        kb.close()
+
+
+def _ids(answer: Reasoning) -> tuple[object, ...]:
+    """An answer by triple ids (a book's records may be slim: no credits)."""
+    suggestion = answer.suggestion
+    return ((suggestion.triple.id, suggestion.depth) if suggestion else None,
+            [t.id for t in answer.unsolved],
+            [(link.triple.id, link.depth, link.under, link.link) for link in answer.chain])
+
+
+def _parts(triple: TripleRecord) -> tuple[object, ...]:
+    return (triple.id, triple.problem, triple.cause, triple.solution, triple.contexts,
+            triple.created_at, triple.support)

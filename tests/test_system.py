@@ -90,6 +90,19 @@ def test_knowledge_persists_across_restarts(db_path: str) -> None:
         assert say_all(second, "Tina", ("I am freezing.",), day=2) == [TINA_REPLY]
 
 
+def test_a_restarted_mind_reasons_with_what_the_database_holds(db_path: str) -> None:
+    with Mind(db_path) as first:
+        say_all(first, "Max", MAX_LINES)
+        say_all(first, "Anna", RAIN_LINES)
+    with Mind(db_path) as second:  # indexed from rows: records are made when asked for
+        stored = second.triples()
+        assert second.known_ids() == {t.id for t in stored} and len(stored) == 2
+        assert [(t.id, t.problem, t.cause, t.solution, t.contexts, t.created_at, t.support)
+                for t in second.known()] == [
+            (t.id, t.problem, t.cause, t.solution, t.contexts, t.created_at, t.support)
+            for t in stored]
+
+
 def test_thanks_for_the_bodys_suggestion_confirm_it(mind: Mind) -> None:
     say_all(mind, "Anna", RAIN_LINES)
     [triple] = mind.triples()
