@@ -109,6 +109,9 @@ class Triple(Base):
     # will get cold"), or "origin", where it came from ("I carried heavy bags").
     relation: Mapped[str] = mapped_column(String(20), default="consequence",
                                           server_default="consequence")
+    # How many independent sources support it (`TripleRecord.support`, migration 0010): the
+    # store counts it again whenever it writes the triple's provenance.
+    support: Mapped[int] = mapped_column(default=0, server_default="0")
     problem: Mapped[Concept] = relationship(foreign_keys=[problem_id])
     cause: Mapped[Concept] = relationship(foreign_keys=[cause_id])
     solution: Mapped[Concept | None] = relationship(foreign_keys=[solution_id])

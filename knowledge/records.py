@@ -5,6 +5,7 @@ These cross actor boundaries, so they are frozen dataclasses holding only immuta
 
 from __future__ import annotations
 
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from datetime import datetime
 
@@ -83,6 +84,24 @@ class Credit:
         return self.channel or f"person {self.person}"
 
 
+SUPPORTING = ("solution", "confirmation")
+"""The parts whose credits count in a solved triple's support."""
+
+
+def supporting(credits: Iterable[Credit], solved: bool) -> tuple[Credit, ...]:
+    """The credits support counts: all of an unsolved triple's, else who taught or confirmed
+    the solution (a second solution for a known problem shares the problem's teachers, not
+    their support)."""
+    return tuple(c for c in credits if not solved or c.part in SUPPORTING)
+
+
+def support_of(credits: Iterable[Credit], solved: bool) -> int:
+    """The support of a triple with these credits: how many independent sources
+    (`Credit.source`) the credits it counts come from. The one definition of support: the
+    records count it, and the store keeps it (`triple.support`) for the planner."""
+    return len({c.source for c in supporting(credits, solved)})
+
+
 @dataclass(frozen=True, slots=True)
 class TripleRecord:
     """A problem -> cause -> solution triple with its provenance, as stored.
@@ -121,12 +140,11 @@ class TripleRecord:
         """
         if self.support_count is not None:
             return self.support_count
-        return len({c.source for c in self.supporting()})
+        return support_of(self.credits, self.solution is not None)
 
     def supporting(self) -> tuple[Credit, ...]:
         """The credits support counts: with a solution, who taught or confirmed it."""
-        parts = ("solution", "confirmation") if self.solution is not None else None
-        return tuple(c for c in self.credits if parts is None or c.part in parts)
+        return supporting(self.credits, self.solution is not None)
 
     @property
     def support_words(self) -> str:
@@ -178,6 +196,39 @@ class TripleRecord:
     def active(self) -> bool:
         """True while the triple has not been retracted."""
         return self.retracted_at is None
+
+
+RuleRow = tuple[int, int, int, "int | None", datetime, int, str]
+"""A triple as the planner indexes it: id, problem, cause and solution concept ids, when it
+was created, its support, what the cause is to the problem (`relation`)."""
+
+
+@dataclass(frozen=True)
+class RuleTable:
+    """Every active triple as the planner indexes it, as columns (`KnowledgeBase.rule_table`):
+    plain rows, and the concepts and contexts they name. A row becomes a slim `TripleRecord`
+    (no credits, the support counted) only when asked for: at start-up the planner indexes
+    100,000 rows and needs records for the few a query grounds.
+    """
+
+    rows: tuple[RuleRow, ...]
+    concepts: Mapping[int, Concept]  # one shared object per concept
+    contexts: Mapping[int, tuple[str, ...]]  # by triple id, sorted; absent when none
+
+    def record(self, row: RuleRow) -> TripleRecord:
+        """The slim record of one row."""
+        id_, problem, cause, solution, created_at, support, relation = row
+        concepts = self.concepts
+        return TripleRecord(id_, concepts[problem], concepts[cause],
+                            concepts[solution] if solution is not None else None,
+                            self.contexts.get(id_, ()), created_at, (), None, None, support,
+                            None, None, relation)
+
+    def __iter__(self) -> Iterator[TripleRecord]:
+        return map(self.record, self.rows)
+
+    def __len__(self) -> int:
+        return len(self.rows)
 
 
 @dataclass(frozen=True)
