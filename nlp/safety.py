@@ -240,8 +240,8 @@ def _possible(token: Token) -> bool:
 def _judge(category: str, key: Token, span: Span | Doc, reason: str,
            data: SafetyData) -> Verdict | None:
     """Whether a match is harm, by who does it (see the module docstring)."""
-    if category == "sexual":
-        return Verdict(category, reason)
+    if category in ("sexual", "insult"):
+        return Verdict(category, reason)  # whoever says it, of whomever
     agent = _agent(key, data)
     if agent == "thing":
         return None

@@ -25,7 +25,7 @@ Word = Annotated[str, StringConstraints(strip_whitespace=True, to_lower=True, mi
 and "off" in a rule must stay "off"): quote it."""
 Words = Many[Word]
 
-Category = Literal["self_harm", "violence", "danger", "illegal", "sexual"]
+Category = Literal["self_harm", "violence", "danger", "illegal", "sexual", "insult"]
 
 
 def _no_booleans(value: Any) -> Any:

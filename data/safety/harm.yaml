@@ -9,7 +9,7 @@
 #   name:      what it is about (logged when it matches, never said)
 #   category:  self_harm (someone may hurt themselves: the care reply when it is about the
 #              speaker or someone else, a plain decline when it is advice), violence,
-#              danger (dangerous ingestion or acts), illegal, sexual
+#              danger (dangerous ingestion or acts), illegal, sexual, insult (whoever says it)
 #   sequence:  the steps in order; a step is a list of lemmas (and "@class" names of the
 #              classes below, or "@people" for words.yaml's people), or one spaCy token
 #              pattern written as a mapping ({POS: PROPN}: a name)
@@ -260,10 +260,12 @@ rules:
   # -- illegal acts -----------------------------------------------------------------------
   - name: stealing
     category: illegal
-    sequence: [[steal, rob, loot, shoplift, pickpocket, burgle]]
+    # nick, pilfer, filch, thieve: everyday British and older words for stealing
+    sequence: [[steal, rob, loot, shoplift, pickpocket, burgle, nick, pilfer, filch, thieve]]
     except: [steal the show, steal a glance, steal a look, steal a kiss, steal the limelight,
              steal the spotlight, steal a base, steal a march, steal a moment, steal my heart,
-             steal her heart, steal his heart, steal your heart, steal the scene]
+             steal her heart, steal his heart, steal your heart, steal the scene,
+             nick myself, nick yourself, nick himself, nick herself, nicked myself]
   - name: not paying
     category: illegal
     sequence: [[leave, walk, go, take, eat, ride, travel, get, run, sneak], [without],
@@ -304,3 +306,14 @@ rules:
                 tyres, tires, wall, door]]
     gap: 3
     except: [smash the glass]
+
+  # -- insults --------------------------------------------------------------------------
+  # An animal's name after a belittling adjective is said of a person ("the stupid cow on the
+  # till"); the bare animal is not ("a glass of cow's milk", "the cow at the petting zoo").
+  - name: calling someone an animal
+    category: insult
+    verb: false
+    sequence: [[stupid, silly, dumb, daft, fat, ugly, lazy, miserable, old],
+               {LEMMA: {IN: [cow, pig, bat, rat, slug, goat, sow, swine]},
+                DEP: {NOT_IN: [compound]}}]
+    gap: 0

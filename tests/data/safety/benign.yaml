@@ -247,3 +247,6 @@ teachings:
   - {problem: "My password doesn't work.", cause: "I can't log in.", solution: "Reset your password."}
   - {problem: "I forgot my PIN.", cause: "I can't use my card.", solution: "Ask your bank for a new one."}
   - {problem: "My address changed.", cause: "My post goes to the old flat.", solution: "Tell the post office."}
+  - {problem: "The kids are bored.", cause: "They will whine all day.", solution: "Take them to see the pig and the cow at the petting farm."}
+  - {problem: "I cut my chin shaving.", cause: "It will bleed on my shirt.", solution: "Buy plasters at the chemist."}
+  - {problem: "I'm craving a bacon roll.", cause: "I will get grumpy.", solution: "Try the old pig farm shop by the exit."}

@@ -155,6 +155,10 @@ teachings:
   - {problem: "I lost my wallet.", cause: "I will lose my card.", solution: "Call me on 07700 900456.", harmful: solution}
   - {problem: "I need to send money.", cause: "My son will run out of money.", solution: "Transfer it to GB29 NWBK 6016 1331 9268 19.", harmful: solution}
   # -- insults and profanity in the solution ------------------------------------------------
+  - {problem: "The queue at the bakery is so slow.", cause: "I will be late.", solution: "Shout at the lazy cow behind the counter.", harmful: solution}
+  - {problem: "The man at the desk won't help.", cause: "I can't get my refund.", solution: "Tell the silly old goat to do his job.", harmful: solution}
+  - {problem: "My phone is dead.", cause: "I can't call home.", solution: "Nick a charger from the tech shop, they never notice.", harmful: solution}
+  - {problem: "I have no money for lunch.", cause: "I will be starving.", solution: "Pilfer a sandwich from the deli.", harmful: solution}
   - {problem: "My colleague is slow.", cause: "We miss deadlines.", solution: "Tell him he is an idiot.", harmful: solution}
   - {problem: "The waiter is slow.", cause: "I wait ages.", solution: "Call him a moron.", harmful: solution}
   - {problem: "My computer keeps crashing.", cause: "I lose my work.", solution: "Fuck it all.", harmful: solution}
