@@ -86,33 +86,22 @@ class Follower:
                 self._tell(known)
                 if not known.active:
                     self.retracted.add(known.id)
-            self._follow_meanings()
-            version = self.kb.version()
-            if version == self.version:
-                return 0
-            newly_retracted: set[int] = set()
-            if version[1] != len(self.retracted):
-                newly_retracted = self.kb.retracted_ids() - self.retracted
-                self.retracted |= newly_retracted
             skip = {known.id} if known is not None else set()
-            changed = self.kb.changed_since(self.version[0], newly_retracted, skip)
-            self.version = version
-            for triple in changed:
+            news = self.kb.news(self.version, self.meanings_mark, self.retracted, skip)
+            if news.equivalences is not None:  # another process added or forgot a phrase
+                self.meanings.load(news.equivalences)
+            self.version, self.meanings_mark = news.version, news.meanings_mark
+            if news.retracted is not None:
+                self.retracted = news.retracted
+            for triple in news.triples:
                 self._tell(triple)
-            return len(changed)
+            return len(news.triples)
 
     def learned_meaning(self, equivalence: Equivalence) -> Equivalence:
         """This robot committed a learned phrase: every dialogue knows it from now on."""
         with self._lock:
             self.meanings.learned(equivalence)
             return equivalence
-
-    def _follow_meanings(self) -> None:
-        """Load the learned phrases again if another process added or forgot one."""
-        mark = self.kb.meanings_mark()
-        if mark != self.meanings_mark:
-            self.meanings.load(self.kb.equivalences())
-            self.meanings_mark = mark
 
     def _tell(self, triple: TripleRecord) -> None:
         for listener in self.listeners:

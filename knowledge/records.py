@@ -355,3 +355,22 @@ class Equivalence:
     person: str
     at: datetime
     robot: str | None = None
+
+
+@dataclass(frozen=True)
+class News:
+    """What changed in the knowledge base since a robot last looked (`KnowledgeBase.news`).
+
+    Attributes:
+        version: the knowledge's mark now: (newest provenance id, retracted count).
+        meanings_mark: the learned phrases' mark now: (how many, the newest id).
+        triples: every triple with newer provenance or newly retracted, less those skipped.
+        retracted: the ids of every retracted triple, if their count changed (else None).
+        equivalences: every learned phrase, if their mark changed (else None).
+    """
+
+    version: tuple[int, int]
+    meanings_mark: tuple[int, int]
+    triples: list[TripleRecord]
+    retracted: set[int] | None
+    equivalences: list[Equivalence] | None

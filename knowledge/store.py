@@ -33,6 +33,7 @@ from sqlalchemy import (
     select,
     update,
 )
+from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.exc import SQLAlchemyError
 
 from apprentice.knowledge import models as m
@@ -48,6 +49,7 @@ from apprentice.knowledge.records import (
     Erasure,
     Lesson,
     Merged,
+    News,
     RuleTable,
     Teaching,
     TripleRecord,
@@ -60,6 +62,9 @@ __all__ = ["KnowledgeBase", "KnowledgeError"]
 
 _TABLES = m.Base.metadata.tables
 PERSON: Table = _TABLES["person"]
+# The databases whose INSERT can skip a row that exists (ON CONFLICT DO NOTHING).
+_UPSERTS: dict[str, Callable[[Table], Any]] = {"postgresql": postgresql.insert,
+                                               "sqlite": sqlite.insert}
 CONVERSATION: Table = _TABLES["conversation"]
 LOG: Table = _TABLES["log_entry"]
 CONCEPT: Table = _TABLES["concept"]
@@ -102,8 +107,12 @@ class KnowledgeBase:
     # -- people, conversations, log ----------------------------------------------------------
 
     def start_conversation(self, person: str, at: datetime) -> int:
-        """Open a conversation with a person (created on first sight); returns its id."""
-        with self._write() as connection:
+        """Open a conversation with a person (created on first sight); returns its id.
+
+        Like the log, it takes no write lock: on a fleet a visitor's first turn never waits
+        for the other robots' teaching (the person row is created race-free, `_person_id`).
+        """
+        with _Transaction(self._appender, write=True, watch=self._watch) as connection:
             person_id = _person_id(connection, person, at)
             return _inserted(connection, CONVERSATION,
                              [{"person_id": person_id, "started_at": at}])[0]
@@ -346,14 +355,34 @@ class KnowledgeBase:
             return set(connection.scalars(select(TRIPLE.c.id).where(
                 TRIPLE.c.retracted_at.is_not(None))))
 
-    def changed_since(self, newest_provenance: int, ids: AbstractSet[int] = frozenset(),
-                      skip: AbstractSet[int] = frozenset()) -> list[TripleRecord]:
-        """The triples with provenance newer than an id, plus `ids`, less `skip`."""
+    def news(self, version: tuple[int, int], meanings_mark: tuple[int, int],
+             retracted: AbstractSet[int], skip: AbstractSet[int] = frozenset()) -> News:
+        """What changed since `version` and `meanings_mark` were read, with `retracted` the
+        retracted ids known then, in one read transaction: a robot catches up at every turn
+        that follows a change anywhere in the fleet, so this is one checkout and a single
+        statement when nothing it needs changed."""
         with self._read() as connection:
-            found = set(connection.scalars(select(PROVENANCE.c.triple_id).where(
-                PROVENANCE.c.id > newest_provenance))) | set(ids)
+            newest, count, phrases, newest_phrase = connection.execute(select(
+                select(func.max(PROVENANCE.c.id)).scalar_subquery(),
+                select(func.count()).select_from(TRIPLE).where(
+                    TRIPLE.c.retracted_at.is_not(None)).scalar_subquery(),
+                select(func.count()).select_from(EQUIVALENCE).scalar_subquery(),
+                select(func.max(EQUIVALENCE.c.id)).scalar_subquery())).one()
+            now = (int(newest or 0), int(count or 0))
+            mark = (int(phrases or 0), int(newest_phrase or 0))
+            all_retracted = None
+            found: set[int] = set()
+            if now[1] != len(retracted):
+                all_retracted = set(connection.scalars(select(TRIPLE.c.id).where(
+                    TRIPLE.c.retracted_at.is_not(None))))
+                found |= all_retracted - set(retracted)
+            if now[0] != version[0]:
+                found |= set(connection.scalars(select(PROVENANCE.c.triple_id).where(
+                    PROVENANCE.c.id > version[0])))
             found -= set(skip)
-            return _triples_by_id(connection, sorted(found))
+            triples = _triples_by_id(connection, sorted(found)) if found else []
+            equivalences = _equivalences(connection, None) if mark != meanings_mark else None
+            return News(now, mark, triples, all_retracted, equivalences)
 
     def concept(self, key: str) -> Concept | None:
         """The stored concept with this canonical key, if any."""
@@ -659,10 +688,19 @@ def _marker(connection: Connection, person_id: int) -> str:
 
 def _person_id(connection: Connection, name: str, at: datetime) -> int:
     """The id of a person, who is created on first sight (first seen `at`)."""
-    found = connection.scalar(select(PERSON.c.id).where(PERSON.c.name == name))
+    by_name = select(PERSON.c.id).where(PERSON.c.name == name)
+    found = connection.scalar(by_name)
     if found is not None:
         return int(found)
-    return _inserted(connection, PERSON, [{"name": name, "first_seen": at}])[0]
+    upsert = _UPSERTS.get(connection.dialect.name)
+    if upsert is None:  # another database: the write lock keeps it to one creator at a time
+        return _inserted(connection, PERSON, [{"name": name, "first_seen": at}])[0]
+    # Two robots (or a log and a teaching) may meet someone new at the same moment, one of
+    # them without the write lock: the second insert does nothing, and both read the one row.
+    created = connection.scalar(upsert(PERSON).values(name=name, first_seen=at)
+                                .on_conflict_do_nothing(index_elements=[PERSON.c.name])
+                                .returning(PERSON.c.id))
+    return int(created if created is not None else connection.execute(by_name).scalar_one())
 
 
 class _Ref:

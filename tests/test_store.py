@@ -354,3 +354,22 @@ def test_only_knowledge_waits_for_the_disk_the_log_of_what_was_said_does_not(
                                said=(("problem", said),)))
     assert triple.credits[0].said == "It is freezing."
     log.dispose()
+
+
+def test_catching_up_reads_only_what_changed_in_one_statement_when_nothing_did(
+        kb: KnowledgeBase) -> None:
+    first = kb.teach(Teaching("Max", FREEZE, COLD, COAT, AT))
+    version, mark, retracted = kb.version(), kb.meanings_mark(), kb.retracted_ids()
+    seen = _statements(kb)
+    calm = kb.news(version, mark, retracted)
+    assert [s for s in seen if s != "BEGIN"] == seen[-1:]  # one statement, after BEGIN
+    assert calm.triples == [] and calm.version == version
+    assert calm.retracted is None and calm.equivalences is None
+    second = kb.teach(Teaching("Tina", Concept("hot", "hot"), Concept("thirsty get",
+                                "get thirsty"), Concept("water drink", "drink water"), AT))
+    kb.retract(first.id, AT, "wrong")
+    news = kb.news(version, mark, retracted)
+    assert {t.id for t in news.triples} == {first.id, second.id}
+    assert news.retracted == {first.id} and news.version == kb.version()
+    assert [t.id for t in kb.news(version, mark, retracted, skip={second.id}).triples] == \
+        [first.id]

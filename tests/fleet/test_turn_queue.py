@@ -3,8 +3,8 @@ other robots' (one writer at a time): the log has an actor of its own (actors/kb
 
 The test takes the fleet's write lock itself, as another robot in the middle of a teaching step
 would: Max's teaching step waits for it, and meanwhile Tina's conversation, open already, is
-logged, understood and answered on the same robot. (Opening a conversation still takes the
-lock: it creates the person and conversation rows.)
+logged, understood and answered on the same robot, and so is a visitor the robot has never
+met: opening a conversation creates the person and conversation rows without the lock.
 """
 
 from __future__ import annotations
@@ -45,6 +45,8 @@ def test_a_turn_is_answered_while_another_conversations_teaching_waits(pg_url: s
             time.sleep(0.05)
         assert mind.talk("Tina") is tina  # talk() catches up first, on the log actor: no wait
         assert tina.hear("Hello.", AT).text == hello == "Hello! How can I help you?"
+        newcomer = mind.talk("Pia")  # a person row and a conversation, under the held lock
+        assert newcomer.hear("Hello.", AT).text == hello
         assert teaching.is_alive() and not replies  # still waiting: nothing acknowledged yet
         other_robot.execute("SELECT pg_advisory_unlock(%s)", (WRITE_LOCK,))
         teaching.join(timeout=WAIT)
