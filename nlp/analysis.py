@@ -211,6 +211,9 @@ class SemanticAnalyser:
         if kind in SOCIAL_KINDS and kind not in ("thanks", "greeting", "goodbye"):
             return Analysis(text=text, kind="social", social=kind, tokens=tokens,
                             truncated=truncated)
+        if kind is None and self._leaving(doc, start):  # "Sorry, my bus is here. Bye!"
+            return Analysis(text=text, kind="goodbye", tokens=tokens, truncated=truncated,
+                            unsafe=unsafe)
         question, topic = self._knowledge_question(doc)
         if question:
             return Analysis(text=text, kind="question", question=question, topic=topic,
@@ -318,6 +321,23 @@ class SemanticAnalyser:
             if s > start and all(t.is_punct or t.i in covered for t in doc[start:]):
                 return "thanks" if any(k == "thanks" for _, _, k in endings) else label
         return None
+
+    def _leaving(self, doc: Doc, start: int) -> bool:
+        """The utterance ends with a goodbye sentence ("..., gotta go. Bye!") after words that
+        neither teach a way to solve it nor state a problem: the person is leaving."""
+        sentences = [s for s in doc.sents if s.end > start]
+        if len(sentences) < 2:
+            return False
+        last = sentences[-1]
+        goodbyes = [(s, e) for m, s, e in self._phrases(last.as_doc())
+                    if self.nlp.vocab.strings[m] == "goodbye"]
+        if not goodbyes or min(s for s, _ in goodbyes) != 0 or \
+                not self._only_padding(last.as_doc(), max(e for _, e in goodbyes),
+                                       len(last), "goodbye"):
+            return False
+        before = self.analyse(doc[start:last.start].text, lessons=False)
+        return not (before.advice or before.means or before.problem or before.lack
+                    or before.kind == "question")
 
     def _knowledge_question(self, doc: Doc) -> tuple[str | None, Concept | None]:
         for match_id, _s, e in sorted(self._questions(doc), key=lambda m: m[1] - m[2]):
@@ -549,14 +569,24 @@ class SemanticAnalyser:
 
 
 def _clause_heads(span: Span) -> list[Token]:
-    """The heads of the clauses in a span: its roots and their conjoined clauses."""
+    """The heads of the clauses in a span: its roots and their conjoined clauses, after an
+    imperative spliced on before them ("Take a paracetamol, the pharmacy sells them.")."""
     heads: list[Token] = []
     for token in span:
         if token.head == token or not (span.start <= token.head.i < span.end):
+            heads.extend(c for c in token.lefts if _spliced_imperative(c, span))
             heads.append(token)
             heads.extend(c for c in token.children
                          if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX", "ADJ"))
     return heads
+
+
+def _spliced_imperative(token: Token, span: Span) -> bool:
+    """An imperative opening the span and followed by a comma and another clause, which the
+    parser hangs on that clause as if it were subordinate: what to do, then why it helps."""
+    return token.dep_ == "advcl" and token.tag_ == "VB" and token.i == span.start and \
+        not any(c.dep_ in ("nsubj", "nsubjpass", "mark", "aux") for c in token.children) and \
+        any(t.text == "," for t in token.doc[token.right_edge.i + 1:token.head.i])
 
 
 def _first_content(span: Span) -> Clause | None:

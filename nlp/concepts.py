@@ -174,7 +174,8 @@ def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
         if token.dep_ == "auxpass" and token.head == head:
             words.append(token.lemma_.lower())  # "get dehydrated": "get" leads, in base form
         elif token.i == head.i and head.pos_ in ("VERB", "AUX") and not passive:
-            words.append(head.lemma_.lower())
+            # "I've got a headache" is said back as having one, as it is keyed.
+            words.append("have" if key_lemma(head) == "have" else head.lemma_.lower())
         elif token.pos_ == "PROPN":
             words.append(token.text)
         else:

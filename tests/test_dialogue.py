@@ -324,3 +324,25 @@ def test_a_suggestion_the_body_made_is_the_dialogues_own(talk: Conversation,
     assert talk.say("Why?").text.startswith("Max told me on 14 December 2026")
     assert talk.say("Thanks, bye!").acts == ("welcome", "goodbye")
     assert kb.triples()[0].support == 2
+
+
+def test_a_way_to_solve_it_spliced_with_why_it_helps_is_the_solution(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Ian").script("I've got a splitting headache.", "I can't concentrate.", "Yes.")
+    # The parser hangs the imperative on the clause after the comma; it is still what to do.
+    assert talk.say("Take a paracetamol, the pharmacy sells them.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert triple.solution is not None and triple.solution.key == "paracetamol take"
+    reply = talk.meet("Nadia", day=2).say("I have a splitting headache.")
+    assert reply.text.endswith("you should take a paracetamol.")
+    assert "why having a sore foot is" in talk.meet("Ola").say("I've got a sore foot.").text
+
+
+def test_a_goodbye_after_other_words_ends_the_teaching_and_stores_nothing(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Wendy").say("My feet are killing me.")
+    reply = talk.say("Sorry, my bus is here, gotta go. Bye!")
+    assert reply.acts == ("goodbye",) and kb.triples() == []
+    talk.meet("Max").say("It is freezing.")
+    reply = talk.say("I will get cold. Bye!")  # an answer, then leaving: the answer counts
+    assert reply.acts == ("ask_solvable",), reply
