@@ -15,6 +15,8 @@ from apprentice.nlp.lexicon import lexicon
 
 # Who may be the subject of a way to solve it: the person, anyone, or the one being advised.
 SOLVERS = frozenset({"i", "we", "you", "one", "people", "someone", "somebody", "everyone"})
+# Determiners that point at something in view: a fragment with one remarks on it.
+POINTING = frozenset({"that", "this", "those", "these", "there"})
 # Words of an answer about knowing, not about what to do ("I know what to do", "who knows").
 KNOWING = frozenset({"know", "idea", "clue", "remember", "think", "wonder", "guess"})
 
@@ -37,7 +39,7 @@ def fits_solution(a: Analysis) -> bool:
         return True
     if a.subject is None and a.content.kind == "thing" and not a.lack and not a.complaint \
             and not a.person and not is_people(a.content.key):
-        return True  # "A warm coat.", "An umbrella."
+        return not remark(a)  # "A warm coat.", "An umbrella."
     if a.problem or a.lack or a.maybe_problem or a.complaint or a.kind == "question":
         return False
     if set(a.content.key.split()) & KNOWING:
@@ -48,10 +50,18 @@ def fits_solution(a: Analysis) -> bool:
 
 
 def fits_cause(a: Analysis) -> bool:
-    """True when the answer can be a cause: not a way to solve it, not a question, and not a
-    problem of its own with where it came from ("My feet hurt after all this walking.")."""
+    """True when the answer can be a cause: not a way to solve it, not a question, not a
+    remark on something in view, and not a problem of its own with where it came from ("My
+    feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not (
-        a.advice or a.means or a.helped) and not another_problem(a)
+        a.advice or a.means or a.helped) and not another_problem(a) and not remark(a)
+
+
+def remark(a: Analysis) -> bool:
+    """A fragment that points at something in view ("Nice shoes in that window."): a remark
+    on it, neither a way to solve a problem nor what it leads to."""
+    return a.subject is None and a.content is not None and a.content.kind == "thing" and \
+        not a.before and bool(POINTING & {word for word, _lemma in a.tokens})
 
 
 def another_problem(a: Analysis) -> bool:

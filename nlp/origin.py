@@ -14,7 +14,10 @@ before now, that is
   carrying all the shopping.", "After all this walking."), or "because of" ("Because of the
   heavy bags.").
 
-Anything with a modal ("will", "can", "might", "would"...), or in the present, is what the
+- or it gives a reason in the present about the world, not about the person ("Because the
+  heating is off.", "Because it's raining."): how things stand, where the problem comes from.
+
+Anything else with a modal ("will", "can", "might", "would"...), or in the present, is what the
 problem leads to, as before. Two exceptions keep results where they belong: becoming a state in
 the past, with nothing more ("I got soaked.", "I got cold."), is a consequence that has already
 come (with where or when, "I got stuck in traffic.", it is an event: an origin), and "have got"
@@ -34,11 +37,15 @@ from spacy.tokens import Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import TIME_NOUNS, Clause, read_clause
+from apprentice.nlp.inflection import verb_lemma
 
 # Prepositions that open a phrase of where something came from ("from the cold").
 ORIGIN_MARKERS = frozenset({"from", "after"})
 # Verbs of becoming: in the past, with a state, they say a result came ("I got soaked").
 BECOMING = frozenset({"get", "become", "turn", "grow", "go"})
+# Who a present "because" clause may be about and still say what the problem leads to
+# ("Because I'm cold."); about anything else it says how things stand: where it came from.
+PERSONAL = frozenset({"i", "we", "you", "me", "us", "my", "our", "your"})
 # Words of a time before now ("yesterday", "last night", "two hours ago").
 PAST_TIMES = frozenset({"yesterday", "ago", "last", "earlier"})
 
@@ -99,7 +106,31 @@ def happened_before(clause: Clause) -> bool:
     if perfect and clause.head is not None and clause.head.lemma_ == "get" and not any(
             t.lower_ == "been" for t in verbs):
         return False  # "I've got no umbrella" is the present of "have"
-    return perfect or any(t.tag_ == "VBD" for t in verbs)
+    return perfect or any(t.tag_ == "VBD" or _past_form(t) for t in verbs) or \
+        _standing_reason(clause)
+
+
+def _past_form(token: Token) -> bool:
+    """A past form the tagger took for the present ("I forgot" tagged VBP): the verb it is a
+    form of is another word."""
+    if token.tag_ != "VBP" or token.pos_ != "VERB" or not token.is_alpha:
+        return False
+    lemma = verb_lemma(token.lower_)
+    return lemma is not None and lemma != token.lower_
+
+
+def _standing_reason(clause: Clause) -> bool:
+    """ "Because the heating is off.", "Because it's raining.": a reason in the present about
+    the world, not about the person or what they have, is how things stand, where the
+    problem comes from. "Because I'm cold." and "Because my feet get wet." are what it leads
+    to."""
+    top = clause.top
+    if top is None or top.doc[top.left_edge.i].lower_ not in ("because", "'cause", "cos"):
+        return False
+    # The weather's "it" is no subject to the clause reader: look for it in the parse.
+    subject = clause.subject_token or next(
+        (t for t in top.subtree if t.dep_ in ("nsubj", "nsubjpass", "expl")), None)
+    return subject is not None and not ({t.lower_ for t in subject.subtree} & PERSONAL)
 
 
 def own_origin(clause: Clause) -> Concept | None:

@@ -273,14 +273,29 @@ def test_tests_never_log_into_the_users_folder() -> None:
     assert settings.log_dir().is_dir()
 
 
+def _read_all(leader: int) -> str:
+    """Everything written to a pty whose other end is closed: one read may return only the
+    first writes."""
+    shown = b""
+    while True:
+        try:
+            chunk = os.read(leader, 4096)
+        except OSError:  # the other end is closed and drained
+            break
+        if not chunk:
+            break
+        shown += chunk
+    os.close(leader)
+    return shown.decode()
+
+
 def test_progress_is_shown_on_a_terminal_and_erased() -> None:
     leader, follower = pty.openpty()
     with os.fdopen(follower, "w", encoding="utf-8") as stream:
         with Progress("Importing", 3, stream) as progress:
             progress(1)
             progress(3)
-    shown = os.read(leader, 4096).decode()
-    os.close(leader)
+    shown = _read_all(leader)
     steps = [s for s in shown.split("\r\x1b[K") if s]
     assert steps == ["Importing: 0 of 3", "Importing: 1 of 3", "Importing: 3 of 3"]
     assert shown.endswith("\r\x1b[K")

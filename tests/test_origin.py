@@ -30,11 +30,13 @@ Because I slept badly. | After all this walking. | I didn't sleep last night.
 I had to stand for hours. | I was out in the rain all day. | Because of the heavy bags.
 I lifted a heavy box yesterday. | I couldn't sleep last night. | I sat at my desk all day.
 Well, I ate something bad at lunch. | I have been sitting on the train since six.
-From the cold. | We walked all the way from the station."""
+From the cold. | We walked all the way from the station. | Because the heating is off.
+Because it's raining outside. | I forgot to charge it last night."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | I've got no umbrella. | Then I'll be grumpy all day.
-Because I have to walk home."""
+Because I have to walk home. | Because I'm cold. | Because my feet get wet.
+Because the shop will close."""
 
 
 def _said(texts: str, relation: str) -> list[tuple[str, str]]:
@@ -157,3 +159,13 @@ def test_every_picture_of_the_graph_shows_an_origin(kb: KnowledgeBase) -> None:
     assert 'label="comes from"' in str(render(graph, "dot"))
     for fmt in ("json", "graphml", "gexf", "html"):
         assert render(graph, fmt)
+
+
+@pytest.mark.parametrize("text", ["Nice shoes in that window.", "Those lovely flowers there."])
+def test_a_remark_on_something_in_view_is_neither_cause_nor_solution(
+        analyser: SemanticAnalyser, text: str) -> None:
+    from apprentice.nlp.fit import fits_solution
+
+    analysis = analyser.analyse(text)
+    assert not fits_cause(analysis) and not fits_solution(analysis)
+    assert fits_solution(analyser.analyse("A warm coat."))  # a fragment naming a way still is
