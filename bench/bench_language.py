@@ -6,7 +6,8 @@ wrap). It prints:
 
 - problem detection: precision and recall of "this states a problem" (the robot goes on to learn
   or suggest, or asks "Is that a problem for you?" when unsure; both count as detected);
-- concept match: the utterance's concept is the one it must meet, and not the one it must not;
+- concept match: the utterance's concept is the one it must meet, and not the one it must not
+  (and, of the misses, how many are close enough that the robot asks "Do you mean like ...?");
 - polarity and person: negation kept, and whom it is about;
 - false suggestions: utterances that state no problem but got a suggestion, with a knowledge
   base that knows a dozen everyday problems;
@@ -41,6 +42,7 @@ from apprentice.nlp.analysis import SemanticAnalyser  # noqa: E402
 from apprentice.nlp.context import ContextExtractor  # noqa: E402
 from apprentice.nlp.dialogue import LearningDialogue  # noqa: E402
 from apprentice.nlp.events import classify  # noqa: E402
+from apprentice.nlp.meaning import close_keys  # noqa: E402
 from apprentice.nlp.normaliser import Normaliser  # noqa: E402
 from apprentice.nlp.pipeline import load_pipeline  # noqa: E402
 from apprentice.nlp.preteach import preteach  # noqa: E402
@@ -156,7 +158,7 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
             misses.append(f"problem {'missed' if item.problem else 'false'}: {item.say!r} "
                           f"(event {event})")
 
-    concept_ok = concept_all = 0
+    concept_ok = concept_all = checked = falsely_checked = 0
     for item in items:
         key = bench.key(item.say)
         for other, same in ((item.meets, True), (item.not_meets, False)):
@@ -166,6 +168,9 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
             other_key = bench.key(other)
             ok = (key == other_key) == same
             concept_ok += ok
+            # Not met, but close enough that the robot asks "Do you mean like ...?"
+            checked += same and not ok and other_key in close_keys(key)
+            falsely_checked += not same and other_key in close_keys(key)
             if not ok:
                 relation = "must meet" if same else "must not meet"
                 misses.append(f"concept: {item.say!r} [{key}] {relation} {other!r} [{other_key}]")
@@ -243,7 +248,8 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
     print(f"  problem detection   precision {precision:.3f}  recall {recall:.3f}  "
           f"(tp {tp}, fp {fp}, fn {fn}, tn {tn})")
     print(f"  concept match       accuracy {concept_ok / max(concept_all, 1):.3f}  "
-          f"({concept_ok}/{concept_all})")
+          f"({concept_ok}/{concept_all});  of the misses, asked \"Do you mean like ...?\" "
+          f"{checked};  asked about one it must not meet {falsely_checked}")
     print(f"  polarity            accuracy {polarity_ok / max(polarity_all, 1):.3f}  "
           f"({polarity_ok}/{polarity_all})")
     print(f"  whom it is about    accuracy {about_ok / max(about_all, 1):.3f}  "

@@ -582,10 +582,13 @@ def _clause_heads(span: Span) -> list[Token]:
 
 
 def _spliced_imperative(token: Token, span: Span) -> bool:
-    """An imperative opening the span and followed by a comma and another clause, which the
-    parser hangs on that clause as if it were subordinate: what to do, then why it helps."""
+    """An imperative with an object or a place, opening the span and followed by a comma and
+    another clause, which the parser hangs on that clause as if it were subordinate: what to
+    do, then why it helps ("Take a paracetamol, the pharmacy sells them."). Without one
+    ("Wait, it's in my bag.", "Hang on, ...") it only asks for a moment."""
     return token.dep_ == "advcl" and token.tag_ == "VB" and token.i == span.start and \
         not any(c.dep_ in ("nsubj", "nsubjpass", "mark", "aux") for c in token.children) and \
+        any(c.dep_ in ("dobj", "prep", "dative", "xcomp") for c in token.children) and \
         any(t.text == "," for t in token.doc[token.right_edge.i + 1:token.head.i])
 
 

@@ -7,15 +7,22 @@ kept apart from it (freezing is not just cold). Only such a word, replaced by it
 word, can make a known problem's key, so the robot never asks about unrelated things; it asks
 ("Do you mean like being cold?") instead of guessing, and a yes is stored
 (`KnowledgeBase.learn_meaning`), so the next person who says it meets the known concept.
+
+Two more WordNet tables (data/wordnet_nouns.txt, data/wordnet_opposites.txt, derived by
+tools/derive_nearby.py) widen what the robot may ask about, never what it merges: a noun's other
+names in its most frequent sense ("The elevator isn't working" when it knows about the lift),
+and a verb's opposite with the negation turned ("I can't find my wallet" when it knows about
+losing one).
 """
 
 from __future__ import annotations
 
 from collections.abc import Iterable, Mapping
+from functools import cache
 
 from apprentice.knowledge.records import Concept, Equivalence
 from apprentice.nlp.concepts import LINKING
-from apprentice.nlp.lexicon import lexicon
+from apprentice.nlp.lexicon import DATA, lexicon
 
 
 class Meanings:
@@ -55,18 +62,63 @@ class Meanings:
 def close_keys(key: str) -> list[str]:
     """The keys a phrase's key may mean: each word close to a canonical word replaced by it
     ("parky" -> "cold", "foot parky" -> "cold foot"), and without a linking verb the tagger
-    kept ("feel shivery" -> "cold", as "I feel cold" keys). A negated key has none: "I am not
-    parky" is no problem to check."""
+    kept ("feel shivery" -> "cold", as "I feel cold" keys); a noun by another name of it
+    ("elevator" -> "lift"); a verb by its opposite, negation turned ("find not wallet" ->
+    "lose wallet"). A negated state is not close to one: "I am not parky" is no problem to
+    check."""
     words = key.split()
-    if "not" in words:
-        return []
-    close = lexicon().close
-    keys = []
+    nouns, opposites = _nearby()
+    keys: list[str] = []
     for i, word in enumerate(words):
-        canonical = close.get(word)
+        rest = {*words[:i], *words[i + 1:]}
+        for opposite in opposites.get(word, ()):
+            keys.append(_key(rest - {"not"} if "not" in rest else rest | {"not"}, opposite))
+        for name in nouns.get(word, ()):
+            keys.append(_key(rest, name))
+        if "not" in words:
+            continue
+        canonical = lexicon().close.get(word)
         if canonical is not None:
-            replaced = {*words[:i], canonical, *words[i + 1:]}
+            replaced = rest | {canonical}
             keys.append(" ".join(sorted(replaced)))
             if replaced & LINKING and replaced - LINKING:
                 keys.append(" ".join(sorted(replaced - LINKING)))
-    return keys
+            # Words close to one canonical word are close to each other ("frozen", "freeze").
+            keys += [_key(rest, sibling) for sibling in _close_groups().get(canonical, ())
+                     if sibling != word]
+    return [k for k in dict.fromkeys(keys) if k != key]
+
+
+@cache
+def _close_groups() -> dict[str, tuple[str, ...]]:
+    """The words close to each canonical word."""
+    groups: dict[str, list[str]] = {}
+    for word, canonical in sorted(lexicon().close.items()):
+        groups.setdefault(canonical, []).append(word)
+    return {canonical: tuple(words) for canonical, words in groups.items()}
+
+
+def _key(words: set[str], word: str) -> str:
+    return " ".join(sorted(words | {word}))
+
+
+@cache
+def _nearby() -> tuple[dict[str, tuple[str, ...]], dict[str, tuple[str, ...]]]:
+    """The nouns' other names and the verbs' opposites (both ways), read once, when first
+    needed: a turn that meets a known key never reads them."""
+    nouns: dict[str, set[str]] = {}
+    for line in _lines("wordnet_nouns.txt"):
+        for word in line:
+            nouns.setdefault(word, set()).update(w for w in line if w != word)
+    opposites: dict[str, set[str]] = {}
+    for word, opposite in (line[:2] for line in _lines("wordnet_opposites.txt")
+                           if len(line) >= 2):
+        opposites.setdefault(word, set()).add(opposite)
+        opposites.setdefault(opposite, set()).add(word)
+    return ({w: tuple(sorted(n)) for w, n in nouns.items()},
+            {w: tuple(sorted(o)) for w, o in opposites.items()})
+
+
+def _lines(name: str) -> list[list[str]]:
+    text = (DATA / name).read_text(encoding="utf-8")
+    return [line.split() for line in text.splitlines() if line and not line.startswith("#")]

@@ -346,3 +346,10 @@ def test_a_goodbye_after_other_words_ends_the_teaching_and_stores_nothing(
     talk.meet("Max").say("It is freezing.")
     reply = talk.say("I will get cold. Bye!")  # an answer, then leaving: the answer counts
     assert reply.acts == ("ask_solvable",), reply
+
+
+def test_wait_before_a_comma_asks_for_a_moment_and_teaches_nothing(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Agnes").script("I can't find my umbrella.", "I'll get wet going home.")
+    reply = talk.say("Oh wait, it's in my bag. Never mind!")
+    assert "learned" not in reply.acts and all(t.solution is None for t in kb.triples())

@@ -30,16 +30,25 @@ def teach_cold(talk: Conversation) -> None:
 # -- the measure --------------------------------------------------------------------------------
 
 def test_a_word_wordnet_puts_beside_a_canonical_word_may_mean_it() -> None:
-    assert close_keys("parky") == ["cold"]
+    assert close_keys("parky")[0] == "cold" and "freeze" in close_keys("frozen")
     assert "cold" in close_keys("feel shivery")  # "I feel cold" keys as cold
-    assert close_keys("foot parky") == ["cold foot"]
+    assert "cold foot" in close_keys("foot parky")
+
+
+def test_another_name_of_a_noun_or_a_verbs_opposite_negated_may_mean_it() -> None:
+    assert "lift not work" in close_keys("elevator not work")
+    assert "diaper need" in close_keys("nappy need")
+    assert "lose wallet" in close_keys("find not wallet")  # "I can't find my wallet"
+    assert "find not wallet" in close_keys("lose wallet")
+    assert "forget name" in close_keys("name not remember")
 
 
 def test_unrelated_and_negated_phrases_may_mean_nothing_known() -> None:
     assert close_keys("bored") == []
-    assert close_keys("cold") == []  # the canonical word itself is no near miss
-    assert close_keys("parky not") == []
-    assert close_keys("lift order out") == []
+    assert "cold" not in close_keys("cold")  # the canonical word itself is no near miss
+    assert close_keys("parky not") == []  # a negated state is no problem to check
+    assert "cold" not in close_keys("not shivery")
+    assert all("cold" not in key.split() for key in close_keys("lift order out"))
 
 
 # -- the dialogue -------------------------------------------------------------------------------
@@ -197,3 +206,20 @@ def test_kb_words_why_and_forget(talk: Conversation, kb: KnowledgeBase, db_path:
     assert forgot.returncode == 0 and "Forgot w1" in forgot.stdout
     assert kb.equivalences() == [] and len(kb.triples()) == 1  # the triple stays
     assert talk.meet("Ben", day=2).say("I am parky.").acts == ("check_meaning",)
+
+
+def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Kate").script("The lift isn't working.", "I can't get the pram upstairs.",
+                             "Yes", "Use the other lift at the car park entrance.")
+    check = talk.meet("Kevin", day=2).say("The elevator isn't working.")
+    assert (check.text, check.acts) == ("Do you mean like the lift not working?",
+                                        ("check_meaning",))
+    assert "use the other lift" in talk.say("Yes.").text
+    talk.meet("Sam").script("I lost my wallet.", "I can't pay for anything.", "Yes",
+                            "Go to the lost property office.")
+    check = talk.meet("Megan", day=2).say("I can't find my wallet anywhere.")
+    assert (check.text, check.acts) == ("Do you mean like losing your wallet?",
+                                        ("check_meaning",))
+    assert talk.say("No.").acts == ("ask_why",)  # a no leaves it a problem of its own
+    assert {e.phrase_key for e in kb.equivalences()} == {"elevator not work"}

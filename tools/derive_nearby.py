@@ -1,0 +1,89 @@
+"""Derive data/wordnet_nouns.txt and data/wordnet_opposites.txt from WordNet 3.0, once.
+
+    apt-get install wordnet-base        # Princeton WordNet 3.0 (Debian's package)
+    .venv/bin/python tools/derive_nearby.py [/usr/share/wordnet]
+
+Both tables only ever make the robot *ask* ("Do you mean like the lift not working?"), never
+merge two concepts by themselves (nlp/meaning.py):
+
+- nouns: each line the one-word names of a noun's most frequent sense ("elevator lift", "diaper
+  nappy napkin"), so "The elevator isn't working" can meet a known "The lift isn't working";
+- opposites: each line a verb and its WordNet antonym in one of its three most frequent senses
+  ("find lose", "remember forget"), so "I can't find my wallet" can meet "I lost my wallet".
+
+The licence of WordNet is in data/WORDNET-LICENSE.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+from derive_lexicon import POS, WordNet
+
+DATA = Path(__file__).resolve().parent.parent / "data"
+HEADER = "# Derived from Princeton WordNet 3.0 by tools/derive_nearby.py; do not edit by hand.\n" \
+         "# WordNet licence: data/WORDNET-LICENSE.\n"
+
+
+def noun_groups(wn: WordNet) -> list[tuple[str, ...]]:
+    """The one-word members of every noun's first sense, where there are two or more."""
+    groups: set[tuple[str, ...]] = set()
+    for (_word, pos), offsets in wn.index.items():
+        if pos != "noun" or not offsets:
+            continue
+        members = tuple(sorted(w for w in wn.words(("noun", offsets[0]))
+                               if len(w) > 2 and w.isalpha()))
+        if len(members) > 1:
+            groups.add(members)
+    return sorted(groups)
+
+
+def antonyms(root: Path) -> dict[tuple[str, int], list[tuple[str, str, int, int]]]:
+    """The lexical antonym pointers of verb synsets: (source word, target pos, target offset,
+    target word number) by synset."""
+    found: dict[tuple[str, int], list[tuple[str, str, int, int]]] = {}
+    for line in (root / "data.verb").read_text(errors="replace").splitlines():
+        if line.startswith(" "):
+            continue
+        f = line.split(" | ")[0].split()
+        count = int(f[3], 16)
+        words = [f[4 + 2 * i].lower().split("(")[0] for i in range(count)]
+        at = 4 + 2 * count
+        for i in range(int(f[at])):
+            symbol, offset, pos, numbers = f[at + 1 + 4 * i: at + 5 + 4 * i]
+            source, target = int(numbers[:2], 16), int(numbers[2:], 16)
+            if symbol == "!" and source:
+                found.setdefault(("verb", int(f[0])), []).append(
+                    (words[source - 1], POS[pos], int(offset), target))
+    return found
+
+
+def opposites(wn: WordNet, root: Path) -> dict[str, str]:
+    """Each verb's antonym in the first of its three most frequent senses that has one."""
+    pointers = antonyms(root)
+    result: dict[str, str] = {}
+    for (word, pos), offsets in sorted(wn.index.items()):
+        if pos != "verb" or not word.isalpha():
+            continue
+        for offset in offsets[:3]:
+            targets = [wn.data[(p, o)][0][t - 1] for source, p, o, t in
+                       pointers.get(("verb", offset), []) if source == word]
+            targets = [t for t in targets if t.isalpha()]
+            if targets:
+                result[word] = targets[0]
+                break
+    return result
+
+
+def main() -> None:
+    root = Path(sys.argv[1] if len(sys.argv) > 1 else "/usr/share/wordnet")
+    wn = WordNet(root)
+    (DATA / "wordnet_nouns.txt").write_text(
+        HEADER + "".join(" ".join(group) + "\n" for group in noun_groups(wn)))
+    (DATA / "wordnet_opposites.txt").write_text(
+        HEADER + "".join(f"{word} {opposite}\n" for word, opposite in opposites(wn, root).items()))
+
+
+if __name__ == "__main__":
+    main()
