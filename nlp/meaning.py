@@ -67,13 +67,13 @@ def close_keys(key: str) -> list[str]:
     "lose wallet"). A negated state is not close to one: "I am not parky" is no problem to
     check."""
     words = key.split()
-    nouns, opposites = _nearby()
+    nearby = _nearby()
     keys: list[str] = []
     for i, word in enumerate(words):
         rest = {*words[:i], *words[i + 1:]}
-        for opposite in opposites.get(word, ()):
+        for opposite in nearby.opposites.get(word, ()):
             keys.append(_key(rest - {"not"} if "not" in rest else rest | {"not"}, opposite))
-        for name in nouns.get(word, ()):
+        for name in nearby.names(word):
             keys.append(_key(rest, name))
         if "not" in words:
             continue
@@ -102,23 +102,32 @@ def _key(words: set[str], word: str) -> str:
     return " ".join(sorted(words | {word}))
 
 
-@cache
-def _nearby() -> tuple[dict[str, tuple[str, ...]], dict[str, tuple[str, ...]]]:
+class _Nearby:
     """The nouns' other names and the verbs' opposites (both ways), read once, when first
-    needed: a turn that meets a known key never reads them."""
-    nouns: dict[str, set[str]] = {}
-    for line in _lines("wordnet_nouns.txt"):
-        for word in line:
-            nouns.setdefault(word, set()).update(w for w in line if w != word)
-    opposites: dict[str, set[str]] = {}
-    for word, opposite in (line[:2] for line in _lines("wordnet_opposites.txt")
-                           if len(line) >= 2):
-        opposites.setdefault(word, set()).add(opposite)
-        opposites.setdefault(opposite, set()).add(word)
-    return ({w: tuple(sorted(n)) for w, n in nouns.items()},
-            {w: tuple(sorted(o)) for w, o in opposites.items()})
+    needed: a turn that meets a known key never reads them. A noun's line is split only when
+    the noun is looked up, so loading is one pass that keeps the lines."""
+
+    def __init__(self) -> None:
+        self._names: dict[str, str] = {}
+        for line in _text("wordnet_nouns.txt").splitlines():
+            word, _, others = line.partition(" ")
+            self._names[word] = others
+        self.opposites: dict[str, list[str]] = {}
+        for line in _text("wordnet_opposites.txt").splitlines():
+            word, _, opposite = line.partition(" ")
+            if opposite and not word.startswith("#"):
+                self.opposites.setdefault(word, []).append(opposite)
+                self.opposites.setdefault(opposite, []).append(word)
+
+    def names(self, word: str) -> list[str]:
+        """The other names of a noun's first sense, and of the nouns whose it is."""
+        return self._names.get(word, "").split()
 
 
-def _lines(name: str) -> list[list[str]]:
-    text = (DATA / name).read_text(encoding="utf-8")
-    return [line.split() for line in text.splitlines() if line and not line.startswith("#")]
+@cache
+def _nearby() -> _Nearby:
+    return _Nearby()
+
+
+def _text(name: str) -> str:
+    return (DATA / name).read_text(encoding="utf-8")

@@ -6,8 +6,9 @@
 Both tables only ever make the robot *ask* ("Do you mean like the lift not working?"), never
 merge two concepts by themselves (nlp/meaning.py):
 
-- nouns: each line the one-word names of a noun's most frequent sense ("elevator lift", "diaper
-  nappy napkin"), so "The elevator isn't working" can meet a known "The lift isn't working";
+- nouns: each line a noun, then the other one-word names of its most frequent sense and of the
+  nouns whose most frequent sense it names ("elevator lift", "nappy diaper napkin"), so "The
+  elevator isn't working" can meet a known "The lift isn't working";
 - opposites: each line a verb and its WordNet antonym in one of its three most frequent senses
   ("find lose", "remember forget"), so "I can't find my wallet" can meet "I lost my wallet".
 
@@ -26,17 +27,17 @@ HEADER = "# Derived from Princeton WordNet 3.0 by tools/derive_nearby.py; do not
          "# WordNet licence: data/WORDNET-LICENSE.\n"
 
 
-def noun_groups(wn: WordNet) -> list[tuple[str, ...]]:
-    """The one-word members of every noun's first sense, where there are two or more."""
-    groups: set[tuple[str, ...]] = set()
+def noun_names(wn: WordNet) -> dict[str, list[str]]:
+    """Each noun's other names: the one-word members of every noun's first sense, both ways
+    (a line per word, so the robot looks a word up without building an index)."""
+    names: dict[str, set[str]] = {}
     for (_word, pos), offsets in wn.index.items():
         if pos != "noun" or not offsets:
             continue
-        members = tuple(sorted(w for w in wn.words(("noun", offsets[0]))
-                               if len(w) > 2 and w.isalpha()))
-        if len(members) > 1:
-            groups.add(members)
-    return sorted(groups)
+        members = {w for w in wn.words(("noun", offsets[0])) if len(w) > 2 and w.isalpha()}
+        for member in members if len(members) > 1 else ():
+            names.setdefault(member, set()).update(members - {member})
+    return {word: sorted(others) for word, others in sorted(names.items())}
 
 
 def antonyms(root: Path) -> dict[tuple[str, int], list[tuple[str, str, int, int]]]:
@@ -80,7 +81,8 @@ def main() -> None:
     root = Path(sys.argv[1] if len(sys.argv) > 1 else "/usr/share/wordnet")
     wn = WordNet(root)
     (DATA / "wordnet_nouns.txt").write_text(
-        HEADER + "".join(" ".join(group) + "\n" for group in noun_groups(wn)))
+        HEADER + "".join(f"{word} {' '.join(others)}\n"
+                         for word, others in noun_names(wn).items()))
     (DATA / "wordnet_opposites.txt").write_text(
         HEADER + "".join(f"{word} {opposite}\n" for word, opposite in opposites(wn, root).items()))
 
