@@ -172,3 +172,14 @@ idioms:
     means: "broken"
     example: "The lift is on the blink."
     plain: "The lift is broken."
+  # -- a need said strongly -------------------------------------------------------------------------
+  - says: "be desperate for"
+    then: [DET, NOUN, PROPN, ADJ]
+    means: "really need"
+    example: "I'm desperate for the loo!"
+    plain: "I really need the loo!"
+  - says: "be die for"
+    then: [DET, NOUN, PROPN, ADJ]
+    means: "really need"
+    example: "I'm dying for a wee."
+    plain: "I really need a wee."

@@ -7,6 +7,10 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
   dang, oh crap, oh damn, sorry to bother you, listen]
 
+# Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
+# "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
+laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl, "😂", "🤣"]
+
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great]
@@ -31,7 +35,7 @@ degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, 
   big, heavy, splitting, pounding, raging, awful, stinking, wee, tiny, little]
 
 # Words that soften a short answer without adding content ("Yeah, I guess", "No, I think not").
-softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, maybe, perhaps, then, please, robot, again,
+softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully, maybe, perhaps, then, please, robot, again,
   for sure, of course, really, actually, honestly, i'd say, so, too, that, it, that's it]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
@@ -74,7 +78,8 @@ answers:
   "yes": [yes, yeah, yep, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
     correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
     good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,
-    good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing]
+    good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
+    yh, yeh, ye, yass, yess]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know]
   dont_know: [i don't know, i do not know, dunno, i dunno, no idea, i have no idea, not sure, i'm not sure,

@@ -140,11 +140,13 @@ def _statement(talk: Talk) -> Outcome:
 
 @action("consider_possible_problem", "suggest", "known", "ask", "check")
 def consider_possible_problem(talk: Talk) -> Outcome:
-    """It may be a problem ("I left my umbrella on the bus"): a known one gets its solution,
-    else the robot asks whether it is a problem, holding what was said (outcome `ask`)."""
-    outcome = _statement(talk)
-    if outcome.name in ("suggest", "known", "check"):
-        return outcome
+    """It may be a problem ("I left my umbrella on the bus"): a known one gets its solution
+    (unless said laughing), else the robot asks whether it is a problem, holding what was
+    said (outcome `ask`)."""
+    if not talk.turn.analysis.laughing:  # a joke ("haha") hears no advice before a yes
+        outcome = _statement(talk)
+        if outcome.name in ("suggest", "known", "check"):
+            return outcome
     talk.slots = Slots(held=talk.problem_part(), suggestion=talk.slots.suggestion)
     return Outcome("ask", {"problem": gerund(talk.slots.held.shown)})  # type: ignore[union-attr]
 

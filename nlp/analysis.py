@@ -95,6 +95,7 @@ class Analysis:
     came_from: Concept | None = None  # "My feet hurt after all this walking": its own origin
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
+    laughing: bool = False  # said with laughter ("haha"): asked about even when known
     person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
     helped: bool = False  # "Wearing a coat helps": says what would solve it
     farewell: bool = False  # thanks that also say goodbye ("Thank you, bye!")
@@ -419,6 +420,9 @@ class SemanticAnalyser:
                 c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
                 or c.lower_ in self.lexicon.people) for c in t.children))
             for t in span)
+        laughing = problem and self._laughing(text, span)
+        if laughing:
+            problem, maybe = False, True  # "I'm dying for a bargain, haha.": a joke? Ask.
         if helped:
             problem = maybe = False  # "Drinking a hot tea helps" says what solves it
         advice = means or (main.advice and not main.negated and not complaint and
@@ -430,7 +434,7 @@ class SemanticAnalyser:
             main.subject if main.subject in ("he", "she", "they") else None)
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
-            advice=advice, means=means, maybe_problem=maybe, person=person,
+            advice=advice, means=means, maybe_problem=maybe, laughing=laughing, person=person,
             consequence=consequence,
             before=happened_before(main), came_from=own_origin(main),
             helped=helped,
@@ -440,6 +444,11 @@ class SemanticAnalyser:
             detail=(negate(main.detail) if main.negated and main.detail else main.detail)
             if not lack else content,
             tokens=tokens, truncated=truncated)
+
+    def _laughing(self, text: str, span: Span) -> bool:
+        """Laughter said with it ("haha", "lol", "😂"): perhaps no trouble at all."""
+        return any(t.lower_ in self.lexicon.laughter for t in span) or any(
+            mark in text for mark in self.lexicon.laughter if not mark.isalpha())
 
     def _dismay(self, doc: Doc, span: Span) -> bool:
         """The utterance opens with dismay ("Oh no, ...", "Oops, ...")."""

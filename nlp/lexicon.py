@@ -60,6 +60,7 @@ class Lexicon:
     code_like: tuple[re.Pattern[str], ...]
     degree: frozenset[str] = frozenset()
     dismay: tuple[str, ...] = ()
+    laughter: frozenset[str] = frozenset()
     body: frozenset[str] = frozenset()
     failures: frozenset[str] = frozenset()
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
@@ -125,6 +126,7 @@ class LexiconFile(Schema):
     code_like: Many[Regex]
     degree: Words = ()
     dismay: Words = ()
+    laughter: Words = ()
     body: Words = ()
     failures: Words = ()
     ailments: Words = ()
@@ -215,7 +217,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         **situations,
         negative=frozenset(rated.negative) if rated else frozenset(),
         positive=frozenset(rated.positive) if rated else frozenset(),
-        degree=frozenset(doc.degree), dismay=doc.dismay,
+        degree=frozenset(doc.degree), dismay=doc.dismay, laughter=frozenset(doc.laughter),
         mishaps=frozenset(derived.mishaps) if derived else frozenset(),
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
         people=frozenset(derived.people) if derived else frozenset(),

@@ -353,3 +353,13 @@ def test_wait_before_a_comma_asks_for_a_moment_and_teaches_nothing(
     talk.meet("Agnes").script("I can't find my umbrella.", "I'll get wet going home.")
     reply = talk.say("Oh wait, it's in my bag. Never mind!")
     assert "learned" not in reply.acts and all(t.solution is None for t in kb.triples())
+
+
+def test_trouble_said_laughing_is_asked_about_before_any_advice(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Max").script("I'm starving.", "I'll get grumpy.", "Yes",
+                            "Get a sandwich at the food court.")
+    reply = talk.meet("Ann", day=2).say("I'm starving for a bargain today, haha.")
+    assert reply.acts == ("ask_bothered",)
+    assert talk.say("Yes.").acts == ("suggest",)  # a yes: then it is the known problem
+    assert talk.meet("Bo", day=2).say("I'm starving!").acts == ("suggest",)  # no laughter
