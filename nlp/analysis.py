@@ -410,7 +410,7 @@ class SemanticAnalyser:
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
-            problem = kind != "question" and not liked and (
+            problem = kind != "question" and not liked and not _over(main, clauses) and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem")
             maybe = kind != "question" and not problem and shape == "maybe"
         means = self._means(span)
@@ -588,6 +588,25 @@ def _clause_heads(span: Span) -> list[Token]:
             heads.extend(c for c in token.children
                          if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX", "ADJ"))
     return heads
+
+
+# What a later clause says of a trouble that is over ("but it's gone", "I'm better now").
+OVER = frozenset({"gone", "over", "better", "fine", "warm", "found"})
+
+
+def _over(main: Clause, clauses: list[Clause]) -> bool:
+    """A trouble in the past that a later clause says is over ("I was cold earlier but I'm
+    warm now.", "We were lost but we've found the way.", "I had a headache but it's gone.")."""
+    head = main.head
+    if head is None or not any(t.tag_ == "VBD" for t in (head, *head.children)
+                               if t.i <= head.i or t.dep_ in ("aux", "auxpass")):
+        return False
+    later = clauses[clauses.index(main) + 1:]
+    good = lexicon().good_states | OVER
+    return any(c.head is not None and not c.negated and c.head.tag_ != "VBD" and (
+        pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop")
+        or bool(c.content is not None and set(c.content.key.split()) & good))
+        for c in later)
 
 
 def _spliced_imperative(token: Token, span: Span) -> bool:

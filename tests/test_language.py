@@ -53,6 +53,10 @@ def test_content_phrase(analyser: SemanticAnalyser, text: str, key: str, phrase:
     ("I am not freezing.", False, False),
     ("I can't find my keys", True, False),
     ("It is freezing.", True, False),
+    ("I was cold earlier but I'm warm now.", False, False),  # a trouble that is over
+    ("I had a headache this morning but it's gone.", False, False),
+    ("I was cold and now I'm ill.", True, False),  # not over: worse
+    ("I was freezing.", True, False),
 ])
 def test_problem_and_complaint(analyser: SemanticAnalyser, text: str, problem: bool,
                                complaint: bool) -> None:
