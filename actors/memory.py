@@ -6,7 +6,7 @@ dialogue actor uses `ActorMemory`, which asks the KB-updater and planner actors.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from datetime import datetime
 from typing import Any
 
@@ -16,6 +16,7 @@ from apprentice.actors.messages import (
     About,
     Confirm,
     Everything,
+    KnownProblem,
     LearnMeaning,
     Observe,
     ReadTriple,
@@ -63,6 +64,10 @@ class LocalMemory:
     def about(self, key: str) -> list[TripleRecord]:
         """Triples mentioning a concept."""
         return self.planner.book.about(key)
+
+    def known_problem(self, keys: Sequence[str]) -> Concept | None:
+        """The first of the keys that is a taught problem, if any."""
+        return self.planner.book.known_problem(keys)
 
     def everything(self) -> list[TripleRecord]:
         """All active triples."""
@@ -115,6 +120,10 @@ class ActorMemory:
     def about(self, key: str) -> list[TripleRecord]:
         """Triples mentioning a concept."""
         return list(request(self.planner, About(key)))
+
+    def known_problem(self, keys: Sequence[str]) -> Concept | None:
+        """The first of the keys that is a taught problem, if any: one hop for them all."""
+        return request(self.planner, KnownProblem(tuple(keys)))
 
     def everything(self) -> list[TripleRecord]:
         """All active triples."""

@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from datetime import datetime
 from typing import Any, Generic, TypeVar
 
-from apprentice.knowledge.records import Equivalence, Teaching, TripleRecord
+from apprentice.knowledge.records import Concept, Equivalence, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.replies import Reply
@@ -188,6 +188,14 @@ class Perceive(Event):
 
     context: str
     value: str | None
+
+
+@dataclass(frozen=True)
+class KnownProblem(Request[Concept | None]):
+    """The first of some concept keys that is a taught problem, not unsafe (a phrase's close
+    keys, nlp/meaning.py); answered with its `Concept`, or None."""
+
+    keys: tuple[str, ...]
 
 
 @dataclass(frozen=True)

@@ -8,7 +8,7 @@ follows, the words for the prompt's slots, and the concepts the reply is about.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from datetime import datetime
 from typing import Protocol
@@ -38,6 +38,7 @@ class Memory(Protocol):
                rejected: Iterable[str], at: datetime) -> Reasoning: ...
     def observe(self, context: str, value: str, at: datetime) -> None: ...
     def about(self, key: str) -> list[TripleRecord]: ...
+    def known_problem(self, keys: Sequence[str]) -> Concept | None: ...
     def everything(self) -> list[TripleRecord]: ...
     def credited(self, triple: TripleRecord) -> TripleRecord: ...
     def meaning(self, phrase_key: str) -> Concept | None: ...
@@ -188,11 +189,8 @@ class Talk:
 
     def close_to(self, part: Part) -> Concept | None:
         """A known problem that the part may mean but that it is not (nlp/meaning.py)."""
-        for key in close_keys(part.concept.key):
-            for triple in self.memory.about(key):
-                if triple.problem.key == key and not triple.problem.unsafe:
-                    return triple.problem
-        return None
+        keys = close_keys(part.concept.key)
+        return self.memory.known_problem(keys) if keys else None
 
     def screened(self, *parts: Part | None) -> Outcome | None:
         """The outcome `unsafe` when the safety screen flags one of the parts (remembered for

@@ -195,6 +195,15 @@ class RuleBook:
                  | self._by_solution.get(key, set()))
         return [self.triples[i] for i in sorted(found)]
 
+    def known_problem(self, keys: Iterable[str]) -> Concept | None:
+        """The first key that is the problem of a triple, as that concept, if it is safe."""
+        for key in keys:
+            for i in sorted(self._by_problem.get(key, ())):
+                problem = self.triples[i].problem
+                if not problem.unsafe:
+                    return problem
+        return None
+
     def relevant(self, keys: Iterable[str]) -> list[TripleRecord]:
         """Retrieval: every triple a query about some concepts may ground.
 
