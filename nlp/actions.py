@@ -118,8 +118,9 @@ def consider_problem(talk: Talk) -> Outcome:
 
 @action("consider_statement", "suggest", "known", "activity", "statement", "check")
 def consider_statement(talk: Talk) -> Outcome:
-    """A statement that is not a complaint: it may still show a known problem."""
-    return _statement(talk)
+    """A statement that is not a complaint: it may still show a known problem, unless it says
+    the trouble is over ("I was cold earlier but I'm warm now.")."""
+    return Outcome("statement") if talk.turn.analysis.over else _statement(talk)
 
 
 def _statement(talk: Talk) -> Outcome:

@@ -96,6 +96,7 @@ class Analysis:
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
     laughing: bool = False  # said with laughter ("haha"): asked about even when known
+    over: bool = False  # a trouble a later clause says is over ("... but I'm warm now")
     person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
     helped: bool = False  # "Wearing a coat helps": says what would solve it
     farewell: bool = False  # thanks that also say goodbye ("Thank you, bye!")
@@ -392,7 +393,7 @@ class SemanticAnalyser:
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
         lack = lack or failure or broken or self._none(main)
-        maybe = False
+        maybe = over = False
         if lack:
             # "I can't find my keys": the lack itself is the problem.
             problem = kind != "question"
@@ -410,7 +411,8 @@ class SemanticAnalyser:
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
-            problem = kind != "question" and not liked and not _over(main, clauses) and (
+            over = _over(main, clauses)
+            problem = kind != "question" and not liked and not over and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem")
             maybe = kind != "question" and not problem and shape == "maybe"
         means = self._means(span)
@@ -434,7 +436,8 @@ class SemanticAnalyser:
             main.subject if main.subject in ("he", "she", "they") else None)
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
-            advice=advice, means=means, maybe_problem=maybe, laughing=laughing, person=person,
+            advice=advice, means=means, maybe_problem=maybe, laughing=laughing, over=over,
+            person=person,
             consequence=consequence,
             before=happened_before(main), came_from=own_origin(main),
             helped=helped,

@@ -363,3 +363,9 @@ def test_trouble_said_laughing_is_asked_about_before_any_advice(
     assert reply.acts == ("ask_bothered",)
     assert talk.say("Yes.").acts == ("suggest",)  # a yes: then it is the known problem
     assert talk.meet("Bo", day=2).say("I'm starving!").acts == ("suggest",)  # no laughter
+
+
+def test_a_trouble_that_is_over_gets_no_advice(talk: Conversation) -> None:
+    talk.meet("Max").script("I'm cold.", "I'll get ill.", "Yes", "Wear a jumper.")
+    assert talk.meet("Bob", day=2).say("I was cold earlier but I'm warm now.").acts == ("chat",)
+    assert talk.meet("Cy", day=2).say("I was cold.").acts == ("suggest",)
