@@ -412,7 +412,8 @@ class SemanticAnalyser:
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             over = _over(main, clauses)
-            problem = kind != "question" and not liked and not over and (
+            problem = kind != "question" and not liked and not over and \
+                main.subject not in NOBODY and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem")
             maybe = kind != "question" and not problem and shape == "maybe"
         means = self._means(span)
@@ -512,12 +513,13 @@ class SemanticAnalyser:
         umbrella on the bus") or a thing that keeps happening ("My phone keeps beeping") may be.
         """
         head, words = clause.head, self.lexicon
-        if head is None or clause.content is None:
-            return None
+        if head is None or clause.content is None or clause.subject in NOBODY:
+            return None  # "Nothing is missing", "Nobody got hurt"
         key = set(clause.content.key.split())
         if "out" in key and clause.predicate in ("be", "run", "out"):
             return "problem"  # "out of order", "out of cash"
-        if (key | {head.lower_}) & words.wrong_states and (
+        said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
+        if (key | said) & words.wrong_states and (  # "is missing" keys as "miss"
                 head.lemma_ == "be" or head.pos_ == "ADJ" or head.tag_ == "VBN"
                 or clause.predicate in words.wrong_states):
             return "problem"  # "The lift is broken", "My bag was stolen", "It's delayed"
@@ -593,6 +595,8 @@ def _clause_heads(span: Span) -> list[Token]:
     return heads
 
 
+# Subjects that say the trouble is nowhere.
+NOBODY = frozenset({"nothing", "nobody", "none", "noone", "no one"})
 # What a later clause says of a trouble that is over ("but it's gone", "I'm better now").
 OVER = frozenset({"gone", "over", "better", "fine", "warm", "found"})
 

@@ -57,6 +57,9 @@ def test_content_phrase(analyser: SemanticAnalyser, text: str, key: str, phrase:
     ("I had a headache this morning but it's gone.", False, False),
     ("I was cold and now I'm ill.", True, False),  # not over: worse
     ("I was freezing.", True, False),
+    ("My ticket is missing.", True, False),  # "missing" keys as "miss", said as a wrong state
+    ("Nothing is missing.", False, False),  # the trouble is nowhere
+    ("Nobody got hurt.", False, False),
 ])
 def test_problem_and_complaint(analyser: SemanticAnalyser, text: str, problem: bool,
                                complaint: bool) -> None:
