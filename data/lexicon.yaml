@@ -5,7 +5,7 @@
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
-  dang, oh crap, oh damn, sorry to bother you, listen]
+  dang, oh crap, oh damn, sorry to bother you, listen, hopefully]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").

@@ -18,7 +18,7 @@ from apprentice.nlp.normaliser import Normaliser
     ("Hello there", "greeting"), ("Good morning!", "greeting"), ("Bye!", "goodbye"),
     ("See you later", "goodbye"), ("", "empty"), ("   ", "empty"), ("?!?!", "unclear"),
     ("asdkjh qwezxc", "unclear"), ("It is freezing.", "statement"),
-    ("Is it raining?", "question"),
+    ("Is it raining?", "question"), ("Hopefully yes", "yes"), ("yh", "yes"),
 ])
 def test_sentence_kind(analyser: SemanticAnalyser, text: str, kind: str) -> None:
     assert analyser.analyse(text).kind == kind
