@@ -9,7 +9,7 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
-laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl, "😂", "🤣"]
+laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl]
 
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,

@@ -183,6 +183,9 @@ class SemanticAnalyser:
             self._questions.add(label, [pattern])
         self.screen = screen_for(nlp)
         self.idioms = IdiomReader(nlp)
+        # Laughter is read as a mood, not as words of the concept ("My hubby is famished lol").
+        laughs = "|".join(re.escape(word) for word in sorted(self.lexicon.laughter))
+        self._laughter = re.compile(rf"\b(?:{laughs})\b", re.IGNORECASE)
 
     def analyse(self, text: str, lessons: bool = True) -> Analysis:
         """Analyse one utterance; never raises on odd input, it reports kind empty/unclear.
@@ -196,7 +199,7 @@ class SemanticAnalyser:
         if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or any(
                 pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
-        untagged = TAG_QUESTION.sub(".", text)
+        untagged = self._laughter.sub("", TAG_QUESTION.sub(".", text)).strip(" ,")
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
@@ -423,7 +426,7 @@ class SemanticAnalyser:
                 c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
                 or c.lower_ in self.lexicon.people) for c in t.children))
             for t in span)
-        laughing = problem and self._laughing(text, span)
+        laughing = problem and self._laughter.search(text) is not None
         if laughing:
             problem, maybe = False, True  # "I'm dying for a bargain, haha.": a joke? Ask.
         if helped:
@@ -448,11 +451,6 @@ class SemanticAnalyser:
             detail=(negate(main.detail) if main.negated and main.detail else main.detail)
             if not lack else content,
             tokens=tokens, truncated=truncated)
-
-    def _laughing(self, text: str, span: Span) -> bool:
-        """Laughter said with it ("haha", "lol", "😂"): perhaps no trouble at all."""
-        return any(t.lower_ in self.lexicon.laughter for t in span) or any(
-            mark in text for mark in self.lexicon.laughter if not mark.isalpha())
 
     def _dismay(self, doc: Doc, span: Span) -> bool:
         """The utterance opens with dismay ("Oh no, ...", "Oops, ...")."""

@@ -369,3 +369,11 @@ def test_a_trouble_that_is_over_gets_no_advice(talk: Conversation) -> None:
     talk.meet("Max").script("I'm cold.", "I'll get ill.", "Yes", "Wear a jumper.")
     assert talk.meet("Bob", day=2).say("I was cold earlier but I'm warm now.").acts == ("chat",)
     assert talk.meet("Cy", day=2).say("I was cold.").acts == ("suggest",)
+
+
+def test_laughter_is_a_mood_not_words_of_the_concept(talk: Conversation) -> None:
+    talk.meet("Max").script("My husband is starving.", "He gets really cranky.", "Yes",
+                            "Grab a sandwich from the cafe upstairs.")
+    assert talk.meet("Lea", day=2).say("My hubby is famished lol").acts == ("ask_bothered",)
+    reply = talk.say("yes")
+    assert reply.acts == ("suggest",) and "sandwich" in reply.text
