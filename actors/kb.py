@@ -26,7 +26,6 @@ from apprentice.actors.messages import (
     Teach,
 )
 from apprentice.actors.shell import Shell
-from apprentice.knowledge.changes import ChangeFeed
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import Equivalence, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
@@ -48,11 +47,13 @@ class Follower:
     def __init__(self, kb: KnowledgeBase, listeners: list[pykka.ActorRef[Any]]) -> None:
         self.kb = kb
         self.listeners = list(listeners)
+        # Did another robot or process change it? Opened first: a change made while the rest
+        # is read is news once more, never missed.
+        self.feed = kb.change_feed()
         self.version = kb.version()  # what this process has told its listeners about
         self.retracted = kb.retracted_ids()
         self.meanings_mark = kb.meanings_mark()
         self.meanings = Meanings(kb.equivalences())
-        self.feed = ChangeFeed.open(kb.engine)  # did another robot or process change it?
         self.behind = False  # a catch-up failed: look again at the next turn
         self._lock = threading.RLock()
 

@@ -10,7 +10,8 @@ For each size, in a fresh process (so start-up and RSS are the mind's own):
 - starts the real mind (`Mind(db)`: spaCy, clingo, SQLite, actors) and times it to the first
   reply; replays visitors whose utterances reach the data, interleaved with the bare spaCy
   parse of the same utterances; prints median and p99 of all turns and of reasoning turns
-  (replies that suggest or tell), their ratio to the bare parse, and RSS;
+  (replies that suggest or tell), the ratio of reasoning turns to the bare parse of their own
+  utterances, and RSS;
 - talks to the one mind from 100 threads at once (`Mind.talk(person)`: one conversation each),
   1,000 conversations in all, and checks that every visitor got the replies of its own script:
   the throughput at saturation, next to the bare parser's ceiling;
@@ -113,6 +114,7 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
         turns: list[float] = []
         reasoning: list[float] = []
         bare: list[float] = []
+        bare_reasoning: list[float] = []
         for rep in range(reps):
             talk = mind.talk(f"visitor{rep}", resume=False)
             for line, world in VISIT:
@@ -122,11 +124,12 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
                 reply = talk.hear(line, AT + timedelta(minutes=rep))
                 took = (time.perf_counter() - began) * 1000
                 turns.append(took)
-                if REASONING & set(reply.acts):
-                    reasoning.append(took)
                 began = time.perf_counter()
                 nlp(line)
                 bare.append((time.perf_counter() - began) * 1000)
+                if REASONING & set(reply.acts):  # against the parse of the same utterances
+                    reasoning.append(took)
+                    bare_reasoning.append(bare[-1])
             talk.end()
             mind.perceive("weather", None)
         rss = _rss_mb()
@@ -135,13 +138,14 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
         ceiling = _parse_rate(nlp)
     finally:
         mind.stop()
-    bare_median = statistics.median(bare)
+    bare_median = statistics.median(bare_reasoning or bare)
     return {
         "startup_s": startup, "rss_mb": rss, "turns": len(turns),
         "median_ms": statistics.median(turns), "p99_ms": _pct(turns, 0.99),
         "reasoning_turns": len(reasoning),
         "reasoning_median_ms": statistics.median(reasoning) if reasoning else float("nan"),
         "reasoning_p99_ms": _pct(reasoning, 0.99), "bare_median_ms": bare_median,
+        "bare_all_median_ms": statistics.median(bare),
         "ratio": (statistics.median(reasoning) if reasoning else float("nan")) / bare_median,
         "parse_ceiling": ceiling, **crowd}
 

@@ -9,7 +9,9 @@ without reading a table, so a robot can ask every turn:
   question, and then the answer is yes (a note may have been missed meanwhile).
 - **SQLite**: `PRAGMA data_version` on a connection of its own changes whenever another
   connection (another process, another engine) commits to the file. It counts every commit, the
-  log's too, so a yes means "look", and the reader compares what it finds (`catch_up`).
+  log's too; given the store's marks of knowledge (`KnowledgeBase.change_feed`), the feed then
+  reads them on its own connection and says yes only when they moved, so a turn's own log entry
+  is no news. A yes means "look", and the reader compares what it finds (`catch_up`).
 - anything else: always yes (the reader then looks each time).
 """
 
@@ -32,14 +34,15 @@ class ChangeFeed:
     """Answers `changed()`: whether the knowledge may have changed since the last call."""
 
     @staticmethod
-    def open(engine: Engine) -> ChangeFeed:
-        """The feed for a knowledge base's engine."""
+    def open(engine: Engine, marks: str | None = None) -> ChangeFeed:
+        """The feed for a knowledge base's engine; `marks`, a query of one row that changes
+        whenever knowledge does (SQLite only), filters out commits that change nothing else."""
         backend = engine.url.get_backend_name()
         if backend == "postgresql":
             return PostgresFeed(engine)
         database = engine.url.database
         if backend == "sqlite" and database and database != ":memory:":
-            return SqliteFeed(database)
+            return SqliteFeed(database, marks)
         return ChangeFeed()
 
     def changed(self) -> bool:
@@ -51,23 +54,35 @@ class ChangeFeed:
 
 
 class SqliteFeed(ChangeFeed):
-    """`PRAGMA data_version` on a dedicated connection."""
+    """`PRAGMA data_version` on a dedicated connection, then the marks of knowledge."""
 
-    def __init__(self, path: str) -> None:
+    def __init__(self, path: str, marks: str | None = None) -> None:
         # Its own connection: data_version only moves for commits by *other* connections.
         self._connection = sqlite3.connect(path, check_same_thread=False, isolation_level=None)
+        self._marks_query = marks
         self._version = self._read()
+        self._marks = self._read_marks()
 
     def _read(self) -> int:
         return int(self._connection.execute("PRAGMA data_version").fetchone()[0])
 
+    def _read_marks(self) -> tuple[Any, ...] | None:
+        if self._marks_query is None:
+            return None
+        return tuple(self._connection.execute(self._marks_query).fetchone())
+
     def changed(self) -> bool:
         try:
             version = self._read()
+            if version == self._version:
+                return False
+            self._version = version
+            marks = self._read_marks()
         except sqlite3.Error:
             log.warning("cannot read the knowledge base's data_version", exc_info=True)
             return True
-        changed, self._version = version != self._version, version
+        changed = marks is None or marks != self._marks
+        self._marks = marks
         return changed
 
     def close(self) -> None:

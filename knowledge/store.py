@@ -37,6 +37,7 @@ from sqlalchemy.dialects import postgresql, sqlite
 from sqlalchemy.exc import SQLAlchemyError
 
 from apprentice.knowledge import models as m
+from apprentice.knowledge.changes import ChangeFeed
 from apprentice.knowledge.db import appender, open_engine, writer
 from apprentice.knowledge.errors import Declined, KnowledgeError
 from apprentice.knowledge.faults import FileWatch, knowledge_fault
@@ -73,6 +74,13 @@ TRIPLE: Table = _TABLES["triple"]
 CONTEXT: Table = _TABLES["triple_context"]
 PROVENANCE: Table = _TABLES["provenance"]
 EQUIVALENCE: Table = _TABLES["concept_equivalence"]
+# What changes whenever knowledge changes, in one row: the newest provenance, the retracted
+# count, the learned phrases' count and newest id (a log entry changes none of them).
+MARKS = select(select(func.max(PROVENANCE.c.id)).scalar_subquery(),
+               select(func.count()).select_from(TRIPLE).where(
+                   TRIPLE.c.retracted_at.is_not(None)).scalar_subquery(),
+               select(func.count()).select_from(EQUIVALENCE).scalar_subquery(),
+               select(func.max(EQUIVALENCE.c.id)).scalar_subquery())
 CHUNK = 400  # values per IN list (SQLite allows 32,766 bound parameters, old builds 999)
 
 _T = TypeVar("_T")
@@ -337,6 +345,12 @@ class KnowledgeBase:
             query = select(func.count()).select_from(TRIPLE)
             return int(connection.scalar(query.where(TRIPLE.c.retracted_at.is_(None))) or 0)
 
+    def change_feed(self) -> ChangeFeed:
+        """A feed that says when another connection or process may have changed knowledge
+        (`knowledge.changes`); on SQLite, commits that change no knowledge (the log's) are
+        not news."""
+        return ChangeFeed.open(self.engine, str(MARKS.compile(dialect=self.engine.dialect)))
+
     def version(self) -> tuple[int, int]:
         """A cheap mark of the knowledge's state: (newest provenance id, retracted count).
 
@@ -362,12 +376,7 @@ class KnowledgeBase:
         that follows a change anywhere in the fleet, so this is one checkout and a single
         statement when nothing it needs changed."""
         with self._read() as connection:
-            newest, count, phrases, newest_phrase = connection.execute(select(
-                select(func.max(PROVENANCE.c.id)).scalar_subquery(),
-                select(func.count()).select_from(TRIPLE).where(
-                    TRIPLE.c.retracted_at.is_not(None)).scalar_subquery(),
-                select(func.count()).select_from(EQUIVALENCE).scalar_subquery(),
-                select(func.max(EQUIVALENCE.c.id)).scalar_subquery())).one()
+            newest, count, phrases, newest_phrase = connection.execute(MARKS).one()
             now = (int(newest or 0), int(count or 0))
             mark = (int(phrases or 0), int(newest_phrase or 0))
             all_retracted = None

@@ -18,6 +18,7 @@ from spacy.matcher import Matcher
 from spacy.tokens import Doc, Token
 
 from apprentice.knowledge.documents import Schema, load
+from apprentice.nlp.anchors import Anchors
 from apprentice.nlp.lexicon import DATA, LexiconFileError
 
 __all__ = ["Idiom", "IdiomReader", "idioms"]
@@ -79,13 +80,17 @@ class IdiomReader:
     def __init__(self, nlp: Language) -> None:
         self._entries = idioms()
         self._matcher = Matcher(nlp.vocab, validate=True)
-        for number, entry in enumerate(self._entries):
-            self._matcher.add(str(number), [_pattern(entry.says)])
+        patterns = [_pattern(entry.says) for entry in self._entries]
+        for number, pattern in enumerate(patterns):
+            self._matcher.add(str(number), [pattern])
+        self._anchors = Anchors(patterns)  # a doc without any idiom's words skips the Matcher
         self._vocab = nlp.vocab
 
     def plain(self, doc: Doc) -> str | None:
         """The utterance with each idiom replaced by its plain words; None when it has none."""
         found: list[tuple[int, int, Idiom]] = []
+        if self._anchors.absent(doc):
+            return None
         for match_id, start, end in sorted(self._matcher(doc), key=lambda m: m[1] - m[2]):
             entry = self._entries[int(self._vocab.strings[match_id])]
             if not self._followed(doc, end, entry):

@@ -8,6 +8,8 @@ label can be made wherever a concept is made.
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 from lemminflect import getAllLemmas, getInflection, getLemma
 
 from apprentice.knowledge.records import Concept
@@ -15,6 +17,7 @@ from apprentice.knowledge.records import Concept
 __all__ = ["concept", "inflect", "inflect_first", "is_known_word", "label", "verb_lemma"]
 
 
+@lru_cache(maxsize=8192)  # lemminflect copies its tables on every call; a turn asks a few times
 def inflect(word: str, tag: str) -> str:
     """One word in the form a Penn tag names ("take", "VBG" -> "taking"); unknown words stay."""
     forms = getInflection(word, tag=tag)
@@ -33,6 +36,7 @@ def verb_lemma(word: str) -> str | None:
     return lemmas[0] if lemmas else None
 
 
+@lru_cache(maxsize=8192)
 def is_known_word(text: str) -> bool:
     """True when lemminflect's English dictionary knows the word in some inflection."""
     return bool(getAllLemmas(text.lower()))

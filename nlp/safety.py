@@ -33,6 +33,7 @@ from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept, Lesson
 from apprentice.knowledge.store import KnowledgeBase
+from apprentice.nlp.anchors import Anchors
 from apprentice.nlp.safety_data import Rule, SafetyData, lemma_in, safety_data
 
 __all__ = ["Verdict", "SafetyScreen", "screen_for", "redact", "flags", "flagged", "vet",
@@ -98,8 +99,11 @@ class SafetyScreen:
         self.nlp = nlp
         self.data = data or safety_data()
         self._rules = Matcher(nlp.vocab, validate=True)
-        for index, rule in enumerate(self.data.rules):
-            self._rules.add(f"safety_rule_{index}", _patterns(rule, self.data))
+        patterns = [_patterns(rule, self.data) for rule in self.data.rules]
+        for index, alternatives in enumerate(patterns):
+            self._rules.add(f"safety_rule_{index}", alternatives)
+        # Most utterances hold no word a rule needs: those skip the Matcher (nlp/anchors.py).
+        self._anchors = Anchors(p for alternatives in patterns for p in alternatives)
         self._phrases = PhraseMatcher(nlp.vocab, attr="LOWER")
         for category, phrases in self.data.phrases.items():
             self._phrases.add(category, [nlp.make_doc(p) for p in phrases])
@@ -127,7 +131,7 @@ class SafetyScreen:
         personal = personal_data(doc.text, self.data)
         if personal is not None:
             yield Verdict("personal", personal)
-        for match_id, start, end in self._rules(doc):
+        for match_id, start, end in () if self._anchors.absent(doc) else self._rules(doc):
             rule = self.data.rules[int(self.nlp.vocab.strings[match_id].rsplit("_", 1)[1])]
             span = doc[start:end] if isinstance(doc, Doc) else doc.doc[doc.start + start:
                                                                       doc.start + end]

@@ -14,11 +14,12 @@ from __future__ import annotations
 
 import functools
 import logging
+import threading
 from bisect import bisect_left
 from bisect import insort as _insort
-from collections import defaultdict
+from collections import OrderedDict, defaultdict
 from collections.abc import Iterable, Iterator, MutableMapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from heapq import nsmallest
 
 import clingo
@@ -47,6 +48,12 @@ SOLVE_SECONDS = 1.0  # the longest a turn waits for the solver; then the turn go
 SYNC_FACTS = 2_000
 # More triples than this are not ground to check a staged answer: the check would cost a turn.
 CHECK_LIMIT = 5_000
+# Answers kept for programs solved before (a solve is a function of its facts alone); only
+# programs solved without a thread are kept, so the memory stays small.
+KEPT_ANSWERS = 256
+# Every query is about one person: solved under this name, a question asked again by somebody
+# else is the same program (the answer is read back without the name).
+ASKER = "asker"
 
 
 @dataclass(frozen=True)
@@ -106,7 +113,10 @@ class RuleBook:
         self._origins: dict[str, dict[str, list[int]]] = defaultdict(dict)
         self._solved: dict[str, list[tuple[int, int]]] = defaultdict(list)  # (-support, id)
         self._by_solution: dict[str, set[int]] = defaultdict(set)
-        self._firsts: dict[str, _Links] = {}  # summaries, dropped whenever knowledge changes
+        # Summaries of each concept's links (`_first`), patched when a cause's best changes
+        # and dropped when the concept's own links change.
+        self._firsts: dict[str, _Links] = {}
+        self._parents: dict[str, set[str]] = defaultdict(set)  # cause → problems linking to it
         if isinstance(triples, RuleTable):
             self._load_table(triples)
         else:
@@ -144,11 +154,33 @@ class RuleBook:
 
     def update(self, triple: TripleRecord) -> None:
         """Add, change or (when retracted) remove a triple."""
-        self.remove(triple.id)
-        if triple.active:
-            self.triples[triple.id] = triple
-            self._index(triple.id, triple.problem, triple.cause, triple.solution,
-                        triple.support, triple.origin, insort=True)
+        self._change(triple.id, triple if triple.active else None)
+
+    def remove(self, triple_id: int) -> None:
+        """Forget a triple."""
+        self._change(triple_id, None)
+
+    def _change(self, triple_id: int, new: TripleRecord | None) -> None:
+        """Replace a triple (None: remove it), keeping the summaries true. A confirmation
+        changes one cause's ranking: that patches the summaries of the problems linking to the
+        cause instead of dropping them (a popular problem's summary covers thousands of causes)."""
+        old = self.triples.pop(triple_id, None)
+        causes = {t.cause.key for t in (old, new) if t is not None}
+        heads = {cause: self._head(cause) for cause in causes}
+        if old is not None:
+            self._unindex(old)
+        if new is not None:
+            self.triples[new.id] = new
+            self._index(new.id, new.problem, new.cause, new.solution, new.support, new.origin,
+                        insort=True)
+        if _link(old) != _link(new):  # the problems' own links changed: summarise them again
+            for triple in (old, new):
+                if triple is not None:
+                    self._firsts.pop(triple.problem.key, None)
+        for cause, head in heads.items():
+            if self._head(cause) != head:
+                for key in self._parents.get(cause, ()):
+                    self._patch(key, cause, head)
 
     def _index(self, id_: int, problem: Concept, cause: Concept, solution: Concept | None,
                support: int, origin: bool, insort: bool) -> None:
@@ -163,31 +195,62 @@ class RuleBook:
         ids = links.get(cause.key)
         if ids is None:
             ids = links[cause.key] = []
+            self._parents[cause.key].add(problem.key)
         add = _insort if insort else list.append
         add(ids, id_)
         if solution is not None:
             add(self._solved[cause.key], _rank(support, id_))
 
-    def remove(self, triple_id: int) -> None:
-        """Forget a triple."""
-        self._firsts.clear()
-        old = self.triples.pop(triple_id, None)
-        if old is not None:
-            self._by_problem[old.problem.key].discard(triple_id)
-            self._by_cause[old.cause.key].discard(triple_id)
-            if old.solution is not None:
-                self._by_solution[old.solution.key].discard(triple_id)
-            links = (self._origins if old.origin else self._links)[old.problem.key]
-            ids = links.get(old.cause.key, [])
-            if triple_id in ids:
-                ids.remove(triple_id)
-            if not ids:
-                links.pop(old.cause.key, None)
-            if old.solution is not None:
-                ranked = self._solved[old.cause.key]
-                index = bisect_left(ranked, _rank(old.support, old.id))
-                if index < len(ranked) and ranked[index][1] == triple_id:
-                    del ranked[index]
+    def _unindex(self, old: TripleRecord) -> None:
+        """Take a triple out of every index."""
+        self._by_problem[old.problem.key].discard(old.id)
+        self._by_cause[old.cause.key].discard(old.id)
+        if old.solution is not None:
+            self._by_solution[old.solution.key].discard(old.id)
+        problem, cause = old.problem.key, old.cause.key
+        links = (self._origins if old.origin else self._links)[problem]
+        ids = links.get(cause, [])
+        if old.id in ids:
+            ids.remove(old.id)
+        if not ids:
+            links.pop(cause, None)
+            if cause not in self._links.get(problem, {}) and \
+                    cause not in self._origins.get(problem, {}):
+                self._parents[cause].discard(problem)
+        if old.solution is not None:
+            ranked = self._solved[cause]
+            index = bisect_left(ranked, _rank(old.support, old.id))
+            if index < len(ranked) and ranked[index][1] == old.id:
+                del ranked[index]
+
+    def _head(self, cause: str) -> tuple[int, int] | None:
+        """The cause's most preferred solved triple (rank, id), if it has one."""
+        ranked = self._solved.get(cause)
+        return ranked[0] if ranked else None
+
+    def _patch(self, key: str, cause: str, old: tuple[int, int] | None) -> None:
+        """A cause of ``key`` has a new best (it was ``old``): move it in ``key``'s summary."""
+        summary = self._firsts.get(key)
+        if summary is None:
+            return
+        ordered, unsolved = list(summary.ordered), summary.unsolved
+        steps = [ids for c, ids in self._one_step(key) if c == cause]  # a link, an origin
+        if old is None:
+            gone = {i for ids in steps for i in ids}
+            unsolved = tuple(i for i in unsolved if i not in gone)
+        else:
+            index = bisect_left(ordered, (*old, cause))
+            if ordered[index:index + len(steps)] != [(*old, cause)] * len(steps):
+                del self._firsts[key]  # not as expected: summarise it again when asked
+                return
+            del ordered[index:index + len(steps)]
+        new = self._head(cause)
+        if new is None:
+            unsolved += tuple(i for ids in steps for i in ids)
+        else:
+            for _ in steps:
+                _insort(ordered, (*new, cause))
+        self._firsts[key] = _Links(ordered[0] if ordered else None, unsolved, tuple(ordered))
 
     def about(self, key: str) -> list[TripleRecord]:
         """Triples in which a concept is the problem, the cause or the solution."""
@@ -385,6 +448,14 @@ def _rank(support: int, triple_id: int) -> tuple[int, int]:
     return (-max(support, 1), triple_id)
 
 
+def _link(triple: TripleRecord | None) -> tuple[str, str, bool] | None:
+    """What a triple is as a link of the indexes (None: none, e.g. an unsafe triple)."""
+    if triple is None or any(c is not None and c.unsafe
+                             for c in (triple.problem, triple.cause, triple.solution)):
+        return None
+    return (triple.problem.key, triple.cause.key, triple.origin)
+
+
 class _Records(MutableMapping[int, TripleRecord]):
     """The book's triples by id. Those indexed from a `RuleTable` stay rows until asked for
     (then each becomes its record once); those added later are records."""
@@ -486,7 +557,7 @@ class Reasoner:
                explain: bool = False) -> Reasoning:
         if not triples:
             return Reasoning(suggestion=None)
-        facts: list[Symbol] = [*self.static, *situation_facts(situation)]
+        facts: list[Symbol] = [*self.static, *situation_facts(replace(situation, person=ASKER))]
         for triple in triples:
             facts.extend(triple_facts(triple))
         answer = read_answer(solve(facts, explain))
@@ -510,7 +581,8 @@ class Reasoner:
         the situations that matter to them (a small solve, only when a situation holds)."""
         if not situation.world:
             return stated
-        shown = solve([*self.static, *situation_facts(situation)], only="faces")
+        asked = replace(situation, person=ASKER)
+        shown = solve([*self.static, *situation_facts(asked)], only="faces")
         faced = [s.arguments[1].string for s in shown if s.match("faces", 2)]
         return list(dict.fromkeys([*stated, *faced]))
 
@@ -546,6 +618,10 @@ def solve(facts: Iterable[Symbol], explain: bool = False,
           only: str | None = None) -> list[Symbol]:
     """Ground and solve the encoding with some facts; the shown atoms of its one answer set.
 
+    The same facts always give the same answer: a program solved before (up to
+    `KEPT_ANSWERS` of them) is answered from memory. Knowledge that changes changes the facts
+    (ids, support, contexts), so a kept answer is never stale.
+
     Args:
         facts: the instance and the knowledge.
         explain: also ground the encoding's `explain` part (the chain).
@@ -555,16 +631,38 @@ def solve(facts: Iterable[Symbol], explain: bool = False,
     Raises:
         RuleError: clingo failed, or the program has no answer set.
     """
+    program = list(facts)
+    key = (frozenset(program), explain, only) if len(program) <= SYNC_FACTS else None
+    if key is not None:
+        with _kept_lock:
+            kept = _kept.get(key)
+            if kept is not None:
+                _kept.move_to_end(key)
+                return list(kept)
+    shown = _ground_and_solve(program, explain, only)
+    if key is not None:
+        with _kept_lock:
+            _kept[key] = tuple(shown)
+            while len(_kept) > KEPT_ANSWERS:
+                _kept.popitem(last=False)
+    return shown
+
+
+_kept: OrderedDict[tuple[frozenset[Symbol], bool, str | None], tuple[Symbol, ...]] = OrderedDict()
+_kept_lock = threading.Lock()
+
+
+def _ground_and_solve(facts: list[Symbol], explain: bool, only: str | None) -> list[Symbol]:
+    """One fresh clingo `Control`: the encoding (or the part `only` needs), the facts, one
+    solve, timed when the program is big."""
     try:
         control = clingo.Control(["--warn=none"], logger=_clingo_log)
         with clingo.ast.ProgramBuilder(control) as builder:
             for statement in _encoding(explain) if only is None else _encoding_of(only):
                 builder.add(statement)
-        count = 0
         with control.backend() as backend:
             for fact in facts:
                 backend.add_rule([backend.add_atom(fact)])
-                count += 1
         control.ground([("base", []), *([("explain", [])] if explain else [])])
         shown: list[Symbol] = []
 
@@ -572,7 +670,7 @@ def solve(facts: Iterable[Symbol], explain: bool = False,
             # A Model is valid only inside this callback: copy the symbols out.
             shown.extend(model.symbols(shown=True))
 
-        if count <= SYNC_FACTS:  # a small program solves in microseconds: no solving thread
+        if len(facts) <= SYNC_FACTS:  # a small program solves in microseconds: no thread
             result = control.solve(on_model=on_model)
         else:
             with control.solve(on_model=on_model, async_=True) as handle:

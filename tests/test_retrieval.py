@@ -11,7 +11,15 @@ from pathlib import Path
 
 import pytest
 
-from apprentice.knowledge.records import Concept, Credit, Lesson, Teaching, TripleRecord
+from apprentice.knowledge.records import (
+    CONSEQUENCE,
+    ORIGIN,
+    Concept,
+    Credit,
+    Lesson,
+    Teaching,
+    TripleRecord,
+)
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.rules.reasoner import Reasoner, Reasoning, RuleBook, solve
 from apprentice.rules.schema import Exposure, Situation, exposure_facts, situation_facts
@@ -139,3 +147,81 @@ def _ids(answer: Reasoning) -> tuple[object, ...]:
 def _parts(triple: TripleRecord) -> tuple[object, ...]:
     return (triple.id, triple.problem, triple.cause, triple.solution, triple.contexts,
             triple.created_at, triple.support)
+
+
+def test_a_book_kept_up_to_date_answers_as_one_built_afresh() -> None:
+    # Confirmations patch the summaries of problems one link away instead of dropping them;
+    # after every change (more support, a retraction, a new link, a solution given later, an
+    # origin) the warmed book must answer every query as a book built from the same triples.
+    rng = random.Random(23)
+    triples = {t.id: t for t in _knowledge(rng, 50)}
+    book = RuleBook(triples.values())
+    exposure = Exposure((("weather", "going_out"),))
+    situations = [_situation(rng) for _ in range(40)]
+    changed = 0
+    for step in range(120):
+        for situation in situations[step % 4::4]:  # summaries in use when the change comes
+            Reasoner(book, exposure).reason(situation)
+        tid = rng.choice(sorted(triples))
+        old, kind = triples[tid], rng.random()
+        if kind < 0.5:  # confirmed: one more supporter
+            new = replace(old, credits=(*old.credits, Credit(f"fan{step}", "solution", AT)))
+        elif kind < 0.65:
+            new = replace(old, retracted_at=AT)
+        elif kind < 0.8:  # a new triple, possibly an origin
+            problem, cause = rng.sample(WORDS, 2)
+            solution = rng.choice(SOLUTIONS[:5]) if rng.random() < 0.7 else None
+            tid = max(triples) + 1
+            new = TripleRecord(tid, Concept(problem, problem), Concept(cause, cause),
+                               Concept(solution, solution) if solution else None, (), AT,
+                               (Credit("Eve", "cause", AT),),
+                               relation=ORIGIN if rng.random() < 0.3 else CONSEQUENCE)
+        else:  # a solution given later, or changed
+            solution = rng.choice(SOLUTIONS[:5])
+            new = replace(old, solution=Concept(solution, solution))
+        triples[tid] = new
+        book.update(new)
+        changed += 1
+        fresh = RuleBook([t for t in triples.values() if t.active])
+        for situation in situations:
+            stated = [k for k, positive in situation.said if positive]
+            sources = Reasoner(fresh, exposure)._faced(situation, stated)
+            kept = book.contenders(sources, stated, situation.rejected)
+            built = fresh.contenders(sources, stated, situation.rejected)
+            assert kept.ranked == built.ranked, (step, situation)
+            assert [t.id for t in kept.triples] == [t.id for t in built.triples], (step, situation)
+    assert changed == 120
+
+
+def test_a_question_asked_again_is_answered_from_memory_but_never_stale(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import apprentice.rules.reasoner as reasoner_module
+
+    grounded: list[int] = []
+    real = reasoner_module._ground_and_solve
+
+    def counted(*args: object) -> object:
+        grounded.append(1)
+        return real(*args)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(reasoner_module, "_ground_and_solve", counted)
+    monkeypatch.setattr(reasoner_module, "_kept", reasoner_module.OrderedDict())
+    cold, freeze = Concept("cold get", "get cold"), Concept("freeze", "be freezing")
+    coat = TripleRecord(1, freeze, cold, Concept("coat wear", "wear a coat"), (), AT,
+                        (Credit("Max", "solution", AT),))
+    tea = TripleRecord(2, freeze, cold, Concept("tea drink", "drink tea"), (), AT,
+                       (Credit("Ann", "solution", AT),))
+    book = RuleBook([coat, tea])
+    reasoner = Reasoner(book, Exposure())
+
+    def suggested(person: str) -> int | None:
+        answer = reasoner.reason(Situation(person, said=(("freeze", True),)))
+        assert answer.suggestion is None or answer.suggestion.person == person
+        return answer.suggestion.triple.id if answer.suggestion else None
+
+    assert suggested("Tina") == 1  # a tie: the oldest
+    solved = len(grounded)
+    assert suggested("Bob") == 1 and len(grounded) == solved  # the same program: no solve
+    book.update(replace(tea, credits=(*tea.credits, Credit("Eve", "solution", AT))))
+    assert suggested("Tina") == 2  # more support changed the facts: solved again
+    assert len(grounded) > solved

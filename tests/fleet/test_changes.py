@@ -85,8 +85,16 @@ def test_a_running_console_uses_what_another_process_taught_or_forgot_from_its_n
 
 def test_the_feed_says_changed_only_after_another_connection_commits(shared_db: str) -> None:
     robot, other = KnowledgeBase(shared_db), KnowledgeBase(shared_db)
-    feed = ChangeFeed.open(robot.engine)
+    feed = robot.change_feed()
+    # On SQLite, without the store's marks every commit is news (PostgreSQL: only knowledge
+    # notifies, whichever way the feed is opened).
+    bare = ChangeFeed.open(robot.engine)
     try:
+        assert not feed.changed() and not bare.changed()
+        conversation = other.start_conversation("Max", AT)
+        other.log(conversation, "Max", "Hello.", (), AT)  # the log is no knowledge
+        if robot.engine.url.get_backend_name() == "sqlite":
+            assert bare.changed()  # data_version moves as soon as the other commits
         assert not feed.changed()
         other.teach(Teaching("Max", Concept("freeze", "freeze"), Concept("cold get", "get cold"),
                              Concept("coat wear", "wear a coat"), AT))
@@ -97,6 +105,7 @@ def test_the_feed_says_changed_only_after_another_connection_commits(shared_db: 
         assert not feed.changed()
     finally:
         feed.close()
+        bare.close()
         robot.close()
         other.close()
 
