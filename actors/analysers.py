@@ -20,9 +20,9 @@ class SemanticAnalyserActor(Shell):
 
     name = "semantic-analyser"
 
-    def __init__(self, nlp: Language) -> None:
+    def __init__(self, nlp: Language, analyser: SemanticAnalyser | None = None) -> None:
         super().__init__()
-        self.analyser = SemanticAnalyser(nlp)
+        self.analyser = analyser or SemanticAnalyser(nlp)
         self.extractor = ContextExtractor(nlp.vocab)
         self.handlers = {Understand: lambda m: self.understand(m.text)}
 

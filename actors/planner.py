@@ -19,6 +19,7 @@ from apprentice.actors.shell import Shell
 from apprentice.knowledge.records import RuleTable, TripleRecord
 from apprentice.nlp.lexicon import context_lexicon
 from apprentice.rules.planner import Planner
+from apprentice.rules.reasoner import RuleBook
 
 
 class PlannerActor(Shell):
@@ -26,7 +27,7 @@ class PlannerActor(Shell):
 
     name = "planner"
 
-    def __init__(self, triples: tuple[TripleRecord, ...] | RuleTable) -> None:
+    def __init__(self, triples: tuple[TripleRecord, ...] | RuleTable | RuleBook) -> None:
         super().__init__()
         self.planner = p = Planner(triples, context_lexicon().exposure)
         self.handlers = {

@@ -36,14 +36,16 @@ from apprentice.actors.messages import (
 from apprentice.actors.planner import PlannerActor
 from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
 from apprentice.knowledge.errors import KnowledgeError
-from apprentice.knowledge.records import RuleTable, TripleRecord
+from apprentice.knowledge.records import TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.text import clean_name, clean_utterance
 from apprentice.knowledge.trust import TrustPolicy, default_policy
+from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.replies import Reply
-from apprentice.nlp.safety import rescreen, screen_for
+from apprentice.nlp.safety import rescreen
+from apprentice.rules.reasoner import RuleBook
 
 log = logging.getLogger(__name__)
 
@@ -137,9 +139,7 @@ class Mind:
                                trust=self.trust or default_policy())
             self.kb_url = kb.url
             with _lasting():  # the model, the triples and the planner's indexes
-                triples = self._knowledge(kb)
-                self.refs["analyser"] = SemanticAnalyserActor.start(load_pipeline())
-                self.refs["planner"] = PlannerActor.start(triples)
+                self.refs["planner"] = PlannerActor.start(self._knowledge(kb))
             self.follower = follower = Follower(kb, [self.refs["planner"]])
             self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
             self.refs["log"] = LogActor.start(kb, follower)
@@ -150,20 +150,30 @@ class Mind:
             raise
         return self
 
-    def _knowledge(self, kb: KnowledgeBase) -> RuleTable:
-        """Load the language model and, meanwhile, the triples the planner indexes (as rows:
-        records are made when a query needs them, credits read when explained); the
-        database's reads overlap the model's."""
-        with ThreadPoolExecutor(1, thread_name_prefix="knowledge-read") as pool:
-            reading = pool.submit(kb.rule_table)
+    def _knowledge(self, kb: KnowledgeBase) -> RuleBook:
+        """Start the language actor, then read and index the triples the planner reasons
+        with (as rows: records are made when a query needs them, credits read when
+        explained). One analyser serves the language actor and the normaliser of what the
+        sensors report.
+
+        The rows are read first, with no other thread busy: the database driver lets go of
+        the interpreter for every row, and a thread that does so beside a busy one waits a
+        switch interval (5 ms) each time to get it back (100,000 rows read in 1 s alone took
+        minutes beside a busy loop). The index is pure Python: it waits for nothing.
+        """
+        table = kb.rule_table()
+        with ThreadPoolExecutor(1, thread_name_prefix="knowledge-index") as pool:
+            indexing = pool.submit(RuleBook, table)
             nlp = load_pipeline()
-            self.normaliser = Normaliser(nlp)
+            analyser = SemanticAnalyser(nlp)
+            self.normaliser = Normaliser(nlp, analyser)
+            self.refs["analyser"] = SemanticAnalyserActor.start(nlp, analyser)
             unscreened = kb.unscreened()  # learned before the safety screen existed
-            rescreen(kb, screen_for(nlp), unscreened)
-            table = reading.result()
+            rescreen(kb, analyser.screen, unscreened)
+            book = indexing.result()
         if unscreened:  # the verdicts were read before the screen gave them
-            table = kb.rule_table()
-        return table
+            book = RuleBook(kb.rule_table())
+        return book
 
     def __enter__(self) -> Mind:
         return self.start()

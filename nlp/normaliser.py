@@ -18,9 +18,10 @@ from apprentice.nlp.lexicon import context_lexicon, lexicon
 class Normaliser:
     """Canonical keys and concepts of free phrases."""
 
-    def __init__(self, nlp: Language) -> None:
+    def __init__(self, nlp: Language, analyser: SemanticAnalyser | None = None) -> None:
+        """`analyser`: one to share (its patterns and screen are built once per process)."""
         self.nlp = nlp
-        self._analyser = SemanticAnalyser(nlp)
+        self._analyser = analyser or SemanticAnalyser(nlp)
 
     def key(self, text: str) -> str | None:
         """The canonical key of a phrase: the key of the concept it carries (`concept`), so a

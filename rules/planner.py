@@ -14,8 +14,9 @@ from apprentice.rules.world import World
 class Planner:
     """Chooses suggestions from learned knowledge and the situation of the day."""
 
-    def __init__(self, triples: Iterable[TripleRecord] | RuleTable, exposure: Exposure) -> None:
-        self.book = RuleBook(triples)
+    def __init__(self, triples: Iterable[TripleRecord] | RuleTable | RuleBook,
+                 exposure: Exposure) -> None:
+        self.book = triples if isinstance(triples, RuleBook) else RuleBook(triples)
         self.world = World()
         self.reasoner = Reasoner(self.book, exposure)
 

@@ -131,18 +131,19 @@ class RuleBook:
                 self.update(triple)
                 continue
             self.triples[triple.id] = triple
-            self._index(triple.id, triple.problem, triple.cause, triple.solution,
-                        triple.support, triple.origin, insort=False)
+            self._index(triple.id, *_keys(triple), triple.support, triple.origin, insort=False)
         self._sort()
 
     def _load_table(self, table: RuleTable) -> None:
         """Index the planner's rows (start-up): a row becomes a record only when asked for."""
         self.triples = _Records(table)
-        concepts = table.concepts
+        keys = {id_: concept.key for id_, concept in table.concepts.items()}
+        unsafe = {id_ for id_, concept in table.concepts.items() if concept.unsafe}
+        index = self._index
         for id_, problem, cause, solution, _, support, relation in table.rows:
-            self._index(id_, concepts[problem], concepts[cause],
-                        concepts[solution] if solution is not None else None, support,
-                        relation == ORIGIN, insort=False)
+            index(id_, keys[problem], keys[cause], keys[solution] if solution is not None
+                  else None, problem in unsafe or cause in unsafe or solution in unsafe,
+                  support, relation == ORIGIN, False)
         self._sort()
 
     def _sort(self) -> None:
@@ -171,8 +172,7 @@ class RuleBook:
             self._unindex(old)
         if new is not None:
             self.triples[new.id] = new
-            self._index(new.id, new.problem, new.cause, new.solution, new.support, new.origin,
-                        insort=True)
+            self._index(new.id, *_keys(new), new.support, new.origin, insort=True)
         if _link(old) != _link(new):  # the problems' own links changed: summarise them again
             for triple in (old, new):
                 if triple is not None:
@@ -182,24 +182,25 @@ class RuleBook:
                 for key in self._parents.get(cause, ()):
                     self._patch(key, cause, head)
 
-    def _index(self, id_: int, problem: Concept, cause: Concept, solution: Concept | None,
+    def _index(self, id_: int, problem: str, cause: str, solution: str | None, blocked: bool,
                support: int, origin: bool, insort: bool) -> None:
-        """Add an active triple to every index (kept sorted with `insort`)."""
-        self._by_problem[problem.key].add(id_)
-        self._by_cause[cause.key].add(id_)
+        """Add an active triple to every index by its concepts' keys (kept sorted with
+        `insort`); a `blocked` one (a concept the safety screen flags) only to the lookups."""
+        self._by_problem[problem].add(id_)
+        self._by_cause[cause].add(id_)
         if solution is not None:
-            self._by_solution[solution.key].add(id_)
-        if problem.unsafe or cause.unsafe or (solution is not None and solution.unsafe):
+            self._by_solution[solution].add(id_)
+        if blocked:
             return  # the encoding blocks it: no link of a chain, no contender, not unsolved
-        links = (self._origins if origin else self._links)[problem.key]
-        ids = links.get(cause.key)
+        links = (self._origins if origin else self._links)[problem]
+        ids = links.get(cause)
         if ids is None:
-            ids = links[cause.key] = []
-            self._parents[cause.key].add(problem.key)
+            ids = links[cause] = []
+            self._parents[cause].add(problem)
         add = _insort if insort else list.append
         add(ids, id_)
         if solution is not None:
-            add(self._solved[cause.key], _rank(support, id_))
+            add(self._solved[cause], _rank(support, id_))
 
     def _unindex(self, old: TripleRecord) -> None:
         """Take a triple out of every index."""
@@ -446,6 +447,13 @@ class RuleBook:
 def _rank(support: int, triple_id: int) -> tuple[int, int]:
     """The encoding's order of preference among solved triples of one risk."""
     return (-max(support, 1), triple_id)
+
+
+def _keys(triple: TripleRecord) -> tuple[str, str, str | None, bool]:
+    """A triple's concept keys, and whether the safety screen blocks it."""
+    solution = triple.solution
+    blocked = bool(triple.problem.unsafe or triple.cause.unsafe or (solution and solution.unsafe))
+    return (triple.problem.key, triple.cause.key, solution.key if solution else None, blocked)
 
 
 def _link(triple: TripleRecord | None) -> tuple[str, str, bool] | None:
