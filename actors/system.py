@@ -5,10 +5,11 @@ from __future__ import annotations
 import gc
 import logging
 import signal
+import sys
 import threading
 import time
 from collections.abc import Iterator
-from concurrent.futures import ThreadPoolExecutor
+from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import contextmanager
 from datetime import datetime
 from typing import Any
@@ -36,7 +37,7 @@ from apprentice.actors.messages import (
 from apprentice.actors.planner import PlannerActor
 from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
 from apprentice.knowledge.errors import KnowledgeError
-from apprentice.knowledge.records import TripleRecord
+from apprentice.knowledge.records import RuleTable, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.knowledge.text import clean_name, clean_utterance
 from apprentice.knowledge.trust import TrustPolicy, default_policy
@@ -121,6 +122,7 @@ class Mind:
         self._open: dict[str, Conversation] = {}  # one conversation per person
         self._lock = threading.Lock()
         self._current: Conversation | None = None
+        self._indexer: ThreadPoolExecutor | None = None
 
     @property
     def person(self) -> str | None:
@@ -134,46 +136,55 @@ class Mind:
                 signal.signal(signal.SIGUSR1, pykka.debug.log_thread_tracebacks)
             except ValueError:
                 pass  # not the main thread (e.g. under a test runner's worker)
+        collecting = gc.isenabled()
+        # The model, the triples and the planner's index are built without the cycle
+        # collector, which would scan their hundreds of thousands of objects again and again
+        # (a third of the load's time), then frozen (`gc.freeze`): no later collection scans
+        # them during a turn (`Mind.stop` unfreezes them). The index is built once the mind
+        # answers (the planner waits for it when a turn first needs it): the collector comes
+        # back when it is done.
+        gc.disable()
+        indexing: Future[RuleBook] = Future()
         try:
             kb = KnowledgeBase(self.db, robot=self.robot, channel=self.channel,
                                trust=self.trust or default_policy())
             self.kb_url = kb.url
-            with _lasting():  # the model, the triples and the planner's indexes
-                self.refs["planner"] = PlannerActor.start(self._knowledge(kb))
+            table = self._knowledge(kb)
+            self.refs["planner"] = PlannerActor.start(indexing)
             self.follower = follower = Follower(kb, [self.refs["planner"]])
             self.refs["kb"] = KnowledgeUpdaterActor.start(kb, follower)
             self.refs["log"] = LogActor.start(kb, follower)
             for ref in self.refs.values():
                 ref.ask(Ping(), timeout=ASK_TIMEOUT)
+            self._indexer = ThreadPoolExecutor(1, thread_name_prefix="knowledge-index")
+            self._indexer.submit(_index, table, indexing, collecting)
         except Exception:
+            indexing.cancel()
+            _settle(collecting)
             self.stop()
             raise
         return self
 
-    def _knowledge(self, kb: KnowledgeBase) -> RuleBook:
-        """Start the language actor, then read and index the triples the planner reasons
-        with (as rows: records are made when a query needs them, credits read when
-        explained). One analyser serves the language actor and the normaliser of what the
-        sensors report.
+    def _knowledge(self, kb: KnowledgeBase) -> RuleTable:
+        """Read the rows of the triples the planner reasons with (records are made when a
+        query needs them, credits read when explained) and start the language actor. One
+        analyser serves the language actor and the normaliser of what the sensors report.
 
         The rows are read first, with no other thread busy: the database driver lets go of
         the interpreter for every row, and a thread that does so beside a busy one waits a
         switch interval (5 ms) each time to get it back (100,000 rows read in 1 s alone took
-        minutes beside a busy loop). The index is pure Python: it waits for nothing.
+        minutes beside a busy loop).
         """
         table = kb.rule_table()
-        with ThreadPoolExecutor(1, thread_name_prefix="knowledge-index") as pool:
-            indexing = pool.submit(RuleBook, table)
-            nlp = load_pipeline()
-            analyser = SemanticAnalyser(nlp)
-            self.normaliser = Normaliser(nlp, analyser)
-            self.refs["analyser"] = SemanticAnalyserActor.start(nlp, analyser)
-            unscreened = kb.unscreened()  # learned before the safety screen existed
+        unscreened = kb.unscreened()  # learned before the safety screen existed
+        nlp = load_pipeline()
+        analyser = SemanticAnalyser(nlp)
+        self.normaliser = Normaliser(nlp, analyser)
+        self.refs["analyser"] = SemanticAnalyserActor.start(nlp, analyser)
+        if unscreened:  # the verdicts are read again once the screen gave them
             rescreen(kb, analyser.screen, unscreened)
-            book = indexing.result()
-        if unscreened:  # the verdicts were read before the screen gave them
-            book = RuleBook(kb.rule_table())
-        return book
+            table = kb.rule_table()
+        return table
 
     def __enter__(self) -> Mind:
         return self.start()
@@ -194,7 +205,9 @@ class Mind:
             self.refs.clear()
             self._current = None
             pykka.ActorRegistry.stop_all()
-            gc.unfreeze()  # what `_lasting` froze may be garbage now
+            if self._indexer is not None:
+                self._indexer.shutdown(wait=True)  # an index being built ends start-up
+            gc.unfreeze()  # what start-up froze may be garbage now
 
     # -- talking ---------------------------------------------------------------------------
 
@@ -305,21 +318,53 @@ class Mind:
 STOP_SECONDS = 5.0
 
 
+def _index(table: RuleTable, indexing: Future[RuleBook], collecting: bool) -> None:
+    """Build the planner's index of the rows (on the indexer's thread), then end start-up:
+    the switch interval and the collector are back before the planner gets the index."""
+    if not indexing.set_running_or_notify_cancel():
+        _settle(collecting)
+        return  # the mind stopped before
+    try:
+        with _yielding():
+            book = RuleBook(table)
+    except Exception as exc:  # noqa: BLE001 - the planner raises it when asked
+        _settle(collecting)
+        indexing.set_exception(exc)
+        return
+    _settle(collecting)
+    indexing.set_result(book)
+
+
+_yielders = 0
+_yielders_lock = threading.Lock()
+_interval = sys.getswitchinterval()
+YIELD_SECONDS = 0.0002
+
+
 @contextmanager
-def _lasting() -> Iterator[None]:
-    """Build objects that last as long as the mind without the cycle collector: start-up makes
-    hundreds of thousands (the language model, 100,000 triples and their indexes) and the
-    collector would scan them again and again (a third of the load's time). Afterwards they
-    are frozen (`gc.freeze`): no later collection scans them during a turn; `Mind.stop`
-    unfreezes them."""
-    enabled = gc.isenabled()
-    gc.disable()
+def _yielding() -> Iterator[None]:
+    """While an index is built beside the turns, the interpreter changes threads 25 times as
+    often: a turn's threads let go of it at every hand-off and database call, and each time
+    waited up to a switch interval (5 ms) behind the index to get it back."""
+    global _yielders
+    with _yielders_lock:
+        _yielders += 1
+        sys.setswitchinterval(YIELD_SECONDS)
     try:
         yield
     finally:
-        gc.freeze()
-        if enabled:
-            gc.enable()
+        with _yielders_lock:
+            _yielders -= 1
+            if not _yielders:
+                sys.setswitchinterval(_interval)
+
+
+def _settle(collecting: bool) -> None:
+    """Start-up is over (the planner's index too): freeze what it built, and let the cycle
+    collector run again if it ran before."""
+    gc.freeze()
+    if collecting:
+        gc.enable()
 
 
 def _stop(name: str, ref: pykka.ActorRef[Any]) -> None:

@@ -21,6 +21,9 @@ For each size, in a fresh process (so start-up and RSS are the mind's own):
 
     .venv/bin/python bench/bench_scale.py [--sizes 100,10000,100000] [--reps 30] [--runs 1000]
 
+Start-up is timed to the first reply ("Hello."); the planner's index is built after it, beside
+the first turns, and `ready s` is the time to the first suggestion, which waits for the index.
+
 The last line reads: ``100000 triples: reasoning median <ms> ms = <ratio>x bare parse, p99 <ms>
 ms, start-up <s> s, rss <MB> MB`` (for the largest size measured).
 """
@@ -115,6 +118,7 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
         reasoning: list[float] = []
         bare: list[float] = []
         bare_reasoning: list[float] = []
+        ready: float | None = None
         for rep in range(reps):
             talk = mind.talk(f"visitor{rep}", resume=False)
             for line, world in VISIT:
@@ -122,7 +126,8 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
                     mind.perceive(*world)
                 began = time.perf_counter()
                 reply = talk.hear(line, AT + timedelta(minutes=rep))
-                took = (time.perf_counter() - began) * 1000
+                heard = time.perf_counter()
+                took = (heard - began) * 1000
                 turns.append(took)
                 began = time.perf_counter()
                 nlp(line)
@@ -130,6 +135,8 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
                 if REASONING & set(reply.acts):  # against the parse of the same utterances
                     reasoning.append(took)
                     bare_reasoning.append(bare[-1])
+                    if ready is None:  # the first suggestion: the planner's index was needed
+                        ready = heard - started
             talk.end()
             mind.perceive("weather", None)
         rss = _rss_mb()
@@ -140,7 +147,7 @@ def measure(path: str, reps: int, runs: int, visitors: int) -> dict[str, Any]:
         mind.stop()
     bare_median = statistics.median(bare_reasoning or bare)
     return {
-        "startup_s": startup, "rss_mb": rss, "turns": len(turns),
+        "startup_s": startup, "ready_s": ready, "rss_mb": rss, "turns": len(turns),
         "median_ms": statistics.median(turns), "p99_ms": _pct(turns, 0.99),
         "reasoning_turns": len(reasoning),
         "reasoning_median_ms": statistics.median(reasoning) if reasoning else float("nan"),
@@ -271,7 +278,8 @@ def main() -> None:
         print(f"{size} triples: import {row['import_rate']:.0f} triples/s "
               f"({row['lessons']} lessons in {row['import_s']:.1f} s), teaching step "
               f"{row['teach_ms']:.1f} ms (p99 {row['teach_p99_ms']:.1f}); start-up "
-              f"{row['startup_s']:.2f} s, rss {row['rss_mb']:.0f} MB; turns median "
+              f"{row['startup_s']:.2f} s (first suggestion {row['ready_s']:.2f} s), rss "
+              f"{row['rss_mb']:.0f} MB; turns median "
               f"{row['median_ms']:.1f} ms p99 {row['p99_ms']:.1f}; reasoning "
               f"({row['reasoning_turns']}) median {row['reasoning_median_ms']:.1f} ms p99 "
               f"{row['reasoning_p99_ms']:.1f}; bare parse {row['bare_median_ms']:.1f} ms; "
@@ -282,13 +290,15 @@ def main() -> None:
               f"median {row['paced_median_ms']:.1f} ms p99 {row['paced_p99_ms']:.1f}",
               flush=True)
     print()
-    print(f"{'triples':>8} {'import/s':>8} {'teach ms':>8} {'start s':>7} {'rss MB':>6} "
+    print(f"{'triples':>8} {'import/s':>8} {'teach ms':>8} {'start s':>7} {'ready s':>7} "
+          f"{'rss MB':>6} "
           f"{'turn ms':>7} {'p99':>6} {'reason ms':>9} {'p99':>6} {'x parse':>7} "
           f"{'crowd p99':>9} {'turns/s':>7} {'ceiling':>7} {'crossed':>7} {'paced/s':>7} "
           f"{'paced p99':>9}")
     for r in rows:
         print(f"{r['size']:>8} {r['import_rate']:>8.0f} {r['teach_ms']:>8.1f} "
-              f"{r['startup_s']:>7.2f} {r['rss_mb']:>6.0f} {r['median_ms']:>7.1f} "
+              f"{r['startup_s']:>7.2f} {r['ready_s']:>7.2f} {r['rss_mb']:>6.0f} "
+              f"{r['median_ms']:>7.1f} "
               f"{r['p99_ms']:>6.1f} {r['reasoning_median_ms']:>9.1f} "
               f"{r['reasoning_p99_ms']:>6.1f} {r['ratio']:>7.2f} {r['crowd_p99_ms']:>9.1f} "
               f"{r['crowd_rate']:>7.0f} {r['parse_ceiling']:>7.0f} {r['crossed']:>7} "

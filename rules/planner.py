@@ -20,11 +20,6 @@ class Planner:
         self.world = World()
         self.reasoner = Reasoner(self.book, exposure)
 
-    def warm_up(self) -> None:
-        """Solve one tiny program: the first solve of a process pays clingo's set-up."""
-        warm = Reasoner(RuleBook([_warm_triple()]), Exposure())
-        warm.reason(Situation("warm-up", said=(("warm", True),)))
-
     def learned(self, triple: TripleRecord) -> None:
         """Knowledge changed: a triple was added, completed, confirmed or retracted."""
         self.book.update(triple)
@@ -43,6 +38,12 @@ class Planner:
     def program(self, situation: Situation | None = None) -> str:
         """The program text that is solved for a situation (or all knowledge)."""
         return self.reasoner.program(situation)
+
+
+def warm_up() -> None:
+    """Solve one tiny program: the first solve of a process pays clingo's set-up."""
+    warm = Reasoner(RuleBook([_warm_triple()]), Exposure())
+    warm.reason(Situation("warm-up", said=(("warm", True),)))
 
 
 def _warm_triple() -> TripleRecord:

@@ -2,8 +2,10 @@
 
 from __future__ import annotations
 
+import gc
 import io
 import sqlite3
+import sys
 import threading
 from collections.abc import Iterator
 from datetime import datetime, timedelta
@@ -101,6 +103,25 @@ def test_a_restarted_mind_reasons_with_what_the_database_holds(db_path: str) -> 
                 for t in second.known()] == [
             (t.id, t.problem, t.cause, t.solution, t.contexts, t.created_at, t.support)
             for t in stored]
+
+
+def test_the_index_built_after_start_up_serves_the_first_turns_and_then_steps_aside(
+        db_path: str) -> None:
+    # Start-up answers before the planner's index is built; a turn that needs it waits for
+    # it, a lesson taught meanwhile is not lost, and once it is built the interpreter switches
+    # threads and collects cycles as before.
+    with Mind(db_path) as first:
+        say_all(first, "Max", MAX_LINES)
+    interval, collecting = sys.getswitchinterval(), gc.isenabled()
+    with Mind(db_path) as second:
+        second.meet("Anna")  # a lesson told to the planner before its index exists
+        second.hear("It is raining.", DAY1)
+        second.hear("I will get wet.", DAY1)
+        second.hear("Yes.", DAY1)
+        assert second.hear("By taking an umbrella.", DAY1).text == "OK, good to know."
+        assert say_all(second, "Tina", ("I am freezing.",), day=2) == [TINA_REPLY]
+        assert len(second.known_ids()) == 2
+        assert (sys.getswitchinterval(), gc.isenabled()) == (interval, collecting)
 
 
 def test_thanks_for_the_bodys_suggestion_confirm_it(mind: Mind) -> None:
