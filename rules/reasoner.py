@@ -566,8 +566,12 @@ class Reasoner:
         if not triples:
             return Reasoning(suggestion=None)
         facts: list[Symbol] = [*self.static, *situation_facts(replace(situation, person=ASKER))]
+        # The encoding only compares supports: given as ranks, a confirmation that changes no
+        # order leaves the program as it was, and its answer is kept (see `solve`).
+        ranks = {n: rank for rank, n in enumerate(sorted({max(t.support, 1) for t in triples}),
+                                                  start=1)}
         for triple in triples:
-            facts.extend(triple_facts(triple))
+            facts.extend(triple_facts(triple, ranks[max(triple.support, 1)]))
         answer = read_answer(solve(facts, explain))
         by_id = {t.id: t for t in triples}
         suggestion = None

@@ -59,14 +59,18 @@ class Situation:
     rejected: tuple[str, ...] = ()
 
 
-def triple_facts(triple: TripleRecord) -> list[Symbol]:
+def triple_facts(triple: TripleRecord, support: int | None = None) -> list[Symbol]:
     """The facts compiled from one active triple: `leads_to` for a consequence, `comes_from`
-    for an origin, then its solution, support, contexts and safety flags."""
+    for an origin, then its solution, support, contexts and safety flags.
+
+    `support` stands in for the triple's own: the encoding only compares supports, so a
+    program may give them as their rank among its triples (see `Reasoner`).
+    """
     t = Number(triple.id)
     # What the cause is to the problem: what it leads to, or where it came from (its origin).
     relation = "comes_from" if triple.origin else "leads_to"
     facts = [Function(relation, [t, String(triple.problem.key), String(triple.cause.key)]),
-             Function("support", [t, Number(max(triple.support, 1))])]
+             Function("support", [t, Number(support or max(triple.support, 1))])]
     if triple.solution is not None:
         facts.append(Function("solves", [t, String(triple.cause.key),
                                          String(triple.solution.key)]))

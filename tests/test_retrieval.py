@@ -22,7 +22,14 @@ from apprentice.knowledge.records import (
 )
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.rules.reasoner import Reasoner, Reasoning, RuleBook, solve
-from apprentice.rules.schema import Exposure, Situation, exposure_facts, situation_facts
+from apprentice.rules.schema import (
+    Exposure,
+    Situation,
+    exposure_facts,
+    read_answer,
+    situation_facts,
+    triple_facts,
+)
 
 AT = datetime(2026, 12, 14, 9)
 WORDS = [f"c{i}" for i in range(14)]
@@ -225,3 +232,32 @@ def test_a_question_asked_again_is_answered_from_memory_but_never_stale(
     book.update(replace(tea, credits=(*tea.credits, Credit("Eve", "solution", AT))))
     assert suggested("Tina") == 2  # more support changed the facts: solved again
     assert len(grounded) > solved
+
+
+def test_supports_given_as_ranks_give_the_answer_of_the_supports_themselves() -> None:
+    # The reasoner hands clingo each support as its rank among the program's triples (so a
+    # confirmation that changes no order keeps the program, and its kept answer, the same).
+    rng = random.Random(31)
+    exposure = Exposure((("weather", "going_out"),))
+    static = exposure_facts(exposure)
+    compared = 0
+    for _ in range(10):
+        triples = [replace(t, credits=t.credits * rng.randint(1, 4)) if rng.random() < 0.5
+                   else t for t in _knowledge(rng, rng.randint(5, 40))]
+        reasoner = Reasoner(RuleBook(triples), exposure)
+        for _ in range(20):
+            situation = _situation(rng)
+            relevant = reasoner.relevant(situation)
+            facts = [*static, *situation_facts(replace(situation, person="asker"))]
+            for triple in relevant:
+                facts.extend(triple_facts(triple))
+            shown = solve(facts, explain=True)
+            plain = read_answer(shown)
+            ranked = reasoner._solve(situation, relevant, explain=True)
+            assert [t for _, t, _ in plain.suggested] == (
+                [ranked.suggestion.triple.id] if ranked.suggestion else []), situation
+            assert [t for _, t in plain.unsolved] == [t.id for t in ranked.unsolved]
+            assert [(a.triple, a.depth) for a in plain.chain] == [
+                (link.triple.id, link.depth) for link in ranked.chain]
+            compared += 1
+    assert compared == 200
