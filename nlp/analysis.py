@@ -17,6 +17,7 @@ from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept
+from apprentice.nlp.anchors import Anchors
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
 from apprentice.nlp.concepts import LINKING, about_person, is_known_word, negate
 from apprentice.nlp.idioms import IdiomReader
@@ -179,8 +180,10 @@ class SemanticAnalyser:
         for label in ("fillers", "softeners", "acknowledgements"):
             self._padding.add(label, [nlp.make_doc(p) for p in getattr(self.lexicon, label)])
         self._questions = Matcher(nlp.vocab, validate=True)
-        for label, pattern in patterns("questions"):
+        questions = patterns("questions")
+        for label, pattern in questions:
             self._questions.add(label, [pattern])
+        self._asking = Anchors(pattern for _, pattern in questions)  # else skip the Matcher
         self.screen = screen_for(nlp)
         self.idioms = IdiomReader(nlp)
         # Laughter is read as a mood, not as words of the concept ("My hubby is famished lol").
@@ -345,7 +348,8 @@ class SemanticAnalyser:
                     or before.kind == "question")
 
     def _knowledge_question(self, doc: Doc) -> tuple[str | None, Concept | None]:
-        for match_id, _s, e in sorted(self._questions(doc), key=lambda m: m[1] - m[2]):
+        matches = () if self._asking.absent(doc) else self._questions(doc)
+        for match_id, _s, e in sorted(matches, key=lambda m: m[1] - m[2]):
             label = self.nlp.vocab.strings[match_id]
             rest = doc[e:]
             if label == "ask_everything":

@@ -1,14 +1,15 @@
 """Context extraction: which contexts an utterance is about, and what it says of the situation.
 
 Tags, situation words and activities are lexicons in data/contexts.yaml, matched on both the
-lower-case text and the lemmas with spaCy's Matcher, so "raining", "rained" and "rain" all count.
+lower-case text and the lemmas with spaCy's PhraseMatcher, so "raining", "rained" and "rain" all
+count.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-from spacy.matcher import Matcher
+from spacy.matcher import PhraseMatcher
 from spacy.tokens import Doc
 from spacy.vocab import Vocab
 
@@ -39,7 +40,8 @@ class ContextExtractor:
     def __init__(self, vocab: Vocab, lexicon: ContextLexicon | None = None) -> None:
         self.lexicon = lexicon or context_lexicon()
         self.vocab = vocab
-        self._matcher = Matcher(vocab)
+        self._by_text = PhraseMatcher(vocab, attr="LOWER")
+        self._by_lemma = PhraseMatcher(vocab, attr="LEMMA")
         for tag, words in self.lexicon.tags.items():
             self._add(f"tag:{tag}", words)
         for key, values in self.lexicon.situation.items():
@@ -51,10 +53,9 @@ class ContextExtractor:
 
     def _add(self, label: str, phrases: tuple[str, ...]) -> None:
         """One family of patterns: each phrase matches by lower-case text or by lemma."""
-        for phrase in phrases:
-            words = phrase.split()
-            self._matcher.add(label, [[{"LOWER": w} for w in words],
-                                      [{"LEMMA": w} for w in words]])
+        docs = [Doc(self.vocab, words=phrase.split(), lemmas=phrase.split()) for phrase in phrases]
+        self._by_text.add(label, docs)
+        self._by_lemma.add(label, docs)
 
     def extract(self, analysis: Analysis) -> ContextReading:
         """Read the contexts of an analysed utterance."""
@@ -62,7 +63,9 @@ class ContextExtractor:
             return ContextReading()
         words = [text for text, _ in analysis.tokens]
         doc = Doc(self.vocab, words=words, lemmas=[lemma for _, lemma in analysis.tokens])
-        labels = sorted({self.vocab.strings[match_id] for match_id, _, _ in self._matcher(doc)})
+        labels = sorted({self.vocab.strings[match_id]
+                         for matcher in (self._by_text, self._by_lemma)
+                         for match_id, _, _ in matcher(doc)})
         tags = tuple(label.split(":", 1)[1] for label in labels if label.startswith("tag:"))
         if analysis.negated or analysis.kind == "question":
             # "It is not raining" says nothing certain, nor does "Is it raining?".

@@ -84,11 +84,16 @@ def eased(clause: Clause) -> bool:
 def pleasant(clause: Clause) -> bool:
     """The state is a pleasant one: a positive word and no negative one ("It's warm and
     sunny", "nice and cool", "The puppy is so cute")."""
-    words = lexicon()
     states = _states(clause.head) if clause.head is not None and not clause.negated else set()
-    good = states & (words.positive | words.good_states)
+    good = states & _pleasant()
     bad = states & _unpleasant()
     return bool(good) and not bad - {"warm", "hot", "cool"}
+
+
+@functools.cache
+def _pleasant() -> frozenset[str]:
+    words = lexicon()
+    return words.positive | words.good_states
 
 
 @functools.cache
