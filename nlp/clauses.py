@@ -158,13 +158,21 @@ def _is_negated(head: Token, clause_head: Token) -> bool:
     return False
 
 
+def _aux_subject(head: Token) -> Token | None:
+    """A subject the parser hung on the verb's auxiliary ("My husband is absolutely starving":
+    "husband" under "is")."""
+    return next((g for a in head.children if a.dep_ in ("aux", "auxpass")
+                 for g in a.children if g.dep_ in ("nsubj", "nsubjpass")), None)
+
+
 def read_clause(clause_head: Token) -> Clause:
     """Read the clause headed by `clause_head`."""
     words = lexicon()
     head = _unwrap(clause_head)
     kids = {c.dep_: c for c in head.children}
     copula_kids = {c.dep_: c for c in clause_head.children}
-    subject_token = kids.get("nsubj") or kids.get("nsubjpass") or copula_kids.get("nsubj")
+    subject_token = kids.get("nsubj") or kids.get("nsubjpass") or copula_kids.get("nsubj") \
+        or _aux_subject(head)
     subject = subject_token.lemma_.lower() if subject_token is not None else None
     content_head = head
     if head.lemma_ == "be" and ("acomp" in kids or "attr" in kids):

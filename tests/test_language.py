@@ -140,6 +140,9 @@ def test_generation(concept: Concept, ing: str, bare: str, does: str) -> None:
     ("The music is way too loud!", "loud music", "the music"),
     ("It is freezing.", "freeze", ""), ("The weather is freezing", "freeze", ""),
     ("I am dead tired", "tired", ""),
+    # The parser hangs the subject on "is" when an adverb comes between: still the husband's.
+    ("My husband is absolutely starving.", "hungry", "my husband"),
+    ("The kids are absolutely freezing.", "freeze", "the kids"),
 ])
 def test_what_a_clause_is_about(analyser: SemanticAnalyser, text: str, key: str,
                                 subject: str) -> None:
