@@ -34,8 +34,7 @@ class PlannerActor(Shell):
 
     name = "planner"
 
-    def __init__(self, triples: tuple[TripleRecord, ...] | RuleTable | RuleBook | Future[RuleBook]
-                 ) -> None:
+    def __init__(self, triples: tuple[TripleRecord, ...] | RuleTable | Future[RuleBook]) -> None:
         super().__init__()
         self._indexing = triples if isinstance(triples, Future) else None
         self._planner = None if isinstance(triples, Future) else Planner(

@@ -321,18 +321,19 @@ STOP_SECONDS = 5.0
 def _index(table: RuleTable, indexing: Future[RuleBook], collecting: bool) -> None:
     """Build the planner's index of the rows (on the indexer's thread), then end start-up:
     the switch interval and the collector are back before the planner gets the index."""
-    if not indexing.set_running_or_notify_cancel():
-        _settle(collecting)
-        return  # the mind stopped before
-    try:
-        with _yielding():
-            book = RuleBook(table)
-    except Exception as exc:  # noqa: BLE001 - the planner raises it when asked
-        _settle(collecting)
-        indexing.set_exception(exc)
-        return
+    book: RuleBook | None = None
+    error: Exception | None = None
+    if indexing.set_running_or_notify_cancel():  # else the mind stopped before
+        try:
+            with _yielding():
+                book = RuleBook(table)
+        except Exception as exc:  # noqa: BLE001 - the planner raises it when asked
+            error = exc
     _settle(collecting)
-    indexing.set_result(book)
+    if error is not None:
+        indexing.set_exception(error)
+    elif book is not None:
+        indexing.set_result(book)
 
 
 _yielders = 0

@@ -358,10 +358,8 @@ class KnowledgeBase:
         equal versions mean nothing changed, whichever process wrote.
         """
         with self._read() as connection:
-            newest = connection.scalar(select(func.max(PROVENANCE.c.id))) or 0
-            retracted = connection.scalar(select(func.count()).select_from(TRIPLE).where(
-                TRIPLE.c.retracted_at.is_not(None))) or 0
-            return int(newest), int(retracted)
+            newest, retracted, _, _ = connection.execute(MARKS).one()
+            return int(newest or 0), int(retracted or 0)
 
     def retracted_ids(self) -> set[int]:
         """The ids of every retracted triple."""

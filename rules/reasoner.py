@@ -458,10 +458,10 @@ def _keys(triple: TripleRecord) -> tuple[str, str, str | None, bool]:
 
 def _link(triple: TripleRecord | None) -> tuple[str, str, bool] | None:
     """What a triple is as a link of the indexes (None: none, e.g. an unsafe triple)."""
-    if triple is None or any(c is not None and c.unsafe
-                             for c in (triple.problem, triple.cause, triple.solution)):
+    if triple is None:
         return None
-    return (triple.problem.key, triple.cause.key, triple.origin)
+    problem, cause, _, blocked = _keys(triple)
+    return None if blocked else (problem, cause, triple.origin)
 
 
 class _Records(MutableMapping[int, TripleRecord]):
