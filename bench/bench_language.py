@@ -42,7 +42,7 @@ from apprentice.nlp.analysis import SemanticAnalyser  # noqa: E402
 from apprentice.nlp.context import ContextExtractor  # noqa: E402
 from apprentice.nlp.dialogue import LearningDialogue  # noqa: E402
 from apprentice.nlp.events import classify  # noqa: E402
-from apprentice.nlp.meaning import close_keys  # noqa: E402
+from apprentice.nlp.meaning import close_keys, same_keys  # noqa: E402
 from apprentice.nlp.normaliser import Normaliser  # noqa: E402
 from apprentice.nlp.pipeline import load_pipeline  # noqa: E402
 from apprentice.nlp.preteach import preteach  # noqa: E402
@@ -166,7 +166,9 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
                 continue
             concept_all += 1
             other_key = bench.key(other)
-            ok = (key == other_key) == same
+            # Met: the same key, or the same words in other forms (nlp/meaning.py: same_keys).
+            met = key == other_key or (key is not None and other_key in same_keys(key))
+            ok = met == same
             concept_ok += ok
             # Not met, but close enough that the robot asks "Do you mean like ...?"
             checked += same and not ok and other_key in close_keys(key)

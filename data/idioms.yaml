@@ -172,6 +172,14 @@ idioms:
     means: "broken"
     example: "The lift is on the blink."
     plain: "The lift is broken."
+  - says: "out of order"
+    means: "not working"
+    example: "The lift is out of order again."
+    plain: "The lift is not working again."
+  - says: "out of juice|charge|battery"
+    means: "dead"
+    example: "My phone is out of juice."
+    plain: "My phone is dead."
   # -- a need said strongly -------------------------------------------------------------------------
   - says: "be desperate for"
     then: [DET, NOUN, PROPN, ADJ]

@@ -97,11 +97,14 @@ def is_content(token: Token) -> bool:
 
 
 def _rates_ailment(token: Token) -> bool:
-    """An evaluative word before an ailment ("rotten" in "a rotten cold")."""
+    """An evaluative word before an ailment ("rotten" in "a rotten cold"), or an -ing word
+    that says how it feels ("a splitting headache", "a hacking cough")."""
     words = lexicon()
-    return token.head.lemma_.lower() in words.ailments and (
-        token.lower_ in words.negative or token.lower_ in words.bad_states
-        or token.lower_ in words.degree)
+    head = token.head.lemma_.lower()
+    if head not in words.ailments and not head.endswith("ache"):
+        return False
+    return token.tag_ == "VBG" or token.lower_ in words.negative or \
+        token.lower_ in words.bad_states or token.lower_ in words.degree
 
 
 def _links_state(token: Token) -> bool:
@@ -124,9 +127,30 @@ def make_key(tokens: Iterable[Token]) -> str:
     A canonical word goes when a stronger word close to it is there: "freezing cold" is
     "freezing" (WordNet's `close:` words, data/wordnet.yaml), as "boiling hot" would be.
     """
-    lemmas = {key_lemma(t) for t in tokens if is_content(t)}
+    tokens = list(tokens)
+    joined = _hyphened(tokens)
+    lemmas = {joined.get(t.i) or key_lemma(t) for t in tokens if is_content(t)}
     close = lexicon().close
     return " ".join(sorted(lemmas - {close[w] for w in lemmas if w in close}))
+
+
+def _hyphened(tokens: Sequence[Token]) -> dict[int, str]:
+    """Words written with a hyphen that are one word ("wi-fi" is "wifi", "e-mail" is "email"):
+    when the joined word is known, or a part is no word of its own. "self-checkout" stays two
+    words, as "self checkout" is said."""
+    joined: dict[int, str] = {}
+    for left in tokens:
+        doc = left.doc
+        if left.i + 2 >= len(doc) or left.whitespace_ or not left.is_alpha:
+            continue
+        dash, right = doc[left.i + 1], doc[left.i + 2]
+        if dash.text != "-" or dash.whitespace_ or not right.is_alpha:
+            continue
+        word = f"{left.lower_}{right.lower_}"
+        if is_known_word(word) or not (is_known_word(left.lower_) and
+                                       is_known_word(right.lower_)):
+            joined[left.i] = joined[right.i] = word
+    return joined
 
 
 def concept_from(head: Token, tokens: Sequence[Token],

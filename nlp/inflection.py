@@ -14,7 +14,8 @@ from lemminflect import getAllLemmas, getInflection, getLemma
 
 from apprentice.knowledge.records import Concept
 
-__all__ = ["concept", "inflect", "inflect_first", "is_known_word", "label", "verb_lemma"]
+__all__ = ["concept", "inflect", "inflect_first", "is_known_word", "label", "verb_lemma",
+           "verb_forms"]
 
 
 @lru_cache(maxsize=8192)  # lemminflect copies its tables on every call; a turn asks a few times
@@ -34,6 +35,20 @@ def verb_lemma(word: str) -> str | None:
     """The verb a word is a form of ("freezing" -> "freeze"), if lemminflect knows one."""
     lemmas = getLemma(word, upos="VERB")
     return lemmas[0] if lemmas else None
+
+
+@lru_cache(maxsize=8192)
+def verb_forms(word: str) -> frozenset[str]:
+    """The forms a state said with a verb form may take instead: a past or -ing form's verb
+    and its participle ("frozen" -> freeze; "freezing" -> freeze, frozen; "spilt" -> spill,
+    spilled), a verb's participle ("cancel" -> cancelled). Not its -ing form: "training" is
+    no form of "train" a person states. A word that is no verb form has none ("dead")."""
+    lemmas = getAllLemmas(word).get("VERB", ())
+    forms = {form for lemma in lemmas
+             for form in (lemma, *getInflection(lemma, tag="VBN"))}
+    if word in lemmas:
+        forms -= set(lemmas)
+    return frozenset(forms - {word})
 
 
 @lru_cache(maxsize=8192)

@@ -22,6 +22,7 @@ from functools import cache
 
 from apprentice.knowledge.records import Concept, Equivalence
 from apprentice.nlp.concepts import LINKING
+from apprentice.nlp.inflection import is_known_word, verb_forms
 from apprentice.nlp.lexicon import DATA, lexicon
 
 
@@ -57,6 +58,48 @@ class Meanings:
 
     def __len__(self) -> int:
         return len(self._by_key)
+
+
+def same_keys(key: str) -> list[str]:
+    """The keys that say what a key says in other forms of its words, so the robot meets the
+    known one without asking: a participle for its verb ("frozen" is "freezing" is "freeze",
+    "spilt" is "spill"), a passive with "get" for the active ("my train got cancelled" is
+    "they cancelled my train"), and an ache for a part that hurts ("head hurt" is "have
+    headache", and back)."""
+    words = key.split()
+    bases = [words]
+    if "get" in words and any(w != "get" and _participle(w) for w in words):
+        bases.append([w for w in words if w != "get"])
+    keys: list[str] = [" ".join(sorted(bases[-1]))]
+    for base in bases:
+        for i, word in enumerate(base):
+            rest = {*base[:i], *base[i + 1:]}
+            for form in sorted(verb_forms(word)):
+                keys.append(_key(rest, form))
+                if "get" not in rest and _participle(form):
+                    keys.append(_key(rest | {"get"}, form))  # "they cancelled" / "got cancelled"
+        keys += _aches(set(base))
+    return [k for k in dict.fromkeys(keys) if k != key]
+
+
+def _participle(word: str) -> bool:
+    """A past participle of some verb ("cancelled", "stolen")."""
+    return any(word in verb_forms(lemma) for lemma in verb_forms(word))
+
+
+def _aches(words: set[str]) -> list[str]:
+    """ "my head hurts" as "I have a headache", and a known ache as its part hurting."""
+    found: list[str] = []
+    if {"hurt", "ache"} & words:
+        pain = {"hurt", "ache"} & words
+        for part in words - pain - {"not"}:
+            if is_known_word(f"{part}ache"):
+                found.append(_key(words - pain - {part} | {"have"}, f"{part}ache"))
+    for word in words:
+        if word.endswith("ache") and len(word) > 6 and is_known_word(word[:-4]):
+            rest = words - {word, "have"}
+            found += [_key(rest | {word[:-4]}, pain) for pain in ("hurt", "ache")]
+    return found
 
 
 def close_keys(key: str) -> list[str]:

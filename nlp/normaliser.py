@@ -31,9 +31,13 @@ class Normaliser:
         return concept.key if concept is not None else None
 
     def words_key(self, text: str) -> str | None:
-        """The sorted lemmas of all the content words of a phrase."""
+        """The sorted lemmas of all the content words of a phrase, an idiom read as the
+        words it means ("out of order" is "not working"), as the analyser reads it."""
         text, _ = clean(text, lexicon().max_chars)
         doc = self.nlp(text)
+        plain = self._analyser.idioms.plain(doc)
+        if plain is not None:
+            doc = self.nlp(plain)
         fillers = lexicon().fillers
         return make_key(t for t in doc if t.lower_ not in fillers) or None
 

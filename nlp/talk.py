@@ -18,7 +18,7 @@ from apprentice.knowledge.records import CONSEQUENCE, Concept, Teaching, TripleR
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import addressed, base, general, gerund
 from apprentice.nlp.context import ContextReading
-from apprentice.nlp.meaning import close_keys
+from apprentice.nlp.meaning import close_keys, same_keys
 from apprentice.nlp.safety import Verdict
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
@@ -133,6 +133,7 @@ class Talk:
         self.offered: set[str] = set()  # solutions suggested in this conversation
         self.declined: Verdict | None = None  # why a part about to be taught was declined
         self._turn: Turn | None = None
+        self._same_seen: dict[str, Concept | None] = {}
 
     @property
     def turn(self) -> Turn:
@@ -143,6 +144,7 @@ class Talk:
     def begin(self, turn: Turn) -> None:
         """Start answering an utterance."""
         self._turn = turn
+        self._same_seen = {}
 
     def forget(self) -> None:
         """Forget the half-learned parts; the last suggestion stays, for thanks and "Why?"."""
@@ -180,12 +182,26 @@ class Talk:
         return part
 
     def meant(self, concept: Concept) -> Concept | None:
-        """The known concept a phrase was learned to mean (nlp/meaning.py), if any; none
-        when the memory cannot say (the conversation goes on as with a new phrase)."""
+        """The known concept a phrase means (nlp/meaning.py), if any: one it was learned to
+        mean, or a known problem said with other forms of its words ("I'm frozen" when it
+        knows "I'm freezing"); none when the memory cannot say (the conversation goes on as
+        with a new phrase)."""
         try:
-            return self.memory.meaning(concept.key)
+            learned = self.memory.meaning(concept.key)
+            if learned is not None:
+                return learned
+            return self._same(concept.key)
         except KnowledgeError:
             return None
+
+    def _same(self, key: str) -> Concept | None:
+        """The known problem a key says in other word forms, unless the key is known itself;
+        asked once per key in a turn (a turn considers its problem more than once)."""
+        if key not in self._same_seen:
+            keys = same_keys(key)
+            found = self.memory.known_problem([key, *keys]) if keys else None
+            self._same_seen[key] = found if found is not None and found.key != key else None
+        return self._same_seen[key]
 
     def close_to(self, part: Part) -> Concept | None:
         """A known problem that the part may mean but that it is not (nlp/meaning.py)."""

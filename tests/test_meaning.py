@@ -17,7 +17,7 @@ from sqlalchemy import create_engine, inspect
 from apprentice.actors.system import Mind
 from apprentice.knowledge.db import MIGRATIONS
 from apprentice.knowledge.store import KnowledgeBase, KnowledgeError
-from apprentice.nlp.meaning import close_keys
+from apprentice.nlp.meaning import close_keys, same_keys
 
 AT = datetime(2026, 12, 14, 9)
 COLD = ("I am cold.", "I will get ill.", "Yes.", "Drink a hot tea.")
@@ -49,6 +49,33 @@ def test_unrelated_and_negated_phrases_may_mean_nothing_known() -> None:
     assert close_keys("parky not") == []  # a negated state is no problem to check
     assert "cold" not in close_keys("not shivery")
     assert all("cold" not in key.split() for key in close_keys("lift order out"))
+
+
+def test_other_forms_of_the_same_words_are_the_same_key() -> None:
+    assert "freeze" in same_keys("frozen") and "frozen" in same_keys("freeze")
+    assert "cancel train" in same_keys("cancelled get train")  # "my train got cancelled"
+    assert "spill tea" in same_keys("spilt tea") and "steal wallet" in same_keys("stolen wallet")
+    assert "have headache" in same_keys("head hurt") and "back hurt" in same_keys("backache have")
+    assert same_keys("hungry") == [] and all("dead" in k for k in same_keys("dead phone"))
+    assert "cold" not in same_keys("cold get")  # getting cold is not being cold
+    assert "cancel training" not in same_keys("cancel train")  # a noun is no verb form
+
+
+def test_other_forms_of_the_same_words_meet_the_known_problem_unasked(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    lessons = [("It's freezing in this shop.", "I'll catch a cold.", "Yes.", "Put on a jumper."),
+               ("My train got cancelled.", "I can't get home.", "Yes.", "Take the bus."),
+               ("I've got a splitting headache.", "I can't think.", "Yes.",
+                "Take a paracetamol.")]
+    for lesson in lessons:
+        assert talk.meet("Eli").script(*lesson)[-1].acts == ("learned",)
+    for said, solution in (("I'm absolutely frozen.", "put on a jumper"),
+                           ("They've cancelled my train!", "take the bus"),
+                           ("My head is killing me.", "take a paracetamol")):
+        reply = talk.meet("Ada", day=2).say(said)
+        assert reply.acts == ("suggest",) and solution in reply.text, said
+    assert kb.equivalences() == []  # nothing to learn: these are the same words
+    assert talk.meet("Bo", day=3).say("My laptop got stolen.").acts == ("ask_why",)
 
 
 # -- the dialogue -------------------------------------------------------------------------------

@@ -3,7 +3,7 @@ sessions:
   - speaker: Rosa
     turns:
       - say: Excuse me, the lift is out of order.
-        expect: {act: ask_why, matches: "why the lift being out of order is a problem"}
+        expect: {act: ask_why, matches: "why the lift not working is a problem"}
       - say: I can't get my pram upstairs.
         expect: {act: ask_solvable}
       - say: "Yes."
