@@ -76,6 +76,8 @@ prompts:
   lesson_ask_why: "So {condition}, you can {solution}. I would like to understand, why {problem} is a problem."
   suggest: "In order to avoid {cause}, {you} should {solution}."
   suggest_origin: "If it comes from {cause}, {you} should {solution}."
+  suggest_if: "If so, in order to avoid {cause}, {you} should {solution}."
+  suggest_if_origin: "If so, and if it comes from {cause}, {you} should {solution}."
   welcome: "You're welcome."
   glad: "Good to hear."
   greet: "Hello! How can I help you?"
@@ -147,6 +149,8 @@ acts:
   lesson_ask_why: ask_why
   suggest: suggest
   suggest_origin: suggest
+  suggest_if: suggest
+  suggest_if_origin: suggest
   welcome: welcome
   glad: chat
   greet: chat
@@ -266,6 +270,18 @@ states:
       "yes": {do: accept_meaning}
       "no": {do: consider_held_problem}   # a new problem of its own: the robot asks why
       dont_know: {do: consider_held_problem}
+  checked:            # "Do you mean like being cold? If so, ...": a suggestion on a meaning
+    events:
+      "yes": {do: accept_meaning}         # stored; the suggestion is said again, plainly
+      thanks: {do: accept_meaning_thanked}
+      thanks_goodbye:
+        do: accept_meaning_thanked
+        outcomes:
+          thanked: {then: idle, say: [welcome, goodbye]}
+      "no": {do: consider_held_problem}   # not what it means: a new problem, asked about
+      dont_know: {do: consider_held_problem}
+      negated: {do: consider_held_problem}
+      another: {do: reject_suggestion}
   ask_problem:
     prompt: ask_problem
     events:
@@ -338,6 +354,7 @@ actions:
     new: {say: ask_why, then: ask_why}
     told: {say: ask_solvable_told, then: ask_solvable}    # its cause in the same sentence
     check: {say: check_meaning, then: check_meaning}       # close to a known problem
+    check_suggest: {say: [check_meaning, suggest_if], then: checked}   # ... with a solution
     not_saved: {say: failed_save}
     unsafe: {do: decline}                                  # never learned or repeated
   consider_statement:      # a statement may still show a known problem
@@ -345,17 +362,22 @@ actions:
     known: {say: ask_solvable_known, then: ask_solvable}
     activity: {say: nice_time}                             # "I am going out"
     check: {say: check_meaning, then: check_meaning}
+    check_suggest: {say: [check_meaning, suggest_if], then: checked}
     statement: {say: chat_statement}
   consider_possible_problem:   # it may be a problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
     ask: {say: ask_is_problem, then: ask_is_problem}
     check: {say: check_meaning, then: check_meaning}
+    check_suggest: {say: [check_meaning, suggest_if], then: checked}
   consider_held_problem:   # yes, it is a problem
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
     new: {say: [ask_why], then: ask_why}
     nothing_held: {say: chat_ok, then: idle}
+  accept_meaning_thanked:  # thanks for a suggestion on a meaning: stored, and confirmed
+    thanked: {say: welcome, then: idle}
+    not_saved: {say: failed_save, then: idle}
   accept_meaning:          # yes, the phrase means the known concept: stored, then considered
     suggest: {say: suggest, then: suggested}
     known: {then: ask_solvable, say: ask_solvable_known}

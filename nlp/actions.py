@@ -72,12 +72,20 @@ def _ask_known(talk: Talk, problem: Part, triple: TripleRecord) -> Outcome:
 
 
 def _check(talk: Talk, part: Part, meant: Concept) -> Outcome:
-    """A phrase close to a known problem: ask whether it means it (outcome `check`)."""
-    talk.slots = Slots(held=part, meant=meant, suggestion=talk.slots.suggestion)
-    return Outcome("check", {"meaning": gerund(meant)})
+    """A phrase close to a known problem: ask whether it means it (outcome `check`), and when
+    the known problem has a solution, offer it on that condition (`check_suggest`: "Do you mean
+    like being cold? If so, ..."), so a yes or a thanks both teach the robot the phrase."""
+    reasoning = talk.reason_about(meant.key)
+    if reasoning.suggestion is None:
+        talk.slots = Slots(held=part, meant=meant, suggestion=talk.slots.suggestion)
+        return Outcome("check", {"meaning": gerund(meant)})
+    offer = talk.suggest(reasoning.suggestion)
+    talk.slots.held, talk.slots.meant = part, meant
+    return Outcome("check_suggest", {**offer.words, "meaning": gerund(meant)}, offer.about)
 
 
-@action("consider_problem", "suggest", "known", "new", "told", "not_saved", "unsafe", "check")
+@action("consider_problem", "suggest", "known", "new", "told", "not_saved", "unsafe", "check",
+        "check_suggest")
 def consider_problem(talk: Talk) -> Outcome:
     """A problem was stated: suggest a known solution, or start learning about it (never one
     the safety screen flags: outcome `unsafe`)."""
@@ -116,7 +124,8 @@ def consider_problem(talk: Talk) -> Outcome:
     return Outcome("new", {"problem": gerund(problem.shown)})
 
 
-@action("consider_statement", "suggest", "known", "activity", "statement", "check")
+@action("consider_statement", "suggest", "known", "activity", "statement", "check",
+        "check_suggest")
 def consider_statement(talk: Talk) -> Outcome:
     """A statement that is not a complaint: it may still show a known problem, unless it says
     the trouble is over ("I was cold earlier but I'm warm now.")."""
@@ -139,14 +148,14 @@ def _statement(talk: Talk) -> Outcome:
     return Outcome("activity" if talk.turn.reading.activities else "statement")
 
 
-@action("consider_possible_problem", "suggest", "known", "ask", "check")
+@action("consider_possible_problem", "suggest", "known", "ask", "check", "check_suggest")
 def consider_possible_problem(talk: Talk) -> Outcome:
     """It may be a problem ("I left my umbrella on the bus"): a known one gets its solution
     (unless said laughing), else the robot asks whether it is a problem, holding what was
     said (outcome `ask`)."""
     if not talk.turn.analysis.laughing:  # a joke ("haha") hears no advice before a yes
         outcome = _statement(talk)
-        if outcome.name in ("suggest", "known", "check"):
+        if outcome.name in ("suggest", "known", "check", "check_suggest"):
             return outcome
     talk.slots = Slots(held=talk.problem_part(), suggestion=talk.slots.suggestion)
     return Outcome("ask", {"problem": gerund(talk.slots.held.shown)})  # type: ignore[union-attr]
@@ -189,6 +198,20 @@ def accept_meaning(talk: Talk) -> Outcome:
     except KnowledgeError as exc:
         return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
     return _consider(talk, replace(held, concept=meant, spoken=held.shown))
+
+
+@action("accept_meaning_thanked", "thanked", "not_saved")
+def accept_meaning_thanked(talk: Talk) -> Outcome:
+    """Thanks for a suggestion offered on a meaning ("If so, ..."): the person took it, so the
+    phrase means the known problem; the equivalence is committed and the suggestion confirmed."""
+    held, meant = talk.slots.held, talk.slots.meant
+    if held is not None and meant is not None and held.verdict is None:
+        try:
+            talk.memory.learn_meaning(held.concept.key, held.concept.label, meant.key,
+                                      talk.person, talk.turn.at)
+        except KnowledgeError as exc:
+            return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
+    return confirm_suggestion(talk)
 
 
 @action("hold_solution", "held")

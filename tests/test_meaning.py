@@ -21,6 +21,8 @@ from apprentice.nlp.meaning import close_keys, same_keys
 
 AT = datetime(2026, 12, 14, 9)
 COLD = ("I am cold.", "I will get ill.", "Yes.", "Drink a hot tea.")
+CHECKED = ("check_meaning", "suggest")  # "Do you mean like being cold? If so, ..."
+OFFER = "If so, in order to avoid getting ill, you should drink a hot tea."
 
 
 def teach_cold(talk: Conversation) -> None:
@@ -84,7 +86,7 @@ def test_yes_stores_who_said_it_and_when_and_the_next_person_is_not_asked(
         talk: Conversation, kb: KnowledgeBase) -> None:
     teach_cold(talk)
     check = talk.meet("Ada", day=2).say("I'm so parky.")
-    assert (check.text, check.acts) == ("Do you mean like being cold?", ("check_meaning",))
+    assert (check.text, check.acts) == (f"Do you mean like being cold? {OFFER}", CHECKED)
     assert kb.equivalences() == []  # nothing is stored before the yes
     reply = talk.say("Yes.")
     assert reply.acts == ("suggest",) and "drink a hot tea" in reply.text
@@ -100,11 +102,31 @@ def test_no_makes_it_a_new_problem_and_stores_nothing(talk: Conversation,
                                                       kb: KnowledgeBase) -> None:
     teach_cold(talk)
     talk.meet("Cy", day=2)
-    assert talk.say("I feel shivery.").acts == ("check_meaning",)
+    assert talk.say("I feel shivery.").acts == CHECKED
     reply = talk.say("No.")
     assert reply.acts == ("ask_why",) and "why feeling shivery is a problem" in reply.text
     assert kb.equivalences() == []
-    assert talk.meet("Dee", day=3).say("I feel shivery.").acts == ("check_meaning",)
+    assert talk.meet("Dee", day=3).say("I feel shivery.").acts == CHECKED
+
+
+def test_thanks_for_the_offer_on_a_meaning_stores_it_and_confirms_the_suggestion(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    teach_cold(talk)
+    assert talk.meet("Ada", day=2).say("I'm so parky.").acts == CHECKED
+    assert talk.say("Thanks, I'll do that.").acts == ("welcome",)
+    [word] = kb.equivalences()
+    assert (word.phrase_key, word.concept.key, word.person) == ("parky", "cold", "Ada")
+    [triple] = kb.triples()
+    assert triple.support == 2  # the teacher's and Ada's
+    assert talk.meet("Ben", day=3).say("I am parky.").acts == ("suggest",)
+
+
+def test_a_known_problem_without_a_solution_is_only_checked(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    assert talk.meet("Eli").script("I am cold.", "I will get ill.", "No.")[-1].acts == (
+        "sympathize",)
+    check = talk.meet("Ada", day=2).say("I'm so parky.")
+    assert (check.text, check.acts) == ("Do you mean like being cold?", ("check_meaning",))
 
 
 def test_nothing_close_known_means_no_check(talk: Conversation, kb: KnowledgeBase) -> None:
@@ -127,7 +149,7 @@ def test_through_the_actors_on_postgresql_a_yes_serves_the_next_robot(pg_url: st
         mind.meet("Eli")
         assert [mind.hear(line, AT).acts for line in COLD][-1] == ("learned",)
         mind.meet("Ada")
-        assert mind.hear("I'm so parky.", AT).text == "Do you mean like being cold?"
+        assert mind.hear("I'm so parky.", AT).text == f"Do you mean like being cold? {OFFER}"
         assert "drink a hot tea" in mind.hear("Yes.", AT).text
     with Mind(pg_url, robot="gate") as mind:  # another robot on the same knowledge
         mind.meet("Ben")
@@ -151,7 +173,7 @@ def test_a_phrase_another_running_robot_learns_serves_this_one_from_its_next_tur
         atrium.meet("Ben")  # a conversation in progress while the other robot learns
         assert atrium.hear("Hello.", AT).text
         gate.meet("Ada")
-        assert gate.hear("I'm so parky.", AT).acts == ("check_meaning",)
+        assert gate.hear("I'm so parky.", AT).acts == CHECKED
         assert "drink a hot tea" in gate.hear("Yes.", AT).text
         reply = atrium.hear("I am parky.", AT)
         assert reply.acts == ("suggest",) and "drink a hot tea" in reply.text
@@ -232,7 +254,7 @@ def test_kb_words_why_and_forget(talk: Conversation, kb: KnowledgeBase, db_path:
     forgot = _kb("forget", "w1", "--yes", "--db", db_path)
     assert forgot.returncode == 0 and "Forgot w1" in forgot.stdout
     assert kb.equivalences() == [] and len(kb.triples()) == 1  # the triple stays
-    assert talk.meet("Ben", day=2).say("I am parky.").acts == ("check_meaning",)
+    assert talk.meet("Ben", day=2).say("I am parky.").acts == CHECKED
 
 
 def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
@@ -240,13 +262,13 @@ def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
     talk.meet("Kate").script("The lift isn't working.", "I can't get the pram upstairs.",
                              "Yes", "Use the other lift at the car park entrance.")
     check = talk.meet("Kevin", day=2).say("The elevator isn't working.")
-    assert (check.text, check.acts) == ("Do you mean like the lift not working?",
-                                        ("check_meaning",))
+    assert check.acts == CHECKED and check.text.startswith(
+        "Do you mean like the lift not working? If so, ")
     assert "use the other lift" in talk.say("Yes.").text
     talk.meet("Sam").script("I lost my wallet.", "I can't pay for anything.", "Yes",
                             "Go to the lost property office.")
     check = talk.meet("Megan", day=2).say("I can't find my wallet anywhere.")
-    assert (check.text, check.acts) == ("Do you mean like losing your wallet?",
-                                        ("check_meaning",))
+    assert check.acts == CHECKED and check.text.startswith(
+        "Do you mean like losing your wallet? If so, ")
     assert talk.say("No.").acts == ("ask_why",)  # a no leaves it a problem of its own
     assert {e.phrase_key for e in kb.equivalences()} == {"elevator not work"}

@@ -1,6 +1,7 @@
 name: "\"Do you mean like being cold?\" - no, so it is a new problem, and nothing is stored"
 description: >
-  A no makes the phrase a problem of its own: the robot asks why, as with any new problem, and
+  The robot checks, offering the known solution on that condition; a no makes the phrase a
+  problem of its own: the robot asks why, as with any new problem, and
   learns nothing about what the words mean, so the next person is asked again. A problem that
   is close to nothing known (tired, when only cold is known) and an unrelated one (a late train)
   are never checked.
@@ -10,7 +11,7 @@ sessions:
   - speaker: Cy
     turns:
       - say: I feel shivery.
-        expect: {act: check_meaning, text: "Do you mean like being cold?"}
+        expect: {act: [check_meaning, suggest], text: "Do you mean like being cold? If so, in order to avoid getting ill, you should drink a hot tea."}
       - say: "No."
         expect: {act: ask_why, not_act: suggest, matches: "why feeling shivery is a problem"}
       - say: I might have a fever.

@@ -1,7 +1,7 @@
 name: "\"Do you mean like being cold?\" - yes, and the next person meets being cold without being asked"
 description: >
   "parky" is close to cold (WordNet puts it beside chilly) but not the same word. The robot knows
-  about being cold, so it checks; Ada's yes is stored, Ada gets the solution, and Ben, the next
+  about being cold, so it checks, offering the solution on that condition; Ada's yes is stored, Ada gets the solution, and Ben, the next
   day, is not asked again. Being bored is close to nothing known: no check, the usual why.
 knowledge:
   - {problem: I am cold, cause: I will get ill, solution: drink a hot tea, taught_by: Eli}
@@ -9,7 +9,7 @@ sessions:
   - speaker: Ada
     turns:
       - say: I'm so parky.
-        expect: {act: check_meaning, text: "Do you mean like being cold?"}
+        expect: {act: [check_meaning, suggest], text: "Do you mean like being cold? If so, in order to avoid getting ill, you should drink a hot tea."}
       - say: "Yes."
         expect: {act: suggest, solution: drink a hot tea, text: "In order to avoid getting ill, you should drink a hot tea."}
       - say: Thanks!
