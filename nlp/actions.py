@@ -211,7 +211,7 @@ def accept_meaning_thanked(talk: Talk) -> Outcome:
                                       talk.person, talk.turn.at)
         except KnowledgeError as exc:
             return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
-    return confirm_suggestion(talk)
+    return _confirm(talk)
 
 
 @action("hold_solution", "held")
@@ -383,6 +383,10 @@ def decline(talk: Talk) -> Outcome:
 @action("confirm_suggestion", "thanked")
 def confirm_suggestion(talk: Talk) -> Outcome:
     """Thanks right after a suggestion confirm its triple."""
+    return _confirm(talk)
+
+
+def _confirm(talk: Talk) -> Outcome:
     suggestion = talk.slots.suggestion
     if suggestion is not None:
         try:
