@@ -127,7 +127,7 @@ BARE_CONTRACTIONS = {
     "couldnt": "couldn't", "shouldnt": "shouldn't", "wouldnt": "wouldn't", "youre": "you're",
     "theyre": "they're", "thats": "that's", "whats": "what's",
     "youve": "you've", "weve": "we've", "theyve": "they've", "theres": "there's",
-    "shes": "she's", "itll": "it'll", "youll": "you'll", "theyll": "they'll",
+    "shes": "she's", "hes": "he's", "itll": "it'll", "youll": "you'll", "theyll": "they'll",
     "wouldve": "would've", "couldve": "could've", "shouldve": "should've", "aint": "ain't"
 }
 BARE = re.compile(r"\b(" + "|".join(BARE_CONTRACTIONS) + r")\b", re.IGNORECASE)

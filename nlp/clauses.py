@@ -38,6 +38,8 @@ TIME_NOUNS = frozenset({"while", "moment", "minute", "minutes", "hour", "hours",
                         "second", "seconds", "day", "days", "night", "week", "time", "now",
                         "today", "tonight", "morning", "evening", "afternoon", "weekend",
                         "here", "there", "way", "case"})
+# Objects of "to" that only say how much ("freezing to death", "soaked to the skin").
+DEGREE_OBJECTS = frozenset({"death", "bone", "skin", "core", "tears", "bits"})
 
 
 @dataclass(frozen=True)
@@ -90,15 +92,18 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         return [head]
     chosen = [head]
     bare = not any(c.dep_ in PHRASE_DEPS or c.dep_ == "prt" for c in head.children)
+    moved = any(c.dep_ in ("dobj", "prt") for c in head.children)  # "get the pram up to ..."
     for child in head.children:
-        if child.dep_ == "prep" and head.pos_ == "VERB" and _kept_prep(child, bare, full):
+        if child.dep_ == "prep" and head.pos_ == "VERB" and \
+                _kept_prep(child, bare or moved, full):
             chosen.extend(t for t in child.subtree if not t.is_punct)
             continue
         if child.dep_ == "auxpass" and child.lemma_ == "get":
             chosen.append(child)  # "you get dehydrated"
             continue
-        if child.dep_ in DROP_DEPS or _locative(child):
-            continue
+        if child.dep_ in DROP_DEPS or _locative(child) or (child.dep_ == "ccomp" and
+                                                           child.i < head.i):
+            continue  # a clause before its verb is spliced on, not its object ("he's five, ...")
         if child.dep_ in PHRASE_DEPS or (child.dep_ == "advmod" and child.lower_ in PARTICLES) \
                 or (head.pos_ in ("NOUN", "PROPN") and child.dep_ in ("det", "amod", "compound",
                                                                        "poss", "nummod")):
@@ -112,10 +117,14 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
 def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:
     """Whether a verb's prepositional phrase belongs to its content phrase."""
     objects = [c for c in prep.children if c.dep_ == "pobj"]
+    if prep.lower_ == "out":  # "get out of the car park": "out of" is one preposition
+        objects = [o for c in prep.children if c.dep_ == "prep" and c.lower_ == "of"
+                   for o in c.children if o.dep_ == "pobj"]
     if not objects:
         return False
-    if bare and prep.lower_ in DIRECTIONAL:
-        return True  # "I can't get into my flat", "go to work"
+    if bare and (prep.lower_ in DIRECTIONAL or prep.lower_ == "out") and \
+            all(o.lower_ not in TIME_NOUNS | DEGREE_OBJECTS for o in objects):
+        return True  # "I can't get into my flat", "go to work", "get out of the car park"
     return full and all(o.pos_ in ("NOUN", "PROPN") and o.lower_ not in TIME_NOUNS
                         for o in objects)
 

@@ -191,6 +191,16 @@ def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser,
     ("Wearing earplugs would help.", "earplug wear", "wear earplugs"),
     ("I'd say get some earplugs.", "earplug get", "get some earplugs"),
     ('Go to the "quiet room".', "go quiet room", "go to the quiet room"),
+    # Where one cannot get is part of it; how much one freezes is not.
+    ("I won't be able to get out of the car park.", "car get not park",
+     "not be able to get out of the car park"),
+    ("I cant get the pram up to the second floor", "floor get not pram second up",
+     "not be able to get the pram up to the second floor"),
+    ("I'm freezing to death.", "freeze", "freeze"),
+    ("hes only five, he could get hurt", "get hurt", "get hurt"),  # a spliced clause goes
+    ("I've got a splitting headache.", "have headache", "have a splitting headache"),
+    ("The wi-fi is not working.", "not wifi work", "not work"),
+    ("The lift is out of order.", "lift not work", "not work"),
 ])
 def test_content_of_demanding_wordings(analyser: SemanticAnalyser, text: str, key: str,
                                        phrase: str) -> None:
