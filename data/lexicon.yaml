@@ -89,7 +89,7 @@ answers:
 social:
   thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated, ta,
     ta very much, cheers mate, nice one, thanks a million, thanks loads, thank you kindly, you're a star,
-    thank you so much, great thanks, that helps, that helped]
+    thank you so much, great thanks, that helps, that helped, appreciate it, i appreciate it]
   greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,
     hi there, hey there, yo]
   goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,

@@ -328,7 +328,20 @@ class SemanticAnalyser:
         for s, _e, label in sorted(endings):
             if s > start and all(t.is_punct or t.i in covered for t in doc[start:]):
                 return "thanks" if any(k == "thanks" for _, _, k in endings) else label
-        return None
+        return "thanks" if self._thanks_after_remark(doc, start, endings, covered) else None
+
+    def _thanks_after_remark(self, doc: Doc, start: int, endings: list[tuple[int, int, str]],
+                             covered: set[int]) -> bool:
+        """ "Good shout, thanks.", "That's really helpful, thanks.": the utterance ends with
+        thanks after a remark that states no problem, gives no advice and asks nothing."""
+        thanks = [s for s, e, label in endings if label == "thanks" and s > start and
+                  all(t.is_punct or t.i in covered for t in doc[e:])]
+        if not thanks or not doc[min(thanks) - 1].is_punct:
+            return False  # "thanks" must close the utterance, after a comma or a stop
+        before = self.analyse(doc[start:min(thanks)].text, lessons=False)
+        return not (before.problem or before.lack or before.advice or before.means
+                    or before.negated or before.maybe_problem
+                    or before.kind in ("question", "unclear", "no", "dont_know"))
 
     def _leaving(self, doc: Doc, start: int) -> bool:
         """The utterance ends with a goodbye sentence ("..., gotta go. Bye!") after words that

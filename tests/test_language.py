@@ -163,10 +163,19 @@ def test_context_tags_and_situation(analyser: SemanticAnalyser,
     assert "food_drink" in extractor.extract(analyser.analyse("I'm so hungry")).tags
 
 
+def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticAnalyser) -> None:
+    for text in ("My phone is dead, thanks.", "Just wear a coat, thanks.",
+                 "I don't want that, thanks.", "No, thanks."):
+        assert analyser.analyse(text).kind != "thanks", text
+
+
 @pytest.mark.parametrize(("text", "kind"), [
     ("Good idea, thanks!", "thanks"), ("Okay, see you later!", "goodbye"),
     ("Great, thanks.", "thanks"), ("Yes, thank you.", "thanks"), ("Yes, of course.", "yes"),
     ("Yeah, I guess.", "yes"), ("Oh, no.", "no"), ("Argh!", "statement"),
+    # Thanks after a remark that is no problem, advice or answer.
+    ("Good shout, thanks.", "thanks"), ("That's really helpful, thanks.", "thanks"),
+    ("OK I'll give it a go, thanks", "thanks"),
 ])
 def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser, text: str,
                                                      kind: str) -> None:
