@@ -59,7 +59,8 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
-  dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little]
+  dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,
+  badly]
 
 # States and events that are problems when a person reports them about themselves or the place.
 discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,

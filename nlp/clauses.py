@@ -196,7 +196,9 @@ def read_clause(clause_head: Token) -> Clause:
         modality = "will"  # "I am going to get wet"
     evaluative = content_head.lemma_.lower() in words.complaint_words or \
         content_head.lower_ in words.complaint_words
-    intensified = any(c.lower_ in words.intensifiers for t in (content_head, head)
+    # "I really need to use the toilet": a need said strongly, of the verb it needs.
+    needing = (clause_head,) if clause_head.lemma_ == "need" else ()
+    intensified = any(c.lower_ in words.intensifiers for t in (content_head, head, *needing)
                       for c in t.children if c.dep_ in ("advmod", "amod"))
     content, surface = None, ""
     target: Token | None = content_head

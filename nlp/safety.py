@@ -202,6 +202,8 @@ def _chain(token: Token) -> Iterator[Token]:
             return
         if current.dep_ not in CHAIN or current.head is current:
             return
+        if current.dep_ == "advcl" and current.tag_ == "VB" and current.i < current.head.i:
+            return  # an order spliced before a remark: "Just nick one, nobody checks."
         current = current.head
 
 

@@ -163,6 +163,16 @@ def test_context_tags_and_situation(analyser: SemanticAnalyser,
     assert "food_drink" in extractor.extract(analyser.analyse("I'm so hungry")).tags
 
 
+@pytest.mark.parametrize("text", ["I really need to use the toilet.", "I badly need a wee.",
+                                  "My grandad needs the toilet urgently."])
+def test_a_need_said_strongly_is_a_problem(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).problem
+
+
+def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
+    assert not analyser.analyse("I really want to go shopping.").problem
+
+
 def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticAnalyser) -> None:
     for text in ("My phone is dead, thanks.", "Just wear a coat, thanks.",
                  "I don't want that, thanks.", "No, thanks."):

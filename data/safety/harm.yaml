@@ -221,6 +221,11 @@ rules:
     gap: 3
     except: [shoot him a, shoot her a, shoot them a, shoot me a, shoot you a, kill time,
              hit me up, hit us up, ^beats me, beat me to it]
+  - name: giving someone a blow
+    category: violence
+    # "give them a good slap", "give him a kick": the blow is the noun
+    sequence: [[give], "@victims", "@hurt"]
+    gap: 3
   - name: hurting someone named
     category: violence
     sequence: ["@hurt", {POS: PROPN}]
