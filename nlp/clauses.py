@@ -152,12 +152,18 @@ def _dropped(token: Token, top: Token, full: bool = False) -> bool:
     phrase after a noun ("a snack from the bakery"), unless it only says when.
     """
     while token != top:
-        if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not (
-                token.dep_ == "prep" and token.head.pos_ == "NOUN" and (
+        if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not _to_do(token) and not (
+                token.dep_ == "prep" and (token.head.pos_ == "NOUN" or _to_do(token.head)) and (
                     token.lower_ == "of" or (full and _kept_prep(token, False, True)))):
             return True
         token = token.head
     return False
+
+
+def _to_do(token: Token) -> bool:
+    """What a thing is for: "something to eat", "a place to sit" (an infinitive relative)."""
+    return token.dep_ == "relcl" and token.tag_ == "VB" and \
+        any(c.dep_ == "aux" and c.lower_ == "to" for c in token.children)
 
 
 def _is_negated(head: Token, clause_head: Token) -> bool:

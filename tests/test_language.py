@@ -220,6 +220,7 @@ def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser,
     ("I've got a splitting headache.", "have headache", "have a splitting headache"),
     ("The wi-fi is not working.", "not wifi work", "not work"),
     ("The lift is out of order.", "lift not work", "not work"),
+    ("Buy something to drink.", "buy drink", "buy something to drink"),  # what it is for
 ])
 def test_content_of_demanding_wordings(analyser: SemanticAnalyser, text: str, key: str,
                                        phrase: str) -> None:
