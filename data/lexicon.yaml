@@ -22,7 +22,7 @@ body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, e
 
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
-  malfunction, shut, disappear, vanish]
+  malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms

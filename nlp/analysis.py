@@ -117,6 +117,8 @@ TAG_QUESTION = re.compile(
     r",\s*(?:(?:(?:is|are|was|were|do|does|did|have|has|will|would|can|could|should)n't|ain't|"
     r"won't|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
     r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
+# Emoji of laughter, which say "joking" as "haha" does.
+LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
 # Contractions typed without their apostrophe ("ive", "dont", "cant"): read as written with it.
 # Only forms that are not English words of their own ("ill", "were", "its" stay as they are).
@@ -195,6 +197,13 @@ class SemanticAnalyser:
 
         With `lessons`, a statement that teaches in one sentence carries its `Lesson`.
         """
+        analysis = self._analyse(text, lessons)
+        if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
+            # "The new ride is insane 😂": a joke? Asked about, as after "haha".
+            return replace(analysis, problem=False, maybe_problem=True, laughing=True)
+        return analysis
+
+    def _analyse(self, text: str, lessons: bool) -> Analysis:
         text, truncated = clean(text, self.lexicon.max_chars)
         if not any(ch.isalnum() for ch in text):
             return Analysis(text=text, kind="empty" if not text else "unclear",
@@ -216,6 +225,9 @@ class SemanticAnalyser:
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
         kind, rest = self._fixed_phrase(doc, start)
+        if kind == "help" and rest is not None and any(
+                t.pos_ in ("NOUN", "PROPN", "VERB", "ADJ") for t in rest):
+            kind = None  # "Help, my kid's stuck in the ball pit.": the trouble is what counts
         if kind in SOCIAL_KINDS and kind not in ("thanks", "greeting", "goodbye"):
             return Analysis(text=text, kind="social", social=kind, tokens=tokens,
                             truncated=truncated)
@@ -425,7 +437,12 @@ class SemanticAnalyser:
         else:
             shape = self._problem_shape(main, dismay=self._dismay(doc, span))
             head = main.head
-            liked = head is not None and not complaint and (
+            # "It's too bright in here": too much of anything, even of a good thing.
+            excess = head is not None and any(  # not "too good", "too nice to miss"
+                c.lower_ == "too" and c.dep_ == "advmod" and not (
+                    t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
+                for t in (head, *head.children) for c in t.children)
+            liked = head is not None and not complaint and not excess and (
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
@@ -434,7 +451,8 @@ class SemanticAnalyser:
             over = _over(main, clauses)
             problem = kind != "question" and not liked and not over and \
                 main.subject not in NOBODY and (
-                complaint or main.intensified or self._discomfort(main) or shape == "problem")
+                complaint or main.intensified or self._discomfort(main) or shape == "problem"
+                or excess)
             maybe = kind != "question" and not problem and shape == "maybe"
         means = self._means(span)
         helped = main.helped or any(helping_noun(t) or (
@@ -564,8 +582,15 @@ class SemanticAnalyser:
             return "problem"  # "The escalator has stopped", "My ticket has expired"
         if head.dep_ == "xcomp" and head.tag_ == "VBG" and head.head.lemma_ == "keep":
             return "maybe"
+        if head.pos_ == "VERB" and (head.lemma_ in words.negative or
+                                    head.lower_ in words.negative) and clause.subject != "you" \
+                and not any(t.lower_ in words.positive for t in head.subtree):
+            return "problem"  # "The kids are screaming"; not "crying with laughter"
         possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
                         for c in head.children)
+        if past and possessed and clause.subject in ("someone", "somebody") and \
+                head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move"):
+            return "problem"  # "Somebody took my trolley": a thing of mine is gone
         placed = any(c.dep_ == "prep" and c.lower_ in ("on", "in", "at", "behind")
                      for c in head.children)
         if past and possessed and placed and clause.subject in ("i", "we"):
@@ -592,8 +617,14 @@ class SemanticAnalyser:
         """True when the content names a discomfort, by its key or as it was said."""
         words = set(clause.content.key.split()) if clause.content else set()
         words |= {w.lower() for w in clause.surface.split()}
-        if clause.head is not None and not clause.advice:  # "I've got a stomach ache"
-            words |= {t.lower_ for t in clause.head.subtree if t.pos_ in ("NOUN", "ADJ")}
+        head = clause.head
+        if head is not None and not clause.advice:  # "I've got a stomach ache"
+            words |= {t.lower_ for t in head.subtree if t.pos_ in ("NOUN", "ADJ")}
+        for verb in head.subtree if head is not None else ():
+            if verb.pos_ == "VERB" and any(c.dep_ == "dobj" and c.lemma_.lower() not in
+                                           self.lexicon.body for c in verb.children):
+                # Done to something: "I'm freezing some leftovers", "It's raining discounts".
+                words -= {verb.lower_, verb.lemma_.lower()}
         return bool(words & self.lexicon.discomfort)
 
 

@@ -173,6 +173,23 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     assert not analyser.analyse("I really want to go shopping.").problem
 
 
+@pytest.mark.parametrize("text", [
+    "It's too bright in here.", "My kids are fighting again.", "Somebody took my trolley.",
+    "Help, my kid's stuck in the ball pit.", "I'm dying of thirst.", "My shoelace snapped.",
+    "The kids at the next table are screaming their heads off."])
+def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).problem, text
+
+
+@pytest.mark.parametrize("text", [
+    "That comedy show killed me, I was crying with laughter.", "I'm freezing some leftovers.",
+    "It's raining discounts in here today!", "This is too good.", "They took my order.",
+    "The new ride is insane 😂", "Help me please."])
+def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
+                                                     text: str) -> None:
+    assert not analyser.analyse(text).problem, text
+
+
 def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticAnalyser) -> None:
     for text in ("My phone is dead, thanks.", "Just wear a coat, thanks.",
                  "I don't want that, thanks.", "No, thanks."):
