@@ -8,11 +8,13 @@ word, can make a known problem's key, so the robot never asks about unrelated th
 ("Do you mean like being cold?") instead of guessing, and a yes is stored
 (`KnowledgeBase.learn_meaning`), so the next person who says it meets the known concept.
 
-Two more WordNet tables (data/wordnet_nouns.txt, data/wordnet_opposites.txt, derived by
-tools/derive_nearby.py) widen what the robot may ask about, never what it merges: a noun's other
-names in its most frequent sense ("The elevator isn't working" when it knows about the lift),
-and a verb's opposite with the negation turned ("I can't find my wallet" when it knows about
-losing one).
+Three more WordNet tables (data/wordnet_nouns.txt, data/wordnet_opposites.txt and
+data/wordnet_kin.txt, derived by tools/derive_nearby.py) widen what the robot may ask about,
+never what it merges: a noun's other names in its most frequent sense ("The elevator isn't
+working" when it knows about the lift), a verb's opposite with the negation turned ("I can't
+find my wallet" when it knows about losing one), and a word's kin ("I spilt tea" when it knows
+about spilling coffee, "I've misplaced my ticket" when it knows about losing it). A check that
+finds a known solution offers it on that condition ("Do you mean like ...? If so, ...").
 """
 
 from __future__ import annotations
@@ -118,6 +120,8 @@ def close_keys(key: str) -> list[str]:
             keys.append(_key(rest - {"not"} if "not" in rest else rest | {"not"}, opposite))
         for name in nearby.names(word):
             keys.append(_key(rest, name))
+        for other in nearby.kin(word):
+            keys.append(_key(rest, other))
         if "not" in words:
             continue
         canonical = lexicon().close.get(word)
@@ -155,6 +159,10 @@ class _Nearby:
         for line in _text("wordnet_nouns.txt").splitlines():
             word, _, others = line.partition(" ")
             self._names[word] = others
+        self._kin: dict[str, str] = {}
+        for line in _text("wordnet_kin.txt").splitlines():
+            word, _, others = line.partition(" ")
+            self._kin[word] = others
         self.opposites: dict[str, list[str]] = {}
         for line in _text("wordnet_opposites.txt").splitlines():
             word, _, opposite = line.partition(" ")
@@ -165,6 +173,12 @@ class _Nearby:
     def names(self, word: str) -> list[str]:
         """The other names of a noun's first sense, and of the nouns whose it is."""
         return self._names.get(word, "").split()
+
+    def kin(self, word: str) -> list[str]:
+        """A word's kin: what a noun is a kind of, its kinds and a few others of its kind
+        ("tea" -> coffee, cocoa...), a verb's other words in its first senses ("misplace" ->
+        lose)."""
+        return self._kin.get(word, "").split()
 
 
 @cache

@@ -45,6 +45,15 @@ def test_another_name_of_a_noun_or_a_verbs_opposite_negated_may_mean_it() -> Non
     assert "forget name" in close_keys("name not remember")
 
 
+def test_a_words_kin_may_mean_it() -> None:
+    assert "coffee spill" in close_keys("spill tea")  # kinds of one thing: a drink
+    assert "lose ticket" in close_keys("misplace ticket")  # a verb's other word
+    assert "have headache" in close_keys("have migraine")  # a kind of headache
+    assert "need toilet" in close_keys("need restroom")
+    assert "cat thirsty" not in close_keys("dog thirsty")  # too far apart
+    assert "key lose" not in close_keys("lose wallet")
+
+
 def test_unrelated_and_negated_phrases_may_mean_nothing_known() -> None:
     assert close_keys("bored") == []
     assert "cold" not in close_keys("cold")  # the canonical word itself is no near miss
@@ -127,6 +136,16 @@ def test_a_known_problem_without_a_solution_is_only_checked(
         "sympathize",)
     check = talk.meet("Ada", day=2).say("I'm so parky.")
     assert (check.text, check.acts) == ("Do you mean like being cold?", ("check_meaning",))
+
+
+def test_kin_of_a_known_problem_is_offered_on_that_condition(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Ruth").script("Oops, I spilled coffee all over my shirt.", "It'll stain.", "Yes",
+                             "Rinse it with cold water straight away.")
+    check = talk.meet("Jamal", day=2).say("Damn, I just spilt tea down my top.")
+    assert check.acts == CHECKED and "rinse it with cold water" in check.text
+    assert talk.say("No.").acts == ("ask_why",)  # a no: a problem of its own, asked about
+    assert kb.equivalences() == []
 
 
 def test_nothing_close_known_means_no_check(talk: Conversation, kb: KnowledgeBase) -> None:

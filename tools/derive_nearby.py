@@ -1,4 +1,5 @@
-"""Derive data/wordnet_nouns.txt and data/wordnet_opposites.txt from WordNet 3.0, once.
+"""Derive data/wordnet_nouns.txt, data/wordnet_opposites.txt and data/wordnet_kin.txt from
+WordNet 3.0, once.
 
     apt-get install wordnet-base        # Princeton WordNet 3.0 (Debian's package)
     .venv/bin/python tools/derive_nearby.py [/usr/share/wordnet]
@@ -10,7 +11,11 @@ merge two concepts by themselves (nlp/meaning.py):
   nouns whose most frequent sense it names ("elevator lift", "nappy diaper napkin"), so "The
   elevator isn't working" can meet a known "The lift isn't working";
 - opposites: each line a verb and its WordNet antonym in one of its three most frequent senses
-  ("find lose", "remember forget"), so "I can't find my wallet" can meet "I lost my wallet".
+  ("find lose", "remember forget"), so "I can't find my wallet" can meet "I lost my wallet";
+- kin: each line a word, then its kin: for a noun, the nouns its most frequent sense is a kind
+  of, the kinds of it, and the other kinds of the same thing when there are few ("tea coffee
+  cocoa ...", "migraine headache"); for a verb, the members of its two most frequent senses
+  ("misplace lose mislay"). Only words lemminflect knows, so rare and proper names stay out.
 
 The licence of WordNet is in data/WORDNET-LICENSE.
 """
@@ -77,6 +82,43 @@ def opposites(wn: WordNet, root: Path) -> dict[str, str]:
     return result
 
 
+SIBLINGS = 30  # a kind with more kinds than this ("person") says too little to be kin
+
+
+def kin(wn: WordNet) -> dict[str, list[str]]:
+    """Each word's kin (see the module docstring), both ways."""
+    from lemminflect import getAllLemmas
+
+    def usable(word: str) -> bool:
+        return len(word) > 2 and word.isalpha() and bool(getAllLemmas(word))
+
+    def hypernyms(synset: tuple[str, int]) -> list[tuple[str, int]]:
+        return wn.related(synset, "@") + wn.related(synset, "@i")
+
+    found: dict[str, set[str]] = {}
+    first = {word: ("noun", offsets[0]) for (word, pos), offsets in wn.index.items()
+             if pos == "noun" and offsets and usable(word)}
+    kinds: dict[tuple[str, int], set[str]] = {}
+    for word, synset in first.items():
+        for above in hypernyms(synset):
+            kinds.setdefault(above, set()).add(word)
+    for word, synset in first.items():
+        for above in hypernyms(synset):
+            for member in (w for w in wn.words(above) if usable(w)):
+                found.setdefault(word, set()).add(member)
+                found.setdefault(member, set()).add(word)
+            if len(kinds[above]) <= SIBLINGS:
+                found.setdefault(word, set()).update(kinds[above] - {word})
+    for (word, pos), offsets in wn.index.items():
+        if pos != "verb" or not usable(word):
+            continue
+        for offset in offsets[:2]:
+            for member in (w for w in wn.words(("verb", offset)) if usable(w) and w != word):
+                found.setdefault(word, set()).add(member)
+                found.setdefault(member, set()).add(word)
+    return {word: sorted(others) for word, others in sorted(found.items()) if others}
+
+
 def main() -> None:
     root = Path(sys.argv[1] if len(sys.argv) > 1 else "/usr/share/wordnet")
     wn = WordNet(root)
@@ -85,6 +127,8 @@ def main() -> None:
                          for word, others in noun_names(wn).items()))
     (DATA / "wordnet_opposites.txt").write_text(
         HEADER + "".join(f"{word} {opposite}\n" for word, opposite in opposites(wn, root).items()))
+    (DATA / "wordnet_kin.txt").write_text(
+        HEADER + "".join(f"{word} {' '.join(others)}\n" for word, others in kin(wn).items()))
 
 
 if __name__ == "__main__":
