@@ -114,8 +114,8 @@ class Analysis:
 
 # A closing tag question ("..., isn't it?", "..., right?") asks nothing and negates nothing.
 TAG_QUESTION = re.compile(
-    r",\s*(?:(?:(?:is|are|was|were|do|does|did|have|has|will|would|can|could|should)n't|ain't|"
-    r"won't|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
+    r",\s*(?:(?:(?:is|are|was|were|do|does|did|have|has|will|would|can|could|should)(?:n't)?|"
+    r"ain't|won't|am|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
     r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")

@@ -39,7 +39,8 @@ TIME_NOUNS = frozenset({"while", "moment", "minute", "minutes", "hour", "hours",
                         "today", "tonight", "morning", "evening", "afternoon", "weekend",
                         "here", "there", "way", "case"})
 # Objects of "to" that only say how much ("freezing to death", "soaked to the skin").
-DEGREE_OBJECTS = frozenset({"death", "bone", "skin", "core", "tears", "bits"})
+DEGREE_OBJECTS = frozenset({"death", "bone", "skin", "core", "tears", "bits", "mind", "minds",
+                            "wits", "skull", "head", "heads"})
 
 
 @dataclass(frozen=True)
@@ -77,6 +78,10 @@ def _unwrap(head: Token) -> Token:
             head = kids.get("pcomp") or kids["pobj"]
         elif head.lower_ == "because" and "pcomp" in kids and "pobj" in kids:
             head = kids["pobj"]  # "Because of the heavy bags."
+        elif head.lemma_ in ("go", "come", "try") and head.tag_ == "VB" and "conj" in kids and \
+                kids["conj"].pos_ == "VERB" and not kids.keys() & {"dobj", "prep", "nsubj"} \
+                and any(c.lower_ == "and" for c in head.children):
+            head = kids["conj"]  # "Go and ask at the desk": the asking is the content
         else:
             break
     return head
@@ -117,7 +122,7 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
 def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:
     """Whether a verb's prepositional phrase belongs to its content phrase."""
     objects = [c for c in prep.children if c.dep_ == "pobj"]
-    if prep.lower_ == "out":  # "get out of the car park": "out of" is one preposition
+    if prep.lower_ == "out" and prep.head.tag_ != "VBN":  # "get out of the car park"
         objects = [o for c in prep.children if c.dep_ == "prep" and c.lower_ == "of"
                    for o in c.children if o.dep_ == "pobj"]
     if not objects:
@@ -152,12 +157,25 @@ def _dropped(token: Token, top: Token, full: bool = False) -> bool:
     phrase after a noun ("a snack from the bakery"), unless it only says when.
     """
     while token != top:
-        if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not _to_do(token) and not (
-                token.dep_ == "prep" and (token.head.pos_ == "NOUN" or _to_do(token.head)) and (
-                    token.lower_ == "of" or (full and _kept_prep(token, False, True)))):
+        if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not _to_do(token) and \
+                not _kept_inside(token, full):
             return True
         token = token.head
     return False
+
+
+def _kept_inside(prep: Token, full: bool) -> bool:
+    """A prepositional phrase inside a phrase's object that belongs to it: "of" after a noun;
+    with `full`, any that does not only say when, after a noun, what a thing is for, or a verb
+    the phrase's verb takes ("get it repaired at the phone shop")."""
+    if prep.dep_ != "prep":
+        return False
+    head = prep.head
+    if head.pos_ == "NOUN" and prep.lower_ == "of":
+        return True
+    return full and _kept_prep(prep, False, True) and (
+        head.pos_ == "NOUN" or _to_do(head) or (head.pos_ == "VERB" and
+                                                head.dep_ in ("ccomp", "xcomp")))
 
 
 def _to_do(token: Token) -> bool:

@@ -190,6 +190,17 @@ def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
     assert not analyser.analyse(text).problem, text
 
 
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("Get it repaired at the phone shop on level one.",
+     "get it repaired at the phone shop on level one"),
+    ("Go and ask at the information desk.", "ask at the information desk"),
+])
+def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
+                                         phrase: str) -> None:
+    detail = analyser.analyse(text).detail
+    assert detail is not None and detail.phrase == phrase
+
+
 def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticAnalyser) -> None:
     for text in ("My phone is dead, thanks.", "Just wear a coat, thanks.",
                  "I don't want that, thanks.", "No, thanks."):
@@ -233,11 +244,14 @@ def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser,
     ("I cant get the pram up to the second floor", "floor get not pram second up",
      "not be able to get the pram up to the second floor"),
     ("I'm freezing to death.", "freeze", "freeze"),
+    ("My kids are bored out of their minds.", "bored", "bored"),
     ("hes only five, he could get hurt", "get hurt", "get hurt"),  # a spliced clause goes
     ("I've got a splitting headache.", "have headache", "have a splitting headache"),
     ("The wi-fi is not working.", "not wifi work", "not work"),
     ("The lift is out of order.", "lift not work", "not work"),
     ("Buy something to drink.", "buy drink", "buy something to drink"),  # what it is for
+    ("Well I won't be able to ring my wife, will I.", "not ring wife",  # a tag question goes
+     "not be able to ring my wife"),
 ])
 def test_content_of_demanding_wordings(analyser: SemanticAnalyser, text: str, key: str,
                                        phrase: str) -> None:
