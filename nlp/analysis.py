@@ -117,6 +117,8 @@ TAG_QUESTION = re.compile(
     r",\s*(?:(?:(?:is|are|was|were|do|does|did|have|has|will|would|can|could|should)(?:n't)?|"
     r"ain't|won't|am|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
     r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
+# A groan after what was said ("This line is so long, ugh."): the parser makes it the head.
+GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
@@ -211,7 +213,8 @@ class SemanticAnalyser:
         if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or any(
                 pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
-        untagged = self._laughter.sub("", TAG_QUESTION.sub(".", text)).strip(" ,")
+        untagged = GROAN.sub("", self._laughter.sub("", TAG_QUESTION.sub(".", text)))
+        untagged = untagged.strip(" ,")
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)

@@ -23,8 +23,8 @@ from collections.abc import Iterable, Mapping
 from functools import cache
 
 from apprentice.knowledge.records import Concept, Equivalence
-from apprentice.nlp.concepts import LINKING
-from apprentice.nlp.inflection import is_known_word, verb_forms
+from apprentice.nlp.concepts import LINKING, PARTICLES
+from apprentice.nlp.inflection import is_known_word, verb_forms, verb_lemma
 from apprentice.nlp.lexicon import DATA, lexicon
 
 
@@ -133,7 +133,11 @@ def close_keys(key: str) -> list[str]:
             # Words close to one canonical word are close to each other ("frozen", "freeze").
             keys += [_key(rest, sibling) for sibling in _close_groups().get(canonical, ())
                      if sibling != word]
-    return [k for k in dict.fromkeys(keys) if k != key]
+    # A particle more or less: "pouring down" may mean "pouring" ("It's pouring").
+    keys += [" ".join(w for w in words if w != p) for p in PARTICLES & set(words)]
+    if len(words) == 1 and verb_lemma(words[0]) == words[0]:  # a verb alone: "rain"
+        keys += [_key(set(words), p) for p in sorted(PARTICLES)]
+    return [k for k in dict.fromkeys(keys) if k and k != key]
 
 
 @cache

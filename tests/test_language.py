@@ -176,7 +176,7 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
 @pytest.mark.parametrize("text", [
     "It's too bright in here.", "My kids are fighting again.", "Somebody took my trolley.",
     "Help, my kid's stuck in the ball pit.", "I'm dying of thirst.", "My shoelace snapped.",
-    "The kids at the next table are screaming their heads off."])
+    "The kids at the next table are screaming their heads off.", "This line is so long, ugh."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 

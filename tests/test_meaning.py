@@ -51,6 +51,7 @@ def test_a_words_kin_may_mean_it() -> None:
     assert "have headache" in close_keys("have migraine")  # a kind of headache
     assert "need toilet" in close_keys("need restroom")
     assert "cat thirsty" not in close_keys("dog thirsty")  # too far apart
+    assert "down rain" in close_keys("rain") and "rain" in close_keys("down rain")  # pouring
     assert "key lose" not in close_keys("lose wallet")
 
 
