@@ -133,6 +133,10 @@ def close_keys(key: str) -> list[str]:
             # Words close to one canonical word are close to each other ("frozen", "freeze").
             keys += [_key(rest, sibling) for sibling in _close_groups().get(canonical, ())
                      if sibling != word]
+    # A word less of three or more: "my car park ticket" may mean "my park ticket".
+    if len(words) >= 3:
+        keys += [" ".join(w for w in words if w != dropped) for dropped in words
+                 if dropped != "not"]
     # A particle more or less: "pouring down" may mean "pouring" ("It's pouring").
     keys += [" ".join(w for w in words if w != p) for p in PARTICLES & set(words)]
     if len(words) == 1 and verb_lemma(words[0]) == words[0]:  # a verb alone: "rain"
