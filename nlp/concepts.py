@@ -116,6 +116,8 @@ def _links_state(token: Token) -> bool:
 def is_person(tokens: Sequence[Token]) -> bool:
     """The noun phrase names a person ("my wife", "our kids", "Tom"): not part of a key."""
     heads = [t for t in tokens if t.head not in tokens or t.head == t]
+    if _little_one([t.lower_ for t in tokens]):
+        return True
     return any(t.lemma_.lower() in lexicon().people or t.lower_ in lexicon().people
                or (t.pos_ == "PROPN" and t.ent_type_ in ("", "PERSON") and t.is_title)
                for t in heads)
@@ -178,7 +180,15 @@ def about_person(concept: Concept) -> bool:
         return False
     people = lexicon().people
     return any(w.lower().strip("'s") in people or w.lower() in people for w in words) or (
-        len(words) == 1 and words[0][:1].isupper())
+        len(words) == 1 and words[0][:1].isupper()) or _little_one([w.lower() for w in words])
+
+
+# "Our little one", "my youngest one": a child, said the way parents say it.
+CHILD_WORDS = frozenset({"little", "young", "youngest", "eldest", "oldest"})
+
+
+def _little_one(words: Sequence[str]) -> bool:
+    return bool(words) and words[-1] in ("one", "ones") and bool(CHILD_WORDS & set(words[:-1]))
 
 
 def general(concept: Concept) -> Concept:

@@ -135,6 +135,7 @@ def test_generation(concept: Concept, ing: str, bare: str, does: str) -> None:
 
 
 @pytest.mark.parametrize(("text", "key", "subject"), [
+    ("My little ones are bored.", "bored", "my little ones"),  # a child, as parents say it
     ("My feet are going to hurt.", "foot hurt", "my feet"),
     ("My phone is dead.", "dead phone", "my phone"),
     ("The music is way too loud!", "loud music", "the music"),
