@@ -37,7 +37,8 @@ indoors: [in here, inside, indoors, in the mall, in this mall, in this place, in
 # What people are doing. An activity exposes them to the situations of some contexts.
 activities:
   going_out: [go out, going out, head out, heading out, leave, leaving, walk home, go home, step out, go outside,
-    walk out, exit, leave the mall]
+    walk out, exit, leave the mall, head outside, head home, off outside, off out, off home, pop out,
+    pop outside, nip out, nip outside, walk outside, step outside, walk to the car, go to the car]
 
 # A situation in one of these contexts matters to a person only when they do the activity.
 exposure:

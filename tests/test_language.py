@@ -157,6 +157,8 @@ def test_context_tags_and_situation(analyser: SemanticAnalyser,
     assert "weather" in rain.tags and ("weather", "rain") in rain.situation
     out = extractor.extract(analyser.analyse("I'm heading out now"))
     assert out.activities == ("going_out",)
+    for going in ("Right, I'm heading outside now.", "I'm off outside now.", "Just nipping out."):
+        assert extractor.extract(analyser.analyse(going)).activities == ("going_out",), going
     assert extractor.extract(analyser.analyse("I am not going out")).activities == ()
     assert extractor.extract(analyser.analyse("It is not raining")).situation == ()
     # how a person feels is not the weather
