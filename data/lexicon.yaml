@@ -82,7 +82,8 @@ answers:
     good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
     yh, yeh, ye, yass, yess]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
-    it is not, it isn't, i'm not, i am not, no it is not, not that i know]
+    it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
+    rather not, i'd prefer not to, i'd rather not do that]
   dont_know: [i don't know, i do not know, dunno, i dunno, no idea, i have no idea, not sure, i'm not sure,
     i am not sure, who knows, no clue, i have no clue, hard to say, beats me, i can't tell, i cannot tell,
     don't know, do not know, idk]
@@ -100,11 +101,14 @@ social:
   how_are_you: [how are you, how are you doing, how is it going, how's it going, what's up, how do you do]
   who_are_you: [who are you, what are you, what is your name, what's your name]
   why: [why, why is that, why that, how come, how do you know, how do you know that, why do you say that,
-    why should i, why so, says who]
+    why should i, why so, says who, who told you that, who told you, who said that, who says,
+    where did you learn that, where did you hear that, where did you get that, where is that from,
+    where's that from, according to whom, how would you know]
   help: [help, what can you do, what do you do, how does this work]
   status: [what are you doing, what are you up to]
   another: [any other ideas, any other idea, anything else, any other way, what else, something else,
-    got any other ideas, other ideas, any more ideas, any alternatives, is there anything else, what else can i do]
+    got any other ideas, other ideas, any more ideas, any alternatives, is there anything else, what else can i do,
+    what else could i do, what else can i try, any other suggestions, anything else i could do, got anything else]
 
 # Objects that point back at what was just said: "I don't have one" is about the suggestion.
 pronoun_objects: [one, it, that, this, them, those, any, anything, some]

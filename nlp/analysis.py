@@ -234,9 +234,10 @@ class SemanticAnalyser:
         if kind in SOCIAL_KINDS and kind not in ("thanks", "greeting", "goodbye"):
             return Analysis(text=text, kind="social", social=kind, tokens=tokens,
                             truncated=truncated)
-        if kind is None and self._leaving(doc, start):  # "Sorry, my bus is here. Bye!"
-            return Analysis(text=text, kind="goodbye", tokens=tokens, truncated=truncated,
-                            unsafe=unsafe)
+        leaving = self._leaving(doc, start) if kind is None else None
+        if leaving is not None:  # "Sorry, my bus is here. Bye!", "Great, I'll do that. Bye!"
+            return Analysis(text=text, kind=leaving, tokens=tokens, truncated=truncated,
+                            unsafe=unsafe, farewell=leaving == "thanks")
         question, topic = self._knowledge_question(doc)
         if question:
             return Analysis(text=text, kind="question", question=question, topic=topic,
@@ -342,8 +343,16 @@ class SemanticAnalyser:
         covered = self._covered(doc, ("yes", "thanks", "goodbye"))
         for s, _e, label in sorted(endings):
             if s > start and all(t.is_punct or t.i in covered for t in doc[start:]):
-                return "thanks" if any(k == "thanks" for _, _, k in endings) else label
+                thanked = any(k == "thanks" for _, _, k in endings) or self._agreed(doc, start)
+                return "thanks" if thanked else label  # "Great, I'll do that. Bye!" thanks
         return "thanks" if self._thanks_after_remark(doc, start, endings, covered) else None
+
+    def _agreed(self, doc: Doc, start: int) -> bool:
+        """A yes that is more than an acknowledgement ("I'll do that", "good idea", not "ok")."""
+        padding = {i for _, s, e in self._padding(doc) for i in range(s, e)}
+        return any(self.nlp.vocab.strings[m] == "yes" and s >= start and
+                   any(i not in padding for i in range(s, e))
+                   for m, s, e in self._phrases(doc))
 
     def _thanks_after_remark(self, doc: Doc, start: int, endings: list[tuple[int, int, str]],
                              covered: set[int]) -> bool:
@@ -358,22 +367,27 @@ class SemanticAnalyser:
                     or before.negated or before.maybe_problem
                     or before.kind in ("question", "unclear", "no", "dont_know"))
 
-    def _leaving(self, doc: Doc, start: int) -> bool:
+    def _leaving(self, doc: Doc, start: int) -> str | None:
         """The utterance ends with a goodbye sentence ("..., gotta go. Bye!") after words that
-        neither teach a way to solve it nor state a problem: the person is leaving."""
+        neither teach a way to solve it nor state a problem: the person is leaving ("goodbye"),
+        or taking what was said and leaving ("thanks": "Great, I'll do that. Bye!")."""
         sentences = [s for s in doc.sents if s.end > start]
         if len(sentences) < 2:
-            return False
+            return None
         last = sentences[-1]
         goodbyes = [(s, e) for m, s, e in self._phrases(last.as_doc())
                     if self.nlp.vocab.strings[m] == "goodbye"]
         if not goodbyes or min(s for s, _ in goodbyes) != 0 or \
                 not self._only_padding(last.as_doc(), max(e for _, e in goodbyes),
                                        len(last), "goodbye"):
-            return False
+            return None
         before = self.analyse(doc[start:last.start].text, lessons=False)
-        return not (before.advice or before.means or before.problem or before.lack
-                    or before.kind == "question")
+        if before.advice or before.means or before.problem or before.lack or \
+                before.kind == "question":
+            return None
+        return "thanks" if before.kind == "thanks" or (
+            before.kind == "yes" and self._agreed(doc[start:last.start].as_doc(), 0)) \
+            else "goodbye"
 
     def _knowledge_question(self, doc: Doc) -> tuple[str | None, Concept | None]:
         matches = () if self._asking.absent(doc) else self._questions(doc)

@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import pytest
+
 from conftest import Conversation
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
@@ -105,6 +107,31 @@ def test_why_after_suggestion_explains_who_and_when(talk: Conversation) -> None:
     assert reply.acts == ("explain",)
     assert "Max" in reply.text and "14 December 2026" in reply.text
     assert reply.solution and reply.solution.key == "coat wear"
+
+
+@pytest.mark.parametrize("follow_up", ["Who told you that?", "Where did you learn that?"])
+def test_asking_where_it_came_from_explains_it(talk: Conversation, follow_up: str) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).say("I am freezing.")
+    reply = talk.say(follow_up)
+    assert reply.acts == ("explain",) and "Max" in reply.text
+
+
+@pytest.mark.parametrize("follow_up", ["What else could I do?", "I'd rather not."])
+def test_other_ways_of_turning_a_suggestion_down(talk: Conversation, follow_up: str) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).say("I am freezing.")
+    reply = talk.say(follow_up)
+    assert reply.acts == ("ask_solvable",) and "another way" in reply.text
+
+
+def test_taking_a_suggestion_with_a_goodbye_confirms_it(talk: Conversation,
+                                                        kb: KnowledgeBase) -> None:
+    teach_max(talk)
+    talk.meet("Tina", day=2).say("I am freezing.")
+    assert talk.say("Great, I'll do that. Bye!").acts == ("welcome", "goodbye")
+    [triple] = kb.triples()
+    assert triple.support == 2
 
 
 def test_questions_are_answered_from_knowledge(talk: Conversation) -> None:

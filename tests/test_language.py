@@ -217,6 +217,7 @@ def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticA
     # Thanks after a remark that is no problem, advice or answer.
     ("Good shout, thanks.", "thanks"), ("That's really helpful, thanks.", "thanks"),
     ("OK I'll give it a go, thanks", "thanks"),
+    ("Great, I'll do that. Bye!", "thanks"),  # taken, and a goodbye
 ])
 def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser, text: str,
                                                      kind: str) -> None:
