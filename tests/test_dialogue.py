@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import pytest
-
 from conftest import Conversation
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
@@ -109,20 +108,16 @@ def test_why_after_suggestion_explains_who_and_when(talk: Conversation) -> None:
     assert reply.solution and reply.solution.key == "coat wear"
 
 
-@pytest.mark.parametrize("follow_up", ["Who told you that?", "Where did you learn that?"])
-def test_asking_where_it_came_from_explains_it(talk: Conversation, follow_up: str) -> None:
+@pytest.mark.parametrize(("follow_up", "act", "said"), [
+    ("Who told you that?", "explain", "Max"), ("Where did you learn that?", "explain", "Max"),
+    ("What else could I do?", "ask_solvable", "another way"),  # turned down
+    ("I'd rather not.", "ask_solvable", "another way")])
+def test_follow_ups_to_a_suggestion(talk: Conversation, follow_up: str, act: str,
+                                    said: str) -> None:
     teach_max(talk)
     talk.meet("Tina", day=2).say("I am freezing.")
     reply = talk.say(follow_up)
-    assert reply.acts == ("explain",) and "Max" in reply.text
-
-
-@pytest.mark.parametrize("follow_up", ["What else could I do?", "I'd rather not."])
-def test_other_ways_of_turning_a_suggestion_down(talk: Conversation, follow_up: str) -> None:
-    teach_max(talk)
-    talk.meet("Tina", day=2).say("I am freezing.")
-    reply = talk.say(follow_up)
-    assert reply.acts == ("ask_solvable",) and "another way" in reply.text
+    assert reply.acts == (act,) and said in reply.text
 
 
 def test_taking_a_suggestion_with_a_goodbye_confirms_it(talk: Conversation,
