@@ -49,7 +49,8 @@ from apprentice.nlp.preteach import preteach  # noqa: E402
 from apprentice.nlp.script import script  # noqa: E402
 
 EVAL = Path(__file__).resolve().parent.parent / "data" / "eval"
-SETS = [EVAL / "language.yaml", EVAL / "language_heldout.yaml", EVAL / "language_blind.yaml"]
+SETS = [EVAL / "language.yaml", EVAL / "language_heldout.yaml", EVAL / "language_blind.yaml",
+        EVAL / "language_blind3.yaml"]
 AT = datetime(2026, 12, 14, 9)
 DETECTED = ("problem", "lack", "unsure", "complaint")
 KNOWN = [  # what the robot knows when false suggestions are counted

@@ -54,7 +54,19 @@ def fits_cause(a: Analysis) -> bool:
     remark on something in view, and not a problem of its own with where it came from ("My
     feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not (
-        a.advice or a.means or a.helped) and not another_problem(a) and not remark(a)
+        a.advice or a.means or a.helped) and not another_problem(a) and not remark(a) \
+        and not pleasant_remark(a)
+
+
+def pleasant_remark(a: Analysis) -> bool:
+    """Small talk about something good ("Lovely weather today, isn't it?"): nothing bad that
+    happened or will happen, so nothing a problem leads to or comes from."""
+    if a.content is None or a.content.kind == "verb":
+        return False  # "I start eating sweets": something one does, said of oneself
+    words = {word for word, _lemma in a.tokens}
+    good = lexicon().positive | lexicon().good_states
+    return not (a.problem or a.lack or a.negated or a.before or a.modality) and \
+        bool(set(a.content.phrase.split()) & good) and not words & lexicon().negative
 
 
 def remark(a: Analysis) -> bool:

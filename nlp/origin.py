@@ -98,8 +98,12 @@ def happened_before(clause: Clause) -> bool:
         return True
     verbs = _verbs(clause)
     if clause.modality is not None:
-        # "I couldn't sleep last night": a past ability; "I can't get home": what follows.
-        return clause.modality == "could" and _past_time(clause)
+        # "I couldn't sleep last night": a past ability; "I can't get home": what follows;
+        # "It must have fallen out of my pocket": a guess at what happened.
+        guessed = clause.modality in ("must", "might", "may", "could") and any(
+            t.lemma_ == "have" and t.dep_ == "aux" for t in verbs) and \
+            clause.head is not None and clause.head.tag_ == "VBN"
+        return guessed or (clause.modality == "could" and _past_time(clause))
     if _result(clause, verbs):
         return False
     perfect = any(t.lemma_ == "have" and t.dep_ == "aux" for t in verbs)

@@ -31,7 +31,8 @@ I had to stand for hours. | I was out in the rain all day. | Because of the heav
 I lifted a heavy box yesterday. | I couldn't sleep last night. | I sat at my desk all day.
 Well, I ate something bad at lunch. | I have been sitting on the train since six.
 From the cold. | We walked all the way from the station. | Because the heating is off.
-Because it's raining outside. | I forgot to charge it last night."""
+Because it's raining outside. | I forgot to charge it last night.
+It must have fallen out of my pocket. | I might have left it on the bus."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | I've got no umbrella. | Then I'll be grumpy all day.
@@ -159,6 +160,11 @@ def test_every_picture_of_the_graph_shows_an_origin(kb: KnowledgeBase) -> None:
     assert 'label="comes from"' in str(render(graph, "dot"))
     for fmt in ("json", "graphml", "gexf", "html"):
         assert render(graph, fmt)
+
+
+def test_small_talk_is_no_cause(analyser: SemanticAnalyser) -> None:
+    assert not fits_cause(analyser.analyse("Lovely weather today, isn't it?"))
+    assert fits_cause(analyser.analyse("I start eating sweets all the time."))
 
 
 @pytest.mark.parametrize("text", ["Nice shoes in that window.", "Those lovely flowers there."])
