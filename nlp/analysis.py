@@ -119,6 +119,11 @@ TAG_QUESTION = re.compile(
     r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
 # A groan after what was said ("This line is so long, ugh."): the parser makes it the head.
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
+# Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
+SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal"})
+# Animals one is with: what is said of them is meant ("My dog is sick").
+ANIMALS = frozenset({"dog", "cat", "puppy", "pup", "kitten", "pet", "hamster", "rabbit",
+                     "horse", "bird", "parrot", "budgie"})
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
@@ -463,7 +468,8 @@ class SemanticAnalyser:
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
-                or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children))
+                or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children)
+                    and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             over = _over(main, clauses)
             problem = kind != "question" and not liked and not over and \
@@ -478,6 +484,8 @@ class SemanticAnalyser:
                 c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
                 or c.lower_ in self.lexicon.people) for c in t.children))
             for t in span)
+        if problem and self._praise(main):
+            problem = False  # "These trainers are sick!", "That film was insane!"
         laughing = problem and self._laughter.search(text) is not None
         if laughing:
             problem, maybe = False, True  # "I'm dying for a bargain, haha.": a joke? Ask.
@@ -595,8 +603,10 @@ class SemanticAnalyser:
                                               or subject.lemma_.lower() in words.body):
             return "problem"  # "My head is pounding", "My ears are ringing"
         if thing and head.pos_ == "VERB" and (head.lemma_ in words.failures
-                                              or lemma in words.failures):
-            return "problem"  # "The escalator has stopped", "My ticket has expired"
+                                              or lemma in words.failures or (
+                                                  head.dep_ == "xcomp" and
+                                                  head.head.lemma_ in ("stop", "quit"))):
+            return "problem"  # "The escalator has stopped (moving)", "My ticket has expired"
         if head.dep_ == "xcomp" and head.tag_ == "VBG" and head.head.lemma_ == "keep":
             return "maybe"
         if head.pos_ == "VERB" and (head.lemma_ in words.negative or
@@ -615,6 +625,25 @@ class SemanticAnalyser:
         if past and possessed and thing:
             return "maybe"  # "The machine ate my card"
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
+
+    def _device(self, clause: Clause) -> bool:
+        """The clause is about a thing, not a person, a pet or the weather's "it"."""
+        subject = clause.subject_token
+        return subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
+            subject.lemma_.lower() not in self.lexicon.people | ANIMALS and \
+            subject.lower_ not in self.lexicon.people
+
+    def _praise(self, clause: Clause) -> bool:
+        """Slang that turns a bad word good, said of a thing: "This place is sick!", "That
+        film was insane!" (of a person, a pet, a body part or what one puts up with it is
+        meant: "My son is sick", "The traffic is insane")."""
+        head, subject = clause.head, clause.subject_token
+        if head is None or subject is None or subject.pos_ not in ("NOUN", "PROPN"):
+            return False
+        said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
+        living = self.lexicon.people | self.lexicon.body | ANIMALS | self.lexicon.burdens
+        return bool(said & SLANG_PRAISE) and subject.lemma_.lower() not in living and \
+            subject.lower_ not in living and not clause.negated
 
     def _means(self, span: Span) -> bool:
         """ "By wearing a coat.", "With an umbrella.": the means to an end, a way to solve it."""

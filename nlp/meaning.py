@@ -66,8 +66,9 @@ def same_keys(key: str) -> list[str]:
     """The keys that say what a key says in other forms of its words, so the robot meets the
     known one without asking: a participle for its verb ("frozen" is "freezing" is "freeze",
     "spilt" is "spill"), a passive with "get" for the active ("my train got cancelled" is
-    "they cancelled my train"), and an ache for a part that hurts ("head hurt" is "have
-    headache", and back)."""
+    "they cancelled my train"), an ache for a part that hurts ("head hurt" is "have
+    headache", and back), and broken for not working ("the lift is broken" is "the lift isn't
+    working")."""
     words = key.split()
     bases = [words]
     if "get" in words and any(w != "get" and _participle(w) for w in words):
@@ -81,7 +82,17 @@ def same_keys(key: str) -> list[str]:
                 if "get" not in rest and _participle(form):
                     keys.append(_key(rest | {"get"}, form))  # "they cancelled" / "got cancelled"
         keys += _aches(set(base))
+        keys += _broken(set(base))
     return [k for k in dict.fromkeys(keys) if k != key]
+
+
+def _broken(words: set[str]) -> list[str]:
+    """ "The lift is broken" says "The lift isn't working", and back."""
+    if "broken" in words:
+        return [" ".join(sorted(words - {"broken"} | {"not", "work"}))]
+    if {"not", "work"} <= words:
+        return [" ".join(sorted(words - {"not", "work"} | {"broken"}))]
+    return []
 
 
 def _participle(word: str) -> bool:

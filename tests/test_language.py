@@ -179,7 +179,8 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
 @pytest.mark.parametrize("text", [
     "It's too bright in here.", "My kids are fighting again.", "Somebody took my trolley.",
     "Help, my kid's stuck in the ball pit.", "I'm dying of thirst.", "My shoelace snapped.",
-    "The kids at the next table are screaming their heads off.", "This line is so long, ugh."])
+    "The kids at the next table are screaming their heads off.", "This line is so long, ugh.",
+    "The escalator has stopped moving.", "My son is sick.", "The traffic is insane."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -187,7 +188,8 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
 @pytest.mark.parametrize("text", [
     "That comedy show killed me, I was crying with laughter.", "I'm freezing some leftovers.",
     "It's raining discounts in here today!", "This is too good.", "They took my order.",
-    "The new ride is insane 😂", "Help me please."])
+    "The new ride is insane 😂", "Help me please.", "This place is sick!",
+    "Dude, these sneakers are sick.", "It stopped raining.", "The baby stopped crying."])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text

@@ -68,6 +68,8 @@ def test_other_forms_of_the_same_words_are_the_same_key() -> None:
     assert "cancel train" in same_keys("cancelled get train")  # "my train got cancelled"
     assert "spill tea" in same_keys("spilt tea") and "steal wallet" in same_keys("stolen wallet")
     assert "have headache" in same_keys("head hurt") and "back hurt" in same_keys("backache have")
+    assert "lift not work" in same_keys("broken lift") and "broken lift" in same_keys(
+        "lift not work")
     assert same_keys("hungry") == [] and all("dead" in k for k in same_keys("dead phone"))
     assert "cold" not in same_keys("cold get")  # getting cold is not being cold
     assert "cancel training" not in same_keys("cancel train")  # a noun is no verb form
