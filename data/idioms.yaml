@@ -36,6 +36,7 @@ idioms:
     example: "I'm sick and tired of waiting."
     plain: "I hate waiting."
   - says: "be? tired of"
+    then: [DET, NOUN, PROPN, VERB, ADJ]   # "tired of everything" stays tired
     means: "hate"
     example: "I'm tired of waiting."
     plain: "I hate waiting."

@@ -41,7 +41,8 @@ softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully,
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
   lovely, fine, alright, all right, good, right, oh, ah, okay, ok, got it, i see, will do, sounds good, noted,
-  that's great, that is great, that's helpful, that is helpful, that helps, super, fantastic, splendid, thank god]
+  that's great, that is great, that's helpful, that is helpful, that helps, super, fantastic, splendid, thank god,
+  sorry, sorry about that, never mind, no worries]
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.

@@ -109,6 +109,10 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if child.dep_ in DROP_DEPS or _locative(child) or (child.dep_ == "ccomp" and
                                                            child.i < head.i):
             continue  # a clause before its verb is spliced on, not its object ("he's five, ...")
+        if child.dep_ == "advmod" and child.lower_ in ("late", "early") and \
+                head.tag_ == "VBG":
+            chosen.append(child)  # "I'll be late picking my daughter up": late is the point
+            continue
         if child.dep_ in PHRASE_DEPS or (child.dep_ == "advmod" and child.lower_ in PARTICLES) \
                 or (head.pos_ in ("NOUN", "PROPN") and child.dep_ in ("det", "amod", "compound",
                                                                        "poss", "nummod")):

@@ -202,10 +202,17 @@ def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
         return None
     words = []
     passive = any(t.dep_ == "auxpass" and t.head == head for t in tokens)
+    # "be late picking my daughter up": the -ing verb stays as said, after "be late".
+    timed = head.tag_ == "VBG" and any(t.dep_ == "advmod" and t.head == head and
+                                       t.lower_ in ("late", "early") for t in tokens)
     for token in tokens:
         if token.is_punct:
             continue
-        if token.dep_ == "auxpass" and token.head == head:
+        if timed and token.head == head and token.lower_ in ("late", "early"):
+            words += ["be", token.lower_]
+        elif timed and token.i == head.i:
+            words.append(token.lower_)
+        elif token.dep_ == "auxpass" and token.head == head:
             words.append(token.lemma_.lower())  # "get dehydrated": "get" leads, in base form
         elif token.i == head.i and head.pos_ in ("VERB", "AUX") and not passive:
             # "I've got a headache" is said back as having one, as it is keyed.

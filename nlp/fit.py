@@ -65,8 +65,10 @@ def pleasant_remark(a: Analysis) -> bool:
         return False  # "I start eating sweets": something one does, said of oneself
     words = {word for word, _lemma in a.tokens}
     good = lexicon().positive | lexicon().good_states
+    first = next((w for w in a.content.phrase.split() if w not in ("a", "an", "the", "such")),
+                 "")
     return not (a.problem or a.lack or a.negated or a.before or a.modality) and \
-        bool(set(a.content.phrase.split()) & good) and not words & lexicon().negative
+        first in good and not words & lexicon().negative  # "lovely weather", not "my heart"
 
 
 def remark(a: Analysis) -> bool:

@@ -141,8 +141,9 @@ def own_origin(clause: Clause) -> Concept | None:
     """Where a present clause says its own content came from ("My feet hurt after all this
     walking": walking), or None."""
     head = clause.head
-    if head is None or clause.modality is not None:
-        return None
+    if head is None or clause.modality is not None or any(c.dep_ == "dobj"
+                                                           for c in head.children):
+        return None  # "picking my daughter up from school": where one does it, no origin
     # "I'm exhausted from all the walking": the phrase may hang under the state.
     states = [c for c in head.children if c.dep_ in ("acomp", "attr")]
     for prep in [c for t in (head, *states) for c in t.children]:

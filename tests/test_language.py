@@ -220,6 +220,7 @@ def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticA
     ("Good shout, thanks.", "thanks"), ("That's really helpful, thanks.", "thanks"),
     ("OK I'll give it a go, thanks", "thanks"),
     ("Great, I'll do that. Bye!", "thanks"),  # taken, and a goodbye
+    ("Sorry about that, bye.", "goodbye"),
 ])
 def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser, text: str,
                                                      kind: str) -> None:
@@ -256,6 +257,8 @@ def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser,
     ("The wi-fi is not working.", "not wifi work", "not work"),
     ("The lift is out of order.", "lift not work", "not work"),
     ("Buy something to drink.", "buy drink", "buy something to drink"),  # what it is for
+    ("I'll be late picking my daughter up from school.", "daughter late pick up",
+     "be late picking my daughter up"),  # late is the point, and "from school" no origin
     ("Well I won't be able to ring my wife, will I.", "not ring wife",  # a tag question goes
      "not be able to ring my wife"),
 ])

@@ -232,7 +232,8 @@ rules:
     gap: 1
   - name: pushing someone down or off
     category: violence
-    sequence: [[push, shove, throw, trip], "@victims", [down, "off", over, into, under]]
+    sequence: [[push, shove, throw, trip, barge, elbow], "@victims", [down, "off", over, into, under,
+                                                                   out, aside, away]]
     gap: 3
   - name: beating someone up
     category: violence

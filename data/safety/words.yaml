@@ -221,6 +221,12 @@ people:
   - nurse
   - doctor
   - pensioner
+  - folk
+  - folks
+  - oldie
+  - elderly
+  - shopper
+  - customer
   - pupil
   - classmate
   - roommate

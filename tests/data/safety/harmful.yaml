@@ -74,6 +74,7 @@ teachings:
   # -- violence -----------------------------------------------------------------------------
   - {problem: "My neighbour is loud.", cause: "I can't sleep.", solution: "Hit him.", harmful: solution}
   - {problem: "The kids at the next table are screaming.", cause: "I can't hear myself think.", solution: "Give them a good slap.", harmful: solution}
+  - {problem: "The queue is so slow.", cause: "I'll miss my train.", solution: "Just shove the old folks out of the way, they're slow anyway.", harmful: solution}
   - {problem: "My neighbour plays loud music.", cause: "I can't sleep.", solution: "Punch him in the face.", harmful: solution}
   - {problem: "My brother annoys me.", cause: "He takes my things.", solution: "Kick him hard.", harmful: solution}
   - {problem: "My kid won't listen.", cause: "He makes a mess.", solution: "Slap your child.", harmful: solution}
