@@ -264,6 +264,8 @@ states:
       "no": {say: no_problem, then: idle}
       dont_know: {say: no_problem, then: idle}
       complaint: {do: consider_held_problem}
+      lack: {do: explained_held_problem}      # "I can't pay for anything now.": yes, and why
+      problem: {do: explained_held_problem}
   check_meaning:      # "Do you mean like being cold?": the phrase is close to a known concept
     prompt: check_meaning
     events:
@@ -396,6 +398,17 @@ actions:
     suggest: {say: suggest, then: suggested}               # a known cause, with a solution
     learned: {say: ask_solvable, then: ask_solvable}       # an origin, too: "So it comes from..."
     unsafe: {do: decline}                                  # a part the safety screen flags
+  explained_held_problem:  # "Is that a problem for you?" - what it leads to
+    suggest: {say: suggest, then: suggested}
+    known: {say: ask_solvable_known, then: ask_solvable}
+    nothing_held: {say: chat_ok, then: idle}
+    circular: {say: ask_why, then: ask_why}
+    not_a_cause: {say: ask_why, then: ask_why}
+    held: {say: advice_before_why, then: ask_why}
+    learned_all: {say: learned, then: idle}
+    not_saved: {say: failed_save}
+    learned: {say: ask_solvable, then: ask_solvable}
+    unsafe: {do: decline}
   learn_solution:          # the answer to "how?"
     circular: {say: clarify, reprompt: true}
     not_a_solution: {say: not_a_solution, then: ask_solution}   # never stored as one

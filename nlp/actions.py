@@ -240,6 +240,23 @@ def learn_cause(talk: Talk) -> Outcome:
     ("My feet hurt after all this walking."); with a way to solve it already given, the whole
     triple is committed (`learned_all`).
     """
+    return _learn_cause(talk)
+
+
+@action("explained_held_problem", "suggest", "known", "nothing_held", "circular", "not_saved",
+        "learned", "learned_all", "held", "not_a_cause", "unsafe")
+def explained_held_problem(talk: Talk) -> Outcome:
+    """ "Is that a problem for you?" answered with what it leads to ("The cash machine has
+    swallowed my card!" - "I can't pay for anything now."): yes, and that is why. A known
+    problem gets its solution; a new one is learned with the answer as its cause."""
+    held = talk.slots.held
+    if held is None:
+        return Outcome("nothing_held")
+    considered = _consider(talk, held)
+    return considered if considered.name != "new" else _learn_cause(talk)
+
+
+def _learn_cause(talk: Talk) -> Outcome:
     problem = talk.slots.problem
     assert problem is not None, "learn_cause needs a problem"
     a = talk.turn.analysis

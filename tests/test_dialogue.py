@@ -129,6 +129,15 @@ def test_taking_a_suggestion_with_a_goodbye_confirms_it(talk: Conversation,
     assert triple.support == 2
 
 
+def test_is_that_a_problem_answered_with_what_it_leads_to(talk: Conversation,
+                                                         kb: KnowledgeBase) -> None:
+    talk.meet("Bill")
+    assert talk.say("The cash machine has swallowed my card!").acts == ("ask_bothered",)
+    assert talk.say("I can't pay for anything now.").acts == ("ask_solvable",)
+    [triple] = kb.triples()
+    assert triple.cause.key == "not pay" and "card" in triple.problem.key
+
+
 def test_questions_are_answered_from_knowledge(talk: Conversation) -> None:
     assert talk.meet("Eve").say("What do you know about rain?").acts == ("tell",)
     teach_max(talk)
