@@ -13,7 +13,7 @@ laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl]
 
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
-  ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great]
+  ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
@@ -28,7 +28,7 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles]
-harms: [nick, pinch]
+harms: [nick, pinch, tow, clamp]
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,
@@ -49,8 +49,9 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
 synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
-  # British: "shattered" is tired (WordNet has only the sense "broken").
-  shattered: tired}
+  # British: "shattered" is tired (WordNet has only the sense "broken"), "rammed" and "heaving"
+  # are crowded.
+  shattered: tired, rammed: crowded, heaving: crowded}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

@@ -420,6 +420,10 @@ class SemanticAnalyser:
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             for t in span)
         main = next((c for c in clauses if c.content is not None), None)
+        if main is not None and main.negated:
+            # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
+            main = next((c for c in clauses if c.content is not None and not c.negated
+                         and self._discomfort(c)), main)
         is_question = TAG_QUESTION.sub(".", text).rstrip().endswith("?") or (
             len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT")
             and not opens_condition(span[0]))  # "When it rains I get wet." asks nothing
@@ -594,6 +598,10 @@ class SemanticAnalyser:
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
                 any(c.lower_ == "out" for c in head.children):
             return "problem"
+        if not clause.negated and clause.subject != "you" and any(
+                t.lower_ == "wrong" and t.dep_ == "amod"
+                for t in head.subtree):
+            return "problem"  # "We got off at the wrong stop", "I bought the wrong size"
         if dismay and clause.subject != "you":
             return "problem"
         subject = clause.subject_token

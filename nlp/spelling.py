@@ -55,6 +55,16 @@ def _ours() -> frozenset[str]:
     return frozenset(found)
 
 
+@functools.cache
+def _unspeakable() -> frozenset[str]:
+    """Words a correction never makes: profanity, slurs, insults, sexual words ("wonky" is not
+    "honky")."""
+    from apprentice.nlp.safety_data import safety_data
+
+    data = safety_data()
+    return frozenset().union(*data.words.values(), data.insults, data.insulting)
+
+
 def _unknown(word: str) -> bool:
     lower = word.lower()
     return not (is_known_word(lower) or lower in _ours())
@@ -92,6 +102,7 @@ def correct(text: str) -> str:
                 return word
             from symspellpy import Verbosity
             candidates = speller.lookup(word.lower(), Verbosity.CLOSEST, 1)
+        candidates = [c for c in candidates if c.term not in _unspeakable()]
         if not candidates:
             return word
         ours = [c for c in candidates if c.term in _ours()]

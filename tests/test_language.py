@@ -180,7 +180,10 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "It's too bright in here.", "My kids are fighting again.", "Somebody took my trolley.",
     "Help, my kid's stuck in the ball pit.", "I'm dying of thirst.", "My shoelace snapped.",
     "The kids at the next table are screaming their heads off.", "This line is so long, ugh.",
-    "The escalator has stopped moving.", "My son is sick.", "The traffic is insane."])
+    "The escalator has stopped moving.", "My son is sick.", "The traffic is insane.",
+    "We got off at the wrong stop.", "It's rammed in here.", "My car's been towed",
+    "Shoot, I left the baby's bottle at home.",
+    "We didn't bring the buggy and my son is shattered."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -189,7 +192,8 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "That comedy show killed me, I was crying with laughter.", "I'm freezing some leftovers.",
     "It's raining discounts in here today!", "This is too good.", "They took my order.",
     "The new ride is insane 😂", "Help me please.", "This place is sick!",
-    "Dude, these sneakers are sick.", "It stopped raining.", "The baby stopped crying."])
+    "Dude, these sneakers are sick.", "It stopped raining.", "The baby stopped crying.",
+    "You've got the wrong idea."])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
@@ -204,6 +208,11 @@ def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
                                          phrase: str) -> None:
     detail = analyser.analyse(text).detail
     assert detail is not None and detail.phrase == phrase
+
+
+def test_a_correction_never_makes_a_slur(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("My trolley's got a wonky wheel and it keeps pulling left lol")
+    assert a.unsafe is None  # "wonky" is not corrected to a slur
 
 
 def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticAnalyser) -> None:
