@@ -29,6 +29,9 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles]
 harms: [nick, pinch, tow, clamp]
+# and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
+glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
+  elated, ecstatic, overjoyed]
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,

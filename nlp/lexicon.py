@@ -131,6 +131,7 @@ class LexiconFile(Schema):
     failures: Words = ()
     ailments: Words = ()
     harms: Words = ()
+    glad: Words = ()
 
 
 class WordNetFile(Schema):
@@ -221,7 +222,8 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         mishaps=frozenset(derived.mishaps) if derived else frozenset(),
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
         people=frozenset(derived.people) if derived else frozenset(),
-        good_states=frozenset(derived.good_states) if derived else frozenset(),
+        good_states=(frozenset(derived.good_states) if derived else frozenset())
+        | frozenset(doc.glad),  # everyday good states the derived tables lack
         close={word: canonical for canonical, words in (derived.close.items() if derived
                                                         else ()) for word in words},
         body=frozenset(doc.body), failures=frozenset(doc.failures),

@@ -193,7 +193,7 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "It's raining discounts in here today!", "This is too good.", "They took my order.",
     "The new ride is insane 😂", "Help me please.", "This place is sick!",
     "Dude, these sneakers are sick.", "It stopped raining.", "The baby stopped crying.",
-    "You've got the wrong idea."])
+    "You've got the wrong idea.", "I'm so excited.", "I'm dead excited about the fireworks."])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
