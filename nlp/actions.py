@@ -192,12 +192,8 @@ def accept_meaning(talk: Talk) -> Outcome:
     flagged = talk.screened(held)
     if flagged is not None:
         return flagged
-    try:
-        talk.memory.learn_meaning(held.concept.key, held.concept.label, meant.key,
-                                  talk.person, talk.turn.at)
-    except KnowledgeError as exc:
-        return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
-    return _consider(talk, replace(held, concept=meant, spoken=held.shown))
+    return _store_meaning(talk, held, meant) or _consider(
+        talk, replace(held, concept=meant, spoken=held.shown))
 
 
 @action("accept_meaning_thanked", "thanked", "not_saved")
@@ -206,12 +202,20 @@ def accept_meaning_thanked(talk: Talk) -> Outcome:
     phrase means the known problem; the equivalence is committed and the suggestion confirmed."""
     held, meant = talk.slots.held, talk.slots.meant
     if held is not None and meant is not None and held.verdict is None:
-        try:
-            talk.memory.learn_meaning(held.concept.key, held.concept.label, meant.key,
-                                      talk.person, talk.turn.at)
-        except KnowledgeError as exc:
-            return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
+        failed = _store_meaning(talk, held, meant)
+        if failed is not None:
+            return failed
     return _confirm(talk)
+
+
+def _store_meaning(talk: Talk, held: Part, meant: Concept) -> Outcome | None:
+    """Commit that the held phrase means the known concept; `not_saved` when it cannot be."""
+    try:
+        talk.memory.learn_meaning(held.concept.key, held.concept.label, meant.key,
+                                  talk.person, talk.turn.at)
+    except KnowledgeError as exc:
+        return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
+    return None
 
 
 @action("hold_solution", "held")

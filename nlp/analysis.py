@@ -646,12 +646,11 @@ class SemanticAnalyser:
         film was insane!" (of a person, a pet, a body part or what one puts up with it is
         meant: "My son is sick", "The traffic is insane")."""
         head, subject = clause.head, clause.subject_token
-        if head is None or subject is None or subject.pos_ not in ("NOUN", "PROPN"):
+        if head is None or subject is None or not self._device(clause) or clause.negated:
             return False
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
-        living = self.lexicon.people | self.lexicon.body | ANIMALS | self.lexicon.burdens
-        return bool(said & SLANG_PRAISE) and subject.lemma_.lower() not in living and \
-            subject.lower_ not in living and not clause.negated
+        meant = self.lexicon.body | self.lexicon.burdens
+        return bool(said & SLANG_PRAISE) and not {subject.lemma_.lower(), subject.lower_} & meant
 
     def _means(self, span: Span) -> bool:
         """ "By wearing a coat.", "With an umbrella.": the means to an end, a way to solve it."""

@@ -89,9 +89,9 @@ def same_keys(key: str) -> list[str]:
 def _broken(words: set[str]) -> list[str]:
     """ "The lift is broken" says "The lift isn't working", and back."""
     if "broken" in words:
-        return [" ".join(sorted(words - {"broken"} | {"not", "work"}))]
+        return [_key(words - {"broken"} | {"not"}, "work")]
     if {"not", "work"} <= words:
-        return [" ".join(sorted(words - {"not", "work"} | {"broken"}))]
+        return [_key(words - {"not", "work"}, "broken")]
     return []
 
 
