@@ -20,6 +20,11 @@ body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, e
   stomach, tummy, belly, throat, neck, shoulder, shoulders, chest, nose, skin, ankle, ankles, wrist, finger, fingers,
   toe, toes, hip, hips, lips, mouth, muscles, joints]
 
+# Animals one is with: what is said of them is meant ("My dog is sick"), and whom it is about
+# stays beside the key, as for people ("Our puppy is shivering" meets "I'm shivering").
+pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, budgie, doggy, doggo,
+  pooch, kitty]
+
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture]

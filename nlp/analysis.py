@@ -19,7 +19,7 @@ from spacy.tokens import Doc, Span, Token
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.anchors import Anchors
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
-from apprentice.nlp.concepts import LINKING, about_person, is_known_word, negate
+from apprentice.nlp.concepts import LINKING, about_person, is_known_word, negate, owner
 from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
@@ -121,9 +121,6 @@ TAG_QUESTION = re.compile(
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
 SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal"})
-# Animals one is with: what is said of them is meant ("My dog is sick").
-ANIMALS = frozenset({"dog", "cat", "puppy", "pup", "kitten", "pet", "hamster", "rabbit",
-                     "horse", "bird", "parrot", "budgie"})
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
@@ -500,8 +497,7 @@ class SemanticAnalyser:
         if advice:
             problem = maybe = False  # "Drink hot tea." says what to do ("hot" is a discomfort)
         consequence = self._consequence(clauses, main) if problem else None
-        person = main.content.subject if main.content and about_person(main.content) else (
-            main.subject if main.subject in ("he", "she", "they") else None)
+        person = self._whom(main)
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
             advice=advice, means=means, maybe_problem=maybe, laughing=laughing, over=over,
@@ -634,11 +630,21 @@ class SemanticAnalyser:
             return "maybe"  # "The machine ate my card"
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
 
+    @staticmethod
+    def _whom(clause: Clause) -> str | None:
+        """Whom the clause is about when not the speaker ("my wife", "my girlfriend" for her
+        phone, "he")."""
+        content = clause.content
+        if content is not None and about_person(content):
+            return content.subject
+        whose = owner(content) if content is not None else None
+        return whose or (clause.subject if clause.subject in ("he", "she", "they") else None)
+
     def _device(self, clause: Clause) -> bool:
         """The clause is about a thing, not a person, a pet or the weather's "it"."""
         subject = clause.subject_token
         return subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
-            subject.lemma_.lower() not in self.lexicon.people | ANIMALS and \
+            subject.lemma_.lower() not in self.lexicon.people | self.lexicon.pets and \
             subject.lower_ not in self.lexicon.people
 
     def _praise(self, clause: Clause) -> bool:

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from spacy.tokens import Token
 
 from apprentice.knowledge.records import Concept
-from apprentice.nlp.concepts import PARTICLES, concept_from
+from apprentice.nlp.concepts import PARTICLES, concept_from, is_person
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.lexicon import lexicon
 
@@ -289,7 +289,8 @@ def _out_of(head: Token) -> list[Token] | None:
 def _subject_phrase(subject: Token | None) -> list[Token]:
     """The noun phrase a clause is about, when it is not the person or the day ("my feet")."""
     words = lexicon()
-    if subject is None or subject.pos_ not in ("NOUN", "PROPN") or \
+    if subject is None or subject.pos_ not in ("NOUN", "PROPN", "NUM") or \
+            subject.pos_ == "NUM" and not is_person(list(subject.subtree)) or \
             subject.lower_ in PRONOUN_SUBJECTS | IMPERSONAL or \
             subject.lower_ in words.complaint_words or subject.lower_ in words.fillers:
         return []  # "Ugh, it's raining" is parsed with "Ugh" as a subject

@@ -19,7 +19,7 @@ from apprentice.nlp.inflection import inflect_first, is_known_word, verb_lemma
 from apprentice.nlp.lexicon import lexicon
 
 __all__ = ["about_person", "addressed", "base", "concept_from", "effect", "general", "gerund",
-           "is_content", "is_known_word", "is_person", "key_lemma", "make_key", "negate",
+           "is_content", "is_known_word", "is_person", "key_lemma", "make_key", "negate", "owner",
            "participle_state",
            "warm_up_generation"]
 
@@ -113,14 +113,32 @@ def _links_state(token: Token) -> bool:
                for c in token.children)
 
 
+def _companions() -> frozenset[str]:
+    """The people and pets one is with, whom a problem can be about."""
+    return lexicon().people | lexicon().pets
+
+
 def is_person(tokens: Sequence[Token]) -> bool:
-    """The noun phrase names a person ("my wife", "our kids", "Tom"): not part of a key."""
+    """The noun phrase names a person or a pet ("my wife", "our kids", "Tom", "our puppy"):
+    not part of a key."""
     heads = [t for t in tokens if t.head not in tokens or t.head == t]
     if _little_one([t.lower_ for t in tokens]):
         return True
-    return any(t.lemma_.lower() in lexicon().people or t.lower_ in lexicon().people
+    companions = _companions()
+    return any(t.lemma_.lower() in companions or t.lower_ in companions
                or (t.pos_ == "PROPN" and t.ent_type_ in ("", "PERSON") and t.is_title)
                for t in heads)
+
+
+def _owner(subject: Sequence[Token]) -> list[Token]:
+    """The person or pet whose thing the subject is ("my girlfriend's" in "my girlfriend's
+    phone"), or nothing."""
+    heads = [t for t in subject if t.head not in subject or t.head == t]
+    for possessor in (c for h in heads for c in h.children if c.dep_ == "poss"):
+        owner = [t for t in possessor.subtree if t.dep_ != "case"]
+        if possessor.pos_ in ("NOUN", "PROPN") and is_person(owner):
+            return [t for t in possessor.subtree]
+    return []
 
 
 def make_key(tokens: Iterable[Token]) -> str:
@@ -169,18 +187,42 @@ def concept_from(head: Token, tokens: Sequence[Token],
     if is_person(subject):
         # Whom it is about stays beside the key: "My wife is freezing" meets "I am freezing".
         return make_concept(concept.key, concept.phrase, concept.kind, words)
-    key = " ".join(sorted({*concept.key.split(), *make_key(subject).split()}))
+    # So does whose thing it is: "My girlfriend's phone has died" meets "My phone has died".
+    owner = _owner(subject)
+    key = " ".join(sorted({*concept.key.split(),
+                           *make_key([t for t in subject if t not in owner]).split()}))
     return make_concept(key, concept.phrase, concept.kind, words)
 
 
 def about_person(concept: Concept) -> bool:
-    """The concept's subject is a person, kept beside its key rather than in it."""
+    """The concept's subject is a person or a pet, kept beside its key rather than in it."""
     words = concept.subject.split()
-    if not words or any(w.lower() in concept.key.split() for w in words):
+    if not words or any(w.lower() in concept.key.split() for w in words) or any(
+            w.endswith("'s") for w in words[:-1]):  # "my son's shoes" are a thing
         return False
-    people = lexicon().people
-    return any(w.lower().strip("'s") in people or w.lower() in people for w in words) or (
-        len(words) == 1 and words[0][:1].isupper()) or _little_one([w.lower() for w in words])
+    return _names_companion(words)
+
+
+def _names_companion(words: Sequence[str]) -> bool:
+    companions = _companions()
+    return any(w.lower().removesuffix("'s") in companions or w.lower() in companions
+               for w in words) or (len(words) == 1 and words[0][:1].isupper()) or \
+        _little_one([w.lower() for w in words])
+
+
+def owner(concept: Concept) -> str | None:
+    """Whose thing the concept's subject is, when a person's or a pet's: "my girlfriend" for
+    "my girlfriend's phone"."""
+    words = concept.subject.split()
+    mark = next((i for i, w in enumerate(words) if w.endswith("'s") or w == "'s"), None)
+    if mark is None or about_person(concept):
+        return None
+    named = [*words[:mark], words[mark].removesuffix("'s")] if words[mark] != "'s" \
+        else words[:mark]
+    if not named or any(w.lower() in concept.key.split() for w in named) or \
+            not _names_companion(named):
+        return None
+    return " ".join(w for w in named if w)
 
 
 # "Our little one", "my youngest one": a child, said the way parents say it.
@@ -192,8 +234,16 @@ def _little_one(words: Sequence[str]) -> bool:
 
 
 def general(concept: Concept) -> Concept:
-    """The concept as knowledge keeps it: without the person it was about ("my wife")."""
-    return _bare(concept) if about_person(concept) else concept
+    """The concept as knowledge keeps it: without the person it was about ("my wife"), and
+    with "my" for another's thing ("my girlfriend's phone" is "my phone")."""
+    if about_person(concept):
+        return _bare(concept)
+    whose = owner(concept)
+    if whose is None:
+        return concept
+    thing = concept.subject.split()[len(whose.split()):]
+    thing = thing[1:] if thing and thing[0] == "'s" else thing
+    return make_concept(concept.key, concept.phrase, concept.kind, " ".join(["my", *thing]))
 
 
 def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:

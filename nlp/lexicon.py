@@ -62,6 +62,7 @@ class Lexicon:
     dismay: tuple[str, ...] = ()
     laughter: frozenset[str] = frozenset()
     body: frozenset[str] = frozenset()
+    pets: frozenset[str] = frozenset()
     failures: frozenset[str] = frozenset()
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
@@ -128,6 +129,7 @@ class LexiconFile(Schema):
     dismay: Words = ()
     laughter: Words = ()
     body: Words = ()
+    pets: Words = ()
     failures: Words = ()
     ailments: Words = ()
     harms: Words = ()
@@ -226,7 +228,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         | frozenset(doc.glad),  # everyday good states the derived tables lack
         close={word: canonical for canonical, words in (derived.close.items() if derived
                                                         else ()) for word in words},
-        body=frozenset(doc.body), failures=frozenset(doc.failures),
+        body=frozenset(doc.body), pets=frozenset(doc.pets), failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         synonyms=synonyms, complaint_words=frozenset(doc.complaint_words),
         intensifiers=frozenset(doc.intensifiers), discomfort=frozenset(doc.discomfort),

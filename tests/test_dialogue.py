@@ -314,6 +314,14 @@ def test_the_person_it_is_about_is_beside_the_key(talk: Conversation) -> None:
     assert reply.text == "In order to avoid getting cold, your wife should wear a coat."
 
 
+def test_whose_thing_it_is_is_beside_the_key(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Ann").script("My phone is dead.", "I can't call anyone.", "Yes.", "Charge it.")
+    [triple] = kb.triples()
+    reply = talk.meet("Bob", day=2).say("My girlfriend's phone is dead.")
+    assert reply.acts == ("suggest",) and "your girlfriend should charge it" in reply.text
+    assert talk.meet("Cy", day=2).say("My girlfriend's car is dead.").acts != ("suggest",)
+
+
 def test_unsure_asks_and_learns_from_the_answer(talk: Conversation, kb: KnowledgeBase) -> None:
     reply = talk.meet("Ann").say("I left my umbrella on the bus.")
     assert (reply.text, reply.acts) == ("Is that a problem for you?", ("ask_bothered",))

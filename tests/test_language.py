@@ -6,7 +6,7 @@ import pytest
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.analysis import SemanticAnalyser
-from apprentice.nlp.concepts import base, effect, gerund
+from apprentice.nlp.concepts import base, effect, general, gerund
 from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.normaliser import Normaliser
 
@@ -144,11 +144,29 @@ def test_generation(concept: Concept, ing: str, bare: str, does: str) -> None:
     # The parser hangs the subject on "is" when an adverb comes between: still the husband's.
     ("My husband is absolutely starving.", "hungry", "my husband"),
     ("The kids are absolutely freezing.", "freeze", "the kids"),
+    ("Our puppy is shivering.", "shiver", "our puppy"),  # a pet, as a person
+    ("Our little one has dropped her dummy.", "drop dummy", "our little one"),
+    # Whose thing it is stays out of the key: it meets "My phone has died".
+    ("My girlfriend's phone has died.", "died phone", "my girlfriend's phone"),
 ])
 def test_what_a_clause_is_about(analyser: SemanticAnalyser, text: str, key: str,
                                 subject: str) -> None:
     content = analyser.analyse(text).content
     assert content is not None and (content.key, content.subject) == (key, subject)
+
+
+@pytest.mark.parametrize(("text", "person", "kept"), [
+    ("My girlfriend's phone has died.", "my girlfriend", "my phone"),
+    ("Tom's car won't start.", "Tom", "my car"),
+    ("My dog is too hot.", "my dog", ""),
+    ("My son's shoes are soaked.", "my son", "my shoes"),
+    ("The lift's doors are stuck.", None, "the lift's doors"),  # a thing's, not a person's
+])
+def test_whom_a_problem_is_about_and_how_knowledge_keeps_it(
+        analyser: SemanticAnalyser, text: str, person: str | None, kept: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.content is not None and analysis.person == person
+    assert general(analysis.content).subject == kept
 
 
 def test_context_tags_and_situation(analyser: SemanticAnalyser,
