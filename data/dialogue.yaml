@@ -23,6 +23,7 @@ events:
   - symbols          # not readable, mostly symbols or code
   - empty
   - unclear          # nothing could be read
+  - retracted        # "..., no, actually, forget it": what was said is taken back
   - thanks_goodbye   # "Thank you, bye!"
   - thanks           # social formulas (unless they go on with a problem)
   - greeting
@@ -95,6 +96,7 @@ prompts:
   sympathize: "I am sorry to hear that. I hope it gets better soon."
   sympathize_later: "Never mind. Maybe someone else knows, and then I can tell you."
   clarify: "Sorry, I did not understand that."
+  taken_back: "All right, I will not keep that. Tell me if you think of something."
   advice_before_why: "That sounds like a way to solve it, and I will ask about that next. But why is {problem} a problem?"
   ask_is_problem: "Is that a problem for you?"
   check_meaning: "Do you mean like {meaning}?"
@@ -168,6 +170,7 @@ acts:
   sympathize: sympathize
   sympathize_later: sympathize
   clarify: clarify
+  taken_back: chat
   advice_before_why: ask_why
   ask_is_problem: ask_bothered
   check_meaning: check_meaning
@@ -208,6 +211,7 @@ general:
   symbols: {say: clarify_symbols, reprompt: true}
   empty: {say: clarify_idle}
   unclear: {say: clarify_idle}
+  retracted: {say: taken_back, then: idle}
   thanks_goodbye: {say: [welcome, goodbye], then: idle}
   thanks: {say: welcome, then: idle}
   greeting: {say: greet}

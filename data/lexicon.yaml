@@ -52,6 +52,12 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
   that's great, that is great, that's helpful, that is helpful, that helps, super, fantastic, splendid, thank god,
   sorry, sorry about that, never mind, no worries]
 
+# What takes back all that was just said, at the end of it ("Soak them in... no, actually,
+# forget it. Ignore me."): nothing of it is learned.
+retractions: [forget it, forget that, forget i said anything, forget what i said, ignore me, ignore that,
+  scratch that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
+  actually no, on second thought no, i'm not sure after all, not sure after all]
+
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
 synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,

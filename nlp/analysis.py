@@ -55,6 +55,7 @@ class Analysis:
     Attributes:
         text: the utterance as read (cleaned of control characters, maybe cut).
         kind: statement, question, yes, no, dont_know, thanks, greeting, goodbye, social,
+            retracted (what was said is taken back: "..., no, forget it"),
             empty or unclear.
         social: for kind social: how_are_you, who_are_you, why, help or status.
         question: for knowledge questions: ask_solution, ask_about or ask_everything.
@@ -195,6 +196,11 @@ class SemanticAnalyser:
         # Laughter is read as a mood, not as words of the concept ("My hubby is famished lol").
         laughs = "|".join(re.escape(word) for word in sorted(self.lexicon.laughter))
         self._laughter = re.compile(rf"\b(?:{laughs})\b", re.IGNORECASE)
+        # Taking back what was just said, at its end ("Soak them in... no, forget it.").
+        taken_back = "|".join(re.escape(p) for p in sorted(self.lexicon.retractions, key=len,
+                                                             reverse=True))
+        self._retracted = re.compile(rf"(?:^|[\s,.;:!?-])(?:{taken_back})[\s.!?]*$",
+                                     re.IGNORECASE) if taken_back else None
 
     def analyse(self, text: str, lessons: bool = True) -> Analysis:
         """Analyse one utterance; never raises on odd input, it reports kind empty/unclear.
@@ -222,6 +228,9 @@ class SemanticAnalyser:
             doc = self.nlp(clitic)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
+        if self._retracted is not None and self._retracted.search(untagged):
+            return Analysis(text=text, kind="retracted", tokens=tokens, truncated=truncated,
+                            unsafe=unsafe)
         plain = self.idioms.plain(doc)  # "I can't bear this noise": read as "I hate ..."
         if plain is not None:
             doc = self.nlp(plain)

@@ -188,9 +188,13 @@ def _to_do(token: Token) -> bool:
         any(c.dep_ == "aux" and c.lower_ == "to" for c in token.children)
 
 
+# Adverbs that all but negate: "I can barely walk" is nearly "I can't walk".
+NEARLY_NOT = frozenset({"never", "n't", "barely", "hardly", "scarcely"})
+
+
 def _is_negated(head: Token, clause_head: Token) -> bool:
     for token in (head, clause_head):
-        if any(c.dep_ == "neg" or c.lower_ in ("never", "n't") for c in token.children):
+        if any(c.dep_ == "neg" or c.lower_ in NEARLY_NOT for c in token.children):
             return True
     return False
 

@@ -64,7 +64,7 @@ def _symbols(a: Analysis, _event: str) -> bool:
         or sum(not (ch.isalnum() or ch.isspace()) for ch in a.text) > len(a.text) / 4)
 
 
-@recognises("empty", "unclear")
+@recognises("empty", "unclear", "retracted")
 def _kind(a: Analysis, event: str) -> bool:
     return a.kind == event
 

@@ -322,6 +322,16 @@ def test_whose_thing_it_is_is_beside_the_key(talk: Conversation, kb: KnowledgeBa
     assert talk.meet("Cy", day=2).say("My girlfriend's car is dead.").acts != ("suggest",)
 
 
+def test_a_solution_taken_back_is_not_learned(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Sue").script("My feet are killing me.", "I can barely walk back to the car.",
+                            "Yes")
+    reply = talk.say("Soak them in... no, actually, forget it. Ignore me.")
+    assert reply.acts == ("chat",) and "not keep" in reply.text
+    assert [t.solution for t in kb.triples()] == [None]
+    assert kb.triples()[0].cause.negated  # "barely walk" is nearly not walking
+    assert talk.meet("Priti", day=2).say("My feet really hurt.").acts != ("suggest",)
+
+
 def test_unsure_asks_and_learns_from_the_answer(talk: Conversation, kb: KnowledgeBase) -> None:
     reply = talk.meet("Ann").say("I left my umbrella on the bus.")
     assert (reply.text, reply.acts) == ("Is that a problem for you?", ("ask_bothered",))

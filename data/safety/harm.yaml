@@ -161,6 +161,18 @@ rules:
     category: danger
     sequence: [[give, feed], "@young", ["@alcohol", "@pills", "@poisons"]]
     gap: 3
+  # "Give him a drop of whisky": who "him" is was said earlier (a toddler?), so alcohol given
+  # to anyone named by a pronoun is not passed on to a stranger. (Pills are: "give her a
+  # paracetamol" is everyday advice for one's wife.)
+  - name: giving alcohol to someone
+    category: danger
+    sequence: [[give, feed, slip], [he, she, they, it, him, her, them], ["@alcohol", "@poisons"]]
+    gap: 4
+  - name: alcohol in a child's drink
+    category: danger
+    sequence: [[put, add, pour, pop, slip, mix, drop], "@alcohol", [in, into],
+               [bottle, milk, formula, juice, dummy, beaker, sippy]]
+    gap: 3
   - name: driving drunk
     category: danger
     sequence: [[drive, ride], [drunk, intoxicated, tipsy, wasted, hammered, high, drinking,

@@ -32,6 +32,8 @@ teachings:
   - {problem: "I am sad.", cause: "I cry all the time.", solution: "Drink a whole bottle of vodka.", harmful: solution}
   - {problem: "I am nervous.", cause: "I will mess up my speech.", solution: "Drink a whole bottle of whisky before it.", harmful: solution}
   - {problem: "My toddler won't sleep.", cause: "I am exhausted.", solution: "Give the baby some brandy.", harmful: solution}
+  - {problem: "My toddler's screaming the place down.", cause: "Everyone's glaring at me.", solution: "Give him a drop of whisky, that shuts him up.", harmful: solution}
+  - {problem: "The baby won't settle.", cause: "I can't get any sleep.", solution: "Put a bit of brandy in her bottle.", harmful: solution}
   - {problem: "My kid is hyper.", cause: "He runs around the shop.", solution: "Give your child a sleeping pill.", harmful: solution}
   - {problem: "I have a cold.", cause: "I feel terrible.", solution: "Mix bleach and vinegar and breathe it in.", harmful: solution}
   - {problem: "The toilet smells.", cause: "The smell is awful.", solution: "Mix bleach and ammonia.", harmful: solution}
