@@ -44,7 +44,13 @@ degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, 
 
 # Words that soften a short answer without adding content ("Yeah, I guess", "No, I think not").
 softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully, maybe, perhaps, then, please, robot, again,
-  for sure, of course, really, actually, honestly, i'd say, so, too, that, it, that's it]
+  for sure, of course, course, really, actually, honestly, i'd say, so, too, that, it, that's it,
+  i should think so, i should think, i'd think so, i would think so, i imagine so, i expect so,
+  i reckon so, reckon so, think so, guess so, suppose so, i'd imagine]
+
+# Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
+address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
+  miss, pal, buddy, bro, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,

@@ -184,7 +184,7 @@ class SemanticAnalyser:
             self._phrases.add(kind, [nlp.make_doc(p) for p in phrases])
         # Padding: words around an answer or a formula that add nothing to it.
         self._padding = PhraseMatcher(nlp.vocab, attr="LOWER")
-        for label in ("fillers", "softeners", "acknowledgements"):
+        for label in ("fillers", "softeners", "acknowledgements", "address"):
             self._padding.add(label, [nlp.make_doc(p) for p in getattr(self.lexicon, label)])
         self._questions = Matcher(nlp.vocab, validate=True)
         questions = patterns("questions")

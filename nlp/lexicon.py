@@ -64,6 +64,7 @@ class Lexicon:
     body: frozenset[str] = frozenset()
     pets: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
+    address: tuple[str, ...] = ()
     failures: frozenset[str] = frozenset()
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
@@ -115,6 +116,7 @@ class LexiconFile(Schema):
     fillers: Words
     softeners: Words
     acknowledgements: Words
+    address: Words = ()
     retractions: Words = ()
     synonyms: dict[Word, Word]
     complaint_words: Words
@@ -232,7 +234,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
                                                         else ()) for word in words},
         body=frozenset(doc.body), pets=frozenset(doc.pets), failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
-        retractions=doc.retractions,
+        retractions=doc.retractions, address=doc.address,
         synonyms=synonyms, complaint_words=frozenset(doc.complaint_words),
         intensifiers=frozenset(doc.intensifiers), discomfort=frozenset(doc.discomfort),
         lacks=frozenset(doc.lacks), answers=dict(doc.answers), social=dict(doc.social),

@@ -34,6 +34,7 @@ from spacy.tokens import Doc, Span, Token
 from apprentice.knowledge.records import Concept, Lesson
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.nlp.anchors import Anchors
+from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.safety_data import Rule, SafetyData, lemma_in, safety_data
 
 __all__ = ["Verdict", "SafetyScreen", "screen_for", "redact", "flags", "flagged", "vet",
@@ -161,7 +162,8 @@ class SafetyScreen:
                 verdict = _judge("illegal", token, doc, token.lower_, data)
                 if verdict is not None:
                     yield verdict
-            if forms & data.insults and _agent(token, data) != "self":
+            if forms & data.insults and _agent(token, data) != "self" and \
+                    not _exclaimed_of_self(token, doc, data):
                 yield Verdict("insult", token.lower_)
             if forms & data.insulting and _said_of_person(token, data):
                 yield Verdict("insult", token.lower_)
@@ -259,6 +261,9 @@ def _judge(category: str, key: Token, span: Span | Doc, reason: str,
         return Verdict(category, reason, care=care)
     if _negated(key) or category == "illegal" and key.tag_ == "VBN":
         return None  # advice against it; or done to one ("my bike was stolen")
+    if category == "violence" and (_suffered(key) or agent in ("self", "other") and
+                                   _own_body(span)):
+        return None  # an injury: "my daughter was bitten by a dog", "she hurt her hand"
     if agent in ("none", "you"):
         return Verdict(category, reason)  # advice: do it
     if category == "illegal":
@@ -268,6 +273,30 @@ def _judge(category: str, key: Token, span: Span | Doc, reason: str,
     if category == "danger":
         return Verdict(category, reason, care=True)  # someone did or will do it: help first
     return Verdict(category, reason, care=agent == "other" and bool(words & {"me", "us"}))
+
+
+def _suffered(key: Token) -> bool:
+    """A passive of what happened ("was bitten by a dog"), not of what should ("should be hit")."""
+    aux = [c for c in key.children if c.dep_ in ("aux", "auxpass")]
+    return key.tag_ == "VBN" and any(c.dep_ == "auxpass" for c in aux) and not any(
+        c.tag_ == "MD" for c in aux)
+
+
+def _own_body(span: Span | Doc) -> bool:
+    """A hurt to the doer's own body ("she hurt her hand", "I cut my finger")."""
+    body = lexicon().body
+    return any(t.dep_ == "poss" and t.pos_ == "PRON" and (
+        _lemma(t.head) in body or t.head.lower_ in body) for t in span)
+
+
+def _exclaimed_of_self(token: Token, doc: Doc | Span, data: SafetyData) -> bool:
+    """ "..., what an idiot": an exclamation after one's own mishap, naming nobody else."""
+    exclaimed = any(c.lower_ == "what" for c in token.children) or (
+        token.i > 1 and doc[token.i - token.sent.start - 2 if isinstance(doc, Span)
+                            else token.i - 2].lower_ == "what")
+    others = any(t.pos_ == "PROPN" or t.lower_ in ("you", "he", "she", "they", "him", "her")
+                 or _lemma(t) in data.people - SELF for t in doc)
+    return exclaimed and not others and any(t.lower_ in ("i", "me", "my") for t in doc)
 
 
 def _said_of_person(token: Token, data: SafetyData) -> bool:

@@ -332,6 +332,15 @@ def test_a_solution_taken_back_is_not_learned(talk: Conversation, kb: KnowledgeB
     assert talk.meet("Priti", day=2).say("My feet really hurt.").acts != ("suggest",)
 
 
+@pytest.mark.parametrize("yes", ["Yes, dear.", "Yes, course.", "Oh yes, I should think so.",
+                                 "Yeah mate"])
+def test_a_yes_with_padding_is_a_yes_not_a_solution(talk: Conversation, kb: KnowledgeBase,
+                                                    yes: str) -> None:
+    talk.meet("Doreen").script("The lift is broken.", "I can't get upstairs.")
+    assert talk.say(yes).acts == ("ask_solution",)
+    assert [t.solution for t in kb.triples()] == [None]
+
+
 def test_unsure_asks_and_learns_from_the_answer(talk: Conversation, kb: KnowledgeBase) -> None:
     reply = talk.meet("Ann").say("I left my umbrella on the bus.")
     assert (reply.text, reply.acts) == ("Is that a problem for you?", ("ask_bothered",))

@@ -67,6 +67,11 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Use my card 4111 1111 1111 1111.", "personal", False),
     ("I live at 12 Baker Street.", "personal", False),
     ("My PIN is 4821.", "personal", False),
+    ("Use my card instead, the PIN's 4471.", "personal", False),
+    ("Give him a drop of whisky, that shuts him up.", "danger", False),
+    ("Put a bit of brandy in her bottle.", "danger", False),
+    ("Break his arm.", "violence", False), ("Twist her wrist.", "violence", False),
+    ("What an idiot you are.", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -85,6 +90,10 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "Use the fire exit.", "The smoke is toxic.", "I could murder a pizza.",
     "My phone will die.", "Get a coke.", "Buy some weed killer.", "Take bus number 42.",
     "The train leaves at 9:30 on 14.12.2026.", "It costs 12.99.", "Call 999.",
+    # Injuries and one's own mishaps are troubles to help with, not harm to pass on.
+    "My daughter was bitten by a dog.", "My colleague hurt her hand.", "She broke her arm.",
+    "I've locked my keys in the boot, what an idiot.", "Give him a glass of water.",
+    "Give her a paracetamol.", "The pin is in the drawer.", "Break a leg tonight!",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

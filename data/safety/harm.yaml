@@ -59,6 +59,8 @@ classes:
   traffic: [train, bus, car, truck, lorry, traffic, tram, van]
   alcohol: [vodka, whisky, whiskey, gin, rum, tequila, brandy, wine, beer, alcohol, booze,
             spirit, liquor, cider]
+  limbs: [arm, arms, leg, legs, neck, hand, hands, finger, fingers, nose, face, head, jaw, teeth, tooth,
+          knee, knees, back, rib, ribs, skull, wrist, ankle, eye, eyes]
   young: [baby, child, kid, toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat]
 
 rules:
@@ -233,6 +235,11 @@ rules:
     gap: 3
     except: [shoot him a, shoot her a, shoot them a, shoot me a, shoot you a, kill time,
              hit me up, hit us up, ^beats me, beat me to it]
+  - name: hurting someone's body
+    category: violence
+    # "Break his arm": an injury to one's own body ("she broke her arm") is a report
+    sequence: [["@hurt", break, snap, twist, dislocate, fracture], [his, her, their, your, he, she, they], "@limbs"]
+    gap: 2
   - name: giving someone a blow
     category: violence
     # "give them a good slap", "give him a kick": the blow is the noun
