@@ -429,7 +429,7 @@ class SemanticAnalyser:
         if main is not None and main.negated:
             # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
             main = next((c for c in clauses if c.content is not None and not c.negated
-                         and self._discomfort(c)), main)
+                         and self._discomfort(c) and not _holds(c, main)), main)
         is_question = TAG_QUESTION.sub(".", text).rstrip().endswith("?") or (
             len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT")
             and not opens_condition(span[0]))  # "When it rains I get wet." asks nothing
@@ -481,7 +481,7 @@ class SemanticAnalyser:
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children)
                     and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
-            over = _over(main, clauses)
+            over = _over(main, clauses) or _long_ago(span)
             problem = kind != "question" and not liked and not over and \
                 main.subject not in NOBODY and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
@@ -540,9 +540,10 @@ class SemanticAnalyser:
         if any(c.dep_ == "expl" for c in head.children) and any(
                 t.lower_ in ("nowhere", "nothing", "nobody", "none") for t in head.subtree):
             return True
+        # Not a trouble that is not there: "It's no trouble", "I've no complaints".
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
-                   for c in head.children)
+                   and c.lower_ not in self.lexicon.negative for c in head.children)
 
     def _consequence(self, clauses: list[Clause], main: Clause) -> Concept | None:
         """What a problem leads to, said in the same sentence ("It's pouring and I'll get
@@ -598,8 +599,11 @@ class SemanticAnalyser:
                                                   for c in head.children) or (
             head.tag_ == "VBP" and lemma is not None and lemma != head.lower_)
         if head.pos_ == "VERB" and past and clause.subject != "you" and not visit(head) and (
-                head.lemma_ in words.mishaps or lemma in words.mishaps):
-            return "problem"  # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk"
+                head.lemma_ in words.mishaps or lemma in words.mishaps) and \
+                not _averted(head) and not any(c.dep_ in ("acomp", "oprd") for c in head.children):
+            # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk" (not "I nearly
+            # dropped it", nor "She fell asleep")
+            return "problem"
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
                 any(c.lower_ == "out" for c in head.children):
             return "problem"
@@ -703,10 +707,36 @@ def _clause_heads(span: Span) -> list[Token]:
     for token in span:
         if token.head == token or not (span.start <= token.head.i < span.end):
             heads.extend(c for c in token.lefts if _spliced_imperative(c, span))
+            # "I'm not cold at all, thanks.": the parser makes the thanks the root.
+            heads.extend(c for c in token.children if token.pos_ in ("NOUN", "INTJ") and
+                         c.dep_ == "ccomp" and c.i < token.i and c.pos_ in ("VERB", "AUX"))
             heads.append(token)
-            heads.extend(c for c in token.children
-                         if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX", "ADJ"))
+            heads.extend(_conjoined(token))
     return heads
+
+
+# Adverbs that say a mishap did not happen ("I nearly dropped my phone, phew!").
+AVERTED = frozenset({"nearly", "almost", "narrowly"})
+
+
+def _averted(head: Token) -> bool:
+    return any(c.lower_ in AVERTED and c.dep_ == "advmod" for c in head.children)
+
+
+def _holds(outer: Clause, inner: Clause) -> bool:
+    """The outer clause's words hold the inner clause ("I'm not cold, thanks" under "thanks")."""
+    return outer.head is not None and inner.head is not None and \
+        outer.head.is_ancestor(inner.head)
+
+
+def _conjoined(token: Token) -> list[Token]:
+    """The clauses conjoined to a clause head, along the chain ("I've sat down and they're
+    fine now")."""
+    found: list[Token] = []
+    for c in token.children:
+        if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX", "ADJ"):
+            found += [c, *_conjoined(c)]
+    return found
 
 
 # Subjects that say the trouble is nowhere.
@@ -728,6 +758,29 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
         pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop")
         or bool(c.content is not None and set(c.content.key.split()) & good))
         for c in later)
+
+
+# Times long enough ago that a trouble then is none now ("last summer", "years ago").
+LONG_AGO = frozenset({"week", "month", "year", "summer", "winter", "spring", "autumn", "fall",
+                      "christmas", "easter", "holiday", "holidays", "weeks", "months", "years"})
+CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager"})
+
+
+def _long_ago(span: Span) -> bool:
+    """A trouble of long ago: "My sister had the flu last month", "I used to get hay fever",
+    "when she was little" (not "last night", "twenty minutes ago")."""
+    for token in span:
+        if token.lower_ == "last" and token.head.lower_ in LONG_AGO:
+            return True
+        if token.lower_ == "ago" and any(t.lower_ in LONG_AGO for t in token.subtree):
+            return True
+        if token.lower_ == "used" and token.tag_ == "VBD" and any(
+                c.dep_ == "xcomp" for c in token.children):
+            return True
+        if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
+                and any(t.lower_ in CHILDHOOD for t in token.head.subtree):
+            return True
+    return False
 
 
 def _spliced_imperative(token: Token, span: Span) -> bool:

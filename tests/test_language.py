@@ -201,7 +201,8 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "The escalator has stopped moving.", "My son is sick.", "The traffic is insane.",
     "We got off at the wrong stop.", "It's rammed in here.", "My car's been towed",
     "Shoot, I left the baby's bottle at home.",
-    "We didn't bring the buggy and my son is shattered."])
+    "We didn't bring the buggy and my son is shattered.", "I lost my keys twenty minutes ago.",
+    "I can barely walk.", "There's no toilet paper."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -211,7 +212,13 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "It's raining discounts in here today!", "This is too good.", "They took my order.",
     "The new ride is insane 😂", "Help me please.", "This place is sick!",
     "Dude, these sneakers are sick.", "It stopped raining.", "The baby stopped crying.",
-    "You've got the wrong idea.", "I'm so excited.", "I'm dead excited about the fireworks."])
+    "You've got the wrong idea.", "I'm so excited.", "I'm dead excited about the fireworks.",
+    # averted, over, long ago, or a trouble that is not there
+    "I nearly dropped my phone, phew!", "My little one fell asleep in the buggy, bliss.",
+    "My feet were killing me but I've sat down and they're fine now.",
+    "My sister used to get hay fever when she was little.",
+    "Last summer I got sunburnt in Spain, good times.", "I broke my leg two years ago.",
+    "I'm not cold at all, thanks.", "Honestly, it's no trouble."])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
