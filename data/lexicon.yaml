@@ -64,6 +64,13 @@ retractions: [forget it, forget that, forget i said anything, forget what i said
   scratch that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
   actually no, on second thought no, i'm not sure after all, not sure after all]
 
+# A glad word closing what was said ("..., bliss.", "..., phew!", "..., good times."): the
+# speaker is not in trouble. VADER's positive words count too; those that people also say
+# ironically after a mishap ("Lost my keys, brilliant.") only make the robot ask.
+relief: [phew, bliss, yay, woohoo, woo, whew, result, lush, sorted, winning, buzzing]
+ironic: [great, brilliant, perfect, lovely, fantastic, wonderful, marvellous, marvelous, typical, charming,
+  nice, super, awesome, terrific, splendid, fab, fabulous, excellent, cool, fine, just]
+
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
 synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,

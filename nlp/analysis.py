@@ -124,6 +124,8 @@ GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s
 SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal"})
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
+# Terms of address that mean nothing else at the end of an utterance ("sick bro").
+BARE_ADDRESS = ("bro", "dude", "fam", "hun", "babe", "luv")
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
 # Contractions typed without their apostrophe ("ive", "dont", "cant"): read as written with it.
 # Only forms that are not English words of their own ("ill", "were", "its" stay as they are).
@@ -196,6 +198,12 @@ class SemanticAnalyser:
         # Laughter is read as a mood, not as words of the concept ("My hubby is famished lol").
         laughs = "|".join(re.escape(word) for word in sorted(self.lexicon.laughter))
         self._laughter = re.compile(rf"\b(?:{laughs})\b", re.IGNORECASE)
+        # A term of address closing the utterance: after a comma, or one that is only that.
+        called = "|".join(re.escape(p) for p in sorted(self.lexicon.address, key=len,
+                                                        reverse=True))
+        self._addressed = re.compile(
+            rf"(?:\s*,\s*(?:{called})|(?<!\bmy)(?<!\bthe)(?<!\ba)(?<!\byour)(?<!\bour)"
+            rf"\s+(?:{'|'.join(BARE_ADDRESS)}))\s*([.!?]*)\s*$", re.IGNORECASE)
         # Taking back what was just said, at its end ("Soak them in... no, forget it.").
         taken_back = "|".join(re.escape(p) for p in sorted(self.lexicon.retractions, key=len,
                                                              reverse=True))
@@ -222,6 +230,7 @@ class SemanticAnalyser:
                 pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = GROAN.sub("", self._laughter.sub("", TAG_QUESTION.sub(".", text)))
+        untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
         untagged = untagged.strip(" ,")
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
@@ -490,12 +499,18 @@ class SemanticAnalyser:
         means = self._means(span)
         helped = main.helped or any(helping_noun(t) or (
             t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
-            and not main.negated and not any(c.dep_ == "nsubj" and (
+            and not main.negated and any(c.dep_ in ("nsubj", "csubj") for c in t.children)
+            and not any(c.dep_ == "nsubj" and (
                 c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
                 or c.lower_ in self.lexicon.people) for c in t.children))
             for t in span)
         if problem and self._praise(main):
             problem = False  # "These trainers are sick!", "That film was insane!"
+        coda = self._coda(span) if not lack else None
+        if coda == "glad":
+            problem, over = False, True  # "My little one fell asleep in the buggy, bliss."
+        elif coda == "ironic" and problem:
+            problem, maybe = False, True  # "Lost my keys, brilliant.": ironic? Ask.
         laughing = problem and self._laughter.search(text) is not None
         if laughing:
             problem, maybe = False, True  # "I'm dying for a bargain, haha.": a joke? Ask.
@@ -520,6 +535,25 @@ class SemanticAnalyser:
             detail=(negate(main.detail) if main.negated and main.detail else main.detail)
             if not lack else content,
             tokens=tokens, truncated=truncated)
+
+    def _coda(self, span: Span) -> str | None:
+        """ "glad" or "ironic" when a short glad remark closes what was said, after a comma
+        ("..., bliss.", "..., best day ever.", "..., love the buzz."); else None."""
+        commas = [t.i for t in span if t.text in (",", ";", "-")]
+        if not commas:
+            return None
+        words = [t for t in span.doc[commas[-1] + 1:span.end] if not t.is_punct]
+        if not words or len(words) > 4 or any(t.dep_ == "neg" or t.lower_ in
+                                                   self.lexicon.negative for t in words):
+            return None
+        said = {t.lower_ for t in words} | {t.lemma_.lower() for t in words}
+        if said & {"thanks", "thank", "cheers", "please", "help"}:
+            return None  # "I'm freezing, thanks.", "..., please help."
+        if said & self.lexicon.ironic:
+            return "ironic"
+        if said & (self.lexicon.relief | self.lexicon.positive):
+            return "glad"
+        return None
 
     def _dismay(self, doc: Doc, span: Span) -> bool:
         """The utterance opens with dismay ("Oh no, ...", "Oops, ...")."""
@@ -707,9 +741,11 @@ def _clause_heads(span: Span) -> list[Token]:
     for token in span:
         if token.head == token or not (span.start <= token.head.i < span.end):
             heads.extend(c for c in token.lefts if _spliced_imperative(c, span))
-            # "I'm not cold at all, thanks.": the parser makes the thanks the root.
-            heads.extend(c for c in token.children if token.pos_ in ("NOUN", "INTJ") and
-                         c.dep_ == "ccomp" and c.i < token.i and c.pos_ in ("VERB", "AUX"))
+            # "I'm not cold at all, thanks.", "I'm so cold, please help.": the parser makes
+            # the thanks or the plea the root.
+            heads.extend(c for c in token.children if (
+                token.pos_ in ("NOUN", "INTJ") or token.lemma_ == "help") and
+                c.dep_ == "ccomp" and c.i < token.i and c.pos_ in ("VERB", "AUX"))
             heads.append(token)
             heads.extend(_conjoined(token))
     return heads

@@ -65,6 +65,8 @@ class Lexicon:
     pets: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
     address: tuple[str, ...] = ()
+    relief: frozenset[str] = frozenset()
+    ironic: frozenset[str] = frozenset()
     failures: frozenset[str] = frozenset()
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
@@ -117,6 +119,8 @@ class LexiconFile(Schema):
     softeners: Words
     acknowledgements: Words
     address: Words = ()
+    relief: Words = ()
+    ironic: Words = ()
     retractions: Words = ()
     synonyms: dict[Word, Word]
     complaint_words: Words
@@ -235,6 +239,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         body=frozenset(doc.body), pets=frozenset(doc.pets), failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
+        relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),
         synonyms=synonyms, complaint_words=frozenset(doc.complaint_words),
         intensifiers=frozenset(doc.intensifiers), discomfort=frozenset(doc.discomfort),
         lacks=frozenset(doc.lacks), answers=dict(doc.answers), social=dict(doc.social),

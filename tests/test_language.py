@@ -190,6 +190,12 @@ def test_a_need_said_strongly_is_a_problem(analyser: SemanticAnalyser, text: str
     assert analyser.analyse(text).problem
 
 
+def test_a_mishap_closed_with_a_word_often_said_ironically_is_asked_about(
+        analyser: SemanticAnalyser) -> None:
+    ironic = analyser.analyse("I've lost my keys, brilliant.")
+    assert (ironic.problem, ironic.maybe_problem) == (False, True)
+
+
 def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     assert not analyser.analyse("I really want to go shopping.").problem
 
@@ -202,7 +208,8 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "We got off at the wrong stop.", "It's rammed in here.", "My car's been towed",
     "Shoot, I left the baby's bottle at home.",
     "We didn't bring the buggy and my son is shattered.", "I lost my keys twenty minutes ago.",
-    "I can barely walk.", "There's no toilet paper."])
+    "I can barely walk.", "There's no toilet paper.", "I'm so cold, please help.",
+    "My feet are killing me, love.", "It's freezing dude!"])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -218,7 +225,10 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "My feet were killing me but I've sat down and they're fine now.",
     "My sister used to get hay fever when she was little.",
     "Last summer I got sunburnt in Spain, good times.", "I broke my leg two years ago.",
-    "I'm not cold at all, thanks.", "Honestly, it's no trouble."])
+    "I'm not cold at all, thanks.", "Honestly, it's no trouble.",
+    # a glad remark closing it; slang praise with a term of address after it
+    "The ghost train was terrifying, best day ever.", "It's mad busy today, love the buzz.",
+    "This burger is sick bro"])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
