@@ -124,6 +124,9 @@ GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s
 SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal"})
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
+# Emoji of distress (crying, weary, anguished, fearful, frowning): dismay without words.
+SAD_EMOJI = frozenset("\U0001F62D\U0001F629\U0001F622\U0001F62B\U0001F61E\U0001F616"
+                      "\U0001F623\U0001F631\U0001F641\U0001F61F\u2639\U0001F625\U0001F630")
 # Terms of address that mean nothing else at the end of an utterance ("sick bro").
 BARE_ADDRESS = ("bro", "dude", "fam", "hun", "babe", "luv")
 SHOUTED = re.compile(r"\b[A-Z][A-Z']*[A-Z]\b")
@@ -219,6 +222,13 @@ class SemanticAnalyser:
         if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
             # "The new ride is insane 😂": a joke? Asked about, as after "haha".
             return replace(analysis, problem=False, maybe_problem=True, laughing=True)
+        if any(ch in SAD_EMOJI for ch in text) and analysis.kind in (
+                "statement", "unclear", "empty"):
+            if analysis.content is None and not analysis.question:
+                return replace(analysis, kind="statement", complaint=True)  # "😭"
+            if not (analysis.problem or analysis.lack or analysis.negated or analysis.over
+                    or analysis.advice):
+                return replace(analysis, maybe_problem=True)  # "The cinema's sold out 😭"
         return analysis
 
     def _analyse(self, text: str, lessons: bool) -> Analysis:
@@ -244,6 +254,9 @@ class SemanticAnalyser:
         if plain is not None:
             doc = self.nlp(plain)
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+        if self._only_dismay(doc):  # "Oh god. Oh god.", "Ouch!": what is wrong?
+            return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
+                            truncated=truncated, unsafe=unsafe)
         start = self._skip_fillers(doc)
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
@@ -535,6 +548,15 @@ class SemanticAnalyser:
             detail=(negate(main.detail) if main.negated and main.detail else main.detail)
             if not lack else content,
             tokens=tokens, truncated=truncated)
+
+    def _only_dismay(self, doc: Doc) -> bool:
+        """The utterance says nothing but dismay ("Oh no!", "Oh god. Oh god.", "Ouch!")."""
+        said = " ".join(t.lower_ for t in doc if not t.is_punct)
+        if said.removeprefix("oh ") in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
+            return False  # "Oh, no." answers a question; "Oh no!" is dismay
+        for phrase in sorted(self.lexicon.dismay, key=len, reverse=True):
+            said = re.sub(rf"\b{re.escape(phrase)}\b", " ", said)
+        return bool(doc) and not said.strip(" oh")
 
     def _coda(self, span: Span) -> str | None:
         """ "glad" or "ironic" when a short glad remark closes what was said, after a comma

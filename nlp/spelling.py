@@ -90,7 +90,9 @@ def correct(text: str) -> str:
         word = match.group(0)
         if STRETCHED.search(word.lower()) and not is_known_word(word.lower()) and (
                 plain := respelt(word)) is not None:
-            return plain  # "soooo late": our lexicons know "soooo", the parser does not
+            # "soooo late": our lexicons know "soooo", the parser does not; a drawn-out
+            # "nooo" is dismay, not the answer no
+            return word[:4] if plain.lower() == "no" else plain
         if not _unknown(word) or (word[0].isupper() and match.start() > 0
                                   and text[:match.start()].rstrip()[-1:] not in ".!?"):
             return word  # known, or a name ("I'm from Leeds")

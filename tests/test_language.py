@@ -409,3 +409,17 @@ def test_indoor_statements_are_not_the_weather(analyser: SemanticAnalyser,
 def test_thanks_and_goodbye_together(analyser: SemanticAnalyser, text: str) -> None:
     analysis = analyser.analyse(text)
     assert (analysis.kind, analysis.farewell) == ("thanks", True)
+
+
+@pytest.mark.parametrize("text", ["Ouch!", "Oh god. Oh god.", "Nooo!", "Just my luck.", "😭",
+                                  "yikes"])
+def test_dismay_alone_is_a_complaint(analyser: SemanticAnalyser, text: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.complaint and analysis.content is None, text
+
+
+def test_a_crying_emoji_makes_a_remark_worth_asking_about(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("The cinema is sold out 😭").maybe_problem or \
+        analyser.analyse("The cinema is sold out 😭").problem
+    assert not analyser.analyse("The cinema is sold out").complaint
+    assert analyser.analyse("no").kind == "no"  # plain no is still the answer
