@@ -208,3 +208,33 @@ idioms:
     means: "really need"
     example: "I'm dying for a wee."
     plain: "I really need a wee."
+  - says: "be burst for"
+    then: [DET, NOUN, PROPN, ADJ]
+    means: "really need"
+    example: "I'm bursting for the loo."
+    plain: "I really need the loo."
+  - says: "be gasp for a|some drink|cuppa|tea|coffee|brew|pint|water"
+    means: "{be} so thirsty"
+    example: "I'm gasping for a cuppa."
+    plain: "I'm so thirsty."
+  # -- cold to the marrow ---------------------------------------------------------------------------
+  - says: "freeze|frozen stiff"
+    means: "freezing"
+    example: "I'm frozen stiff."
+    plain: "I'm freezing."
+  - says: "chill|chilled|frozen|freeze to the bone|marrow"
+    means: "freezing"
+    example: "I'm chilled to the bone."
+    plain: "I'm freezing."
+  # -- money -----------------------------------------------------------------------------------------
+  - says: "be skint|brassic|strapped"
+    then: [PUNCT, END]
+    means: "have no money"
+    example: "I'm skint."
+    plain: "I have no money."
+  # -- hot as an oven ------------------------------------------------------------------------------
+  - says: "be roast"
+    then: [PUNCT, END, ADP, ADV]   # "I'm roasting a chicken" stays cooking
+    means: "{be} so hot"
+    example: "I'm roasting."
+    plain: "I'm so hot."

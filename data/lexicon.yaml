@@ -11,6 +11,11 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
 laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl]
 
+
+# Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not
+# "culpa", "tenner" is not "tender").
+everyday: [cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
+  brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
@@ -26,6 +31,11 @@ body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, e
 # stays beside the key, as for people ("Our puppy is shivering" meets "I'm shivering").
 pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, budgie, doggy, doggo,
   pooch, kitty]
+
+# Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
+# changing", "My nan needs a sit down").
+urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changing, sit, rest,
+  lie, inhaler, medicine, doctor, nurse, ambulance, plaster]
 
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
@@ -80,7 +90,10 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
   # British: "shattered" is tired (WordNet has only the sense "broken"), "rammed" and "heaving"
   # are crowded.
-  shattered: tired, rammed: crowded, heaving: crowded}
+  shattered: tired, rammed: crowded, heaving: crowded,
+  # Everyday names of the same thing.
+  loo: toilet, bathroom: toilet, restroom: toilet, lavatory: toilet, mobile: phone, cellphone: phone,
+  elevator: lift, specs: glass, spec: glass}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

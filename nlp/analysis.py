@@ -663,6 +663,8 @@ class SemanticAnalyser:
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
                 any(c.lower_ == "out" for c in head.children):
             return "problem"
+        if self._urgent(clause):
+            return "problem"  # "I need the loo", "The baby needs changing"
         if not clause.negated and clause.subject != "you" and any(
                 t.lower_ == "wrong" and t.dep_ == "amod"
                 for t in head.subtree):
@@ -698,6 +700,18 @@ class SemanticAnalyser:
         if past and possessed and thing:
             return "maybe"  # "The machine ate my card"
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
+
+    def _urgent(self, clause: Clause) -> bool:
+        """A need of the body that cannot wait, of the speaker or someone with them ("I need the
+        loo", "Our little one needs changing", "My nan needs a sit down")."""
+        head = clause.head
+        if head is None or clause.subject in ("you", None):
+            return False
+        if head.dep_ == "xcomp" and head.head.lemma_ == "need" and head.tag_ == "VBG":
+            return head.lemma_ in self.lexicon.urges  # "needs changing", not "to change it"
+        return head.lemma_ == "need" and any(
+            c.dep_ in ("dobj", "xcomp") and c.lemma_.lower() in self.lexicon.urges
+            for c in head.children)
 
     @staticmethod
     def _whom(clause: Clause) -> str | None:

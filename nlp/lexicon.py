@@ -63,6 +63,8 @@ class Lexicon:
     laughter: frozenset[str] = frozenset()
     body: frozenset[str] = frozenset()
     pets: frozenset[str] = frozenset()
+    urges: frozenset[str] = frozenset()
+    everyday: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
     address: tuple[str, ...] = ()
     relief: frozenset[str] = frozenset()
@@ -138,6 +140,8 @@ class LexiconFile(Schema):
     laughter: Words = ()
     body: Words = ()
     pets: Words = ()
+    urges: Words = ()
+    everyday: Words = ()
     failures: Words = ()
     ailments: Words = ()
     harms: Words = ()
@@ -236,7 +240,9 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         | frozenset(doc.glad),  # everyday good states the derived tables lack
         close={word: canonical for canonical, words in (derived.close.items() if derived
                                                         else ()) for word in words},
-        body=frozenset(doc.body), pets=frozenset(doc.pets), failures=frozenset(doc.failures),
+        body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),
+        everyday=frozenset(doc.everyday),
+        failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
         relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),

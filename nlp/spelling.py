@@ -47,6 +47,7 @@ def _ours() -> frozenset[str]:
     found: set[str] = set(words.discomfort) | set(words.complaint_words) | set(words.lacks)
     found |= set(words.synonyms) | set(words.synonyms.values()) | set(words.mishaps)
     found |= set(words.wrong_states) | set(words.people) | set(words.intensifiers)
+    found |= words.everyday | words.good_states | words.pets | words.body | words.urges
     for phrase in (*words.fillers, *words.softeners, *words.acknowledgements, *words.dismay):
         found.update(phrase.split())
     for group in (*words.answers.values(), *words.social.values()):

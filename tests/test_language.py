@@ -423,3 +423,26 @@ def test_a_crying_emoji_makes_a_remark_worth_asking_about(analyser: SemanticAnal
         analyser.analyse("The cinema is sold out 😭").problem
     assert not analyser.analyse("The cinema is sold out").complaint
     assert analyser.analyse("no").kind == "no"  # plain no is still the answer
+
+
+@pytest.mark.parametrize(("text", "problem"), [
+    ("I need the loo.", True), ("My kid needs the bathroom right now.", True),
+    ("Our little one needs changing.", True), ("My nan needs a sit down.", True),
+    ("I need to change my shoes.", False), ("You need the toilet.", False),
+    ("I don't need the loo.", False), ("I need a drink.", False),
+])
+def test_urgent_needs_of_the_body_are_problems(analyser: SemanticAnalyser, text: str,
+                                               problem: bool) -> None:
+    assert analyser.analyse(text).problem is problem, text
+
+
+def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> None:
+    def key(text: str) -> str:
+        content = analyser.analyse(text).content
+        assert content is not None, text
+        return content.key
+    assert key("I need the bathroom.") == key("I need the toilet.")
+    assert key("I've mislaid my specs.") == key("I lost my glasses.")
+    assert key("My mobile is dead.") == key("My phone is dead.")
+    assert key("I'm roasting.") == key("I'm so hot.")
+    assert key("I'm roasting a chicken.") != key("I'm so hot.")

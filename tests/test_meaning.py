@@ -281,16 +281,16 @@ def test_kb_words_why_and_forget(talk: Conversation, kb: KnowledgeBase, db_path:
 
 def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
         talk: Conversation, kb: KnowledgeBase) -> None:
-    talk.meet("Kate").script("The lift isn't working.", "I can't get the pram upstairs.",
-                             "Yes", "Use the other lift at the car park entrance.")
-    check = talk.meet("Kevin", day=2).say("The elevator isn't working.")
+    talk.meet("Kate").script("My pushchair is broken.", "I can't carry my son all day.",
+                             "Yes", "Borrow one from the customer desk.")
+    check = talk.meet("Kevin", day=2).say("My stroller is broken.")
     assert check.acts == CHECKED and check.text.startswith(
-        "Do you mean like the lift not working? If so, ")
-    assert "use the other lift" in talk.say("Yes.").text
+        "Do you mean like your pushchair being broken? If so, "), check.text
+    assert "borrow one from the customer desk" in talk.say("Yes.").text
     talk.meet("Sam").script("I lost my wallet.", "I can't pay for anything.", "Yes",
                             "Go to the lost property office.")
     check = talk.meet("Megan", day=2).say("I can't find my wallet anywhere.")
     assert check.acts == CHECKED and check.text.startswith(
         "Do you mean like losing your wallet? If so, ")
     assert talk.say("No.").acts == ("ask_why",)  # a no leaves it a problem of its own
-    assert {e.phrase_key for e in kb.equivalences()} == {"elevator not work"}
+    assert {e.phrase_key for e in kb.equivalences()} == {"broken stroller"}
