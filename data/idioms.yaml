@@ -126,9 +126,9 @@ idioms:
     means: "a sore throat"
     example: "I've got a frog in my throat."
     plain: "I've got a sore throat."
-  - says: "kill I"
+  - says: "be kill I"   # not "That joke killed me", which is laughter
     then: [PUNCT, CCONJ, ADV, END]
-    means: "hurting"
+    means: "{be} hurting"
     example: "My feet are killing me."
     plain: "My feet are hurting."
   - says: "sweat bucket"
@@ -238,3 +238,15 @@ idioms:
     means: "{be} so hot"
     example: "I'm roasting."
     plain: "I'm so hot."
+  # -- wanting, not suffering ------------------------------------------------------------------------
+  - says: "be die to"
+    then: [VERB]
+    means: "{be} eager to"
+    example: "I'm dying to see it."
+    plain: "I'm eager to see it."
+  # -- a bad day ----------------------------------------------------------------------------------------
+  - says: "one of those day"
+    then: [PUNCT, END]
+    means: "awful"
+    example: "It's been one of those days."
+    plain: "It's been awful."

@@ -7,6 +7,9 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
   dang, oh crap, oh damn, sorry to bother you, listen, hopefully]
 
+# Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
+asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl]
+
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
 laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl]
@@ -48,7 +51,7 @@ ailments: [temperature, bug, lurgy, runs, trots, sniffles]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
-  elated, ecstatic, overjoyed]
+  elated, ecstatic, overjoyed, cheap, affordable, reasonable]
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,
@@ -98,7 +101,8 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
-  stupid, crap, damn, worst, ridiculous, bothered]
+  stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
+  diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,

@@ -201,6 +201,8 @@ class SemanticAnalyser:
         # Laughter is read as a mood, not as words of the concept ("My hubby is famished lol").
         laughs = "|".join(re.escape(word) for word in sorted(self.lexicon.laughter))
         self._laughter = re.compile(rf"\b(?:{laughs})\b", re.IGNORECASE)
+        asides = "|".join(re.escape(word) for word in sorted(self.lexicon.asides))
+        self._asides = re.compile(rf"[\s,]*\b(?:{asides})\b", re.IGNORECASE) if asides else None
         # A term of address closing the utterance: after a comma, or one that is only that.
         called = "|".join(re.escape(p) for p in sorted(self.lexicon.address, key=len,
                                                         reverse=True))
@@ -241,6 +243,8 @@ class SemanticAnalyser:
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = GROAN.sub("", self._laughter.sub("", TAG_QUESTION.sub(".", text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
+        if self._asides is not None:  # "I'm dying to see it tbh"
+            untagged = self._asides.sub("", untagged)
         untagged = untagged.strip(" ,")
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
@@ -443,12 +447,24 @@ class SemanticAnalyser:
 
     def _statement(self, text: str, doc: Doc, span: Span, answer: str | None,
                    tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
-        clauses = [read_clause(head) for head in _clause_heads(span)]
+        """The statement read with a clause spliced on before a comma first ("I've lost my
+        boy, he was right here"); when that shows no problem, as the parser hung it."""
+        spliced = self._reading(text, doc, span, answer, tokens, truncated, spliced=True)
+        if spliced.problem or spliced.lack:
+            return spliced
+        plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
+        return plain if plain.problem or plain.lack else spliced
+
+    def _reading(self, text: str, doc: Doc, span: Span, answer: str | None,
+                 tokens: tuple[tuple[str, str], ...], truncated: bool,
+                 spliced: bool) -> Analysis:
+        clauses = [read_clause(head) for head in _clause_heads(span, spliced)]
         complaint = any(c.evaluative and not c.negated for c in clauses) or any(
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             for t in span)
         main = next((c for c in clauses if c.content is not None), None)
-        if main is not None and main.negated:
+        if main is not None and (main.negated or set(main.content.key.split())  # type: ignore[union-attr]
+                                 & self.lexicon.good_states):  # "It's fine, I'm just tired"
             # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
             main = next((c for c in clauses if c.content is not None and not c.negated
                          and self._discomfort(c) and not _holds(c, main)), main)
@@ -493,7 +509,7 @@ class SemanticAnalyser:
             head = main.head
             # "It's too bright in here": too much of anything, even of a good thing.
             excess = head is not None and any(  # not "too good", "too nice to miss"
-                c.lower_ == "too" and c.dep_ == "advmod" and not (
+                c.lower_ == "too" and c.dep_ == "advmod" and c.i < t.i and not (
                     t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
                 for t in (head, *head.children) for c in t.children)
             liked = head is not None and not complaint and not excess and (
@@ -770,21 +786,32 @@ class SemanticAnalyser:
         return bool(words & self.lexicon.discomfort)
 
 
-def _clause_heads(span: Span) -> list[Token]:
+def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
     """The heads of the clauses in a span: its roots and their conjoined clauses, after an
-    imperative spliced on before them ("Take a paracetamol, the pharmacy sells them.")."""
+    imperative spliced on before them ("Take a paracetamol, the pharmacy sells them.") and,
+    with `spliced`, after a clause spliced on before a comma."""
     heads: list[Token] = []
     for token in span:
         if token.head == token or not (span.start <= token.head.i < span.end):
             heads.extend(c for c in token.lefts if _spliced_imperative(c, span))
             # "I'm not cold at all, thanks.", "I'm so cold, please help.": the parser makes
             # the thanks or the plea the root.
-            heads.extend(c for c in token.children if (
-                token.pos_ in ("NOUN", "INTJ") or token.lemma_ == "help") and
-                c.dep_ == "ccomp" and c.i < token.i and c.pos_ in ("VERB", "AUX"))
+            heads.extend(c for c in token.children if c.i < token.i and (
+                (token.pos_ in ("NOUN", "INTJ") or token.lemma_ == "help")
+                and c.dep_ == "ccomp" and c.pos_ in ("VERB", "AUX")
+                or spliced and c.dep_ in ("ccomp", "advcl") and _spliced(c, token)))
             heads.append(token)
             heads.extend(_conjoined(token))
     return heads
+
+
+def _spliced(clause: Token, root: Token) -> bool:
+    """A clause of its own before a comma that the parser hung under the next one ("I've lost
+    my little boy, he was right here", "The queue is ridiculous, I've been stood here")."""
+    between = clause.doc[clause.right_edge.i + 1:root.i]
+    return any(t.lower_ in (",", ";", "-") for t in between) and any(
+        c.dep_ in ("nsubj", "nsubjpass", "expl") for c in clause.children) and not any(
+        c.dep_ == "mark" for c in clause.children)
 
 
 # Adverbs that say a mishap did not happen ("I nearly dropped my phone, phew!").
@@ -798,6 +825,7 @@ def _averted(head: Token) -> bool:
 def _holds(outer: Clause, inner: Clause) -> bool:
     """The outer clause's words hold the inner clause ("I'm not cold, thanks" under "thanks")."""
     return outer.head is not None and inner.head is not None and \
+        outer.head.pos_ in ("NOUN", "INTJ", "VERB") and outer.head.lemma_ != "be" and \
         outer.head.is_ancestor(inner.head)
 
 

@@ -106,7 +106,9 @@ class IdiomReader:
             before = doc[start - 1] if start > 0 else None
             if before is not None and not before.whitespace_:
                 parts.append(" ")  # "I'm fed up with" -> "I hate", not "Ihate"
-            parts.append(entry.means.replace("{be}", _be(before)) + doc[end - 1].whitespace_)
+            # A past "was"/"were" stays past ("My feet were killing me" -> "were hurting").
+            be = doc[start].lower_ if doc[start].lower_ in ("was", "were") else _be(before)
+            parts.append(entry.means.replace("{be}", be) + doc[end - 1].whitespace_)
             i = end
         parts.append(doc[i:].text_with_ws)
         return "".join(parts)

@@ -65,6 +65,7 @@ class Lexicon:
     pets: frozenset[str] = frozenset()
     urges: frozenset[str] = frozenset()
     everyday: frozenset[str] = frozenset()
+    asides: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
     address: tuple[str, ...] = ()
     relief: frozenset[str] = frozenset()
@@ -142,6 +143,7 @@ class LexiconFile(Schema):
     pets: Words = ()
     urges: Words = ()
     everyday: Words = ()
+    asides: Words = ()
     failures: Words = ()
     ailments: Words = ()
     harms: Words = ()
@@ -241,7 +243,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         close={word: canonical for canonical, words in (derived.close.items() if derived
                                                         else ()) for word in words},
         body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),
-        everyday=frozenset(doc.everyday),
+        everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
         failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,

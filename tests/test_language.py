@@ -446,3 +446,28 @@ def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> 
     assert key("My mobile is dead.") == key("My phone is dead.")
     assert key("I'm roasting.") == key("I'm so hot.")
     assert key("I'm roasting a chicken.") != key("I'm so hot.")
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("I've lost my little boy, he was right here a second ago", "boy lose"),
+    ("I've missed the start of my film, it started twenty minutes ago.", "film miss start"),
+    ("It's fine, I'm just tired.", "tired"),
+    ("This line is taking forever, I'm gonna be late.", "late"),
+])
+def test_a_clause_spliced_on_before_a_comma_is_read(analyser: SemanticAnalyser, text: str,
+                                                    key: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.problem and analysis.content is not None, text
+    assert analysis.content.key == key, text
+
+
+@pytest.mark.parametrize(("text", "problem"), [
+    ("I'm dying to see it too tbh", False), ("I'm hungry too.", True), ("It's too loud.", True),
+    ("That comedy show killed me, I was crying with laughter.", False),
+    ("My feet are killing me.", True),
+    ("My feet were killing me but I've sat down and they're fine now.", False),
+    ("The wifi here is rubbish.", True), ("The new Zara is insanely cheap.", False),
+])
+def test_words_that_only_sound_like_trouble(analyser: SemanticAnalyser, text: str,
+                                           problem: bool) -> None:
+    assert analyser.analyse(text).problem is problem, text
