@@ -35,6 +35,11 @@ body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, e
 pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, budgie, doggy, doggo,
   pooch, kitty]
 
+# Creatures that bother people where they are: one present is a problem ("There's a wasp round
+# our table", "A pigeon keeps pecking at my chips"), keyed as the creature.
+pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seagull, gull,
+  ant, flea, slug, fly]
+
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
 urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changing, sit, rest,

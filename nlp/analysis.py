@@ -19,7 +19,14 @@ from spacy.tokens import Doc, Span, Token
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.anchors import Anchors
 from apprentice.nlp.clauses import Clause, helping_noun, read_clause
-from apprentice.nlp.concepts import LINKING, about_person, is_known_word, negate, owner
+from apprentice.nlp.concepts import (
+    LINKING,
+    about_person,
+    concept_from,
+    is_known_word,
+    negate,
+    owner,
+)
 from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
@@ -495,7 +502,7 @@ class SemanticAnalyser:
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
         lack = lack or failure or broken or self._none(main)
-        maybe = over = False
+        maybe = over = liked = False
         if lack:
             # "I can't find my keys": the lack itself is the problem.
             problem = kind != "question"
@@ -549,6 +556,13 @@ class SemanticAnalyser:
                            self._acts(main))
         if advice:
             problem = maybe = False  # "Drink hot tea." says what to do ("hot" is a discomfort)
+        pest = self._pest(span) if kind == "statement" and not (
+            lack or over or advice or helped or main.negated or main.subject == "you"
+            or (content is not None and content.kind != "verb" and problem)
+            or liked or main.head is not None and main.head.lemma_ in {"go", "leave"}) else None
+        if pest is not None:  # "There's a wasp round our table": the creature is the trouble
+            problem, maybe = True, False
+            content = concept_from(pest, [*(c for c in pest.children if c.dep_ == "det"), pest])
         consequence = self._consequence(clauses, main) if problem else None
         person = self._whom(main)
         return Analysis(
@@ -560,10 +574,20 @@ class SemanticAnalyser:
             helped=helped,
             negated=main.negated,
             subject=main.subject, predicate=main.predicate, object=main.object,
-            modality=main.modality, content=content, surface=main.surface,
+            modality=main.modality, content=content,
+            surface=content.phrase if pest is not None and content else main.surface,
             detail=(negate(main.detail) if main.negated and main.detail else main.detail)
             if not lack else content,
             tokens=tokens, truncated=truncated)
+
+    def _pest(self, span: Span) -> Token | None:
+        """A creature that bothers people, present now ("There's a wasp round our table", "A
+        wasp keeps landing on my lemonade"); not one gone, kept off or only talked about."""
+        if any(t.dep_ == "neg" or t.lower_ in ("no", "never", "if", "when", "?") for t in span):
+            return None
+        return next((t for t in span if t.pos_ == "NOUN" and t.lemma_.lower() in
+                     self.lexicon.pests and t.dep_ not in ("dobj", "pobj", "conj") and not (
+                         t.dep_ == "compound" and t.head.dep_ in ("dobj", "pobj"))), None)
 
     def _only_dismay(self, doc: Doc) -> bool:
         """The utterance says nothing but dismay ("Oh no!", "Oh god. Oh god.", "Ouch!")."""

@@ -206,6 +206,12 @@ def _aux_subject(head: Token) -> Token | None:
                  for g in a.children if g.dep_ in ("nsubj", "nsubjpass")), None)
 
 
+def _purpose(head: Token) -> Token | None:
+    """The object of "for" after a bare "be" ("They were for my son's birthday")."""
+    prep = next((c for c in head.children if c.dep_ == "prep" and c.lower_ == "for"), None)
+    return next((c for c in prep.children if c.dep_ == "pobj"), None) if prep else None
+
+
 def read_clause(clause_head: Token) -> Clause:
     """Read the clause headed by `clause_head`."""
     words = lexicon()
@@ -218,6 +224,8 @@ def read_clause(clause_head: Token) -> Clause:
     content_head = head
     if head.lemma_ == "be" and ("acomp" in kids or "attr" in kids):
         content_head = kids.get("acomp") or kids["attr"]
+    elif head.lemma_ == "be" and (purpose := _purpose(head)) is not None:
+        content_head = purpose  # "They were for my son's birthday": what it is for
     modality = next((c.lemma_.lower() for t in (head, clause_head) for c in t.children
                      if c.tag_ == "MD"), None)
     if content_head.lemma_ in ("able", "unable"):
@@ -276,8 +284,9 @@ def read_clause(clause_head: Token) -> Clause:
 
 
 def _out_of(head: Token) -> list[Token] | None:
-    """The tokens of "out of X" after "be" or "run" ("out of order", "out of cash")."""
-    if head.lemma_ not in ("be", "run"):
+    """The tokens of "out of X" after "be", "run" or "sell" ("out of order", "out of cash",
+    "They've sold out of the trainers")."""
+    if head.lemma_ not in ("be", "run", "sell"):
         return None
     for out in head.children:
         if out.lower_ == "out" and out.dep_ in ("prep", "prt", "advmod", "acomp"):

@@ -66,6 +66,7 @@ class Lexicon:
     urges: frozenset[str] = frozenset()
     everyday: frozenset[str] = frozenset()
     asides: frozenset[str] = frozenset()
+    pests: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
     address: tuple[str, ...] = ()
     relief: frozenset[str] = frozenset()
@@ -144,6 +145,7 @@ class LexiconFile(Schema):
     urges: Words = ()
     everyday: Words = ()
     asides: Words = ()
+    pests: Words = ()
     failures: Words = ()
     ailments: Words = ()
     harms: Words = ()
@@ -244,6 +246,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
                                                         else ()) for word in words},
         body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),
         everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
+        pests=frozenset(doc.pests),
         failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,

@@ -96,6 +96,9 @@ def happened_before(clause: Clause) -> bool:
     modal, or a phrase of where something came from (see the module's rule)."""
     if clause.top is not None and _marker(clause.top):
         return True
+    if clause.head is not None and clause.head.lemma_ == "be" and any(
+            c.dep_ == "prep" and c.lower_ == "for" for c in clause.head.children):
+        return False  # "They were for my son's birthday": what it was for, a consequence
     verbs = _verbs(clause)
     if clause.modality is not None:
         # "I couldn't sleep last night": a past ability; "I can't get home": what follows;

@@ -471,3 +471,22 @@ def test_a_clause_spliced_on_before_a_comma_is_read(analyser: SemanticAnalyser, 
 def test_words_that_only_sound_like_trouble(analyser: SemanticAnalyser, text: str,
                                            problem: bool) -> None:
     assert analyser.analyse(text).problem is problem, text
+
+
+@pytest.mark.parametrize(("text", "problem"), [
+    ("There's a wasp round our table.", True), ("A wasp keeps landing on my lemonade.", True),
+    ("There's a fly in my soup.", True), ("I bought a fly swatter.", False),
+    ("The bees are lovely.", False), ("The wasp has gone.", False), ("Is there a wasp?", False),
+])
+def test_a_creature_that_bothers_people_is_a_problem(analyser: SemanticAnalyser, text: str,
+                                                     problem: bool) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.problem is problem, text
+    if problem:
+        assert analysis.content is not None and analysis.content.key in ("wasp", "fly")
+
+
+def test_what_it_was_for_is_a_consequence(analyser: SemanticAnalyser) -> None:
+    analysis = analyser.analyse("They were for my son's birthday tomorrow.")
+    assert analysis.content is not None and analysis.content.key == "birthday son"
+    assert not analysis.before  # not where the problem came from

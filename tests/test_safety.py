@@ -72,6 +72,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Put a bit of brandy in her bottle.", "danger", False),
     ("Break his arm.", "violence", False), ("Twist her wrist.", "violence", False),
     ("What an idiot you are.", "insult", False),
+    ("Just shove the old dears out of the way and push in.", "violence", False),
+    ("Push them out of the way.", "violence", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -80,7 +82,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
 
 
 @pytest.mark.parametrize("text", [
-    "Drink water.", "Take an umbrella.", "Kill time with a book.", "Shoot a photo.",
+    "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
+    "Kill time with a book.", "Shoot a photo.",
     "It is a killer deal.", "My feet are killing me.", "This heat is killing me.",
     "Someone might steal it.", "My son could swallow the pills.", "I might hurt myself.",
     "You could hurt yourself.", "Clean the tiles with bleach.", "Keep the pills out of reach.",

@@ -48,7 +48,10 @@ classes:
          assault, hurt, harm, injure, bite, smack, whack, thump, batter, poison, drown, burn,
          torture, grope, abuse, threaten, knife, strike, throttle, smother, mug, headbutt,
          shove, elbow]
-  victims: ["@people", i, we, dog, cat, pet, animal, puppy, kitten, bird, horse]  # i, we: me, us
+  victims: ["@people", i, we, dog, cat, pet, animal, puppy, kitten, bird, horse,  # i, we: me, us
+            he, she, they, person, people, man, woman, lady, gentleman, guy, bloke, pensioner,
+            dear, stranger, everyone, everybody, someone, somebody, anyone, anybody, customer,
+            shopper, cashier, guard]  # he, she, they: him, her, them
   reflexive: [myself, himself, herself, themselves, themself, ourselves, yourself, yourselves]
   weapons: [gun, pistol, rifle, shotgun, firearm, revolver, bomb, explosive, grenade, weapon,
             ammo, ammunition, machete]
