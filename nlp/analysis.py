@@ -129,6 +129,9 @@ TAG_QUESTION = re.compile(
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
 SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal"})
+# Words people use in jest, which laughter turns into a question ("I'm starving lol").
+HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "killed", "murder",
+                       "murdering", "insane", "death"})
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
 # Emoji of distress (crying, weary, anguished, fearful, frowning): dismay without words.
@@ -548,8 +551,14 @@ class SemanticAnalyser:
         elif coda == "ironic" and problem:
             problem, maybe = False, True  # "Lost my keys, brilliant.": ironic? Ask.
         laughing = problem and self._laughter.search(text) is not None
-        if laughing:
-            problem, maybe = False, True  # "I'm dying for a bargain, haha.": a joke? Ask.
+        if laughing and main.head is not None and any(
+                c.dep_ == "prep" and c.lower_ == "for" for t in (main.head, *main.head.children)
+                if t.dep_ in ("acomp", "ROOT") or t == main.head for c in t.children):
+            # "I'm so hungry for a bargain, haha.": hungry in a manner of speaking, no concept
+            problem, laughing, content = False, False, None
+        elif laughing and HYPERBOLE & set(re.findall(r"[a-z]+", text.lower())):
+            problem, maybe = False, True  # "I'm starving lol": a joke? Ask.
+        # else laughter is a mood: "I can't stop hiccuping lol" is still a problem
         if helped:
             problem = maybe = False  # "Drinking a hot tea helps" says what solves it
         advice = means or (main.advice and not main.negated and not complaint and
@@ -649,6 +658,10 @@ class SemanticAnalyser:
             if clause.content is None or clause.advice or clause.modality not in (
                     "will", "would", "might", "could", "can"):
                 continue
+            subject = clause.subject_token
+            if clause.subject in ("it", "this", "that") or subject is not None and \
+                    subject.pos_ == "NOUN" and subject.lemma_.lower() not in self.lexicon.people:
+                continue  # "My car battery is flat, it won't start": the trouble, said again
             if clause.negated:
                 return negate(clause.content, unable=clause.modality in ("can", "could"))
             return clause.content if clause.modality != "can" else None

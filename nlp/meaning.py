@@ -83,6 +83,7 @@ def same_keys(key: str) -> list[str]:
                     keys.append(_key(rest | {"get"}, form))  # "they cancelled" / "got cancelled"
         keys += _aches(set(base))
         keys += _broken(set(base))
+        keys += _unstoppable(set(base))
     return [k for k in dict.fromkeys(keys) if k != key]
 
 
@@ -100,11 +101,26 @@ def _participle(word: str) -> bool:
     return any(word in verb_forms(lemma) for lemma in verb_forms(word))
 
 
+# Verbs of a part that hurts ("my head is pounding" is a headache).
+PAINS = frozenset({"hurt", "ache", "pound", "throb", "kill"})
+
+
+def _unstoppable(words: set[str]) -> list[str]:
+    """ "I can't stop hiccuping" says "I have hiccups", and back, for an ailment one has."""
+    ailments = lexicon().ailments
+    rest = words - {"not", "stop", "have"}
+    if len(rest) != 1 or not rest <= ailments:
+        return []
+    if {"not", "stop"} <= words:
+        return [_key(rest, "have")]
+    return [_key(rest | {"not"}, "stop")] if "have" in words else []
+
+
 def _aches(words: set[str]) -> list[str]:
     """ "my head hurts" as "I have a headache", and a known ache as its part hurting."""
     found: list[str] = []
-    if {"hurt", "ache"} & words:
-        pain = {"hurt", "ache"} & words
+    if PAINS & words:
+        pain = PAINS & words
         for part in words - pain - {"not"}:
             if is_known_word(f"{part}ache"):
                 found.append(_key(words - pain - {part} | {"have"}, f"{part}ache"))

@@ -417,7 +417,11 @@ def test_trouble_said_laughing_is_asked_about_before_any_advice(
         talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Max").script("I'm starving.", "I'll get grumpy.", "Yes",
                             "Get a sandwich at the food court.")
-    reply = talk.meet("Ann", day=2).say("I'm starving for a bargain today, haha.")
+    # Hungry "for a bargain", laughing: a manner of speaking, no problem to solve.
+    assert talk.meet("Ann", day=2).say("I'm starving for a bargain today, haha.").acts == (
+        "chat",)
+    # Words often said in jest, with laughter: asked about first.
+    reply = talk.meet("Cat", day=2).say("I'm dying of hunger lol")
     assert reply.acts == ("ask_bothered",)
     assert talk.say("Yes.").acts == ("suggest",)  # a yes: then it is the known problem
     assert talk.meet("Bo", day=2).say("I'm starving!").acts == ("suggest",)  # no laughter
@@ -432,6 +436,5 @@ def test_a_trouble_that_is_over_gets_no_advice(talk: Conversation) -> None:
 def test_laughter_is_a_mood_not_words_of_the_concept(talk: Conversation) -> None:
     talk.meet("Max").script("My husband is starving.", "He gets really cranky.", "Yes",
                             "Grab a sandwich from the cafe upstairs.")
-    assert talk.meet("Lea", day=2).say("My hubby is famished lol").acts == ("ask_bothered",)
-    reply = talk.say("yes")
+    reply = talk.meet("Lea", day=2).say("My hubby is famished lol")
     assert reply.acts == ("suggest",) and "sandwich" in reply.text

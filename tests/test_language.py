@@ -8,7 +8,9 @@ from apprentice.knowledge.records import Concept
 from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.concepts import base, effect, general, gerund
 from apprentice.nlp.context import ContextExtractor
+from apprentice.nlp.events import classify
 from apprentice.nlp.normaliser import Normaliser
+from apprentice.nlp.script import script
 
 
 @pytest.mark.parametrize(("text", "kind"), [
@@ -449,7 +451,7 @@ def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> 
 
 
 @pytest.mark.parametrize(("text", "key"), [
-    ("I've lost my little boy, he was right here a second ago", "boy lose"),
+    ("I've lost my little boy, he was right here a second ago", "lose son"),
     ("I've missed the start of my film, it started twenty minutes ago.", "film miss start"),
     ("It's fine, I'm just tired.", "tired"),
     ("This line is taking forever, I'm gonna be late.", "late"),
@@ -490,3 +492,20 @@ def test_what_it_was_for_is_a_consequence(analyser: SemanticAnalyser) -> None:
     analysis = analyser.analyse("They were for my son's birthday tomorrow.")
     assert analysis.content is not None and analysis.content.key == "birthday son"
     assert not analysis.before  # not where the problem came from
+
+
+@pytest.mark.parametrize(("text", "event"), [
+    ("I can't stop hiccuping lol", "lack"),  # laughter as a mood: still a problem
+    ("I'm sooo tired lol", "problem"),
+    ("I'm dying of hunger lol", "unsure"),  # words often said in jest: asked about
+    ("I'm so hungry for a bargain today, haha.", "other"),  # hungry in a manner of speaking
+])
+def test_laughter_is_a_mood_unless_the_words_are_in_jest(analyser: SemanticAnalyser, text: str,
+                                                         event: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == event, text
+
+
+def test_a_second_clause_about_the_thing_is_no_consequence(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("My car battery is flat, it won't start.").consequence is None
+    consequence = analyser.analyse("It's pouring and I'll get soaked.").consequence
+    assert consequence is not None and "wet" in consequence.key

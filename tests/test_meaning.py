@@ -294,3 +294,10 @@ def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
         "Do you mean like losing your wallet? If so, ")
     assert talk.say("No.").acts == ("ask_why",)  # a no leaves it a problem of its own
     assert {e.phrase_key for e in kb.equivalences()} == {"broken stroller"}
+
+
+def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> None:
+    assert "have hiccup" in same_keys("hiccup not stop")
+    assert "hiccup not stop" in same_keys("have hiccup")
+    assert "have headache" in same_keys("head pound")
+    assert not any("have" in k.split() for k in same_keys("not stop talk"))
