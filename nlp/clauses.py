@@ -321,6 +321,9 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
                                              for c in head.children)
     if subject in ("i", "we") and modality == "should":  # "I should get some water"
         return head.tag_ == "VB"  # not a regret: "I should have brought an umbrella"
+    if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and any(
+            c.lower_ == "just" and c.dep_ == "advmod" for c in head.children):
+        return True  # "I'll just pay at the machine for a new one": a plan, how to solve it
     return subject == "you" and modality in ("should", "could", "can", "must", "might")
 
 

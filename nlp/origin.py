@@ -38,6 +38,7 @@ from spacy.tokens import Token
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import TIME_NOUNS, Clause, read_clause
 from apprentice.nlp.inflection import verb_lemma
+from apprentice.nlp.lexicon import lexicon
 
 # Prepositions that open a phrase of where something came from ("from the cold").
 ORIGIN_MARKERS = frozenset({"from", "after"})
@@ -112,7 +113,7 @@ def happened_before(clause: Clause) -> bool:
     perfect = any(t.lemma_ == "have" and t.dep_ == "aux" for t in verbs)
     if perfect and clause.head is not None and clause.head.lemma_ == "get" and not any(
             t.lower_ == "been" for t in verbs):
-        return False  # "I've got no umbrella" is the present of "have"
+        return _standing_reason(clause)  # "I've got no umbrella" is the present of "have"
     return perfect or any(t.tag_ == "VBD" or _past_form(t) for t in verbs) or \
         _standing_reason(clause)
 
@@ -132,12 +133,35 @@ def _standing_reason(clause: Clause) -> bool:
     problem comes from. "Because I'm cold." and "Because my feet get wet." are what it leads
     to."""
     top = clause.top
-    if top is None or top.doc[top.left_edge.i].lower_ not in ("because", "'cause", "cos"):
+    if top is None:
         return False
+    if top.doc[top.left_edge.i].lower_ not in ("because", "'cause", "cos"):
+        return _how_things_stand(clause)
     # The weather's "it" is no subject to the clause reader: look for it in the parse.
     subject = clause.subject_token or next(
         (t for t in top.subtree if t.dep_ in ("nsubj", "nsubjpass", "expl")), None)
     return subject is not None and not ({t.lower_ for t in subject.subtree} & PERSONAL)
+
+
+# Words of a time to come: "The film starts in five minutes" says what is coming.
+COMING = frozenset({"soon", "later", "tonight", "tomorrow", "minute", "minutes", "hour", "hours",
+                    "shortly", "next"})
+
+
+def _how_things_stand(clause: Clause) -> bool:
+    """A present state of a thing, said without "because": "The air con's on full blast.",
+    "They've only got one till open." (a shop's "they", having or being). What people do or
+    feel, and what is coming ("The film starts in five minutes"), are what it leads to."""
+    subject, head = clause.subject_token, clause.head
+    if subject is None or head is None or clause.negated or \
+            any(t.lower_ in COMING for t in head.subtree):
+        return False
+    words = lexicon()
+    if subject.lower_ == "they":
+        return head.lemma_ in ("be", "have", "get")  # "They've only got one till open"
+    return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
+        and subject.lemma_.lower() not in words.body and \
+        not ({t.lower_ for t in subject.subtree} & PERSONAL)
 
 
 def own_origin(clause: Clause) -> Concept | None:
