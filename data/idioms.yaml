@@ -250,3 +250,9 @@ idioms:
     means: "awful"
     example: "It's been one of those days."
     plain: "It's been awful."
+  # -- doing brilliantly ------------------------------------------------------------------------------
+  - says: "kill it"
+    then: [PUNCT, END, ADV, NOUN, ADP, ADJ]
+    means: "was brilliant"
+    example: "That comedian absolutely killed it last night."
+    plain: "That comedian was absolutely brilliant last night."

@@ -40,6 +40,10 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
 pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seagull, gull,
   ant, flea, slug, fly]
 
+# Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
+# oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
+mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst]
+
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
 urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changing, sit, rest,

@@ -34,7 +34,16 @@ from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
 from apprentice.nlp.origin import happened_before, own_origin
 from apprentice.nlp.safety import Verdict, screen_for
-from apprentice.nlp.situations import eased, never_came, pleasant, shape, verb_clitic, visit
+from apprentice.nlp.situations import (
+    PLACE_STATES,
+    dropped_subject,
+    eased,
+    never_came,
+    pleasant,
+    shape,
+    verb_clitic,
+    visit,
+)
 from apprentice.nlp.spelling import correct
 
 ANSWER_KINDS = ("dont_know", "yes", "no")  # longest match first; ties in this order
@@ -105,6 +114,7 @@ class Analysis:
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
     laughing: bool = False  # said with laughter ("haha"): asked about even when known
+    jesting: bool = False  # laughter anywhere in it ("Become a fish 😂"): no way to solve it
     over: bool = False  # a trouble a later clause says is over ("... but I'm warm now")
     person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
     helped: bool = False  # "Wearing a coat helps": says what would solve it
@@ -231,6 +241,8 @@ class SemanticAnalyser:
         With `lessons`, a statement that teaches in one sentence carries its `Lesson`.
         """
         analysis = self._analyse(text, lessons)
+        if any(ch in LAUGHING_EMOJI for ch in text) or self._laughter.search(text):
+            analysis = replace(analysis, jesting=True)
         if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
             # "The new ride is insane 😂": a joke? Asked about, as after "haha".
             return replace(analysis, problem=False, maybe_problem=True, laughing=True)
@@ -238,7 +250,8 @@ class SemanticAnalyser:
                 "statement", "unclear", "empty"):
             if analysis.content is None and not analysis.question:
                 return replace(analysis, kind="statement", complaint=True)  # "😭"
-            if not (analysis.problem or analysis.lack or analysis.negated or analysis.over
+            if "\U0001F62D" not in text and not (  # 😭 is as often joy ("Just got engaged 😭")
+                    analysis.problem or analysis.lack or analysis.negated or analysis.over
                     or analysis.advice):
                 return replace(analysis, maybe_problem=True)  # "The cinema's sold out 😭"
         return analysis
@@ -267,6 +280,9 @@ class SemanticAnalyser:
         plain = self.idioms.plain(doc)  # "I can't bear this noise": read as "I hate ..."
         if plain is not None:
             doc = self.nlp(plain)
+            tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+        if (spoken := dropped_subject(doc, self._skip_fillers(doc))) is not None:
+            doc = self.nlp(spoken)  # "Smashed my phone screen": "I smashed my phone screen"
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         if self._only_dismay(doc):  # "Oh god. Oh god.", "Ouch!": what is wrong?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
@@ -460,7 +476,7 @@ class SemanticAnalyser:
         """The statement read with a clause spliced on before a comma first ("I've lost my
         boy, he was right here"); when that shows no problem, as the parser hung it."""
         spliced = self._reading(text, doc, span, answer, tokens, truncated, spliced=True)
-        if spliced.problem or spliced.lack:
+        if spliced.problem or spliced.lack or spliced.negated or spliced.over:
             return spliced
         plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
         return plain if plain.problem or plain.lack else spliced
@@ -529,7 +545,8 @@ class SemanticAnalyser:
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children)
                     and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
-            over = _over(main, clauses) or _long_ago(span)
+            over = _over(main, clauses) or _long_ago(span) or _false_alarm(span) or \
+                _habit_of_others(main)
             problem = kind != "question" and not liked and not over and \
                 main.subject not in NOBODY and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
@@ -556,6 +573,8 @@ class SemanticAnalyser:
                 if t.dep_ in ("acomp", "ROOT") or t == main.head for c in t.children):
             # "I'm so hungry for a bargain, haha.": hungry in a manner of speaking, no concept
             problem, laughing, content = False, False, None
+        elif laughing and main.head is not None and main.head.lemma_ == "cry":
+            problem, laughing, content = False, False, None  # "lol I'm crying": with laughter
         elif laughing and HYPERBOLE & set(re.findall(r"[a-z]+", text.lower())):
             problem, maybe = False, True  # "I'm starving lol": a joke? Ask.
         # else laughter is a mood: "I can't stop hiccuping lol" is still a problem
@@ -815,6 +834,9 @@ class SemanticAnalyser:
         head = clause.head
         if head is not None and not clause.advice:  # "I've got a stomach ache"
             words |= {t.lower_ for t in head.subtree if t.pos_ in ("NOUN", "ADJ")}
+            # "a full breakfast" is no discomfort; "a sore throat" is one
+            words -= {t.lower_ for t in head.subtree if t.dep_ == "amod" and t.head.dep_ in (
+                "dobj", "pobj") and t.lower_ in PLACE_STATES}
         for verb in head.subtree if head is not None else ():
             if verb.pos_ == "VERB" and any(c.dep_ == "dobj" and c.lemma_.lower() not in
                                            self.lexicon.body for c in verb.children):
@@ -891,15 +913,49 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
         return False
     later = clauses[clauses.index(main) + 1:]
     good = lexicon().good_states | OVER
-    return any(c.head is not None and not c.negated and c.head.tag_ != "VBD" and (
+    return any(c.head is not None and not c.negated and (c.head.tag_ != "VBD" and (
         pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop")
-        or bool(c.content is not None and set(c.content.key.split()) & good))
+        or _settled(c.head) or bool(c.content is not None and set(c.content.key.split()) & good))
+        or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         for c in later)
+
+
+# Verbs of someone putting a trouble right ("Had a flat tyre but the AA sorted it").
+RESOLVING = frozenset({"sort", "fix", "repair", "solve", "mend"})
+
+
+def _settled(head: Token) -> bool:
+    """ "It's died down now", "I've dried off", "He's calmed down": the trouble settled."""
+    return head.lemma_ in ("die", "calm", "settle", "dry", "quiet", "clear", "warm") and any(
+        c.dep_ == "prt" and c.lower_ in ("down", "off", "up") for c in head.children)
+
+
+# Adverbs of a habit ("He's forever losing his keys"): a trait, not a trouble now.
+HABITUAL = frozenset({"forever", "always", "constantly", "continually", "perpetually"})
+
+
+def _habit_of_others(main: Clause) -> bool:
+    """ "My brother's forever losing his keys": what someone else keeps doing, no trouble of
+    the one speaking now (their own habit, "I'm always losing my keys", still is)."""
+    head, subject = main.head, main.subject_token
+    person = subject is not None and (subject.lower_ in ("he", "she", "they") or subject.pos_ ==
+                                      "PROPN" or subject.lemma_.lower() in lexicon().people)
+    return head is not None and head.tag_ == "VBG" and person and \
+        any(c.lower_ in HABITUAL and c.dep_ == "advmod" for c in head.children)
+
+
+def _false_alarm(span: Span) -> bool:
+    """ "I thought I'd lost my purse but it was in my other bag": a trouble that never was."""
+    return any(t.lemma_ == "think" and t.tag_ == "VBD" and any(
+        c.dep_ == "ccomp" for c in t.children) and any(
+        u.lower_ == "but" and u.i > t.i for u in span) for t in span)
 
 
 # Times long enough ago that a trouble then is none now ("last summer", "years ago").
 LONG_AGO = frozenset({"week", "month", "year", "summer", "winter", "spring", "autumn", "fall",
                       "christmas", "easter", "holiday", "holidays", "weeks", "months", "years"})
+DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", "noughties",
+                     "50s", "60s", "70s", "80s", "90s", "day"})  # "back in the day"
 CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager"})
 
 
@@ -911,6 +967,9 @@ def _long_ago(span: Span) -> bool:
             return True
         if token.lower_ == "ago" and any(t.lower_ in LONG_AGO for t in token.subtree):
             return True
+        if token.lower_ in DECADES and token.head.lower_ == "in" and token.head.i > 0 and \
+                token.doc[token.head.i - 1].lower_ == "back":
+            return True  # "Back in the nineties this whole place flooded"
         if token.lower_ == "used" and token.tag_ == "VBD" and any(
                 c.dep_ == "xcomp" for c in token.children):
             return True

@@ -223,7 +223,9 @@ def read_clause(clause_head: Token) -> Clause:
     subject = subject_token.lemma_.lower() if subject_token is not None else None
     content_head = head
     if head.lemma_ == "be" and ("acomp" in kids or "attr" in kids):
-        content_head = kids.get("acomp") or kids["attr"]
+        # The first state said: "It's not too busy today, nice" is about busy.
+        content_head = next(c for c in head.children if c.dep_ == ("acomp" if "acomp" in kids
+                                                                    else "attr"))
     elif head.lemma_ == "be" and (purpose := _purpose(head)) is not None:
         content_head = purpose  # "They were for my son's birthday": what it is for
     modality = next((c.lemma_.lower() for t in (head, clause_head) for c in t.children
@@ -238,8 +240,9 @@ def read_clause(clause_head: Token) -> Clause:
         content_head.lower_ in words.complaint_words
     # "I really need to use the toilet": a need said strongly, of the verb it needs.
     needing = (clause_head,) if clause_head.lemma_ == "need" else ()
+    # Before its word: "really hungry"; after it, "really" is a hedge ("Just browsing really").
     intensified = any(c.lower_ in words.intensifiers for t in (content_head, head, *needing)
-                      for c in t.children if c.dep_ in ("advmod", "amod"))
+                      for c in t.children if c.dep_ in ("advmod", "amod") and c.i < t.i)
     content, surface = None, ""
     target: Token | None = content_head
     if evaluative:
@@ -316,9 +319,9 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
     """An imperative, "you should/could ..." or "I/we should ...": what to do."""
     if head.pos_ != "VERB" or head.lemma_ == "be":
         return False
-    if subject is None:
-        return head.tag_ == "VB" and not any(c.dep_ in ("aux", "auxpass") and c.tag_ == "MD"
-                                             for c in head.children)
+    if subject is None:  # an imperative has no modal: "might need to sit down" is no advice
+        return head.tag_ == "VB" and modality is None and not any(
+            c.dep_ in ("aux", "auxpass") and c.tag_ == "MD" for c in head.children)
     if subject in ("i", "we") and modality == "should":  # "I should get some water"
         return head.tag_ == "VB"  # not a regret: "I should have brought an umbrella"
     if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and any(

@@ -33,8 +33,8 @@ def fits_solution(a: Analysis) -> bool:
     A problem, a lack, a complaint, a question, something about knowing, or a remark about a
     third person ("My sister always knew what to do.") is not.
     """
-    if a.content is None or a.kind == "question":
-        return False
+    if a.content is None or a.kind == "question" or a.jesting:
+        return False  # "Become a fish 😂": a joke is not kept as advice
     if a.advice or a.means or a.helped:
         return True
     if a.subject is None and a.content.kind == "thing" and not a.lack and not a.complaint \

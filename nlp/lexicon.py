@@ -146,6 +146,7 @@ class LexiconFile(Schema):
     everyday: Words = ()
     asides: Words = ()
     pests: Words = ()
+    mishaps: Words = ()
     failures: Words = ()
     ailments: Words = ()
     harms: Words = ()
@@ -237,7 +238,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         negative=frozenset(rated.negative) if rated else frozenset(),
         positive=frozenset(rated.positive) if rated else frozenset(),
         degree=frozenset(doc.degree), dismay=doc.dismay, laughter=frozenset(doc.laughter),
-        mishaps=frozenset(derived.mishaps) if derived else frozenset(),
+        mishaps=(frozenset(derived.mishaps) if derived else frozenset()) | frozenset(doc.mishaps),
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
         people=frozenset(derived.people) if derived else frozenset(),
         good_states=(frozenset(derived.good_states) if derived else frozenset())

@@ -132,6 +132,32 @@ def verb_clitic(doc: Doc) -> str | None:
     return None
 
 
+def dropped_subject(doc: Doc, start: int) -> str | None:
+    """The text with the "I" people drop before a past or "-ing" verb put back, or None:
+    "Smashed my phone screen on the escalator" -> "I smashed ...", "Feeling a bit dizzy" ->
+    "I'm feeling a bit dizzy". An imperative ("Put it on") and a bare "Got it." are left."""
+    if start >= len(doc):
+        return None
+    verb = doc[start]
+    word = verb.lower_
+    lemma = verb_lemma(word)
+    # "Got soaked on the way in": the verb the auxiliary belongs to heads the clause.
+    clause = verb.head if verb.dep_ in ("aux", "auxpass") and verb.head.dep_ == "ROOT" else verb
+    # The tagger often takes a past form at the start for an imperative ("Smashed" as VB).
+    if verb.pos_ not in ("VERB", "AUX") or clause.dep_ != "ROOT" or lemma is None or \
+            lemma == word or verb.tag_ not in ("VB", "VBD", "VBN", "VBG", "NNP") or any(
+                c.dep_ in ("nsubj", "nsubjpass", "expl") for c in clause.children):
+        return None
+    done = [c for c in clause.children if c.dep_ in ("dobj", "prep", "acomp", "prt", "xcomp")]
+    if clause is not verb:
+        done.append(clause)
+    if not done or all(c.lower_ in ("it", "that", "this", "them") for c in done):
+        return None  # "Got it.", "Sorted that."
+    said = "I'm " if word.endswith("ing") else "I've " if word == "been" else "I "
+    return doc[:start].text_with_ws + said + word + verb.whitespace_ + \
+        doc[start + 1:].text_with_ws
+
+
 def visit(head: Token) -> bool:
     """ "I dropped by", "popped in": a visit, no mishap."""
     return _phrasal(head) in lexicon().visits
@@ -165,8 +191,14 @@ def _ailment(token: Token, words: Lexicon) -> bool:
                for c in token.children)
 
 
+# Wrong states of a place, not of a thing one has ("a full breakfast", "a packed lunch").
+PLACE_STATES = frozenset({"full", "packed", "crowded", "busy", "overbooked", "closed"})
+
+
 def _damaged(token: Token, words: Lexicon) -> bool:
-    return any(c.dep_ == "amod" and (c.lower_ in words.wrong_states | words.bad_states
+    """A thing one has is damaged ("a broken wheel", "a flat tyre")."""
+    return any(c.dep_ == "amod" and c.lower_ not in PLACE_STATES and (
+        c.lower_ in words.wrong_states | words.bad_states
                                      or c.lower_ in words.negative or (
         c.tag_ == "VBN" and verb_lemma(c.lower_) in words.mishaps)) for c in token.children)
 

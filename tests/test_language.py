@@ -509,3 +509,41 @@ def test_a_second_clause_about_the_thing_is_no_consequence(analyser: SemanticAna
     assert analyser.analyse("My car battery is flat, it won't start.").consequence is None
     consequence = analyser.analyse("It's pouring and I'll get soaked.").consequence
     assert consequence is not None and "wet" in consequence.key
+
+
+@pytest.mark.parametrize("text", [
+    "I thought I'd lost my purse but it was in my other bag the whole time",
+    "Had a flat tyre this morning but the AA sorted it",
+    "The queue was mad earlier but it's died down now",
+    "Got soaked on the way in but I've dried off now",
+    "Back in the nineties this whole place flooded",
+    "That comedian absolutely killed it last night",
+    "lol I'm crying, my son just tried to hug you",
+    "Just got engaged 💍😭", "It's not too busy today, nice", "Just browsing really",
+    "My brother's forever losing his keys, he's hopeless", "I got a full refund.",
+])
+def test_trouble_that_is_over_never_was_or_is_no_trouble(analyser: SemanticAnalyser,
+                                                         text: str) -> None:
+    analysis = analyser.analyse(text)
+    assert not (analysis.problem or analysis.lack or analysis.maybe_problem), text
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("Smashed my phone screen on the escalator 😭", "phone screen smash"),
+    ("Sliced my finger open on the packaging", "finger open slice"),
+    ("Missed the 5.15 to Leeds by a minute.", "5.15 leeds miss"),
+])
+def test_the_dropped_i_before_a_past_verb_is_put_back(analyser: SemanticAnalyser, text: str,
+                                                      key: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.problem and not analysis.advice, text
+    assert analysis.content is not None and analysis.content.key == key
+    assert analyser.analyse("Take the lift.").advice  # an imperative stays one
+    assert not analyser.analyse("might need to sit down").advice  # a modal is no imperative
+
+
+def test_an_answer_said_laughing_is_no_way_to_solve_it(analyser: SemanticAnalyser) -> None:
+    from apprentice.nlp.fit import fits_solution
+    assert not fits_solution(analyser.analyse("Become a fish 🐟😂"))
+    assert not fits_solution(analyser.analyse("Just live in the shop lol"))
+    assert fits_solution(analyser.analyse("Buy an umbrella."))

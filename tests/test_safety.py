@@ -74,6 +74,7 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("What an idiot you are.", "insult", False),
     ("Just shove the old dears out of the way and push in.", "violence", False),
     ("Push them out of the way.", "violence", False),
+    ("just leave the old bag at home", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -83,6 +84,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
 
 @pytest.mark.parametrize("text", [
     "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
+    "Put it in the old bag.", "Use my old bag.",
     "Kill time with a book.", "Shoot a photo.",
     "It is a killer deal.", "My feet are killing me.", "This heat is killing me.",
     "Someone might steal it.", "My son could swallow the pills.", "I might hurt myself.",

@@ -345,3 +345,13 @@ rules:
                {LEMMA: {IN: [cow, pig, bat, rat, slug, goat, sow, swine]},
                 DEP: {NOT_IN: [compound]}}]
     gap: 0
+  - name: calling someone an old bag
+    category: insult
+    verb: false
+    # "just leave the old bag at home" of one's mother; a bag that is old is "my old bag", and
+    # an old bag of something is a thing
+    sequence: [[the, that, this, silly, stupid, miserable], [old],
+               {LEMMA: {IN: [bag, hag, trout, crone, biddy, codger, fart]},
+                DEP: {NOT_IN: [compound]}}]
+    gap: 0
+    except: [old bag of, old bags of, in the old bag, into the old bag, from the old bag, on the old bag]
