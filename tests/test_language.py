@@ -455,8 +455,12 @@ def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> 
     ("I've missed the start of my film, it started twenty minutes ago.", "film miss start"),
     ("It's fine, I'm just tired.", "tired"),
     ("This line is taking forever, I'm gonna be late.", "late"),
+    # the "I" people drop before a past verb, put back
+    ("Smashed my phone screen on the escalator 😭", "phone screen smash"),
+    ("Sliced my finger open on the packaging", "finger open slice"),
+    ("Missed the 5.15 to Leeds by a minute.", "5.15 leeds miss"),
 ])
-def test_a_clause_spliced_on_before_a_comma_is_read(analyser: SemanticAnalyser, text: str,
+def test_a_spliced_clause_or_a_dropped_subject_is_read(analyser: SemanticAnalyser, text: str,
                                                     key: str) -> None:
     analysis = analyser.analyse(text)
     assert analysis.problem and analysis.content is not None, text
@@ -528,18 +532,10 @@ def test_trouble_that_is_over_never_was_or_is_no_trouble(analyser: SemanticAnaly
     assert not (analysis.problem or analysis.lack or analysis.maybe_problem), text
 
 
-@pytest.mark.parametrize(("text", "key"), [
-    ("Smashed my phone screen on the escalator 😭", "phone screen smash"),
-    ("Sliced my finger open on the packaging", "finger open slice"),
-    ("Missed the 5.15 to Leeds by a minute.", "5.15 leeds miss"),
-])
-def test_the_dropped_i_before_a_past_verb_is_put_back(analyser: SemanticAnalyser, text: str,
-                                                      key: str) -> None:
-    analysis = analyser.analyse(text)
-    assert analysis.problem and not analysis.advice, text
-    assert analysis.content is not None and analysis.content.key == key
-    assert analyser.analyse("Take the lift.").advice  # an imperative stays one
-    assert not analyser.analyse("might need to sit down").advice  # a modal is no imperative
+def test_an_imperative_stays_one_and_a_modal_is_none(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("Take the lift.").advice
+    assert not analyser.analyse("might need to sit down").advice
+    assert not analyser.analyse("Smashed my phone screen on the escalator").advice
 
 
 def test_an_answer_said_laughing_is_no_way_to_solve_it(analyser: SemanticAnalyser) -> None:
