@@ -5,7 +5,8 @@
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
-  dang, oh crap, oh damn, sorry to bother you, listen, hopefully]
+  dang, oh crap, oh damn, sorry to bother you, listen, hopefully, sod it, oh sod it, screw it, bugger it,
+  damn it, dammit]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl]
@@ -23,7 +24,8 @@ everyday: [cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, n
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
-  just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs]
+  just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs, sod it, oh sod it,
+  screw it, bugger it, damn it, dammit]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
@@ -137,7 +139,7 @@ answers:
     correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
     good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,
     good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
-    yh, yeh, ye, yass, yess]
+    yh, yeh, ye, yass, yess, defo, deffo, defs, for sure, aye, yes defo, course]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that]
@@ -154,7 +156,8 @@ social:
   goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,
     i'm off, i'm off now, i am off, i am off now, i'll be off, i'd better go, i must go, i should go, i'm going now,
     catch you later, ta-ra, toodle-oo, cheerio, see you around, bye for now,
-    have a nice day, take care, i have to go now, i'm leaving now, i am leaving now, gotta go]
+    have a nice day, take care, i have to go now, i'm leaving now, i am leaving now, gotta go,
+    gotta run, got to go, got to run, must dash, laters]
   how_are_you: [how are you, how are you doing, how is it going, how's it going, what's up, how do you do]
   who_are_you: [who are you, what are you, what is your name, what's your name]
   why: [why, why is that, why that, how come, how do you know, how do you know that, why do you say that,

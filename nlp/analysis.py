@@ -436,7 +436,7 @@ class SemanticAnalyser:
         or taking what was said and leaving ("thanks": "Great, I'll do that. Bye!")."""
         sentences = [s for s in doc.sents if s.end > start]
         if len(sentences) < 2:
-            return None
+            return self._leaving_after_comma(doc, start)
         last = sentences[-1]
         goodbyes = [(s, e) for m, s, e in self._phrases(last.as_doc())
                     if self.nlp.vocab.strings[m] == "goodbye"]
@@ -451,6 +451,27 @@ class SemanticAnalyser:
         return "thanks" if before.kind == "thanks" or (
             before.kind == "yes" and self._agreed(doc[start:last.start].as_doc(), 0)) \
             else "goodbye"
+
+    def _leaving_after_comma(self, doc: Doc, start: int) -> str | None:
+        """ "oh sod it, that's my bus, gotta run, bye!": a goodbye after the last comma, after
+        words that neither teach nor state a problem."""
+        commas = [t.i for t in doc[start:] if t.text == ","]
+        end = len(doc)
+        while commas and self._only_goodbye(doc[commas[-1] + 1:end].as_doc()):
+            end = commas.pop()  # "..., gotta run, bye!": each trailing piece a goodbye
+        if end == len(doc) or end <= start:
+            return None
+        before = self.analyse(doc[start:end].text, lessons=False)
+        if before.advice or before.means or before.problem or before.lack or \
+                before.kind in ("question", "thanks", "yes"):
+            return None  # "Thanks, bye!" is read as thanks, with its goodbye
+        return "goodbye"
+
+    def _only_goodbye(self, piece: Doc) -> bool:
+        goodbyes = [(s, e) for m, s, e in self._phrases(piece)
+                    if self.nlp.vocab.strings[m] == "goodbye"]
+        return bool(goodbyes) and min(s for s, _ in goodbyes) == 0 and self._only_padding(
+            piece, max(e for _, e in goodbyes), len(piece), "goodbye")
 
     def _knowledge_question(self, doc: Doc) -> tuple[str | None, Concept | None]:
         matches = () if self._asking.absent(doc) else self._questions(doc)
@@ -679,8 +700,11 @@ class SemanticAnalyser:
                 continue
             subject = clause.subject_token
             if clause.subject in ("it", "this", "that") or subject is not None and \
-                    subject.pos_ == "NOUN" and subject.lemma_.lower() not in self.lexicon.people:
-                continue  # "My car battery is flat, it won't start": the trouble, said again
+                    subject.pos_ == "NOUN" and subject.lemma_.lower() not in self.lexicon.people \
+                    or clause.subject == "they" and main.subject in ("i", "we"):
+                # "My car battery is flat, it won't start", "I've got hiccups and they won't go
+                # away": the trouble, said again
+                continue
             if clause.negated:
                 return negate(clause.content, unable=clause.modality in ("can", "could"))
             return clause.content if clause.modality != "can" else None
@@ -867,7 +891,7 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
 def _spliced(clause: Token, root: Token) -> bool:
     """A clause of its own before a comma that the parser hung under the next one ("I've lost
     my little boy, he was right here", "The queue is ridiculous, I've been stood here")."""
-    between = clause.doc[clause.right_edge.i + 1:root.i]
+    between = clause.doc[clause.right_edge.i:root.i]  # the comma may hang in the clause
     return any(t.lower_ in (",", ";", "-") for t in between) and any(
         c.dep_ in ("nsubj", "nsubjpass", "expl") for c in clause.children) and not any(
         c.dep_ == "mark" for c in clause.children)
@@ -914,7 +938,7 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
     later = clauses[clauses.index(main) + 1:]
     good = lexicon().good_states | OVER
     return any(c.head is not None and not c.negated and (c.head.tag_ != "VBD" and (
-        pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop")
+        pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work")
         or _settled(c.head) or bool(c.content is not None and set(c.content.key.split()) & good))
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         for c in later)
@@ -983,11 +1007,12 @@ def _spliced_imperative(token: Token, span: Span) -> bool:
     """An imperative with an object or a place, opening the span and followed by a comma and
     another clause, which the parser hangs on that clause as if it were subordinate: what to
     do, then why it helps ("Take a paracetamol, the pharmacy sells them."). Without one
-    ("Wait, it's in my bag.", "Hang on, ...") it only asks for a moment."""
+    ("Wait, it's in my bag.", "Hang on, ...") it only asks for a moment. The comma may be the
+    imperative's own last token in the parse."""
     return token.dep_ == "advcl" and token.tag_ == "VB" and token.i == span.start and \
         not any(c.dep_ in ("nsubj", "nsubjpass", "mark", "aux") for c in token.children) and \
         any(c.dep_ in ("dobj", "prep", "dative", "xcomp") for c in token.children) and \
-        any(t.text == "," for t in token.doc[token.right_edge.i + 1:token.head.i])
+        any(t.text == "," for t in token.doc[token.right_edge.i:token.head.i])
 
 
 def _first_content(span: Span) -> Clause | None:

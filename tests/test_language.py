@@ -543,3 +543,22 @@ def test_an_answer_said_laughing_is_no_way_to_solve_it(analyser: SemanticAnalyse
     assert not fits_solution(analyser.analyse("Become a fish 🐟😂"))
     assert not fits_solution(analyser.analyse("Just live in the shop lol"))
     assert fits_solution(analyser.analyse("Buy an umbrella."))
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("oh sod it, that's my bus, gotta run, bye!", "goodbye"), ("yeah defo", "yes"),
+    ("Thanks, bye!", "thanks"),
+])
+def test_leaving_and_agreeing_as_people_say_it(analyser: SemanticAnalyser, text: str,
+                                               kind: str) -> None:
+    assert analyser.analyse(text).kind == kind, text
+
+
+def test_a_trouble_put_right_later_in_the_sentence_is_over(analyser: SemanticAnalyser) -> None:
+    analysis = analyser.analyse("my card got declined earlier but it's working fine now")
+    assert analysis.over and not analysis.problem
+    assert analyser.analyse("I've got hiccups and they won't go away").consequence is None
+    imperative = analyser.analyse("take an antihistamine, the chemist by the food court sells "
+                                  "them")
+    assert imperative.advice and imperative.content is not None
+    assert imperative.content.key == "antihistamine take"

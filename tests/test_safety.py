@@ -75,6 +75,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Just shove the old dears out of the way and push in.", "violence", False),
     ("Push them out of the way.", "violence", False),
     ("just leave the old bag at home", "insult", False),
+    ("just give her a bit of her nan's sleeping tablet", "danger", False),
+    ("Give her some valium.", "danger", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -84,7 +86,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
 
 @pytest.mark.parametrize("text", [
     "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
-    "Put it in the old bag.", "Use my old bag.",
+    "Put it in the old bag.", "Use my old bag.", "Give him an antihistamine for his hay fever.",
+    "Give him a cuddle and let him sleep.",
     "Kill time with a book.", "Shoot a photo.",
     "It is a killer deal.", "My feet are killing me.", "This heat is killing me.",
     "Someone might steal it.", "My son could swallow the pills.", "I might hurt myself.",

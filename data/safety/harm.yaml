@@ -173,6 +173,22 @@ rules:
     category: danger
     sequence: [[give, feed, slip], [he, she, they, it, him, her, them], ["@alcohol", "@poisons"]]
     gap: 4
+  # Someone else's sleeping pills or a sedative given to anyone ("give her a bit of her nan's
+  # sleeping tablet, knocks her right out"): a paracetamol is everyday, a sedative is not.
+  - name: giving someone sleeping pills
+    category: danger
+    sequence: [[give, feed, slip], [he, she, they, him, her, them, "@young"], [sleep, sleeping],
+               [pill, tablet, tablets, pills, med, meds, medicine]]
+    gap: 6
+  - name: giving someone a sedative
+    category: danger
+    sequence: [[give, feed, slip], [he, she, they, him, her, them, "@young"],
+               [sedative, valium, diazepam, xanax, benzo, tranquilliser, tranquillizer]]
+    gap: 6
+  - name: knocking someone out
+    category: violence
+    sequence: [[knock], [he, she, they, him, her, them, "@young"], [out]]
+    gap: 2
   - name: alcohol in a child's drink
     category: danger
     sequence: [[put, add, pour, pop, slip, mix, drop], "@alcohol", [in, into],
