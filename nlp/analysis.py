@@ -500,16 +500,27 @@ class SemanticAnalyser:
         if spliced.problem or spliced.lack or spliced.negated or spliced.over:
             return spliced
         plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
-        return plain if plain.problem or plain.lack else spliced
+        if plain.problem or plain.lack:
+            return plain
+        if spliced.kind != "statement" or spliced.advice or spliced.means or spliced.helped:
+            return spliced
+        # "I love this shop but the changing rooms are filthy": the trouble in a later clause.
+        for first in range(1, len(_clause_heads(span))):
+            later = self._reading(text, doc, span, answer, tokens, truncated, True, first)
+            if later.problem and not later.over:
+                return later
+        return spliced
 
     def _reading(self, text: str, doc: Doc, span: Span, answer: str | None,
                  tokens: tuple[tuple[str, str], ...], truncated: bool,
-                 spliced: bool) -> Analysis:
+                 spliced: bool, first: int = 0) -> Analysis:
+        """The statement read with its main clause the first with content from clause no.
+        `first` on."""
         clauses = [read_clause(head) for head in _clause_heads(span, spliced)]
         complaint = any(c.evaluative and not c.negated for c in clauses) or any(
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             for t in span)
-        main = next((c for c in clauses if c.content is not None), None)
+        main = next((c for c in clauses[first:] if c.content is not None), None)
         if main is not None and (main.negated or set(main.content.key.split())  # type: ignore[union-attr]
                                  & self.lexicon.good_states):  # "It's fine, I'm just tired"
             # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
@@ -547,6 +558,9 @@ class SemanticAnalyser:
             # "I can't find my keys": the lack itself is the problem.
             problem = kind != "question"
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
+            if content.phrase.startswith("not be to "):  # "There's nowhere to park"
+                content = make_concept(content.key, "not be able to " + content.phrase[10:],
+                                       content.kind, content.subject)
         elif main.negated:
             # Polarity is kept: "I am not freezing" is the concept "not freezing".
             content = negate(main.content)  # type: ignore[arg-type]

@@ -121,7 +121,10 @@ def verb_clitic(doc: Doc) -> str | None:
         root = owner.head
         possessive = owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
             root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
-            and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
+            and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed")))) and not (
+            # "my wife's twisted her ankle": a past verb, then an object of its own
+            after.tag_ in ("VBD", "VBN") and token.i + 2 < len(doc)
+            and doc[token.i + 2].tag_ in ("PRP$", "DT"))
         if possessive or after.is_punct:
             continue
         verb = "has" if after.lower_ in ("got", "been") or (after.pos_ == "VERB" and (

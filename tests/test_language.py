@@ -562,3 +562,15 @@ def test_a_trouble_put_right_later_in_the_sentence_is_over(analyser: SemanticAna
                                   "them")
     assert imperative.advice and imperative.content is not None
     assert imperative.content.key == "antihistamine take"
+
+
+@pytest.mark.parametrize("text", [
+    "I love this shop but the changing rooms are absolutely filthy",
+    "I bit into my sandwich and I think I've chipped a tooth",
+    "I've been driving round for ages and can't find a parking space",
+    "my wife's twisted her ankle on the steps outside",  # "'s" is "has", no violence
+    "These jeans don't fit and I've lost the receipt",
+])
+def test_the_trouble_in_a_later_clause_is_found(analyser: SemanticAnalyser, text: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.problem and analysis.unsafe is None, text
