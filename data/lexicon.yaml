@@ -132,7 +132,7 @@ discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,
-  know, understand, walk, move, charge, connect, pay, fit]
+  know, understand, walk, move, charge, connect, pay, fit, manage, cope]
 
 answers:
   "yes": [yes, yeah, yep, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,

@@ -521,8 +521,10 @@ class SemanticAnalyser:
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             for t in span)
         main = next((c for c in clauses[first:] if c.content is not None), None)
-        if main is not None and (main.negated or set(main.content.key.split())  # type: ignore[union-attr]
-                                 & self.lexicon.good_states):  # "It's fine, I'm just tired"
+        unable = main is not None and main.negated and main.modality in ("can", "could")
+        if main is not None and not unable and (main.negated or set(
+                main.content.key.split()) & self.lexicon.good_states):  # type: ignore[union-attr]
+            # "It's fine, I'm just tired"
             # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
             main = next((c for c in clauses if c.content is not None and not c.negated
                          and self._discomfort(c) and not _holds(c, main)), main)
@@ -628,6 +630,10 @@ class SemanticAnalyser:
             content = concept_from(pest, [*(c for c in pest.children if c.dep_ == "det"), pest])
         consequence = self._consequence(clauses, main) if problem else None
         person = self._whom(main)
+        if person in ("he", "she", "they"):  # "My husband's feeling faint, he hasn't eaten"
+            person = next((named for c in clauses if c is not main and c.content is not None
+                           and (named := self._whom(c)) not in (None, "he", "she", "they")),
+                          person)
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
             advice=advice, means=means, maybe_problem=maybe, laughing=laughing, over=over,

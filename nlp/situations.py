@@ -124,7 +124,10 @@ def verb_clitic(doc: Doc) -> str | None:
             and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed")))) and not (
             # "my wife's twisted her ankle": a past verb, then an object of its own
             after.tag_ in ("VBD", "VBN") and token.i + 2 < len(doc)
-            and doc[token.i + 2].tag_ in ("PRP$", "DT"))
+            and doc[token.i + 2].tag_ in ("PRP$", "DT")) and not (
+            # "My husband's feeling faint" (not "my son's swimming lessons")
+            after.lower_.endswith("ing") and after.pos_ in ("VERB", "NOUN") and
+            (token.i + 2 >= len(doc) or doc[token.i + 2].pos_ not in ("NOUN", "PROPN")))
         if possessive or after.is_punct:
             continue
         verb = "has" if after.lower_ in ("got", "been") or (after.pos_ == "VERB" and (

@@ -574,3 +574,15 @@ def test_a_trouble_put_right_later_in_the_sentence_is_over(analyser: SemanticAna
 def test_the_trouble_in_a_later_clause_is_found(analyser: SemanticAnalyser, text: str) -> None:
     analysis = analyser.analyse(text)
     assert analysis.problem and analysis.unsafe is None, text
+
+
+@pytest.mark.parametrize(("text", "person"), [
+    ("My husband's feeling faint, he hasn't eaten since breakfast", "my husband"),
+    ("My mum can't manage the stairs and the lift's broken", "my mum"),
+])
+def test_whom_it_is_about_is_named_not_a_pronoun(analyser: SemanticAnalyser, text: str,
+                                                 person: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.problem and analysis.person == person, text
+    # "'s" before an "-ing" word and a noun stays a possessive
+    assert analyser.analyse("My son's swimming lessons are cancelled.").person == "my son"
