@@ -127,7 +127,7 @@ idioms:
     example: "I've got a frog in my throat."
     plain: "I've got a sore throat."
   - says: "be kill I"   # not "That joke killed me", which is laughter
-    then: [PUNCT, CCONJ, ADV, END]
+    then: [PUNCT, CCONJ, ADV, ADP, END]
     means: "{be} hurting"
     example: "My feet are killing me."
     plain: "My feet are hurting."

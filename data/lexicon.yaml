@@ -107,7 +107,8 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   shattered: tired, rammed: crowded, heaving: crowded,
   # Everyday names of the same thing.
   loo: toilet, bathroom: toilet, restroom: toilet, lavatory: toilet, mobile: phone, cellphone: phone,
-  elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter}
+  elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter,
+  shut: closed}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

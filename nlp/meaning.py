@@ -84,6 +84,7 @@ def same_keys(key: str) -> list[str]:
         keys += _aches(set(base))
         keys += _broken(set(base))
         keys += _unstoppable(set(base))
+        keys += _smashed(set(base))
     return [k for k in dict.fromkeys(keys) if k != key]
 
 
@@ -105,15 +106,41 @@ def _participle(word: str) -> bool:
 PAINS = frozenset({"hurt", "ache", "pound", "throb", "kill"})
 
 
+# What goes on until it stops: "the baby won't stop crying" is "the baby is crying".
+ONGOING = frozenset({"cry", "scream", "shake", "shiver", "itch", "sneeze", "cough", "hiccup",
+                     "bleed", "sweat", "yawn", "bark", "whine", "run"})
+# Verbs of coming down with an ailment: "I've caught a cold" is "I have a cold".
+CATCHING = frozenset({"catch", "develop"})  # not "get": getting cold is not having a cold
+# Verbs of breaking: "I smashed my phone screen" is "my phone screen is broken".
+BREAKING = frozenset({"smash", "smashed", "snap", "snapped", "crack", "cracked", "break",
+                      "broke", "shatter", "shattered"})
+
+
 def _unstoppable(words: set[str]) -> list[str]:
-    """ "I can't stop hiccuping" says "I have hiccups", and back, for an ailment one has."""
+    """ "I can't stop hiccuping" says "I have hiccups", and back, for an ailment one has;
+    "won't stop crying" says "crying"; "caught a cold" says "have a cold"; "a cough" is one
+    had."""
     ailments = lexicon().ailments
+    found: list[str] = []
     rest = words - {"not", "stop", "have"}
+    if {"not", "stop"} <= words and len(rest) == 1 and rest <= ONGOING:
+        found.append(" ".join(rest))  # "won't stop crying" is "crying"
     if len(rest) != 1 or not rest <= ailments:
-        return []
+        caught = words - CATCHING
+        if len(caught) == 1 and caught <= ailments and caught != words:
+            found.append(_key(caught, "have"))  # "caught a cold"
+        return found
     if {"not", "stop"} <= words:
-        return [_key(rest, "have")]
-    return [_key(rest | {"not"}, "stop")] if "have" in words else []
+        return [*found, _key(rest, "have")]
+    if words == rest:
+        return [*found, _key(rest, "have")]  # "this cough" is "I have a cough"
+    return [*found, _key(rest | {"not"}, "stop")] if "have" in words else found
+
+
+def _smashed(words: set[str]) -> list[str]:
+    """ "I smashed my phone screen" says "my phone screen is broken"."""
+    breaking = words & BREAKING
+    return [_key(words - breaking, "broken")] if breaking and len(words) > 1 else []
 
 
 def _aches(words: set[str]) -> list[str]:

@@ -301,3 +301,7 @@ def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> No
     assert "hiccup not stop" in same_keys("have hiccup")
     assert "have headache" in same_keys("head pound")
     assert not any("have" in k.split() for k in same_keys("not stop talk"))
+    assert "cry" in same_keys("cry not stop")  # "won't stop crying" is crying
+    assert "cold have" in same_keys("catch cold") and "cold have" not in same_keys("cold get")
+    assert "cough have" in same_keys("cough")  # "this cough" is one had
+    assert "broken phone screen" in same_keys("phone screen smash")
