@@ -504,7 +504,11 @@ class SemanticAnalyser:
             return plain
         if spliced.kind != "statement" or spliced.advice or spliced.means or spliced.helped:
             return spliced
-        # "I love this shop but the changing rooms are filthy": the trouble in a later clause.
+        # "I love this shop but the changing rooms are filthy": the trouble in a later clause,
+        # after a good one only with a "but" ("Lovely day, sun's cracking the flags" is good).
+        good = any(t.lower_ in self.lexicon.good_states | self.lexicon.positive for t in span)
+        if good and not any(t.lower_ in CONTRAST for t in span):
+            return spliced
         for first in range(1, len(_clause_heads(span))):
             later = self._reading(text, doc, span, answer, tokens, truncated, True, first)
             if later.problem and not later.over:
@@ -974,6 +978,8 @@ def _settled(head: Token) -> bool:
         c.dep_ == "prt" and c.lower_ in ("down", "off", "up") for c in head.children)
 
 
+# Words that set a clause against the one before ("..., but ...").
+CONTRAST = frozenset({"but", "though", "although", "except", "only", "however"})
 # Adverbs of a habit ("He's forever losing his keys"): a trait, not a trouble now.
 HABITUAL = frozenset({"forever", "always", "constantly", "continually", "perpetually"})
 

@@ -525,6 +525,7 @@ def test_a_second_clause_about_the_thing_is_no_consequence(analyser: SemanticAna
     "lol I'm crying, my son just tried to hug you",
     "Just got engaged 💍😭", "It's not too busy today, nice", "Just browsing really",
     "My brother's forever losing his keys, he's hopeless", "I got a full refund.",
+    "Morning! Lovely day for it, sun's cracking the flags out there.",
 ])
 def test_trouble_that_is_over_never_was_or_is_no_trouble(analyser: SemanticAnalyser,
                                                          text: str) -> None:
