@@ -221,6 +221,8 @@ class SemanticAnalyser:
         # Laughter is read as a mood, not as words of the concept ("My hubby is famished lol").
         laughs = "|".join(re.escape(word) for word in sorted(self.lexicon.laughter))
         self._laughter = re.compile(rf"\b(?:{laughs})\b", re.IGNORECASE)
+        dismay = "|".join(re.escape(p) for p in sorted(self.lexicon.dismay, key=len, reverse=True))
+        self._dismay_words = re.compile(rf"\b(?:{dismay})\b")
         asides = "|".join(re.escape(word) for word in sorted(self.lexicon.asides))
         self._asides = re.compile(rf"[\s,]*\b(?:{asides})\b", re.IGNORECASE) if asides else None
         # A term of address closing the utterance: after a comma, or one that is only that.
@@ -281,13 +283,14 @@ class SemanticAnalyser:
         if plain is not None:
             doc = self.nlp(plain)
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
-        if (spoken := dropped_subject(doc, self._skip_fillers(doc))) is not None:
+        start = self._skip_fillers(doc)
+        if (spoken := dropped_subject(doc, start)) is not None:
             doc = self.nlp(spoken)  # "Smashed my phone screen": "I smashed my phone screen"
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+            start = self._skip_fillers(doc)
         if self._only_dismay(doc):  # "Oh god. Oh god.", "Ouch!": what is wrong?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
                             truncated=truncated, unsafe=unsafe)
-        start = self._skip_fillers(doc)
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
         kind, rest = self._fixed_phrase(doc, start)
@@ -667,9 +670,7 @@ class SemanticAnalyser:
         said = " ".join(t.lower_ for t in doc if not t.is_punct)
         if said.removeprefix("oh ") in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
             return False  # "Oh, no." answers a question; "Oh no!" is dismay
-        for phrase in sorted(self.lexicon.dismay, key=len, reverse=True):
-            said = re.sub(rf"\b{re.escape(phrase)}\b", " ", said)
-        return bool(doc) and not said.strip(" oh")
+        return bool(doc) and not self._dismay_words.sub(" ", said).strip(" oh")
 
     def _coda(self, span: Span) -> str | None:
         """ "glad" or "ironic" when a short glad remark closes what was said, after a comma
