@@ -784,6 +784,8 @@ class SemanticAnalyser:
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
                 any(c.lower_ == "out" for c in head.children):
             return "problem"
+        if head.lemma_ == "run" and any(t.lower_ in ("late", "behind") for t in head.subtree):
+            return "problem"  # "The bus is running forty minutes late"
         if self._urgent(clause):
             return "problem"  # "I need the loo", "The baby needs changing"
         if not clause.negated and clause.subject != "you" and any(

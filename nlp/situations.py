@@ -115,7 +115,8 @@ def verb_clitic(doc: Doc) -> str | None:
     None when there is none: "My boy's starving" -> "My boy is starving"."""
     for token in doc:
         owner = token.head
-        if token.tag_ != "POS" or token.lower_ not in ("'s", "s") or token.i + 1 >= len(doc):
+        if token.tag_ not in ("POS", "VBZ") or token.dep_ not in ("case", "poss") and \
+                token.tag_ != "POS" or token.lower_ not in ("'s", "s") or token.i + 1 >= len(doc):
             continue
         after = doc[token.i + 1]
         root = owner.head
@@ -125,6 +126,10 @@ def verb_clitic(doc: Doc) -> str | None:
             # "my wife's twisted her ankle": a past verb, then an object of its own
             after.tag_ in ("VBD", "VBN") and token.i + 2 < len(doc)
             and doc[token.i + 2].tag_ in ("PRP$", "DT")) and not (
+            # "wifi's down again" (not "my son's dead phone"): a wrong state, then no noun
+            after.lower_ in lexicon().wrong_states and after.pos_ != "NOUN" and (
+                token.i + 2 >= len(doc) or doc[token.i + 2].pos_ not in ("NOUN", "PROPN"))
+        ) and not (
             # "My husband's feeling faint" (not "my son's swimming lessons")
             after.lower_.endswith("ing") and after.pos_ in ("VERB", "NOUN") and
             (token.i + 2 >= len(doc) or doc[token.i + 2].pos_ not in ("NOUN", "PROPN")))

@@ -587,3 +587,15 @@ def test_whom_it_is_about_is_named_not_a_pronoun(analyser: SemanticAnalyser, tex
     assert analysis.problem and analysis.person == person, text
     # "'s" before an "-ing" word and a noun stays a possessive
     assert analyser.analyse("My son's swimming lessons are cancelled.").person == "my son"
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("wifi's down again ffs", "down wifi"), ("The lift's broken.", "broken lift"),
+    ("The meeting is running late.", "late meet"),
+])
+def test_a_wrong_state_after_a_clitic_or_running_late(analyser: SemanticAnalyser, text: str,
+                                                      key: str) -> None:
+    analysis = analyser.analyse(text)
+    assert analysis.problem and analysis.content is not None and analysis.content.key == key
+    assert analyser.analyse("The bus is running forty minutes late again").problem
+    assert not analyser.analyse("The tap is running.").problem
