@@ -256,3 +256,8 @@ idioms:
     means: "was brilliant"
     example: "That comedian absolutely killed it last night."
     plain: "That comedian was absolutely brilliant last night."
+  # -- about to be sick --------------------------------------------------------------------------------
+  - says: "feel like I be go to throw|be up|sick"
+    means: "feel sick"
+    example: "I feel like I'm gonna throw up."
+    plain: "I feel sick."

@@ -58,7 +58,8 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).
-ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe]
+ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip,
+  splinter, stitch]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,

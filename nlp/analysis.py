@@ -562,7 +562,7 @@ class SemanticAnalyser:
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
         lack = lack or failure or broken or self._none(main)
-        maybe = over = liked = False
+        maybe = over = liked = no_trouble = False
         if lack:
             # "I can't find my keys": the lack itself is the problem.
             problem = kind != "question"
@@ -570,7 +570,7 @@ class SemanticAnalyser:
             if content.phrase.startswith("not be to "):  # "There's nowhere to park"
                 content = make_concept(content.key, "not be able to " + content.phrase[10:],
                                        content.kind, content.subject)
-        elif main.negated:
+        elif main.negated or (no_trouble := self._no_trouble(main)):
             # Polarity is kept: "I am not freezing" is the concept "not freezing".
             content = negate(main.content)  # type: ignore[arg-type]
             problem = False
@@ -648,7 +648,7 @@ class SemanticAnalyser:
             consequence=consequence,
             before=happened_before(main), came_from=own_origin(main),
             helped=helped,
-            negated=main.negated,
+            negated=main.negated or no_trouble,
             subject=main.subject, predicate=main.predicate, object=main.object,
             modality=main.modality, content=content,
             surface=content.phrase if pest is not None and content else main.surface,
@@ -713,7 +713,16 @@ class SemanticAnalyser:
         # Not a trouble that is not there: "It's no trouble", "I've no complaints".
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
-                   and c.lower_ not in self.lexicon.negative for c in head.children)
+                   and c.lower_ not in self.lexicon.negative and c.lemma_.lower() not in
+                   self.lexicon.ailments | self.lexicon.pests for c in head.children)
+
+    def _no_trouble(self, clause: Clause) -> bool:
+        """ "There's no stain", "There are no wasps here": a trouble that is not there."""
+        head = clause.head
+        return head is not None and head.lemma_ in ("be", "have", "get") and any(
+            c.dep_ in ("attr", "dobj") and c.lemma_.lower() in self.lexicon.ailments |
+            self.lexicon.pests and any(d.lower_ == "no" for d in c.children)
+            for c in head.children)
 
     def _consequence(self, clauses: list[Clause], main: Clause) -> Concept | None:
         """What a problem leads to, said in the same sentence ("It's pouring and I'll get

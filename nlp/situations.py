@@ -49,6 +49,10 @@ def shape(clause: Clause) -> str | None:
     if clause.subject not in ("i", "we") and _astray(head, words):
         return "problem"
     if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
+            c.dep_ == "attr" and _ailment(c, words) and not any(
+                d.lower_ in ("no", "any") for d in c.children) for c in head.children):
+        return "problem"  # "There's a massive grease stain on my new top" (not "no stain")
+    if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
             (a.lemma_ in words.failures or a.lemma_ in words.mishaps) and a.tag_ == "VBG"
             for c in head.children if c.dep_ == "attr" for a in (c, *c.children)):
         return "problem"  # "There's water leaking from the ceiling"

@@ -599,3 +599,14 @@ def test_a_wrong_state_after_a_clitic_or_running_late(analyser: SemanticAnalyser
     assert analysis.problem and analysis.content is not None and analysis.content.key == key
     assert analyser.analyse("The bus is running forty minutes late again").problem
     assert not analyser.analyse("The tap is running.").problem
+
+
+@pytest.mark.parametrize(("text", "event"), [
+    ("there's a massive grease stain on my new top", "problem"),
+    ("There's a hole in my shoe.", "problem"), ("I've got a splinter in my finger", "problem"),
+    ("I feel like I'm gonna throw up", "problem"),
+    ("There's no stain.", "negated"), ("There are no wasps here.", "negated"),
+    ("There's no milk.", "lack"),
+])
+def test_a_flaw_that_is_there_or_not(analyser: SemanticAnalyser, text: str, event: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == event, text
