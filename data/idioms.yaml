@@ -261,3 +261,8 @@ idioms:
     means: "feel sick"
     example: "I feel like I'm gonna throw up."
     plain: "I feel sick."
+  # -- paying twice -----------------------------------------------------------------------------------
+  - says: "charge twice|double"
+    means: "overcharged"
+    example: "I've been charged twice for the same jumper."
+    plain: "I've been overcharged for the same jumper."

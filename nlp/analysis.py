@@ -581,7 +581,7 @@ class SemanticAnalyser:
             excess = head is not None and any(  # not "too good", "too nice to miss"
                 c.lower_ == "too" and c.dep_ == "advmod" and c.i < t.i and not (
                     t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
-                for t in (head, *head.children) for c in t.children)
+                for t in head.subtree for c in t.children)  # "way too tight round the waist"
             liked = head is not None and not complaint and not excess and (
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"

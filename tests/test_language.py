@@ -607,6 +607,8 @@ def test_a_wrong_state_after_a_clitic_or_running_late(analyser: SemanticAnalyser
     ("I feel like I'm gonna throw up", "problem"),
     ("There's no stain.", "negated"), ("There are no wasps here.", "negated"),
     ("There's no milk.", "lack"),
+    ("These trousers are way too tight round the waist", "problem"),  # "too" two words down
+    ("I've been charged twice for the same jumper", "problem"),
 ])
 def test_a_flaw_that_is_there_or_not(analyser: SemanticAnalyser, text: str, event: str) -> None:
     assert classify(analyser.analyse(text), script().events) == event, text
