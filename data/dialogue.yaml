@@ -270,6 +270,7 @@ states:
       complaint: {do: consider_held_problem}
       lack: {do: explained_held_problem}      # "I can't pay for anything now.": yes, and why
       problem: {do: explained_held_problem}
+      content: {do: yes_explained}            # "Yes, she could fall.": a yes, and why
   check_meaning:      # "Do you mean like being cold?": the phrase is close to a known concept
     prompt: check_meaning
     events:
@@ -402,7 +403,7 @@ actions:
     suggest: {say: suggest, then: suggested}               # a known cause, with a solution
     learned: {say: ask_solvable, then: ask_solvable}       # an origin, too: "So it comes from..."
     unsafe: {do: decline}                                  # a part the safety screen flags
-  explained_held_problem:  # "Is that a problem for you?" - what it leads to
+  explained_held_problem: &explained  # "Is that a problem for you?" - what it leads to
     suggest: {say: suggest, then: suggested}
     known: {say: ask_solvable_known, then: ask_solvable}
     nothing_held: {say: chat_ok, then: idle}
@@ -413,6 +414,9 @@ actions:
     not_saved: {say: failed_save}
     learned: {say: ask_solvable, then: ask_solvable}
     unsafe: {do: decline}
+  yes_explained:           # "Is that a problem for you?" - "Yes, <why>": as above
+    <<: *explained
+    unrelated: {say: chat_statement, then: idle}           # no yes: nothing is stored
   learn_solution:          # the answer to "how?"
     circular: {say: clarify, reprompt: true}
     not_a_solution: {say: not_a_solution, then: ask_solution}   # never stored as one

@@ -253,11 +253,26 @@ def explained_held_problem(talk: Talk) -> Outcome:
     """ "Is that a problem for you?" answered with what it leads to ("The cash machine has
     swallowed my card!" - "I can't pay for anything now."): yes, and that is why. A known
     problem gets its solution; a new one is learned with the answer as its cause."""
+    return _explained(talk)
+
+
+def _explained(talk: Talk) -> Outcome:
     held = talk.slots.held
     if held is None:
         return Outcome("nothing_held")
     considered = _consider(talk, held)
     return considered if considered.name != "new" else _learn_cause(talk)
+
+
+@action("yes_explained", "suggest", "known", "nothing_held", "circular", "not_saved",
+        "learned", "learned_all", "held", "not_a_cause", "unsafe", "unrelated")
+def yes_explained(talk: Talk) -> Outcome:
+    """ "Is that a problem for you?" answered with a yes and why ("Yes, she could fall and
+    hurt herself."); anything else without a yes ("My coat is new.") is `unrelated` and is
+    never stored."""
+    if talk.turn.analysis.answer != "yes":
+        return Outcome("unrelated")
+    return _explained(talk)
 
 
 def _learn_cause(talk: Talk) -> Outcome:

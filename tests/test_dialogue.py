@@ -438,3 +438,16 @@ def test_laughter_is_a_mood_not_words_of_the_concept(talk: Conversation) -> None
                             "Grab a sandwich from the cafe upstairs.")
     reply = talk.meet("Lea", day=2).say("My hubby is famished lol")
     assert reply.acts == ("suggest",) and "sandwich" in reply.text
+
+
+def test_a_yes_with_its_reason_answers_is_that_a_problem(talk: Conversation,
+                                                         kb: KnowledgeBase) -> None:
+    assert talk.meet("Kelly").say("My toddler keeps climbing out of the trolley.").acts == (
+        "ask_bothered",)
+    assert talk.say("Yes, she could fall and hurt herself.").acts == ("ask_solvable",)
+    assert any("fall" in t.cause.key for t in kb.triples())
+    # Without a yes, a remark is no reason and nothing is stored.
+    assert talk.meet("Lee").say("My dog keeps sniffing the bins.").acts == ("ask_bothered",)
+    before = len(kb.triples())
+    assert talk.say("My coat is new.").acts == ("chat",)
+    assert len(kb.triples()) == before
