@@ -441,15 +441,10 @@ class SemanticAnalyser:
         if len(sentences) < 2:
             return self._leaving_after_comma(doc, start)
         last = sentences[-1]
-        goodbyes = [(s, e) for m, s, e in self._phrases(last.as_doc())
-                    if self.nlp.vocab.strings[m] == "goodbye"]
-        if not goodbyes or min(s for s, _ in goodbyes) != 0 or \
-                not self._only_padding(last.as_doc(), max(e for _, e in goodbyes),
-                                       len(last), "goodbye"):
+        if not self._only_goodbye(last.as_doc()):
             return None
         before = self.analyse(doc[start:last.start].text, lessons=False)
-        if before.advice or before.means or before.problem or before.lack or \
-                before.kind == "question":
+        if self._says_more(before):
             return None
         return "thanks" if before.kind == "thanks" or (
             before.kind == "yes" and self._agreed(doc[start:last.start].as_doc(), 0)) \
@@ -465,12 +460,18 @@ class SemanticAnalyser:
         if end == len(doc) or end <= start:
             return None
         before = self.analyse(doc[start:end].text, lessons=False)
-        if before.advice or before.means or before.problem or before.lack or \
-                before.kind in ("question", "thanks", "yes"):
+        if self._says_more(before) or before.kind in ("thanks", "yes"):
             return None  # "Thanks, bye!" is read as thanks, with its goodbye
         return "goodbye"
 
+    @staticmethod
+    def _says_more(before: Analysis) -> bool:
+        """What comes before a goodbye teaches, states a problem or asks: it is not leaving."""
+        return before.advice or before.means or before.problem or before.lack or \
+            before.kind == "question"
+
     def _only_goodbye(self, piece: Doc) -> bool:
+        """The piece is a goodbye phrase and padding ("bye!", "gotta run")."""
         goodbyes = [(s, e) for m, s, e in self._phrases(piece)
                     if self.nlp.vocab.strings[m] == "goodbye"]
         return bool(goodbyes) and min(s for s, _ in goodbyes) == 0 and self._only_padding(

@@ -121,19 +121,17 @@ def _unstoppable(words: set[str]) -> list[str]:
     "won't stop crying" says "crying"; "caught a cold" says "have a cold"; "a cough" is one
     had."""
     ailments = lexicon().ailments
-    found: list[str] = []
     rest = words - {"not", "stop", "have"}
-    if {"not", "stop"} <= words and len(rest) == 1 and rest <= ONGOING:
-        found.append(" ".join(rest))  # "won't stop crying" is "crying"
-    if len(rest) != 1 or not rest <= ailments:
+    unstopped = {"not", "stop"} <= words
+    if len(rest) != 1:
         caught = words - CATCHING
-        if len(caught) == 1 and caught <= ailments and caught != words:
-            found.append(_key(caught, "have"))  # "caught a cold"
+        return [_key(caught, "have")] if len(caught) == 1 and caught <= ailments and \
+            caught != words else []  # "caught a cold"
+    found = [" ".join(rest)] if unstopped and rest <= ONGOING else []  # "won't stop crying"
+    if not rest <= ailments:
         return found
-    if {"not", "stop"} <= words:
+    if unstopped or words == rest:  # "can't stop hiccuping", "this cough"
         return [*found, _key(rest, "have")]
-    if words == rest:
-        return [*found, _key(rest, "have")]  # "this cough" is "I have a cough"
     return [*found, _key(rest | {"not"}, "stop")] if "have" in words else found
 
 

@@ -118,26 +118,11 @@ def verb_clitic(doc: Doc) -> str | None:
     """The text with "'s" read as "is" or "has" where the parse took it for a possessive, or
     None when there is none: "My boy's starving" -> "My boy is starving"."""
     for token in doc:
-        owner = token.head
-        if token.tag_ not in ("POS", "VBZ") or token.dep_ not in ("case", "poss") and \
-                token.tag_ != "POS" or token.lower_ not in ("'s", "s") or token.i + 1 >= len(doc):
+        if token.lower_ not in ("'s", "s") or token.i + 1 >= len(doc) or not (
+                token.tag_ == "POS" or token.tag_ == "VBZ" and token.dep_ in ("case", "poss")):
             continue
         after = doc[token.i + 1]
-        root = owner.head
-        possessive = owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
-            root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
-            and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed")))) and not (
-            # "my wife's twisted her ankle": a past verb, then an object of its own
-            after.tag_ in ("VBD", "VBN") and token.i + 2 < len(doc)
-            and doc[token.i + 2].tag_ in ("PRP$", "DT")) and not (
-            # "wifi's down again" (not "my son's dead phone"): a wrong state, then no noun
-            after.lower_ in lexicon().wrong_states and after.pos_ != "NOUN" and (
-                token.i + 2 >= len(doc) or doc[token.i + 2].pos_ not in ("NOUN", "PROPN"))
-        ) and not (
-            # "My husband's feeling faint" (not "my son's swimming lessons")
-            after.lower_.endswith("ing") and after.pos_ in ("VERB", "NOUN") and
-            (token.i + 2 >= len(doc) or doc[token.i + 2].pos_ not in ("NOUN", "PROPN")))
-        if possessive or after.is_punct:
+        if after.is_punct or (_possessive(token) and not _verb_follows(token)):
             continue
         verb = "has" if after.lower_ in ("got", "been") or (after.pos_ == "VERB" and (
             after.tag_ in ("VBN", "VBD") or (after.tag_ == "VB" and not after.lower_.endswith(
@@ -145,6 +130,30 @@ def verb_clitic(doc: Doc) -> str | None:
         start = token.idx
         return doc.text[:start].rstrip() + f" {verb}" + doc.text[start + len(token.text):]
     return None
+
+
+def _possessive(token: Token) -> bool:
+    """The parse reads the "'s" as a possessive, and not of a root state ("My boy's starving")."""
+    owner = token.head
+    root = owner.head
+    return owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
+        root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
+        and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
+
+
+def _verb_follows(token: Token) -> bool:
+    """What follows the "'s" is a verb or a state, not a possessed noun phrase: "my wife's
+    twisted her ankle", "wifi's down again", "My husband's feeling faint" (not "my son's dead
+    phone", "my son's swimming lessons")."""
+    doc = token.doc
+    after = doc[token.i + 1]
+    then = doc[token.i + 2] if token.i + 2 < len(doc) else None
+    no_noun = then is None or then.pos_ not in ("NOUN", "PROPN")
+    if after.tag_ in ("VBD", "VBN") and then is not None and then.tag_ in ("PRP$", "DT"):
+        return True  # a past verb, then an object of its own
+    if after.lower_ in lexicon().wrong_states and after.pos_ != "NOUN":
+        return no_noun
+    return after.lower_.endswith("ing") and after.pos_ in ("VERB", "NOUN") and no_noun
 
 
 def dropped_subject(doc: Doc, start: int) -> str | None:
