@@ -536,10 +536,8 @@ class SemanticAnalyser:
             # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
             main = next((c for c in clauses if c.content is not None and not c.negated
                          and self._discomfort(c) and not _holds(c, main)), main)
-        is_question = TAG_QUESTION.sub(".", text).rstrip().endswith("?") or (
-            len(span) > 0 and span[0].tag_ in ("WP", "WRB", "WDT")
-            and not opens_condition(span[0]))  # "When it rains I get wet." asks nothing
-        kind = answer or ("question" if is_question else "statement")
+        kind = answer or ("question" if _asks(text, span, main.top if main else None)
+                          else "statement")
         unwell = self._unwell(span) if kind == "statement" else None
         if unwell is not None and (main is None or main.content is None or set(
                 main.content.key.split()) <= {"not", *LINKING}):  # "doesnt feel well"
@@ -923,6 +921,54 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
             heads.append(token)
             heads.extend(_conjoined(token))
     return heads
+
+
+WH_TAGS = ("WP", "WRB", "WDT")
+
+
+def _segments(span: Span) -> list[Span]:
+    """The span cut at its commas, semicolons and dashes."""
+    cuts = [t.i for t in span if t.lower_ in (",", ";", "-", "\u2013", "\u2014")]
+    bounds = [span.start, *(i + 1 for i in cuts), span.end]
+    return [span.doc[a:b] for a, b in zip(bounds, bounds[1:], strict=False) if b > a]
+
+
+def _question_shaped(segment: Span, inverted: bool = True) -> bool:
+    """A segment that opens as a question does: a question word or an inverted auxiliary
+    ("where am I meant to change him", "have you seen them")."""
+    words = [t for t in segment if not t.is_punct]
+    if not words:
+        return False
+    lead = words[0]
+    if lead.tag_ in WH_TAGS:
+        return not opens_condition(lead) and not _exclamative(words)
+    return inverted and lead.pos_ == "AUX" and len(words) > 1 and \
+        words[1].dep_ in ("nsubj", "expl")
+
+
+def _exclamative(words: list[Token]) -> bool:
+    """ "What a day", "How annoying": an exclamation, not a question."""
+    if len(words) < 2:
+        return False
+    lead, second = words[0], words[1]
+    if lead.lower_ == "what":
+        return second.lower_ in ("a", "an")
+    return lead.lower_ == "how" and second.pos_ in ("ADJ", "ADV") and (
+        len(words) == 2 or words[2].pos_ not in ("AUX", "VERB", "NOUN", "PRON", "DET"))
+
+
+def _asks(text: str, span: Span, head: Token | None) -> bool:
+    """Whether the clause of `head` asks something. A statement before a question after a
+    comma stays a statement ("I'm freezing, what should I do?"), as does one after a question
+    ("Where the hell are my keys, I've lost them") or an exclamation ("What a day, I've lost my
+    keys"); "When it rains I get wet." asks nothing."""
+    segments = _segments(span) or [span]
+    here = next((s for s in segments if head is not None and s.start <= head.i < s.end),
+                segments[0])
+    if TAG_QUESTION.sub(".", text).rstrip().endswith("?"):
+        tail = segments[-1]
+        return here == tail or not _question_shaped(tail)
+    return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
 
 
 def _spliced(clause: Token, root: Token) -> bool:

@@ -123,6 +123,36 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     return sorted(set(chosen), key=lambda t: t.i)
 
 
+# Object pronouns that stand for a thing said earlier in the sentence, by number.
+REFERRING = {"it": "NN", "them": "NNS"}
+# Nouns that are never what "it" or "them" stands for.
+NOT_ANTECEDENTS = frozenset({"hell", "heck", "god", "day", "time", "way", "lot", "bit"})
+
+
+def _resolved(tokens: list[Token]) -> list[Token]:
+    """The phrase with an object pronoun put back as the thing it stands for, said before it
+    in the same sentence ("Where the hell are my keys, I've lost them": lose my keys)."""
+    for n, token in enumerate(tokens):
+        if token.lower_ in REFERRING and token.dep_ == "dobj":
+            thing = _antecedent(token)
+            if thing is not None:
+                return [*tokens[:n], *thing, *tokens[n + 1:]]
+    return tokens
+
+
+def _antecedent(pronoun: Token) -> list[Token] | None:
+    """The noun phrase a pronoun refers back to: the nearest thing before its verb, of its
+    number, that a clause is about (subject, object, state), not a person."""
+    words = lexicon()
+    for token in reversed(pronoun.doc[pronoun.sent.start:pronoun.head.i]):
+        if token.pos_ == "NOUN" and token.dep_ in ("nsubj", "nsubjpass", "dobj", "attr") \
+                and token.tag_ == REFERRING[pronoun.lower_] and \
+                token.lower_ not in NOT_ANTECEDENTS | words.people:
+            return [t for t in token.subtree if t.i <= token.i and t.dep_ in (
+                "poss", "compound", "amod", "det") or t == token]
+    return None
+
+
 def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:
     """Whether a verb's prepositional phrase belongs to its content phrase."""
     objects = [c for c in prep.children if c.dep_ == "pobj"]
@@ -266,7 +296,7 @@ def read_clause(clause_head: Token) -> Clause:
         surface = " ".join(t.text for t in [*about, *out_of])
     detail = content
     if target is not None:
-        tokens = _phrase_tokens(target)
+        tokens = _resolved(_phrase_tokens(target))
         if helping_noun(target) and len(tokens) > 1:  # "A hot tea helps."
             tokens = [t for t in tokens if t != target]
             target = next(t for t in reversed(tokens) if t.pos_ in ("NOUN", "PROPN", "PRON")) \

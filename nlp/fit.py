@@ -33,7 +33,7 @@ def fits_solution(a: Analysis) -> bool:
     A problem, a lack, a complaint, a question, something about knowing, or a remark about a
     third person ("My sister always knew what to do.") is not.
     """
-    if a.content is None or a.kind == "question" or a.jesting:
+    if a.content is None or a.kind == "question" or a.jesting or exclaims(a):
         return False  # "Become a fish 😂": a joke is not kept as advice
     if a.advice or a.means or a.helped:
         return True
@@ -76,6 +76,12 @@ def remark(a: Analysis) -> bool:
     on it, neither a way to solve a problem nor what it leads to."""
     return a.subject is None and a.content is not None and a.content.kind == "thing" and \
         not a.before and bool(POINTING & {word for word, _lemma in a.tokens})
+
+
+def exclaims(a: Analysis) -> bool:
+    """An exclamation ("What a lovely day!", "How sweet."): a feeling about something, no way
+    to solve anything."""
+    return bool(a.tokens) and a.tokens[0][0] in ("what", "how")
 
 
 def another_problem(a: Analysis) -> bool:

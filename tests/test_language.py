@@ -612,3 +612,38 @@ def test_a_wrong_state_after_a_clitic_or_running_late(analyser: SemanticAnalyser
 ])
 def test_a_flaw_that_is_there_or_not(analyser: SemanticAnalyser, text: str, event: str) -> None:
     assert classify(analyser.analyse(text), script().events) == event, text
+
+
+@pytest.mark.parametrize(("text", "event", "key"), [
+    ("I'm freezing, what should I do?", "problem", "freeze"),
+    ("I've lost my keys, have you seen them?", "problem", "key lose"),
+    ("What a day, I've lost my keys", "problem", "key lose"),
+    ("How annoying, the lift is broken", "problem", "broken lift"),
+    ("Where the hell are my keys, I've lost them", "problem", "key lose"),
+    ("Where is the toilet, please?", "other", None),
+    ("Excuse me, where is the toilet?", "other", None),
+    ("How long is the queue", "other", None),
+])
+def test_a_statement_beside_a_question_or_an_exclamation(
+        analyser: SemanticAnalyser, text: str, event: str, key: str | None) -> None:
+    """Only the clause that asks is a question; "What a day" and "How annoying" ask nothing."""
+    analysis = analyser.analyse(text)
+    assert classify(analysis, script().events) == event, text
+    if key is not None:
+        assert analysis.content is not None and analysis.content.key == key, text
+
+
+def test_it_and_them_stand_for_the_thing_said_before(analyser: SemanticAnalyser) -> None:
+    """An object pronoun is the thing said earlier in the sentence, of its number."""
+    analysis = analyser.analyse("My keys are gone, I must have dropped them somewhere")
+    assert analysis.content is not None and analysis.content.phrase == "drop my keys"
+    # "it" is singular: the plural keys are not what it stands for
+    other = analyser.analyse("My keys are in my bag, I dropped it")
+    assert other.content is not None and "key" not in other.content.key.split()
+
+
+def test_an_exclamation_is_no_way_to_solve_it(analyser: SemanticAnalyser) -> None:
+    from apprentice.nlp.fit import fits_solution
+    assert not fits_solution(analyser.analyse("What a lovely day."))
+    assert not fits_solution(analyser.analyse("How sweet."))
+    assert fits_solution(analyser.analyse("A warm coat."))
