@@ -6,7 +6,9 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
   dang, oh crap, oh damn, sorry to bother you, listen, hopefully, sod it, oh sod it, screw it, bugger it,
-  damn it, dammit]
+  damn it, dammit, not being funny but, not being funny, no offence but, no offense but, not gonna lie,
+  not going to lie, to be honest, to be fair, don't get me wrong but, i'm not gonna lie, i must say,
+  i have to say, i've got to say, i gotta say]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs]
@@ -59,7 +61,7 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip,
-  splinter, stitch]
+  splinter, stitch, allergy, cut, nosebleed, hangover]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,

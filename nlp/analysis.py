@@ -511,12 +511,13 @@ class SemanticAnalyser:
         # "I love this shop but the changing rooms are filthy": the trouble in a later clause,
         # after a good one only with a "but" ("Lovely day, sun's cracking the flags" is good).
         good = any(t.lower_ in self.lexicon.good_states | self.lexicon.positive for t in span)
-        if good and not any(t.lower_ in CONTRAST for t in span):
+        contrast = any(t.lower_ in CONTRAST for t in span)
+        if good and not contrast:
             return spliced
         for first in range(1, len(_clause_heads(span))):
             later = self._reading(text, doc, span, answer, tokens, truncated, True, first)
-            if later.problem and not later.over:
-                return later
+            if (later.problem or later.maybe_problem and contrast) and not later.over:
+                return later  # "The film was brilliant but I've left my scarf in screen 4"
         return spliced
 
     def _reading(self, text: str, doc: Doc, span: Span, answer: str | None,
@@ -796,12 +797,18 @@ class SemanticAnalyser:
             return "problem"  # "The bus is running forty minutes late"
         if self._urgent(clause):
             return "problem"  # "I need the loo", "The baby needs changing"
+        if head.lemma_ == "need" and any(c.dep_ == "dobj" and c.lemma_ == "drink"
+                                         for c in head.children) and clause.subject != "you":
+            # "he needs a drink" is thirst; "I need a drink" may be a wish for one: ask
+            return "maybe" if clause.subject in ("i", "we") else "problem"
         if not clause.negated and clause.subject != "you" and any(
                 t.lower_ == "wrong" and t.dep_ == "amod"
                 for t in head.subtree):
             return "problem"  # "We got off at the wrong stop", "I bought the wrong size"
         if dismay and clause.subject != "you":
             return "problem"
+        if head.lemma_ in ("have", "get") and clause.subject != "you" and _smeared(head):
+            return "problem"  # "I've got gravy all down my new white trainers"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
             subject.lemma_.lower() not in words.people and subject.lower_ not in words.people
@@ -982,6 +989,13 @@ def _spliced(clause: Token, root: Token) -> bool:
 
 # Adverbs that say a mishap did not happen ("I nearly dropped my phone, phew!").
 AVERTED = frozenset({"nearly", "almost", "narrowly"})
+
+
+def _smeared(head: Token) -> bool:
+    """Something "all over" or "all down" one's things or body: a mess on them."""
+    doc = head.doc
+    return any(t.lower_ in ("over", "down") and t.i > head.i and doc[t.i - 1].lower_ == "all"
+               and t.i + 1 < len(doc) and doc[t.i + 1].tag_ == "PRP$" for t in head.subtree)
 
 
 def _averted(head: Token) -> bool:

@@ -123,6 +123,8 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     return sorted(set(chosen), key=lambda t: t.i)
 
 
+# Measures the parser hangs on "be" as adverbs ("twenty minutes long").
+MEASURED = frozenset({"long", "late"})
 # Object pronouns that stand for a thing said earlier in the sentence, by number.
 REFERRING = {"it": "NN", "them": "NNS"}
 # Nouns that are never what "it" or "them" stands for.
@@ -256,6 +258,9 @@ def read_clause(clause_head: Token) -> Clause:
         # The first state said: "It's not too busy today, nice" is about busy.
         content_head = next(c for c in head.children if c.dep_ == ("acomp" if "acomp" in kids
                                                                     else "attr"))
+    elif head.lemma_ == "be" and "advmod" in kids and kids["advmod"].lower_ in MEASURED and \
+            any(c.dep_ == "npadvmod" for c in kids["advmod"].children):
+        content_head = kids["advmod"]  # "The queue is twenty minutes long": how long it is
     elif head.lemma_ == "be" and (purpose := _purpose(head)) is not None:
         content_head = purpose  # "They were for my son's birthday": what it is for
     modality = next((c.lemma_.lower() for t in (head, clause_head) for c in t.children

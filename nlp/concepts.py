@@ -83,6 +83,9 @@ def is_content(token: Token) -> bool:
     if token.pos_ in ("ADV", "ADP"):
         if token.pos_ == "ADV" and token.dep_ == "ROOT" and not token.is_stop:
             return True  # a lone word the tagger guessed as an adverb ("chilly")
+        if token.lower_ in ("long", "late") and any(c.dep_ == "npadvmod"
+                                                    for c in token.children):
+            return True  # "twenty minutes long": a measure the tagger took for an adverb
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False

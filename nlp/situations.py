@@ -153,6 +153,12 @@ def _verb_follows(token: Token) -> bool:
         return True  # a past verb, then an object of its own
     if after.lower_ in lexicon().wrong_states and after.pos_ != "NOUN":
         return no_noun
+    if (after.pos_ == "ADJ" or after.dep_ == "ROOT" and not any(
+            t.pos_ in ("VERB", "AUX") for t in after.sent)) and (
+            then is None or then.pos_ in ("ADP", "CCONJ") or then.lower_ in (".", "!", "?", ",")):
+        return True  # "the dog's desperate for a wee", not "my son's new phone"
+    if after.pos_ == "ADP" and after.lower_ in ("in", "on", "at", "out", "off", "under"):
+        return True  # "My back's in bits", "My phone's on 2%"
     return after.lower_.endswith("ing") and after.pos_ in ("VERB", "NOUN") and no_noun
 
 
@@ -193,7 +199,9 @@ def _states(head: Token) -> set[str]:
     found = {head.lower_} if head.pos_ == "ADJ" and head.dep_ in STATE_DEPS else set()
     for child in head.children:
         if child.dep_ in ("acomp", "oprd") or (child.dep_ == "attr" and child.pos_ == "ADJ") or (
-                child.dep_ == "advmod" and head.lemma_ in LINKING and child.pos_ == "ADV"):
+                child.dep_ == "advmod" and head.lemma_ in LINKING and child.pos_ == "ADV") or (
+                child.dep_ == "advmod" and child.lower_ in ("long", "late")  # "an hour long"
+                and any(c.dep_ == "npadvmod" for c in child.children)):
             found.add(child.lower_)
             found.update(c.lower_ for c in child.children
                          if c.dep_ == "conj" and c.pos_ == "ADJ")

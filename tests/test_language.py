@@ -647,3 +647,33 @@ def test_an_exclamation_is_no_way_to_solve_it(analyser: SemanticAnalyser) -> Non
     assert not fits_solution(analyser.analyse("What a lovely day."))
     assert not fits_solution(analyser.analyse("How sweet."))
     assert fits_solution(analyser.analyse("A warm coat."))
+
+
+@pytest.mark.parametrize(("text", "event"), [
+    ("Not being funny, but there's no loo roll in the ladies", "lack"),  # a hedge, no negation
+    ("The film was brilliant but I've left my scarf in screen 4", "unsure"),
+    ("the dog's desperate for a wee", "problem"),  # "'s" is "is" before a state
+    ("My daughter's got a peanut allergy", "problem"),
+    ("I've got gravy all down my new white trainers", "problem"),
+    ("You've got ketchup all over your face", "content"),  # said of the listener
+    ("The queue is twenty minutes long", "problem"), ("The film is two hours long", "content"),
+    ("My son needs a drink", "problem"), ("I need a drink.", "unsure"),
+])
+def test_hedges_stains_measures_and_needs(analyser: SemanticAnalyser, text: str,
+                                          event: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == event, text
+
+
+@pytest.mark.parametrize(("text", "plain"), [
+    ("Brrr, my feet are like blocks of ice", "My feet are so cold."),
+    ("It's like a sauna in here", "It's so hot in here."),
+    ("this coffee tastes like dishwater tbh", "This coffee tastes awful."),
+    ("My back's in bits from carrying all these bags", "My back hurts."),
+    ("I think I've pulled something in my neck", "I've hurt my neck."),
+])
+def test_figures_of_speech_mean_what_they_say(analyser: SemanticAnalyser, text: str,
+                                              plain: str) -> None:
+    said, meant = analyser.analyse(text), analyser.analyse(plain)
+    assert said.problem and meant.problem, text
+    assert said.content is not None and meant.content is not None
+    assert said.content.key == meant.content.key, text
