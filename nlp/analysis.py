@@ -38,6 +38,7 @@ from apprentice.nlp.situations import (
     PLACE_STATES,
     dropped_subject,
     eased,
+    misread_imperative,
     never_came,
     pleasant,
     shape,
@@ -284,6 +285,9 @@ class SemanticAnalyser:
             doc = self.nlp(plain)
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         start = self._skip_fillers(doc)
+        if (verb := misread_imperative(doc, start)) is not None:
+            doc = self.nlp(verb)  # "Pop into the shoe shop and get ...": "Pop" is a verb
+            tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         if (spoken := dropped_subject(doc, start)) is not None:
             doc = self.nlp(spoken)  # "Smashed my phone screen": "I smashed my phone screen"
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)

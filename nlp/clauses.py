@@ -118,6 +118,8 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
                                                                        "poss", "nummod")):
             chosen.extend(t for t in child.subtree if not _dropped(t, child, full)
                           and t.lower_ not in lexicon().intensifiers)
+    if full:
+        chosen += _and_then(head)
     # A misparsed "helps" / "works" at the end ("Drinking a hot tea helps") is no content.
     chosen = [t for t in chosen if (t == head or not helping_noun(t)) and not t.is_punct]
     return sorted(set(chosen), key=lambda t: t.i)
@@ -153,6 +155,17 @@ def _antecedent(pronoun: Token) -> list[Token] | None:
             return [t for t in token.subtree if t.i <= token.i and t.dep_ in (
                 "poss", "compound", "amod", "det") or t == token]
     return None
+
+
+def _and_then(head: Token) -> list[Token]:
+    """The next thing to do in a list of them ("Nip to the chemist and get some plasters")."""
+    if head.tag_ != "VB":
+        return []
+    links = [c for c in head.children if c.dep_ == "cc" and c.lower_ == "and"]
+    nexts = [c for c in head.children if c.dep_ == "conj" and c.tag_ == "VB"]
+    if not links or not nexts:
+        return []
+    return links + [t for verb in nexts for t in _phrase_tokens(verb, full=True)]
 
 
 def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:

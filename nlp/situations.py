@@ -188,6 +188,21 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
         doc[start + 1:].text_with_ws
 
 
+def misread_imperative(doc: Doc, start: int) -> str | None:
+    """The text with its first word in lower case when the tagger took an imperative for a noun
+    ("Pop into the shoe shop and get some insoles": "Pop" as a noun heading the sentence), or
+    None. Only where a conjoined verb shows it is a list of things to do."""
+    if start >= len(doc):
+        return None
+    first = doc[start]
+    if first.tag_ not in ("NN", "NNP") or first.dep_ != "ROOT" or not first.is_title or \
+            verb_lemma(first.lower_) is None or not any(
+                c.dep_ == "conj" and c.tag_ == "VB" for c in first.children):
+        return None
+    return doc[:start].text_with_ws + first.lower_ + first.whitespace_ + \
+        doc[start + 1:].text_with_ws
+
+
 def visit(head: Token) -> bool:
     """ "I dropped by", "popped in": a visit, no mishap."""
     return _phrasal(head) in lexicon().visits

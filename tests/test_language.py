@@ -677,3 +677,22 @@ def test_figures_of_speech_mean_what_they_say(analyser: SemanticAnalyser, text: 
     assert said.problem and meant.problem, text
     assert said.content is not None and meant.content is not None
     assert said.content.key == meant.content.key, text
+
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("Nip to the chemist and get some plasters", "nip to the chemist and get some plasters"),
+    ("Pop into the shoe shop and get some gel insoles",
+     "pop into the shoe shop and get some gel insoles"),
+    ("Go to the desk and ask for a map", "go to the desk and ask for a map"),
+])
+def test_a_list_of_things_to_do_is_kept_whole(analyser: SemanticAnalyser, text: str,
+                                              phrase: str) -> None:
+    a = analyser.analyse(text)
+    assert a.advice and not a.problem, text
+    assert a.detail is not None and a.detail.phrase == phrase
+
+
+def test_a_noun_heading_no_list_stays_a_noun(analyser: SemanticAnalyser) -> None:
+    # No second verb follows "Pop": it stays the music it names.
+    a = analyser.analyse("Pop music and dancing everywhere")
+    assert not a.advice
