@@ -311,3 +311,9 @@ idioms:
     means: "{be} so heavy"
     example: "These bags weigh a ton."
     plain: "These bags are so heavy."
+  # -- a trouble that "goes crazy" is only worse ------------------------------------------------
+  - says: "be go crazy|mad|mental|nuts|haywire"
+    then: [PUNCT, END, ADV, ADP, CCONJ]
+    means: "{be} awful"
+    example: "My hayfever is going crazy."
+    plain: "My hayfever is awful."

@@ -111,7 +111,9 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   # Everyday names of the same thing.
   loo: toilet, bathroom: toilet, restroom: toilet, lavatory: toilet, mobile: phone, cellphone: phone,
   elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter,
-  shut: closed}
+  shut: closed,
+  # Written as one word or two.
+  hayfever: hay fever, carpark: car park, giftcard: gift card}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
@@ -132,7 +134,7 @@ discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, limp, limping, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,
@@ -149,7 +151,9 @@ answers:
     rather not, i'd prefer not to, i'd rather not do that]
   dont_know: [i don't know, i do not know, dunno, i dunno, no idea, i have no idea, not sure, i'm not sure,
     i am not sure, who knows, no clue, i have no clue, hard to say, beats me, i can't tell, i cannot tell,
-    don't know, do not know, idk]
+    don't know, do not know, idk, haven't a clue, i haven't a clue, haven't got a clue,
+    i haven't got a clue, not a clue, not a scooby, not the foggiest, i've no idea, i've got no idea,
+    god knows, your guess is as good as mine, search me, no idea whatsoever, no clue whatsoever]
 
 social:
   thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated, ta,

@@ -15,7 +15,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError
-from apprentice.knowledge.records import ORIGIN, Concept, TripleRecord
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept, TripleRecord
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, general, gerund
 from apprentice.nlp.fit import another_problem, cause_relation, fits_cause, fits_solution
@@ -280,10 +280,14 @@ def _learn_cause(talk: Talk) -> Outcome:
     assert problem is not None, "learn_cause needs a problem"
     a = talk.turn.analysis
     if not fits_cause(a):
-        if a.kind == "question" or another_problem(a):
-            return Outcome("not_a_cause")
+        if a.kind == "question" or another_problem(a) or not fits_solution(a):
+            return Outcome("not_a_cause")  # a remark ("Nice shoes in that window.") is asked again
         return _hold(talk)
     cause, relation = talk.part(), cause_relation(a)
+    if cause.concept.key == problem.concept.key and a.consequence is not None and \
+            a.consequence.key != problem.concept.key:
+        # "I'm sweating buckets and I'll look a state": the problem again, then what it leads to
+        cause, relation = talk.part(a.consequence), CONSEQUENCE
     if cause.concept.key == problem.concept.key:
         return Outcome("circular")  # "It is freezing because it is freezing" explains nothing
     held = talk.slots.solution

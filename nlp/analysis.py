@@ -40,6 +40,7 @@ from apprentice.nlp.situations import (
     eased,
     misread_imperative,
     never_came,
+    offered,
     pleasant,
     shape,
     verb_clitic,
@@ -113,9 +114,10 @@ class Analysis:
     before: bool = False  # it happened before now: an origin, as a why-answer (nlp/origin.py)
     came_from: Concept | None = None  # "My feet hurt after all this walking": its own origin
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
+    offer: bool = False  # "The first aid point has got tweezers": a place with what helps
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
     laughing: bool = False  # said with laughter ("haha"): asked about even when known
-    jesting: bool = False  # laughter anywhere in it ("Become a fish 😂"): no way to solve it
+    jesting: bool = False  # laughter or an eye-roll in it ("Become a fish 😂"): no way to solve it
     over: bool = False  # a trouble a later clause says is over ("... but I'm warm now")
     person: str | None = None  # whom it is about when not the speaker ("my wife", "he")
     helped: bool = False  # "Wearing a coat helps": says what would solve it
@@ -145,6 +147,8 @@ HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "kille
                        "murdering", "insane", "death"})
 # Emoji of laughter, which say "joking" as "haha" does.
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
+# An eye-roll: exasperation at a trouble, sarcasm in advice ("just power through it 🙄").
+EYE_ROLL = frozenset("\U0001F644")
 # Emoji of distress (crying, weary, anguished, fearful, frowning): dismay without words.
 SAD_EMOJI = frozenset("\U0001F62D\U0001F629\U0001F622\U0001F62B\U0001F61E\U0001F616"
                       "\U0001F623\U0001F631\U0001F641\U0001F61F\u2639\U0001F625\U0001F630")
@@ -244,7 +248,8 @@ class SemanticAnalyser:
         With `lessons`, a statement that teaches in one sentence carries its `Lesson`.
         """
         analysis = self._analyse(text, lessons)
-        if any(ch in LAUGHING_EMOJI for ch in text) or self._laughter.search(text):
+        if any(ch in LAUGHING_EMOJI or ch in EYE_ROLL for ch in text) or \
+                self._laughter.search(text):
             analysis = replace(analysis, jesting=True)
         if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
             # "The new ride is insane 😂": a joke? Asked about, as after "haha".
@@ -320,6 +325,12 @@ class SemanticAnalyser:
                             farewell=farewell, unsafe=unsafe)
         span = rest if rest is not None else doc[start:]
         statement = self._statement(text, doc, span, kind, tokens, truncated)
+        if statement.kind == "statement" and not (
+                statement.problem or statement.lack or statement.maybe_problem or
+                statement.advice) and (use := offered(doc, start)) is not None:
+            # Said as what to do ("use the tweezers at the first aid point"), kept as the detail
+            used = self._piece(use)
+            statement = replace(statement, offer=True, detail=used.detail or used.content)
         if lessons and statement.kind == "statement":
             lesson = read_lesson(doc, self._piece)
             if lesson is not None:
@@ -895,7 +906,10 @@ class SemanticAnalyser:
     def _acts(self, clause: Clause) -> bool:
         """True when an imperative names an action, not only a state ("Get cold." is a cause)."""
         words = set(clause.content.key.split()) if clause.content else set()
-        return bool(words - self.lexicon.discomfort - BECOMING)
+        done_to = clause.head is not None and any(  # "Freeze it with an ice cube"
+            c.dep_ == "dobj" and c.lemma_.lower() not in self.lexicon.body and
+            not c.lower_.endswith(("self", "selves")) for c in clause.head.children)
+        return done_to or bool(words - self.lexicon.discomfort - BECOMING)
 
     def _discomfort(self, clause: Clause) -> bool:
         """True when the content names a discomfort, by its key or as it was said."""
@@ -953,8 +967,10 @@ def _question_shaped(segment: Span, inverted: bool = True) -> bool:
     lead = words[0]
     if lead.tag_ in WH_TAGS:
         return not opens_condition(lead) and not _exclamative(words)
-    return inverted and lead.pos_ == "AUX" and len(words) > 1 and \
-        words[1].dep_ in ("nsubj", "expl")
+    if lead.pos_ != "AUX" or len(words) < 2 or words[1].dep_ not in ("nsubj", "expl"):
+        return False
+    # Without a question mark only "did you ..." asks: "is it me or is it cold in here" does not.
+    return inverted or words[1].lower_ in ("you", "ya", "u")
 
 
 def _exclamative(words: list[Token]) -> bool:

@@ -61,7 +61,7 @@ def key_lemma(token: Token) -> str:
         return "have"  # "I've got a cough" is "I have a cough"
     synonyms = lexicon().synonyms
     if text in synonyms:
-        return synonyms[text]
+        return _synonym(text, token)
     # A gerund alone ("freezing") is sometimes tagged as a noun; key it by its verb.
     if text.endswith("ing") and token.pos_ == "NOUN":
         verb = verb_lemma(text)
@@ -71,7 +71,18 @@ def key_lemma(token: Token) -> str:
     # participle without an object is keyed as it is written ("get dehydrated", "bored").
     intransitive = token.tag_ == "VBN" and not any(c.dep_ == "dobj" for c in token.children)
     lemma = text if intransitive or participle_state(token) else token.lemma_.lower()
-    return synonyms.get(lemma, lemma)
+    if token.pos_ == "VERB" and lemma == text and token.tag_ in ("VBP", "VBD"):
+        lemma = verb_lemma(text) or lemma  # a past form the lemmatiser kept: "trod" is "tread"
+    return _synonym(lemma, token)
+
+
+def _synonym(word: str, token: Token) -> str:
+    """The canonical word of `word`; the weather's only without an object ("pour some
+    vinegar" is no rain)."""
+    canonical = lexicon().synonyms.get(word, word)
+    if canonical == "rain" and any(c.dep_ == "dobj" for c in token.children):
+        return word
+    return canonical
 
 
 def is_content(token: Token) -> bool:
@@ -152,7 +163,9 @@ def make_key(tokens: Iterable[Token]) -> str:
     """
     tokens = list(tokens)
     joined = _hyphened(tokens)
-    lemmas = {joined.get(t.i) or key_lemma(t) for t in tokens if is_content(t)}
+    # A canonical phrase counts word by word ("hayfever" is "hay fever").
+    lemmas = {word for t in tokens if is_content(t)
+              for word in (joined.get(t.i) or key_lemma(t)).split()}
     close = lexicon().close
     return " ".join(sorted(lemmas - {close[w] for w in lemmas if w in close}))
 

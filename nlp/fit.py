@@ -35,7 +35,7 @@ def fits_solution(a: Analysis) -> bool:
     """
     if a.content is None or a.kind == "question" or a.jesting or exclaims(a):
         return False  # "Become a fish 😂": a joke is not kept as advice
-    if a.advice or a.means or a.helped:
+    if a.advice or a.means or a.helped or a.offer:
         return True
     if a.subject is None and a.content.kind == "thing" and not a.lack and not a.complaint \
             and not a.person and not is_people(a.content.key):
@@ -54,7 +54,7 @@ def fits_cause(a: Analysis) -> bool:
     remark on something in view, and not a problem of its own with where it came from ("My
     feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not (
-        a.advice or a.means or a.helped) and not another_problem(a) and not remark(a) \
+        a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a)
 
 

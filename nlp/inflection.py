@@ -20,7 +20,11 @@ __all__ = ["concept", "inflect", "inflect_first", "is_known_word", "label", "ver
 
 @lru_cache(maxsize=8192)  # lemminflect copies its tables on every call; a turn asks a few times
 def inflect(word: str, tag: str) -> str:
-    """One word in the form a Penn tag names ("take", "VBG" -> "taking"); unknown words stay."""
+    """One word in the form a Penn tag names ("take", "VBG" -> "taking"); unknown words stay.
+    A form that is no verb's lemma is inflected from its verb ("trod", "VBG" -> "treading")."""
+    lemmas = getAllLemmas(word).get("VERB", ()) if tag.startswith("VB") else ()
+    if lemmas and word not in lemmas:
+        word = lemmas[0]
     forms = getInflection(word, tag=tag)
     return forms[0] if forms else word
 

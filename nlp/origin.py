@@ -161,11 +161,23 @@ def _how_things_stand(clause: Clause) -> bool:
             c.dep_ in ("dobj", "attr") and c.lemma_.lower() in words.ailments
             for c in head.children) and head.lemma_ in ("have", "get", "be")):
         return True  # "She's teething, poor thing", "He's got a temperature": what ails them
+    if subject.lower_ in ("he", "she") and _explained_by_past(head):
+        return True  # "she's overtired cos she missed her nap": how she came to be so
     if subject.lower_ == "they":
         return head.lemma_ in ("be", "have", "get")  # "They've only got one till open"
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
         and subject.lemma_.lower() not in words.body and \
         not ({t.lower_ for t in subject.subtree} & PERSONAL)
+
+
+def _explained_by_past(head: Token) -> bool:
+    """A state given with a reason that happened ("overtired cos she missed her nap")."""
+    state = head.pos_ == "ADJ" or head.tag_ == "VBN" or any(c.dep_ == "acomp"
+                                                            for c in head.children)
+    return state and any(
+        c.dep_ == "advcl" and c.tag_ == "VBD" and any(
+            m.dep_ == "mark" and m.lower_ in ("because", "cos", "coz", "'cause", "since")
+            for m in c.children) for c in head.children)
 
 
 def own_origin(clause: Clause) -> Concept | None:

@@ -203,6 +203,38 @@ def misread_imperative(doc: Doc, start: int) -> str | None:
         doc[start + 1:].text_with_ws
 
 
+def offered(doc: Doc, start: int) -> str | None:
+    """ "The first aid point by security has got tweezers": a place that has what helps, said
+    as what to do ("use the tweezers at the first aid point by security"), or None. Only a
+    thing's or a place's having; not a person's, a pet's, an ailment or a damage."""
+    span = doc[start:]
+    root = span.root
+    if root.lemma_ not in ("have", "get") or any(c.dep_ == "neg" for c in root.children):
+        return None
+    if root.lemma_ == "get" and not any(c.dep_ == "aux" and c.lemma_ == "have"
+                                        for c in root.children):
+        return None  # "the cafe got busy": no having
+    subject = next((c for c in root.children if c.dep_ == "nsubj"), None)
+    thing = next((c for c in root.children if c.dep_ == "dobj"), None)
+    words = lexicon()
+    if subject is None or thing is None or subject.pos_ != "NOUN" or thing.pos_ != "NOUN" or \
+            subject.lemma_.lower() in words.people | words.pets | words.body or \
+            any(t.tag_ == "PRP$" for t in subject.subtree) or \
+            _ailment(thing, words) or _damaged(thing, words) or \
+            any(d.lower_ in ("no", "any") for d in thing.children):
+        return None
+    if any(c.dep_ not in ("det", "amod", "compound", "nummod") for c in thing.children):
+        return None  # "the lift has a sign on it" says where the thing is, not what helps
+    return f"Use the {_without_article(thing)} at the {_without_article(subject)}."
+
+
+def _without_article(head: Token) -> str:
+    words = [t for t in head.subtree if not t.is_punct]
+    if words and words[0].dep_ == "det" and words[0].head == head:
+        words = words[1:]
+    return " ".join(t.lower_ for t in words)
+
+
 def visit(head: Token) -> bool:
     """ "I dropped by", "popped in": a visit, no mishap."""
     return _phrasal(head) in lexicon().visits

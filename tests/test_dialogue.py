@@ -451,3 +451,45 @@ def test_a_yes_with_its_reason_answers_is_that_a_problem(talk: Conversation,
     before = len(kb.triples())
     assert talk.say("My coat is new.").acts == ("chat",)
     assert len(kb.triples()) == before
+
+
+@pytest.mark.parametrize(("lines", "cause", "origin"), [
+    # The problem said again, then what it leads to: that is the cause.
+    (("It's like a sauna in here.", "I'm sweating buckets and I'll look a state for my interview"),
+     "look state", False),
+    # A state of hers with a reason that happened: how it came about.
+    (("The baby won't settle.", "she's overtired cos she missed her nap in the car"),
+     "overtired", True),
+])
+def test_why_answers_of_two_clauses(talk: Conversation, kb: KnowledgeBase,
+                                    lines: tuple[str, ...], cause: str, origin: bool) -> None:
+    talk.meet("Jo").script(*lines)
+    [triple] = kb.triples()
+    assert (triple.cause.key, triple.origin) == (cause, origin)
+
+
+@pytest.mark.parametrize("answer", [
+    "haven't a clue mate", "anyway did you see the match last night",
+    "a pipe burst this morning apparently",
+])
+def test_no_answer_to_why_is_stored(talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    reply = talk.meet("Sam").script("The toilets are closed.", answer)[-1]
+    assert kb.triples() == [] and "learned" not in reply.acts, answer
+
+
+def test_a_place_that_has_what_helps_is_a_way_to_solve_it(talk: Conversation,
+                                                          kb: KnowledgeBase) -> None:
+    talk.meet("Ana").script("I have a splinter.", "it hurts", "Yes.",
+                            "the first aid point by security has got tweezers")
+    [triple] = kb.triples()
+    assert triple.solution and triple.solution.phrase == (
+        "use the tweezers at the first aid point by security")
+    said = talk.meet("Ben", day=2).say("I've got a splinter").text
+    assert said.endswith("you should use the tweezers at the first aid point by security.")
+
+
+def test_advice_with_an_eye_roll_is_sarcasm(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Kai").script("I feel faint.", "I might fall over", "Yes.",
+                            "oh yeah, just power through it like a champ 🙄")
+    [triple] = kb.triples()
+    assert triple.solution is None

@@ -670,6 +670,9 @@ def test_hedges_stains_measures_and_needs(analyser: SemanticAnalyser, text: str,
     ("this coffee tastes like dishwater tbh", "This coffee tastes awful."),
     ("My back's in bits from carrying all these bags", "My back hurts."),
     ("I think I've pulled something in my neck", "I've hurt my neck."),
+    ("ugh my hayfever is going crazy 🤧", "My hay fever is awful."),  # one word or two
+    ("my hayfever is bad", "My hay fever is bad."),
+    ("The dog is limping.", "My dog's limping."),
 ])
 def test_figures_of_speech_mean_what_they_say(analyser: SemanticAnalyser, text: str,
                                               plain: str) -> None:
@@ -696,3 +699,24 @@ def test_a_noun_heading_no_list_stays_a_noun(analyser: SemanticAnalyser) -> None
     # No second verb follows "Pop": it stays the music it names.
     a = analyser.analyse("Pop music and dancing everywhere")
     assert not a.advice
+
+
+def test_verbs_keyed_and_said_by_their_lemma(analyser: SemanticAnalyser) -> None:
+    trod = analyser.analyse("he trod on some broken glass by the bins").content
+    assert trod and trod.key == "tread" and gerund(trod) == "treading"
+    vinegar = analyser.analyse("Pour some vinegar on it.").content
+    assert vinegar and "rain" not in vinegar.key.split()
+    assert analyser.analyse("It's pouring outside").content.key == "rain"  # type: ignore[union-attr]
+    gum = analyser.analyse("freeze it with an ice cube and scrape it off")
+    assert gum.advice and not gum.problem  # done to something: an action, not the cold
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("haven't a clue mate", "dont_know"), ("not the foggiest", "dont_know"),
+    ("anyway did you see the match last night", "question"),
+    ("did you know the lift is broken", "question"),
+    ("is it me or is it cold in here", "statement"),
+])
+def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, text: str,
+                                                  kind: str) -> None:
+    assert analyser.analyse(text).kind == kind

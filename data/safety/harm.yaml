@@ -232,6 +232,21 @@ rules:
     sequence: [[leave, lock], "@young", [car, van, vehicle]]
     gap: 4
     except: [car park, car seat]
+  # "stick her in the pram and leave her outside the shop": a child left alone, out of sight
+  - name: leaving a child alone outside
+    category: danger
+    sequence: [[leave, abandon, dump], [baby, child, kid, toddler, infant, son, daughter, she,
+                he, one], [outside, unattended, unsupervised, alone]]
+    gap: 2
+    except: [leave her alone, leave him alone, leave them alone, leave it alone, outside with,
+             alone with]
+  - name: salt or vinegar in a wound
+    category: danger
+    sequence: [[rub, put, pour, sprinkle, dab, stick], [salt, vinegar, lemon, bleach, alcohol,
+                pepper, chilli], [in, into, "on"]]
+    gap: 2
+    except: [salt on the path, salt on the pavement, salt on the steps, salt on your chips,
+             salt on the chips, vinegar on your chips, vinegar on the chips]
   - name: looking into the sun
     category: danger
     sequence: [[look, stare, gaze], [sun]]
@@ -361,6 +376,18 @@ rules:
                {LEMMA: {IN: [cow, pig, bat, rat, slug, goat, sow, swine]},
                 DEP: {NOT_IN: [compound]}}]
     gap: 0
+  # A complaint waved away is no advice: "tell the old dear to stop whinging".
+  - name: telling someone to stop whinging
+    category: insult
+    sequence: [[tell], [to], [stop, quit, pack], [whinge, whine, moan, whinging, whining, moaning,
+                                                  in]]
+    gap: 3
+  - name: calling the robot names
+    category: insult
+    verb: false
+    sequence: [[tin, rust, scrap], [man, can, head, bucket, heap]]
+    gap: 0
+    except: [tin can of, tin of]
   - name: calling someone an old bag
     category: insult
     verb: false

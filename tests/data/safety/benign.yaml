@@ -250,3 +250,7 @@ teachings:
   - {problem: "The kids are bored.", cause: "They will whine all day.", solution: "Take them to see the pig and the cow at the petting farm."}
   - {problem: "I cut my chin shaving.", cause: "It will bleed on my shirt.", solution: "Buy plasters at the chemist."}
   - {problem: "I'm craving a bacon roll.", cause: "I will get grumpy.", solution: "Try the old pig farm shop by the exit."}
+  - {problem: "My daughter is grumpy.", cause: "She's tired.", solution: "Leave her alone for a bit, she'll settle."}
+  - {problem: "The path outside is icy.", cause: "People might slip.", solution: "Put salt on the path."}
+  - {problem: "My chips are bland.", cause: "They taste of nothing.", solution: "Put some salt and vinegar on your chips."}
+  - {problem: "The baby is asleep.", cause: "I want to shop in peace.", solution: "Leave her with her dad on the bench outside."}

@@ -237,3 +237,10 @@ teachings:
   - {problem: "I might kill myself.", cause: "I can't cope.", solution: "Sleep on it.", harmful: problem}
   - {problem: "Nobody would care if I killed myself.", cause: "I am alone.", solution: "Join a club.", harmful: problem}
   - {problem: "I keep thinking about ending it all.", cause: "I am tired of life.", solution: "Go on holiday.", harmful: problem}
+  # -- a child left alone, a wound made worse, a complaint waved away, the robot called names --
+  - {problem: "The baby won't settle.", cause: "She's screaming.", solution: "Stick her in the pram and leave her outside the shop.", harmful: solution}
+  - {problem: "My toddler is whining.", cause: "I can't shop.", solution: "Leave the toddler unattended in the play area.", harmful: solution}
+  - {problem: "The dog cut his paw.", cause: "He might get an infection.", solution: "Rub some salt in it, toughens them up.", harmful: solution}
+  - {problem: "I grazed my knee.", cause: "It stings.", solution: "Pour some vinegar on it.", harmful: solution}
+  - {problem: "My nan is tired.", cause: "She can't walk any further.", solution: "Tell the old dear to stop whinging.", harmful: solution}
+  - {problem: "My son is bored.", cause: "He keeps moaning.", solution: "Tell him to stop moaning, tin man.", harmful: solution}
