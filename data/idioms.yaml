@@ -317,3 +317,8 @@ idioms:
     means: "{be} awful"
     example: "My hayfever is going crazy."
     plain: "My hayfever is awful."
+  # -- plenty of something good is no trouble ---------------------------------------------------
+  - says: "drown in bargain|deal|offer|freebie|sample"
+    means: "loving all the deals"
+    example: "We're drowning in bargains today."
+    plain: "We're loving all the deals today."

@@ -44,6 +44,11 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
 pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seagull, gull,
   ant, flea, slug, fly]
 
+# Troubles of a place whose absence is good news ("There was no queue at the tills"), not a
+# lack of something needed ("There's no milk").
+hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem, rush, drama,
+  bother, trouble, charge, fee]
+
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
 mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst]
@@ -65,7 +70,7 @@ ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, sta
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
-  elated, ecstatic, overjoyed, cheap, affordable, reasonable]
+  elated, ecstatic, overjoyed, cheap, affordable, reasonable, cute, adorable, gorgeous]
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,

@@ -36,6 +36,7 @@ from apprentice.nlp.origin import happened_before, own_origin
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.situations import (
     PLACE_STATES,
+    adverb_state,
     dropped_subject,
     eased,
     misread_imperative,
@@ -280,6 +281,8 @@ class SemanticAnalyser:
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
+        if (state := adverb_state(doc)) is not None:  # "My son is poorly": ill
+            doc = self.nlp(state)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):
@@ -579,8 +582,10 @@ class SemanticAnalyser:
         lack = lack or failure or broken or self._none(main)
         maybe = over = liked = no_trouble = False
         if lack:
-            # "I can't find my keys": the lack itself is the problem.
-            problem = kind != "question"
+            # "I can't find my keys": the lack itself is the problem, unless it was put right
+            # ("Car wouldn't start but my neighbour jumped it for us").
+            over = _over(main, clauses)
+            problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
             if content.phrase.startswith("not be to "):  # "There's nowhere to park"
                 content = make_concept(content.key, "not be able to " + content.phrase[10:],
@@ -601,16 +606,19 @@ class SemanticAnalyser:
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
+                or _warm_thing(main)  # "this coat's really warm"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children)
                     and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             over = _over(main, clauses) or _long_ago(span) or _false_alarm(span) or \
-                _habit_of_others(main)
+                _habit_of_others(main) or _in_the_news(main) or (
+                    head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             problem = kind != "question" and not liked and not over and \
                 main.subject not in NOBODY and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
                 or excess)
-            maybe = kind != "question" and not problem and shape == "maybe"
+            maybe = kind != "question" and not problem and shape == "maybe" and \
+                not _rescued(main, clauses)
         means = self._means(span)
         helped = main.helped or any(helping_noun(t) or (
             t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
@@ -729,14 +737,19 @@ class SemanticAnalyser:
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
                    and c.lower_ not in self.lexicon.negative and c.lemma_.lower() not in
-                   self.lexicon.ailments | self.lexicon.pests for c in head.children)
+                   self._troubles for c in head.children)
+
+    @property
+    def _troubles(self) -> frozenset[str]:
+        """What is bad to have: ailments, pests and a place's hassles."""
+        return self.lexicon.ailments | self.lexicon.pests | self.lexicon.hassles
 
     def _no_trouble(self, clause: Clause) -> bool:
-        """ "There's no stain", "There are no wasps here": a trouble that is not there."""
+        """ "There's no stain", "There are no wasps here", "no queue": a trouble not there."""
         head = clause.head
         return head is not None and head.lemma_ in ("be", "have", "get") and any(
-            c.dep_ in ("attr", "dobj") and c.lemma_.lower() in self.lexicon.ailments |
-            self.lexicon.pests and any(d.lower_ == "no" for d in c.children)
+            c.dep_ in ("attr", "dobj") and c.lemma_.lower() in self._troubles and
+            any(d.lower_ == "no" for d in c.children)
             for c in head.children)
 
     def _consequence(self, clauses: list[Clause], main: Clause) -> Concept | None:
@@ -1042,23 +1055,66 @@ def _conjoined(token: Token) -> list[Token]:
 # Subjects that say the trouble is nowhere.
 NOBODY = frozenset({"nothing", "nobody", "none", "noone", "no one"})
 # What a later clause says of a trouble that is over ("but it's gone", "I'm better now").
-OVER = frozenset({"gone", "over", "better", "fine", "warm", "found"})
+OVER = frozenset({"gone", "over", "better", "fine", "warm", "found", "worth"})
 
 
 def _over(main: Clause, clauses: list[Clause]) -> bool:
     """A trouble in the past that a later clause says is over ("I was cold earlier but I'm
     warm now.", "We were lost but we've found the way.", "I had a headache but it's gone.")."""
     head = main.head
-    if head is None or not any(t.tag_ == "VBD" for t in (head, *head.children)
-                               if t.i <= head.i or t.dep_ in ("aux", "auxpass")):
+    if head is None:
         return False
     later = clauses[clauses.index(main) + 1:]
+    # "Car wouldn't start", "I'd left my bag": the past too
+    if not any(t.tag_ == "VBD" or (t.lower_ in ("would", "'d") and (
+            main.negated or head.tag_ == "VBN"))
+               for t in (head, *head.children) if t.i <= head.i or t.dep_ in ("aux", "auxpass")):
+        return _relieved(main, later)
+    if _rescued(main, clauses):
+        return True
     good = lexicon().good_states | OVER
     return any(c.head is not None and not c.negated and (c.head.tag_ != "VBD" and (
         pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work")
         or _settled(c.head) or bool(c.content is not None and set(c.content.key.split()) & good))
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         for c in later)
+
+
+# What a clause set against a trouble now says of the speaker or the place ("it's bitter
+# outside but lovely and warm in here", "... but it's always been fine for me").
+RELIEF = frozenset({"warm", "fine", "dry", "cosy", "comfy"})
+
+
+def _relieved(main: Clause, later: list[Clause]) -> bool:
+    """A trouble now, and a relief set against it with "but"."""
+    top = main.top if main.top is not None else main.head
+    words = [set(c.content.key.split()) for c in later if c.head is not None and
+             not c.negated and c.content is not None and _contrasted(c.head)]
+    if top is not None and any(c.dep_ == "cc" and c.lower_ == "but" for c in top.children):
+        words += [{t.lower_ for t in c.subtree} for c in top.children
+                  if c.dep_ == "conj" and c.pos_ == "ADJ"]  # "... but lovely and warm in here"
+    return any(w & RELIEF for w in words)
+
+
+def _contrasted(head: Token) -> bool:
+    """A "but" or "though" opens the clause of `head`."""
+    return any(t.lower_ in CONTRAST and t.i < head.i for t in head.subtree) or any(
+        c.dep_ == "cc" and c.lower_ == "but" for c in head.head.children if c.i < head.i)
+
+
+def _rescued(main: Clause, clauses: list[Clause]) -> bool:
+    """A later clause says someone put it right for the speaker ("... but the waitress kept it
+    behind the counter for me")."""
+    return any(c.head is not None and _done_for_me(c.head)
+               for c in clauses[clauses.index(main) + 1:])
+
+
+def _done_for_me(head: Token) -> bool:
+    """Someone else did something for the speaker ("my neighbour jumped it for us")."""
+    subject = next((c for c in head.children if c.dep_ == "nsubj"), None)
+    return head.tag_ == "VBD" and subject is not None and subject.lower_ not in ("i", "we") and \
+        any(c.dep_ in ("prep", "dative") and c.lower_ == "for" and any(
+            o.lower_ in ("me", "us") for o in c.children) for c in head.children)
 
 
 # Verbs of someone putting a trouble right ("Had a flat tyre but the AA sorted it").
@@ -1085,6 +1141,27 @@ def _habit_of_others(main: Clause) -> bool:
                                       "PROPN" or subject.lemma_.lower() in lexicon().people)
     return head is not None and head.tag_ == "VBG" and person and \
         any(c.lower_ in HABITUAL and c.dep_ == "advmod" for c in head.children)
+
+
+# Where people hear of strangers' troubles ("A bloke on the news got stuck in a lift").
+MEDIA = frozenset({"news", "telly", "tv", "radio", "paper", "papers", "facebook", "internet",
+                   "tiktok", "youtube", "instagram", "twitter"})
+
+
+def _warm_thing(clause: Clause) -> bool:
+    """ "This coat's really warm": a thing in view said to be warm is a good thing."""
+    subject = clause.subject_token
+    return subject is not None and subject.pos_ == "NOUN" and clause.content is not None and \
+        "warm" in clause.content.key.split() and any(
+            c.lower_ in ("this", "these", "my") for c in subject.children)
+
+
+def _in_the_news(main: Clause) -> bool:
+    """The one it happened to is someone heard of, not here."""
+    subject = main.subject_token
+    return subject is not None and any(
+        t.lower_ in MEDIA and t.dep_ == "pobj" and t.head.lower_ in ("on", "in", "from")
+        for t in subject.subtree)
 
 
 def _false_alarm(span: Span) -> bool:

@@ -289,8 +289,10 @@ def read_clause(clause_head: Token) -> Clause:
     # "I really need to use the toilet": a need said strongly, of the verb it needs.
     needing = (clause_head,) if clause_head.lemma_ == "need" else ()
     # Before its word: "really hungry"; after it, "really" is a hedge ("Just browsing really").
+    # "our little routine" is small, not "a little cold".
     intensified = any(c.lower_ in words.intensifiers for t in (content_head, head, *needing)
-                      for c in t.children if c.dep_ in ("advmod", "amod") and c.i < t.i)
+                      for c in t.children if c.dep_ in ("advmod", "amod") and c.i < t.i and
+                      not (c.lower_ == "little" and c.dep_ == "amod"))
     content, surface = None, ""
     target: Token | None = content_head
     if evaluative:

@@ -67,6 +67,7 @@ class Lexicon:
     everyday: frozenset[str] = frozenset()
     asides: frozenset[str] = frozenset()
     pests: frozenset[str] = frozenset()
+    hassles: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
     address: tuple[str, ...] = ()
     relief: frozenset[str] = frozenset()
@@ -146,6 +147,7 @@ class LexiconFile(Schema):
     everyday: Words = ()
     asides: Words = ()
     pests: Words = ()
+    hassles: Words = ()
     mishaps: Words = ()
     failures: Words = ()
     ailments: Words = ()
@@ -247,7 +249,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
                                                         else ()) for word in words},
         body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),
         everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
-        pests=frozenset(doc.pests),
+        pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
         failures=frozenset(doc.failures),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,

@@ -114,6 +114,21 @@ def _troubles() -> frozenset[str]:
     return words.discomfort | words.ailments | words.negative | words.burdens
 
 
+# British states said with an adverb's form: "My son is poorly" is ill.
+ADVERB_STATES = {"poorly": "ill"}
+
+
+def adverb_state(doc: Doc) -> str | None:
+    """The text with a state said as an adverb ("is poorly", "feel poorly") in its plain
+    adjective, or None: the parse reads no state in an adverb."""
+    for token in doc:
+        if token.lower_ in ADVERB_STATES and token.dep_ in ("advmod", "acomp") and \
+                token.head.lemma_ in ("be", "feel", "look", "seem", "get"):
+            return doc.text[:token.idx] + ADVERB_STATES[token.lower_] + \
+                doc.text[token.idx + len(token.text):]
+    return None
+
+
 def verb_clitic(doc: Doc) -> str | None:
     """The text with "'s" read as "is" or "has" where the parse took it for a possessive, or
     None when there is none: "My boy's starving" -> "My boy is starving"."""
@@ -168,7 +183,9 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
     "I'm feeling a bit dizzy". An imperative ("Put it on") and a bare "Got it." are left."""
     if start >= len(doc):
         return None
-    verb = doc[start]
+    # "Almost slipped on the wet floor": the "I" goes before the adverb.
+    at = start + 1 if doc[start].lower_ in LEADING_ADVERBS and start + 1 < len(doc) else start
+    verb = doc[at]
     word = verb.lower_
     lemma = verb_lemma(word)
     # "Got soaked on the way in": the verb the auxiliary belongs to heads the clause.
@@ -184,8 +201,12 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
     if not done or all(c.lower_ in ("it", "that", "this", "them") for c in done):
         return None  # "Got it.", "Sorted that."
     said = "I'm " if word.endswith("ing") else "I've " if word == "been" else "I "
-    return doc[:start].text_with_ws + said + word + verb.whitespace_ + \
-        doc[start + 1:].text_with_ws
+    return doc[:start].text_with_ws + said + doc[start:at].text_with_ws + word + \
+        verb.whitespace_ + doc[at + 1:].text_with_ws
+
+
+# Adverbs said before a verb whose "I" was dropped ("Nearly missed my bus").
+LEADING_ADVERBS = frozenset({"almost", "nearly", "just", "totally", "completely", "literally"})
 
 
 def misread_imperative(doc: Doc, start: int) -> str | None:

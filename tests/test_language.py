@@ -720,3 +720,33 @@ def test_verbs_keyed_and_said_by_their_lemma(analyser: SemanticAnalyser) -> None
 def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, text: str,
                                                   kind: str) -> None:
     assert analyser.analyse(text).kind == kind
+
+
+@pytest.mark.parametrize("text", [
+    "it's bitter outside but lovely and warm in here",
+    "the santa's grotto queue was insane but so worth it",
+    "I'd left my bag in the café but the waitress kept it behind the counter for me",
+    "Car wouldn't start this morning but my neighbour jumped it for us, good as gold",
+    "almost slipped on the wet floor but caught myself just in time",
+    "A bloke on the news got stuck in a lift for six hours",
+    "We come here every Saturday, it's our little routine",
+    "we're drowning in bargains today lol",
+    "not cold at all, this coat's really warm",
+    "there was no queue at the tills, brilliant",
+    "ur so cute, can I get a selfie with you",
+])
+def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.maybe_problem), text
+
+
+@pytest.mark.parametrize("text", [
+    "My feet hurt but the shopping was worth it", "I'm freezing but the coffee is lovely",
+    "I left my shopping bags in the cinema and now they've gone.", "My son is poorly",
+    "Car wouldn't start this morning", "my coat is too warm for in here",
+    "I'm drowning in paperwork",
+])
+def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
+                                                     text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem or a.maybe_problem, text
