@@ -285,7 +285,7 @@ idioms:
     means: "so cold"
     example: "It's like a fridge in this shop."
     plain: "It's so cold in this shop."
-  - says: "like block|blocks of ice"
+  - says: "like block|blocks? of? ice|icicle|icicles"
     means: "so cold"
     example: "My feet are like blocks of ice."
     plain: "My feet are so cold."
@@ -312,7 +312,7 @@ idioms:
     example: "These bags weigh a ton."
     plain: "These bags are so heavy."
   # -- a trouble that "goes crazy" is only worse ------------------------------------------------
-  - says: "be go crazy|mad|mental|nuts|haywire"
+  - says: "be go crazy|mad|mental|nuts|haywire|feral|wild"
     then: [PUNCT, END, ADV, ADP, CCONJ]
     means: "{be} awful"
     example: "My hayfever is going crazy."
@@ -322,3 +322,33 @@ idioms:
     means: "loving all the deals"
     example: "We're drowning in bargains today."
     plain: "We're loving all the deals today."
+  # -- the weather and the heat, said the British way ------------------------------------------
+  - says: "blow a gale"
+    means: "so windy"
+    example: "It's blowing a gale at the entrance."
+    plain: "It's so windy at the entrance."
+  - says: "be melt"
+    then: [PUNCT, END, ADV, CCONJ, ADP]
+    means: "{be} so hot"
+    example: "I'm melting in here."
+    plain: "I'm so hot in here."
+  # -- so tired one could sleep anywhere ----------------------------------------------------------
+  - says: "could fall asleep stand|standing up"
+    means: "{be} so tired"
+    example: "I could fall asleep standing up."
+    plain: "I am so tired."
+  # -- "for the life of me" only says how hard one tried ------------------------------------------
+  - says: "for the life of I"
+    means: "really"
+    example: "I can't for the life of me find my car."
+    plain: "I really can't find my car."
+  # -- a runny nose ---------------------------------------------------------------------------------
+  - says: "be like a tap"
+    means: "{be} running"
+    example: "My nose is like a tap."
+    plain: "My nose is running."
+  # -- a queue that will not fit --------------------------------------------------------------------
+  - says: "go|be right? out the|of? door"
+    means: "{be} so long"
+    example: "The queue goes right out the door."
+    plain: "The queue is so long."

@@ -51,7 +51,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst]
+mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
@@ -60,13 +60,14 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
-  malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture]
+  malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
+  overheat]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip,
-  splinter, stitch, allergy, cut, nosebleed, hangover]
+  splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
@@ -139,7 +140,7 @@ discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, limp, limping, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, limp, limping, numb, allergic, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,

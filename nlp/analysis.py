@@ -142,7 +142,8 @@ TAG_QUESTION = re.compile(
 # A groan after what was said ("This line is so long, ugh."): the parser makes it the head.
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
-SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal"})
+SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal", "killer",
+                          "banging", "lush"})
 # Words people use in jest, which laughter turns into a question ("I'm starving lol").
 HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "killed", "murder",
                        "murdering", "insane", "death"})
@@ -856,9 +857,16 @@ class SemanticAnalyser:
             return "problem"  # "The kids are screaming"; not "crying with laughter"
         possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
                         for c in head.children)
-        if past and possessed and clause.subject in ("someone", "somebody") and \
-                head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move"):
-            return "problem"  # "Somebody took my trolley": a thing of mine is gone
+        if past and possessed and clause.subject in ("someone", "somebody") and (
+                head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move")
+                or head.lemma_ in words.mishaps or lemma in words.mishaps):
+            return "problem"  # "Somebody took my trolley", "Somebody's dinged my door"
+        if past and clause.subject in ("someone", "somebody") and _made_off_with(head):
+            return "problem"  # "someone's walked off with my shopping bag"
+        if thing and past and head.lemma_ == "go" and head.tag_ == "VBN" and subject is not None \
+                and any(d.lower_ in ("my", "our") for d in subject.children) and not any(
+                    c.dep_ in ("prt", "prep", "advmod", "acomp") for c in head.children):
+            return "problem"  # "My purse has gone" (not "my headache's gone off", "gone down")
         placed = any(c.dep_ == "prep" and c.lower_ in ("on", "in", "at", "behind")
                      for c in head.children)
         if past and possessed and placed and clause.subject in ("i", "we"):
@@ -1031,6 +1039,14 @@ def _smeared(head: Token) -> bool:
                and t.i + 1 < len(doc) and doc[t.i + 1].tag_ == "PRP$" for t in head.subtree)
 
 
+def _made_off_with(head: Token) -> bool:
+    """ "walked off with my bag", "made off with our trolley": took a thing of mine."""
+    return any(c.lower_ in ("off", "away") for c in head.children) and any(
+        c.dep_ == "prep" and c.lower_ == "with" and any(
+            o.dep_ == "pobj" and any(d.lower_ in ("my", "our") for d in o.children)
+            for o in c.children) for c in head.children)
+
+
 def _averted(head: Token) -> bool:
     return any(c.lower_ in AVERTED and c.dep_ == "advmod" for c in head.children)
 
@@ -1073,11 +1089,19 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
     if _rescued(main, clauses):
         return True
     good = lexicon().good_states | OVER
-    return any(c.head is not None and not c.negated and (c.head.tag_ != "VBD" and (
-        pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work")
-        or _settled(c.head) or bool(c.content is not None and set(c.content.key.split()) & good))
+    return any(c.head is not None and not c.negated and not _moved(c.head) and (
+        c.head.tag_ != "VBD" and (
+            pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work")
+            or _settled(c.head) or bool(c.content is not None and
+                                        set(c.content.key.split()) & good))
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         for c in later)
+
+
+def _moved(head: Token) -> bool:
+    """Gone somewhere, not gone for good: "it's gone right under my nail"."""
+    return head.lemma_ == "go" and any(d.dep_ in ("prep", "advmod") and
+                                       d.lower_ not in GONE_FOR_GOOD for d in head.children)
 
 
 # What a clause set against a trouble now says of the speaker or the place ("it's bitter
@@ -1115,6 +1139,10 @@ def _done_for_me(head: Token) -> bool:
     return head.tag_ == "VBD" and subject is not None and subject.lower_ not in ("i", "we") and \
         any(c.dep_ in ("prep", "dative") and c.lower_ == "for" and any(
             o.lower_ in ("me", "us") for o in c.children) for c in head.children)
+
+
+# How a trouble that has gone went ("it's gone now", "gone away").
+GONE_FOR_GOOD = frozenset({"now", "away", "off", "completely", "finally", "totally"})
 
 
 # Verbs of someone putting a trouble right ("Had a flat tyre but the AA sorted it").

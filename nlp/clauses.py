@@ -87,6 +87,10 @@ def _unwrap(head: Token) -> Token:
     return head
 
 
+# States that are nothing without what they are towards ("allergic to nuts").
+TOWARDS = frozenset({"allergic", "scared", "afraid", "frightened", "terrified", "intolerant"})
+
+
 def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     """The tokens of the content phrase headed by `head`, in text order.
 
@@ -94,7 +98,9 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     desk") except places and times that only situate it ("in here", "for a while").
     """
     if head.pos_ == "ADJ":
-        return [head]
+        # "allergic to eggs", "scared of dogs": what it is towards makes the state
+        return [head, *(t for c in head.children if c.dep_ == "prep" and c.lower_ in ("to", "of")
+                        and head.lower_ in TOWARDS for t in c.subtree if not t.is_punct)]
     chosen = [head]
     bare = not any(c.dep_ in PHRASE_DEPS or c.dep_ == "prt" for c in head.children)
     moved = any(c.dep_ in ("dobj", "prt") for c in head.children)  # "get the pram up to ..."

@@ -85,6 +85,9 @@ def same_keys(key: str) -> list[str]:
         keys += _broken(set(base))
         keys += _unstoppable(set(base))
         keys += _smashed(set(base))
+        keys += _allergy(set(base))
+        if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
+            keys.append(_key(set(base) - {"gone"}, "lose"))
     return [k for k in dict.fromkeys(keys) if k != key]
 
 
@@ -139,6 +142,15 @@ def _smashed(words: set[str]) -> list[str]:
     """ "I smashed my phone screen" says "my phone screen is broken"."""
     breaking = words & BREAKING
     return [_key(words - breaking, "broken")] if breaking and len(words) > 1 else []
+
+
+def _allergy(words: set[str]) -> list[str]:
+    """ "allergic to nuts" says "has a nut allergy", and back."""
+    if "allergic" in words and len(words) > 1:
+        return [_key(words - {"allergic"} | {"have"}, "allergy")]
+    if {"have", "allergy"} <= words and len(words) > 2:
+        return [_key(words - {"have", "allergy"}, "allergic")]
+    return []
 
 
 def _aches(words: set[str]) -> list[str]:

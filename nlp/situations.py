@@ -24,7 +24,7 @@ from spacy.tokens import Doc, Token
 
 from apprentice.nlp.clauses import Clause
 from apprentice.nlp.concepts import LINKING
-from apprentice.nlp.inflection import is_known_word, verb_lemma
+from apprentice.nlp.inflection import inflect, is_known_word, verb_lemma
 from apprentice.nlp.lexicon import Lexicon, lexicon
 
 HAVING = frozenset({"have", "get", "got", "catch", "develop"})
@@ -53,6 +53,10 @@ def shape(clause: Clause) -> str | None:
                 d.lower_ in ("no", "any") for d in c.children) for c in head.children):
         return "problem"  # "There's a massive grease stain on my new top" (not "no stain")
     if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
+            a.dep_ == "acl" and a.lower_ in words.wrong_states
+            for c in head.children if c.dep_ == "attr" for a in c.children):
+        return "problem"  # "There's a bit of wood stuck in my thumb"
+    if head.lemma_ == "be" and any(c.dep_ == "expl" for c in head.children) and any(
             (a.lemma_ in words.failures or a.lemma_ in words.mishaps) and a.tag_ == "VBG"
             for c in head.children if c.dep_ == "attr" for a in (c, *c.children)):
         return "problem"  # "There's water leaking from the ceiling"
@@ -71,10 +75,19 @@ def shape(clause: Clause) -> str | None:
 
 
 def never_came(clause: Clause) -> bool:
-    """ "The bus never turned up", "He never called back": what should have happened did not."""
+    """ "The bus never turned up", "He never called back", "the taxi still hasn't turned up":
+    what should have happened did not."""
     head = clause.head
-    return head is not None and head.tag_ == "VBD" and clause.subject not in ("i", "we") and \
-        any(c.lower_ == "never" for c in head.children)
+    if head is None or clause.subject in ("i", "we"):
+        return False
+    if head.tag_ == "VBD" and any(c.lower_ == "never" for c in head.children):
+        return True
+    return head.tag_ == "VBN" and clause.negated and _phrasal(head) in ARRIVING and any(
+        c.lower_ in ("still", "yet") for c in head.subtree)
+
+
+# What should come and has not yet ("still hasn't turned up", "hasn't arrived yet").
+ARRIVING = frozenset({"turn_up", "show_up", "arrive", "come", "appear"})
 
 
 def eased(clause: Clause) -> bool:
@@ -139,9 +152,9 @@ def verb_clitic(doc: Doc) -> str | None:
         after = doc[token.i + 1]
         if after.is_punct or (_possessive(token) and not _verb_follows(token)):
             continue
-        verb = "has" if after.lower_ in ("got", "been") or (after.pos_ == "VERB" and (
-            after.tag_ in ("VBN", "VBD") or (after.tag_ == "VB" and not after.lower_.endswith(
-                "ing")))) else "is"
+        verb = "has" if after.lower_ in ("got", "been") or _participle_form(after) or (
+            after.pos_ == "VERB" and (after.tag_ in ("VBN", "VBD") or (
+                after.tag_ == "VB" and not after.lower_.endswith("ing")))) else "is"
         start = token.idx
         return doc.text[:start].rstrip() + f" {verb}" + doc.text[start + len(token.text):]
     return None
@@ -156,6 +169,12 @@ def _possessive(token: Token) -> bool:
         and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
 
 
+def _participle_form(token: Token) -> bool:
+    """A word the tagger took for a noun that is a verb's past participle ("split")."""
+    lemma = verb_lemma(token.lower_)
+    return token.pos_ == "NOUN" and lemma is not None and token.lower_ == inflect(lemma, "VBN")
+
+
 def _verb_follows(token: Token) -> bool:
     """What follows the "'s" is a verb or a state, not a possessed noun phrase: "my wife's
     twisted her ankle", "wifi's down again", "My husband's feeling faint" (not "my son's dead
@@ -164,8 +183,9 @@ def _verb_follows(token: Token) -> bool:
     after = doc[token.i + 1]
     then = doc[token.i + 2] if token.i + 2 < len(doc) else None
     no_noun = then is None or then.pos_ not in ("NOUN", "PROPN")
-    if after.tag_ in ("VBD", "VBN") and then is not None and then.tag_ in ("PRP$", "DT"):
-        return True  # a past verb, then an object of its own
+    if (after.tag_ in ("VBD", "VBN") or _participle_form(after)) and then is not None and \
+            then.tag_ in ("PRP$", "DT"):
+        return True  # a past verb, then an object of its own ("our lad's split his trousers")
     if after.lower_ in lexicon().wrong_states and after.pos_ != "NOUN":
         return no_noun
     if (after.pos_ == "ADJ" or after.dep_ == "ROOT" and not any(
@@ -190,8 +210,13 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
     lemma = verb_lemma(word)
     # "Got soaked on the way in": the verb the auxiliary belongs to heads the clause.
     clause = verb.head if verb.dep_ in ("aux", "auxpass") and verb.head.dep_ == "ROOT" else verb
+    # "Lost my AirPods case somewhere, I had it at lunch": a clause of its own before a comma.
+    spliced = clause.dep_ == "advcl" and clause.head.i > clause.i and not any(
+        c.dep_ == "mark" for c in clause.children) and any(
+            t.lower_ == "," for t in doc[clause.i:clause.head.i])
     # The tagger often takes a past form at the start for an imperative ("Smashed" as VB).
-    if verb.pos_ not in ("VERB", "AUX") or clause.dep_ != "ROOT" or lemma is None or \
+    if verb.pos_ not in ("VERB", "AUX") or (clause.dep_ != "ROOT" and not spliced) or \
+            lemma is None or \
             lemma == word or verb.tag_ not in ("VB", "VBD", "VBN", "VBG", "NNP") or any(
                 c.dep_ in ("nsubj", "nsubjpass", "expl") for c in clause.children):
         return None
@@ -266,7 +291,9 @@ def _states(head: Token) -> set[str]:
     after a linking verb, its adverb ("feel poorly")."""
     found = {head.lower_} if head.pos_ == "ADJ" and head.dep_ in STATE_DEPS else set()
     for child in head.children:
-        if child.dep_ in ("acomp", "oprd") or (child.dep_ == "attr" and child.pos_ == "ADJ") or (
+        # A bare "attr" noun is an adjective the tagger missed ("my glasses are smudgy").
+        bare = child.dep_ == "attr" and (child.pos_ == "ADJ" or not any(child.children))
+        if child.dep_ in ("acomp", "oprd") or bare or (
                 child.dep_ == "advmod" and head.lemma_ in LINKING and child.pos_ == "ADV") or (
                 child.dep_ == "advmod" and child.lower_ in ("long", "late")  # "an hour long"
                 and any(c.dep_ == "npadvmod" for c in child.children)):

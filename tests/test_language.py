@@ -9,6 +9,7 @@ from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.concepts import base, effect, general, gerund
 from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.events import classify
+from apprentice.nlp.meaning import same_keys
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.script import script
 
@@ -750,3 +751,31 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     a = analyser.analyse(text)
     assert a.problem or a.maybe_problem, text
+
+
+@pytest.mark.parametrize("text", [
+    "my glasses are all smudgy", "my toddler is having a full meltdown in the middle of the shop",
+    "They've got the aircon on arctic, my fingers have gone numb",
+    "my phone's overheating and keeps switching itself off",
+    "our lad's split his trousers going down the slide",
+    "someone's walked off with my shopping bag by mistake",
+    "the taxi still hasn't turned up and it's been half an hour",
+    "There's a bit of wood stuck in my thumb", "Lost my AirPods case somewhere, I had it at lunch",
+    "My purse has gone, it was in my bag a minute ago",
+    "got a splinter off the bench and it's gone right under my nail",
+    "it's blowing a gale at the entrance", "the heating's on full blast and I'm melting",
+    "I could fall asleep standing up", "the queue for the post office goes right out the door",
+    "Can't for the life of me remember where I left the car",
+])
+def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).problem, text
+
+
+def test_what_a_state_is_towards_is_part_of_it(analyser: SemanticAnalyser) -> None:
+    keys = {t: analyser.analyse(t).content.key for t in (  # type: ignore[union-attr]
+        "my son is allergic to nuts", "I'm allergic to cats", "My son has a nut allergy",
+        "My purse has gone", "I lost my purse", "my headache has gone")}
+    assert keys["my son is allergic to nuts"] != keys["I'm allergic to cats"]
+    assert keys["My son has a nut allergy"] in same_keys(keys["my son is allergic to nuts"])
+    assert keys["I lost my purse"] in same_keys(keys["My purse has gone"])
+    assert not analyser.analyse("my headache has gone").problem
