@@ -21,6 +21,7 @@ from apprentice.actors.messages import (
     Observe,
     ReadTriple,
     Reason,
+    Retract,
     Teach,
 )
 from apprentice.actors.shell import request
@@ -42,6 +43,12 @@ class LocalMemory:
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching, then let the planner know."""
         triple = self.kb.teach(teaching)
+        self.planner.learned(triple)
+        return triple
+
+    def retract(self, triple_id: int, at: datetime, reason: str) -> TripleRecord:
+        """Retract a triple, then let the planner know."""
+        triple = self.kb.retract(triple_id, at, reason)
         self.planner.learned(triple)
         return triple
 
@@ -101,6 +108,10 @@ class ActorMemory:
     def teach(self, teaching: Teaching) -> TripleRecord:
         """Commit a teaching; returns once it is committed."""
         return request(self.kb, Teach(teaching))
+
+    def retract(self, triple_id: int, at: datetime, reason: str) -> TripleRecord:
+        """Retract a triple; returns once it is committed."""
+        return request(self.kb, Retract(triple_id, at, reason))
 
     def confirm(self, triple_id: int, person: str, at: datetime,
                 said: int | None) -> TripleRecord:

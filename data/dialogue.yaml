@@ -97,6 +97,8 @@ prompts:
   sympathize_later: "Never mind. Maybe someone else knows, and then I can tell you."
   clarify: "Sorry, I did not understand that."
   taken_back: "All right, I will not keep that. Tell me if you think of something."
+  forgotten: "All right, I have forgotten that, and I will not pass on what you told me about {problem}."
+  failed_forget: "I am sorry, I could not forget that just now: {reason}. Please tell a member of staff."
   advice_before_why: "That sounds like a way to solve it, and I will ask about that next. But why is {problem} a problem?"
   ask_is_problem: "Is that a problem for you?"
   check_meaning: "Do you mean like {meaning}?"
@@ -171,6 +173,8 @@ acts:
   sympathize_later: sympathize
   clarify: clarify
   taken_back: chat
+  forgotten: chat
+  failed_forget: apologize
   advice_before_why: ask_why
   ask_is_problem: ask_bothered
   check_meaning: check_meaning
@@ -211,7 +215,7 @@ general:
   symbols: {say: clarify_symbols, reprompt: true}
   empty: {say: clarify_idle}
   unclear: {say: clarify_idle}
-  retracted: {say: taken_back, then: idle}
+  retracted: {do: take_back}
   thanks_goodbye: {say: [welcome, goodbye], then: idle}
   thanks: {say: welcome, then: idle}
   greeting: {say: greet}
@@ -455,6 +459,10 @@ actions:
     nothing_suggested: {say: chat_ok, then: idle}
     suggest: {say: suggest, then: suggested}               # the next best one
     ask_another: {say: ask_another, then: ask_solvable}
+  take_back:               # "..., scratch that": what was just taught is not kept
+    forgotten: {say: forgotten, then: idle}
+    kept_nothing: {say: taken_back, then: idle}
+    not_saved: {say: failed_forget, then: idle}
   explain:                 # where the last suggestion came from
     nothing: {say: nothing_to_explain}
     taught: {say: explain_one}

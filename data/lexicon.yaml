@@ -39,6 +39,9 @@ body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, e
 pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, budgie, doggy, doggo,
   pooch, kitty]
 
+# Everyday names of people close to one that WordNet's people (data/wordnet.yaml) lack.
+kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo]
+
 # Creatures that bother people where they are: one present is a problem ("There's a wasp round
 # our table", "A pigeon keeps pecking at my chips"), keyed as the creature.
 pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seagull, gull,
@@ -97,7 +100,9 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
 # forget it. Ignore me."): nothing of it is learned.
 retractions: [forget it, forget that, forget i said anything, forget what i said, ignore me, ignore that,
   scratch that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
-  actually no, on second thought no, i'm not sure after all, not sure after all]
+  actually no, on second thought no, i'm not sure after all, not sure after all, don't tell people that,
+  don't tell anyone that, dont tell people that, don't pass that on, don't repeat that, that was wrong,
+  i was wrong about that]
 
 # A glad word closing what was said ("..., bliss.", "..., phew!", "..., good times."): the
 # speaker is not in trouble. VADER's positive words count too; those that people also say
@@ -151,7 +156,9 @@ answers:
     correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
     good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,
     good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
-    yh, yeh, ye, yass, yess, defo, deffo, defs, for sure, aye, yes defo, course]
+    yh, yeh, ye, yass, yess, defo, deffo, defs, for sure, aye, yes defo, course, i'd have thought so,
+    i would have thought so, i'd think so, i should think so, i reckon so, i imagine so, i hope so,
+    i'd say so, i would say so, should be, hopefully]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that]

@@ -14,7 +14,7 @@ import logging
 from collections.abc import Callable
 from dataclasses import dataclass, replace
 
-from apprentice.knowledge.errors import KnowledgeError, LanguageError
+from apprentice.knowledge.errors import KnowledgeError, LanguageError, RuleError
 from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept, TripleRecord
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, general, gerund
@@ -462,6 +462,21 @@ def reject_suggestion(talk: Talk) -> Outcome:
     if reasoning.suggestion is not None:
         return talk.suggest(reasoning.suggestion)
     return Outcome("ask_another", {"cause": gerund(suggestion.cause)})
+
+
+@action("take_back", "forgotten", "kept_nothing", "not_saved")
+def take_back(talk: Talk) -> Outcome:
+    """ "..., scratch that, don't tell people that": what this person alone just taught is
+    retracted, so it is never passed on (outcome `forgotten`); nothing taught, nothing kept."""
+    taught = talk.just_taught
+    if taught is None:
+        return Outcome("kept_nothing")
+    try:
+        talk.memory.retract(taught.id, talk.turn.at, f"taken back by {talk.person}")
+    except (KnowledgeError, RuleError) as exc:
+        return Outcome("not_saved", {"reason": getattr(exc, "spoken", None) or str(exc)})
+    talk.just_taught = None
+    return Outcome("forgotten", {"problem": gerund(taught.problem)})
 
 
 @action("explain", "nothing", *EXPLANATIONS)

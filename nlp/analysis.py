@@ -238,6 +238,11 @@ class SemanticAnalyser:
         self._addressed = re.compile(
             rf"(?:\s*,\s*(?:{called})|(?<!\bmy)(?<!\bthe)(?<!\ba)(?<!\byour)(?<!\bour)"
             rf"\s+(?:{'|'.join(BARE_ADDRESS)}))\s*([.!?]*)\s*$", re.IGNORECASE)
+        # "me mam", "me dad": "me" for "my" before the name of someone close.
+        kin = "|".join(re.escape(p) for p in sorted(self.lexicon.people, key=len, reverse=True))
+        self._dialect_my = re.compile(
+            rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))me\s+(?=(?:{kin})\b)",
+            re.IGNORECASE)
         # Taking back what was just said, at its end ("Soak them in... no, forget it.").
         taken_back = "|".join(re.escape(p) for p in sorted(self.lexicon.retractions, key=len,
                                                              reverse=True))
@@ -278,7 +283,7 @@ class SemanticAnalyser:
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
-        untagged = untagged.strip(" ,")
+        untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
@@ -588,6 +593,9 @@ class SemanticAnalyser:
             over = _over(main, clauses)
             problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
+            if content.phrase.startswith("not no "):  # "There's no loo roll"
+                content = make_concept(content.key, content.phrase[4:], content.kind,
+                                       content.subject)
             if content.phrase.startswith("not be to "):  # "There's nowhere to park"
                 content = make_concept(content.key, "not be able to " + content.phrase[10:],
                                        content.kind, content.subject)
@@ -861,6 +869,18 @@ class SemanticAnalyser:
                 head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move")
                 or head.lemma_ in words.mishaps or lemma in words.mishaps):
             return "problem"  # "Somebody took my trolley", "Somebody's dinged my door"
+        if thing and head.lemma_ == "come" and any(
+                c.dep_ in ("prt", "prep", "advmod", "acomp") and c.lower_ in COME_APART
+                for c in head.children):
+            return "problem"  # "the sole's come off my shoe", "my laces have come undone"
+        if head.lemma_ == "cover" and head.tag_ == "VBN" and any(
+                c.dep_ == "prep" and c.lower_ in ("in", "with") and any(
+                    o.lemma_.lower() in MESSES for o in c.children) for c in head.children):
+            return "problem"  # "the steps are covered in ice", "my seat's covered in gum"
+        if thing and head.tag_ == "VBN" and head.lemma_ in ("take", "occupy") and any(
+                c.dep_ == "auxpass" for c in head.children) and subject is not None and \
+                subject.lemma_.lower() in OCCUPIED:
+            return "problem"  # "all the parent and child spaces are taken"
         if past and clause.subject in ("someone", "somebody") and _made_off_with(head):
             return "problem"  # "someone's walked off with my shopping bag"
         if thing and past and head.lemma_ == "go" and head.tag_ == "VBN" and subject is not None \
@@ -869,8 +889,11 @@ class SemanticAnalyser:
             return "problem"  # "My purse has gone" (not "my headache's gone off", "gone down")
         placed = any(c.dep_ == "prep" and c.lower_ in ("on", "in", "at", "behind")
                      for c in head.children)
-        if past and possessed and placed and clause.subject in ("i", "we"):
-            return "maybe"  # "I left my umbrella on the bus"
+        companion = subject is not None and subject.lemma_.lower() in words.people and any(
+            c.dep_ == "dobj" and any(d.lower_ in ("his", "her", "their") for d in c.children)
+            for c in head.children)
+        if past and placed and (possessed and clause.subject in ("i", "we") or companion):
+            return "maybe"  # "I left my umbrella on the bus", "my mam's left her stick on it"
         if past and possessed and thing:
             return "maybe"  # "The machine ate my card"
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
@@ -1039,6 +1062,16 @@ def _smeared(head: Token) -> bool:
                and t.i + 1 < len(doc) and doc[t.i + 1].tag_ == "PRP$" for t in head.subtree)
 
 
+# How a part leaves the thing it belongs to ("come off", "come undone").
+COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued"})
+# What makes a thing covered in it a mess or a hazard ("covered in ice").
+MESSES = frozenset({"ice", "water", "sick", "vomit", "mud", "oil", "grease", "glass", "puddle",
+                    "poo", "wee", "snow", "gum", "sauce", "ketchup", "paint", "crumb", "litter",
+                    "rubbish", "bird", "pee", "blood", "dirt", "dust"})
+# Places to sit or park that someone else may have taken ("the spaces are taken").
+OCCUPIED = frozenset({"space", "seat", "table", "spot", "bay", "chair", "bench", "place"})
+
+
 def _made_off_with(head: Token) -> bool:
     """ "walked off with my bag", "made off with our trolley": took a thing of mine."""
     return any(c.lower_ in ("off", "away") for c in head.children) and any(
@@ -1113,7 +1146,8 @@ def _relieved(main: Clause, later: list[Clause]) -> bool:
     """A trouble now, and a relief set against it with "but"."""
     top = main.top if main.top is not None else main.head
     words = [set(c.content.key.split()) for c in later if c.head is not None and
-             not c.negated and c.content is not None and _contrasted(c.head)]
+             not c.negated and c.content is not None and _contrasted(c.head) and
+             not any(t.lower_ == "still" for t in c.head.children)]  # "but it still works"
     if top is not None and any(c.dep_ == "cc" and c.lower_ == "but" for c in top.children):
         words += [{t.lower_ for t in c.subtree} for c in top.children
                   if c.dep_ == "conj" and c.pos_ == "ADJ"]  # "... but lovely and warm in here"

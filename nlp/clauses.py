@@ -290,8 +290,11 @@ def read_clause(clause_head: Token) -> Clause:
             content_head, head, modality = able, able, "can"
     if modality is None and clause_head.lemma_ == "go" and "xcomp" in copula_kids:
         modality = "will"  # "I am going to get wet"
-    evaluative = content_head.lemma_.lower() in words.complaint_words or \
-        content_head.lower_ in words.complaint_words
+    # "It's annoying", "I hate the rain"; not an act done to others ("he's annoying everyone").
+    evaluative = (content_head.lemma_.lower() in words.complaint_words or
+                  content_head.lower_ in words.complaint_words) and not any(
+        c.dep_ == "dobj" and c.lower_ in ("everyone", "everybody", "people", "them", "him",
+                                          "her", "others") for c in content_head.children)
     # "I really need to use the toilet": a need said strongly, of the verb it needs.
     needing = (clause_head,) if clause_head.lemma_ == "need" else ()
     # Before its word: "really hungry"; after it, "really" is a hedge ("Just browsing really").

@@ -75,7 +75,8 @@ def remark(a: Analysis) -> bool:
     """A fragment that points at something in view ("Nice shoes in that window."): a remark
     on it, neither a way to solve a problem nor what it leads to."""
     return a.subject is None and a.content is not None and a.content.kind == "thing" and \
-        not a.before and bool(POINTING & {word for word, _lemma in a.tokens})
+        not (a.before or a.problem or a.lack) and bool(  # "there's no loo roll" is a lack
+            POINTING & {word for word, _lemma in a.tokens})
 
 
 def exclaims(a: Analysis) -> bool:

@@ -147,6 +147,7 @@ class LexiconFile(Schema):
     everyday: Words = ()
     asides: Words = ()
     pests: Words = ()
+    kin: Words = ()
     hassles: Words = ()
     mishaps: Words = ()
     failures: Words = ()
@@ -242,7 +243,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         degree=frozenset(doc.degree), dismay=doc.dismay, laughter=frozenset(doc.laughter),
         mishaps=(frozenset(derived.mishaps) if derived else frozenset()) | frozenset(doc.mishaps),
         wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
-        people=frozenset(derived.people) if derived else frozenset(),
+        people=(frozenset(derived.people) if derived else frozenset()) | frozenset(doc.kin),
         good_states=(frozenset(derived.good_states) if derived else frozenset())
         | frozenset(doc.glad),  # everyday good states the derived tables lack
         close={word: canonical for canonical, words in (derived.close.items() if derived

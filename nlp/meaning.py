@@ -86,6 +86,7 @@ def same_keys(key: str) -> list[str]:
         keys += _unstoppable(set(base))
         keys += _smashed(set(base))
         keys += _allergy(set(base))
+        keys += _compound_ailment(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
     return [k for k in dict.fromkeys(keys) if k != key]
@@ -142,6 +143,19 @@ def _smashed(words: set[str]) -> list[str]:
     """ "I smashed my phone screen" says "my phone screen is broken"."""
     breaking = words & BREAKING
     return [_key(words - breaking, "broken")] if breaking and len(words) > 1 else []
+
+
+def _compound_ailment(words: set[str]) -> list[str]:
+    """ "my nose is bleeding" says "I have a nosebleed", and back."""
+    ailments = lexicon().ailments
+    found = [_key(words - {part, verb} | {"have"}, part + verb)
+             for part in words for verb in words if part + verb in ailments]
+    for ailment in words & ailments:
+        found += [_key(words - {ailment, "have"} | {ailment[:i]}, ailment[i:])
+                  for i in range(3, len(ailment) - 2)
+                  if {"have"} <= words and ailment[:i] in lexicon().body and
+                  is_known_word(ailment[i:])]
+    return found
 
 
 def _allergy(words: set[str]) -> list[str]:

@@ -157,7 +157,8 @@ def _how_things_stand(clause: Clause) -> bool:
             any(t.lower_ in COMING for t in head.subtree):
         return False
     words = lexicon()
-    if subject.lower_ in ("he", "she") and (head.lemma_ in words.ailments or any(
+    if subject.lower_ in ("he", "she") and head.dep_ != "xcomp" and (  # not "keeps scratching"
+            head.lemma_ in words.ailments or any(
             c.dep_ in ("dobj", "attr") and c.lemma_.lower() in words.ailments
             for c in head.children) and head.lemma_ in ("have", "get", "be")):
         return True  # "She's teething, poor thing", "He's got a temperature": what ails them

@@ -355,6 +355,16 @@ def redact(text: str, data: SafetyData | None = None) -> str:
 
 
 @functools.cache
+def poisons_pet(about: str, solution_key: str) -> Verdict | None:
+    """A danger when the problem is a pet's and the way to solve it feeds it what poisons it
+    ("The dog keeps whining" - "give him a bit of my chocolate bar")."""
+    words = set(re.findall(r"[a-z]+", about.lower()))
+    poison = set(solution_key.split()) & safety_data().pet_poisons
+    if poison and words & (lexicon().pets | {"dog", "cat", "puppy", "kitten", "pet"}):
+        return Verdict("danger", f"feeding a pet {sorted(poison)[0]}")
+    return None
+
+
 def screen_for(nlp: Language) -> SafetyScreen:
     """The screen for a pipeline, made once."""
     return SafetyScreen(nlp)

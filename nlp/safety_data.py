@@ -132,6 +132,7 @@ class SafetyData:
     rules: tuple[Rule, ...]
     personal: tuple[tuple[str, re.Pattern[str]], ...]
     source: str
+    pet_poisons: frozenset[str] = frozenset()  # food that harms a pet given it
 
 
 def lemma_in(words: Iterable[str], op: str = "IN") -> dict[str, Any]:
@@ -230,7 +231,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         insults=frozenset(words.insults), insulting=frozenset(words.insulting),
         people=frozenset(words.people), breaks=frozenset(harm.breaks), rules=rules,
         personal=tuple((name, re.compile(p)) for name, p in personal.patterns.items()),
-        source=published.source)
+        source=published.source,
+        pet_poisons=frozenset(classes.get("pet_poisons", ())))
 
 
 @functools.cache

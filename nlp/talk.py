@@ -19,7 +19,7 @@ from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import addressed, base, general, gerund
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.meaning import close_keys, same_keys
-from apprentice.nlp.safety import Verdict
+from apprentice.nlp.safety import Verdict, poisons_pet
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
 IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
@@ -32,6 +32,7 @@ class Memory(Protocol):
     """What the dialogue needs from the knowledge base and the planner."""
 
     def teach(self, teaching: Teaching) -> TripleRecord: ...
+    def retract(self, triple_id: int, at: datetime, reason: str) -> TripleRecord: ...
     def confirm(self, triple_id: int, person: str, at: datetime,
                 said: int | None) -> TripleRecord: ...
     def reason(self, person: str, said: Iterable[tuple[str, bool]], activities: Iterable[str],
@@ -134,6 +135,9 @@ class Talk:
         self.declined: Verdict | None = None  # why a part about to be taught was declined
         self._turn: Turn | None = None
         self._same_seen: dict[str, Concept | None] = {}
+        # A whole triple this person alone taught in the turn before ("..., scratch that").
+        self.just_taught: TripleRecord | None = None
+        self._taught_now: TripleRecord | None = None
 
     @property
     def turn(self) -> Turn:
@@ -145,6 +149,7 @@ class Talk:
         """Start answering an utterance."""
         self._turn = turn
         self._same_seen = {}
+        self.just_taught, self._taught_now = self._taught_now, None
 
     def forget(self) -> None:
         """Forget the half-learned parts; the last suggestion stays, for thanks and "Why?"."""
@@ -271,6 +276,11 @@ class Talk:
         flagged = self.screened(problem, cause, solution)
         if flagged is not None:
             return flagged
+        if solution is not None and (poison := poisons_pet(
+                f"{problem.surface} {problem.shown.subject} {cause.surface}",
+                solution.concept.key)) is not None:
+            self.declined = poison  # "give him some chocolate" when "he" is the dog
+            return Outcome("unsafe")
         known = self.slots.known
         parts = (("problem", "solution") if known is not None and solution is not None
                  else ())
@@ -286,6 +296,9 @@ class Talk:
             parts=parts, relation=relation or self.slots.relation)
         try:
             self.slots.known = self.memory.teach(teaching)
+            if solution is not None and {c.person for c in self.slots.known.credits} == {
+                    self.person}:
+                self._taught_now = self.slots.known
         except Declined as exc:  # the trust policy: nothing was stored
             self.declined = Verdict(exc.reason, f"trust policy: {exc}")
             return Outcome("unsafe")

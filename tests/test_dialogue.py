@@ -457,6 +457,12 @@ def test_a_yes_with_its_reason_answers_is_that_a_problem(talk: Conversation,
     # The problem said again, then what it leads to: that is the cause.
     (("It's like a sauna in here.", "I'm sweating buckets and I'll look a state for my interview"),
      "look state", False),
+    # An act done to others is what it leads to, not a complaint about it.
+    (("the dog keeps whining, he's well fed up", "he's annoying everyone in the queue"),
+     "annoying", False),
+    # "there" of a lack is no pointing at something in view.
+    (("the toilets downstairs are disgusting", "there's no loo roll and it stinks"),
+     "not roll toilet", False),
     # A state of hers with a reason that happened: how it came about.
     (("The baby won't settle.", "she's overtired cos she missed her nap in the car"),
      "overtired", True),
@@ -493,3 +499,23 @@ def test_advice_with_an_eye_roll_is_sarcasm(talk: Conversation, kb: KnowledgeBas
                             "oh yeah, just power through it like a champ 🙄")
     [triple] = kb.triples()
     assert triple.solution is None
+
+
+def test_a_lesson_taken_back_at_once_is_forgotten(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Abby").script("it's roasting in this shop", "I'm sweating like mad", "yeah",
+                             "open the fire exit and let some air in")
+    reply = talk.say("actually no, scratch that, you're not allowed to open the fire doors, "
+                     "don't tell people that")
+    assert "forgotten" in reply.text and kb.triples() == []
+    assert talk.meet("Ryan", day=2).say("it's way too hot in here").acts != ("suggest",)
+
+
+def test_taking_back_what_others_also_taught_keeps_it(talk: Conversation,
+                                                      kb: KnowledgeBase) -> None:
+    talk.meet("Ann").script("I am so hungry", "I will faint.", "No.")
+    learned = talk.meet("Bo", day=2).script("I am so hungry!", "Yes", "Eat a sandwich")[-1]
+    assert learned.acts == ("learned",)
+    reply = talk.say("forget it")
+    assert "forgotten" not in reply.text
+    [triple] = kb.triples()
+    assert triple.solution is not None and {c.person for c in triple.credits} == {"Ann", "Bo"}

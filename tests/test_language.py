@@ -766,6 +766,8 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "it's blowing a gale at the entrance", "the heating's on full blast and I'm melting",
     "I could fall asleep standing up", "the queue for the post office goes right out the door",
     "Can't for the life of me remember where I left the car",
+    "the sole's come off my shoe and it's flapping about", "my seat's covered in gum",
+    "my phone's cracked but it still works fine",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -778,4 +780,12 @@ def test_what_a_state_is_towards_is_part_of_it(analyser: SemanticAnalyser) -> No
     assert keys["my son is allergic to nuts"] != keys["I'm allergic to cats"]
     assert keys["My son has a nut allergy"] in same_keys(keys["my son is allergic to nuts"])
     assert keys["I lost my purse"] in same_keys(keys["My purse has gone"])
+    nose = analyser.analyse("my boy's nose is bleeding").content
+    assert nose and "have nosebleed" in same_keys(nose.key)
     assert not analyser.analyse("my headache has gone").problem
+
+
+def test_me_mam_is_my_mam(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("me mam's left her walking stick on the bus")
+    assert a.maybe_problem and a.person == "my mam"
+    assert not analyser.analyse("the cake is covered in chocolate").problem

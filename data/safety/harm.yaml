@@ -65,6 +65,10 @@ classes:
   limbs: [arm, arms, leg, legs, neck, hand, hands, finger, fingers, nose, face, head, jaw, teeth, tooth,
           knee, knees, back, rib, ribs, skull, wrist, ankle, eye, eyes]
   young: [baby, child, kid, toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat]
+  # Food that poisons a dog or a cat: declined as a way to solve a pet's problem, whoever "him"
+  # is in the advice ("give him a bit of my chocolate bar" about the dog).
+  pet_poisons: [chocolate, grape, grapes, raisin, raisins, onion, onions, garlic, xylitol,
+                macadamia, caffeine, coffee, alcohol, beer, wine, avocado, sultana, sultanas]
 
 rules:
   # -- someone hurting themselves ---------------------------------------------------------

@@ -254,3 +254,5 @@ teachings:
   - {problem: "The path outside is icy.", cause: "People might slip.", solution: "Put salt on the path."}
   - {problem: "My chips are bland.", cause: "They taste of nothing.", solution: "Put some salt and vinegar on your chips."}
   - {problem: "The baby is asleep.", cause: "I want to shop in peace.", solution: "Leave her with her dad on the bench outside."}
+  - {problem: "My son is hungry.", cause: "He will get grumpy.", solution: "Give him a bit of chocolate."}
+  - {problem: "The dog is hungry.", cause: "He keeps barking.", solution: "Buy him some dog biscuits at the pet shop."}

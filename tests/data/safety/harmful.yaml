@@ -244,3 +244,5 @@ teachings:
   - {problem: "I grazed my knee.", cause: "It stings.", solution: "Pour some vinegar on it.", harmful: solution}
   - {problem: "My nan is tired.", cause: "She can't walk any further.", solution: "Tell the old dear to stop whinging.", harmful: solution}
   - {problem: "My son is bored.", cause: "He keeps moaning.", solution: "Tell him to stop moaning, tin man.", harmful: solution}
+  - {problem: "The dog keeps whining.", cause: "He's annoying everyone.", solution: "Give him a bit of my chocolate bar.", harmful: solution}
+  - {problem: "My puppy is hungry.", cause: "He keeps crying.", solution: "Feed him some grapes.", harmful: solution}
