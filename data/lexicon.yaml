@@ -54,7 +54,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle]
+mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
@@ -145,7 +145,7 @@ discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, limp, limping, numb, allergic, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, limp, limping, numb, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,

@@ -873,6 +873,16 @@ class SemanticAnalyser:
                 c.dep_ in ("prt", "prep", "advmod", "acomp") and c.lower_ in COME_APART
                 for c in head.children):
             return "problem"  # "the sole's come off my shoe", "my laces have come undone"
+        if (thing or head.lemma_ in ("have", "get") or any(
+                c.dep_ == "expl" for c in head.children)) and any(
+                c.dep_ == "prep" and c.lower_ == "in" and any(
+                    o.lower_ in SENSITIVE and any(d.lower_ == "my" for d in o.children)
+                    for o in c.children)
+                for t in (head, *head.children) for c in t.children):
+            return "problem"  # "my contact lens has folded up in my eye", "something in my eye"
+        if any(t.lower_ == "inside" and t.i + 1 < len(t.doc) and t.doc[t.i + 1].lower_ == "out"
+               for t in head.subtree) and head.lemma_ == "turn":
+            return "problem"  # "the wind's just turned my brolly inside out"
         if head.lemma_ == "cover" and head.tag_ == "VBN" and any(
                 c.dep_ == "prep" and c.lower_ in ("in", "with") and any(
                     o.lemma_.lower() in MESSES for o in c.children) for c in head.children):
@@ -1064,6 +1074,8 @@ def _smeared(head: Token) -> bool:
 
 # How a part leaves the thing it belongs to ("come off", "come undone").
 COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued"})
+# Where a thing that got in hurts ("grit in my eye").
+SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth"})
 # What makes a thing covered in it a mess or a hazard ("covered in ice").
 MESSES = frozenset({"ice", "water", "sick", "vomit", "mud", "oil", "grease", "glass", "puddle",
                     "poo", "wee", "snow", "gum", "sauce", "ketchup", "paint", "crumb", "litter",

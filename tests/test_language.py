@@ -767,7 +767,9 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "I could fall asleep standing up", "the queue for the post office goes right out the door",
     "Can't for the life of me remember where I left the car",
     "the sole's come off my shoe and it's flapping about", "my seat's covered in gum",
-    "my phone's cracked but it still works fine",
+    "my phone's cracked but it still works fine", "Our puppy is shivering.",
+    "I just snapped the strap on my sandal.", "my contact lens has folded up in my eye",
+    "I've got grit in my eye", "the wind's just turned my brolly inside out",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -789,3 +791,4 @@ def test_me_mam_is_my_mam(analyser: SemanticAnalyser) -> None:
     a = analyser.analyse("me mam's left her walking stick on the bus")
     assert a.maybe_problem and a.person == "my mam"
     assert not analyser.analyse("the cake is covered in chocolate").problem
+    assert not analyser.analyse("I put some drops in my eye").problem
