@@ -54,7 +54,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap]
+mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").

@@ -585,7 +585,11 @@ class SemanticAnalyser:
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
-        lack = lack or failure or broken or self._none(main)
+        # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
+        barred = main.negated and main.head is not None and main.head.lemma_ in (
+            "allow", "permit") and main.subject not in ("you",) and bool(
+                words - {"allowed", "allow", "permitted", "permit", "not"})  # what is barred
+        lack = lack or failure or broken or barred or self._none(main)
         maybe = over = liked = no_trouble = False
         if lack:
             # "I can't find my keys": the lack itself is the problem, unless it was put right

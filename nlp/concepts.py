@@ -71,7 +71,8 @@ def key_lemma(token: Token) -> str:
     # participle without an object is keyed as it is written ("get dehydrated", "bored").
     intransitive = token.tag_ == "VBN" and not any(c.dep_ == "dobj" for c in token.children)
     lemma = text if intransitive or participle_state(token) else token.lemma_.lower()
-    if token.pos_ == "VERB" and lemma == text and token.tag_ in ("VBP", "VBD"):
+    guessed = lemma != text and not is_known_word(lemma)  # "dinged": spaCy guessed "dinge"
+    if token.pos_ == "VERB" and (lemma == text and token.tag_ in ("VBP", "VBD") or guessed):
         lemma = verb_lemma(text) or lemma  # a past form the lemmatiser kept: "trod" is "tread"
     return _synonym(lemma, token)
 

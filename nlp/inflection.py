@@ -38,7 +38,11 @@ def inflect_first(phrase: str, tag: str) -> str:
 def verb_lemma(word: str) -> str | None:
     """The verb a word is a form of ("freezing" -> "freeze"), if lemminflect knows one."""
     lemmas = getLemma(word, upos="VERB")
-    return lemmas[0] if lemmas else None
+    lemma = lemmas[0] if lemmas else None
+    if lemma is not None and not getAllLemmas(lemma) and word.endswith("ed") and \
+            getAllLemmas(word[:-2]):
+        return word[:-2]  # "dinged": the rule for unknown words guessed "dinge"
+    return lemma
 
 
 @lru_cache(maxsize=8192)

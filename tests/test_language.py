@@ -770,6 +770,8 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "my phone's cracked but it still works fine", "Our puppy is shivering.",
     "I just snapped the strap on my sandal.", "my contact lens has folded up in my eye",
     "I've got grit in my eye", "the wind's just turned my brolly inside out",
+    "Somebody's dinged my door in the car park and just driven off",
+    "I'm not allowed to take the pram on the escalator",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
