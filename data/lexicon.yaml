@@ -124,7 +124,9 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter,
   shut: closed,
   # Written as one word or two.
-  hayfever: hay fever, carpark: car park, giftcard: gift card}
+  hayfever: hay fever, carpark: car park, giftcard: gift card,
+  # The machine that gives out cash, by its other names.
+  atm: cash machine, cashpoint: cash machine}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

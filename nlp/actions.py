@@ -250,8 +250,8 @@ def learn_cause(talk: Talk) -> Outcome:
 @action("explained_held_problem", "suggest", "known", "nothing_held", "circular", "not_saved",
         "learned", "learned_all", "held", "not_a_cause", "unsafe")
 def explained_held_problem(talk: Talk) -> Outcome:
-    """ "Is that a problem for you?" answered with what it leads to ("The cash machine has
-    swallowed my card!" - "I can't pay for anything now."): yes, and that is why. A known
+    """ "Is that a problem for you?" answered with what it leads to ("The machine has taken
+    my card!" - "I can't pay for anything now."): yes, and that is why. A known
     problem gets its solution; a new one is learned with the answer as its cause."""
     return _explained(talk)
 

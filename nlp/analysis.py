@@ -908,8 +908,10 @@ class SemanticAnalyser:
             for c in head.children)
         if past and placed and (possessed and clause.subject in ("i", "we") or companion):
             return "maybe"  # "I left my umbrella on the bus", "my mam's left her stick on it"
+        if past and possessed and thing and head.lemma_ in SWALLOWING:
+            return "problem"  # "The pay machine's swallowed my parking ticket"
         if past and possessed and thing:
-            return "maybe"  # "The machine ate my card"
+            return "maybe"  # "The machine took my card"
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
 
     def _urgent(self, clause: Clause) -> bool:
@@ -1078,6 +1080,8 @@ def _smeared(head: Token) -> bool:
 
 # How a part leaves the thing it belongs to ("come off", "come undone").
 COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued"})
+# What a machine does to a card or a ticket that keeps it from one.
+SWALLOWING = frozenset({"eat", "swallow", "chew", "retain", "keep", "gobble", "jam"})
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth"})
 # What makes a thing covered in it a mess or a hazard ("covered in ice").

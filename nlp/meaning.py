@@ -86,6 +86,7 @@ def same_keys(key: str) -> list[str]:
         keys += _unstoppable(set(base))
         keys += _smashed(set(base))
         keys += _allergy(set(base))
+        keys += _swallowed(set(base))
         keys += _compound_ailment(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
@@ -156,6 +157,18 @@ def _compound_ailment(words: set[str]) -> list[str]:
                   if {"have"} <= words and ailment[:i] in lexicon().body and
                   is_known_word(ailment[i:])]
     return found
+
+
+# A machine keeping a card or a ticket, said with any of its verbs.
+SWALLOWING = ("eat", "swallow", "keep", "chew", "retain")
+
+
+def _swallowed(words: set[str]) -> list[str]:
+    """ "The ATM ate my card" says "the cash machine swallowed my card"."""
+    verbs = words & set(SWALLOWING)
+    if not verbs or not words & {"card", "ticket"}:
+        return []
+    return [_key(words - verbs, other) for other in SWALLOWING if other not in verbs]
 
 
 def _allergy(words: set[str]) -> list[str]:

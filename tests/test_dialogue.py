@@ -132,7 +132,7 @@ def test_taking_a_suggestion_with_a_goodbye_confirms_it(talk: Conversation,
 def test_is_that_a_problem_answered_with_what_it_leads_to(talk: Conversation,
                                                          kb: KnowledgeBase) -> None:
     talk.meet("Bill")
-    assert talk.say("The cash machine has swallowed my card!").acts == ("ask_bothered",)
+    assert talk.say("The machine has taken my card!").acts == ("ask_bothered",)
     assert talk.say("I can't pay for anything now.").acts == ("ask_solvable",)
     [triple] = kb.triples()
     assert triple.cause.key == "not pay" and "card" in triple.problem.key

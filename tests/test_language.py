@@ -365,7 +365,7 @@ def test_participles_are_keyed_as_written(nlp, analyser: SemanticAnalyser) -> No
     ("I want to go outside.", "go outside", "go outside"),
     ('Wear your dad\'s old "winter" coat.', "coat dad old wear winter",
      "wear your dad's old winter coat"),
-    ("I can't find the ATM", "atm find not", "not be able to find the ATM"),
+    ("I can't find the ATM", "cash find machine not", "not be able to find the ATM"),
 ])
 def test_content_of_typed_and_shouted_text(analyser: SemanticAnalyser, text: str, key: str,
                                            phrase: str) -> None:
@@ -784,6 +784,10 @@ def test_what_a_state_is_towards_is_part_of_it(analyser: SemanticAnalyser) -> No
     assert keys["my son is allergic to nuts"] != keys["I'm allergic to cats"]
     assert keys["My son has a nut allergy"] in same_keys(keys["my son is allergic to nuts"])
     assert keys["I lost my purse"] in same_keys(keys["My purse has gone"])
+    ate = analyser.analyse("The ATM ate my card.").content
+    kept = analyser.analyse("the cash machine kept my card").content
+    assert ate and kept and kept.key in same_keys(ate.key)
+    assert analyser.analyse("The pay machine's swallowed my parking ticket").problem
     nose = analyser.analyse("my boy's nose is bleeding").content
     assert nose and "have nosebleed" in same_keys(nose.key)
     assert not analyser.analyse("my headache has gone").problem
