@@ -41,6 +41,7 @@ from apprentice.nlp.situations import (
     eased,
     misread_imperative,
     never_came,
+    none_one_can,
     offered,
     pleasant,
     shape,
@@ -289,6 +290,8 @@ class SemanticAnalyser:
             doc = self.nlp(clitic)
         if (state := adverb_state(doc)) is not None:  # "My son is poorly": ill
             doc = self.nlp(state)
+        if (unable := none_one_can(doc)) is not None:  # "there's nothing I can eat"
+            doc = self.nlp(unable)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):

@@ -142,6 +142,32 @@ def adverb_state(doc: Doc) -> str | None:
     return None
 
 
+# "nothing", "nowhere", "nobody" said as what one can't do something with.
+NONE_TO_ANY = {"nothing": "anything", "nowhere": "anywhere", "nobody": "anybody",
+               "noone": "anyone"}
+
+
+def none_one_can(doc: Doc) -> str | None:
+    """ "there's nothing I can eat in this food court" said as "I can't eat anything in this
+    food court", or None: the parse hangs what one cannot do under "nothing"."""
+    for none in doc:
+        relcl = next((c for c in none.children if c.dep_ == "relcl"), None)
+        if none.lower_ not in NONE_TO_ANY or none.dep_ != "attr" or relcl is None or not any(
+                c.dep_ == "expl" for c in none.head.children):
+            continue
+        subject = next((c for c in relcl.children if c.dep_ == "nsubj"), None)
+        if subject is None or relcl.lemma_ == "do" or not any(
+                c.lower_ == "can" for c in relcl.children):
+            continue  # "There's nothing I can do about it" gives up; it is no lack
+        after = [t for t in relcl.subtree if t.i > relcl.i]
+        start = min(t.i for t in none.head.subtree)
+        said = f"{subject.text} can't {relcl.text} {NONE_TO_ANY[none.lower_]}"
+        rest = " ".join(t.text for t in after)
+        return f"{doc[:start].text_with_ws}{said} {rest}".strip() + \
+            doc[max(t.i for t in none.head.subtree) + 1:].text_with_ws.rstrip()
+    return None
+
+
 def verb_clitic(doc: Doc) -> str | None:
     """The text with "'s" read as "is" or "has" where the parse took it for a possessive, or
     None when there is none: "My boy's starving" -> "My boy is starving"."""

@@ -772,6 +772,7 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "I've got grit in my eye", "the wind's just turned my brolly inside out",
     "Somebody's dinged my door in the car park and just driven off",
     "I'm not allowed to take the pram on the escalator",
+    "I'm coeliac and there's literally nothing I can eat in this food court",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -798,3 +799,4 @@ def test_me_mam_is_my_mam(analyser: SemanticAnalyser) -> None:
     assert a.maybe_problem and a.person == "my mam"
     assert not analyser.analyse("the cake is covered in chocolate").problem
     assert not analyser.analyse("I put some drops in my eye").problem
+    assert not analyser.analyse("There's nothing I can do about it").problem  # it gives up
