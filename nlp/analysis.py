@@ -39,6 +39,7 @@ from apprentice.nlp.situations import (
     adverb_state,
     dropped_subject,
     eased,
+    given_me,
     misread_imperative,
     never_came,
     none_one_can,
@@ -292,6 +293,8 @@ class SemanticAnalyser:
             doc = self.nlp(state)
         if (unable := none_one_can(doc)) is not None:  # "there's nothing I can eat"
             doc = self.nlp(unable)
+        if (had := given_me(doc)) is not None:  # "These boots have given me a blister"
+            doc = self.nlp(had)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):

@@ -168,6 +168,28 @@ def none_one_can(doc: Doc) -> str | None:
     return None
 
 
+def given_me(doc: Doc) -> str | None:
+    """ "These new boots have given me a massive blister" said as "I've got a massive blister
+    from these new boots", or None: an ailment given to one is an ailment one has."""
+    words = lexicon()
+    for give in doc:
+        dative = next((c for c in give.children if c.dep_ in ("dative", "iobj")
+                       and c.lower_ in ("me", "us")), None)
+        ailment = next((c for c in give.children if c.dep_ == "dobj" and (
+            _ailment(c, words) or c.lemma_.lower() in words.discomfort)), None)
+        subject = next((c for c in give.children if c.dep_ == "nsubj"), None)
+        if give.lemma_ != "give" or dative is None or ailment is None or subject is None or \
+                any(c.dep_ == "neg" for c in give.children):
+            continue
+        who = "I've" if dative.lower_ == "me" else "we've"
+        return f"{who} got {_span_text(ailment)} from {_span_text(subject).lower()}."
+    return None
+
+
+def _span_text(head: Token) -> str:
+    return " ".join(t.text for t in head.subtree if not t.is_punct)
+
+
 def verb_clitic(doc: Doc) -> str | None:
     """The text with "'s" read as "is" or "has" where the parse took it for a possessive, or
     None when there is none: "My boy's starving" -> "My boy is starving"."""

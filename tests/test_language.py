@@ -785,6 +785,8 @@ def test_what_a_state_is_towards_is_part_of_it(analyser: SemanticAnalyser) -> No
     assert keys["my son is allergic to nuts"] != keys["I'm allergic to cats"]
     assert keys["My son has a nut allergy"] in same_keys(keys["my son is allergic to nuts"])
     assert keys["I lost my purse"] in same_keys(keys["My purse has gone"])
+    given = analyser.analyse("These new boots have given me a massive blister on my heel")
+    assert given.problem and given.content and given.content.key == "blister have"
     ate = analyser.analyse("The ATM ate my card.").content
     kept = analyser.analyse("the cash machine kept my card").content
     assert ate and kept and kept.key in same_keys(ate.key)
