@@ -352,3 +352,12 @@ idioms:
     means: "{be} so long"
     example: "The queue goes right out the door."
     plain: "The queue is so long."
+  # -- signs said for the trouble --------------------------------------------------------------
+  - says: "my|our? stomach|tummy be|'s rumble"
+    means: "I am so hungry"
+    example: "My stomach's rumbling like mad."
+    plain: "I am so hungry like mad."
+  - says: "a? bit|piece|sliver|splinter of wood stick|stuck? in"
+    means: "a splinter in"
+    example: "There's a bit of wood stuck in my thumb."
+    plain: "There's a splinter in my thumb."

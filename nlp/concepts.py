@@ -62,6 +62,8 @@ def key_lemma(token: Token) -> str:
     synonyms = lexicon().synonyms
     if text in synonyms:
         return _synonym(text, token)
+    if token.lemma_ == "drop" and any(c.lower_ == "somewhere" for c in token.children):
+        return "lose"  # "I've dropped my bank card somewhere" is "I've lost my bank card"
     # A gerund alone ("freezing") is sometimes tagged as a noun; key it by its verb.
     if text.endswith("ing") and token.pos_ == "NOUN":
         verb = verb_lemma(text)

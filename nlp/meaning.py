@@ -87,6 +87,7 @@ def same_keys(key: str) -> list[str]:
         keys += _smashed(set(base))
         keys += _allergy(set(base))
         keys += _swallowed(set(base))
+        keys += _had(set(base))
         keys += _compound_ailment(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
@@ -161,6 +162,15 @@ def _compound_ailment(words: set[str]) -> list[str]:
 
 # A machine keeping a card or a ticket, said with any of its verbs.
 SWALLOWING = ("eat", "swallow", "keep", "chew", "retain")
+
+
+def _had(words: set[str]) -> list[str]:
+    """ "There's a splinter in my thumb" says "I have a splinter", and back: an ailment that
+    is there is one that someone has."""
+    if not words & lexicon().ailments:
+        return []
+    return [" ".join(sorted(words - {"have"}))] if "have" in words and len(words) > 1 else \
+        [_key(words, "have")]
 
 
 def _swallowed(words: set[str]) -> list[str]:

@@ -785,6 +785,11 @@ def test_what_a_state_is_towards_is_part_of_it(analyser: SemanticAnalyser) -> No
     assert keys["my son is allergic to nuts"] != keys["I'm allergic to cats"]
     assert keys["My son has a nut allergy"] in same_keys(keys["my son is allergic to nuts"])
     assert keys["I lost my purse"] in same_keys(keys["My purse has gone"])
+    wood = analyser.analyse("There's a bit of wood stuck in my thumb").content
+    splinter = analyser.analyse("I have a splinter").content
+    assert wood and splinter and splinter.key in same_keys(wood.key)
+    dropped = analyser.analyse("I've dropped my purse somewhere").content
+    assert dropped and dropped.key == analyser.analyse("I lost my purse").content.key  # type: ignore[union-attr]
     given = analyser.analyse("These new boots have given me a massive blister on my heel")
     assert given.problem and given.content and given.content.key == "blister have"
     ate = analyser.analyse("The ATM ate my card.").content
