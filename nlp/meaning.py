@@ -95,12 +95,23 @@ def same_keys(key: str) -> list[str]:
 
 
 def _broken(words: set[str]) -> list[str]:
-    """ "The lift is broken" says "The lift isn't working", and back."""
+    """ "The lift is broken" says "The lift isn't working", and back; so do a service that is
+    down ("wifi's down again") and a card that is declined."""
     if "broken" in words:
         return [_key(words - {"broken"} | {"not"}, "work")]
     if {"not", "work"} <= words:
         return [_key(words - {"not", "work"}, "broken")]
+    for thing, failing in NOT_WORKING.items():
+        if thing in words and words & failing:
+            return [_key(words - failing | {"not"}, "work")]
     return []
+
+
+# The words that say a thing of its kind is not working ("wifi's down", "card declined").
+_SERVICES = frozenset({"down", "off"})
+NOT_WORKING = {"wifi": _SERVICES, "internet": _SERVICES, "network": _SERVICES,
+               "app": _SERVICES, "website": _SERVICES, "system": _SERVICES,
+               "card": frozenset({"declined", "rejected", "refused"})}
 
 
 def _participle(word: str) -> bool:

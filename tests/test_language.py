@@ -790,6 +790,10 @@ def test_what_a_state_is_towards_is_part_of_it(analyser: SemanticAnalyser) -> No
     assert wood and splinter and splinter.key in same_keys(wood.key)
     dropped = analyser.analyse("I've dropped my purse somewhere").content
     assert dropped and dropped.key == analyser.analyse("I lost my purse").content.key  # type: ignore[union-attr]
+    for said, plain in (("wifi's down again ffs", "the wifi does not work"),
+                        ("My card keeps getting declined", "my card does not work")):
+        down, off = analyser.analyse(said).content, analyser.analyse(plain).content
+        assert down and off and off.key in same_keys(down.key), said
     given = analyser.analyse("These new boots have given me a massive blister on my heel")
     assert given.problem and given.content and given.content.key == "blister have"
     ate = analyser.analyse("The ATM ate my card.").content
