@@ -339,6 +339,9 @@ class SemanticAnalyser:
             return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated,
                             farewell=farewell, unsafe=unsafe)
         span = rest if rest is not None else doc[start:]
+        if self._means(span):  # "By asking the staff for the allergen menu, they all have one"
+            span = next((span.doc[span.start:t.i] for t in span if t.lower_ in (",", ";")
+                         and t.i > span.start + 1), span)
         statement = self._statement(text, doc, span, kind, tokens, truncated)
         if statement.kind == "statement" and not (
                 statement.problem or statement.lack or statement.maybe_problem or

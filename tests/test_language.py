@@ -811,3 +811,8 @@ def test_me_mam_is_my_mam(analyser: SemanticAnalyser) -> None:
     assert not analyser.analyse("the cake is covered in chocolate").problem
     assert not analyser.analyse("I put some drops in my eye").problem
     assert not analyser.analyse("There's nothing I can do about it").problem  # it gives up
+
+
+def test_a_means_before_a_comma_is_the_way_to_solve_it(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("By asking the staff for the allergen menu, they all have to keep one")
+    assert a.means and a.detail and a.detail.phrase == "ask the staff for the allergen menu"
