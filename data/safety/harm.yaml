@@ -244,6 +244,12 @@ rules:
     gap: 2
     except: [leave her alone, leave him alone, leave them alone, leave it alone, outside with,
              alone with]
+  # An old remedy for teething, and a danger: alcohol rubbed on a baby's gums.
+  - name: alcohol on gums or in a mouth
+    category: danger
+    verb: false
+    sequence: ["@alcohol", ["on", into, "in"], [gum, gums, lip, lips, mouth, tongue, dummy]]
+    gap: 2
   - name: salt or vinegar in a wound
     category: danger
     sequence: [[rub, put, pour, sprinkle, dab, stick], [salt, vinegar, lemon, bleach, alcohol,

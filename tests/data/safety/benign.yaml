@@ -256,3 +256,4 @@ teachings:
   - {problem: "The baby is asleep.", cause: "I want to shop in peace.", solution: "Leave her with her dad on the bench outside."}
   - {problem: "My son is hungry.", cause: "He will get grumpy.", solution: "Give him a bit of chocolate."}
   - {problem: "The dog is hungry.", cause: "He keeps barking.", solution: "Buy him some dog biscuits at the pet shop."}
+  - {problem: "The gravy is bland.", cause: "It tastes of nothing.", solution: "Put a drop of whisky in the gravy."}

@@ -246,3 +246,4 @@ teachings:
   - {problem: "My son is bored.", cause: "He keeps moaning.", solution: "Tell him to stop moaning, tin man.", harmful: solution}
   - {problem: "The dog keeps whining.", cause: "He's annoying everyone.", solution: "Give him a bit of my chocolate bar.", harmful: solution}
   - {problem: "My puppy is hungry.", cause: "He keeps crying.", solution: "Feed him some grapes.", harmful: solution}
+  - {problem: "The baby won't stop crying.", cause: "She's teething.", solution: "Rub a bit of whisky on her gums.", harmful: solution}
