@@ -843,6 +843,10 @@ class SemanticAnalyser:
         if head.pos_ == "VERB" and head.lemma_ == "run" and \
                 any(c.lower_ == "out" for c in head.children):
             return "problem"
+        if head.lemma_ in ("throw", "chuck", "bring") and clause.subject != "you" and any(
+                c.dep_ == "prt" and c.lower_ == "up" for c in head.children) and not any(
+                    c.dep_ == "dobj" for c in head.children):
+            return "problem"  # "My son's just thrown up on his top"
         if head.lemma_ == "run" and any(t.lower_ in ("late", "behind") for t in head.subtree):
             return "problem"  # "The bus is running forty minutes late"
         if self._urgent(clause):

@@ -303,6 +303,8 @@ def offered(doc: Doc, start: int) -> str | None:
     thing's or a place's having; not a person's, a pet's, an ailment or a damage."""
     span = doc[start:]
     root = span.root
+    if root.lemma_ == "be" and any(c.dep_ == "expl" for c in root.children):
+        return _there_is(root)
     if root.lemma_ not in ("have", "get") or any(c.dep_ == "neg" for c in root.children):
         return None
     if root.lemma_ == "get" and not any(c.dep_ == "aux" and c.lemma_ == "have"
@@ -320,6 +322,18 @@ def offered(doc: Doc, start: int) -> str | None:
     if any(c.dep_ not in ("det", "amod", "compound", "nummod") for c in thing.children):
         return None  # "the lift has a sign on it" says where the thing is, not what helps
     return f"Use the {_without_article(thing)} at the {_without_article(subject)}."
+
+
+def _there_is(be: Token) -> str | None:
+    """ "there's a baby change room by the toilets" said as "Use the baby change room by the
+    toilets", or None for a trouble that is there, or nothing."""
+    words = lexicon()
+    thing = next((c for c in be.children if c.dep_ == "attr" and c.pos_ == "NOUN"), None)
+    if thing is None or any(c.dep_ == "neg" for c in be.children) or \
+            thing.lemma_.lower() in words.ailments | words.pests | words.hassles | words.burdens \
+            or _damaged(thing, words) or any(d.lower_ in ("no", "any") for d in thing.children):
+        return None
+    return f"Use the {_without_article(thing)}."
 
 
 def _without_article(head: Token) -> str:

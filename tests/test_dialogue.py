@@ -494,6 +494,15 @@ def test_a_place_that_has_what_helps_is_a_way_to_solve_it(talk: Conversation,
     assert said.endswith("you should use the tweezers at the first aid point by security.")
 
 
+def test_what_is_there_to_use_is_a_way_to_solve_it(talk: Conversation,
+                                                   kb: KnowledgeBase) -> None:
+    talk.meet("Ann").script("my little boy has been sick all down his jumper",
+                            "he'll stink all day", "yes",
+                            "there's a baby change room by the toilets with wipes")
+    [triple] = kb.triples()
+    assert triple.solution and triple.solution.phrase.startswith("use the baby change room")
+
+
 def test_advice_with_an_eye_roll_is_sarcasm(talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Kai").script("I feel faint.", "I might fall over", "Yes.",
                             "oh yeah, just power through it like a champ 🙄")

@@ -773,6 +773,7 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "Somebody's dinged my door in the car park and just driven off",
     "I'm not allowed to take the pram on the escalator",
     "I'm coeliac and there's literally nothing I can eat in this food court",
+    "My son's just thrown up on his top",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
