@@ -31,6 +31,7 @@ from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
+from apprentice.nlp.meaning import SWALLOWING
 from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
 from apprentice.nlp.origin import happened_before, own_origin
 from apprentice.nlp.safety import Verdict, screen_for
@@ -213,6 +214,8 @@ class SemanticAnalyser:
     def __init__(self, nlp: Language) -> None:
         self.nlp = nlp
         self.lexicon = lexicon()
+        # What is bad to have: ailments, pests and a place's hassles (read once, not per clause).
+        self._troubles = self.lexicon.ailments | self.lexicon.pests | self.lexicon.hassles
         self._phrases = PhraseMatcher(nlp.vocab, attr="LOWER")
         for kind, phrases in {**self.lexicon.answers, **self.lexicon.social}.items():
             self._phrases.add(kind, [nlp.make_doc(p) for p in phrases])
@@ -761,11 +764,6 @@ class SemanticAnalyser:
                    and c.lower_ not in self.lexicon.negative and c.lemma_.lower() not in
                    self._troubles for c in head.children)
 
-    @property
-    def _troubles(self) -> frozenset[str]:
-        """What is bad to have: ailments, pests and a place's hassles."""
-        return self.lexicon.ailments | self.lexicon.pests | self.lexicon.hassles
-
     def _no_trouble(self, clause: Clause) -> bool:
         """ "There's no stain", "There are no wasps here", "no queue": a trouble not there."""
         head = clause.head
@@ -1093,8 +1091,6 @@ def _smeared(head: Token) -> bool:
 
 # How a part leaves the thing it belongs to ("come off", "come undone").
 COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued"})
-# What a machine does to a card or a ticket that keeps it from one.
-SWALLOWING = frozenset({"eat", "swallow", "chew", "retain", "keep", "gobble", "jam"})
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth"})
 # What makes a thing covered in it a mess or a hazard ("covered in ice").
