@@ -50,7 +50,7 @@ pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seag
 # Troubles of a place whose absence is good news ("There was no queue at the tills"), not a
 # lack of something needed ("There's no milk").
 hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem, rush, drama,
-  bother, trouble, charge, fee]
+  bother, trouble, charge, fee, pricing]
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
@@ -64,7 +64,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
-  overheat]
+  overheat, drag, fray, sag]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms

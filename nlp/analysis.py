@@ -393,7 +393,17 @@ class SemanticAnalyser:
         known = [t for t in words if is_known_word(t.text) or t.is_stop
                  or t.lower_ in self.lexicon.fillers or t.lower_ in self.lexicon.complaint_words
                  or self._phrases(span[t.i - span.start:t.i - span.start + 1])]
-        return len(known) < 0.5 * len(words)
+        return len(known) < 0.5 * len(words) or self._word_salad(words)
+
+    def _word_salad(self, words: list[Token]) -> bool:
+        """ "banana trampoline purple": three or more nouns and nothing else, none of them a
+        trouble, a part of the body or a bad word, is no sentence and no answer."""
+        if len(words) < 3 or len(words) != len(words[0].doc) or any(
+                t.pos_ not in ("NOUN", "PROPN") or t.is_stop for t in words):
+            return False
+        bad = self._troubles | self.lexicon.burdens | self.lexicon.body | \
+            self.lexicon.negative | self.lexicon.discomfort | self.lexicon.complaint_words
+        return not any(t.lower_ in bad or t.lemma_.lower() in bad for t in words)
 
     def _fixed_phrase(self, doc: Doc, start: int) -> tuple[str | None, Span | None]:
         """A set phrase (answer or social formula) at the start; returns (kind, rest or None).
@@ -571,8 +581,10 @@ class SemanticAnalyser:
                 main.content.key.split()) & self.lexicon.good_states):  # type: ignore[union-attr]
             # "It's fine, I'm just tired"
             # "We didn't bring the buggy and my son is shattered": the discomfort is the point.
+            # "Dogs aren't allowed in the shop and I've got nobody to hold him": so is a lack.
             main = next((c for c in clauses if c.content is not None and not c.negated
-                         and self._discomfort(c) and not _holds(c, main)), main)
+                         and (self._discomfort(c) or self._none(c)) and not _holds(c, main)),
+                        main)
         kind = answer or ("question" if _asks(text, span, main.top if main else None)
                           else "statement")
         unwell = self._unwell(span) if kind == "statement" else None
@@ -638,10 +650,13 @@ class SemanticAnalyser:
             over = _over(main, clauses) or _long_ago(span) or _false_alarm(span) or \
                 _habit_of_others(main) or _in_the_news(main) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
+            # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
+            unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
+                "i", "we") and any(self._none(c) for c in clauses if c is not main)
             problem = kind != "question" and not liked and not over and \
                 main.subject not in NOBODY and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
-                or excess)
+                or excess or unmet)
             maybe = kind != "question" and not problem and shape == "maybe" and \
                 not _rescued(main, clauses)
         means = self._means(span)
@@ -758,6 +773,12 @@ class SemanticAnalyser:
         if any(c.dep_ == "expl" for c in head.children) and any(
                 t.lower_ in ("nowhere", "nothing", "nobody", "none") for t in head.subtree):
             return True
+        if head.lemma_ in ("have", "get") and any(  # "I've got nobody to hold him"
+                c.dep_ == "dobj" and c.lower_ in ("nobody", "nothing", "noone") and any(
+                    v.lemma_ not in UNBURDENED and (v.dep_ in ("relcl", "acl") or (
+                        v.dep_ == "advcl" and v.i > c.i and head.doc[c.i + 1].lower_ == "to"))
+                    for v in (*c.children, *head.children)) for c in head.children):
+            return True
         # Not a trouble that is not there: "It's no trouble", "I've no complaints".
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
@@ -861,6 +882,11 @@ class SemanticAnalyser:
             return "problem"
         if head.lemma_ in ("have", "get") and clause.subject != "you" and _smeared(head):
             return "problem"  # "I've got gravy all down my new white trainers"
+        if head.lemma_ == "get" and clause.subject != "you" and any(
+                c.dep_ == "dobj" for c in head.children) and any(
+                t.tag_ == "VBN" and t.lower_ in CAUGHT_UP and not (  # not "a caught fish"
+                    t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
+            return "problem"  # "The dog's got his lead all tangled round the bench"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
             subject.lemma_.lower() not in words.people and subject.lower_ not in words.people
@@ -903,8 +929,9 @@ class SemanticAnalyser:
                     o.lemma_.lower() in MESSES for o in c.children) for c in head.children):
             return "problem"  # "the steps are covered in ice", "my seat's covered in gum"
         if thing and head.tag_ == "VBN" and head.lemma_ in ("take", "occupy") and any(
-                c.dep_ == "auxpass" for c in head.children) and subject is not None and \
-                subject.lemma_.lower() in OCCUPIED:
+                c.dep_ == "auxpass" for c in head.children) and subject is not None and any(
+                t.lemma_.lower() in OCCUPIED for t in (subject, *subject.conjuncts)):
+            # "the parent and child spaces": the parser may make "parent" the subject
             return "problem"  # "all the parent and child spaces are taken"
         if past and clause.subject in ("someone", "somebody") and _made_off_with(head):
             return "problem"  # "someone's walked off with my shopping bag"
@@ -962,7 +989,7 @@ class SemanticAnalyser:
         if head is None or subject is None or not self._device(clause) or clause.negated:
             return False
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
-        meant = self.lexicon.body | self.lexicon.burdens
+        meant = self.lexicon.body | self.lexicon.burdens | self.lexicon.hassles
         return bool(said & SLANG_PRAISE) and not {subject.lemma_.lower(), subject.lower_} & meant
 
     def _means(self, span: Span) -> bool:
@@ -1010,7 +1037,9 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
             heads.extend(c for c in token.lefts if _spliced_imperative(c, span))
             # "I'm not cold at all, thanks.", "I'm so cold, please help.": the parser makes
             # the thanks or the plea the root.
-            heads.extend(c for c in token.children if c.i < token.i and (
+            # "..., I nearly went flying": the parser may hang the clause on an auxiliary.
+            hosts = [token, *(a for a in token.lefts if a.dep_ in ("aux", "auxpass"))]
+            heads.extend(c for h in hosts for c in h.children if c.i < token.i and (
                 (token.pos_ in ("NOUN", "INTJ") or token.lemma_ == "help")
                 and c.dep_ == "ccomp" and c.pos_ in ("VERB", "AUX")
                 or spliced and c.dep_ in ("ccomp", "advcl") and _spliced(c, token)))
@@ -1097,6 +1126,12 @@ SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", 
 MESSES = frozenset({"ice", "water", "sick", "vomit", "mud", "oil", "grease", "glass", "puddle",
                     "poo", "wee", "snow", "gum", "sauce", "ketchup", "paint", "crumb", "litter",
                     "rubbish", "bird", "pee", "blood", "dirt", "dust"})
+# What having nothing to do is no trouble ("I've got nothing to hide").
+UNBURDENED = frozenset({"hide", "lose", "fear", "complain", "worry", "say", "add", "prove",
+                        "declare", "report", "apologise", "apologize", "regret"})
+# How a thing got caught up in something ("got his lead all tangled").
+CAUGHT_UP = frozenset({"tangled", "knotted", "trapped", "wedged", "caught", "snagged", "jammed",
+                       "stuck"})
 # Places to sit or park that someone else may have taken ("the spaces are taken").
 OCCUPIED = frozenset({"space", "seat", "table", "spot", "bay", "chair", "bench", "place"})
 

@@ -112,6 +112,9 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if child.dep_ == "auxpass" and child.lemma_ == "get":
             chosen.append(child)  # "you get dehydrated"
             continue
+        if child.dep_ == "advcl" and _to_do(child):  # "got nobody to hold him"
+            chosen.extend(t for t in child.subtree if not t.is_punct)
+            continue
         if child.dep_ in DROP_DEPS or _locative(child) or (child.dep_ == "ccomp" and
                                                            child.i < head.i):
             continue  # a clause before its verb is spliced on, not its object ("he's five, ...")
@@ -235,8 +238,16 @@ def _kept_inside(prep: Token, full: bool) -> bool:
 
 def _to_do(token: Token) -> bool:
     """What a thing is for: "something to eat", "a place to sit" (an infinitive relative)."""
-    return token.dep_ == "relcl" and token.tag_ == "VB" and \
-        any(c.dep_ == "aux" and c.lower_ == "to" for c in token.children)
+    to = next((c for c in token.children if c.dep_ == "aux" and c.lower_ == "to"), None)
+    if to is None or token.tag_ != "VB":
+        return False
+    # "nobody to hold him": the parser may hang the infinitive on the verb, not on "nobody"
+    return token.dep_ == "relcl" or token.dep_ == "advcl" and to.i > 0 and \
+        token.doc[to.i - 1].lower_ in NONE_TO_DO
+
+
+# Who or what is missing, before what it would do ("nobody to hold him").
+NONE_TO_DO = frozenset({"nobody", "noone", "nothing", "anybody", "anyone", "anything"})
 
 
 # Adverbs that all but negate: "I can barely walk" is nearly "I can't walk".

@@ -74,9 +74,13 @@ def _result(clause: Clause, verbs: list[Token]) -> bool:
     """Becoming a state in the past, and nothing more: a consequence already come ("I got
     soaked.", "I got cold."). Said with where or when ("I got stuck in traffic.", "I got
     caught in the rain."), it is an event that happened: an origin."""
-    head = clause.head
+    head, subject = clause.head, clause.subject_token
     if head is None:
         return False
+    words = lexicon()
+    if subject is not None and subject.pos_ == "NOUN" and subject.lemma_.lower() not in \
+            words.people | words.pets | words.body:
+        return False  # "my ticket got wet": what happened to a thing, not how one ended up
     states = [c for c in head.children if c.dep_ in ("acomp", "oprd")]
     if any(c.dep_ in ("prep", "npadvmod") for t in (head, *states) for c in t.children):
         return False

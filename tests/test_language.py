@@ -735,6 +735,8 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "not cold at all, this coat's really warm",
     "there was no queue at the tills, brilliant",
     "ur so cute, can I get a selfie with you",
+    "I've got nothing to hide", "I've got nothing to complain about", "I've got a caught fish",
+    "I need milk", "this place is insane",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -774,6 +776,14 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "I'm not allowed to take the pram on the escalator",
     "I'm coeliac and there's literally nothing I can eat in this food court",
     "My son's just thrown up on his top",
+    "the steps by the entrance are covered in ice, I nearly went flying",
+    "all the parent and child spaces are taken by people with no kids",
+    "These trousers are dragging on the floor", "the hem is fraying",
+    "The dog's got his lead all tangled round the bench",
+    "dogs aren't allowed in the shop and I've got nobody to hold him",
+    "we've got no one to look after the kids",
+    "i need somewhere quiet to breastfeed and theres nowhere",
+    "uber says 25 min wait and the surge pricing is insane rn",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -817,3 +827,19 @@ def test_me_mam_is_my_mam(analyser: SemanticAnalyser) -> None:
 def test_a_means_before_a_comma_is_the_way_to_solve_it(analyser: SemanticAnalyser) -> None:
     a = analyser.analyse("By asking the staff for the allergen menu, they all have to keep one")
     assert a.means and a.detail and a.detail.phrase == "ask the staff for the allergen menu"
+
+
+def test_what_nobody_would_do_is_part_of_the_lack(analyser: SemanticAnalyser) -> None:
+    held = analyser.analyse("I've got nobody to hold him").content
+    talked = analyser.analyse("I've got nobody to talk to").content
+    assert held and talked and held.key != talked.key and "hold" in held.key.split()
+
+
+@pytest.mark.parametrize("text", ["banana trampoline purple", "phone battery charger"])
+def test_a_heap_of_nouns_is_no_answer(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).kind == "unclear"
+
+
+@pytest.mark.parametrize("text", ["wet feet", "nappy rash", "car park fees", "a phone charger"])
+def test_a_short_noun_phrase_is_still_an_answer(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).kind != "unclear"
