@@ -41,6 +41,13 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
 
 # Everyday names of people close to one that WordNet's people (data/wordnet.yaml) lack.
 kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo]
+# Who is "her" and who is "him": a way to help a son ("give him a banana") is said with "her"
+# for a daughter. Anyone else keeps the pronoun it was taught with.
+female: [she, her, wife, daughter, mum, mam, mammy, mom, mother, ma, nan, nana, nanny, gran,
+  granny, grandma, grandmother, sister, girlfriend, aunt, auntie, niece, girl, lass, missus,
+  stepmum, lady, woman]
+male: [he, him, husband, son, dad, da, daddy, father, pa, grandad, granddad, grandpa,
+  grandfather, brother, boyfriend, uncle, nephew, boy, lad, fella, bloke, stepdad, man, hubby]
 
 # Creatures that bother people where they are: one present is a problem ("There's a wasp round
 # our table", "A pigeon keeps pecking at my chips"), keyed as the creature.
@@ -126,7 +133,9 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   # Written as one word or two.
   hayfever: hay fever, carpark: car park, giftcard: gift card,
   # The machine that gives out cash, by its other names.
-  atm: cash machine, cashpoint: cash machine}
+  atm: cash machine, cashpoint: cash machine,
+  # A phone's reception is its signal ("no reception" is "no signal").
+  reception: signal}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

@@ -354,6 +354,42 @@ def base(concept: Concept) -> str:
     return addressed(f"get {concept.phrase}")
 
 
+# Pronouns of someone a way to solve it is done to ("give him a banana", "change her nappy").
+DONE_TO = {"him": "object", "them": "object", "his": "owner", "their": "owner", "her": None}
+PRONOUNS = {"female": {"object": "her", "owner": "her"}, "male": {"object": "him", "owner": "his"},
+            "self": {"object": "yourself", "owner": "your"},
+            "someone": {"object": "them", "owner": "their"}}
+DETERMINERS = frozenset({"a", "an", "the", "some", "any", "this", "that", "something"})
+
+
+def done_for(solution: str, person: str | None) -> tuple[str, str]:
+    """Who should do it, and the way said for the one the problem is about now.
+
+    A way done to someone ("give him a banana") is done by the one spoken to: for their own
+    problem to themselves ("give yourself a banana"), for a daughter to her ("give her a
+    banana"). Any other way is done by the one the problem is about ("your husband should
+    eat something")."""
+    words = solution.split()
+    if not any(w.lower() in DONE_TO for w in words):
+        return (addressed(person) if person else "you"), solution
+    gender = "self" if person is None else _gender(person)
+    said = []
+    for i, word in enumerate(words):
+        role = DONE_TO.get(word.lower(), "")
+        if role is None:  # "give her a bottle" (object), "change her nappy" (owner)
+            after = words[i + 1].lower() if i + 1 < len(words) else ""
+            role = "object" if not after or after in DETERMINERS else "owner"
+        said.append(PRONOUNS[gender][role] if role else word)
+    return "you", " ".join(said)
+
+
+def _gender(person: str) -> str:
+    """ "female" or "male" for "my daughter" or "he"; "someone" when the words do not say."""
+    last = person.split()[-1].lower() if person.split() else ""
+    words = lexicon()
+    return "female" if last in words.female else "male" if last in words.male else "someone"
+
+
 def effect(concept: Concept) -> str:
     """What a problem can do, after "can": "make you get cold", "make you hungry",
     "make your feet hurt", "lead to the noise"."""

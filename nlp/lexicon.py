@@ -73,6 +73,8 @@ class Lexicon:
     relief: frozenset[str] = frozenset()
     ironic: frozenset[str] = frozenset()
     failures: frozenset[str] = frozenset()
+    female: frozenset[str] = frozenset()  # "my daughter" is "her"
+    male: frozenset[str] = frozenset()  # "my son" is "him"
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
     wrong_states: frozenset[str] = frozenset()
@@ -154,6 +156,8 @@ class LexiconFile(Schema):
     ailments: Words = ()
     harms: Words = ()
     glad: Words = ()
+    female: Words = ()
+    male: Words = ()
 
 
 class WordNetFile(Schema):
@@ -251,7 +255,8 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),
         everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
         pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
-        failures=frozenset(doc.failures),
+        failures=frozenset(doc.failures), female=frozenset(doc.female),
+        male=frozenset(doc.male),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
         relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),

@@ -177,8 +177,10 @@ SWALLOWING = ("eat", "swallow", "keep", "chew", "retain")
 
 def _had(words: set[str]) -> list[str]:
     """ "There's a splinter in my thumb" says "I have a splinter", and back: an ailment that
-    is there is one that someone has."""
-    if not words & lexicon().ailments:
+    is there is one that someone has; so is a thing that is not there ("no signal")."""
+    # "I've got no signal" says "there's no signal", and back (not "can't stop talking")
+    lacking = "not" in words and ("have" in words or len(words) == 2)
+    if not words & lexicon().ailments and not lacking:
         return []
     return [" ".join(sorted(words - {"have"}))] if "have" in words and len(words) > 1 else \
         [_key(words, "have")]

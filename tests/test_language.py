@@ -6,7 +6,7 @@ import pytest
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.analysis import SemanticAnalyser
-from apprentice.nlp.concepts import base, effect, general, gerund
+from apprentice.nlp.concepts import base, done_for, effect, general, gerund
 from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.events import classify
 from apprentice.nlp.meaning import same_keys
@@ -843,3 +843,27 @@ def test_a_heap_of_nouns_is_no_answer(analyser: SemanticAnalyser, text: str) -> 
 @pytest.mark.parametrize("text", ["wet feet", "nappy rash", "car park fees", "a phone charger"])
 def test_a_short_noun_phrase_is_still_an_answer(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).kind != "unclear"
+
+
+@pytest.mark.parametrize(("person", "you", "said"), [
+    ("my daughter", "you", "give her a banana"), ("my son", "you", "give him a banana"),
+    (None, "you", "give yourself a banana"), ("my friend", "you", "give them a banana"),
+])
+def test_a_way_done_to_someone_is_said_for_the_one_it_is_for_now(
+        person: str | None, you: str, said: str) -> None:
+    assert done_for("give him a banana", person) == (you, said)
+
+
+def test_her_is_told_apart_as_object_or_owner() -> None:
+    assert done_for("change her nappy", "my son") == ("you", "change his nappy")
+    assert done_for("give her a bottle", "my son") == ("you", "give him a bottle")
+    assert done_for("eat something", "my husband") == ("your husband", "eat something")
+
+
+def test_a_thing_one_has_not_got_is_one_that_is_not_there(analyser: SemanticAnalyser) -> None:
+    there = analyser.analyse("there's no signal in here").content
+    assert there is not None
+    for said in ("I've got no signal", "there's no reception in here"):
+        other = analyser.analyse(said).content
+        assert other and (other.key == there.key or there.key in same_keys(other.key)), said
+    assert not any("have" in k.split() for k in same_keys("not stop talk"))
