@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from spacy.tokens import Token
@@ -281,7 +282,7 @@ def read_clause(clause_head: Token) -> Clause:
     kids = {c.dep_: c for c in head.children}
     copula_kids = {c.dep_: c for c in clause_head.children}
     subject_token = kids.get("nsubj") or kids.get("nsubjpass") or copula_kids.get("nsubj") \
-        or _aux_subject(head)
+        or _aux_subject(head) or _shared_subject(clause_head)
     subject = subject_token.lemma_.lower() if subject_token is not None else None
     content_head = head
     if head.lemma_ == "be" and ("acomp" in kids or "attr" in kids):
@@ -341,7 +342,8 @@ def read_clause(clause_head: Token) -> Clause:
             tokens = [t for t in tokens if t != target]
             target = next(t for t in reversed(tokens) if t.pos_ in ("NOUN", "PROPN", "PRON")) \
                 if any(t.pos_ in ("NOUN", "PROPN", "PRON") for t in tokens) else tokens[-1]
-        about = _subject_phrase(subject_token) if target is content_head else []
+        about = (_subject_phrase(subject_token) or _other_than_me(subject_token, tokens)) \
+            if target is content_head else []
         content = concept_from(target, tokens, about)
         surface = " ".join(t.text for t in [*about, *tokens])
         detail = concept_from(target, _phrase_tokens(target, full=True), about) \
@@ -370,6 +372,28 @@ def _out_of(head: Token) -> list[Token] | None:
             if of is not None and any(c.dep_ == "pobj" for c in of.children):
                 return [out, *(t for t in of.subtree if not t.is_punct)]
     return None
+
+
+def _shared_subject(clause_head: Token) -> Token | None:
+    """The subject a conjoined verb shares with the one before ("she'll be waiting outside and
+    won't know where I am": she)."""
+    if clause_head.dep_ != "conj" or clause_head.pos_ not in ("VERB", "AUX"):
+        return None
+    return next((c for c in clause_head.head.children if c.dep_ in ("nsubj", "nsubjpass")),
+                None)
+
+
+# Words of the speaker inside a phrase ("where I am", "about me").
+SPEAKER = frozenset({"i", "me", "my", "myself", "we", "us", "our"})
+
+
+def _other_than_me(subject: Token | None, tokens: Sequence[Token]) -> list[Token]:
+    """The pronoun of someone else kept with a phrase that names the speaker: "she won't know
+    where I am" is about her, said back as "her not knowing where you are"."""
+    if subject is None or subject.lower_ not in ("he", "she", "they") or not any(
+            t.lower_ in SPEAKER for t in tokens):
+        return []
+    return [subject]
 
 
 def _subject_phrase(subject: Token | None) -> list[Token]:

@@ -315,9 +315,14 @@ def addressed(phrase: str) -> str:
     return " ".join(swaps.get(word.lower(), word) for word in phrase.split())
 
 
+# A pronoun before a gerund or after "make" is in its object form ("her not knowing").
+OBJECT_FORMS = {"he": "him", "she": "her", "they": "them"}
+
+
 def _about(concept: Concept, text: str) -> str:
     """Put the concept's subject, if any, before a form of its phrase."""
-    return addressed(f"{concept.subject} {text}" if concept.subject else text)
+    subject = OBJECT_FORMS.get(concept.subject, concept.subject)
+    return addressed(f"{subject} {text}" if subject else text)
 
 
 def _bare(concept: Concept) -> Concept:
@@ -393,7 +398,8 @@ def _gender(person: str) -> str:
 def effect(concept: Concept) -> str:
     """What a problem can do, after "can": "make you get cold", "make you hungry",
     "make your feet hurt", "lead to the noise"."""
-    who = addressed(concept.subject) if concept.subject else "you"
+    who = addressed(OBJECT_FORMS.get(concept.subject, concept.subject)) if concept.subject \
+        else "you"
     if concept.kind == "thing":
         return f"lead to {addressed(concept.phrase)}"
     if concept.kind == "state" and not concept.phrase.startswith("not "):

@@ -867,3 +867,11 @@ def test_a_thing_one_has_not_got_is_one_that_is_not_there(analyser: SemanticAnal
         other = analyser.analyse(said).content
         assert other and (other.key == there.key or there.key in same_keys(other.key)), said
     assert not any("have" in k.split() for k in same_keys("not stop talk"))
+
+
+def test_someone_else_in_a_phrase_about_me_is_kept(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("she'll be waiting outside and won't know where I am")
+    cause = next(c for c in (a.content, a.consequence) if c is not None)
+    assert gerund(cause).startswith("her ") and "where you are" in gerund(cause)
+    plain = analyser.analyse("he gets really grumpy").content
+    assert plain is not None and not plain.subject
