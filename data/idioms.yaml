@@ -332,6 +332,15 @@ idioms:
     means: "{be} so hot"
     example: "I'm melting in here."
     plain: "I'm so hot in here."
+  # -- wanting and doing well, said with violent words ----------------------------------------
+  - says: "could murder a|an"
+    means: "would love a"
+    example: "I could murder a bacon sandwich."
+    plain: "I would love a bacon sandwich."
+  - says: "absolutely|totally|completely? smash it at|in"
+    means: "did brilliantly at"
+    example: "My nan absolutely smashed it at bowling."
+    plain: "My nan did brilliantly at bowling."
   # -- so tired one could sleep anywhere ----------------------------------------------------------
   - says: "could fall asleep stand|standing up"
     means: "{be} so tired"

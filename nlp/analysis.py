@@ -11,6 +11,7 @@ from __future__ import annotations
 import re
 import unicodedata
 from dataclasses import dataclass, field, replace
+from datetime import date
 
 from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
@@ -151,7 +152,7 @@ SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "
 HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "killed", "murder",
                        "murdering", "insane", "death"})
 # Emoji of laughter, which say "joking" as "haha" does.
-LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639")
+LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639\U0001F480")  # 💀: "I'm dead"
 # An eye-roll: exasperation at a trouble, sarcasm in advice ("just power through it 🙄").
 EYE_ROLL = frozenset("\U0001F644")
 # Emoji of distress (crying, weary, anguished, fearful, frowning): dismay without words.
@@ -263,6 +264,9 @@ class SemanticAnalyser:
         if any(ch in LAUGHING_EMOJI or ch in EYE_ROLL for ch in text) or \
                 self._laughter.search(text):
             analysis = replace(analysis, jesting=True)
+        if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text) and \
+                _dying_of_laughter(analysis):  # "I'm dead 💀 that video is hilarious"
+            return replace(analysis, problem=False, content=None, laughing=False)
         if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
             # "The new ride is insane 😂": a joke? Asked about, as after "haha".
             return replace(analysis, problem=False, maybe_problem=True, laughing=True)
@@ -617,8 +621,8 @@ class SemanticAnalyser:
         maybe = over = liked = no_trouble = False
         if lack:
             # "I can't find my keys": the lack itself is the problem, unless it was put right
-            # ("Car wouldn't start but my neighbour jumped it for us").
-            over = _over(main, clauses)
+            # ("Car wouldn't start but my neighbour jumped it for us") or is far from here.
+            over = _over(main, clauses) or _elsewhere(main, span)
             problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
             if content.phrase.startswith("not no "):  # "There's no loo roll"
@@ -648,7 +652,7 @@ class SemanticAnalyser:
                     and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
             over = _over(main, clauses) or _long_ago(span) or _false_alarm(span) or \
-                _habit_of_others(main) or _in_the_news(main) or (
+                _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
@@ -675,7 +679,10 @@ class SemanticAnalyser:
         elif coda == "ironic" and problem:
             problem, maybe = False, True  # "Lost my keys, brilliant.": ironic? Ask.
         laughing = problem and self._laughter.search(text) is not None
-        if laughing and main.head is not None and any(
+        if laughing and main.subject in ("i", "we") and content is not None and \
+                content.key in DYING:  # "I'm dead lol": dying of laughter
+            problem, laughing, content = False, False, None
+        elif laughing and main.head is not None and any(
                 c.dep_ == "prep" and c.lower_ == "for" for t in (main.head, *main.head.children)
                 if t.dep_ in ("acomp", "ROOT") or t == main.head for c in t.children):
             # "I'm so hungry for a bargain, haha.": hungry in a manner of speaking, no concept
@@ -1192,7 +1199,25 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
             or _settled(c.head) or bool(c.content is not None and
                                         set(c.content.key.split()) & good))
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
-        for c in later)
+        or c.head is not None and c.head.tag_ == "VBD" and _contrasted(c.head)
+        and _recovered(c.head) for c in later)
+
+
+def _recovered(head: Token) -> bool:
+    """ "but it arrived today", "but security found him", "but it went through second time",
+    "but came straight back", "but my neighbour jump-started it": it came right in the end."""
+    if any(c.dep_ in ("xcomp", "neg") for c in head.children):
+        return False  # "but it started raining"
+    parts = {c.lower_ for c in head.children if c.dep_ in ("prt", "advmod", "prep")}
+    if head.lemma_ == "find":
+        return any(c.dep_ == "dobj" and c.pos_ == "PRON" for c in head.children)
+    return head.lemma_ in ("arrive", "work", "start", "return", "reappear") or bool(
+        RETURNS.get(head.lemma_, set()) & parts)
+
+
+# Verbs that say a thing came back or through with these words ("came straight back").
+RETURNS = {"come": {"back", "through"}, "go": {"through"}, "turn": {"up"}, "show": {"up"},
+           "pop": {"up", "back"}}
 
 
 def _moved(head: Token) -> bool:
@@ -1305,6 +1330,40 @@ DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", 
 CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager"})
 
 
+# What one is, laughing ("I'm dead lol", "I'm dying 😂").
+DYING = frozenset({"dead", "die", "dying"})
+
+
+def _dying_of_laughter(a: Analysis) -> bool:
+    return a.subject in ("i", "we") and a.content is not None and a.content.key in DYING
+
+
+def _elsewhere(main: Clause, span: Span) -> bool:
+    """The trouble is someone's far from here: "my brother in Australia has broken his leg",
+    "she lives up north", "my uncle back home can't use his phone"."""
+    if main.subject in ("i", "we", None, "you"):
+        return False
+    for token in span:
+        if token.lemma_ == "live" and any(c.dep_ == "nsubj" and c.lower_ in ("he", "she", "they")
+                                          for c in token.children):
+            return True
+        back_home = token.lower_ == "home" and token.head.pos_ == "NOUN" and token.i > 0 and \
+            token.doc[token.i - 1].lower_ == "back"  # "my uncle back home"
+        if token.lower_ in ("abroad", "overseas") or back_home:
+            return True
+        if token.pos_ == "PROPN" and token.dep_ == "pobj" and token.head.lower_ == "in" and \
+                token.head.head.dep_ in ("nsubj", "nsubjpass") and \
+                token.head.head.lemma_.lower() in lexicon().people:
+            return True  # a companion here is not named by where they are
+    return False
+
+
+def _long_gone_year(token: Token) -> bool:
+    """A year before the last one ("1985")."""
+    return token.like_num and len(token.text) == 4 and token.text.isdigit() and \
+        1900 <= int(token.text) < date.today().year - 1
+
+
 def _long_ago(span: Span) -> bool:
     """A trouble of long ago: "My sister had the flu last month", "I used to get hay fever",
     "when she was little" (not "last night", "twenty minutes ago")."""
@@ -1313,9 +1372,10 @@ def _long_ago(span: Span) -> bool:
             return True
         if token.lower_ == "ago" and any(t.lower_ in LONG_AGO for t in token.subtree):
             return True
-        if token.lower_ in DECADES and token.head.lower_ == "in" and token.head.i > 0 and \
-                token.doc[token.head.i - 1].lower_ == "back":
-            return True  # "Back in the nineties this whole place flooded"
+        opening = token.head.i == span.start and token.lower_ != "day"  # not "In the day"
+        if (token.lower_ in DECADES or _long_gone_year(token)) and token.head.lower_ == "in" \
+                and (opening or token.head.i > 0 and token.doc[token.head.i - 1].lower_ == "back"):
+            return True  # "Back in the nineties this whole place flooded", "In 1985 ...""
         if token.lower_ == "used" and token.tag_ == "VBD" and any(
                 c.dep_ == "xcomp" for c in token.children):
             return True

@@ -737,6 +737,16 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "ur so cute, can I get a selfie with you",
     "I've got nothing to hide", "I've got nothing to complain about", "I've got a caught fish",
     "I need milk", "this place is insane",
+    "the dog slipped his lead but came straight back", "my parcel was delayed but it arrived today",
+    "our lad got lost for a minute but security found him straight away",
+    "my card was declined but it went through second time",
+    "the car wouldnt start this morning but my neighbour jump-started it",
+    "my brother in Australia has broken his leg, poor sod",
+    "the wife's sister can't find a job, she lives up north",
+    "my uncle back home can't use his phone, bless him",
+    "back in 1985 this whole place flooded", "in the 90s this car park was always full",
+    "I could murder a bacon sandwich", "I'm dead \U0001F480 that video is hilarious",
+    "my nan absolutely smashed it at bowling",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -747,7 +757,9 @@ def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: s
     "My feet hurt but the shopping was worth it", "I'm freezing but the coffee is lovely",
     "I left my shopping bags in the cinema and now they've gone.", "My son is poorly",
     "Car wouldn't start this morning", "my coat is too warm for in here",
-    "I'm drowning in paperwork",
+    "I'm drowning in paperwork", "I lost my keys but found my wallet",
+    "my parcel was delayed and it still hasn't arrived", "my son is lost in Manchester Arndale",
+    "my husband is stuck in Primark", "I dropped my phone and smashed it",
 ])
 def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
                                                      text: str) -> None:
