@@ -71,7 +71,11 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
-  overheat, drag, fray, sag]
+  overheat, drag, fray, sag, rub, pop, ice, mist, fog]
+
+# States of a thing that is wrong which WordNet 3.0 does not class so, added to its
+# (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
+wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
@@ -81,7 +85,7 @@ ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, sta
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
-  elated, ecstatic, overjoyed, cheap, affordable, reasonable, cute, adorable, gorgeous]
+  elated, ecstatic, overjoyed, cheap, affordable, reasonable, cute, adorable, gorgeous, ready]
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,
@@ -109,7 +113,8 @@ retractions: [forget it, forget that, forget i said anything, forget what i said
   scratch that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
   actually no, on second thought no, i'm not sure after all, not sure after all, don't tell people that,
   don't tell anyone that, dont tell people that, don't pass that on, don't repeat that, that was wrong,
-  i was wrong about that]
+  i was wrong about that, doesn't matter, does not matter, it doesn't matter, dont matter,
+  doesnt matter]
 
 # A glad word closing what was said ("..., bliss.", "..., phew!", "..., good times."): the
 # speaker is not in trouble. VADER's positive words count too; those that people also say
@@ -141,7 +146,8 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
 complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
-  diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted]
+  diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
+  embarrassing, mortifying]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,

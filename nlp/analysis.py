@@ -43,6 +43,7 @@ from apprentice.nlp.situations import (
     eased,
     given_me,
     misread_imperative,
+    missing_from,
     never_came,
     none_one_can,
     offered,
@@ -236,6 +237,11 @@ class SemanticAnalyser:
         self._laughter = re.compile(rf"\b(?:{laughs})\b", re.IGNORECASE)
         dismay = "|".join(re.escape(p) for p in sorted(self.lexicon.dismay, key=len, reverse=True))
         self._dismay_words = re.compile(rf"\b(?:{dismay})\b")
+        # A hedge after what was said ("because of the new washing powder I think").
+        hedges = "|".join(re.escape(p) for p in sorted(self.lexicon.softeners, key=len,
+                                                       reverse=True) if p.startswith("i "))
+        self._hedge_after = re.compile(rf"(?<=\w)[\s,]+(?:{hedges})\s*([.!?]*)\s*$",
+                                       re.IGNORECASE) if hedges else None
         asides = "|".join(re.escape(word) for word in sorted(self.lexicon.asides))
         self._asides = re.compile(rf"[\s,]*\b(?:{asides})\b", re.IGNORECASE) if asides else None
         # A term of address closing the utterance: after a comma, or one that is only that.
@@ -290,6 +296,11 @@ class SemanticAnalyser:
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = GROAN.sub("", self._laughter.sub("", TAG_QUESTION.sub(".", text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
+        hedge = self._hedge_after.search(untagged) if self._hedge_after else None
+        if hedge is not None and not re.search(
+                r"\b(?:do|did|does|would|should|could|can|will|why|what|how)\W*$",
+                untagged[:hedge.start()], re.IGNORECASE):  # not "what do I think"
+            untagged = untagged[:hedge.start()] + hedge.group(1)
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
         untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
@@ -302,6 +313,8 @@ class SemanticAnalyser:
             doc = self.nlp(unable)
         if (had := given_me(doc)) is not None:  # "These boots have given me a blister"
             doc = self.nlp(had)
+        if (gone := missing_from(doc)) is not None:  # "my purse isn't in my bag": missing
+            doc = self.nlp(gone)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):
@@ -428,6 +441,8 @@ class SemanticAnalyser:
             return None, None
         match_id, end = best
         kind = self.nlp.vocab.strings[match_id]
+        if kind == "no" and end - start == 1 and end < len(doc) and _none_of(doc[end]):
+            return None, None  # "no seats anywhere", "no one's coming": there is none
         if self._only_padding(doc, end, len(doc), kind):
             return kind, None
         # A one-word answer may run on ("yes by wearing a coat"); a longer set phrase must stop.
@@ -560,7 +575,8 @@ class SemanticAnalyser:
             return spliced
         # "I love this shop but the changing rooms are filthy": the trouble in a later clause,
         # after a good one only with a "but" ("Lovely day, sun's cracking the flags" is good).
-        good = any(t.lower_ in self.lexicon.good_states | self.lexicon.positive for t in span)
+        good = any(t.lower_ in self.lexicon.good_states | self.lexicon.positive
+                   and t.pos_ != "NOUN" for t in span)  # not "a fine on my card"
         contrast = any(t.lower_ in CONTRAST for t in span)
         if good and not contrast:
             return spliced
@@ -643,22 +659,25 @@ class SemanticAnalyser:
                 c.lower_ == "too" and c.dep_ == "advmod" and c.i < t.i and not (
                     t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
                 for t in head.subtree for c in t.children)  # "way too tight round the waist"
-            liked = head is not None and not complaint and not excess and (
+            liked = head is not None and not complaint and not excess and not any(
+                c.lower_ == "only" for c in head.children) and (  # "only work in one ear"
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or _warm_thing(main)  # "this coat's really warm"
-                or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" for c in head.children)
+                or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" and c.lemma_ not in VITAL
+                                                  for c in head.children)
                     and not self._device(main))  # not "The escalator has stopped moving"
-                or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING))  # "It stopped raining"
+                or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING  # "It stopped raining"
+                    and head.lemma_ not in VITAL))  # not "My rabbit's stopped eating"
             over = _over(main, clauses) or _long_ago(span) or _false_alarm(span) or \
                 _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
                 "i", "we") and any(self._none(c) for c in clauses if c is not main)
-            problem = kind != "question" and not liked and not over and \
-                main.subject not in NOBODY and (
+            problem = kind != "question" and not liked and not over and (
+                not _nobody(main) or shape == "problem") and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
                 or excess or unmet)
             maybe = kind != "question" and not problem and shape == "maybe" and \
@@ -678,6 +697,8 @@ class SemanticAnalyser:
             problem, over = False, True  # "My little one fell asleep in the buggy, bliss."
         elif coda == "ironic" and problem:
             problem, maybe = False, True  # "Lost my keys, brilliant.": ironic? Ask.
+        elif coda == "complaint" and not (liked or over or main.advice):
+            problem, complaint = kind != "question", True
         laughing = problem and self._laughter.search(text) is not None
         if laughing and main.subject in ("i", "we") and content is not None and \
                 content.key in DYING:  # "I'm dead lol": dying of laughter
@@ -744,15 +765,21 @@ class SemanticAnalyser:
 
     def _coda(self, span: Span) -> str | None:
         """ "glad" or "ironic" when a short glad remark closes what was said, after a comma
-        ("..., bliss.", "..., best day ever.", "..., love the buzz."); else None."""
+        ("..., bliss.", "..., best day ever.", "..., love the buzz."), "complaint" for a short
+        complaint ("..., so embarrassing"); else None."""
         commas = [t.i for t in span if t.text in (",", ";", "-")]
         if not commas:
             return None
         words = [t for t in span.doc[commas[-1] + 1:span.end] if not t.is_punct]
-        if not words or len(words) > 4 or any(t.dep_ == "neg" or t.lower_ in
-                                                   self.lexicon.negative for t in words):
+        if not words or len(words) > 4:
             return None
         said = {t.lower_ for t in words} | {t.lemma_.lower() for t in words}
+        if said & self.lexicon.complaint_words and not any(t.dep_ == "neg" for t in words):
+            return "complaint"  # "the dog has weed on the floor, so embarrassing"
+        if any(t.dep_ == "neg" or t.lower_ in self.lexicon.negative for t in words):
+            return None
+        if said >= {"thank", "god"} or said >= {"thank", "goodness"}:
+            return "glad"  # "he didn't turn up, thank god"
         if said & {"thanks", "thank", "cheers", "please", "help"}:
             return None  # "I'm freezing, thanks.", "..., please help."
         if said & self.lexicon.ironic:
@@ -771,6 +798,10 @@ class SemanticAnalyser:
         """ "There is no milk", "I have no money", "There's nowhere to sit": something needed
         is not there; with `negated`, "There aren't any trolleys left"."""
         head = clause.head
+        if head is not None and not negated and head.dep_ == "ROOT" and head.pos_ == "NOUN" \
+                and any(c.lower_ == "no" and c.dep_ == "det" for c in head.children):
+            # "no seats anywhere in the food market": said without a verb
+            return head.lower_ not in NO_FORMULA and head.lemma_.lower() not in self._troubles
         if head is None or head.lemma_ not in ("be", "have", "get") or clause.negated != negated:
             return False
         if negated:
@@ -786,6 +817,13 @@ class SemanticAnalyser:
                         v.dep_ == "advcl" and v.i > c.i and head.doc[c.i + 1].lower_ == "to"))
                     for v in (*c.children, *head.children)) for c in head.children):
             return True
+        if any(c.dep_ in ("dobj", "attr") and c.lower_ == "none" for c in head.children):
+            return True  # "the stall only takes cash and I've got none"
+        if head.lemma_ in ("have", "get") and any(
+                c.dep_ == "ccomp" and c.lower_ == "left" and any(
+                    n.dep_ == "nsubj" and any(d.lower_ == "no" for d in n.children)
+                    for n in c.children) for c in head.children):
+            return True  # "we've got no nappies left"
         # Not a trouble that is not there: "It's no trouble", "I've no complaints".
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
@@ -843,10 +881,20 @@ class SemanticAnalyser:
         umbrella on the bus") or a thing that keeps happening ("My phone keeps beeping") may be.
         """
         head, words = clause.head, self.lexicon
-        if head is None or clause.content is None or clause.subject in NOBODY:
-            return None  # "Nothing is missing", "Nobody got hurt"
+        if head is None or clause.content is None:
+            return None
+        if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
+            # but "no one's coming", "nothing in here fits me": no help, nothing that serves
+            return "problem" if head.lemma_ in UNSERVED and not clause.negated else None
+        if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and clause.subject in (
+                "i", "we") and _by_mistake(head):
+            return "problem"  # "I scanned the milk twice by accident"
+        if any(t.lower_ == "booked" and any(c.lower_ in ("fully", "up", "solid") for c in
+                                            t.children) for t in (head, *head.children)):
+            return "problem"  # "the ice rink is fully booked till 6"
         key = set(clause.content.key.split())
-        if "out" in key and clause.predicate in ("be", "run", "out"):
+        if "out" in key and (clause.predicate in ("be", "run", "out") or clause.predicate == "go"
+                             and "out of " in clause.content.phrase):  # "gone out of stock"
             return "problem"  # "out of order", "out of cash"
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
         if (key | said) & words.wrong_states and (  # "is missing" keys as "miss"
@@ -881,6 +929,11 @@ class SemanticAnalyser:
                                          for c in head.children) and clause.subject != "you":
             # "he needs a drink" is thirst; "I need a drink" may be a wish for one: ask
             return "maybe" if clause.subject in ("i", "we") else "problem"
+        if not clause.negated and clause.subject != "you" and not clause.advice and any(
+                t.lower_ == "instead" and t.i + 1 < len(t.doc) and t.doc[t.i + 1].lower_ == "of"
+                for t in head.subtree) and (head.tag_ in ("VBD", "VBN") or any(
+                    c.dep_ == "aux" and c.lemma_ == "have" for c in head.children)):
+            return "problem"  # "they've dyed my hair orange instead of blonde!!"
         if not clause.negated and clause.subject != "you" and any(
                 t.lower_ == "wrong" and t.dep_ == "amod"
                 for t in head.subtree):
@@ -890,10 +943,11 @@ class SemanticAnalyser:
         if head.lemma_ in ("have", "get") and clause.subject != "you" and _smeared(head):
             return "problem"  # "I've got gravy all down my new white trainers"
         if head.lemma_ == "get" and clause.subject != "you" and any(
-                c.dep_ == "dobj" for c in head.children) and any(
-                t.tag_ == "VBN" and t.lower_ in CAUGHT_UP and not (  # not "a caught fish"
+                c.dep_ in ("dobj", "ccomp") for c in head.children) and any(
+                t.tag_ in ("VBN", "JJ") and t.lower_ in CAUGHT_UP and not (  # "a caught fish"
                     t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
-            return "problem"  # "The dog's got his lead all tangled round the bench"
+            # "The dog's got his lead all tangled round the bench", "got a thorn stuck in ..."
+            return "problem"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
             subject.lemma_.lower() not in words.people and subject.lower_ not in words.people
@@ -917,6 +971,9 @@ class SemanticAnalyser:
                 head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move")
                 or head.lemma_ in words.mishaps or lemma in words.mishaps):
             return "problem"  # "Somebody took my trolley", "Somebody's dinged my door"
+        if thing and head.lemma_ in WORKING and not clause.negated and any(
+                c.lower_ == "only" for c in head.children):
+            return "problem"  # "my headphones only work in one ear"
         if thing and head.lemma_ == "come" and any(
                 c.dep_ in ("prt", "prep", "advmod", "acomp") and c.lower_ in COME_APART
                 for c in head.children):
@@ -1122,7 +1179,9 @@ def _smeared(head: Token) -> bool:
     """Something "all over" or "all down" one's things or body: a mess on them."""
     doc = head.doc
     return any(t.lower_ in ("over", "down") and t.i > head.i and doc[t.i - 1].lower_ == "all"
-               and t.i + 1 < len(doc) and doc[t.i + 1].tag_ == "PRP$" for t in head.subtree)
+               and any(w.tag_ == "PRP$" or w.lower_ in ("me", "us", "him", "her")
+                       for w in doc[t.i + 1:t.i + 5])  # "all down the back of my neck"
+               for t in head.subtree)
 
 
 # How a part leaves the thing it belongs to ("come off", "come undone").
@@ -1136,6 +1195,38 @@ MESSES = frozenset({"ice", "water", "sick", "vomit", "mud", "oil", "grease", "gl
 # What having nothing to do is no trouble ("I've got nothing to hide").
 UNBURDENED = frozenset({"hide", "lose", "fear", "complain", "worry", "say", "add", "prove",
                         "declare", "report", "apologise", "apologize", "regret"})
+# Nouns after "no" that make a set phrase, not a thing that is not there ("no worries").
+NO_FORMULA = frozenset({"thanks", "thank", "worries", "worry", "problem", "problems", "way",
+                        "idea", "chance", "bother", "rush", "clue", "need", "matter", "probs",
+                        "prob", "joke", "kidding", "fear", "sir", "mate", "love", "dear"})
+
+
+def _nobody(clause: Clause) -> bool:
+    """The clause is about no one or nothing ("Nobody got hurt", "no one's coming")."""
+    subject = clause.subject_token
+    return clause.subject in NOBODY or subject is not None and subject.lower_ == "one" and any(
+        c.lower_ == "no" for c in subject.children)
+
+
+def _none_of(token: Token) -> bool:
+    """The word after a leading "no" names what is not there ("no seats", "no one")."""
+    if token.lower_ in ("one", "body", "-"):
+        return token.lower_ != "-" and token.i + 1 < len(token.doc)
+    return token.pos_ in ("NOUN", "PROPN") and token.lower_ not in NO_FORMULA and \
+        token.lemma_.lower() not in NO_FORMULA and token.i + 1 < len(token.doc)
+
+
+# What nobody doing is a trouble ("no one's coming", "nothing fits me"); not how one feels
+# about others ("Nobody cares about me" is met with care, see nlp/safety.py).
+UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open"})
+
+
+def _by_mistake(head: Token) -> bool:
+    """ "by accident", "by mistake", "accidentally": done without meaning to."""
+    return any(c.lower_ in ("accidentally", "mistakenly") or c.lower_ == "by" and any(
+        o.lower_ in ("accident", "mistake") for o in c.children) for c in head.children)
+
+
 # How a thing got caught up in something ("got his lead all tangled").
 CAUGHT_UP = frozenset({"tangled", "knotted", "trapped", "wedged", "caught", "snagged", "jammed",
                        "stuck"})
@@ -1330,6 +1421,8 @@ DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", 
 CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager"})
 
 
+# What a living thing must keep doing ("my rabbit's stopped eating" is trouble).
+VITAL = frozenset({"eat", "drink", "breathe", "move", "feed", "wee", "pee", "poo", "walk"})
 # What one is, laughing ("I'm dead lol", "I'm dying 😂").
 DYING = frozenset({"dead", "die", "dying"})
 

@@ -361,7 +361,7 @@ def read_clause(clause_head: Token) -> Clause:
 def _out_of(head: Token) -> list[Token] | None:
     """The tokens of "out of X" after "be", "run" or "sell" ("out of order", "out of cash",
     "They've sold out of the trainers")."""
-    if head.lemma_ not in ("be", "run", "sell"):
+    if head.lemma_ not in ("be", "run", "sell", "go"):  # "gone out of stock"
         return None
     for out in head.children:
         if out.lower_ == "out" and out.dep_ in ("prep", "prt", "advmod", "acomp"):

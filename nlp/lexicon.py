@@ -158,6 +158,7 @@ class LexiconFile(Schema):
     glad: Words = ()
     female: Words = ()
     male: Words = ()
+    wrong_states: Words = ()
 
 
 class WordNetFile(Schema):
@@ -246,7 +247,8 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         positive=frozenset(rated.positive) if rated else frozenset(),
         degree=frozenset(doc.degree), dismay=doc.dismay, laughter=frozenset(doc.laughter),
         mishaps=(frozenset(derived.mishaps) if derived else frozenset()) | frozenset(doc.mishaps),
-        wrong_states=frozenset(derived.wrong_states) if derived else frozenset(),
+        wrong_states=(frozenset(derived.wrong_states) if derived else frozenset())
+        | frozenset(doc.wrong_states),
         people=(frozenset(derived.people) if derived else frozenset()) | frozenset(doc.kin),
         good_states=(frozenset(derived.good_states) if derived else frozenset())
         | frozenset(doc.glad),  # everyday good states the derived tables lack

@@ -79,7 +79,7 @@ def _result(clause: Clause, verbs: list[Token]) -> bool:
         return False
     words = lexicon()
     if subject is not None and subject.pos_ == "NOUN" and subject.lemma_.lower() not in \
-            words.people | words.pets | words.body:
+            words.people | words.pets | words.body and any(t.tag_ == "VBD" for t in verbs):
         return False  # "my ticket got wet": what happened to a thing, not how one ended up
     states = [c for c in head.children if c.dep_ in ("acomp", "oprd")]
     if any(c.dep_ in ("prep", "npadvmod") for t in (head, *states) for c in t.children):

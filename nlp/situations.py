@@ -82,8 +82,10 @@ def never_came(clause: Clause) -> bool:
         return False
     if head.tag_ == "VBD" and any(c.lower_ == "never" for c in head.children):
         return True
-    return head.tag_ == "VBN" and clause.negated and _phrasal(head) in ARRIVING and any(
-        c.lower_ in ("still", "yet") for c in head.subtree)
+    # "the school bus didn't turn up", "half the kids haven't turned up"
+    did = head.tag_ == "VB" and any(c.dep_ == "aux" and c.lemma_ == "do" and c.tag_ == "VBD"
+                                    for c in head.children)
+    return (head.tag_ == "VBN" or did) and clause.negated and _phrasal(head) in ARRIVING
 
 
 # What should come and has not yet ("still hasn't turned up", "hasn't arrived yet").
@@ -165,6 +167,28 @@ def none_one_can(doc: Doc) -> str | None:
         rest = " ".join(t.text for t in after)
         return f"{doc[:start].text_with_ws}{said} {rest}".strip() + \
             doc[max(t.i for t in none.head.subtree) + 1:].text_with_ws.rstrip()
+    return None
+
+
+def missing_from(doc: Doc) -> str | None:
+    """ "my purse isn't in my bag" said as "my purse is missing from my bag", or None: a thing
+    of one's own, or one asked for ("the book I reserved"), not where it should be."""
+    words = lexicon()
+    for be in doc:
+        subject = next((c for c in be.children if c.dep_ == "nsubj"), None)
+        neg = next((c for c in be.children if c.dep_ == "neg"), None)
+        where = next((c for c in be.children if c.dep_ == "prep" and c.lower_ in ("in", "on")
+                      and any(o.dep_ == "pobj" for o in c.children)), None)
+        if be.lemma_ != "be" or subject is None or neg is None or where is None or \
+                subject.pos_ != "NOUN" or subject.lemma_.lower() in words.people | words.pets:
+            continue
+        mine = any(d.lower_ in ("my", "our") for d in subject.children) or any(
+            c.dep_ == "relcl" and any(n.lower_ in ("i", "we") for n in c.children)
+            for c in subject.children)
+        if not mine:
+            continue
+        said = doc[:be.i].text_with_ws + ("are" if subject.tag_ == "NNS" else "is")
+        return f"{said} missing from {doc[where.i + 1:].text}"
     return None
 
 

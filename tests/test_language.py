@@ -746,7 +746,9 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "my uncle back home can't use his phone, bless him",
     "back in 1985 this whole place flooded", "in the 90s this car park was always full",
     "I could murder a bacon sandwich", "I'm dead \U0001F480 that video is hilarious",
-    "my nan absolutely smashed it at bowling",
+    "my nan absolutely smashed it at bowling", "no one got hurt", "nobody got hurt",
+    "my son isn't in school today", "the shop isn't on this floor", "the baby stopped crying",
+    "use the stairs instead of the lift", "I've booked a table",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -796,6 +798,19 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "we've got no one to look after the kids",
     "i need somewhere quiet to breastfeed and theres nowhere",
     "uber says 25 min wait and the surge pricing is insane rn",
+    "i've got a fine on my card and can't borrow anything", "blimey, my purse isn't in my bag",
+    "the book I reserved isn't on the shelf", "my prescription isn't ready and I've been waiting",
+    "they've dyed my hair orange instead of blonde!!", "the ice rink is fully booked till 6",
+    "got hair all down the back of my neck and it itches like mad", "my code is invalid",
+    "it's asking for age approval for paracetamol and no one's coming",
+    "I scanned the milk twice by accident", "our cat's food has gone out of stock everywhere",
+    "my rabbit's stopped eating", "the dog has weed on the floor, so embarrassing",
+    "got a thorn stuck in my thumb from the roses", "no seats anywhere in the food market",
+    "my burrito's gone everywhere, I've got sauce all over me", "nothing in here fits me",
+    "these stairs are really slippery", "my windscreen's iced up",
+    "half the kids haven't turned up to the party", "the balloons have all popped in the car",
+    "the school bus didn't turn up", "we've got no nappies left",
+    "my son's skates are rubbing his ankles", "the stall only takes cash and I've got none",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -845,6 +860,11 @@ def test_what_nobody_would_do_is_part_of_the_lack(analyser: SemanticAnalyser) ->
     held = analyser.analyse("I've got nobody to hold him").content
     talked = analyser.analyse("I've got nobody to talk to").content
     assert held and talked and held.key != talked.key and "hold" in held.key.split()
+
+
+@pytest.mark.parametrize("text", ["no worries", "no thanks", "no chance", "no, I'm fine"])
+def test_no_and_a_set_phrase_is_still_an_answer(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).kind == "no"
 
 
 @pytest.mark.parametrize("text", ["banana trampoline purple", "phone battery charger"])

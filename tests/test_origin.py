@@ -34,13 +34,14 @@ From the cold. | We walked all the way from the station. | Because the heating i
 Because it's raining outside. | I forgot to charge it last night.
 It must have fallen out of my pocket. | I might have left it on the bus.
 They've only got one till open. | She's teething, poor thing. | He's got a temperature.
-I think my ticket got wet and the machine can't read it. | My phone got wet in the rain."""
+I think my ticket got wet and the machine can't read it. | My phone got wet in the rain.
+because of the new washing powder I think"""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
 Then I'll be grumpy all day. | Because I have to walk home. | Because I'm cold.
 Because my feet get wet. | Because the shop will close. | He gets really grumpy.
-The film starts in five minutes."""
+The film starts in five minutes. | the little ones get trampled"""
 
 
 def _said(texts: str, relation: str) -> list[tuple[str, str]]:
