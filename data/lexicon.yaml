@@ -57,7 +57,7 @@ pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seag
 # Troubles of a place whose absence is good news ("There was no queue at the tills"), not a
 # lack of something needed ("There's no milk").
 hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem, rush, drama,
-  bother, trouble, charge, fee, pricing]
+  bother, trouble, charge, fee, pricing, line]
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").

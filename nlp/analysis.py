@@ -32,7 +32,7 @@ from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
-from apprentice.nlp.meaning import SWALLOWING
+from apprentice.nlp.meaning import DISPENSERS, SWALLOWING
 from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
 from apprentice.nlp.origin import happened_before, own_origin
 from apprentice.nlp.safety import Verdict, screen_for
@@ -42,6 +42,7 @@ from apprentice.nlp.situations import (
     dropped_subject,
     eased,
     given_me,
+    low_charge,
     misread_imperative,
     missing_from,
     never_came,
@@ -304,6 +305,7 @@ class SemanticAnalyser:
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
         untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
+        untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
@@ -923,8 +925,17 @@ class SemanticAnalyser:
             return "problem"  # "My son's just thrown up on his top"
         if head.lemma_ == "run" and any(t.lower_ in ("late", "behind") for t in head.subtree):
             return "problem"  # "The bus is running forty minutes late"
+        if clause.subject in DISPENSERS and "empty" in key:
+            return "problem"  # "the cash machine is empty"
+        if clause.subject in RUNNING_LOW and "low" in key:
+            return "problem"  # "my phone battery is low", "we're low on petrol" is a lack
+        if _long_wait(head):
+            return "problem"  # "the barber has a two hour wait", "the post office queue is ages"
         if self._urgent(clause):
             return "problem"  # "I need the loo", "The baby needs changing"
+        if clause.subject != "you" and (head.lemma_ == "struggle" or (
+                head.dep_ == "xcomp" and head.head.lemma_ == "struggle")):
+            return "problem"  # "I'll struggle to walk round the shops": all but can't
         if head.lemma_ == "need" and any(c.dep_ == "dobj" and c.lemma_ == "drink"
                                          for c in head.children) and clause.subject != "you":
             # "he needs a drink" is thirst; "I need a drink" may be a wish for one: ask
@@ -1221,6 +1232,26 @@ def _none_of(token: Token) -> bool:
 UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open"})
 
 
+# What one needs enough of ("my battery is low").
+RUNNING_LOW = frozenset({"battery", "charge", "petrol", "fuel", "credit", "signal", "ink",
+                         "data", "money", "cash", "gas"})
+# Waiting in a line, and how long it takes ("a two hour wait", "the queue is ages").
+WAITS = frozenset({"wait", "queue", "line", "delay", "waiting"})
+SPANS_OF_TIME = frozenset({"minute", "min", "mins", "minutes", "hour", "hours", "hr", "hrs"})
+AGES = frozenset({"ages", "forever", "miles", "massive", "mental", "insane", "crazy"})
+
+
+def _long_wait(head: Token) -> bool:
+    """A wait or queue said with how long it is: a number of minutes or hours, or "ages"."""
+    words = list(head.subtree)
+    if not any(t.lemma_.lower() in WAITS and t.pos_ == "NOUN" for t in words) or any(
+            t.lower_ in ("only", "just", "barely") for t in words):
+        return False  # not "the wait was only five minutes"
+    timed = any(t.lower_ in SPANS_OF_TIME and any(c.dep_ == "nummod" for c in t.children)
+                for t in words)
+    return timed or any(c.dep_ in ("attr", "acomp") and c.lower_ in AGES for c in head.children)
+
+
 def _by_mistake(head: Token) -> bool:
     """ "by accident", "by mistake", "accidentally": done without meaning to."""
     return any(c.lower_ in ("accidentally", "mistakenly") or c.lower_ == "by" and any(
@@ -1360,7 +1391,8 @@ GONE_FOR_GOOD = frozenset({"now", "away", "off", "completely", "finally", "total
 
 
 # Verbs of someone putting a trouble right ("Had a flat tyre but the AA sorted it").
-RESOLVING = frozenset({"sort", "fix", "repair", "solve", "mend"})
+RESOLVING = frozenset({"sort", "fix", "repair", "solve", "mend", "refill", "restock", "reset",
+                       "unblock", "unjam"})
 
 
 def _settled(head: Token) -> bool:

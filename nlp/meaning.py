@@ -88,6 +88,8 @@ def same_keys(key: str) -> list[str]:
         keys += _allergy(set(base))
         keys += _swallowed(set(base))
         keys += _had(set(base))
+        keys += _needed(set(base))
+        keys += _emptied(set(base))
         keys += _compound_ailment(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
@@ -184,6 +186,45 @@ def _had(words: set[str]) -> list[str]:
         return []
     return [" ".join(sorted(words - {"have"}))] if "have" in words and len(words) > 1 else \
         [_key(words, "have")]
+
+
+# What needing a thing says one is ("the dog needs a drink" is thirsty).
+NEEDS = {"drink": "thirsty", "food": "hungry", "sleep": "tired", "nap": "tired"}
+
+
+def _needed(words: set[str]) -> list[str]:
+    """ "my dog's desperate for a drink" says "the dog is thirsty", and back."""
+    if len(words) == 2 and "need" in words:
+        thing = next(iter(words - {"need"}))
+        return [NEEDS[thing]] if thing in NEEDS else []
+    if len(words) == 1:
+        return [_key({"need"}, thing) for thing, state in NEEDS.items() if state in words]
+    return []
+
+
+# Machines that give things out, and what they give ("the cash machine is empty").
+DISPENSERS = frozenset({"machine", "dispenser", "tank", "till"})
+STOCK = frozenset({"money", "water", "milk", "ticket", "paper", "soap", "change", "food", "drink",
+                   "snack", "left"})
+
+
+def _emptied(words: set[str]) -> list[str]:
+    """ "the ATM's got no cash in it" and "the cash machine has run out of money" say "the
+    cash machine is empty", and back."""
+    if not words & DISPENSERS:
+        return []
+    if "empty" in words:
+        rest = words - {"empty"}
+    elif "not" in words and words & {"have", "get"} or "out" in words:
+        rest = words - {"not", "have", "get", "out"} - STOCK
+    else:
+        return []
+    if not rest & DISPENSERS:
+        return []
+    # Each way of saying it, with or without what it gives out: the known key may be any.
+    ways = [{"empty"}] + [{*left, *said} for left in ([], *([s] for s in sorted(STOCK)))
+                          for said in (["out"], ["not", "have"], ["not", "get"])]
+    return [" ".join(sorted(rest | way)) for way in ways]
 
 
 def _swallowed(words: set[str]) -> list[str]:

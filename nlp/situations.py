@@ -19,6 +19,7 @@ tools/derive_valence.py from VADER), with a few everyday British senses in data/
 from __future__ import annotations
 
 import functools
+import re
 
 from spacy.tokens import Doc, Token
 
@@ -168,6 +169,21 @@ def none_one_can(doc: Doc) -> str | None:
         return f"{doc[:start].text_with_ws}{said} {rest}".strip() + \
             doc[max(t.i for t in none.head.subtree) + 1:].text_with_ws.rstrip()
     return None
+
+
+# "my phone's on 2 percent", "my battery is at 1%": how much charge is left.
+CHARGE_LEFT = re.compile(r"\b(my|our|his|her|the)\s+(phone|mobile|battery)(?:'s|\s+is|\s+s)\s+"
+                         r"(?:on|at|down\s+to)\s+(\d{1,3})\s*(?:%|percent|per\s+cent)",
+                         re.IGNORECASE)
+
+
+def low_charge(text: str) -> str | None:
+    """ "my phone is on 1%" said as "my phone battery is low" (at 20 percent or less), or None."""
+    match = CHARGE_LEFT.search(text)
+    if match is None or int(match.group(3)) > 20:
+        return None
+    what = "battery" if match.group(2).lower() == "battery" else "phone battery"
+    return f"{text[:match.start()]}{match.group(1)} {what} is low{text[match.end():]}"
 
 
 def missing_from(doc: Doc) -> str | None:

@@ -748,7 +748,9 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "I could murder a bacon sandwich", "I'm dead \U0001F480 that video is hilarious",
     "my nan absolutely smashed it at bowling", "no one got hurt", "nobody got hurt",
     "my son isn't in school today", "the shop isn't on this floor", "the baby stopped crying",
-    "use the stairs instead of the lift", "I've booked a table",
+    "use the stairs instead of the lift", "I've booked a table", "the wait was only five minutes",
+    "my phone is on 80%", "the prices are low", "the film starts in five minutes",
+    "the cash machine was empty but they've just refilled it", "the car park is empty",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -811,6 +813,9 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "half the kids haven't turned up to the party", "the balloons have all popped in the car",
     "the school bus didn't turn up", "we've got no nappies left",
     "my son's skates are rubbing his ankles", "the stall only takes cash and I've got none",
+    "I'll struggle to walk round the shops", "the barber has a two hour wait",
+    "the post office queue is ages", "the line at the chemist is massive",
+    "my phone is on 1% and I need it for my train ticket", "my phone battery is low",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -907,3 +912,20 @@ def test_someone_else_in_a_phrase_about_me_is_kept(analyser: SemanticAnalyser) -
     assert gerund(cause).startswith("her ") and "where you are" in gerund(cause)
     plain = analyser.analyse("he gets really grumpy").content
     assert plain is not None and not plain.subject
+
+
+def test_needing_a_drink_is_being_thirsty(analyser: SemanticAnalyser) -> None:
+    need = analyser.analyse("my dog's desperate for a drink").content
+    thirsty = analyser.analyse("the dog is really thirsty").content
+    assert need and thirsty and thirsty.key in same_keys(need.key)
+    assert need.key in same_keys(thirsty.key)
+    low = analyser.analyse("my phone's on 2 percent").content
+    assert low and low.key == analyser.analyse("my phone battery is low").content.key  # type: ignore[union-attr]
+
+
+def test_an_empty_machine_meets_one_out_of_what_it_gives(analyser: SemanticAnalyser) -> None:
+    keys = [analyser.analyse(t).content.key for t in (  # type: ignore[union-attr]
+        "the cash machine has run out of money", "the ATM's got no cash in it",
+        "the cash machine is empty")]
+    assert all(k in same_keys(other) for k in keys for other in keys if other != k)
+    assert analyser.analyse("the cash machine is empty").problem
