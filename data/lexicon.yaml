@@ -99,7 +99,8 @@ softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully,
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
-  miss, pal, buddy, bro, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady]
+  miss, pal, buddy, bro, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
+  poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,

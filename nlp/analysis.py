@@ -175,6 +175,8 @@ BARE_CONTRACTIONS = {
     "shes": "she's", "hes": "he's", "itll": "it'll", "youll": "you'll", "theyll": "they'll",
     "wouldve": "would've", "couldve": "could've", "shouldve": "should've", "aint": "ain't"
 }
+# A sound or an action written between asterisks ("I've got hiccups *hic*"): not words.
+ACTED = re.compile(r"\*[^*\s][^*]{0,30}\*")
 BARE = re.compile(r"\b(" + "|".join(BARE_CONTRACTIONS) + r")\b", re.IGNORECASE)
 # Emoji and other pictographs say how one feels, not what about: they are not words.
 PICTOGRAPHS = frozenset({"So", "Sk", "Co", "Cs"})
@@ -204,7 +206,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else
                    "" if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
     text = correct(BARE.sub(_with_apostrophe, text))
-    text = " ".join(text.split())
+    text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
         return text, False
     cut = text[:limit]

@@ -90,6 +90,10 @@ def same_keys(key: str) -> list[str]:
         keys += _had(set(base))
         keys += _needed(set(base))
         keys += _emptied(set(base))
+        keys += _long_queue(set(base))
+        keys += _spilt(set(base))
+        keys += _ran_out(set(base))
+        keys += _dead_battery(set(base))
         keys += _compound_ailment(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
@@ -190,10 +194,60 @@ def _had(words: set[str]) -> list[str]:
 
 # What needing a thing says one is ("the dog needs a drink" is thirsty).
 NEEDS = {"drink": "thirsty", "food": "hungry", "sleep": "tired", "nap": "tired"}
+# A queue by its other name, and the words for one that is too long.
+QUEUES = frozenset({"queue", "line"})
+LENGTHY = frozenset({"long", "massive", "huge", "enormous", "big", "ridiculous", "mega",
+                     "insane", "crazy", "mental"})
+# Drinks that spill: a spilt drink is the same mishap whatever the drink.
+DRINKS = frozenset({"drink", "coffee", "tea", "latte", "cappuccino", "coke", "juice", "water",
+                    "milk", "wine", "beer", "pop", "soda", "lemonade", "smoothie", "milkshake",
+                    "squash", "cola", "hot chocolate"})
+
+
+def _long_queue(words: set[str]) -> list[str]:
+    """ "the queue is massive" says "there's a really long queue" and "this line is so long"."""
+    queue, size = words & QUEUES, words & LENGTHY
+    if len(queue) != 1 or len(size) != 1:
+        return []
+    rest = words - queue - size
+    return [" ".join(sorted(rest | {q, s})) for q in QUEUES for s in LENGTHY]
+
+
+def _spilt(words: set[str]) -> list[str]:
+    """ "I spilt coffee on my shirt" says "I've spilled my latte all over my top"."""
+    if "spill" not in words or not words & DRINKS:
+        return []
+    rest = words - DRINKS
+    return [_key(rest, drink) for drink in sorted(DRINKS)]
+
+
+def _ran_out(words: set[str]) -> list[str]:
+    """ "I've run out of nappies" says "we haven't got any nappies left", and back."""
+    if "out" in words and len(words - {"out", "run"}) == 1:
+        thing = words - {"out", "run"}
+        return [_key(thing | set(said), "not") for said in (["have"], ["have", "left"],
+                                                           ["get", "left"])]
+    if "not" in words and words & {"have", "get"}:
+        thing = words - {"not", "have", "get", "left"}
+        return [_key(thing, "out"), _key(thing | {"run"}, "out")] if len(thing) == 1 else []
+    return []
+
+
+def _dead_battery(words: set[str]) -> list[str]:
+    """ "my phone's dead" says "my mobile's battery has run out" and "my phone battery is
+    flat", and back."""
+    for thing in ("phone", "car"):
+        ways = [{thing, "dead"}, {thing, "battery", "flat"}, {thing, "battery", "dead"},
+                {thing, "battery", "out", "run"}, {thing, "battery", "out"}]
+        if words in ways:
+            return [" ".join(sorted(way)) for way in ways if way != words]
+    return []
 
 
 def _needed(words: set[str]) -> list[str]:
     """ "my dog's desperate for a drink" says "the dog is thirsty", and back."""
+    if words == {"toilet", "use"} or words == {"need", "toilet"}:
+        return [_key({"toilet"}, "need" if "use" in words else "use")]  # "need to use the loo"
     if len(words) == 2 and "need" in words:
         thing = next(iter(words - {"need"}))
         return [NEEDS[thing]] if thing in NEEDS else []
@@ -232,7 +286,9 @@ def _swallowed(words: set[str]) -> list[str]:
     verbs = words & set(SWALLOWING)
     if not verbs or not words & {"card", "ticket"}:
         return []
-    return [_key(words - verbs, other) for other in SWALLOWING if other not in verbs]
+    plain = words - {"debit", "credit", "bank"}  # "my debit card" is "my card"
+    return [_key(set(kept) - verbs, other) for kept in {frozenset(words), frozenset(plain)}
+            for other in SWALLOWING if other not in verbs or kept != words]
 
 
 def _allergy(words: set[str]) -> list[str]:
@@ -247,6 +303,8 @@ def _allergy(words: set[str]) -> list[str]:
 def _aches(words: set[str]) -> list[str]:
     """ "my head hurts" as "I have a headache", and a known ache as its part hurting."""
     found: list[str] = []
+    said = {w for w in words if verb_lemma(w) in PAINS and w not in PAINS}  # "pounding"
+    words = words - said | {p for w in said if (p := verb_lemma(w)) is not None}
     if PAINS & words:
         pain = PAINS & words
         for part in words - pain - {"not"}:

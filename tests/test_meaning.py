@@ -71,7 +71,7 @@ def test_other_forms_of_the_same_words_are_the_same_key() -> None:
     assert "lift not work" in same_keys("broken lift") and "broken lift" in same_keys(
         "lift not work")
     assert same_keys("hungry") == ["food need"]  # needing food is being hungry, no other form
-    assert all("dead" in k for k in same_keys("dead phone"))
+    assert all("dead" in k or "battery" in k for k in same_keys("dead phone"))  # its battery
     assert "cold" not in same_keys("cold get")  # getting cold is not being cold
     assert "cancel training" not in same_keys("cancel train")  # a noun is no verb form
 
@@ -144,10 +144,11 @@ def test_a_known_problem_without_a_solution_is_only_checked(
 
 def test_kin_of_a_known_problem_is_offered_on_that_condition(
         talk: Conversation, kb: KnowledgeBase) -> None:
-    talk.meet("Ruth").script("Oops, I spilled coffee all over my shirt.", "It'll stain.", "Yes",
-                             "Rinse it with cold water straight away.")
-    check = talk.meet("Jamal", day=2).say("Damn, I just spilt tea down my top.")
-    assert check.acts == CHECKED and "rinse it with cold water" in check.text
+    # (A spilt drink is one mishap whatever the drink: "spilt tea" meets "spilt coffee" unasked.)
+    talk.meet("Ruth").script("Oh no, I've run out of coffee.", "I'll be grumpy all day.", "Yes",
+                             "Buy some at the café upstairs.")
+    check = talk.meet("Jamal", day=2).say("Damn, I've run out of tea.")
+    assert check.acts == CHECKED and "buy some at the café upstairs" in check.text
     assert talk.say("No.").acts == ("ask_why",)  # a no: a problem of its own, asked about
     assert kb.equivalences() == []
 
@@ -306,3 +307,19 @@ def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> No
     assert "cold have" in same_keys("catch cold") and "cold have" not in same_keys("cold get")
     assert "cough have" in same_keys("cough")  # "this cough" is one had
     assert "broken phone screen" in same_keys("phone screen smash")
+
+
+@pytest.mark.parametrize(("known", "said"), [
+    ("nappy out", "have left nappy not"), ("dead phone", "battery out phone run"),
+    ("massive queue", "line long"), ("coffee spill", "latte spill"),
+    ("need toilet", "toilet use"), ("card cash machine swallow", "card cash debit eat machine"),
+    ("battery car flat", "car dead"), ("have headache", "head pounding"),
+])
+def test_the_same_trouble_in_other_words_is_one_key_away(known: str, said: str) -> None:
+    assert known in same_keys(said), said
+
+
+def test_other_troubles_stay_apart() -> None:
+    assert "coffee spill" not in same_keys("phone drop")
+    assert "long queue" not in same_keys("long wait")
+    assert "dead phone" not in same_keys("dead car")
