@@ -98,6 +98,9 @@ def consider_problem(talk: Talk) -> Outcome:
         return talk.suggest(reasoning.suggestion)
     if reasoning.unsolved:
         return _ask_known(talk, problem, reasoning.unsolved[0])
+    beside = _known_beside(talk)
+    if beside is not None:  # "my shoes have rubbed and I've got a blister": the blister
+        return beside
     # What it leads to, or where it came from, said in the same sentence.
     consequence = talk.turn.analysis.consequence
     origin = talk.turn.analysis.came_from if consequence is None else None
@@ -122,6 +125,19 @@ def consider_problem(talk: Talk) -> Outcome:
         talk.slots.cause, talk.slots.relation = cause, ORIGIN
         return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(origin)})
     return Outcome("new", {"problem": gerund(problem.shown)})
+
+
+def _known_beside(talk: Talk) -> Outcome | None:
+    """A suggestion for another trouble said beside the main one, when one is known."""
+    for other in talk.turn.analysis.others:
+        concept = talk.meant(other) or other
+        if talk.screened(talk.part(concept)) is not None:
+            talk.declined = None
+            continue
+        reasoning = talk.reason_about(concept.key)
+        if reasoning.suggestion is not None:
+            return talk.suggest(reasoning.suggestion)
+    return None
 
 
 @action("consider_statement", "suggest", "known", "activity", "statement", "check",

@@ -122,6 +122,9 @@ class Analysis:
     came_from: Concept | None = None  # "My feet hurt after all this walking": its own origin
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
     offer: bool = False  # "The first aid point has got tweezers": a place with what helps
+    # The other troubles said beside the main one ("my shoes have rubbed and I've got a
+    # blister": a blister), met when the main one is not known.
+    others: tuple[Concept, ...] = ()
     maybe_problem: bool = False  # it may be a problem: the robot asks whether it is
     laughing: bool = False  # said with laughter ("haha"): asked about even when known
     jesting: bool = False  # laughter or an eye-roll in it ("Become a fish 😂"): no way to solve it
@@ -567,6 +570,25 @@ class SemanticAnalyser:
 
     def _statement(self, text: str, doc: Doc, span: Span, answer: str | None,
                    tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
+        """The statement, with the other troubles said beside its main one."""
+        main = self._main_statement(text, doc, span, answer, tokens, truncated)
+        if not (main.problem or main.lack) or main.content is None or main.kind != "statement":
+            return main
+        heads = _clause_heads(span)
+        if len(heads) < 2:
+            return main
+        others: list[Concept] = []
+        for first in range(len(heads)):
+            other = self._reading(text, doc, span, answer, tokens, truncated, True, first)
+            ahead = other.modality in ("will", "would", "might", "could", "may")  # leads to
+            if (other.problem or other.lack) and not other.over and not ahead and \
+                    other.content is not None and other.content.key != main.content.key and \
+                    other.content not in others:
+                others.append(other.content)
+        return replace(main, others=tuple(others)) if others else main
+
+    def _main_statement(self, text: str, doc: Doc, span: Span, answer: str | None,
+                        tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
         """The statement read with a clause spliced on before a comma first ("I've lost my
         boy, he was right here"); when that shows no problem, as the parser hung it."""
         spliced = self._reading(text, doc, span, answer, tokens, truncated, spliced=True)

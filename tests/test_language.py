@@ -929,3 +929,10 @@ def test_an_empty_machine_meets_one_out_of_what_it_gives(analyser: SemanticAnaly
         "the cash machine is empty")]
     assert all(k in same_keys(other) for k in keys for other in keys if other != k)
     assert analyser.analyse("the cash machine is empty").problem
+
+
+def test_other_troubles_beside_the_main_one_are_kept(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("my shoes have rubbed and I've got a blister on my foot")
+    assert [o.key for o in a.others] == ["blister have"]
+    assert analyser.analyse("I'm freezing and I'll get ill").others == ()  # what it leads to
+    assert analyser.analyse("I'm freezing").others == ()
