@@ -108,8 +108,10 @@ def _broken(words: set[str]) -> list[str]:
     if {"not", "work"} <= words:
         return [_key(words - {"not", "work"}, "broken")]
     for thing, failing in NOT_WORKING.items():
-        if thing in words and words & failing:
-            return [_key(words - failing | {"not"}, "work")]
+        if thing in words and words & failing:  # "the card machine keeps rejecting my card"
+            rest = words - failing - {"machine", "reader"}
+            return [_key(rest | {"not"}, "work"), _key(words - failing | {"not"}, "work"),
+                    *(_key(rest, other) for other in sorted(failing))]
     return []
 
 
@@ -117,7 +119,8 @@ def _broken(words: set[str]) -> list[str]:
 _SERVICES = frozenset({"down", "off"})
 NOT_WORKING = {"wifi": _SERVICES, "internet": _SERVICES, "network": _SERVICES,
                "app": _SERVICES, "website": _SERVICES, "system": _SERVICES,
-               "card": frozenset({"declined", "rejected", "refused"})}
+               "card": frozenset({"declined", "rejected", "refused", "decline", "reject",
+                                  "refuse"})}
 
 
 def _participle(word: str) -> bool:
@@ -161,7 +164,10 @@ def _unstoppable(words: set[str]) -> list[str]:
 def _smashed(words: set[str]) -> list[str]:
     """ "I smashed my phone screen" says "my phone screen is broken"."""
     breaking = words & BREAKING
-    return [_key(words - breaking, "broken")] if breaking and len(words) > 1 else []
+    if not breaking or len(words) < 2:
+        return []
+    rest = words - breaking  # "my phone screen is cracked" says "I smashed my phone screen"
+    return [_key(rest, "broken")] + [_key(rest, other) for other in sorted(BREAKING - breaking)]
 
 
 def _compound_ailment(words: set[str]) -> list[str]:
@@ -239,6 +245,8 @@ def _dead_battery(words: set[str]) -> list[str]:
     for thing in ("phone", "car"):
         ways = [{thing, "dead"}, {thing, "battery", "flat"}, {thing, "battery", "dead"},
                 {thing, "battery", "out", "run"}, {thing, "battery", "out"}]
+        if thing == "phone":  # "my battery is on 2 percent": low is a phone's
+            ways += [{"phone", "battery", "low"}, {"battery", "low"}]
         if words in ways:
             return [" ".join(sorted(way)) for way in ways if way != words]
     return []

@@ -314,6 +314,8 @@ def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> No
     ("massive queue", "line long"), ("coffee spill", "latte spill"),
     ("need toilet", "toilet use"), ("card cash machine swallow", "card cash debit eat machine"),
     ("battery car flat", "car dead"), ("have headache", "head pounding"),
+    ("card declined", "card machine reject"), ("phone screen smash", "cracked phone screen"),
+    ("dead phone", "battery low"),
 ])
 def test_the_same_trouble_in_other_words_is_one_key_away(known: str, said: str) -> None:
     assert known in same_keys(said), said
