@@ -46,6 +46,11 @@ kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmu
 female: [she, her, wife, daughter, mum, mam, mammy, mom, mother, ma, nan, nana, nanny, gran,
   granny, grandma, grandmother, sister, girlfriend, aunt, auntie, niece, girl, lass, missus,
   stepmum, lady, woman]
+# Children, for whom the one spoken to does what helps ("you should ask at the desk", not
+# "your son should").
+young: [son, daughter, kid, kids, child, children, baby, babies, toddler, toddlers, boy, girl,
+  boys, girls, twins, grandson, granddaughter, grandkids, grandchildren, one, ones, wean, bairn,
+  bairns, kiddo, kiddies, lad, lass, little, nipper, tot, tots]
 male: [he, him, husband, son, dad, da, daddy, father, pa, grandad, granddad, grandpa,
   grandfather, brother, boyfriend, uncle, nephew, boy, lad, fella, bloke, stepdad, man, hubby]
 

@@ -373,10 +373,11 @@ def done_for(solution: str, person: str | None) -> tuple[str, str]:
     A way done to someone ("give him a banana") is done by the one spoken to: for their own
     problem to themselves ("give yourself a banana"), for a daughter to her ("give her a
     banana"). Any other way is done by the one the problem is about ("your husband should
-    eat something")."""
+    eat something"), unless that is a child ("you should ask at the desk" for a son)."""
     words = solution.split()
     if not any(w.lower() in DONE_TO for w in words):
-        return (addressed(person) if person else "you"), solution
+        young = person is not None and person.split()[-1].lower() in lexicon().young
+        return (addressed(person) if person and not young else "you"), solution
     gender = "self" if person is None else _gender(person)
     said = []
     for i, word in enumerate(words):

@@ -75,6 +75,7 @@ class Lexicon:
     failures: frozenset[str] = frozenset()
     female: frozenset[str] = frozenset()  # "my daughter" is "her"
     male: frozenset[str] = frozenset()  # "my son" is "him"
+    young: frozenset[str] = frozenset()  # "my son": the one spoken to does what helps
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
     wrong_states: frozenset[str] = frozenset()
@@ -158,6 +159,7 @@ class LexiconFile(Schema):
     glad: Words = ()
     female: Words = ()
     male: Words = ()
+    young: Words = ()
     wrong_states: Words = ()
 
 
@@ -258,7 +260,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
         pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
         failures=frozenset(doc.failures), female=frozenset(doc.female),
-        male=frozenset(doc.male),
+        male=frozenset(doc.male), young=frozenset(doc.young),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
         relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),

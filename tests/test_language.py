@@ -895,6 +895,7 @@ def test_her_is_told_apart_as_object_or_owner() -> None:
     assert done_for("change her nappy", "my son") == ("you", "change his nappy")
     assert done_for("give her a bottle", "my son") == ("you", "give him a bottle")
     assert done_for("eat something", "my husband") == ("your husband", "eat something")
+    assert done_for("ask at the desk", "my little girl") == ("you", "ask at the desk")
 
 
 def test_a_thing_one_has_not_got_is_one_that_is_not_there(analyser: SemanticAnalyser) -> None:
