@@ -67,6 +67,9 @@ ENDING = frozenset({"stop", "quit", "end", "finish", "cease"})
 # Verbs of a thing doing its job: negated, it is broken ("The heating isn't working").
 WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run", "print",
                      "connect", "respond", "flush", "move"})
+# What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
+# said of a person it is a choice ("I'm not taking the bus").
+SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense"})
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
 # Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
 TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
@@ -654,7 +657,8 @@ class SemanticAnalyser:
                    and not self._reluctant(span)) or never_came(main)  # "never turned up"
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
-            main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True))))
+            main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True) or (
+                main.head.lemma_ in SERVING and self._device(main)))))
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
             "allow", "permit") and main.subject not in ("you",) and bool(
