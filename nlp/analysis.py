@@ -957,6 +957,13 @@ class SemanticAnalyser:
             return "problem"  # "the cash machine is empty"
         if clause.subject in RUNNING_LOW and "low" in key:
             return "problem"  # "my phone battery is low", "we're low on petrol" is a lack
+        felt = _felt_state(head)
+        if felt is not None and clause.subject != "you" and not clause.negated and \
+                felt.lower_ not in words.good_states | words.positive:
+            # "he's feeling really shaky", "I feel a bit wobbly": how one feels, not well
+            strong = clause.intensified or any(c.lower_ in words.intensifiers and c.i < felt.i
+                                               for c in felt.children)
+            return "problem" if strong or felt.lower_ in words.negative else "maybe"
         if _long_wait(head):
             return "problem"  # "the barber has a two hour wait", "the post office queue is ages"
         if self._urgent(clause):
@@ -1267,6 +1274,15 @@ RUNNING_LOW = frozenset({"battery", "charge", "petrol", "fuel", "credit", "signa
 WAITS = frozenset({"wait", "queue", "line", "delay", "waiting"})
 SPANS_OF_TIME = frozenset({"minute", "min", "mins", "minutes", "hour", "hours", "hr", "hrs"})
 AGES = frozenset({"ages", "forever", "miles", "massive", "mental", "insane", "crazy"})
+
+
+def _felt_state(head: Token) -> Token | None:
+    """The adjective of "I feel X" / "he's feeling X", or None."""
+    if head.pos_ == "ADJ" and head.dep_ == "acomp" and head.head.lemma_ == "feel":
+        return head
+    if head.lemma_ == "feel":
+        return next((c for c in head.children if c.dep_ == "acomp" and c.pos_ == "ADJ"), None)
+    return None
 
 
 def _long_wait(head: Token) -> bool:

@@ -816,6 +816,7 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "my son's skates are rubbing his ankles", "the stall only takes cash and I've got none",
     "I'll struggle to walk round the shops", "the barber has a two hour wait",
     "the parking machine isn't accepting cards", "the shop isn't taking returns",
+    "excuse me, my husband's diabetic and he's feeling really shaky", "I feel so weird",
     "the post office queue is ages", "the line at the chemist is massive",
     "my phone is on 1% and I need it for my train ticket", "my phone battery is low",
 ])
@@ -939,3 +940,11 @@ def test_other_troubles_beside_the_main_one_are_kept(analyser: SemanticAnalyser)
     assert [o.key for o in a.others] == ["blister have"]
     assert analyser.analyse("I'm freezing and I'll get ill").others == ()  # what it leads to
     assert analyser.analyse("I'm freezing").others == ()
+
+
+@pytest.mark.parametrize("text", ["I feel shaky", "I feel odd"])
+def test_feeling_a_way_not_known_as_good_is_asked_about(analyser: SemanticAnalyser,
+                                                         text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.maybe_problem and not a.problem, text
+    assert not analyser.analyse("I feel great").maybe_problem
