@@ -915,7 +915,10 @@ class SemanticAnalyser:
             return None
         if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
-            return "problem" if head.lemma_ in UNSERVED and not clause.negated else None
+            helping = head.lemma_ in UNSERVED or any(  # "nobody here can help"
+                t.lemma_ in ("help", "serve", "answer") and t.pos_ == "VERB"
+                for t in head.subtree)
+            return "problem" if helping and not clause.negated else None
         if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and clause.subject in (
                 "i", "we") and _by_mistake(head):
             return "problem"  # "I scanned the milk twice by accident"
@@ -1259,7 +1262,8 @@ def _none_of(token: Token) -> bool:
     if token.lower_ in ("one", "body", "-"):
         return token.lower_ != "-" and token.i + 1 < len(token.doc)
     return token.pos_ in ("NOUN", "PROPN") and token.lower_ not in NO_FORMULA and \
-        token.lemma_.lower() not in NO_FORMULA and token.i + 1 < len(token.doc)
+        token.lemma_.lower() not in NO_FORMULA and (token.i + 1 < len(token.doc) or
+                                                    token.tag_ == "NNS")  # "no seats"
 
 
 # What nobody doing is a trouble ("no one's coming", "nothing fits me"); not how one feels

@@ -751,7 +751,7 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "use the stairs instead of the lift", "I've booked a table", "the wait was only five minutes",
     "my phone is on 80%", "the prices are low", "the film starts in five minutes",
     "the cash machine was empty but they've just refilled it", "the car park is empty",
-    "I'm not taking the bus today", "I'm not taking any chances",
+    "I'm not taking the bus today", "I'm not taking any chances", "Nobody needs help",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -817,6 +817,7 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "I'll struggle to walk round the shops", "the barber has a two hour wait",
     "the parking machine isn't accepting cards", "the shop isn't taking returns",
     "excuse me, my husband's diabetic and he's feeling really shaky", "I feel so weird",
+    "no seats", "nobody here can help",
     "the post office queue is ages", "the line at the chemist is massive",
     "my phone is on 1% and I need it for my train ticket", "my phone battery is low",
 ])
