@@ -388,10 +388,9 @@ SPEAKER = frozenset({"i", "me", "my", "myself", "we", "us", "our"})
 
 
 def _other_than_me(subject: Token | None, tokens: Sequence[Token]) -> list[Token]:
-    """The pronoun of someone else kept with a phrase that names the speaker: "she won't know
-    where I am" is about her, said back as "her not knowing where you are"."""
-    if subject is None or subject.lower_ not in ("he", "she", "they") or not any(
-            t.lower_ in SPEAKER for t in tokens):
+    """The pronoun of someone else kept with the phrase: "she won't sleep" is about her, said
+    back as "her not sleeping" ("it", "I" and "you" are not kept)."""
+    if subject is None or subject.lower_ not in ("he", "she", "they") or not tokens:
         return []
     return [subject]
 

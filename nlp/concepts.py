@@ -226,7 +226,8 @@ def _names_companion(words: Sequence[str]) -> bool:
     companions = _companions()
     return any(w.lower().removesuffix("'s") in companions or w.lower() in companions
                for w in words) or (len(words) == 1 and words[0][:1].isupper()) or \
-        _little_one([w.lower() for w in words])
+        _little_one([w.lower() for w in words]) or [w.lower() for w in words] in (
+            ["he"], ["she"], ["they"])  # "she won't sleep": someone with the speaker
 
 
 def owner(concept: Concept) -> str | None:
@@ -387,6 +388,15 @@ def done_for(solution: str, person: str | None) -> tuple[str, str]:
             role = "object" if not after or after in DETERMINERS else "owner"
         said.append(PRONOUNS[gender][role] if role else word)
     return "you", " ".join(said)
+
+
+def said_of(text: str, person: str | None) -> str:
+    """A phrase that opens with someone else ("her not sleeping") said of the one the problem
+    is about now: of a son "him not sleeping", of oneself "not sleeping"."""
+    first, _, rest = text.partition(" ")
+    if first not in ("him", "her", "them") or not rest:
+        return text
+    return rest if person is None else f"{PRONOUNS[_gender(person)]['object']} {rest}"
 
 
 def _gender(person: str) -> str:

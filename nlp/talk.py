@@ -16,7 +16,7 @@ from typing import Protocol
 from apprentice.knowledge.errors import Declined, KnowledgeError, RuleError
 from apprentice.knowledge.records import CONSEQUENCE, Concept, Teaching, TripleRecord
 from apprentice.nlp.analysis import Analysis
-from apprentice.nlp.concepts import base, done_for, general, gerund
+from apprentice.nlp.concepts import base, done_for, general, gerund, said_of
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.meaning import close_keys, same_keys
 from apprentice.nlp.safety import Verdict, poisons_pet
@@ -259,7 +259,7 @@ class Talk:
         self.slots.rejected = rejected
         person = self._turn.analysis.person if self._turn is not None else None
         you, solution = done_for(base(suggestion.solution), person)
-        return Outcome("suggest", {"cause": gerund(suggestion.cause),
+        return Outcome("suggest", {"cause": said_of(gerund(suggestion.cause), person),
                                    "relation": suggestion.triple.relation,
                                    "solution": solution, "you": you},
                        (suggestion.triple.problem, suggestion.cause, suggestion.solution,

@@ -6,7 +6,7 @@ import pytest
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.analysis import SemanticAnalyser
-from apprentice.nlp.concepts import base, done_for, effect, general, gerund
+from apprentice.nlp.concepts import base, done_for, effect, general, gerund, said_of
 from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.events import classify
 from apprentice.nlp.meaning import same_keys
@@ -704,7 +704,8 @@ def test_a_noun_heading_no_list_stays_a_noun(analyser: SemanticAnalyser) -> None
 
 def test_verbs_keyed_and_said_by_their_lemma(analyser: SemanticAnalyser) -> None:
     trod = analyser.analyse("he trod on some broken glass by the bins").content
-    assert trod and trod.key == "tread" and gerund(trod) == "treading"
+    assert trod and trod.key == "tread" and gerund(general(trod)) == "treading"
+    assert gerund(trod) == "him treading"  # who it is about, said back with it
     vinegar = analyser.analyse("Pour some vinegar on it.").content
     assert vinegar and "rain" not in vinegar.key.split()
     assert analyser.analyse("It's pouring outside").content.key == "rain"  # type: ignore[union-attr]
@@ -916,7 +917,9 @@ def test_someone_else_in_a_phrase_about_me_is_kept(analyser: SemanticAnalyser) -
     cause = next(c for c in (a.content, a.consequence) if c is not None)
     assert gerund(cause).startswith("her ") and "where you are" in gerund(cause)
     plain = analyser.analyse("he gets really grumpy").content
-    assert plain is not None and not plain.subject
+    assert plain is not None and gerund(plain) == "him getting grumpy"
+    assert said_of(gerund(plain), "my daughter") == "her getting grumpy"
+    assert said_of(gerund(plain), None) == "getting grumpy"
 
 
 def test_needing_a_drink_is_being_thirsty(analyser: SemanticAnalyser) -> None:
