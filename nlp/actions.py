@@ -128,12 +128,10 @@ def consider_problem(talk: Talk) -> Outcome:
 
 
 def _known_beside(talk: Talk) -> Outcome | None:
-    """A suggestion for another trouble said beside the main one, when one is known."""
+    """A suggestion for another trouble said beside the main one, when one is known (the
+    utterance was screened with the main one)."""
     for other in talk.turn.analysis.others:
         concept = talk.meant(other) or other
-        if talk.screened(talk.part(concept)) is not None:
-            talk.declined = None
-            continue
         reasoning = talk.reason_about(concept.key)
         if reasoning.suggestion is not None:
             return talk.suggest(reasoning.suggestion)

@@ -181,6 +181,9 @@ BARE_CONTRACTIONS = {
     "shes": "she's", "hes": "he's", "itll": "it'll", "youll": "you'll", "theyll": "they'll",
     "wouldve": "would've", "couldve": "could've", "shouldve": "should've", "aint": "ain't"
 }
+# Words that make "I think" after them part of a question ("what do I think").
+ASKING_END = re.compile(r"\b(?:do|did|does|would|should|could|can|will|why|what|how)\W*$",
+                        re.IGNORECASE)
 # A sound or an action written between asterisks ("I've got hiccups *hic*"): not words.
 ACTED = re.compile(r"\*[^*\s][^*]{0,30}\*")
 BARE = re.compile(r"\b(" + "|".join(BARE_CONTRACTIONS) + r")\b", re.IGNORECASE)
@@ -279,9 +282,10 @@ class SemanticAnalyser:
         if any(ch in LAUGHING_EMOJI or ch in EYE_ROLL for ch in text) or \
                 self._laughter.search(text):
             analysis = replace(analysis, jesting=True)
-        if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text) and \
-                _dying_of_laughter(analysis):  # "I'm dead 💀 that video is hilarious"
-            return replace(analysis, problem=False, content=None, laughing=False)
+        if analysis.jesting and (analysis.problem or analysis.maybe_problem) and \
+                _dying_of_laughter(analysis):  # "I'm dead lol", "I'm dead 💀 that video is ..."
+            return replace(analysis, problem=False, maybe_problem=False, content=None,
+                           laughing=False)
         if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
             # "The new ride is insane 😂": a joke? Asked about, as after "haha".
             return replace(analysis, problem=False, maybe_problem=True, laughing=True)
@@ -306,9 +310,7 @@ class SemanticAnalyser:
         untagged = GROAN.sub("", self._laughter.sub("", TAG_QUESTION.sub(".", text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
         hedge = self._hedge_after.search(untagged) if self._hedge_after else None
-        if hedge is not None and not re.search(
-                r"\b(?:do|did|does|would|should|could|can|will|why|what|how)\W*$",
-                untagged[:hedge.start()], re.IGNORECASE):  # not "what do I think"
+        if hedge is not None and not ASKING_END.search(untagged[:hedge.start()]):
             untagged = untagged[:hedge.start()] + hedge.group(1)
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
@@ -730,10 +732,7 @@ class SemanticAnalyser:
         elif coda == "complaint" and not (liked or over or main.advice):
             problem, complaint = kind != "question", True
         laughing = problem and self._laughter.search(text) is not None
-        if laughing and main.subject in ("i", "we") and content is not None and \
-                content.key in DYING:  # "I'm dead lol": dying of laughter
-            problem, laughing, content = False, False, None
-        elif laughing and main.head is not None and any(
+        if laughing and main.head is not None and any(
                 c.dep_ == "prep" and c.lower_ == "for" for t in (main.head, *main.head.children)
                 if t.dep_ in ("acomp", "ROOT") or t == main.head for c in t.children):
             # "I'm so hungry for a bargain, haha.": hungry in a manner of speaking, no concept

@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from collections.abc import Sequence
 from dataclasses import dataclass, field
 
 from spacy.tokens import Token
@@ -342,7 +341,7 @@ def read_clause(clause_head: Token) -> Clause:
             tokens = [t for t in tokens if t != target]
             target = next(t for t in reversed(tokens) if t.pos_ in ("NOUN", "PROPN", "PRON")) \
                 if any(t.pos_ in ("NOUN", "PROPN", "PRON") for t in tokens) else tokens[-1]
-        about = (_subject_phrase(subject_token) or _other_than_me(subject_token, tokens)) \
+        about = (_subject_phrase(subject_token) or _someone_else(subject_token)) \
             if target is content_head else []
         content = concept_from(target, tokens, about)
         surface = " ".join(t.text for t in [*about, *tokens])
@@ -383,16 +382,10 @@ def _shared_subject(clause_head: Token) -> Token | None:
                 None)
 
 
-# Words of the speaker inside a phrase ("where I am", "about me").
-SPEAKER = frozenset({"i", "me", "my", "myself", "we", "us", "our"})
-
-
-def _other_than_me(subject: Token | None, tokens: Sequence[Token]) -> list[Token]:
+def _someone_else(subject: Token | None) -> list[Token]:
     """The pronoun of someone else kept with the phrase: "she won't sleep" is about her, said
     back as "her not sleeping" ("it", "I" and "you" are not kept)."""
-    if subject is None or subject.lower_ not in ("he", "she", "they") or not tokens:
-        return []
-    return [subject]
+    return [subject] if subject is not None and subject.lower_ in ("he", "she", "they") else []
 
 
 def _subject_phrase(subject: Token | None) -> list[Token]:

@@ -377,7 +377,7 @@ def done_for(solution: str, person: str | None) -> tuple[str, str]:
     eat something"), unless that is a child ("you should ask at the desk" for a son)."""
     words = solution.split()
     if not any(w.lower() in DONE_TO for w in words):
-        young = person is not None and person.split()[-1].lower() in lexicon().young
+        young = person is not None and _last_word(person) in lexicon().young
         return (addressed(person) if person and not young else "you"), solution
     gender = "self" if person is None else _gender(person)
     said = []
@@ -399,10 +399,14 @@ def said_of(text: str, person: str | None) -> str:
     return rest if person is None else f"{PRONOUNS[_gender(person)]['object']} {rest}"
 
 
+def _last_word(person: str) -> str:
+    """The word that names the person ("daughter" in "my little daughter")."""
+    return person.split()[-1].lower() if person.split() else ""
+
+
 def _gender(person: str) -> str:
     """ "female" or "male" for "my daughter" or "he"; "someone" when the words do not say."""
-    last = person.split()[-1].lower() if person.split() else ""
-    words = lexicon()
+    last, words = _last_word(person), lexicon()
     return "female" if last in words.female else "male" if last in words.male else "someone"
 
 

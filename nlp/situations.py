@@ -191,11 +191,13 @@ def missing_from(doc: Doc) -> str | None:
     of one's own, or one asked for ("the book I reserved"), not where it should be."""
     words = lexicon()
     for be in doc:
+        if be.lemma_ != "be":
+            continue
         subject = next((c for c in be.children if c.dep_ == "nsubj"), None)
         neg = next((c for c in be.children if c.dep_ == "neg"), None)
         where = next((c for c in be.children if c.dep_ == "prep" and c.lower_ in ("in", "on")
                       and any(o.dep_ == "pobj" for o in c.children)), None)
-        if be.lemma_ != "be" or subject is None or neg is None or where is None or \
+        if subject is None or neg is None or where is None or \
                 subject.pos_ != "NOUN" or subject.lemma_.lower() in words.people | words.pets:
             continue
         mine = any(d.lower_ in ("my", "our") for d in subject.children) or any(
