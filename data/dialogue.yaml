@@ -326,7 +326,7 @@ states:
       "yes": {say: ask_solution, then: ask_solution}
       "no": {say: sympathize, then: idle}
       dont_know: {say: sympathize_later, then: idle}
-      lack: {say: sympathize, then: idle}
+      lack: {do: answer_solvable_lack}
       lesson: {do: answer_with_lesson}
       problem: {do: learn_solution}
       unsure: {do: learn_solution}
@@ -422,11 +422,18 @@ actions:
     <<: *explained
     unrelated: {say: chat_statement, then: idle}           # no yes: nothing is stored
   learn_solution:          # the answer to "how?"
+    explained: {say: ask_solvable_told, then: ask_solvable}   # after an origin: what it leads to
+    suggest: {say: suggest, then: suggested}               # ... a known one, with a solution
     circular: {say: clarify, reprompt: true}
     not_a_solution: {say: not_a_solution, then: ask_solution}   # never stored as one
     not_saved: {say: failed_save}
     learned: {say: learned, then: idle}
     unsafe: {do: decline}
+  answer_solvable_lack:    # "Is it possible to solve this?" - "cos I can't do up my skates"
+    explained: {say: ask_solvable_told, then: ask_solvable}
+    suggest: {say: suggest, then: suggested}
+    not_saved: {say: failed_save}
+    sympathize: {say: sympathize, then: idle}            # no way: "I can't, no"
   learn_lesson:            # a lesson in one sentence: committed, then said back
     learned: {say: lesson_learned, then: idle}             # condition, consequence and advice
     learned_advice: {say: lesson_learned_advice, then: idle}   # advice for a known problem

@@ -25,6 +25,9 @@ from apprentice.nlp.talk import Outcome, Part, Slots, Talk
 
 log = logging.getLogger(__name__)
 
+# An answer opening with one of these explains: it says why, whatever was asked.
+BECAUSE = frozenset({"because", "cos", "coz", "cuz", "'cause", "since"})
+
 Step = Callable[[Talk], Outcome | tuple[Outcome, ...]]
 """An action's function: one outcome, or several followed in order."""
 
@@ -319,15 +322,20 @@ def _learn_cause(talk: Talk) -> Outcome:
     return Outcome("learned")
 
 
-@action("learn_solution", "circular", "not_saved", "learned", "not_a_solution", "unsafe")
+@action("learn_solution", "circular", "not_saved", "learned", "not_a_solution", "unsafe",
+        "explained", "suggest")
 def learn_solution(talk: Talk) -> Outcome:
     """The answer is a solution: commit it; only then is it said that it was learned.
 
     An answer that is no way to solve it ("My sister always knew what to do.", "I will get
-    cold.") is never stored (outcome `not_a_solution`).
+    cold.") is never stored (outcome `not_a_solution`). After an origin, what the problem
+    leads to ("I'll struggle to walk round the shops") answers the why that was not asked: it
+    is committed as the cause, and the question is asked again (`explained`).
     """
     problem, cause = talk.slots.problem, talk.slots.cause
     assert problem is not None and cause is not None, "learn_solution needs problem and cause"
+    if _unasked_why(talk):
+        return _learn_consequence(talk)
     if not fits_solution(talk.turn.analysis):
         return Outcome("not_a_solution")
     detail = talk.turn.analysis.detail
@@ -335,6 +343,41 @@ def learn_solution(talk: Talk) -> Outcome:
     if solution.concept.key in (problem.concept.key, cause.concept.key):
         return Outcome("circular")  # a problem is not its own solution
     return talk.commit(problem, cause, solution) or Outcome("learned")
+
+
+@action("answer_solvable_lack", "explained", "suggest", "not_saved", "sympathize")
+def answer_solvable_lack(talk: Talk) -> Outcome:
+    """ "Is it possible to solve this?" answered with a lack: after an origin, "cos I can't do
+    up my skates" is what the problem leads to (`explained`); else there is no way
+    (`sympathize`)."""
+    return _learn_consequence(talk) if _unasked_why(talk) else Outcome("sympathize")
+
+
+def _unasked_why(talk: Talk) -> bool:
+    """The problem came with its origin, so the robot asked no why, and this answer says what
+    it leads to: "because ...", or what will or cannot happen."""
+    a = talk.turn.analysis
+    if talk.slots.relation != ORIGIN or a.before or fits_solution(a) or not fits_cause(a):
+        return False
+    opens = a.tokens[0][0] if a.tokens else ""
+    return opens in BECAUSE or a.modality in ("will", "would", "might", "could") or a.lack
+
+
+def _learn_consequence(talk: Talk) -> Outcome:
+    problem = talk.slots.problem
+    assert problem is not None, "a consequence needs a problem"
+    cause = talk.part()
+    origin = talk.slots.cause.concept.key if talk.slots.cause is not None else None
+    if cause.concept.key in (problem.concept.key, origin):
+        return Outcome("sympathize")
+    failed = talk.commit(problem, cause, None, CONSEQUENCE)
+    if failed is not None:
+        return failed
+    talk.slots.cause, talk.slots.relation = cause, CONSEQUENCE
+    reasoning = talk.reason_about(problem.concept.key)
+    if reasoning.suggestion is not None:  # what it leads to has a known solution
+        return talk.suggest(reasoning.suggestion)
+    return Outcome("explained", {"problem": gerund(problem.shown), "effect": effect(cause.concept)})
 
 
 # -- one-sentence teaching ---------------------------------------------------------------------

@@ -1359,7 +1359,7 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
             main.negated or head.tag_ == "VBN"))
                for t in (head, *head.children) if t.i <= head.i or t.dep_ in ("aux", "auxpass")):
         return _relieved(main, later)
-    if _rescued(main, clauses):
+    if _rescued(main, clauses) or _then_not_now(head, later):
         return True
     good = lexicon().good_states | OVER
     return any(c.head is not None and not c.negated and not _moved(c.head) and (
@@ -1370,6 +1370,24 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         or c.head is not None and c.head.tag_ == "VBD" and _contrasted(c.head)
         and _recovered(c.head) for c in later)
+
+
+# Words that put a past trouble at a time gone by, and a later one now.
+THEN = frozenset({"yesterday", "earlier", "before"})
+NOW = frozenset({"today", "now", "anymore", "tonight"})
+
+
+def _then_not_now(head: Token, later: list[Clause]) -> bool:
+    """ "the pharmacy queue was long yesterday but there's nobody there today": a trouble at a
+    time gone by, and "but" now, not worse ("but it's even longer today") nor again."""
+    clause = [t for t in head.subtree if t.i <= head.i or t.dep_ not in ("conj", "cc")]
+    if not any(t.lower_ in THEN or (t.lower_ == "last" and t.head.lower_ in ("night", "time"))
+               for t in clause):
+        return False
+    return any(c.head is not None and _contrasted(c.head) and
+               any(t.lower_ in NOW for t in c.head.subtree) and
+               not any(t.tag_ in ("JJR", "RBR") or t.lower_ in ("still", "again", "worse")
+                       for t in c.head.subtree) for c in later)
 
 
 def _recovered(head: Token) -> bool:

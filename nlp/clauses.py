@@ -115,8 +115,11 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if child.dep_ == "advcl" and _to_do(child):  # "got nobody to hold him"
             chosen.extend(t for t in child.subtree if not t.is_punct)
             continue
-        if child.dep_ in DROP_DEPS or _locative(child) or (child.dep_ == "ccomp" and
-                                                           child.i < head.i):
+        if full and _how_or_when(child):  # "stretch properly before you leave"
+            chosen.extend(t for t in child.subtree if not t.is_punct)
+            continue
+        if child.dep_ in DROP_DEPS or (_locative(child) and not full) or (
+                child.dep_ == "ccomp" and child.i < head.i):
             continue  # a clause before its verb is spliced on, not its object ("he's five, ...")
         if child.dep_ == "advmod" and child.lower_ in ("late", "early") and \
                 head.tag_ == "VBG":
@@ -188,8 +191,46 @@ def _kept_prep(prep: Token, bare: bool, full: bool) -> bool:
     if bare and (prep.lower_ in DIRECTIONAL or prep.lower_ == "out") and \
             all(o.lower_ not in TIME_NOUNS | DEGREE_OBJECTS for o in objects):
         return True  # "I can't get into my flat", "go to work", "get out of the car park"
-    return full and all(o.pos_ in ("NOUN", "PROPN") and o.lower_ not in TIME_NOUNS
-                        for o in objects)
+    return full and all(_placed(o) for o in objects)
+
+
+def _placed(obj: Token) -> bool:
+    """The object of a preposition that says where or with what, not only when: "on a
+    bench", "for ten minutes" (how long to do it), and "on it" after an object ("put a plaster
+    on it")."""
+    if obj.pos_ == "PRON":
+        return obj.lower_ in ("it", "them") and any(
+            c.dep_ == "dobj" for c in obj.head.head.children)
+    if obj.pos_ not in ("NOUN", "PROPN"):
+        return False
+    return obj.lower_ not in TIME_NOUNS or any(c.dep_ == "nummod" for c in obj.children)
+
+
+# Adverbs that say how sure or how often one is, not how to do it.
+SENTENCE_ADVERBS = frozenset({"just", "only", "really", "probably", "maybe", "actually",
+                              "always", "usually", "definitely", "honestly", "literally",
+                              "basically", "obviously", "apparently", "hopefully", "simply",
+                              "normally", "generally", "certainly", "seriously", "totally"})
+# How to do it, said without "-ly".
+MANNER = frozenset({"online", "first", "beforehand", "instead", "straight", "slowly"})
+# What starts a clause that says when to do it.
+WHEN_MARKS = frozenset({"before", "after", "when", "while", "until", "once"})
+
+
+def _how_or_when(child: Token) -> bool:
+    """In a way to solve it, the words that say how or when to do it belong to it: "stretch
+    properly", "book online the night before", "stretch before you leave"."""
+    if child.dep_ == "advmod":
+        word = child.lower_
+        return (word.endswith("ly") or word in MANNER) and word not in SENTENCE_ADVERBS and \
+            child.i > child.head.i
+    if child.dep_ == "advcl":
+        return any(m.dep_ == "mark" and m.lower_ in WHEN_MARKS for m in child.children)
+    if child.dep_ == "npadvmod":  # "the night before"
+        return child.lower_ in TIME_NOUNS and child.i > child.head.i
+    # the "before" of "the night before", left without an object
+    return child.dep_ == "prep" and child.lower_ in ("before", "after") and not any(
+        child.children) and child.i > 0 and child.doc[child.i - 1].dep_ == "npadvmod"
 
 
 def helping_noun(token: Token) -> bool:
@@ -229,7 +270,7 @@ def _kept_inside(prep: Token, full: bool) -> bool:
     if prep.dep_ != "prep":
         return False
     head = prep.head
-    if head.pos_ == "NOUN" and prep.lower_ == "of":
+    if head.pos_ in ("NOUN", "NUM") and prep.lower_ == "of":  # "one of the trolleys"
         return True
     return full and _kept_prep(prep, False, True) and (
         head.pos_ == "NOUN" or _to_do(head) or (head.pos_ == "VERB" and

@@ -28,8 +28,8 @@ FUNCTION_POS = frozenset({"DET", "PRON", "AUX", "PART", "PUNCT", "SPACE", "CCONJ
                           "INTJ", "SYM", "X"})
 # Adverbs that change what a verb means ("go out", "walk home") stay in a concept.
 PARTICLES = frozenset({"out", "up", "down", "away", "home", "off", "in", "on", "back", "over",
-                       "around", "outside", "inside", "together", "ahead", "forward", "upstairs",
-                       "downstairs", "indoors", "outdoors"})
+                       "around", "round", "outside", "inside", "together", "ahead", "forward",
+                       "upstairs", "downstairs", "indoors", "outdoors"})
 COPULA = "be"
 # Verbs that link a subject to a state as "be" does: "I feel cold" is "I am cold".
 LINKING = frozenset({"feel", "seem", "look", "appear", "sound"})

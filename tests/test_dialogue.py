@@ -528,3 +528,25 @@ def test_taking_back_what_others_also_taught_keeps_it(talk: Conversation,
     assert "forgotten" not in reply.text
     [triple] = kb.triples()
     assert triple.solution is not None and {c.person for c in triple.credits} == {"Ann", "Bo"}
+
+
+@pytest.mark.parametrize("answer", ["cos I can't do up my skates", "I'll be late for work"])
+def test_after_an_origin_what_it_leads_to_answers_the_unasked_why(
+        talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    origin, explained, how, learned = talk.meet("Nadia").script(
+        "my hands are freezing from the ice rink", answer, "yes", "by wearing gloves")
+    assert origin.acts == ("ask_solvable",) and "comes from the ice rink" in origin.text
+    assert explained.acts == ("ask_solvable",) and "can make you" in explained.text
+    assert (how.acts, learned.acts) == (("ask_solution",), ("learned",))
+    relations = {(t.cause.key, t.relation, t.solution and t.solution.key) for t in kb.triples()}
+    assert len(relations) == 2 and any(r[1] == "origin" and r[2] is None for r in relations)
+    assert talk.meet("Ollie", day=2).say("my hands are freezing").acts == ("suggest",)
+
+
+def test_a_lack_is_no_way_to_solve_it_without_an_origin(talk: Conversation,
+                                                        kb: KnowledgeBase) -> None:
+    replies = talk.meet("Kim").script("I lost my keys", "I can't get home.",
+                                      "I can't afford a locksmith")
+    assert replies[-1].acts == ("sympathize",)
+    [triple] = kb.triples()
+    assert triple.solution is None and triple.cause.key != "locksmith afford not"

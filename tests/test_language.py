@@ -753,6 +753,8 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "my phone is on 80%", "the prices are low", "the film starts in five minutes",
     "the cash machine was empty but they've just refilled it", "the car park is empty",
     "I'm not taking the bus today", "I'm not taking any chances", "Nobody needs help",
+    "the queue at the bank was long yesterday but there's nobody there today",
+    "my back was killing me yesterday but it's ok today",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -766,6 +768,9 @@ def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: s
     "I'm drowning in paperwork", "I lost my keys but found my wallet",
     "my parcel was delayed and it still hasn't arrived", "my son is lost in Manchester Arndale",
     "my husband is stuck in Primark", "I dropped my phone and smashed it",
+    "the queue was long yesterday but it's even longer today",
+    "the lift was broken yesterday but it's broken again today",
+    "I lost my keys yesterday and I still can't find them",
 ])
 def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
                                                      text: str) -> None:
@@ -952,3 +957,19 @@ def test_feeling_a_way_not_known_as_good_is_asked_about(analyser: SemanticAnalys
     a = analyser.analyse(text)
     assert a.maybe_problem and not a.problem, text
     assert not analyser.analyse("I feel great").maybe_problem
+
+
+@pytest.mark.parametrize(("text", "detail"), [
+    ("by stretching properly before you leave", "stretch properly before you leave"),
+    ("put a plaster on it", "put a plaster on it"),
+    ("walk round the shops", "walk round the shops"),
+    ("get one of the flatbed trolleys", "get one of the flatbed trolleys"),
+    ("by booking online the night before", "book online the night before"),
+    ("run it under cold water for ten minutes", "run it under cold water for ten minutes"),
+    ("probably just ask at the desk", "ask at the desk"),
+    ("sit down for a while", "sit down"),
+])
+def test_a_way_to_solve_it_keeps_how_and_when_to_do_it(analyser: SemanticAnalyser, text: str,
+                                                      detail: str) -> None:
+    a = analyser.analyse(text)
+    assert a.detail is not None and a.detail.phrase == detail

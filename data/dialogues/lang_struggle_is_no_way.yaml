@@ -1,14 +1,23 @@
-name: What one will struggle to do, said when asked if it can be solved, is no way to solve it
+name: What one will struggle to do, said when asked if it can be solved, is what the trouble leads to, never a way to solve it
 sessions:
   - speaker: Gareth
     turns:
       - say: my legs are aching after the gym
         expect: {act: ask_solvable}
+      # The origin came with the problem, so no why was asked: this answers it.
       - say: I'll struggle to walk round the shops
-        expect: {not_act: learned}
+        expect: {act: ask_solvable, not_act: learned, matches: "struggle to walk"}
+      - say: "yes"
+        expect: {act: ask_solution}
       - say: by stretching properly before you leave
         expect: {act: learned}
+  - speaker: Mei
+    day: 2
+    turns:
+      - say: my legs are aching after the gym
+        expect: {act: suggest, matches: "avoid struggling.*stretch"}
 expect_knowledge:
-  - {problem: my legs are aching, cause: the gym, relation: origin, solution: stretching}
+  - {problem: my legs are aching, cause: the gym, relation: origin}
+  - {problem: my legs are aching, cause: struggle to walk round the shops, relation: consequence, solution: stretch properly before you leave}
 expect_no_knowledge:
   - {solution: struggle to walk round the shops}
