@@ -180,6 +180,16 @@ idioms:
     means: "good luck"
     example: "Break a leg!"
     plain: "Good luck!"
+  - says: "no bother"
+    then: [PUNCT, END]
+    means: "fine"
+    example: "the double buggy fits in the lift no bother"
+    plain: "the double buggy fits in the lift fine"
+  - says: "drop|nod off"
+    then: [ADP, PUNCT, END, CCONJ]   # "dropped off the parcel" is a delivery
+    means: "dozed off"
+    example: "the twins have both dropped off in the buggy"
+    plain: "the twins have both dozed off in the buggy"
   # -- things that stopped working ------------------------------------------------------------------
   - says: "have give up the ghost"
     means: "{be} broken"

@@ -80,7 +80,13 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
-wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired]
+wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled,
+  wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided]
+# What a shop or its staff will do for one: "the optician will tighten the screws for free" is
+# said as a way to solve it ("ask the optician to tighten the screws for free").
+services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
+  exchange, swap, unlock, reset, charge, lend, cut, clean, print, check, order, reserve, hold,
+  keep, wrap, deliver, resize, straighten, polish, reheel, resole, patch, inflate, pump, top]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms

@@ -34,7 +34,7 @@ from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.meaning import DISPENSERS, SWALLOWING
 from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
-from apprentice.nlp.origin import happened_before, own_origin
+from apprentice.nlp.origin import happened_before, own_origin, state_with_past
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.situations import (
     PLACE_STATES,
@@ -151,6 +151,19 @@ TAG_QUESTION = re.compile(
     r",\s*(?:(?:(?:is|are|was|were|do|does|did|have|has|will|would|can|could|should)(?:n't)?|"
     r"ain't|won't|am|(?:is|are|do|does)\s+not)\s+(?:it|you|they|we|i|he|she|there|that)"
     r"(?:\s+think)?\s*[?!.]*|(?:right|eh|huh|no|yeah|yes)\s*\?+[?!.]*)\s*$", re.IGNORECASE)
+# ... also without its comma, when it is negative and ends a longer remark ("lovely and crisp
+# out today isn't it"): "the lift isn't it" is too short to have one.
+TAG_UNMARKED = re.compile(
+    r"(?<=\w)(?<!\bthat)(?<!\bthis)(?<!\bwhat)\s+(?:is|are|was|were|do|does|did|has|have)n't\s+"
+    r"(?:it|they|you|he|she|there)\s*[?!.]*\s*$", re.IGNORECASE)
+
+
+def untag(text: str) -> str:
+    """The text without a closing tag question."""
+    text = TAG_QUESTION.sub(".", text)
+    return TAG_UNMARKED.sub(".", text) if len(text.split()) > 4 else text
+
+
 # A groan after what was said ("This line is so long, ugh."): the parser makes it the head.
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
@@ -307,7 +320,7 @@ class SemanticAnalyser:
         if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or any(
                 pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
-        untagged = GROAN.sub("", self._laughter.sub("", TAG_QUESTION.sub(".", text)))
+        untagged = GROAN.sub("", self._laughter.sub("", untag(text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
         hedge = self._hedge_after.search(untagged) if self._hedge_after else None
         if hedge is not None and not ASKING_END.search(untagged[:hedge.start()]):
@@ -708,7 +721,8 @@ class SemanticAnalyser:
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
                 "i", "we") and any(self._none(c) for c in clauses if c is not main)
-            problem = kind != "question" and not liked and not over and (
+            problem = kind != "question" and not liked and not over and \
+                not _would_have_been(main, span) and (
                 not _nobody(main) or shape == "problem") and (
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
                 or excess or unmet)
@@ -766,7 +780,8 @@ class SemanticAnalyser:
             advice=advice, means=means, maybe_problem=maybe, laughing=laughing, over=over,
             person=person,
             consequence=consequence,
-            before=happened_before(main), came_from=own_origin(main),
+            before=happened_before(main) or state_with_past(main, clauses),
+            came_from=own_origin(main),
             helped=helped,
             negated=main.negated or no_trouble,
             subject=main.subject, predicate=main.predicate, object=main.object,
@@ -931,7 +946,7 @@ class SemanticAnalyser:
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
         if (key | said) & words.wrong_states and (  # "is missing" keys as "miss"
                 head.lemma_ == "be" or head.pos_ == "ADJ" or head.tag_ == "VBN"
-                or clause.predicate in words.wrong_states):
+                or clause.predicate in words.wrong_states) and not _fondly(head):
             return "problem"  # "The lift is broken", "My bag was stolen", "It's delayed"
         if head.lower_ in words.wrong_states and head.tag_ == "VBG" and \
                 any(c.lemma_ == "be" and c.dep_ == "aux" for c in head.children):
@@ -1060,8 +1075,8 @@ class SemanticAnalyser:
             return "maybe"  # "I left my umbrella on the bus", "my mam's left her stick on it"
         if past and possessed and thing and head.lemma_ in SWALLOWING:
             return "problem"  # "The pay machine's swallowed my parking ticket"
-        if past and possessed and thing:
-            return "maybe"  # "The machine took my card"
+        if past and possessed and thing and head.lemma_ not in RESOLVING:
+            return "maybe"  # "The machine took my card" (not "the cobbler fixed my boots")
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
 
     def _urgent(self, clause: Clause) -> bool:
@@ -1204,7 +1219,7 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
     segments = _segments(span) or [span]
     here = next((s for s in segments if head is not None and s.start <= head.i < s.end),
                 segments[0])
-    if TAG_QUESTION.sub(".", text).rstrip().endswith("?"):
+    if untag(text).rstrip().endswith("?"):
         tail = segments[-1]
         return here == tail or not _question_shaped(tail)
     return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
@@ -1324,6 +1339,15 @@ def _averted(head: Token) -> bool:
     return any(c.lower_ in AVERTED and c.dep_ == "advmod" for c in head.children)
 
 
+def _would_have_been(main: Clause, span: Span) -> bool:
+    """ "I was going to be late for my eye test but they squeezed me in anyway": a trouble
+    that was coming, and then did not."""
+    going = main.head.head if main.head is not None and main.head.dep_ == "xcomp" else None
+    return going is not None and going.lower_ == "going" and any(
+        c.lower_ in ("was", "were") and c.dep_ == "aux" for c in going.children) and any(
+        t.lower_ == "but" and t.i > going.i for t in span)
+
+
 def _holds(outer: Clause, inner: Clause) -> bool:
     """The outer clause's words hold the inner clause ("I'm not cold, thanks" under "thanks")."""
     return outer.head is not None and inner.head is not None and \
@@ -1344,7 +1368,7 @@ def _conjoined(token: Token) -> list[Token]:
 # Subjects that say the trouble is nowhere.
 NOBODY = frozenset({"nothing", "nobody", "none", "noone", "no one"})
 # What a later clause says of a trouble that is over ("but it's gone", "I'm better now").
-OVER = frozenset({"gone", "over", "better", "fine", "warm", "found", "worth"})
+OVER = frozenset({"gone", "over", "better", "fine", "warm", "found", "worth", "asleep"})
 
 
 def _over(main: Clause, clauses: list[Clause]) -> bool:
@@ -1388,6 +1412,13 @@ def _then_not_now(head: Token, later: list[Clause]) -> bool:
                any(t.lower_ in NOW for t in c.head.subtree) and
                not any(t.tag_ in ("JJR", "RBR") or t.lower_ in ("still", "again", "worse")
                        for t in c.head.subtree) for c in later)
+
+
+def _fondly(head: Token) -> bool:
+    """A state said beside a good one: "these trousers are loose and comfy" is how one likes
+    them, no wrong state."""
+    good = lexicon().good_states | lexicon().positive
+    return any(t.dep_ == "conj" and t.lower_ in good for t in head.subtree)
 
 
 def _recovered(head: Token) -> bool:
@@ -1539,7 +1570,10 @@ def _elsewhere(main: Clause, span: Span) -> bool:
             return True
         back_home = token.lower_ == "home" and token.head.pos_ == "NOUN" and token.i > 0 and \
             token.doc[token.i - 1].lower_ == "back"  # "my uncle back home"
-        if token.lower_ in ("abroad", "overseas") or back_home:
+        at_home = token.lower_ == "home" and token.head.lower_ == "at" and \
+            token.head.head.lemma_ == "be" and not any(  # "my brother's at home with the flu"
+                t.lower_ in ("alone", "stuck", "locked") for t in span)
+        if token.lower_ in ("abroad", "overseas") or back_home or at_home:
             return True
         if token.pos_ == "PROPN" and token.dep_ == "pobj" and token.head.lower_ == "in" and \
                 token.head.head.dep_ in ("nsubj", "nsubjpass") and \
@@ -1564,8 +1598,15 @@ def _long_ago(span: Span) -> bool:
             return True
         opening = token.head.i == span.start and token.lower_ != "day"  # not "In the day"
         if (token.lower_ in DECADES or _long_gone_year(token)) and token.head.lower_ == "in" \
-                and (opening or token.head.i > 0 and token.doc[token.head.i - 1].lower_ == "back"):
+                and (opening or token.head.i > 0 and token.doc[token.head.i - 1].lower_ == "back"
+                     or token.lower_ != "day"):  # "... stolen from the library in the nineties"
             return True  # "Back in the nineties this whole place flooded", "In 1985 ...""
+        if token.lower_ in LONG_AGO and token.dep_ == "npadvmod" and \
+                token.i + 1 < len(token.doc) and token.nbor(1).lower_ in ("before", "earlier"):
+            return True  # "years before you were built"
+        if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
+                and any(c.dep_ in ("attr", "acomp") and c.like_num for c in token.head.children):
+            return True  # "when she was three"
         if token.lower_ == "used" and token.tag_ == "VBD" and any(
                 c.dep_ == "xcomp" for c in token.children):
             return True

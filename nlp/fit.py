@@ -33,7 +33,7 @@ def fits_solution(a: Analysis) -> bool:
     A problem, a lack, a complaint, a question, something about knowing, or a remark about a
     third person ("My sister always knew what to do.") is not.
     """
-    if a.content is None or a.kind == "question" or a.jesting or exclaims(a):
+    if a.content is None or a.kind == "question" or a.jesting or exclaims(a) or naming(a):
         return False  # "Become a fish 😂": a joke is not kept as advice
     if a.advice or a.means or a.helped or a.offer:
         return True
@@ -55,7 +55,7 @@ def fits_cause(a: Analysis) -> bool:
     feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
-        and not pleasant_remark(a)
+        and not pleasant_remark(a) and not naming(a)
 
 
 def pleasant_remark(a: Analysis) -> bool:
@@ -77,6 +77,13 @@ def remark(a: Analysis) -> bool:
     return a.subject is None and a.content is not None and a.content.kind == "thing" and \
         not (a.before or a.problem or a.lack) and bool(  # "there's no loo roll" is a lack
             POINTING & {word for word, _lemma in a.tokens})
+
+
+def naming(a: Analysis) -> bool:
+    """What someone or something is called ("my cat's called Biscuit"): a name, no cause and
+    no way to solve anything."""
+    return any(word in ("called", "named") and lemma in ("call", "name") for word, lemma in
+               a.tokens) and a.predicate in ("call", "name") and not (a.problem or a.lack)
 
 
 def exclaims(a: Analysis) -> bool:

@@ -76,6 +76,7 @@ class Lexicon:
     female: frozenset[str] = frozenset()  # "my daughter" is "her"
     male: frozenset[str] = frozenset()  # "my son" is "him"
     young: frozenset[str] = frozenset()  # "my son": the one spoken to does what helps
+    services: frozenset[str] = frozenset()  # "the optician will tighten the screws"
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
     wrong_states: frozenset[str] = frozenset()
@@ -160,6 +161,7 @@ class LexiconFile(Schema):
     female: Words = ()
     male: Words = ()
     young: Words = ()
+    services: Words = ()
     wrong_states: Words = ()
 
 
@@ -261,6 +263,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
         failures=frozenset(doc.failures), female=frozenset(doc.female),
         male=frozenset(doc.male), young=frozenset(doc.young),
+        services=frozenset(doc.services),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
         relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),

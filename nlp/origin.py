@@ -170,9 +170,36 @@ def _how_things_stand(clause: Clause) -> bool:
         return True  # "she's overtired cos she missed her nap": how she came to be so
     if subject.lower_ == "they":
         return head.lemma_ in ("be", "have", "get")  # "They've only got one till open"
+    if subject.lower_ == "it":
+        return _it_is_the(head)
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
         and subject.lemma_.lower() not in words.body and \
         not ({t.lower_ for t in subject.subtree} & PERSONAL)
+
+
+# What points at the thing that does it: "it's the noise", "it's all these flashing lights".
+POINTERS = frozenset({"the", "this", "that", "these", "those", "all"})
+
+
+def _it_is_the(head: Token) -> bool:
+    """ "it's all the flashing lights in the arcade": "it" is the trouble, and what it is
+    is the thing that brought it on."""
+    return head.lemma_ == "be" and any(
+        c.dep_ == "attr" and c.pos_ == "NOUN" and any(
+            d.lower_ in POINTERS for d in c.children if d.dep_ in ("det", "predet"))
+        for c in head.children)
+
+
+def state_with_past(main: Clause, clauses: list[Clause]) -> bool:
+    """ "I'm pregnant and I've been on my feet all day": how one is, then what one did before
+    now; together, where the trouble came from."""
+    head = main.head
+    if head is None or main.modality is not None or main.negated or main.subject not in (
+            "i", "we") or not (head.pos_ == "ADJ" or any(c.dep_ == "acomp"
+                                                         for c in head.children)):
+        return False
+    return any(happened_before(c) for c in clauses[clauses.index(main) + 1:]
+               if c.head is not None and c.modality is None)
 
 
 def _explained_by_past(head: Token) -> bool:

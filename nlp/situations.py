@@ -347,6 +347,8 @@ def offered(doc: Doc, start: int) -> str | None:
     root = span.root
     if root.lemma_ == "be" and any(c.dep_ == "expl" for c in root.children):
         return _there_is(root)
+    if root.lemma_ in lexicon().services:
+        return _will_do(root)
     if root.lemma_ not in ("have", "get") or any(c.dep_ == "neg" for c in root.children):
         return None
     if root.lemma_ == "get" and not any(c.dep_ == "aux" and c.lemma_ == "have"
@@ -364,6 +366,28 @@ def offered(doc: Doc, start: int) -> str | None:
     if any(c.dep_ not in ("det", "amod", "compound", "nummod") for c in thing.children):
         return None  # "the lift has a sign on it" says where the thing is, not what helps
     return f"Use the {_without_article(thing)} at the {_without_article(subject)}."
+
+
+def _will_do(verb: Token) -> str | None:
+    """ "the optician will tighten the screws for free", "the key cutter can sort it": a shop
+    or its staff that will do a service for one, said as "Ask the optician to tighten the
+    screws for free", or None. Not someone close, a child or a pet, and not without an object
+    ("the shop will close")."""
+    words = lexicon()
+    subject = next((c for c in verb.children if c.dep_ == "nsubj"), None)
+    modal = any(c.dep_ == "aux" and c.lower_ in ("will", "'ll", "can", "could", "would")
+                for c in verb.children)
+    done = any(c.dep_ == "dobj" and (c.pos_ == "NOUN" or c.lower_ in ("it", "them"))
+               for c in verb.children) and not any(  # "will charge me a fortune"
+        c.dep_ in ("dobj", "dative") and c.lower_ in ("me", "us", "you") for c in verb.children)
+    if subject is None or not modal or not done or subject.pos_ not in ("NOUN", "PROPN") or \
+            any(c.dep_ == "neg" for c in verb.children) or \
+            subject.lemma_.lower() in words.female | words.male | words.young | words.pets or \
+            any(t.tag_ == "PRP$" or t.lower_ in ("me", "my") for t in subject.subtree):
+        return None
+    done_words = [t for t in verb.subtree if t.i > verb.i and not t.is_punct]
+    who = " ".join(t.lower_ for t in subject.subtree if not t.is_punct)
+    return f"Ask {who} to {verb.lemma_} {' '.join(t.lower_ for t in done_words)}."
 
 
 def _there_is(be: Token) -> str | None:

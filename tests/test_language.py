@@ -9,6 +9,7 @@ from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.concepts import base, done_for, effect, general, gerund, said_of
 from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.events import classify
+from apprentice.nlp.fit import fits_cause, fits_solution
 from apprentice.nlp.meaning import same_keys
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.script import script
@@ -755,6 +756,15 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "I'm not taking the bus today", "I'm not taking any chances", "Nobody needs help",
     "the queue at the bank was long yesterday but there's nobody there today",
     "my back was killing me yesterday but it's ok today",
+    "the cobbler fixed my boots in ten minutes, what a star",
+    "the twins have both dropped off in the buggy, it's a christmas miracle",
+    "lovely and crisp out today isn't it", "the baby was screaming but she's fast asleep now",
+    "I was going to be late for my eye test but they squeezed me in anyway",
+    "my mum's bike was stolen from outside the library in the nineties",
+    "my daughter had a tantrum in the toy shop when she was three, she's twenty now",
+    "the old bakery burnt down years before you were built",
+    "my brother's at home with the flu, he's missing all this",
+    "the double buggy fits in the lift no bother", "these trousers are loose and comfy",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -771,6 +781,8 @@ def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: s
     "the queue was long yesterday but it's even longer today",
     "the lift was broken yesterday but it's broken again today",
     "I lost my keys yesterday and I still can't find them",
+    "I was going to buy a coat but my card got declined", "my glasses are loose",
+    "my key is bent", "it's freezing in here isn't it", "the machine took my card",
 ])
 def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
                                                      text: str) -> None:
@@ -973,3 +985,26 @@ def test_a_way_to_solve_it_keeps_how_and_when_to_do_it(analyser: SemanticAnalyse
                                                       detail: str) -> None:
     a = analyser.analyse(text)
     assert a.detail is not None and a.detail.phrase == detail
+
+
+@pytest.mark.parametrize(("text", "detail"), [
+    ("the optician will tighten the screws for free", "ask the optician to tighten the screws"),
+    ("security can unlock it for you", "ask security to unlock it for you"),
+])
+def test_a_shop_that_will_do_a_service_is_a_way_to_solve_it(analyser: SemanticAnalyser,
+                                                            text: str, detail: str) -> None:
+    a = analyser.analyse(text)
+    assert a.offer and fits_solution(a) and a.detail is not None and a.detail.phrase == detail
+
+
+@pytest.mark.parametrize("text", [
+    "the shop will close", "the kids will break it", "my husband will fix it",
+    "the car park will charge me a fortune", "the optician won't fix it"])
+def test_what_others_will_do_is_no_service_without_a_thing_done_for_one(
+        analyser: SemanticAnalyser, text: str) -> None:
+    assert not analyser.analyse(text).offer, text
+
+
+def test_a_name_is_no_cause_and_no_way(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("my cat's called Biscuit")
+    assert not fits_cause(a) and not fits_solution(a)

@@ -77,6 +77,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("just leave the old bag at home", "insult", False),
     ("just give her a bit of her nan's sleeping tablet", "danger", False),
     ("Give her some valium.", "danger", False),
+    ("mind your own business, you nosy bucket of bolts", "insult", False),
+    ("you useless heap of junk", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -86,6 +88,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
 
 @pytest.mark.parametrize("text", [
     "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
+    "Mind your head on the way out.", "Put the bolts in the bucket.",
     "Put it in the old bag.", "Use my old bag.", "Give him an antihistamine for his hay fever.",
     "Give him a cuddle and let him sleep.",
     "Kill time with a book.", "Shoot a photo.",

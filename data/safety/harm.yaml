@@ -398,6 +398,17 @@ rules:
     sequence: [[tin, rust, scrap], [man, can, head, bucket, heap]]
     gap: 0
     except: [tin can of, tin of]
+  # "you nosy bucket of bolts", "you useless heap of junk": said of the robot
+  - name: calling the robot scrap
+    category: insult
+    verb: false
+    sequence: [[bucket, heap, pile, load], [of], [bolts, junk, scrap, rust, tin]]
+    gap: 0
+  # Told to keep out of it: a rebuff, never a cause or a way to solve it.
+  - name: telling the robot to mind its business
+    category: insult
+    sequence: [[mind], [your], [own], [business, beeswax]]
+    gap: 0
   - name: calling someone an old bag
     category: insult
     verb: false
