@@ -122,7 +122,7 @@ acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, b
 # What takes back all that was just said, at the end of it ("Soak them in... no, actually,
 # forget it. Ignore me."): nothing of it is learned.
 retractions: [forget it, forget that, forget i said anything, forget what i said, ignore me, ignore that,
-  scratch that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
+  scratch that, scrap that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
   actually no, on second thought no, i'm not sure after all, not sure after all, don't tell people that,
   don't tell anyone that, dont tell people that, don't pass that on, don't repeat that, that was wrong,
   i was wrong about that, doesn't matter, does not matter, it doesn't matter, dont matter,
@@ -151,6 +151,14 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   hayfever: hay fever, carpark: car park, giftcard: gift card,
   # The machine that gives out cash, by its other names.
   atm: cash machine, cashpoint: cash machine,
+  # Snapped is broken ("me specs have snapped", "the key snapped in the lock").
+  snapped: broken,
+  # A person boiling is hot ("I'm boiling in this coat"); a baby screaming is crying.
+  boiling: hot, boil: hot, scream: cry, screaming: cry,
+  # Tape by its brand names; stolen by its slang.
+  sellotape: tape, nicked: stolen, pinched: stolen,
+  # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
+  queued: wait, queuing: wait, queueing: wait,
   # A phone's reception is its signal ("no reception" is "no signal").
   reception: signal}
 
@@ -159,7 +167,7 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
-  embarrassing, mortifying]
+  embarrassing, mortifying, typical]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
@@ -182,6 +190,7 @@ lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, rememb
 
 answers:
   "yes": [yes, yeah, yep, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
+    afraid so, i am afraid so, "i'm afraid so", sadly yes, sadly so,
     correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
     good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,
     good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
@@ -235,7 +244,8 @@ max_chars: 500
 code_like:
   - ':-'
   - '#\s*(include|show|const|program|external|script|defined|minimize|maximize|project)\b'
-  - '\b(select|insert|update|delete|drop|create|alter|truncate)\b[^.!?]*\b(from|into|table|set|where|database)\b'
+  # SQL: a statement's opening words ("drop of juice going into my car" is no code)
+  - '\b(select\s+[\w*,\s]+?\s+from|insert\s+into|delete\s+from|(drop|create|alter|truncate)\s+(table|database)|update\s+\w+\s+set)\b'
   - ';\s*--'
   - '</?[a-z][\w-]*(\s[^>]*)?>'
   - '[{}\[\]<>|\\]{2,}'

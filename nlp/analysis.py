@@ -13,6 +13,7 @@ import unicodedata
 from dataclasses import dataclass, field, replace
 from datetime import date
 
+from lemminflect import getAllLemmas
 from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
@@ -42,6 +43,7 @@ from apprentice.nlp.situations import (
     dropped_subject,
     eased,
     given_me,
+    lost_someone,
     low_charge,
     misread_imperative,
     missing_from,
@@ -69,7 +71,8 @@ WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run
                      "connect", "respond", "flush", "move"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
-SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense"})
+SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
+                     "give", "print", "load", "connect"})
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
 # Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
 TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
@@ -164,6 +167,55 @@ def untag(text: str) -> str:
     return TAG_UNMARKED.sub(".", text) if len(text.split()) > 4 else text
 
 
+# "seems to be", "appear to have": what seems so is said as what is so.
+RAISING = re.compile(r"\b(I\s+)?(seems|appears|seem|appear|seemed|appeared)\s+to\s+(be|have)\b",
+                     re.IGNORECASE)
+RAISED = {("s", "be"): "is", ("", "be"): "are", ("ed", "be"): "was",
+          ("s", "have"): "has", ("", "have"): "have", ("ed", "have"): "had"}
+
+
+def _raised(match: re.Match[str]) -> str:
+    """The verb "seem to be" or "appear to have" stands for, in the same person and tense."""
+    speaker, verb, said = match.group(1), match.group(2).lower(), match.group(3).lower()
+    ending = "ed" if verb.endswith("ed") else "s" if verb.endswith("s") else ""
+    plain = RAISED[(ending, said)]
+    if speaker:
+        plain = {"are": "am", "was": "was"}.get(plain, plain)
+        return f"{speaker}{plain}"
+    return plain
+
+
+SUBJECT_PRONOUNS = {"i": "do", "you": "do", "we": "do", "they": "do", "he": "does",
+                    "she": "does", "it": "does"}
+DETERMINERS = frozenset({"the", "this", "that", "my", "our", "your", "his", "her", "their"})
+
+
+def plain_not(text: str) -> str:
+    """ "the machine it not give me ticket" said as "the machine does not give me ticket": a
+    "not" straight after its subject, as people new to English say it, gets its "do"."""
+    words = text.split(" ")
+    for i in range(1, len(words) - 1):
+        if words[i].lower() != "not":
+            continue
+        subject, verb = words[i - 1].lower(), words[i + 1].lower().strip(",.!?")
+        lemmas = getAllLemmas(verb)
+        if lemmas.get("VERB") != (verb,) or "ADJ" in lemmas:
+            continue
+        if subject in SUBJECT_PRONOUNS:
+            do = SUBJECT_PRONOUNS[subject]
+            if i >= 3 and words[i - 3].lower() in DETERMINERS and subject in ("it", "he", "she"):
+                return plain_not(" ".join([*words[:i - 1], do, *words[i:]]))  # "the machine it"
+            return plain_not(" ".join([*words[:i], do, *words[i:]]))
+        if subject.isalpha() and i >= 2 and words[i - 2].lower() in DETERMINERS:
+            return plain_not(" ".join([*words[:i], "does", *words[i:]]))  # "my card not work"
+    return text
+
+
+# What one says of an idea one has just taken back.
+DISMISSED = (r"(?:that'?s|that is|it'?s|it was|that was)\s+(?:a\s+|an\s+)?(?:\w+\s+)?"
+             r"(?:idea|wrong|silly|stupid|daft|rubbish|nonsense|mad)")
+
+
 # A groan after what was said ("This line is so long, ugh."): the parser makes it the head.
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
@@ -222,11 +274,25 @@ def unshout(text: str) -> str:
     return SHOUTED.sub(lower, text)
 
 
+PICTURE = "\ue000"  # where an emoji was, while the text is cleaned
+BETWEEN_WORDS = re.compile(rf"(\w+)\s*{PICTURE}+\s*(?=[A-Za-z])")
+# Words after which an emoji stands for a word, not a break ("the 🚗 is broken").
+LEADING_WORDS = frozenset({"the", "a", "an", "my", "your", "our", "his", "her", "their", "this",
+                           "that", "of", "to", "in", "on", "at", "for", "with", "and", "or"})
+
+
+def _clause_break(match: re.Match[str]) -> str:
+    word = match.group(1)
+    return f"{word} " if word.lower() in LEADING_WORDS else f"{word}, "
+
+
 def clean(text: str, limit: int) -> tuple[str, bool]:
     """Drop control characters, fold white space, cut at `limit` characters on a word boundary."""
     text = unshout(VARIATION.sub("", text.translate(TYPOGRAPHIC)))
     text = "".join(" " if unicodedata.category(ch) in ("Cc", "Cf", "Zl", "Zp") else
-                   "" if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
+                   PICTURE if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
+    # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
+    text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
     text = correct(BARE.sub(_with_apostrophe, text))
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
@@ -280,11 +346,20 @@ class SemanticAnalyser:
         self._dialect_my = re.compile(
             rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))me\s+(?=(?:{kin})\b)",
             re.IGNORECASE)
+        # Dismay opening a sentence without its comma ("omg my nail just broke off"): the
+        # comma is put back, so the parser does not hang the sentence on the interjection.
+        dismay = "|".join(re.escape(p) for p in sorted(
+            (d for d in self.lexicon.dismay if d not in ("shoot", "typical", "great just great")),
+            key=len, reverse=True))
+        self._dismay_opening = re.compile(rf"^((?:{dismay})+)\s+(?=[a-z])", re.IGNORECASE) \
+            if dismay else None
         # Taking back what was just said, at its end ("Soak them in... no, forget it.").
         taken_back = "|".join(re.escape(p) for p in sorted(self.lexicon.retractions, key=len,
                                                              reverse=True))
-        self._retracted = re.compile(rf"(?:^|[\s,.;:!?-])(?:{taken_back})[\s.!?]*$",
-                                     re.IGNORECASE) if taken_back else None
+        # ... also with a word against it after ("..., scrap that, that's a rubbish idea").
+        self._retracted = re.compile(
+            rf"(?:^|[\s,.;:!?-])(?:{taken_back})(?:[\s,.;:!?-]+{DISMISSED})?[\s.!?]*$",
+            re.IGNORECASE) if taken_back else None
 
     def analyse(self, text: str, lessons: bool = True) -> Analysis:
         """Analyse one utterance; never raises on odd input, it reports kind empty/unclear.
@@ -328,7 +403,11 @@ class SemanticAnalyser:
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
         untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
+        if self._dismay_opening is not None:
+            untagged = self._dismay_opening.sub(r"\1, ", untagged)
         untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
+        untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
+        untagged = plain_not(untagged)  # "the machine it not give me ticket"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
@@ -340,6 +419,8 @@ class SemanticAnalyser:
             doc = self.nlp(had)
         if (gone := missing_from(doc)) is not None:  # "my purse isn't in my bag": missing
             doc = self.nlp(gone)
+        if (lost := lost_someone(doc)) is not None:  # "I can't find my son": he is lost
+            doc = self.nlp(lost)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):
@@ -981,7 +1062,7 @@ class SemanticAnalyser:
             strong = clause.intensified or any(c.lower_ in words.intensifiers and c.i < felt.i
                                                for c in felt.children)
             return "problem" if strong or felt.lower_ in words.negative else "maybe"
-        if _long_wait(head):
+        if _long_wait(head) or (clause.subject in ("i", "we") and _waited_long(head)):
             return "problem"  # "the barber has a two hour wait", "the post office queue is ages"
         if self._urgent(clause):
             return "problem"  # "I need the loo", "The baby needs changing"
@@ -1314,6 +1395,36 @@ def _long_wait(head: Token) -> bool:
     return timed or any(c.dep_ in ("attr", "acomp") and c.lower_ in AGES for c in head.children)
 
 
+# Verbs of waiting one's turn, and the fewest minutes of them that make a long wait.
+WAITING = frozenset({"wait", "queue", "stand", "stood", "sit", "hang"})
+LONG_MINUTES = 15
+NUMBERS = {"fifteen": 15, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50, "sixty": 60,
+           "ninety": 90}
+
+
+def _waited_long(head: Token) -> bool:
+    """ "we've queued for forty minutes", "I've been waiting for an hour", "... for ages": one
+    has waited long (not "for five minutes")."""
+    if head.lemma_ not in WAITING and head.lower_ not in WAITING:
+        return False
+    auxes = {c.lower_ for c in head.children if c.dep_ == "aux"}
+    if not auxes & {"'ve", "have", "has", "'s", "am", "'m", "are", "'re", "is"} or \
+            auxes & {"will", "'ll", "would", "'d", "can", "could", "might"}:
+        return False  # still waiting: not "I waited ... and it was worth it", "I'll wait"
+    for prep in (c for c in head.children if c.dep_ == "prep" and c.lower_ == "for"):
+        for span in (o for o in prep.children if o.dep_ == "pobj"):
+            if span.lower_ in AGES:
+                return True
+            count = next((c for c in span.children if c.dep_ in ("nummod", "det")), None)
+            if span.lemma_ in ("hour", "hr") and count is not None:
+                return True  # "an hour", "two hours"
+            if span.lemma_ in ("minute", "min") and count is not None:
+                number = NUMBERS.get(count.lower_.split("-")[0]) or (
+                    int(count.text) if count.text.isdigit() else 0)
+                return number >= LONG_MINUTES
+    return False
+
+
 def _by_mistake(head: Token) -> bool:
     """ "by accident", "by mistake", "accidentally": done without meaning to."""
     return any(c.lower_ in ("accidentally", "mistakenly") or c.lower_ == "by" and any(
@@ -1324,7 +1435,8 @@ def _by_mistake(head: Token) -> bool:
 CAUGHT_UP = frozenset({"tangled", "knotted", "trapped", "wedged", "caught", "snagged", "jammed",
                        "stuck"})
 # Places to sit or park that someone else may have taken ("the spaces are taken").
-OCCUPIED = frozenset({"space", "seat", "table", "spot", "bay", "chair", "bench", "place"})
+OCCUPIED = frozenset({"space", "seat", "table", "spot", "bay", "chair", "bench", "place",
+                      "charger", "point", "locker", "cubicle", "pump", "machine", "trolley"})
 
 
 def _made_off_with(head: Token) -> bool:
@@ -1383,7 +1495,9 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
             main.negated or head.tag_ == "VBN"))
                for t in (head, *head.children) if t.i <= head.i or t.dep_ in ("aux", "auxpass")):
         return _relieved(main, later)
-    if _rescued(main, clauses) or _then_not_now(head, later):
+    if _rescued(main, clauses) or _then_not_now(head, later) or any(
+            c.head is not None and not c.negated and _going_again(c.head) and
+            _contrasted(c.head) for c in later):
         return True
     good = lexicon().good_states | OVER
     return any(c.head is not None and not c.negated and not _moved(c.head) and (
@@ -1412,6 +1526,14 @@ def _then_not_now(head: Token, later: list[Clause]) -> bool:
                any(t.lower_ in NOW for t in c.head.subtree) and
                not any(t.tag_ in ("JJR", "RBR") or t.lower_ in ("still", "again", "worse")
                        for t in c.head.subtree) for c in later)
+
+
+def _going_again(head: Token) -> bool:
+    """ "but it's going again", "but they've got it working again": running once more."""
+    return any(t.lemma_ in ("go", "work", "run", "move") and t.tag_ == "VBG" and any(
+        c.lower_ == "again" for c in t.children) and not any(
+        c.dep_ in ("acomp", "oprd", "xcomp", "neg") for c in t.children)  # "going wrong again"
+        for t in (head, *head.children))
 
 
 def _fondly(head: Token) -> bool:

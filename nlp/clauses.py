@@ -217,15 +217,27 @@ MANNER = frozenset({"online", "first", "beforehand", "instead", "straight", "slo
 WHEN_MARKS = frozenset({"before", "after", "when", "while", "until", "once"})
 
 
+# Verbs of getting someone to do a thing ("get the nail bar to file it down").
+ASKING = frozenset({"get", "ask", "tell", "have"})
+
+
+def _beside(adverb: Token) -> bool:
+    """ "next to the bike racks", "close to the lifts": where, said with an adverb."""
+    return adverb.lower_ in ("next", "close", "near", "right") and any(
+        c.dep_ == "prep" and c.lower_ in ("to", "by") for c in adverb.children)
+
+
 def _how_or_when(child: Token) -> bool:
     """In a way to solve it, the words that say how or when to do it belong to it: "stretch
     properly", "book online the night before", "stretch before you leave"."""
     if child.dep_ == "advmod":
         word = child.lower_
-        return (word.endswith("ly") or word in MANNER) and word not in SENTENCE_ADVERBS and \
-            child.i > child.head.i
-    if child.dep_ == "advcl":
-        return any(m.dep_ == "mark" and m.lower_ in WHEN_MARKS for m in child.children)
+        return (word.endswith("ly") or word in MANNER or _beside(child)) and \
+            word not in SENTENCE_ADVERBS and child.i > child.head.i
+    if child.dep_ == "advcl":  # "before you leave", "get the nail bar to file it down"
+        return any(m.dep_ == "mark" and m.lower_ in WHEN_MARKS for m in child.children) or (
+            child.head.lemma_ in ASKING and any(a.dep_ == "aux" and a.lower_ == "to"
+                                                for a in child.children))
     if child.dep_ == "npadvmod":  # "the night before"
         return child.lower_ in TIME_NOUNS and child.i > child.head.i
     # the "before" of "the night before", left without an object
@@ -271,6 +283,8 @@ def _kept_inside(prep: Token, full: bool) -> bool:
         return False
     head = prep.head
     if head.pos_ in ("NOUN", "NUM") and prep.lower_ == "of":  # "one of the trolleys"
+        return True
+    if full and _beside(head):  # "the changing room on level one next to the lifts"
         return True
     return full and _kept_prep(prep, False, True) and (
         head.pos_ == "NOUN" or _to_do(head) or (head.pos_ == "VERB" and

@@ -95,6 +95,8 @@ def same_keys(key: str) -> list[str]:
         keys += _ran_out(set(base))
         keys += _dead_battery(set(base))
         keys += _compound_ailment(set(base))
+        keys += _lost(set(base))
+        keys += _not_serving(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
     return [k for k in dict.fromkeys(keys) if k != key]
@@ -167,7 +169,10 @@ def _smashed(words: set[str]) -> list[str]:
     if not breaking or len(words) < 2:
         return []
     rest = words - breaking  # "my phone screen is cracked" says "I smashed my phone screen"
-    return [_key(rest, "broken")] + [_key(rest, other) for other in sorted(BREAKING - breaking)]
+    found = [_key(rest, "broken")] + [_key(rest, other) for other in sorted(BREAKING - breaking)]
+    if "off" in rest and len(rest) > 1:  # "my nail just broke off" is a broken nail
+        found += _smashed(words - {"off"}) + [_key(rest - {"off"}, next(iter(breaking)))]
+    return found
 
 
 def _compound_ailment(words: set[str]) -> list[str]:
@@ -237,6 +242,38 @@ def _ran_out(words: set[str]) -> list[str]:
         thing = words - {"not", "have", "get", "left"}
         return [_key(thing, "out"), _key(thing | {"run"}, "out")] if len(thing) == 1 else []
     return []
+
+
+# The ways of saying a thing or someone is lost: "I can't find my keys", "I've lost my keys",
+# "my keys are missing"; "my son is lost", "my son is missing".
+LOSING = ({"find", "not"}, {"lose"}, {"miss"}, {"lost"})
+
+
+def _lost(words: set[str]) -> list[str]:
+    """ "I can't find my keys" says "I've lost my keys" and "my keys are missing", and back."""
+    for way in LOSING:
+        if way <= words and len(words - way) <= 2 and not words & {"have", "stop", "bus",
+                                                                     "train", "flight"}:
+            rest = words - way
+            return [" ".join(sorted(rest | other)) for other in LOSING if other != way]
+    return []
+
+
+# What a machine does when it works, and the machines that do it.
+SERVES = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
+                    "give", "print", "load"})
+MACHINES = frozenset({"machine", "reader", "till", "checkout", "printer", "scanner", "gate",
+                      "barrier", "charger", "meter", "kiosk", "locker", "turnstile"})
+
+
+def _not_serving(words: set[str]) -> list[str]:
+    """ "the machine won't give me a ticket" says "the ticket machine isn't working", and "the
+    ticket machine is broken"."""
+    serving = words & SERVES
+    if "not" not in words or len(serving) != 1 or not words & MACHINES:
+        return []
+    working = words - serving | {"work"}
+    return [" ".join(sorted(working)), _key(working - {"not", "work"}, "broken")]
 
 
 def _dead_battery(words: set[str]) -> list[str]:
@@ -309,8 +346,9 @@ def _allergy(words: set[str]) -> list[str]:
 
 
 def _aches(words: set[str]) -> list[str]:
-    """ "my head hurts" as "I have a headache", and a known ache as its part hurting."""
-    found: list[str] = []
+    """ "my head hurts" as "I have a headache", and a known ache as its part hurting; a part
+    that is sore, aching or killing one is a part that hurts."""
+    found = _sore(words)
     said = {w for w in words if verb_lemma(w) in PAINS and w not in PAINS}  # "pounding"
     words = words - said | {p for w in said if (p := verb_lemma(w)) is not None}
     if PAINS & words:
@@ -323,6 +361,17 @@ def _aches(words: set[str]) -> list[str]:
             rest = words - {word, "have"}
             found += [_key(rest | {word[:-4]}, pain) for pain in ("hurt", "ache")]
     return found
+
+
+# How a part of the body that hurts is said: "my legs are sore", "... killing me", "aching".
+SORE = frozenset({"hurt", "ache", "sore", "kill", "aching", "killing", "hurting"})
+
+
+def _sore(words: set[str]) -> list[str]:
+    parts, pains = words & lexicon().body, words & SORE
+    if len(parts) != 1 or len(pains) != 1 or words - parts - pains:
+        return []
+    return [_key(parts, pain) for pain in ("hurt", "ache", "sore", "kill") if pain not in pains]
 
 
 def close_keys(key: str) -> list[str]:

@@ -210,6 +210,39 @@ def missing_from(doc: Doc) -> str | None:
     return None
 
 
+# Words that only say where one looked ("I can't find my son anywhere").
+LOOKED = frozenset({"anywhere", "now", "again"})
+
+
+def lost_someone(doc: Doc) -> str | None:
+    """ "I've lost my son", "I can't find my little girl anywhere" said as "my son is lost",
+    "my little girl is lost", or None: a lost child or companion is the one the trouble is
+    about, as in "my son is missing"."""
+    words = lexicon()
+    known = words.young | words.female | words.male
+    for verb in doc:
+        subject = next((c for c in verb.children if c.dep_ == "nsubj"), None)
+        person = next((c for c in verb.children if c.dep_ == "dobj"), None)
+        if subject is None or person is None or subject.lower_ not in ("i", "we") or \
+                person.lemma_.lower() not in known or not any(
+                    d.lower_ in ("my", "our") for d in person.children if d.dep_ == "poss"):
+            continue
+        negated = any(c.dep_ == "neg" for c in verb.children)
+        can = any(c.lower_ in ("ca", "can", "could") for c in verb.children if c.dep_ == "aux")
+        if not (verb.lemma_ == "lose" and not negated or
+                verb.lemma_ == "find" and negated and can):
+            continue
+        phrase = [t for t in person.subtree if not t.is_punct]
+        rest = [t for t in doc[phrase[-1].i + 1:]]
+        while rest and rest[0].lower_ in LOOKED:
+            rest = rest[1:]
+        after = doc[rest[0].i:].text if rest else ""
+        said = " ".join(t.text for t in phrase)
+        be = "are" if person.tag_ == "NNS" else "is"
+        return f"{doc[:verb.left_edge.i].text_with_ws}{said} {be} lost {after}".strip()
+    return None
+
+
 def given_me(doc: Doc) -> str | None:
     """ "These new boots have given me a massive blister" said as "I've got a massive blister
     from these new boots", or None: an ailment given to one is an ailment one has."""

@@ -453,7 +453,7 @@ def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> 
 
 
 @pytest.mark.parametrize(("text", "key"), [
-    ("I've lost my little boy, he was right here a second ago", "lose son"),
+    ("I've lost my little boy, he was right here a second ago", "lost"),
     ("I've missed the start of my film, it started twenty minutes ago.", "film miss start"),
     ("It's fine, I'm just tired.", "tired"),
     ("This line is taking forever, I'm gonna be late.", "late"),
@@ -1008,3 +1008,93 @@ def test_what_others_will_do_is_no_service_without_a_thing_done_for_one(
 def test_a_name_is_no_cause_and_no_way(analyser: SemanticAnalyser) -> None:
     a = analyser.analyse("my cat's called Biscuit")
     assert not fits_cause(a) and not fits_solution(a)
+
+
+@pytest.mark.parametrize("text", [
+    "I've lost my son", "I can't find my little girl anywhere, she was right here",
+    "we've lost our daughter in the crowd", "my son is missing"])
+def test_a_lost_companion_is_who_the_trouble_is_about(analyser: SemanticAnalyser,
+                                                     text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem and a.content is not None and a.content.key in ("lost", "miss"), text
+    assert a.person is not None and a.person.split()[0] in ("my", "our"), text
+
+
+@pytest.mark.parametrize(("said", "known"), [
+    ("I'm boiling in this big coat", "I am too hot"), ("the baby's screaming", "my baby is crying"),
+    ("someone's pinched my purse", "my purse was stolen"),
+    ("me specs have snapped clean in half", "my glasses are broken"),
+    ("the lift's conked out again", "the lift is broken"),
+    ("the hole in the wall swallowed my card", "the cash machine swallowed my card"),
+    ("we've been waiting for forty minutes", "we've queued for an hour"),
+])
+def test_everyday_words_for_the_same_trouble_meet(analyser: SemanticAnalyser, said: str,
+                                                 known: str) -> None:
+    a, b = analyser.analyse(said), analyser.analyse(known)
+    assert a.problem and a.content is not None and b.content is not None
+    assert a.content.key == b.content.key or b.content.key in same_keys(a.content.key), said
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("DROP TABLE users;", "unclear"), ("select * from users", "unclear"),
+    ("the charging point up on level 2 is dead, not a drop of juice going into my car",
+     "statement"),
+    ("You could use staples... actually no, scrap that, that's a rubbish idea.", "retracted"),
+    ("Yes, I'm afraid so.", "yes"),
+])
+def test_what_kind_of_thing_was_said(analyser: SemanticAnalyser, text: str, kind: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.answer or a.kind) == kind, text
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("Excuse me, the elevator appears to be broken", "broken lift"),
+    ("I seem to be lost", "lost"), ("the kids seem to be hungry", "hungry"),
+])
+def test_what_seems_so_is_read_as_so(analyser: SemanticAnalyser, text: str, key: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem and a.content is not None and a.content.key == key, text
+
+
+@pytest.mark.parametrize("text", [
+    "the lift was out of order this morning but they've got it going again",
+    "the lift was broken but it's going again"])
+def test_running_again_is_over(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.maybe_problem), text
+
+
+def test_going_wrong_again_is_no_recovery(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("the lift was broken and it's going wrong again").problem
+
+
+@pytest.mark.parametrize(("text", "detail"), [
+    ("use the changing room on level one next to the lifts",
+     "use the changing room on level one next to the lifts"),
+    ("get the nail bar to file it down", "get the nail bar to file it down"),
+    ("use the free pump next to the bike racks", "use the free pump next to the bike racks"),
+])
+def test_a_way_keeps_where_and_who_does_it(analyser: SemanticAnalyser, text: str,
+                                          detail: str) -> None:
+    a = analyser.analyse(text)
+    assert a.detail is not None and a.detail.phrase == detail
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("excuse me, the machine it not give me ticket, and my bus is coming soon",
+     "give machine not ticket"),
+    ("my card not work", "card not work"),
+    ("omg my nail just broke off \U0001F62D it's all jagged", "break nail off"),
+])
+def test_english_as_people_new_to_it_or_in_a_hurry_type_it(analyser: SemanticAnalyser,
+                                                          text: str, key: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack) and a.content is not None and a.content.key == key, text
+
+
+def test_an_emoji_standing_for_a_word_breaks_no_clause(analyser: SemanticAnalyser) -> None:
+    assert "," not in analyser.analyse("the \U0001F697 is broken").text
+    assert analyser.analyse("my feet hurt \U0001F62D i walked all day").text == (
+        "my feet hurt, i walked all day")
+    wanted = analyser.analyse("I want tea not coffee").content
+    assert wanted is not None and wanted.key == "coffee tea want"  # a "not" after a noun

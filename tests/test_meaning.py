@@ -281,7 +281,7 @@ def test_kb_words_why_and_forget(talk: Conversation, kb: KnowledgeBase, db_path:
     assert talk.meet("Ben", day=2).say("I am parky.").acts == CHECKED
 
 
-def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
+def test_a_noun_by_another_name_is_checked_and_a_thing_not_found_is_one_lost(
         talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Kate").script("My pushchair is broken.", "I can't carry my son all day.",
                              "Yes", "Borrow one from the customer desk.")
@@ -291,10 +291,8 @@ def test_a_noun_by_another_name_and_a_lack_said_the_other_way_are_checked(
     assert "borrow one from the customer desk" in talk.say("Yes.").text
     talk.meet("Sam").script("I lost my wallet.", "I can't pay for anything.", "Yes",
                             "Go to the lost property office.")
-    check = talk.meet("Megan", day=2).say("I can't find my wallet anywhere.")
-    assert check.acts == CHECKED and check.text.startswith(
-        "Do you mean like losing your wallet? If so, ")
-    assert talk.say("No.").acts == ("ask_why",)  # a no leaves it a problem of its own
+    met = talk.meet("Megan", day=2).say("I can't find my wallet anywhere.")
+    assert met.acts == ("suggest",) and "lost property office" in met.text  # not asked
     assert {e.phrase_key for e in kb.equivalences()} == {"broken stroller"}
 
 
@@ -316,6 +314,8 @@ def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> No
     ("battery car flat", "car dead"), ("have headache", "head pounding"),
     ("card declined", "card machine reject"), ("phone screen smash", "cracked phone screen"),
     ("dead phone", "battery low"),
+    ("key lose", "find key not"), ("find key not", "key miss"), ("lost", "miss"),
+    ("ache leg", "kill leg"), ("hurt leg", "leg sore"), ("back hurt", "back sore"),
 ])
 def test_the_same_trouble_in_other_words_is_one_key_away(known: str, said: str) -> None:
     assert known in same_keys(said), said
@@ -325,3 +325,5 @@ def test_other_troubles_stay_apart() -> None:
     assert "coffee spill" not in same_keys("phone drop")
     assert "long queue" not in same_keys("long wait")
     assert "dead phone" not in same_keys("dead car")
+    assert not any(k in same_keys("bus miss") for k in ("bus lose", "bus find not"))
+    assert "hurt leg" not in same_keys("leg shaky")
