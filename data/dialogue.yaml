@@ -409,6 +409,10 @@ actions:
     unsafe: {do: decline}                                  # a part the safety screen flags
   explained_held_problem: &explained  # "Is that a problem for you?" - what it leads to
     suggest: {say: suggest, then: suggested}
+    new: {then: ask_why, say: ask_why}                     # a trouble of something else
+    told: {say: ask_solvable_told, then: ask_solvable}
+    check: {say: check_meaning, then: check_meaning}
+    check_suggest: {say: [check_meaning, suggest_if], then: checked}
     known: {say: ask_solvable_known, then: ask_solvable}
     nothing_held: {say: chat_ok, then: idle}
     circular: {say: ask_why, then: ask_why}

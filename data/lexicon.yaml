@@ -8,7 +8,8 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   dang, oh crap, oh damn, sorry to bother you, listen, hopefully, sod it, oh sod it, screw it, bugger it,
   damn it, dammit, not being funny but, not being funny, no offence but, no offense but, not gonna lie,
   not going to lie, to be honest, to be fair, don't get me wrong but, i'm not gonna lie, i must say,
-  i have to say, i've got to say, i gotta say]
+  i have to say, i've got to say, i gotta say, forgive the intrusion, pardon the intrusion,
+  forgive me, bruh]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs]
@@ -92,7 +93,8 @@ services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip,
-  splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot]
+  splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot,
+  contraction, contractions]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
@@ -157,6 +159,8 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   boiling: hot, boil: hot, scream: cry, screaming: cry,
   # Tape by its brand names; stolen by its slang.
   sellotape: tape, nicked: stolen, pinched: stolen,
+  # American names of the same things.
+  diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
   queued: wait, queuing: wait, queueing: wait,
   # A phone's reception is its signal ("no reception" is "no signal").

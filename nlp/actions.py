@@ -16,6 +16,7 @@ from dataclasses import dataclass, replace
 
 from apprentice.knowledge.errors import KnowledgeError, LanguageError, RuleError
 from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept, TripleRecord
+from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, general, gerund
 from apprentice.nlp.fit import another_problem, cause_relation, fits_cause, fits_solution
@@ -92,6 +93,10 @@ def _check(talk: Talk, part: Part, meant: Concept) -> Outcome:
 def consider_problem(talk: Talk) -> Outcome:
     """A problem was stated: suggest a known solution, or start learning about it (never one
     the safety screen flags: outcome `unsafe`)."""
+    return _consider_problem(talk)
+
+
+def _consider_problem(talk: Talk) -> Outcome:
     problem = talk.problem_part()
     flagged = talk.screened(problem)
     if flagged is not None:
@@ -265,7 +270,8 @@ def learn_cause(talk: Talk) -> Outcome:
 
 
 @action("explained_held_problem", "suggest", "known", "nothing_held", "circular", "not_saved",
-        "learned", "learned_all", "held", "not_a_cause", "unsafe")
+        "learned", "learned_all", "held", "not_a_cause", "unsafe", "new", "told", "check",
+        "check_suggest")
 def explained_held_problem(talk: Talk) -> Outcome:
     """ "Is that a problem for you?" answered with what it leads to ("The machine has taken
     my card!" - "I can't pay for anything now."): yes, and that is why. A known
@@ -277,12 +283,29 @@ def _explained(talk: Talk) -> Outcome:
     held = talk.slots.held
     if held is None:
         return Outcome("nothing_held")
+    if _another_thing(held, talk.turn.analysis):
+        # "my nan's hearing aid keeps whistling" - "the escalator is broken": a trouble of
+        # something else is no reason for this one; it is asked about on its own.
+        talk.slots = Slots(suggestion=talk.slots.suggestion)
+        return _consider_problem(talk)
     considered = _consider(talk, held)
     return considered if considered.name != "new" else _learn_cause(talk)
 
 
+def _another_thing(held: Part, a: Analysis) -> bool:
+    """The answer is a trouble of its own, of a thing the held one says nothing of: a thing
+    that is broken or wrong, sharing no word with it."""
+    if not a.problem or a.content is None or a.subject in (None, "i", "we", "you", "he", "she",
+                                                           "they", "it", "this", "that"):
+        return False
+    said = {w for w in a.content.key.split() if w != "not"}
+    return not said & set(held.concept.key.split()) and not said & set(
+        held.concept.phrase.split())
+
+
 @action("yes_explained", "suggest", "known", "nothing_held", "circular", "not_saved",
-        "learned", "learned_all", "held", "not_a_cause", "unsafe", "unrelated")
+        "learned", "learned_all", "held", "not_a_cause", "unsafe", "unrelated", "new", "told",
+        "check", "check_suggest")
 def yes_explained(talk: Talk) -> Outcome:
     """ "Is that a problem for you?" answered with a yes and why ("Yes, she could fall and
     hurt herself."); anything else without a yes ("My coat is new.") is `unrelated` and is

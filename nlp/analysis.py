@@ -45,6 +45,7 @@ from apprentice.nlp.situations import (
     given_me,
     lost_someone,
     low_charge,
+    made_me,
     misread_imperative,
     missing_from,
     never_came,
@@ -421,6 +422,8 @@ class SemanticAnalyser:
             doc = self.nlp(gone)
         if (lost := lost_someone(doc)) is not None:  # "I can't find my son": he is lost
             doc = self.nlp(lost)
+        if (made := made_me(doc)) is not None:  # "the smell is making me want to throw up"
+            doc = self.nlp(made)
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):
@@ -1011,8 +1014,8 @@ class SemanticAnalyser:
         if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
             helping = head.lemma_ in UNSERVED or any(  # "nobody here can help"
-                t.lemma_ in ("help", "serve", "answer") and t.pos_ == "VERB"
-                for t in head.subtree)
+                t.lemma_ in ("help", "serve", "answer", "give", "offer", "move") and
+                t.pos_ == "VERB" for t in head.subtree)  # "nobody will give up a seat"
             return "problem" if helping and not clause.negated else None
         if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and clause.subject in (
                 "i", "we") and _by_mistake(head):
@@ -1141,6 +1144,12 @@ class SemanticAnalyser:
                 t.lemma_.lower() in OCCUPIED for t in (subject, *subject.conjuncts)):
             # "the parent and child spaces": the parser may make "parent" the subject
             return "problem"  # "all the parent and child spaces are taken"
+        if past and head.lemma_ in COMING_OFF and any(c.dep_ == "prt" and c.lower_ in
+                                                      COMING_OFF[head.lemma_]
+                                                      for c in head.children) and \
+                subject is not None and clause.subject not in ("i", "we", "you") and \
+                subject.lemma_.lower() not in words.people | words.pets:
+            return "problem"  # "one of my gel nails has popped off", "the heel came off"
         if past and clause.subject in ("someone", "somebody") and _made_off_with(head):
             return "problem"  # "someone's walked off with my shopping bag"
         if thing and past and head.lemma_ == "go" and head.tag_ == "VBN" and subject is not None \
@@ -1431,6 +1440,9 @@ def _by_mistake(head: Token) -> bool:
         o.lower_ in ("accident", "mistake") for o in c.children) for c in head.children)
 
 
+# How a part of a thing comes away from it ("the heel has come off", "a button popped off").
+COMING_OFF = {"come": {"off"}, "pop": {"off"}, "fall": {"off", "out"}, "break": {"off"},
+              "snap": {"off"}}  # not "the sun came out"
 # How a thing got caught up in something ("got his lead all tangled").
 CAUGHT_UP = frozenset({"tangled", "knotted", "trapped", "wedged", "caught", "snagged", "jammed",
                        "stuck"})

@@ -144,7 +144,8 @@ def is_person(tokens: Sequence[Token]) -> bool:
     companions = _companions()
     return any(t.lemma_.lower() in companions or t.lower_ in companions
                or (t.pos_ == "PROPN" and t.ent_type_ in ("", "PERSON") and t.is_title)
-               for t in heads)
+               or (t.lower_ == "half" and any(c.lower_ == "other" for c in t.children))
+               for t in heads)  # "my other half": one's partner
 
 
 def _owner(subject: Sequence[Token]) -> list[Token]:
@@ -224,8 +225,11 @@ def about_person(concept: Concept) -> bool:
 
 def _names_companion(words: Sequence[str]) -> bool:
     companions = _companions()
-    return any(w.lower().removesuffix("'s") in companions or w.lower() in companions
-               for w in words) or (len(words) == 1 and words[0][:1].isupper()) or \
+    said = [w.lower().removesuffix("'s") for w in words]
+    return any(w in companions or w.removesuffix("s") in companions for w in said) or (
+        len(words) == 1 and words[0][:1].isupper()) or (  # "Tom", "our Kayla"
+        len(words) == 2 and said[0] in ("my", "our") and words[1][:1].isupper()) or \
+        said[-2:] == ["other", "half"] or \
         _little_one([w.lower() for w in words]) or [w.lower() for w in words] in (
             ["he"], ["she"], ["they"])  # "she won't sleep": someone with the speaker
 

@@ -99,6 +99,8 @@ def same_keys(key: str) -> list[str]:
         keys += _not_serving(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
+            keys.append(_key(set(base) - {"gone"}, "not"))  # "the sellotape's all gone"
+        keys += _not_eaten(set(base))
     return [k for k in dict.fromkeys(keys) if k != key]
 
 
@@ -166,12 +168,16 @@ def _unstoppable(words: set[str]) -> list[str]:
 def _smashed(words: set[str]) -> list[str]:
     """ "I smashed my phone screen" says "my phone screen is broken"."""
     breaking = words & BREAKING
+    if "broken" in words and words & {"off", "down"} and len(words) > 2:
+        plain = words - {"off", "down"}  # "my nail's snapped right down" is a broken nail
+        return [" ".join(sorted(plain)), _key(plain - {"broken"}, "break")]
     if not breaking or len(words) < 2:
         return []
     rest = words - breaking  # "my phone screen is cracked" says "I smashed my phone screen"
     found = [_key(rest, "broken")] + [_key(rest, other) for other in sorted(BREAKING - breaking)]
-    if "off" in rest and len(rest) > 1:  # "my nail just broke off" is a broken nail
-        found += _smashed(words - {"off"}) + [_key(rest - {"off"}, next(iter(breaking)))]
+    loose = rest & {"off", "down"}
+    if loose and len(rest) > 1:  # "my nail just broke off", "snapped right down": broken
+        found += _smashed(words - loose) + [_key(rest - loose, next(iter(breaking)))]
     return found
 
 
@@ -199,8 +205,11 @@ def _had(words: set[str]) -> list[str]:
     lacking = "not" in words and ("have" in words or len(words) == 2)
     if not words & lexicon().ailments and not lacking:
         return []
-    return [" ".join(sorted(words - {"have"}))] if "have" in words and len(words) > 1 else \
+    found = [" ".join(sorted(words - {"have"}))] if "have" in words and len(words) > 1 else \
         [_key(words, "have")]
+    if "signal" in words:  # "I've no signal" is my phone's: "my phone has no signal"
+        found += [_key(set(k.split()) ^ {"phone"}, "signal") for k in [*found, " ".join(words)]]
+    return found
 
 
 # What needing a thing says one is ("the dog needs a drink" is thirsty).
@@ -289,8 +298,20 @@ def _dead_battery(words: set[str]) -> list[str]:
     return []
 
 
+def _not_eaten(words: set[str]) -> list[str]:
+    """ "I haven't eaten since breakfast" says "I'm hungry"; not having drunk, thirsty."""
+    for done, state in (("eaten", "hungry"), ("drunk", "thirsty")):
+        if words == {done, "not"}:
+            return [state]
+    return []
+
+
 def _needed(words: set[str]) -> list[str]:
-    """ "my dog's desperate for a drink" says "the dog is thirsty", and back."""
+    """ "my dog's desperate for a drink" says "the dog is thirsty", and back; "the little one
+    needs a fresh nappy" says "the baby needs changing"."""
+    if "need" in words and "nappy" in words and not words - {"need", "nappy", "fresh", "clean",
+                                                             "new", "change"}:
+        return ["change", _key({"need"}, "change"), "need nappy"]
     if words == {"toilet", "use"} or words == {"need", "toilet"}:
         return [_key({"toilet"}, "need" if "use" in words else "use")]  # "need to use the loo"
     if len(words) == 2 and "need" in words:

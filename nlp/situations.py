@@ -243,6 +243,24 @@ def lost_someone(doc: Doc) -> str | None:
     return None
 
 
+def made_me(doc: Doc) -> str | None:
+    """ "the smell is making me want to throw up", "this queue is making me late" said as "I
+    want to throw up", "I am late", or None: what something does to one is how one is."""
+    for make in doc:
+        if make.lemma_ != "make" or any(c.dep_ == "neg" for c in make.children):
+            continue
+        done = next((c for c in make.children if c.dep_ in ("ccomp", "xcomp") and any(
+            n.dep_ == "nsubj" and n.lower_ in ("me", "us") for n in c.children)), None)
+        if done is None:
+            continue
+        who = next(n for n in done.children if n.dep_ == "nsubj")
+        rest = " ".join(t.text for t in done.subtree if t.i > who.i and not t.is_punct)
+        subject = "I" if who.lower_ == "me" else "we"
+        be = ("am " if subject == "I" else "are ") if done.pos_ == "ADJ" else ""
+        return f"{subject} {be}{rest}"
+    return None
+
+
 def given_me(doc: Doc) -> str | None:
     """ "These new boots have given me a massive blister" said as "I've got a massive blister
     from these new boots", or None: an ailment given to one is an ailment one has."""

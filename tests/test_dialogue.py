@@ -550,3 +550,15 @@ def test_a_lack_is_no_way_to_solve_it_without_an_origin(talk: Conversation,
     assert replies[-1].acts == ("sympathize",)
     [triple] = kb.triples()
     assert triple.solution is None and triple.cause.key != "locksmith afford not"
+
+
+def test_a_trouble_of_something_else_is_no_reason_for_the_one_asked_about(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    asked, other = talk.meet("Ann").script("my nan's hearing aid keeps whistling",
+                                           "the escalator is broken")
+    assert asked.acts == ("ask_bothered",) or "problem for you" in asked.text
+    assert other.acts == ("ask_why",) and "escalator being broken" in other.text
+    assert kb.triples() == []  # nothing was stored as where the whistling came from
+    talk.meet("Bob").script("my phone keeps beeping", "my phone battery is dying")
+    [triple] = kb.triples()  # the same thing's trouble is what the beeping is about
+    assert "beep" in triple.problem.key and "battery" in triple.cause.key

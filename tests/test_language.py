@@ -1098,3 +1098,50 @@ def test_an_emoji_standing_for_a_word_breaks_no_clause(analyser: SemanticAnalyse
         "my feet hurt, i walked all day")
     wanted = analyser.analyse("I want tea not coffee").content
     assert wanted is not None and wanted.key == "coffee tea want"  # a "not" after a noun
+
+
+@pytest.mark.parametrize(("text", "about"), [
+    ("the twins are starving", "the twins"), ("our Kayla's got a nosebleed", "our Kayla"),
+    ("my other half's got a migraine from the music in here", "my other half"),
+])
+def test_whom_it_is_about_by_a_plural_a_name_or_a_nickname(analyser: SemanticAnalyser,
+                                                          text: str, about: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem and a.person == about, text
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("the smell from the food court is making me want to throw up", "throw up"),
+    ("this queue is making me late", "late"),
+    ("one of my gel nails has popped off", "off popped"),
+    ("nobody will give up a seat in the cafe and I'm heavily pregnant", "give seat up"),
+    ("Forgive the intrusion, but my hearing aid has developed the most irritating whistle",
+     "aid develop hear irritate whistle"),
+    ("my little brother needs the loo really bad", "need toilet"),
+    ("I think I've just had a contraction", "contraction have"),
+    ("Ugh, my mobile's run out of battery \U0001F629", "dead phone"),
+    ("My little one needs a diaper change.", "change nappy need"),
+])
+def test_troubles_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
+                                          key: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem and a.content is not None and a.content.key == key, text
+
+
+@pytest.mark.parametrize("text", [
+    "the sun came out", "the results came out", "this song makes me happy",
+    "the kids are making me laugh", "it doesn't make me cold"])
+def test_the_same_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.maybe_problem), text
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("I've no idea where I left the car.", "car find not"),
+    ("the last bus has gone and I've got no way of getting home", "get home not"),
+    ("I can't find my car park ticket anywhere!", "find not park ticket"),
+])
+def test_a_lack_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
+                                        key: str) -> None:
+    a = analyser.analyse(text)
+    assert a.lack and a.content is not None and a.content.key == key, text

@@ -316,6 +316,10 @@ def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> No
     ("dead phone", "battery low"),
     ("key lose", "find key not"), ("find key not", "key miss"), ("lost", "miss"),
     ("ache leg", "kill leg"), ("hurt leg", "leg sore"), ("back hurt", "back sore"),
+    ("break nail", "broken down nail"), ("broken nail", "break nail off"),
+    ("not tape", "gone tape"), ("have not phone signal", "have not signal"),
+    ("hungry", "eaten not"), ("change", "fresh nappy need"),
+    ("broken machine ticket", "give machine not ticket"),
 ])
 def test_the_same_trouble_in_other_words_is_one_key_away(known: str, said: str) -> None:
     assert known in same_keys(said), said
@@ -327,3 +331,4 @@ def test_other_troubles_stay_apart() -> None:
     assert "dead phone" not in same_keys("dead car")
     assert not any(k in same_keys("bus miss") for k in ("bus lose", "bus find not"))
     assert "hurt leg" not in same_keys("leg shaky")
+    assert "hungry" not in same_keys("eat not")  # "I can't eat" is no hunger
