@@ -1121,11 +1121,16 @@ def test_whom_it_is_about_by_a_plural_a_name_or_a_nickname(analyser: SemanticAna
     ("I think I've just had a contraction", "contraction have"),
     ("Ugh, my mobile's run out of battery \U0001F629", "dead phone"),
     ("My little one needs a diaper change.", "change nappy need"),
+    # a lack
+    ("I've no idea where I left the car.", "car find not"),
+    ("the last bus has gone and I've got no way of getting home", "get home not"),
+    ("I can't find my car park ticket anywhere!", "find not park ticket"),
 ])
 def test_troubles_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
                                           key: str) -> None:
     a = analyser.analyse(text)
-    assert a.problem and a.content is not None and a.content.key == key, text
+    assert (a.problem or a.lack) and a.content is not None and a.content.key == key, text
+    assert a.lack == ("not" in key.split()), text
 
 
 @pytest.mark.parametrize("text", [
@@ -1134,14 +1139,3 @@ def test_troubles_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
 def test_the_same_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem), text
-
-
-@pytest.mark.parametrize(("text", "key"), [
-    ("I've no idea where I left the car.", "car find not"),
-    ("the last bus has gone and I've got no way of getting home", "get home not"),
-    ("I can't find my car park ticket anywhere!", "find not park ticket"),
-])
-def test_a_lack_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
-                                        key: str) -> None:
-    a = analyser.analyse(text)
-    assert a.lack and a.content is not None and a.content.key == key, text
