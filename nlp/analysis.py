@@ -694,8 +694,16 @@ class SemanticAnalyser:
         """The statement read with a clause spliced on before a comma first ("I've lost my
         boy, he was right here"); when that shows no problem, as the parser hung it."""
         spliced = self._reading(text, doc, span, answer, tokens, truncated, spliced=True)
-        if spliced.problem or spliced.lack or spliced.negated or spliced.over:
+        if spliced.problem or spliced.lack or spliced.negated:
             return spliced
+        if spliced.over:  # "I ordered a cake last week and they've lost my order": now
+            if any(t.lower_ in CONTRAST for t in span):
+                return spliced  # "... but so worth it": set against the trouble
+            heads = _clause_heads(span)
+            return next((later for first in range(1, len(heads)) if _perfect(heads[first])
+                         and (later := self._reading(text, doc, span, answer, tokens, truncated,
+                                                     True, first)).problem and not later.over
+                         and later.content != spliced.content), spliced)
         plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
         if plain.problem or plain.lack:
             return plain
@@ -799,7 +807,8 @@ class SemanticAnalyser:
                     and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING  # "It stopped raining"
                     and head.lemma_ not in VITAL))  # not "My rabbit's stopped eating"
-            over = _over(main, clauses) or _long_ago(span) or _false_alarm(span) or \
+            over = _over(main, clauses) or _long_ago(span, _own_words(main, span)) or \
+                _false_alarm(span) or \
                 _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
@@ -1156,13 +1165,26 @@ class SemanticAnalyser:
                 and any(d.lower_ in ("my", "our") for d in subject.children) and not any(
                     c.dep_ in ("prt", "prep", "advmod", "acomp") for c in head.children):
             return "problem"  # "My purse has gone" (not "my headache's gone off", "gone down")
+        if thing and head.lemma_ == "be" and subject is not None and any(
+                c.dep_ == "acomp" and c.lower_ == "gone" and not any(c.children)
+                for c in head.children) and any(d.lower_ in ("my", "our")
+                                                for d in subject.children) and \
+                subject.lemma_.lower() not in self._troubles:
+            return "problem"  # "my airpods case is gone, i literally just had it"
         placed = any(c.dep_ == "prep" and c.lower_ in ("on", "in", "at", "behind")
                      for c in head.children)
         companion = subject is not None and subject.lemma_.lower() in words.people and any(
             c.dep_ == "dobj" and any(d.lower_ in ("his", "her", "their") for d in c.children)
             for c in head.children)
-        if past and placed and (possessed and clause.subject in ("i", "we") or companion):
-            return "maybe"  # "I left my umbrella on the bus", "my mam's left her stick on it"
+        left_it = head.lemma_ == "leave" and any(  # "I've left it at home"
+            c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in head.children) and any(
+            o.lemma_ in LEFT_BEHIND for p in head.children if p.dep_ == "prep"
+            for o in p.children if o.dep_ == "pobj")
+        if past and placed and ((possessed or left_it) and clause.subject in ("i", "we")
+                                or companion):
+            # "I left my umbrella on the bus", "my mam's left her stick on it", "I've left it
+            # at home"
+            return "maybe"
         if past and possessed and thing and head.lemma_ in SWALLOWING:
             return "problem"  # "The pay machine's swallowed my parking ticket"
         if past and possessed and thing and head.lemma_ not in RESOLVING:
@@ -1262,7 +1284,24 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
                 or spliced and c.dep_ in ("ccomp", "advcl") and _spliced(c, token)))
             heads.append(token)
             heads.extend(_conjoined(token))
+            # "some petrol car's parked in the EV bay so I can't charge": what follows "so"
+            heads.extend(c for c in token.children if c.dep_ == "advcl" and c.i > token.i and
+                         c.pos_ in ("VERB", "AUX") and _so_unable(c))
     return heads
+
+
+def _perfect(head: Token) -> bool:
+    """The clause is in the present perfect: what has happened and holds now ("they've lost
+    my order")."""
+    return head.tag_ == "VBN" and any(c.dep_ == "aux" and c.lower_ in ("'ve", "have", "has", "'s")
+                                      for c in head.children)
+
+
+def _so_unable(clause: Token) -> bool:
+    """ "... so I can't charge": what one cannot do, said after "so"."""
+    kids = {(c.dep_, c.lower_) for c in clause.children}
+    return ("mark", "so") in kids and any(d == "neg" for d, _w in kids) and any(
+        d == "aux" and w in ("ca", "can", "could", "cannot") for d, w in kids)
 
 
 WH_TAGS = ("WP", "WRB", "WDT")
@@ -1440,6 +1479,8 @@ def _by_mistake(head: Token) -> bool:
         o.lower_ in ("accident", "mistake") for o in c.children) for c in head.children)
 
 
+# Where one leaves a thing one then lacks ("I've left it at home", "... in the car").
+LEFT_BEHIND = frozenset({"home", "car", "bus", "train", "taxi", "house", "office", "work"})
 # How a part of a thing comes away from it ("the heel has come off", "a button popped off").
 COMING_OFF = {"come": {"off"}, "pop": {"off"}, "fall": {"off", "out"}, "break": {"off"},
               "snap": {"off"}}  # not "the sun came out"
@@ -1722,10 +1763,25 @@ def _long_gone_year(token: Token) -> bool:
         1900 <= int(token.text) < date.today().year - 1
 
 
-def _long_ago(span: Span) -> bool:
+def _own_words(main: Clause, span: Span) -> set[int]:
+    """The tokens of the main clause, without the clauses joined to it ("I ordered a cake last
+    week and they've lost my order": "last week" is not of the losing)."""
+    top = main.top if main.top is not None else main.head
+    if top is None:
+        return {t.i for t in span}
+    joined = {t.i for c in top.children if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX")
+              and c.i > (main.head.i if main.head is not None else top.i) for t in c.subtree}
+    return {t.i for t in top.subtree} - joined if top.i < min(joined, default=len(span.doc)) \
+        else {t.i for t in span}
+
+
+def _long_ago(span: Span, within: set[int] | None = None) -> bool:
     """A trouble of long ago: "My sister had the flu last month", "I used to get hay fever",
-    "when she was little" (not "last night", "twenty minutes ago")."""
+    "when she was little" (not "last night", "twenty minutes ago"); only in the tokens
+    `within`, when given."""
     for token in span:
+        if within is not None and token.i not in within:
+            continue
         if token.lower_ == "last" and token.head.lower_ in LONG_AGO:
             return True
         if token.lower_ == "ago" and any(t.lower_ in LONG_AGO for t in token.subtree):

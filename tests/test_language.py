@@ -637,8 +637,10 @@ def test_a_statement_beside_a_question_or_an_exclamation(
 
 def test_it_and_them_stand_for_the_thing_said_before(analyser: SemanticAnalyser) -> None:
     """An object pronoun is the thing said earlier in the sentence, of its number."""
-    analysis = analyser.analyse("My keys are gone, I must have dropped them somewhere")
+    analysis = analyser.analyse("Where the hell are my keys, I must have dropped them somewhere")
     assert analysis.content is not None and analysis.content.phrase == "drop my keys"
+    gone = analyser.analyse("My keys are gone, I must have dropped them somewhere")
+    assert gone.problem and gone.content is not None and "key" in gone.content.key.split()
     # "it" is singular: the plural keys are not what it stands for
     other = analyser.analyse("My keys are in my bag, I dropped it")
     assert other.content is not None and "key" not in other.content.key.split()
@@ -1121,7 +1123,10 @@ def test_whom_it_is_about_by_a_plural_a_name_or_a_nickname(analyser: SemanticAna
     ("I think I've just had a contraction", "contraction have"),
     ("Ugh, my mobile's run out of battery \U0001F629", "dead phone"),
     ("My little one needs a diaper change.", "change nappy need"),
+    ("my airpods case is gone, i literally just had it", "airpod case gone"),
+    ("I ordered a christmas cake last week and they've lost my order", "lose order"),
     # a lack
+    ("some petrol car's parked in the EV bay so I can't charge", "charge not"),
     ("I've no idea where I left the car.", "car find not"),
     ("the last bus has gone and I've got no way of getting home", "get home not"),
     ("I can't find my car park ticket anywhere!", "find not park ticket"),
@@ -1135,7 +1140,10 @@ def test_troubles_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
 
 @pytest.mark.parametrize("text", [
     "the sun came out", "the results came out", "this song makes me happy",
-    "the kids are making me laugh", "it doesn't make me cold"])
+    "the kids are making me laugh", "it doesn't make me cold",
+    "years ago I fell off the ice skates and broke my wrist",
+    "the santa's grotto queue was insane but so worth it",
+    "My brother's forever losing his keys, he's hopeless"])
 def test_the_same_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem), text
