@@ -21,7 +21,7 @@ laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl]
 
 # Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not
 # "culpa", "tenner" is not "tender").
-everyday: [cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
+everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
@@ -127,7 +127,8 @@ retractions: [forget it, forget that, forget i said anything, forget what i said
   scratch that, scrap that, don't listen to me, dont listen to me, i take that back, i take it back, no wait, wait no,
   actually no, on second thought no, i'm not sure after all, not sure after all, don't tell people that,
   don't tell anyone that, dont tell people that, don't pass that on, don't repeat that, that was wrong,
-  i was wrong about that, doesn't matter, does not matter, it doesn't matter, dont matter,
+  i was wrong about that, doesn't matter, i don't want to talk about it, don't want to talk about it,
+  i'd rather not talk about it, i'd rather not say, does not matter, it doesn't matter, dont matter,
   doesnt matter]
 
 # A glad word closing what was said ("..., bliss.", "..., phew!", "..., good times."): the
@@ -159,6 +160,8 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   boiling: hot, boil: hot, scream: cry, screaming: cry,
   # Tape by its brand names; stolen by its slang.
   sellotape: tape, nicked: stolen, pinched: stolen,
+  # Irish and Scots: "me phone's banjaxed", "ma wean's greetin", "am drookit".
+  banjaxed: broken, greetin: cry, drookit: wet,
   # American names of the same things.
   diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
@@ -171,7 +174,7 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
-  embarrassing, mortifying, typical]
+  embarrassing, mortifying, typical, stressful]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,

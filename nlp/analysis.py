@@ -186,6 +186,8 @@ def _raised(match: re.Match[str]) -> str:
     return plain
 
 
+ALL_THEM = re.compile(r"\ball them (?!(?:are|were|is|was|have|had|do|did|will|can|could|would|"
+                      r"and|or|but|up|out|back|off|in|on)\b)(?=[a-z]{3,})", re.IGNORECASE)
 SUBJECT_PRONOUNS = {"i": "do", "you": "do", "we": "do", "they": "do", "he": "does",
                     "she": "does", "it": "does"}
 DETERMINERS = frozenset({"the", "this", "that", "my", "our", "your", "his", "her", "their"})
@@ -245,7 +247,11 @@ BARE_CONTRACTIONS = {
     "theyre": "they're", "thats": "that's", "whats": "what's",
     "youve": "you've", "weve": "we've", "theyve": "they've", "theres": "there's",
     "shes": "she's", "hes": "he's", "itll": "it'll", "youll": "you'll", "theyll": "they'll",
-    "wouldve": "would've", "couldve": "could've", "shouldve": "should've", "aint": "ain't"
+    "wouldve": "would've", "couldve": "could've", "shouldve": "should've", "aint": "ain't",
+    # Scots: "I cannae get him tae stop"
+    "cannae": "can't", "canna": "can't", "dinnae": "don't", "didnae": "didn't",
+    "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
+    "havnae": "haven't", "havenae": "haven't", "tae": "to",
 }
 # Words that make "I think" after them part of a question ("what do I think").
 ASKING_END = re.compile(r"\b(?:do|did|does|would|should|could|can|will|why|what|how)\W*$",
@@ -345,7 +351,8 @@ class SemanticAnalyser:
         # "me mam", "me dad": "me" for "my" before the name of someone close.
         kin = "|".join(re.escape(p) for p in sorted(self.lexicon.people, key=len, reverse=True))
         self._dialect_my = re.compile(
-            rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))me\s+(?=(?:{kin})\b)",
+            rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))m[ea]\s+(?=(?:{kin})\b|"
+            r"\w+(?:'s|\s+is|\s+are|\s+has|\s+have)\b)",  # "me phone's banjaxed"
             re.IGNORECASE)
         # Dismay opening a sentence without its comma ("omg my nail just broke off"): the
         # comma is put back, so the parser does not hang the sentence on the interjection.
@@ -409,6 +416,7 @@ class SemanticAnalyser:
         untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
+        untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
@@ -730,6 +738,7 @@ class SemanticAnalyser:
         clauses = [read_clause(head) for head in _clause_heads(span, spliced)]
         complaint = any(c.evaluative and not c.negated for c in clauses) or any(
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
+            and not any(d.lower_ in ("no", "any") for d in t.children)  # "not in any pain"
             for t in span)
         main = next((c for c in clauses[first:] if c.content is not None), None)
         unable = main is not None and main.negated and main.modality in ("can", "could")
@@ -775,7 +784,8 @@ class SemanticAnalyser:
         if lack:
             # "I can't find my keys": the lack itself is the problem, unless it was put right
             # ("Car wouldn't start but my neighbour jumped it for us") or is far from here.
-            over = _over(main, clauses) or _elsewhere(main, span)
+            over = _over(main, clauses) or _elsewhere(main, span) or _long_ago(
+                span, _own_words(main, span))  # "back in the 90s this place had no lifts"
             problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
             if content.phrase.startswith("not no "):  # "There's no loo roll"
@@ -1456,20 +1466,22 @@ def _waited_long(head: Token) -> bool:
     if head.lemma_ not in WAITING and head.lower_ not in WAITING:
         return False
     auxes = {c.lower_ for c in head.children if c.dep_ == "aux"}
-    if not auxes & {"'ve", "have", "has", "'s", "am", "'m", "are", "'re", "is"} or \
+    if not auxes & {"'ve", "have", "has", "'s", "am", "'m", "are", "'re", "is", "been"} or \
             auxes & {"will", "'ll", "would", "'d", "can", "could", "might"}:
         return False  # still waiting: not "I waited ... and it was worth it", "I'll wait"
-    for prep in (c for c in head.children if c.dep_ == "prep" and c.lower_ == "for"):
-        for span in (o for o in prep.children if o.dep_ == "pobj"):
-            if span.lower_ in AGES:
-                return True
-            count = next((c for c in span.children if c.dep_ in ("nummod", "det")), None)
-            if span.lemma_ in ("hour", "hr") and count is not None:
-                return True  # "an hour", "two hours"
-            if span.lemma_ in ("minute", "min") and count is not None:
-                number = NUMBERS.get(count.lower_.split("-")[0]) or (
-                    int(count.text) if count.text.isdigit() else 0)
-                return number >= LONG_MINUTES
+    spans = [o for c in head.children if c.dep_ == "prep" and c.lower_ == "for"
+             for o in c.children if o.dep_ == "pobj"]
+    spans += [c for c in head.children if c.dep_ in ("dobj", "npadvmod")]  # "queuing 20 mins"
+    for span in spans:
+        if span.lower_ in AGES:
+            return True
+        count = next((c for c in span.children if c.dep_ in ("nummod", "det")), None)
+        if span.lemma_ in ("hour", "hr") and count is not None:
+            return True  # "an hour", "two hours"
+        if span.lemma_ in ("minute", "min") and count is not None:
+            number = NUMBERS.get(count.lower_.split("-")[0]) or (
+                int(count.text) if count.text.isdigit() else 0)
+            return number >= LONG_MINUTES
     return False
 
 
@@ -1721,7 +1733,8 @@ LONG_AGO = frozenset({"week", "month", "year", "summer", "winter", "spring", "au
                       "christmas", "easter", "holiday", "holidays", "weeks", "months", "years"})
 DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", "noughties",
                      "50s", "60s", "70s", "80s", "90s", "day"})  # "back in the day"
-CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager"})
+CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager",
+                       "uni", "university", "college", "school"})  # "when we were at uni"
 
 
 # What a living thing must keep doing ("my rabbit's stopped eating" is trouble).

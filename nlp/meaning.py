@@ -158,6 +158,8 @@ def _unstoppable(words: set[str]) -> list[str]:
         return [_key(caught, "have")] if len(caught) == 1 and caught <= ailments and \
             caught != words else []  # "caught a cold"
     found = [" ".join(rest)] if unstopped and rest <= ONGOING else []  # "won't stop crying"
+    if words == rest and rest <= ONGOING:  # "screaming constantly" meets "won't stop crying"
+        found.append(_key(rest | {"not"}, "stop"))
     if not rest <= ailments:
         return found
     if unstopped or words == rest:  # "can't stop hiccuping", "this cough"
@@ -302,6 +304,9 @@ def _not_eaten(words: set[str]) -> list[str]:
     """ "I haven't eaten since breakfast" says "I'm hungry"; not having drunk, thirsty."""
     for done, state in (("eaten", "hungry"), ("drunk", "thirsty")):
         if words == {done, "not"}:
+            return [state]
+    for had, state in (("drink", "thirsty"), ("food", "hungry")):
+        if words in ({had, "not", "have"}, {had, "not", "had"}):  # "he's not had a drink"
             return [state]
     return []
 

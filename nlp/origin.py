@@ -101,6 +101,8 @@ def happened_before(clause: Clause) -> bool:
     modal, or a phrase of where something came from (see the module's rule)."""
     if clause.top is not None and _marker(clause.top):
         return True
+    if _all_those(clause):
+        return True
     if clause.head is not None and clause.head.lemma_ == "be" and any(
             c.dep_ == "prep" and c.lower_ == "for" for c in clause.head.children):
         return False  # "They were for my son's birthday": what it was for, a consequence
@@ -188,6 +190,15 @@ def _it_is_the(head: Token) -> bool:
         c.dep_ == "attr" and c.pos_ == "NOUN" and any(
             d.lower_ in POINTERS for d in c.children if d.dep_ in ("det", "predet"))
         for c in head.children)
+
+
+def _all_those(clause: Clause) -> bool:
+    """ "all them perfume testers", "all this walking": a thing pointed at, said alone, is what
+    brought the trouble on."""
+    head = clause.head
+    return head is not None and head.pos_ == "NOUN" and head.dep_ == "ROOT" and any(
+        c.lower_ == "all" and c.dep_ in ("predet", "det") for c in head.children) and any(
+        c.lower_ in POINTERS | {"them"} for c in head.children)
 
 
 def state_with_past(main: Clause, clauses: list[Clause]) -> bool:

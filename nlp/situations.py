@@ -172,7 +172,8 @@ def none_one_can(doc: Doc) -> str | None:
 
 
 # "my phone's on 2 percent", "my battery is at 1%": how much charge is left.
-CHARGE_LEFT = re.compile(r"\b(my|our|his|her|the)\s+(phone|mobile|battery)(?:'s|\s+is|\s+s)\s+"
+CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery)"
+                         r"(?:'s|\s+is|\s+s|s)\s+"
                          r"(?:on|at|down\s+to)\s+(\d{1,3})\s*(?:%|percent|per\s+cent)",
                          re.IGNORECASE)
 
@@ -183,7 +184,8 @@ def low_charge(text: str) -> str | None:
     if match is None or int(match.group(3)) > 20:
         return None
     what = "battery" if match.group(2).lower() == "battery" else "phone battery"
-    return f"{text[:match.start()]}{match.group(1)} {what} is low{text[match.end():]}"
+    whose = match.group(1) or "my"  # "mobiles on 3%": one's own
+    return f"{text[:match.start()]}{whose} {what} is low{text[match.end():]}"
 
 
 def missing_from(doc: Doc) -> str | None:
@@ -344,6 +346,10 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
     "I'm feeling a bit dizzy". An imperative ("Put it on") and a bare "Got it." are left."""
     if start >= len(doc):
         return None
+    if start + 2 < len(doc) and doc[start].lower_ in ("ca", "can", "could", "cannot") and \
+            doc[start + 1].lower_ in ("n't", "not") or doc[start].lower_ == "cannot":
+        # "cant find the car park ticket anywhere": what one cannot do
+        return doc[:start].text_with_ws + "I " + doc[start:].text_with_ws
     # "Almost slipped on the wet floor": the "I" goes before the adverb.
     at = start + 1 if doc[start].lower_ in LEADING_ADVERBS and start + 1 < len(doc) else start
     verb = doc[at]

@@ -526,7 +526,9 @@ def test_a_second_clause_about_the_thing_is_no_consequence(analyser: SemanticAna
     "That comedian absolutely killed it last night",
     "lol I'm crying, my son just tried to hug you",
     "Just got engaged 💍😭", "It's not too busy today, nice", "Just browsing really",
-    "My brother's forever losing his keys, he's hopeless", "I got a full refund.",
+    "My brother's forever losing his keys, he's hopeless", "I've been waiting 5 mins",
+    "I waited for twenty minutes and it was worth it", "I'll wait for an hour",
+    "I got a full refund.",
     "Morning! Lovely day for it, sun's cracking the flags out there.",
 ])
 def test_trouble_that_is_over_never_was_or_is_no_trouble(analyser: SemanticAnalyser,
@@ -1042,6 +1044,7 @@ def test_everyday_words_for_the_same_trouble_meet(analyser: SemanticAnalyser, sa
     ("the charging point up on level 2 is dead, not a drop of juice going into my car",
      "statement"),
     ("You could use staples... actually no, scrap that, that's a rubbish idea.", "retracted"),
+    ("forget it, I don't want to talk about it", "retracted"),
     ("Yes, I'm afraid so.", "yes"),
 ])
 def test_what_kind_of_thing_was_said(analyser: SemanticAnalyser, text: str, kind: str) -> None:
@@ -1123,8 +1126,16 @@ def test_whom_it_is_about_by_a_plural_a_name_or_a_nickname(analyser: SemanticAna
     ("I think I've just had a contraction", "contraction have"),
     ("Ugh, my mobile's run out of battery \U0001F629", "dead phone"),
     ("My little one needs a diaper change.", "change nappy need"),
+    ("we've queued for forty minutes", "wait"), ("I've been stood here for an hour", "stood"),
     ("my airpods case is gone, i literally just had it", "airpod case gone"),
     ("I ordered a christmas cake last week and they've lost my order", "lose order"),
+    ("my phones on 2% and I need it for my train ticket", "battery low phone"),
+    ("me phone's banjaxed", "broken phone"),
+    ("mobiles on 3% and i still have to get home", "battery low phone"),
+    ("these stilettos are crippling me already", "hurt stiletto"),
+    ("my little one's been screaming non stop since we got here", "cry"),
+    ("cant find the car park ticket anywhere, ive checked every pocket twice",
+     "find not park ticket"),
     # a lack
     ("some petrol car's parked in the EV bay so I can't charge", "charge not"),
     ("I've no idea where I left the car.", "car find not"),
@@ -1143,7 +1154,17 @@ def test_troubles_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
     "the kids are making me laugh", "it doesn't make me cold",
     "years ago I fell off the ice skates and broke my wrist",
     "the santa's grotto queue was insane but so worth it",
-    "My brother's forever losing his keys, he's hopeless"])
+    "My brother's forever losing his keys, he's hopeless",
+    "back in the 90s this place had no lifts at all",
+    "a friend of mine had awful toothache when we were at uni",
+    "the hen do's going to be mental, can't wait",
+    "I'm not in any pain after the dentist, surprisingly"])
 def test_the_same_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem), text
+
+
+def test_a_vague_complaint_is_asked_about(analyser: SemanticAnalyser) -> None:
+    """ "honestly it's so stressful" says how it feels, not what: the robot asks what is wrong."""
+    a = analyser.analyse("honestly it's so stressful")
+    assert classify(a, script().events) == "complaint", a

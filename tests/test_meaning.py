@@ -320,6 +320,7 @@ def test_an_ailment_one_cannot_stop_is_one_has_and_a_pounding_head_aches() -> No
     ("not tape", "gone tape"), ("have not phone signal", "have not signal"),
     ("hungry", "eaten not"), ("change", "fresh nappy need"),
     ("broken machine ticket", "give machine not ticket"),
+    ("thirsty", "drink had not"), ("cry not stop", "cry"),
 ])
 def test_the_same_trouble_in_other_words_is_one_key_away(known: str, said: str) -> None:
     assert known in same_keys(said), said

@@ -36,7 +36,8 @@ It must have fallen out of my pocket. | I might have left it on the bus.
 They've only got one till open. | She's teething, poor thing. | He's got a temperature.
 I think my ticket got wet and the machine can't read it. | My phone got wet in the rain.
 because of the new washing powder I think | it's all the flashing lights in the arcade
-I'm pregnant and I've been on my feet all day | it's the new washing powder"""
+I'm pregnant and I've been on my feet all day | it's the new washing powder
+all them perfume testers, the smell's really strong"""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
