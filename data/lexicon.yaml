@@ -41,7 +41,8 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
   pooch, kitty]
 
 # Everyday names of people close to one that WordNet's people (data/wordnet.yaml) lack.
-kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo]
+kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo, bride,
+  groom]
 # Who is "her" and who is "him": a way to help a son ("give him a banana") is said with "her"
 # for a daughter. Anyone else keeps the pronoun it was taught with.
 female: [she, her, wife, daughter, mum, mam, mammy, mom, mother, ma, nan, nana, nanny, gran,
@@ -161,7 +162,7 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   # Tape by its brand names; stolen by its slang.
   sellotape: tape, nicked: stolen, pinched: stolen,
   # Irish and Scots: "me phone's banjaxed", "ma wean's greetin", "am drookit".
-  banjaxed: broken, greetin: cry, drookit: wet,
+  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold,
   # American names of the same things.
   diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
@@ -177,7 +178,7 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
   embarrassing, mortifying, typical, stressful]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
+intensifiers: [so, too, very, really, pure, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,
   badly]

@@ -257,7 +257,7 @@ def _ran_out(words: set[str]) -> list[str]:
 
 # The ways of saying a thing or someone is lost: "I can't find my keys", "I've lost my keys",
 # "my keys are missing"; "my son is lost", "my son is missing".
-LOSING = ({"find", "not"}, {"lose"}, {"miss"}, {"lost"})
+LOSING = ({"find", "not"}, {"lose"}, {"miss"}, {"lost"}, {"off", "wander"})
 
 
 def _lost(words: set[str]) -> list[str]:

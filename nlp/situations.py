@@ -178,9 +178,16 @@ CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery)
                          re.IGNORECASE)
 
 
+PERCENT_LEFT = re.compile(r"\b(\d{1,3})\s*(?:%|percent|per\s+cent)\s+left\b", re.IGNORECASE)
+
+
 def low_charge(text: str) -> str | None:
     """ "my phone is on 1%" said as "my phone battery is low" (at 20 percent or less), or None."""
     match = CHARGE_LEFT.search(text)
+    left = PERCENT_LEFT.search(text)
+    if match is None and left is not None and int(left.group(1)) <= 20 and \
+            re.search(r"\b(?:phone|mobile|battery)", text, re.IGNORECASE):
+        return "my phone battery is low"  # "mobile's about to die, like 3% left"
     if match is None or int(match.group(3)) > 20:
         return None
     what = "battery" if match.group(2).lower() == "battery" else "phone battery"

@@ -1031,6 +1031,13 @@ def test_a_lost_companion_is_who_the_trouble_is_about(analyser: SemanticAnalyser
     ("the lift's conked out again", "the lift is broken"),
     ("the hole in the wall swallowed my card", "the cash machine swallowed my card"),
     ("we've been waiting for forty minutes", "we've queued for an hour"),
+    ("I've got a banging head", "I have a headache"),
+    ("I'm gasping, haven't had a drink all morning", "I am thirsty"),
+    ("I forgot where I left the car", "I cannot find my car"),
+    ("the baby's screaming blue murder", "the baby is crying"),
+    ("it's pure baltic in here", "it is cold"),
+    ("mobile's about to die, like 3% left", "my phone battery is low"),
+    ("dad's gone walkabout again", "my dad wandered off"),
 ])
 def test_everyday_words_for_the_same_trouble_meet(analyser: SemanticAnalyser, said: str,
                                                  known: str) -> None:
