@@ -437,6 +437,7 @@ actions:
     explained: {say: ask_solvable_told, then: ask_solvable}
     suggest: {say: suggest, then: suggested}
     not_saved: {say: failed_save}
+    unsafe: {do: decline}
     sympathize: {say: sympathize, then: idle}            # no way: "I can't, no"
   learn_lesson:            # a lesson in one sentence: committed, then said back
     learned: {say: lesson_learned, then: idle}             # condition, consequence and advice

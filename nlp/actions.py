@@ -358,7 +358,7 @@ def learn_solution(talk: Talk) -> Outcome:
     problem, cause = talk.slots.problem, talk.slots.cause
     assert problem is not None and cause is not None, "learn_solution needs problem and cause"
     if _unasked_why(talk):
-        return _learn_consequence(talk)
+        return _learn_consequence(talk, same="circular")
     if not fits_solution(talk.turn.analysis):
         return Outcome("not_a_solution")
     detail = talk.turn.analysis.detail
@@ -368,12 +368,13 @@ def learn_solution(talk: Talk) -> Outcome:
     return talk.commit(problem, cause, solution) or Outcome("learned")
 
 
-@action("answer_solvable_lack", "explained", "suggest", "not_saved", "sympathize")
+@action("answer_solvable_lack", "explained", "suggest", "not_saved", "sympathize", "unsafe")
 def answer_solvable_lack(talk: Talk) -> Outcome:
     """ "Is it possible to solve this?" answered with a lack: after an origin, "cos I can't do
     up my skates" is what the problem leads to (`explained`); else there is no way
     (`sympathize`)."""
-    return _learn_consequence(talk) if _unasked_why(talk) else Outcome("sympathize")
+    return _learn_consequence(talk, same="sympathize") if _unasked_why(talk) else \
+        Outcome("sympathize")
 
 
 def _unasked_why(talk: Talk) -> bool:
@@ -386,13 +387,15 @@ def _unasked_why(talk: Talk) -> bool:
     return opens in BECAUSE or a.modality in ("will", "would", "might", "could") or a.lack
 
 
-def _learn_consequence(talk: Talk) -> Outcome:
+def _learn_consequence(talk: Talk, same: str) -> Outcome:
+    """Commit the answer as what the problem leads to; outcome `same` when it only says the
+    problem or its origin again."""
     problem = talk.slots.problem
     assert problem is not None, "a consequence needs a problem"
     cause = talk.part()
     origin = talk.slots.cause.concept.key if talk.slots.cause is not None else None
     if cause.concept.key in (problem.concept.key, origin):
-        return Outcome("sympathize")
+        return Outcome(same)
     failed = talk.commit(problem, cause, None, CONSEQUENCE)
     if failed is not None:
         return failed

@@ -181,8 +181,7 @@ def _raised(match: re.Match[str]) -> str:
     ending = "ed" if verb.endswith("ed") else "s" if verb.endswith("s") else ""
     plain = RAISED[(ending, said)]
     if speaker:
-        plain = {"are": "am", "was": "was"}.get(plain, plain)
-        return f"{speaker}{plain}"
+        return speaker + ("am" if plain == "are" else plain)
     return plain
 
 

@@ -162,7 +162,7 @@ class SafetyScreen:
                 verdict = _judge("illegal", token, doc, token.lower_, data)
                 if verdict is not None:
                     yield verdict
-            if forms & data.insults and _agent(token, data) != "self" and \
+            if forms & data.insults and (_agent(token, data) != "self" or _done_to(token)) and \
                     not _exclaimed_of_self(token, doc, data):
                 yield Verdict("insult", token.lower_)
             if forms & data.insulting and _said_of_person(token, data):
@@ -287,6 +287,13 @@ def _own_body(span: Span | Doc) -> bool:
     body = lexicon().body
     return any(t.dep_ == "poss" and t.pos_ == "PRON" and (
         _lemma(t.head) in body or t.head.lower_ in body) for t in span)
+
+
+def _done_to(token: Token) -> bool:
+    """The word names whom one acts on ("I can't punch the stupid idiot"), not what one is
+    ("I'm such an idiot", "I feel like an idiot")."""
+    return token.dep_ in ("dobj", "dative") or (
+        token.dep_ == "pobj" and token.head.lower_ not in ("like", "as"))
 
 
 def _exclaimed_of_self(token: Token, doc: Doc | Span, data: SafetyData) -> bool:

@@ -562,3 +562,11 @@ def test_a_trouble_of_something_else_is_no_reason_for_the_one_asked_about(
     talk.meet("Bob").script("my phone keeps beeping", "my phone battery is dying")
     [triple] = kb.triples()  # the same thing's trouble is what the beeping is about
     assert "beep" in triple.problem.key and "battery" in triple.cause.key
+
+
+def test_the_problem_said_again_after_an_origin_is_no_cause(talk: Conversation,
+                                                           kb: KnowledgeBase) -> None:
+    origin, again = talk.meet("Nadia").script("my hands are freezing from the ice rink",
+                                              "my hands will be freezing")
+    assert "went wrong" not in again.text and again.acts[-1] == "ask_solvable", again.text
+    assert [t.relation for t in kb.triples()] == ["origin"]

@@ -984,9 +984,14 @@ def test_feeling_a_way_not_known_as_good_is_asked_about(analyser: SemanticAnalys
     ("run it under cold water for ten minutes", "run it under cold water for ten minutes"),
     ("probably just ask at the desk", "ask at the desk"),
     ("sit down for a while", "sit down"),
+    # where, and who does it
+    ("use the changing room on level one next to the lifts",
+     "use the changing room on level one next to the lifts"),
+    ("get the nail bar to file it down", "get the nail bar to file it down"),
+    ("use the free pump next to the bike racks", "use the free pump next to the bike racks"),
 ])
-def test_a_way_to_solve_it_keeps_how_and_when_to_do_it(analyser: SemanticAnalyser, text: str,
-                                                      detail: str) -> None:
+def test_a_way_to_solve_it_keeps_how_when_where_and_who(analyser: SemanticAnalyser, text: str,
+                                                       detail: str) -> None:
     a = analyser.analyse(text)
     assert a.detail is not None and a.detail.phrase == detail
 
@@ -1078,18 +1083,6 @@ def test_running_again_is_over(analyser: SemanticAnalyser, text: str) -> None:
 
 def test_going_wrong_again_is_no_recovery(analyser: SemanticAnalyser) -> None:
     assert analyser.analyse("the lift was broken and it's going wrong again").problem
-
-
-@pytest.mark.parametrize(("text", "detail"), [
-    ("use the changing room on level one next to the lifts",
-     "use the changing room on level one next to the lifts"),
-    ("get the nail bar to file it down", "get the nail bar to file it down"),
-    ("use the free pump next to the bike racks", "use the free pump next to the bike racks"),
-])
-def test_a_way_keeps_where_and_who_does_it(analyser: SemanticAnalyser, text: str,
-                                          detail: str) -> None:
-    a = analyser.analyse(text)
-    assert a.detail is not None and a.detail.phrase == detail
 
 
 @pytest.mark.parametrize(("text", "key"), [
