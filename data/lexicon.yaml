@@ -46,7 +46,7 @@ kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmu
 # Who is "her" and who is "him": a way to help a son ("give him a banana") is said with "her"
 # for a daughter. Anyone else keeps the pronoun it was taught with.
 female: [she, her, wife, daughter, mum, mam, mammy, mom, mother, ma, nan, nana, nanny, gran,
-  granny, grandma, grandmother, sister, girlfriend, aunt, auntie, niece, girl, lass, missus,
+  granny, grandma, grandmother, granddaughter, sister, girlfriend, aunt, auntie, niece, girl, lass, missus,
   stepmum, lady, woman]
 # Children, for whom the one spoken to does what helps ("you should ask at the desk", not
 # "your son should").
@@ -54,7 +54,7 @@ young: [son, daughter, kid, kids, child, children, baby, babies, toddler, toddle
   boys, girls, twins, grandson, granddaughter, grandkids, grandchildren, one, ones, wean, bairn,
   bairns, kiddo, kiddies, lad, lass, little, nipper, tot, tots]
 male: [he, him, husband, son, dad, da, daddy, father, pa, grandad, granddad, grandpa,
-  grandfather, brother, boyfriend, uncle, nephew, boy, lad, fella, bloke, stepdad, man, hubby]
+  grandfather, grandson, brother, boyfriend, uncle, nephew, boy, lad, fella, bloke, stepdad, man, hubby]
 
 # Creatures that bother people where they are: one present is a problem ("There's a wasp round
 # our table", "A pigeon keeps pecking at my chips"), keyed as the creature.

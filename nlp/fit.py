@@ -55,7 +55,7 @@ def fits_cause(a: Analysis) -> bool:
     feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
-        and not pleasant_remark(a) and not naming(a)
+        and not pleasant_remark(a) and not naming(a) and not exclaims(a)
 
 
 def pleasant_remark(a: Analysis) -> bool:

@@ -920,6 +920,7 @@ def test_a_way_done_to_someone_is_said_for_the_one_it_is_for_now(
 def test_her_is_told_apart_as_object_or_owner() -> None:
     assert done_for("change her nappy", "my son") == ("you", "change his nappy")
     assert done_for("give her a bottle", "my son") == ("you", "give him a bottle")
+    assert done_for("give him a banana", "my granddaughter") == ("you", "give her a banana")
     assert done_for("eat something", "my husband") == ("your husband", "eat something")
     assert done_for("ask at the desk", "my little girl") == ("you", "ask at the desk")
 

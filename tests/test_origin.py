@@ -170,6 +170,7 @@ def test_every_picture_of_the_graph_shows_an_origin(kb: KnowledgeBase) -> None:
 
 def test_small_talk_is_no_cause(analyser: SemanticAnalyser) -> None:
     assert not fits_cause(analyser.analyse("Lovely weather today, isn't it?"))
+    assert not fits_cause(analyser.analyse("what a lovely tree"))  # an exclamation
     assert fits_cause(analyser.analyse("I start eating sweets all the time."))
 
 
