@@ -120,7 +120,8 @@ address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweethe
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
   lovely, fine, alright, all right, good, right, oh, ah, okay, ok, got it, i see, will do, sounds good, noted,
   that's great, that is great, that's helpful, that is helpful, that helps, super, fantastic, splendid, thank god,
-  sorry, sorry about that, never mind, no worries]
+  sorry, sorry about that, never mind, no worries, brill, ace, wicked, mint, magic, cracking, smashing, lush,
+  sweet, sick, dope, amazing, grand, champion, belter, top stuff, class, legend, oh brill, ah brill]
 
 # What takes back all that was just said, at the end of it ("Soak them in... no, actually,
 # forget it. Ignore me."): nothing of it is learned.
@@ -217,7 +218,10 @@ answers:
 social:
   thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated, ta,
     ta very much, cheers mate, nice one, thanks a million, thanks loads, thank you kindly, you're a star,
-    thank you so much, great thanks, that helps, that helped, appreciate it, i appreciate it]
+    thank you so much, great thanks, that helps, that helped, appreciate it, i appreciate it, thanks so much,
+    ta so much, thanks a bunch, ta muchly, thanks heaps, cheers pal, cheers love, ta love, thanks pal,
+    ur a legend, you're a legend, you are a legend, you're a lifesaver, you are a lifesaver, ur a star,
+    you're the best, ur the best, you're a gem, cheers for that, thanks for that, ta for that]
   greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,
     hi there, hey there, yo]
   goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,

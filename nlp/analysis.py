@@ -20,7 +20,7 @@ from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.anchors import Anchors
-from apprentice.nlp.clauses import Clause, helping_noun, read_clause
+from apprentice.nlp.clauses import UNBURDENED, Clause, helping_noun, none_to_do, read_clause
 from apprentice.nlp.concepts import (
     LINKING,
     about_person,
@@ -749,6 +749,10 @@ class SemanticAnalyser:
             main = next((c for c in clauses if c.content is not None and not c.negated
                          and (self._discomfort(c) or self._none(c)) and not _holds(c, main)),
                         main)
+        elif main is not None and main.content.phrase.startswith("be to "):  # type: ignore[union-attr]
+            # "There's nothing to do and I'm bored stiff": the discomfort is the point.
+            main = next((c for c in clauses if c is not main and c.content is not None
+                         and not c.negated and self._discomfort(c)), main)
         kind = answer or ("question" if _asks(text, span, main.top if main else None)
                           else "statement")
         unwell = self._unwell(span) if kind == "statement" else None
@@ -948,6 +952,10 @@ class SemanticAnalyser:
                 and any(c.lower_ == "no" and c.dep_ == "det" for c in head.children):
             # "no seats anywhere in the food market": said without a verb
             return head.lower_ not in NO_FORMULA and head.lemma_.lower() not in self._troubles
+        if head is not None and not negated and not clause.negated and \
+                clause.content is not None and clause.content.phrase.startswith("be to ") and \
+                none_to_do(head) is not None:
+            return True  # "There's nothing to eat", "I've nowhere to sit", "nothing to drink"
         if head is None or head.lemma_ not in ("be", "have", "get") or clause.negated != negated:
             return False
         if negated:
@@ -1198,6 +1206,14 @@ class SemanticAnalyser:
             return "problem"  # "The pay machine's swallowed my parking ticket"
         if past and possessed and thing and head.lemma_ not in RESOLVING:
             return "maybe"  # "The machine took my card" (not "the cobbler fixed my boots")
+        if past and head.lemma_ in ("go", "turn") and clause.subject != "you" and any(
+                c.lower_ in TURNED or (c.lemma_ in ("colour", "color") and any(
+                    d.dep_ == "amod" for d in c.children))
+                for c in head.children if c.dep_ in ("acomp", "attr", "oprd", "npadvmod")):
+            return "problem"  # "the screen's gone all black", "my lad's gone a funny colour"
+        if thing and head.lemma_ in LIMITED and not clause.negated and any(
+                c.lower_ == "only" for c in head.children):
+            return "maybe"  # "the parking machine only takes coins": is that in the way?
         return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
 
     def _urgent(self, clause: Clause) -> bool:
@@ -1388,14 +1404,19 @@ def _smeared(head: Token) -> bool:
 # How a part leaves the thing it belongs to ("come off", "come undone").
 COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued"})
 # Where a thing that got in hurts ("grit in my eye").
-SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth"})
+SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth",
+                       "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks"})
+# What a thing has gone or turned that is wrong with it ("the screen's gone black").
+TURNED = frozenset({"black", "blank", "dead", "dark", "fuzzy", "blurry", "funny", "weird", "pale",
+                    "grey", "gray", "white", "green", "purple", "numb", "soft", "flat", "mouldy",
+                    "moldy", "stale", "sour", "wonky", "blotchy", "puffy", "swollen", "manky",
+                    "blue", "red"})
+# What a thing may only do, in a way that may be in someone's way ("only takes coins").
+LIMITED = frozenset({"take", "accept", "come", "go", "run", "open", "work"})
 # What makes a thing covered in it a mess or a hazard ("covered in ice").
 MESSES = frozenset({"ice", "water", "sick", "vomit", "mud", "oil", "grease", "glass", "puddle",
                     "poo", "wee", "snow", "gum", "sauce", "ketchup", "paint", "crumb", "litter",
                     "rubbish", "bird", "pee", "blood", "dirt", "dust"})
-# What having nothing to do is no trouble ("I've got nothing to hide").
-UNBURDENED = frozenset({"hide", "lose", "fear", "complain", "worry", "say", "add", "prove",
-                        "declare", "report", "apologise", "apologize", "regret"})
 # Nouns after "no" that make a set phrase, not a thing that is not there ("no worries").
 NO_FORMULA = frozenset({"thanks", "thank", "worries", "worry", "problem", "problems", "way",
                         "idea", "chance", "bother", "rush", "clue", "need", "matter", "probs",

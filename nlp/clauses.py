@@ -303,10 +303,49 @@ def _to_do(token: Token) -> bool:
 
 # Who or what is missing, before what it would do ("nobody to hold him").
 NONE_TO_DO = frozenset({"nobody", "noone", "nothing", "anybody", "anyone", "anything"})
+# Nothing, nowhere, nobody: what is missing when there is nothing to do something with.
+NONE_WORDS = frozenset({"nothing", "nowhere", "nobody", "noone"})
+# What one is glad to have nothing of: "nothing to worry about", "nothing to hide".
+UNBURDENED = frozenset({"hide", "lose", "fear", "complain", "worry", "say", "add", "prove",
+                        "declare", "report", "apologise", "apologize", "regret"})
+
+
+def none_to_do(head: Token) -> Token | None:
+    """The infinitive after a missing thing: "eat" in "There's nothing to eat", "sit" in "I've
+    nowhere to sit", "drink" in "nothing to drink"; None when there is none, or it is good
+    to have none ("nothing to worry about")."""
+    if head.dep_ == "ROOT" and head.tag_ == "VB" and any(
+            c.lower_ in NONE_WORDS and c.i < head.i for c in head.children) and any(
+            c.dep_ == "aux" and c.lower_ == "to" for c in head.children):
+        return head if not any(t.lower_ == "but" for t in head.subtree) else None  # "nowhere
+        # to sit", said without a verb before it; not "nowhere to go but up"
+    if head.lemma_ not in ("be", "have", "get") and not (
+            head.dep_ == "ROOT" and head.lower_ in NONE_WORDS):
+        return None
+    missing = [head] if head.lower_ in NONE_WORDS else [
+        c for c in head.children if c.lower_ in NONE_WORDS and c.dep_ in (
+            "attr", "dobj", "advmod", "nsubj")]
+    if any(t.lower_ == "but" for t in head.subtree):
+        return None  # "nowhere to go but up"
+    for none in missing:
+        for verb in (*none.children, *head.children):
+            if verb.tag_ == "VB" and verb.i > none.i and verb.dep_ in (
+                    "relcl", "acl", "xcomp", "advcl") and verb.lemma_ not in UNBURDENED and \
+                    any(c.dep_ == "aux" and c.lower_ == "to" for c in verb.children):
+                return verb
+    return None
 
 
 # Adverbs that all but negate: "I can barely walk" is nearly "I can't walk".
 NEARLY_NOT = frozenset({"never", "n't", "barely", "hardly", "scarcely"})
+
+
+def _none_of(verb: Token) -> Concept | None:
+    """ "be to eat": the concept of a way to do something, said as "There's nowhere to sit"
+    says it."""
+    found = concept_from(verb, _resolved(_phrase_tokens(verb)))
+    return make_concept(found.key, "be to " + found.phrase, found.kind, found.subject) \
+        if found is not None else None
 
 
 def _is_negated(head: Token, clause_head: Token) -> bool:
@@ -402,13 +441,18 @@ def read_clause(clause_head: Token) -> Clause:
         surface = " ".join(t.text for t in [*about, *tokens])
         detail = concept_from(target, _phrase_tokens(target, full=True), about) \
             if not helping_noun(target) else content
+    missing = none_to_do(head)
+    if missing is not None and (content is None or missing is head):
+        content = _none_of(missing)  # "There's nothing to eat": no way to eat
+        surface, detail = " ".join(t.text for t in head.subtree if not t.is_punct), content
     obj = kids.get("dobj")
     return Clause(
         subject=subject, predicate=content_head.lemma_.lower(),
         object=obj.lemma_.lower() if obj is not None else None,
         negated=_is_negated(head, clause_head), modality=modality, content=content,
         surface=surface, detail=detail, evaluative=evaluative, intensified=intensified,
-        advice=_is_advice(head, subject, modality), head=head, subject_token=subject_token,
+        advice=_is_advice(head, subject, modality) and missing is not head, head=head,
+        subject_token=subject_token,
         helped=helped is not None, top=clause_head)
 
 

@@ -426,6 +426,11 @@ def effect(concept: Concept) -> str:
     return f"make {who} {base(_bare(concept))}"
 
 
+# A word of none, said after "not" as a word of any.
+ANY_FOR_NONE = {"nothing": "anything", "nobody": "anybody", "nowhere": "anywhere",
+                "noone": "anyone"}
+
+
 def negate(concept: Concept, unable: bool = False) -> Concept:
     """The negated concept: "find my keys" -> "not find my keys".
 
@@ -438,6 +443,8 @@ def negate(concept: Concept, unable: bool = False) -> Concept:
     phrase = concept.phrase
     if phrase.startswith("n't "):
         phrase = phrase[4:]
+    # "have nothing to do", negated, is "not have anything to do"
+    phrase = " ".join(ANY_FOR_NONE.get(word, word) for word in phrase.split())
     if unable and concept.kind == "verb":
         return make_concept(key, f"not be able to {phrase}", "verb", concept.subject)
     return make_concept(key, f"not {phrase}", concept.kind, concept.subject)

@@ -10,6 +10,7 @@ import spacy
 from spacy.language import Language
 
 from apprentice.knowledge.errors import LanguageError
+from apprentice.nlp import mending  # noqa: F401 (registers the component "mend_compounds")
 
 log = logging.getLogger(__name__)
 
@@ -26,5 +27,7 @@ def load_pipeline() -> Language:
     for name in PIPELINES:
         if importlib.util.find_spec(name) is not None:
             log.info("loading spaCy pipeline %s", name)
-            return spacy.load(name, exclude=list(UNUSED))
+            nlp = spacy.load(name, exclude=list(UNUSED))
+            nlp.add_pipe("mend_compounds")  # rejoin compounds the small model splits
+            return nlp
     raise LanguageError(f"no English pipeline installed; install one of: {', '.join(PIPELINES)}")

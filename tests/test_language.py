@@ -213,7 +213,10 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "Shoot, I left the baby's bottle at home.",
     "We didn't bring the buggy and my son is shattered.", "I lost my keys twenty minutes ago.",
     "I can barely walk.", "There's no toilet paper.", "I'm so cold, please help.",
-    "My feet are killing me, love.", "It's freezing dude!"])
+    "My feet are killing me, love.", "It's freezing dude!",
+    # nothing to do something with; a thing gone wrong in colour
+    "there's nothing to eat", "I've nowhere to sit", "nothing to drink", "nowhere to park",
+    "the screen's gone all black", "my lad's gone a funny colour"])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -232,7 +235,9 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "I'm not cold at all, thanks.", "Honestly, it's no trouble.",
     # a glad remark closing it; slang praise with a term of address after it
     "The ghost train was terrifying, best day ever.", "It's mad busy today, love the buzz.",
-    "This burger is sick bro"])
+    "This burger is sick bro",
+    # nothing that is good to have none of
+    "There's nothing to worry about.", "I've got nothing to hide.", "Nowhere to go but up!"])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
@@ -247,6 +252,28 @@ def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
                                          phrase: str) -> None:
     detail = analyser.analyse(text).detail
     assert detail is not None and detail.phrase == phrase
+
+
+def test_a_split_compound_is_mended_in_a_way_to_solve_it(analyser: SemanticAnalyser) -> None:
+    # the small model parses "help" as the object and "button" apart from it
+    detail = analyser.analyse("By pressing the help button on the pay machine.").detail
+    assert detail is not None and detail.phrase == "press the help button on the pay machine"
+
+
+def test_a_lack_of_anything_to_do_reads_without_a_double_negative(
+        analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("the kids have had nothing to do all morning")
+    assert a.lack and a.content is not None and a.content.phrase == "not have anything to do"
+    seat = analyser.analyse("there's nowhere to sit")
+    assert seat.lack and seat.content is not None and \
+        seat.content.phrase == "not be able to sit"
+
+
+def test_a_thing_that_only_does_part_of_its_job_is_asked_about(
+        analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("the parking machine only takes coins")
+    assert a.maybe_problem and not a.problem
+    assert not analyser.analyse("it only took five minutes").maybe_problem
 
 
 def test_a_correction_never_makes_a_slur(analyser: SemanticAnalyser) -> None:
@@ -269,6 +296,9 @@ def test_thanks_after_a_problem_or_advice_is_not_only_thanks(analyser: SemanticA
     ("OK I'll give it a go, thanks", "thanks"),
     ("Great, I'll do that. Bye!", "thanks"),  # taken, and a goodbye
     ("Sorry about that, bye.", "goodbye"),
+    # praise in slang before the thanks, or as the thanks
+    ("oh brill, thanks", "thanks"), ("ah sick, cheers", "thanks"),
+    ("ur a legend, thanks", "thanks"), ("perfect thanks so much", "thanks"),
 ])
 def test_padding_around_answers_and_closing_formulas(analyser: SemanticAnalyser, text: str,
                                                      kind: str) -> None:
