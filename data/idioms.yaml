@@ -17,6 +17,14 @@
 #            checks that the two are read as the same concept, problem or not.
 idioms:
   # -- the thing one cannot put up with is the problem ------------------------------------------
+  - says: "for cry out loud"
+    means: "how annoying"
+    example: "Oh, for crying out loud."
+    plain: "Oh, how annoying."
+  - says: "for goodness|heaven|pete|god 's? sake"
+    means: "how annoying"
+    example: "For goodness sake!"
+    plain: "How annoying!"
   - says: "can not bear|stand|stick|abide"
     then: [DET, PRON, NOUN, PROPN, VERB, ADJ, NUM, PART]
     means: "hate"
@@ -389,6 +397,11 @@ idioms:
     means: "{be} hurting"
     example: "My back is in bits."
     plain: "My back is hurting."
+  - says: "be in absolute|total|complete|such? agony"
+    then: [PUNCT, END, ADP, CCONJ]
+    means: "{be} hurting"
+    example: "My feet are in agony."
+    plain: "My feet are hurting."
   - says: "give I gyp|jip|grief"
     means: "hurting"
     example: "My knee's giving me gyp."

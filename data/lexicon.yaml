@@ -109,7 +109,8 @@ degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, 
 softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully, maybe, perhaps, then, please, robot, again,
   for sure, of course, course, really, actually, honestly, i'd say, so, too, that, it, that's it,
   i should think so, i should think, i'd think so, i would think so, i imagine so, i expect so,
-  i reckon so, reckon so, think so, guess so, suppose so, i'd imagine]
+  i reckon so, reckon so, think so, guess so, suppose so, i'd imagine, easily, quite easily, very easily,
+  dead easy, easy, no problem, definitely, absolutely, totally, certainly, obviously, simple, quite simple]
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
@@ -163,7 +164,7 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   # Tape by its brand names; stolen by its slang.
   sellotape: tape, nicked: stolen, pinched: stolen,
   # Irish and Scots: "me phone's banjaxed", "ma wean's greetin", "am drookit".
-  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold,
+  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold,
   # American names of the same things.
   diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
@@ -176,7 +177,8 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
-  embarrassing, mortifying, typical, stressful]
+  embarrassing, mortifying, typical, stressful, stressed, frazzled, exasperated, exasperating, palaver, shambles,
+  faff, hassle]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, pure, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
@@ -185,7 +187,7 @@ intensifiers: [so, too, very, really, pure, extremely, terribly, awfully, super,
   badly]
 
 # States and events that are problems when a person reports them about themselves or the place.
-discomfort: [freeze, freezing, cold, chilly, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
+discomfort: [freeze, freezing, cold, chilly, bitter, nippy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
   tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
@@ -198,7 +200,7 @@ lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, rememb
   know, understand, walk, move, charge, connect, pay, fit, manage, cope]
 
 answers:
-  "yes": [yes, yeah, yep, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
+  "yes": [yes, yeah, yep, obviously, obvs, of course it is, course it is, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
     afraid so, i am afraid so, "i'm afraid so", sadly yes, sadly so,
     correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
     good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,

@@ -20,7 +20,14 @@ from spacy.tokens import Doc, Span, Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.anchors import Anchors
-from apprentice.nlp.clauses import UNBURDENED, Clause, helping_noun, none_to_do, read_clause
+from apprentice.nlp.clauses import (
+    SITUATION,
+    UNBURDENED,
+    Clause,
+    helping_noun,
+    none_to_do,
+    read_clause,
+)
 from apprentice.nlp.concepts import (
     LINKING,
     about_person,
@@ -69,7 +76,7 @@ POSITIVE = frozenset({"love", "like", "enjoy", "adore", "prefer", "fancy"})
 ENDING = frozenset({"stop", "quit", "end", "finish", "cease"})
 # Verbs of a thing doing its job: negated, it is broken ("The heating isn't working").
 WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run", "print",
-                     "connect", "respond", "flush", "move"})
+                     "connect", "respond", "flush", "move", "budge"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -252,6 +259,11 @@ BARE_CONTRACTIONS = {
     "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
     "havnae": "haven't", "havenae": "haven't", "tae": "to",
 }
+# "ill" where a clause starts, before a verb, is "I'll" typed bare ("ill lose my essay"); not
+# "ill with flu", "ill people".
+BARE_ILL = re.compile(r"(^|[.,!?;]\s*|\b(?:and|so|cos|coz|because|then|or|but|otherwise)\s+)"
+                      r"ill\s+(?!with\b|health\b|effects?\b|people\b|patients?\b|in\b|at\b)",
+                      re.IGNORECASE)
 # Words that make "I think" after them part of a question ("what do I think").
 ASKING_END = re.compile(r"\b(?:do|did|does|would|should|could|can|will|why|what|how)\W*$",
                         re.IGNORECASE)
@@ -299,7 +311,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
                    PICTURE if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
     # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
-    text = correct(BARE.sub(_with_apostrophe, text))
+    text = correct(BARE_ILL.sub(r"\1I'll ", BARE.sub(_with_apostrophe, text)))
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
         return text, False
@@ -768,6 +780,12 @@ class SemanticAnalyser:
                             truncated=truncated, negated=any(c.negated for c in clauses))
         content = main.content
         words = set(content.key.split()) if content is not None else set()
+        no_good = any(t.lower_ == "no" and t.nbor(1).lower_ in NOT_GOOD for t in span[:-1])
+        if kind == "statement" and (main.negated or no_good) and main.modality is None and \
+                main.subject in (*SITUATION, None) and words and words - {"not"} <= NOT_GOOD:
+            # "Oh dear, this isn't good.", "Not good.": a verdict on it all, as "It's annoying"
+            return Analysis(text=text, kind=kind, complaint=True, tokens=tokens,
+                            truncated=truncated)
         lack = main.negated and (main.modality in ("can", "could") or
                                  main.predicate in self.lexicon.lacks)
         # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
@@ -1406,6 +1424,9 @@ COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitche
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth",
                        "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks"})
+# Good words that, negated and said of the situation, are a verdict on it ("this isn't good").
+NOT_GOOD = frozenset({"good", "great", "ideal", "right", "ok", "okay", "fine", "acceptable", "fair",
+                      "nice", "funny", "fun", "brilliant", "clever", "cool", "on", "well"})
 # What a thing has gone or turned that is wrong with it ("the screen's gone black").
 TURNED = frozenset({"black", "blank", "dead", "dark", "fuzzy", "blurry", "funny", "weird", "pale",
                     "grey", "gray", "white", "green", "purple", "numb", "soft", "flat", "mouldy",

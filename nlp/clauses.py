@@ -340,6 +340,23 @@ def none_to_do(head: Token) -> Token | None:
 NEARLY_NOT = frozenset({"never", "n't", "barely", "hardly", "scarcely"})
 
 
+# Who a verdict on the whole situation is said of: "It's maddening, this."
+SITUATION = frozenset({"it", "this", "that"})
+
+
+def _verdict(head: Token, subject: str | None) -> bool:
+    """A bad word said of the situation, of no thing in particular: "It's maddening, this.",
+    "This is rotten", "What a disaster" (not "It's broken", "It's freezing": a state)."""
+    words = lexicon()
+    if subject not in SITUATION and not (subject is None and head.dep_ == "ROOT"):
+        return False
+    if not (head.pos_ in ("ADJ", "NOUN") or head.tag_ == "VBG") or head.lower_ not in \
+            words.negative | {"nightmare"} or any(c.lower_ in ("no", "not") for c in head.children):
+        return False  # "it's no trouble"
+    return not {head.lower_, head.lemma_.lower()} & (
+        words.wrong_states | words.discomfort | words.ailments | words.failures)
+
+
 def _none_of(verb: Token) -> Concept | None:
     """ "be to eat": the concept of a way to do something, said as "There's nowhere to sit"
     says it."""
@@ -397,7 +414,8 @@ def read_clause(clause_head: Token) -> Clause:
         modality = "will"  # "I am going to get wet"
     # "It's annoying", "I hate the rain"; not an act done to others ("he's annoying everyone").
     evaluative = (content_head.lemma_.lower() in words.complaint_words or
-                  content_head.lower_ in words.complaint_words) and not any(
+                  content_head.lower_ in words.complaint_words or
+                  _verdict(content_head, subject)) and not any(
         c.dep_ == "dobj" and c.lower_ in ("everyone", "everybody", "people", "them", "him",
                                           "her", "others") for c in content_head.children)
     # "I really need to use the toilet": a need said strongly, of the verb it needs.

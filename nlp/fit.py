@@ -42,11 +42,36 @@ def fits_solution(a: Analysis) -> bool:
         return not remark(a)  # "A warm coat.", "An umbrella."
     if a.problem or a.lack or a.maybe_problem or a.complaint or a.kind == "question":
         return False
-    if set(a.content.key.split()) & KNOWING:
+    if set(a.content.key.split()) & KNOWING or befalls(a) or happening(a):
         return False
     if a.subject is None:
         return not is_people(a.content.key)  # "Wearing a coat.", not "My mum used to knit."
     return a.subject in SOLVERS
+
+
+def befalls(a: Analysis) -> bool:
+    """What will happen to the person, not what they would do: "I'll trip going down the
+    aisle", "I might faint", "I'll end up paying for the wrong thing" (but "I'd take a taxi")."""
+    if a.subject not in ("i", "we") or a.modality not in ("will", "would", "might", "may",
+                                                           "could"):
+        return False
+    words = lexicon()
+    lemmas = [lemma for _word, lemma in a.tokens]
+    ends_up = any(x == "end" and y == "up" for x, y in zip(lemmas, lemmas[1:], strict=False))
+    return ends_up or a.predicate in words.mishaps | words.failures | words.negative
+
+
+# The forms of "be" before a verb in -ing: what is going on now.
+GOING_ON = frozenset({"'s", "is", "are", "'re", "am", "'m", "was", "were"})
+
+
+def happening(a: Analysis) -> bool:
+    """Others doing something now ("Everyone's staring at us."): what is going on, not what
+    one should do."""
+    if a.subject in ("i", "we", "you", "one", None) or a.predicate is None:
+        return False
+    return any(word in GOING_ON and lemma2 == a.predicate and word2.endswith("ing")
+               for (word, _), (word2, lemma2) in zip(a.tokens, a.tokens[1:], strict=False))
 
 
 def fits_cause(a: Analysis) -> bool:

@@ -570,3 +570,25 @@ def test_the_problem_said_again_after_an_origin_is_no_cause(talk: Conversation,
                                               "my hands will be freezing")
     assert "went wrong" not in again.text and again.acts[-1] == "ask_solvable", again.text
     assert [t.relation for t in kb.triples()] == ["origin"]
+
+
+@pytest.mark.parametrize("opening", ["It's maddening, this.", "Oh dear, this isn't good.",
+                                     "What a palaver this is.", "Oh, for crying out loud."])
+def test_a_verdict_on_it_all_asks_what_is_bothering(talk: Conversation, kb: KnowledgeBase,
+                                                    opening: str) -> None:
+    replies = talk.meet("Hilary").script(opening, "Yes.", "My feet are in agony.",
+                                         "I'll have to stop shopping.", "Yes, easily.",
+                                         "By sitting down on a bench.")
+    assert [r.acts for r in replies] == [("ask_bothered",), ("ask_problem",), ("ask_why",),
+                                         ("ask_solvable",), ("ask_solution",), ("learned",)]
+    [triple] = kb.triples()
+    assert triple.solution is not None and "bench" in triple.solution.key
+
+
+@pytest.mark.parametrize("answer", ["I'll trip going down the aisle.", "Everyone's staring at us.",
+                                    "I'll end up paying for the wrong thing."])
+def test_what_will_happen_or_what_others_do_is_no_way_to_solve_it(
+        talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    talk.meet("Priya").script("My dress is too long.", "I can't walk properly in it.")
+    assert talk.say(answer).acts != ("learned",)
+    assert all(t.solution is None for t in kb.triples())

@@ -216,7 +216,8 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "My feet are killing me, love.", "It's freezing dude!",
     # nothing to do something with; a thing gone wrong in colour
     "there's nothing to eat", "I've nowhere to sit", "nothing to drink", "nowhere to park",
-    "the screen's gone all black", "my lad's gone a funny colour"])
+    "the screen's gone all black", "my lad's gone a funny colour",
+    "My feet are in agony.", "The hands on my watch haven't budged since breakfast."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -252,6 +253,21 @@ def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
                                          phrase: str) -> None:
     detail = analyser.analyse(text).detail
     assert detail is not None and detail.phrase == phrase
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("It's maddening, this.", "complaint"), ("Oh, this is no good at all.", "complaint"),
+    ("Not good.", "complaint"), ("For goodness sake!", "complaint"),
+    ("it isn't fair", "complaint"), ("Honestly, it's no trouble.", "negated"),
+    ("it's broken", "problem"), ("Yes, easily.", "yes"), ("Obviously.", "yes")])
+def test_a_verdict_on_it_all_is_a_complaint_not_a_problem(analyser: SemanticAnalyser, text: str,
+                                                          kind: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == kind, text
+
+
+def test_ill_before_a_verb_is_i_will(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("ill lose my essay").modality == "will"
+    assert analyser.analyse("ill with flu today").modality is None
 
 
 def test_a_split_compound_is_mended_in_a_way_to_solve_it(analyser: SemanticAnalyser) -> None:
