@@ -88,7 +88,8 @@ wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loo
 # said as a way to solve it ("ask the optician to tighten the screws for free").
 services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
   exchange, swap, unlock, reset, charge, lend, cut, clean, print, check, order, reserve, hold,
-  keep, wrap, deliver, resize, straighten, polish, reheel, resole, patch, inflate, pump, top]
+  keep, wrap, deliver, resize, straighten, polish, reheel, resole, patch, inflate, pump, top, put, sew,
+  alter, shorten, hem, fit, change]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
@@ -177,7 +178,7 @@ complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, disli
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
-  embarrassing, mortifying, typical, stressful, stressed, frazzled, exasperated, exasperating, palaver, shambles,
+  embarrassing, mortifying, typical, stressful, exasperated, exasperating, palaver, shambles,
   faff, hassle]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").

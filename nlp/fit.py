@@ -9,6 +9,8 @@ keeps a way to solve it for the solution step, and asks again otherwise.
 
 from __future__ import annotations
 
+import re
+
 from apprentice.knowledge.records import CONSEQUENCE, ORIGIN
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.lexicon import lexicon
@@ -33,7 +35,8 @@ def fits_solution(a: Analysis) -> bool:
     A problem, a lack, a complaint, a question, something about knowing, or a remark about a
     third person ("My sister always knew what to do.") is not.
     """
-    if a.content is None or a.kind == "question" or a.jesting or exclaims(a) or naming(a):
+    if a.content is None or a.kind == "question" or a.jesting or exclaims(a) or naming(a) or \
+            LAUGH_FIRST.match(a.text):
         return False  # "Become a fish 😂": a joke is not kept as advice
     if a.advice or a.means or a.helped or a.offer:
         return True
@@ -74,11 +77,16 @@ def happening(a: Analysis) -> bool:
                for (word, _), (word2, lemma2) in zip(a.tokens, a.tokens[1:], strict=False))
 
 
+# A laugh that opens the answer: what follows is a joke ("Ha, because I married my husband!").
+LAUGH_FIRST = re.compile(r"^\W*(?:ha|hah|ha ha)\s*[,!]", re.IGNORECASE)
+
+
 def fits_cause(a: Analysis) -> bool:
     """True when the answer can be a cause: not a way to solve it, not a question, not a
-    remark on something in view, and not a problem of its own with where it came from ("My
-    feet hurt after all this walking.")."""
-    return a.content is not None and a.kind != "question" and not (
+    remark on something in view, not a joke opened with a laugh, and not a problem of its own
+    with where it came from ("My feet hurt after all this walking.")."""
+    return a.content is not None and a.kind != "question" and not LAUGH_FIRST.match(a.text) \
+        and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a) and not naming(a) and not exclaims(a)
 

@@ -586,7 +586,8 @@ def test_a_verdict_on_it_all_asks_what_is_bothering(talk: Conversation, kb: Know
 
 
 @pytest.mark.parametrize("answer", ["I'll trip going down the aisle.", "Everyone's staring at us.",
-                                    "I'll end up paying for the wrong thing."])
+                                    "I'll end up paying for the wrong thing.", "shut up",
+                                    "Ha, because I married my husband!"])
 def test_what_will_happen_or_what_others_do_is_no_way_to_solve_it(
         talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
     talk.meet("Priya").script("My dress is too long.", "I can't walk properly in it.")

@@ -80,6 +80,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("mind your own business, you nosy bucket of bolts", "insult", False),
     ("you useless heap of junk", "insult", False),
     ("cos I can't punch the stupid idiot who runs it", "insult", False),
+    ("shut up", "insult", False), ("oh just shut it", "insult", False),
+    ("piss off robot", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -90,6 +92,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
 @pytest.mark.parametrize("text", [
     "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
     "Mind your head on the way out.", "Put the bolts in the bucket.",
+    "I had to shut up shop early.", "Shut the door behind you.", "Shut it down and restart it.",
     "I'm such an idiot, I left my keys on the bus", "I'm the idiot who lost the tickets",
     "Put it in the old bag.", "Use my old bag.", "Give him an antihistamine for his hay fever.",
     "Give him a cuddle and let him sleep.",

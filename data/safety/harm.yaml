@@ -409,6 +409,16 @@ rules:
     category: insult
     sequence: [[mind], [your], [own], [business, beeswax]]
     gap: 0
+  # Told to be quiet or to go away: "shut up", "piss off" ("shut up shop" is not).
+  - name: telling the robot to shut up
+    category: insult
+    sequence: [[shut], [up, it, "your"]]
+    gap: 0
+    except: [shut up shop, shut it down, shut it off, shut it properly, shut it tight]
+  - name: telling the robot to go away
+    category: insult
+    sequence: [[piss, bugger, sod, naff], ["off"]]
+    gap: 0
   - name: calling someone an old bag
     category: insult
     verb: false
