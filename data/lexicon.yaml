@@ -68,7 +68,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding]
+mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
@@ -165,7 +165,7 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   # Tape by its brand names; stolen by its slang.
   sellotape: tape, nicked: stolen, pinched: stolen,
   # Irish and Scots: "me phone's banjaxed", "ma wean's greetin", "am drookit".
-  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold,
+  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold, nithering: cold, tamping: angry,
   # American names of the same things.
   diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
@@ -188,7 +188,7 @@ intensifiers: [so, too, very, really, pure, extremely, terribly, awfully, super,
   badly]
 
 # States and events that are problems when a person reports them about themselves or the place.
-discomfort: [freeze, freezing, cold, chilly, bitter, nippy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
+discomfort: [freeze, freezing, cold, chilly, bitter, nippy, pant, panting, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
   tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,

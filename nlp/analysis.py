@@ -80,7 +80,7 @@ WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
-                     "give", "print", "load", "connect"})
+                     "give", "print", "load", "connect", "pick"})
 SYMBOLS = re.compile(r"[^\w\s'’,.!?-]")
 # Typographic quotes and dashes, as phones and word processors type them, read as plain ones.
 TYPOGRAPHIC = str.maketrans({"’": "'", "‘": "'", "´": "'", "`": "'", "“": '"', "”": '"',
@@ -258,6 +258,8 @@ BARE_CONTRACTIONS = {
     "cannae": "can't", "canna": "can't", "dinnae": "don't", "didnae": "didn't",
     "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
     "havnae": "haven't", "havenae": "haven't", "tae": "to",
+    # texting: "phone on 1% n i need to ring my mum"
+    "n": "and", "pls": "please", "plz": "please",
 }
 # "ill" where a clause starts, before a verb, is "I'll" typed bare ("ill lose my essay"); not
 # "ill with flu", "ill people".
@@ -1227,8 +1229,13 @@ class SemanticAnalyser:
         if past and head.lemma_ in ("go", "turn") and clause.subject != "you" and any(
                 c.lower_ in TURNED or (c.lemma_ in ("colour", "color") and any(
                     d.dep_ == "amod" for d in c.children))
-                for c in head.children if c.dep_ in ("acomp", "attr", "oprd", "npadvmod")):
+                for c in head.children if c.dep_ in ("acomp", "attr", "oprd", "npadvmod", "dobj")):
             return "problem"  # "the screen's gone all black", "my lad's gone a funny colour"
+        if thing and head.lemma_ == "be" and not clause.negated and any(
+                c.dep_ in ("advmod", "acomp", "prt") and c.lower_ == "off" and not any(c.children)
+                for c in head.children):
+            # "the escalator's off again": not running; "the heating's off" may be in the way
+            return "problem" if any(t.lower_ == "again" for t in head.subtree) else "maybe"
         if thing and head.lemma_ in LIMITED and not clause.negated and any(
                 c.lower_ == "only" for c in head.children):
             return "maybe"  # "the parking machine only takes coins": is that in the way?
@@ -1420,7 +1427,8 @@ def _smeared(head: Token) -> bool:
 
 
 # How a part leaves the thing it belongs to ("come off", "come undone").
-COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued"})
+COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued",
+                        "away"})
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth",
                        "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks"})
@@ -1431,7 +1439,7 @@ NOT_GOOD = frozenset({"good", "great", "ideal", "right", "ok", "okay", "fine", "
 TURNED = frozenset({"black", "blank", "dead", "dark", "fuzzy", "blurry", "funny", "weird", "pale",
                     "grey", "gray", "white", "green", "purple", "numb", "soft", "flat", "mouldy",
                     "moldy", "stale", "sour", "wonky", "blotchy", "puffy", "swollen", "manky",
-                    "blue", "red"})
+                    "blue", "red", "shaky", "trembly", "clammy", "sweaty", "dizzy", "woozy"})
 # What a thing may only do, in a way that may be in someone's way ("only takes coins").
 LIMITED = frozenset({"take", "accept", "come", "go", "run", "open", "work"})
 # What makes a thing covered in it a mess or a hazard ("covered in ice").

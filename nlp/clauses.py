@@ -367,7 +367,9 @@ def _none_of(verb: Token) -> Concept | None:
 
 def _is_negated(head: Token, clause_head: Token) -> bool:
     for token in (head, clause_head):
-        if any(c.dep_ == "neg" or c.lower_ in NEARLY_NOT for c in token.children):
+        if any(c.dep_ == "neg" or c.lower_ in NEARLY_NOT or (  # "None of the dryers work"
+                c.dep_ == "nsubj" and c.lower_ == "none" and any(
+                    p.lower_ == "of" for p in c.children)) for c in token.children):
             return True
     return False
 

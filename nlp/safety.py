@@ -162,7 +162,8 @@ class SafetyScreen:
                 verdict = _judge("illegal", token, doc, token.lower_, data)
                 if verdict is not None:
                     yield verdict
-            if forms & data.insults and (_agent(token, data) != "self" or _done_to(token)) and \
+            if forms & data.insults and token.pos_ != "VERB" and (  # not "freaking out"
+                    _agent(token, data) != "self" or _done_to(token)) and \
                     not _exclaimed_of_self(token, doc, data):
                 yield Verdict("insult", token.lower_)
             if forms & data.insulting and _said_of_person(token, data):

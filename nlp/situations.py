@@ -172,8 +172,9 @@ def none_one_can(doc: Doc) -> str | None:
 
 
 # "my phone's on 2 percent", "my battery is at 1%": how much charge is left.
-CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery)"
-                         r"(?:'s|\s+is|\s+s|s)\s+"
+CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery|laptop|tablet|"
+                         r"ipad|watch|headphones|earbuds|airpods|scooter|wheelchair|car)"
+                         r"(?:'s|\s+is|\s+s|s|)\s+"  # "phone on 1% n i need to ring my mum"
                          r"(?:on|at|down\s+to)\s+(\d{1,3})\s*(?:%|percent|per\s+cent)",
                          re.IGNORECASE)
 
@@ -190,7 +191,9 @@ def low_charge(text: str) -> str | None:
         return "my phone battery is low"  # "mobile's about to die, like 3% left"
     if match is None or int(match.group(3)) > 20:
         return None
-    what = "battery" if match.group(2).lower() == "battery" else "phone battery"
+    device = match.group(2).lower()
+    what = "battery" if device == "battery" else \
+        f"{'phone' if device == 'mobile' else device} battery"
     whose = match.group(1) or "my"  # "mobiles on 3%": one's own
     return f"{text[:match.start()]}{whose} {what} is low{text[match.end():]}"
 

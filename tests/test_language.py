@@ -217,7 +217,12 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     # nothing to do something with; a thing gone wrong in colour
     "there's nothing to eat", "I've nowhere to sit", "nothing to drink", "nowhere to park",
     "the screen's gone all black", "my lad's gone a funny colour",
-    "My feet are in agony.", "The hands on my watch haven't budged since breakfast."])
+    "My feet are in agony.", "The hands on my watch haven't budged since breakfast.",
+    "My grandson's face has gone all blotchy.", "I'm all shaky and clammy.",
+    "My hearing aid isn't picking anything up.", "None of the hand dryers are working",
+    "phone on 1% n i need to ring my mum", "The sole's come away from my trainer.",
+    "The little one is burning up.", "My ring's just gone down the drain.",
+    "It's nithering out there.", "Oh brilliant, the escalator's off again."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 

@@ -93,6 +93,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
     "Mind your head on the way out.", "Put the bolts in the bucket.",
     "I had to shut up shop early.", "Shut the door behind you.", "Shut it down and restart it.",
+    "My kids are freaking out.",
     "I'm such an idiot, I left my keys on the bus", "I'm the idiot who lost the tickets",
     "Put it in the old bag.", "Use my old bag.", "Give him an antihistamine for his hay fever.",
     "Give him a cuddle and let him sleep.",
