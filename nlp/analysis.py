@@ -266,6 +266,11 @@ BARE_CONTRACTIONS = {
 BARE_ILL = re.compile(r"(^|[.,!?;]\s*|\b(?:and|so|cos|coz|because|then|or|but|otherwise)\s+)"
                       r"ill\s+(?!with\b|health\b|effects?\b|people\b|patients?\b|in\b|at\b)",
                       re.IGNORECASE)
+# "its" before a word no noun follows it with is "it's" typed bare ("its not too loud", "its
+# so cold"); "its wheel" stays.
+BARE_ITS = re.compile(r"\bits\s+(?=(?:not|so|too|really|very|just|getting|gone|been|always|"
+                      r"never|a|an|like|literally|absolutely|freezing|boiling|raining|pouring)\b)",
+                      re.IGNORECASE)
 # Words that make "I think" after them part of a question ("what do I think").
 ASKING_END = re.compile(r"\b(?:do|did|does|would|should|could|can|will|why|what|how)\W*$",
                         re.IGNORECASE)
@@ -313,7 +318,8 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
                    PICTURE if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
     # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
-    text = correct(BARE_ILL.sub(r"\1I'll ", BARE.sub(_with_apostrophe, text)))
+    text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", BARE.sub(_with_apostrophe, text)))
+    text = correct(text)
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
         return text, False
@@ -840,7 +846,8 @@ class SemanticAnalyser:
                     and not self._device(main))  # not "The escalator has stopped moving"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING  # "It stopped raining"
                     and head.lemma_ not in VITAL))  # not "My rabbit's stopped eating"
-            over = _over(main, clauses) or _long_ago(span, _own_words(main, span)) or \
+            over = _over(main, clauses) or _enjoyed(main, clauses) or \
+                _long_ago(span, _own_words(main, span)) or \
                 _false_alarm(span) or \
                 _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
@@ -1621,7 +1628,39 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
                                         set(c.content.key.split()) & good))
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         or c.head is not None and c.head.tag_ == "VBD" and _contrasted(c.head)
-        and _recovered(c.head) for c in later)
+        and _recovered(c.head) or c.head is not None and not c.negated and _put_right(c.head)
+        for c in later)
+
+
+def _enjoyed(main: Clause, clauses: list[Clause]) -> bool:
+    """A later clause that says the person loved it: "That escape room absolutely destroyed
+    us and we loved every minute"."""
+    return any(c.head is not None and not c.negated and c.subject in ("i", "we") and
+               c.head.lemma_ in ("love", "enjoy", "adore") and c.modality is None and any(
+                   o.dep_ in ("dobj", "npadvmod") and (o.lower_ in ("it", "that") or any(
+                       d.lower_ in ("every", "all") for d in o.subtree))
+                   for o in c.head.children)  # the trouble itself, not "I love these shoes"
+               for c in clauses[clauses.index(main) + 1:])
+
+
+# Said of a thing that is working again: "it's back up", "back on", "back open".
+BACK_AGAIN = frozenset({"up", "on", "open", "online", "working", "running", "to"})
+# What a trouble is now, when it is over: "it's plastered up now and fine".
+NOW_WELL = frozenset({"fine", "ok", "okay", "better", "sorted", "good", "grand", "alright"})
+
+
+def _put_right(head: Token) -> bool:
+    """A later clause that says the trouble was put right: "but it's back up", "it's
+    plastered up now and fine", "the kiosk put a new pin in" (not "it's fine, it's broken")."""
+    words = [t.lower_ for t in head.subtree]
+    if any(t.dep_ == "neg" or t.lower_ in ("still", "need", "want") for t in head.subtree):
+        return False  # "it's still not back up", "I need it back on"
+    if any(a == "back" and b in BACK_AGAIN for a, b in zip(words, words[1:], strict=False)):
+        return True
+    if "now" in words and set(words) & NOW_WELL:
+        return True
+    return head.lemma_ in ("put", "fit", "give") and head.tag_ == "VBD" and any(
+        c.dep_ == "dobj" and any(d.lower_ == "new" for d in c.children) for c in head.children)
 
 
 # Words that put a past trouble at a time gone by, and a later one now.

@@ -222,7 +222,9 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "My hearing aid isn't picking anything up.", "None of the hand dryers are working",
     "phone on 1% n i need to ring my mum", "The sole's come away from my trainer.",
     "The little one is burning up.", "My ring's just gone down the drain.",
-    "It's nithering out there.", "Oh brilliant, the escalator's off again."])
+    "It's nithering out there.", "Oh brilliant, the escalator's off again.",
+    "The lift was broken and it's still not back up.", "my phone died and I need it back on",
+    "my feet are killing me and I love these shoes", "its so cold"])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -243,7 +245,13 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "The ghost train was terrifying, best day ever.", "It's mad busy today, love the buzz.",
     "This burger is sick bro",
     # nothing that is good to have none of
-    "There's nothing to worry about.", "I've got nothing to hide.", "Nowhere to go but up!"])
+    "There's nothing to worry about.", "I've got nothing to hide.", "Nowhere to go but up!",
+    # put right later in the sentence, or loved after all; "its" typed for "it's"
+    "The card machine was down, but it's back up and I've paid.",
+    "I had a blister earlier, it's plastered up now and fine.",
+    "My watch strap broke this morning but the kiosk put a new pin in while I waited.",
+    "That escape room absolutely destroyed us and we loved every minute.",
+    "its not too loud for me, i like the music"])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
