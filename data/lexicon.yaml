@@ -16,7 +16,7 @@ asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
-laughter: [haha, hahaha, hahah, ahaha, hehe, lol, lmao, rofl]
+laughter: [haha, hahaha, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmfao, rofl, ha ha, ha ha ha, heh]
 
 
 # Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not

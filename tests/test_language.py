@@ -607,6 +607,7 @@ def test_an_answer_said_laughing_is_no_way_to_solve_it(analyser: SemanticAnalyse
     assert not fits_solution(analyser.analyse("Become a fish 🐟😂"))
     assert not fits_solution(analyser.analyse("Just live in the shop lol"))
     assert fits_solution(analyser.analyse("Buy an umbrella."))
+    assert not fits_solution(analyser.analyse("Marry a millionaire and never work again, ha ha!"))
 
 
 @pytest.mark.parametrize(("text", "kind"), [
