@@ -188,7 +188,7 @@ intensifiers: [so, too, very, really, pure, extremely, terribly, awfully, super,
   badly]
 
 # States and events that are problems when a person reports them about themselves or the place.
-discomfort: [freeze, freezing, cold, chilly, bitter, nippy, pant, panting, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
+discomfort: [freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
   tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,

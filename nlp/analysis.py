@@ -721,8 +721,15 @@ class SemanticAnalyser:
         """The statement read with a clause spliced on before a comma first ("I've lost my
         boy, he was right here"); when that shows no problem, as the parser hung it."""
         spliced = self._reading(text, doc, span, answer, tokens, truncated, spliced=True)
-        if spliced.problem or spliced.lack or spliced.negated:
+        if spliced.problem or spliced.lack:
             return spliced
+        if spliced.negated:  # "the cabbie says he doesn't take cards and I've got no cash"
+            return next((later for first in range(1, len(_clause_heads(span)))
+                         if (later := self._reading(text, doc, span, answer, tokens, truncated,
+                                                    True, first)).problem and not later.over
+                         and later.subject in ("i", "we") and later.content is not None and (
+                             later.lack or bool(set(later.content.key.split())
+                                                & self.lexicon.discomfort))), spliced)
         if spliced.over:  # "I ordered a cake last week and they've lost my order": now
             if any(t.lower_ in CONTRAST for t in span):
                 return spliced  # "... but so worth it": set against the trouble
@@ -1344,7 +1351,27 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
             # "some petrol car's parked in the EV bay so I can't charge": what follows "so"
             heads.extend(c for c in token.children if c.dep_ == "advcl" and c.i > token.i and
                          c.pos_ in ("VERB", "AUX") and _so_unable(c))
+            # "someone's parked so close I cant get my door open": what one cannot do, after
+            # "so"; "the cabbie says he doesn't take cards and I've got no cash": one's own
+            heads.extend(c for c in token.subtree if c.i > token.i and c not in heads and (
+                c.dep_ == "ccomp" and _unable_after_so(c) or
+                c.dep_ == "conj" and c.head.dep_ == "ccomp" and _of_speaker(c)))
     return heads
+
+
+def _of_speaker(head: Token) -> bool:
+    return any(c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we") for c in head.children)
+
+
+def _unable_after_so(clause: Token) -> bool:
+    """ "... so close I can't get my door open": the speaker cannot do it, after "so"; not
+    "so loud I can't hear myself think", which only says how loud."""
+    if clause.lemma_ == "hear" and any(c.lower_ == "myself" for c in clause.subtree):
+        return False
+    return _of_speaker(clause) and any(c.dep_ == "neg" for c in clause.children) and any(
+        c.dep_ == "aux" and c.lower_ in ("ca", "can", "could", "cannot")
+        for c in clause.children) and any(t.lower_ in ("so", "such") and t.i < clause.i
+                                          for t in clause.doc)
 
 
 def _perfect(head: Token) -> bool:

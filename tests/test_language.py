@@ -224,7 +224,12 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "The little one is burning up.", "My ring's just gone down the drain.",
     "It's nithering out there.", "Oh brilliant, the escalator's off again.",
     "The lift was broken and it's still not back up.", "my phone died and I need it back on",
-    "my feet are killing me and I love these shoes", "its so cold"])
+    "my feet are killing me and I love these shoes", "its so cold",
+    # the trouble in a later clause: what one cannot do after "so", one's own lack after a
+    # report of what someone said
+    "someone's parked so close I cant get my door open",
+    "the cabbie says he doesn't take cards and I've got no cash",
+    "I'm not cold but I'm really hungry"])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -251,7 +256,8 @@ def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text
     "I had a blister earlier, it's plastered up now and fine.",
     "My watch strap broke this morning but the kiosk put a new pin in while I waited.",
     "That escape room absolutely destroyed us and we loved every minute.",
-    "its not too loud for me, i like the music"])
+    "its not too loud for me, i like the music",
+    "I don't feel faint, I'm just resting my legs for a minute."])
 def test_no_problem_in_words_that_only_look_like_one(analyser: SemanticAnalyser,
                                                      text: str) -> None:
     assert not analyser.analyse(text).problem, text
@@ -1028,7 +1034,7 @@ def test_other_troubles_beside_the_main_one_are_kept(analyser: SemanticAnalyser)
     assert analyser.analyse("I'm freezing").others == ()
 
 
-@pytest.mark.parametrize("text", ["I feel shaky", "I feel odd"])
+@pytest.mark.parametrize("text", ["I feel odd", "I feel weird"])
 def test_feeling_a_way_not_known_as_good_is_asked_about(analyser: SemanticAnalyser,
                                                          text: str) -> None:
     a = analyser.analyse(text)
