@@ -42,7 +42,7 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
 
 # Everyday names of people close to one that WordNet's people (data/wordnet.yaml) lack.
 kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo, bride,
-  groom]
+  groom, bridesmaid, bridesmaids, fiancee, fiancée, fiance, fiancé, best man, page boy, flower girl]
 # Who is "her" and who is "him": a way to help a son ("give him a banana") is said with "her"
 # for a daughter. Anyone else keeps the pronoun it was taught with.
 female: [she, her, wife, daughter, mum, mam, mammy, mom, mother, ma, nan, nana, nanny, gran,
@@ -165,7 +165,8 @@ synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry,
   # Tape by its brand names; stolen by its slang.
   sellotape: tape, nicked: stolen, pinched: stolen,
   # Irish and Scots: "me phone's banjaxed", "ma wean's greetin", "am drookit".
-  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold, nithering: cold, tamping: angry,
+  banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold, nithering: cold, tamping: angry, spooked: scared, flagging: tired,
+  skid: slip, skidding: slip,
   # American names of the same things.
   diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").

@@ -179,11 +179,21 @@ CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery|
                          re.IGNORECASE)
 
 
+# "my phone's about to die", "my laptop is dying": a battery running out, said as dying.
+DYING = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery|laptop|tablet)"
+                   r"(?:'s|\s+is)\s+(?:about to die|dying|on its last legs|going to die)",
+                   re.IGNORECASE)
+
+
 PERCENT_LEFT = re.compile(r"\b(\d{1,3})\s*(?:%|percent|per\s+cent)\s+left\b", re.IGNORECASE)
 
 
 def low_charge(text: str) -> str | None:
     """ "my phone is on 1%" said as "my phone battery is low" (at 20 percent or less), or None."""
+    dying = DYING.search(text)
+    if dying is not None:
+        what = _battery(dying.group(2))
+        return f"{text[:dying.start()]}{dying.group(1) or 'my'} {what} is low{text[dying.end():]}"
     match = CHARGE_LEFT.search(text)
     left = PERCENT_LEFT.search(text)
     if match is None and left is not None and int(left.group(1)) <= 20 and \
@@ -191,11 +201,16 @@ def low_charge(text: str) -> str | None:
         return "my phone battery is low"  # "mobile's about to die, like 3% left"
     if match is None or int(match.group(3)) > 20:
         return None
-    device = match.group(2).lower()
-    what = "battery" if device == "battery" else \
-        f"{'phone' if device == 'mobile' else device} battery"
+    what = _battery(match.group(2))
     whose = match.group(1) or "my"  # "mobiles on 3%": one's own
     return f"{text[:match.start()]}{whose} {what} is low{text[match.end():]}"
+
+
+def _battery(device: str) -> str:
+    """What runs low in a device: "phone battery" for a mobile, "battery" for a battery."""
+    device = device.lower()
+    return "battery" if device == "battery" else \
+        f"{'phone' if device == 'mobile' else device} battery"
 
 
 def missing_from(doc: Doc) -> str | None:

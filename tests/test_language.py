@@ -388,6 +388,18 @@ def test_problems_said_in_other_words(analyser: SemanticAnalyser) -> None:
     assert lack.problem and lack.lack
 
 
+@pytest.mark.parametrize(("text", "plain"), [
+    ("my phone's about to die and I need it to get home", "my phone battery is low"),
+    ("my laptop's on 3%", "my laptop battery is low"),
+    ("my guide dog's really spooked by the fireworks", "my dog is scared"),
+    ("the little one's flagging", "the little one is tired")])
+def test_everyday_words_for_a_known_trouble(analyser: SemanticAnalyser, text: str,
+                                            plain: str) -> None:
+    said, known = analyser.analyse(text).content, analyser.analyse(plain).content
+    assert said is not None and known is not None
+    assert set(known.key.split()) - {"dog", "little", "one"} <= set(said.key.split()), text
+
+
 def test_solution_detail_keeps_prepositional_phrases(analyser: SemanticAnalyser) -> None:
     a = analyser.analyse("Sit down on a bench for a while.")
     assert a.content and a.content.key == "down sit"
