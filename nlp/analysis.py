@@ -258,14 +258,16 @@ BARE_CONTRACTIONS = {
     "cannae": "can't", "canna": "can't", "dinnae": "don't", "didnae": "didn't",
     "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
     "havnae": "haven't", "havenae": "haven't", "tae": "to",
-    # texting: "phone on 1% n i need to ring my mum"
-    "n": "and", "pls": "please", "plz": "please",
+    "pls": "please", "plz": "please",
 }
 # "ill" where a clause starts, before a verb, is "I'll" typed bare ("ill lose my essay"); not
 # "ill with flu", "ill people".
 BARE_ILL = re.compile(r"(^|[.,!?;]\s*|\b(?:and|so|cos|coz|because|then|or|but|otherwise)\s+)"
                       r"ill\s+(?!with\b|health\b|effects?\b|people\b|patients?\b|in\b|at\b)",
                       re.IGNORECASE)
+# "n" typed for "and" between two words, in lower case ("phone on 1% n i need to ring my mum");
+# not "the N bus", "n/a".
+BARE_AND = re.compile(r"(?<=[\w%]) n (?=[a-z])")
 # "its" before a word no noun follows it with is "it's" typed bare ("its not too loud", "its
 # so cold"); "its wheel" stays.
 BARE_ITS = re.compile(r"\bits\s+(?=(?:not|so|too|really|very|just|getting|gone|been|always|"
@@ -318,7 +320,8 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
                    PICTURE if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
     # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
-    text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", BARE.sub(_with_apostrophe, text)))
+    text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, text))
+    text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
     text = correct(text)
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:

@@ -118,6 +118,9 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if full and _how_or_when(child):  # "stretch properly before you leave"
             chosen.extend(t for t in child.subtree if not t.is_punct)
             continue
+        if head.lemma_ in ("go", "turn") and child.lemma_ in ("colour", "color"):
+            chosen.extend(t for t in child.subtree if not t.is_punct)  # "gone a funny colour"
+            continue
         if child.dep_ in DROP_DEPS or (_locative(child) and not full) or (
                 child.dep_ == "ccomp" and child.i < head.i):
             continue  # a clause before its verb is spliced on, not its object ("he's five, ...")

@@ -284,6 +284,16 @@ def test_a_verdict_on_it_all_is_a_complaint_not_a_problem(analyser: SemanticAnal
     assert classify(analyser.analyse(text), script().events) == kind, text
 
 
+def test_a_colour_gone_is_said_back_with_it(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("the toddler's gone a funny colour and she's burning up")
+    assert a.problem and a.content is not None and a.content.phrase.endswith("a funny colour")
+
+
+def test_n_typed_for_and_only_between_lower_case_words(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("phone on 1% n i need to ring my mum").problem
+    assert "n" in analyser.analyse("the N bus is late").content.key.split()  # type: ignore[union-attr]
+
+
 def test_ill_before_a_verb_is_i_will(analyser: SemanticAnalyser) -> None:
     assert analyser.analyse("ill lose my essay").modality == "will"
     assert analyser.analyse("ill with flu today").modality is None
@@ -1152,14 +1162,6 @@ def test_what_seems_so_is_read_as_so(analyser: SemanticAnalyser, text: str, key:
     assert a.problem and a.content is not None and a.content.key == key, text
 
 
-@pytest.mark.parametrize("text", [
-    "the lift was out of order this morning but they've got it going again",
-    "the lift was broken but it's going again"])
-def test_running_again_is_over(analyser: SemanticAnalyser, text: str) -> None:
-    a = analyser.analyse(text)
-    assert not (a.problem or a.maybe_problem), text
-
-
 def test_going_wrong_again_is_no_recovery(analyser: SemanticAnalyser) -> None:
     assert analyser.analyse("the lift was broken and it's going wrong again").problem
 
@@ -1237,7 +1239,10 @@ def test_troubles_said_the_long_way_round(analyser: SemanticAnalyser, text: str,
     "back in the 90s this place had no lifts at all",
     "a friend of mine had awful toothache when we were at uni",
     "the hen do's going to be mental, can't wait",
-    "I'm not in any pain after the dentist, surprisingly"])
+    "I'm not in any pain after the dentist, surprisingly",
+    # running again is over
+    "the lift was out of order this morning but they've got it going again",
+    "the lift was broken but it's going again"])
 def test_the_same_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem), text
