@@ -275,6 +275,7 @@ states:
       lack: {do: explained_held_problem}      # "I can't pay for anything now.": yes, and why
       problem: {do: explained_held_problem}
       content: {do: yes_explained}            # "Yes, she could fall.": a yes, and why
+      advice: {do: advised_held_problem}      # "Put new tips on them.": a yes, and the way
   check_meaning:      # "Do you mean like being cold?": the phrase is close to a known concept
     prompt: check_meaning
     events:
@@ -396,6 +397,9 @@ actions:
     nothing_held: {then: idle, say: chat_ok}
     not_saved: {then: idle, say: failed_save}
     unsafe: {do: decline}
+  advised_held_problem:    # "Is that a problem for you?" answered with a way to solve it
+    held: {say: advice_before_why, then: ask_why}
+    nothing_held: {say: chat_ok, then: idle}
   hold_solution:           # a way to solve it, given before the robot asked for one
     held: {say: advice_before_why, then: ask_why}
   learn_cause:             # the answer to "why is it a problem?"

@@ -252,6 +252,18 @@ def _hold(talk: Talk) -> Outcome:
     return Outcome("held")
 
 
+@action("advised_held_problem", "held", "nothing_held")
+def advised_held_problem(talk: Talk) -> Outcome:
+    """ "Is that a problem for you?" answered with a way to solve it ("Put new rubber tips on
+    the ends."): a yes. The problem is the held one, the way is kept for the solution step,
+    and the robot asks why it is a problem."""
+    held = talk.slots.held
+    if held is None:
+        return Outcome("nothing_held")
+    talk.slots = Slots(problem=held, suggestion=talk.slots.suggestion)
+    return _hold(talk)
+
+
 @action("learn_cause", "circular", "not_saved", "suggest", "learned", "learned_all", "held",
         "not_a_cause", "unsafe")
 def learn_cause(talk: Talk) -> Outcome:

@@ -36,6 +36,7 @@ from apprentice.nlp.concepts import (
     negate,
     owner,
 )
+from apprentice.nlp.forgetting import LEFT_BEHIND, left_at, noticed, went_without
 from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
@@ -440,8 +441,12 @@ class SemanticAnalyser:
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
+        if (seen := noticed(doc)) is not None:  # "I've just realised my purse is at home"
+            doc = self.nlp(seen)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
             doc = self.nlp(clitic)
+        if (left := left_at(doc) or went_without(doc)) is not None:
+            doc = self.nlp(left)  # "my purse is at home", "I came out without his nappies"
         if (state := adverb_state(doc)) is not None:  # "My son is poorly": ill
             doc = self.nlp(state)
         if (unable := none_one_can(doc)) is not None:  # "there's nothing I can eat"
@@ -1226,7 +1231,9 @@ class SemanticAnalyser:
                 subject.lemma_.lower() not in self._troubles:
             return "problem"  # "my airpods case is gone, i literally just had it"
         placed = any(c.dep_ == "prep" and c.lower_ in ("on", "in", "at", "behind")
-                     for c in head.children)
+                     for c in head.children) or any(  # "I've left my passport in the car"
+            p.dep_ == "prep" and any(o.lemma_.lower() in LEFT_BEHIND for o in p.children)
+            for c in head.children if c.dep_ == "dobj" for p in c.children)
         companion = subject is not None and subject.lemma_.lower() in words.people and any(
             c.dep_ == "dobj" and any(d.lower_ in ("his", "her", "their") for d in c.children)
             for c in head.children)
@@ -1578,7 +1585,6 @@ def _by_mistake(head: Token) -> bool:
 
 
 # Where one leaves a thing one then lacks ("I've left it at home", "... in the car").
-LEFT_BEHIND = frozenset({"home", "car", "bus", "train", "taxi", "house", "office", "work"})
 # How a part of a thing comes away from it ("the heel has come off", "a button popped off").
 COMING_OFF = {"come": {"off"}, "pop": {"off"}, "fall": {"off", "out"}, "break": {"off"},
               "snap": {"off"}}  # not "the sun came out"

@@ -334,7 +334,8 @@ def _possessive(token: Token) -> bool:
     root = owner.head
     return owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
         root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
-        and (root.pos_ == "ADJ" or root.lower_.endswith(("ing", "ed"))))
+        and (root.pos_ == "ADJ" or root.tag_ in ("VBN", "VBD")
+             or root.lower_.endswith(("ing", "ed"))))  # "My wallet's gone."
 
 
 def _participle_form(token: Token) -> bool:
@@ -362,6 +363,10 @@ def _verb_follows(token: Token) -> bool:
         return True  # "the dog's desperate for a wee", not "my son's new phone"
     if after.pos_ == "ADP" and after.lower_ in ("in", "on", "at", "out", "off", "under"):
         return True  # "My back's in bits", "My phone's on 2%"
+    if after.tag_ in ("VBD", "VBN") and after.dep_ == "amod" and after.head.dep_ == "ROOT" and \
+            not any(t.pos_ in ("VERB", "AUX") and t.i != after.i and (
+                t.i < after.i or t.head == after.head and t.dep_ != "conj") for t in after.sent):
+        return True  # "My husband's gone grey and sweaty": a sentence needs its verb
     return after.lower_.endswith("ing") and after.pos_ in ("VERB", "NOUN") and no_noun
 
 
