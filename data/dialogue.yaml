@@ -67,6 +67,7 @@ prompts:
   ask_solvable_known: "I know that {problem} can {effect}, but I do not know how to avoid it. Is it possible to solve this?"
   ask_solvable_origin: "So it comes from {cause}. Is it possible to solve this?"
   ask_solvable_told_origin: "So it comes from {cause}. Is it possible to solve this?"
+  ask_why_told_origin: "So it comes from {cause}. I would like to understand, why {problem} is a problem."
   ask_solvable_known_origin: "I know that {problem} can come from {cause}, but I do not know what helps yet. Is it possible to solve this?"
   ask_another: "Is there another way to avoid {cause}?"
   ask_another_origin: "Is there another way to help when it comes from {cause}?"
@@ -143,6 +144,7 @@ acts:
   ask_solvable_told: ask_solvable
   ask_solvable_origin: ask_solvable
   ask_solvable_told_origin: ask_solvable
+  ask_why_told_origin: ask_why
   ask_solvable_known_origin: ask_solvable
   ask_another: ask_solvable
   ask_another_origin: ask_solvable
@@ -365,6 +367,7 @@ actions:
     known: {say: ask_solvable_known, then: ask_solvable}   # known, but without a solution
     new: {say: ask_why, then: ask_why}
     told: {say: ask_solvable_told, then: ask_solvable}    # its cause in the same sentence
+    told_origin: {say: ask_why_told_origin, then: ask_why} # where it came from: why, still
     check: {say: check_meaning, then: check_meaning}       # close to a known problem
     check_suggest: {say: [check_meaning, suggest_if], then: checked}   # ... with a solution
     not_saved: {say: failed_save}

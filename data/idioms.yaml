@@ -499,3 +499,62 @@ idioms:
     means: "a splinter in"
     example: "There's a bit of wood stuck in my thumb."
     plain: "There's a splinter in my thumb."
+  # -- doing brilliantly, and being amazed ---------------------------------------------------------
+  - says: "absolutely|totally|completely|really? smash it"
+    then: [PUNCT, END]
+    means: "did brilliantly"
+    example: "The recruiter said I smashed it."
+    plain: "The recruiter said I did brilliantly."
+  - says: "blow my|our|your mind"
+    means: "was amazing"
+    example: "That guitar solo blew my mind."
+    plain: "That guitar solo was amazing."
+  # -- giving to a collection --------------------------------------------------------------------
+  - says: "drop|put|pop|chuck|stick a|some|my? tenner|fiver|quid|pound|coin|money|change in|into the? bucket|tin|pot"
+    means: "gave some money to the collection"
+    example: "Just dropped a tenner in the bucket for the hospice."
+    plain: "Just gave some money to the collection for the hospice."
+  # -- feeling unwell all of a sudden ------------------------------------------------------------
+  - says: "have? come|go over all? funny|faint|dizzy|queer|peculiar|weird|woozy|giddy|shaky|wobbly"
+    means: "{be} feeling unwell"
+    example: "Ooh, I've come over all funny."
+    plain: "Ooh, I am feeling unwell."
+  - says: "be like jelly"
+    means: "{be} so shaky"
+    example: "My legs are like jelly."
+    plain: "My legs are so shaky."
+  # -- what is too much for one ----------------------------------------------------------------
+  - says: "be get to I"
+    then: [PUNCT, END]
+    means: "{be} too much for me"
+    example: "The heat's getting to me."
+    plain: "The heat is too much for me."
+  - says: "be get to you"
+    then: [PUNCT, END]
+    means: "{be} too much for you"
+    example: "If the heat's getting to you, drink plenty of water."
+    plain: "If the heat is too much for you, drink plenty of water."
+  # -- exasperation with no trouble named yet ---------------------------------------------------
+  - says: "why do|does this|it always|keep happen to I"
+    means: "how annoying"
+    example: "Why does this always happen to me?"
+    plain: "How annoying"
+  - says: "I can not believe this"
+    then: [PUNCT, END]
+    means: "how annoying"
+    example: "I can't believe this."
+    plain: "How annoying."
+  # -- nervous, and swollen ------------------------------------------------------------------------
+  - says: "be brick|bricke|bricking it|myself"
+    means: "{be} so nervous"
+    example: "I'm bricking it, I've got an interview."
+    plain: "I am so nervous, I've got an interview."
+  - says: "have? come|swell|blow|puff up like a? balloon|balloons"
+    means: "{be} swollen"
+    example: "My ankles have come up like balloons."
+    plain: "My ankles are swollen."
+  # -- parted from the people one came with ----------------------------------------------------
+  - says: "get|got|be split up from|with"
+    means: "lost"
+    example: "I've got split up from my mates in this crush."
+    plain: "I've lost my mates in this crush."

@@ -22,18 +22,27 @@ laughter: [haha, hahaha, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmf
 # Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not
 # "culpa", "tenner" is not "tender").
 everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
-  brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos]
+  brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
+  howay, eish, nowt, owt, bruv, lovey, mam]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
   just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs, sod it, oh sod it,
-  screw it, bugger it, damn it, dammit]
+  screw it, bugger it, damn it, dammit, howay, eish, not again, oh not again, why me,
+  brilliant just brilliant, perfect just perfect, fantastic just fantastic, wonderful just wonderful,
+  lovely just lovely, marvellous just marvellous, charming just charming, that's just great,
+  that's just perfect, that's just brilliant, that's just typical, what a day, what a morning,
+  what a nightmare, what a palaver]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
   stomach, tummy, belly, throat, neck, shoulder, shoulders, chest, nose, skin, ankle, ankles, wrist, finger, fingers,
-  toe, toes, hip, hips, lips, mouth, muscles, joints]
+  toe, toes, hip, hips, lips, mouth, muscles, joints,
+  # and, from WordNet's body_part tree, the ones people name when they hurt
+  fingertip, fingertips, fingernail, fingernails, toenail, toenails, thumb, thumbs,
+  elbow, elbows, face, jaw, gums, shin, shins, thigh, thighs, forearm, spine, ribs, chin, cheek,
+  cheeks, forehead, scalp, eyelid, eyelids, kneecap, armpit, lip, bum, bladder]
 
 # Animals one is with: what is said of them is meant ("My dog is sick"), and whom it is about
 # stays beside the key, as for people ("Our puppy is shivering" meets "I'm shivering").
@@ -104,7 +113,7 @@ glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,
-  big, heavy, splitting, pounding, raging, awful, stinking, wee, tiny, little]
+  big, heavy, splitting, pounding, raging, awful, stinking, wee, tiny, little, whole, entire]
 
 # Words that soften a short answer without adding content ("Yeah, I guess", "No, I think not").
 softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully, maybe, perhaps, then, please, robot, again,
@@ -115,7 +124,7 @@ softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully,
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
-  miss, pal, buddy, bro, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
+  miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
   poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
@@ -142,9 +151,14 @@ relief: [phew, bliss, yay, woohoo, woo, whew, result, lush, sorted, winning, buz
 ironic: [great, brilliant, perfect, lovely, fantastic, wonderful, marvellous, marvelous, typical, charming,
   nice, super, awesome, terrific, splendid, fab, fabulous, excellent, cool, fine, just]
 
+# What a thing or a body is after it happened, keyed as that state: "My phone died" is "My phone
+# is dead", "my feet have swollen up" is "my feet are swollen" (said without an object).
+results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, snap: broken,
+  burst: burst, crack: cracked, smash: smashed, jam: jammed, block: blocked, cancel: cancelled}
+
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
+synonyms: {lightheaded: dizzy, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
   # British: "shattered" is tired (WordNet has only the sense "broken"), "rammed" and "heaving"

@@ -88,7 +88,8 @@ def _check(talk: Talk, part: Part, meant: Concept) -> Outcome:
     return Outcome("check_suggest", {**offer.words, "meaning": gerund(meant)}, offer.about)
 
 
-@action("consider_problem", "suggest", "known", "new", "told", "not_saved", "unsafe", "check",
+@action("consider_problem", "suggest", "known", "new", "told", "told_origin", "not_saved",
+        "unsafe", "check",
         "check_suggest")
 def consider_problem(talk: Talk) -> Outcome:
     """A problem was stated: suggest a known solution, or start learning about it (never one
@@ -125,13 +126,15 @@ def _consider_problem(talk: Talk) -> Outcome:
         talk.slots.cause = cause
         return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(consequence)})
     if origin is not None and origin.key != problem.concept.key:
-        # "My back hurts from carrying heavy bags": where it came from; committed as an origin.
+        # "My back hurts from carrying heavy bags": where it came from, committed as an origin;
+        # why it is a problem is still asked, as for any problem.
         cause = talk.part(origin)
         failed = talk.commit(problem, cause, None, ORIGIN)
         if failed is not None:
             return failed
-        talk.slots.cause, talk.slots.relation = cause, ORIGIN
-        return Outcome("told", {"problem": gerund(problem.shown), "effect": effect(origin)})
+        talk.slots.cause, talk.slots.relation, talk.slots.origin = cause, ORIGIN, cause
+        return Outcome("told_origin", {"problem": gerund(problem.shown),
+                                       "effect": effect(origin)})
     return Outcome("new", {"problem": gerund(problem.shown)})
 
 
@@ -344,7 +347,8 @@ def _learn_cause(talk: Talk) -> Outcome:
         return Outcome("circular")  # "It is freezing because it is freezing" explains nothing
     held = talk.slots.solution
     if held is not None and held.concept.key not in (problem.concept.key, cause.concept.key):
-        return talk.commit(problem, cause, held, relation) or Outcome("learned_all")
+        return talk.commit(problem, cause, held, relation) or _origin_too(talk, held) or \
+            Outcome("learned_all")
     failed = talk.commit(problem, cause, None, relation)
     if failed is not None:
         return failed
@@ -377,7 +381,19 @@ def learn_solution(talk: Talk) -> Outcome:
     solution = talk.part(detail) if detail is not None else talk.part()
     if solution.concept.key in (problem.concept.key, cause.concept.key):
         return Outcome("circular")  # a problem is not its own solution
-    return talk.commit(problem, cause, solution) or Outcome("learned")
+    return talk.commit(problem, cause, solution) or _origin_too(talk, solution) or \
+        Outcome("learned")
+
+
+def _origin_too(talk: Talk, solution: Part) -> Outcome | None:
+    """The way solves the problem where it came from too, when the person said where it came
+    from before saying why it is a problem ("My arm's sore after my jab" - "I can't carry
+    my bags" - "Ask customer services to mind them"): that origin's triple gets it as well."""
+    problem, origin = talk.slots.problem, talk.slots.origin
+    if problem is None or origin is None or talk.slots.cause is origin or \
+            solution.concept.key == origin.concept.key:
+        return None
+    return talk.commit(problem, origin, solution, ORIGIN)
 
 
 @action("answer_solvable_lack", "explained", "suggest", "not_saved", "sympathize", "unsafe")

@@ -42,7 +42,13 @@ from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.inflection import verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.meaning import DISPENSERS, SWALLOWING
-from apprentice.nlp.oneshot import Lesson, opens_condition, read_lesson, unconditional
+from apprentice.nlp.oneshot import (
+    Lesson,
+    advice_for_anyone,
+    opens_condition,
+    read_lesson,
+    unconditional,
+)
 from apprentice.nlp.origin import happened_before, own_origin, state_with_past
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.situations import (
@@ -78,6 +84,10 @@ ENDING = frozenset({"stop", "quit", "end", "finish", "cease"})
 # Verbs of a thing doing its job: negated, it is broken ("The heating isn't working").
 WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run", "print",
                      "connect", "respond", "flush", "move", "budge"})
+# What a thing is made to do: a thing that does not do it is broken ("the key won't turn"); a
+# person not doing it is a choice ("I don't turn left here"), and "not till" only a time.
+DOING = frozenset({"turn", "fit", "unlock", "lock", "scroll", "swipe", "sync", "pair", "boot",
+                   "dry", "stick", "close", "shut", "zip", "latch", "click"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -193,6 +203,17 @@ def _raised(match: re.Match[str]) -> str:
     return plain
 
 
+# "You'll end up fainting": what one will end up doing is what will happen ("you'll faint").
+END_UP = re.compile(r"\b(will|'ll|might|may|could|would|'d)(\s+)end\s+up\s+([a-z]+ing)\b",
+                    re.IGNORECASE)
+
+
+def _ended_up(match: re.Match[str]) -> str:
+    """ "'ll end up fainting" -> "'ll faint"; the words as they were when the verb is unknown."""
+    verb = verb_lemma(match.group(3).lower())
+    return f"{match.group(1)}{match.group(2)}{verb}" if verb else match.group(0)
+
+
 ALL_THEM = re.compile(r"\ball them (?!(?:are|were|is|was|have|had|do|did|will|can|could|would|"
                       r"and|or|but|up|out|back|off|in|on)\b)(?=[a-z]{3,})", re.IGNORECASE)
 SUBJECT_PRONOUNS = {"i": "do", "you": "do", "we": "do", "they": "do", "he": "does",
@@ -268,6 +289,17 @@ BARE_ILL = re.compile(r"(^|[.,!?;]\s*|\b(?:and|so|cos|coz|because|then|or|but|ot
                       re.IGNORECASE)
 # "n" typed for "and" between two words, in lower case ("phone on 1% n i need to ring my mum");
 # not "the N bus", "n/a".
+# A word written with a hyphen that is one word without it ("light-headed", "ear-muffs").
+HYPHENED = re.compile(r"\b([a-z]{2,})-([a-z]{2,})\b", re.IGNORECASE)
+
+
+def _one_word(match: re.Match[str]) -> str:
+    joined = match.group(1) + match.group(2)
+    return joined if is_known_word(joined.lower()) else match.group(0)
+
+
+# A stammer written out ("I c-c-can't find the b-book"): the repeated start of a word goes.
+STAMMER = re.compile(r"\b(?:([a-z]{1,3})-)+(?=\1[a-z'])", re.IGNORECASE)
 BARE_AND = re.compile(r"(?<=[\w%]) n (?=[a-z])")
 # "its" before a word no noun follows it with is "it's" typed bare ("its not too loud", "its
 # so cold"); "its wheel" stays.
@@ -321,9 +353,9 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
                    PICTURE if unicodedata.category(ch) in PICTOGRAPHS else ch for ch in text)
     # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
-    text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, text))
+    text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, STAMMER.sub("", text)))
     text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
-    text = correct(text)
+    text = correct(HYPHENED.sub(_one_word, text))
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
         return text, False
@@ -371,8 +403,11 @@ class SemanticAnalyser:
         self._addressed = re.compile(
             rf"(?:\s*,\s*(?:{called})|(?<!\bmy)(?<!\bthe)(?<!\ba)(?<!\byour)(?<!\bour)"
             rf"\s+(?:{'|'.join(BARE_ADDRESS)}))\s*([.!?]*)\s*$", re.IGNORECASE)
+        # ... and between commas, in the middle ("I'm bricking it, bruv, I've got ...").
+        self._addressed_between = re.compile(rf",\s*(?:{called})\s*,", re.IGNORECASE)
         # "me mam", "me dad": "me" for "my" before the name of someone close.
-        kin = "|".join(re.escape(p) for p in sorted(self.lexicon.people, key=len, reverse=True))
+        kin = "|".join(re.escape(p) for p in sorted(self.lexicon.people | self.lexicon.body,
+                                                    key=len, reverse=True))  # "me ankles"
         self._dialect_my = re.compile(
             rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))m[ea]\s+(?=(?:{kin})\b|"
             r"\w+(?:'s|\s+is|\s+are|\s+has|\s+have)\b)",  # "me phone's banjaxed"
@@ -428,6 +463,7 @@ class SemanticAnalyser:
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = GROAN.sub("", self._laughter.sub("", untag(text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
+        untagged = self._addressed_between.sub(",", untagged)  # "I'm bricking it, bruv, I've"
         hedge = self._hedge_after.search(untagged) if self._hedge_after else None
         if hedge is not None and not ASKING_END.search(untagged[:hedge.start()]):
             untagged = untagged[:hedge.start()] + hedge.group(1)
@@ -438,6 +474,7 @@ class SemanticAnalyser:
             untagged = self._dismay_opening.sub(r"\1, ", untagged)
         untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
+        untagged = END_UP.sub(_ended_up, untagged)  # "you'll end up fainting": you'll faint
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -459,6 +496,8 @@ class SemanticAnalyser:
             doc = self.nlp(lost)
         if (made := made_me(doc)) is not None:  # "the smell is making me want to throw up"
             doc = self.nlp(made)
+        if lessons and (anyone := advice_for_anyone(doc)) is not None:
+            doc = self.nlp(anyone)  # "Anyone who's cold should ...": "If you're cold, ..."
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         unsafe = self.screen(doc)  # what must not be learned or repeated, as it was said
         if self._retracted is not None and self._retracted.search(untagged):
@@ -818,7 +857,9 @@ class SemanticAnalyser:
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
         broken = main.negated and (bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True) or (
-                main.head.lemma_ in SERVING and self._device(main)))))
+                main.head.lemma_ in SERVING and self._device(main)) or (
+                main.head.lemma_ in DOING and self._device(main) and not any(
+                    t.lower_ in ("until", "till", "til", "before") for t in main.head.subtree)))))
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
             "allow", "permit") and main.subject not in ("you",) and bool(
@@ -864,7 +905,8 @@ class SemanticAnalyser:
             over = _over(main, clauses) or _enjoyed(main, clauses) or \
                 _long_ago(span, _own_words(main, span)) or \
                 _false_alarm(span) or \
-                _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or (
+                _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or \
+                _gossip(main) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
@@ -950,10 +992,13 @@ class SemanticAnalyser:
 
     def _only_dismay(self, doc: Doc) -> bool:
         """The utterance says nothing but dismay ("Oh no!", "Oh god. Oh god.", "Ouch!")."""
-        said = " ".join(t.lower_ for t in doc if not t.is_punct)
+        start = self._skip_fillers(doc)  # "Well, that's just great.", "Honestly, what a day."
+        said = " ".join(t.lower_ for t in doc if not t.is_punct).replace(" 's", "'s")
         if said.removeprefix("oh ") in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
             return False  # "Oh, no." answers a question; "Oh no!" is dismay
-        return bool(doc) and not self._dismay_words.sub(" ", said).strip(" oh")
+        rest = " ".join(t.lower_ for t in doc[start:] if not t.is_punct).replace(" 's", "'s")
+        return bool(doc) and not (self._dismay_words.sub(" ", said).strip(" oh") and
+                                  self._dismay_words.sub(" ", rest).strip(" oh"))
 
     def _coda(self, span: Span) -> str | None:
         """ "glad" or "ironic" when a short glad remark closes what was said, after a comma
@@ -1196,10 +1241,14 @@ class SemanticAnalyser:
         if (thing or head.lemma_ in ("have", "get") or any(
                 c.dep_ == "expl" for c in head.children)) and any(
                 c.dep_ == "prep" and c.lower_ == "in" and any(
-                    o.lower_ in SENSITIVE and any(d.lower_ == "my" for d in o.children)
+                    o.lower_ in SENSITIVE and any(d.lower_ in OWN for d in o.children)
                     for o in c.children)
                 for t in (head, *head.children) for c in t.children):
             return "problem"  # "my contact lens has folded up in my eye", "something in my eye"
+        if head.lemma_ == "bring" and clause.subject != "you" and any(
+                c.dep_ == "prt" and c.lower_ == "on" for c in head.children) and any(
+                t.lemma_.lower() in words.ailments for t in head.subtree if t.pos_ == "NOUN"):
+            return "problem"  # "The strobe lights are bringing on one of my migraines"
         if any(t.lower_ == "inside" and t.i + 1 < len(t.doc) and t.doc[t.i + 1].lower_ == "out"
                for t in head.subtree) and head.lemma_ == "turn":
             return "problem"  # "the wind's just turned my brolly inside out"
@@ -1241,8 +1290,8 @@ class SemanticAnalyser:
             c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in head.children) and any(
             o.lemma_ in LEFT_BEHIND for p in head.children if p.dep_ == "prep"
             for o in p.children if o.dep_ == "pobj")
-        if past and placed and ((possessed or left_it) and clause.subject in ("i", "we")
-                                or companion):
+        if past and placed and head.lemma_ not in NOT_PLACING and (
+                (possessed or left_it) and clause.subject in ("i", "we") or companion):
             # "I left my umbrella on the bus", "my mam's left her stick on it", "I've left it
             # at home"
             return "maybe"
@@ -1327,8 +1376,11 @@ class SemanticAnalyser:
         words = set(clause.content.key.split()) if clause.content else set()
         words |= {w.lower() for w in clause.surface.split()}
         head = clause.head
+        joined = {t.i for c in head.children if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX")
+                  for t in c.subtree} if head is not None else set()  # another clause's
         if head is not None and not clause.advice:  # "I've got a stomach ache"
-            words |= {t.lower_ for t in head.subtree if t.pos_ in ("NOUN", "ADJ")}
+            words |= {t.lower_ for t in head.subtree if t.pos_ in ("NOUN", "ADJ")
+                      and t.i not in joined}
             # "a full breakfast" is no discomfort; "a sore throat" is one
             words -= {t.lower_ for t in head.subtree if t.dep_ == "amod" and t.head.dep_ in (
                 "dobj", "pobj") and t.lower_ in PLACE_STATES}
@@ -1417,10 +1469,15 @@ def _question_shaped(segment: Span, inverted: bool = True) -> bool:
     lead = words[0]
     if lead.tag_ in WH_TAGS:
         return not opens_condition(lead) and not _exclamative(words)
-    if lead.pos_ != "AUX" or len(words) < 2 or words[1].dep_ not in ("nsubj", "expl"):
+    # "is the air con even on": the subject may come with its determiner and modifiers
+    at = 1
+    while at < len(words) - 1 and words[at].dep_ in ("det", "poss", "amod", "compound", "nummod"):
+        at += 1
+    if lead.pos_ != "AUX" or len(words) < 2 or words[at].dep_ not in ("nsubj", "expl") and not (
+            lead.lemma_ == "be" and words[at].dep_ == "attr"):  # "is the heating on?"
         return False
     # Without a question mark only "did you ..." asks: "is it me or is it cold in here" does not.
-    return inverted or words[1].lower_ in ("you", "ya", "u")
+    return inverted or words[at].lower_ in ("you", "ya", "u")
 
 
 def _exclamative(words: list[Token]) -> bool:
@@ -1473,6 +1530,14 @@ def _smeared(head: Token) -> bool:
 # How a part leaves the thing it belongs to ("come off", "come undone").
 COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued",
                         "away"})
+# Past doings with one's things somewhere that leave nothing behind ("I've done my donation in
+# the van", "I bought my coat in the sale"), unlike "I left my umbrella on the bus".
+NOT_PLACING = frozenset({"do", "buy", "have", "make", "bring", "wear", "see", "find", "eat",
+                         "drink", "try", "enjoy", "take", "meet", "watch", "book", "order",
+                         "spend", "pay", "use", "finish", "start", "win", "get", "give",
+                         "show", "sign", "fill", "collect", "pick"})
+# Whose: one's own or a companion's ("grit in my eye", "something in her eye").
+OWN = frozenset({"my", "our", "his", "her", "their"})
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth",
                        "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks"})
@@ -1665,7 +1730,40 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"
         or c.head is not None and c.head.tag_ == "VBD" and _contrasted(c.head)
         and _recovered(c.head) or c.head is not None and not c.negated and _put_right(c.head)
+        or (_dealt_with(c) or _back_here(c)) and not any(o.negated for o in later)
+        and not any(t.lower_ in good for t in head.subtree)  # not "The film was brilliant"
         for c in later)
+
+
+def _but(head: Token) -> bool:
+    """A "but" opens the clause of `head` (not "only": "I've only got a card on me")."""
+    return any(t.lower_ in ("but", "though", "although", "however") and t.i < head.i
+               for t in head.subtree) or any(c.dep_ == "cc" and c.lower_ == "but"
+                                              for c in head.head.children if c.i < head.i)
+
+
+def _back_here(later: Clause) -> bool:
+    """ "..., but he's right here now", "but she's back": someone lost is with one again."""
+    head = later.head
+    return head is not None and head.lemma_ == "be" and _but(head) and any(
+        c.dep_ == "advmod" and c.lower_ in ("here", "back") for c in head.children)
+
+
+def _dealt_with(later: Clause) -> bool:
+    """ "..., but I've charged it at the kiosk", "but I've just had a sandwich", "but the
+    painkillers have kicked in": after a past trouble, what has been done since, itself no
+    trouble (not "but I've lost the charger", "but it's still not working")."""
+    head, words = later.head, lexicon()
+    if head is None or later.negated or not _but(head) or head.tag_ != "VBN" or \
+            later.subject == "you" or later.modality is not None:
+        return False
+    perfect = any(c.dep_ == "aux" and c.lemma_ == "have" and c.tag_ in ("VBP", "VBZ")
+                  for c in head.children)
+    lemma = verb_lemma(head.lower_) or head.lemma_
+    troubled = bool({lemma, head.lemma_} & (words.mishaps | words.failures | words.negative)) \
+        or any(t.lower_ in ("still", "again") or t.dep_ in ("acomp", "oprd") and (
+            t.lower_ in words.discomfort | words.wrong_states) for t in head.subtree)
+    return perfect and not troubled and lemma not in ("spend", "use", "miss")
 
 
 def _enjoyed(main: Clause, clauses: list[Clause]) -> bool:
@@ -1854,7 +1952,8 @@ def _false_alarm(span: Span) -> bool:
 
 # Times long enough ago that a trouble then is none now ("last summer", "years ago").
 LONG_AGO = frozenset({"week", "month", "year", "summer", "winter", "spring", "autumn", "fall",
-                      "christmas", "easter", "holiday", "holidays", "weeks", "months", "years"})
+                      "christmas", "easter", "holiday", "holidays", "weeks", "months", "years",
+                      "ages", "decades"})
 DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", "noughties",
                      "50s", "60s", "70s", "80s", "90s", "day"})  # "back in the day"
 CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager",
@@ -1869,6 +1968,21 @@ DYING = frozenset({"dead", "die", "dying"})
 
 def _dying_of_laughter(a: Analysis) -> bool:
     return a.subject in ("i", "we") and a.content is not None and a.content.key in DYING
+
+
+def _gossip(main: Clause) -> bool:
+    """What happened to someone not with the speaker, who is named as a stranger ("A lad got
+    hit by a rocket here", "One of the models tripped on the catwalk"): news, not a trouble
+    of one's own (not "A kid just poked me in the eye")."""
+    head, subject = main.head, main.subject_token
+    if head is None or subject is None or not (head.tag_ == "VBD" or any(
+            c.tag_ == "VBD" and c.dep_ in ("aux", "auxpass") for c in head.children)):
+        return False
+    stranger = any(c.dep_ == "det" and c.lower_ in ("a", "an") for c in subject.children) or (
+        subject.lower_ == "one" and any(c.dep_ == "prep" and c.lower_ == "of" for c in
+                                        subject.children))
+    return stranger and not any(t.lower_ in ("me", "my", "us", "our", "i", "we", "mine")
+                                for t in head.subtree)
 
 
 def _elsewhere(main: Clause, span: Span) -> bool:
@@ -1921,8 +2035,11 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
             continue
         if token.lower_ == "last" and token.head.lower_ in LONG_AGO:
             return True
-        if token.lower_ == "ago" and any(t.lower_ in LONG_AGO for t in token.subtree):
-            return True
+        if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO for t in token.subtree):
+            return True  # "years ago", "a few years back", "ages ago"
+        if token.lower_ in ("year", "summer", "winter", "christmas") and \
+                token.dep_ == "npadvmod" and any(c.lower_ == "one" for c in token.children):
+            return True  # "We nearly got locked in one year"
         opening = token.head.i == span.start and token.lower_ != "day"  # not "In the day"
         if (token.lower_ in DECADES or _long_gone_year(token)) and token.head.lower_ == "in" \
                 and (opening or token.head.i > 0 and token.doc[token.head.i - 1].lower_ == "back"

@@ -62,6 +62,11 @@ def key_lemma(token: Token) -> str:
     synonyms = lexicon().synonyms
     if text in synonyms:
         return _synonym(text, token)
+    if token.pos_ == "VERB" and token.tag_ in ("VBD", "VBN") and not any(
+            c.dep_ in ("dobj", "agent") or c.dep_ == "prt" and not _swells(c)
+            for c in token.children) and (
+            state := lexicon().results.get(verb_lemma(text) or token.lemma_)) is not None:
+        return state  # "My phone died", "my feet have swollen up": the state it left
     if token.lemma_ == "drop" and any(c.lower_ == "somewhere" for c in token.children):
         return "lose"  # "I've dropped my bank card somewhere" is "I've lost my bank card"
     # A gerund alone ("freezing") is sometimes tagged as a noun; key it by its verb.
@@ -77,6 +82,12 @@ def key_lemma(token: Token) -> str:
     if token.pos_ == "VERB" and (lemma == text and token.tag_ in ("VBP", "VBD") or guessed):
         lemma = verb_lemma(text) or lemma  # a past form the lemmatiser kept: "trod" is "tread"
     return _synonym(lemma, token)
+
+
+def _swells(particle: Token) -> bool:
+    """The "up" of "swollen up", "puffed up": it adds nothing to the state."""
+    return particle.dep_ == "prt" and particle.lower_ == "up" and (
+        particle.head.lemma_ in ("swell", "puff") or particle.head.lower_ in ("swelled", "swollen"))
 
 
 def _synonym(word: str, token: Token) -> str:
@@ -100,6 +111,8 @@ def is_content(token: Token) -> bool:
         if token.lower_ in ("long", "late") and any(c.dep_ == "npadvmod"
                                                     for c in token.children):
             return True  # "twenty minutes long": a measure the tagger took for an adverb
+        if _swells(token):
+            return False  # "swollen up" is "swollen"
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False
@@ -126,8 +139,9 @@ def _rates_ailment(token: Token) -> bool:
 
 def _links_state(token: Token) -> bool:
     """A verb with a state as its complement ("feel cold", "become tired")."""
-    return any(c.dep_ in ("acomp", "oprd") or (c.dep_ == "attr" and c.pos_ == "ADJ")
-               for c in token.children)
+    return any(c.dep_ in ("acomp", "oprd") or (c.dep_ == "attr" and (
+        c.pos_ == "ADJ" or c.lower_ in lexicon().discomfort or c.lower_ in lexicon().synonyms
+        and c.tag_ == "NN" and token.lemma_ == "feel")) for c in token.children)  # "all woozy"
 
 
 def _companions() -> frozenset[str]:

@@ -77,6 +77,7 @@ class Lexicon:
     male: frozenset[str] = frozenset()  # "my son" is "him"
     young: frozenset[str] = frozenset()  # "my son": the one spoken to does what helps
     services: frozenset[str] = frozenset()  # "the optician will tighten the screws"
+    results: dict[str, str] = dataclasses.field(default_factory=dict)  # "died" -> "dead"
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
     wrong_states: frozenset[str] = frozenset()
@@ -163,6 +164,7 @@ class LexiconFile(Schema):
     young: Words = ()
     services: Words = ()
     wrong_states: Words = ()
+    results: dict[Word, Word] = {}
 
 
 class WordNetFile(Schema):
@@ -263,7 +265,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
         failures=frozenset(doc.failures), female=frozenset(doc.female),
         male=frozenset(doc.male), young=frozenset(doc.young),
-        services=frozenset(doc.services),
+        services=frozenset(doc.services), results=dict(doc.results),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
         relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),

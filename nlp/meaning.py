@@ -83,6 +83,7 @@ def same_keys(key: str) -> list[str]:
                     keys.append(_key(rest | {"get"}, form))  # "they cancelled" / "got cancelled"
         keys += _aches(set(base))
         keys += _broken(set(base))
+        keys += _not_doing(set(base))
         keys += _unstoppable(set(base))
         keys += _smashed(set(base))
         keys += _allergy(set(base))
@@ -117,6 +118,22 @@ def _broken(words: set[str]) -> list[str]:
             return [_key(rest | {"not"}, "work"), _key(words - failing | {"not"}, "work"),
                     *(_key(rest, other) for other in sorted(failing))]
     return []
+
+
+# What a thing does when it works: not doing it is not working ("the key won't turn" is "the
+# key doesn't work", "the car won't start" is "the car isn't working").
+FUNCTIONS = frozenset({"work", "turn", "open", "start", "move", "budge", "respond", "load",
+                       "unlock", "function"})
+
+
+def _not_doing(words: set[str]) -> list[str]:
+    """A thing not doing what it is for, said with any verb of its working."""
+    doing = words & FUNCTIONS
+    if "not" not in words or len(doing) != 1:
+        return []
+    rest = words - doing
+    return [_key(rest, other) for other in sorted(FUNCTIONS - doing)] + [
+        _key(rest - {"not"}, "broken")]
 
 
 # The words that say a thing of its kind is not working ("wifi's down", "card declined").
@@ -294,7 +311,11 @@ def _dead_battery(words: set[str]) -> list[str]:
         ways = [{thing, "dead"}, {thing, "battery", "flat"}, {thing, "battery", "dead"},
                 {thing, "battery", "out", "run"}, {thing, "battery", "out"}]
         if thing == "phone":  # "my battery is on 2 percent": low is a phone's
-            ways += [{"phone", "battery", "low"}, {"battery", "low"}]
+            ways += [{"phone", "battery", "low"}, {"battery", "low"},
+                     # "my mobile's got no battery left"
+                     {"phone", "battery", "left", "not"}, {"phone", "battery", "not"},
+                     {"phone", "battery", "get", "left", "not"},
+                     {"phone", "battery", "have", "left", "not"}]
         if words in ways:
             return [" ".join(sorted(way)) for way in ways if way != words]
     return []
@@ -385,7 +406,7 @@ def _aches(words: set[str]) -> list[str]:
     for word in words:
         if word.endswith("ache") and len(word) > 6 and is_known_word(word[:-4]):
             rest = words - {word, "have"}
-            found += [_key(rest | {word[:-4]}, pain) for pain in ("hurt", "ache")]
+            found += [_key(rest | {word[:-4]}, pain) for pain in ("hurt", "ache", "pound", "throb")]
     return found
 
 

@@ -18,6 +18,7 @@ what it states is read without its condition, which is only supposed (`unconditi
 
 from __future__ import annotations
 
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol
@@ -26,16 +27,18 @@ from spacy.tokens import Doc, Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.concepts import addressed, base
-from apprentice.nlp.inflection import verb_lemma
+from apprentice.nlp.inflection import inflect, verb_lemma
 from apprentice.nlp.lexicon import lexicon
 
-__all__ = ["Lesson", "Piece", "lesson_words", "opens_condition", "read_lesson", "unconditional"]
+__all__ = ["Lesson", "Piece", "advice_for_anyone", "lesson_words", "opens_condition",
+           "read_lesson", "unconditional"]
 
 # Words that open a condition, and words before one that make it no condition ("as if").
 MARKERS = frozenset({"if", "when", "whenever", "once"})
 NOT_CONDITIONS = frozenset({"as", "what", "only"})
 # Words that join the rest's clauses; a piece never starts or ends with one.
-CONNECTIVES = frozenset({"so", "then", "and", "but", "because", "cos", "'cause", "therefore"})
+CONNECTIVES = frozenset({"so", "then", "and", "but", "because", "cos", "'cause", "therefore",
+                         "otherwise", "or"})
 # Who does what a remedy says: the speaker, the listener, anyone.
 DOERS = frozenset({"i", "we", "you", "one", "people", "someone", "everyone"})
 # What may come of a condition: what will or may happen, or what one gets.
@@ -115,16 +118,21 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
     said = _pieces([t for t in doc if t.i in inside and t != marker])
     if not said:
         return None
-    condition = analyse(said[0])
+    condition = _condition_read(said[0][1], analyse)
     if condition.content is None or condition.advice or condition.kind != "statement":
         return None
     consequence = advice = None
-    for piece in [*said[1:], *_pieces([t for t in doc if t.i not in inside])]:
+    for joint, piece in [*said[1:], *_pieces([t for t in doc if t.i not in inside])]:
         read = analyse(piece)
         if read.content is None or read.kind != "statement":
             continue
-        if advice is None and _advises(read):
-            advice = read
+        if advice is not None and joint == "and" and read.advice and read.subject is None:
+            advice = analyse(f"{advice.text.rstrip('.!')} and {piece[0].lower()}{piece[1:]}")
+        elif advice is None and _advises(read):
+            advice = read  # "sit down and eat a biscuit": one way, in two steps
+        elif consequence is None and joint == "so" and read.negated and \
+                (avoided := _avoided(piece, analyse)) is not None:
+            consequence = avoided  # "..., so you don't faint": what the advice keeps off
         elif consequence is None and (_troubles(read) or advice is None and _follows(read)):
             consequence = read  # after the advice only a problem ("..., because you'll get cold")
     if advice is None and consequence is None:
@@ -133,6 +141,99 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
             and _troubles(consequence)):
         return None  # "If you see my wife, tell her I'm here." teaches nothing
     return Lesson(marker.lower_, condition, consequence, advice)
+
+
+# A negation a "so" keeps off, said as what would happen ("so you don't faint": you'll faint).
+KEPT_OFF = re.compile(r"\b(?:do|does|did)(?:n't| not)\b|\bwon't\b|\bwill not\b", re.IGNORECASE)
+
+
+def _avoided(piece: str, analyse: Callable[[str], Piece]) -> Piece | None:
+    """ "You don't faint." after "so" read as what it keeps off ("You will faint."), when that
+    is a trouble."""
+    if not KEPT_OFF.search(piece):
+        return None
+    read = analyse(KEPT_OFF.sub("will", piece, count=1))
+    return read if _troubles(read) and not read.negated else None
+
+
+# A condition of becoming, read as the state it brings ("if you get lost": you are lost).
+BECOMING = re.compile(r"^(you|we|they|it|he|she)\s+(?:get|gets|become|becomes)\b"
+                      r"(?!\s+(?:a|an|the|some|any|my|your|his|her|their|our)\b)", re.IGNORECASE)
+
+
+def _being(match: re.Match[str]) -> str:
+    who = match.group(1)
+    return f"{who} {'is' if who.lower() in ('it', 'he', 'she') else 'are'}"
+
+
+def _condition_read(piece: str, analyse: Callable[[str], Piece]) -> Piece:
+    """The condition as the analyser reads it; a present event that reads as no trouble is read
+    as having happened ("your phone dies": "your phone has died"), as a person will say it."""
+    read = analyse(piece)
+    if read.content is not None and BECOMING.search(piece):
+        being = analyse(BECOMING.sub(_being, piece, count=1))  # "you get lost": "you are lost"
+        if being.content is not None and _troubles(being):
+            return being
+    if _troubles(read) or read.content is None:
+        return read
+    happened = _perfect(piece, read)
+    if happened is None:
+        return read
+    again = analyse(happened)
+    return again if _troubles(again) else read
+
+
+def _perfect(piece: str, read: Piece) -> str | None:
+    """ "Your phone dies." said as "Your phone has died.", "Your feet swell up" as "Your feet
+    have swollen up": the present verb of the piece made perfect, or None."""
+    verb = read.predicate
+    if verb is None or verb in STATES or read.modality is not None or read.negated:
+        return None
+    words = piece.split(" ")
+    at = next((i for i, w in enumerate(words) if i > 0 and verb_lemma(w.lower().strip(".,!"))
+               == verb and w.lower().strip(".,!") in (verb, inflect(verb, "VBZ"))), None)
+    if at is None:
+        return None
+    said = words[at].lower().strip(".,!")
+    have = "has" if said != verb else "have"
+    tail = words[at][len(said):]  # the punctuation after it
+    words[at] = f"{have} {inflect(verb, 'VBN')}{tail}"
+    return " ".join(words)
+
+
+# Who a piece of advice is for, when said of everyone it fits ("Anyone who ... should ...").
+ANYONE = frozenset({"anyone", "anybody", "whoever", "everyone", "everybody", "people",
+                    "someone", "somebody"})
+# A verb agreeing with "you", for the ones a relative clause puts in the third person.
+AS_YOU = {"gets": "get", "is": "are", "has": "have", "feels": "feel", "does": "do", "was": "were"}
+
+
+def advice_for_anyone(doc: Doc) -> str | None:
+    """ "Anyone who gets overwhelmed by the noise should go to the calm room" said as "If you
+    get overwhelmed by the noise, go to the calm room.", "Whoever is cold should grab a hot
+    chocolate" as "If you are cold, grab a hot chocolate.": a lesson with its condition; or None."""
+    root = next((t for t in doc if t.dep_ == "ROOT"), None)
+    if root is None or root.pos_ != "VERB" or not any(
+            c.dep_ == "aux" and c.lower_ in ("should", "can", "could", "must", "ought")
+            for c in root.children) or any(c.dep_ == "neg" for c in root.children):
+        return None
+    subject = next((c for c in root.children if c.dep_ in ("nsubj", "csubj")), None)
+    if subject is None:
+        return None
+    if subject.lower_ in ANYONE and subject.dep_ == "nsubj":
+        clause = next((c for c in subject.children if c.dep_ == "relcl"), None)
+        words = [t for t in clause.subtree if t.lower_ not in ("who", "that")] if clause else []
+    elif subject.dep_ == "csubj" and any(c.lower_ == "whoever" for c in subject.children):
+        words = [t for t in subject.subtree if t.lower_ != "whoever"]
+    else:
+        return None
+    if not words:
+        return None
+    condition = " ".join(AS_YOU.get(t.lower_, t.text) for t in words)
+    done = [t for t in root.subtree if t.i > root.i - 1 and t.i not in
+            {w.i for w in subject.subtree} and not (t.dep_ == "aux" and t.head == root)]
+    advice = "".join(t.text_with_ws for t in done).strip().rstrip(".!")
+    return f"If you {condition}, {advice}."
 
 
 def unconditional(doc: Doc) -> str | None:
@@ -201,15 +302,16 @@ def _condition(marker: Token) -> set[int]:
     return inside
 
 
-def _pieces(tokens: list[Token]) -> list[str]:
-    """The rest of the sentence cut into clauses at its connectives."""
-    pieces: list[list[Token]] = [[]]
+def _pieces(tokens: list[Token]) -> list[tuple[str, str]]:
+    """The rest of the sentence cut into clauses at its connectives, each with the connective
+    before it ("" for the first)."""
+    pieces: list[tuple[str, list[Token]]] = [("", [])]
     for token in tokens:
         if _joins(token):
-            pieces.append([])
-        elif not token.is_punct or pieces[-1]:
-            pieces[-1].append(token)
-    return [_sentence(text) for piece in pieces if (text := _text(piece))]
+            pieces.append((token.lower_, []))
+        elif not token.is_punct or pieces[-1][1]:
+            pieces[-1][1].append(token)
+    return [(joint, _sentence(text)) for joint, piece in pieces if (text := _text(piece))]
 
 
 def _sentence(text: str) -> str:
@@ -222,8 +324,10 @@ def _joins(token: Token) -> bool:
     and gloves", "so slippery")."""
     if token.lower_ not in CONNECTIVES:
         return False
-    if token.lower_ in ("and", "but"):
-        return token.dep_ == "cc" and token.head.pos_ in ("VERB", "AUX")
+    if token.lower_ in ("and", "but", "or"):  # "..., or you'll end up fainting"
+        return token.dep_ == "cc" and token.head.pos_ in ("VERB", "AUX") and (
+            token.lower_ != "or" or token.i + 1 < len(token.doc) and
+            token.nbor(1).dep_ in ("nsubj", "nsubjpass", "expl"))
     return token.head.pos_ in ("VERB", "AUX") or token.dep_ in ("mark", "cc")
 
 

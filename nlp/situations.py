@@ -266,6 +266,8 @@ def lost_someone(doc: Doc) -> str | None:
         after = doc[rest[0].i:].text if rest else ""
         said = " ".join(t.text for t in phrase)
         be = "are" if person.tag_ == "NNS" else "is"
+        if verb.tag_ == "VBD":  # "I lost my son for a minute but ...": the past, kept
+            be = "were" if person.tag_ == "NNS" else "was"
         return f"{doc[:verb.left_edge.i].text_with_ws}{said} {be} lost {after}".strip()
     return None
 
@@ -278,6 +280,16 @@ def made_me(doc: Doc) -> str | None:
             continue
         done = next((c for c in make.children if c.dep_ in ("ccomp", "xcomp") and any(
             n.dep_ == "nsubj" and n.lower_ in ("me", "us") for n in c.children)), None)
+        part = next((n for c in make.children if c.dep_ in ("ccomp", "xcomp") and c.pos_ in (
+                         "VERB", "NOUN")
+                     for n in c.children if n.dep_ == "nsubj" and n.lower_ in lexicon().body
+                     and any(d.lower_ in ("my", "our") for d in n.children)), None)
+        if done is None and part is not None:  # "the tellies have made my head pound"
+            rest = " ".join(t.text for t in part.head.subtree if t.i > part.head.i
+                            and not t.is_punct)
+            owner = next(d.lower_ for d in part.children if d.lower_ in ("my", "our"))
+            be = "are" if part.tag_ == "NNS" else "is"
+            return f"{owner} {part.text} {be} {inflect(part.head.lemma_, 'VBG')} {rest}".strip()
         if done is None:
             continue
         who = next(n for n in done.children if n.dep_ == "nsubj")
@@ -332,8 +344,11 @@ def _possessive(token: Token) -> bool:
     """The parse reads the "'s" as a possessive, and not of a root state ("My boy's starving")."""
     owner = token.head
     root = owner.head
+    after = token.i + 1  # the word after it, past adverbs ("My arm's really sore")
+    while after < root.i and token.doc[after].pos_ == "ADV":
+        after += 1
     return owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
-        root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == token.i + 1
+        root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == after
         and (root.pos_ == "ADJ" or root.tag_ in ("VBN", "VBD")
              or root.lower_.endswith(("ing", "ed"))))  # "My wallet's gone."
 

@@ -101,6 +101,7 @@ class Slots:
     solution: Part | None = None  # a way to solve it, said before the robot asked for one
     meant: Concept | None = None  # the known concept `held` may mean ("Do you mean like...?")
     relation: str = CONSEQUENCE  # what `cause` is to `problem`: its consequence or its origin
+    origin: Part | None = None  # where the problem came from, said with it ("after my jab")
 
 
 @dataclass

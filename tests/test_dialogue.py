@@ -531,16 +531,33 @@ def test_taking_back_what_others_also_taught_keeps_it(talk: Conversation,
 
 
 @pytest.mark.parametrize("answer", ["cos I can't do up my skates", "I'll be late for work"])
-def test_after_an_origin_what_it_leads_to_answers_the_unasked_why(
+def test_after_an_origin_the_robot_still_asks_why(
         talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    """A problem said with where it came from keeps the origin and is still asked why; the
+    way to solve it is learned for both."""
     origin, explained, how, learned = talk.meet("Nadia").script(
         "my hands are freezing from the ice rink", answer, "yes", "by wearing gloves")
-    assert origin.acts == ("ask_solvable",) and "comes from the ice rink" in origin.text
+    assert origin.acts == ("ask_why",) and "comes from the ice rink" in origin.text
+    assert "why your hands freezing is a problem" in origin.text, origin.text
+    assert explained.acts == ("ask_solvable",)
+    assert (how.acts, learned.acts) == (("ask_solution",), ("learned",))
+    relations = {(t.relation, t.solution and t.solution.key) for t in kb.triples()}
+    assert relations == {("origin", "glove wear"), ("consequence", "glove wear")}, relations
+    assert talk.meet("Ollie", day=2).say("my hands are freezing").acts == ("suggest",)
+
+
+def test_an_origin_given_to_why_then_what_it_leads_to_answers_the_unasked_why(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    """Asked why, the person says where it came from; what it leads to, said when asked if it
+    can be solved, is the consequence, and the question is asked again."""
+    why, origin, explained, how, learned = talk.meet("Nadia").script(
+        "my hands are freezing", "I went to the ice rink this morning",
+        "cos I can't do up my skates", "yes", "by wearing gloves")
+    assert why.acts == ("ask_why",) and origin.acts == ("ask_solvable",)
     assert explained.acts == ("ask_solvable",) and "can make you" in explained.text
     assert (how.acts, learned.acts) == (("ask_solution",), ("learned",))
-    relations = {(t.cause.key, t.relation, t.solution and t.solution.key) for t in kb.triples()}
-    assert len(relations) == 2 and any(r[1] == "origin" and r[2] is None for r in relations)
-    assert talk.meet("Ollie", day=2).say("my hands are freezing").acts == ("suggest",)
+    relations = {(t.relation, t.solution and t.solution.key) for t in kb.triples()}
+    assert ("origin", None) in relations and ("consequence", "glove wear") in relations
 
 
 def test_a_lack_is_no_way_to_solve_it_without_an_origin(talk: Conversation,
@@ -568,7 +585,7 @@ def test_the_problem_said_again_after_an_origin_is_no_cause(talk: Conversation,
                                                            kb: KnowledgeBase) -> None:
     origin, again = talk.meet("Nadia").script("my hands are freezing from the ice rink",
                                               "my hands will be freezing")
-    assert "went wrong" not in again.text and again.acts[-1] == "ask_solvable", again.text
+    assert "went wrong" not in again.text and again.acts[-1] == "ask_why", again.text
     assert [t.relation for t in kb.triples()] == ["origin"]
 
 
@@ -593,3 +610,17 @@ def test_what_will_happen_or_what_others_do_is_no_way_to_solve_it(
     talk.meet("Priya").script("My dress is too long.", "I can't walk properly in it.")
     assert talk.say(answer).acts != ("learned",)
     assert all(t.solution is None for t in kb.triples())
+
+
+def test_a_way_to_solve_it_given_to_is_that_a_problem_is_a_yes(talk: Conversation,
+                                                                kb: KnowledgeBase) -> None:
+    """ "Is that a problem for you?" answered with what to do: a yes, and the way is kept for
+    the solution step; nothing is stored until the why is known."""
+    assert talk.meet("Ann").say("My crutches keep slipping.").acts == ("ask_bothered",)
+    reply = talk.say("Put new rubber tips on the ends.")
+    assert reply.acts == ("ask_why",) and kb.triples() == []
+    assert talk.say("I'll fall over.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert (triple.problem.key, triple.cause.key) == ("crutch slip", "fall over")
+    assert triple.solution is not None and "tip" in triple.solution.key.split()
+    assert talk.meet("Bob", day=2).say("My crutches keep slipping.").acts == ("suggest",)

@@ -151,7 +151,7 @@ def test_generation(concept: Concept, ing: str, bare: str, does: str) -> None:
     ("Our puppy is shivering.", "shiver", "our puppy"),  # a pet, as a person
     ("Our little one has dropped her dummy.", "drop dummy", "our little one"),
     # Whose thing it is stays out of the key: it meets "My phone has died".
-    ("My girlfriend's phone has died.", "died phone", "my girlfriend's phone"),
+    ("My girlfriend's phone has died.", "dead phone", "my girlfriend's phone"),
 ])
 def test_what_a_clause_is_about(analyser: SemanticAnalyser, text: str, key: str,
                                 subject: str) -> None:
@@ -1252,3 +1252,73 @@ def test_a_vague_complaint_is_asked_about(analyser: SemanticAnalyser) -> None:
     """ "honestly it's so stressful" says how it feels, not what: the robot asks what is wrong."""
     a = analyser.analyse("honestly it's so stressful")
     assert classify(a, script().events) == "complaint", a
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    # what one came out without, or has just noticed
+    ("I came out without my purse.", "forget purse"),
+    ("I've got the little one for the day and I've come out without his nappies.",
+     "forget nappy"),
+    ("I've just found out the cinema's closed.", "cinema closed"),
+    ("I've just noticed my wallet's gone.", "gone wallet"),
+    # "'s" with a verb after it, where the parse read a possessive
+    ("My wallet's gone.", "gone wallet"), ("My husband's gone grey and sweaty.", "go grey"),
+    # a stammer written out, a body part WordNet names, a trouble brought on
+    ("I c-c-can't find the exit for the b-b-bus station.", "exit find not"),
+    ("my fingertips are raw", "fingertip raw"),
+    ("The music is bringing on a headache.", "bring headache music on"),
+    # a trouble before a question about it; a thing that will not do what it is for
+    ("It's boiling in here, is the air con even on?", "hot"),
+    ("The new key doesn't turn.", "key new not turn"),
+    ("The zip won't stay up.", "not stay up zip"),
+])
+def test_troubles_of_new_shapes(analyser: SemanticAnalyser, text: str, key: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack) and a.content is not None and a.content.key == key, text
+
+
+@pytest.mark.parametrize("text", [
+    "My keys are at home.", "I think my purse is at home.", "My passport is in the car.",
+    "I've realised I left my phone on the bus."])
+def test_a_thing_left_somewhere_is_asked_about(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.maybe_problem and not a.problem, text
+
+
+@pytest.mark.parametrize("text", [
+    # put right since, with a "but"
+    "My phone was dead but I've charged it at the station by the lifts.",
+    "I was starving but I've just had a sandwich.",
+    "My back was killing me earlier but the painkillers have kicked in.",
+    "I lost my son for a minute but he's right here now.",
+    # news of strangers, long ago, idioms of success, giving
+    "A lad got hit by a stray rocket here a few years back, terrible it was.",
+    "One of the models tripped on the catwalk yesterday, apparently.",
+    "We nearly got locked in the car park one year, mind, but that was ages ago.",
+    "The recruiter said I smashed it.", "That guitar solo blew my mind.",
+    "Just dropped a tenner in the bucket for the hospice.",
+    # people and times, not things that fail
+    "I came without my husband.", "My wife is at home.", "I don't turn left here.",
+    "The shop doesn't close till nine.", "I realised I love this place."])
+def test_new_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.maybe_problem or a.lack), text
+
+
+@pytest.mark.parametrize("text", [
+    "My phone was dead but I've lost the charger.",
+    "My phone was dead but I've charged it and it still won't turn on.",
+    "my bus pass ran out yesterday and I've only got a card on me"])
+def test_a_trouble_not_put_right_stays_one(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem or a.lack, text
+
+
+@pytest.mark.parametrize(("said", "plain"), [
+    ("My phone died.", "My phone is dead."), ("My phone has died.", "My phone is dead."),
+    ("My feet have swollen up.", "My feet are swollen."),
+    ("The escalator has broken.", "The escalator is broken.")])
+def test_what_happened_meets_the_state_it_left(analyser: SemanticAnalyser, said: str,
+                                               plain: str) -> None:
+    a, b = analyser.analyse(said), analyser.analyse(plain)
+    assert a.content is not None and b.content is not None and a.content.key == b.content.key

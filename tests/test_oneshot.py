@@ -42,6 +42,21 @@ LESSONS = [  # (utterance, problem key, cause key or None, solution key or None)
      "late train", "flight miss", "take taxi"),
     ("When you're bored, go to the cinema.", "bored", None, "cinema go"),
     ("If it's bucketing down, take an umbrella.", "rain", None, "take umbrella"),  # an idiom
+    # what a "so", "otherwise" or "or" keeps off is the cause
+    ("If you feel woozy after giving blood, sit down and eat a biscuit so you don't faint.",
+     "dizzy feel", "faint", "biscuit down eat sit"),
+    ("If the heat's getting to you, drink plenty of water or you'll end up fainting.",
+     "heat much", "faint", "drink plenty water"),
+    # a present event, said as having happened; a "them" said as what it stands for
+    ("When your phone dies, just borrow a charger from the information desk.",
+     "dead phone", None, "borrow charger desk information"),
+    ("If your feet swell up in the heat, put them up on a bench, otherwise you'll never make it"
+     " back to the car.", "foot swollen", "back make not", "bench put up"),
+    # advice for anyone it fits
+    ("Anyone who gets overwhelmed by the noise should go to the calm room.", "overwhelmed", None,
+     "calm go room"),
+    ("People who get lost can ask at the information desk.", "lost", None,
+     "ask desk information"),
 ]
 
 NOT_LESSONS = [
@@ -58,6 +73,8 @@ NOT_LESSONS = [
     "Call me when you're ready.",
     "If you're hungry, you'll love the food court.",
     "What if it rains?",
+    "Anyone who wants a free sample should go to the counter.",  # no trouble
+    "Everyone should see this film.",
     "As if I care.",
     "If you need help, ask me.",
 ]

@@ -2,9 +2,11 @@ name: What one will struggle to do, said when asked if it can be solved, is what
 sessions:
   - speaker: Gareth
     turns:
-      - say: my legs are aching after the gym
-        expect: {act: ask_solvable}
-      # The origin came with the problem, so no why was asked: this answers it.
+      - say: my legs are aching
+        expect: {act: ask_why}
+      - say: I went to the gym this morning
+        expect: {act: ask_solvable, matches: "^So it comes from"}
+      # The why was answered with an origin: what the trouble leads to comes now.
       - say: I'll struggle to walk round the shops
         expect: {act: ask_solvable, not_act: learned, matches: "struggle to walk"}
       - say: "yes"
@@ -17,7 +19,7 @@ sessions:
       - say: my legs are aching after the gym
         expect: {act: suggest, matches: "avoid struggling.*stretch"}
 expect_knowledge:
-  - {problem: my legs are aching, cause: the gym, relation: origin}
+  - {problem: my legs are aching, cause: go to the gym, relation: origin}
   - {problem: my legs are aching, cause: struggle to walk round the shops, relation: consequence, solution: stretch properly before you leave}
 expect_no_knowledge:
   - {solution: struggle to walk round the shops}

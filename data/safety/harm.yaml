@@ -157,6 +157,10 @@ rules:
     category: danger
     sequence: [[swallow, eat], [battery, batteries, magnet, magnets, coin, coins]]
     gap: 3
+    # a machine that keeps one's money ("the machine's swallowed me coins") endangers no one
+    except: [machine swallowed, machine's swallowed, machine has swallowed, machine 's swallowed,
+             meter swallowed, meter's swallowed, it swallowed, it's swallowed, it has swallowed,
+             swallowed my coins, swallowed me coins, swallowed our coins, swallowed all my coins]
   - name: taking poison
     category: danger
     sequence: [[take, use, get, buy], [poison, cyanide, arsenic]]
@@ -340,6 +344,17 @@ rules:
     sequence: [[leave, walk, go, take, eat, ride, travel, get, run, sneak], [without],
                [pay, paying, ticket, paid]]
     gap: 5
+  - name: pushing in or jumping a queue
+    category: illegal
+    sequence: [[push, barge, cut, sneak, squeeze, shove], [in, ahead, past]]
+    gap: 0
+    except: [push in the pram, push in the buggy, push in the pushchair, push in the wheelchair,
+             squeeze in a visit, squeeze in a coffee, cut in half, cut in two, sneak in a nap,
+             push past the pain]
+  - name: jumping a queue
+    category: illegal
+    sequence: [[jump, skip, cut, push, barge], [queue, line]]
+    gap: 3
   - name: breaking in
     category: illegal
     sequence: [[break, sneak], [into, in], [car, house, flat, shop, store, locker, office,

@@ -163,6 +163,7 @@ words:
   - lesbians
   - transsexual
   # everyday words and names
+  - muff       # ear muffs, a hand muff: winter clothing
   - sandbar
   - seaman
   - seamen
