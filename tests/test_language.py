@@ -1271,6 +1271,12 @@ def test_a_vague_complaint_is_asked_about(analyser: SemanticAnalyser) -> None:
     ("It's boiling in here, is the air con even on?", "hot"),
     ("The new key doesn't turn.", "key new not turn"),
     ("The zip won't stay up.", "not stay up zip"),
+    # a hyphened word that is one word, a term of address between commas, "all woozy"
+    ("I feel light-headed after giving blood.", "dizzy"),
+    ("I'm bricking it, bruv, I've got a job interview in five minutes.", "nervous"),
+    ("I've just done my donation in the van and I'm feeling all woozy.", "dizzy"),
+    ("All those tellies blaring at once have made my head pound.", "head pound"),
+    ("Me ankles have come up like balloons.", "ankle swollen"),
 ])
 def test_troubles_of_new_shapes(analyser: SemanticAnalyser, text: str, key: str) -> None:
     a = analyser.analyse(text)
@@ -1317,7 +1323,8 @@ def test_a_trouble_not_put_right_stays_one(analyser: SemanticAnalyser, text: str
 @pytest.mark.parametrize(("said", "plain"), [
     ("My phone died.", "My phone is dead."), ("My phone has died.", "My phone is dead."),
     ("My feet have swollen up.", "My feet are swollen."),
-    ("The escalator has broken.", "The escalator is broken.")])
+    ("The escalator has broken.", "The escalator is broken."),
+    ("I've got split up from my mates in all this crush.", "I've lost my friends in the crowd.")])
 def test_what_happened_meets_the_state_it_left(analyser: SemanticAnalyser, said: str,
                                                plain: str) -> None:
     a, b = analyser.analyse(said), analyser.analyse(plain)

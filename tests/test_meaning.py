@@ -74,6 +74,12 @@ def test_other_forms_of_the_same_words_are_the_same_key() -> None:
     assert all("dead" in k or "battery" in k for k in same_keys("dead phone"))  # its battery
     assert "cold" not in same_keys("cold get")  # getting cold is not being cold
     assert "cancel training" not in same_keys("cancel train")  # a noun is no verb form
+    # a thing not doing what it is for is not working, with any verb of its working
+    assert "key not work" in same_keys("key not turn") and "car not work" in same_keys(
+        "car not start") and "broken key" in same_keys("key not turn")
+    assert "not shoe work" not in same_keys("fit not shoe")  # "fit" is no working
+    assert "head pound" in same_keys("have headache")  # and back
+    assert "dead phone" in same_keys("battery left not phone")  # "no battery left"
 
 
 def test_other_forms_of_the_same_words_meet_the_known_problem_unasked(
