@@ -203,6 +203,8 @@ def _raised(match: re.Match[str]) -> str:
     return plain
 
 
+# "I've got nine presents to wrap and no scissors": what one has not got, said without a verb.
+AND_NO = re.compile(r"(?i)\b((?:i|i've|i'm|we|we've|we're)\b.*\band) (no \w+(?: \w+)?)\s*([.!?]*)$")
 # "You'll end up fainting": what one will end up doing is what will happen ("you'll faint").
 END_UP = re.compile(r"\b(will|'ll|might|may|could|would|'d)(\s+)end\s+up\s+([a-z]+ing)\b",
                     re.IGNORECASE)
@@ -475,6 +477,7 @@ class SemanticAnalyser:
         untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
         untagged = END_UP.sub(_ended_up, untagged)  # "you'll end up fainting": you'll faint
+        untagged = AND_NO.sub(r"\1 I've got \2\3", untagged)  # "... and no scissors"
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -922,6 +925,7 @@ class SemanticAnalyser:
         helped = main.helped or any(helping_noun(t) or (
             t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
             and not main.negated and any(c.dep_ in ("nsubj", "csubj") for c in t.children)
+            and not any(c.lower_ == "only" for c in t.children)  # "only work in one ear"
             and not any(c.dep_ == "nsubj" and (
                 c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
                 or c.lower_ in self.lexicon.people) for c in t.children))

@@ -395,6 +395,10 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
             doc[start + 1].lower_ in ("n't", "not") or doc[start].lower_ == "cannot":
         # "cant find the car park ticket anywhere": what one cannot do
         return doc[:start].text_with_ws + "I " + doc[start:].text_with_ws
+    if start + 2 < len(doc) and doc[start].lower_ == "need" and doc[start + 1].lower_ == "to" \
+            and any(t.lower_ in ("and", "but") for t in doc[start:]):
+        # "need to charge my phone and I forgot my cable": a need, and what is in its way
+        return doc[:start].text_with_ws + "I " + doc[start:].text_with_ws
     # "Almost slipped on the wet floor": the "I" goes before the adverb.
     at = start + 1 if doc[start].lower_ in LEADING_ADVERBS and start + 1 < len(doc) else start
     verb = doc[at]

@@ -1277,6 +1277,10 @@ def test_a_vague_complaint_is_asked_about(analyser: SemanticAnalyser) -> None:
     ("I've just done my donation in the van and I'm feeling all woozy.", "dizzy"),
     ("All those tellies blaring at once have made my head pound.", "head pound"),
     ("Me ankles have come up like balloons.", "ankle swollen"),
+    # a device that only half works; a need with what is in its way; "and no ..." with no verb
+    ("my earphones only work in one ear now", "earphone work"),
+    ("need to charge my phone before my shift starts and I forgot my cable", "cable forget"),
+    ("I've got nine presents to wrap and no scissors.", "have not scissor"),
 ])
 def test_troubles_of_new_shapes(analyser: SemanticAnalyser, text: str, key: str) -> None:
     a = analyser.analyse(text)
@@ -1305,7 +1309,8 @@ def test_a_thing_left_somewhere_is_asked_about(analyser: SemanticAnalyser, text:
     "Just dropped a tenner in the bucket for the hospice.",
     # people and times, not things that fail
     "I came without my husband.", "My wife is at home.", "I don't turn left here.",
-    "The shop doesn't close till nine.", "I realised I love this place."])
+    "The shop doesn't close till nine.", "I realised I love this place.",
+    "Drinking hot tea works.", "I love it here and no wonder", "Need to buy a coat."])
 def test_new_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem or a.lack), text
