@@ -4,12 +4,17 @@ The small model often splits a noun-noun compound in two ("press the help button
 object and "button" a conjunct of the verb; "by pressing the help button": "button" the object of
 "by"). Read as parsed, the way to solve it is "button". The component puts the compound back:
 the second noun takes the first one's place and the first becomes its modifier.
+
+It also tags as a verb an imperative the tagger took for a noun ("Book online the night
+before.", "Queue early."): said as an answer, it was read as a thing, and stored as a cause.
 """
 
 from __future__ import annotations
 
 from spacy.language import Language
 from spacy.tokens import Doc, Token
+
+from apprentice.nlp.inflection import verb_lemma
 
 # Where the first noun of a split compound was put.
 HELD = ("dobj", "pobj", "nsubj", "attr")
@@ -23,7 +28,29 @@ def mend_compounds(doc: Doc) -> Doc:
     for first, second in zip(doc, doc[1:], strict=False):
         if _split(first, second):
             _rejoin(first, second)
+    _imperative(doc)
     return doc
+
+
+# How an action is done, said after an imperative ("Book online", "Queue early").
+MANNER = frozenset({"online", "early", "ahead", "first", "instead", "quickly", "straight",
+                    "tomorrow", "later", "now", "today", "tonight", "earlier"})
+WEATHER = frozenset({"rain", "snow", "hail", "drizzle", "pour", "thunder", "freeze"})
+
+
+def _imperative(doc: Doc) -> None:
+    """ "Book online the night before.": a first word that is a verb's base form, heading the
+    sentence with a word of manner and nothing a noun would have, is tagged a verb."""
+    first = next((t for t in doc if not (t.is_punct or t.lower_ in ("just", "please", "then",
+                                                                    "maybe", "so"))), None)
+    if first is None or first.dep_ != "ROOT" or first.tag_ not in ("NN", "NNP") or \
+            verb_lemma(first.lower_) != first.lower_ or first.lower_ in WEATHER or \
+            doc.text.rstrip().endswith("?"):
+        return
+    if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in first.children) or \
+            not any(c.lower_ in MANNER and c.i > first.i for c in first.children):
+        return
+    first.tag_, first.pos_ = "VB", "VERB"
 
 
 def _split(first: Token, second: Token) -> bool:

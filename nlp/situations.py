@@ -453,8 +453,9 @@ def offered(doc: Doc, start: int) -> str | None:
     root = span.root
     if root.lemma_ == "be" and any(c.dep_ == "expl" for c in root.children):
         return _there_is(root)
-    if root.lemma_ in lexicon().services:
-        return _will_do(root)
+    if root.lemma_ in lexicon().services or root.lemma_ == "take" and any(
+            c.dep_ == "prt" and c.lower_ in ("up", "in") for c in root.children):
+        return _will_do(root)  # "... can take the hem up", "... take it in"
     if root.lemma_ not in ("have", "get") or any(c.dep_ == "neg" for c in root.children):
         return None
     if root.lemma_ == "get" and not any(c.dep_ == "aux" and c.lemma_ == "have"
@@ -483,10 +484,11 @@ def _will_do(verb: Token) -> str | None:
     subject = next((c for c in verb.children if c.dep_ == "nsubj"), None)
     modal = any(c.dep_ == "aux" and c.lower_ in ("will", "'ll", "can", "could", "would")
                 for c in verb.children)
-    done = any(c.dep_ == "dobj" and (c.pos_ == "NOUN" or c.lower_ in ("it", "them"))
+    done = any(c.dep_ == "dobj" and (c.pos_ in ("NOUN", "PROPN") or c.lower_ in ("it", "them"))
                for c in verb.children) and not any(  # "will charge me a fortune"
         c.dep_ in ("dobj", "dative") and c.lower_ in ("me", "us", "you") for c in verb.children)
-    if subject is None or not modal or not done or subject.pos_ not in ("NOUN", "PROPN") or \
+    if subject is None or not modal or not done or subject.pos_ not in ("NOUN", "PROPN") and \
+            not any(c.dep_ == "compound" for c in subject.children) or \
             any(c.dep_ == "neg" for c in verb.children) or \
             subject.lemma_.lower() in words.female | words.male | words.young | words.pets or \
             any(t.tag_ == "PRP$" or t.lower_ in ("me", "my") for t in subject.subtree):

@@ -1334,3 +1334,12 @@ def test_what_happened_meets_the_state_it_left(analyser: SemanticAnalyser, said:
                                                plain: str) -> None:
     a, b = analyser.analyse(said), analyser.analyse(plain)
     assert a.content is not None and b.content is not None and a.content.key == b.content.key
+
+
+@pytest.mark.parametrize("text", ["Book online the night before.", "Queue early.",
+                                  "The alterations place upstairs can take the hem up."])
+def test_an_imperative_or_a_service_the_tagger_misread_is_what_to_do(
+        analyser: SemanticAnalyser, text: str) -> None:
+    """ "Book" tagged a noun, "place" a verb: still what to do, never a cause."""
+    a = analyser.analyse(text)
+    assert (a.advice or a.offer) and not (a.problem or a.maybe_problem), a
