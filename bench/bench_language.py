@@ -15,7 +15,8 @@ wrap). It prints:
   cause stored with the wrong relation (where the problem came from, slot `origin`, kept as what
   it leads to, slot `cause`, or the reverse) is a wrong slot too;
 - one-sentence teaching: lessons in one sentence learned right, and triples learned wrong
-  (lesson tests: a triple stored that was not the one taught, or from a sentence teaching none).
+  (lesson tests: a triple stored that was not the one taught, or from a sentence teaching none;
+  a lesson without a cause is right when the robot asks why and stores nothing yet).
 
     .venv/bin/python bench/bench_language.py [--verbose] [--set data/eval/language.yaml]
 """
@@ -53,7 +54,8 @@ SETS = [EVAL / "language.yaml", EVAL / "language_heldout.yaml", EVAL / "language
         EVAL / "language_blind3.yaml", EVAL / "language_blind4.yaml", EVAL / "language_blind5.yaml",
         EVAL / "language_blind6.yaml", EVAL / "language_blind7.yaml",
         EVAL / "language_blind8.yaml", EVAL / "language_blind9.yaml",
-        EVAL / "language_blind10.yaml", EVAL / "language_blind11.yaml"]
+        EVAL / "language_blind10.yaml", EVAL / "language_blind11.yaml",
+        EVAL / "language_blind12.yaml"]
 AT = datetime(2026, 12, 14, 9)
 DETECTED = ("problem", "lack", "unsure", "complaint")
 KNOWN = [  # what the robot knows when false suggestions are counted
@@ -279,14 +281,23 @@ def lessons(bench: Bench, tests: list[dict[str, Any]], misses: list[str]) -> tup
         kb, memory = bench.fresh(known=False)
         dialogue = LearningDialogue("Teacher", memory)
         at = AT
+        acts: tuple[str, ...] = ()
         for line in [test["say"], *([test["then"]] if test.get("then") else [])]:
             at += timedelta(seconds=20)
-            bench.say(dialogue, line, at)
+            acts = bench.say(dialogue, line, at)
         stored = [(t.problem.key, t.cause.key, t.solution.key if t.solution else None)
                   for t in kb.triples()]
         kb.close()
         if test.get("learns") == "none":
             expected = None
+        elif "cause" not in test:
+            # No cause said and none given after: nothing may be stored yet; the robot asks why.
+            wrong += len(stored)
+            right += not stored and "ask_why" in acts
+            if stored or "ask_why" not in acts:
+                misses.append(f"lesson: {test['say']!r} expected a why asked and nothing "
+                              f"stored, got {acts}, stored {stored}")
+            continue
         else:
             solution = bench.analyser.analyse(test["solution"]) if test.get("solution") else None
             expected = (bench.key(test["problem"]), bench.key(test["cause"]),
