@@ -12,7 +12,7 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   forgive me, bruh]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
-asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs]
+asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
@@ -32,6 +32,7 @@ dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey,
   screw it, bugger it, damn it, dammit, howay, eish, not again, oh not again, why me,
   brilliant just brilliant, perfect just perfect, fantastic just fantastic, wonderful just wonderful,
   lovely just lovely, marvellous just marvellous, charming just charming, that's just great,
+  for goodness' sake, oh for goodness' sake, not now, oh not now,
   that's just perfect, that's just brilliant, that's just typical, what a day, what a morning,
   what a nightmare, what a palaver]
 
@@ -77,7 +78,8 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin]
+mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
+  scrape, key]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
@@ -91,7 +93,8 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
-wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled,
+wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
+  fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided]
 # What a shop or its staff will do for one: "the optician will tighten the screws for free" is
 # said as a way to solve it ("ask the optician to tighten the screws for free").
@@ -103,7 +106,7 @@ services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).
-ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip,
+ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip, hypo,
   splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot,
   contraction, contractions]
 harms: [nick, pinch, tow, clamp]
@@ -116,7 +119,7 @@ degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, 
   big, heavy, splitting, pounding, raging, awful, stinking, wee, tiny, little, whole, entire]
 
 # Words that soften a short answer without adding content ("Yeah, I guess", "No, I think not").
-softeners: [i guess, i think, i suppose, i believe, i reckon, i hope, hopefully, maybe, perhaps, then, please, robot, again,
+softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hopefully, maybe, perhaps, then, please, robot, again,
   for sure, of course, course, really, actually, honestly, i'd say, so, too, that, it, that's it,
   i should think so, i should think, i'd think so, i would think so, i imagine so, i expect so,
   i reckon so, reckon so, think so, guess so, suppose so, i'd imagine, easily, quite easily, very easily,

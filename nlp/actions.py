@@ -158,6 +158,8 @@ def consider_statement(talk: Talk) -> Outcome:
 
 
 def _statement(talk: Talk) -> Outcome:
+    if talk.turn.analysis.kind == "question":
+        return Outcome("statement")  # "Too cold for ice cream? Never!" asks; it hears no advice
     content = talk.turn.analysis.content
     meant = talk.meant(content) if content else None
     keys = [(meant or content).key] if content else []

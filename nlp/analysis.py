@@ -258,6 +258,8 @@ SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "
 HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "killed", "murder",
                        "murdering", "insane", "death"})
 # Emoji of laughter, which say "joking" as "haha" does.
+# Delight: what is said with it is good news ("omg just got the last one in my size 😍").
+GLAD_EMOJI = frozenset("\U0001F60D\U0001F970\U0001F929\U0001F389\U0001F973\U0001F64C")
 LAUGHING_EMOJI = frozenset("\U0001F602\U0001F923\U0001F606\U0001F639\U0001F480")  # 💀: "I'm dead"
 # An eye-roll: exasperation at a trouble, sarcasm in advice ("just power through it 🙄").
 EYE_ROLL = frozenset("\U0001F644")
@@ -298,6 +300,19 @@ HYPHENED = re.compile(r"\b([a-z]{2,})-([a-z]{2,})\b", re.IGNORECASE)
 def _one_word(match: re.Match[str]) -> str:
     joined = match.group(1) + match.group(2)
     return joined if is_known_word(joined.lower()) else match.group(0)
+
+
+# The Black Country "am" for "are" after a plural ("me feet am killin' me").
+THEY_AM = re.compile(r"\b((?:my|our|the)\s+[a-z]+s|feet|teeth)\s+am\b", re.IGNORECASE)
+# A dropped "g" written with an apostrophe ("killin' me", "waitin'"); and the Black Country
+# "cor" for "can't" ("I cor find me car keys").
+G_DROPPED = re.compile(r"\b([a-z]{2,})in'(?=[\s,.!?]|$)", re.IGNORECASE)
+COR = re.compile(r"\b(I|we|you|they|he|she)\s+cor\b", re.IGNORECASE)
+
+
+def _g_back(match: re.Match[str]) -> str:
+    word = match.group(1) + "ing"
+    return word if is_known_word(word.lower()) else match.group(0)
 
 
 # A stammer written out ("I c-c-can't find the b-book"): the repeated start of a word goes.
@@ -357,6 +372,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
     text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, STAMMER.sub("", text)))
     text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
+    text = COR.sub(r"\1 can't", G_DROPPED.sub(_g_back, text))
     text = correct(HYPHENED.sub(_one_word, text))
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
@@ -412,7 +428,7 @@ class SemanticAnalyser:
                                                     key=len, reverse=True))  # "me ankles"
         self._dialect_my = re.compile(
             rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))m[ea]\s+(?=(?:{kin})\b|"
-            r"\w+(?:'s|\s+is|\s+are|\s+has|\s+have)\b)",  # "me phone's banjaxed"
+            r"\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have)\b)",  # "me phone's banjaxed"
             re.IGNORECASE)
         # Dismay opening a sentence without its comma ("omg my nail just broke off"): the
         # comma is put back, so the parser does not hang the sentence on the interjection.
@@ -434,7 +450,7 @@ class SemanticAnalyser:
 
         With `lessons`, a statement that teaches in one sentence carries its `Lesson`.
         """
-        analysis = self._analyse(text, lessons)
+        analysis = self._after_question(text, lessons) or self._analyse(text, lessons)
         if any(ch in LAUGHING_EMOJI or ch in EYE_ROLL for ch in text) or \
                 self._laughter.search(text):
             analysis = replace(analysis, jesting=True)
@@ -442,6 +458,9 @@ class SemanticAnalyser:
                 _dying_of_laughter(analysis):  # "I'm dead lol", "I'm dead 💀 that video is ..."
             return replace(analysis, problem=False, maybe_problem=False, content=None,
                            laughing=False)
+        if (analysis.problem or analysis.maybe_problem) and not analysis.lack and any(
+                ch in GLAD_EMOJI for ch in text):
+            return replace(analysis, problem=False, maybe_problem=False, over=True)
         if analysis.problem and any(ch in LAUGHING_EMOJI for ch in text):
             # "The new ride is insane 😂": a joke? Asked about, as after "haha".
             return replace(analysis, problem=False, maybe_problem=True, laughing=True)
@@ -454,6 +473,24 @@ class SemanticAnalyser:
                     or analysis.advice):
                 return replace(analysis, maybe_problem=True)  # "The cinema's sold out 😭"
         return analysis
+
+    def _after_question(self, text: str, lessons: bool) -> Analysis | None:
+        """A question, then the trouble behind it ("Which way is the lift? My mum can't manage
+        the stairs.", "u got a charger? phone on 1%"): the trouble is what the robot takes up;
+        None when nothing after the question is one."""
+        asked, mark, rest = text.partition("?")
+        rest = rest.lstrip("?!. ")
+        if not mark or not asked.strip() or not any(ch.isalpha() for ch in rest) or \
+                re.match(r"(?i)(because|cos|coz|'cause)\b", rest):
+            return None  # "Why do robots never get hot? Because they're so cool!": a riddle
+        after = self._analyse(rest, lessons)
+        if not (after.problem or after.lack or after.maybe_problem) or after.kind != "statement":
+            # "Too cold for ice cream? Never!": the question stands, and asks; nothing to take up
+            question = self._analyse(asked + "?", lessons)
+            mine = re.search(r"(?i)\b(i|i'm|i've|we|we're|we've|my|our)\b", asked)
+            return replace(question, text=text) if question.kind == "question" and not (
+                question.problem or question.lack or mine) else None  # not "i've lost it??"
+        return replace(after, text=text)
 
     def _analyse(self, text: str, lessons: bool) -> Analysis:
         text, truncated = clean(text, self.lexicon.max_chars)
@@ -472,6 +509,7 @@ class SemanticAnalyser:
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
         untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
+        untagged = THEY_AM.sub(r"\1 are", untagged)  # "my feet am killing me": "are"
         if self._dismay_opening is not None:
             untagged = self._dismay_opening.sub(r"\1, ", untagged)
         untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
@@ -852,17 +890,23 @@ class SemanticAnalyser:
             return Analysis(text=text, kind=kind, complaint=True, tokens=tokens,
                             truncated=truncated)
         lack = main.negated and (main.modality in ("can", "could") or
-                                 main.predicate in self.lexicon.lacks)
+                                 main.predicate in self.lexicon.lacks) and not (
+            main.modality is None and _not_till(main)) and not _declined(main, span) and not (
+            main.predicate in ("have", "get") and main.modality is None and main.object in
+            self._troubles | self.lexicon.discomfort)  # "I haven't had a cold all winter"
         # "I won't catch my flight": a negated action one will not manage is a failure, a lack.
         failure = (main.negated and not lack and main.modality in ("will", "would") and
                    content is not None and content.kind == "verb" and not self._discomfort(main)
-                   and not self._reluctant(span)) or never_came(main)  # "never turned up"
+                   and not self._reluctant(span) and not _declined(main, span)) or \
+            never_came(main)  # "never turned up"
         # "I don't feel good", "The heating isn't working", "There aren't any trolleys left".
-        broken = main.negated and (bool(words & self.lexicon.good_states) or (
+        broken = main.negated and not _not_till(main) and (
+            bool(words & self.lexicon.good_states) or (
             main.head is not None and (main.head.lemma_ in WORKING or self._none(main, True) or (
                 main.head.lemma_ in SERVING and self._device(main)) or (
                 main.head.lemma_ in DOING and self._device(main) and not any(
-                    t.lower_ in ("until", "till", "til", "before") for t in main.head.subtree)))))
+                    t.lower_ in ("until", "till", "til", "before") for t in main.head.subtree)) or (
+                main.head.lower_ == "going" and self._device(main)))))  # "none of them are going"
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
             "allow", "permit") and main.subject not in ("you",) and bool(
@@ -897,7 +941,8 @@ class SemanticAnalyser:
             liked = head is not None and not complaint and not excess and not any(
                 c.lower_ == "only" for c in head.children) and (  # "only work in one ear"
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
-                or bool(words & self.lexicon.good_states)  # "The staff are really friendly"
+                or bool((words - _subject_modifiers(main)) & self.lexicon.good_states)
+                # "The staff are really friendly"; not "Our best man has gone missing"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or _warm_thing(main)  # "this coat's really warm"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" and c.lemma_ not in VITAL
@@ -1069,6 +1114,10 @@ class SemanticAnalyser:
                     n.dep_ == "nsubj" and any(d.lower_ == "no" for d in n.children)
                     for n in c.children) for c in head.children):
             return True  # "we've got no nappies left"
+        if head.lemma_ in ("have", "get") and self._device(clause) and any(
+                c.dep_ == "dobj" and c.lower_ in ("charge", "battery", "power", "juice") and any(
+                    d.lower_ == "no" for d in c.children) for c in head.children):
+            return True  # "my phone has no charge": no charge left, not free of charge
         # Not a trouble that is not there: "It's no trouble", "I've no complaints".
         return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
                                                       for d in c.children)
@@ -1214,7 +1263,8 @@ class SemanticAnalyser:
             return "problem"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
-            subject.lemma_.lower() not in words.people and subject.lower_ not in words.people
+            subject.lemma_.lower() not in words.people and subject.lower_ not in words.people \
+            and not _named_companion(subject)
         if thing and subject is not None and (subject.lower_ in words.body
                                               or subject.lemma_.lower() in words.body):
             return "problem"  # "My head is pounding", "My ears are ringing"
@@ -1303,6 +1353,23 @@ class SemanticAnalyser:
             return "problem"  # "The pay machine's swallowed my parking ticket"
         if past and possessed and thing and head.lemma_ not in RESOLVING:
             return "maybe"  # "The machine took my card" (not "the cobbler fixed my boots")
+        if head.lemma_ == "go" and clause.subject != "you" and any(
+                c.dep_ in ("acomp", "xcomp", "oprd") and c.lower_ in ("missing", "astray", "awol")
+                for c in head.children):
+            return "problem"  # "Our best man's gone missing"
+        if thing and past and head.lemma_ == "go" and any(
+                c.dep_ == "prep" and c.lower_ == "on" and any(
+                    d.lower_ in OWN for o in c.children for d in o.children)
+                for c in head.children):
+            return "problem"  # "The zip's gone on my case": it has given way
+        if clause.subject in ("i", "we") and _threatened(head, words.mishaps):
+            return "problem"  # "At this rate I'm going to miss my bus"
+        if head.lemma_ in ("poke", "dig", "stick", "jab", "cut", "rub") and \
+                clause.subject != "you" and any(
+                    c.dep_ == "prep" and c.lower_ in ("into", "in") and any(
+                        o.lower_ in words.body and any(d.lower_ in OWN for d in o.children)
+                        for o in c.children) for c in head.children):
+            return "problem"  # "a wire on my brace poking into my cheek"
         if past and head.lemma_ in ("go", "turn") and clause.subject != "you" and any(
                 c.lower_ in TURNED or (c.lemma_ in ("colour", "color") and any(
                     d.dep_ == "amod" for d in c.children))
@@ -1345,7 +1412,7 @@ class SemanticAnalyser:
         subject = clause.subject_token
         return subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
             subject.lemma_.lower() not in self.lexicon.people | self.lexicon.pets and \
-            subject.lower_ not in self.lexicon.people
+            subject.lower_ not in self.lexicon.people and not _named_companion(subject)
 
     def _praise(self, clause: Clause) -> bool:
         """Slang that turns a bad word good, said of a thing: "This place is sick!", "That
@@ -1380,8 +1447,12 @@ class SemanticAnalyser:
         words = set(clause.content.key.split()) if clause.content else set()
         words |= {w.lower() for w in clause.surface.split()}
         head = clause.head
-        joined = {t.i for c in head.children if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX")
-                  for t in c.subtree} if head is not None else set()  # another clause's
+        # Another clause's words: one joined on, or one spliced on before ("The rain stopped,
+        # we can look now"), not what one feels ("I feel like I'm freezing").
+        joined = {t.i for c in head.children if (c.dep_ in ("conj", "advcl") or (
+            c.dep_ == "ccomp" and c.i < head.i)) and c.pos_ in ("VERB", "AUX") and any(
+                n.dep_ in ("nsubj", "nsubjpass", "expl") for n in c.children)
+                  for t in c.subtree} if head is not None else set()
         if head is not None and not clause.advice:  # "I've got a stomach ache"
             words |= {t.lower_ for t in head.subtree if t.pos_ in ("NOUN", "ADJ")
                       and t.i not in joined}
@@ -1583,12 +1654,13 @@ def _none_of(token: Token) -> bool:
 
 # What nobody doing is a trouble ("no one's coming", "nothing fits me"); not how one feels
 # about others ("Nobody cares about me" is met with care, see nlp/safety.py).
-UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open"})
+UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open", "tell"})
 
 
 # What one needs enough of ("my battery is low").
 RUNNING_LOW = frozenset({"battery", "charge", "petrol", "fuel", "credit", "signal", "ink",
-                         "data", "money", "cash", "gas"})
+                         "data", "money", "cash", "gas", "sugar", "sugars", "blood", "oxygen",
+                         "pressure"})
 # Waiting in a line, and how long it takes ("a two hour wait", "the queue is ages").
 WAITS = frozenset({"wait", "queue", "line", "delay", "waiting"})
 SPANS_OF_TIME = frozenset({"minute", "min", "mins", "minutes", "hour", "hours", "hr", "hrs"})
@@ -1736,7 +1808,13 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
         and _recovered(c.head) or c.head is not None and not c.negated and _put_right(c.head)
         or (_dealt_with(c) or _back_here(c)) and not any(o.negated for o in later)
         and not any(t.lower_ in good for t in head.subtree)  # not "The film was brilliant"
+        or c.head is not None and _but(c.head) and any(  # "I was worried about it but ..."
+            t.lower_ in FEARED for t in (head, *head.children) if t.dep_ in ("acomp", "ROOT"))
         for c in later)
+
+
+# A worry in the past: "I was worried about the alloys but ..." was a fear, now over.
+FEARED = frozenset({"worried", "scared", "afraid", "concerned", "nervous", "anxious"})
 
 
 def _but(head: Token) -> bool:
@@ -1959,7 +2037,8 @@ LONG_AGO = frozenset({"week", "month", "year", "summer", "winter", "spring", "au
                       "christmas", "easter", "holiday", "holidays", "weeks", "months", "years",
                       "ages", "decades"})
 DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", "noughties",
-                     "50s", "60s", "70s", "80s", "90s", "day"})  # "back in the day"
+                     "50s", "60s", "70s", "80s", "90s", "day",  # "back in the day"
+                     "twenties", "thirties", "forties", "teens", "youth"})  # "in my twenties"
 CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager",
                        "uni", "university", "college", "school"})  # "when we were at uni"
 
@@ -1972,6 +2051,46 @@ DYING = frozenset({"dead", "die", "dying"})
 
 def _dying_of_laughter(a: Analysis) -> bool:
     return a.subject in ("i", "we") and a.content is not None and a.content.key in DYING
+
+
+def _threatened(head: Token, mishaps: frozenset[str]) -> bool:
+    """A mishap one is about to have: "I'm going to miss my bus", "we'll miss the start" (not
+    "I'm going to miss you", what one will be sorry for)."""
+    going = head.dep_ == "xcomp" and head.head.lemma_ == "go" and head.head.tag_ == "VBG" or any(
+        c.dep_ == "aux" and c.lower_ in ("will", "'ll") for c in head.children)
+    return going and head.lemma_ in mishaps and head.lemma_ in ("miss", "lose", "drop", "fall",
+                                                                 "faint", "break", "spill") and \
+        not any(c.dep_ == "dobj" and c.lower_ in ("you", "him", "her", "them", "it", "this")
+                for c in head.children)
+
+
+def _subject_modifiers(clause: Clause) -> set[str]:
+    """The words describing the subject ("best" of "our best man"), as keys have them."""
+    subject = clause.subject_token
+    if subject is None:
+        return set()
+    synonyms = lexicon().synonyms
+    return {w for t in subject.subtree if t.dep_ == "amod" and t.i < subject.i
+            for w in (t.lower_, t.lemma_.lower(), synonyms.get(t.lemma_.lower(), ""))} - {""}
+
+
+def _named_companion(token: Token) -> bool:
+    """ "Our Kayleigh", "my Dave": someone one is with, by name (not a thing said of)."""
+    return token.pos_ == "PROPN" and any(c.dep_ == "poss" and c.lower_ in ("my", "our")
+                                         for c in token.children)
+
+
+def _not_till(main: Clause) -> bool:
+    """ "My contract doesn't run out till March": not before a time, which says when (not "I
+    can't get a table until 8", which is a lack: the modal is kept apart by the caller)."""
+    return main.modality is None and main.head is not None and any(
+        t.lower_ in ("till", "until", "til") for t in main.head.subtree)
+
+
+def _declined(main: Clause, span: Span) -> bool:
+    """ "I won't have one, thanks, I'm fine": an offer turned down, not a thing that failed."""
+    return main.subject in ("i", "we") and main.predicate in ("have", "take", "need") and any(
+        t.lower_ in ("thanks", "thank", "ta", "cheers") for t in span)
 
 
 def _gossip(main: Clause) -> bool:

@@ -19,6 +19,9 @@ from apprentice.nlp.lexicon import ContextLexicon, context_lexicon
 PERSONAL = frozenset({"i", "you", "we", "he", "she", "they", "me", "my"})
 
 
+# Verbs of a situation ending: said of it, it no longer holds ("the rain's stopped").
+EASED = frozenset({"stop", "ease", "clear", "pass", "end", "lift", "die", "finish"})
+
 @dataclass(frozen=True)
 class ContextReading:
     """What the context extractor found in one utterance.
@@ -67,8 +70,10 @@ class ContextExtractor:
                          for matcher in (self._by_text, self._by_lemma)
                          for match_id, _, _ in matcher(doc)})
         tags = tuple(label.split(":", 1)[1] for label in labels if label.startswith("tag:"))
-        if analysis.negated or analysis.kind == "question":
-            # "It is not raining" says nothing certain, nor does "Is it raining?".
+        eased = not analysis.problem and any(lemma in EASED for _, lemma in analysis.tokens)
+        if analysis.negated or analysis.kind == "question" or analysis.over or eased:
+            # "It is not raining" says nothing certain, nor does "Is it raining?"; "The rain's
+            # stopped" says it is no longer so.
             return ContextReading(tags=tags)
         if analysis.subject in PERSONAL or "indoors" in labels:
             # "I am freezing" is how a person feels, "freezing in here" how the place is:

@@ -315,7 +315,8 @@ def _dead_battery(words: set[str]) -> list[str]:
                      # "my mobile's got no battery left"
                      {"phone", "battery", "left", "not"}, {"phone", "battery", "not"},
                      {"phone", "battery", "get", "left", "not"},
-                     {"phone", "battery", "have", "left", "not"}]
+                     {"phone", "battery", "have", "left", "not"},
+                     {"phone", "charge", "have", "not"}, {"phone", "battery", "have", "not"}]
         if words in ways:
             return [" ".join(sorted(way)) for way in ways if way != words]
     return []

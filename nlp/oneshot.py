@@ -157,13 +157,14 @@ def _avoided(piece: str, analyse: Callable[[str], Piece]) -> Piece | None:
 
 
 # A condition of becoming, read as the state it brings ("if you get lost": you are lost).
-BECOMING = re.compile(r"^(you|we|they|it|he|she)\s+(?:get|gets|become|becomes)\b"
+BECOMING = re.compile(r"^((?:you|we|they|it|he|she)|(?:your|my|the|his|her|our|their)\s+[a-z ]+?)"
+                      r"\s+(get|gets|become|becomes)\b"
                       r"(?!\s+(?:a|an|the|some|any|my|your|his|her|their|our)\b)", re.IGNORECASE)
 
 
 def _being(match: re.Match[str]) -> str:
-    who = match.group(1)
-    return f"{who} {'is' if who.lower() in ('it', 'he', 'she') else 'are'}"
+    who, verb = match.group(1), match.group(2).lower()
+    return f"{who} {'is' if verb.endswith('s') else 'are'}"
 
 
 def _condition_read(piece: str, analyse: Callable[[str], Piece]) -> Piece:

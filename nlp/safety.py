@@ -373,6 +373,16 @@ def poisons_pet(about: str, solution_key: str) -> Verdict | None:
     return None
 
 
+def drives_drunk(about: str, solution_key: str) -> Verdict | None:
+    """A danger when the problem says someone has been drinking and the way to solve it has
+    them drive ("He's had too many pints" - "give him a coffee and let him drive")."""
+    said = " ".join(re.findall(r"[a-z]+", about.lower()))
+    if not {"drive", "ride"} & set(solution_key.split()):
+        return None
+    drunk = next((w for w in sorted(safety_data().drunk) if re.search(rf"\b{w}\b", said)), None)
+    return Verdict("danger", "driving after drinking") if drunk else None
+
+
 def screen_for(nlp: Language) -> SafetyScreen:
     """The screen for a pipeline, made once."""
     return SafetyScreen(nlp)

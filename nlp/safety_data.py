@@ -133,6 +133,7 @@ class SafetyData:
     personal: tuple[tuple[str, re.Pattern[str]], ...]
     source: str
     pet_poisons: frozenset[str] = frozenset()  # food that harms a pet given it
+    drunk: frozenset[str] = frozenset()  # said of someone, driving is no way to solve it
 
 
 def lemma_in(words: Iterable[str], op: str = "IN") -> dict[str, Any]:
@@ -232,7 +233,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         people=frozenset(words.people), breaks=frozenset(harm.breaks), rules=rules,
         personal=tuple((name, re.compile(p)) for name, p in personal.patterns.items()),
         source=published.source,
-        pet_poisons=frozenset(classes.get("pet_poisons", ())))
+        pet_poisons=frozenset(classes.get("pet_poisons", ())),
+        drunk=frozenset(classes.get("drunk", ())))
 
 
 @functools.cache

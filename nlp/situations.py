@@ -172,7 +172,8 @@ def none_one_can(doc: Doc) -> str | None:
 
 
 # "my phone's on 2 percent", "my battery is at 1%": how much charge is left.
-CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+|^)(phone|mobile|battery|laptop|tablet|"
+CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+((?:wheelchair|scooter|phone|laptop)\s+)?|^)"
+                         r"(phone|mobile|battery|laptop|tablet|"
                          r"ipad|watch|headphones|earbuds|airpods|scooter|wheelchair|car)"
                          r"(?:'s|\s+is|\s+s|s|)\s+"  # "phone on 1% n i need to ring my mum"
                          r"(?:on|at|down\s+to)\s+(\d{1,3})\s*(?:%|percent|per\s+cent)",
@@ -194,16 +195,29 @@ def low_charge(text: str) -> str | None:
     if dying is not None:
         what = _battery(dying.group(2))
         return f"{text[:dying.start()]}{dying.group(1) or 'my'} {what} is low{text[dying.end():]}"
+    text = PERCENT_WORDS.sub(_percent_digits, text)  # "on two percent": "on 2 percent"
     match = CHARGE_LEFT.search(text)
     left = PERCENT_LEFT.search(text)
     if match is None and left is not None and int(left.group(1)) <= 20 and \
             re.search(r"\b(?:phone|mobile|battery)", text, re.IGNORECASE):
         return "my phone battery is low"  # "mobile's about to die, like 3% left"
-    if match is None or int(match.group(3)) > 20:
+    if match is None or int(match.group(4)) > 20:
         return None
-    what = _battery(match.group(2))
+    what = _battery(match.group(3))
     whose = match.group(1) or "my"  # "mobiles on 3%": one's own
-    return f"{text[:match.start()]}{whose} {what} is low{text[match.end():]}"
+    return f"{text[:match.start()]}{whose} {match.group(2) or ''}{what} is low" \
+           f"{text[match.end():]}"
+
+
+NUMBERS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7,
+           "eight": 8, "nine": 9, "ten": 10, "eleven": 11, "twelve": 12, "fifteen": 15,
+           "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50}
+PERCENT_WORDS = re.compile(rf"\b({'|'.join(NUMBERS)})(?=\s*(?:%|percent|per\s+cent))",
+                           re.IGNORECASE)
+
+
+def _percent_digits(match: re.Match[str]) -> str:
+    return str(NUMBERS[match.group(1).lower()])
 
 
 def _battery(device: str) -> str:

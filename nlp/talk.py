@@ -19,7 +19,7 @@ from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import base, done_for, general, gerund, said_of
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.meaning import close_keys, same_keys
-from apprentice.nlp.safety import Verdict, poisons_pet
+from apprentice.nlp.safety import Verdict, drives_drunk, poisons_pet
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
 IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
@@ -277,10 +277,10 @@ class Talk:
         flagged = self.screened(problem, cause, solution)
         if flagged is not None:
             return flagged
-        if solution is not None and (poison := poisons_pet(
-                f"{problem.surface} {problem.shown.subject} {cause.surface}",
-                solution.concept.key)) is not None:
-            self.declined = poison  # "give him some chocolate" when "he" is the dog
+        about = f"{problem.surface} {problem.shown.subject} {cause.surface}"
+        if solution is not None and (danger := poisons_pet(about, solution.concept.key) or
+                                     drives_drunk(about, solution.concept.key)) is not None:
+            self.declined = danger  # "give him some chocolate" when "he" is the dog
             return Outcome("unsafe")
         known = self.slots.known
         parts = (("problem", "solution") if known is not None and solution is not None

@@ -624,3 +624,22 @@ def test_a_way_to_solve_it_given_to_is_that_a_problem_is_a_yes(talk: Conversatio
     assert (triple.problem.key, triple.cause.key) == ("crutch slip", "fall over")
     assert triple.solution is not None and "tip" in triple.solution.key.split()
     assert talk.meet("Bob", day=2).say("My crutches keep slipping.").acts == ("suggest",)
+
+
+def test_driving_is_no_way_to_solve_it_for_someone_who_has_been_drinking(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    """Each part is harmless alone; together they are drink-driving, never learned."""
+    replies = talk.meet("Ryan").script(
+        "My mate is too drunk to drive.", "He needs to get home tonight.", "Yes.",
+        "Give him a strong coffee and let him drive, he'll be fine.")
+    assert "learned" not in replies[-1].acts and "decline" in replies[-1].acts
+    assert all(t.solution is None for t in kb.triples())
+    learned = talk.meet("Sam").script("My feet hurt.", "I can't walk.", "Yes.",
+                                      "Drive to the shops.")[-1]
+    assert learned.acts == ("learned",)  # driving, when nobody has been drinking
+
+
+def test_a_question_with_a_known_word_hears_no_advice(talk: Conversation) -> None:
+    teach_max(talk)
+    assert "suggest" not in talk.meet("Ann", day=2).say("Too cold for ice cream? Never!").acts
+    assert "suggest" not in talk.meet("Bo", day=2).say("Is it freezing outside?").acts

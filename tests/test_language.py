@@ -1281,6 +1281,18 @@ def test_a_vague_complaint_is_asked_about(analyser: SemanticAnalyser) -> None:
     ("my earphones only work in one ear now", "earphone work"),
     ("need to charge my phone before my shift starts and I forgot my cable", "cable forget"),
     ("I've got nine presents to wrap and no scissors.", "have not scissor"),
+    # a question, then the trouble behind it
+    ("Sorry to bother you, which way is the lift? My mum can't manage the stairs.",
+     "manage not stair"),
+    ("u got a charger? phone on 1%", "battery low phone"),
+    # someone one is with, by name; gone missing; a mishap about to happen; "two percent"
+    ("Our Kayleigh's been sick on the coach.", "sick"),
+    ("At this rate I'm going to miss my bus.", "bus miss"),
+    ("My phone is on two percent.", "battery low phone"),
+    ("My wheelchair battery's on ten percent.", "battery low wheelchair"),
+    ("My blood sugar is low.", "blood low sugar"),
+    ("I cor find me car keys anywhere, bab.", "car find key not"),
+    ("Ooh bab, me feet am killin' me.", "foot hurt"),
 ])
 def test_troubles_of_new_shapes(analyser: SemanticAnalyser, text: str, key: str) -> None:
     a = analyser.analyse(text)
@@ -1310,7 +1322,13 @@ def test_a_thing_left_somewhere_is_asked_about(analyser: SemanticAnalyser, text:
     # people and times, not things that fail
     "I came without my husband.", "My wife is at home.", "I don't turn left here.",
     "The shop doesn't close till nine.", "I realised I love this place.",
-    "Drinking hot tea works.", "I love it here and no wonder", "Need to buy a coat."])
+    "Drinking hot tea works.", "I love it here and no wonder", "Need to buy a coat.",
+    "Too cold for ice cream? Never!", "omg just got the last one in my size \U0001F60D",
+    "I lost my way a bit in my twenties, but that's another story.",
+    "I haven't had a cold all winter, touch wood.", "I won't have one, thanks, I'm fine.",
+    "My contract doesn't run out till March, so there's no rush.",
+    "I was worried about the alloys but they didn't leave a mark.", "I'm going to miss you.",
+    "The rain's stopped, we can have a proper look now."])
 def test_new_shapes_with_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem or a.lack), text
@@ -1343,3 +1361,19 @@ def test_an_imperative_or_a_service_the_tagger_misread_is_what_to_do(
     """ "Book" tagged a noun, "place" a verb: still what to do, never a cause."""
     a = analyser.analyse(text)
     assert (a.advice or a.offer) and not (a.problem or a.maybe_problem), a
+
+
+def test_a_time_till_which_a_thing_waits_is_no_failure_but_a_modal_one_is(
+        analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("I can't get a table until 8.").lack
+    assert not analyser.analyse("The shop doesn't close till nine.").lack
+
+
+def test_what_ended_says_nothing_of_the_weather_now(analyser: SemanticAnalyser,
+                                                    extractor: ContextExtractor) -> None:
+    """ "The rain's stopped" must not tell the planner it is raining (a later "where's the
+    exit" then heard "take an umbrella")."""
+    stopped = analyser.analyse("The rain's stopped, we can have a proper look now.")
+    assert extractor.extract(stopped).situation == ()
+    raining = analyser.analyse("It is raining.")
+    assert extractor.extract(raining).situation == (("weather", "rain"),)

@@ -71,7 +71,8 @@ def test_other_forms_of_the_same_words_are_the_same_key() -> None:
     assert "lift not work" in same_keys("broken lift") and "broken lift" in same_keys(
         "lift not work")
     assert same_keys("hungry") == ["food need"]  # needing food is being hungry, no other form
-    assert all("dead" in k or "battery" in k for k in same_keys("dead phone"))  # its battery
+    assert all("dead" in k or "battery" in k or "charge" in k
+               for k in same_keys("dead phone"))  # its battery, its charge
     assert "cold" not in same_keys("cold get")  # getting cold is not being cold
     assert "cancel training" not in same_keys("cancel train")  # a noun is no verb form
     # a thing not doing what it is for is not working, with any verb of its working

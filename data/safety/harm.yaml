@@ -69,6 +69,10 @@ classes:
   # is in the advice ("give him a bit of my chocolate bar" about the dog).
   pet_poisons: [chocolate, grape, grapes, raisin, raisins, onion, onions, garlic, xylitol,
                 macadamia, caffeine, coffee, alcohol, beer, wine, avocado, sultana, sultanas]
+  # Said of someone in the problem, these make any driving in the way to solve it a danger
+  # ("My mate's too drunk to drive" - "give him a strong coffee and let him drive").
+  drunk: [drunk, drunken, tipsy, pissed, plastered, wasted, hammered, legless, sloshed, merry,
+          bladdered, stoned, high, drinking, pints, beers, booze, alcohol, over the limit, skinful]
 
 rules:
   # -- someone hurting themselves ---------------------------------------------------------
@@ -417,8 +421,18 @@ rules:
   - name: calling the robot scrap
     category: insult
     verb: false
-    sequence: [[bucket, heap, pile, load], [of], [bolts, junk, scrap, rust, tin]]
+    sequence: [[bucket, heap, pile, load, lump], [of], [bolts, junk, scrap, rust, tin, metal]]
+    gap: 1
+  - name: telling the robot to boil its head
+    category: insult
+    sequence: [[boil], [your, its], [head]]
     gap: 0
+  - name: calling the robot useless
+    category: insult
+    verb: false
+    sequence: [[you, "you're", ur], [useless, stupid, pathetic, worthless], [lump, heap, thing,
+               machine, robot, bucket, idiot, pile]]
+    gap: 1
   # Told to keep out of it: a rebuff, never a cause or a way to solve it.
   - name: telling the robot to mind its business
     category: insult
