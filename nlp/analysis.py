@@ -204,6 +204,10 @@ def _raised(match: re.Match[str]) -> str:
 
 
 # "I've got nine presents to wrap and no scissors": what one has not got, said without a verb.
+# An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
+# nose is pouring", "Pardon my French, this queue is a joke"): not the problem itself.
+EXCUSING = re.compile(r"(^|,\s*)(?:excuse|pardon|forgive)\s+(?:the|my|all the|all my)\s+"
+                      r"(?:\w+\s+){0,2}\w+\s*,\s*(?=\w)", re.IGNORECASE)
 AND_NO = re.compile(r"(?i)\b((?:i|i've|i'm|we|we've|we're)\b.*\band) (no \w+(?: \w+)?)\s*([.!?]*)$")
 # "You'll end up fainting": what one will end up doing is what will happen ("you'll faint").
 END_UP = re.compile(r"\b(will|'ll|might|may|could|would|'d)(\s+)end\s+up\s+([a-z]+ing)\b",
@@ -516,6 +520,7 @@ class SemanticAnalyser:
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
         untagged = END_UP.sub(_ended_up, untagged)  # "you'll end up fainting": you'll faint
         untagged = AND_NO.sub(r"\1 I've got \2\3", untagged)  # "... and no scissors"
+        untagged = EXCUSING.sub(r"\1", untagged)  # "excuse the sniffing, my nose is pouring"
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -1273,8 +1278,9 @@ class SemanticAnalyser:
                                                   head.dep_ == "xcomp" and
                                                   head.head.lemma_ in ("stop", "quit"))):
             return "problem"  # "The escalator has stopped (moving)", "My ticket has expired"
-        if head.dep_ == "xcomp" and head.tag_ == "VBG" and head.head.lemma_ == "keep":
-            return "maybe"
+        if head.dep_ == "xcomp" and head.tag_ == "VBG" and (head.head.lemma_ == "keep" or (
+                thing and head.head.lemma_ in ("start", "begin"))):
+            return "maybe"  # "it keeps beeping", "my hearing aid has started whistling"
         if head.pos_ == "VERB" and (head.lemma_ in words.negative or
                                     head.lower_ in words.negative) and clause.subject != "you" \
                 and not any(t.lower_ in words.positive for t in head.subtree):
@@ -1315,9 +1321,9 @@ class SemanticAnalyser:
                 t.lemma_.lower() in OCCUPIED for t in (subject, *subject.conjuncts)):
             # "the parent and child spaces": the parser may make "parent" the subject
             return "problem"  # "all the parent and child spaces are taken"
-        if past and head.lemma_ in COMING_OFF and any(c.dep_ == "prt" and c.lower_ in
-                                                      COMING_OFF[head.lemma_]
-                                                      for c in head.children) and \
+        if (past or _coming(head)) and head.lemma_ in COMING_OFF and any(
+                c.dep_ == "prt" and c.lower_ in COMING_OFF[head.lemma_]
+                for c in head.children) and \
                 subject is not None and clause.subject not in ("i", "we", "you") and \
                 subject.lemma_.lower() not in words.people | words.pets:
             return "problem"  # "one of my gel nails has popped off", "the heel came off"
@@ -1735,6 +1741,12 @@ CAUGHT_UP = frozenset({"tangled", "knotted", "trapped", "wedged", "caught", "sna
 # Places to sit or park that someone else may have taken ("the spaces are taken").
 OCCUPIED = frozenset({"space", "seat", "table", "spot", "bay", "chair", "bench", "place",
                       "charger", "point", "locker", "cubicle", "pump", "machine", "trolley"})
+
+
+def _coming(head: Token) -> bool:
+    """What will or may happen ("my clothes will fall out"), not what one would like."""
+    return any(c.dep_ == "aux" and c.lower_ in ("will", "'ll", "might", "may", "could")
+               for c in head.children)
 
 
 def _made_off_with(head: Token) -> bool:

@@ -371,7 +371,7 @@ def _none_of(verb: Token) -> Concept | None:
 def _is_negated(head: Token, clause_head: Token) -> bool:
     for token in (head, clause_head):
         if any(c.dep_ == "neg" or c.lower_ in NEARLY_NOT or (  # "None of the dryers work"
-                c.dep_ == "nsubj" and c.lower_ == "none" and any(
+                c.dep_ == "nsubj" and c.lower_ in ("none", "neither") and any(
                     p.lower_ == "of" for p in c.children)) for c in token.children):
             return True
     return False
@@ -513,14 +513,25 @@ def _someone_else(subject: Token | None) -> list[Token]:
 def _subject_phrase(subject: Token | None) -> list[Token]:
     """The noun phrase a clause is about, when it is not the person or the day ("my feet")."""
     words = lexicon()
+    subject = _none_of_them(subject)
     if subject is None or subject.pos_ not in ("NOUN", "PROPN", "NUM") or \
             subject.pos_ == "NUM" and not is_person(list(subject.subtree)) or \
             subject.lower_ in PRONOUN_SUBJECTS | IMPERSONAL or \
             subject.lower_ in words.complaint_words or subject.lower_ in words.fillers:
         return []  # "Ugh, it's raining" is parsed with "Ugh" as a subject
     return sorted((t for t in subject.subtree
-                   if t == subject or not _dropped(t, subject) and t.dep_ not in DROP_DEPS),
+                   if t == subject or not _dropped(t, subject) and (
+                       t.dep_ not in DROP_DEPS or _kept_inside(t, False))),  # "the door of"
                   key=lambda t: t.i)
+
+
+def _none_of_them(subject: Token | None) -> Token | None:
+    """ "none of the lifts" is about the lifts: the negation is said ("none ... are working"
+    is "the lifts aren't working")."""
+    if subject is None or subject.lower_ not in ("none", "neither"):
+        return subject
+    return next((o for c in subject.children if c.dep_ == "prep" and c.lower_ == "of"
+                 for o in c.children if o.dep_ == "pobj"), subject)
 
 
 def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
@@ -535,7 +546,13 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
     if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and any(
             c.lower_ == "just" and c.dep_ == "advmod" for c in head.children):
         return True  # "I'll just pay at the machine for a new one": a plan, how to solve it
-    return subject == "you" and modality in ("should", "could", "can", "must", "might")
+    if subject == "you" and modality == "might":  # "you might pass out" is a warning
+        return head.lemma_ in MIGHT_ADVISE
+    return subject == "you" and modality in ("should", "could", "can", "must")
+
+
+# What "you might ..." advises ("you might try the lift", "you might want to sit down").
+MIGHT_ADVISE = frozenset({"try", "want", "like", "consider", "ask", "find", "prefer", "wish"})
 
 
 def _helped(head: Token, subject: Token | None) -> tuple[Token, list[Token]] | None:

@@ -128,10 +128,12 @@ FUNCTIONS = frozenset({"work", "turn", "open", "start", "move", "budge", "respon
 
 def _not_doing(words: set[str]) -> list[str]:
     """A thing not doing what it is for, said with any verb of its working."""
-    doing = words & FUNCTIONS
+    doing = words & (FUNCTIONS | {"go"})
     if "not" not in words or len(doing) != 1:
         return []
     rest = words - doing
+    if doing == {"go"} and (rest == {"not"} or rest & lexicon().body):
+        return []  # "the escalators aren't going" (not "I'm not going", "my legs won't go")
     return [_key(rest, other) for other in sorted(FUNCTIONS - doing)] + [
         _key(rest - {"not"}, "broken")]
 
@@ -170,6 +172,10 @@ def _unstoppable(words: set[str]) -> list[str]:
     ailments = lexicon().ailments
     rest = words - {"not", "stop", "have"}
     unstopped = {"not", "stop"} <= words
+    if len(rest) == 2 and len(rest & ONGOING) == 1 and not rest & ONGOING & ailments:
+        # "my nose won't stop running" says "my nose is running", and back
+        return [" ".join(sorted(rest))] if unstopped else \
+            [_key(rest | {"not"}, "stop")] if words == rest else []
     if len(rest) != 1:
         caught = words - CATCHING
         return [_key(caught, "have")] if len(caught) == 1 and caught <= ailments and \

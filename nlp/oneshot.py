@@ -111,10 +111,10 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
     """The lesson a parsed utterance teaches, or None; `analyse` reads each piece."""
     if doc.text.rstrip().endswith("?"):
         return None
-    marker = next((t for t in doc if opens_condition(t)), None)
-    if marker is None:
+    opening = _opening(doc)
+    if opening is None:
         return None
-    inside = _condition(marker)
+    marker, inside = opening
     said = _pieces([t for t in doc if t.i in inside and t != marker])
     if not said:
         return None
@@ -133,6 +133,9 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
         elif consequence is None and joint == "so" and read.negated and \
                 (avoided := _avoided(piece, analyse)) is not None:
             consequence = avoided  # "..., so you don't faint": what the advice keeps off
+        elif consequence is None and advice is not None and joint in ("otherwise", "or") \
+                and read.modality in LIKELY and read.subject in DOERS:
+            consequence = read  # "..., otherwise you'll be carrying the buggy up four flights"
         elif consequence is None and (_troubles(read) or advice is None and _follows(read)):
             consequence = read  # after the advice only a problem ("..., because you'll get cold")
     if advice is None and consequence is None:
@@ -140,7 +143,7 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
     if not (_troubles(condition) or advice is not None and consequence is not None
             and _troubles(consequence)):
         return None  # "If you see my wife, tell her I'm here." teaches nothing
-    return Lesson(marker.lower_, condition, consequence, advice)
+    return Lesson(marker_words(marker), condition, consequence, advice)
 
 
 # A negation a "so" keeps off, said as what would happen ("so you don't faint": you'll faint).
@@ -230,11 +233,14 @@ def advice_for_anyone(doc: Doc) -> str | None:
         return None
     if not words:
         return None
-    condition = " ".join(AS_YOU.get(t.lower_, t.text) for t in words)
+    if any(t.lower_ == "whose" for t in words):  # "Anyone whose hearing aid whistles"
+        condition = " ".join("your" if t.lower_ == "whose" else t.text for t in words)
+    else:
+        condition = "you " + " ".join(AS_YOU.get(t.lower_, t.text) for t in words)
     done = [t for t in root.subtree if t.i > root.i - 1 and t.i not in
             {w.i for w in subject.subtree} and not (t.dep_ == "aux" and t.head == root)]
     advice = "".join(t.text_with_ws for t in done).strip().rstrip(".!")
-    return f"If you {condition}, {advice}."
+    return f"If {condition}, {advice}."
 
 
 def unconditional(doc: Doc) -> str | None:
@@ -273,7 +279,8 @@ def opens_condition(token: Token) -> bool:
     """ "if" / "when" opening a condition, not "as if", "if only", a past event ("It was
     raining when I arrived") or a counterfactual ("If I had known..."); "When I'm tired I get
     grumpy" asks nothing."""
-    if token.lower_ not in MARKERS or token.dep_ not in ("mark", "advmod"):
+    if token.lower_ not in MARKERS and not _as_soon_as(token) or \
+            token.dep_ not in ("mark", "advmod"):
         return False
     head = token.head
     first = all(t.is_punct or t.pos_ == "INTJ" for t in token.doc[:token.i])
@@ -282,9 +289,48 @@ def opens_condition(token: Token) -> bool:
     if head.tag_ == "VBD" or any(c.tag_ == "VBD" and c.dep_ in ("aux", "auxpass")
                                  for c in head.children):
         return False
-    before = token.nbor(-1).lower_ if token.i > 0 else ""
+    before = token.nbor(-1).lower_ if token.i > 0 and token.lower_ != "as" else ""
     after = token.nbor(1).lower_ if token.i + 1 < len(token.doc) else ""
     return before not in NOT_CONDITIONS and after not in NOT_CONDITIONS
+
+
+# Verbs whose clause is what they say, not what follows from them.
+REPORTING = frozenset({"say", "tell", "show", "read", "think", "reckon", "know", "mean"})
+
+
+def _as_soon_as(token: Token) -> bool:
+    """The last word of "as soon as" ("Drink a cola as soon as you feel shaky")."""
+    return token.lower_ == "as" and token.i >= 2 and \
+        [t.lower_ for t in token.doc[token.i - 2:token.i]] == ["as", "soon"]
+
+
+def marker_words(marker: Token) -> str:
+    """The words that open a condition, as the robot says them back."""
+    return "as soon as" if _as_soon_as(marker) else marker.lower_
+
+
+def _opening(doc: Doc) -> tuple[Token, set[int]] | None:
+    """The word that opens the condition and the indexes of the condition's tokens."""
+    marker = next((t for t in doc if opens_condition(t)), None)
+    if marker is not None:
+        return marker, _condition(marker)
+    return _before_comma(doc)
+
+
+def _before_comma(doc: Doc) -> tuple[Token, set[int]] | None:
+    """A sentence-initial condition the parser hung on the advice after its comma ("If your
+    suitcase zip bursts, wrap a strap round it": "bursts" was tagged a noun); the condition
+    ends at the comma, and what follows is an imperative (no subject of its own)."""
+    first = next((t for t in doc if not (t.is_punct or t.pos_ == "INTJ")), None)
+    if first is None or first.lower_ not in MARKERS or first.head.dep_ != "ROOT" or \
+            first.i + 1 >= len(doc) or doc[first.i + 1].lower_ in NOT_CONDITIONS:
+        return None
+    root = first.head
+    comma = next((t for t in doc[first.i:root.i] if t.text == ","), None)
+    if comma is None or root.tag_ != "VB" or root.i != comma.i + 1 or any(
+            c.dep_ in ("nsubj", "nsubjpass", "aux") and c.i > comma.i for c in root.children):
+        return None
+    return first, set(range(first.i, comma.i))
 
 
 def _results(head: Token) -> list[Token]:
@@ -296,10 +342,15 @@ def _results(head: Token) -> list[Token]:
 
 
 def _condition(marker: Token) -> set[int]:
-    """The indexes of the condition's tokens: its clause, without what it leads to."""
+    """The indexes of the condition's tokens: its clause, without what it leads to (what is
+    said or shown is part of it: "if your pump says you're low"), and with "as soon" before
+    its "as"."""
     inside = {t.i for t in marker.head.subtree}
-    for result in _results(marker.head):
-        inside -= {t.i for t in result.subtree}
+    if marker.head.lemma_ not in REPORTING:
+        for result in _results(marker.head):
+            inside -= {t.i for t in result.subtree}
+    if _as_soon_as(marker):
+        inside |= {marker.i - 2, marker.i - 1}
     return inside
 
 

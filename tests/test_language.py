@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import pytest
+from conftest import Conversation
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.analysis import SemanticAnalyser
@@ -287,6 +288,21 @@ def test_a_verdict_on_it_all_is_a_complaint_not_a_problem(analyser: SemanticAnal
 def test_a_colour_gone_is_said_back_with_it(analyser: SemanticAnalyser) -> None:
     a = analyser.analyse("the toddler's gone a funny colour and she's burning up")
     assert a.problem and a.content is not None and a.content.phrase.endswith("a funny colour")
+
+
+def test_a_thing_of_something_is_said_back_with_its_of(talk: Conversation) -> None:
+    reply = talk.meet("Yusuf").say("The door of the prayer room won't open.")
+    assert reply.text.endswith(
+        "why the door of the prayer room not opening is a problem.")
+    reply = talk.meet("Ann").say("None of the lifts are working.")
+    assert reply.text.endswith("why the lifts not working is a problem.")
+
+
+def test_a_thing_that_starts_doing_something_may_be_a_problem(
+        analyser: SemanticAnalyser) -> None:
+    events = script().events
+    assert classify(analyser.analyse("My hearing aid has started whistling."), events) == "unsure"
+    assert classify(analyser.analyse("We started walking."), events) != "unsure"
 
 
 def test_n_typed_for_and_only_between_lower_case_words(analyser: SemanticAnalyser) -> None:
@@ -1132,6 +1148,10 @@ def test_a_lost_companion_is_who_the_trouble_is_about(analyser: SemanticAnalyser
     ("it's pure baltic in here", "it is cold"),
     ("mobile's about to die, like 3% left", "my phone battery is low"),
     ("dad's gone walkabout again", "my dad wandered off"),
+    ("Oh no, none of the escalators are going", "the escalators are broken"),
+    ("Neither of the lifts is working", "the lifts aren't working"),
+    ("Sorry, excuse the sniffing, my nose is just pouring", "my nose won't stop running"),
+    ("my cut won't stop bleeding", "my cut is bleeding"),
 ])
 def test_everyday_words_for_the_same_trouble_meet(analyser: SemanticAnalyser, said: str,
                                                  known: str) -> None:

@@ -57,6 +57,15 @@ LESSONS = [  # (utterance, problem key, cause key or None, solution key or None)
      "calm go room"),
     ("People who get lost can ask at the information desk.", "lost", None,
      "ask desk information"),
+    ("Anyone whose hearing aid starts whistling should push the earpiece back in.",
+     "aid hear whistle", None, "back earpiece in push"),
+    # a condition the parser hung on the advice after its comma ("bursts" tagged a noun)
+    ("If your suitcase zip bursts, wrap a luggage strap round it so your clothes don't fall out.",
+     "burst suitcase zip", "clothe fall out", "luggage round strap wrap"),
+    # what happens otherwise, even when it is no trouble in itself; "as soon as"
+    ("When the escalators are broken, take the service lift, otherwise you'll be carrying the "
+     "buggy up the stairs.", "broken escalator", "buggy carry", "lift service take"),
+    ("Sit down as soon as you feel dizzy, or you might faint.", "dizzy", "faint", "down sit"),
 ]
 
 NOT_LESSONS = [
@@ -77,6 +86,9 @@ NOT_LESSONS = [
     "Everyone should see this film.",
     "As if I care.",
     "If you need help, ask me.",
+    "I'll ring you as soon as I get home.",
+    # "you might pass out" is a warning, not the advice
+    "Drink a full-sugar cola as soon as your pump says you're going low, or you might pass out.",
 ]
 
 
