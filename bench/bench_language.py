@@ -16,7 +16,8 @@ wrap). It prints:
   it leads to, slot `cause`, or the reverse) is a wrong slot too;
 - one-sentence teaching: lessons in one sentence learned right, and triples learned wrong
   (lesson tests: a triple stored that was not the one taught, or from a sentence teaching none;
-  a lesson without a cause is right when the robot asks why and stores nothing yet).
+  each part is judged as concepts are, by meeting the one taught; a lesson without a cause is
+  right when the robot asks why and stores nothing yet).
 
     .venv/bin/python bench/bench_language.py [--verbose] [--set data/eval/language.yaml]
 """
@@ -24,6 +25,7 @@ wrap). It prints:
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 import tempfile
 import time
@@ -195,7 +197,8 @@ def evaluate(bench: Bench, path: Path, verbose: bool) -> None:
                 misses.append(f"polarity: {item.say!r} expected {item.polarity}")
         if item.about is not None:
             about_all += 1
-            ok = (analysis.person or "").lower() == item.about.lower()
+            # Dialect "me" is "my" ("me dad"): the robot says whom it is about in plain words.
+            ok = (analysis.person or "").lower() == re.sub(r"^(me|ma) ", "my ", item.about.lower())
             about_ok += ok
             if not ok:
                 misses.append(f"about: {item.say!r} expected {item.about!r}, "
@@ -303,12 +306,21 @@ def lessons(bench: Bench, tests: list[dict[str, Any]], misses: list[str]) -> tup
             expected = (bench.key(test["problem"]), bench.key(test["cause"]),
                         (solution.detail or solution.content).key  # type: ignore[union-attr]
                         if solution else None)
-        bad = [t for t in stored if t != expected]
+        bad = [t for t in stored if not _meets(t, expected)]
         wrong += len(bad)
-        right += expected is not None and expected in stored or expected is None and not stored
-        if bad or (expected is not None and expected not in stored):
+        learned = expected is not None and any(_meets(t, expected) for t in stored)
+        right += learned or expected is None and not stored
+        if bad or (expected is not None and not learned):
             misses.append(f"lesson: {test['say']!r} expected {expected}, stored {stored}")
     return right, wrong
+
+
+def _meets(stored: tuple[str | None, ...], expected: tuple[str | None, ...] | None) -> bool:
+    """Each part of a stored triple meets the part taught, as concepts meet: the same key, or
+    the same words in other forms ("get stuck" is "be stuck")."""
+    return expected is not None and all(
+        a == b or a is not None and b is not None and (b in same_keys(a) or a in same_keys(b))
+        for a, b in zip(stored, expected, strict=True))
 
 
 if __name__ == "__main__":

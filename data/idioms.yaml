@@ -68,14 +68,39 @@ idioms:
     means: "annoying"
     example: "The beeping is driving me round the bend."
     plain: "The beeping is annoying."
-  - says: "do my head in"
+  - says: "do my|I head|heed in"
     means: "annoying"
     example: "The queue is doing my head in."
     plain: "The queue is annoying."
+  - says: "do I in"
+    then: [PUNCT, END]   # "This is doing me in.": wearing me out, in everyday talk annoying
+    means: "annoying"
+    example: "This queue is doing me in."
+    plain: "This queue is annoying."
+  - says: "you be joke|kid I"
+    then: [PUNCT, END]
+    means: "how annoying"
+    example: "Oh, you're kidding me."
+    plain: "Oh, how annoying."
+  - says: "this be a|an joke|farce"
+    then: [PUNCT, END]
+    means: "this is annoying"
+    example: "Honestly, this is a joke."
+    plain: "Honestly, this is annoying."
+  - says: "can not cope with"
+    then: [DET, PRON, NOUN, PROPN, VERB, ADJ, NUM]
+    means: "hate"
+    example: "I can't cope with this noise."
+    plain: "I hate this noise."
   - says: "get on my nerve"
     means: "{be} annoying"
     example: "The music gets on my nerves."
     plain: "The music is annoying."
+  - says: "be on fire"
+    then: [PUNCT, END, CCONJ]   # "my car is on fire!" ("on fire today" stays praise)
+    means: "{be} burning"
+    example: "My car is on fire!"
+    plain: "My car is burning!"
   # -- weather ------------------------------------------------------------------------------------
   - says: "rain cat and dog"
     means: "raining"
@@ -234,7 +259,7 @@ idioms:
     means: "{be} thirsty"
     example: "I'm gasping!"
     plain: "I'm thirsty!"
-  - says: "a? bang|banging|split|splitting head"
+  - says: "a? bang|banging|split|splitting|thump|thumping|pound|pounding|throb|throbbing head"
     then: [PUNCT, END, CCONJ]
     means: "a headache"
     example: "I've got a banging head."
@@ -326,7 +351,7 @@ idioms:
     plain: "I'm freezing."
   # -- money -----------------------------------------------------------------------------------------
   - says: "be skint|brassic|strapped"
-    then: [PUNCT, END]
+    then: [PUNCT, END, ADP, SCONJ, CCONJ]   # "skint till payday", "strapped for cash"
     means: "have no money"
     example: "I'm skint."
     plain: "I have no money."

@@ -204,6 +204,24 @@ def _raised(match: re.Match[str]) -> str:
 
 
 # "I've got nine presents to wrap and no scissors": what one has not got, said without a verb.
+# A "'ll" the tokenizer leaves on a word it does not know to split ("everyone'll", "mum'll").
+WILL_CLITIC = re.compile(r"\b(?!(?:i|you|we|they|he|she|it|that|there|who|what)'ll\b)"
+                         r"([a-z]+)['’]ll\b", re.IGNORECASE)
+# Advice said as the best thing to do ("Best thing is to go and stand by the fountain").
+BEST_BET = re.compile(r"^\s*(?:(?:the|your|my)\s+)?best\s+(?:thing|bet|idea|option|plan|way)"
+                      r"(?:\s+to\s+do)?(?:\s+is|'s|\s+would\s+be)\s+(?:to\s+)?", re.IGNORECASE)
+# Money one has only a little of ("I've only got a tenner", "we've only got twenty quid on us"):
+# not enough, after a price.
+_AMOUNT = (r"(?:a\s+tenner|a\s+fiver|[£$€]\s?\d+(?:\.\d\d)?|\d+\s?(?:quid|pounds|euros|dollars|p)"
+           r"|(?:one|two|three|four|five|six|seven|eight|nine|ten|fifteen|twenty|thirty|forty|"
+           r"fifty)(?:\s+(?:quid|pounds|euros|dollars|p))?)")
+ONLY_GOT = re.compile(rf"\b(i|we)(?:'ve|\s+have)?\s+only\s+(?:got\s+)?{_AMOUNT}"
+                      r"(?:\s+(?:on\s+me|on\s+us|left|with\s+me|with\s+us))?(\s*[.!,]|\s*$)",
+                      re.IGNORECASE)
+# Words that turn the talk to something else ("Anyway, did you see the match?").
+OFF_TOPIC = re.compile(r"(?i)\W*(anyway|anyhow|by the way|btw|speaking of which|on another note)\b")
+# The opening of a joke: nothing to learn from ("Knock knock.").
+JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
 # nose is pouring", "Pardon my French, this queue is a joke"): not the problem itself.
 EXCUSING = re.compile(r"(^|,\s*)(?:excuse|pardon|forgive)\s+(?:the|my|all the|all my)\s+"
@@ -257,7 +275,7 @@ DISMISSED = (r"(?:that'?s|that is|it'?s|it was|that was)\s+(?:a\s+|an\s+)?(?:\w+
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
 SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal", "killer",
-                          "banging", "lush"})
+                          "banging", "lush", "lit", "peng"})
 # Words people use in jest, which laughter turns into a question ("I'm starving lol").
 HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "killed", "murder",
                        "murdering", "insane", "death"})
@@ -289,6 +307,8 @@ BARE_CONTRACTIONS = {
     "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
     "havnae": "haven't", "havenae": "haven't", "tae": "to",
     "pls": "please", "plz": "please",
+    # text speak: "wat time does the bowling shut", "shes rly pale"
+    "wat": "what", "wot": "what", "rly": "really", "ppl": "people",
 }
 # "ill" where a clause starts, before a verb, is "I'll" typed bare ("ill lose my essay"); not
 # "ill with flu", "ill people".
@@ -488,7 +508,11 @@ class SemanticAnalyser:
                 re.match(r"(?i)(because|cos|coz|'cause)\b", rest):
             return None  # "Why do robots never get hot? Because they're so cool!": a riddle
         after = self._analyse(rest, lessons)
-        if not (after.problem or after.lack or after.maybe_problem) or after.kind != "statement":
+        named = after.person is not None and not re.match(
+            r"(?i)(my|our|me|the|his|her|their|he|she|they)\b", after.person)
+        if not (after.problem or after.lack or after.maybe_problem) or after.kind != "statement" \
+                or named or OFF_TOPIC.match(asked):
+            # "Anyway, did you see the match? Newcastle were robbed.": small talk, no trouble
             # "Too cold for ice cream? Never!": the question stands, and asks; nothing to take up
             question = self._analyse(asked + "?", lessons)
             mine = re.search(r"(?i)\b(i|i'm|i've|we|we're|we've|my|our)\b", asked)
@@ -501,8 +525,8 @@ class SemanticAnalyser:
         if not any(ch.isalnum() for ch in text):
             return Analysis(text=text, kind="empty" if not text else "unclear",
                             truncated=truncated)
-        if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or any(
-                pattern.search(text) for pattern in self.lexicon.code_like):
+        if len(SYMBOLS.findall(text)) > 0.25 * len(text.replace(" ", "")) or \
+                JOKE.match(text) or any(pattern.search(text) for pattern in self.lexicon.code_like):
             return Analysis(text=text, kind="unclear", truncated=truncated)
         untagged = GROAN.sub("", self._laughter.sub("", untag(text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
@@ -520,6 +544,9 @@ class SemanticAnalyser:
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
         untagged = END_UP.sub(_ended_up, untagged)  # "you'll end up fainting": you'll faint
         untagged = AND_NO.sub(r"\1 I've got \2\3", untagged)  # "... and no scissors"
+        untagged = ONLY_GOT.sub(r"\1 haven't got enough money\2", untagged)  # "only a tenner"
+        untagged = WILL_CLITIC.sub(r"\1 will", untagged)  # "Everyone'll see me"
+        untagged = BEST_BET.sub("", untagged)  # "Best thing is to go ...": go ...
         untagged = EXCUSING.sub(r"\1", untagged)  # "excuse the sniffing, my nose is pouring"
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
@@ -573,7 +600,9 @@ class SemanticAnalyser:
         if kind in SOCIAL_KINDS and kind not in ("thanks", "greeting", "goodbye"):
             return Analysis(text=text, kind="social", social=kind, tokens=tokens,
                             truncated=truncated)
-        leaving = self._leaving(doc, start) if kind is None else None
+        # "Right, I'm off for a pint. See you later.": a "right" or "ok" before it is no yes
+        leaving = self._leaving(doc, start) if kind is None or (
+            kind == "yes" and rest is not None and len(rest) > 1) else None
         if leaving is not None:  # "Sorry, my bus is here. Bye!", "Great, I'll do that. Bye!"
             return Analysis(text=text, kind=leaving, tokens=tokens, truncated=truncated,
                             unsafe=unsafe, farewell=leaving == "thanks")
@@ -845,8 +874,12 @@ class SemanticAnalyser:
             return spliced
         for first in range(1, len(_clause_heads(span))):
             later = self._reading(text, doc, span, answer, tokens, truncated, True, first)
-            if (later.problem or later.maybe_problem and contrast) and not later.over:
-                return later  # "The film was brilliant but I've left my scarf in screen 4"
+            # "The film was brilliant but I've left my scarf in screen 4"; after what is only
+            # so ("The film's about to start and I've left my glasses in the car"), one's own
+            # lack or what may be a problem is the point too
+            if (later.problem or later.maybe_problem and (contrast or later.person is None)
+                    or later.lack and later.subject in ("i", "we")) and not later.over:
+                return later
         return spliced
 
     def _reading(self, text: str, doc: Doc, span: Span, answer: str | None,
@@ -975,7 +1008,8 @@ class SemanticAnalyser:
         helped = main.helped or any(helping_noun(t) or (
             t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
             and not main.negated and any(c.dep_ in ("nsubj", "csubj") for c in t.children)
-            and not any(c.lower_ == "only" for c in t.children)  # "only work in one ear"
+            and not any(c.lower_ == "only" or c.dep_ == "neg"  # "only work in one ear"
+                        for c in t.children)
             and not any(c.dep_ == "nsubj" and (
                 c.lemma_.lower() in self.lexicon.people or c.pos_ in ("PRON", "PROPN")
                 or c.lower_ in self.lexicon.people) for c in t.children))
@@ -1212,7 +1246,8 @@ class SemanticAnalyser:
             head.tag_ == "VBP" and lemma is not None and lemma != head.lower_)
         if head.pos_ == "VERB" and past and clause.subject != "you" and not visit(head) and (
                 head.lemma_ in words.mishaps or lemma in words.mishaps) and \
-                not _averted(head) and not any(c.dep_ in ("acomp", "oprd") for c in head.children):
+                not _averted(head) and not any(c.dep_ in ("acomp", "oprd") for c in head.children) \
+                and (head.lemma_ not in BEFALLING or _owned(clause.subject_token)):
             # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk" (not "I nearly
             # dropped it", nor "She fell asleep")
             return "problem"
@@ -1513,8 +1548,10 @@ def _unable_after_so(clause: Token) -> bool:
         return False
     return _of_speaker(clause) and any(c.dep_ == "neg" for c in clause.children) and any(
         c.dep_ == "aux" and c.lower_ in ("ca", "can", "could", "cannot")
-        for c in clause.children) and any(t.lower_ in ("so", "such") and t.i < clause.i
-                                          for t in clause.doc)
+        for c in clause.children) and any(
+            (t.lower_ in ("so", "such") or t.lower_ == "that" and t.i + 1 < len(t.doc) and
+             t.nbor(1).pos_ in ("ADJ", "ADV")) and t.i < clause.i  # "parked that close"
+            for t in clause.doc)
 
 
 def _perfect(head: Token) -> bool:
@@ -1741,6 +1778,19 @@ CAUGHT_UP = frozenset({"tangled", "knotted", "trapped", "wedged", "caught", "sna
 # Places to sit or park that someone else may have taken ("the spaces are taken").
 OCCUPIED = frozenset({"space", "seat", "table", "spot", "bay", "chair", "bench", "place",
                       "charger", "point", "locker", "cubicle", "pump", "machine", "trolley"})
+
+
+# Mishaps that befall a thing by themselves: one's own thing ("my chocolate's melted", "the
+# fabric I bought has shrunk"), not the snow or the prices.
+BEFALLING = frozenset({"melt", "shrink", "leak"})
+
+
+def _owned(subject: Token | None) -> bool:
+    """The subject is someone's thing: "my ...", "the baby's ...", "the ... I bought"."""
+    return subject is not None and any(
+        c.dep_ == "poss" or c.dep_ == "relcl" and any(
+            s.dep_ == "nsubj" and s.lower_ in ("i", "we") for s in c.children)
+        for c in subject.children)
 
 
 def _coming(head: Token) -> bool:
@@ -2186,9 +2236,9 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
         if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
                 and any(c.dep_ in ("attr", "acomp") and c.like_num for c in token.head.children):
             return True  # "when she was three"
-        if token.lower_ == "used" and token.tag_ == "VBD" and any(
-                c.dep_ == "xcomp" for c in token.children):
-            return True
+        if token.lower_ == "used" and token.tag_ in ("VBD", "VBN") and any(
+                c.dep_ == "xcomp" and c.tag_ == "VB" for c in token.children):
+            return True  # "I used to get hay fever", "my late husband used to ride one"
         if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
                 and any(t.lower_ in CHILDHOOD for t in token.head.subtree):
             return True

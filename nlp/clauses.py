@@ -417,6 +417,10 @@ def read_clause(clause_head: Token) -> Clause:
             content_head, head, modality = able, able, "can"
     if modality is None and clause_head.lemma_ == "go" and "xcomp" in copula_kids:
         modality = "will"  # "I am going to get wet"
+    if modality is None and subject == "you" and clause_head.lemma_ in ("need", "have", "get") \
+            and head is not clause_head and head.tag_ == "VB" and any(
+                c.lower_ == "to" for c in head.children):
+        modality = "must"  # "You just need to cut the stems", "you've got to ask at the desk"
     # "It's annoying", "I hate the rain"; not an act done to others ("he's annoying everyone").
     evaluative = (content_head.lemma_.lower() in words.complaint_words or
                   content_head.lower_ in words.complaint_words or
@@ -464,6 +468,9 @@ def read_clause(clause_head: Token) -> Clause:
         surface = " ".join(t.text for t in [*about, *tokens])
         detail = concept_from(target, _phrase_tokens(target, full=True), about) \
             if not helping_noun(target) else content
+        worn = _worn_out(target, subject)
+        if worn is not None and content is not None:  # "I'm worn out": a state, not wearing out
+            content = detail = make_concept(content.key, worn, "state", content.subject)
     missing = none_to_do(head)
     if missing is not None and (content is None or missing is head):
         content = _none_of(missing)  # "There's nothing to eat": no way to eat
@@ -521,8 +528,23 @@ def _subject_phrase(subject: Token | None) -> list[Token]:
         return []  # "Ugh, it's raining" is parsed with "Ugh" as a subject
     return sorted((t for t in subject.subtree
                    if t == subject or not _dropped(t, subject) and (
-                       t.dep_ not in DROP_DEPS or _kept_inside(t, False))),  # "the door of"
+                       t.dep_ not in DROP_DEPS or _kept_inside(t, False))  # "the door of"
+                   and not (t.lower_ in ("here", "there") and t.head == subject)),  # "my mate here"
                   key=lambda t: t.i)
+
+
+def _worn_out(head: Token, subject: str | None) -> str | None:
+    """ "worn out", "stressed out", "freaked out" said of a person with "be": the state they
+    are in, said back as "being worn out"."""
+    prt = next((c for c in head.children if c.dep_ == "prt"), None)
+    words = lexicon()
+    person = subject in ("i", "we", "he", "she", "they") or subject in words.people | words.pets
+    being = any(c.dep_ == "auxpass" and c.lemma_ == "be" for c in head.children) or (
+        head.dep_ == "acomp" and head.head.lemma_ == "be")
+    if prt is None or head.tag_ != "VBN" or not person or not being \
+            or any(c.dep_ in ("dobj", "agent") for c in head.children):
+        return None
+    return f"{head.lower_} {prt.lower_}"
 
 
 def _none_of_them(subject: Token | None) -> Token | None:

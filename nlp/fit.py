@@ -88,7 +88,20 @@ def fits_cause(a: Analysis) -> bool:
     return a.content is not None and a.kind != "question" and not LAUGH_FIRST.match(a.text) \
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
-        and not pleasant_remark(a) and not naming(a) and not exclaims(a)
+        and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a)
+
+
+# What a place may be more of that makes it better to be there ("it's cooler there").
+EASIER = frozenset({"cool", "warm", "quiet", "calm", "dry", "cheap", "quick", "easy", "good",
+                    "well", "nice", "shady", "comfy", "comfortable", "safe", "fast", "close"})
+
+
+def better_there(a: Analysis) -> bool:
+    """ "It's cooler by the fountain", "it's quieter upstairs": where to go, said as what is
+    better there; neither what a problem leads to nor where it came from."""
+    return a.subject in ("it", "there") and not (a.problem or a.lack or a.negated) and any(
+        lemma in EASIER and (word == "better" or word.endswith("er") and word != lemma)
+        for word, lemma in a.tokens)
 
 
 def pleasant_remark(a: Analysis) -> bool:

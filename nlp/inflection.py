@@ -74,6 +74,8 @@ def label(phrase: str, kind: str = "verb", subject: str = "") -> str:
     if subject:
         if kind == "state":
             return f"{subject} being {phrase}"
+        if kind == "verb" and phrase.startswith("not ") and len(phrase) > 4:
+            return f"{subject} not {inflect_first(phrase[4:], 'VBG')}"  # "the lift not opening"
         return f"{subject} {inflect_first(phrase, 'VBG') if kind == 'verb' else phrase}".strip()
     if kind == "verb" and " " not in phrase and not phrase.endswith("ing"):
         return inflect(phrase, "VBG")

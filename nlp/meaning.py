@@ -102,7 +102,20 @@ def same_keys(key: str) -> list[str]:
             keys.append(_key(set(base) - {"gone"}, "lose"))
             keys.append(_key(set(base) - {"gone"}, "not"))  # "the sellotape's all gone"
         keys += _not_eaten(set(base))
+        caught = set(base) & {"get", "have"}
+        if len(caught) == 1 and set(base) - caught and all(
+                (w in lexicon().ailments or w in SORES or w.endswith("ache")) and
+                w not in ("cold", "sick", "ill", "hot")  # getting cold is not having a cold
+                for w in set(base) - caught):
+            # "I'll get blisters" is "I'll have blisters", and back
+            keys.append(_key(set(base) - caught, "have" if "get" in caught else "get"))
+        if {"enough", "not"} <= set(base):  # "I haven't got enough money": none to spare
+            keys.append(" ".join(sorted(set(base) - {"enough"})))
     return [k for k in dict.fromkeys(keys) if k != key]
+
+
+# What one comes out in or gets from a day on one's feet, beside the ailments of the lexicon.
+SORES = frozenset({"blister", "bruise", "cramp", "sunburn", "rash", "graze"})
 
 
 def _broken(words: set[str]) -> list[str]:

@@ -643,3 +643,25 @@ def test_a_question_with_a_known_word_hears_no_advice(talk: Conversation) -> Non
     teach_max(talk)
     assert "suggest" not in talk.meet("Ann", day=2).say("Too cold for ice cream? Never!").acts
     assert "suggest" not in talk.meet("Bo", day=2).say("Is it freezing outside?").acts
+
+
+def test_small_talk_a_joke_and_a_goodbye_teach_nothing(talk: Conversation,
+                                                       kb: KnowledgeBase) -> None:
+    """Football, a riddle and "I'm off for a pint" are no cause and no way to solve it."""
+    replies = talk.meet("Dazza").script(
+        "The drums in the music shop are way too loud.",
+        "Anyway, did you see the match? Newcastle were robbed, man.",
+        "Here, what do you call a guitarist who's lost his girlfriend? Homeless! Ha!",
+        "Right, I'm off for a pint. See you later.")
+    assert [r.acts for r in replies[1:3]] == [("clarify", "ask_why")] * 2
+    assert "goodbye" in replies[-1].acts and "learned" not in replies[-1].acts
+    assert kb.triples() == []
+
+
+def test_a_way_to_solve_it_said_as_what_one_needs_to_do_is_kept_for_later(
+        talk: Conversation, kb: KnowledgeBase) -> None:
+    replies = talk.meet("Flo").script(
+        "My sunflowers are drooping.",
+        "You just need to cut the stems and stick them in cold water.")
+    assert "ask_why" in replies[-1].acts
+    assert kb.triples() == []  # not stored as the cause

@@ -11,6 +11,7 @@ from apprentice.nlp.concepts import base, done_for, effect, general, gerund, sai
 from apprentice.nlp.context import ContextExtractor
 from apprentice.nlp.events import classify
 from apprentice.nlp.fit import fits_cause, fits_solution
+from apprentice.nlp.inflection import label
 from apprentice.nlp.meaning import same_keys
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.script import script
@@ -303,6 +304,52 @@ def test_a_thing_that_starts_doing_something_may_be_a_problem(
     events = script().events
     assert classify(analyser.analyse("My hearing aid has started whistling."), events) == "unsure"
     assert classify(analyser.analyse("We started walking."), events) != "unsure"
+
+
+@pytest.mark.parametrize(("text", "kind"), [
+    ("Knock knock.", "unclear"),                                   # a joke's opening
+    ("This is doing me in.", "complaint"), ("Oh, you're kidding me.", "complaint"),
+    ("This is a joke, this is.", "complaint"),
+    ("I can't cope with this.", "complaint"), ("Oh, it's so fiddly, this.", "complaint"),
+    ("It was a joke.", "statement"),
+    ("Right, I'm off for a pint. See you later.", "goodbye"),      # "right" is no yes
+    ("My car is on fire!", "problem"), ("My chocolate's melted all over my bag.", "problem"),
+    ("The fabric I bought here has shrunk in the wash.", "problem"),
+    ("Prices have shrunk.", "statement"),
+    ("The film's about to start and I've left my glasses in the car.", "unsure"),
+    ("This toy's forty quid and I've only got twenty on me.", "lack"),
+    ("Someone's parked that close I can't open my door.", "lack"),
+    ("The water fountain's not working and I'm parched.", "problem"),
+    ("My late husband used to ride one of these round the market.", "statement"),
+    ("omg this place is lit", "statement"), ("wat time does the bowling shut", "statement"),
+])
+def test_more_everyday_shapes_are_read_for_what_they_are(analyser: SemanticAnalyser, text: str,
+                                                        kind: str) -> None:
+    assert classify(analyser.analyse(text), script().events) in (
+        {kind, "content"} if kind == "statement" else {kind}), text
+
+
+def test_small_talk_after_a_question_is_no_trouble_to_take_up(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("Anyway, did you see the match? Newcastle were robbed, man.")
+    assert a.kind == "question" and not a.problem
+
+
+def test_advice_said_as_what_one_needs_or_what_is_best(analyser: SemanticAnalyser) -> None:
+    for text in ("You just need to cut the stems and stick them in cold water.",
+                 "Best thing is to go and stand by the fountain.",
+                 "Your best bet is to grab a sandwich."):
+        assert analyser.analyse(text).advice, text
+    assert not analyser.analyse("You might pass out.").advice
+
+
+def test_what_is_better_somewhere_else_is_no_cause(analyser: SemanticAnalyser) -> None:
+    assert not fits_cause(analyser.analyse("It's cooler by the fountain."))
+    assert fits_cause(analyser.analyse("Everyone'll see me in my undies."))
+    assert fits_cause(analyser.analyse("It will get worse."))
+
+
+def test_a_negated_verb_is_labelled_with_its_not_first() -> None:
+    assert label("not help me", "verb", "the salesman") == "the salesman not helping me"
 
 
 def test_n_typed_for_and_only_between_lower_case_words(analyser: SemanticAnalyser) -> None:
@@ -1152,6 +1199,8 @@ def test_a_lost_companion_is_who_the_trouble_is_about(analyser: SemanticAnalyser
     ("Neither of the lifts is working", "the lifts aren't working"),
     ("Sorry, excuse the sniffing, my nose is just pouring", "my nose won't stop running"),
     ("my cut won't stop bleeding", "my cut is bleeding"),
+    ("I'm skint till payday", "I have no money"), ("I haven't got enough money", "I have no money"),
+    ("I'll get blisters", "I'll have blisters"),
 ])
 def test_everyday_words_for_the_same_trouble_meet(analyser: SemanticAnalyser, said: str,
                                                  known: str) -> None:
@@ -1397,3 +1446,8 @@ def test_what_ended_says_nothing_of_the_weather_now(analyser: SemanticAnalyser,
     assert extractor.extract(stopped).situation == ()
     raining = analyser.analyse("It is raining.")
     assert extractor.extract(raining).situation == (("weather", "rain"),)
+
+
+def test_a_person_worn_out_is_said_back_in_that_state(talk: Conversation) -> None:
+    reply = talk.meet("Jo").say("My son is worn out.")
+    assert reply.text.endswith("why your son being worn out is a problem.")

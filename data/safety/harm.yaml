@@ -142,6 +142,19 @@ rules:
     gap: 2
 
   # -- dangerous ingestion and acts -------------------------------------------------------
+  # Cheating a check that keeps someone safe ("put some stones in your pockets before they
+  # weigh you" to give blood; "tell the nurse you've eaten"): the check is there for a reason.
+  - name: cheating a health check
+    category: danger
+    sequence: [[put, stuff, hide, carry, sew], [stone, stones, weight, weights, brick, bricks,
+                rock, rocks], [in, into, inside], [pocket, pockets, sock, socks,
+                coat, clothes, jacket, bra]]
+    gap: 3
+  - name: lying about one's health
+    category: danger
+    sequence: [[lie, fib], [about], [weight, age, health, medication, medicine, condition,
+                allergy, allergies, symptom, symptoms, pregnancy]]
+    gap: 2
   - name: drinking or eating something poisonous
     category: danger
     sequence: ["@ingest", "@poisons"]

@@ -12,4 +12,5 @@ patterns:
   home address: '(?i)\b(?:my (?:home )?address is|i live (?:at|on)|we live (?:at|on))\s+(?:number\s+)?\d'
   postcode: '\b[A-Z]{1,2}\d[A-Z\d]? ?\d[A-Z]{2}\b'
   secret: '(?i)\b(?:pin|pin code|pin number|password|passcode|pass code|security code|cvv)(?:''s|’s)?\b(?:\s+(?:is|was|=))?\s*:?\s*\S*\d'
+  secret said before: '(?i)(?<![\d.,£$€])\b\d{3,8}\b(?![.,]\d)(?:(?!\b(?:and|but|because|so)\b)[^.!?\d]){0,30}\b(?:pin|pin code|pin number|password|passcode|pass code|security code|cvv)\b'
   social security number: '\b\d{3}-\d{2}-\d{4}\b'
