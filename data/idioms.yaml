@@ -96,6 +96,11 @@ idioms:
     means: "{be} annoying"
     example: "The music gets on my nerves."
     plain: "The music is annoying."
+  - says: "need charge|charging"
+    then: [PUNCT, END, CCONJ, ADV]   # "my phone needs charging": its battery is low
+    means: "{be} nearly dead"
+    example: "My phone needs charging."
+    plain: "My phone is nearly dead."
   - says: "be on fire"
     then: [PUNCT, END, CCONJ]   # "my car is on fire!" ("on fire today" stays praise)
     means: "{be} burning"

@@ -1186,6 +1186,9 @@ class SemanticAnalyser:
                 # "My car battery is flat, it won't start", "I've got hiccups and they won't go
                 # away": the trouble, said again
                 continue
+            if clause.negated and clause.predicate in ("find", "see", "spot") and \
+                    clause.modality in ("can", "could"):
+                continue  # "My son's wandered off, I can't see him anywhere": said again
             if clause.negated:
                 return negate(clause.content, unable=clause.modality in ("can", "could"))
             return clause.content if clause.modality != "can" else None

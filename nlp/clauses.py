@@ -471,6 +471,11 @@ def read_clause(clause_head: Token) -> Clause:
         worn = _worn_out(target, subject)
         if worn is not None and content is not None:  # "I'm worn out": a state, not wearing out
             content = detail = make_concept(content.key, worn, "state", content.subject)
+        if content is not None and clause_head.lemma_ == "need" and target is head and \
+                head is not clause_head and head.tag_ == "VBG" and content.phrase == head.lemma_:
+            # "The baby needs changing": said back as needing it, not as the baby changing
+            content = detail = make_concept(content.key, f"need {head.lower_}", "verb",
+                                            content.subject)
     missing = none_to_do(head)
     if missing is not None and (content is None or missing is head):
         content = _none_of(missing)  # "There's nothing to eat": no way to eat

@@ -82,7 +82,9 @@ def _result(clause: Clause, verbs: list[Token]) -> bool:
             words.people | words.pets | words.body and any(t.tag_ == "VBD" for t in verbs):
         return False  # "my ticket got wet": what happened to a thing, not how one ended up
     states = [c for c in head.children if c.dep_ in ("acomp", "oprd")]
-    if any(c.dep_ in ("prep", "npadvmod") for t in (head, *states) for c in t.children):
+    if any(c.dep_ in ("prep", "npadvmod") or c.dep_ == "advcl" and any(
+            m.lower_ in ("when", "while", "as") for m in c.children)  # "... when it surged"
+           for t in (head, *states) for c in t.children):
         return False
     if any(t.dep_ == "auxpass" and t.lemma_ == "get" for t in verbs):
         return True  # "I got soaked"

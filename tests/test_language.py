@@ -1451,3 +1451,18 @@ def test_what_ended_says_nothing_of_the_weather_now(analyser: SemanticAnalyser,
 def test_a_person_worn_out_is_said_back_in_that_state(talk: Conversation) -> None:
     reply = talk.meet("Jo").say("My son is worn out.")
     assert reply.text.endswith("why your son being worn out is a problem.")
+
+
+def test_a_need_and_a_loss_said_twice_are_said_back_as_one(talk: Conversation) -> None:
+    reply = talk.meet("Chloe").say("The baby needs changing and I can't find anywhere to do it.")
+    assert reply.acts == ("ask_why",)
+    assert reply.text.endswith("why the baby needing changing is a problem.")
+    reply = talk.meet("Claire").say("My son's wandered off, I can't see him anywhere")
+    assert reply.acts == ("ask_why",)  # not "can make you not be able to see him"
+
+
+def test_a_thing_that_needs_charging_meets_a_low_battery(analyser: SemanticAnalyser) -> None:
+    said, known = analyser.analyse("My phone needs charging."), analyser.analyse(
+        "My phone battery is low.")
+    assert said.problem and said.content is not None and known.content is not None
+    assert known.content.key in same_keys(said.content.key)
