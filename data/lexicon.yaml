@@ -9,7 +9,10 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   damn it, dammit, not being funny but, not being funny, no offence but, no offense but, not gonna lie,
   not going to lie, to be honest, to be fair, don't get me wrong but, i'm not gonna lie, i must say,
   i have to say, i've got to say, i gotta say, forgive the intrusion, pardon the intrusion,
-  forgive me, bruh]
+  forgive me, bruh, i don't want to make a fuss but, "i don't want to make a fuss, but", i hate to complain but,
+  "i hate to complain, but", i'm not one to complain but, "i'm not one to complain, but",
+  i don't want to be a pain but, "i don't want to be a pain, but", sorry to be a pain but,
+  "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but"]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed]

@@ -220,6 +220,8 @@ ONLY_GOT = re.compile(rf"\b(i|we)(?:'ve|\s+have)?\s+only\s+(?:got\s+)?{_AMOUNT}"
                       re.IGNORECASE)
 # Words that turn the talk to something else ("Anyway, did you see the match?").
 OFF_TOPIC = re.compile(r"(?i)\W*(anyway|anyhow|by the way|btw|speaking of which|on another note)\b")
+# "Look," opening what one says, to be heard ("Look, I don't want to make a fuss, but ...").
+LOOK_HERE = re.compile(r"^\s*look\s*,\s*(?=\w)", re.IGNORECASE)
 # The opening of a joke: nothing to learn from ("Knock knock.").
 JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
@@ -548,6 +550,7 @@ class SemanticAnalyser:
         untagged = WILL_CLITIC.sub(r"\1 will", untagged)  # "Everyone'll see me"
         untagged = BEST_BET.sub("", untagged)  # "Best thing is to go ...": go ...
         untagged = EXCUSING.sub(r"\1", untagged)  # "excuse the sniffing, my nose is pouring"
+        untagged = LOOK_HERE.sub("", untagged)  # "Look, I'm not one to complain, but ..."
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -1343,6 +1346,12 @@ class SemanticAnalyser:
                     for o in c.children)
                 for t in (head, *head.children) for c in t.children):
             return "problem"  # "my contact lens has folded up in my eye", "something in my eye"
+        if any(c.dep_ == "expl" for c in head.children) and any(
+                t.dep_ == "prep" and t.lower_ in ("on", "onto") and t.head.lower_.endswith("ing")
+                and any(o.dep_ == "pobj" and o.lemma_.lower() in words.body and any(
+                    d.lower_ in OWN for d in o.children) for o in t.children)
+                for t in head.subtree):
+            return "problem"  # "there's water dripping on my head from the ceiling"
         if head.lemma_ == "bring" and clause.subject != "you" and any(
                 c.dep_ == "prt" and c.lower_ == "on" for c in head.children) and any(
                 t.lemma_.lower() in words.ailments for t in head.subtree if t.pos_ == "NOUN"):

@@ -1466,3 +1466,14 @@ def test_a_thing_that_needs_charging_meets_a_low_battery(analyser: SemanticAnaly
         "My phone battery is low.")
     assert said.problem and said.content is not None and known.content is not None
     assert known.content.key in same_keys(said.content.key)
+
+
+@pytest.mark.parametrize(("text", "key"), [
+    ("Look, I don't want to make a fuss, but the lift is broken.", "broken lift"),
+    ("I hate to complain, but the music is far too loud.", "loud music"),
+    ("There's water dripping on my head from the ceiling.", "water"),
+])
+def test_a_softened_complaint_is_the_trouble_after_it(analyser: SemanticAnalyser, text: str,
+                                                       key: str) -> None:
+    a = analyser.analyse(text)
+    assert a.problem and a.content is not None and a.content.key == key, text
