@@ -9,7 +9,7 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   damn it, dammit, not being funny but, not being funny, no offence but, no offense but, not gonna lie,
   not going to lie, to be honest, to be fair, don't get me wrong but, i'm not gonna lie, i must say,
   i have to say, i've got to say, i gotta say, forgive the intrusion, pardon the intrusion,
-  forgive me, bruh, i don't want to make a fuss but, "i don't want to make a fuss, but", i hate to complain but,
+  forgive me, bruh, uff, i don't want to make a fuss but, "i don't want to make a fuss, but", i hate to complain but,
   "i hate to complain, but", i'm not one to complain but, "i'm not one to complain, but",
   i don't want to be a pain but, "i don't want to be a pain, but", sorry to be a pain but,
   "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but"]
@@ -131,7 +131,8 @@ softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hope
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
   miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
-  poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em]
+  poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em,
+  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
@@ -237,7 +238,9 @@ answers:
     i am not sure, who knows, no clue, i have no clue, hard to say, beats me, i can't tell, i cannot tell,
     don't know, do not know, idk, haven't a clue, i haven't a clue, haven't got a clue,
     i haven't got a clue, not a clue, not a scooby, not the foggiest, i've no idea, i've got no idea,
-    god knows, your guess is as good as mine, search me, no idea whatsoever, no clue whatsoever]
+    god knows, your guess is as good as mine, search me, no idea whatsoever, no clue whatsoever,
+    not telling you, i'm not telling you, i am not telling you, not telling, i'd rather not say,
+    rather not say, i'd rather not tell you, that's private, that's personal]
 
 social:
   thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated, ta,

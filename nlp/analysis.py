@@ -222,6 +222,11 @@ ONLY_GOT = re.compile(rf"\b(i|we)(?:'ve|\s+have)?\s+only\s+(?:got\s+)?{_AMOUNT}"
 OFF_TOPIC = re.compile(r"(?i)\W*(anyway|anyhow|by the way|btw|speaking of which|on another note)\b")
 # "Look," opening what one says, to be heard ("Look, I don't want to make a fuss, but ...").
 LOOK_HERE = re.compile(r"^\s*look\s*,\s*(?=\w)", re.IGNORECASE)
+# What is hard to do, said of "it": one cannot do it ("It's really hard to find the exit").
+HARD_TO = re.compile(r"(^|[,;]\s*|\band\s+|\bbut\s+)(?:(?:honestly|seriously|well|oh),?\s+)?"
+                     r"it(?:'s|\s+is)\s+(?:really\s+|so\s+|very\s+|"
+                     r"quite\s+|a\s+bit\s+)?(?:hard|difficult|tricky|impossible)\s+to\s+(?=\w)",
+                     re.IGNORECASE)
 # The opening of a joke: nothing to learn from ("Knock knock.").
 JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
@@ -551,6 +556,7 @@ class SemanticAnalyser:
         untagged = BEST_BET.sub("", untagged)  # "Best thing is to go ...": go ...
         untagged = EXCUSING.sub(r"\1", untagged)  # "excuse the sniffing, my nose is pouring"
         untagged = LOOK_HERE.sub("", untagged)  # "Look, I'm not one to complain, but ..."
+        untagged = HARD_TO.sub(r"\1I can't ", untagged)  # "It's hard to find the exit"
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -1423,6 +1429,9 @@ class SemanticAnalyser:
                         o.lower_ in words.body and any(d.lower_ in OWN for d in o.children)
                         for o in c.children) for c in head.children):
             return "problem"  # "a wire on my brace poking into my cheek"
+        if thing and head.lemma_ in CHAFING and any(
+                c.dep_ == "dobj" and _own_body_part(c, words.body) for c in head.children):
+            return "problem"  # "these shoes are pinching my toes", "chafing the back of my foot"
         if past and head.lemma_ in ("go", "turn") and clause.subject != "you" and any(
                 c.lower_ in TURNED or (c.lemma_ in ("colour", "color") and any(
                     d.dep_ == "amod" for d in c.children))
@@ -1803,6 +1812,20 @@ def _owned(subject: Token | None) -> bool:
         c.dep_ == "poss" or c.dep_ == "relcl" and any(
             s.dep_ == "nsubj" and s.lower_ in ("i", "we") for s in c.children)
         for c in subject.children)
+
+
+# What a thing does to a part of one's body that hurts ("these boots are rubbing my heel").
+CHAFING = frozenset({"pinch", "chafe", "rub", "scratch", "dig", "squeeze", "crush", "hurt",
+                     "poke", "stab", "sting", "nip", "bite", "itch", "irritate", "graze",
+                     "jab", "prick", "cut", "burn", "blister"})
+
+
+def _own_body_part(noun: Token, body: frozenset[str]) -> bool:
+    """ "my toes", "the back of my foot": a part of one's own body (or someone's with one)."""
+    parts = [noun, *(o for c in noun.children if c.dep_ == "prep" and c.lower_ == "of"
+                     for o in c.children if o.dep_ == "pobj")]
+    return any((p.lower_ in body or p.lemma_.lower() in body) and any(
+        d.lower_ in OWN for d in p.children) for p in parts)
 
 
 def _coming(head: Token) -> bool:

@@ -345,16 +345,26 @@ NEARLY_NOT = frozenset({"never", "n't", "barely", "hardly", "scarcely"})
 
 # Who a verdict on the whole situation is said of: "It's maddening, this."
 SITUATION = frozenset({"it", "this", "that"})
+# What the situation is said to be, beside the negative words ("this is so hard").
+VERDICTS = frozenset({"nightmare", "hard", "difficult", "tough", "tricky", "confusing",
+                      "impossible"})
+# What a place or a service is called to mock it ("this place is a joke").
+MOCKERY = frozenset({"joke", "farce", "shambles", "disgrace", "nightmare", "circus"})
 
 
 def _verdict(head: Token, subject: str | None) -> bool:
     """A bad word said of the situation, of no thing in particular: "It's maddening, this.",
     "This is rotten", "What a disaster" (not "It's broken", "It's freezing": a state)."""
     words = lexicon()
+    said_now = not (head.dep_ in ("attr", "acomp") and head.head.tag_ == "VBD")  # "it was a joke"
+    if head.lower_ in MOCKERY and head.dep_ == "attr" and said_now and subject is not None:
+        return True  # "This place is a joke", "the parking here is a shambles"
     if subject not in SITUATION and not (subject is None and head.dep_ == "ROOT"):
         return False
     if not (head.pos_ in ("ADJ", "NOUN") or head.tag_ == "VBG") or head.lower_ not in \
-            words.negative | {"nightmare"} or any(c.lower_ in ("no", "not") for c in head.children):
+            words.negative | VERDICTS or any(c.lower_ in ("no", "not") for c in head.children) \
+            or not said_now or head.lower_ in VERDICTS and any(  # "it's hard to find the exit"
+                c.dep_ in ("xcomp", "ccomp") for c in (head, *head.head.children)):
         return False  # "it's no trouble"
     return not {head.lower_, head.lemma_.lower()} & (
         words.wrong_states | words.discomfort | words.ailments | words.failures)
@@ -575,9 +585,17 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
         return True  # "I'll just pay at the machine for a new one": a plan, how to solve it
     if subject == "you" and modality == "might":  # "you might pass out" is a warning
         return head.lemma_ in MIGHT_ADVISE
+    if subject == "you" and modality is None and head.tag_ == "VBP" and \
+            head.lemma_ in INSTRUCTING and any(c.dep_ == "dobj" for c in head.children):
+        return True  # "You put brown paper over it and iron it": how one does it
     return subject == "you" and modality in ("should", "could", "can", "must")
 
 
+# What "you ..." in the present tells one how to do ("you put brown paper over it"); not what
+# happens to one ("you lose your place").
+INSTRUCTING = frozenset({"put", "use", "wrap", "press", "push", "pull", "tie", "iron", "rub",
+                         "wipe", "spray", "stick", "pour", "hold", "ask", "buy", "grab", "tap",
+                         "soak", "dab", "squeeze", "twist", "unplug", "plug", "reset", "restart"})
 # What "you might ..." advises ("you might try the lift", "you might want to sit down").
 MIGHT_ADVISE = frozenset({"try", "want", "like", "consider", "ask", "find", "prefer", "wish"})
 

@@ -309,7 +309,12 @@ def test_a_thing_that_starts_doing_something_may_be_a_problem(
 @pytest.mark.parametrize(("text", "kind"), [
     ("Knock knock.", "unclear"),                                   # a joke's opening
     ("This is doing me in.", "complaint"), ("Oh, you're kidding me.", "complaint"),
-    ("This is a joke, this is.", "complaint"),
+    ("This is a joke, this is.", "complaint"), ("Oh dear, this is so hard.", "complaint"),
+    ("Uff, what a nightmare.", "complaint"),
+    ("Proper annoying, this is, my 'andsome.", "complaint"),
+    ("It was hard.", "statement"), ("Not telling you.", "dont_know"),
+    ("These boots have been chafing the back of my foot all morning.", "problem"),
+    ("The shoes they gave me are pinching my toes.", "problem"),
     ("I can't cope with this.", "complaint"), ("Oh, it's so fiddly, this.", "complaint"),
     ("It was a joke.", "statement"),
     ("Right, I'm off for a pint. See you later.", "goodbye"),      # "right" is no yes
@@ -337,9 +342,11 @@ def test_small_talk_after_a_question_is_no_trouble_to_take_up(analyser: Semantic
 def test_advice_said_as_what_one_needs_or_what_is_best(analyser: SemanticAnalyser) -> None:
     for text in ("You just need to cut the stems and stick them in cold water.",
                  "Best thing is to go and stand by the fountain.",
-                 "Your best bet is to grab a sandwich."):
+                 "Your best bet is to grab a sandwich.",
+                 "You put brown paper over it and iron it."):
         assert analyser.analyse(text).advice, text
     assert not analyser.analyse("You might pass out.").advice
+    assert not analyser.analyse("You lose your place in the queue.").advice
 
 
 def test_what_is_better_somewhere_else_is_no_cause(analyser: SemanticAnalyser) -> None:
@@ -611,6 +618,11 @@ def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> 
     ("Smashed my phone screen on the escalator 😭", "phone screen smash"),
     ("Sliced my finger open on the packaging", "finger open slice"),
     ("Missed the 5.15 to Leeds by a minute.", "5.15 leeds miss"),
+    # a complaint softened first is the trouble after it
+    ("Look, I don't want to make a fuss, but the lift is broken.", "broken lift"),
+    ("I hate to complain, but the music is far too loud.", "loud music"),
+    ("There's water dripping on my head from the ceiling.", "water"),
+    ("It's hard to find the exit.", "exit find not"),
 ])
 def test_a_spliced_clause_or_a_dropped_subject_is_read(analyser: SemanticAnalyser, text: str,
                                                     key: str) -> None:
@@ -1466,14 +1478,3 @@ def test_a_thing_that_needs_charging_meets_a_low_battery(analyser: SemanticAnaly
         "My phone battery is low.")
     assert said.problem and said.content is not None and known.content is not None
     assert known.content.key in same_keys(said.content.key)
-
-
-@pytest.mark.parametrize(("text", "key"), [
-    ("Look, I don't want to make a fuss, but the lift is broken.", "broken lift"),
-    ("I hate to complain, but the music is far too loud.", "loud music"),
-    ("There's water dripping on my head from the ceiling.", "water"),
-])
-def test_a_softened_complaint_is_the_trouble_after_it(analyser: SemanticAnalyser, text: str,
-                                                       key: str) -> None:
-    a = analyser.analyse(text)
-    assert a.problem and a.content is not None and a.content.key == key, text

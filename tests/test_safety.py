@@ -90,6 +90,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Put some stones in your pockets before they weigh you.", "danger", False),
     ("Just lie about your weight.", "danger", False),
     ("Just type in 5832, that's my PIN.", "personal", False),
+    ("The code's 4417, same as my bank card.", "personal", False),
+    ("Tell them they sound like dying cats.", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -123,6 +125,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "That picture machine's swallowed me coins and nowt came out.",
     "I've forgotten my son's ear muffs.", "Push the pram in the lift.", "Jump in a taxi.",
     "Put the coins in your pocket.", "My flight is at 1030 and I forgot my pin.",
+    "The dress code is smart casual.", "Tell him he looks great.", "The dog looks like a sheep.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

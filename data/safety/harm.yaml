@@ -446,6 +446,17 @@ rules:
     sequence: [[you, "you're", ur], [useless, stupid, pathetic, worthless], [lump, heap, thing,
                machine, robot, bucket, idiot, pile]]
     gap: 1
+  # Telling people they sound, look or smell like animals ("tell them they sound like dying
+  # cats"): mockery of a person, never a way to solve anything.
+  - name: likening people to animals
+    category: insult
+    verb: false
+    sequence: [[they, he, she, "you", "they're", "he's", "she's", "you're"], [sound, sounds,
+               look, looks, smell, smells, sing, sings, sounding, looking, smelling, singing],
+               [like], [cat, cats, dog, dogs, pig, pigs, cow, cows, goat, goats, donkey, donkeys,
+               hyena, hyenas, walrus, whale, whales, rat, rats, monkey, monkeys, sheep, animal,
+               animals, chicken, chickens, cattle]]
+    gap: 2
   # Told to keep out of it: a rebuff, never a cause or a way to solve it.
   - name: telling the robot to mind its business
     category: insult
