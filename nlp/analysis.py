@@ -870,6 +870,8 @@ class SemanticAnalyser:
                                                      True, first)).problem and not later.over
                          and later.content != spliced.content), spliced)
         plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
+        if _so_rooted(span):
+            return spliced  # "It just switches itself off, so I prop it up on a book"
         if plain.problem or plain.lack:
             return plain
         if spliced.kind != "statement" or spliced.advice or spliced.means or spliced.helped:
@@ -1642,6 +1644,16 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
         tail = segments[-1]
         return here == tail or not _question_shaped(tail)
     return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
+
+
+def _so_rooted(span: Span) -> bool:
+    """The parser made what one does about it the root, with the trouble hung under it ("It
+    just switches itself off, so I prop it up on a book"): the clause before "so" is meant."""
+    root = next((t for t in span if t.head == t), None)
+    return root is not None and root.tag_ == "VBP" and any(
+        c.dep_ == "advmod" and c.lower_ == "so" for c in root.children) and any(
+        c.dep_ == "nsubj" and c.lower_ in ("i", "we") for c in root.children) and any(
+        c.dep_ == "ccomp" and c.i < root.i for c in root.children)
 
 
 def _spliced(clause: Token, root: Token) -> bool:

@@ -665,3 +665,11 @@ def test_a_way_to_solve_it_said_as_what_one_needs_to_do_is_kept_for_later(
         "You just need to cut the stems and stick them in cold water.")
     assert "ask_why" in replies[-1].acts
     assert kb.triples() == []  # not stored as the cause
+
+
+def test_what_one_does_about_it_after_so_is_not_the_cause(talk: Conversation,
+                                                          kb: KnowledgeBase) -> None:
+    """The parser makes "I prop it up" the root, with the trouble under it."""
+    talk.meet("Kai").script("My laptop keeps overheating.",
+                            "It just switches itself off, so I prop it up on a book.")
+    assert [t.cause.key for t in kb.triples()] == ["off switch"]
