@@ -96,6 +96,11 @@ idioms:
     means: "{be} annoying"
     example: "The music gets on my nerves."
     plain: "The music is annoying."
+  - says: "have never ever? be so|this"
+    then: [ADJ]   # "I've never been so cold": as cold as can be
+    means: "am really"
+    example: "I've never been so cold in my life."
+    plain: "I am really cold in my life."
   - says: "give I gyp|jip"
     means: "hurting"
     example: "My hip's giving me gyp."

@@ -26,7 +26,7 @@ laughter: [haha, hahaha, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmf
 # "culpa", "tenner" is not "tender").
 everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
-  howay, eish, nowt, owt, bruv, lovey, mam]
+  howay, eish, nowt, owt, bruv, lovey, mam, slippy]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
@@ -82,7 +82,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
 mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
-  scrape, key, melt, shrink, rip, tear, leak]
+  scrape, key, melt, shrink, rip, tear, leak, drip]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
@@ -187,7 +187,7 @@ synonyms: {lightheaded: dizzy, mate: friend, mates: friend, pal: friend, buddy: 
   sellotape: tape, nicked: stolen, pinched: stolen,
   # Irish and Scots: "me phone's banjaxed", "ma wean's greetin", "am drookit".
   banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold, nithering: cold, tamping: angry, spooked: scared, flagging: tired,
-  skid: slip, skidding: slip,
+  skid: slip, skidding: slip, slippy: slippery,
   # American names of the same things.
   diaper: nappy, diapers: nappy,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").

@@ -227,6 +227,12 @@ HARD_TO = re.compile(r"(^|[,;]\s*|\band\s+|\bbut\s+)(?:(?:honestly|seriously|wel
                      r"it(?:'s|\s+is)\s+(?:really\s+|so\s+|very\s+|"
                      r"quite\s+|a\s+bit\s+)?(?:hard|difficult|tricky|impossible)\s+to\s+(?=\w)",
                      re.IGNORECASE)
+# What one is used to is no trouble ("I'm used to the cold", "we're used to queues").
+USED_TO = re.compile(r"\b(i'm|i am|we're|we are)\s+(?:so\s+|really\s+|quite\s+)?used\s+to\s+"
+                     r"(?=(?:the|this|that|these|it|queues|crowds|noise)\b)", re.IGNORECASE)
+# Nigerian English "don" before a verb: it has happened ("my phone don die").
+DONE = {"die": "died", "spoil": "broken", "finish": "run out", "break": "broken", "lost": "gone"}
+DON_DONE = re.compile(r"(?<=\w )don\s+(die|spoil|finish|break|lost)\b", re.IGNORECASE)
 # The opening of a joke: nothing to learn from ("Knock knock.").
 JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
@@ -557,6 +563,8 @@ class SemanticAnalyser:
         untagged = EXCUSING.sub(r"\1", untagged)  # "excuse the sniffing, my nose is pouring"
         untagged = LOOK_HERE.sub("", untagged)  # "Look, I'm not one to complain, but ..."
         untagged = HARD_TO.sub(r"\1I can't ", untagged)  # "It's hard to find the exit"
+        untagged = USED_TO.sub(r"\1 fine with ", untagged)  # "I'm used to the cold": no bother
+        untagged = DON_DONE.sub(lambda m: "has " + DONE[m.group(1).lower()], untagged)
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -2252,6 +2260,8 @@ def _own_words(main: Clause, span: Span) -> set[int]:
     top = main.top if main.top is not None else main.head
     if top is None:
         return {t.i for t in span}
+    while top.dep_ == "xcomp" and top.head.lower_ == "used":
+        top = top.head  # "I used to get lost here": the habit is of the clause
     joined = {t.i for c in top.children if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX")
               and c.i > (main.head.i if main.head is not None else top.i) for t in c.subtree}
     return {t.i for t in top.subtree} - joined if top.i < min(joined, default=len(span.doc)) \
@@ -2267,7 +2277,8 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
             continue
         if token.lower_ == "last" and token.head.lower_ in LONG_AGO:
             return True
-        if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO for t in token.subtree):
+        if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO or t.lemma_ in LONG_AGO
+                                                   for t in token.subtree):
             return True  # "years ago", "a few years back", "ages ago"
         if token.lower_ in ("year", "summer", "winter", "christmas") and \
                 token.dep_ == "npadvmod" and any(c.lower_ == "one" for c in token.children):
@@ -2283,8 +2294,11 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
         if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
                 and any(c.dep_ in ("attr", "acomp") and c.like_num for c in token.head.children):
             return True  # "when she was three"
+        if token.lower_ == "ever" and token.head.tag_ == "VBD" and token.head.dep_ == "relcl":
+            return True  # "My gran burnt every roast she ever made"
         if token.lower_ == "used" and token.tag_ in ("VBD", "VBN") and any(
-                c.dep_ == "xcomp" and c.tag_ == "VB" for c in token.children):
+                c.dep_ == "xcomp" and any(a.lower_ == "to" for a in c.children)
+                for c in token.children):
             return True  # "I used to get hay fever", "my late husband used to ride one"
         if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
                 and any(t.lower_ in CHILDHOOD for t in token.head.subtree):

@@ -313,6 +313,11 @@ def test_a_thing_that_starts_doing_something_may_be_a_problem(
     ("Uff, what a nightmare.", "complaint"),
     ("Proper annoying, this is, my 'andsome.", "complaint"),
     ("It was hard.", "statement"), ("Not telling you.", "dont_know"),
+    # long ago, a habit, what one is used to; and an emphatic "never"
+    ("Our garden flooded two winters ago.", "statement"), ("I used to get lost here.", "statement"),
+    ("My gran burnt every roast she ever made, bless her.", "statement"),
+    ("I'm used to the cold.", "statement"), ("I've never ever been so cold.", "problem"),
+    ("I've dripped candle wax all down my new coat.", "problem"),
     ("These boots have been chafing the back of my foot all morning.", "problem"),
     ("The shoes they gave me are pinching my toes.", "problem"),
     ("I can't cope with this.", "complaint"), ("Oh, it's so fiddly, this.", "complaint"),
@@ -1213,6 +1218,8 @@ def test_a_lost_companion_is_who_the_trouble_is_about(analyser: SemanticAnalyser
     ("my cut won't stop bleeding", "my cut is bleeding"),
     ("I'm skint till payday", "I have no money"), ("I haven't got enough money", "I have no money"),
     ("I'll get blisters", "I'll have blisters"),
+    ("The floor's slippy by the fountain", "The floor is slippery"),
+    ("Abeg, my phone don die and I need to call my sister", "My phone is dead"),
 ])
 def test_everyday_words_for_the_same_trouble_meet(analyser: SemanticAnalyser, said: str,
                                                  known: str) -> None:
