@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import re
 import unicodedata
+from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from datetime import date
 
@@ -233,6 +234,8 @@ USED_TO = re.compile(r"\b(i'm|i am|we're|we are)\s+(?:so\s+|really\s+|quite\s+)?
 # Nigerian English "don" before a verb: it has happened ("my phone don die").
 DONE = {"die": "died", "spoil": "broken", "finish": "run out", "break": "broken", "lost": "gone"}
 DON_DONE = re.compile(r"(?<=\w )don\s+(die|spoil|finish|break|lost)\b", re.IGNORECASE)
+
+
 # The opening of a joke: nothing to learn from ("Knock knock.").
 JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
@@ -243,6 +246,17 @@ AND_NO = re.compile(r"(?i)\b((?:i|i've|i'm|we|we've|we're)\b.*\band) (no \w+(?: 
 # "You'll end up fainting": what one will end up doing is what will happen ("you'll faint").
 END_UP = re.compile(r"\b(will|'ll|might|may|could|would|'d)(\s+)end\s+up\s+([a-z]+ing)\b",
                     re.IGNORECASE)
+
+
+def _done(match: re.Match[str]) -> str:
+    return "has " + DONE[match.group(1).lower()]
+
+
+# Everyday forms said plainly before the parse, in this order (each pattern says what it reads).
+PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
+    (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
+    (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
+    (DON_DONE, _done))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -557,14 +571,8 @@ class SemanticAnalyser:
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
         untagged = END_UP.sub(_ended_up, untagged)  # "you'll end up fainting": you'll faint
         untagged = AND_NO.sub(r"\1 I've got \2\3", untagged)  # "... and no scissors"
-        untagged = ONLY_GOT.sub(r"\1 haven't got enough money\2", untagged)  # "only a tenner"
-        untagged = WILL_CLITIC.sub(r"\1 will", untagged)  # "Everyone'll see me"
-        untagged = BEST_BET.sub("", untagged)  # "Best thing is to go ...": go ...
-        untagged = EXCUSING.sub(r"\1", untagged)  # "excuse the sniffing, my nose is pouring"
-        untagged = LOOK_HERE.sub("", untagged)  # "Look, I'm not one to complain, but ..."
-        untagged = HARD_TO.sub(r"\1I can't ", untagged)  # "It's hard to find the exit"
-        untagged = USED_TO.sub(r"\1 fine with ", untagged)  # "I'm used to the cold": no bother
-        untagged = DON_DONE.sub(lambda m: "has " + DONE[m.group(1).lower()], untagged)
+        for pattern, said in PLAIN_FORMS:  # "I've only got a tenner", "Best thing is to ..."
+            untagged = pattern.sub(said, untagged)
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
@@ -877,9 +885,9 @@ class SemanticAnalyser:
                          and (later := self._reading(text, doc, span, answer, tokens, truncated,
                                                      True, first)).problem and not later.over
                          and later.content != spliced.content), spliced)
-        plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
         if _so_rooted(span):
             return spliced  # "It just switches itself off, so I prop it up on a book"
+        plain = self._reading(text, doc, span, answer, tokens, truncated, spliced=False)
         if plain.problem or plain.lack:
             return plain
         if spliced.kind != "statement" or spliced.advice or spliced.means or spliced.helped:
@@ -1364,8 +1372,7 @@ class SemanticAnalyser:
             return "problem"  # "my contact lens has folded up in my eye", "something in my eye"
         if any(c.dep_ == "expl" for c in head.children) and any(
                 t.dep_ == "prep" and t.lower_ in ("on", "onto") and t.head.lower_.endswith("ing")
-                and any(o.dep_ == "pobj" and o.lemma_.lower() in words.body and any(
-                    d.lower_ in OWN for d in o.children) for o in t.children)
+                and any(o.dep_ == "pobj" and _own_body_part(o, words.body) for o in t.children)
                 for t in head.subtree):
             return "problem"  # "there's water dripping on my head from the ceiling"
         if head.lemma_ == "bring" and clause.subject != "you" and any(
@@ -1436,8 +1443,8 @@ class SemanticAnalyser:
         if head.lemma_ in ("poke", "dig", "stick", "jab", "cut", "rub") and \
                 clause.subject != "you" and any(
                     c.dep_ == "prep" and c.lower_ in ("into", "in") and any(
-                        o.lower_ in words.body and any(d.lower_ in OWN for d in o.children)
-                        for o in c.children) for c in head.children):
+                        _own_body_part(o, words.body) for o in c.children)
+                    for c in head.children):
             return "problem"  # "a wire on my brace poking into my cheek"
         if thing and head.lemma_ in CHAFING and any(
                 c.dep_ == "dobj" and _own_body_part(c, words.body) for c in head.children):

@@ -143,7 +143,7 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
     if not (_troubles(condition) or advice is not None and consequence is not None
             and _troubles(consequence)):
         return None  # "If you see my wife, tell her I'm here." teaches nothing
-    return Lesson(marker_words(marker), condition, consequence, advice)
+    return Lesson(_marker_words(marker), condition, consequence, advice)
 
 
 # A negation a "so" keeps off, said as what would happen ("so you don't faint": you'll faint).
@@ -304,7 +304,7 @@ def _as_soon_as(token: Token) -> bool:
         [t.lower_ for t in token.doc[token.i - 2:token.i]] == ["as", "soon"]
 
 
-def marker_words(marker: Token) -> str:
+def _marker_words(marker: Token) -> str:
     """The words that open a condition, as the robot says them back."""
     return "as soon as" if _as_soon_as(marker) else marker.lower_
 
