@@ -3,8 +3,12 @@
 from __future__ import annotations
 
 import logging
+import signal
 import sys
-from collections.abc import Callable
+import threading
+from collections.abc import Callable, Iterator
+from contextlib import contextmanager
+from types import FrameType
 from typing import Any, ClassVar, TypeVar, cast
 
 import pykka
@@ -17,6 +21,7 @@ log = logging.getLogger(__name__)
 R = TypeVar("R")
 
 ASK_TIMEOUT = 30.0  # seconds; a component that takes longer has failed
+STOP_SECONDS = 15.0  # an actor answers its stop once the message it handles is done
 
 
 def request(ref: pykka.ActorRef[Any], message: Request[R], timeout: float = ASK_TIMEOUT) -> R:
@@ -37,6 +42,48 @@ class Tracer:
             print(f"[trace] → {actor}: {message!r}"[:400], file=cls.stream, flush=True)
 
 
+@contextmanager
+def interrupt_deferred() -> Iterator[None]:
+    """Hold a Ctrl-C that comes in the block until the block is done, then raise it.
+
+    Pykka registers an actor before it starts the actor's thread: a KeyboardInterrupt between
+    the two leaves an actor that can never answer, and stopping it would wait for ever. Signals
+    are handled in the main thread only; elsewhere the block runs as it is.
+    """
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    pending: list[tuple[int, FrameType | None]] = []
+    previous = signal.signal(signal.SIGINT, lambda number, frame: pending.append((number, frame)))
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGINT, previous)
+        if pending and callable(previous):
+            previous(*pending[0])
+
+
+def stop_actor(ref: pykka.ActorRef[Any], name: str) -> bool:
+    """Stop one actor, waiting at most `STOP_SECONDS`; False if it did not answer.
+
+    One that does not answer has no thread to answer with (see `interrupt_deferred`), or is
+    stuck: it is unregistered, so that nothing waits for it again.
+    """
+    try:
+        ref.stop(timeout=STOP_SECONDS)
+        return True
+    except pykka.Timeout:
+        log.warning("the %s actor did not answer its stop", name)
+        pykka.ActorRegistry.unregister(ref)
+        return False
+
+
+def stop_every_actor() -> None:
+    """Stop every actor still registered, newest first, each within `STOP_SECONDS`."""
+    for ref in reversed(pykka.ActorRegistry.get_all()):
+        stop_actor(ref, ref.actor_class.__name__)
+
+
 class Shell(pykka.ThreadingActor):
     """An actor that hands each message type to one method of a plain object.
 
@@ -50,6 +97,12 @@ class Shell(pykka.ThreadingActor):
     def __init__(self) -> None:
         super().__init__()
         self.handlers: dict[type, Callable[[Any], Any]] = {}
+
+    @classmethod
+    def start(cls, *args: Any, **kwargs: Any) -> pykka.ActorRef[Any]:
+        """Start the actor (see `pykka.Actor.start`), whole even if Ctrl-C comes meanwhile."""
+        with interrupt_deferred():
+            return super().start(*args, **kwargs)
 
     def on_receive(self, message: Any) -> Any:
         """Dispatch a message to its handler."""

@@ -35,7 +35,7 @@ from apprentice.actors.messages import (
     WorldNow,
 )
 from apprentice.actors.planner import PlannerActor
-from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request
+from apprentice.actors.shell import ASK_TIMEOUT, Tracer, request, stop_actor, stop_every_actor
 from apprentice.knowledge.errors import KnowledgeError
 from apprentice.knowledge.records import RuleTable, TripleRecord
 from apprentice.knowledge.store import KnowledgeBase
@@ -85,7 +85,7 @@ class Conversation:
     def end(self) -> None:
         """End the conversation and stop its dialogue actor (its thread)."""
         if self._ref.is_alive():
-            self._ref.stop()
+            stop_actor(self._ref, "dialogue")
 
 
 class Mind:
@@ -200,11 +200,11 @@ class Mind:
             for conversation in conversations:
                 conversation.end()
             for name in reversed(list(self.refs)):
-                _stop(name, self.refs[name])
+                stop_actor(self.refs[name], name)
         finally:
             self.refs.clear()
             self._current = None
-            pykka.ActorRegistry.stop_all()
+            stop_every_actor()
             if self._indexer is not None:
                 self._indexer.shutdown(wait=True)  # an index being built ends start-up
             gc.unfreeze()  # what start-up froze may be garbage now
@@ -315,9 +315,6 @@ class Mind:
         return request(self.refs["planner"], Program(), ASK_TIMEOUT)
 
 
-STOP_SECONDS = 5.0
-
-
 def _index(table: RuleTable, indexing: Future[RuleBook], collecting: bool) -> None:
     """Build the planner's index of the rows (on the indexer's thread), then end start-up:
     the switch interval and the collector are back before the planner gets the index."""
@@ -366,15 +363,3 @@ def _settle(collecting: bool) -> None:
     gc.freeze()
     if collecting:
         gc.enable()
-
-
-def _stop(name: str, ref: pykka.ActorRef[Any]) -> None:
-    """Stop one actor; ask again if its answer does not come (seen, rarely, when Ctrl-C lands
-    while the console starts: the actor idles with the stop unanswered)."""
-    for _ in range(3):
-        try:
-            ref.stop(timeout=STOP_SECONDS)
-            return
-        except pykka.Timeout:
-            log.warning("the %s actor did not answer its stop; asking again", name)
-

@@ -412,9 +412,9 @@ def _interrupted() -> int:
 
 def _stop_actors() -> None:
     """Stop every actor still running, so that the process can end (their threads would hold it)."""
-    pykka = sys.modules.get("pykka")
-    if pykka is not None:
-        pykka.ActorRegistry.stop_all()
+    shell = sys.modules.get("apprentice.actors.shell")  # loaded with any actor of ours
+    if shell is not None:
+        shell.stop_every_actor()
 
 
 def _quiet_stdout() -> None:

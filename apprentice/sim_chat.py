@@ -41,7 +41,7 @@ from apprentice.actors.messages import (
     KnowledgeMayHaveChanged,
     ScenarioFinished,
 )
-from apprentice.actors.shell import ASK_TIMEOUT, request
+from apprentice.actors.shell import ASK_TIMEOUT, interrupt_deferred, request
 from apprentice.console import Console
 from apprentice.lines import line_history, read_lines
 from apprentice.rules.mall.mallmap import MallMap
@@ -164,7 +164,8 @@ def run_sim_chat(args: argparse.Namespace) -> int:
                        clock=lambda _now: datetime.now(), robot=args.robot,
                        channel=console_channel(args.robot),
                        trust=resolve_trust(args.trust)) as link:
-        printer = TimelinePrinter.start(sys.stderr)
+        with interrupt_deferred():  # not a Shell: its start is kept whole here
+            printer = TimelinePrinter.start(sys.stderr)
         body = EmbodimentActor.start(scenario.path, link, [printer], realtime=True,
                                      console=True)
         link.mind.subscribe(body)  # what the console teaches reaches the body's suggestions

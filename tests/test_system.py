@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import gc
 import io
+import signal
 import sqlite3
 import sys
 import threading
@@ -14,7 +15,9 @@ import pykka
 import pytest
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
-from apprentice.actors.shell import Tracer
+from apprentice.actors import shell
+from apprentice.actors.messages import Ping
+from apprentice.actors.shell import Shell, Tracer, stop_every_actor
 from apprentice.actors.system import Mind
 from apprentice.knowledge.records import Concept, Teaching
 from apprentice.knowledge.store import KnowledgeBase
@@ -186,6 +189,36 @@ def test_many_visitors_at_once_never_cross_wires(mind: Mind) -> None:
         bothered, problem, why = replies[person]
         assert (bothered, problem) == ("Is something bothering you?", "So what is the problem?")
         assert question in why and all(f" {t} " not in why for t in sentences if t != topic)
+
+
+class StartedUnderCtrlC(Shell):
+    """An actor Ctrl-C reaches inside pykka's start: registered, its thread not yet started."""
+
+    def _start_actor_loop(self) -> None:
+        signal.raise_signal(signal.SIGINT)
+        super()._start_actor_loop()
+
+
+def test_ctrl_c_inside_an_actors_start_comes_once_the_actor_runs() -> None:
+    with pytest.raises(KeyboardInterrupt):
+        StartedUnderCtrlC.start()
+    (ref,) = pykka.ActorRegistry.get_by_class(StartedUnderCtrlC)
+    try:
+        assert ref.ask(Ping(), timeout=30) is True  # it runs: its stop will be answered
+    finally:
+        stop_every_actor()
+    assert pykka.ActorRegistry.get_all() == []
+
+
+def test_stopping_gives_up_on_an_actor_without_a_thread(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setattr(shell, "STOP_SECONDS", 0.2)
+    never_started = StartedUnderCtrlC()
+    pykka.ActorRegistry.register(never_started.actor_ref)  # what Ctrl-C used to leave
+    stopping = threading.Thread(target=stop_every_actor)
+    stopping.start()
+    stopping.join(timeout=60)
+    assert not stopping.is_alive()
+    assert pykka.ActorRegistry.get_all() == []
 
 
 def test_ended_and_idle_conversations_stop_their_actors(db_path: str) -> None:
