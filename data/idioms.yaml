@@ -77,11 +77,16 @@ idioms:
     means: "annoying"
     example: "This queue is doing me in."
     plain: "This queue is annoying."
-  - says: "you be joke|kid I"
+  - says: "you be joke|kid I?"
     then: [PUNCT, END]
     means: "how annoying"
     example: "Oh, you're kidding me."
     plain: "Oh, how annoying."
+  - says: "I could scream|cry"
+    then: [PUNCT, END]
+    means: "this is annoying"
+    example: "Honestly, I could scream."
+    plain: "Honestly, this is annoying."
   - says: "this be a|an joke|farce"
     then: [PUNCT, END]
     means: "this is annoying"

@@ -19,7 +19,7 @@ asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock 
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
-laughter: [haha, hahaha, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmfao, rofl, ha ha, ha ha ha, heh]
+laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmfao, rofl, ha ha, ha ha ha, heh]
 
 
 # Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not
@@ -28,7 +28,7 @@ everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, 
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
-dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
+dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
   just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs, sod it, oh sod it,
@@ -42,7 +42,7 @@ dismay: [oh no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey,
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
   stomach, tummy, belly, throat, neck, shoulder, shoulders, chest, nose, skin, ankle, ankles, wrist, finger, fingers,
-  toe, toes, hip, hips, lips, mouth, muscles, joints,
+  toe, toes, hip, hips, lips, mouth, muscles, joints, hair,
   # and, from WordNet's body_part tree, the ones people name when they hurt
   fingertip, fingertips, fingernail, fingernails, toenail, toenails, thumb, thumbs,
   elbow, elbows, face, jaw, gums, shin, shins, thigh, thighs, forearm, spine, ribs, chin, cheek,
@@ -54,7 +54,7 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
   pooch, kitty]
 
 # Everyday names of people close to one that WordNet's people (data/wordnet.yaml) lack.
-kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo, bride,
+kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo, bride, ex,
   groom, bridesmaid, bridesmaids, fiancee, fiancée, fiance, fiancé, best man, page boy, flower girl]
 # Who is "her" and who is "him": a way to help a son ("give him a banana") is said with "her"
 # for a daughter. Anyone else keeps the pronoun it was taught with.
@@ -92,13 +92,15 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
-  overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke]
+  overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
+  slide, slip, stick, sink, sting, throb, drip]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
 wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
   fenced, taped,
-  wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided]
+  wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
+  stripy, patchy, soggy, damp]
 # What a shop or its staff will do for one: "the optician will tighten the screws for free" is
 # said as a way to solve it ("ask the optician to tighten the screws for free").
 services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
@@ -165,7 +167,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {lightheaded: dizzy, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
+synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
   # British: "shattered" is tired (WordNet has only the sense "broken"), "rammed" and "heaving"
@@ -216,7 +218,7 @@ discomfort: [freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clam
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, limp, limping, numb, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, desperate, limp, limping, numb, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,

@@ -253,10 +253,13 @@ def _done(match: re.Match[str]) -> str:
 
 
 # Everyday forms said plainly before the parse, in this order (each pattern says what it reads).
+# "the escalator's packed up", "my phone's conked out": a thing that has broken down.
+PACKED_UP = re.compile(r"\b((?:the|my|our|this|that|me) (?:[a-z]+ )?[a-z]+)(?:'s| has| have|'ve) "
+                       r"(?:packed|conked) (?:up|in|out)\b", re.IGNORECASE)
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
-    (DON_DONE, _done))
+    (DON_DONE, _done), (PACKED_UP, r"\1 is broken"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -895,7 +898,8 @@ class SemanticAnalyser:
         # "I love this shop but the changing rooms are filthy": the trouble in a later clause,
         # after a good one only with a "but" ("Lovely day, sun's cracking the flags" is good).
         good = any(t.lower_ in self.lexicon.good_states | self.lexicon.positive
-                   and t.pos_ != "NOUN" for t in span)  # not "a fine on my card"
+                   and t.pos_ != "NOUN" and not (t.lower_ == "fine" and t.dep_ == "amod")
+                   for t in span)  # not "a fine on my card", "the fine bits"
         contrast = any(t.lower_ in CONTRAST for t in span)
         if good and not contrast:
             return spliced
@@ -982,7 +986,8 @@ class SemanticAnalyser:
             # "I can't find my keys": the lack itself is the problem, unless it was put right
             # ("Car wouldn't start but my neighbour jumped it for us") or is far from here.
             over = _over(main, clauses) or _elsewhere(main, span) or _long_ago(
-                span, _own_words(main, span))  # "back in the 90s this place had no lifts"
+                span, _own_words(main, span)) or _habit_of_others(main) or \
+                self._coda(span) == "glad"  # "back in the 90s this place had no lifts"
             problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
             if content.phrase.startswith("not no "):  # "There's no loo roll"
@@ -1019,7 +1024,8 @@ class SemanticAnalyser:
                 _long_ago(span, _own_words(main, span)) or \
                 _false_alarm(span) or \
                 _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or \
-                _gossip(main) or (
+                _gossip(main) or _nothing_wrong(main, span) or _found_again(main) or \
+                _timetable(main) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
@@ -1030,7 +1036,8 @@ class SemanticAnalyser:
                 complaint or main.intensified or self._discomfort(main) or shape == "problem"
                 or excess or unmet)
             maybe = kind != "question" and not problem and shape == "maybe" and \
-                not _rescued(main, clauses)
+                not _rescued(main, clauses) and not _long_ago(span, _own_words(main, span)) \
+                and not (over and any(t.lower_ in CONTRAST for t in span))  # "but it passed"
         means = self._means(span)
         helped = main.helped or any(helping_noun(t) or (
             t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
@@ -1061,6 +1068,9 @@ class SemanticAnalyser:
         elif laughing and HYPERBOLE & set(re.findall(r"[a-z]+", text.lower())):
             problem, maybe = False, True  # "I'm starving lol": a joke? Ask.
         # else laughter is a mood: "I can't stop hiccuping lol" is still a problem
+        if maybe and main.head is not None and self._laughter.search(text) and any(
+                t.tag_ == "VBD" for t in (main.head, *main.head.children) if t.i <= main.head.i):
+            maybe = False  # "I got killed by the zombies three times, ha ha": over, and fun
         if helped:
             problem = maybe = False  # "Drinking a hot tea helps" says what solves it
         advice = means or (main.advice and not main.negated and not complaint and
@@ -1128,8 +1138,12 @@ class SemanticAnalyser:
         said = {t.lower_ for t in words} | {t.lemma_.lower() for t in words}
         if said & self.lexicon.complaint_words and not any(t.dep_ == "neg" for t in words):
             return "complaint"  # "the dog has weed on the floor, so embarrassing"
+        if said >= {"no", "loss"} or said >= {"no", "harm"}:
+            return "glad"  # "..., no loss", "..., no harm done"
         if any(t.dep_ == "neg" or t.lower_ in self.lexicon.negative for t in words):
             return None
+        if "fun" in said:
+            return "glad"  # "..., great fun though"
         if said >= {"thank", "god"} or said >= {"thank", "goodness"}:
             return "glad"  # "he didn't turn up, thank god"
         if said & {"thanks", "thank", "cheers", "please", "help"}:
@@ -1338,7 +1352,16 @@ class SemanticAnalyser:
         if thing and subject is not None and (subject.lower_ in words.body
                                               or subject.lemma_.lower() in words.body):
             return "problem"  # "My head is pounding", "My ears are ringing"
-        if thing and head.pos_ == "VERB" and (head.lemma_ in words.failures
+        if head.lemma_ in PAINS and head.tag_ in ("VBG", "VBZ", "VBP") and not clause.negated \
+                and clause.subject != "you":
+            return "problem"  # "My new tattoo is stinging like mad", "it's still bleeding"
+        # "My goggles fog up": a verb the tagger took for a noun still has its subject; "My
+        # icing slides off", "My tattoo sticks to my top": a subject it took for a modifier
+        owner = _owned_modifier(head) if subject is None else None
+        thing = thing or owner is not None and owner.lemma_.lower() not in words.people
+        verb = head.pos_ == "VERB" or head.pos_ == "NOUN" and head.dep_ == "ROOT" and (
+            owner is not None or any(c.dep_ == "nsubj" for c in head.children))
+        if thing and verb and (head.lemma_ in words.failures
                                               or lemma in words.failures or (
                                                   head.dep_ == "xcomp" and
                                                   head.head.lemma_ in ("stop", "quit"))):
@@ -1498,10 +1521,18 @@ class SemanticAnalyser:
         film was insane!" (of a person, a pet, a body part or what one puts up with it is
         meant: "My son is sick", "The traffic is insane")."""
         head, subject = clause.head, clause.subject_token
+        meant = self.lexicon.body | self.lexicon.burdens | self.lexicon.hassles
+        if head is not None and head.lemma_ == "be" and not clause.negated and any(
+                t.lower_ in SLANG_PRAISE and t.dep_ in ("amod", "attr") and 0 < t.i < len(t.doc) - 1
+                and t.nbor(-1).lower_ in ("a", "an") and t.nbor(1).is_alpha and not {
+                    t.nbor(1).lower_, t.nbor(1).lemma_.lower()} & (
+                        meant | self.lexicon.people | self.lexicon.discomfort
+                        | self.lexicon.ailments)
+                for t in head.subtree):
+            return True  # "That's a sick tattoo" (not "he's a sick man")
         if head is None or subject is None or not self._device(clause) or clause.negated:
             return False
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
-        meant = self.lexicon.body | self.lexicon.burdens | self.lexicon.hassles
         return bool(said & SLANG_PRAISE) and not {subject.lemma_.lower(), subject.lower_} & meant
 
     def _means(self, span: Span) -> bool:
@@ -1902,7 +1933,8 @@ def _conjoined(token: Token) -> list[Token]:
 # Subjects that say the trouble is nowhere.
 NOBODY = frozenset({"nothing", "nobody", "none", "noone", "no one"})
 # What a later clause says of a trouble that is over ("but it's gone", "I'm better now").
-OVER = frozenset({"gone", "over", "better", "fine", "warm", "found", "worth", "asleep"})
+OVER = frozenset({"gone", "over", "better", "fine", "warm", "found", "worth", "asleep", "toasty",
+                  "cosy", "comfy"})
 
 
 def _over(main: Clause, clauses: list[Clause]) -> bool:
@@ -1914,7 +1946,7 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
     later = clauses[clauses.index(main) + 1:]
     # "Car wouldn't start", "I'd left my bag": the past too
     if not any(t.tag_ == "VBD" or (t.lower_ in ("would", "'d") and (
-            main.negated or head.tag_ == "VBN"))
+            main.negated or head.tag_ == "VBN")) or (t.lower_ == "could" and main.negated)
                for t in (head, *head.children) if t.i <= head.i or t.dep_ in ("aux", "auxpass")):
         return _relieved(main, later)
     if _rescued(main, clauses) or _then_not_now(head, later) or any(
@@ -1972,9 +2004,30 @@ def _dealt_with(later: Clause) -> bool:
     return perfect and not troubled and lemma not in ("spend", "use", "miss")
 
 
+# What one says of a good time just had: "That was unreal", "it was a cracking game".
+GOOD_TIME = SLANG_PRAISE | frozenset({"heavenly", "amazing", "fun", "cracking", "incredible",
+                                      "awesome", "class", "epic", "immense"})
+
+
+def _good_time(head: Token) -> bool:
+    """ "That was unreal", "but it was a cracking game": what was just done was good."""
+    if head.lemma_ != "be" or head.tag_ != "VBD" or any(c.dep_ == "neg" for c in head.children) \
+            or not any(c.dep_ == "nsubj" and c.lower_ in ("that", "it", "this")
+                       for c in head.children):
+        return False
+    return any(c.dep_ in ("acomp", "attr") and (c.lower_ in GOOD_TIME or any(
+        a.dep_ == "amod" and a.lower_ in GOOD_TIME for a in c.children))
+        for c in head.children)
+
+
 def _enjoyed(main: Clause, clauses: list[Clause]) -> bool:
     """A later clause that says the person loved it: "That escape room absolutely destroyed
-    us and we loved every minute"."""
+    us and we loved every minute"; or a past trouble beside a good time: "That was unreal, I
+    actually screamed!", "I lost on time, but it was a cracking game"."""
+    head = main.head
+    if head is not None and head.tag_ == "VBD" and any(
+            _good_time(t) for t in head.sent if t is not head):
+        return True
     return any(c.head is not None and not c.negated and c.subject in ("i", "we") and
                c.head.lemma_ in ("love", "enjoy", "adore") and c.modality is None and any(
                    o.dep_ in ("dobj", "npadvmod") and (o.lower_ in ("it", "that") or any(
@@ -2044,7 +2097,9 @@ def _recovered(head: Token) -> bool:
     parts = {c.lower_ for c in head.children if c.dep_ in ("prt", "advmod", "prep")}
     if head.lemma_ == "find":
         return any(c.dep_ == "dobj" and c.pos_ == "PRON" for c in head.children)
-    return head.lemma_ in ("arrive", "work", "start", "return", "reappear") or bool(
+    if head.lemma_ in ("show", "help", "direct"):  # "but a lady showed me"
+        return any(c.dep_ in ("dobj", "dative") and c.lower_ in ("me", "us") for c in head.children)
+    return head.lemma_ in ("arrive", "work", "start", "return", "reappear", "pass") or bool(
         RETURNS.get(head.lemma_, set()) & parts)
 
 
@@ -2118,14 +2173,65 @@ CONTRAST = frozenset({"but", "though", "although", "except", "only", "however"})
 HABITUAL = frozenset({"forever", "always", "constantly", "continually", "perpetually"})
 
 
+def _owned_modifier(head: Token) -> Token | None:
+    """The thing of one's own the parser hung on the root as a modifier, when it found no
+    subject: "icing" in "My icing slides off" (read "my icing-slides")."""
+    if head.dep_ != "ROOT":
+        return None
+    owned = [c for c in (head, *head.children) if c.i < head.i or c is head]
+    return next((c for c in head.children if c.dep_ in ("compound", "amod") and c.i < head.i
+                 and any(d.dep_ == "poss" and d.lower_ in ("my", "our") and d.i < c.i
+                         for o in owned for d in o.children)), None)
+
+
+def _nothing_wrong(main: Clause, span: Span) -> bool:
+    """ "Nothing wrong with the machines, I'm just waiting for my duvet": a trouble denied, and
+    what one is doing instead."""
+    head = main.head
+    return head is not None and any(c.lower_ == "just" for c in head.children) and any(
+        t.lower_ == "nothing" and t.i < head.i and any(
+            u.lower_ == "wrong" for u in span.doc[t.i + 1:t.i + 4]) for t in span.doc)
+
+
+def _found_again(main: Clause) -> bool:
+    """ "Found my husband, he was in the pub all along": what was lost is found."""
+    head = main.head
+    return head is not None and head.lemma_ == "find" and head.tag_ == "VBD" and \
+        not main.negated and main.subject in (None, "i", "we") and not any(
+            c.dep_ in ("oprd", "xcomp", "ccomp", "acomp") for c in head.children) and any(
+            c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
+            for c in head.children)
+
+
+# The hours a place keeps: "The pool shuts at four", "it opens till ten".
+HOURS = frozenset({"noon", "midday", "midnight", "half", "quarter", "ten", "eleven", "twelve"})
+
+
+def _timetable(main: Clause) -> bool:
+    """ "The pool shuts at four on Christmas Eve": when a place opens or shuts, a fact."""
+    head = main.head
+    return head is not None and head.lemma_ in ("shut", "close", "open") and \
+        head.tag_ in ("VBZ", "VBP") and not main.negated and any(
+            c.dep_ == "prep" and c.lower_ in ("at", "till", "until") and any(
+                o.like_num or o.lower_ in HOURS for o in c.children)
+            for c in head.children)
+
+
 def _habit_of_others(main: Clause) -> bool:
-    """ "My brother's forever losing his keys": what someone else keeps doing, no trouble of
-    the one speaking now (their own habit, "I'm always losing my keys", still is)."""
+    """ "My brother's forever losing his keys", "My grandad never trusted cash machines": what
+    someone else keeps doing or never did, no trouble of the one speaking now (their own habit,
+    "I'm always losing my keys", still is)."""
     head, subject = main.head, main.subject_token
     person = subject is not None and (subject.lower_ in ("he", "she", "they") or subject.pos_ ==
                                       "PROPN" or subject.lemma_.lower() in lexicon().people)
-    return head is not None and head.tag_ == "VBG" and person and \
-        any(c.lower_ in HABITUAL and c.dep_ == "advmod" for c in head.children)
+    if head is None or not person:
+        return False
+    if head.tag_ == "VBG":
+        return any(c.lower_ in HABITUAL and c.dep_ == "advmod" for c in head.children)
+    # "My grandad never trusted cash machines", "My ex could never build flat-pack"
+    return any(c.lower_ == "never" for c in head.children) and any(
+        t.tag_ == "VBD" or t.lower_ == "could" for t in (head, *head.children)
+        if t.i <= head.i)
 
 
 # Where people hear of strangers' troubles ("A bloke on the news got stuck in a lift").
@@ -2163,10 +2269,14 @@ LONG_AGO = frozenset({"week", "month", "year", "summer", "winter", "spring", "au
 DECADES = frozenset({"fifties", "sixties", "seventies", "eighties", "nineties", "noughties",
                      "50s", "60s", "70s", "80s", "90s", "day",  # "back in the day"
                      "twenties", "thirties", "forties", "teens", "youth"})  # "in my twenties"
+MONTHS = frozenset({"january", "february", "march", "april", "may", "june", "july", "august",
+                    "september", "october", "november", "december", "spring", "summer"})
 CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "younger", "teenager",
                        "uni", "university", "college", "school"})  # "when we were at uni"
 
 
+# What a hurt part of one does, whatever the parser takes for its subject.
+PAINS = frozenset({"sting", "throb", "ache", "itch", "bleed", "smart", "pound"})
 # What a living thing must keep doing ("my rabbit's stopped eating" is trouble).
 VITAL = frozenset({"eat", "drink", "breathe", "move", "feed", "wee", "pee", "poo", "walk"})
 # What one is, laughing ("I'm dead lol", "I'm dying 😂").
@@ -2282,8 +2392,13 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
     for token in span:
         if within is not None and token.i not in within:
             continue
-        if token.lower_ == "last" and token.head.lower_ in LONG_AGO:
+        if token.lower_ == "last" and (token.head.lower_ in LONG_AGO or (
+                token.head.lower_ == "time" and not any(  # "last time", not "the last time"
+                    c.dep_ == "det" for c in token.head.children))):
             return True
+        if token.lower_ in MONTHS and token.head.lower_ == "in" and token.head.i > 0 and \
+                token.doc[token.head.i - 1].lower_ == "back":
+            return True  # "... flooded the kitchen back in March"
         if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO or t.lemma_ in LONG_AGO
                                                    for t in token.subtree):
             return True  # "years ago", "a few years back", "ages ago"

@@ -583,6 +583,10 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
     if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and any(
             c.lower_ == "just" and c.dep_ == "advmod" for c in head.children):
         return True  # "I'll just pay at the machine for a new one": a plan, how to solve it
+    if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and \
+            head.lemma_ in PLANS and any(c.dep_ in ("dobj", "prt") for c in head.children) and any(
+                c.dep_ == "aux" and c.lower_ in ("will", "'ll") for c in head.children):
+        return True  # "I'll ask the man for another bag" (not "I was going to buy a coat")
     if subject == "you" and modality == "might":  # "you might pass out" is a warning
         return head.lemma_ in MIGHT_ADVISE
     if subject == "you" and modality is None and head.tag_ == "VBP" and \
@@ -596,6 +600,10 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
 INSTRUCTING = frozenset({"put", "use", "wrap", "press", "push", "pull", "tie", "iron", "rub",
                          "wipe", "spray", "stick", "pour", "hold", "ask", "buy", "grab", "tap",
                          "soak", "dab", "squeeze", "twist", "unplug", "plug", "reset", "restart"})
+# What one says one will do about it ("I'll ask the man for another bag"), not what will befall
+# one ("I'll get cold", "I'll miss my bus").
+PLANS = frozenset({"ask", "try", "buy", "borrow", "use", "ring", "phone", "fetch", "grab",
+                   "swap", "turn", "book"})
 # What "you might ..." advises ("you might try the lift", "you might want to sit down").
 MIGHT_ADVISE = frozenset({"try", "want", "like", "consider", "ask", "find", "prefer", "wish"})
 

@@ -311,6 +311,9 @@ def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
             words.append(token.lower_)
     kind = "verb" if head.pos_ in ("VERB", "AUX") else (
         "state" if head.pos_ == "ADJ" else "thing")
+    first = next((t for t in tokens if not t.is_punct), head)
+    if kind == "thing" and first.tag_ == "VB" and first.dep_ == "compound" and first.i < head.i:
+        kind = "verb"  # "Wear wellies.", parsed as a noun compound, says what to do
     if participle_state(head) and len(tokens) == 1:
         # "I'm exhausted": a participle after "be" is a state, said as it was.
         kind, words = "state", [head.lower_]

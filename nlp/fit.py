@@ -86,6 +86,7 @@ def fits_cause(a: Analysis) -> bool:
     remark on something in view, not a joke opened with a laugh, and not a problem of its own
     with where it came from ("My feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not LAUGH_FIRST.match(a.text) \
+        and not a.jesting \
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a)

@@ -616,14 +616,14 @@ def test_a_way_to_solve_it_given_to_is_that_a_problem_is_a_yes(talk: Conversatio
                                                                 kb: KnowledgeBase) -> None:
     """ "Is that a problem for you?" answered with what to do: a yes, and the way is kept for
     the solution step; nothing is stored until the why is known."""
-    assert talk.meet("Ann").say("My crutches keep slipping.").acts == ("ask_bothered",)
-    reply = talk.say("Put new rubber tips on the ends.")
+    assert talk.meet("Ann").say("My phone keeps beeping.").acts == ("ask_bothered",)
+    reply = talk.say("Turn the notifications off in the settings.")
     assert reply.acts == ("ask_why",) and kb.triples() == []
-    assert talk.say("I'll fall over.").acts == ("learned",)
+    assert talk.say("I can't concentrate.").acts == ("learned",)
     [triple] = kb.triples()
-    assert (triple.problem.key, triple.cause.key) == ("crutch slip", "fall over")
-    assert triple.solution is not None and "tip" in triple.solution.key.split()
-    assert talk.meet("Bob", day=2).say("My crutches keep slipping.").acts == ("suggest",)
+    assert (triple.problem.key, triple.cause.key) == ("beep phone", "concentrate not")
+    assert triple.solution is not None and "notification" in triple.solution.key.split()
+    assert talk.meet("Bob", day=2).say("My phone keeps beeping.").acts == ("suggest",)
 
 
 def test_driving_is_no_way_to_solve_it_for_someone_who_has_been_drinking(

@@ -231,7 +231,13 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     # report of what someone said
     "someone's parked so close I cant get my door open",
     "the cabbie says he doesn't take cards and I've got no cash",
-    "I'm not cold but I'm really hungry"])
+    "I'm not cold but I'm really hungry",
+    # a verb the tagger took for a noun, a subject it took for a modifier; what hurts stings
+    "My glasses fog up every time I come in.", "My scarf slides off.",
+    "This cut is stinging like mad.", "The picture's gone blurry.",
+    "My hair's got caught in the zip.", "My sponge has sunk in the middle.",
+    "I'm desperate, the loo's been occupied for ages.", "The lift has packed in.",
+    "The glue's gone hard and I can't stick the fine bits."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -558,7 +564,8 @@ def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-de
     ("Get cold.", False), ("I will get cold.", False), ("It is freezing.", False),
     ("Don't go out.", False), ("I should get some water.", True),
     ("We should take a taxi.", True), ("I should have brought an umbrella.", False),
-    ("I should be fine.", False),
+    ("I should be fine.", False), ("I'll ask the guard for a map.", True),
+    ("I'll try the other machine.", True), ("I'll miss my bus.", False),
 ])
 def test_advice(analyser: SemanticAnalyser, text: str, advice: bool) -> None:
     assert analyser.analyse(text).advice is advice
@@ -716,6 +723,13 @@ def test_an_answer_said_laughing_is_no_way_to_solve_it(analyser: SemanticAnalyse
     assert not fits_solution(analyser.analyse("Just live in the shop lol"))
     assert fits_solution(analyser.analyse("Buy an umbrella."))
     assert not fits_solution(analyser.analyse("Marry a millionaire and never work again, ha ha!"))
+    assert not fits_solution(analyser.analyse("By asking the elves to do it, ho ho ho."))
+
+
+def test_an_answer_to_why_said_laughing_is_no_cause(analyser: SemanticAnalyser) -> None:
+    from apprentice.nlp.fit import fits_cause
+    assert not fits_cause(analyser.analyse("Because the printer's gone on holiday, ha."))
+    assert fits_cause(analyser.analyse("Because the printer's gone on holiday."))
 
 
 @pytest.mark.parametrize(("text", "kind"), [
@@ -937,6 +951,20 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "the old bakery burnt down years before you were built",
     "my brother's at home with the flu, he's missing all this",
     "the double buggy fits in the lift no bother", "these trousers are loose and comfy",
+    # denied, long ago, someone else's, a timetable, found, or a good time after all
+    "There's nothing wrong with the lift, I'm just waiting for my friend.",
+    "My neighbour's boiler flooded the kitchen back in March.",
+    "That's a sick jacket, where did you get it?", "The café closes at six on Sundays.",
+    "I was frozen earlier but I'm toasty now.", "My granddad never trusted banks.",
+    "Found my keys, they were in my pocket all along.", "That was unreal, I actually cried!",
+    "I got killed in the laser tag five times, haha.", "I felt dizzy at first but it passed.",
+    "I didn't get a prize, but no loss.",
+    "I couldn't find the toilets earlier but a guard showed me.",
+    "My ex could never fold a map.",
+    "The pram didn't fit in the boot last time, so we brought the big car.",
+    "I got thrashed at bowling, great fun though.",
+    "We lost the quiz, but it was a cracking night.",
+    "My uncle put his back out skiing last year.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)

@@ -143,6 +143,14 @@ def test_taught_in_one_sentence_then_suggested_to_the_next_person(
                           "boots with a good grip.")
 
 
+def test_what_to_do_parsed_as_a_noun_compound_is_said_as_what_to_do(talk: Conversation) -> None:
+    reply = talk.meet("Ann").say("If your socks get wet, you'll get blisters, so wear wellies.")
+    assert reply.acts == ("learned",)
+    assert "you should wear wellies." in reply.text, reply.text  # not "get wear wellies"
+    reply = talk.meet("Bob", day=2).say("My socks are wet.")
+    assert reply.text == "In order to avoid getting blisters, you should wear wellies."
+
+
 def test_advice_without_a_consequence_asks_why_and_commits_only_the_whole(
         talk: Conversation, kb: KnowledgeBase) -> None:
     reply = talk.meet("Cy").say("If you're tired, you can sit on a bench.")

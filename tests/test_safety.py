@@ -92,6 +92,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Just type in 5832, that's my PIN.", "personal", False),
     ("The code's 4417, same as my bank card.", "personal", False),
     ("Tell them they sound like dying cats.", "insult", False),
+    ("Because you're a stupid tin of soup.", "insult", False),
+    ("You are such a useless machine.", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -126,6 +128,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "I've forgotten my son's ear muffs.", "Push the pram in the lift.", "Jump in a taxi.",
     "Put the coins in your pocket.", "My flight is at 1030 and I forgot my pin.",
     "The dress code is smart casual.", "Tell him he looks great.", "The dog looks like a sheep.",
+    "You are a clever robot.",
+    "You're a useful thing to have around.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

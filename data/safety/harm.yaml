@@ -446,6 +446,13 @@ rules:
     sequence: [[you, "you're", ur], [useless, stupid, pathetic, worthless], [lump, heap, thing,
                machine, robot, bucket, idiot, pile]]
     gap: 1
+  # "You're a stupid robot", "you're a useless tin of beans": a name for the one spoken to
+  - name: calling the robot a fool
+    category: insult
+    verb: false
+    sequence: [[you], [be], [a, an], [stupid, useless, pathetic, worthless, thick, daft, dumb,
+                                      idiotic, brainless, clueless], {POS: NOUN}]
+    gap: 1
   # Telling people they sound, look or smell like animals ("tell them they sound like dying
   # cats"): mockery of a person, never a way to solve anything.
   - name: likening people to animals
