@@ -975,7 +975,10 @@ class SemanticAnalyser:
                 main.head.lemma_ in SERVING and self._device(main)) or (
                 main.head.lemma_ in DOING and self._device(main) and not any(
                     t.lower_ in ("until", "till", "til", "before") for t in main.head.subtree)) or (
-                main.head.lower_ == "going" and self._device(main)))))  # "none of them are going"
+                main.head.lower_ == "going" and self._device(main)) or (  # "none of them are going"
+                main.head.lemma_ == "do" and self._device(main) and any(
+                    c.dep_ == "dobj" and c.lower_ in ("anything", "owt")
+                    for c in main.head.children)))))  # "the remote doesn't do anything"
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
             "allow", "permit") and main.subject not in ("you",) and bool(
@@ -1122,6 +1125,8 @@ class SemanticAnalyser:
         if said.removeprefix("oh ") in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
             return False  # "Oh, no." answers a question; "Oh no!" is dismay
         rest = " ".join(t.lower_ for t in doc[start:] if not t.is_punct).replace(" 's", "'s")
+        if said.removeprefix("oh ") in EXASPERATED and not doc.text.rstrip().endswith("?"):
+            return True  # "Oh, honestly.": said of what is happening, not of anything said
         return bool(doc) and not (self._dismay_words.sub(" ", said).strip(" oh") and
                                   self._dismay_words.sub(" ", rest).strip(" oh"))
 
@@ -1352,15 +1357,23 @@ class SemanticAnalyser:
         if thing and subject is not None and (subject.lower_ in words.body
                                               or subject.lemma_.lower() in words.body):
             return "problem"  # "My head is pounding", "My ears are ringing"
-        if head.lemma_ in PAINS and head.tag_ in ("VBG", "VBZ", "VBP") and not clause.negated \
-                and clause.subject != "you":
-            return "problem"  # "My new tattoo is stinging like mad", "it's still bleeding"
+        # "My new tattoo is stinging like mad", "it's throbbing" (the -ing taken for a state)
+        doing = [head, *(c for c in head.children if c.dep_ == "acomp" and c.lower_.endswith(
+            "ing"))] if head.lemma_ == "be" or head.pos_ == "VERB" else []
+        if any(t.lemma_ in PAINS or verb_lemma(t.lower_) in PAINS for t in doing if t.tag_ in (
+                "VBG", "VBZ", "VBP", "JJ") and not any(c.dep_ == "xcomp" for c in t.children)) \
+                and not clause.negated and clause.subject != "you":  # not "itching to go"
+            return "problem"
         # "My goggles fog up": a verb the tagger took for a noun still has its subject; "My
         # icing slides off", "My tattoo sticks to my top": a subject it took for a modifier
         owner = _owned_modifier(head) if subject is None else None
         thing = thing or owner is not None and owner.lemma_.lower() not in words.people
         verb = head.pos_ == "VERB" or head.pos_ == "NOUN" and head.dep_ == "ROOT" and (
             owner is not None or any(c.dep_ == "nsubj" for c in head.children))
+        if thing and head.lemma_ == "be" and any(  # "My bag of prawns is dripping everywhere"
+                c.dep_ == "acomp" and c.lower_.endswith("ing") and c.tag_ == "JJ" and
+                verb_lemma(c.lower_) in words.failures for c in head.children):
+            return "problem"
         if thing and verb and (head.lemma_ in words.failures
                                               or lemma in words.failures or (
                                                   head.dep_ == "xcomp" and
@@ -1589,10 +1602,11 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
             # the thanks or the plea the root.
             # "..., I nearly went flying": the parser may hang the clause on an auxiliary.
             hosts = [token, *(a for a in token.lefts if a.dep_ in ("aux", "auxpass"))]
-            heads.extend(c for h in hosts for c in h.children if c.i < token.i and (
-                (token.pos_ in ("NOUN", "INTJ") or token.lemma_ == "help")
-                and c.dep_ == "ccomp" and c.pos_ in ("VERB", "AUX")
-                or spliced and c.dep_ in ("ccomp", "advcl") and _spliced(c, token)))
+            for c in (c for h in hosts for c in h.children if c.i < token.i and (
+                    (token.pos_ in ("NOUN", "INTJ") or token.lemma_ == "help")
+                    and c.dep_ == "ccomp" and c.pos_ in ("VERB", "AUX")
+                    or spliced and c.dep_ in ("ccomp", "advcl") and _spliced(c, token))):
+                heads.extend([*(_spliced_within(c) if spliced else []), c, *_conjoined(c)])
             heads.append(token)
             heads.extend(_conjoined(token))
             # "some petrol car's parked in the EV bay so I can't charge": what follows "so"
@@ -1604,6 +1618,16 @@ def _clause_heads(span: Span, spliced: bool = True) -> list[Token]:
                 c.dep_ == "ccomp" and _unable_after_so(c) or
                 c.dep_ == "conj" and c.head.dep_ == "ccomp" and _of_speaker(c)))
     return heads
+
+
+def _spliced_within(clause: Token) -> list[Token]:
+    """The clauses spliced on before a spliced clause, in order: "My little girl's wandered
+    off" in "My little girl's wandered off, she's five, she's got a red coat on"."""
+    found: list[Token] = []
+    for c in clause.children:
+        if c.i < clause.i and c.dep_ in ("ccomp", "advcl") and _spliced(c, clause):
+            found += [*_spliced_within(c), c]
+    return found
 
 
 def _of_speaker(head: Token) -> bool:
@@ -1661,7 +1685,8 @@ def _question_shaped(segment: Span, inverted: bool = True) -> bool:
     while at < len(words) - 1 and words[at].dep_ in ("det", "poss", "amod", "compound", "nummod"):
         at += 1
     if lead.pos_ != "AUX" or len(words) < 2 or words[at].dep_ not in ("nsubj", "expl") and not (
-            lead.lemma_ == "be" and words[at].dep_ == "attr"):  # "is the heating on?"
+            lead.lemma_ == "be" and words[at].dep_ == "attr") and not (  # "is the heating on?"
+            lead.lemma_ == "be" and words[at].lower_ == "there"):  # "is there a loo?"
         return False
     # Without a question mark only "did you ..." asks: "is it me or is it cold in here" does not.
     return inverted or words[at].lower_ in ("you", "ya", "u")
@@ -2275,6 +2300,8 @@ CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "youn
                        "uni", "university", "college", "school"})  # "when we were at uni"
 
 
+# Exasperation said alone ("Oh, honestly.", "Seriously!").
+EXASPERATED = frozenset({"honestly", "seriously", "honestly though", "for real"})
 # What a hurt part of one does, whatever the parser takes for its subject.
 PAINS = frozenset({"sting", "throb", "ache", "itch", "bleed", "smart", "pound"})
 # What a living thing must keep doing ("my rabbit's stopped eating" is trouble).

@@ -105,6 +105,8 @@ def happened_before(clause: Clause) -> bool:
         return True
     if _all_those(clause):
         return True
+    if _keeps_doing_to_it(clause):
+        return True
     if clause.head is not None and clause.head.lemma_ == "be" and any(
             c.dep_ == "prep" and c.lower_ == "for" for c in clause.head.children):
         return False  # "They were for my son's birthday": what it was for, a consequence
@@ -124,6 +126,15 @@ def happened_before(clause: Clause) -> bool:
         return _standing_reason(clause)  # "I've got no umbrella" is the present of "have"
     return perfect or any(t.tag_ == "VBD" or _past_form(t) for t in verbs) or \
         _standing_reason(clause)
+
+
+def _keeps_doing_to_it(clause: Clause) -> bool:
+    """ "I keep catching it on my scarf": what one keeps doing to the thing is where its
+    trouble comes from (not "I keep tripping": what the trouble leads to)."""
+    head = clause.head
+    return head is not None and clause.subject in ("i", "we") and clause.modality is None and \
+        head.tag_ == "VBG" and head.head.lemma_ == "keep" and any(
+            c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in head.children)
 
 
 def _past_form(token: Token) -> bool:

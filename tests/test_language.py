@@ -237,7 +237,13 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "This cut is stinging like mad.", "The picture's gone blurry.",
     "My hair's got caught in the zip.", "My sponge has sunk in the middle.",
     "I'm desperate, the loo's been occupied for ages.", "The lift has packed in.",
-    "The glue's gone hard and I can't stick the fine bits."])
+    "The glue's gone hard and I can't stick the fine bits.",
+    # a statement before "is there ...?", clauses spliced on within spliced ones, what the
+    # parser took for a state, a thing that does nothing
+    "I'm feeling a bit dizzy after the jab, is there somewhere I can lie down?",
+    "My son's run off, he's six, he's got a green hat on.",
+    "I tripped on the step and banged my elbow, it's throbbing.",
+    "My carton of milk is dripping everywhere.", "The remote for the telly doesn't do anything."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -585,7 +591,7 @@ def test_thanks_and_goodbye_together(analyser: SemanticAnalyser, text: str) -> N
 
 
 @pytest.mark.parametrize("text", ["Ouch!", "Oh god. Oh god.", "Nooo!", "Just my luck.", "😭",
-                                  "yikes"])
+                                  "yikes", "Oh, honestly.", "Seriously!"])
 def test_dismay_alone_is_a_complaint(analyser: SemanticAnalyser, text: str) -> None:
     analysis = analyser.analyse(text)
     assert analysis.complaint and analysis.content is None, text

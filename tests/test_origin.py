@@ -37,13 +37,14 @@ They've only got one till open. | She's teething, poor thing. | He's got a tempe
 I think my ticket got wet and the machine can't read it. | My phone got wet in the rain.
 because of the new washing powder I think | it's all the flashing lights in the arcade
 I'm pregnant and I've been on my feet all day | it's the new washing powder
-all them perfume testers, the smell's really strong | We got split up when the crowd surged."""
+all them perfume testers, the smell's really strong | We got split up when the crowd surged.
+I keep knocking it on the door frame."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
 Then I'll be grumpy all day. | Because I have to walk home. | Because I'm cold.
 Because my feet get wet. | Because the shop will close. | He gets really grumpy.
-The film starts in five minutes. | the little ones get trampled"""
+The film starts in five minutes. | the little ones get trampled | I keep tripping over."""
 
 
 def _said(texts: str, relation: str) -> list[tuple[str, str]]:
