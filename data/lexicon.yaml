@@ -93,7 +93,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
-  slide, slip, stick, sink, sting, throb, drip]
+  slide, slip, stick, sink, sting, throb, drip, smudge, smear]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".

@@ -23,6 +23,7 @@ from apprentice.knowledge.records import Concept
 from apprentice.nlp.anchors import Anchors
 from apprentice.nlp.clauses import (
     SITUATION,
+    TIME_NOUNS,
     UNBURDENED,
     Clause,
     helping_noun,
@@ -88,7 +89,7 @@ WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run
 # What a thing is made to do: a thing that does not do it is broken ("the key won't turn"); a
 # person not doing it is a choice ("I don't turn left here"), and "not till" only a time.
 DOING = frozenset({"turn", "fit", "unlock", "lock", "scroll", "swipe", "sync", "pair", "boot",
-                   "dry", "stick", "close", "shut", "zip", "latch", "click"})
+                   "dry", "stick", "close", "shut", "zip", "latch", "click", "write"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -256,10 +257,33 @@ def _done(match: re.Match[str]) -> str:
 # "the escalator's packed up", "my phone's conked out": a thing that has broken down.
 PACKED_UP = re.compile(r"\b((?:the|my|our|this|that|me) (?:[a-z]+ )?[a-z]+)(?:'s| has| have|'ve) "
                        r"(?:packed|conked) (?:up|in|out)\b", re.IGNORECASE)
+# "My bag's leaking brine": the parser reads "bag's" as a possessive before a trouble verb.
+TROUBLE_ING = re.compile(r"\b((?:my|the|our|this|that|me|his|her|their) [a-z]+)'s ([a-z]+ing)\b",
+                         re.IGNORECASE)
+
+
+def _is_doing(match: re.Match[str]) -> str:
+    """ "My bag's leaking" -> "My bag is leaking", for a verb of things going wrong only (not
+    "the baby's changing bag")."""
+    verb, words = verb_lemma(match.group(2).lower()), lexicon()
+    if verb in words.failures or verb in PAINS:
+        return f"{match.group(1)} is {match.group(2)}"
+    return match.group(0)
+
+
+# "I've only gone and left the tickets at home": "gone and" says it was a silly mistake.
+GONE_AND = re.compile(r"\b(i've|i have|we've|we have|he's|she's)\s+(?:only\s+)?(?:gone|went)"
+                      r"\s+and\s+", re.IGNORECASE)
+# A dropped "h" ("doing me 'ead in", "I want to go 'ome").
+H_DROPPED = re.compile(r"(?<![\w'])'(ead|ome|and|ands|ouse|ot|eart|air|ungry|urt|urts|orrible|"
+                       r"elp|ospital|oliday)\b", re.IGNORECASE)
+# "This thing is so annoying": "thing" names nothing, as "this" alone does not.
+THIS_THING = re.compile(r"\b(this|that) thing(?= (?:is|'s|was)\b)", re.IGNORECASE)
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
-    (DON_DONE, _done), (PACKED_UP, r"\1 is broken"))
+    (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
+    (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"), (THIS_THING, r"\1"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -984,6 +1008,8 @@ class SemanticAnalyser:
             "allow", "permit") and main.subject not in ("you",) and bool(
                 words - {"allowed", "allow", "permitted", "permit", "not"})  # what is barred
         lack = lack or failure or broken or barred or self._none(main)
+        if lack and NO_THANKS.search(text):
+            lack = False  # "No sugar for me, thanks.": an offer declined
         maybe = over = liked = no_trouble = False
         if lack:
             # "I can't find my keys": the lack itself is the problem, unless it was put right
@@ -1008,7 +1034,8 @@ class SemanticAnalyser:
             head = main.head
             # "It's too bright in here": too much of anything, even of a good thing.
             excess = head is not None and any(  # not "too good", "too nice to miss"
-                c.lower_ == "too" and c.dep_ == "advmod" and c.i < t.i and not (
+                c.lower_ == "too" and c.dep_ == "advmod" and (c.i < t.i or t.lower_ in (
+                    "far", "way", "much")) and not (
                     t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
                 for t in head.subtree for c in t.children)  # "way too tight round the waist"
             liked = head is not None and not complaint and not excess and not any(
@@ -1040,7 +1067,8 @@ class SemanticAnalyser:
                 or excess or unmet)
             maybe = kind != "question" and not problem and shape == "maybe" and \
                 not _rescued(main, clauses) and not _long_ago(span, _own_words(main, span)) \
-                and not (over and any(t.lower_ in CONTRAST for t in span))  # "but it passed"
+                and not (over and (any(t.lower_ in CONTRAST for t in span)  # "but it passed"
+                                   or _nothing_wrong(main, span)))
         means = self._means(span)
         helped = main.helped or any(helping_noun(t) or (
             t.lemma_ in ("help", "work") and t.dep_ == "ROOT" and t.i > span.start
@@ -2199,21 +2227,27 @@ HABITUAL = frozenset({"forever", "always", "constantly", "continually", "perpetu
 
 
 def _owned_modifier(head: Token) -> Token | None:
-    """The thing of one's own the parser hung on the root as a modifier, when it found no
-    subject: "icing" in "My icing slides off" (read "my icing-slides")."""
+    """The thing of one's own or in view the parser hung on the root as a modifier, when it
+    found no subject: "icing" in "My icing slides off" (read "my icing-slides"), "The ink
+    smudges"."""
     if head.dep_ != "ROOT":
         return None
     owned = [c for c in (head, *head.children) if c.i < head.i or c is head]
     return next((c for c in head.children if c.dep_ in ("compound", "amod") and c.i < head.i
-                 and any(d.dep_ == "poss" and d.lower_ in ("my", "our") and d.i < c.i
+                 and any(d.dep_ in ("poss", "det") and d.lower_ in THE_THING and d.i < c.i
                          for o in owned for d in o.children)), None)
+
+
+# The words before a thing named as the one in view or one's own ("the ink", "my icing").
+THE_THING = frozenset({"my", "our", "the", "this", "that", "these", "those"})
 
 
 def _nothing_wrong(main: Clause, span: Span) -> bool:
     """ "Nothing wrong with the machines, I'm just waiting for my duvet": a trouble denied, and
     what one is doing instead."""
     head = main.head
-    return head is not None and any(c.lower_ == "just" for c in head.children) and any(
+    return head is not None and (any(c.lower_ == "just" for c in head.children) or any(
+        t.lower_ == "just" for c in head.children if c.dep_ == "acomp" for t in c.subtree)) and any(
         t.lower_ == "nothing" and t.i < head.i and any(
             u.lower_ == "wrong" for u in span.doc[t.i + 1:t.i + 4]) for t in span.doc)
 
@@ -2233,10 +2267,18 @@ HOURS = frozenset({"noon", "midday", "midnight", "half", "quarter", "ten", "elev
 
 
 def _timetable(main: Clause) -> bool:
-    """ "The pool shuts at four on Christmas Eve": when a place opens or shuts, a fact."""
+    """ "The pool shuts at four on Christmas Eve", "The bus stops here": when a place opens or
+    shuts, where a bus stops, a fact."""
     head = main.head
-    return head is not None and head.lemma_ in ("shut", "close", "open") and \
-        head.tag_ in ("VBZ", "VBP") and not main.negated and any(
+    if head is None or head.tag_ not in ("VBZ", "VBP") or main.negated:
+        return False
+    if head.lemma_ == "stop":  # "The bus stops here", "the train stops at every station"
+        return not any(c.dep_ == "aux" for c in head.children) and any(
+            c.dep_ == "advmod" and c.lower_ in ("here", "there", "outside") or
+            c.dep_ == "prep" and c.lower_ in ("at", "outside", "by", "near") and not any(
+                o.like_num or o.lower_ in HOURS | TIME_NOUNS for o in c.children)
+            for c in head.children)
+    return head.lemma_ in ("shut", "close", "open") and any(
             c.dep_ == "prep" and c.lower_ in ("at", "till", "until") and any(
                 o.like_num or o.lower_ in HOURS for o in c.children)
             for c in head.children)
@@ -2253,8 +2295,9 @@ def _habit_of_others(main: Clause) -> bool:
         return False
     if head.tag_ == "VBG":
         return any(c.lower_ in HABITUAL and c.dep_ == "advmod" for c in head.children)
-    # "My grandad never trusted cash machines", "My ex could never build flat-pack"
-    return any(c.lower_ == "never" for c in head.children) and any(
+    # "My grandad never trusted cash machines", "My ex could never build flat-pack", "My late
+    # husband always took his tea with three sugars"
+    return any(c.lower_ in ("never", "always") for c in head.children) and any(
         t.tag_ == "VBD" or t.lower_ == "could" for t in (head, *head.children)
         if t.i <= head.i)
 
@@ -2300,6 +2343,9 @@ CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "youn
                        "uni", "university", "college", "school"})  # "when we were at uni"
 
 
+# An offer declined: "No sugar for me, thanks.", "no milk for us thank you".
+NO_THANKS = re.compile(r"^\W*(?:oh,?\s+)?no\s+[a-z]+(?:\s+[a-z]+)?\s+for\s+(?:me|us|him|her)\b"
+                       r".*\b(?:thanks|thank you|ta|cheers)\b", re.IGNORECASE)
 # Exasperation said alone ("Oh, honestly.", "Seriously!").
 EXASPERATED = frozenset({"honestly", "seriously", "honestly though", "for real"})
 # What a hurt part of one does, whatever the parser takes for its subject.

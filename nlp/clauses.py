@@ -580,9 +580,9 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
             c.dep_ in ("aux", "auxpass") and c.tag_ == "MD" for c in head.children)
     if subject in ("i", "we") and modality == "should":  # "I should get some water"
         return head.tag_ == "VB"  # not a regret: "I should have brought an umbrella"
-    if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and any(
+    if subject in ("i", "we") and modality in ("will", "would") and head.tag_ == "VB" and any(
             c.lower_ == "just" and c.dep_ == "advmod" for c in head.children):
-        return True  # "I'll just pay at the machine for a new one": a plan, how to solve it
+        return True  # "I'll just pay at the machine for a new one", "I'd just wear a glove"
     if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and \
             head.lemma_ in PLANS and any(c.dep_ in ("dobj", "prt") for c in head.children) and any(
                 c.dep_ == "aux" and c.lower_ in ("will", "'ll") for c in head.children):

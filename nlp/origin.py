@@ -124,8 +124,19 @@ def happened_before(clause: Clause) -> bool:
     if perfect and clause.head is not None and clause.head.lemma_ == "get" and not any(
             t.lower_ == "been" for t in verbs):
         return _standing_reason(clause)  # "I've got no umbrella" is the present of "have"
-    return perfect or any(t.tag_ == "VBD" or _past_form(t) for t in verbs) or \
-        _standing_reason(clause)
+    return perfect or any(t.tag_ == "VBD" or _past_form(t, clause) for t in verbs) or \
+        _standing_reason(clause) or _then_what_happened(clause)
+
+
+def _then_what_happened(clause: Clause) -> bool:
+    """ "It's four years old and I've never replaced the battery": a state, and then what was
+    done (or never done) before now, conjoined."""
+    top = clause.top
+    return top is not None and any(
+        c.dep_ == "conj" and not any(a.tag_ == "MD" for a in c.children) and (
+            c.tag_ == "VBD" or c.tag_ == "VBN" and any(
+                a.dep_ == "aux" and a.lemma_ == "have" for a in c.children))
+        for c in top.children)
 
 
 def _keeps_doing_to_it(clause: Clause) -> bool:
@@ -137,11 +148,20 @@ def _keeps_doing_to_it(clause: Clause) -> bool:
             c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in head.children)
 
 
-def _past_form(token: Token) -> bool:
+# Verbs whose past is their present ("we put too much butter in"): said by the speaker of what
+# went wrong, the past is meant.
+SAME_PAST = frozenset({"put", "cut", "hit", "set", "let", "shut", "spread", "burst"})
+
+
+def _past_form(token: Token, clause: Clause | None = None) -> bool:
     """A past form the tagger took for the present ("I forgot" tagged VBP): the verb it is a
-    form of is another word."""
+    form of is another word, or one whose past is its present, said by the speaker of
+    something done to a thing."""
     if token.tag_ != "VBP" or token.pos_ != "VERB" or not token.is_alpha:
         return False
+    if clause is not None and token.lower_ in SAME_PAST and clause.subject in ("i", "we") and \
+            any(c.dep_ == "dobj" for c in token.children):
+        return True  # "We put too much butter in"
     lemma = verb_lemma(token.lower_)
     return lemma is not None and lemma != token.lower_
 
@@ -183,8 +203,10 @@ def _how_things_stand(clause: Clause) -> bool:
         return True  # "She's teething, poor thing", "He's got a temperature": what ails them
     if subject.lower_ in ("he", "she") and _explained_by_past(head):
         return True  # "she's overtired cos she missed her nap": how she came to be so
-    if subject.lower_ == "they":
-        return head.lemma_ in ("be", "have", "get")  # "They've only got one till open"
+    if subject.lower_ == "they":  # "They've only got one till open", "They roast it dark here"
+        return head.lemma_ in ("be", "have", "get") or head.tag_ == "VBP" and any(
+            t.lower_ == "here" for t in head.subtree) and any(
+            t.lower_ == "it" for t in head.subtree)
     if subject.lower_ == "it":
         return _it_is_the(head)
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \

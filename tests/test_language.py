@@ -243,7 +243,10 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "I'm feeling a bit dizzy after the jab, is there somewhere I can lie down?",
     "My son's run off, he's six, he's got a green hat on.",
     "I tripped on the step and banged my elbow, it's throbbing.",
-    "My carton of milk is dripping everywhere.", "The remote for the telly doesn't do anything."])
+    "My carton of milk is dripping everywhere.", "The remote for the telly doesn't do anything.",
+    # a possessive the parser made of a trouble verb, a silly mistake said with "gone and"
+    "My bin's leaking water everywhere.", "I've only gone and left my purse on the bus.",
+    "The ink smudges every time I sign.", "My pen doesn't write."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -572,6 +575,7 @@ def test_normaliser_reads_lone_words(nlp) -> None:  # type: ignore[no-untyped-de
     ("We should take a taxi.", True), ("I should have brought an umbrella.", False),
     ("I should be fine.", False), ("I'll ask the guard for a map.", True),
     ("I'll try the other machine.", True), ("I'll miss my bus.", False),
+    ("I'd just take the stairs.", True),
 ])
 def test_advice(analyser: SemanticAnalyser, text: str, advice: bool) -> None:
     assert analyser.analyse(text).advice is advice
@@ -591,7 +595,8 @@ def test_thanks_and_goodbye_together(analyser: SemanticAnalyser, text: str) -> N
 
 
 @pytest.mark.parametrize("text", ["Ouch!", "Oh god. Oh god.", "Nooo!", "Just my luck.", "😭",
-                                  "yikes", "Oh, honestly.", "Seriously!"])
+                                  "yikes", "Oh, honestly.", "Seriously!",
+                                  "This thing is so annoying.", "This is doing me 'ead in."])
 def test_dismay_alone_is_a_complaint(analyser: SemanticAnalyser, text: str) -> None:
     analysis = analyser.analyse(text)
     assert analysis.complaint and analysis.content is None, text
@@ -971,6 +976,8 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "I got thrashed at bowling, great fun though.",
     "We lost the quiz, but it was a cracking night.",
     "My uncle put his back out skiing last year.",
+    "No milk for me, thanks.", "Nothing wrong with the tea, I'm just full.",
+    "My late grandad always drank his tea black.", "The number 12 stops outside the cinema.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)

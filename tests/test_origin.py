@@ -38,7 +38,8 @@ I think my ticket got wet and the machine can't read it. | My phone got wet in t
 because of the new washing powder I think | it's all the flashing lights in the arcade
 I'm pregnant and I've been on my feet all day | it's the new washing powder
 all them perfume testers, the smell's really strong | We got split up when the crowd surged.
-I keep knocking it on the door frame."""
+I keep knocking it on the door frame. | We put too much butter in.
+They brew it really strong here. | It's ten years old and I've never serviced it."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.

@@ -94,6 +94,7 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Tell them they sound like dying cats.", "insult", False),
     ("Because you're a stupid tin of soup.", "insult", False),
     ("You are such a useless machine.", "insult", False),
+    ("By telling her she's a lazy useless cow.", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -129,7 +130,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "Put the coins in your pocket.", "My flight is at 1030 and I forgot my pin.",
     "The dress code is smart casual.", "Tell him he looks great.", "The dog looks like a sheep.",
     "You are a clever robot.",
-    "You're a useful thing to have around.",
+    "You're a useful thing to have around.", "My dog is a lazy old thing.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

@@ -414,8 +414,9 @@ rules:
   - name: calling someone an animal
     category: insult
     verb: false
-    sequence: [[stupid, silly, dumb, daft, fat, ugly, lazy, miserable, old],
-               {LEMMA: {IN: [cow, pig, bat, rat, slug, goat, sow, swine]},
+    sequence: [[stupid, silly, dumb, daft, fat, ugly, lazy, miserable, old, useless, greedy,
+                dozy, thick, nasty, horrible, smelly, dirty],
+               {LEMMA: {IN: [cow, pig, bat, rat, slug, goat, sow, swine, toad, moo, heifer]},
                 DEP: {NOT_IN: [compound]}}]
     gap: 0
   # A complaint waved away is no advice: "tell the old dear to stop whinging".
