@@ -116,6 +116,8 @@ def is_content(token: Token) -> bool:
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False
+    if token.lemma_ == "make" and any(c.dep_ in ("ccomp", "xcomp", "oprd") for c in token.children):
+        return False  # "it's made my fingers sore" is "my fingers are sore"
     if token.dep_ == "amod" and token.lower_ in lexicon().degree and \
             token.head.pos_ in ("NOUN", "PROPN"):
         return False  # "a nasty cough" is "a cough"

@@ -81,12 +81,17 @@ def happening(a: Analysis) -> bool:
 LAUGH_FIRST = re.compile(r"^\W*(?:ha|hah|ha ha)\s*[,!]", re.IGNORECASE)
 
 
+# Laughing at the end of an answer, aloud ("..., ha.", "ho ho ho"): it was a joke. Texted
+# laughter ("I'll get grumpy lol") is a tone of voice, and the answer still counts.
+LAUGH_LAST = re.compile(r"\b(?:ha|ha ha|haha|hahaha|ho ho|ho ho ho|hehe|heh)\W*$", re.IGNORECASE)
+
+
 def fits_cause(a: Analysis) -> bool:
     """True when the answer can be a cause: not a way to solve it, not a question, not a
-    remark on something in view, not a joke opened with a laugh, and not a problem of its own
-    with where it came from ("My feet hurt after all this walking.")."""
+    remark on something in view, not a joke opened or closed with a laugh, and not a problem of
+    its own with where it came from ("My feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not LAUGH_FIRST.match(a.text) \
-        and not a.jesting \
+        and not (a.jesting and LAUGH_LAST.search(a.text)) \
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a)

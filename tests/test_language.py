@@ -741,6 +741,7 @@ def test_an_answer_to_why_said_laughing_is_no_cause(analyser: SemanticAnalyser) 
     from apprentice.nlp.fit import fits_cause
     assert not fits_cause(analyser.analyse("Because the printer's gone on holiday, ha."))
     assert fits_cause(analyser.analyse("Because the printer's gone on holiday."))
+    assert fits_cause(analyser.analyse("I'll get soaked lol"))  # texted laughter: a tone
 
 
 @pytest.mark.parametrize(("text", "kind"), [
