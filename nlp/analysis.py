@@ -272,6 +272,8 @@ def _is_doing(match: re.Match[str]) -> str:
 
 
 # "I've only gone and left the tickets at home": "gone and" says it was a silly mistake.
+# "her hip's playing up": "hip's" read as a possessive before "playing up".
+PLAYING_UP = re.compile(r"\b([a-z]+)'s (playing|acting) up\b", re.IGNORECASE)
 GONE_AND = re.compile(r"\b(i've|i have|we've|we have|he's|she's)\s+(?:only\s+)?(?:gone|went)"
                       r"\s+and\s+", re.IGNORECASE)
 # A dropped "h" ("doing me 'ead in", "I want to go 'ome").
@@ -283,7 +285,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
     (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
-    (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"), (THIS_THING, r"\1"))
+    (GONE_AND, r"\1 accidentally "), (PLAYING_UP, r"\1 is \2 up"), (H_DROPPED, r"h\1"),
+    (THIS_THING, r"\1"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -925,7 +928,11 @@ class SemanticAnalyser:
                    and t.pos_ != "NOUN" and not (t.lower_ == "fine" and t.dep_ == "amod")
                    for t in span)  # not "a fine on my card", "the fine bits"
         contrast = any(t.lower_ in CONTRAST for t in span)
-        if good and not contrast:
+        if good and not contrast and not any(  # "so quiet I can't make out a word"
+                h.dep_ == "ccomp" and _unable_after_so(h) and not any(
+                    t.lower_ in self.lexicon.positive or t.lemma_ in ("smile", "laugh", "grin")
+                    for t in h.subtree)  # not "so lovely I can't stop smiling"
+                for h in _clause_heads(span)):
             return spliced
         for first in range(1, len(_clause_heads(span))):
             later = self._reading(text, doc, span, answer, tokens, truncated, True, first)
@@ -1370,13 +1377,17 @@ class SemanticAnalyser:
             return "problem"  # "We got off at the wrong stop", "I bought the wrong size"
         if dismay and clause.subject != "you":
             return "problem"
-        if head.lemma_ in ("have", "get") and clause.subject != "you" and _smeared(head):
+        if (head.lemma_ in ("have", "get") or head.lemma_ == "be" and any(
+                c.dep_ == "expl" for c in head.children)) and clause.subject != "you" and \
+                _smeared(head):  # "There's candle wax all down my jeans" too
             return "problem"  # "I've got gravy all down my new white trainers"
         if head.lemma_ == "get" and clause.subject != "you" and any(
                 c.dep_ in ("dobj", "ccomp") for c in head.children) and any(
                 t.tag_ in ("VBN", "JJ") and t.lower_ in CAUGHT_UP and not (  # "a caught fish"
                     t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
             # "The dog's got his lead all tangled round the bench", "got a thorn stuck in ..."
+            return "problem"
+        if _mishap_of_the_day(head, clause):
             return "problem"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
@@ -2226,6 +2237,30 @@ CONTRAST = frozenset({"but", "though", "although", "except", "only", "however"})
 HABITUAL = frozenset({"forever", "always", "constantly", "continually", "perpetually"})
 
 
+# What one steps or sits in by mistake ("I've stepped in reindeer poo").
+MESS = frozenset({"poo", "poop", "sick", "vomit", "gum", "puddle", "mess", "dung", "muck",
+                  "mud", "chewing"})
+
+
+def _mishap_of_the_day(head: Token, clause: Clause) -> bool:
+    """ "I've stepped in reindeer poo", "Someone's pushed in front of us", "my hip's playing
+    up", "My pen's run dry": everyday mishaps said with plain verbs."""
+    if clause.negated or clause.subject == "you":
+        return False
+    parts = {c.lower_ for c in head.children if c.dep_ in ("prt", "advmod", "acomp", "oprd")}
+    if head.lemma_ in ("step", "tread", "sit", "kneel") and any(
+            c.dep_ == "prep" and c.lower_ in ("in", "on") for c in head.children) and any(
+            t.lemma_.lower() in MESS for t in head.subtree):
+        return True
+    if head.lemma_ == "push" and clause.subject in ("someone", "somebody", "they", "he", "she") \
+            and ("in" in parts or any(c.lower_ == "in" and any(
+                f.lower_ == "front" for f in c.children) for c in head.children)):
+        return True  # someone jumped the queue in front of us
+    if head.lemma_ in ("play", "act") and "up" in parts and head.tag_ == "VBG":
+        return True
+    return head.lemma_ == "run" and "dry" in parts
+
+
 def _owned_modifier(head: Token) -> Token | None:
     """The thing of one's own or in view the parser hung on the root as a modifier, when it
     found no subject: "icing" in "My icing slides off" (read "my icing-slides"), "The ink
@@ -2446,7 +2481,7 @@ def _long_gone_year(token: Token) -> bool:
 
 def _own_words(main: Clause, span: Span) -> set[int]:
     """The tokens of the main clause, without the clauses joined to it ("I ordered a cake last
-    week and they've lost my order": "last week" is not of the losing)."""
+    week and they've lost my order": "last week" is not of the losing) or said of its subject."""
     top = main.top if main.top is not None else main.head
     if top is None:
         return {t.i for t in span}
@@ -2454,8 +2489,12 @@ def _own_words(main: Clause, span: Span) -> set[int]:
         top = top.head  # "I used to get lost here": the habit is of the clause
     joined = {t.i for c in top.children if c.dep_ == "conj" and c.pos_ in ("VERB", "AUX")
               and c.i > (main.head.i if main.head is not None else top.i) for t in c.subtree}
-    return {t.i for t in top.subtree} - joined if top.i < min(joined, default=len(span.doc)) \
+    # "The grinder I bought here last week doesn't fit": when it was bought is not when it fails
+    described = {t.i for s in top.children if s.dep_ in ("nsubj", "nsubjpass")
+                 for c in s.children if c.dep_ in ("relcl", "acl") for t in c.subtree}
+    own = {t.i for t in top.subtree} - joined if top.i < min(joined, default=len(span.doc)) \
         else {t.i for t in span}
+    return own - described
 
 
 def _long_ago(span: Span, within: set[int] | None = None) -> bool:

@@ -246,7 +246,13 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "My carton of milk is dripping everywhere.", "The remote for the telly doesn't do anything.",
     # a possessive the parser made of a trouble verb, a silly mistake said with "gone and"
     "My bin's leaking water everywhere.", "I've only gone and left my purse on the bus.",
-    "The ink smudges every time I sign.", "My pen doesn't write."])
+    "The ink smudges every time I sign.", "My pen doesn't write.",
+    # everyday mishaps said with plain verbs; a purchase long ago is not when it broke
+    "Someone's pushed in front of me at the till.", "I've stepped in dog poo.",
+    "There's ketchup all down my shirt.", "My pen's run dry halfway through the form.",
+    "The speaker is so quiet I can't make out the words.",
+    "The kettle we got last Christmas has broken.", "My knee's playing up.",
+    "The telly's acting up again."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -979,6 +985,7 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "My uncle put his back out skiing last year.",
     "No milk for me, thanks.", "Nothing wrong with the tea, I'm just full.",
     "My late grandad always drank his tea black.", "The number 12 stops outside the cinema.",
+    "It's so lovely here I can't stop smiling.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
