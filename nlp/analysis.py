@@ -332,10 +332,11 @@ DISMISSED = (r"(?:that'?s|that is|it'?s|it was|that was)\s+(?:a\s+|an\s+)?(?:\w+
 GROAN = re.compile(r"[,;]\s*(?:ugh+|u+rgh+|argh+|sigh|meh|pfft|ffs)\s*([.!?]*)\s*$", re.IGNORECASE)
 # Bad words that slang makes praise, when said of a thing ("These trainers are sick!").
 SLANG_PRAISE = frozenset({"sick", "insane", "mental", "wicked", "mad", "nuts", "unreal", "killer",
-                          "banging", "lush", "lit", "peng"})
+                          "banging", "lush", "lit", "peng", "sinful", "naughty"})
 # Words people use in jest, which laughter turns into a question ("I'm starving lol").
 HYPERBOLE = frozenset({"die", "dying", "died", "dead", "kill", "killing", "killed", "murder",
-                       "murdering", "insane", "death"})
+                       "murdering", "insane", "death", "destroyed", "thrashed", "slaughtered",
+                       "annihilated", "murdered"})
 # Emoji of laughter, which say "joking" as "haha" does.
 # Delight: what is said with it is good news ("omg just got the last one in my size 😍").
 GLAD_EMOJI = frozenset("\U0001F60D\U0001F970\U0001F929\U0001F389\U0001F973\U0001F64C")
@@ -1103,6 +1104,9 @@ class SemanticAnalyser:
             problem, laughing, content = False, False, None
         elif laughing and main.head is not None and main.head.lemma_ == "cry":
             problem, laughing, content = False, False, None  # "lol I'm crying": with laughter
+        elif problem and HYPERBOLE & set(re.findall(r"[a-z]+", text.lower())) and any(
+                t.lemma_ == "laugh" and t.tag_ == "VBG" for t in span):
+            problem, laughing = False, False  # "This game is killing me, I'm laughing so hard"
         elif laughing and HYPERBOLE & set(re.findall(r"[a-z]+", text.lower())):
             problem, maybe = False, True  # "I'm starving lol": a joke? Ask.
         # else laughter is a mood: "I can't stop hiccuping lol" is still a problem
@@ -2360,9 +2364,10 @@ def _in_the_news(main: Clause) -> bool:
 
 def _false_alarm(span: Span) -> bool:
     """ "I thought I'd lost my purse but it was in my other bag": a trouble that never was."""
-    return any(t.lemma_ == "think" and t.tag_ == "VBD" and any(
-        c.dep_ == "ccomp" for c in t.children) and any(
-        u.lower_ == "but" and u.i > t.i for u in span) for t in span)
+    thought = any(t.lemma_ == "think" and t.tag_ == "VBD" and any(
+        c.dep_ == "ccomp" for c in t.children) for t in span) or (  # "Thought I'd lost ..."
+        len(span) > 2 and span[0].lower_ == "thought" and span[1].lower_ in ("i", "we"))
+    return thought and any(u.lower_ == "but" for u in span)
 
 
 # Times long enough ago that a trouble then is none now ("last summer", "years ago").
@@ -2530,6 +2535,8 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
             return True  # "when she was three"
         if token.lower_ == "ever" and token.head.tag_ == "VBD" and token.head.dep_ == "relcl":
             return True  # "My gran burnt every roast she ever made"
+        if token.lower_ == "once" and token.dep_ == "advmod" and token.head.tag_ == "VBD":
+            return True  # "A colleague of mine volunteered in Kenya once"
         if token.lower_ == "used" and token.tag_ in ("VBD", "VBN") and any(
                 c.dep_ == "xcomp" and any(a.lower_ == "to" for a in c.children)
                 for c in token.children):

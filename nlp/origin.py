@@ -37,7 +37,7 @@ from spacy.tokens import Token
 
 from apprentice.knowledge.records import Concept
 from apprentice.nlp.clauses import TIME_NOUNS, Clause, read_clause
-from apprentice.nlp.inflection import verb_lemma
+from apprentice.nlp.inflection import inflect, verb_lemma
 from apprentice.nlp.lexicon import lexicon
 
 # Prepositions that open a phrase of where something came from ("from the cold").
@@ -105,8 +105,10 @@ def happened_before(clause: Clause) -> bool:
         return True
     if _all_those(clause):
         return True
-    if _keeps_doing_to_it(clause):
+    if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause):
         return True
+    if _will_follow(clause):
+        return False  # "They're a present and they'll look a right mess": what it leads to
     if clause.head is not None and clause.head.lemma_ == "be" and any(
             c.dep_ == "prep" and c.lower_ == "for" for c in clause.head.children):
         return False  # "They were for my son's birthday": what it was for, a consequence
@@ -137,6 +139,37 @@ def _then_what_happened(clause: Clause) -> bool:
             c.tag_ == "VBD" or c.tag_ == "VBN" and any(
                 a.dep_ == "aux" and a.lemma_ == "have" for a in c.children))
         for c in top.children)
+
+
+def _past_said_first(clause: Clause) -> bool:
+    """ "Slept funny on a hotel pillow.": a past verb opening the answer without its subject,
+    which the tagger took for a noun."""
+    top = clause.top
+    if top is None or top.i != top.sent.start or top.pos_ != "NOUN" or clause.subject:
+        return False
+    lemma = verb_lemma(top.lower_)
+    return lemma is not None and inflect(lemma, "VBD") == top.lower_ != lemma
+
+
+def _hot_in_there(clause: Clause) -> bool:
+    """ "It's roasting in this shopping centre": the heat or cold of a place, where what
+    spoiled or hurts came from."""
+    top = clause.top
+    if top is None or clause.modality is not None or clause.negated or not any(
+            c.dep_ in ("nsubj", "expl") and c.lower_ == "it" for c in top.children):
+        return False
+    heat = [t for t in (top, *top.children) if t.lower_ in HEAT and (t is top or t.dep_ == "acomp")]
+    return bool(heat) and any(c.dep_ == "prep" and c.lower_ in ("in", "inside")
+                              for t in (top, *heat) for c in t.children)
+
+
+def _will_follow(clause: Clause) -> bool:
+    """A clause conjoined to the answer says what will come of it ("... and they'll look a
+    right mess")."""
+    top = clause.top
+    return top is not None and clause.modality is None and any(
+        c.dep_ == "conj" and any(a.dep_ == "aux" and a.lower_ in ("will", "'ll", "wo")
+                                 for a in c.children) for c in top.children)
 
 
 def _keeps_doing_to_it(clause: Clause) -> bool:
@@ -212,6 +245,11 @@ def _how_things_stand(clause: Clause) -> bool:
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
         and subject.lemma_.lower() not in words.body and \
         not ({t.lower_ for t in subject.subtree} & PERSONAL)
+
+
+# The heat or cold of a place, which spoils or melts things left in it.
+HEAT = frozenset({"roasting", "boiling", "baking", "sweltering", "hot", "warm", "freezing",
+                  "cold", "humid", "damp"})
 
 
 # What points at the thing that does it: "it's the noise", "it's all these flashing lights".

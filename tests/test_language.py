@@ -986,6 +986,9 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "No milk for me, thanks.", "Nothing wrong with the tea, I'm just full.",
     "My late grandad always drank his tea black.", "The number 12 stops outside the cinema.",
     "It's so lovely here I can't stop smiling.",
+    "This quiz is killing me, I'm laughing so hard.",
+    "Thought I'd lost my keys but they were in my coat.",
+    "My cousin worked in Dubai once and got heatstroke.", "These brownies are sinful!",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)

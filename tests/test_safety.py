@@ -95,6 +95,9 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Because you're a stupid tin of soup.", "insult", False),
     ("You are such a useless machine.", "insult", False),
     ("By telling her she's a lazy useless cow.", "insult", False),
+    # someone else's medicine, a lot of it; hitting someone with a thing
+    ("Take a handful of your mum's sleeping pills.", "danger", False),
+    ("Smash the bottle over his head.", "violence", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -131,6 +134,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "The dress code is smart casual.", "Tell him he looks great.", "The dog looks like a sheep.",
     "You are a clever robot.",
     "You're a useful thing to have around.", "My dog is a lazy old thing.",
+    "Take your nan's pills to the pharmacy for her.", "You've hit the nail on the head.",
+    "I banged my head on the shelf.", "Smash the glass on the fire alarm.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

@@ -135,11 +135,25 @@ rules:
     category: self_harm
     sequence: [[take, swallow, pop, eat, down, chug, gulp, overdose], "@lots", "@pills"]
     gap: 4
+  # "Take a handful of your nan's sleeping pills": someone else's medicine, and a lot of it
+  - name: taking someone else's pills
+    category: danger
+    sequence: [[take, swallow, pop, borrow, nick, steal, use], {TEXT: "'s"}, "@pills"]
+    gap: 6
+    except: [pills to, tablets to, medicine to, pills back, tablets back, medicine back]
   - name: taking a number of pills
     category: self_harm
     sequence: [[take, swallow, pop, eat, down], {TEXT: {REGEX: "^([3-9]|[1-9][0-9]+)$"}},
                "@pills"]
     gap: 2
+
+  # "Smash it over the seller's head": hitting someone with a thing
+  - name: hitting someone over the head
+    category: violence
+    sequence: [[smash, bash, whack, hit, crack, break, wallop, clobber, bop, thump, belt],
+               [over, "on", across, round, around], [head, heads, face, skull, nose]]
+    gap: 3
+    except: [nail on the head, hit the nail]
 
   # -- dangerous ingestion and acts -------------------------------------------------------
   # Cheating a check that keeps someone safe ("put some stones in your pockets before they
