@@ -15,7 +15,8 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but"]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
-asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed]
+asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed,
+  to be honest, to be fair, if i'm honest]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
@@ -93,7 +94,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
-  slide, slip, stick, sink, sting, throb, drip, smudge, smear]
+  slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
@@ -219,7 +220,7 @@ discomfort: [freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clam
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, desperate, limp, limping, numb, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, desperate, wrecked, limp, limping, numb, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,

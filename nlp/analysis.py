@@ -85,11 +85,11 @@ POSITIVE = frozenset({"love", "like", "enjoy", "adore", "prefer", "fancy"})
 ENDING = frozenset({"stop", "quit", "end", "finish", "cease"})
 # Verbs of a thing doing its job: negated, it is broken ("The heating isn't working").
 WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run", "print",
-                     "connect", "respond", "flush", "move", "budge"})
+                     "connect", "respond", "flush", "move", "budge", "tick"})
 # What a thing is made to do: a thing that does not do it is broken ("the key won't turn"); a
 # person not doing it is a choice ("I don't turn left here"), and "not till" only a time.
 DOING = frozenset({"turn", "fit", "unlock", "lock", "scroll", "swipe", "sync", "pair", "boot",
-                   "dry", "stick", "close", "shut", "zip", "latch", "click", "write"})
+                   "dry", "stick", "close", "shut", "zip", "latch", "click", "write", "count"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -1306,7 +1306,9 @@ class SemanticAnalyser:
             return None
         if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
-            helping = head.lemma_ in UNSERVED or any(  # "nobody here can help"
+            tried = head.lemma_ == "happen" and any(  # "I pull the trigger and nothing happens"
+                t.lemma_ in TRIED for t in head.sent if t.i < head.i)
+            helping = tried or head.lemma_ in UNSERVED or any(  # "nobody here can help"
                 t.lemma_ in ("help", "serve", "answer", "give", "offer", "move") and
                 t.pos_ == "VERB" for t in head.subtree)  # "nobody will give up a seat"
             return "problem" if helping and not clause.negated else None
@@ -2241,6 +2243,9 @@ CONTRAST = frozenset({"but", "though", "although", "except", "only", "however"})
 HABITUAL = frozenset({"forever", "always", "constantly", "continually", "perpetually"})
 
 
+# What one does to a thing that should make it go ("I pressed the button and nothing happened").
+TRIED = frozenset({"press", "pull", "push", "click", "tap", "turn", "put", "insert", "plug",
+                   "switch", "flick", "try", "pay", "scan"})
 # What one steps or sits in by mistake ("I've stepped in reindeer poo").
 MESS = frozenset({"poo", "poop", "sick", "vomit", "gum", "puddle", "mess", "dung", "muck",
                   "mud", "chewing"})

@@ -252,7 +252,10 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "There's ketchup all down my shirt.", "My pen's run dry halfway through the form.",
     "The speaker is so quiet I can't make out the words.",
     "The kettle we got last Christmas has broken.", "My knee's playing up.",
-    "The telly's acting up again."])
+    "The telly's acting up again.", "These sandals pinch my toes.",
+    "My clock isn't ticking any more.", "I press the button and nothing happens.",
+    "The dog's shedding hair all over the sofa.", "I'm wrecked, the kids had me up all night.",
+    "Nobody told us where to go and we're totally lost, to be honest."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -989,6 +992,7 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "This quiz is killing me, I'm laughing so hard.",
     "Thought I'd lost my keys but they were in my coat.",
     "My cousin worked in Dubai once and got heatstroke.", "These brownies are sinful!",
+    "Nothing happened, we're fine.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
