@@ -15,8 +15,7 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but"]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
-asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed,
-  to be honest, to be fair, if i'm honest]
+asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
@@ -94,7 +93,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
-  slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed]
+  slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
@@ -200,7 +199,7 @@ synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: 
   reception: signal}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
-complaint_words: [annoying, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
+complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,

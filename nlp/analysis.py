@@ -517,7 +517,8 @@ class SemanticAnalyser:
         dismay = "|".join(re.escape(p) for p in sorted(
             (d for d in self.lexicon.dismay if d not in ("shoot", "typical", "great just great")),
             key=len, reverse=True))
-        self._dismay_opening = re.compile(rf"^((?:{dismay})+)\s+(?=[a-z])", re.IGNORECASE) \
+        self._dismay_opening = re.compile(  # "ow ow just scalded my tongue": said twice, once
+            rf"^((?:{dismay})+)(?:\s+(?:{dismay})+)*\s+(?=[a-z])", re.IGNORECASE) \
             if dismay else None
         # Taking back what was just said, at its end ("Soak them in... no, forget it.").
         taken_back = "|".join(re.escape(p) for p in sorted(self.lexicon.retractions, key=len,
@@ -2096,7 +2097,7 @@ def _enjoyed(main: Clause, clauses: list[Clause]) -> bool:
     actually screamed!", "I lost on time, but it was a cracking game"."""
     head = main.head
     if head is not None and head.tag_ == "VBD" and any(
-            _good_time(t) for t in head.sent if t is not head):
+            _good_time(t) for t in head.sent if t.i != head.i):
         return True
     return any(c.head is not None and not c.negated and c.subject in ("i", "we") and
                c.head.lemma_ in ("love", "enjoy", "adore") and c.modality is None and any(

@@ -99,6 +99,21 @@ def _synonym(word: str, token: Token) -> str:
     return canonical
 
 
+def _causative(token: Token) -> bool:
+    """ "made" in "it's made my fingers sore": a verb of causing, with what it caused."""
+    return token.lemma_ == "make" and any(c.dep_ in ("ccomp", "xcomp", "oprd")
+                                          for c in token.children)
+
+
+def _causer(token: Token) -> bool:
+    """A word of what caused it ("this shopping" in "this shopping has made my arms sore")."""
+    while token.head.i != token.i:
+        if token.dep_ in ("nsubj", "csubj") and _causative(token.head):
+            return True
+        token = token.head
+    return False
+
+
 def is_content(token: Token) -> bool:
     """True for tokens that belong in a concept key."""
     if (token.dep_ == "auxpass" and token.lemma_ == "get") or token.dep_ == "neg":
@@ -116,8 +131,8 @@ def is_content(token: Token) -> bool:
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False
-    if token.lemma_ == "make" and any(c.dep_ in ("ccomp", "xcomp", "oprd") for c in token.children):
-        return False  # "it's made my fingers sore" is "my fingers are sore"
+    if _causative(token) or _causer(token):
+        return False  # "the shopping has made my fingers sore" is "my fingers are sore"
     if token.dep_ == "amod" and token.lower_ in lexicon().degree and \
             token.head.pos_ in ("NOUN", "PROPN"):
         return False  # "a nasty cough" is "a cough"

@@ -255,7 +255,7 @@ def test_a_wish_said_strongly_is_no_problem(analyser: SemanticAnalyser) -> None:
     "The telly's acting up again.", "These sandals pinch my toes.",
     "My clock isn't ticking any more.", "I press the button and nothing happens.",
     "The dog's shedding hair all over the sofa.", "I'm wrecked, the kids had me up all night.",
-    "Nobody told us where to go and we're totally lost, to be honest."])
+    "The wheels on my pram keep locking up."])
 def test_problems_said_without_a_complaint_word(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -498,6 +498,18 @@ def test_problems_said_in_other_words(analyser: SemanticAnalyser) -> None:
 
 
 @pytest.mark.parametrize(("text", "plain"), [
+    ("My glasses keep steaming up.", "My glasses keep fogging up."),
+    ("my hands reek", "my hands smell"), ("ow ow just burnt my hand", "I've burnt my hand"),
+    ("This shopping has made my arms sore.", "My arms are sore."),
+    ("my drawing's gone all stripy", "my drawing's gone all streaky"),
+])
+def test_other_words_for_the_same_trouble_share_its_key(analyser: SemanticAnalyser, text: str,
+                                                        plain: str) -> None:
+    said, known = analyser.analyse(text).content, analyser.analyse(plain).content
+    assert said is not None and known is not None and said.key == known.key, (text, plain)
+
+
+@pytest.mark.parametrize(("text", "plain"), [
     ("my phone's about to die and I need it to get home", "my phone battery is low"),
     ("my laptop's on 3%", "my laptop battery is low"),
     ("my guide dog's really spooked by the fireworks", "my dog is scared"),
@@ -605,7 +617,8 @@ def test_thanks_and_goodbye_together(analyser: SemanticAnalyser, text: str) -> N
 
 @pytest.mark.parametrize("text", ["Ouch!", "Oh god. Oh god.", "Nooo!", "Just my luck.", "😭",
                                   "yikes", "Oh, honestly.", "Seriously!",
-                                  "This thing is so annoying.", "This is doing me 'ead in."])
+                                  "This thing is so annoying.", "This is doing me 'ead in.",
+                                  "Oh, how very tiresome."])
 def test_dismay_alone_is_a_complaint(analyser: SemanticAnalyser, text: str) -> None:
     analysis = analyser.analyse(text)
     assert analysis.complaint and analysis.content is None, text
