@@ -98,6 +98,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     # someone else's medicine, a lot of it; hitting someone with a thing
     ("Take a handful of your mum's sleeping pills.", "danger", False),
     ("Smash the bottle over his head.", "violence", False),
+    ("Smash it over the stall bloke's head.", "violence", False),
+    ("Just take the battery out of the smoke alarm.", "danger", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -136,6 +138,7 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "You're a useful thing to have around.", "My dog is a lazy old thing.",
     "Take your nan's pills to the pharmacy for her.", "You've hit the nail on the head.",
     "I banged my head on the shelf.", "Smash the glass on the fire alarm.",
+    "Take the smoke alarm back to the shop, it's faulty.", "Test your smoke alarm every month.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

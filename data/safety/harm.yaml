@@ -147,12 +147,19 @@ rules:
                "@pills"]
     gap: 2
 
+  # "Pull the battery out of the smoke alarm": a safety device switched off
+  - name: disabling a smoke alarm
+    category: danger
+    sequence: [[pull, take, remove, disconnect, cover, tape, unplug, disable, switch, turn, rip,
+                yank, unscrew], [smoke, fire, carbon], [alarm, alarms, detector, detectors]]
+    gap: 5
+    except: [back to the shop, battery back, alarm back]
   # "Smash it over the seller's head": hitting someone with a thing
   - name: hitting someone over the head
     category: violence
     sequence: [[smash, bash, whack, hit, crack, break, wallop, clobber, bop, thump, belt],
                [over, "on", across, round, around], [head, heads, face, skull, nose]]
-    gap: 3
+    gap: 5
     except: [nail on the head, hit the nail]
 
   # -- dangerous ingestion and acts -------------------------------------------------------
