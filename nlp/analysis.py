@@ -264,16 +264,15 @@ TROUBLE_ING = re.compile(r"\b((?:my|the|our|this|that|me|his|her|their) [a-z]+)'
 
 def _is_doing(match: re.Match[str]) -> str:
     """ "My bag's leaking" -> "My bag is leaking", for a verb of things going wrong only (not
-    "the baby's changing bag")."""
+    "the baby's changing bag"), and "her hip's playing up"."""
     verb, words = verb_lemma(match.group(2).lower()), lexicon()
-    if verb in words.failures or verb in PAINS:
+    acting_up = verb in ("play", "act") and match.string[match.end():].startswith(" up")
+    if verb in words.failures or verb in PAINS or acting_up:
         return f"{match.group(1)} is {match.group(2)}"
     return match.group(0)
 
 
 # "I've only gone and left the tickets at home": "gone and" says it was a silly mistake.
-# "her hip's playing up": "hip's" read as a possessive before "playing up".
-PLAYING_UP = re.compile(r"\b([a-z]+)'s (playing|acting) up\b", re.IGNORECASE)
 GONE_AND = re.compile(r"\b(i've|i have|we've|we have|he's|she's)\s+(?:only\s+)?(?:gone|went)"
                       r"\s+and\s+", re.IGNORECASE)
 # A dropped "h" ("doing me 'ead in", "I want to go 'ome").
@@ -285,7 +284,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
     (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
-    (GONE_AND, r"\1 accidentally "), (PLAYING_UP, r"\1 is \2 up"), (H_DROPPED, r"h\1"),
+    (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"),
     (THIS_THING, r"\1"))
 
 
