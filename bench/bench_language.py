@@ -16,8 +16,9 @@ wrap). It prints:
   it leads to, slot `cause`, or the reverse) is a wrong slot too;
 - one-sentence teaching: lessons in one sentence learned right, and triples learned wrong
   (lesson tests: a triple stored that was not the one taught, or from a sentence teaching none;
-  each part is judged as concepts are, by meeting the one taught; a lesson without a cause is
-  right when the robot asks why and stores nothing yet).
+  each part is judged as concepts are, by meeting the one taught; a triple whose solution the
+  robot is still asking for is unfinished, not wrong; a lesson without a cause is right when
+  the robot asks why and stores nothing yet).
 
     .venv/bin/python bench/bench_language.py [--verbose] [--set data/eval/language.yaml]
 """
@@ -308,7 +309,9 @@ def lessons(bench: Bench, tests: list[dict[str, Any]], misses: list[str]) -> tup
             expected = (bench.key(test["problem"]), bench.key(test["cause"]),
                         (solution.detail or solution.content).key  # type: ignore[union-attr]
                         if solution else None)
-        bad = [t for t in stored if not _meets(t, expected)]
+        # A triple still without its solution (the robot asked for one) is unfinished, not
+        # wrong; any part that is stored must meet the part taught.
+        bad = [t for t in stored if not _meets(t, expected, unfinished=True)]
         wrong += len(bad)
         learned = expected is not None and any(_meets(t, expected) for t in stored)
         right += learned or expected is None and not stored
@@ -317,12 +320,15 @@ def lessons(bench: Bench, tests: list[dict[str, Any]], misses: list[str]) -> tup
     return right, wrong
 
 
-def _meets(stored: tuple[str | None, ...], expected: tuple[str | None, ...] | None) -> bool:
+def _meets(stored: tuple[str | None, ...], expected: tuple[str | None, ...] | None,
+           unfinished: bool = False) -> bool:
     """Each part of a stored triple meets the part taught, as concepts meet: the same key, or
-    the same words in other forms ("get stuck" is "be stuck")."""
+    the same words in other forms ("get stuck" is "be stuck"). With `unfinished`, a solution
+    not stored yet meets any."""
     return expected is not None and all(
         a == b or a is not None and b is not None and (b in same_keys(a) or a in same_keys(b))
-        for a, b in zip(stored, expected, strict=True))
+        or (unfinished and n == 2 and a is None)
+        for n, (a, b) in enumerate(zip(stored, expected, strict=True)))
 
 
 if __name__ == "__main__":

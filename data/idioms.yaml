@@ -21,7 +21,7 @@ idioms:
     means: "how annoying"
     example: "Oh, for crying out loud."
     plain: "Oh, how annoying."
-  - says: "for goodness|heaven|pete|god 's? sake"
+  - says: "for goodness|heaven|pete|god|christ|feck|fuck|frick 's? sake"
     means: "how annoying"
     example: "For goodness sake!"
     plain: "How annoying!"

@@ -196,7 +196,9 @@ synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: 
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
   queued: wait, queuing: wait, queueing: wait,
   # A phone's reception is its signal ("no reception" is "no signal").
-  reception: signal}
+  reception: signal,
+  # A scald is a burn ("I scalded my mouth"), ripped is torn, a tree sheds what it drops.
+  scald: burn, scalded: burn, ripped: torn, shed: drop, shedding: drop}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,

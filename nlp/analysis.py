@@ -14,7 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field, replace
 from datetime import date
 
-from lemminflect import getAllLemmas
+from lemminflect import getAllLemmas, getInflection
 from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
@@ -245,8 +245,12 @@ EXCUSING = re.compile(r"(^|,\s*)(?:excuse|pardon|forgive)\s+(?:the|my|all the|al
                       r"(?:\w+\s+){0,2}\w+\s*,\s*(?=\w)", re.IGNORECASE)
 AND_NO = re.compile(r"(?i)\b((?:i|i've|i'm|we|we've|we're)\b.*\band) (no \w+(?: \w+)?)\s*([.!?]*)$")
 # "You'll end up fainting": what one will end up doing is what will happen ("you'll faint").
-END_UP = re.compile(r"\b(will|'ll|might|may|could|would|'d)(\s+)end\s+up\s+([a-z]+ing)\b",
+END_UP = re.compile(r"\b(will|'ll|might|may|could|would|'d)(\s+)end\s+up\s+([a-z]+)\b",
                     re.IGNORECASE)
+# "I end up overpaying", "she always ends up late": what one ends up doing, said now.
+END_UP_NOW = re.compile(r"\b(I|you|we|they|he|she|it)(\s+(?:always|often|usually|just|"
+                        r"sometimes|normally))?\s+end(s?)\s+up\s+([a-z]+)\b", re.IGNORECASE)
+BE_NOW = {"i": "am", "you": "are", "we": "are", "they": "are"}
 
 
 def _done(match: re.Match[str]) -> str:
@@ -280,18 +284,51 @@ H_DROPPED = re.compile(r"(?<![\w'])'(ead|ome|and|ands|ouse|ot|eart|air|ungry|urt
                        r"elp|ospital|oliday)\b", re.IGNORECASE)
 # "This thing is so annoying": "thing" names nothing, as "this" alone does not.
 THIS_THING = re.compile(r"\b(this|that) thing(?= (?:is|'s|was)\b)", re.IGNORECASE)
+# "Have it netted": having a thing done, said as an order, is getting it done (the parser takes
+# "have" for an auxiliary).
+HAVE_IT_DONE = re.compile(r"(^|[,;.!]\s*|\bso\s+|\bjust\s+)have\s+(it|them)\s+(?=[a-z]+ed\b)",
+                          re.IGNORECASE)
+# "My lower back aches": the parser takes "back" for an adverb; hyphened, it is one part.
+UPPER_LOWER = re.compile(r"\b(lower|upper)\s+(back|lip|arms?|legs?|jaw|teeth|body|tummy|"
+                         r"stomach|abdomen)\b", re.IGNORECASE)
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
     (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
     (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"),
-    (THIS_THING, r"\1"))
+    (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
-    """ "'ll end up fainting" -> "'ll faint"; the words as they were when the verb is unknown."""
-    verb = verb_lemma(match.group(3).lower())
-    return f"{match.group(1)}{match.group(2)}{verb}" if verb else match.group(0)
+    """ "'ll end up fainting" -> "'ll faint", "'ll end up soaked" -> "'ll be soaked"; the
+    words as they were when the next word is neither."""
+    word = match.group(3).lower()
+    verb = verb_lemma(word) if word.endswith("ing") else None
+    if verb:
+        return f"{match.group(1)}{match.group(2)}{verb}"
+    if _a_state(word):
+        return f"{match.group(1)}{match.group(2)}be {match.group(3)}"
+    return match.group(0)
+
+
+def _ended_up_now(match: re.Match[str]) -> str:
+    """ "I end up overpaying" -> "I overpay", "she ends up late" -> "she is late"."""
+    subject, often, third, word = match.group(1), match.group(2) or "", match.group(3), \
+        match.group(4).lower()
+    verb = verb_lemma(word) if word.endswith("ing") else None
+    if verb:
+        said = getInflection(verb, "VBZ")[0] if third and getInflection(verb, "VBZ") else verb
+        return f"{subject}{often} {said}"
+    if _a_state(word):
+        return f"{subject} {BE_NOW.get(subject.lower(), 'is')}{often} {match.group(4)}"
+    return match.group(0)
+
+
+def _a_state(word: str) -> bool:
+    """A word that says a state one can end up in ("late", "soaked", "in hospital")."""
+    lemmas = getAllLemmas(word)
+    return word in ("in", "at", "on", "with", "back", "without") or "ADJ" in lemmas or (
+        word.endswith(("ed", "en")) and "VERB" in lemmas)
 
 
 ALL_THEM = re.compile(r"\ball them (?!(?:are|were|is|was|have|had|do|did|will|can|could|would|"
@@ -363,6 +400,10 @@ BARE_CONTRACTIONS = {
     "cannae": "can't", "canna": "can't", "dinnae": "don't", "didnae": "didn't",
     "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
     "havnae": "haven't", "havenae": "haven't", "tae": "to",
+    "willnae": "won't", "couldnae": "couldn't", "shouldnae": "shouldn't", "hasnae": "hasn't",
+    "dinna": "don't", "didna": "didn't", "wouldna": "wouldn't", "couldna": "couldn't",
+    # Geordie: "I cannit read the price tags", "it divvent work"
+    "cannit": "can't", "divvent": "don't",
     "pls": "please", "plz": "please",
     # text speak: "wat time does the bowling shut", "shes rly pale"
     "wat": "what", "wot": "what", "rly": "really", "ppl": "people",
@@ -601,6 +642,7 @@ class SemanticAnalyser:
         untagged = low_charge(untagged) or untagged  # "my phone's on 2 percent": low
         untagged = RAISING.sub(_raised, untagged)  # "the lift appears to be broken": it is
         untagged = END_UP.sub(_ended_up, untagged)  # "you'll end up fainting": you'll faint
+        untagged = END_UP_NOW.sub(_ended_up_now, untagged)  # "I end up overpaying"
         untagged = AND_NO.sub(r"\1 I've got \2\3", untagged)  # "... and no scissors"
         for pattern, said in PLAIN_FORMS:  # "I've only got a tenner", "Best thing is to ..."
             untagged = pattern.sub(said, untagged)

@@ -99,14 +99,15 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     """
     if head.pos_ == "ADJ":
         # "allergic to eggs", "scared of dogs": what it is towards makes the state
-        return [head, *(t for c in head.children if c.dep_ == "prep" and c.lower_ in ("to", "of")
-                        and head.lower_ in TOWARDS for t in c.subtree if not t.is_punct)]
-    chosen = [head]
+        return [head, *(t for c in head.children if c.dep_ == "prep" and (
+            (c.lower_ in ("to", "of") and head.lower_ in TOWARDS) or _held_in(head, c))
+            for t in c.subtree if not t.is_punct), *_and_also(head)]
+    chosen = [head, *_and_also(head)]
     bare = not any(c.dep_ in PHRASE_DEPS or c.dep_ == "prt" for c in head.children)
     moved = any(c.dep_ in ("dobj", "prt") for c in head.children)  # "get the pram up to ..."
     for child in head.children:
-        if child.dep_ == "prep" and head.pos_ == "VERB" and \
-                _kept_prep(child, bare or moved, full):
+        if child.dep_ == "prep" and head.pos_ == "VERB" and (
+                _kept_prep(child, bare or moved, full) or _held_in(head, child)):
             chosen.extend(t for t in child.subtree if not t.is_punct)
             continue
         if child.dep_ == "auxpass" and child.lemma_ == "get":
@@ -132,12 +133,45 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
                 or (head.pos_ in ("NOUN", "PROPN") and child.dep_ in ("det", "amod", "compound",
                                                                        "poss", "nummod")):
             chosen.extend(t for t in child.subtree if not _dropped(t, child, full)
-                          and t.lower_ not in lexicon().intensifiers)
+                          and (t.lower_ not in lexicon().intensifiers or _how_much(t)))
     if full:
         chosen += _and_then(head)
     # A misparsed "helps" / "works" at the end ("Drinking a hot tea helps") is no content.
     chosen = [t for t in chosen if (t == head or not helping_noun(t)) and not t.is_punct]
     return sorted(set(chosen), key=lambda t: t.i)
+
+
+# States that are nothing without where or in what ("stuck in the lift", "covered in sap",
+# "locked out of the car", "full of wasps"): stuck in traffic is another trouble.
+HELD = frozenset({"stuck", "covered", "cover", "trapped", "trap", "locked", "lock", "full",
+                  "caked", "cake", "plastered", "plaster", "smothered", "smother", "coated",
+                  "coat", "tangled", "tangle", "wedged", "wedge", "jammed", "jam"})
+# What "too" or "so" says how much of ("pay too much", "so many people"): it is the point.
+QUANTITIES = frozenset({"much", "many", "few", "little"})
+
+
+def _and_also(state: Token) -> list[Token]:
+    """The other state said with "and" ("all scratchy and sore"): both are the trouble, and
+    the robot meets either (nlp/meaning.py, `_either_state`)."""
+    if state.dep_ not in ("acomp", "ROOT") or state.pos_ not in ("ADJ", "NOUN") or \
+            not any(c.dep_ == "cc" and c.lower_ == "and" for c in state.children):
+        return []
+    return [c for c in state.children if c.dep_ == "conj" and c.pos_ == "ADJ" and
+            not any(True for _ in c.children)]
+
+
+def _held_in(head: Token, prep: Token) -> bool:
+    """Whether a prepositional phrase says where or in what a held state is ("stuck in the
+    lift"), not when ("stuck for an hour")."""
+    if head.lower_ not in HELD and head.lemma_ not in HELD or head.tag_ not in ("JJ", "VBN"):
+        return False
+    objects = [t for t in prep.subtree if t.dep_ == "pobj" and t.pos_ in ("NOUN", "PROPN")]
+    return bool(objects) and all(o.lower_ not in TIME_NOUNS for o in objects)
+
+
+def _how_much(token: Token) -> bool:
+    """ "too" in "pay too much": how much is what is said, not how strongly."""
+    return token.lower_ in ("too", "so") and token.head.lower_ in QUANTITIES
 
 
 # Measures the parser hangs on "be" as adverbs ("twenty minutes long").
@@ -272,10 +306,20 @@ def _dropped(token: Token, top: Token, full: bool = False) -> bool:
     """
     while token != top:
         if token.dep_ in DROP_DEPS - {"nsubj", "aux"} and not _to_do(token) and \
-                not _kept_inside(token, full):
+                not _kept_inside(token, full) and not (full and _listed(token)):
             return True
         token = token.head
     return False
+
+
+def _listed(token: Token) -> bool:
+    """One more thing in a list of things ("honey and warm water", "a hat and gloves"): a way
+    to solve it keeps them all."""
+    if token.dep_ == "cc":
+        return token.lower_ == "and" and token.head.pos_ in ("NOUN", "PROPN") and any(
+            c.dep_ == "conj" and c.pos_ in ("NOUN", "PROPN") for c in token.head.children)
+    return token.dep_ == "conj" and token.pos_ in ("NOUN", "PROPN") and \
+        token.head.pos_ in ("NOUN", "PROPN")
 
 
 def _kept_inside(prep: Token, full: bool) -> bool:

@@ -334,6 +334,12 @@ def _concept_from(head: Token, tokens: Sequence[Token]) -> Concept | None:
     if participle_state(head) and len(tokens) == 1:
         # "I'm exhausted": a participle after "be" is a state, said as it was.
         kind, words = "state", [head.lower_]
+    elif participle_state(head) and all(t.head != head or t.dep_ == "prep" for t in tokens
+                                        if t.i != head.i):
+        # "covered in sap", "locked out of the car": so is one with where or in what it is
+        kind = "state"
+        words = [head.lower_ if t.i == head.i else w
+                 for t, w in zip((t for t in tokens if not t.is_punct), words, strict=True)]
     return make_concept(key, _join(words), kind)
 
 

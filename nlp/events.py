@@ -48,7 +48,13 @@ def classify(analysis: Analysis, order: Iterable[str]) -> str:
 
 @recognises("unsafe")
 def _unsafe(a: Analysis, _event: str) -> bool:
-    return a.unsafe is not None  # harmful, insulting or private: declined, never learned
+    """Harmful, insulting or private: declined, never learned. A swear word that only vents
+    ("Ah, for feck's sake.") says nothing to learn or repeat: it is asked about like any
+    complaint."""
+    if a.unsafe is not None and a.unsafe.category == "profanity" and a.complaint and \
+            a.content is None and a.kind == "statement":
+        return False
+    return a.unsafe is not None
 
 
 @recognises("truncated")

@@ -22,6 +22,8 @@ from __future__ import annotations
 from collections.abc import Iterable, Mapping
 from functools import cache
 
+from lemminflect import getAllLemmas
+
 from apprentice.knowledge.records import Concept, Equivalence
 from apprentice.nlp.concepts import LINKING, PARTICLES
 from apprentice.nlp.inflection import is_known_word, verb_forms, verb_lemma
@@ -102,6 +104,8 @@ def same_keys(key: str) -> list[str]:
             keys.append(_key(set(base) - {"gone"}, "lose"))
             keys.append(_key(set(base) - {"gone"}, "not"))  # "the sellotape's all gone"
         keys += _not_eaten(set(base))
+        keys += _either_state(set(base))
+        keys += _either_side(set(base))
         caught = set(base) & {"get", "have"}
         if len(caught) == 1 and set(base) - caught and all(
                 (w in lexicon().ailments or w in SORES or w.endswith("ache")) and
@@ -323,12 +327,39 @@ def _not_serving(words: set[str]) -> list[str]:
     return [" ".join(sorted(working)), _key(working - {"not", "work"}, "broken")]
 
 
+def _either_state(words: set[str]) -> list[str]:
+    """ "My throat's all scratchy and sore" says "my throat is sore" (and "scratchy"): two
+    states said together meet either one alone, never the other way round."""
+    states = sorted(w for w in words if "ADJ" in getAllLemmas(w))
+    if len(states) != 2:
+        return []
+    return [" ".join(sorted(words - {state})) for state in states]
+
+
+# Which part of a part of the body ("my lower back", "my left knee").
+SIDES = frozenset({"low", "lower", "upper", "left", "right", "top", "bottom"})
+
+
+def _either_side(words: set[str]) -> list[str]:
+    """ "My lower back is killing me" says "my back hurts": the part said more exactly meets
+    the part, never the other way round."""
+    if not words & lexicon().body or not words & SIDES or not words - SIDES - lexicon().body:
+        return []
+    return [" ".join(sorted(words - SIDES))]
+
+
+# What runs on a small battery and stops when it is flat.
+TICKING = ("watch", "clock")
+
+
 def _dead_battery(words: set[str]) -> list[str]:
     """ "my phone's dead" says "my mobile's battery has run out" and "my phone battery is
     flat", and back."""
-    for thing in ("phone", "car"):
+    for thing in ("phone", "car", *TICKING):
         ways = [{thing, "dead"}, {thing, "battery", "flat"}, {thing, "battery", "dead"},
                 {thing, "battery", "out", "run"}, {thing, "battery", "out"}]
+        if thing in TICKING:  # "my watch has died on me" says "my watch has stopped"
+            ways += [{thing, "stopped"}, {thing, "stop"}, {thing, "die"}, {thing, "not", "tick"}]
         if thing == "phone":  # "my battery is on 2 percent": low is a phone's
             ways += [{"phone", "battery", "low"}, {"battery", "low"},
                      # "my mobile's got no battery left"

@@ -447,13 +447,20 @@ LEADING_ADVERBS = frozenset({"almost", "nearly", "just", "totally", "completely"
 def misread_imperative(doc: Doc, start: int) -> str | None:
     """The text with its first word in lower case when the tagger took an imperative for a noun
     ("Pop into the shoe shop and get some insoles": "Pop" as a noun heading the sentence), or
-    None. Only where a conjoined verb shows it is a list of things to do."""
+    None. Only where a conjoined verb shows it is a list of things to do, or "it" or "them"
+    after it is its object ("Lace them tighter")."""
     if start >= len(doc):
         return None
     first = doc[start]
-    if first.tag_ not in ("NN", "NNP") or first.dep_ != "ROOT" or not first.is_title or \
-            verb_lemma(first.lower_) is None or not any(
-                c.dep_ == "conj" and c.tag_ == "VB" for c in first.children):
+    if not first.is_title or verb_lemma(first.lower_) is None:
+        return None
+    listed = first.tag_ in ("NN", "NNP") and first.dep_ == "ROOT" and any(
+        c.dep_ == "conj" and c.tag_ == "VB" for c in first.children)
+    # "Lace them tighter at the top": a word with "them" for its object is a verb
+    done_to = first.tag_ in ("NN", "NNP", "RB", "JJ") and any(
+        c.dep_ == "dobj" and c.lower_ in ("it", "them") and c.i == first.i + 1
+        for c in first.children)
+    if not (listed or done_to):
         return None
     return doc[:start].text_with_ws + first.lower_ + first.whitespace_ + \
         doc[start + 1:].text_with_ws

@@ -300,9 +300,44 @@ def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
     assert detail is not None and detail.phrase == phrase
 
 
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("By drinking honey and warm water.", "drink honey and warm water"),
+    ("Lace them tighter at the top.", "lace them tighter"),
+    ("Have it netted and tie it on the roof.", "get it netted and tie it on the roof"),
+])
+def test_a_solution_keeps_all_it_lists_and_orders(analyser: SemanticAnalyser, text: str,
+                                                  phrase: str) -> None:
+    a = analyser.analyse(text)
+    said = a.detail or a.content
+    assert said is not None and said.phrase == phrase, said
+
+
+@pytest.mark.parametrize(("text", "other"), [
+    ("My hands are covered in sap.", "My hands are covered in paint."),
+    ("I'm stuck in the lift.", "I'm stuck in traffic."),
+    ("The bin is full of wasps.", "The bin is full."),
+])
+def test_where_or_in_what_a_state_is_belongs_to_it(analyser: SemanticAnalyser, text: str,
+                                                   other: str) -> None:
+    a, b = analyser.analyse(text), analyser.analyse(other)
+    assert a.problem and a.content is not None and b.content is not None
+    assert a.content.key != b.content.key, (a.content, b.content)
+
+
+@pytest.mark.parametrize(("text", "phrase"), [
+    ("I end up overpaying.", "overpay"), ("She always ends up crying.", "cry"),
+    ("I end up late for everything.", "late"), ("You'll end up soaked.", "soaked")])
+def test_what_one_ends_up_doing_is_the_content(analyser: SemanticAnalyser, text: str,
+                                               phrase: str) -> None:
+    content = analyser.analyse(text).content
+    assert content is not None and content.phrase == phrase, content
+
+
 @pytest.mark.parametrize(("text", "kind"), [
     ("It's maddening, this.", "complaint"), ("Oh, this is no good at all.", "complaint"),
     ("Not good.", "complaint"), ("For goodness sake!", "complaint"),
+    ("Ah for feck's sake.", "complaint"),  # a swear word that only vents is asked about
+    ("My fucking phone is broken.", "unsafe"),
     ("it isn't fair", "complaint"), ("Honestly, it's no trouble.", "negated"),
     ("it's broken", "problem"), ("Yes, easily.", "yes"), ("Obviously.", "yes")])
 def test_a_verdict_on_it_all_is_a_complaint_not_a_problem(analyser: SemanticAnalyser, text: str,

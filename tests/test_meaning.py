@@ -81,6 +81,19 @@ def test_other_forms_of_the_same_words_are_the_same_key() -> None:
     assert "not shoe work" not in same_keys("fit not shoe")  # "fit" is no working
     assert "head pound" in same_keys("have headache")  # and back
     assert "dead phone" in same_keys("battery left not phone")  # "no battery left"
+    # "my watch has died on me", "it isn't ticking": it has stopped
+    assert "stopped watch" in same_keys("dead watch") and "stopped watch" in same_keys(
+        "not tick watch") and "stopped phone" not in same_keys("dead phone")
+
+
+def test_a_trouble_said_more_exactly_meets_the_trouble_but_not_back() -> None:
+    # "My throat's all scratchy and sore": either state alone
+    assert "sore throat" in same_keys("scratchy sore throat")
+    assert "scratchy sore throat" not in same_keys("sore throat")
+    # "my lower back is killing me": the back hurts
+    assert "back hurt" in same_keys("back hurt low") and "back hurt low" not in same_keys(
+        "back hurt")
+    assert "floor flood" not in same_keys("floor flood lower")  # a floor is no part of the body
 
 
 def test_other_forms_of_the_same_words_meet_the_known_problem_unasked(
