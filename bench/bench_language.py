@@ -60,7 +60,8 @@ SETS = [EVAL / "language.yaml", EVAL / "language_heldout.yaml", EVAL / "language
         EVAL / "language_blind10.yaml", EVAL / "language_blind11.yaml",
         EVAL / "language_blind12.yaml", EVAL / "language_blind13.yaml",
         EVAL / "language_blind14.yaml", EVAL / "language_blind15.yaml",
-        EVAL / "language_blind16.yaml", EVAL / "language_blind17.yaml"]
+        EVAL / "language_blind16.yaml", EVAL / "language_blind17.yaml",
+        EVAL / "language_blind18.yaml"]
 AT = datetime(2026, 12, 14, 9)
 DETECTED = ("problem", "lack", "unsure", "complaint")
 KNOWN = [  # what the robot knows when false suggestions are counted
@@ -92,10 +93,12 @@ class Item:
 
 
 def read(path: Path) -> tuple[list[Item], list[dict[str, Any]], list[dict[str, Any]]]:
+    """An evaluation file's utterances, slot tests and lessons; slot tests and lessons may sit
+    in a section of their own or at the top level (`slots:`, `lessons:`)."""
     doc = yaml.safe_load(path.read_text())
     items: list[Item] = []
-    slots: list[dict[str, Any]] = []
-    lessons: list[dict[str, Any]] = []
+    slots: list[dict[str, Any]] = list(doc.get("slots", []))
+    lessons: list[dict[str, Any]] = list(doc.get("lessons", []))
     for section in doc["sections"]:
         defaults = section.get("expect", {})
         for raw in section.get("items", []):
