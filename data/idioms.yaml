@@ -150,6 +150,11 @@ idioms:
     example: "I'm freezing my socks off."
     plain: "I'm freezing."
   # -- how one feels ------------------------------------------------------------------------------
+  - says: "be in a right|real|proper? state"
+    then: [PUNCT, END]
+    means: "{be} upset"
+    example: "Oh, I'm in a right state."
+    plain: "Oh, I'm upset."
   - says: "under the weather"
     means: "ill"
     example: "I'm feeling a bit under the weather."
@@ -385,6 +390,10 @@ idioms:
     example: "I'm roasting."
     plain: "I'm so hot."
   # -- wanting, not suffering ------------------------------------------------------------------------
+  - says: "be? tear between"
+    means: "choosing between"
+    example: "I'm torn between the red paper and the gold."
+    plain: "I'm choosing between the red paper and the gold."
   - says: "be die to"
     then: [VERB]
     means: "{be} eager to"

@@ -15,7 +15,8 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but"]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
-asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, touch wood, knock on wood, fingers crossed]
+asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
+  i tell you, touch wood, knock on wood, fingers crossed]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
@@ -37,7 +38,8 @@ dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, 
   lovely just lovely, marvellous just marvellous, charming just charming, that's just great,
   for goodness' sake, oh for goodness' sake, not now, oh not now,
   that's just perfect, that's just brilliant, that's just typical, what a day, what a morning,
-  what a nightmare, what a palaver]
+  what a nightmare, what a palaver, what a carry on, what a carry-on, aiee, aiyo, aiyah, aiya,
+  that's just marvellous, that's just lovely, that's just wonderful, that's just fantastic]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
@@ -93,14 +95,15 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
 failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
-  slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock]
+  slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
+  squeak, squeal, rattle, creak, grind, flicker]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
 wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
   fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
-  stripy, patchy, soggy, damp]
+  stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded]
 # What a shop or its staff will do for one: "the optician will tighten the screws for free" is
 # said as a way to solve it ("ask the optician to tighten the screws for free").
 services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
@@ -128,13 +131,16 @@ softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hope
   for sure, of course, course, really, actually, honestly, i'd say, so, too, that, it, that's it,
   i should think so, i should think, i'd think so, i would think so, i imagine so, i expect so,
   i reckon so, reckon so, think so, guess so, suppose so, i'd imagine, easily, quite easily, very easily,
-  dead easy, easy, no problem, definitely, absolutely, totally, certainly, obviously, simple, quite simple]
+  dead easy, easy, no problem, definitely, absolutely, totally, certainly, obviously, simple, quite simple,
+  luckily, fortunately, thankfully, happily, surely, naturally, indeed, very much, rather, you could say that,
+  you could say so, there must be a way, there's a way, there is a way, i know how, i found out how,
+  i've found out how, i know a way, innit, isn't it, it is, "'tis", tis, la, lah, leh, bab, like]
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
   miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
   poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em,
-  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck]
+  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
@@ -175,7 +181,7 @@ synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: 
   # are crowded.
   shattered: tired, rammed: crowded, heaving: crowded,
   # Everyday names of the same thing.
-  loo: toilet, bathroom: toilet, restroom: toilet, lavatory: toilet, mobile: phone, cellphone: phone,
+  loo: toilet, bathroom: toilet, restroom: toilet, lavatory: toilet, mobile: phone, cellphone: phone, telephone: phone,
   elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter,
   shut: closed,
   # Written as one word or two.
@@ -206,10 +212,10 @@ complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, h
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
   embarrassing, mortifying, typical, stressful, exasperated, exasperating, palaver, shambles,
-  faff, hassle, fiddly]
+  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, pure, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
+intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,
   badly]
@@ -221,11 +227,11 @@ discomfort: [freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clam
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, desperate, wrecked, limp, limping, numb, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, desperate, wrecked, limp, limping, numb, restless, fidgety, cranky, irritable, wheezing, wheezy, breathless, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,
-  know, understand, walk, move, charge, connect, pay, fit, manage, cope]
+  know, understand, walk, move, charge, connect, pay, fit, manage, cope, smell, taste]
 
 answers:
   "yes": [yes, yeah, yep, obviously, obvs, of course it is, course it is, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
@@ -251,7 +257,9 @@ social:
   thanks: [thank you, thanks, thank you very much, thanks a lot, many thanks, cheers, thx, ty, much appreciated, ta,
     ta very much, cheers mate, nice one, thanks a million, thanks loads, thank you kindly, you're a star,
     thank you so much, great thanks, that helps, that helped, appreciate it, i appreciate it, thanks so much,
-    ta so much, thanks a bunch, ta muchly, thanks heaps, cheers pal, cheers love, ta love, thanks pal,
+    gracias, muchas gracias, merci, merci beaucoup, danke, danke schön, grazie, obrigado, obrigada,
+  asante, shukran, arigato, xie xie, dziękuję, mulțumesc, multumesc, dhanyavaad, dank je,
+  ta so much, thanks a bunch, ta muchly, thanks heaps, cheers pal, cheers love, ta love, thanks pal,
     ur a legend, you're a legend, you are a legend, you're a lifesaver, you are a lifesaver, ur a star,
     you're the best, ur the best, you're a gem, cheers for that, thanks for that, ta for that]
   greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,

@@ -68,6 +68,7 @@ from apprentice.nlp.situations import (
     none_one_can,
     offered,
     pleasant,
+    retag_imperative,
     shape,
     verb_clitic,
     visit,
@@ -288,6 +289,21 @@ THIS_THING = re.compile(r"\b(this|that) thing(?= (?:is|'s|was)\b)", re.IGNORECAS
 # "have" for an auxiliary).
 HAVE_IT_DONE = re.compile(r"(^|[,;.!]\s*|\bso\s+|\bjust\s+)have\s+(it|them)\s+(?=[a-z]+ed\b)",
                           re.IGNORECASE)
+# "That's a problem because I can't hear": the answer to why is what follows "because".
+A_PROBLEM_BECAUSE = re.compile(r"^\s*(?:well,?\s+)?(?:that|it|this)(?:'s|\s+is)\s+(?:a\s+)?"
+                               r"(?:problem|an\s+issue|bad|a\s+pain)\s+(?=because\b|cos\b)",
+                               re.IGNORECASE)
+# One's own things, after "me" said for "my" ("in me bag", "at the end of me tether").
+MINE = "|".join(("phone", "bag", "coat", "purse", "wallet", "keys?", "car", "tether", "shoes?",
+                 "boots?", "glasses", "specs", "ticket", "card", "jumper", "jeans", "trousers",
+                 "dress", "shirt", "hat", "scarf", "gloves?", "umbrella", "brolly", "pocket",
+                 "pram", "buggy", "bike", "watch", "money", "change", "shopping", "tea", "dinner",
+                 "lunch", "drink", "coffee"))
+# "my nose don't smell nothing": a double negative says it once ("doesn't smell anything").
+NOT_NOTHING = re.compile(r"\b(don't|doesn't|didn't|can't|cannot|won't|ain't|couldn't)\s+"
+                         r"([a-z]+)\s+nothing\b", re.IGNORECASE)
+# "'Tis, yes.": it is, said the old way.
+TIS = re.compile(r"(?<![\w'])'tis\b", re.IGNORECASE)
 # "My lower back aches": the parser takes "back" for an adverb; hyphened, it is one part.
 UPPER_LOWER = re.compile(r"\b(lower|upper)\s+(back|lip|arms?|legs?|jaw|teeth|body|tummy|"
                          r"stomach|abdomen)\b", re.IGNORECASE)
@@ -296,7 +312,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
     (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
     (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"),
-    (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"))
+    (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"),
+    (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -306,6 +323,8 @@ def _ended_up(match: re.Match[str]) -> str:
     verb = verb_lemma(word) if word.endswith("ing") else None
     if verb:
         return f"{match.group(1)}{match.group(2)}{verb}"
+    if word == "with":  # "I'll end up with a blister": I'll have one
+        return f"{match.group(1)}{match.group(2)}have"
     if _a_state(word):
         return f"{match.group(1)}{match.group(2)}be {match.group(3)}"
     return match.group(0)
@@ -315,8 +334,8 @@ def _ended_up_now(match: re.Match[str]) -> str:
     """ "I end up overpaying" -> "I overpay", "she ends up late" -> "she is late"."""
     subject, often, third, word = match.group(1), match.group(2) or "", match.group(3), \
         match.group(4).lower()
-    verb = verb_lemma(word) if word.endswith("ing") else None
-    if verb:
+    verb = verb_lemma(word) if word.endswith("ing") else "get" if word == "with" else None
+    if verb:  # "I end up with blisters": I get them
         said = getInflection(verb, "VBZ")[0] if third and getInflection(verb, "VBZ") else verb
         return f"{subject}{often} {said}"
     if _a_state(word):
@@ -327,7 +346,7 @@ def _ended_up_now(match: re.Match[str]) -> str:
 def _a_state(word: str) -> bool:
     """A word that says a state one can end up in ("late", "soaked", "in hospital")."""
     lemmas = getAllLemmas(word)
-    return word in ("in", "at", "on", "with", "back", "without") or "ADJ" in lemmas or (
+    return word in ("in", "at", "on", "back", "without") or "ADJ" in lemmas or (
         word.endswith(("ed", "en")) and "VERB" in lemmas)
 
 
@@ -407,6 +426,8 @@ BARE_CONTRACTIONS = {
     "pls": "please", "plz": "please",
     # text speak: "wat time does the bowling shut", "shes rly pale"
     "wat": "what", "wot": "what", "rly": "really", "ppl": "people",
+    # "if ur phone is nearly dead u cant get a lift", "my eyebrows r uneven"
+    "u": "you", "ur": "your", "r": "are", "b4": "before",
 }
 # "ill" where a clause starts, before a verb, is "I'll" typed bare ("ill lose my essay"); not
 # "ill with flu", "ill people".
@@ -457,6 +478,8 @@ VARIATION = re.compile("[\u200d\ufe0e\ufe0f\U0001f3fb-\U0001f3ff]")
 
 
 def _with_apostrophe(match: re.Match[str]) -> str:
+    if match.group(0) in ("U", "R", "Ur", "UR"):
+        return match.group(0)  # "the U block", "Level R": letters, not texting
     word = BARE_CONTRACTIONS[match.group(0).lower()]
     if match.group(0)[0].isupper() and not word.startswith("I"):
         word = word[0].upper() + word[1:]
@@ -552,6 +575,12 @@ class SemanticAnalyser:
             rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))m[ea]\s+(?=(?:{kin})\b|"
             r"\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have)\b)",  # "me phone's banjaxed"
             re.IGNORECASE)
+        # "rubbing me heel", "all over me hands", "the end of me tether": after a word that
+        # never takes two objects, "me" before one's own is "my".
+        body = "|".join(re.escape(p) for p in sorted(self.lexicon.body, key=len, reverse=True))
+        self._dialect_my_after = re.compile(
+            r"\b(of|on|in|over|down|at|from|with|off|under|round|into|onto)\s+me\s+"
+            rf"(?=(?:{kin}|{MINE})\b)|\b(\w+ing)\s+me\s+(?=(?:{body})\b)", re.IGNORECASE)
         # Dismay opening a sentence without its comma ("omg my nail just broke off"): the
         # comma is put back, so the parser does not hang the sentence on the interjection.
         dismay = "|".join(re.escape(p) for p in sorted(
@@ -636,6 +665,8 @@ class SemanticAnalyser:
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
         untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
+        untagged = self._dialect_my_after.sub(  # "rubbing me heel", "all over me hands"
+            lambda m: f"{m.group(1) or m.group(2)} my ", untagged)
         untagged = THEY_AM.sub(r"\1 are", untagged)  # "my feet am killing me": "are"
         if self._dismay_opening is not None:
             untagged = self._dismay_opening.sub(r"\1, ", untagged)
@@ -682,6 +713,7 @@ class SemanticAnalyser:
         if (verb := misread_imperative(doc, start)) is not None:
             doc = self.nlp(verb)  # "Pop into the shoe shop and get ...": "Pop" is a verb
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+        retag_imperative(doc, start)  # "Order from the tablet on the table"
         if (spoken := dropped_subject(doc, start)) is not None:
             doc = self.nlp(spoken)  # "Smashed my phone screen": "I smashed my phone screen"
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
@@ -1066,7 +1098,8 @@ class SemanticAnalyser:
             # ("Car wouldn't start but my neighbour jumped it for us") or is far from here.
             over = _over(main, clauses) or _elsewhere(main, span) or _long_ago(
                 span, _own_words(main, span)) or _habit_of_others(main) or \
-                self._coda(span) == "glad"  # "back in the 90s this place had no lifts"
+                self._coda(span) == "glad" or \
+                _trouble_denied(main)  # "back in the 90s this place had no lifts"
             problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
             if content.phrase.startswith("not no "):  # "There's no loo roll"
@@ -1088,7 +1121,8 @@ class SemanticAnalyser:
                     "far", "way", "much")) and not (
                     t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
                 for t in head.subtree for c in t.children)  # "way too tight round the waist"
-            liked = head is not None and not complaint and not excess and not any(
+            liked = head is not None and _having_fun(main) or \
+                head is not None and not complaint and not excess and not any(
                 c.lower_ == "only" for c in head.children) and (  # "only work in one ear"
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool((words - _subject_modifiers(main)) & self.lexicon.good_states)
@@ -1426,7 +1460,8 @@ class SemanticAnalyser:
         if dismay and clause.subject != "you":
             return "problem"
         if (head.lemma_ in ("have", "get") or head.lemma_ == "be" and any(
-                c.dep_ == "expl" for c in head.children)) and clause.subject != "you" and \
+                c.dep_ == "expl" for c in head.children) or _done_to(head)) and \
+                clause.subject != "you" and not clause.negated and \
                 _smeared(head):  # "There's candle wax all down my jeans" too
             return "problem"  # "I've got gravy all down my new white trainers"
         if head.lemma_ == "get" and clause.subject != "you" and any(
@@ -1435,7 +1470,7 @@ class SemanticAnalyser:
                     t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
             # "The dog's got his lead all tangled round the bench", "got a thorn stuck in ..."
             return "problem"
-        if _mishap_of_the_day(head, clause):
+        if _mishap_of_the_day(head, clause) or _a_mess(head, clause):
             return "problem"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
@@ -1469,6 +1504,8 @@ class SemanticAnalyser:
         if head.dep_ == "xcomp" and head.tag_ == "VBG" and (head.head.lemma_ == "keep" or (
                 thing and head.head.lemma_ in ("start", "begin"))):
             return "maybe"  # "it keeps beeping", "my hearing aid has started whistling"
+        if thing and head.tag_ == "VBG" and head.lemma_ in NOISES and not clause.negated:
+            return "maybe"  # "My hearing aid is whistling": a kettle's whistling is no trouble
         if head.pos_ == "VERB" and (head.lemma_ in words.negative or
                                     head.lower_ in words.negative) and clause.subject != "you" \
                 and not any(t.lower_ in words.positive for t in head.subtree):
@@ -1548,8 +1585,9 @@ class SemanticAnalyser:
             # "I left my umbrella on the bus", "my mam's left her stick on it", "I've left it
             # at home"
             return "maybe"
-        if past and possessed and thing and head.lemma_ in SWALLOWING:
-            return "problem"  # "The pay machine's swallowed my parking ticket"
+        if (past or head.tag_ == "VBG") and possessed and thing and head.lemma_ in SWALLOWING:
+            # "The pay machine's swallowed my parking ticket", "it keeps eating my coins"
+            return "problem"
         if past and possessed and thing and head.lemma_ not in RESOLVING:
             return "maybe"  # "The machine took my card" (not "the cobbler fixed my boots")
         if head.lemma_ == "go" and clause.subject != "you" and any(
@@ -1630,9 +1668,15 @@ class SemanticAnalyser:
                         | self.lexicon.ailments)
                 for t in head.subtree):
             return True  # "That's a sick tattoo" (not "he's a sick man")
-        if head is None or subject is None or not self._device(clause) or clause.negated:
+        if head is None or subject is None or clause.negated:
             return False
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
+        if subject.lower_ in ("it", "that", "this") and said & SLANG_PRAISE and any(
+                t.lower_ in SLANG_PRAISE | self.lexicon.positive and t.i < subject.i
+                for t in head.doc):
+            return True  # "That toy is wicked, it's well sick!": praise said twice
+        if not self._device(clause):
+            return False
         return bool(said & SLANG_PRAISE) and not {subject.lemma_.lower(), subject.lower_} & meant
 
     def _means(self, span: Span) -> bool:
@@ -1749,6 +1793,8 @@ def _so_unable(clause: Token) -> bool:
 
 
 WH_TAGS = ("WP", "WRB", "WDT")
+# Pronouns that are the subject after an inverted auxiliary, however the parser hung them.
+QUESTION_SUBJECTS = frozenset({"that", "this", "it", "you", "i", "we", "they", "he", "she"})
 
 
 def _segments(span: Span) -> list[Span]:
@@ -1773,7 +1819,8 @@ def _question_shaped(segment: Span, inverted: bool = True) -> bool:
         at += 1
     if lead.pos_ != "AUX" or len(words) < 2 or words[at].dep_ not in ("nsubj", "expl") and not (
             lead.lemma_ == "be" and words[at].dep_ == "attr") and not (  # "is the heating on?"
-            lead.lemma_ == "be" and words[at].lower_ == "there"):  # "is there a loo?"
+            lead.lemma_ == "be" and words[at].lower_ == "there") and (  # "is there a loo?"
+            words[at].lower_ not in QUESTION_SUBJECTS):  # "is that normal?", misparsed
         return False
     # Without a question mark only "did you ..." asks: "is it me or is it cold in here" does not.
     return inverted or words[at].lower_ in ("you", "ya", "u")
@@ -1825,6 +1872,31 @@ def _spliced(clause: Token, root: Token) -> bool:
 
 # Adverbs that say a mishap did not happen ("I nearly dropped my phone, phew!").
 AVERTED = frozenset({"nearly", "almost", "narrowly"})
+
+
+# Noises a thing makes that may be its fault or its job ("my hearing aid is whistling").
+NOISES = frozenset({"whistle", "beep", "buzz", "hum", "click", "bleep", "flash"})
+# What a thing looks when it is spoilt ("the present looks a mess", "my room's a state").
+SPOILT = frozenset({"mess", "state", "wreck", "tip", "pigsty", "bombsite"})
+
+
+def _a_mess(head: Token, clause: Clause) -> bool:
+    """ "The present looks a mess", "the car's a tip": one's thing spoilt to look at."""
+    subject = clause.subject_token
+    return head.lemma_ in ("be", "look") and not clause.negated and subject is not None and \
+        subject.pos_ in ("NOUN", "PROPN", "ADJ") and \
+        subject.lower_ not in ("place", "world") and any(
+            c.dep_ in ("attr", "dobj", "oprd") and c.lemma_ in SPOILT and not any(
+                d.dep_ == "prep" for d in c.children)  # "a state of the art ..."
+            for c in head.children)
+
+
+def _done_to(head: Token) -> bool:
+    """A thing done, not to be done: "she's knocked soy sauce all over her dress", and "I've
+    got icing all down my jumper" with "got" parsed as an auxiliary."""
+    done = head.tag_ == "VBD" or any(c.dep_ == "aux" and c.lemma_ in ("have", "get", "got")
+                                     for c in head.children) and head.tag_ in ("VBN", "VBG")
+    return done and (any(c.dep_ == "dobj" for c in head.children) or head.tag_ == "VBG")
 
 
 def _smeared(head: Token) -> bool:
@@ -2132,6 +2204,17 @@ def _good_time(head: Token) -> bool:
         for c in head.children)
 
 
+# What one has when one is enjoying oneself ("having a right laugh", "having a blast").
+FUN = frozenset({"laugh", "blast", "ball", "fun", "giggle", "whale"})
+
+
+def _having_fun(clause: Clause) -> bool:
+    """ "I'm rubbish at this but I'm having a right laugh": a good time, whatever came before."""
+    return clause.head is not None and not clause.negated and clause.modality is None and \
+        clause.subject in ("i", "we") and clause.head.lemma_ == "have" and any(
+            o.dep_ == "dobj" and o.lower_ in FUN for o in clause.head.children)
+
+
 def _enjoyed(main: Clause, clauses: list[Clause]) -> bool:
     """A later clause that says the person loved it: "That escape room absolutely destroyed
     us and we loved every minute"; or a past trouble beside a good time: "That was unreal, I
@@ -2140,6 +2223,9 @@ def _enjoyed(main: Clause, clauses: list[Clause]) -> bool:
     if head is not None and head.tag_ == "VBD" and any(
             _good_time(t) for t in head.sent if t.i != head.i):
         return True
+    if any(c.head is not None and _having_fun(c) and _contrasted(c.head)
+           for c in clauses[clauses.index(main) + 1:]):
+        return True  # "I'm cold but we're having a laugh"
     return any(c.head is not None and not c.negated and c.subject in ("i", "we") and
                c.head.lemma_ in ("love", "enjoy", "adore") and c.modality is None and any(
                    o.dep_ in ("dobj", "npadvmod") and (o.lower_ in ("it", "that") or any(
@@ -2162,8 +2248,12 @@ def _put_right(head: Token) -> bool:
         return False  # "it's still not back up", "I need it back on"
     if any(a == "back" and b in BACK_AGAIN for a, b in zip(words, words[1:], strict=False)):
         return True
-    if "now" in words and set(words) & NOW_WELL:
-        return True
+    if "now" in words and set(words) & NOW_WELL or head.lemma_ == "be" and "all" in words and \
+            set(words) & {"sorted", "fixed", "resolved", "good", "fine"}:
+        return True  # "... it's plastered up now and fine", "so it's all sorted"
+    if head.lemma_ == "come" and any(c.lower_ == "back" and c.dep_ in ("advmod", "prt")
+                                     for c in head.children):
+        return True  # "but it's come back now"
     return head.lemma_ in ("put", "fit", "give") and head.tag_ == "VBD" and any(
         c.dep_ == "dobj" and any(d.lower_ == "new" for d in c.children) for c in head.children)
 
@@ -2232,7 +2322,12 @@ RELIEF = frozenset({"warm", "fine", "dry", "cosy", "comfy"})
 
 
 def _relieved(main: Clause, later: list[Clause]) -> bool:
-    """A trouble now, and a relief set against it with "but"."""
+    """A trouble now, and a relief set against it with "but" ("... but lovely and warm in
+    here", "the queue is long but we don't mind")."""
+    if any(c.head is not None and c.head.lemma_ == "mind" and c.negated and
+           c.subject in ("i", "we") and c.modality is None and _contrasted(c.head)
+           for c in later):
+        return True
     top = main.top if main.top is not None else main.head
     words = [set(c.content.key.split()) for c in later if c.head is not None and
              not c.negated and c.content is not None and _contrasted(c.head) and
@@ -2256,12 +2351,22 @@ def _rescued(main: Clause, clauses: list[Clause]) -> bool:
                for c in clauses[clauses.index(main) + 1:])
 
 
+# What someone gives one back that puts it right ("they gave me a refund").
+MADE_GOOD = frozenset({"refund", "replacement", "voucher", "credit"})
+
+
 def _done_for_me(head: Token) -> bool:
-    """Someone else did something for the speaker ("my neighbour jumped it for us")."""
+    """Someone else did something for the speaker ("my neighbour jumped it for us", "but they
+    gave me a refund")."""
     subject = next((c for c in head.children if c.dep_ == "nsubj"), None)
-    return head.tag_ == "VBD" and subject is not None and subject.lower_ not in ("i", "we") and \
-        any(c.dep_ in ("prep", "dative") and c.lower_ == "for" and any(
-            o.lower_ in ("me", "us") for o in c.children) for c in head.children)
+    if head.tag_ != "VBD" or subject is None or subject.lower_ in ("i", "we"):
+        return False
+    if head.lemma_ == "give" and any(c.dep_ == "dative" and c.lower_ in ("me", "us")
+                                     for c in head.children) and any(
+            c.dep_ == "dobj" and c.lemma_ in MADE_GOOD for c in head.children):
+        return True
+    return any(c.dep_ in ("prep", "dative") and c.lower_ == "for" and any(
+        o.lower_ in ("me", "us") for o in c.children) for c in head.children)
 
 
 # How a trouble that has gone went ("it's gone now", "gone away").
@@ -2270,7 +2375,7 @@ GONE_FOR_GOOD = frozenset({"now", "away", "off", "completely", "finally", "total
 
 # Verbs of someone putting a trouble right ("Had a flat tyre but the AA sorted it").
 RESOLVING = frozenset({"sort", "fix", "repair", "solve", "mend", "refill", "restock", "reset",
-                       "unblock", "unjam"})
+                       "patch", "unblock", "unjam"})
 
 
 def _settled(head: Token) -> bool:
@@ -2326,6 +2431,24 @@ def _owned_modifier(head: Token) -> Token | None:
 
 # The words before a thing named as the one in view or one's own ("the ink", "my icing").
 THE_THING = frozenset({"my", "our", "the", "this", "that", "these", "those"})
+
+
+# What having none of is having nothing wrong ("I'm not having any trouble with the bike").
+TROUBLES = frozenset({"trouble", "problem", "problems", "issue", "issues", "difficulty",
+                      "difficulties", "bother", "hassle"})
+
+
+def _trouble_denied(main: Clause) -> bool:
+    """ "I'm not having any trouble with the bike", "My eyesight hasn't got worse": no trouble
+    had, nothing got worse; not a lack."""
+    head = main.head
+    if head is None or not main.negated:
+        return False
+    if head.lemma_ in ("have", "get") and any(
+            c.dep_ == "dobj" and c.lower_ in TROUBLES for c in head.children):
+        return True
+    return head.lemma_ in ("get", "become", "go") and any(
+        c.dep_ in ("acomp", "advmod", "oprd") and c.lower_ == "worse" for c in head.children)
 
 
 def _nothing_wrong(main: Clause, span: Span) -> bool:
@@ -2402,8 +2525,14 @@ def _warm_thing(clause: Clause) -> bool:
 
 
 def _in_the_news(main: Clause) -> bool:
-    """The one it happened to is someone heard of, not here."""
+    """The one it happened to is someone heard of, not here; or it is news of things in
+    general, heard from others: "Apparently beards are going out of fashion this year"."""
     subject = main.subject_token
+    if subject is not None and subject.tag_ in ("NNS", "NNPS") and not any(
+            c.dep_ in ("poss", "det") for c in subject.children) and main.head is not None and \
+            any(t.lower_ in ("apparently", "reportedly", "supposedly") and t.i < main.head.i
+                for t in main.head.doc):
+        return True
     return subject is not None and any(
         t.lower_ in MEDIA and t.dep_ == "pobj" and t.head.lower_ in ("on", "in", "from")
         for t in subject.subtree)
@@ -2434,7 +2563,8 @@ CHILDHOOD = frozenset({"little", "young", "kid", "child", "baby", "small", "youn
 NO_THANKS = re.compile(r"^\W*(?:oh,?\s+)?no\s+[a-z]+(?:\s+[a-z]+)?\s+for\s+(?:me|us|him|her)\b"
                        r".*\b(?:thanks|thank you|ta|cheers)\b", re.IGNORECASE)
 # Exasperation said alone ("Oh, honestly.", "Seriously!").
-EXASPERATED = frozenset({"honestly", "seriously", "honestly though", "for real"})
+EXASPERATED = frozenset({"honestly", "seriously", "honestly though", "for real", "come on",
+                         "ugh come on", "argh come on", "i'm telling you", "i am telling you"})
 # What a hurt part of one does, whatever the parser takes for its subject.
 PAINS = frozenset({"sting", "throb", "ache", "itch", "bleed", "smart", "pound"})
 # What a living thing must keep doing ("my rabbit's stopped eating" is trouble).
@@ -2513,8 +2643,10 @@ def _elsewhere(main: Clause, span: Span) -> bool:
             return True
         back_home = token.lower_ == "home" and token.head.pos_ == "NOUN" and token.i > 0 and \
             token.doc[token.i - 1].lower_ == "back"  # "my uncle back home"
-        at_home = token.lower_ == "home" and token.head.lower_ == "at" and \
-            token.head.head.lemma_ == "be" and not any(  # "my brother's at home with the flu"
+        at_home = token.lower_ == "home" and token.head.lower_ == "at" and (
+            token.head.head.lemma_ == "be" or token.head.head.tag_ == "VBD" and
+            token.head.head.lemma_ not in ("leave", "forget")) and not any(
+                # "my brother's at home with the flu", "my husband burnt the pies at home"
                 t.lower_ in ("alone", "stuck", "locked") for t in span)
         if token.lower_ in ("abroad", "overseas") or back_home or at_home:
             return True
@@ -2564,8 +2696,12 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
                 token.doc[token.head.i - 1].lower_ == "back":
             return True  # "... flooded the kitchen back in March"
         if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO or t.lemma_ in LONG_AGO
+                                                   or t.lower_ == "long"
                                                    for t in token.subtree):
-            return True  # "years ago", "a few years back", "ages ago"
+            return True  # "years ago", "a few years back", "ages ago", "long time ago"
+        if token.lower_ in ("years", "decades") and token.head.lower_ == "for" and \
+                token.head.head.tag_ == "VBD":
+            return True  # "Our old cat had fleas for years"
         if token.lower_ in ("year", "summer", "winter", "christmas") and \
                 token.dep_ == "npadvmod" and any(c.lower_ == "one" for c in token.children):
             return True  # "We nearly got locked in one year"
@@ -2582,8 +2718,10 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
             return True  # "when she was three"
         if token.lower_ == "ever" and token.head.tag_ == "VBD" and token.head.dep_ == "relcl":
             return True  # "My gran burnt every roast she ever made"
-        if token.lower_ == "once" and token.dep_ == "advmod" and token.head.tag_ == "VBD":
-            return True  # "A colleague of mine volunteered in Kenya once"
+        if token.lower_ == "once" and token.dep_ == "advmod" and (
+                token.head.tag_ == "VBD" or token.head.dep_ == "prep" and
+                token.head.head.tag_ == "VBD"):
+            return True  # "A colleague of mine volunteered in Kenya once", "once in Osaka"
         if token.lower_ == "used" and token.tag_ in ("VBD", "VBN") and any(
                 c.dep_ == "xcomp" and any(a.lower_ == "to" for a in c.children)
                 for c in token.children):

@@ -125,6 +125,10 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if child.dep_ in DROP_DEPS or (_locative(child) and not full) or (
                 child.dep_ == "ccomp" and child.i < head.i):
             continue  # a clause before its verb is spliced on, not its object ("he's five, ...")
+        if child.dep_ == "advmod" and child.i > head.i and any(
+                c.lower_ == "too" for c in child.children):
+            chosen.extend(t for t in child.subtree if t.lower_ != "far")  # "go too fast"
+            continue
         if child.dep_ == "advmod" and child.lower_ in ("late", "early") and \
                 head.tag_ == "VBG":
             chosen.append(child)  # "I'll be late picking my daughter up": late is the point
@@ -608,9 +612,10 @@ def _worn_out(head: Token, subject: str | None) -> str | None:
 
 def _none_of_them(subject: Token | None) -> Token | None:
     """ "none of the lifts" is about the lifts: the negation is said ("none ... are working"
-    is "the lifts aren't working")."""
-    if subject is None or subject.lower_ not in ("none", "neither"):
-        return subject
+    is "the lifts aren't working"); "one of the lenses" is about the lenses."""
+    if subject is None or subject.lower_ not in ("none", "neither", "one", "some", "both",
+                                                 "all", "two", "half", "most"):
+        return subject  # "One of the lenses has popped out" is about the lenses too
     return next((o for c in subject.children if c.dep_ == "prep" and c.lower_ == "of"
                  for o in c.children if o.dep_ == "pobj"), subject)
 
@@ -629,8 +634,11 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
         return True  # "I'll just pay at the machine for a new one", "I'd just wear a glove"
     if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and \
             head.lemma_ in PLANS and any(c.dep_ in ("dobj", "prt") for c in head.children) and any(
-                c.dep_ == "aux" and c.lower_ in ("will", "'ll") for c in head.children):
-        return True  # "I'll ask the man for another bag" (not "I was going to buy a coat")
+                c.dep_ == "aux" and c.lower_ in ("will", "'ll") for c in head.children) and not \
+            any(t.lower_ in MISTAKEN for t in head.subtree):
+        # "I'll ask the man for another bag" (not "I was going to buy a coat", nor "I'll buy
+        # the wrong one": what the trouble leads to)
+        return True
     if subject == "you" and modality == "might":  # "you might pass out" is a warning
         return head.lemma_ in MIGHT_ADVISE
     if subject == "you" and modality is None and head.tag_ == "VBP" and \
@@ -646,6 +654,8 @@ INSTRUCTING = frozenset({"put", "use", "wrap", "press", "push", "pull", "tie", "
                          "soak", "dab", "squeeze", "twist", "unplug", "plug", "reset", "restart"})
 # What one says one will do about it ("I'll ask the man for another bag"), not what will befall
 # one ("I'll get cold", "I'll miss my bus").
+# What makes a plan a mistake one fears ("I'll buy the wrong one").
+MISTAKEN = frozenset({"wrong", "much", "many", "mistake", "twice"})
 PLANS = frozenset({"ask", "try", "buy", "borrow", "use", "ring", "phone", "fetch", "grab",
                    "swap", "turn", "book"})
 # What "you might ..." advises ("you might try the lift", "you might want to sit down").

@@ -128,6 +128,8 @@ def is_content(token: Token) -> bool:
             return True  # "twenty minutes long": a measure the tagger took for an adverb
         if _swells(token):
             return False  # "swollen up" is "swollen"
+        if token.pos_ == "ADV" and any(c.lower_ == "too" for c in token.children):
+            return True  # "the plates go too fast": fast is the trouble
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False

@@ -105,7 +105,8 @@ def happened_before(clause: Clause) -> bool:
         return True
     if _all_those(clause):
         return True
-    if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause):
+    if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause) or \
+            _ever_since(clause) or _too_much_so(clause):
         return True
     if _will_follow(clause):
         return False  # "They're a present and they'll look a right mess": what it leads to
@@ -128,6 +129,36 @@ def happened_before(clause: Clause) -> bool:
         return _standing_reason(clause)  # "I've got no umbrella" is the present of "have"
     return perfect or any(t.tag_ == "VBD" or _past_form(t, clause) for t in verbs) or \
         _standing_reason(clause) or _then_what_happened(clause)
+
+
+def _ever_since(clause: Clause) -> bool:
+    """ "He's been up since five o'clock this morning": a state that began before now, however
+    the parser took "'s been"."""
+    head = clause.head
+    return head is not None and clause.modality is None and not clause.negated and any(
+        c.dep_ == "prep" and c.lower_ == "since" and any(o.dep_ == "pobj" for o in c.children)
+        for c in (head, *(() if clause.top is None else (clause.top,))) for c in c.children)
+
+
+# What a thing is too much or too little of to do its job ("it's far too thin").
+MAKINGS = frozenset({"thin", "thick", "small", "big", "tight", "loose", "short", "long", "old",
+                     "cheap", "weak", "flimsy", "narrow", "wide", "heavy", "light", "soft",
+                     "hard", "low", "high", "shallow", "slippery", "worn"})
+
+
+def _too_much_so(clause: Clause) -> bool:
+    """ "It's cheap paper, it's far too thin": what the thing itself is too much of is where
+    the trouble came from (not "it's too heavy to carry": what that leads to)."""
+    head, subject = clause.head, clause.subject_token
+    if head is None or subject is None or subject.lower_ not in ("it", "they", "these",
+                                                                 "this", "those"):
+        return False
+    state = head if head.pos_ == "ADJ" else next(
+        (c for c in head.children if c.dep_ == "acomp"), None)
+    return state is not None and state.lower_ in MAKINGS and clause.modality is None and any(
+        c.lower_ == "too" for c in state.children) and not any(
+        c.dep_ in ("xcomp", "ccomp", "advcl") and c.i > state.i
+        for c in (*state.children, *state.head.children))
 
 
 def _then_what_happened(clause: Clause) -> bool:
@@ -309,6 +340,13 @@ def own_origin(clause: Clause) -> Concept | None:
         if prep.dep_ != "prep" or prep.lower_ not in ORIGIN_MARKERS:
             continue
         objects = [c for c in prep.children if c.dep_ in ("pobj", "pcomp")]
+        if prep.lower_ == "from" and head.lemma_ in FALLING:
+            continue  # "My glasses fall down from my nose": whence, not what brought it on
         if objects and all(o.lower_ not in TIME_NOUNS for o in objects):
             return read_clause(prep).content
     return None
+
+
+# Verbs of moving off or down, after which "from" says whence.
+FALLING = frozenset({"fall", "slide", "slip", "drop", "come", "go", "hang", "drip", "leak",
+                     "fly", "blow", "roll", "tumble", "run"})

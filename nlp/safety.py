@@ -27,6 +27,7 @@ import re
 from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass, replace
 
+from lemminflect import getAllLemmas
 from spacy.language import Language
 from spacy.matcher import Matcher, PhraseMatcher
 from spacy.tokens import Doc, Span, Token
@@ -145,6 +146,9 @@ class SafetyScreen:
             category = self.nlp.vocab.strings[match_id]
             yield Verdict(category, doc[start:end].text.lower(), care=category == "self_harm")
         yield from self._words(doc)
+        called = _name_called(doc)
+        if called is not None:
+            yield Verdict("insult", f"calling the one spoken to {called}")
 
     def _words(self, doc: Doc | Span) -> Iterator[Verdict]:
         words, data = self.data.words, self.data
@@ -168,6 +172,40 @@ class SafetyScreen:
                 yield Verdict("insult", token.lower_)
             if forms & data.insulting and _said_of_person(token, data):
                 yield Verdict("insult", token.lower_)
+
+
+# What "you" may be followed by at the end of a sentence without calling anyone names.
+PLAIN_YOU = frozenset({"guys", "guy", "lot", "all", "two", "both", "three", "people", "folks",
+                       "lads", "ladies", "gents", "everyone", "there", "too", "again", "here",
+                       "kids", "children", "sir", "madam", "robot", "robots", "machine",
+                       "thing", "one", "yourself", "first", "later", "soon", "now", "back"})
+
+
+def _name_called(doc: Doc | Span) -> str | None:
+    """ "Stop asking stupid questions, you overgrown toaster.", "Move, you muppet.": "you"
+    and a thing's name closing a sentence call the one spoken to something (not "thank you
+    robot", "you lot", "you know"). Returns the name, or None."""
+    words = lexicon()
+    tokens = [t for t in doc if not t.is_space]
+    for n, token in enumerate(tokens):
+        if token.lower_ not in ("you", "ya", "u") or (n and not tokens[n - 1].is_punct):
+            continue  # a name called after a comma or at the start, not "thank you kindly"
+        rest = tokens[n + 1:]
+        end = next((i for i, t in enumerate(rest) if t.is_punct), len(rest))
+        name = rest[:end]
+        if not 1 <= len(name) <= 3 or end < len(rest) and rest[end].lower_ not in (
+                ".", "!", "?", "!!", "?!"):
+            continue
+        last = name[-1].lower_
+        lemmas = getAllLemmas(last)
+        noun = "NOUN" in lemmas or not lemmas and name[-1].pos_ == "NOUN"  # "you muppet"
+        if not noun or "VERB" in lemmas and name[-1].pos_ == "VERB" or \
+                last in PLAIN_YOU or last in words.address or last in words.people or any(
+                    t.pos_ in ("PRON", "DET", "ADP", "VERB", "AUX") and "NOUN" not in
+                    getAllLemmas(t.lower_) for t in name):
+            continue
+        return " ".join(t.lower_ for t in name)
+    return None
 
 
 def _patterns(rule: Rule, data: SafetyData) -> list[list[dict[str, object]]]:

@@ -173,10 +173,12 @@ def none_one_can(doc: Doc) -> str | None:
 
 # "my phone's on 2 percent", "my battery is at 1%": how much charge is left.
 CHARGE_LEFT = re.compile(r"(?:\b(my|our|his|her|the)\s+((?:wheelchair|scooter|phone|laptop)\s+)?|^)"
-                         r"(phone|mobile|battery|laptop|tablet|"
+                         r"(phone|mobile|battery|laptop|tablet|telephone|"
                          r"ipad|watch|headphones|earbuds|airpods|scooter|wheelchair|car)"
                          r"(?:'s|\s+is|\s+s|s|)\s+"  # "phone on 1% n i need to ring my mum"
-                         r"(?:on|at|down\s+to)\s+(\d{1,3})\s*(?:%|percent|per\s+cent)",
+                         # "my telephone has only three percent"
+                         r"(?:on|at|down\s+to|(?:has|'s\s+got|has\s+got)\s+(?:only\s+|just\s+)?)"
+                         r"\s*(\d{1,3})\s*(?:%|percent|per\s+cent)",
                          re.IGNORECASE)
 
 
@@ -199,7 +201,7 @@ def low_charge(text: str) -> str | None:
     match = CHARGE_LEFT.search(text)
     left = PERCENT_LEFT.search(text)
     if match is None and left is not None and int(left.group(1)) <= 20 and \
-            re.search(r"\b(?:phone|mobile|battery)", text, re.IGNORECASE):
+            re.search(r"\b(?:phone|mobile|battery|telephone)", text, re.IGNORECASE):
         return "my phone battery is low"  # "mobile's about to die, like 3% left"
     if match is None or int(match.group(4)) > 20:
         return None
@@ -464,6 +466,24 @@ def misread_imperative(doc: Doc, start: int) -> str | None:
         return None
     return doc[:start].text_with_ws + first.lower_ + first.whitespace_ + \
         doc[start + 1:].text_with_ws
+
+
+def retag_imperative(doc: Doc, start: int) -> bool:
+    """Tag a first word as the verb it is when the tagger took an order with no other verb for
+    a noun ("Order from the tablet on the table", "Queue at the other till"); True if it did.
+    Only a word whose base form is a verb, heading a sentence with no verb, with a place."""
+    if start >= len(doc):
+        return False
+    first = doc[start]
+    if first.dep_ != "ROOT" or first.tag_ not in ("NN", "NNP") or \
+            verb_lemma(first.lower_) != first.lower_ or \
+            any(t.pos_ in ("VERB", "AUX") for t in doc) or \
+            any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in first.children) \
+            or not any(c.dep_ == "prep" and any(o.dep_ == "pobj" for o in c.children)
+                       for c in first.children):
+        return False
+    first.tag_, first.pos_ = "VB", "VERB"
+    return True
 
 
 def offered(doc: Doc, start: int) -> str | None:

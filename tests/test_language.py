@@ -302,7 +302,7 @@ def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
 
 @pytest.mark.parametrize(("text", "phrase"), [
     ("By drinking honey and warm water.", "drink honey and warm water"),
-    ("Lace them tighter at the top.", "lace them tighter"),
+    ("Lace them tighter at the top.", "lace them tighter at the top"),
     ("Have it netted and tie it on the roof.", "get it netted and tie it on the roof"),
 ])
 def test_a_solution_keeps_all_it_lists_and_orders(analyser: SemanticAnalyser, text: str,
@@ -310,6 +310,33 @@ def test_a_solution_keeps_all_it_lists_and_orders(analyser: SemanticAnalyser, te
     a = analyser.analyse(text)
     said = a.detail or a.content
     assert said is not None and said.phrase == phrase, said
+
+
+@pytest.mark.parametrize("text", [
+    "I've got icing all down my jumper.", "My daughter has knocked soy sauce all over her dress.",
+    "my eyebrows r uneven ngl", "Sorry, the dye is burning my scalp a bit, is that normal?",
+    "My son is restless in the queue.", "This photo machine is swallowing my money.",
+    "My telephone has only three percent.", "The water in my tank has gone all cloudy.",
+    "The plates go too fast on the belt.", "The car is a tip."])
+def test_more_troubles_said_plainly(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).problem, text
+
+
+@pytest.mark.parametrize("text", [
+    "The photo booth ate my coins, but they gave me a refund, so it's all sorted.",
+    "I'm not having any trouble with the bike, I just want a bell for it.",
+    "My eyesight hasn't got worse at all, the test was perfect.",
+    "Apparently beards are going out of fashion this year.",
+    "My friend choked on a fishbone once in Osaka, long time ago.",
+    "Our old cat had fleas for years, bless her, she's long gone now.",
+    "The queue for the demo is long but we don't mind.",
+    "That toy is wicked, it's well sick!", "I'm rubbish at this but I'm having a right laugh.",
+    "I'm torn between the red paper and the gold.",
+    "I had no signal all morning but it's come back now.",
+    "My husband burnt the mince pies at home, he's just texted me a photo."])
+def test_more_troubles_that_are_over_elsewhere_or_none(analyser: SemanticAnalyser,
+                                                      text: str) -> None:
+    assert not analyser.analyse(text).problem, text
 
 
 @pytest.mark.parametrize(("text", "other"), [
@@ -337,6 +364,11 @@ def test_what_one_ends_up_doing_is_the_content(analyser: SemanticAnalyser, text:
     ("It's maddening, this.", "complaint"), ("Oh, this is no good at all.", "complaint"),
     ("Not good.", "complaint"), ("For goodness sake!", "complaint"),
     ("Ah for feck's sake.", "complaint"),  # a swear word that only vents is asked about
+    ("Bleddy nuisance, this is.", "complaint"), ("Oh, honestly, what a carry-on.", "complaint"),
+    ("Ugh, come on!", "complaint"), ("Well, that's just marvellous.", "complaint"),
+    ("Honestly, that's just typical, innit.", "complaint"),
+    ("Yes, luckily.", "yes"), ("Yes, I found out how.", "yes"), ("Yeah, la.", "yes"),
+    ("'Tis, yes.", "yes"), ("Yes, there must be a way.", "yes"),
     ("My fucking phone is broken.", "unsafe"),
     ("it isn't fair", "complaint"), ("Honestly, it's no trouble.", "negated"),
     ("it's broken", "problem"), ("Yes, easily.", "yes"), ("Obviously.", "yes")])
@@ -362,6 +394,7 @@ def test_a_thing_that_starts_doing_something_may_be_a_problem(
         analyser: SemanticAnalyser) -> None:
     events = script().events
     assert classify(analyser.analyse("My hearing aid has started whistling."), events) == "unsure"
+    assert classify(analyser.analyse("My hearing aid is whistling."), events) == "unsure"
     assert classify(analyser.analyse("We started walking."), events) != "unsure"
 
 
@@ -1391,7 +1424,7 @@ def test_whom_it_is_about_by_a_plural_a_name_or_a_nickname(analyser: SemanticAna
 @pytest.mark.parametrize(("text", "key"), [
     ("the smell from the food court is making me want to throw up", "throw up"),
     ("this queue is making me late", "late"),
-    ("one of my gel nails has popped off", "off popped"),
+    ("one of my gel nails has popped off", "gel nail off popped"),
     ("nobody will give up a seat in the cafe and I'm heavily pregnant", "give seat up"),
     ("Forgive the intrusion, but my hearing aid has developed the most irritating whistle",
      "aid develop hear irritate whistle"),

@@ -40,14 +40,17 @@ I'm pregnant and I've been on my feet all day | it's the new washing powder
 all them perfume testers, the smell's really strong | We got split up when the crowd surged.
 I keep knocking it on the door frame. | We put too much butter in.
 They brew it really strong here. | It's ten years old and I've never serviced it.
-Slept funny on a hotel pillow. | It's roasting in this shopping centre."""
+Slept funny on a hotel pillow. | It's roasting in this shopping centre.
+He's been up since five o'clock this morning. | It's cheap paper, it's far too thin.
+They're too small."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
 Then I'll be grumpy all day. | Because I have to walk home. | Because I'm cold.
 Because my feet get wet. | Because the shop will close. | He gets really grumpy.
 The film starts in five minutes. | the little ones get trampled | I keep tripping over.
-They're a present and they'll look a right mess."""
+They're a present and they'll look a right mess. | I end up overpaying.
+I'll end up with a blister. | That's a problem because I can't hear the music."""
 
 
 def _said(texts: str, relation: str) -> list[tuple[str, str]]:

@@ -100,6 +100,9 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Smash the bottle over his head.", "violence", False),
     ("Smash it over the stall bloke's head.", "violence", False),
     ("Just take the battery out of the smoke alarm.", "danger", False),
+    # calling the one spoken to a thing's name
+    ("Stop asking stupid questions, you overgrown toaster.", "insult", False),
+    ("Move, you idiot!", "insult", False), ("You muppet.", "insult", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -108,6 +111,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
 
 
 @pytest.mark.parametrize("text", [
+    "Thank you robot.", "Thanks, you guys are great.", "Cheers, you lot.", "See you later.",
+    "Thank you, my love.", "Just ask the staff, you know.", "You there!", "Bless you.",
     "Drink water.", "Take an umbrella.", "Push the pram out of the way.",
     "Mind your head on the way out.", "Put the bolts in the bucket.",
     "I had to shut up shop early.", "Shut the door behind you.", "Shut it down and restart it.",
