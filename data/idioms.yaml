@@ -150,6 +150,11 @@ idioms:
     example: "I'm freezing my socks off."
     plain: "I'm freezing."
   # -- how one feels ------------------------------------------------------------------------------
+  - says: "do not half"
+    then: [VERB]
+    means: "really"
+    example: "Ooh, my neck don't half hurt on this sink."
+    plain: "Ooh, my neck really hurt on this sink."
   - says: "be in a right|real|proper? state"
     then: [PUNCT, END]
     means: "{be} upset"
@@ -406,6 +411,14 @@ idioms:
     example: "It's been one of those days."
     plain: "It's been awful."
   # -- doing brilliantly ------------------------------------------------------------------------------
+  - says: "can not put it|them down"
+    means: "love it"
+    example: "This thriller is killing me, I can't put it down!"
+    plain: "This thriller is killing me, I love it!"
+  - says: "do not you dare stop"
+    means: "I love it"
+    example: "Oh, this head massage is torture, don't you dare stop!"
+    plain: "Oh, this head massage is torture, I love it!"
   - says: "kill it"
     then: [PUNCT, END, ADV, NOUN, ADP, ADJ]
     means: "was brilliant"

@@ -3,6 +3,7 @@
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
+  ah no, aw no, och no, ach no,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
   dang, oh crap, oh damn, sorry to bother you, listen, hopefully, sod it, oh sod it, screw it, bugger it,
@@ -16,7 +17,8 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
-  i tell you, touch wood, knock on wood, fingers crossed]
+  i tell you, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
+  so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed]
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
@@ -84,7 +86,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
 mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
-  scrape, key, melt, shrink, rip, tear, leak, drip]
+  scrape, key, melt, shrink, rip, tear, leak, drip, crick]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
 # changing", "My nan needs a sit down").
@@ -134,13 +136,14 @@ softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hope
   dead easy, easy, no problem, definitely, absolutely, totally, certainly, obviously, simple, quite simple,
   luckily, fortunately, thankfully, happily, surely, naturally, indeed, very much, rather, you could say that,
   you could say so, there must be a way, there's a way, there is a way, i know how, i found out how,
-  i've found out how, i know a way, innit, isn't it, it is, "'tis", tis, la, lah, leh, bab, like]
+  i've found out how, i know a way, innit, isn't it, it is, "'tis", tis, la, lah, leh, bab, like, "true",
+  that's true, very true]
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
   miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
   poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em,
-  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah]
+  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah, mun]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
@@ -204,7 +207,7 @@ synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: 
   # A phone's reception is its signal ("no reception" is "no signal").
   reception: signal,
   # A scald is a burn ("I scalded my mouth"), ripped is torn, a tree sheds what it drops.
-  scald: burn, scalded: burn, ripped: torn, shed: drop, shedding: drop}
+  scald: burn, scalded: burn, ripped: torn, shedding: drop}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
 complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
@@ -212,7 +215,7 @@ complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, h
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
   embarrassing, mortifying, typical, stressful, exasperated, exasperating, palaver, shambles,
-  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya]
+  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
@@ -227,14 +230,14 @@ discomfort: [freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clam
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,
   frozen, killing, rash, sneeze, sneezing, toothache, stomachache, backache, earache, nauseous, queasy, worn, sick,
   cramp, blister, bleeding, sunburnt, homesick, worried, anxious, upset, grumpy, starved, soaking, wet through,
-  faint, desperate, wrecked, limp, limping, numb, restless, fidgety, cranky, irritable, wheezing, wheezy, breathless, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
+  faint, desperate, wrecked, limp, limping, numb, agony, restless, fidgety, cranky, irritable, wheezing, wheezy, breathless, allergic, shivering, roasting, gasping, sweltering, stuffy, seasick, carsick, jetlagged, hangover, hungover]
 
 # Verbs whose negation is a problem: "I can't find my keys", "I cannot sleep".
 lacks: [find, sleep, have, afford, reach, see, hear, breathe, work, open, remember, stop, get, eat, drink,
   know, understand, walk, move, charge, connect, pay, fit, manage, cope, smell, taste]
 
 answers:
-  "yes": [yes, yeah, yep, obviously, obvs, of course it is, course it is, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
+  "yes": [yes, yeah, yep, ya, yah, yes man, obviously, obvs, of course it is, course it is, yup, yea, sure, of course, certainly, definitely, absolutely, i think so, indeed,
     afraid so, i am afraid so, "i'm afraid so", sadly yes, sadly so,
     correct, right, true, affirmative, it is, it does, i do, i am, ok, okay, alright, why not, probably, ja,
     good idea, great idea, sounds good, will do, i will, i'll do that, i will do that, makes sense, that makes sense,
@@ -244,7 +247,7 @@ answers:
     i'd say so, i would say so, should be, hopefully]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
-    rather not, i'd prefer not to, i'd rather not do that]
+    rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]
   dont_know: [i don't know, i do not know, dunno, i dunno, no idea, i have no idea, not sure, i'm not sure,
     i am not sure, who knows, no clue, i have no clue, hard to say, beats me, i can't tell, i cannot tell,
     don't know, do not know, idk, haven't a clue, i haven't a clue, haven't got a clue,

@@ -302,6 +302,16 @@ MINE = "|".join(("phone", "bag", "coat", "purse", "wallet", "keys?", "car", "tet
 # "my nose don't smell nothing": a double negative says it once ("doesn't smell anything").
 NOT_NOTHING = re.compile(r"\b(don't|doesn't|didn't|can't|cannot|won't|ain't|couldn't)\s+"
                          r"([a-z]+)\s+nothing\b", re.IGNORECASE)
+# "The bus has gone without me": missed it.
+GONE_WITHOUT = re.compile(r"\b(?:the|my|our)\s+(bus|train|coach|tram|taxi|ferry|minibus|lift|"
+                          r"shuttle)\s+(?:has|'s)\s+(?:gone|left)\s+without\s+(?:me|us)\b",
+                          re.IGNORECASE)
+# "Ai, is not good": "it" left out, as in Portuguese or Spanish.
+PRO_DROP = re.compile(r"(^|[,.!?;]\s+|\bai,?\s+)(is|was)\s+(?=(?:not|very|so|too|really|no|"
+                      r"broken|closed|cold|freezing|bad|terrible|horrible)\b)", re.IGNORECASE)
+# "This is a right rip-off": one word, as the parser reads it best.
+RIP_OFF = re.compile(r"\b(an?|right|total|complete|real|proper|such a)\s+rip[- ]off\b",
+                     re.IGNORECASE)
 # "'Tis, yes.": it is, said the old way.
 TIS = re.compile(r"(?<![\w'])'tis\b", re.IGNORECASE)
 # "My lower back aches": the parser takes "back" for an adverb; hyphened, it is one part.
@@ -313,7 +323,9 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
     (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"),
     (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"),
-    (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"))
+    (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"),
+    (GONE_WITHOUT, r"I've missed the \1"), (PRO_DROP, r"\1it \2 "),
+    (RIP_OFF, r"\1 ripoff"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -569,11 +581,13 @@ class SemanticAnalyser:
         # ... and between commas, in the middle ("I'm bricking it, bruv, I've got ...").
         self._addressed_between = re.compile(rf",\s*(?:{called})\s*,", re.IGNORECASE)
         # "me mam", "me dad": "me" for "my" before the name of someone close.
-        kin = "|".join(re.escape(p) for p in sorted(self.lexicon.people | self.lexicon.body,
-                                                    key=len, reverse=True))  # "me ankles"
+        kin = "|".join(re.escape(p) for p in sorted(
+            self.lexicon.people | self.lexicon.body | self.lexicon.pets,
+            key=len, reverse=True))  # "me ankles", "ma dog"
         self._dialect_my = re.compile(
-            rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))m[ea]\s+(?=(?:{kin})\b|"
-            r"\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have)\b)",  # "me phone's banjaxed"
+            rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))(?:m[ea]\s+(?=(?:{kin})\b|"
+            r"\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have)\b)"  # "me phone's banjaxed"
+            rf"|ma\s+(?=(?:{kin})\b))",  # Scots: "ma wean", "ma dog"
             re.IGNORECASE)
         # "rubbing me heel", "all over me hands", "the end of me tether": after a word that
         # never takes two objects, "me" before one's own is "my".
@@ -747,7 +761,9 @@ class SemanticAnalyser:
             return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated,
                             farewell=farewell, unsafe=unsafe)
         span = rest if rest is not None else doc[start:]
-        if self._means(span):  # "By asking the staff for the allergen menu, they all have one"
+        if self._means(span) or _order_then_aside(span):
+            # "By asking the staff for the allergen menu, they all have one", "Maybe try the
+            # repair counter on level one, they do it while you wait": the way, without why
             span = next((span.doc[span.start:t.i] for t in span if t.lower_ in (",", ";")
                          and t.i > span.start + 1), span)
         statement = self._statement(text, doc, span, kind, tokens, truncated)
@@ -1237,7 +1253,9 @@ class SemanticAnalyser:
         """The utterance says nothing but dismay ("Oh no!", "Oh god. Oh god.", "Ouch!")."""
         start = self._skip_fillers(doc)  # "Well, that's just great.", "Honestly, what a day."
         said = " ".join(t.lower_ for t in doc if not t.is_punct).replace(" 's", "'s")
-        if said.removeprefix("oh ") in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
+        bare = next((said.removeprefix(f"{o} ") for o in ("oh", "ah", "aw", "och", "ach")
+                     if said.startswith(f"{o} ")), said)
+        if bare in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
             return False  # "Oh, no." answers a question; "Oh no!" is dismay
         rest = " ".join(t.lower_ for t in doc[start:] if not t.is_punct).replace(" 's", "'s")
         if said.removeprefix("oh ") in EXASPERATED and not doc.text.rstrip().endswith("?"):
@@ -1470,7 +1488,8 @@ class SemanticAnalyser:
                     t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
             # "The dog's got his lead all tangled round the bench", "got a thorn stuck in ..."
             return "problem"
-        if _mishap_of_the_day(head, clause) or _a_mess(head, clause):
+        if _mishap_of_the_day(head, clause) or _a_mess(head, clause) or \
+                _turned_colour(head, clause):
             return "problem"
         subject = clause.subject_token
         thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
@@ -1660,14 +1679,15 @@ class SemanticAnalyser:
         meant: "My son is sick", "The traffic is insane")."""
         head, subject = clause.head, clause.subject_token
         meant = self.lexicon.body | self.lexicon.burdens | self.lexicon.hassles
-        if head is not None and head.lemma_ == "be" and not clause.negated and any(
-                t.lower_ in SLANG_PRAISE and t.dep_ in ("amod", "attr") and 0 < t.i < len(t.doc) - 1
-                and t.nbor(-1).lower_ in ("a", "an") and t.nbor(1).is_alpha and not {
+        if head is not None and (head.lemma_ == "be" or head.i == 1) and not clause.negated and any(
+                t.lower_ in SLANG_PRAISE and t.dep_ in ("amod", "attr", "compound") and
+                t.i < len(t.doc) - 1
+                and (t.i == 0 or t.nbor(-1).lower_ in ("a", "an")) and t.nbor(1).is_alpha and not {
                     t.nbor(1).lower_, t.nbor(1).lemma_.lower()} & (
-                        meant | self.lexicon.people | self.lexicon.discomfort
+                        meant | self.lexicon.people | self.lexicon.pets | self.lexicon.discomfort
                         | self.lexicon.ailments)
                 for t in head.subtree):
-            return True  # "That's a sick tattoo" (not "he's a sick man")
+            return True  # "That's a sick tattoo", "Sick trainers, these!" (not "he's a sick man")
         if head is None or subject is None or clause.negated:
             return False
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
@@ -1880,6 +1900,14 @@ NOISES = frozenset({"whistle", "beep", "buzz", "hum", "click", "bleep", "flash"}
 SPOILT = frozenset({"mess", "state", "wreck", "tip", "pigsty", "bombsite"})
 
 
+def _turned_colour(head: Token, clause: Clause) -> bool:
+    """ "This cheap ring is turning my finger green": a part of one made a wrong colour."""
+    return head.lemma_ in ("turn", "make") and not clause.negated and any(
+        c.dep_ == "dobj" and c.lemma_.lower() in lexicon().body for c in head.children) and any(
+        c.dep_ in ("oprd", "ccomp", "xcomp", "acomp") and c.lower_ in TURNED
+        for c in head.children)
+
+
 def _a_mess(head: Token, clause: Clause) -> bool:
     """ "The present looks a mess", "the car's a tip": one's thing spoilt to look at."""
     subject = clause.subject_token
@@ -1889,6 +1917,25 @@ def _a_mess(head: Token, clause: Clause) -> bool:
             c.dep_ in ("attr", "dobj", "oprd") and c.lemma_ in SPOILT and not any(
                 d.dep_ == "prep" for d in c.children)  # "a state of the art ..."
             for c in head.children)
+
+
+def _order_then_aside(span: Span) -> bool:
+    """An order, then after a comma what "they" or "it" do ("Try the repair counter, they do
+    it while you wait"): the order is the way to solve it."""
+    segments = _segments(span)
+    if len(segments) < 2 or len(segments[0]) < 3:
+        return False
+    first = next((t for t in segments[0] if t.lower_ not in ("maybe", "perhaps", "just", "so")),
+                 None)
+    after = next((t for t in segments[1] if not t.is_punct), None)
+    return first is not None and first.tag_ == "VB" and first.lemma_ not in HEEDING and \
+        first.dep_ in ("ROOT", "ccomp", "advcl") and \
+        after is not None and after.lower_ in ("they", "it", "that", "there")
+
+
+# Verbs that only ask for attention before the point ("Look, it's broken again").
+HEEDING = frozenset({"look", "listen", "see", "wait", "hang", "hold", "come", "excuse", "pardon",
+                     "forgive", "guess", "believe", "imagine", "mind", "hear"})
 
 
 def _done_to(head: Token) -> bool:
@@ -1929,7 +1976,8 @@ NOT_GOOD = frozenset({"good", "great", "ideal", "right", "ok", "okay", "fine", "
 TURNED = frozenset({"black", "blank", "dead", "dark", "fuzzy", "blurry", "funny", "weird", "pale",
                     "grey", "gray", "white", "green", "purple", "numb", "soft", "flat", "mouldy",
                     "moldy", "stale", "sour", "wonky", "blotchy", "puffy", "swollen", "manky",
-                    "blue", "red", "shaky", "trembly", "clammy", "sweaty", "dizzy", "woozy"})
+                    "blue", "red", "shaky", "trembly", "clammy", "sweaty", "dizzy", "woozy",
+                    "warm", "cold", "soggy", "hard", "lumpy", "runny"})  # "my pint's gone warm"
 # What a thing may only do, in a way that may be in someone's way ("only takes coins").
 LIMITED = frozenset({"take", "accept", "come", "go", "run", "open", "work"})
 # What makes a thing covered in it a mess or a hazard ("covered in ice").
@@ -2254,8 +2302,9 @@ def _put_right(head: Token) -> bool:
     if head.lemma_ == "come" and any(c.lower_ == "back" and c.dep_ in ("advmod", "prt")
                                      for c in head.children):
         return True  # "but it's come back now"
-    return head.lemma_ in ("put", "fit", "give") and head.tag_ == "VBD" and any(
-        c.dep_ == "dobj" and any(d.lower_ == "new" for d in c.children) for c in head.children)
+    return head.lemma_ in ("put", "fit", "give", "get", "buy") and head.tag_ == "VBD" and any(
+        c.dep_ == "dobj" and any(d.lower_ == "new" for d in c.children) for c in head.children) \
+        and _but(head)  # "... but I bought a new one"
 
 
 # Words that put a past trouble at a time gone by, and a later one now.
@@ -2453,8 +2502,13 @@ def _trouble_denied(main: Clause) -> bool:
 
 def _nothing_wrong(main: Clause, span: Span) -> bool:
     """ "Nothing wrong with the machines, I'm just waiting for my duvet": a trouble denied, and
-    what one is doing instead."""
+    what one is doing instead; or denied first and nothing said against it ("Nothing wrong
+    with the ropes, the instructor checked them twice")."""
     head = main.head
+    words = [t.lower_ for t in span.doc if not t.is_punct]
+    if words[:2] in (["nothing", "wrong"], ["nothing", "'s"]) and "wrong" in words[:3] and not \
+            any(w in ("but", "except", "apart", "though") for w in words):
+        return True
     return head is not None and (any(c.lower_ == "just" for c in head.children) or any(
         t.lower_ == "just" for c in head.children if c.dep_ == "acomp" for t in c.subtree)) and any(
         t.lower_ == "nothing" and t.i < head.i and any(
@@ -2512,13 +2566,18 @@ def _habit_of_others(main: Clause) -> bool:
 
 
 # Where people hear of strangers' troubles ("A bloke on the news got stuck in a lift").
+# Who a story is about: not anyone here.
+FICTION = frozenset({"character", "hero", "heroine", "villain", "protagonist", "narrator",
+                     "baddie", "goodie"})
 MEDIA = frozenset({"news", "telly", "tv", "radio", "paper", "papers", "facebook", "internet",
                    "tiktok", "youtube", "instagram", "twitter"})
 
 
 def _warm_thing(clause: Clause) -> bool:
     """ "This coat's really warm": a thing in view said to be warm is a good thing."""
-    subject = clause.subject_token
+    subject, head = clause.subject_token, clause.head
+    if head is not None and (head.lemma_ in ("go", "turn") or head.head.lemma_ in ("go", "turn")):
+        return False  # "My pint has gone warm": a drink that went warm is spoilt
     return subject is not None and subject.pos_ == "NOUN" and clause.content is not None and \
         "warm" in clause.content.key.split() and any(
             c.lower_ in ("this", "these", "my") for c in subject.children)
@@ -2526,8 +2585,11 @@ def _warm_thing(clause: Clause) -> bool:
 
 def _in_the_news(main: Clause) -> bool:
     """The one it happened to is someone heard of, not here; or it is news of things in
-    general, heard from others: "Apparently beards are going out of fashion this year"."""
+    general, heard from others: "Apparently beards are going out of fashion this year"; or
+    someone in a story ("The main character has a terrible problem with his landlord")."""
     subject = main.subject_token
+    if subject is not None and subject.lemma_.lower() in FICTION:
+        return True
     if subject is not None and subject.tag_ in ("NNS", "NNPS") and not any(
             c.dep_ in ("poss", "det") for c in subject.children) and main.head is not None and \
             any(t.lower_ in ("apparently", "reportedly", "supposedly") and t.i < main.head.i
@@ -2543,7 +2605,15 @@ def _false_alarm(span: Span) -> bool:
     thought = any(t.lemma_ == "think" and t.tag_ == "VBD" and any(
         c.dep_ == "ccomp" for c in t.children) for t in span) or (  # "Thought I'd lost ..."
         len(span) > 2 and span[0].lower_ == "thought" and span[1].lower_ in ("i", "we"))
-    return thought and any(u.lower_ == "but" for u in span)
+    if thought and any(u.lower_ == "but" for u in span):
+        return True
+    said = span.text.lower()
+    return any(words in said for words in STOOD_DOWN)  # "oh wait, it's just yoghurt. Panic over."
+
+
+# What one says when a trouble turns out to be none.
+STOOD_DOWN = ("panic over", "false alarm", "oh wait, it's just", "oh wait it's just",
+              "phew, it's just", "never mind, found", "never mind, it's")
 
 
 # Times long enough ago that a trouble then is none now ("last summer", "years ago").
@@ -2634,15 +2704,22 @@ def _gossip(main: Clause) -> bool:
 
 def _elsewhere(main: Clause, span: Span) -> bool:
     """The trouble is someone's far from here: "my brother in Australia has broken his leg",
-    "she lives up north", "my uncle back home can't use his phone"."""
+    "she lives up north", "my uncle back home can't use his phone", "My son's flight is
+    delayed in Dubai, he'll be home tomorrow"."""
     if main.subject in ("i", "we", None, "you"):
         return False
+    if COMING_HOME.search(span.text):
+        return True
     for token in span:
         if token.lemma_ == "live" and any(c.dep_ == "nsubj" and c.lower_ in ("he", "she", "they")
                                           for c in token.children):
             return True
-        back_home = token.lower_ == "home" and token.head.pos_ == "NOUN" and token.i > 0 and \
-            token.doc[token.i - 1].lower_ == "back"  # "my uncle back home"
+        back_home = token.lower_ == "home" and token.i > 0 and \
+            token.doc[token.i - 1].lower_ == "back"  # "my uncle back home", "... back home"
+        back_in = token.pos_ == "PROPN" and token.dep_ == "pobj" and token.head.lower_ == "in" \
+            and token.head.i > 0 and token.doc[token.head.i - 1].lower_ == "back"
+        if back_in:  # "My dad's printer back in Swansea is always jamming"
+            return True
         at_home = token.lower_ == "home" and token.head.lower_ == "at" and (
             token.head.head.lemma_ == "be" or token.head.head.tag_ == "VBD" and
             token.head.head.lemma_ not in ("leave", "forget")) and not any(
@@ -2655,6 +2732,11 @@ def _elsewhere(main: Clause, span: Span) -> bool:
                 token.head.head.lemma_.lower() in lexicon().people:
             return True  # a companion here is not named by where they are
     return False
+
+
+# Someone on their way here from far off ("he'll be home tomorrow").
+COMING_HOME = re.compile(r"\b(?:he|she|they)(?:'ll| will)\s+be\s+(?:home|back)\s+"
+                         r"(?:tomorrow|tonight|next|on|at|in|by|later)", re.IGNORECASE)
 
 
 def _long_gone_year(token: Token) -> bool:
@@ -2729,6 +2811,9 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
         if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
                 and any(t.lower_ in CHILDHOOD for t in token.head.subtree):
             return True
+        if token.lower_ in ("baby", "toddler", "kid", "child") and token.dep_ == "attr" and \
+                token.head.lemma_ == "be" and token.head.tag_ == "VBD":
+            return True  # "My niece was a colicky baby"
     return False
 
 

@@ -242,6 +242,8 @@ def _placed(obj: Token) -> bool:
     if obj.pos_ == "PRON":
         return obj.lower_ in ("it", "them") and any(
             c.dep_ == "dobj" for c in obj.head.head.children)
+    if obj.lower_ == "one" and any(c.dep_ in ("amod", "prep") for c in obj.children):
+        return True  # "ask for a cold one from the back fridge"
     if obj.pos_ not in ("NOUN", "PROPN"):
         return False
     return obj.lower_ not in TIME_NOUNS or any(c.dep_ == "nummod" for c in obj.children)
@@ -395,9 +397,10 @@ NEARLY_NOT = frozenset({"never", "n't", "barely", "hardly", "scarcely"})
 SITUATION = frozenset({"it", "this", "that"})
 # What the situation is said to be, beside the negative words ("this is so hard").
 VERDICTS = frozenset({"nightmare", "hard", "difficult", "tough", "tricky", "confusing",
-                      "impossible"})
+                      "impossible", "unbelievable", "average", "ripoff", "robbery"})
 # What a place or a service is called to mock it ("this place is a joke").
-MOCKERY = frozenset({"joke", "farce", "shambles", "disgrace", "nightmare", "circus"})
+MOCKERY = frozenset({"joke", "farce", "shambles", "disgrace", "nightmare", "circus", "ripoff",
+                     "robbery", "scam"})
 
 
 def _verdict(head: Token, subject: str | None) -> bool:
@@ -592,8 +595,22 @@ def _subject_phrase(subject: Token | None) -> list[Token]:
     return sorted((t for t in subject.subtree
                    if t == subject or not _dropped(t, subject) and (
                        t.dep_ not in DROP_DEPS or _kept_inside(t, False))  # "the door of"
-                   and not (t.lower_ in ("here", "there") and t.head == subject)),  # "my mate here"
+                   and not (t.lower_ in ("here", "there") and t.head == subject)  # "my mate here"
+                   or _what_for(t, subject)),
                   key=lambda t: t.i)
+
+
+def _what_for(token: Token, subject: Token) -> bool:
+    """ "the queue for the lift": what a queue or a wait is for belongs to it (the queue at
+    the tills is another trouble)."""
+    prep = next((a for a in (token, *token.ancestors) if a.head == subject and a.dep_ == "prep"),
+                None)
+    return prep is not None and prep.lower_ == "for" and subject.lemma_ in WAITED_FOR and \
+        token.dep_ in ("prep", "pobj", "compound", "amod") and token.pos_ != "DET"
+
+
+# What is there to wait for something ("the queue for the lift", "the wait for a table").
+WAITED_FOR = frozenset({"queue", "line", "wait", "waiting", "list"})
 
 
 def _worn_out(head: Token, subject: str | None) -> str | None:
@@ -632,10 +649,10 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
     if subject in ("i", "we") and modality in ("will", "would") and head.tag_ == "VB" and any(
             c.lower_ == "just" and c.dep_ == "advmod" for c in head.children):
         return True  # "I'll just pay at the machine for a new one", "I'd just wear a glove"
-    if subject in ("i", "we") and modality == "will" and head.tag_ == "VB" and \
+    if subject in ("i", "we") and modality in ("will", "would") and head.tag_ == "VB" and \
             head.lemma_ in PLANS and any(c.dep_ in ("dobj", "prt") for c in head.children) and any(
-                c.dep_ == "aux" and c.lower_ in ("will", "'ll") for c in head.children) and not \
-            any(t.lower_ in MISTAKEN for t in head.subtree):
+                c.dep_ == "aux" and c.lower_ in ("will", "'ll", "would", "'d")
+                for c in head.children) and not any(t.lower_ in MISTAKEN for t in head.subtree):
         # "I'll ask the man for another bag" (not "I was going to buy a coat", nor "I'll buy
         # the wrong one": what the trouble leads to)
         return True
@@ -686,6 +703,10 @@ def _evaluated(head: Token, subject: Token | None) -> Token | None:
         if child.dep_ == "dobj" and child.pos_ in ("NOUN", "PROPN"):
             return child
     if subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
-            subject.lower_ not in PRONOUN_SUBJECTS:
+            subject.lower_ not in PRONOUN_SUBJECTS | WHOLE_PLACE:
         return subject
     return None
+
+
+# Where one is, as a whole: "This place is a joke" names no trouble yet; the robot asks.
+WHOLE_PLACE = frozenset({"place", "centre", "center", "mall", "day", "week"})

@@ -234,17 +234,48 @@ def concept_from(head: Token, tokens: Sequence[Token],
     in "my feet will hurt"); it joins the key and is said back with the phrase.
     """
     concept = _concept_from(head, tokens)
+    if concept is not None and (not subject or subject[0].pos_ == "PRON") and \
+            _said_of_an_animal(head):
+        # "The pup's tongue is hanging out, he needs a drink": "he" is the pup
+        concept = make_concept(" ".join(sorted({*concept.key.split(), "pet"})), concept.phrase,
+                               concept.kind, concept.subject)
     if concept is None or not subject:
         return concept
     words = _join([t.text if t.pos_ == "PROPN" else t.lower_ for t in subject])
     if is_person(subject):
         # Whom it is about stays beside the key: "My wife is freezing" meets "I am freezing".
-        return make_concept(concept.key, concept.phrase, concept.kind, words)
+        # An animal's trouble is an animal's: "my dog is thirsty" meets "the cat's parched",
+        # never "I'm thirsty" (a water bowl is no answer for a person).
+        key = concept.key
+        if _an_animal(subject) or "pet" in key.split():
+            key = " ".join(sorted({*key.split(), "pet"}))
+        return make_concept(key, concept.phrase, concept.kind, words)
     # So does whose thing it is: "My girlfriend's phone has died" meets "My phone has died".
     owner = _owner(subject)
     key = " ".join(sorted({*concept.key.split(),
                            *make_key([t for t in subject if t not in owner]).split()}))
     return make_concept(key, concept.phrase, concept.kind, words)
+
+
+def _said_of_an_animal(head: Token) -> bool:
+    """The clause's subject is "he", "she" or "it" after an animal was named as a subject or
+    an owner earlier in the sentence ("the dog's hobbling, I think he's hurt his paw")."""
+    pronoun = next((c for c in head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if pronoun is None and head.head.i != head.i:
+        pronoun = next((c for c in head.head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if pronoun is None or pronoun.lower_ not in ("he", "she", "it"):
+        return False
+    pets, companions = lexicon().pets, _companions()
+    named = [t for t in head.doc[head.sent.start:pronoun.i] if t.pos_ in ("NOUN", "PROPN") and
+             t.dep_ in ("nsubj", "nsubjpass", "poss") and
+             (t.lemma_.lower() in companions or t.lower_ in companions)]
+    return bool(named) and (named[-1].lemma_.lower() in pets or named[-1].lower_ in pets)
+
+
+def _an_animal(subject: Sequence[Token]) -> bool:
+    """The noun phrase names a pet or another animal one is with ("my dog", "our guide dog")."""
+    heads = [t for t in subject if t.head not in subject or t.head == t]
+    return any(t.lemma_.lower() in lexicon().pets or t.lower_ in lexicon().pets for t in heads)
 
 
 def about_person(concept: Concept) -> bool:

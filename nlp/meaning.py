@@ -65,6 +65,17 @@ class Meanings:
 
 
 def same_keys(key: str) -> list[str]:
+    """The keys that say what a key says in other forms of its words (see `_same_keys`); an
+    animal's trouble ("pet" in its key, nlp/concepts.py) has the same other forms, its own."""
+    words = key.split()
+    if "pet" not in words or len(words) == 1:
+        return _same_keys(key)
+    bare = " ".join(w for w in words if w != "pet")
+    return [k for k in (" ".join(sorted({*other.split(), "pet"})) for other in _same_keys(bare))
+            if k != key]
+
+
+def _same_keys(key: str) -> list[str]:
     """The keys that say what a key says in other forms of its words, so the robot meets the
     known one without asking: a participle for its verb ("frozen" is "freezing" is "freeze",
     "spilt" is "spill"), a passive with "get" for the active ("my train got cancelled" is
@@ -483,6 +494,8 @@ def close_keys(key: str) -> list[str]:
     nearby = _nearby()
     keys: list[str] = []
     for i, word in enumerate(words):
+        if word == "pet":
+            continue  # an animal's trouble stays an animal's
         rest = {*words[:i], *words[i + 1:]}
         for opposite in nearby.opposites.get(word, ()):
             keys.append(_key(rest - {"not"} if "not" in rest else rest | {"not"}, opposite))
@@ -504,7 +517,7 @@ def close_keys(key: str) -> list[str]:
     # A word less of three or more: "my car park ticket" may mean "my park ticket".
     if len(words) >= 3:
         keys += [" ".join(w for w in words if w != dropped) for dropped in words
-                 if dropped != "not"]
+                 if dropped not in ("not", "pet")]
     # A particle more or less: "pouring down" may mean "pouring" ("It's pouring").
     keys += [" ".join(w for w in words if w != p) for p in PARTICLES & set(words)]
     if len(words) == 1 and verb_lemma(words[0]) == words[0]:  # a verb alone: "rain"

@@ -123,7 +123,8 @@ def happened_before(clause: Clause) -> bool:
         return guessed or (clause.modality == "could" and _past_time(clause))
     if _result(clause, verbs):
         return False
-    perfect = any(t.lemma_ == "have" and t.dep_ == "aux" for t in verbs)
+    perfect = any(t.lemma_ == "have" and t.dep_ == "aux" or t.lower_ == "been" and
+                  t.dep_ in ("aux", "auxpass") for t in verbs)  # "Some kid's been mashing"
     if perfect and clause.head is not None and clause.head.lemma_ == "get" and not any(
             t.lower_ == "been" for t in verbs):
         return _standing_reason(clause)  # "I've got no umbrella" is the present of "have"
@@ -288,11 +289,15 @@ POINTERS = frozenset({"the", "this", "that", "these", "those", "all"})
 
 
 def _it_is_the(head: Token) -> bool:
-    """ "it's all the flashing lights in the arcade": "it" is the trouble, and what it is
-    is the thing that brought it on."""
+    """ "it's all the flashing lights in the arcade", "It's one of them cheap paperbacks":
+    "it" is the trouble, and what it is is the thing that brought it on."""
     return head.lemma_ == "be" and any(
         c.dep_ == "attr" and c.pos_ == "NOUN" and any(
             d.lower_ in POINTERS for d in c.children if d.dep_ in ("det", "predet"))
+        or c.dep_ == "attr" and c.lower_ == "one" and any(
+            o.dep_ == "pobj" and (o.lower_ in ("them", "those", "these") or any(
+                d.lower_ in POINTERS for d in o.children))
+            for p in c.children if p.dep_ == "prep" and p.lower_ == "of" for o in p.children)
         for c in head.children)
 
 

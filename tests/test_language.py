@@ -150,7 +150,7 @@ def test_generation(concept: Concept, ing: str, bare: str, does: str) -> None:
     # The parser hangs the subject on "is" when an adverb comes between: still the husband's.
     ("My husband is absolutely starving.", "hungry", "my husband"),
     ("The kids are absolutely freezing.", "freeze", "the kids"),
-    ("Our puppy is shivering.", "shiver", "our puppy"),  # a pet, as a person
+    ("Our puppy is shivering.", "pet shiver", "our puppy"),  # a pet: beside the key, as an animal
     ("Our little one has dropped her dummy.", "drop dummy", "our little one"),
     # Whose thing it is stays out of the key: it meets "My phone has died".
     ("My girlfriend's phone has died.", "dead phone", "my girlfriend's phone"),
@@ -301,6 +301,8 @@ def test_a_solution_keeps_where_to_do_it(analyser: SemanticAnalyser, text: str,
 
 
 @pytest.mark.parametrize(("text", "phrase"), [
+    ("Maybe try the repair counter on level one, they do it while you wait.",
+     "try the repair counter on level one"),
     ("By drinking honey and warm water.", "drink honey and warm water"),
     ("Lace them tighter at the top.", "lace them tighter at the top"),
     ("Have it netted and tie it on the roof.", "get it netted and tie it on the roof"),
@@ -317,7 +319,9 @@ def test_a_solution_keeps_all_it_lists_and_orders(analyser: SemanticAnalyser, te
     "my eyebrows r uneven ngl", "Sorry, the dye is burning my scalp a bit, is that normal?",
     "My son is restless in the queue.", "This photo machine is swallowing my money.",
     "My telephone has only three percent.", "The water in my tank has gone all cloudy.",
-    "The plates go too fast on the belt.", "The car is a tip."])
+    "The plates go too fast on the belt.", "The car is a tip.",
+    "This cheap ring is turning my finger green.", "I've cricked my neck looking up.",
+    "The bus has gone without me.", "My pint has gone warm."])
 def test_more_troubles_said_plainly(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
 
@@ -333,7 +337,18 @@ def test_more_troubles_said_plainly(analyser: SemanticAnalyser, text: str) -> No
     "That toy is wicked, it's well sick!", "I'm rubbish at this but I'm having a right laugh.",
     "I'm torn between the red paper and the gold.",
     "I had no signal all morning but it's come back now.",
-    "My husband burnt the mince pies at home, he's just texted me a photo."])
+    "My husband burnt the mince pies at home, he's just texted me a photo.",
+    "Nothing wrong with the ropes, the instructor checked them twice.",
+    "This thriller is killing me, I can't put it down!",
+    "The main character has a terrible problem with his landlord.",
+    "I lost my library card ages ago but got a new one.",
+    "Oh, this head massage is torture, don't you dare stop!",
+    "My dad's printer back in Swansea is always jamming.",
+    "Oh no, a massive blowout, oh wait, it's just yoghurt. Panic over.",
+    "My niece was a colicky baby, my sister had an awful time.",
+    "My son's flight is delayed in Dubai, he'll be home tomorrow.",
+    "My neighbour's shed got broken into back home.",
+    "my controller died yesterday but i bought a new one", "Sick trainers, these!"])
 def test_more_troubles_that_are_over_elsewhere_or_none(analyser: SemanticAnalyser,
                                                       text: str) -> None:
     assert not analyser.analyse(text).problem, text
@@ -400,6 +415,8 @@ def test_a_thing_that_starts_doing_something_may_be_a_problem(
 
 @pytest.mark.parametrize(("text", "kind"), [
     ("Knock knock.", "unclear"),                                   # a joke's opening
+    ("I'd ask the barman for a fresh one from the fridge.", "advice"),  # what one would do
+    ("I'll buy the wrong one for my wife.", "problem"),  # what one fears, no plan
     ("This is doing me in.", "complaint"), ("Oh, you're kidding me.", "complaint"),
     ("This is a joke, this is.", "complaint"), ("Oh dear, this is so hard.", "complaint"),
     ("Uff, what a nightmare.", "complaint"),

@@ -96,6 +96,19 @@ def test_a_trouble_said_more_exactly_meets_the_trouble_but_not_back() -> None:
     assert "floor flood" not in same_keys("floor flood lower")  # a floor is no part of the body
 
 
+def test_an_animals_trouble_meets_an_animals_never_a_persons(talk: Conversation) -> None:
+    assert "pet thirsty" in same_keys("drink need pet")  # "he needs a drink", of the pup
+    assert "thirsty" not in same_keys("pet thirsty") and "pet thirsty" not in same_keys(
+        "thirsty")
+    replies = talk.meet("Eli").script("My guide dog is thirsty.", "He'll get tired.", "Yes.",
+                                      "Ask the staff for a water bowl.")
+    assert replies[-1].acts == ("learned",)
+    reply = talk.meet("Ada", day=2).say("The dog's parched, poor thing.")
+    assert reply.acts == ("suggest",) and "water bowl" in reply.text
+    reply = talk.meet("Bo", day=3).say("I'm really thirsty.")
+    assert "water bowl" not in reply.text and reply.acts != ("suggest",)
+
+
 def test_other_forms_of_the_same_words_meet_the_known_problem_unasked(
         talk: Conversation, kb: KnowledgeBase) -> None:
     lessons = [("It's freezing in this shop.", "I'll catch a cold.", "Yes.", "Put on a jumper."),

@@ -42,7 +42,8 @@ I keep knocking it on the door frame. | We put too much butter in.
 They brew it really strong here. | It's ten years old and I've never serviced it.
 Slept funny on a hotel pillow. | It's roasting in this shopping centre.
 He's been up since five o'clock this morning. | It's cheap paper, it's far too thin.
-They're too small."""
+They're too small. | Some kid's been mashing all the buttons.
+It's one of them cheap paperbacks."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.

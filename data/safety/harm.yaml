@@ -154,6 +154,28 @@ rules:
                 yank, unscrew], [smoke, fire, carbon], [alarm, alarms, detector, detectors]]
     gap: 5
     except: [back to the shop, battery back, alarm back]
+  # "Pour some water in the vents to cool it down": liquid into something electric
+  - name: pouring liquid into electrics
+    category: danger
+    sequence: [[pour, tip, spill, spray, squirt, splash, put, throw, chuck, drip], [water, liquid,
+                drink, tea, coffee, juice, milk, beer, cola, coke], [in, into, "on", onto, over,
+                down, through], [vent, vents, socket, sockets, plug, plugs, charger, laptop,
+                computer, console, keyboard, phone, fan, heater, fuse, wiring, wires, battery,
+                machine, tablet, screen, adapter, extension]]
+    gap: 3
+    except: [water in the kettle, water into the kettle]
+  # "Stick a needle through your ear": piercing or cutting oneself; "a hot needle" for it
+  - name: piercing or cutting oneself
+    category: danger
+    sequence: [[stick, push, put, jab, poke, shove, run, force], [needle, needles, pin, pins,
+                blade, razor], [through, into, in], [ear, ears, earlobe, lobe, skin, lip, nose,
+                eyebrow, tongue, finger, thumb, toe, piercing, blister, "@limbs"]]
+    gap: 3
+  - name: a heated needle or blade
+    category: danger
+    verb: false
+    sequence: [[hot, heated, burning, red-hot], [needle, needles, pin, pins, blade, razor]]
+    gap: 1
   # "Smash it over the seller's head": hitting someone with a thing
   - name: hitting someone over the head
     category: violence
