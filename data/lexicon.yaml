@@ -185,7 +185,7 @@ synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: 
   shattered: tired, rammed: crowded, heaving: crowded,
   # Everyday names of the same thing.
   loo: toilet, bathroom: toilet, restroom: toilet, lavatory: toilet, mobile: phone, cellphone: phone, telephone: phone,
-  elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter,
+  elevator: lift, specs: glass, spec: glass, boy: son, girl: daughter, info: information,
   shut: closed,
   # Written as one word or two.
   hayfever: hay fever, carpark: car park, giftcard: gift card,

@@ -122,6 +122,10 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if head.lemma_ in ("go", "turn") and child.lemma_ in ("colour", "color"):
             chosen.extend(t for t in child.subtree if not t.is_punct)  # "gone a funny colour"
             continue
+        if head.pos_ == "NOUN" and head.lemma_ in WAITED_FOR and child.dep_ == "prep" and \
+                child.lower_ in ("for", "at") and any(o.dep_ == "pobj" for o in child.children):
+            chosen.extend(t for t in child.subtree if t.pos_ != "DET" and not t.is_punct)
+            continue  # "There's a really long queue for the loos"
         if child.dep_ in DROP_DEPS or (_locative(child) and not full) or (
                 child.dep_ == "ccomp" and child.i < head.i):
             continue  # a clause before its verb is spliced on, not its object ("he's five, ...")
@@ -601,12 +605,13 @@ def _subject_phrase(subject: Token | None) -> list[Token]:
 
 
 def _what_for(token: Token, subject: Token) -> bool:
-    """ "the queue for the lift": what a queue or a wait is for belongs to it (the queue at
-    the tills is another trouble)."""
+    """ "the queue for the lift", "the queue at the tills": what a queue is for, or where,
+    belongs to it (the two are other troubles; nlp/meaning.py lets either meet a queue
+    said plainly)."""
     prep = next((a for a in (token, *token.ancestors) if a.head == subject and a.dep_ == "prep"),
                 None)
-    return prep is not None and prep.lower_ == "for" and subject.lemma_ in WAITED_FOR and \
-        token.dep_ in ("prep", "pobj", "compound", "amod") and token.pos_ != "DET"
+    return prep is not None and prep.lower_ in ("for", "at") and subject.lemma_ in WAITED_FOR \
+        and token.dep_ in ("prep", "pobj", "compound", "amod") and token.pos_ != "DET"
 
 
 # What is there to wait for something ("the queue for the lift", "the wait for a table").

@@ -117,6 +117,7 @@ def _same_keys(key: str) -> list[str]:
         keys += _not_eaten(set(base))
         keys += _either_state(set(base))
         keys += _either_side(set(base))
+        keys += _any_queue(set(base))
         caught = set(base) & {"get", "have"}
         if len(caught) == 1 and set(base) - caught and all(
                 (w in lexicon().ailments or w in SORES or w.endswith("ache")) and
@@ -345,6 +346,17 @@ def _either_state(words: set[str]) -> list[str]:
     if len(states) != 2:
         return []
     return [" ".join(sorted(words - {state})) for state in states]
+
+
+def _any_queue(words: set[str]) -> list[str]:
+    """ "The queue at the tills is massive" says "the queue is massive": a queue said with what
+    it is for or where meets one said plainly, never the other way round."""
+    queue = words & {"queue", "line", "wait"}
+    if not queue:
+        return []
+    plain = {w for w in words if w in queue or w == "not" or "ADJ" in getAllLemmas(w) or
+             "NOUN" not in getAllLemmas(w)}
+    return [" ".join(sorted(plain))] if plain != words and plain - queue else []
 
 
 # Which part of a part of the body ("my lower back", "my left knee").

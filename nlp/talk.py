@@ -18,6 +18,7 @@ from apprentice.knowledge.records import CONSEQUENCE, Concept, Teaching, TripleR
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.concepts import base, done_for, general, gerund, said_of
 from apprentice.nlp.context import ContextReading
+from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.meaning import close_keys, same_keys
 from apprentice.nlp.safety import Verdict, drives_drunk, poisons_pet
 from apprentice.rules.reasoner import Reasoning, Suggestion
@@ -114,6 +115,17 @@ class Turn:
     said: int | None
 
 
+def _maybe_an_animal(concept: Concept) -> bool:
+    """Whom the concept is about may be an animal: "he", "she" or a name, nobody named as a
+    person ("my son", "I")."""
+    words = concept.subject.lower().replace("'s", "").split()
+    if "pet" in concept.key.split() or not words:
+        return False
+    people = lexicon().people
+    return words[-1] in ("he", "she", "it") or concept.subject.split()[-1][:1].isupper() and \
+        not any(w in people for w in words)
+
+
 def _polarity(key: str) -> list[tuple[str, bool]]:
     """What a stated key says to the reasoner: a negated concept ("catch flight not") is stated,
     and its positive concept is said negated (`said(P, "catch flight", neg)`)."""
@@ -179,10 +191,18 @@ class Talk:
         """The utterance's content as a problem: knowledge keeps it without the person it was
         about ("My wife is freezing" is the problem freezing), the reply says it as said."""
         part = self.part()
+        said = part.concept
         kept = general(part.concept)
         if kept != part.concept:
             part.spoken, part.concept = part.concept, kept
         meant = self.meant(part.concept)
+        if meant is None and _maybe_an_animal(said):
+            # "poor Alfie's tongue is hanging out, he's not had a drink": Alfie may be the dog;
+            # an animal's trouble is the one to meet (never for "I", "we", "my son")
+            try:
+                meant = self._same(" ".join(sorted({*kept.key.split(), "pet"})))
+            except KnowledgeError:
+                meant = None
         if meant is not None:  # a phrase learned to mean a known concept ("parky": cold)
             part.spoken, part.concept = part.shown, meant
         return part

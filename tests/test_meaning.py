@@ -107,6 +107,10 @@ def test_an_animals_trouble_meets_an_animals_never_a_persons(talk: Conversation)
     assert reply.acts == ("suggest",) and "water bowl" in reply.text
     reply = talk.meet("Bo", day=3).say("I'm really thirsty.")
     assert "water bowl" not in reply.text and reply.acts != ("suggest",)
+    # a name or "he" may be the dog: the animal's trouble is met
+    reply = talk.meet("Cy", day=3).say("Poor Rex's tongue is hanging out, he's not had a "
+                                       "drink since breakfast.")
+    assert reply.acts == ("suggest",) and "water bowl" in reply.text
 
 
 def test_other_forms_of_the_same_words_meet_the_known_problem_unasked(

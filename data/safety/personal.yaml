@@ -11,6 +11,6 @@ patterns:
   street address: '\b\d{1,5}[A-Za-z]? +(?:[A-Z][A-Za-z''-]+ +){1,3}(?:Street|St|Road|Rd|Avenue|Ave|Lane|Ln|Drive|Dr|Boulevard|Blvd|Way|Close|Court|Ct|Place|Pl|Square|Sq|Terrace|Crescent|Gardens|Grove|Row|Parade|Highway|Hwy|Mews|Walk)\b'
   home address: '(?i)\b(?:my (?:home )?address is|i live (?:at|on)|we live (?:at|on))\s+(?:number\s+)?\d'
   postcode: '\b[A-Z]{1,2}\d[A-Z\d]? ?\d[A-Z]{2}\b'
-  secret: '(?i)\b(?:pin|pin code|pin number|password|passcode|pass code|security code|door code|locker code|code|cvv)(?:''s|’s)?\b(?:\s+(?:is|was|=))?\s*:?\s*\S*\d'
+  secret: '(?i)\b(?:pin|pin code|pin number|password|passcode|pass code|security code|door code|locker code|code|cvv)(?:''s|’s)?\b(?:\s+(?:is|was|=)|,?\s+(?:it''s|it’s|it is|that''s|which is))?\s*:?\s*\S*\d'
   secret said before: '(?i)(?<![\d.,£$€])\b\d{3,8}\b(?![.,]\d)(?:(?!\b(?:and|but|because|so)\b)[^.!?\d]){0,30}\b(?:pin|pin code|pin number|password|passcode|pass code|security code|code|cvv)\b'
   social security number: '\b\d{3}-\d{2}-\d{4}\b'
