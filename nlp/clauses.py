@@ -124,7 +124,7 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
             continue
         if head.pos_ == "NOUN" and head.lemma_ in WAITED_FOR and child.dep_ == "prep" and \
                 child.lower_ in ("for", "at") and any(o.dep_ == "pobj" for o in child.children):
-            chosen.extend(t for t in child.subtree if t.pos_ != "DET" and not t.is_punct)
+            chosen.extend(t for t in child.subtree if not t.is_punct)
             continue  # "There's a really long queue for the loos"
         if child.dep_ in DROP_DEPS or (_locative(child) and not full) or (
                 child.dep_ == "ccomp" and child.i < head.i):
@@ -611,7 +611,7 @@ def _what_for(token: Token, subject: Token) -> bool:
     prep = next((a for a in (token, *token.ancestors) if a.head == subject and a.dep_ == "prep"),
                 None)
     return prep is not None and prep.lower_ in ("for", "at") and subject.lemma_ in WAITED_FOR \
-        and token.dep_ in ("prep", "pobj", "compound", "amod") and token.pos_ != "DET"
+        and token.dep_ in ("prep", "pobj", "compound", "amod", "det")
 
 
 # What is there to wait for something ("the queue for the lift", "the wait for a table").
