@@ -122,8 +122,7 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if head.lemma_ in ("go", "turn") and child.lemma_ in ("colour", "color"):
             chosen.extend(t for t in child.subtree if not t.is_punct)  # "gone a funny colour"
             continue
-        if head.pos_ == "NOUN" and head.lemma_ in WAITED_FOR and child.dep_ == "prep" and \
-                child.lower_ in ("for", "at") and any(o.dep_ == "pobj" for o in child.children):
+        if head.pos_ == "NOUN" and _queued_for(child):
             chosen.extend(t for t in child.subtree if not t.is_punct)
             continue  # "There's a really long queue for the loos"
         if child.dep_ in DROP_DEPS or (_locative(child) and not full) or (
@@ -610,8 +609,14 @@ def _what_for(token: Token, subject: Token) -> bool:
     said plainly)."""
     prep = next((a for a in (token, *token.ancestors) if a.head == subject and a.dep_ == "prep"),
                 None)
-    return prep is not None and prep.lower_ in ("for", "at") and subject.lemma_ in WAITED_FOR \
-        and token.dep_ in ("prep", "pobj", "compound", "amod", "det")
+    return prep is not None and _queued_for(prep) and \
+        token.dep_ in ("prep", "pobj", "compound", "amod", "det")
+
+
+def _queued_for(prep: Token) -> bool:
+    """A prepositional phrase that says what a queue is for or where it is."""
+    return prep.dep_ == "prep" and prep.lower_ in ("for", "at") and \
+        prep.head.lemma_ in WAITED_FOR and any(o.dep_ == "pobj" for o in prep.children)
 
 
 # What is there to wait for something ("the queue for the lift", "the wait for a table").

@@ -9,7 +9,7 @@ follows, the words for the prompt's slots, and the concepts the reply is about.
 from __future__ import annotations
 
 from collections.abc import Iterable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from datetime import datetime
 from typing import Protocol
 
@@ -199,10 +199,7 @@ class Talk:
         if meant is None and _maybe_an_animal(said):
             # "poor Alfie's tongue is hanging out, he's not had a drink": Alfie may be the dog;
             # an animal's trouble is the one to meet (never for "I", "we", "my son")
-            try:
-                meant = self._same(" ".join(sorted({*kept.key.split(), "pet"})))
-            except KnowledgeError:
-                meant = None
+            meant = self.meant(replace(kept, key=" ".join(sorted({*kept.key.split(), "pet"}))))
         if meant is not None:  # a phrase learned to mean a known concept ("parky": cold)
             part.spoken, part.concept = part.shown, meant
         return part
