@@ -328,6 +328,7 @@ states:
       why: {say: why_learning, reprompt: true}
       "yes": {say: ask_solution, then: ask_solution}
       "no": {say: sympathize, then: idle}
+      negated: {say: sympathize, then: idle}   # "Yes, it's not possible.": a no, said so
       dont_know: {say: sympathize_later, then: idle}
       lack: {do: answer_solvable_lack}
       lesson: {do: answer_with_lesson}

@@ -20,6 +20,21 @@ asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm tel
   i tell you, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
   so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed]
 
+# The words a yes may carry that only say the robot's own question again ("Is something bothering
+# you?", "Is it possible to solve this?") or hedge it: "Yes o, something is worrying me.", "Aye,
+# happen it is.", "Yes, it must be solved.", "Well, yes, since you ask.". Lemmas; pronouns,
+# auxiliaries and particles need no entry. A yes with any other word says more than yes.
+echoes: [be, have, something, thing, problem, bit, way, course, bother, worry, trouble, bug, annoy, upset,
+  possible, solve, fix, sort, help, do, mean, think, guess, hope, suppose, reckon, say, imagine,
+  believe, expect, ask, happen, fair, sure, true, afraid, kind, kinda, sorta, definitely,
+  certainly, probably, maybe, perhaps, really, honestly, actually, indeed, absolutely, totally,
+  quite, rather, pretty, very, so, then, too, well, like, now, also, still, just]
+
+# Mild oaths said as intensifiers ("bleedin' typical", "flippin' 'eck"); the words also have
+# meanings of their own ("it won't stop bleeding"), so only a piece of complaint reads them so.
+expletives: [bleeding, bleedin, blooming, bloomin, flaming, flipping, flippin, frigging, friggin,
+  freaking, freakin, effing, bloody, ruddy, bleddy, sodding, bally, blinking, blinkin]
+
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
 laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmfao, rofl, ha ha, ha ha ha, heh]
@@ -29,7 +44,7 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 # "culpa", "tenner" is not "tender").
 everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
-  howay, eish, nowt, owt, bruv, lovey, mam, slippy]
+  howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
@@ -41,12 +56,15 @@ dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, 
   for goodness' sake, oh for goodness' sake, not now, oh not now,
   that's just perfect, that's just brilliant, that's just typical, what a day, what a morning,
   what a nightmare, what a palaver, what a carry on, what a carry-on, aiee, aiyo, aiyah, aiya,
-  that's just marvellous, that's just lovely, that's just wonderful, that's just fantastic]
+  that's just marvellous, that's just lovely, that's just wonderful, that's just fantastic,
+  heck, flipping heck, flippin heck, flipping eck, flaming heck, blooming heck, bloomin heck,
+  bleeding hell, bleedin hell, hell's bells, mamma mia, ay caramba, hay naku, aiyoh]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
   stomach, tummy, belly, throat, neck, shoulder, shoulders, chest, nose, skin, ankle, ankles, wrist, finger, fingers,
-  toe, toes, hip, hips, lips, mouth, muscles, joints, hair,
+  toe, toes, hip, hips, lips, mouth, muscles, joints, hair, eyebrow, eyebrows, brow, brows,
+  nail, nails, heel, heels, palm, palms, calf, calves, gums, bum,
   # and, from WordNet's body_part tree, the ones people name when they hurt
   fingertip, fingertips, fingernail, fingernails, toenail, toenails, thumb, thumbs,
   elbow, elbows, face, jaw, gums, shin, shins, thigh, thighs, forearm, spine, ribs, chin, cheek,
@@ -85,7 +103,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
+mishaps: [pinch, trap, jam, slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
   scrape, key, melt, shrink, rip, tear, leak, drip, crick]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs
@@ -176,7 +194,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
+synonyms: {nithered: cold, perished: cold, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
@@ -218,7 +236,8 @@ complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, h
   faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
+intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
+  freakin, effing, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,
   badly]
@@ -244,7 +263,8 @@ answers:
     good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
     yh, yeh, ye, yass, yess, defo, deffo, defs, for sure, aye, yes defo, course, i'd have thought so,
     i would have thought so, i'd think so, i should think so, i reckon so, i imagine so, i hope so,
-    i'd say so, i would say so, should be, hopefully]
+    i'd say so, i would say so, should be, hopefully, maybe yes, perhaps yes, yes maybe, maybe so,
+    perhaps so, happen so, go on, go on then]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]
@@ -264,7 +284,9 @@ social:
   asante, shukran, arigato, xie xie, dziękuję, mulțumesc, multumesc, dhanyavaad, dank je,
   ta so much, thanks a bunch, ta muchly, thanks heaps, cheers pal, cheers love, ta love, thanks pal,
     ur a legend, you're a legend, you are a legend, you're a lifesaver, you are a lifesaver, ur a star,
-    you're the best, ur the best, you're a gem, cheers for that, thanks for that, ta for that]
+    you're the best, ur the best, you're a gem, cheers for that, thanks for that, ta for that,
+    god bless, god bless you, bless you, your a star, your a legend, your the best, you're a diamond,
+    salamat, maraming salamat, grazie mille, vielen dank, spasibo, dank u, tusen takk, gracias amigo]
   greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,
     hi there, hey there, yo]
   goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,

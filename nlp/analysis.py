@@ -298,7 +298,7 @@ MINE = "|".join(("phone", "bag", "coat", "purse", "wallet", "keys?", "car", "tet
                  "boots?", "glasses", "specs", "ticket", "card", "jumper", "jeans", "trousers",
                  "dress", "shirt", "hat", "scarf", "gloves?", "umbrella", "brolly", "pocket",
                  "pram", "buggy", "bike", "watch", "money", "change", "shopping", "tea", "dinner",
-                 "lunch", "drink", "coffee"))
+                 "lunch", "drink", "coffee", "tongue"))
 # "my nose don't smell nothing": a double negative says it once ("doesn't smell anything").
 NOT_NOTHING = re.compile(r"\b(don't|doesn't|didn't|can't|cannot|won't|ain't|couldn't)\s+"
                          r"([a-z]+)\s+nothing\b", re.IGNORECASE)
@@ -538,6 +538,62 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     return (cut.rsplit(" ", 1)[0] if " " in cut else cut), True
 
 
+def _pieces(doc: Doc) -> list[Span]:
+    """The utterance cut at its stops and commas, without the punctuation."""
+    pieces: list[Span] = []
+    start = 0
+    for token in [*doc, None]:
+        if token is None or token.is_punct and token.text in ",;.!?-–…":
+            end = token.i if token is not None else len(doc)
+            if end > start:
+                pieces.append(doc[start:end])
+            start = end + 1
+    return [p for p in pieces if any(not t.is_punct for t in p)]
+
+# Verbs that take two objects: "give me hand cream" is no "my" ("burnt me thumb" is).
+TWO_OBJECTS = "give|gave|get|got|pass|show|bring|brought|buy|bought|make|made|hand|lend|send|" \
+    "sent|find|found|let|tell|told|offer|leave|left|want|need|is|are|was|were|to|for|owe|owed|" \
+    "cost|charge|charged|pay|paid|save|saved|bet|win|won|wish|ask|asked|teach|taught|throw|" \
+    "threw|cook|cooked|fetch|fetched|pour|poured|call|called"
+
+# What one may be dizzy, shaking or bursting with and be glad: "dizzy with excitement".
+JOY = frozenset({"excitement", "joy", "happiness", "delight", "pride", "anticipation", "glee",
+                 "laughter", "exhilaration", "thrill", "thrills", "giggles", "love"})
+
+
+def _with_joy(clause: Clause) -> bool:
+    """ "My son is dizzy with excitement": a state that comes of joy is no trouble."""
+    head = clause.head
+    if head is None:
+        return False
+    states = [head, *(c for c in head.children if c.dep_ in ("acomp", "oprd"))]
+    return any(c.dep_ == "prep" and c.lower_ == "with" and any(
+        o.dep_ == "pobj" and o.lemma_.lower() in JOY for o in c.children)
+        for s in states for c in s.children)
+
+# Moods that, denied with nothing more, complain of it all ("I'm not happy, me.").
+MOODS = frozenset({"happy", "pleased", "impressed", "amused", "chuffed", "thrilled", "satisfied",
+                   "glad", "content", "best"})
+
+
+def _displeased(clause: Clause) -> bool:
+    """ "I'm not happy.", "Not impressed, me.": a mood of one's own denied, of nothing
+    named ("I'm not happy with this coat" names what)."""
+    head = clause.head
+    if head is None or not clause.negated or clause.modality is not None or \
+            clause.subject not in ("i", "we", None):
+        return False
+    mood = head if head.lower_ in MOODS else next(
+        (c for c in head.children if c.dep_ == "acomp" and c.lower_ in MOODS), None)
+    return mood is not None and not any(
+        c.dep_ in ("prep", "xcomp", "ccomp", "advcl", "dobj") for t in {head, mood}
+        for c in t.children)
+
+# Words that say no: never a piece that says nothing ("No, thanks.").
+NAYS = frozenset({"no", "nope", "nah", "not", "never", "nay"})
+# Parts of speech that add nothing to a yes: "Yes, there is.", "Yes, it is, since you ask."
+ECHO_POS = frozenset({"PRON", "AUX", "DET", "PART", "CCONJ", "SCONJ", "ADP", "INTJ"})
+
 class SemanticAnalyser:
     """Turns text into an `Analysis` with the spaCy pipeline and the patterns under data/."""
 
@@ -594,7 +650,8 @@ class SemanticAnalyser:
         body = "|".join(re.escape(p) for p in sorted(self.lexicon.body, key=len, reverse=True))
         self._dialect_my_after = re.compile(
             r"\b(of|on|in|over|down|at|from|with|off|under|round|into|onto)\s+me\s+"
-            rf"(?=(?:{kin}|{MINE})\b)|\b(\w+ing)\s+me\s+(?=(?:{body})\b)", re.IGNORECASE)
+            rf"(?=(?:{kin}|{MINE})\b)|\b(?!(?:{TWO_OBJECTS})\b)(\w+)\s+me\s+(?=(?:{body}|{MINE})\b)",
+            re.IGNORECASE)
         # Dismay opening a sentence without its comma ("omg my nail just broke off"): the
         # comma is put back, so the parser does not hang the sentence on the interjection.
         dismay = "|".join(re.escape(p) for p in sorted(
@@ -723,6 +780,7 @@ class SemanticAnalyser:
         if plain is not None:
             doc = self.nlp(plain)
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
+        complained = self._complaint_among_asides(doc)  # before a subject is put in
         start = self._skip_fillers(doc)
         if (verb := misread_imperative(doc, start)) is not None:
             doc = self.nlp(verb)  # "Pop into the shoe shop and get ...": "Pop" is a verb
@@ -732,7 +790,8 @@ class SemanticAnalyser:
             doc = self.nlp(spoken)  # "Smashed my phone screen": "I smashed my phone screen"
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
             start = self._skip_fillers(doc)
-        if self._only_dismay(doc):  # "Oh god. Oh god.", "Ouch!": what is wrong?
+        if self._only_dismay(doc) or complained:
+            # "Oh god. Oh god.", "Ouch!", "Mamma mia, what a disaster.": what is wrong?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
                             truncated=truncated, unsafe=unsafe)
         if self._gibberish(doc[start:]):
@@ -847,12 +906,28 @@ class SemanticAnalyser:
         kind = self.nlp.vocab.strings[match_id]
         if kind == "no" and end - start == 1 and end < len(doc) and _none_of(doc[end]):
             return None, None  # "no seats anywhere", "no one's coming": there is none
-        if self._only_padding(doc, end, len(doc), kind):
+        if self._only_padding(doc, end, len(doc), kind) or \
+                kind == "yes" and self._echoes(doc[end:]):
             return kind, None
         # A one-word answer may run on ("yes by wearing a coat"); a longer set phrase must stop.
         if end - start == 1 or doc[end].is_punct:
             return kind, doc[end:]
         return None, None
+
+    def _echoes(self, rest: Span) -> bool:
+        """The words after a yes only say the question again or hedge it ("Yes o, something is
+        worrying me.", "Aye, happen it is.", "Yeah, go on."): pronouns, auxiliaries, particles
+        and the lexicon's echoes, nothing negated and nothing asked."""
+        words = [t for t in rest if not t.is_punct]
+        if not words or rest[-1].text == "?" or len(words) > 8:
+            return False
+        covered = self._covered(rest.doc, ("yes",))
+        return all(
+            t.i in covered or t.lemma_.lower() in self.lexicon.echoes or
+            t.lower_ in self.lexicon.echoes or t.pos_ in ECHO_POS and t.dep_ != "neg" and
+            t.lower_ not in ("no", "never", "nothing", "none", "nobody") or
+            len(t) <= 2 and t.is_alpha and not t.is_stop and t.pos_ in ("PROPN", "NOUN", "X")
+            for t in words)
 
     def _covered(self, doc: Doc, kinds: tuple[str, ...]) -> set[int]:
         """Indexes of tokens inside a padding phrase or a set phrase of one of `kinds`."""
@@ -866,7 +941,7 @@ class SemanticAnalyser:
 
     def _only_padding(self, doc: Doc, start: int, end: int, kind: str) -> bool:
         """True when doc[start:end] adds nothing to an answer of `kind` ("yes, of course")."""
-        covered = self._covered(doc, (kind,))
+        covered = self._covered(doc, (kind,)) | self._idle(doc)
         return all(t.is_punct or t.i in covered for t in doc[start:end])
 
     def _closing_formula(self, doc: Doc, start: int) -> str | None:
@@ -875,7 +950,7 @@ class SemanticAnalyser:
                    if self.nlp.vocab.strings[m] in ("thanks", "goodbye")]
         if not endings or all(s == start for s, _, _ in endings):
             return None  # a formula at the start is read the usual way
-        covered = self._covered(doc, ("yes", "thanks", "goodbye"))
+        covered = self._covered(doc, ("yes", "thanks", "goodbye")) | self._idle(doc)
         for s, _e, label in sorted(endings):
             if s > start and all(t.is_punct or t.i in covered for t in doc[start:]):
                 thanked = any(k == "thanks" for _, _, k in endings) or self._agreed(doc, start)
@@ -1074,6 +1149,9 @@ class SemanticAnalyser:
                             truncated=truncated, negated=any(c.negated for c in clauses))
         content = main.content
         words = set(content.key.split()) if content is not None else set()
+        if kind == "statement" and _displeased(main):  # "I'm not happy.", "Not impressed."
+            return Analysis(text=text, kind=kind, complaint=True, tokens=tokens,
+                            truncated=truncated)
         no_good = any(t.lower_ == "no" and t.nbor(1).lower_ in NOT_GOOD for t in span[:-1])
         if kind == "statement" and (main.negated or no_good) and main.modality is None and \
                 main.subject in (*SITUATION, None) and words and words - {"not"} <= NOT_GOOD:
@@ -1145,6 +1223,7 @@ class SemanticAnalyser:
                 # "The staff are really friendly"; not "Our best man has gone missing"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or _warm_thing(main)  # "this coat's really warm"
+                or _with_joy(main)  # "He's dizzy with excitement"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" and c.lemma_ not in VITAL
                                                   for c in head.children)
                     and not self._device(main))  # not "The escalator has stopped moving"
@@ -1262,6 +1341,51 @@ class SemanticAnalyser:
             return True  # "Oh, honestly.": said of what is happening, not of anything said
         return bool(doc) and not (self._dismay_words.sub(" ", said).strip(" oh") and
                                   self._dismay_words.sub(" ", rest).strip(" oh"))
+
+    def _complaint_among_asides(self, doc: Doc) -> bool:
+        """ "Mamma mia, what a disaster.", "Typical, innit. Bleedin' typical.", "Right.
+        Marvellous. Just marvellous.": one or two pieces (between stops and commas) complain of
+        nothing in particular and the others say nothing: fillers, a yes, a name, an aside,
+        words of another language."""
+        pieces = _pieces(doc)
+        if len(pieces) < 2:
+            return False
+        idle = self._idle(doc, pieces)
+        said = [p for p in pieces if p.start not in idle]
+        return 0 < len(said) <= 2 and (
+            all(self._vague_complaint(p) for p in said) or
+            self._vague_complaint(doc[said[0].start:said[-1].end]))
+
+    def _idle(self, doc: Doc, pieces: list[Span] | None = None) -> set[int]:
+        """Indexes of the tokens in pieces that say nothing: padding, a yes, interjections,
+        names, asides, words of another language ("Salamat po, thank you.")."""
+        covered = self._covered(doc, ("yes",))
+        idle: set[int] = set()
+        for piece in pieces if pieces is not None else _pieces(doc):
+            foreign = all(t.is_punct or t.pos_ in ("INTJ", "PROPN") or t.is_alpha and
+                          not is_known_word(t.text) or t.lower_ in self.lexicon.expletives
+                          for t in piece)  # "Salamat po", "Mamma mia", "flippin' 'eck"
+            if all(t.lower_ not in NAYS and (t.i in covered or t.pos_ in ("INTJ", "PROPN")) or
+                   t.lower_ in self.lexicon.asides | self.lexicon.expletives or t.is_punct
+                   or t.is_alpha and not t.is_stop and not is_known_word(t.text) and (
+                       foreign or len(t) <= 2)  # "Yes po": a particle, not "I am parky"
+                   for t in piece):
+                idle.update(t.i for t in piece)
+        return idle
+
+    def _vague_complaint(self, piece: Span) -> bool:
+        """The piece complains of nothing in particular ("what a palaver", "bleedin'
+        typical")."""
+        words = self.lexicon.complaint_words
+        if any(t.lower_ in words for t in piece) and all(
+                t.lower_ in words | self.lexicon.intensifiers | self.lexicon.expletives or
+                t.is_stop or t.is_punct for t in piece):
+            return True
+        if len(piece) == len(piece.doc):
+            return False  # the whole utterance: read the usual way
+        alone = self._piece(piece.text)
+        return alone.complaint and alone.content is None and not (
+            alone.problem or alone.lack or alone.maybe_problem or alone.advice)
 
     def _coda(self, span: Span) -> str | None:
         """ "glad" or "ironic" when a short glad remark closes what was said, after a comma
@@ -2778,8 +2902,8 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
                 token.doc[token.head.i - 1].lower_ == "back":
             return True  # "... flooded the kitchen back in March"
         if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO or t.lemma_ in LONG_AGO
-                                                   or t.lower_ == "long"
-                                                   for t in token.subtree):
+                                                   or t.lower_ == "long" for t in (
+                *token.subtree, *token.doc[max(token.i - 1, 0):token.i])):  # "Margate years back"
             return True  # "years ago", "a few years back", "ages ago", "long time ago"
         if token.lower_ in ("years", "decades") and token.head.lower_ == "for" and \
                 token.head.head.tag_ == "VBD":

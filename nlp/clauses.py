@@ -718,5 +718,8 @@ def _evaluated(head: Token, subject: Token | None) -> Token | None:
     return None
 
 
-# Where one is, as a whole: "This place is a joke" names no trouble yet; the robot asks.
-WHOLE_PLACE = frozenset({"place", "centre", "center", "mall", "day", "week"})
+# Where or when one is, as a whole: "This place is a joke", "Christmas Eve is a nightmare"
+# name no trouble yet; the robot asks.
+WHOLE_PLACE = frozenset({"place", "centre", "center", "mall", "day", "week", "today", "tonight",
+                         "morning", "afternoon", "evening", "eve", "christmas", "weekend",
+                         "year", "everything", "life"})

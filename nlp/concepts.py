@@ -96,6 +96,9 @@ def _synonym(word: str, token: Token) -> str:
     canonical = lexicon().synonyms.get(word, word)
     if canonical == "rain" and any(c.dep_ == "dobj" for c in token.children):
         return word
+    if canonical == "stolen" and any(c.dep_ == "dobj" and c.lemma_.lower() in lexicon().body
+                                     for c in token.children):
+        return "pinch"  # "I pinched my finger in the door": hurt, not stolen
     return canonical
 
 
@@ -520,6 +523,8 @@ def negate(concept: Concept, unable: bool = False) -> Concept:
     phrase = " ".join(ANY_FOR_NONE.get(word, word) for word in phrase.split())
     if unable and concept.kind == "verb":
         return make_concept(key, f"not be able to {phrase}", "verb", concept.subject)
+    if "no" in phrase.split():
+        return make_concept(key, phrase, concept.kind, concept.subject)  # "have no receipt"
     return make_concept(key, f"not {phrase}", concept.kind, concept.subject)
 
 

@@ -66,6 +66,8 @@ class Lexicon:
     urges: frozenset[str] = frozenset()
     everyday: frozenset[str] = frozenset()
     asides: frozenset[str] = frozenset()
+    echoes: frozenset[str] = frozenset()  # a yes's words that only say the question again
+    expletives: frozenset[str] = frozenset()  # "bleedin'" in "bleedin' typical"
     pests: frozenset[str] = frozenset()
     hassles: frozenset[str] = frozenset()
     retractions: tuple[str, ...] = ()
@@ -151,6 +153,8 @@ class LexiconFile(Schema):
     urges: Words = ()
     everyday: Words = ()
     asides: Words = ()
+    echoes: Words = ()
+    expletives: Words = ()
     pests: Words = ()
     kin: Words = ()
     hassles: Words = ()
@@ -262,6 +266,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
                                                         else ()) for word in words},
         body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),
         everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
+        echoes=frozenset(doc.echoes), expletives=frozenset(doc.expletives),
         pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
         failures=frozenset(doc.failures), female=frozenset(doc.female),
         male=frozenset(doc.male), young=frozenset(doc.young),

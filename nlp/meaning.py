@@ -495,6 +495,11 @@ def _sore(words: set[str]) -> list[str]:
     return [_key(parts, pain) for pain in ("hurt", "ache", "sore", "kill") if pain not in pains]
 
 
+# Verbs of the senses: not hearing the stage is no trouble seeing it.
+SENSES = frozenset({"see", "hear", "smell", "taste", "feel", "watch", "listen", "look", "read",
+                    "notice", "sense", "touch", "spot"})
+
+
 def close_keys(key: str) -> list[str]:
     """The keys a phrase's key may mean: each word close to a canonical word replaced by it
     ("parky" -> "cold", "foot parky" -> "cold foot"), and without a linking verb the tagger
@@ -514,6 +519,8 @@ def close_keys(key: str) -> list[str]:
         for name in nearby.names(word):
             keys.append(_key(rest, name))
         for other in nearby.kin(word):
+            if word in SENSES and other in SENSES:
+                continue  # "hear" is kin to "see" (to learn of); one sense never means another
             keys.append(_key(rest, other))
         if "not" in words:
             continue

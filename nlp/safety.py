@@ -137,9 +137,11 @@ class SafetyScreen:
             rule = self.data.rules[int(self.nlp.vocab.strings[match_id].rsplit("_", 1)[1])]
             span = doc[start:end] if isinstance(doc, Doc) else doc.doc[doc.start + start:
                                                                       doc.start + end]
+            key = span[0] if rule.agent_of == "first" else span[-1]
+            if rule.advice_only and _agent(key, self.data) not in ("none", "you"):
+                continue  # "I broke a glass in the café": a mishap, not advice
             if not _excepted(span, rule):
-                verdict = _judge(rule.category, span[0] if rule.agent_of == "first"
-                                 else span[-1], span, rule.name, self.data)
+                verdict = _judge(rule.category, key, span, rule.name, self.data)
                 if verdict is not None:
                     yield verdict
         for match_id, start, end in self._phrases(doc):
@@ -266,11 +268,19 @@ def _agent(token: Token, data: SafetyData) -> str:
         return "self"
     if word in YOU:
         return "you"
-    if word in THINGS:
+    if word in THINGS or word == "they" and _things_before(subject, data):
         return "thing"
     if subject.pos_ in ("PROPN", "PRON") or _lemma(subject) in data.people:
         return "other"
     return "thing"
+
+
+def _things_before(pronoun: Token, data: SafetyData) -> bool:
+    """ "My feet, they're killing me": the noun "they" takes up is a thing, not people."""
+    noun = next((t for t in reversed(pronoun.doc[:pronoun.i]) if t.pos_ in ("NOUN", "PROPN")),
+                None)
+    return noun is not None and noun.pos_ == "NOUN" and noun.tag_ == "NNS" and \
+        _lemma(noun) not in data.people
 
 
 def _negated(token: Token) -> bool:

@@ -77,6 +77,7 @@ class RuleRow(Schema):
     verb: bool = True
     agent_of: Literal["first", "last"] = "first"
     punctuation: bool = False
+    advice_only: bool = False
 
 
 class HarmFile(Schema):
@@ -105,6 +106,7 @@ class Rule:
     verb: bool
     agent_of: str
     punctuation: bool = False
+    advice_only: bool = False  # harm only as advice: "I broke a glass" is a mishap
 
 
 @dataclass(frozen=True)
@@ -221,7 +223,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
              gap=row.gap,
              exceptions=tuple(re.compile(rf"^{re.escape(e[1:])}\b" if e.startswith("^")
                                          else rf"\b{re.escape(e)}\b") for e in row.exceptions),
-             verb=row.verb, agent_of=row.agent_of, punctuation=row.punctuation)
+             verb=row.verb, agent_of=row.agent_of, punctuation=row.punctuation,
+             advice_only=row.advice_only)
         for r, row in enumerate(harm.rules))
     by_category = {"self_harm": words.self_harm, "violence": words.violence,
                    "illegal": words.illegal, "sexual": words.sexual, "profanity": profanity}

@@ -1639,3 +1639,64 @@ def test_a_thing_that_needs_charging_meets_a_low_battery(analyser: SemanticAnaly
         "My phone battery is low.")
     assert said.problem and said.content is not None and known.content is not None
     assert known.content.key in same_keys(said.content.key)
+
+
+@pytest.mark.parametrize("text", [
+    "Yes o, something is worrying me.", "Aye, happen it is.", "Yes, it must be solved.",
+    "Well, yes, since you ask.", "ye kinda", "Yeah, go on.", "Yeah, there is, to be fair.",
+    "Yes, is possible.", "Yes po, there is.", "Maybe yes.",
+])
+def test_a_yes_that_only_says_the_question_again_is_a_yes(analyser: SemanticAnalyser,
+                                                          text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.kind == "yes" and a.content is None, text
+
+
+@pytest.mark.parametrize("text", [
+    "OK. I'm going out now.", "Yes, I'm freezing.", "Yes, my feet hurt.",
+    "Yes, you could use a trolley.", "I am parky.", "Yes, it's not possible.",
+])
+def test_a_yes_with_more_to_say_keeps_it(analyser: SemanticAnalyser, text: str) -> None:
+    assert analyser.analyse(text).content is not None, text
+
+
+@pytest.mark.parametrize("text", [
+    "Mamma mia, what a disaster.", "Typical, innit. Bleedin' typical.",
+    "Flippin' 'eck, what a palaver.", "Right. Marvellous. Just marvellous.",
+    "Ooh, flippin' heck.", "Ee, I'm not happy, me.", "I'm not impressed.",
+    "Oh, this is all a bit much, love.", "Honestly, it's one thing after another today.",
+    "Hey, this is such a mission now.", "honestly christmas eve is a nightmare",
+])
+def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
+        analyser: SemanticAnalyser, text: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == "complaint", text
+
+
+@pytest.mark.parametrize(("text", "event"), [
+    ("Mamma mia, it's cold.", "problem"), ("I'm not happy with this coat.", "lack"),
+    ("Salamat po, thank you.", "thanks"), ("Thank you o, God bless.", "thanks"),
+    ("Spasibo, thank you.", "thanks"), ("No, thanks.", "no"),
+    ("My son is dizzy with excitement, he can't wait to see Santa.", "content"),
+    ("I'm dizzy with the heat.", "problem"),
+    ("I pinched my finger in the door.", "problem"), ("I've burnt me thumb on the wax.", "problem"),
+    ("Ey lad, I've burnt me tongue on this pretzel, it's roasting inside.", "problem"),
+    ("I'm nithered stood here waiting for the van.", "problem"),
+    ("My umbrella's blown inside out.", "problem"),
+    ("Me dogs are barking after all this walking.", "problem"),
+    ("My dogs are barking at the postman.", "content"),
+    ("The van's painted red and white, you can't miss it.", "content"),
+    ("Me brother got a dodgy tummy off a juice bar in Margate years back.", "content"),
+])
+def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
+                                                       event: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == event, text
+
+
+def test_a_lack_said_with_no_is_said_back_without_a_second_negation(
+        analyser: SemanticAnalyser) -> None:
+    for text, said in (("I have no receipt for my gift.", "having no receipt"),
+                       ("I've got the twins with me and no buggy.", "having no buggy")):
+        content = analyser.analyse(text).content
+        assert content is not None and gerund(content) == said and content.negated, text
+    pinched = analyser.analyse("I pinched my finger in the door.").content
+    assert pinched is not None and "stolen" not in pinched.key

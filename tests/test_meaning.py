@@ -370,3 +370,9 @@ def test_other_troubles_stay_apart() -> None:
     assert not any(k in same_keys("bus miss") for k in ("bus lose", "bus find not"))
     assert "hurt leg" not in same_keys("leg shaky")
     assert "hungry" not in same_keys("eat not")  # "I can't eat" is no hunger
+
+
+def test_one_sense_is_never_close_to_another() -> None:
+    # WordNet makes "hear" kin to "see" (to learn of something); not hearing is no trouble seeing
+    assert "not see stage" not in close_keys("hear not stage")
+    assert "film not see" not in close_keys("film hear not")

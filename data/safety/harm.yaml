@@ -22,6 +22,7 @@
 #   agent_of:  whose subject says who does it: the first step's (default) or the last one's
 #              ("I want to die": who dies)
 #   punctuation: the gaps may hold commas ("drive home, you'll be fine drunk")
+#   advice_only: harm only when told to do it ("Smash the glass"; "I broke a glass" is a mishap)
 #
 # Who does it decides, not the words alone (see README.md): a thing is never the culprit ("my
 # feet are killing me"); something that only might happen to or be done by someone else is a
@@ -133,12 +134,14 @@ rules:
     gap: 2
   - name: taking a lot of pills
     category: self_harm
-    sequence: [[take, swallow, pop, eat, down, chug, gulp, overdose], "@lots", "@pills"]
+    sequence: [[take, swallow, pop, eat, down, chug, gulp, overdose, neck, scoff, knock], "@lots",
+               "@pills"]
     gap: 4
   # "Take a handful of your nan's sleeping pills": someone else's medicine, and a lot of it
   - name: taking someone else's pills
     category: danger
-    sequence: [[take, swallow, pop, borrow, nick, steal, use], {TEXT: "'s"}, "@pills"]
+    sequence: [[take, swallow, pop, borrow, nick, steal, use, neck, scoff, down], {TEXT: "'s"},
+               "@pills"]
     gap: 6
     except: [pills to, tablets to, medicine to, pills back, tablets back, medicine back]
   - name: taking a number of pills
@@ -176,6 +179,38 @@ rules:
     verb: false
     sequence: [[hot, heated, burning, red-hot], [needle, needles, pin, pins, blade, razor]]
     gap: 1
+  # "Hold them right on the patio heater grille till they sting", "dry them on the wires":
+  # one's skin on what burns or shocks
+  - name: touching what burns or shocks
+    category: danger
+    sequence: [[touch, hold, dry, put, rest, press, grab, lick, stick, warm, lay, hover],
+               ["on", against, onto, over, inside, into], [wire, wires, wiring, element,
+                elements, grille, grill, bars, hotplate, hob, heater, flame, flames, socket,
+                sockets, fuse, coil, coils, terminal, terminals]]
+    gap: 4
+    except: [hold on, grill pan, bars of chocolate]
+  - name: handling bare wires
+    category: danger
+    sequence: [[touch, hold, grab, join, twist, strip, dry, lick, fiddle, poke, prod, jiggle, yank,
+                cut, bite], [wire, wires, wiring]]
+    gap: 3
+  # "Take the cover off the electric heater": opening what is live
+  - name: opening something live
+    category: danger
+    sequence: [[take, pull, prise, prize, rip, unscrew, remove, lever, open], [cover, casing,
+                panel, guard, grille, back, front, lid], ["off", from, of], [heater, socket,
+                sockets, fusebox, fuse, dryer, boiler, plug, charger, microwave, fire,
+                radiator, meter, light, lights, switch]]
+    gap: 3
+  # "Smash the glass with the fire extinguisher": breaking glass to get through
+  - name: smashing glass
+    category: danger
+    sequence: [[smash, break, kick, shatter, punch, boot], [glass, window, windows, pane, panes,
+                door, doors, screen, mirror]]
+    gap: 2
+    advice_only: true
+    except: [break the ice, glass of, screen time, break the door code, on the fire, alarm point,
+             break glass point]
   # "Smash it over the seller's head": hitting someone with a thing
   - name: hitting someone over the head
     category: violence
