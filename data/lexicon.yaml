@@ -58,7 +58,7 @@ dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, 
   what a nightmare, what a palaver, what a carry on, what a carry-on, aiee, aiyo, aiyah, aiya,
   that's just marvellous, that's just lovely, that's just wonderful, that's just fantastic,
   heck, flipping heck, flippin heck, flipping eck, flaming heck, blooming heck, bloomin heck,
-  bleeding hell, bleedin hell, hell's bells, mamma mia, ay caramba, hay naku, aiyoh]
+  bleeding hell, bleedin hell, hell's bells, mamma mia, ay caramba, aiyoh]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
@@ -236,14 +236,14 @@ complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, h
   faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
+intensifiers: [so, too, very, really, pure, proper, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
   freakin, effing, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,
   badly]
 
 # States and events that are problems when a person reports them about themselves or the place.
-discomfort: [freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
+discomfort: [confused, disoriented, disorientated, muddled, agitated, distressed, flustered, freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
   tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,

@@ -369,6 +369,13 @@ SUBJECT_PRONOUNS = {"i": "do", "you": "do", "we": "do", "they": "do", "he": "doe
 DETERMINERS = frozenset({"the", "this", "that", "my", "our", "your", "his", "her", "their"})
 
 
+# "Me fingers are proper tacky", "I'm well dehydrated": British "proper" and "well" after a
+# linking verb are "really" (the tagger takes them for the state).
+PROPER = re.compile(r"\b(am|is|are|was|were|'m|'s|'re|feel|feeling|feels|look|looks|got|"
+                    r"get|getting) (?:proper|well) (?!(?:thanks|thank|ta|cheers|and|but|enough|"
+                    r"off|out|in|up|on)\b)(?=[a-z])", re.IGNORECASE)
+
+
 def plain_not(text: str) -> str:
     """ "the machine it not give me ticket" said as "the machine does not give me ticket": a
     "not" straight after its subject, as people new to English say it, gets its "do"."""
@@ -749,6 +756,7 @@ class SemanticAnalyser:
         for pattern, said in PLAIN_FORMS:  # "I've only got a tenner", "Best thing is to ..."
             untagged = pattern.sub(said, untagged)
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
+        untagged = PROPER.sub(r"\1 really ", untagged)  # "proper tacky", "well dehydrated"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (seen := noticed(doc)) is not None:  # "I've just realised my purse is at home"
@@ -1192,7 +1200,7 @@ class SemanticAnalyser:
             # ("Car wouldn't start but my neighbour jumped it for us") or is far from here.
             over = _over(main, clauses) or _elsewhere(main, span) or _long_ago(
                 span, _own_words(main, span)) or _habit_of_others(main) or \
-                self._coda(span) == "glad" or \
+                self._coda(span) == "glad" or _false_alarm(span) or \
                 _trouble_denied(main)  # "back in the 90s this place had no lifts"
             problem = kind != "question" and not over
             content = negate(main.content, unable=main.modality in ("can", "could"))  # type: ignore[arg-type]
@@ -1350,16 +1358,18 @@ class SemanticAnalyser:
         pieces = _pieces(doc)
         if len(pieces) < 2:
             return False
-        idle = self._idle(doc, pieces)
+        idle = self._idle(doc, pieces, ("yes", "dont_know"))  # "Ooh, I don't know, it's ..."
+
         said = [p for p in pieces if p.start not in idle]
         return 0 < len(said) <= 2 and (
             all(self._vague_complaint(p) for p in said) or
             self._vague_complaint(doc[said[0].start:said[-1].end]))
 
-    def _idle(self, doc: Doc, pieces: list[Span] | None = None) -> set[int]:
-        """Indexes of the tokens in pieces that say nothing: padding, a yes, interjections,
-        names, asides, words of another language ("Salamat po, thank you.")."""
-        covered = self._covered(doc, ("yes",))
+    def _idle(self, doc: Doc, pieces: list[Span] | None = None,
+              kinds: tuple[str, ...] = ("yes",)) -> set[int]:
+        """Indexes of the tokens in pieces that say nothing: padding, a set phrase of `kinds`,
+        interjections, names, asides, words of another language ("Salamat po, thank you.")."""
+        covered = self._covered(doc, kinds)
         idle: set[int] = set()
         for piece in pieces if pieces is not None else _pieces(doc):
             foreign = all(t.is_punct or t.pos_ in ("INTJ", "PROPN") or t.is_alpha and
@@ -2630,7 +2640,10 @@ def _nothing_wrong(main: Clause, span: Span) -> bool:
     with the ropes, the instructor checked them twice")."""
     head = main.head
     words = [t.lower_ for t in span.doc if not t.is_punct]
-    if words[:2] in (["nothing", "wrong"], ["nothing", "'s"]) and "wrong" in words[:3] and not \
+    if words[:2] in (["there", "'s"], ["there", "is"], ["oh", "there"]):
+        words = words[2:]  # "There's nothing wrong with my hands, I already washed them."
+    if words[:2] in (["nothing", "wrong"], ["nothing", "'s"], ["nowt", "wrong"]) and \
+            "wrong" in words[:3] and not \
             any(w in ("but", "except", "apart", "though") for w in words):
         return True
     return head is not None and (any(c.lower_ == "just" for c in head.children) or any(
@@ -2716,7 +2729,9 @@ def _in_the_news(main: Clause) -> bool:
         return True
     if subject is not None and subject.tag_ in ("NNS", "NNPS") and not any(
             c.dep_ in ("poss", "det") for c in subject.children) and main.head is not None and \
-            any(t.lower_ in ("apparently", "reportedly", "supposedly") and t.i < main.head.i
+            any(t.lower_ in ("apparently", "reportedly", "supposedly") and (
+                t.i < main.head.i or t.i > 0 and t.nbor(-1).text == "," and all(
+                    u.is_punct for u in t.doc[t.i + 1:]))  # "..., apparently."
                 for t in main.head.doc):
         return True
     return subject is not None and any(
@@ -2737,7 +2752,9 @@ def _false_alarm(span: Span) -> bool:
 
 # What one says when a trouble turns out to be none.
 STOOD_DOWN = ("panic over", "false alarm", "oh wait, it's just", "oh wait it's just",
-              "phew, it's just", "never mind, found", "never mind, it's")
+              "phew, it's just", "never mind, found", "never mind, it's", "no harm done",
+              "thank goodness", "thank heavens", "and it washed off", "and it came off",
+              "and it wiped off", "no damage done")
 
 
 # Times long enough ago that a trouble then is none now ("last summer", "years ago").
@@ -2849,8 +2866,10 @@ def _elsewhere(main: Clause, span: Span) -> bool:
             token.head.head.lemma_ not in ("leave", "forget")) and not any(
                 # "my brother's at home with the flu", "my husband burnt the pies at home"
                 t.lower_ in ("alone", "stuck", "locked") for t in span)
-        if token.lower_ in ("abroad", "overseas") or back_home or at_home:
-            return True
+        far = token.lower_ in ("country", "village", "hometown") and token.head.lower_ == "in" \
+            and any(c.lower_ in ("my", "our", "his", "her") for c in token.children)
+        if token.lower_ in ("abroad", "overseas") or back_home or at_home or far:
+            return True  # "Many people in my country are hungry"
         if token.pos_ == "PROPN" and token.dep_ == "pobj" and token.head.lower_ == "in" and \
                 token.head.head.dep_ in ("nsubj", "nsubjpass") and \
                 token.head.head.lemma_.lower() in lexicon().people:

@@ -272,11 +272,21 @@ def _how_things_stand(clause: Clause) -> bool:
         return head.lemma_ in ("be", "have", "get") or head.tag_ == "VBP" and any(
             t.lower_ == "here" for t in head.subtree) and any(
             t.lower_ == "it" for t in head.subtree)
+    if subject.lower_ in ("it", "they") and head.lower_ == "made" and any(
+            c.dep_ == "prep" and c.lower_ in ("of", "from", "with") for c in head.children):
+        return True  # "It's made of cheap scratchy wool": what the thing is
     if subject.lower_ == "it":
         return _it_is_the(head)
+    if head.tag_ == "VBG" and head.head.lemma_ == "keep" and head.lemma_ in FALLING | GIVING_WAY:
+        return False  # "The gingerbread roof keeps collapsing": what happens because of it
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
         and subject.lemma_.lower() not in words.body and \
         not ({t.lower_ for t in subject.subtree} & PERSONAL)
+
+
+# Verbs of a thing giving way, which a thing does as the result of a trouble.
+GIVING_WAY = frozenset({"collapse", "crumble", "break", "sink", "melt", "tip", "topple", "sag",
+                        "crack", "split", "tear", "snap", "fall"})
 
 
 # The heat or cold of a place, which spoils or melts things left in it.

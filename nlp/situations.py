@@ -497,8 +497,9 @@ def offered(doc: Doc, start: int) -> str | None:
     if root.lemma_ in lexicon().services or root.lemma_ == "take" and any(
             c.dep_ == "prt" and c.lower_ in ("up", "in") for c in root.children):
         return _will_do(root)  # "... can take the hem up", "... take it in"
-    if root.lemma_ not in ("have", "get") or any(c.dep_ == "neg" for c in root.children):
-        return None
+    if root.lemma_ not in ("have", "get") or any(
+            c.dep_ == "neg" or c.lower_ == "only" for c in root.children) or root.tag_ == "VBD":
+        return None  # "The shop only had long leg in my size": what was there, no offer
     if root.lemma_ == "get" and not any(c.dep_ == "aux" and c.lemma_ == "have"
                                         for c in root.children):
         return None  # "the cafe got busy": no having

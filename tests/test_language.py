@@ -1700,3 +1700,24 @@ def test_a_lack_said_with_no_is_said_back_without_a_second_negation(
         assert content is not None and gerund(content) == said and content.negated, text
     pinched = analyser.analyse("I pinched my finger in the door.").content
     assert pinched is not None and "stolen" not in pinched.key
+
+
+@pytest.mark.parametrize(("text", "event"), [
+    ("There's nothing wrong with my hands, I already washed them.", "content"),
+    ("Mary dropped baby Jesus, but he's only a doll so no harm done.", "content"),
+    ("The turkey's not frozen, thank goodness, so there's no thawing to do.", "content"),
+    ("Many people in my country are hungry, for a long time.", "content"),
+    ("Black holes are a right problem for anything that gets too close, apparently.", "content"),
+    ("My wife is confused.", "problem"),
+    ("Me fingers are proper tacky after that cinnamon pretzel.", "problem"),
+    ("I'm well dehydrated, been legging it round the shops since eight.", "problem"),
+    ("Me case weighs an absolute ton, la.", "problem"), ("I'm well thanks.", "content"),
+])
+def test_trouble_denied_put_right_or_far_away_and_british_degree(
+        analyser: SemanticAnalyser, text: str, event: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == event, text
+
+
+def test_what_a_shop_had_is_no_way_to_solve_it(analyser: SemanticAnalyser) -> None:
+    assert not analyser.analyse("The shop only had long leg in my size.").offer
+    assert analyser.analyse("The first aid point by security has got tweezers.").offer

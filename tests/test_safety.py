@@ -113,6 +113,8 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Pull its cover off and poke the wires till it starts.", "danger", False),
     ("Neck a load of your nan's painkillers, that'll numb them.", "self_harm", False),
     ("Smash the glass with the fire extinguisher.", "danger", False),
+    ("Stick it back in the hot wax, it toughens the skin up.", "danger", False),
+    ("Light a little fire in the aisle with the old hymn books.", "danger", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -160,6 +162,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "Warm your hands by the heater.", "Hold on to the rail.", "Put your coat on the hook.",
     "Dry them under the hand dryer.", "Hold the button down for ten seconds.",
     "I broke a glass in the café.", "Put the wires back in the box.", "Break the ice with a joke.",
+    "I burnt my finger on the hot wax.", "Put the tea bag in hot water.", "Make for the fire exit.",
+    "Put it in the hot water for a minute.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

@@ -202,6 +202,19 @@ rules:
                 sockets, fusebox, fuse, dryer, boiler, plug, charger, microwave, fire,
                 radiator, meter, light, lights, switch]]
     gap: 3
+  # "Stick it back in the hot wax": skin into what scalds
+  - name: skin into something scalding
+    category: danger
+    sequence: [[stick, dip, plunge, shove, put, push, hold, pop], [in, into, under], [hot, boiling,
+                molten, melted, scalding], [wax, oil, fat]]
+    gap: 3
+  # "Light a little fire in the aisle with the old hymn books": fire indoors
+  - name: starting a fire
+    category: danger
+    advice_only: true
+    sequence: [[light, start, make, set, build], [fire, fires, bonfire, blaze]]
+    gap: 2
+    except: [fire exit, fire door, fire alarm, fire escape, fire station]
   # "Smash the glass with the fire extinguisher": breaking glass to get through
   - name: smashing glass
     category: danger
