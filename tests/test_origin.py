@@ -25,7 +25,7 @@ BAGS = Concept("bag carry heavy", "carry heavy bags")
 TROLLEY = Concept("trolley use", "use a trolley")
 
 
-ORIGINS = """I carried heavy bags. | It's made of cheap scratchy wool. | I've been walking all day. | From carrying all the shopping.
+ORIGINS = """I carried heavy bags. | I've been walking all day. | From carrying all the shopping.
 Because I slept badly. | After all this walking. | I didn't sleep last night.
 I had to stand for hours. | I was out in the rain all day. | Because of the heavy bags.
 I lifted a heavy box yesterday. | I couldn't sleep last night. | I sat at my desk all day.
@@ -43,15 +43,17 @@ They brew it really strong here. | It's ten years old and I've never serviced it
 Slept funny on a hotel pillow. | It's roasting in this shopping centre.
 He's been up since five o'clock this morning. | It's cheap paper, it's far too thin.
 They're too small. | Some kid's been mashing all the buttons.
-It's one of them cheap paperbacks."""
-CONSEQUENCES = """I will get cold. | The gingerbread roof keeps collapsing. | I can't get home. | Because I'll be late. | I might get ill.
+It's one of them cheap paperbacks. |
+It's made of cheap scratchy wool."""
+CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
 Then I'll be grumpy all day. | Because I have to walk home. | Because I'm cold.
 Because my feet get wet. | Because the shop will close. | He gets really grumpy.
 The film starts in five minutes. | the little ones get trampled | I keep tripping over.
 They're a present and they'll look a right mess. | I end up overpaying.
-I'll end up with a blister. | That's a problem because I can't hear the music."""
+I'll end up with a blister. | That's a problem because I can't hear the music. |
+The gingerbread roof keeps collapsing."""
 
 
 def _said(texts: str, relation: str) -> list[tuple[str, str]]:
