@@ -18,7 +18,8 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
   i tell you, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
-  so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed]
+  so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed,
+  i'm just saying, i am just saying, just saying, i'm only saying, just sayin]
 
 # The words a yes may carry that only say the robot's own question again ("Is something bothering
 # you?", "Is it possible to solve this?") or hedge it: "Yes o, something is worrying me.", "Aye,
@@ -64,7 +65,7 @@ dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, 
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
   stomach, tummy, belly, throat, neck, shoulder, shoulders, chest, nose, skin, ankle, ankles, wrist, finger, fingers,
   toe, toes, hip, hips, lips, mouth, muscles, joints, hair, eyebrow, eyebrows, brow, brows,
-  nail, nails, heel, heels, palm, palms, calf, calves, gums, bum,
+  palm, palms, calf, calves, gums, bum,
   # and, from WordNet's body_part tree, the ones people name when they hurt
   fingertip, fingertips, fingernail, fingernails, toenail, toenails, thumb, thumbs,
   elbow, elbows, face, jaw, gums, shin, shins, thigh, thighs, forearm, spine, ribs, chin, cheek,
@@ -236,7 +237,7 @@ complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, h
   faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, pure, proper, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
+intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
   freakin, effing, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,

@@ -317,6 +317,9 @@ TIS = re.compile(r"(?<![\w'])'tis\b", re.IGNORECASE)
 # "My lower back aches": the parser takes "back" for an adverb; hyphened, it is one part.
 UPPER_LOWER = re.compile(r"\b(lower|upper)\s+(back|lip|arms?|legs?|jaw|teeth|body|tummy|"
                          r"stomach|abdomen)\b", re.IGNORECASE)
+# "It must've fallen out": the modal's "'ve" is "have" (the tagger reads "must've" as a word).
+MODAL_HAVE = re.compile(r"\b(must|could|should|would|might|may)'ve\b", re.IGNORECASE)
+
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
@@ -325,7 +328,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"),
     (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"),
     (GONE_WITHOUT, r"I've missed the \1"), (PRO_DROP, r"\1it \2 "),
-    (RIP_OFF, r"\1 ripoff"))
+    (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1231,7 +1234,6 @@ class SemanticAnalyser:
                 # "The staff are really friendly"; not "Our best man has gone missing"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or _warm_thing(main)  # "this coat's really warm"
-                or _with_joy(main)  # "He's dizzy with excitement"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" and c.lemma_ not in VITAL
                                                   for c in head.children)
                     and not self._device(main))  # not "The escalator has stopped moving"
@@ -1239,7 +1241,7 @@ class SemanticAnalyser:
                     and head.lemma_ not in VITAL))  # not "My rabbit's stopped eating"
             over = _over(main, clauses) or _enjoyed(main, clauses) or \
                 _long_ago(span, _own_words(main, span)) or \
-                _false_alarm(span) or \
+                _false_alarm(span) or _with_joy(main) or \
                 _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or \
                 _gossip(main) or _nothing_wrong(main, span) or _found_again(main) or \
                 _timetable(main) or (
@@ -2322,7 +2324,9 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
     good = lexicon().good_states | OVER
     return any(c.head is not None and not c.negated and not _moved(c.head) and (
         c.head.tag_ != "VBD" and (
-            pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work")
+            pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work",
+                                                         "ease")  # "it's eased off now"
+            or c.head.lemma_ == "wear" and any(p.lower_ == "off" for p in c.head.children)
             or _settled(c.head) or bool(c.content is not None and
                                         set(c.content.key.split()) & good))
         or c.head.lemma_ in RESOLVING)  # "... but the AA sorted it"

@@ -298,9 +298,20 @@ HEAT = frozenset({"roasting", "boiling", "baking", "sweltering", "hot", "warm", 
 POINTERS = frozenset({"the", "this", "that", "these", "those", "all"})
 
 
+# What a thing is said to be that brings its trouble on: "It's an old machine".
+SHODDY = frozenset({"old", "cheap", "second-hand", "secondhand", "used", "plastic", "flimsy",
+                    "rubbish", "fake", "faulty", "ancient", "tiny", "knackered"})
+
+
 def _it_is_the(head: Token) -> bool:
-    """ "it's all the flashing lights in the arcade", "It's one of them cheap paperbacks":
-    "it" is the trouble, and what it is is the thing that brought it on."""
+    """ "it's all the flashing lights in the arcade", "It's one of them cheap paperbacks",
+    "It's an old machine that doesn't do contactless": "it" is the trouble or its thing, and
+    what it is brought the trouble on."""
+    if head.lemma_ == "be" and any(
+            c.dep_ == "attr" and c.pos_ == "NOUN" and any(
+                d.dep_ == "relcl" or d.dep_ == "amod" and d.lower_ in SHODDY for d in c.children)
+            for c in head.children):
+        return True
     return head.lemma_ == "be" and any(
         c.dep_ == "attr" and c.pos_ == "NOUN" and any(
             d.lower_ in POINTERS for d in c.children if d.dep_ in ("det", "predet"))

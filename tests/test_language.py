@@ -1721,3 +1721,12 @@ def test_trouble_denied_put_right_or_far_away_and_british_degree(
 def test_what_a_shop_had_is_no_way_to_solve_it(analyser: SemanticAnalyser) -> None:
     assert not analyser.analyse("The shop only had long leg in my size.").offer
     assert analyser.analyse("The first aid point by security has got tweezers.").offer
+
+
+def test_a_trouble_eased_or_of_joy_is_over_and_hears_no_advice(
+        analyser: SemanticAnalyser) -> None:
+    for text in ("My son is dizzy with excitement, he can't wait to see Santa.",
+                 "Me neck was aching in the show but it's eased off now."):
+        assert analyser.analyse(text).over, text
+    assert not analyser.analyse("I'm dizzy with the heat.").over
+    assert analyser.analyse("no idea to be honest, I'm just saying").kind == "dont_know"

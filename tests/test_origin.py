@@ -44,7 +44,9 @@ Slept funny on a hotel pillow. | It's roasting in this shopping centre.
 He's been up since five o'clock this morning. | It's cheap paper, it's far too thin.
 They're too small. | Some kid's been mashing all the buttons.
 It's one of them cheap paperbacks. |
-It's made of cheap scratchy wool."""
+It's made of cheap scratchy wool. |
+It must've fallen out of my pocket when I got my keys out. |
+It's an old machine that doesn't do contactless."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
