@@ -47,6 +47,7 @@ from apprentice.nlp.meaning import DISPENSERS, SWALLOWING
 from apprentice.nlp.oneshot import (
     Lesson,
     advice_for_anyone,
+    comma_after_condition,
     opens_condition,
     read_lesson,
     unconditional,
@@ -780,6 +781,8 @@ class SemanticAnalyser:
             doc = self.nlp(lost)
         if (made := made_me(doc)) is not None:  # "the smell is making me want to throw up"
             doc = self.nlp(made)
+        if lessons and (closed := comma_after_condition(doc)) is not None:
+            doc = self.nlp(closed)  # "When the machine only takes coins you can't pay, so ..."
         if lessons and (anyone := advice_for_anyone(doc)) is not None:
             doc = self.nlp(anyone)  # "Anyone who's cold should ...": "If you're cold, ..."
         tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)

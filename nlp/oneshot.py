@@ -122,7 +122,8 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
     if condition.content is None or condition.advice or condition.kind != "statement":
         return None
     consequence = advice = None
-    for joint, piece in [*said[1:], *_pieces([t for t in doc if t.i not in inside])]:
+    explained = [(joint, piece) for joint, piece in said[1:] if joint not in EXPLAINING]
+    for joint, piece in [*explained, *_pieces([t for t in doc if t.i not in inside])]:
         read = analyse(piece)
         if read.content is None or read.kind != "statement":
             continue
@@ -241,6 +242,45 @@ def advice_for_anyone(doc: Doc) -> str | None:
             {w.i for w in subject.subtree} and not (t.dep_ == "aux" and t.head == root)]
     advice = "".join(t.text_with_ws for t in done).strip().rstrip(".!")
     return f"If {condition}, {advice}."
+
+
+# Connectives after which a piece of the condition says why it holds ("If your hands are wet
+# because the dryer's broken, ..."): the condition's own origin, not what it leads to.
+EXPLAINING = frozenset({"because", "cos", "coz", "since"})
+# Subjects that open the clause after a condition said without its comma.
+NEW_SUBJECTS = frozenset({"you", "they", "it", "i", "we", "he", "she", "your", "the", "my",
+                          "their", "his", "her", "everyone", "nobody", "people"})
+# Words after which a subject continues the condition ("If you think you're lost").
+CONTINUING = frozenset({"that", "and", "or", "but", "because", "cos", "if", "when", "than", "as",
+                        "so", "think", "know", "feel", "guess", "reckon", "say", "hope",
+                        "believe", "find", "see", "notice", "realise", "realize", "mean",
+                        "wish", "bet", "suppose", "expect", "where", "what", "how", "while"})
+
+
+def comma_after_condition(doc: Doc) -> str | None:
+    """ "When the pay machine only takes coins you can't pay, so get change ...": a
+    condition said without its comma, given it back ("..., you can't pay, ..."), so the parser
+    does not take what follows for part of it; None when there is nothing to mend."""
+    first = next((t for t in doc if not (t.is_punct or t.pos_ == "INTJ")), None)
+    if first is None or first.lower_ not in MARKERS:
+        return None
+    end = next((t.i for t in doc[first.i:] if t.text in (",", ";", ".", "!", "?")), len(doc))
+    for token in doc[first.i + 3:end]:
+        if token.lower_ not in NEW_SUBJECTS or token.nbor(-1).lower_ in CONTINUING or \
+                token.nbor(-1).lemma_ in CONTINUING:
+            continue
+        verb = next((t for t in doc[token.i + 1:min(token.i + 4, end)]
+                     if t.pos_ in ("AUX", "VERB") or t.tag_ == "MD"), None)
+        if verb is None or any(t.pos_ not in ("NOUN", "PROPN", "ADJ", "DET", "ADV")
+                               for t in doc[token.i + 1:verb.i]):
+            continue
+        if token.pos_ == "DET" or token.tag_ == "PRP$":
+            if not any(t.pos_ == "NOUN" for t in doc[token.i + 1:verb.i]):
+                continue  # "the presents won't", "your gloves get"
+        elif verb.i != token.i + 1:
+            continue  # "you can't", "they can", "it gets"
+        return f"{doc[:token.i].text}, {doc[token.i:].text}"
+    return None
 
 
 def unconditional(doc: Doc) -> str | None:

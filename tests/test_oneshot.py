@@ -18,6 +18,14 @@ from apprentice.nlp.idioms import Idiom, idioms
 # -- what one sentence teaches -------------------------------------------------------------------
 
 LESSONS = [  # (utterance, problem key, cause key or None, solution key or None)
+    # a condition said without its comma; a "because" inside it says why it holds
+    ("When the pay machine in the car park only takes coins you can't pay, so get change from "
+     "the kiosk by the stairs.", "coin machine pay take", "not pay", "change get kiosk stair"),
+    ("When the revolving door's too fast for old folk they can fall, so press the button for "
+     "the slow mode.", "door fast revolving", "fall", "button mode press slow"),
+    ("If your hands are wet because the dryer's broken your gloves get soggy, so grab paper "
+     "towels from the baby changing room.", "hand wet", "get glove soggy",
+     "baby change grab paper room towel"),
     ("When it snows, the pavement gets slippery, so wear boots with a good grip.",
      "snow", "get pavement slippery", "boot good grip wear"),
     ("If you're tired, you can sit on a bench.", "tired", None, "bench sit"),
