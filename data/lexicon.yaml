@@ -65,7 +65,7 @@ dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, 
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
   stomach, tummy, belly, throat, neck, shoulder, shoulders, chest, nose, skin, ankle, ankles, wrist, finger, fingers,
   toe, toes, hip, hips, lips, mouth, muscles, joints, hair, eyebrow, eyebrows, brow, brows,
-  palm, palms, calf, calves, gums, bum,
+  heels, palm, palms, calf, calves, gums, bum,
   # and, from WordNet's body_part tree, the ones people name when they hurt
   fingertip, fingertips, fingernail, fingernails, toenail, toenails, thumb, thumbs,
   elbow, elbows, face, jaw, gums, shin, shins, thigh, thighs, forearm, spine, ribs, chin, cheek,

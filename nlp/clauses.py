@@ -490,7 +490,9 @@ def read_clause(clause_head: Token) -> Clause:
                   content_head.lower_ in words.complaint_words or
                   _verdict(content_head, subject)) and not any(
         c.dep_ == "dobj" and c.lower_ in ("everyone", "everybody", "people", "them", "him",
-                                          "her", "others") for c in content_head.children)
+                                          "her", "others") for c in content_head.children) and \
+        not (content_head.pos_ == "ADJ" and subject_token is not None and
+             subject_token.lemma_.lower() in words.body)  # "My knees are bad": their state
     # "I really need to use the toilet": a need said strongly, of the verb it needs.
     needing = (clause_head,) if clause_head.lemma_ == "need" else ()
     # Before its word: "really hungry"; after it, "really" is a hedge ("Just browsing really").

@@ -250,6 +250,8 @@ EXPLAINING = frozenset({"because", "cos", "coz", "since"})
 # Subjects that open the clause after a condition said without its comma.
 NEW_SUBJECTS = frozenset({"you", "they", "it", "i", "we", "he", "she", "your", "the", "my",
                           "their", "his", "her", "everyone", "nobody", "people"})
+# Parts of speech a clause does not end with: what follows them belongs to it.
+OPEN_ENDED = frozenset({"ADP", "DET", "CCONJ", "SCONJ", "AUX", "PART", "PRON"})
 # Words after which a subject continues the condition ("If you think you're lost").
 CONTINUING = frozenset({"that", "and", "or", "but", "because", "cos", "if", "when", "than", "as",
                         "so", "think", "know", "feel", "guess", "reckon", "say", "hope",
@@ -266,9 +268,10 @@ def comma_after_condition(doc: Doc) -> str | None:
         return None
     end = next((t.i for t in doc[first.i:] if t.text in (",", ";", ".", "!", "?")), len(doc))
     for token in doc[first.i + 3:end]:
-        if token.lower_ not in NEW_SUBJECTS or token.nbor(-1).lower_ in CONTINUING or \
-                token.nbor(-1).lemma_ in CONTINUING:
-            continue
+        before = token.nbor(-1)
+        if token.lower_ not in NEW_SUBJECTS or before.lower_ in CONTINUING or \
+                before.lemma_ in CONTINUING or before.pos_ in OPEN_ENDED:
+            continue  # "the seats on the terrace": the clause goes on
         verb = next((t for t in doc[token.i + 1:min(token.i + 4, end)]
                      if t.pos_ in ("AUX", "VERB") or t.tag_ == "MD"), None)
         if verb is None or any(t.pos_ not in ("NOUN", "PROPN", "ADJ", "DET", "ADV")

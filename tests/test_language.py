@@ -1730,3 +1730,12 @@ def test_a_trouble_eased_or_of_joy_is_over_and_hears_no_advice(
         assert analyser.analyse(text).over, text
     assert not analyser.analyse("I'm dizzy with the heat.").over
     assert analyser.analyse("no idea to be honest, I'm just saying").kind == "dont_know"
+
+
+def test_a_bad_part_of_the_body_keeps_its_state(analyser: SemanticAnalyser) -> None:
+    for text, key in (("My knees are bad and I can't walk far.", "bad knee"),
+                      ("My heels are raw after walking round all day.", "heel raw")):
+        content = analyser.analyse(text).content
+        assert content is not None and content.key == key, text
+    noise = analyser.analyse("The noise is terrible.").content
+    assert noise is not None and noise.key == "noise"  # a verdict on a thing names the thing

@@ -26,6 +26,8 @@ LESSONS = [  # (utterance, problem key, cause key or None, solution key or None)
     ("If your hands are wet because the dryer's broken your gloves get soggy, so grab paper "
      "towels from the baby changing room.", "hand wet", "get glove soggy",
      "baby change grab paper room towel"),
+    ("When the seats on the terrace are wet you'll get a soggy bum, so grab a cushion from the "
+     "café.", "seat wet", "bum get soggy", "café cushion grab"),
     ("When it snows, the pavement gets slippery, so wear boots with a good grip.",
      "snow", "get pavement slippery", "boot good grip wear"),
     ("If you're tired, you can sit on a bench.", "tired", None, "bench sit"),
