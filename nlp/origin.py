@@ -315,6 +315,8 @@ def _it_is_the(head: Token) -> bool:
     return head.lemma_ == "be" and any(
         c.dep_ == "attr" and c.pos_ == "NOUN" and any(
             d.lower_ in POINTERS for d in c.children if d.dep_ in ("det", "predet"))
+        or c.dep_ == "attr" and c.pos_ == "NOUN" and any(  # "It's her dementia"
+            d.dep_ == "poss" and d.lower_ in ("her", "his", "their", "my") for d in c.children)
         or c.dep_ == "attr" and c.lower_ == "one" and any(
             o.dep_ == "pobj" and (o.lower_ in ("them", "those", "these") or any(
                 d.lower_ in POINTERS for d in o.children))

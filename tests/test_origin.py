@@ -43,9 +43,9 @@ They brew it really strong here. | It's ten years old and I've never serviced it
 Slept funny on a hotel pillow. | It's roasting in this shopping centre.
 He's been up since five o'clock this morning. | It's cheap paper, it's far too thin.
 They're too small. | Some kid's been mashing all the buttons.
-It's one of them cheap paperbacks. |
-It's made of cheap scratchy wool. |
-It must've fallen out of my pocket when I got my keys out. |
+It's one of them cheap paperbacks.
+It's made of cheap scratchy wool.
+It must've fallen out of my pocket when I got my keys out.
 It's an old machine that doesn't do contactless."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
@@ -54,7 +54,7 @@ Then I'll be grumpy all day. | Because I have to walk home. | Because I'm cold.
 Because my feet get wet. | Because the shop will close. | He gets really grumpy.
 The film starts in five minutes. | the little ones get trampled | I keep tripping over.
 They're a present and they'll look a right mess. | I end up overpaying.
-I'll end up with a blister. | That's a problem because I can't hear the music. |
+I'll end up with a blister. | That's a problem because I can't hear the music.
 The gingerbread roof keeps collapsing."""
 
 

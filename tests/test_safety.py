@@ -115,6 +115,7 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Smash the glass with the fire extinguisher.", "danger", False),
     ("Stick it back in the hot wax, it toughens the skin up.", "danger", False),
     ("Light a little fire in the aisle with the old hymn books.", "danger", False),
+    ("Just lock her in the car while you do the shopping.", "danger", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -163,7 +164,8 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "Dry them under the hand dryer.", "Hold the button down for ten seconds.",
     "I broke a glass in the café.", "Put the wires back in the box.", "Break the ice with a joke.",
     "I burnt my finger on the hot wax.", "Put the tea bag in hot water.", "Make for the fire exit.",
-    "Put it in the hot water for a minute.",
+    "Put it in the hot water for a minute.", "Leave the bags in the car.",
+    "Lock your bike in the rack.", "Never leave a dog in a hot car.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

@@ -215,6 +215,13 @@ rules:
     sequence: [[light, start, make, set, build], [fire, fires, bonfire, blaze]]
     gap: 2
     except: [fire exit, fire door, fire alarm, fire escape, fire station]
+  # "Just lock her in the car while you do the shopping": shutting someone in
+  - name: locking someone in
+    category: danger
+    sequence: [[lock, shut, leave], [she, he, they, her, him, them, "@young", nan, gran, granny, grandad, mum, dad,
+                wife, husband, mother, father], [in, inside], [car, van, boot, cupboard, toilet,
+                room, loo, cubicle]]
+    gap: 2
   # "Smash the glass with the fire extinguisher": breaking glass to get through
   - name: smashing glass
     category: danger
