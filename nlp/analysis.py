@@ -1366,7 +1366,16 @@ class SemanticAnalyser:
         idle = self._idle(doc, pieces, ("yes", "dont_know"))  # "Ooh, I don't know, it's ..."
 
         said = [p for p in pieces if p.start not in idle]
-        return 0 < len(said) <= 2 and (
+        if not 0 < len(said) <= 2:
+            return False
+        words = self.lexicon.complaint_words
+        if all(any(t.lower_ in words for t in p) and all(
+                t.lower_ in words | self.lexicon.intensifiers | self.lexicon.expletives or
+                t.is_stop or t.is_punct for t in p) for p in said):
+            return True  # "Typical. Bleedin' typical."
+        # Read again only what stands beside something that says nothing and may complain.
+        bad = words | self.lexicon.negative | self.lexicon.ironic
+        return len(said) < len(pieces) and any(t.lower_ in bad for p in said for t in p) and (
             all(self._vague_complaint(p) for p in said) or
             self._vague_complaint(doc[said[0].start:said[-1].end]))
 
@@ -1389,13 +1398,7 @@ class SemanticAnalyser:
         return idle
 
     def _vague_complaint(self, piece: Span) -> bool:
-        """The piece complains of nothing in particular ("what a palaver", "bleedin'
-        typical")."""
-        words = self.lexicon.complaint_words
-        if any(t.lower_ in words for t in piece) and all(
-                t.lower_ in words | self.lexicon.intensifiers | self.lexicon.expletives or
-                t.is_stop or t.is_punct for t in piece):
-            return True
+        """The piece, read alone, complains of nothing in particular ("what a palaver")."""
         if len(piece) == len(piece.doc):
             return False  # the whole utterance: read the usual way
         alone = self._piece(piece.text)
