@@ -62,7 +62,7 @@ idioms:
     example: "My umbrella's blown inside out."
     plain: "My umbrella's broken."
   - says: "weigh a|an absolute? ton"
-    means: "be too heavy"
+    means: "{be} too heavy"
     example: "Me case weighs an absolute ton."
     plain: "My case is too heavy."
   - says: "can not bear|stand|stick|abide"

@@ -653,7 +653,9 @@ class SemanticAnalyser:
             key=len, reverse=True))  # "me ankles", "ma dog"
         self._dialect_my = re.compile(
             rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))(?:m[ea]\s+(?=(?:{kin})\b|"
-            r"\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have)\b)"  # "me phone's banjaxed"
+            # "me phone's banjaxed", "me case weighs a ton"
+            r"(?!(?:and|or|too|neither)\b)\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have|"
+            r"\s+[a-z]+s)\b)"
             rf"|ma\s+(?=(?:{kin})\b))",  # Scots: "ma wean", "ma dog"
             re.IGNORECASE)
         # "rubbing me heel", "all over me hands", "the end of me tether": after a word that

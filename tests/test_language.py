@@ -1739,3 +1739,9 @@ def test_a_bad_part_of_the_body_keeps_its_state(analyser: SemanticAnalyser) -> N
         assert content is not None and content.key == key, text
     noise = analyser.analyse("The noise is terrible.").content
     assert noise is not None and noise.key == "noise"  # a verdict on a thing names the thing
+
+
+def test_me_before_ones_thing_and_its_verb_is_my(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("Me case weighs an absolute ton.")
+    assert a.problem and a.content is not None and a.content.subject == "my case"
+    assert "my" not in analyser.analyse("Me and his mates are lost.").surface.split()[:1]
