@@ -654,8 +654,8 @@ class SemanticAnalyser:
         self._dialect_my = re.compile(
             rf"(?:(?<=^)|(?<=[,.!?;] )|(?<=\band )|(?<=\bbut ))(?:m[ea]\s+(?=(?:{kin})\b|"
             # "me phone's banjaxed", "me case weighs a ton"
-            r"(?!(?:and|or|too|neither)\b)\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have|"
-            r"\s+[a-z]+s)\b)"
+            r"(?!(?:and|or|too|neither)\b)\w+(?:'s|\s+is|\s+are|\s+am|\s+has|\s+have)\b)"
+            r"|me\s+(?=(?!(?:and|or|too|neither)\b)\w+\s+[a-z]+s\b)"
             rf"|ma\s+(?=(?:{kin})\b))",  # Scots: "ma wean", "ma dog"
             re.IGNORECASE)
         # "rubbing me heel", "all over me hands", "the end of me tether": after a word that
@@ -2333,7 +2333,7 @@ def _over(main: Clause, clauses: list[Clause]) -> bool:
     return any(c.head is not None and not c.negated and not _moved(c.head) and (
         c.head.tag_ != "VBD" and (
             pleasant(c) or eased(c) or c.head.lemma_ in ("go", "find", "pass", "stop", "work",
-                                                         "ease")  # "it's eased off now"
+                                                         "ease", "dry")  # "it's eased off now"
             or c.head.lemma_ == "wear" and any(p.lower_ == "off" for p in c.head.children)
             or _settled(c.head) or bool(c.content is not None and
                                         set(c.content.key.split()) & good))

@@ -1745,3 +1745,9 @@ def test_me_before_ones_thing_and_its_verb_is_my(analyser: SemanticAnalyser) -> 
     a = analyser.analyse("Me case weighs an absolute ton.")
     assert a.problem and a.content is not None and a.content.subject == "my case"
     assert "my" not in analyser.analyse("Me and his mates are lost.").surface.split()[:1]
+
+
+def test_scots_ma_stays_and_a_jacket_dried_off_is_put_right(analyser: SemanticAnalyser) -> None:
+    for text in ("my jacket was soaking earlier but it's dried off now",
+                 "ma jaicket wis soakin earlier but it's dried aff now"):
+        assert not analyser.analyse(text).problem, text
