@@ -35,6 +35,7 @@ def inflect_first(phrase: str, tag: str) -> str:
     return f"{inflect(first, tag)} {rest}".strip()
 
 
+@lru_cache(maxsize=8192)
 def verb_lemma(word: str) -> str | None:
     """The verb a word is a form of ("freezing" -> "freeze"), if lemminflect knows one."""
     lemmas = getLemma(word, upos="VERB")
