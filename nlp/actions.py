@@ -21,6 +21,7 @@ from apprentice.nlp.answers import ANSWERS, EXPLANATIONS, answer, explanation
 from apprentice.nlp.concepts import effect, general, gerund
 from apprentice.nlp.fit import another_problem, cause_relation, fits_cause, fits_solution
 from apprentice.nlp.lexicon import lexicon
+from apprentice.nlp.meaning import same_keys
 from apprentice.nlp.oneshot import Piece, lesson_words
 from apprentice.nlp.talk import Outcome, Part, Slots, Talk
 
@@ -336,11 +337,15 @@ def _learn_cause(talk: Talk) -> Outcome:
     problem = talk.slots.problem
     assert problem is not None, "learn_cause needs a problem"
     a = talk.turn.analysis
-    if not fits_cause(a):
+    restated = _restated_origin(a, problem.concept)
+    if restated is not None:  # "My feet are killing me from all the walking": whence it came
+        cause, relation = talk.part(restated), ORIGIN
+    elif not fits_cause(a):
         if a.kind == "question" or another_problem(a) or not fits_solution(a):
             return Outcome("not_a_cause")  # a remark ("Nice shoes in that window.") is asked again
         return _hold(talk)
-    cause, relation = talk.part(), cause_relation(a)
+    else:
+        cause, relation = talk.part(), cause_relation(a)
     if cause.concept.key == problem.concept.key and a.consequence is not None and \
             a.consequence.key != problem.concept.key:
         # "I'm sweating buckets and I'll look a state": the problem again, then what it leads to
@@ -361,6 +366,17 @@ def _learn_cause(talk: Talk) -> Outcome:
     if reasoning.suggestion is not None:  # the cause is a known one, with a solution
         return talk.suggest(reasoning.suggestion)
     return Outcome("learned")
+
+
+def _restated_origin(a: Analysis, problem: Concept) -> Concept | None:
+    """Where the problem came from, when a why-answer says the asked problem again with its
+    origin ("My feet hurt." - "My feet are killing me from all the walking."); a problem of its
+    own with an origin ("My back hurts from the bags.") is none."""
+    if not another_problem(a) or a.content is None or a.came_from is None or \
+            a.came_from.key == problem.key:
+        return None
+    same = a.content.key == problem.key or problem.key in same_keys(a.content.key)
+    return a.came_from if same else None
 
 
 @action("learn_solution", "circular", "not_saved", "learned", "not_a_solution", "unsafe",

@@ -314,6 +314,18 @@ PRO_DROP = re.compile(r"(^|[,.!?;]\s+|\bai,?\s+)(is|was)\s+(?=(?:not|very|so|too
 RIP_OFF = re.compile(r"\b(an?|right|total|complete|real|proper|such a)\s+rip[- ]off\b",
                      re.IGNORECASE)
 # "'Tis, yes.": it is, said the old way.
+# "It's from walking round all day", "That's because of the bags": where it came from, said
+# as "From walking round all day" (the parser leaves the phrase after "It's" without content).
+IT_IS_FROM = re.compile(r"^\s*(?:(?:well|oh|erm|um|i think|probably)\s*,?\s+)?(?:it|that|this)"
+                        r"(?:'s|\s+is|\s+was|s)\s+(?:(?:all|probably|just|mostly|definitely)\s+)?"
+                        r"(?=from\b|because\s+of\b|cos\s+of\b|due\s+to\b|after\s+(?:all|the|that"
+                        r"|those|this|these|my|\w+ing)\b)", re.IGNORECASE)
+# "My arms ache": the tagger takes a plural part's "ache" for a noun or an adverb.
+PLURAL_ACHE = re.compile(r"\b((?:my|his|her|our|their|your|me|me\s+poor|both)\s+(?:\w+\s+)?"
+                         r"(?:\w+s|feet|teeth))\s+ache\b", re.IGNORECASE)
+# "cos of the new shoes", "due to the wind": "because of".
+BECAUSE_OF = re.compile(r"(?<![\w'])(?:cos|coz|cuz|'cause|due)\s+(?:of|to)\s+(?=(?:the|my|our|his|"
+                        r"her|their|all|this|that|these|those|being|\w+ing)\b)", re.IGNORECASE)
 TIS = re.compile(r"(?<![\w'])'tis\b", re.IGNORECASE)
 # "My lower back aches": the parser takes "back" for an adverb; hyphened, it is one part.
 UPPER_LOWER = re.compile(r"\b(lower|upper)\s+(back|lip|arms?|legs?|jaw|teeth|body|tummy|"
@@ -329,7 +341,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"),
     (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"),
     (GONE_WITHOUT, r"I've missed the \1"), (PRO_DROP, r"\1it \2 "),
-    (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"))
+    (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"), (IT_IS_FROM, ""), (PLURAL_ACHE, r"\1 are aching"),
+    (BECAUSE_OF, "because of "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1124,7 +1137,22 @@ class SemanticAnalyser:
             if (later.problem or later.maybe_problem and (contrast or later.person is None)
                     or later.lack and later.subject in ("i", "we")) and not later.over:
                 return later
-        return spliced
+        return self._after_but(text, span) or spliced
+
+    def _after_but(self, text: str, span: Span) -> Analysis | None:
+        """ "There's nothing wrong with the lift but the stairs are blocked": when the parser
+        hangs the clause after a "but" inside the one before, that clause read alone, if it
+        states a trouble of now."""
+        buts = [t.i for t in span if t.lower_ == "but" and t.i > span.start]
+        if not buts or buts[-1] + 3 > span.end:
+            return None
+        rest = span.doc[buts[-1] + 1:span.end]
+        if not any(t.pos_ in ("VERB", "AUX") for t in rest):
+            return None  # "Not the lift but the stairs": nothing stated after it
+        alone = self._piece(rest.text)
+        if not (alone.problem or alone.lack) or alone.over or alone.content is None:
+            return None
+        return replace(alone, text=text)
 
     def _reading(self, text: str, doc: Doc, span: Span, answer: str | None,
                  tokens: tuple[tuple[str, str], ...], truncated: bool,

@@ -102,7 +102,9 @@ def _yes(a: Analysis, _event: str) -> bool:
 
 @recognises("no", "dont_know")
 def _answer(a: Analysis, event: str) -> bool:
-    return a.answer == event
+    """A no or a don't-know; one that goes on to state a trouble ("I don't know, my feet
+    hurt.") is that trouble."""
+    return a.answer == event and not (event == "dont_know" and a.content and a.problem)
 
 
 @recognises("lesson")

@@ -82,6 +82,29 @@ def test_dont_know_is_not_a_cause_or_solution(talk: Conversation, kb: KnowledgeB
     assert triple.solution is None
 
 
+@pytest.mark.parametrize("answer", ["My feet are killing me from all the walking.",
+                                    "My feet hurt after all this walking.",
+                                    "It's from walking round all day."])
+def test_the_problem_said_again_with_its_origin_gives_the_origin(
+        talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    assert talk.meet("Kim").script("My feet hurt.", answer)[-1].acts == ("ask_solvable",)
+    [triple] = kb.triples()
+    assert (triple.relation, triple.cause.key) == ("origin", "round walk" if "round" in answer else
+                                                   "walk")
+
+
+def test_another_problem_with_its_origin_is_asked_again(talk: Conversation,
+                                                       kb: KnowledgeBase) -> None:
+    reply = talk.meet("Kim").script("My feet hurt.", "My back hurts from the bags.")[-1]
+    assert reply.acts == ("clarify", "ask_why")
+    assert kb.triples() == []
+
+
+def test_a_dont_know_that_states_a_trouble_is_that_trouble(talk: Conversation) -> None:
+    assert talk.meet("Kim").say("I don't know, my feet hurt.").acts == ("ask_why",)
+    assert talk.meet("Lee").say("I don't know.").acts != ("ask_why",)
+
+
 def test_not_understood_asks_again_and_keeps_its_place(talk: Conversation) -> None:
     talk.meet("Max").script(*MAX_LINES[:3])
     for garbled in ("", "asdfgh qwerty", "!!!", "#@!%^&* {}[]"):

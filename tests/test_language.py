@@ -1686,6 +1686,11 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("My dogs are barking at the postman.", "content"),
     ("The van's painted red and white, you can't miss it.", "content"),
     ("Me brother got a dodgy tummy off a juice bar in Margate years back.", "content"),
+    ("My arms ache.", "problem"), ("My knees ache a lot.", "problem"),
+    ("There's nothing wrong with the lift but the stairs are blocked.", "problem"),
+    ("There's nothing wrong with the lift.", "other"),
+    ("It was freezing earlier but I've warmed up now.", "content"),
+    ("Dunno, my back is killing me.", "problem"), ("Dunno, you're the robot.", "dont_know"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:
