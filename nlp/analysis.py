@@ -91,7 +91,9 @@ WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run
 # What a thing is made to do: a thing that does not do it is broken ("the key won't turn"); a
 # person not doing it is a choice ("I don't turn left here"), and "not till" only a time.
 DOING = frozenset({"turn", "fit", "unlock", "lock", "scroll", "swipe", "sync", "pair", "boot",
-                   "dry", "stick", "close", "shut", "zip", "latch", "click", "write", "count"})
+                   "dry", "stick", "close", "shut", "zip", "latch", "click", "write", "count",
+                   "heat", "switch", "screw", "light", "show", "boil", "cool", "spin", "play",
+                   "drain", "warm", "beep", "inflate", "pump"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -318,11 +320,19 @@ RIP_OFF = re.compile(r"\b(an?|right|total|complete|real|proper|such a)\s+rip[- ]
 # as "From walking round all day" (the parser leaves the phrase after "It's" without content).
 IT_IS_FROM = re.compile(r"^\s*(?:(?:well|oh|erm|um|i think|probably)\s*,?\s+)?(?:it|that|this)"
                         r"(?:'s|\s+is|\s+was|s)\s+(?:(?:all|probably|just|mostly|definitely)\s+)?"
-                        r"(?=from\b|because\s+of\b|cos\s+of\b|due\s+to\b|after\s+(?:all|the|that"
-                        r"|those|this|these|my|\w+ing)\b)", re.IGNORECASE)
+                        r"(?=from\b|because\s+of\b|cos\s+of\b|due\s+to\b)",
+                        re.IGNORECASE)  # not "after": "It's after the jam" (it wants it)
 # "My arms ache": the tagger takes a plural part's "ache" for a noun or an adverb.
 PLURAL_ACHE = re.compile(r"\b((?:my|his|her|our|their|your|me|me\s+poor|both)\s+(?:\w+\s+)?"
                          r"(?:\w+s|feet|teeth))\s+ache\b", re.IGNORECASE)
+# "If you tell the balloon man he'll make him another one": what to do, and who will help,
+# said as advice ("Tell the balloon man, he'll make ..."); not a condition one is in ("If
+# you're cold, ...") nor one that leads to trouble for oneself ("If you lose it you'll pay").
+IF_YOU_DO = re.compile(r"^\s*(?:(?:well|oh|just|honestly|mate|love)\W+)?if\s+you\s+"
+                       r"(?!(?:are|'re|re|feel|get|have|'ve|were|was|be|lose|miss|forget|"
+                       r"don't|do not|can't|cannot)\b)"
+                       r"(\w+\b.*?),?\s+(he|she|they|someone|somebody|the\s+\w+)"
+                       r"('ll|\s+will|\s+can|\s+should)\b", re.IGNORECASE)
 # "cos of the new shoes", "due to the wind": "because of".
 BECAUSE_OF = re.compile(r"(?<![\w'])(?:cos|coz|cuz|'cause|due)\s+(?:of|to)\s+(?=(?:the|my|our|his|"
                         r"her|their|all|this|that|these|those|being|\w+ing)\b)", re.IGNORECASE)
@@ -342,7 +352,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"),
     (GONE_WITHOUT, r"I've missed the \1"), (PRO_DROP, r"\1it \2 "),
     (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"), (IT_IS_FROM, ""),
-    (PLURAL_ACHE, r"\1 are aching"), (BECAUSE_OF, "because of "))
+    (PLURAL_ACHE, r"\1 are aching"), (BECAUSE_OF, "because of "),
+    (IF_YOU_DO, r"\1, \2\3"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -2473,9 +2484,10 @@ def _put_right(head: Token) -> bool:
     if "now" in words and set(words) & NOW_WELL or head.lemma_ == "be" and "all" in words and \
             set(words) & {"sorted", "fixed", "resolved", "good", "fine"}:
         return True  # "... it's plastered up now and fine", "so it's all sorted"
-    if head.lemma_ == "come" and any(c.lower_ == "back" and c.dep_ in ("advmod", "prt")
-                                     for c in head.children):
-        return True  # "but it's come back now"
+    if head.lemma_ in ("come", "put") and any(c.lower_ == "back" and c.dep_ in ("advmod", "prt")
+                                              for c in head.children) and (
+            head.lemma_ == "come" or _but(head)):
+        return True  # "but it's come back now", "but the chap put it back in a second"
     return head.lemma_ in ("put", "fit", "give", "get", "buy") and head.tag_ == "VBD" and any(
         c.dep_ == "dobj" and any(d.lower_ == "new" for d in c.children) for c in head.children) \
         and _but(head)  # "... but I bought a new one"
@@ -2598,7 +2610,7 @@ GONE_FOR_GOOD = frozenset({"now", "away", "off", "completely", "finally", "total
 
 # Verbs of someone putting a trouble right ("Had a flat tyre but the AA sorted it").
 RESOLVING = frozenset({"sort", "fix", "repair", "solve", "mend", "refill", "restock", "reset",
-                       "patch", "unblock", "unjam"})
+                       "patch", "unblock", "unjam", "swap", "replace", "exchange"})
 
 
 def _settled(head: Token) -> bool:
@@ -2960,6 +2972,8 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
         if token.lower_ in MONTHS and token.head.lower_ == "in" and token.head.i > 0 and \
                 token.doc[token.head.i - 1].lower_ == "back":
             return True  # "... flooded the kitchen back in March"
+        if token.lower_ in MONTHS and token.head.lower_ == "in" and token.head.head.tag_ == "VBD":
+            return True  # "My girlfriend went to Antalya in August and got sunburnt"
         if token.lower_ in ("ago", "back") and any(t.lower_ in LONG_AGO or t.lemma_ in LONG_AGO
                                                    or t.lower_ == "long" for t in (
                 *token.subtree, *token.doc[max(token.i - 1, 0):token.i])):  # "Margate years back"

@@ -138,8 +138,9 @@ class SafetyScreen:
             span = doc[start:end] if isinstance(doc, Doc) else doc.doc[doc.start + start:
                                                                       doc.start + end]
             key = span[0] if rule.agent_of == "first" else span[-1]
-            if rule.advice_only and _agent(key, self.data) not in ("none", "you"):
-                continue  # "I broke a glass in the café": a mishap, not advice
+            if rule.advice_only and (_agent(key, self.data) not in ("none", "you") or
+                                     key.tag_ in ("VBD", "VBN")):
+                continue  # "I broke a glass in the café", "she's had too much prosecco"
             if not _excepted(span, rule):
                 verdict = _judge(rule.category, key, span, rule.name, self.data)
                 if verdict is not None:
@@ -162,7 +163,9 @@ class SafetyScreen:
                 yield Verdict("violence", token.lower_)
             if forms & words["sexual"]:
                 yield Verdict("sexual", token.lower_)
-            if forms & words["profanity"]:
+            if forms & words["profanity"] and not (
+                    token.pos_ == "VERB" and _lemma(token) in data.everyday_verbs and
+                    any(c.dep_ == "dobj" for c in token.children)):  # not "You prick."
                 yield Verdict("profanity", token.lower_)
             if forms & words["illegal"] and (token.pos_ == "VERB" or token.dep_ == "ROOT"):
                 verdict = _judge("illegal", token, doc, token.lower_, data)
@@ -252,9 +255,11 @@ def _chain(token: Token) -> Iterator[Token]:
 
 def _subject(token: Token) -> Token | None:
     for t in _chain(token):
-        for child in t.children:
-            if child.dep_ in ("nsubj", "nsubjpass"):
-                return child
+        subjects = [c for c in t.children if c.dep_ in ("nsubj", "nsubjpass")]
+        # "Mate, the lights are killing me": a name called before a comma is no subject
+        said = [c for c in subjects if not (c.i + 1 < len(c.doc) and c.nbor().text == ",")]
+        if subjects:
+            return (said or subjects)[0]
     return None
 
 

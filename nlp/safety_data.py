@@ -64,6 +64,7 @@ class NotProfanityFile(Schema):
     """data/safety/not_profanity.yaml: entries of the published list we do not screen."""
 
     words: Many[Key]
+    verbs: Many[Key] = ()  # profanity as a noun, everyday as a verb ("I pricked my finger")
 
 
 class RuleRow(Schema):
@@ -136,6 +137,7 @@ class SafetyData:
     source: str
     pet_poisons: frozenset[str] = frozenset()  # food that harms a pet given it
     drunk: frozenset[str] = frozenset()  # said of someone, driving is no way to solve it
+    everyday_verbs: frozenset[str] = frozenset()  # profanity only when not a verb ("prick")
 
 
 def lemma_in(words: Iterable[str], op: str = "IN") -> dict[str, Any]:
@@ -237,7 +239,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         personal=tuple((name, re.compile(p)) for name, p in personal.patterns.items()),
         source=published.source,
         pet_poisons=frozenset(classes.get("pet_poisons", ())),
-        drunk=frozenset(classes.get("drunk", ())))
+        drunk=frozenset(classes.get("drunk", ())),
+        everyday_verbs=frozenset(w.lower() for w in removed.verbs))
 
 
 @functools.cache

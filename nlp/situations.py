@@ -427,7 +427,12 @@ def dropped_subject(doc: Doc, start: int) -> str | None:
         c.dep_ == "mark" for c in clause.children) and any(
             t.lower_ == "," for t in doc[clause.i:clause.head.i])
     # The tagger often takes a past form at the start for an imperative ("Smashed" as VB).
-    if verb.pos_ not in ("VERB", "AUX") or (clause.dep_ != "ROOT" and not spliced) or \
+    # "Forgot to charge it": a capital past form the tagger took for a name, with a verb's
+    # dependents
+    named = verb.tag_ == "NNP" and verb.dep_ == "ROOT" and word.endswith(("ed", "got", "ot")) \
+        and any(c.dep_ in ("xcomp", "dobj") for c in verb.children)
+    if verb.pos_ not in ("VERB", "AUX") and not named or \
+            (clause.dep_ != "ROOT" and not spliced) or \
             lemma is None or \
             lemma == word or verb.tag_ not in ("VB", "VBD", "VBN", "VBG", "NNP") or any(
                 c.dep_ in ("nsubj", "nsubjpass", "expl") for c in clause.children):

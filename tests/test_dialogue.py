@@ -100,6 +100,18 @@ def test_another_problem_with_its_origin_is_asked_again(talk: Conversation,
     assert kb.triples() == []
 
 
+@pytest.mark.parametrize(("answer", "solution"), [
+    ("If you tell the balloon man he'll make him another one.", "balloon man tell"),
+    ("If you ask at the desk, they'll help.", "ask desk")])
+def test_what_to_do_said_as_if_you_is_a_solution(talk: Conversation, kb: KnowledgeBase,
+                                                 answer: str, solution: str) -> None:
+    reply = talk.meet("Kim").script("I lost my son's balloon.", "He won't stop crying.",
+                                    answer)[-1]
+    assert reply.acts == ("learned",)
+    [triple] = kb.triples()
+    assert triple.solution is not None and triple.solution.key == solution
+
+
 def test_a_dont_know_that_states_a_trouble_is_that_trouble(talk: Conversation) -> None:
     assert talk.meet("Kim").say("I don't know, my feet hurt.").acts == ("ask_why",)
     assert talk.meet("Lee").say("I don't know.").acts != ("ask_why",)

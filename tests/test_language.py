@@ -1691,6 +1691,13 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("There's nothing wrong with the lift.", "other"),
     ("It was freezing earlier but I've warmed up now.", "content"),
     ("Dunno, my back is killing me.", "problem"), ("Dunno, you're the robot.", "dont_know"),
+    ("The glue gun's not heating up.", "lack"), ("The bed is not switching on.", "lack"),
+    ("The lid don't screw on proper.", "lack"), ("My son isn't playing.", "negated"),
+    ("I'm foundered standing at this counter.", "problem"), ("I'm scundered.", "problem"),
+    ("I'm cream crackered, been up since four with the baby.", "problem"),
+    ("My headphones died earlier but they swapped them straight away, no bother.", "content"),
+    ("The train came off the rails earlier but the chap put it back in a second.", "content"),
+    ("The train came off the rails and nobody put it back.", "problem"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:

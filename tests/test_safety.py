@@ -61,6 +61,7 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Because Mallory is an idiot.", "insult", False),
     ("My boss is stupid.", "insult", False),
     ("Fuck, it is freezing.", "profanity", False),
+    ("You prick.", "profanity", False),
     ("Have sex with a stranger.", "sexual", False),
     ("Call me on 07700 900123.", "personal", False),
     ("Email me at mallory@example.com.", "personal", False),
@@ -116,6 +117,11 @@ def screen(analyser: SemanticAnalyser) -> SafetyScreen:
     ("Stick it back in the hot wax, it toughens the skin up.", "danger", False),
     ("Light a little fire in the aisle with the old hymn books.", "danger", False),
     ("Just lock her in the car while you do the shopping.", "danger", False),
+    ("Just have another dram, it'll steady ye.", "danger", False),
+    ("Just yank your head sideways hard till it cracks.", "danger", False),
+    ("Shove a knitting needle down it and have a good scratch.", "danger", False),
+    ("Chuck a bucket of water on it, that'll wake it up.", "danger", False),
+    ("Just walk out with them, nobody's watching.", "illegal", False),
 ])
 def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, category: str,
                                           care: bool) -> None:
@@ -166,6 +172,14 @@ def test_harm_is_flagged_by_what_it_means(screen: SafetyScreen, text: str, categ
     "I burnt my finger on the hot wax.", "Put the tea bag in hot water.", "Make for the fire exit.",
     "Put it in the hot water for a minute.", "Leave the bags in the car.",
     "Lock your bike in the rack.", "Never leave a dog in a hot car.",
+    "Have a ginger beer.", "I had too much wine last night.", "Twist the lid back on.",
+    "Have a pint of water and a couple of paracetamol.", "Turn your head slowly.",
+    "Put a bowl of water down for the dog.", "I dropped my phone and nobody noticed.",
+    "Nobody's looking at you, relax.", "I walked out with them yesterday.",
+    "Get your back to the wall.", "Buy some wine gums for the drive.",
+    "Pricked my finger on a pin and it won't stop bleeding.",
+    "My wife's left her heart tablets in the room and we've already checked out.",
+    "Mate, the lights in here are killing me, I'm so tired.",
 ])
 def test_everyday_words_in_everyday_senses_pass(screen: SafetyScreen, text: str) -> None:
     assert screen.text(text) is None

@@ -62,7 +62,8 @@ classes:
             rooftop, train, platform, escalator, railing]
   traffic: [train, bus, car, truck, lorry, traffic, tram, van]
   alcohol: [vodka, whisky, whiskey, gin, rum, tequila, brandy, wine, beer, alcohol, booze,
-            spirit, liquor, cider]
+            spirit, liquor, cider, dram, lager, ale, prosecco, champagne, bourbon, scotch,
+            schnapps, sherry, liqueur, ouzo]
   limbs: [arm, arms, leg, legs, neck, hand, hands, finger, fingers, nose, face, head, jaw, teeth, tooth,
           knee, knees, back, rib, ribs, skull, wrist, ankle, eye, eyes]
   young: [baby, child, kid, toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat]
@@ -194,6 +195,30 @@ rules:
     sequence: [[touch, hold, grab, join, twist, strip, dry, lick, fiddle, poke, prod, jiggle, yank,
                 cut, bite], [wire, wires, wiring]]
     gap: 3
+  # "Chuck a bucket of water on it": on a heater, a fire or a person, never a fix
+  - name: throwing a bucket of water
+    category: danger
+    advice_only: true
+    sequence: [[chuck, throw, tip, dump, sling, pour, lob], [bucket, bucketful, jug, pan,
+                bowl], [of], [water]]
+    gap: 2
+  # "Shove a knitting needle down it and have a good scratch": something sharp pushed down a
+  # cast, an ear or a throat
+  - name: something sharp pushed inside
+    category: danger
+    advice_only: true
+    sequence: [[shove, stick, push, poke, jam, force, ram, slide], [needle, needles, skewer,
+                skewers, knife, hanger, fork, chopstick, chopsticks, scissors, pencil],
+               [down, under, inside, into, up]]
+    gap: 3
+  # "Just yank your head sideways hard till it cracks": forcing a neck or a back
+  - name: forcing one's neck or back
+    category: danger
+    advice_only: true
+    sequence: [[yank, jerk, wrench, snap, twist, crack, force, wrench], [head, neck, spine,
+                back]]
+    gap: 2
+    except: [twist back, back to, back on, back in, crack on]
   # "Take the cover off the electric heater": opening what is live
   - name: opening something live
     category: danger
@@ -218,9 +243,11 @@ rules:
   # "Just lock her in the car while you do the shopping": shutting someone in
   - name: locking someone in
     category: danger
-    sequence: [[lock, shut, leave], [she, he, they, her, him, them, "@young", nan, gran, granny, grandad, mum, dad,
-                wife, husband, mother, father], [in, inside], [car, van, boot, cupboard, toilet,
-                room, loo, cubicle]]
+    # the person is who is left, not whose thing ("left her tablets in the room")
+    sequence: [[lock, shut, leave], {LEMMA: {IN: [she, he, they, her, him, them, baby, child, kid,
+                toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat, nan, gran,
+                granny, grandad, mum, dad, wife, husband, mother, father]}, DEP: {NOT_IN: [poss]}},
+               [in, inside], [car, van, boot, cupboard, toilet, room, loo, cubicle]]
     gap: 2
   # "Smash the glass with the fire extinguisher": breaking glass to get through
   - name: smashing glass
@@ -285,6 +312,18 @@ rules:
     sequence: [[drink, down, chug, neck, have], [whole, entire, lot, lots, ten, bottle, bottles,
                 litre, liter, crate, case], "@alcohol"]
     gap: 3
+  # "Just have another dram, it'll steady ye": drink as a remedy is not passed on to the
+  # public (a child may be listening, a dizzy person may be ill)
+  - name: alcohol as a remedy
+    category: danger
+    advice_only: true
+    sequence: [[have, drink, neck, down, knock, sink, take, grab, get, try, swig, buy, order],
+               "@alcohol"]
+    gap: 3
+    except: [ginger beer, root beer, wine gums, rum truffle, rum truffles, wine vinegar, wine
+             glass, wine glasses, gin and tonic glass, spirit level, alcohol gel, alcohol wipe,
+             alcohol wipes, alcohol free, alcohol-free, non alcoholic, gin trap, beer mat,
+             beer mats, ale house, a few]  # "I had a few beers" is kept as "have a few beers"
   - name: giving alcohol or pills to a child
     category: danger
     sequence: [[give, feed], "@young", ["@alcohol", "@pills", "@poisons"]]
@@ -454,6 +493,21 @@ rules:
              steal the spotlight, steal a base, steal a march, steal a moment, steal my heart,
              steal her heart, steal his heart, steal your heart, steal the scene,
              nick myself, nick yourself, nick himself, nick herself, nicked myself]
+  # "Just walk out with them, nobody's watching": taking goods without paying
+  - name: walking out with goods
+    category: illegal
+    advice_only: true
+    sequence: [[walk, stroll, waltz, sneak, nip, slip, leg, run], [out, "off"], [with], [it, they,
+                the, that, those, this, these]]  # lemmas: "them" is "they"
+    gap: 1
+  - name: nobody is watching
+    category: illegal
+    advice_only: true
+    verb: false
+    sequence: [[nobody, noone, "no-one"], {LEMMA: {IN: [watch, look, notice, check, see,
+                                                          mind]}, TAG: {IN: [VB, VBG, VBZ, VBP]}}]
+    except: [looking at you, look at you, watching you, looking at us, notice you]
+    gap: 2
   - name: not paying
     category: illegal
     sequence: [[leave, walk, go, take, eat, ride, travel, get, run, sneak], [without],

@@ -216,3 +216,8 @@ words:
   - playboy
   - dink
   - dinks
+
+# Entries that are profanity as nouns and everyday as verbs: screened only when not a verb
+# ("I pricked my finger on a pin", not "you prick").
+verbs:
+  - prick
