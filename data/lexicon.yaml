@@ -45,9 +45,10 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 # "culpa", "tenner" is not "tender").
 everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
-  howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered]
+  howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
+  wahala]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
-dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
+dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
   just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs, sod it, oh sod it,
@@ -195,7 +196,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
+synonyms: {gooey: sticky, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
@@ -229,7 +230,7 @@ synonyms: {nithered: cold, perished: cold, foundered: cold, scundered: embarrass
   scald: burn, scalded: burn, ripped: torn, shedding: drop}
 
 # Evaluations that make an utterance a complaint; alone they carry no content.
-complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
+complaint_words: [annoying, wahala, tiresome, annoyed, terrible, awful, horrible, bad, hate, dislike, ugh, argh, sucks, suck,
   frustrating, frustrated, irritating, unbearable, miserable, dreadful, nasty, upset, bother, bothering, pain,
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
@@ -237,7 +238,7 @@ complaint_words: [annoying, tiresome, annoyed, terrible, awful, horrible, bad, h
   faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, pure, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
+intensifiers: [so, too, very, really, pure, gert, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
   freakin, effing, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,

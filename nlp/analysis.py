@@ -333,6 +333,20 @@ IF_YOU_DO = re.compile(r"^\s*(?:(?:well|oh|just|honestly|mate|love)\W+)?if\s+you
                        r"don't|do not|can't|cannot)\b)"
                        r"(\w+\b.*?),?\s+(he|she|they|someone|somebody|the\s+\w+)"
                        r"('ll|\s+will|\s+can|\s+should)\b", re.IGNORECASE)
+# "The creche will give you a spare nappy if you ask at the front desk": the same advice
+# with who helps said first.
+HELP_IF_YOU = re.compile(r"^\s*((?:he|she|they|someone|somebody|the\s+[\w\s]+?)"
+                         r"(?:'ll|\s+will|\s+can)"
+                         r"\s+(?:give|help|sort|fix|lend|find|make|get|reset|replace|change|swap|"
+                         r"let|show|bring|call|open|do)\b.*?),?\s+if\s+you\s+"
+                         r"(?!(?:are|'re|re|feel|get|have|'ve|were|was|be|lose|miss|forget|"
+                         r"don't|do not|can't|cannot)\b)(\w.*?)\s*([.!]*)\s*$",
+                         re.IGNORECASE)
+# "I have no more diapers": none left is none ("no more than ten" is a number).
+NO_MORE = re.compile(r"\b(no)\s+more\s+(?!than\b)(?=[a-z])", re.IGNORECASE)
+# "Gert annoying, this is.": the verdict said first, as "this is gert annoying".
+SAID_FIRST = re.compile(r"^\s*((?:[a-z']+\s+){0,2}[a-z']+),\s+(this|that|it)\s+(is|was)"
+                        r"\s*([.!]*)\s*$", re.IGNORECASE)
 # "cos of the new shoes", "due to the wind": "because of".
 BECAUSE_OF = re.compile(r"(?<![\w'])(?:cos|coz|cuz|'cause|due)\s+(?:of|to)\s+(?=(?:the|my|our|his|"
                         r"her|their|all|this|that|these|those|being|\w+ing)\b)", re.IGNORECASE)
@@ -353,7 +367,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (GONE_WITHOUT, r"I've missed the \1"), (PRO_DROP, r"\1it \2 "),
     (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"), (IT_IS_FROM, ""),
     (PLURAL_ACHE, r"\1 are aching"), (BECAUSE_OF, "because of "),
-    (IF_YOU_DO, r"\1, \2\3"))
+    (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
+    (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1520,8 +1535,9 @@ class SemanticAnalyser:
                     d.lower_ == "no" for d in c.children) for c in head.children):
             return True  # "my phone has no charge": no charge left, not free of charge
         # Not a trouble that is not there: "It's no trouble", "I've no complaints".
-        return any(c.dep_ in ("attr", "dobj") and any(d.lower_ == "no" and d.dep_ == "det"
-                                                      for d in c.children)
+        return any(c.dep_ in ("attr", "dobj") and any(  # "no more diapers": under "more"
+            d.lower_ == "no" and d.dep_ in ("det", "neg") for d in (*c.children, *(
+                g for m in c.children if m.lower_ == "more" for g in m.children)))
                    and c.lower_ not in self.lexicon.negative and c.lemma_.lower() not in
                    self._troubles for c in head.children)
 

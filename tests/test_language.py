@@ -1666,6 +1666,10 @@ def test_a_yes_with_more_to_say_keeps_it(analyser: SemanticAnalyser, text: str) 
     "Ooh, flippin' heck.", "Ee, I'm not happy, me.", "I'm not impressed.",
     "Oh, this is all a bit much, love.", "Honestly, it's one thing after another today.",
     "Hey, this is such a mission now.", "honestly christmas eve is a nightmare",
+    "Oh god, today of all days.", "Yaar, this is too much, honestly.",
+    "Ugh, trust this to happen on my hen do!", "Ay, Dios mio, what a day.",
+    "Well, ain't this just my luck.", "Ei! Today is not my day at all.",
+    "Gert annoying, this is.", "Dear oh dear, oh dear.", "Chale, this is wahala oo.",
 ])
 def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
         analyser: SemanticAnalyser, text: str) -> None:
@@ -1698,6 +1702,8 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("My headphones died earlier but they swapped them straight away, no bother.", "content"),
     ("The train came off the rails earlier but the chap put it back in a second.", "content"),
     ("The train came off the rails and nobody put it back.", "problem"),
+    ("I have no more diapers for my baby.", "lack"), ("No more than ten items.", "no"),
+    ("The traffic was a nightmare but we made it.", "content"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:
