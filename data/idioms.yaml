@@ -35,6 +35,11 @@ idioms:
     means: "annoying"
     example: "It's all too much."
     plain: "It's all annoying."
+  - says: "be go to pass out"
+    then: [PUNCT, END]
+    means: "{be} going to faint"
+    example: "I'm going to pass out."
+    plain: "I'm going to faint."
   - says: "today|tonight|now of all day|night|time"
     means: "how annoying"
     example: "Oh god, today of all days."
@@ -499,6 +504,10 @@ idioms:
     means: "feel sick"
     example: "I feel like I'm gonna throw up."
     plain: "I feel sick."
+  - says: "feel like I be go to pass|keel out|over"
+    means: "feel faint"
+    example: "I feel like I'm going to pass out."
+    plain: "I feel faint."
   # -- paying twice -----------------------------------------------------------------------------------
   - says: "charge twice|double"
     means: "overcharged"

@@ -46,7 +46,7 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
-  wahala]
+  wahala, summat]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
@@ -196,7 +196,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {gooey: sticky, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
+synonyms: {gooey: sticky, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
@@ -238,14 +238,14 @@ complaint_words: [annoying, wahala, tiresome, annoyed, terrible, awful, horrible
   faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
-intensifiers: [so, too, very, really, pure, gert, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
+intensifiers: [so, too, very, really, pure, gert, plumb, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
   freakin, effing, extremely, terribly, awfully, super, way, incredibly, totally, quite, such,
   sooo, soooo, soo, tooo, pretty, rather, completely, absolutely, utterly, seriously, insanely, ridiculously, soaking,
   dripping, dead, bloody, damn, properly, simply, kinda, sorta, bit, little, urgently, desperately,
   badly]
 
 # States and events that are problems when a person reports them about themselves or the place.
-discomfort: [confused, embarrassed, mortified, scundered, disoriented, disorientated, muddled, agitated, distressed, flustered, freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
+discomfort: [confused, dehydrated, embarrassed, mortified, scundered, disoriented, disorientated, muddled, agitated, distressed, flustered, freeze, freezing, cold, chilly, bitter, nippy, shaky, trembly, clammy, woozy, hot, warm, boiling, sweat, sweating, hungry, starve, starving, thirsty,
   tired, exhausted, sleepy, sick, ill, hurt, ache, headache, wet, soak, soaked, rain, raining, pour, pouring, drizzle, snow, snowing,
   storm, windy, loud, noisy, noise, lose, lost, bored, late, lonely, sad, scared, dark, crowded, busy, broken,
   full, dirty, dizzy, pain, stressed, nervous, itchy, smelly, sunburn, angry, sore, cough, fever, flu, shattered,

@@ -57,6 +57,7 @@ from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.situations import (
     PLACE_STATES,
     adverb_state,
+    carried_off,
     dropped_subject,
     eased,
     given_me,
@@ -93,7 +94,7 @@ WORKING = frozenset({"work", "start", "open", "charge", "load", "function", "run
 DOING = frozenset({"turn", "fit", "unlock", "lock", "scroll", "swipe", "sync", "pair", "boot",
                    "dry", "stick", "close", "shut", "zip", "latch", "click", "write", "count",
                    "heat", "switch", "screw", "light", "show", "boil", "cool", "spin", "play",
-                   "drain", "warm", "beep", "inflate", "pump"})
+                   "drain", "warm", "beep", "inflate", "pump", "match"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -307,8 +308,8 @@ NOT_NOTHING = re.compile(r"\b(don't|doesn't|didn't|can't|cannot|won't|ain't|coul
                          r"([a-z]+)\s+nothing\b", re.IGNORECASE)
 # "The bus has gone without me": missed it.
 GONE_WITHOUT = re.compile(r"\b(?:the|my|our)\s+(bus|train|coach|tram|taxi|ferry|minibus|lift|"
-                          r"shuttle)\s+(?:has|'s)\s+(?:gone|left)\s+without\s+(?:me|us)\b",
-                          re.IGNORECASE)
+                          r"shuttle)(?:\s+has|'s)\s+(?:just\s+)?(?:gone|left|pulled\s+(?:away|"
+                          r"off|out)|driven\s+off)\s+without\s+(?:me|us)\b", re.IGNORECASE)
 # "Ai, is not good": "it" left out, as in Portuguese or Spanish.
 PRO_DROP = re.compile(r"(^|[,.!?;]\s+|\bai,?\s+)(is|was)\s+(?=(?:not|very|so|too|really|no|"
                       r"broken|closed|cold|freezing|bad|terrible|horrible)\b)", re.IGNORECASE)
@@ -344,6 +345,12 @@ HELP_IF_YOU = re.compile(r"^\s*((?:he|she|they|someone|somebody|the\s+[\w\s]+?)"
                          re.IGNORECASE)
 # "I have no more diapers": none left is none ("no more than ten" is a number).
 NO_MORE = re.compile(r"\b(no)\s+more\s+(?!than\b)(?=[a-z])", re.IGNORECASE)
+# "..., so it is.", "..., so ye can.": an Irish and Scots tag that only stresses what was said.
+SO_IT_IS = re.compile(r",\s*so\s+(?:it|i|ye|you|he|she|we|they)\s+(?:is|am|are|was|were|can|"
+                      r"could|do|does|did|will|would|have|has)\s*([.!?]*)\s*$", re.IGNORECASE)
+# "Ye can get matches at the newsagent": "ye" before a verb is "you" (not "ye kinda": a yes).
+YE = re.compile(r"\bye(?=\s+(?:can|could|should|need|have|will|would|must|might|get|go|"
+                r"just|want|know)\b|'ll\b|'re\b|'d\b|'ve\b)", re.IGNORECASE)
 # "Gert annoying, this is.": the verdict said first, as "this is gert annoying".
 SAID_FIRST = re.compile(r"^\s*((?:[a-z']+\s+){0,2}[a-z']+),\s+(this|that|it)\s+(is|was)"
                         r"\s*([.!]*)\s*$", re.IGNORECASE)
@@ -368,7 +375,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"), (IT_IS_FROM, ""),
     (PLURAL_ACHE, r"\1 are aching"), (BECAUSE_OF, "because of "),
     (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
-    (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "))
+    (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
+    (SO_IT_IS, r"\1"), (YE, "you"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -407,6 +415,15 @@ def _a_state(word: str) -> bool:
 
 ALL_THEM = re.compile(r"\ball them (?!(?:are|were|is|was|have|had|do|did|will|can|could|would|"
                       r"and|or|but|up|out|back|off|in|on)\b)(?=[a-z]{3,})", re.IGNORECASE)
+# How food or drink tastes or smells when something is wrong with it.
+OFF_TASTE = frozenset({"funny", "off", "weird", "strange", "odd", "dodgy", "metallic", "sour",
+                       "musty", "wrong", "rank", "mouldy", "stale", "burnt"})
+# "I need a wee", "bursting for a pee": the toilet ("wee" alone is also Scots for small).
+A_WEE = re.compile(r"\b(needs?|needing|needed|for)\s+a\s+(?:wee|pee|piddle|widdle|wazz)\b",
+                   re.IGNORECASE)
+# "Them flashing lights are giving me a migraine": "them" opening a subject is "those".
+THEM_THINGS = re.compile(r"^(\s*)them\s+(?=[a-z]+(?:\s+[a-z]+)?\s+(?:are|were|keep|have|"
+                         r"'re|won't|don't|aren't|never)\b)", re.IGNORECASE)
 SUBJECT_PRONOUNS = {"i": "do", "you": "do", "we": "do", "they": "do", "he": "does",
                     "she": "does", "it": "does"}
 DETERMINERS = frozenset({"the", "this", "that", "my", "our", "your", "his", "her", "their"})
@@ -487,7 +504,8 @@ BARE_CONTRACTIONS = {
     "cannit": "can't", "divvent": "don't",
     "pls": "please", "plz": "please",
     # text speak: "wat time does the bowling shut", "shes rly pale"
-    "wat": "what", "wot": "what", "rly": "really", "ppl": "people",
+    "wat": "what", "wot": "what", "rly": "really", "ppl": "people", "rn": "right now",
+    "summat": "something",
     # "if ur phone is nearly dead u cant get a lift", "my eyebrows r uneven"
     "u": "you", "ur": "your", "r": "are", "b4": "before",
 }
@@ -803,6 +821,8 @@ class SemanticAnalyser:
         untagged = plain_not(untagged)  # "the machine it not give me ticket"
         untagged = PROPER.sub(r"\1 really ", untagged)  # "proper tacky", "well dehydrated"
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
+        untagged = THEM_THINGS.sub(r"\1those ", untagged)  # "Them lights are ..."
+        untagged = A_WEE.sub(r"\1 the toilet", untagged)  # "bursting for a wee"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (seen := noticed(doc)) is not None:  # "I've just realised my purse is at home"
             doc = self.nlp(seen)
@@ -822,6 +842,8 @@ class SemanticAnalyser:
             doc = self.nlp(lost)
         if (made := made_me(doc)) is not None:  # "the smell is making me want to throw up"
             doc = self.nlp(made)
+        if (gone_off := carried_off(doc)) is not None:  # "My son's balloon floated away"
+            doc = self.nlp(gone_off)
         if lessons and (closed := comma_after_condition(doc)) is not None:
             doc = self.nlp(closed)  # "When the machine only takes coins you can't pay, so ..."
         if lessons and (anyone := advice_for_anyone(doc)) is not None:
@@ -843,6 +865,8 @@ class SemanticAnalyser:
         retag_imperative(doc, start)  # "Order from the tablet on the table"
         if (spoken := dropped_subject(doc, start)) is not None:
             doc = self.nlp(spoken)  # "Smashed my phone screen": "I smashed my phone screen"
+            if (plain := self.idioms.plain(doc)) is not None:
+                doc = self.nlp(plain)  # "Bursting for the loo": "I'm bursting for" is an idiom
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
             start = self._skip_fillers(doc)
         if self._only_dismay(doc) or complained:
@@ -1286,7 +1310,8 @@ class SemanticAnalyser:
                     t.lower_ in self.lexicon.positive and t.lower_ in self.lexicon.good_states)
                 for t in head.subtree for c in t.children)  # "way too tight round the waist"
             liked = head is not None and _having_fun(main) or \
-                head is not None and not complaint and not excess and not any(
+                head is not None and not complaint and not excess and not _tastes_off(main) \
+                and not any(
                 c.lower_ == "only" for c in head.children) and (  # "only work in one ear"
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
                 or bool((words - _subject_modifiers(main)) & self.lexicon.good_states)
@@ -1611,6 +1636,8 @@ class SemanticAnalyser:
         if any(t.lower_ == "booked" and any(c.lower_ in ("fully", "up", "solid") for c in
                                             t.children) for t in (head, *head.children)):
             return "problem"  # "the ice rink is fully booked till 6"
+        if _tastes_off(clause):
+            return "problem"  # "The water from the fountain tastes funny, kind of metallic"
         key = set(clause.content.key.split())
         if "out" in key and (clause.predicate in ("be", "run", "out") or clause.predicate == "go"
                              and "out of " in clause.content.phrase):  # "gone out of stock"
@@ -1879,9 +1906,11 @@ class SemanticAnalyser:
         head, subject = clause.head, clause.subject_token
         meant = self.lexicon.body | self.lexicon.burdens | self.lexicon.hassles
         if head is not None and (head.lemma_ == "be" or head.i == 1) and not clause.negated and any(
-                t.lower_ in SLANG_PRAISE and t.dep_ in ("amod", "attr", "compound") and
-                t.i < len(t.doc) - 1
-                and (t.i == 0 or t.nbor(-1).lower_ in ("a", "an")) and t.nbor(1).is_alpha and not {
+                (t.lower_ in SLANG_PRAISE or t.tag_ == "JJS" and t.lemma_.lower() in SLANG_PRAISE)
+                and t.dep_ in ("amod", "attr", "compound") and t.i < len(t.doc) - 1
+                and (t.i == 0 or t.nbor(-1).lower_ in ("a", "an") or  # "the sickest ride ever"
+                     t.tag_ == "JJS" and t.nbor(-1).lower_ == "the" and t.nbor(1).pos_ == "NOUN")
+                and t.nbor(1).is_alpha and not {
                     t.nbor(1).lower_, t.nbor(1).lemma_.lower()} & (
                         meant | self.lexicon.people | self.lexicon.pets | self.lexicon.discomfort
                         | self.lexicon.ailments)
@@ -2972,6 +3001,14 @@ def _own_words(main: Clause, span: Span) -> set[int]:
     own = {t.i for t in top.subtree} - joined if top.i < min(joined, default=len(span.doc)) \
         else {t.i for t in span}
     return own - described
+
+
+def _tastes_off(clause: Clause) -> bool:
+    """ "The milk tastes funny", "it smells off": food or drink that is wrong ("funny" here
+    is not amusing)."""
+    head = clause.head
+    return head is not None and head.lemma_ in ("taste", "smell") and not clause.negated and \
+        any(c.dep_ in ("acomp", "advmod", "prt") and c.lower_ in OFF_TASTE for c in head.children)
 
 
 def _long_ago(span: Span, within: set[int] | None = None) -> bool:

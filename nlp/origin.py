@@ -106,7 +106,7 @@ def happened_before(clause: Clause) -> bool:
     if _all_those(clause):
         return True
     if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause) or \
-            _ever_since(clause) or _too_much_so(clause):
+            _ever_since(clause) or _too_much_so(clause) or _going_on(clause):
         return True
     if _will_follow(clause):
         return False  # "They're a present and they'll look a right mess": what it leads to
@@ -191,8 +191,22 @@ def _hot_in_there(clause: Clause) -> bool:
             c.dep_ in ("nsubj", "expl") and c.lower_ == "it" for c in top.children):
         return False
     heat = [t for t in (top, *top.children) if t.lower_ in HEAT and (t is top or t.dep_ == "acomp")]
-    return bool(heat) and any(c.dep_ == "prep" and c.lower_ in ("in", "inside")
+    return bool(heat) and any(c.dep_ == "prep" and c.lower_ in ("in", "inside") or
+                              c.dep_ == "advmod" and c.lower_ == "here" and any(
+                                  d.lower_ == "in" for d in c.children)  # "in here"
                               for t in (top, *heat) for c in t.children)
+
+
+def _going_on(clause: Clause) -> bool:
+    """ "There's a wedding party going on in the room next door": what is happening nearby,
+    how things stand, where the trouble comes from."""
+    top = clause.top
+    if top is None or top.lemma_ != "be" or clause.negated or not any(
+            c.dep_ == "expl" for c in top.children):
+        return False
+    return any(c.dep_ == "attr" and any(v.tag_ == "VBG" and v.lemma_ in ("go", "happen") and (
+        v.lemma_ == "happen" or any(p.lower_ == "on" for p in v.children)) for v in c.children)
+        for c in top.children)
 
 
 def _will_follow(clause: Clause) -> bool:

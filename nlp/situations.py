@@ -288,6 +288,33 @@ def lost_someone(doc: Doc) -> str | None:
     return None
 
 
+# Ways a thing goes from one without anyone taking it: "floated away", "blew off".
+CARRIED_OFF = frozenset({"float", "blow", "fly", "drift", "roll", "wash", "sail"})
+
+
+def carried_off(doc: Doc) -> str | None:
+    """ "My son's balloon floated away", "my hat's blown off" said as "I've lost my son's
+    balloon", "I've lost my hat", or None: one's own thing gone off on its own is lost."""
+    for verb in doc:
+        subject = next((c for c in verb.children if c.dep_ == "nsubj"), None)
+        if verb.lemma_ not in CARRIED_OFF or subject is None or subject.pos_ != "NOUN" or \
+                verb.tag_ not in ("VBD", "VBN") or any(c.dep_ == "neg" for c in verb.children):
+            continue
+        away = next((c for c in verb.children if c.lower_ in ("away", "off") and
+                     c.dep_ in ("prt", "advmod")), None)
+        owners = [t for t in subject.subtree if t.dep_ == "poss"]
+        if away is None or not owners or owners[0].lower_ not in ("my", "our", "me"):
+            continue
+        if subject.lemma_.lower() in lexicon().young | lexicon().people:
+            continue  # "my son ran off" is a lost child, read elsewhere
+        owner = "I" if owners[0].lower_ in ("my", "me") else "we"
+        said = " ".join("my" if t.lower_ == "me" else t.text for t in subject.subtree
+                        if not t.is_punct and t.i < verb.i)
+        after = doc[away.i + 1:].text
+        return f"{doc[:subject.left_edge.i].text_with_ws}{owner}'ve lost {said} {after}".strip()
+    return None
+
+
 def made_me(doc: Doc) -> str | None:
     """ "the smell is making me want to throw up", "this queue is making me late" said as "I
     want to throw up", "I am late", or None: what something does to one is how one is."""
@@ -554,6 +581,9 @@ def _there_is(be: Token) -> str | None:
             thing.lemma_.lower() in words.ailments | words.pests | words.hassles | words.burdens \
             or _damaged(thing, words) or any(d.lower_ in ("no", "any") for d in thing.children):
         return None
+    if any(c.tag_ == "VBG" and c.lemma_ in ("go", "happen", "run", "take") for c in
+           thing.children):
+        return None  # "There's a wedding party going on next door": what is happening, no help
     return f"Use the {_without_article(thing)}."
 
 

@@ -102,7 +102,8 @@ def test_another_problem_with_its_origin_is_asked_again(talk: Conversation,
 
 @pytest.mark.parametrize(("answer", "solution"), [
     ("If you tell the balloon man he'll make him another one.", "balloon man tell"),
-    ("If you ask at the desk, they'll help.", "ask desk")])
+    ("If you ask at the desk, they'll help.", "ask desk"),
+    ("Ye can get matches at the newsagent, so ye can.", "get match newsagent")])
 def test_what_to_do_said_as_if_you_is_a_solution(talk: Conversation, kb: KnowledgeBase,
                                                  answer: str, solution: str) -> None:
     reply = talk.meet("Kim").script("I lost my son's balloon.", "He won't stop crying.",

@@ -26,6 +26,9 @@ TROLLEY = Concept("trolley use", "use a trolley")
 
 
 ORIGINS = """I carried heavy bags. | I've been walking all day. | From carrying all the shopping.
+It's hot in here with all the heaters blasting. | It's from walking round all day.
+There's a wedding party going on in the room next door. | Cos of these new shoes.
+Forgot to charge it last night, didn't I. | That's because of the heavy bags.
 Because I slept badly. | After all this walking. | I didn't sleep last night.
 I had to stand for hours. | I was out in the rain all day. | Because of the heavy bags.
 I lifted a heavy box yesterday. | I couldn't sleep last night. | I sat at my desk all day.
