@@ -418,6 +418,8 @@ ALL_THEM = re.compile(r"\ball them (?!(?:are|were|is|was|have|had|do|did|will|ca
 # How food or drink tastes or smells when something is wrong with it.
 OFF_TASTE = frozenset({"funny", "off", "weird", "strange", "odd", "dodgy", "metallic", "sour",
                        "musty", "wrong", "rank", "mouldy", "stale", "burnt"})
+# "I forget my pen": a learner's present for "I forgot my pen".
+FORGET_MY = re.compile(r"\b(i|we)\s+forget\s+(?=(?:my|our|the)\b)", re.IGNORECASE)
 # "I need a wee", "bursting for a pee": the toilet ("wee" alone is also Scots for small).
 A_WEE = re.compile(r"\b(needs?|needing|needed|for)\s+a\s+(?:wee|pee|piddle|widdle|wazz)\b",
                    re.IGNORECASE)
@@ -823,6 +825,7 @@ class SemanticAnalyser:
         untagged = ALL_THEM.sub("all those ", untagged)  # "all them perfume testers"
         untagged = THEM_THINGS.sub(r"\1those ", untagged)  # "Them lights are ..."
         untagged = A_WEE.sub(r"\1 the toilet", untagged)  # "bursting for a wee"
+        untagged = FORGET_MY.sub(r"\1 forgot ", untagged)  # "I forget my pen"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
         if (seen := noticed(doc)) is not None:  # "I've just realised my purse is at home"
             doc = self.nlp(seen)

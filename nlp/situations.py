@@ -343,19 +343,28 @@ def made_me(doc: Doc) -> str | None:
     return None
 
 
+# Who gave an ailment to themselves.
+SELVES = ("myself", "himself", "herself", "themselves", "ourselves")
+
+
 def given_me(doc: Doc) -> str | None:
     """ "These new boots have given me a massive blister" said as "I've got a massive blister
     from these new boots", or None: an ailment given to one is an ailment one has."""
     words = lexicon()
     for give in doc:
         dative = next((c for c in give.children if c.dep_ in ("dative", "iobj")
-                       and c.lower_ in ("me", "us")), None)
+                       and c.lower_ in ("me", "us", *SELVES)), None)
         ailment = next((c for c in give.children if c.dep_ == "dobj" and (
             _ailment(c, words) or c.lemma_.lower() in words.discomfort)), None)
-        subject = next((c for c in give.children if c.dep_ == "nsubj"), None)
+        subject = next((c for c in give.children if c.dep_ in ("nsubj", "nsubjpass")), None)
         if give.lemma_ != "give" or dative is None or ailment is None or subject is None or \
                 any(c.dep_ == "neg" for c in give.children):
             continue
+        if dative.lower_ in SELVES:  # "My boy's given himself a carpet burn": he has one
+            have = "have" if subject.lower_ in ("i", "we", "they") or subject.tag_ == "NNS" \
+                else "has"
+            return f"{doc[:subject.left_edge.i].text_with_ws}{_span_text(subject)} {have} got " \
+                f"{_span_text(ailment)}."
         who = "I've" if dative.lower_ == "me" else "we've"
         return f"{who} got {_span_text(ailment)} from {_span_text(subject).lower()}."
     return None

@@ -1713,6 +1713,9 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("That was the sickest ride ever, bro!", "content"),
     ("My son is the sickest he's been.", "problem"), ("Bursting for the toilet.", "problem"),
     ("The colours don't match.", "lack"), ("I don't match the description.", "negated"),
+    ("My granddaughter's in tears.", "problem"), ("I was in tears laughing.", "content"),
+    ("My pup's shaking like a leaf.", "problem"), ("I forget my pen.", "problem"),
+    ("My little boy's given himself a carpet burn.", "problem"),
     ("The traffic was a nightmare but we made it.", "content"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
