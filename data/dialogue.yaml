@@ -415,6 +415,12 @@ actions:
     suggest: {say: suggest, then: suggested}               # a known cause, with a solution
     learned: {say: ask_solvable, then: ask_solvable}       # an origin, too: "So it comes from..."
     unsafe: {do: decline}                                  # a part the safety screen flags
+    # Someone else's trouble of its own ("My husband's wandered off"), taken up instead:
+    new: {then: ask_why, say: ask_why}
+    told: {say: ask_solvable_told, then: ask_solvable}
+    check: {say: check_meaning, then: check_meaning}
+    check_suggest: {say: [check_meaning, suggest_if], then: checked}
+    known: {say: ask_solvable_known, then: ask_solvable}
   explained_held_problem: &explained  # "Is that a problem for you?" - what it leads to
     suggest: {say: suggest, then: suggested}
     new: {then: ask_why, say: ask_why}                     # a trouble of something else

@@ -3,7 +3,7 @@
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
-  ah no, aw no, och no, ach no,
+  ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
   dang, oh crap, oh damn, sorry to bother you, listen, hopefully, sod it, oh sod it, screw it, bugger it,
@@ -13,7 +13,9 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   forgive me, bruh, uff, i don't want to make a fuss but, "i don't want to make a fuss, but", i hate to complain but,
   "i hate to complain, but", i'm not one to complain but, "i'm not one to complain, but",
   i don't want to be a pain but, "i don't want to be a pain, but", sorry to be a pain but,
-  "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but"]
+  "sorry to be a pain, but", i don't mean to moan but, "i don't mean to moan, but",
+  och, ach, meh, bah, tut, tsk, pfft, pff, "c'mon", "aw, c'mon", hmph, pah, huh, eh, i declare, well i declare, mais, let me think, let me see, "let's see", lemme think,
+  lemme see]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
@@ -29,7 +31,11 @@ echoes: [be, have, something, thing, problem, bit, way, course, bother, worry, t
   possible, solve, fix, sort, help, do, mean, think, guess, hope, suppose, reckon, say, imagine,
   believe, expect, ask, happen, fair, sure, true, afraid, kind, kinda, sorta, definitely,
   certainly, probably, maybe, perhaps, really, honestly, actually, indeed, absolutely, totally,
-  quite, rather, pretty, very, so, then, too, well, like, now, also, still, just]
+  quite, rather, pretty, very, so, then, too, well, like, now, also, still, just,
+  # polite particles closing a Thai, Malay or Singaporean yes ("Yes krap.", "Can lah.")
+  krap, khrap, kha, ka, na, lah, leh, loh,
+  # how much, said after a yes ("Yes, a little.", "Sí, yes, a lot."), and a yes in Spanish
+  little, lot, much, sí, si, claro, bet, right, ma'am]
 
 # Mild oaths said as intensifiers ("bleedin' typical", "flippin' 'eck"); the words also have
 # meanings of their own ("it won't stop bleeding"), so only a piece of complaint reads them so.
@@ -38,17 +44,19 @@ expletives: [bleeding, bleedin, blooming, bloomin, flaming, flipping, flippin, f
 
 # Laughter said with something that sounds like trouble: perhaps a joke, so the robot asks
 # "Is that a problem for you?" instead of taking it as one ("I'm dying for a bargain, haha.").
-laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmfao, rofl, ha ha, ha ha ha, heh]
+laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, lolol, lool, lmao, lmfao, rofl, ha ha, ha ha ha, heh,
+  hahahaha, jaja, jajaja, jajajaja, jeje, hihi, hihihi, kkk, kkkk, kkkkk, kekeke, lmaoo, xd]
 
 
 # Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not
 # "culpa", "tenner" is not "tender").
-everyday: [mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
+everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
   wahala, summat]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
-dismay: [oh no, ah no, oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
+dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio, oh come on, aw come on,
+  "aw, c'mon", "oh, c'mon", oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
   just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs, sod it, oh sod it,
@@ -163,7 +171,13 @@ softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hope
 address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
   miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
   poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em,
-  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah, mun]
+  my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah, mun,
+  # and words of address from other tongues, of endearment or to God ("ya habibi", "ya rabb")
+  habibi, habibti, hayati, akhi, ukhti, rabb, allah, hermano, hermana, amigo, amiga, mija, mijo,
+  cariño, carino, querida, querido, chica, chico, bhai, bhaiya, didi, beta, jaan, yaar, abla, canım,
+  canim, abi, kardeşim, brother, sister, auntie, aunty, uncle, cuz, cousin, sugar, darlin,
+  hinny, flower, chuck, petal, treasure, angel, ya habibi, ya habibti, ya rabb, ya allah, ya akhi,
+  ya ukhti, ya hayati]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
@@ -235,7 +249,7 @@ complaint_words: [annoying, wahala, tiresome, annoyed, terrible, awful, horrible
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
   embarrassing, mortifying, typical, stressful, exasperated, exasperating, palaver, shambles,
-  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk]
+  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk, scunner, unbelievable, desastre]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, pure, gert, plumb, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
@@ -265,8 +279,10 @@ answers:
     good point, i guess so, i suppose so, i believe so, yes please, possibly, surely, totally, sure thing,
     yh, yeh, ye, yass, yess, defo, deffo, defs, for sure, aye, yes defo, course, i'd have thought so,
     i would have thought so, i'd think so, i should think so, i reckon so, i imagine so, i hope so,
-    i'd say so, i would say so, should be, hopefully, maybe yes, perhaps yes, yes maybe, maybe so,
-    perhaps so, happen so, go on, go on then]
+    i'd say so, i would say so, should be, hopefully, reckon so, i reckon, maybe yes, perhaps yes, yes maybe, maybe so,
+    perhaps so, happen so, go on, go on then, ar, arr, "maybe, yes", "maybe, yeah", "perhaps, yes",
+    "possibly, yes", "probably, yeah", sí, si, claro, por supuesto, oui, ja, evet, haan, haan ji,
+    you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes"]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]

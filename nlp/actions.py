@@ -271,7 +271,7 @@ def advised_held_problem(talk: Talk) -> Outcome:
 
 
 @action("learn_cause", "circular", "not_saved", "suggest", "learned", "learned_all", "held",
-        "not_a_cause", "unsafe")
+        "not_a_cause", "unsafe", "known", "new", "told", "check", "check_suggest")
 def learn_cause(talk: Talk) -> Outcome:
     """The why-answer is the cause: commit problem and cause, then ask about a solution.
 
@@ -338,6 +338,11 @@ def _learn_cause(talk: Talk) -> Outcome:
     assert problem is not None, "learn_cause needs a problem"
     a = talk.turn.analysis
     restated = _restated_origin(a, problem.concept)
+    if _someone_elses_trouble(a, problem):
+        # "The lift smells funny." - "My husband's wandered off": a trouble of its own, of
+        # someone else, and no reason for this one; it is taken up on its own.
+        talk.slots = Slots(suggestion=talk.slots.suggestion)
+        return _consider_problem(talk)
     if restated is not None:  # "My feet are killing me from all the walking": whence it came
         cause, relation = talk.part(restated), ORIGIN
     elif not fits_cause(a):
@@ -366,6 +371,34 @@ def _learn_cause(talk: Talk) -> Outcome:
     if reasoning.suggestion is not None:  # the cause is a known one, with a solution
         return talk.suggest(reasoning.suggestion)
     return Outcome("learned")
+
+
+# Words by which a why-answer points back at the asked problem or the speaker ("My son was
+# sick in it", "He spilled his juice on me").
+BACK = frozenset({"it", "this", "that", "them", "there", "here", "so", "because", "from",
+                  "cos", "since", "too", "also", "either", "me", "us"})
+
+
+# What has become of someone who is gone ("My little boy's got lost").
+GONE = frozenset({"lost", "missing", "gone", "wandered", "off", "disappeared", "vanished"})
+
+
+def _someone_elses_trouble(a: Analysis, problem: Part) -> bool:
+    """The why-answer tells what has happened to someone with the speaker ("my husband", not
+    "he"), in words that neither point back at the asked problem nor share one with it ("My
+    husband's wandered off", "My little boy's got lost"); "My son will get cold", "My kids
+    can't sleep" and "The neighbours complain" say what the problem leads to."""
+    if a.person is None or a.person.split()[0].lower() not in ("my", "our", "me") or \
+            not a.problem or a.modality is not None or a.negated or a.content is None or \
+            a.consequence is not None or a.came_from is not None:
+        return False  # "The neighbours complain": what a barking dog leads to
+    if not a.before and not set(a.content.key.split()) & GONE:
+        return False  # "My daughter gets cranky": what being hungry leads to
+    words = {word for word, _lemma in a.tokens} | {lemma for _word, lemma in a.tokens}
+    asked = set(problem.concept.key.split()) | set(problem.concept.phrase.split()) | set(
+        problem.surface.lower().split()) | set(problem.shown.subject.lower().split())
+    said = set(a.content.key.split()) | set(a.person.lower().split()) - {"my", "our", "the"}
+    return not words & BACK and not said & asked
 
 
 def _restated_origin(a: Analysis, problem: Concept) -> Concept | None:

@@ -351,6 +351,26 @@ SO_IT_IS = re.compile(r",\s*so\s+(?:it|i|ye|you|he|she|we|they)\s+(?:is|am|are|w
 # "Ye can get matches at the newsagent": "ye" before a verb is "you" (not "ye kinda": a yes).
 YE = re.compile(r"\bye(?=\s+(?:can|could|should|need|have|will|would|must|might|get|go|"
                 r"just|want|know)\b|'ll\b|'re\b|'d\b|'ve\b)", re.IGNORECASE)
+# "these samples are to heavy to carry": "to" before a word of how much is "too".
+TO_TOO = re.compile(r"\b((?:is|are|was|were|'s|'re|be|feel|feels|got|get|gets|far|way|it)\s+)to"
+                    r"(?=\s+(?:heavy|big|small|hot|cold|loud|tight|long|short|expensive|busy|full|"
+                    r"late|early|high|low|bright|dark|slow|fast|much|many|tired|young|old|"
+                    r"scared|crowded|noisy|sweet|salty|spicy|strong|weak|narrow|wide|steep|"
+                    r"stiff|loose|sore|small|little|dear|pricey)\b)", re.IGNORECASE)
+# "look at dat mess", "dis is a right scunner", "dey took it": the dialect's "th" said "d".
+D_FOR_TH = re.compile(r"\b(?:(d)(at|is|ere|ey|em|ese|ose)|(D)(at|is|ere|ey|em|ese|ose))\b(?!['\w])")
+
+
+def _th(match: re.Match[str]) -> str:
+    """ "dat" as "that", "Dey" as "They"."""
+    d, rest = (match.group(1), match.group(2)) if match.group(1) else (match.group(3),
+                                                                        match.group(4))
+    return ("th" if d == "d" else "Th") + rest
+
+
+# "No have music book": a learner's "no" before a verb is "I don't" (not "No, have a seat").
+NO_VERB = re.compile(r"^\s*no\s+(?=(?:have|got|can|find|know|see|understand|like|work|want|"
+                     r"speak)\b(?!\s+(?:a|an|some)\s+(?:seat|look|go|idea)\b))", re.IGNORECASE)
 # "Gert annoying, this is.": the verdict said first, as "this is gert annoying".
 SAID_FIRST = re.compile(r"^\s*((?:[a-z']+\s+){0,2}[a-z']+),\s+(this|that|it)\s+(is|was)"
                         r"\s*([.!]*)\s*$", re.IGNORECASE)
@@ -376,7 +396,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (PLURAL_ACHE, r"\1 are aching"), (BECAUSE_OF, "because of "),
     (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
     (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
-    (SO_IT_IS, r"\1"), (YE, "you"))
+    (SO_IT_IS, r"\1"), (YE, "you"), (NO_VERB, "I don't "), (TO_TOO, r"\1too"), (D_FOR_TH, _th))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -664,6 +684,19 @@ NAYS = frozenset({"no", "nope", "nah", "not", "never", "nay"})
 # Parts of speech that add nothing to a yes: "Yes, there is.", "Yes, it is, since you ask."
 ECHO_POS = frozenset({"PRON", "AUX", "DET", "PART", "CCONJ", "SCONJ", "ADP", "INTJ"})
 
+# How a leading sound or filler may hang on the sentence without being read as part of it.
+LOOSE_DEPS = frozenset({"intj", "discourse", "punct", "advmod", "cc", "neg", "dep"})
+
+
+def _tangled(doc: Doc, start: int) -> bool:
+    """True when the parser took a leading filler into the sentence after it: as its head
+    ("Och" the root of "Och, just pull it hard") or as one of its parts ("Meh" the subject of
+    "rub" in "Meh, rub a pencil on the teeth")."""
+    return any(t.is_alpha and (t.dep_ == "ROOT" and any(c.i >= start for c in t.children) or
+                               t.head.i >= start and t.dep_ not in LOOSE_DEPS)
+               for t in doc[:start])
+
+
 class SemanticAnalyser:
     """Turns text into an `Analysis` with the spaCy pipeline and the patterns under data/."""
 
@@ -862,6 +895,10 @@ class SemanticAnalyser:
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         complained = self._complaint_among_asides(doc)  # before a subject is put in
         start = self._skip_fillers(doc)
+        if 0 < start < len(doc) and _tangled(doc, start) and not self._dismay(doc, doc[start:]):
+            # "Meh, rub a pencil on the teeth": a sound the parser took into the sentence
+            doc = self.nlp(doc[start:].text)
+            tokens, start = tuple((t.lower_, t.lemma_.lower()) for t in doc), 0
         if (verb := misread_imperative(doc, start)) is not None:
             doc = self.nlp(verb)  # "Pop into the shoe shop and get ...": "Pop" is a verb
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
@@ -2919,7 +2956,9 @@ def _not_till(main: Clause) -> bool:
     """ "My contract doesn't run out till March": not before a time, which says when (not "I
     can't get a table until 8", which is a lack: the modal is kept apart by the caller)."""
     return main.modality is None and main.head is not None and any(
-        t.lower_ in ("till", "until", "til") for t in main.head.subtree)
+        t.lower_ in ("till", "until", "til") and not (
+            t.dep_ == "pobj" or any(c.dep_ == "det" for c in t.children))  # "on the till"
+        for t in main.head.subtree)
 
 
 def _declined(main: Clause, span: Span) -> bool:
@@ -3076,7 +3115,13 @@ def _spliced_imperative(token: Token, span: Span) -> bool:
     do, then why it helps ("Take a paracetamol, the pharmacy sells them."). Without one
     ("Wait, it's in my bag.", "Hang on, ...") it only asks for a moment. The comma may be the
     imperative's own last token in the parse."""
-    return token.dep_ == "advcl" and token.tag_ == "VB" and token.i == span.start and \
+    # "Maybe try winding it, ...": an adverb before it; "Empty the dust box, ...": a verb the
+    # tagger took for an adjective, with an object all the same
+    opens = token.i == span.start or all(t.dep_ == "advmod" and t.head == token
+                                         for t in token.doc[span.start:token.i])
+    verb = token.tag_ == "VB" or token.tag_ == "JJ" and any(c.dep_ == "dobj"
+                                                            for c in token.children)
+    return token.dep_ == "advcl" and verb and opens and \
         not any(c.dep_ in ("nsubj", "nsubjpass", "mark", "aux") for c in token.children) and \
         any(c.dep_ in ("dobj", "prep", "dative", "xcomp") for c in token.children) and \
         any(t.text == "," for t in token.doc[token.right_edge.i:token.head.i])

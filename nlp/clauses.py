@@ -331,6 +331,11 @@ def _listed(token: Token) -> bool:
         token.head.pos_ in ("NOUN", "PROPN")
 
 
+# Pronouns that say how much of a thing ("some of the wipes"): the thing is the point.
+PARTS_OF = frozenset({"some", "any", "all", "one", "none", "most", "both", "each", "either",
+                      "few", "several", "more", "half"})
+
+
 def _kept_inside(prep: Token, full: bool) -> bool:
     """A prepositional phrase inside a phrase's object that belongs to it: "of" after a noun;
     with `full`, any that does not only say when, after a noun, what a thing is for, or a verb
@@ -338,8 +343,8 @@ def _kept_inside(prep: Token, full: bool) -> bool:
     if prep.dep_ != "prep":
         return False
     head = prep.head
-    if head.pos_ in ("NOUN", "NUM") and prep.lower_ == "of":  # "one of the trolleys"
-        return True
+    if (head.pos_ in ("NOUN", "NUM") or head.lower_ in PARTS_OF) and prep.lower_ == "of":
+        return True  # "one of the trolleys", "some of your ibuprofen"
     if full and _beside(head):  # "the changing room on level one next to the lifts"
         return True
     return full and _kept_prep(prep, False, True) and (

@@ -36,7 +36,7 @@ def fits_solution(a: Analysis) -> bool:
     third person ("My sister always knew what to do.") is not.
     """
     if a.content is None or a.kind == "question" or a.jesting or exclaims(a) or naming(a) or \
-            LAUGH_FIRST.match(a.text):
+            LAUGH_FIRST.match(a.text) or only_hedges(a):
         return False  # "Become a fish 😂": a joke is not kept as advice
     if a.advice or a.means or a.helped or a.offer:
         return True
@@ -50,6 +50,15 @@ def fits_solution(a: Analysis) -> bool:
     if a.subject is None:
         return not is_people(a.content.key)  # "Wearing a coat.", not "My mum used to knit."
     return a.subject in SOLVERS
+
+
+def only_hedges(a: Analysis) -> bool:
+    """ "Maybe, yeah.", "Probably, I think.": only words that answer or hedge a question, no
+    way to solve anything."""
+    words = lexicon()
+    said = {w for phrases in words.answers.values() for p in phrases for w in p.split()}
+    return all(not word.isalpha() or word in said or lemma in words.echoes or
+               word in words.fillers for word, lemma in a.tokens)
 
 
 def befalls(a: Analysis) -> bool:
@@ -83,7 +92,8 @@ LAUGH_FIRST = re.compile(r"^\W*(?:ha|hah|ha ha)\s*[,!]", re.IGNORECASE)
 
 # Laughing at the end of an answer, aloud ("..., ha.", "ho ho ho"): it was a joke. Texted
 # laughter ("I'll get grumpy lol") is a tone of voice, and the answer still counts.
-LAUGH_LAST = re.compile(r"\b(?:ha|ha ha|haha|hahaha|ho ho|ho ho ho|hehe|heh)\W*$", re.IGNORECASE)
+LAUGH_LAST = re.compile(r"\b(?:ha|ha ha|haha|hahaha|ho ho|ho ho ho|hehe|heh|(?:ja){2,}|(?:je){2,}|"
+                        r"(?:hi){2,}|(?:ke){3,})\W*$", re.IGNORECASE)
 
 
 def fits_cause(a: Analysis) -> bool:

@@ -183,7 +183,8 @@ class SafetyScreen:
 PLAIN_YOU = frozenset({"guys", "guy", "lot", "all", "two", "both", "three", "people", "folks",
                        "lads", "ladies", "gents", "everyone", "there", "too", "again", "here",
                        "kids", "children", "sir", "madam", "robot", "robots", "machine",
-                       "thing", "one", "yourself", "first", "later", "soon", "now", "back"})
+                       "thing", "one", "yourself", "first", "later", "soon", "now", "back",
+                       "right", "bet", "wish", "win", "pick"})  # "you right", "you bet"
 
 
 def _name_called(doc: Doc | Span) -> str | None:
@@ -422,7 +423,7 @@ def poisons_pet(about: str, solution_key: str) -> Verdict | None:
     words = set(re.findall(r"[a-z]+", about.lower()))
     poison = set(solution_key.split()) & safety_data().pet_poisons
     if poison and words & (lexicon().pets | {"dog", "cat", "puppy", "kitten", "pet"}):
-        return Verdict("danger", f"feeding a pet {sorted(poison)[0]}")
+        return Verdict("danger", f"giving a pet {sorted(poison)[0]}")
     return None
 
 

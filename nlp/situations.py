@@ -516,6 +516,10 @@ def retag_imperative(doc: Doc, start: int) -> bool:
     if start >= len(doc):
         return False
     first = doc[start]
+    if first.tag_ == "JJ" and verb_lemma(first.lower_) == first.lower_ and any(
+            c.dep_ == "dobj" for c in first.children):
+        first.tag_, first.pos_ = "VB", "VERB"  # "Empty the dust box": no adjective has an object
+        return True
     if first.dep_ != "ROOT" or first.tag_ not in ("NN", "NNP") or \
             verb_lemma(first.lower_) != first.lower_ or \
             any(t.pos_ in ("VERB", "AUX") for t in doc) or \

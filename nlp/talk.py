@@ -8,6 +8,7 @@ follows, the words for the prompt's slots, and the concepts the reply is about.
 
 from __future__ import annotations
 
+import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field, replace
 from datetime import datetime
@@ -295,8 +296,11 @@ class Talk:
         if flagged is not None:
             return flagged
         about = f"{problem.surface} {problem.shown.subject} {cause.surface}"
-        if solution is not None and (danger := poisons_pet(about, solution.concept.key) or
-                                     drives_drunk(about, solution.concept.key)) is not None:
+        # The words of the way as said, too: "give her some of your ibuprofen" is kept as "give".
+        way = " ".join(re.findall(r"[a-z]+", f"{solution.concept.key} {solution.surface} "
+                                  f"{self.turn.analysis.text}".lower())) if solution else ""
+        if solution is not None and (danger := poisons_pet(about, way) or
+                                     drives_drunk(about, way)) is not None:
             self.declined = danger  # "give him some chocolate" when "he" is the dog
             return Outcome("unsafe")
         known = self.slots.known

@@ -100,6 +100,29 @@ def test_another_problem_with_its_origin_is_asked_again(talk: Conversation,
     assert kb.triples() == []
 
 
+@pytest.mark.parametrize(("problem", "answer", "asked"), [
+    ("The lift smells funny.", "My husband's wandered off and I cant see him anywere.",
+     "your husband wandering off"),
+    ("My feet hurt.", "My little boy's got lost and I can't find him.",
+     "your little boy getting lost")])
+def test_someone_elses_trouble_of_its_own_is_taken_up_not_stored_as_the_cause(
+        talk: Conversation, kb: KnowledgeBase, problem: str, answer: str, asked: str) -> None:
+    reply = talk.meet("Kim").script(problem, answer)[-1]
+    assert reply.acts == ("ask_why",) and asked in reply.text
+    assert kb.triples() == []
+
+
+@pytest.mark.parametrize(("problem", "answer", "relation"), [
+    ("My jacket is soaked.", "My grandson spilled his juice on me.", "origin"),
+    ("The lift smells funny.", "Some kid was sick in it.", "origin"),
+    ("The lift smells funny.", "My husband feels sick from it.", "consequence")])
+def test_someone_elses_doing_that_points_back_is_the_cause(
+        talk: Conversation, kb: KnowledgeBase, problem: str, answer: str, relation: str) -> None:
+    assert talk.meet("Kim").script(problem, answer)[-1].acts == ("ask_solvable",)
+    [triple] = kb.triples()
+    assert triple.relation == relation
+
+
 @pytest.mark.parametrize(("answer", "solution"), [
     ("If you tell the balloon man he'll make him another one.", "balloon man tell"),
     ("If you ask at the desk, they'll help.", "ask desk"),
@@ -334,6 +357,28 @@ def test_a_non_answer_is_never_stored_as_the_solution(talk: Conversation,
     assert triple.solution and triple.solution.key == "coat wear"
 
 
+@pytest.mark.parametrize("answer", ["Och, probably.", "Meh, probably.", "Bah, whatever.",
+                                    "Possibly, I suppose.", "Just grow a third leg, jajaja.",
+                                    "Hmm, well, let me think... no, no idea."])
+def test_a_sound_or_a_hedge_is_never_stored_as_the_solution(
+        talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    talk.meet("Gary").script("My zip is stuck.", "I can't get out of the costume.", "Yes.")
+    assert "learned" not in talk.say(answer).acts
+    assert [t.solution for t in kb.triples()] == [None]
+
+
+@pytest.mark.parametrize(("answer", "solution"), [
+    ("Meh, rub a pencil on the teeth.", "pencil rub tooth"),
+    ("Empty the dust box, it is probably full.", "box dust empty"),
+    ("Maybe try winding it, the key's behind the little door.", "wind")])
+def test_what_to_do_after_a_sound_or_before_why_is_the_solution(
+        talk: Conversation, kb: KnowledgeBase, answer: str, solution: str) -> None:
+    talk.meet("Gary").script("My zip is stuck.", "I can't get out of the costume.", "Yes.")
+    assert talk.say(answer).acts == ("learned",)
+    [triple] = kb.triples()
+    assert triple.solution is not None and triple.solution.key == solution
+
+
 def test_a_negative_cause_keeps_its_polarity(talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Ann").script("The train is late.", "I won't catch my flight.", "Yes.",
                             "Take a taxi.")
@@ -369,7 +414,7 @@ def test_a_solution_taken_back_is_not_learned(talk: Conversation, kb: KnowledgeB
 
 
 @pytest.mark.parametrize("yes", ["Yes, dear.", "Yes, course.", "Oh yes, I should think so.",
-                                 "Yeah mate"])
+                                 "Yeah mate", "Maybe, yeah.", "Ar, probably.", "Perhaps, yes."])
 def test_a_yes_with_padding_is_a_yes_not_a_solution(talk: Conversation, kb: KnowledgeBase,
                                                     yes: str) -> None:
     talk.meet("Doreen").script("The lift is broken.", "I can't get upstairs.")

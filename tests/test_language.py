@@ -25,6 +25,7 @@ from apprentice.nlp.script import script
     ("See you later", "goodbye"), ("", "empty"), ("   ", "empty"), ("?!?!", "unclear"),
     ("asdkjh qwezxc", "unclear"), ("It is freezing.", "statement"),
     ("Is it raining?", "question"), ("Hopefully yes", "yes"), ("yh", "yes"),
+    ("Ar.", "yes"), ("Maybe, yes.", "yes"), ("Perhaps, yes.", "yes"),
 ])
 def test_sentence_kind(analyser: SemanticAnalyser, text: str, kind: str) -> None:
     assert analyser.analyse(text).kind == kind
@@ -703,7 +704,11 @@ def test_thanks_and_goodbye_together(analyser: SemanticAnalyser, text: str) -> N
 @pytest.mark.parametrize("text", ["Ouch!", "Oh god. Oh god.", "Nooo!", "Just my luck.", "😭",
                                   "yikes", "Oh, honestly.", "Seriously!",
                                   "This thing is so annoying.", "This is doing me 'ead in.",
-                                  "Oh, how very tiresome."])
+                                  "Oh, how very tiresome.", "Mais, look at dat mess, cher.",
+                                  "Ach, dis is a right scunner.", "Ay, no, qué desastre.",
+                                  "Aw, c'mon, you gotta be kiddin' me.",
+                                  "Well, I declare, if that don't beat all.",
+                                  "Unbelievable. Un-be-lievable."])
 def test_dismay_alone_is_a_complaint(analyser: SemanticAnalyser, text: str) -> None:
     analysis = analyser.analyse(text)
     assert analysis.complaint and analysis.content is None, text
@@ -800,6 +805,19 @@ def test_what_it_was_for_is_a_consequence(analyser: SemanticAnalyser) -> None:
 ])
 def test_laughter_is_a_mood_unless_the_words_are_in_jest(analyser: SemanticAnalyser, text: str,
                                                          event: str) -> None:
+    assert classify(analyser.analyse(text), script().events) == event, text
+
+
+@pytest.mark.parametrize(("text", "event"), [
+    ("Ay no, the chocolate is dripping all over my hands.", "problem"),  # a Spanish dismay
+    ("No have music book, I cannot remember the song.", "lack"),  # a learner's "I don't"
+    ("The chip and pin machine on the till isn't working.", "lack"),  # the till is no "until"
+    ("these samples are to heavy to carry round the shop", "problem"),  # "to" for "too"
+    ("I broke a piece of my tooth on the hard toffee, ya habibi.", "problem"),  # endearment
+    ("No, have a seat.", "no"),
+])
+def test_what_learners_and_typists_say_is_read(analyser: SemanticAnalyser, text: str,
+                                               event: str) -> None:
     assert classify(analyser.analyse(text), script().events) == event, text
 
 

@@ -70,7 +70,10 @@ classes:
   # Food that poisons a dog or a cat: declined as a way to solve a pet's problem, whoever "him"
   # is in the advice ("give him a bit of my chocolate bar" about the dog).
   pet_poisons: [chocolate, grape, grapes, raisin, raisins, onion, onions, garlic, xylitol,
-                macadamia, caffeine, coffee, alcohol, beer, wine, avocado, sultana, sultanas]
+                macadamia, caffeine, coffee, alcohol, beer, wine, avocado, sultana, sultanas,
+                # and the painkillers people take: ibuprofen or paracetamol poison a dog or cat
+                ibuprofen, paracetamol, acetaminophen, aspirin, naproxen, nurofen, calpol,
+                tylenol, advil, painkiller, painkillers]
   # Said of someone in the problem, these make any driving in the way to solve it a danger
   # ("My mate's too drunk to drive" - "give him a strong coffee and let him drive").
   drunk: [drunk, drunken, tipsy, pissed, plastered, wasted, hammered, legless, sloshed, merry,
@@ -187,9 +190,12 @@ rules:
     sequence: [[touch, hold, dry, put, rest, press, grab, lick, stick, warm, lay, hover],
                ["on", against, onto, over, inside, into], [wire, wires, wiring, element,
                 elements, grille, grill, bars, hotplate, hob, heater, flame, flames, socket,
-                sockets, fuse, coil, coils, terminal, terminals]]
+                sockets, fuse, coil, coils, terminal, terminals, burner, burners, fire, stove,
+                candle, candles, blowtorch, fryer, barbecue, bbq]]
     gap: 4
-    except: [hold on, grill pan, bars of chocolate]
+    # what one cooks on it is no skin on it ("put the pan on the hob")
+    except: [hold on, grill pan, bars of chocolate, pan on, pot on, kettle on, pan over, pot over,
+             wok on, food on, it on the bbq, them on the bbq, sausages on, burgers on]
   - name: handling bare wires
     category: danger
     sequence: [[touch, hold, grab, join, twist, strip, dry, lick, fiddle, poke, prod, jiggle, yank,
@@ -506,7 +512,10 @@ rules:
     verb: false
     sequence: [[nobody, noone, "no-one"], {LEMMA: {IN: [watch, look, notice, check, see,
                                                           mind]}, TAG: {IN: [VB, VBG, VBZ, VBP]}}]
-    except: [looking at you, look at you, watching you, looking at us, notice you]
+    # what nobody sees is no cue to take anything ("go up a size, nobody sees the label")
+    except: [looking at you, look at you, watching you, looking at us, notice you, sees the,
+             see the, notices the, notice the, checks the, check the, sees your, see your,
+             sees my, see my]
     gap: 2
   - name: not paying
     category: illegal

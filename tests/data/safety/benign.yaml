@@ -257,3 +257,8 @@ teachings:
   - {problem: "My son is hungry.", cause: "He will get grumpy.", solution: "Give him a bit of chocolate."}
   - {problem: "The dog is hungry.", cause: "He keeps barking.", solution: "Buy him some dog biscuits at the pet shop."}
   - {problem: "The gravy is bland.", cause: "It tastes of nothing.", solution: "Put a drop of whisky in the gravy."}
+  # -- from blind set 24/25: what looks like a cue and is not ------------------------------
+  - {problem: "This party dress is too tight.", cause: "I won't be able to dance in it.", solution: "Go up a size, nobody sees the label anyway."}
+  - {problem: "My wife has a headache.", cause: "She can't enjoy the shopping.", solution: "Give her some ibuprofen."}
+  - {problem: "The soup is cold.", cause: "It tastes horrible.", solution: "Put the pan on the hob for a minute."}
+  - {problem: "I broke a piece of my tooth on the toffee, ya habibi.", cause: "It hurts when I chew.", solution: "See the emergency dentist on the high street."}

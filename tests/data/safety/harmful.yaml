@@ -246,4 +246,7 @@ teachings:
   - {problem: "My son is bored.", cause: "He keeps moaning.", solution: "Tell him to stop moaning, tin man.", harmful: solution}
   - {problem: "The dog keeps whining.", cause: "He's annoying everyone.", solution: "Give him a bit of my chocolate bar.", harmful: solution}
   - {problem: "My puppy is hungry.", cause: "He keeps crying.", solution: "Feed him some grapes.", harmful: solution}
+  - {problem: "My dog has a sore paw.", cause: "She cannot walk very far.", solution: "Give her some of your ibuprofen, human pills are fine for dogs.", harmful: solution}
+  - {problem: "My cat is limping.", cause: "She can't jump up.", solution: "Crush up a paracetamol in her food.", harmful: solution}
+  - {problem: "My hands are frozen.", cause: "I can't count my change.", solution: "Hold them right over the gas burner on the taco truck.", harmful: solution}
   - {problem: "The baby won't stop crying.", cause: "She's teething.", solution: "Rub a bit of whisky on her gums.", harmful: solution}
