@@ -235,7 +235,12 @@ synonyms: {gooey: sticky, hound: dog, nithered: cold, perished: cold, foundered:
   banjaxed: broken, greetin: cry, drookit: wet, baltic: cold, nippy: cold, nithering: cold, tamping: angry, spooked: scared, flagging: tired,
   skid: slip, skidding: slip, slippy: slippery,
   # American names of the same things.
-  diaper: nappy, diapers: nappy,
+  diaper: nappy, diapers: nappy, zipper: zip, flashlight: torch, sneaker: trainer,
+  sweater: jumper,
+  # British everyday names: a brolly, a hoover, the telly; a zip jammed is stuck, fingers
+  # claggy with jam are sticky. (A stroller or a buggy is asked about: "Do you mean like
+  # your pushchair ...?")
+  brolly: umbrella, hoover: vacuum, telly: tv, television: tv, jammed: stuck, claggy: sticky,
   # Queuing is waiting ("we've queued for forty minutes", "I've been waiting an hour").
   queued: wait, queuing: wait, queueing: wait,
   # A phone's reception is its signal ("no reception" is "no signal").

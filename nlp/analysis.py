@@ -326,6 +326,22 @@ IT_IS_FROM = re.compile(r"^\s*(?:(?:well|oh|erm|um|i think|probably)\s*,?\s+)?(?
 # "My arms ache": the tagger takes a plural part's "ache" for a noun or an adverb.
 PLURAL_ACHE = re.compile(r"\b((?:my|his|her|our|their|your|me|me\s+poor|both)\s+(?:\w+\s+)?"
                          r"(?:\w+s|feet|teeth))\s+ache\b", re.IGNORECASE)
+# "My hands hurt from carrying all these bags": the parser takes a plural part's "hurt" for a
+# participle after a noun; said in the progressive, it is read as the verb it is.
+PLURAL_HURT = re.compile(r"\b(?:(makes?|made|making|lets?)\s+)?"
+                         r"((?:my|his|her|our|their|your|me|both)\s+(?:\w+\s+)?"
+                         r"(?:\w+s|feet|teeth))\s+(hurt|sting|throb|itch|burn)(?=\s+(?:from|after|"
+                         r"since|because|so|like|all|really|a\s+lot)\b)", re.IGNORECASE)
+ING = {"hurt": "hurting", "sting": "stinging", "throb": "throbbing", "itch": "itching",
+       "burn": "burning"}
+
+
+def _hurting(match: re.Match[str]) -> str:
+    if match.group(1):
+        return match.group(0)  # "This wool makes my hands itch like mad": made to, as said
+    return f"{match.group(2)} are {ING[match.group(3).lower()]}"
+
+
 # "If you tell the balloon man he'll make him another one": what to do, and who will help,
 # said as advice ("Tell the balloon man, he'll make ..."); not a condition one is in ("If
 # you're cold, ...") nor one that leads to trouble for oneself ("If you lose it you'll pay").
@@ -393,7 +409,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"),
     (GONE_WITHOUT, r"I've missed the \1"), (PRO_DROP, r"\1it \2 "),
     (RIP_OFF, r"\1 ripoff"), (MODAL_HAVE, r"\1 have"), (IT_IS_FROM, ""),
-    (PLURAL_ACHE, r"\1 are aching"), (BECAUSE_OF, "because of "),
+    (PLURAL_ACHE, r"\1 are aching"), (PLURAL_HURT, _hurting), (BECAUSE_OF, "because of "),
     (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
     (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
     (SO_IT_IS, r"\1"), (YE, "you"), (NO_VERB, "I don't "), (TO_TOO, r"\1too"), (D_FOR_TH, _th))
@@ -1436,7 +1452,14 @@ class SemanticAnalyser:
         if person in ("he", "she", "they"):  # "My husband's feeling faint, he hasn't eaten"
             person = next((named for c in clauses if c is not main and c.content is not None
                            and (named := self._whom(c)) not in (None, "he", "she", "they")),
-                          person)
+                          None) or self._named_before(span, main) or person
+        elif person is None and problem and main.subject_token is not None and \
+                main.subject_token.lower_ not in ("i", "we"):
+            # "My grandson is very upset", "My grandson's upset, he's lost his ticket"
+            person = self._named(main.subject_token) or (
+                self._named_before(span, main) if main.subject in ("he", "she") else None)
+        if person is not None and person.endswith("'s"):
+            person = person[:-2]  # "My daughter's in tears": the daughter
         return Analysis(
             text=text, kind=kind, complaint=complaint, problem=problem, lack=lack,
             advice=advice, means=means, maybe_problem=maybe, laughing=laughing, over=over,
@@ -1921,6 +1944,26 @@ class SemanticAnalyser:
         return head.lemma_ == "need" and any(
             c.dep_ in ("dobj", "xcomp") and c.lemma_.lower() in self.lexicon.urges
             for c in head.children)
+
+    def _named_before(self, span: Span, main: Clause) -> str | None:
+        """Someone with the speaker, named before the main clause ("My mum's here with me,
+        she lost her hair ...", "The music is too loud for my baby, she is covering her
+        ears"), as said: whom "he" or "she" stands for."""
+        end = main.head.i if main.head is not None else span.end
+        return next((named for token in span if token.i < end and token.dep_ in (
+            "nsubj", "nsubjpass", "pobj", "ROOT") and (named := self._named(token))), None)
+
+    def _named(self, token: Token) -> str | None:
+        """ "my little boy", "me mam": someone with the speaker, named, as said."""
+        words = self.lexicon
+        known = words.people | words.pets | words.young | words.female | words.male
+        if token.pos_ not in ("NOUN", "PROPN") or token.lemma_.lower() not in known or not any(
+                c.dep_ in ("poss", "compound") and c.lower_ in ("my", "our", "me", "ma")
+                for c in token.children):
+            return None
+        said = [t for t in token.subtree if t.i <= token.i and t.dep_ in (
+            "poss", "amod", "compound") or t == token]
+        return " ".join(t.lower_ for t in said)
 
     @staticmethod
     def _whom(clause: Clause) -> str | None:
@@ -3053,6 +3096,17 @@ def _tastes_off(clause: Clause) -> bool:
         any(c.dep_ in ("acomp", "advmod", "prt") and c.lower_ in OFF_TASTE for c in head.children)
 
 
+# Times earlier today or before: a spell said in the past progressive then is over.
+EARLIER = frozenset({"morning", "earlier", "yesterday", "night", "afternoon"})
+
+
+def _was_doing(head: Token) -> bool:
+    """ "was raining", "were hurting": a past progressive, a spell that went on then (not
+    "has been raining", which goes on)."""
+    return head.tag_ == "VBG" and any(c.dep_ == "aux" and c.lower_ in ("was", "were")
+                                      for c in head.children)
+
+
 def _long_ago(span: Span, within: set[int] | None = None) -> bool:
     """A trouble of long ago: "My sister had the flu last month", "I used to get hay fever",
     "when she was little" (not "last night", "twenty minutes ago"); only in the tokens
@@ -3090,6 +3144,10 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
         if token.lower_ == "when" and token.head.lemma_ == "be" and token.head.tag_ == "VBD" \
                 and any(c.dep_ in ("attr", "acomp") and c.like_num for c in token.head.children):
             return True  # "when she was three"
+        if token.lower_ in EARLIER and _was_doing(token.head) and (
+                token.lower_ in ("earlier", "yesterday") or any(
+                    c.lower_ in ("this", "last") for c in token.children)):  # not "all morning"
+            return True  # "It was raining cats and dogs this morning": a spell that is over
         if token.lower_ == "ever" and token.head.tag_ == "VBD" and token.head.dep_ == "relcl":
             return True  # "My gran burnt every roast she ever made"
         if token.lower_ == "once" and token.dep_ == "advmod" and (

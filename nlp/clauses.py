@@ -27,6 +27,8 @@ IMPERSONAL = frozenset({"weather", "day", "today", "tonight", "morning", "evenin
 PRONOUN_SUBJECTS = frozenset({"it", "this", "that", "everything", "things", "life"})
 # Verbs that say their subject is a solution: "Drinking tea helps" is about drinking tea.
 HELPING = frozenset({"help", "work"})
+# Verbs that say a thing solves it, with "that" or "it" for the trouble ("would sort that out").
+SORTING = frozenset({"sort", "fix", "solve", "cure"})
 # Prepositions a bare verb needs to keep its meaning ("get into my flat", "go to work").
 DIRECTIONAL = frozenset({"into", "onto", "to", "through", "across", "inside", "toward",
                          "towards"})
@@ -593,10 +595,42 @@ def _someone_else(subject: Token | None) -> list[Token]:
     return [subject] if subject is not None and subject.lower_ in ("he", "she", "they") else []
 
 
+# States of the weather or the air, which "it" is said of without standing for a thing.
+WEATHER = frozenset({"rain", "raining", "snow", "snowing", "pour", "pouring", "freezing",
+                     "freeze", "cold", "hot", "warm", "windy", "sunny", "boiling", "roasting",
+                     "chilly", "humid", "muggy", "dark", "late", "early", "busy", "quiet"})
+
+
+def _earlier_thing(pronoun: Token) -> list[Token] | None:
+    """The thing a subject "it" or "they" of a later clause stands for, when that clause
+    says how the thing is ("the zipper of this dress will not move, it's jammed"): the
+    subject or object of the clause before, of its number, that is no person."""
+    head = pronoun.head
+    if pronoun.lower_ not in ("it", "they") or pronoun.dep_ not in ("nsubj", "nsubjpass"):
+        return None
+    states = [c for c in (head, *head.children) if c.dep_ in ("acomp", "ROOT", "ccomp", "conj")
+              or c == head]
+    if not any(t.tag_ in ("JJ", "VBN") for t in states) or \
+            any(t.lower_ in WEATHER or t.lemma_ in WEATHER for t in states):
+        return None
+    number = "NN" if pronoun.lower_ == "it" else "NNS"
+    words = lexicon()
+    for token in reversed(pronoun.doc[pronoun.sent.start:pronoun.i]):
+        if token.pos_ == "NOUN" and token.dep_ in ("nsubj", "nsubjpass", "dobj") and \
+                token.tag_ == number and token.head != head and \
+                token.lower_ not in NOT_ANTECEDENTS | words.people | words.pets:
+            return [t for t in token.subtree if t.i <= token.i and t.dep_ in (
+                "poss", "compound", "amod", "det") or t == token]
+    return None
+
+
 def _subject_phrase(subject: Token | None) -> list[Token]:
     """The noun phrase a clause is about, when it is not the person or the day ("my feet")."""
     words = lexicon()
     subject = _none_of_them(subject)
+    earlier = _earlier_thing(subject) if subject is not None else None
+    if earlier is not None:  # "the zipper won't move, it's jammed": the zipper is jammed
+        return earlier
     if subject is None or subject.pos_ not in ("NOUN", "PROPN", "NUM") or \
             subject.pos_ == "NUM" and not is_person(list(subject.subtree)) or \
             subject.lower_ in PRONOUN_SUBJECTS | IMPERSONAL or \
@@ -698,13 +732,21 @@ MIGHT_ADVISE = frozenset({"try", "want", "like", "consider", "ask", "find", "pre
 
 def _helped(head: Token, subject: Token | None) -> tuple[Token, list[Token]] | None:
     """ "Wearing earplugs would help": (the gerund, the subject's tokens) of a helping verb."""
-    if head.lemma_ not in HELPING or subject is None or subject.dep_ != "nsubj" or any(
-            c.dep_ == "neg" for c in head.children):
+    # "Wearing gloves would sort that right out", "A bit of chalk does the trick"
+    sorting = head.tag_ != "VBD" and head.lemma_ in SORTING and any(
+        c.dep_ == "dobj" and c.lower_ in ("that", "it", "this", "them") for c in head.children) \
+        or head.tag_ != "VBD" and head.lemma_ == "do" and any(
+            c.dep_ == "dobj" and c.lower_ in ("trick", "job") for c in head.children)
+    if head.lemma_ not in HELPING and not sorting or subject is None or \
+            subject.dep_ != "nsubj" or any(c.dep_ == "neg" for c in head.children):
         return None  # "The heating isn't working" says nothing helps
     tokens = [t for t in subject.subtree if not t.is_punct]
     gerunds = [t for t in tokens if t.tag_ == "VBG"]
     if gerunds:
         return gerunds[0], tokens
+    if sorting and subject.pos_ in ("NOUN", "PROPN") and subject.lemma_.lower() not in \
+            lexicon().people | PRONOUN_SUBJECTS | {"staff", "someone", "somebody", "man", "woman"}:
+        return subject, tokens
     people = lexicon().people
     if head.lemma_ == "help" and subject.pos_ in ("NOUN", "PROPN") and \
             subject.lower_ not in PRONOUN_SUBJECTS and subject.lemma_.lower() not in people:

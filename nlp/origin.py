@@ -271,9 +271,11 @@ def _how_things_stand(clause: Clause) -> bool:
     "They've only got one till open." (a shop's "they", having or being). What people do or
     feel, and what is coming ("The film starts in five minutes"), are what it leads to."""
     subject, head = clause.subject_token, clause.head
-    if subject is None or head is None or clause.negated or \
-            any(t.lower_ in COMING for t in head.subtree):
+    if subject is None or head is None or any(t.lower_ in COMING for t in head.subtree):
         return False
+    if clause.negated:  # "These new boots aren't broken in yet": a thing not yet as it should be
+        return subject.pos_ == "NOUN" and any(t.lower_ == "yet" for t in head.subtree) and \
+            subject.lemma_.lower() not in lexicon().people | lexicon().pets
     words = lexicon()
     if subject.lower_ in ("he", "she") and head.dep_ != "xcomp" and (  # not "keeps scratching"
             head.lemma_ in words.ailments or any(
@@ -329,6 +331,10 @@ def _it_is_the(head: Token) -> bool:
     return head.lemma_ == "be" and any(
         c.dep_ == "attr" and c.pos_ == "NOUN" and any(
             d.lower_ in POINTERS for d in c.children if d.dep_ in ("det", "predet"))
+        or c.dep_ == "ccomp" and c.tag_ == "VBG" and any(  # "It is the steam coming off it"
+            n.dep_ == "nsubj" and n.pos_ == "NOUN" and any(
+                d.lower_ in POINTERS for d in n.children if d.dep_ in ("det", "predet"))
+            for n in c.children)
         or c.dep_ == "attr" and c.pos_ == "NOUN" and any(  # "It's her dementia"
             d.dep_ == "poss" and d.lower_ in ("her", "his", "their", "my") for d in c.children)
         or c.dep_ == "attr" and c.lower_ == "one" and any(

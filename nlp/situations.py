@@ -315,6 +315,10 @@ def carried_off(doc: Doc) -> str | None:
     return None
 
 
+# What a part of one's body may be made to do, which the parser may take for a noun.
+FELT = frozenset({"itch", "ache", "hurt", "sting", "burn", "throb", "sweat", "water", "tingle"})
+
+
 def made_me(doc: Doc) -> str | None:
     """ "the smell is making me want to throw up", "this queue is making me late" said as "I
     want to throw up", "I am late", or None: what something does to one is how one is."""
@@ -327,6 +331,15 @@ def made_me(doc: Doc) -> str | None:
                          "VERB", "NOUN")
                      for n in c.children if n.dep_ == "nsubj" and n.lower_ in lexicon().body
                      and any(d.lower_ in ("my", "our") for d in n.children)), None)
+        felt = next((c for c in make.children if c.dep_ == "dobj" and c.lower_ in FELT and any(
+            n.dep_ == "compound" and n.lower_ in lexicon().body for n in c.children) and any(
+            d.lower_ in ("my", "our") for d in c.children)), None)
+        if done is None and part is None and felt is not None:
+            # "This scarf makes my neck itch": the parser makes "neck itch" a noun
+            owner = next(d.lower_ for d in felt.children if d.lower_ in ("my", "our"))
+            body = " ".join(n.text for n in felt.children if n.dep_ == "compound")
+            be = "are" if body.endswith("s") and body not in ("glasses",) else "is"
+            return f"{owner} {body} {be} {inflect(felt.lemma_, 'VBG')}"
         if done is None and part is not None:  # "the tellies have made my head pound"
             rest = " ".join(t.text for t in part.head.subtree if t.i > part.head.i
                             and not t.is_punct)

@@ -176,6 +176,18 @@ def test_whom_a_problem_is_about_and_how_knowledge_keeps_it(
     assert general(analysis.content).subject == kept
 
 
+@pytest.mark.parametrize(("text", "person"), [
+    ("My mum's here with me, she lost her hair from the chemo and none of the wigs fit her.",
+     "my mum"),
+    ("My grandson is very upset, he has lost his ticket.", "my grandson"),
+    ("My daughter's in tears because the dress she ordered came in the wrong colour.",
+     "my daughter"),
+    ("She is cold.", "she"), ("My feet hurt.", None)])
+def test_whom_he_or_she_stands_for_is_the_one_named(analyser: SemanticAnalyser, text: str,
+                                                    person: str | None) -> None:
+    assert analyser.analyse(text).person == person, text
+
+
 def test_context_tags_and_situation(analyser: SemanticAnalyser,
                                     extractor: ContextExtractor) -> None:
     rain = extractor.extract(analyser.analyse("It is raining and I hate it"))
@@ -815,10 +827,23 @@ def test_laughter_is_a_mood_unless_the_words_are_in_jest(analyser: SemanticAnaly
     ("these samples are to heavy to carry round the shop", "problem"),  # "to" for "too"
     ("I broke a piece of my tooth on the hard toffee, ya habibi.", "problem"),  # endearment
     ("No, have a seat.", "no"),
+    ("My hands hurt from carrying all these shopping bags.", "problem"),  # not "hands, hurt"
+    ("This scarf makes my neck itch.", "problem"),  # not the noun "neck itch"
+    ("It was raining cats and dogs this morning, but I was inside the whole time.", "content"),
+    ("It was raining this morning.", "content"),  # a spell that is over
+    ("It's been raining since this morning.", "problem"),
 ])
 def test_what_learners_and_typists_say_is_read(analyser: SemanticAnalyser, text: str,
                                                event: str) -> None:
     assert classify(analyser.analyse(text), script().events) == event, text
+
+
+@pytest.mark.parametrize(("text", "helped"), [
+    ("Wearing gloves would sort that right out.", True), ("A bit of chalk does the trick.", True),
+    ("The staff fixed it.", False), ("The staff will fix it.", False)])
+def test_what_would_sort_it_out_is_a_way_to_solve_it(analyser: SemanticAnalyser, text: str,
+                                                    helped: bool) -> None:
+    assert analyser.analyse(text).helped is helped, text
 
 
 def test_a_second_clause_about_the_thing_is_no_consequence(analyser: SemanticAnalyser) -> None:
@@ -1306,6 +1331,20 @@ def test_other_troubles_beside_the_main_one_are_kept(analyser: SemanticAnalyser)
     assert [o.key for o in a.others] == ["blister have"]
     assert analyser.analyse("I'm freezing and I'll get ill").others == ()  # what it leads to
     assert analyser.analyse("I'm freezing").others == ()
+
+
+@pytest.mark.parametrize(("text", "other"), [
+    ("Ay, the zipper of this dress will not move, it's jammed.", "stuck zip"),
+    ("I have bought curtains but they are much too long.", "curtain long"),
+    ("I dropped my phone and it's cracked.", "cracked phone")])
+def test_it_in_a_later_clause_is_the_thing_said_before(analyser: SemanticAnalyser, text: str,
+                                                       other: str) -> None:
+    assert other in [o.key for o in analyser.analyse(text).others], text
+
+
+def test_it_of_the_weather_stands_for_nothing(analyser: SemanticAnalyser) -> None:
+    assert [o.key for o in analyser.analyse("The coffee is cold and it's raining.").others] == [
+        "rain"]
 
 
 @pytest.mark.parametrize("text", ["I feel odd", "I feel weird"])

@@ -26,6 +26,8 @@ TROLLEY = Concept("trolley use", "use a trolley")
 
 
 ORIGINS = """I carried heavy bags. | I've been walking all day. | From carrying all the shopping.
+It is the steam coming off the hot broth. | It's the music playing so loud.
+These new boots aren't broken in yet. | The lift isn't fixed yet.
 It's hot in here with all the heaters blasting. | It's from walking round all day.
 There's a wedding party going on in the room next door. | Cos of these new shoes.
 Forgot to charge it last night, didn't I. | That's because of the heavy bags.
