@@ -41,7 +41,7 @@ from apprentice.nlp.concepts import (
 from apprentice.nlp.forgetting import LEFT_BEHIND, left_at, noticed, went_without
 from apprentice.nlp.idioms import IdiomReader
 from apprentice.nlp.inflection import concept as make_concept
-from apprentice.nlp.inflection import verb_lemma
+from apprentice.nlp.inflection import inflect, verb_lemma
 from apprentice.nlp.lexicon import lexicon, patterns
 from apprentice.nlp.meaning import DISPENSERS, SWALLOWING
 from apprentice.nlp.oneshot import (
@@ -384,6 +384,20 @@ def _th(match: re.Match[str]) -> str:
     return ("th" if d == "d" else "Th") + rest
 
 
+# "I'm after running out of wool", "This brolly's after turning itself inside out": the
+# Irish "after" perfect, said as "I have just run out", "it has just turned".
+AFTER_DOING = re.compile(r"\b(\w+)(?:'m|\s+am|'re|\s+are|'s|\s+is)\s+after\s+(\w+ing)\b",
+                         re.IGNORECASE)
+
+
+def _just_done(match: re.Match[str]) -> str:
+    lemma = verb_lemma(match.group(2).lower())
+    if lemma is None:
+        return match.group(0)
+    have = "have" if match.group(1).lower() in ("i", "we", "you", "they") else "has"
+    return f"{match.group(1)} {have} just {inflect(lemma, 'VBN')}"
+
+
 # "No have music book": a learner's "no" before a verb is "I don't" (not "No, have a seat").
 NO_VERB = re.compile(r"^\s*no\s+(?=(?:have|got|can|find|know|see|understand|like|work|want|"
                      r"speak)\b(?!\s+(?:a|an|some)\s+(?:seat|look|go|idea)\b))", re.IGNORECASE)
@@ -412,7 +426,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (PLURAL_ACHE, r"\1 are aching"), (PLURAL_HURT, _hurting), (BECAUSE_OF, "because of "),
     (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
     (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
-    (SO_IT_IS, r"\1"), (YE, "you"), (NO_VERB, "I don't "), (TO_TOO, r"\1too"), (D_FOR_TH, _th))
+    (SO_IT_IS, r"\1"), (YE, "you"), (AFTER_DOING, _just_done), (NO_VERB, "I don't "),
+    (TO_TOO, r"\1too"), (D_FOR_TH, _th))
 
 
 def _ended_up(match: re.Match[str]) -> str:

@@ -832,6 +832,8 @@ def test_laughter_is_a_mood_unless_the_words_are_in_jest(analyser: SemanticAnaly
     ("It was raining cats and dogs this morning, but I was inside the whole time.", "content"),
     ("It was raining this morning.", "content"),  # a spell that is over
     ("It's been raining since this morning.", "problem"),
+    ("I'm after running out of wool and I've only the one sleeve to go.", "problem"),  # Irish
+    ("This brolly's after turning itself inside out on me again in the wind.", "problem"),
 ])
 def test_what_learners_and_typists_say_is_read(analyser: SemanticAnalyser, text: str,
                                                event: str) -> None:
