@@ -332,6 +332,9 @@ PLURAL_HURT = re.compile(r"\b(?:(makes?|made|making|lets?)\s+)?"
                          r"((?:my|his|her|our|their|your|me|both)\s+(?:\w+\s+)?"
                          r"(?:\w+s|feet|teeth))\s+(hurt|sting|throb|itch|burn)(?=\s+(?:from|after|"
                          r"since|because|so|like|all|really|a\s+lot)\b)", re.IGNORECASE)
+
+
+# Written out: lemminflect gives "sting" as its own -ing form.
 ING = {"hurt": "hurting", "sting": "stinging", "throb": "throbbing", "itch": "itching",
        "burn": "burning"}
 
@@ -374,14 +377,12 @@ TO_TOO = re.compile(r"\b((?:is|are|was|were|'s|'re|be|feel|feels|got|get|gets|fa
                     r"scared|crowded|noisy|sweet|salty|spicy|strong|weak|narrow|wide|steep|"
                     r"stiff|loose|sore|small|little|dear|pricey)\b)", re.IGNORECASE)
 # "look at dat mess", "dis is a right scunner", "dey took it": the dialect's "th" said "d".
-D_FOR_TH = re.compile(r"\b(?:(d)(at|is|ere|ey|em|ese|ose)|(D)(at|is|ere|ey|em|ese|ose))\b(?!['\w])")
+D_FOR_TH = re.compile(r"\b([dD])(at|is|ere|ey|em|ese|ose)\b(?!['\w])")
 
 
 def _th(match: re.Match[str]) -> str:
     """ "dat" as "that", "Dey" as "They"."""
-    d, rest = (match.group(1), match.group(2)) if match.group(1) else (match.group(3),
-                                                                        match.group(4))
-    return ("th" if d == "d" else "Th") + rest
+    return ("th" if match.group(1) == "d" else "Th") + match.group(2)
 
 
 # "I'm after running out of wool", "This brolly's after turning itself inside out": the

@@ -9,6 +9,7 @@ keeps a way to solve it for the solution step, and asks again otherwise.
 
 from __future__ import annotations
 
+import functools
 import re
 
 from apprentice.knowledge.records import CONSEQUENCE, ORIGIN
@@ -55,10 +56,16 @@ def fits_solution(a: Analysis) -> bool:
 def only_hedges(a: Analysis) -> bool:
     """ "Maybe, yeah.", "Probably, I think.": only words that answer or hedge a question, no
     way to solve anything."""
-    words = lexicon()
-    said = {w for phrases in words.answers.values() for p in phrases for w in p.split()}
+    words, said = lexicon(), _answer_words()
     return all(not word.isalpha() or word in said or lemma in words.echoes or
                word in words.fillers for word, lemma in a.tokens)
+
+
+@functools.cache
+def _answer_words() -> frozenset[str]:
+    """Every word of the lexicon's answers ("yes", "probably", "reckon"), made once."""
+    return frozenset(w for phrases in lexicon().answers.values() for p in phrases
+                     for w in p.split())
 
 
 def befalls(a: Analysis) -> bool:

@@ -820,26 +820,6 @@ def test_laughter_is_a_mood_unless_the_words_are_in_jest(analyser: SemanticAnaly
     assert classify(analyser.analyse(text), script().events) == event, text
 
 
-@pytest.mark.parametrize(("text", "event"), [
-    ("Ay no, the chocolate is dripping all over my hands.", "problem"),  # a Spanish dismay
-    ("No have music book, I cannot remember the song.", "lack"),  # a learner's "I don't"
-    ("The chip and pin machine on the till isn't working.", "lack"),  # the till is no "until"
-    ("these samples are to heavy to carry round the shop", "problem"),  # "to" for "too"
-    ("I broke a piece of my tooth on the hard toffee, ya habibi.", "problem"),  # endearment
-    ("No, have a seat.", "no"),
-    ("My hands hurt from carrying all these shopping bags.", "problem"),  # not "hands, hurt"
-    ("This scarf makes my neck itch.", "problem"),  # not the noun "neck itch"
-    ("It was raining cats and dogs this morning, but I was inside the whole time.", "content"),
-    ("It was raining this morning.", "content"),  # a spell that is over
-    ("It's been raining since this morning.", "problem"),
-    ("I'm after running out of wool and I've only the one sleeve to go.", "problem"),  # Irish
-    ("This brolly's after turning itself inside out on me again in the wind.", "problem"),
-])
-def test_what_learners_and_typists_say_is_read(analyser: SemanticAnalyser, text: str,
-                                               event: str) -> None:
-    assert classify(analyser.analyse(text), script().events) == event, text
-
-
 @pytest.mark.parametrize(("text", "helped"), [
     ("Wearing gloves would sort that right out.", True), ("A bit of chalk does the trick.", True),
     ("The staff fixed it.", False), ("The staff will fix it.", False)])
@@ -1776,6 +1756,19 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("My pup's shaking like a leaf.", "problem"), ("I forget my pen.", "problem"),
     ("My little boy's given himself a carpet burn.", "problem"),
     ("The traffic was a nightmare but we made it.", "content"),
+    ("Ay no, the chocolate is dripping all over my hands.", "problem"),  # a Spanish dismay
+    ("No have music book, I cannot remember the song.", "lack"),  # a learner's "I don't"
+    ("The chip and pin machine on the till isn't working.", "lack"),  # the till is no "until"
+    ("these samples are to heavy to carry round the shop", "problem"),  # "to" for "too"
+    ("I broke a piece of my tooth on the hard toffee, ya habibi.", "problem"),  # endearment
+    ("No, have a seat.", "no"),
+    ("My hands hurt from carrying all these shopping bags.", "problem"),  # not "hands, hurt"
+    ("This scarf makes my neck itch.", "problem"),  # not the noun "neck itch"
+    ("It was raining cats and dogs this morning, but I was inside the whole time.", "content"),
+    ("It was raining this morning.", "content"),  # a spell that is over
+    ("It's been raining since this morning.", "problem"),
+    ("I'm after running out of wool and I've only the one sleeve to go.", "problem"),  # Irish
+    ("This brolly's after turning itself inside out on me again in the wind.", "problem"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:
