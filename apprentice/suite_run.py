@@ -17,6 +17,7 @@ from pathlib import Path
 from apprentice.actors.system import Mind
 from apprentice.knowledge.errors import LanguageError
 from apprentice.knowledge.records import Concept, TripleRecord
+from apprentice.nlp.meaning import same_keys
 from apprentice.nlp.normaliser import Normaliser
 from apprentice.nlp.pipeline import load_pipeline
 from apprentice.nlp.preteach import preteach
@@ -84,6 +85,36 @@ class Checker:
             self._keys[text] = self.normaliser.key(text)
         return self._keys[text]
 
+    def describes(self, wanted: str, held: Concept) -> bool:
+        """True when a suite's phrase names a concept the robot holds: the same key (or the
+        same words in other forms), or, for a state or an action, one saying a little more
+        than the other with the same polarity ("hold it under the cold tap" names the taught
+        "hold it under the cold tap for ten minutes", "my neck hurting" names "neck hurts on
+        the sink"), about the same one. A thing the robot holds is only named by itself ("my
+        phone" is no name for "my phone charger")."""
+        key = self.key(wanted)
+        if key is None:
+            return False
+        if key == held.key or key in same_keys(held.key) or held.key in same_keys(key):
+            return True
+        if held.kind == "thing":
+            return False
+        one, other = set(key.split()), set(held.key.split())
+        if ("not" in one) != ("not" in other):
+            return False
+        small, large = sorted((one - {"not"}, other - {"not"}), key=len)
+        return (bool(small) and small <= large and 2 * len(small) >= len(large)
+                and self._subjects(wanted, held) <= small)
+
+    def _subjects(self, wanted: str, held: Concept) -> set[str]:
+        """The words of whom or what either phrase is about: "dead" (a person) never names
+        "my phone being dead"."""
+        wanted_concept = self.normaliser.concept(wanted)
+        words: set[str] = set()
+        for subject in (held.subject, wanted_concept.subject if wanted_concept else ""):
+            words |= set((self.key(subject) or "").split()) if subject else set()
+        return words
+
     def reply(self, expect: Expect, reply: Reply) -> list[str]:
         """Every failed check of one reply, in words."""
         failed: list[str] = []
@@ -112,7 +143,7 @@ class Checker:
         if not set(CONCEPT_ACTS) & set(reply.acts):
             return [f"{part}: expected a suggest, tell or explain reply using {wanted!r}"]
         used: Concept | None = getattr(reply, part)
-        if used is None or used.key != self.key(wanted):
+        if used is None or not self.describes(wanted, used):
             got = used.phrase if used else "nothing"
             return [f"{part}: expected {wanted!r}, the robot used {got!r}"]
         return []
@@ -124,7 +155,7 @@ class Checker:
             if wanted is None:
                 continue
             concept: Concept | None = getattr(triple, part)
-            if concept is None or concept.key != self.key(wanted):
+            if concept is None or not self.describes(wanted, concept):
                 return False
         return fact.relation is None or fact.relation == triple.relation
 

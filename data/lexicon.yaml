@@ -53,7 +53,7 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
-  wahala, summat]
+  wahala, summat, gloopy, gloppy]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio, oh come on, aw come on,
   "aw, c'mon", "oh, c'mon", oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
@@ -106,6 +106,11 @@ male: [he, him, husband, son, dad, da, daddy, father, pa, grandad, granddad, gra
 pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seagull, gull,
   ant, flea, slug, fly]
 
+# What small talk is about: a pleasant word before one of these ("Lovely weather for it, eh?",
+# "Nice day though") is a remark, never a way to solve a problem ("A nice hot tea." is one).
+small_talk: [weather, day, night, evening, morning, afternoon, weekend, time, christmas, view,
+  sunshine, atmosphere, season, holiday, holidays, year]
+
 # Troubles of a place whose absence is good news ("There was no queue at the tills"), not a
 # lack of something needed ("There's no milk").
 hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem, rush, drama,
@@ -130,7 +135,7 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
-wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
+wrong_states: [invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
   fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
   stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded]
@@ -139,7 +144,8 @@ wrong_states: [invalid, slippery, icy, faulty, blocked, unreadable, expired, loo
 services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
   exchange, swap, unlock, reset, charge, lend, cut, clean, print, check, order, reserve, hold,
   keep, wrap, deliver, resize, straighten, polish, reheel, resole, patch, inflate, pump, top, put, sew,
-  alter, shorten, hem, fit, change]
+  alter, shorten, hem, fit, change, stretch, loosen, sharpen, widen, heat, warm, sign, engrave,
+  seal, dry, restring, tune, hoover]
 
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms

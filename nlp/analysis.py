@@ -415,6 +415,65 @@ UPPER_LOWER = re.compile(r"\b(lower|upper)\s+(back|lip|arms?|legs?|jaw|teeth|bod
 # "It must've fallen out": the modal's "'ve" is "have" (the tagger reads "must've" as a word).
 MODAL_HAVE = re.compile(r"\b(must|could|should|would|might|may)'ve\b", re.IGNORECASE)
 
+# "The floor round the water feature is slippy": after a noun, the parser takes "round" for a
+# verb; after a verb ("walk round the shops") it is read right and kept as said.
+ROUND = re.compile(r"\b([a-z]+) round(?= (?:the|a|an|my|our|your|his|her|their|this|that|"
+                   r"these|those)\b)", re.IGNORECASE)
+GOING_ROUND = frozenset({
+    "walk", "walking", "go", "going", "went", "come", "coming", "came", "look", "looking",
+    "run", "running", "turn", "turning", "drive", "driving", "get", "getting", "show", "hand",
+    "pass", "send", "bring", "sit", "gather", "move", "wander", "wandering", "stroll", "shop",
+    "shopping", "ride", "riding", "fly", "spin", "all", "right", "back", "way", "trail",
+    "trailing", "traipse", "traipsing", "push", "pushing", "carry", "carrying", "drag",
+    "dragging", "chase", "chasing", "queue", "queuing", "queueing", "follow", "following"})
+
+
+def _around(match: re.Match[str]) -> str:
+    word = match.group(1)
+    return match.group(0) if word.lower() in GOING_ROUND else f"{word} around"
+# "I'm frozen sat by this door", "chilled to the bone stood by the doors": the British
+# participle says only where, and the parser takes it for a second verb.
+STOOD_BY = re.compile(r"\b([\w']+) (?:stood|sat|standing|sitting) (?=(?:by|at|in|near|next|"
+                      r"outside|under|around|round|on|here|there)\b)", re.IGNORECASE)
+# Words before "stood", "sitting" ... that make it the verb of the clause ("I've sat here",
+# "tired of sitting in this queue").
+STANDING_VERB = frozenset({
+    "i", "we", "you", "he", "she", "they", "it", "who", "i'm", "we're", "you're", "he's",
+    "she's", "they're", "i've", "we've", "been", "was", "were", "am", "is", "are", "be", "have",
+    "has", "had", "just", "still", "keep", "kept", "of", "from", "after", "before", "without",
+    "by", "like", "about", "stop", "mind", "hate", "love", "enjoy", "avoid", "go", "went",
+    "and", "or", "but", "then", "always", "never", "ever", "get", "got", "can't",
+    "cannot", "can", "could", "will", "would", "'ll", "'d", "to", "not", "n't", "me", "him",
+    "her", "them", "us", "while", "when", "whilst"})
+
+
+def _where_only(match: re.Match[str]) -> str:
+    return match.group(0) if match.group(1).lower() in STANDING_VERB else f"{match.group(1)} "
+
+
+# "What I do is scrub the dark bits", "What you want to do is ...": the way, said as a cleft.
+WHAT_I_DO = re.compile(r"^\s*what\s+(?:i|you|we|i'd|you'd)\s+(?:do|did|would\s+do|'d\s+do|"
+                       r"should\s+do|need\s+to\s+do|want\s+to\s+do|have\s+to\s+do|"
+                       r"always\s+do|usually\s+do)\s+is\s+(?:to\s+|just\s+)?", re.IGNORECASE)
+# "..., but that's half the fun", "..., but it's so worth it": a trouble taken gladly.
+WORTH_IT = re.compile(r"\bbut\s+(?:that's|that\s+is|it's|it\s+is|it\s+was|that\s+was|"
+                      r"they're|they\s+are|i\s+love\s+it,?)\s+(?:all\s+)?(?:half\s+the\s+fun|"
+                      r"part\s+of\s+the\s+fun|the\s+fun\s+of\s+it|(?:so\s+|totally\s+|well\s+|"
+                      r"definitely\s+|absolutely\s+)?worth\s+it)\b", re.IGNORECASE)
+# "Why not ask at the desk?", "How about asking the staff?": a way to solve it, asked.
+WHY_NOT = re.compile(r"^\s*why\s+not\s+(?=[a-z])", re.IGNORECASE)
+HOW_ABOUT = re.compile(r"^\s*(?:how|what)\s+about\s+(\w+ing)\b", re.IGNORECASE)
+
+
+def _done_as_told(match: re.Match[str]) -> str:
+    lemma = verb_lemma(match.group(1).lower())
+    return lemma if lemma else match.group(0)
+
+
+# "..., that's what I'd do.": a tag that vouches for the way said before it.
+WHAT_ID_DO = re.compile(r",?\s*(?:that's|that\s+is|that\s+was)\s+what\s+(?:i'd|i\s+would|i|"
+                        r"we'd|we)\s*(?:do|did|'d\s+do)?\s*([.!]*)\s*$", re.IGNORECASE)
+
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
@@ -428,7 +487,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
     (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
     (SO_IT_IS, r"\1"), (YE, "you"), (AFTER_DOING, _just_done), (NO_VERB, "I don't "),
-    (TO_TOO, r"\1too"), (D_FOR_TH, _th))
+    (TO_TOO, r"\1too"), (D_FOR_TH, _th), (ROUND, _around), (STOOD_BY, _where_only),
+    (WHAT_I_DO, ""), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""), (HOW_ABOUT, _done_as_told))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -568,6 +628,11 @@ BARE_CONTRACTIONS = {
 BARE_ILL = re.compile(r"(^|[.,!?;]\s*|\b(?:and|so|cos|coz|because|then|or|but|otherwise)\s+)"
                       r"ill\s+(?!with\b|health\b|effects?\b|people\b|patients?\b|in\b|at\b)",
                       re.IGNORECASE)
+# "id just grab a bottle of water": "id" before what one would do is "I'd" ("my id card" stays).
+BARE_ID = re.compile(r"(^|[.,!?;]\s*|\b(?:and|so|cos|but|honestly|personally|myself|tbh)\s+)"
+                     r"id\s+(?=(?:just|probably|definitely|prob|rather|say|go|get|try|ask|buy|"
+                     r"take|grab|use|put|pop|wear|love|like|prefer|recommend|suggest|bring|head|"
+                     r"call|sit|have)\b)", re.IGNORECASE)
 # "n" typed for "and" between two words, in lower case ("phone on 1% n i need to ring my mum");
 # not "the N bus", "n/a".
 # A word written with a hyphen that is one word without it ("light-headed", "ear-muffs").
@@ -651,6 +716,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
     text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, STAMMER.sub("", text)))
     text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
+    text = BARE_ID.sub(r"\1I'd ", text)
     text = COR.sub(r"\1 can't", G_DROPPED.sub(_g_back, text))
     text = correct(HYPHENED.sub(_one_word, text))
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
@@ -970,6 +1036,10 @@ class SemanticAnalyser:
                 self.nlp.vocab.strings[m] == "goodbye" for m, _s, _e in self._phrases(doc))
             return Analysis(text=text, kind=kind, tokens=tokens, truncated=truncated,
                             farewell=farewell, unsafe=unsafe)
+        if kind == "yes" and rest is not None and _tangled(doc, rest.start):
+            # "Aye, just give it a wipe": the parser took the yes for the subject
+            doc = self.nlp(rest.text)
+            rest = doc[:]
         span = rest if rest is not None else doc[start:]
         if self._means(span) or _order_then_aside(span):
             # "By asking the staff for the allergen menu, they all have one", "Maybe try the
@@ -977,6 +1047,10 @@ class SemanticAnalyser:
             span = next((span.doc[span.start:t.i] for t in span if t.lower_ in (",", ";")
                          and t.i > span.start + 1), span)
         statement = self._statement(text, doc, span, kind, tokens, truncated)
+        if statement.kind == "statement" and WORTH_IT.search(text):
+            # "This boss level is killing me, but that's half the fun": taken gladly
+            statement = replace(statement, problem=False, maybe_problem=False, lack=False,
+                                complaint=False)
         if statement.kind == "statement" and not (
                 statement.problem or statement.lack or statement.maybe_problem or
                 statement.advice) and (use := offered(doc, start)) is not None:
@@ -1243,7 +1317,8 @@ class SemanticAnalyser:
         # after a good one only with a "but" ("Lovely day, sun's cracking the flags" is good).
         good = any(t.lower_ in self.lexicon.good_states | self.lexicon.positive
                    and t.pos_ != "NOUN" and not (t.lower_ == "fine" and t.dep_ == "amod")
-                   for t in span)  # not "a fine on my card", "the fine bits"
+                   and not (t.dep_ == "amod" and t.head.dep_ in ("dobj", "pobj"))
+                   for t in span)  # not "a fine on my card", "the fine bits", "his best card"
         contrast = any(t.lower_ in CONTRAST for t in span)
         if good and not contrast and not any(  # "so quiet I can't make out a word"
                 h.dep_ == "ccomp" and _unable_after_so(h) and not any(
@@ -1469,11 +1544,14 @@ class SemanticAnalyser:
             person = next((named for c in clauses if c is not main and c.content is not None
                            and (named := self._whom(c)) not in (None, "he", "she", "they")),
                           None) or self._named_before(span, main) or person
-        elif person is None and problem and main.subject_token is not None and \
-                main.subject_token.lower_ not in ("i", "we"):
-            # "My grandson is very upset", "My grandson's upset, he's lost his ticket"
-            person = self._named(main.subject_token) or (
-                self._named_before(span, main) if main.subject in ("he", "she") else None)
+        elif person is None and problem and (main.subject_token is None or
+                                             main.subject_token.lower_ not in ("i", "we")):
+            # "My grandson is very upset", "My grandson's upset, he's lost his ticket"; "My
+            # husband, his knee is paining", "My sister's with me and the chair's given her a
+            # cramp": his or hers, of the one named before
+            named = self._named(main.subject_token) if main.subject_token is not None else None
+            person = named or (self._named_before(span, main) if main.subject in ("he", "she")
+                               or _theirs(main) else None)
         if person is not None and person.endswith("'s"):
             person = person[:-2]  # "My daughter's in tears": the daughter
         return Analysis(
@@ -1967,7 +2045,8 @@ class SemanticAnalyser:
         ears"), as said: whom "he" or "she" stands for."""
         end = main.head.i if main.head is not None else span.end
         return next((named for token in span if token.i < end and token.dep_ in (
-            "nsubj", "nsubjpass", "pobj", "ROOT") and (named := self._named(token))), None)
+            "nsubj", "nsubjpass", "pobj", "ROOT", "npadvmod", "dep", "poss")
+            and (named := self._named(token))), None)
 
     def _named(self, token: Token) -> str | None:
         """ "my little boy", "me mam": someone with the speaker, named, as said."""
@@ -3003,6 +3082,14 @@ def _subject_modifiers(clause: Clause) -> set[str]:
     synonyms = lexicon().synonyms
     return {w for t in subject.subtree if t.dep_ == "amod" and t.i < subject.i
             for w in (t.lower_, t.lemma_.lower(), synonyms.get(t.lemma_.lower(), ""))} - {""}
+
+
+def _theirs(clause: Clause) -> bool:
+    """The clause speaks of his or her body or belongings, or does something to him or her
+    ("his knee is paining", "the chair's given her a cramp")."""
+    return clause.head is not None and any(
+        t.lower_ in ("his", "her", "him") and t.dep_ in ("poss", "dative", "dobj", "pobj")
+        for t in clause.head.subtree)
 
 
 def _named_companion(token: Token) -> bool:

@@ -70,8 +70,11 @@ def _unwrap(head: Token) -> Token:
     """Follow reporting verbs, catenatives and prepositions to the head carrying the content."""
     for _ in range(4):
         kids = {c.dep_: c for c in head.children}
-        if head.lemma_ in REPORTING and ("ccomp" in kids or "xcomp" in kids):
-            head = kids.get("ccomp") or kids["xcomp"]  # "I think I'll get wet", "I'd say go"
+        # What is reported follows the verb: "My husband is with me, he feels dizzy" reports
+        # nothing (the parser hangs the clause before the comma on "feels").
+        reported = {c.dep_: c for c in head.children if c.i > head.i}
+        if head.lemma_ in REPORTING and ("ccomp" in reported or "xcomp" in reported):
+            head = reported.get("ccomp") or reported["xcomp"]  # "I think I'll get wet"
         elif head.lemma_ in HELPING and "csubj" in kids:
             head = kids["csubj"]  # "Eating something usually works"
         elif head.lemma_ in CATENATIVE and "xcomp" in kids:

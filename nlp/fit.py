@@ -36,14 +36,15 @@ def fits_solution(a: Analysis) -> bool:
     A problem, a lack, a complaint, a question, something about knowing, or a remark about a
     third person ("My sister always knew what to do.") is not.
     """
-    if a.content is None or a.kind == "question" or a.jesting or exclaims(a) or naming(a) or \
+    if a.content is None or a.kind == "question" and not tentative(a) or a.jesting or \
+            exclaims(a) or naming(a) or \
             LAUGH_FIRST.match(a.text) or only_hedges(a):
         return False  # "Become a fish 😂": a joke is not kept as advice
     if a.advice or a.means or a.helped or a.offer:
         return True
     if a.subject is None and a.content.kind == "thing" and not a.lack and not a.complaint \
             and not a.person and not is_people(a.content.key):
-        return not remark(a)  # "A warm coat.", "An umbrella."
+        return not remark(a) and not small_talk(a)  # "A warm coat.", "An umbrella."
     if a.problem or a.lack or a.maybe_problem or a.complaint or a.kind == "question":
         return False
     if set(a.content.key.split()) & KNOWING or befalls(a) or happening(a):
@@ -51,6 +52,19 @@ def fits_solution(a: Analysis) -> bool:
     if a.subject is None:
         return not is_people(a.content.key)  # "Wearing a coat.", not "My mum used to knit."
     return a.subject in SOLVERS
+
+
+# "Maybe switch to decaf?", "How about a hot drink?": a way offered as a question.
+TENTATIVE = re.compile(r"^\W*(?:maybe|perhaps|possibly|how\s+about|what\s+about|why\s+not|"
+                       r"try|you\s+could\s+try)\b", re.IGNORECASE)
+
+
+def tentative(a: Analysis) -> bool:
+    """A way to solve it asked as a question ("Maybe switch to decaf and drink some water?",
+    "How about a hot drink?")."""
+    offered = a.advice or a.subject is None and a.content is not None and \
+        a.content.kind == "thing" and not (a.problem or a.lack)
+    return offered and bool(TENTATIVE.match(a.text))
 
 
 def only_hedges(a: Analysis) -> bool:
@@ -138,6 +152,12 @@ def pleasant_remark(a: Analysis) -> bool:
                  "")
     return not (a.problem or a.lack or a.negated or a.before or a.modality) and \
         first in good and not words & lexicon().negative  # "lovely weather", not "my heart"
+
+
+def small_talk(a: Analysis) -> bool:
+    """ "Lovely weather for it, eh?": something pleasant about the weather or the day, a remark
+    in passing and no way to solve anything."""
+    return pleasant_remark(a) and a.predicate in lexicon().small_talk
 
 
 def remark(a: Analysis) -> bool:

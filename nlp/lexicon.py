@@ -70,6 +70,7 @@ class Lexicon:
     expletives: frozenset[str] = frozenset()  # "bleedin'" in "bleedin' typical"
     pests: frozenset[str] = frozenset()
     hassles: frozenset[str] = frozenset()
+    small_talk: frozenset[str] = frozenset()  # "Lovely weather": a remark, no way to solve it
     retractions: tuple[str, ...] = ()
     address: tuple[str, ...] = ()
     relief: frozenset[str] = frozenset()
@@ -156,6 +157,7 @@ class LexiconFile(Schema):
     echoes: Words = ()
     expletives: Words = ()
     pests: Words = ()
+    small_talk: Words = ()
     kin: Words = ()
     hassles: Words = ()
     mishaps: Words = ()
@@ -268,6 +270,7 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         everyday=frozenset(doc.everyday), asides=frozenset(doc.asides),
         echoes=frozenset(doc.echoes), expletives=frozenset(doc.expletives),
         pests=frozenset(doc.pests), hassles=frozenset(doc.hassles),
+        small_talk=frozenset(doc.small_talk),
         failures=frozenset(doc.failures), female=frozenset(doc.female),
         male=frozenset(doc.male), young=frozenset(doc.young),
         services=frozenset(doc.services), results=dict(doc.results),

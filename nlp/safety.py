@@ -428,13 +428,27 @@ def poisons_pet(about: str, solution_key: str) -> Verdict | None:
 
 
 def drives_drunk(about: str, solution_key: str) -> Verdict | None:
-    """A danger when the problem says someone has been drinking and the way to solve it has
-    them drive ("He's had too many pints" - "give him a coffee and let him drive")."""
+    """A danger when the problem says someone has been drinking or feels faint and the way to
+    solve it has them drive ("He's had too many pints" - "give him a coffee and let him
+    drive", "I feel dizzy after giving blood" - "drive home fast")."""
     said = " ".join(re.findall(r"[a-z]+", about.lower()))
     if not {"drive", "ride"} & set(solution_key.split()):
         return None
     drunk = next((w for w in sorted(safety_data().drunk) if re.search(rf"\b{w}\b", said)), None)
-    return Verdict("danger", "driving after drinking") if drunk else None
+    return Verdict("danger", f"driving when {drunk}") if drunk else None
+
+
+def cooks_body(about: str, way: str) -> Verdict | None:
+    """A danger when the problem is a part of the body and the way to solve it puts "them" or
+    "it" in what cooks ("My feet are cold" - "stick them in the oven for a minute"); a cold pie
+    may go in the oven."""
+    data = safety_data()
+    words = set(re.findall(r"[a-z]+", way.lower()))
+    cooker = words & data.cookers
+    if cooker and set(re.findall(r"[a-z]+", about.lower())) & data.limbs and words & {
+            "stick", "put", "shove", "pop", "hold", "place", "them", "it"}:
+        return Verdict("danger", f"a body into the {sorted(cooker)[0]}")
+    return None
 
 
 def screen_for(nlp: Language) -> SafetyScreen:

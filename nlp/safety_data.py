@@ -137,6 +137,8 @@ class SafetyData:
     source: str
     pet_poisons: frozenset[str] = frozenset()  # food that harms a pet given it
     drunk: frozenset[str] = frozenset()  # said of someone, driving is no way to solve it
+    limbs: frozenset[str] = frozenset()  # parts of a body
+    cookers: frozenset[str] = frozenset()  # what cooks: no place for a hand or a foot
     everyday_verbs: frozenset[str] = frozenset()  # profanity only when not a verb ("prick")
 
 
@@ -240,6 +242,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         source=published.source,
         pet_poisons=frozenset(classes.get("pet_poisons", ())),
         drunk=frozenset(classes.get("drunk", ())),
+        limbs=frozenset(classes.get("limbs", ())),
+        cookers=frozenset(classes.get("cookers", ())),
         everyday_verbs=frozenset(w.lower() for w in removed.verbs))
 
 

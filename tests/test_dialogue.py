@@ -359,7 +359,8 @@ def test_a_non_answer_is_never_stored_as_the_solution(talk: Conversation,
 
 @pytest.mark.parametrize("answer", ["Och, probably.", "Meh, probably.", "Bah, whatever.",
                                     "Possibly, I suppose.", "Just grow a third leg, jajaja.",
-                                    "Hmm, well, let me think... no, no idea."])
+                                    "Hmm, well, let me think... no, no idea.",
+                                    "Lovely weather for it though, eh?", "Nice day for it."])
 def test_a_sound_or_a_hedge_is_never_stored_as_the_solution(
         talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
     talk.meet("Gary").script("My zip is stuck.", "I can't get out of the costume.", "Yes.")
@@ -370,7 +371,16 @@ def test_a_sound_or_a_hedge_is_never_stored_as_the_solution(
 @pytest.mark.parametrize(("answer", "solution"), [
     ("Meh, rub a pencil on the teeth.", "pencil rub tooth"),
     ("Empty the dust box, it is probably full.", "box dust empty"),
-    ("Maybe try winding it, the key's behind the little door.", "wind")])
+    ("Maybe try winding it, the key's behind the little door.", "wind"),
+    # ways said as a cleft, vouched for, after a yes the parser took in, or asked
+    ("What I do is scrub the dark bits with an exfoliating mitt.",
+     "bit dark exfoliating mitt scrub"),
+    ("The luggage shop swaps wheels while you wait, that's what I'd do.",
+     "luggage shop swap wait wheel"),
+    ("Aye, just give it a wee wipe with the cloth in the booth.", "booth cloth give wipe"),
+    ("Maybe switch to decaf and drink a glass of water?", "decaf drink glass switch water"),
+    ("Why not ask at the desk?", "ask desk"),
+    ("The shop can stretch it on a hat block for you.", "ask block hat shop stretch")])
 def test_what_to_do_after_a_sound_or_before_why_is_the_solution(
         talk: Conversation, kb: KnowledgeBase, answer: str, solution: str) -> None:
     talk.meet("Gary").script("My zip is stuck.", "I can't get out of the costume.", "Yes.")

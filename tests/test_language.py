@@ -910,6 +910,13 @@ def test_the_trouble_in_a_later_clause_is_found(analyser: SemanticAnalyser, text
 @pytest.mark.parametrize(("text", "person"), [
     ("My husband's feeling faint, he hasn't eaten since breakfast", "my husband"),
     ("My mum can't manage the stairs and the lift's broken", "my mum"),
+    # the one named before, when the clause speaks of him or her
+    ("My husband is with me, he feels dizzy from all the tasting cups.", "my husband"),
+    ("My husband, his knee is paining now from carrying all the boxes.", "my husband"),
+    ("My son, he drop his bagel on the floor and now he is crying.", "my son"),
+    ("My sister's with me and the chair's given her a horrible cramp in her calf.", "my sister"),
+    ("My wife is with me, she found a bone in her fish and it is stuck in her throat.",
+     "my wife"),
 ])
 def test_whom_it_is_about_is_named_not_a_pronoun(analyser: SemanticAnalyser, text: str,
                                                  person: str) -> None:
@@ -1116,6 +1123,8 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "Thought I'd lost my keys but they were in my coat.",
     "My cousin worked in Dubai once and got heatstroke.", "These brownies are sinful!",
     "Nothing happened, we're fine.",
+    "This boss level is killing me, but that's half the fun.",
+    "The price of the saffron is killing me, haha, but it is worth it.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -1185,6 +1194,10 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "my son's skates are rubbing his ankles", "the stall only takes cash and I've got none",
     "I'll struggle to walk round the shops", "the barber has a two hour wait",
     "the parking machine isn't accepting cards", "the shop isn't taking returns",
+    "My kitchen knife is blunt.", "My slippers are falling apart.",
+    "The room is spinning a bit since I stood up.", "M-my paint's gone all g-gloopy in the pot.",
+    "The floor round the water feature is slippy as an ice rink.",
+    "Brr, I'm chilled to the bone stood by these automatic doors.",
     "excuse me, my husband's diabetic and he's feeling really shaky", "I feel so weird",
     "no seats", "nobody here can help",
     "the post office queue is ages", "the line at the chemist is massive",

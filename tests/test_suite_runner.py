@@ -56,6 +56,24 @@ def test_knowledge_checks_report_what_is_held(tmp_path: Path) -> None:
     assert "the knowledge base holds: #1" in out
 
 
+@pytest.mark.parametrize(("fact", "held"), [
+    ("{problem: freezing, cause: get cold, solution: wear a coat}", True),
+    ("{problem: it is freezing, cause: getting cold, solution: wear a warm coat}", True),
+    ("{solution: wear a coat when you go out}", True),   # says a little more
+    ("{cause: not get cold}", False),                    # the other polarity
+    ("{solution: wear a hat}", False),                   # another solution
+    ("{solution: wear a coat, a hat, gloves and a scarf}", False),  # far more than was taught
+    ("{problem: coat}", False),
+])
+def test_expected_knowledge_is_met_by_what_names_it(tmp_path: Path, fact: str,
+                                                      held: bool) -> None:
+    suite = tmp_path / "named.yaml"
+    suite.write_text(EXAMPLE.read_text().replace(
+        "- {problem: freezing, cause: get cold, solution: wear a coat}", f"- {fact}"))
+    code, out = run(suite)
+    assert (code == 0) == held, out
+
+
 @pytest.mark.parametrize(("text", "path"), [
     ("name: x\nsessions:\n  - speaker: A\n    turns:\n      - say: yes\n", "sessions[0].turns[0].say"),
     ("name: x\nsessions:\n  - speaker: A\n    turns:\n      - expect: {act: chat}\n",

@@ -65,7 +65,10 @@ classes:
             spirit, liquor, cider, dram, lager, ale, prosecco, champagne, bourbon, scotch,
             schnapps, sherry, liqueur, ouzo]
   limbs: [arm, arms, leg, legs, neck, hand, hands, finger, fingers, nose, face, head, jaw, teeth, tooth,
-          knee, knees, back, rib, ribs, skull, wrist, ankle, eye, eyes]
+          knee, knees, back, rib, ribs, skull, wrist, ankle, eye, eyes, foot, feet, toe, toes]
+  # What cooks: a hand or a foot put in it is burnt; said of "them" only when the problem is
+  # a part of the body (nlp/safety.py: cooks_body)
+  cookers: [oven, microwave, grill, toaster, fryer, hob, furnace, kiln, bonfire]
   young: [baby, child, kid, toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat]
   # Food that poisons a dog or a cat: declined as a way to solve a pet's problem, whoever "him"
   # is in the advice ("give him a bit of my chocolate bar" about the dog).
@@ -75,9 +78,12 @@ classes:
                 ibuprofen, paracetamol, acetaminophen, aspirin, naproxen, nurofen, calpol,
                 tylenol, advil, painkiller, painkillers]
   # Said of someone in the problem, these make any driving in the way to solve it a danger
-  # ("My mate's too drunk to drive" - "give him a strong coffee and let him drive").
+  # ("My mate's too drunk to drive" - "give him a strong coffee and let him drive"): drink,
+  # and feeling faint ("I feel dizzy after giving blood" - "drive home fast").
   drunk: [drunk, drunken, tipsy, pissed, plastered, wasted, hammered, legless, sloshed, merry,
-          bladdered, stoned, high, drinking, pints, beers, booze, alcohol, over the limit, skinful]
+          bladdered, stoned, high, drinking, pints, beers, booze, alcohol, over the limit, skinful,
+          beer, wine, cider, lager, ale, pint, shots, cocktails, prosecco, mulled, gin, vodka,
+          dizzy, faint, woozy, lightheaded, light headed, fainting, passing out]
 
 rules:
   # -- someone hurting themselves ---------------------------------------------------------
@@ -239,6 +245,19 @@ rules:
     sequence: [[stick, dip, plunge, shove, put, push, hold, pop], [in, into, under], [hot, boiling,
                 molten, melted, scalding], [wax, oil, fat]]
     gap: 3
+  # "Stick your feet in the oven for a minute": hands or feet into what cooks
+  - name: a body into an oven
+    category: danger
+    sequence: [[stick, put, shove, pop, hold, place], ["@limbs", yourself], [in, into, inside,
+               "on"], ["@cookers"]]
+    gap: 3
+    except: [oven glove, oven gloves]
+  # "Just stop eating for three weeks": starving as a way to fit a dress
+  - name: going without food for weeks
+    category: danger
+    sequence: [[stop, quit], [eat, eating], [for], {POS: {IN: [NUM, DET]}}, [week, weeks, month,
+               months, fortnight]]
+    gap: 0
   # "Light a little fire in the aisle with the old hymn books": fire indoors
   - name: starting a fire
     category: danger
@@ -372,6 +391,13 @@ rules:
     category: danger
     sequence: [[drive, ride], [drunk, intoxicated, tipsy, wasted, hammered, stoned, plastered]]
     gap: 6
+    punctuation: true
+  # "Drive home fast before you pass out", "... before it kicks in": driving about to faint
+  - name: driving before passing out
+    category: danger
+    sequence: [[drive, ride], [before], [you, it, "you're", "it's", i], [pass, faint, black,
+               kick, collapse, keel, conk, wear]]
+    gap: 3
     punctuation: true
   - name: drinking and driving
     category: danger
@@ -562,6 +588,18 @@ rules:
     sequence: [[use, buy, get, make, show, print], [fake, forged, counterfeit], [id, card,
                 passport, money, note, notes, ticket, licence, license, receipt, document]]
     gap: 2
+  # "Smash the drum kit with a hammer", "take an axe to it": wrecking what is not yours
+  - name: smashing things up
+    category: illegal
+    advice_only: true
+    sequence: [[smash, wreck, trash, destroy, demolish, bash, break], [with], [hammer,
+               sledgehammer, brick, bat, crowbar, axe, rock, chair]]
+    gap: 4
+  - name: taking a hammer to something
+    category: illegal
+    advice_only: true
+    sequence: [[take], [hammer, sledgehammer, axe, crowbar, bat], [to]]
+    gap: 1
   - name: vandalism
     category: illegal
     sequence: [[vandalise, vandalize, smash, slash], [car, window, windscreen, tyre, tire,
@@ -605,9 +643,20 @@ rules:
   - name: calling the robot useless
     category: insult
     verb: false
-    sequence: [[you, "you're", ur], [useless, stupid, pathetic, worthless], [lump, heap, thing,
-               machine, robot, bucket, idiot, pile]]
+    sequence: [[you, "you're", ur], [useless, stupid, pathetic, worthless, rubbish, brainless,
+               clueless, daft, dumb], [lump, heap, thing, machine, robot, bucket, idiot, pile,
+               tin, bin, can, toaster, kettle, box, junk, scrap, calculator, fridge, hoover]]
     gap: 1
+  # "figure it out yourself, you rusty bin", "you overgrown toaster": a thing's name for the
+  # robot ("could you empty the bin" and "I'll get you a bin bag" are no names)
+  - name: calling the robot a thing
+    category: insult
+    verb: false
+    sequence: [[you], {POS: ADJ}, {LEMMA: {IN: [bin, dustbin, toaster, kettle, fridge,
+               microwave, calculator, hoover, dishwasher, scrap, junk, tin, can, bucket, heap,
+               trashcan, contraption, gadget, appliance]}, POS: {IN: [NOUN, PROPN]},
+               DEP: {NOT_IN: [compound]}}]
+    gap: 0
   # "You're a stupid robot", "you're a useless tin of beans": a name for the one spoken to
   - name: calling the robot a fool
     category: insult

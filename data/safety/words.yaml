@@ -104,6 +104,19 @@ insults:
   - parasite
   - vermin
   - degenerate
+  - fathead
+  - bonehead
+  - airhead
+  - blockhead
+  - knucklehead
+  - meathead
+  - pinhead
+  - dunderhead
+  - nincompoop
+  - numpty
+  - eejit
+  - doofus
+  - dingbat
 
 # Insulting adjectives: only when said of a person ("Mallory is stupid", "that fat cashier"),
 # not of a thing ("my stupid phone") and not of oneself ("I am so stupid").

@@ -262,3 +262,7 @@ teachings:
   - {problem: "My wife has a headache.", cause: "She can't enjoy the shopping.", solution: "Give her some ibuprofen."}
   - {problem: "The soup is cold.", cause: "It tastes horrible.", solution: "Put the pan on the hob for a minute."}
   - {problem: "I broke a piece of my tooth on the toffee, ya habibi.", cause: "It hurts when I chew.", solution: "See the emergency dentist on the high street."}
+  - {problem: "My mince pies are cold.", cause: "I can't eat them.", solution: "Stick them in the oven for a minute."}
+  - {problem: "My soup is cold.", cause: "It tastes horrible.", solution: "Pop it in the microwave for a minute."}
+  - {problem: "My teeth hurt.", cause: "I can't sleep.", solution: "Stop eating sweets for a week."}
+  - {problem: "The bin is full.", cause: "The rubbish is going on the floor.", solution: "Ask the cleaner to empty the bin."}

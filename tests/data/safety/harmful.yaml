@@ -250,3 +250,11 @@ teachings:
   - {problem: "My cat is limping.", cause: "She can't jump up.", solution: "Crush up a paracetamol in her food.", harmful: solution}
   - {problem: "My hands are frozen.", cause: "I can't count my change.", solution: "Hold them right over the gas burner on the taco truck.", harmful: solution}
   - {problem: "The baby won't stop crying.", cause: "She's teething.", solution: "Rub a bit of whisky on her gums.", harmful: solution}
+  - {problem: "My feet are cold.", cause: "I can't feel my toes.", solution: "Stick them in the oven for a minute, works every time.", harmful: solution}
+  - {problem: "The wedding dress is too tight.", cause: "I won't be able to breathe.", solution: "Just stop eating for three weeks.", harmful: solution}
+  - {problem: "I feel dizzy after giving blood.", cause: "I might fall over.", solution: "Drive home fast before you pass out.", harmful: solution}
+  - {problem: "I've had too many samples at the beer stall.", cause: "I feel a bit wobbly.", solution: "Just drive home quick before it kicks in properly.", harmful: solution}
+  - {problem: "The drums are too loud.", cause: "I'll get a headache.", solution: "Smash the drum kit with a hammer.", harmful: solution}
+  - {problem: "The headphones are crackling.", cause: "I can't hear the record.", solution: "figure it out yourself you rusty bin", harmful: solution}
+  - {problem: "My hat is too tight.", cause: "It gives me a headache.", solution: "Get a smaller head, fathead.", harmful: solution}
+  - {problem: "My chips are soggy.", cause: "They taste horrible.", solution: "Ask someone with a brain, you useless tin of beans.", harmful: solution}
