@@ -25,6 +25,15 @@ idioms:
     means: "how annoying"
     example: "For goodness sake!"
     plain: "How annoying!"
+  - says: "be so not chill|cool|okay|ok|fun|good|funny|right"
+    means: "{be} so annoying"
+    example: "Duuude, this is so not chill."
+    plain: "Duuude, this is so annoying."
+  - says: "this|it|that|everything be too much for I"
+    then: [PUNCT, END]
+    means: "this is annoying"
+    example: "Ay, this is too much for me."
+    plain: "Ay, this is annoying."
   - says: "a bit much"
     then: [PUNCT, END]
     means: "annoying"
@@ -770,6 +779,11 @@ idioms:
     means: "{be} crying"
     example: "My daughter's in floods."
     plain: "My daughter is crying."
+  - says: "be lose|losing it"
+    then: [PUNCT, END, CCONJ]
+    means: "{be} upset"
+    example: "The boys are losing it."
+    plain: "The boys are upset."
   - says: "be|keep fall|falling|come|coming apart"
     means: "{be} broken"
     example: "My slippers are falling apart."

@@ -21,7 +21,9 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
   i tell you, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
   so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed,
-  i'm just saying, i am just saying, just saying, i'm only saying, just sayin]
+  i'm just saying, i am just saying, just saying, i'm only saying, just sayin,
+  # Singlish, Malay and Filipino particles that only colour what is said ("so irritating lah")
+  lah, leh, lor, loh, mah, hor, sia, wor, po]
 
 # The words a yes may carry that only say the robot's own question again ("Is something bothering
 # you?", "Is it possible to solve this?") or hedge it: "Yes o, something is worrying me.", "Aye,
@@ -35,7 +37,9 @@ echoes: [be, have, something, thing, problem, bit, way, course, bother, worry, t
   # polite particles closing a Thai, Malay or Singaporean yes ("Yes krap.", "Can lah.")
   krap, khrap, kha, ka, na, lah, leh, loh,
   # how much, said after a yes ("Yes, a little.", "Sí, yes, a lot."), and a yes in Spanish
-  little, lot, much, sí, si, claro, bet, right, ma'am]
+  little, lot, much, sí, si, claro, bet, right, ma'am,
+  # Singlish "got": there is ("Yes lah, got.")
+  got]
 
 # Mild oaths said as intensifiers ("bleedin' typical", "flippin' 'eck"); the words also have
 # meanings of their own ("it won't stop bleeding"), so only a piece of complaint reads them so.
@@ -55,7 +59,9 @@ everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenne
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
   wahala, summat, gloopy, gloppy]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
-dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio, oh come on, aw come on,
+dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio,
+  dios mío, dios mio, "ay, dios mio", "ay, dios mío", madre mía, madre mia, duw, duw duw,
+  alamak, aduh, aduhai, oh come on, aw come on,
   "aw, c'mon", "oh, c'mon", oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
@@ -216,7 +222,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {gooey: sticky, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
+synonyms: {gooey: sticky, slick: slippery, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
@@ -293,7 +299,8 @@ answers:
     i'd say so, i would say so, should be, hopefully, reckon so, i reckon, maybe yes, perhaps yes, yes maybe, maybe so,
     perhaps so, happen so, go on, go on then, ar, arr, "maybe, yes", "maybe, yeah", "perhaps, yes",
     "possibly, yes", "probably, yeah", sí, si, claro, por supuesto, oui, ja, evet, haan, haan ji,
-    you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes"]
+    you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes",
+    i'd hope so, i would hope so, i should hope so, can lah]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]

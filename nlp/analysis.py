@@ -455,6 +455,18 @@ def _where_only(match: re.Match[str]) -> str:
 WHAT_I_DO = re.compile(r"^\s*what\s+(?:i|you|we|i'd|you'd)\s+(?:do|did|would\s+do|'d\s+do|"
                        r"should\s+do|need\s+to\s+do|want\s+to\s+do|have\s+to\s+do|"
                        r"always\s+do|usually\s+do)\s+is\s+(?:to\s+|just\s+)?", re.IGNORECASE)
+# Scots "nae" and "ower": "it'll nae go in", "nae cash", "ower big" are "not", "no", "too".
+NAE_VERB = re.compile(r"\b((?:'ll|will|can|could|would|should|do|does|did|is|'s|are|'re|am|'m|"
+                      r"was|were|have|has)\s+)nae\b", re.IGNORECASE)
+NAE = re.compile(r"\bnae\b(?=\s+[a-z])", re.IGNORECASE)
+OWER = re.compile(r"\bower\s+(?=(?:big|wee|small|heavy|hot|cold|long|short|far|much|many|dear|"
+                  r"tight|loud|busy|full|late|early)\b)", re.IGNORECASE)
+# "Pardon?", "Sorry?" before an answer: the question was not heard at first.
+REPEAT_ASKED = re.compile(r"^\W*(?:pardon(?:\s+me)?|sorry|what|eh|huh|come\s+again|you\s+what|"
+                          r"excuse\s+me)\W*$", re.IGNORECASE)
+# "Oh no, what a day, honest.": a word at the end that only vouches for what was said.
+HONEST_END = re.compile(r",\s*(?:honest|honestly|seriously|truly|i swear)\s*([.!?]*)\s*$",
+                        re.IGNORECASE)
 # "..., but that's half the fun", "..., but it's so worth it": a trouble taken gladly.
 WORTH_IT = re.compile(r"\bbut\s+(?:that's|that\s+is|it's|it\s+is|it\s+was|that\s+was|"
                       r"they're|they\s+are|i\s+love\s+it,?)\s+(?:all\s+)?(?:half\s+the\s+fun|"
@@ -488,7 +500,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
     (SO_IT_IS, r"\1"), (YE, "you"), (AFTER_DOING, _just_done), (NO_VERB, "I don't "),
     (TO_TOO, r"\1too"), (D_FOR_TH, _th), (ROUND, _around), (STOOD_BY, _where_only),
-    (WHAT_I_DO, ""), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""), (HOW_ABOUT, _done_as_told))
+    (WHAT_I_DO, ""), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""), (HOW_ABOUT, _done_as_told),
+    (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -910,6 +923,8 @@ class SemanticAnalyser:
                 re.match(r"(?i)(because|cos|coz|'cause)\b", rest):
             return None  # "Why do robots never get hot? Because they're so cool!": a riddle
         after = self._analyse(rest, lessons)
+        if REPEAT_ASKED.match(asked):
+            return replace(after, text=text)  # "Pardon? Oh, yes, there is.": heard it now
         named = after.person is not None and not re.match(
             r"(?i)(my|our|me|the|his|her|their|he|she|they)\b", after.person)
         if not (after.problem or after.lack or after.maybe_problem) or after.kind != "statement" \
@@ -934,7 +949,9 @@ class SemanticAnalyser:
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
         untagged = self._addressed_between.sub(",", untagged)  # "I'm bricking it, bruv, I've"
         hedge = self._hedge_after.search(untagged) if self._hedge_after else None
-        if hedge is not None and not ASKING_END.search(untagged[:hedge.start()]):
+        if hedge is not None and not ASKING_END.search(untagged[:hedge.start()]) and \
+                untagged[:hedge.start()].strip(" ,.!").lower() not in self.lexicon.fillers:
+            # "Oh, I should think so." stays: nothing but a filler is left before it
             untagged = untagged[:hedge.start()] + hedge.group(1)
         if self._asides is not None:  # "I'm dying to see it tbh"
             untagged = self._asides.sub("", untagged)
@@ -1400,7 +1417,9 @@ class SemanticAnalyser:
             return Analysis(text=text, kind=kind, complaint=True, tokens=tokens,
                             truncated=truncated)
         lack = main.negated and (main.modality in ("can", "could") or
-                                 main.predicate in self.lexicon.lacks) and not (
+                                 main.predicate in self.lexicon.lacks or
+                                 # "My knife does not cut anymore": a thing past its use
+                                 self._device(main) and _no_longer(span)) and not (
             main.modality is None and _not_till(main)) and not _declined(main, span) and not (
             main.predicate in ("have", "get") and main.modality is None and main.object in
             self._troubles | self.lexicon.discomfort)  # "I haven't had a cold all winter"
@@ -1587,6 +1606,8 @@ class SemanticAnalyser:
                      if said.startswith(f"{o} ")), said)
         if bare in ("no", "nooo") and not doc.text.rstrip().endswith("!"):
             return False  # "Oh, no." answers a question; "Oh no!" is dismay
+        if start >= len(doc) and self._covered(doc, ("yes",)):
+            return False  # "Oh, I should think so.": a yes, all padding to the parser
         rest = " ".join(t.lower_ for t in doc[start:] if not t.is_punct).replace(" 's", "'s")
         if said.removeprefix("oh ") in EXASPERATED and not doc.text.rstrip().endswith("?"):
             return True  # "Oh, honestly.": said of what is happening, not of anything said
@@ -3082,6 +3103,13 @@ def _subject_modifiers(clause: Clause) -> set[str]:
     synonyms = lexicon().synonyms
     return {w for t in subject.subtree if t.dep_ == "amod" and t.i < subject.i
             for w in (t.lower_, t.lemma_.lower(), synonyms.get(t.lemma_.lower(), ""))} - {""}
+
+
+def _no_longer(span: Span) -> bool:
+    """ "anymore", "any more" at the end, "no longer": what used to be so is not now."""
+    words = [t.lower_ for t in span if not t.is_punct]
+    return "anymore" in words or "longer" in words and "no" in words or any(
+        a == "any" and b == "more" for a, b in zip(words, words[1:], strict=False))
 
 
 def _theirs(clause: Clause) -> bool:

@@ -1782,6 +1782,17 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("It's been raining since this morning.", "problem"),
     ("I'm after running out of wool and I've only the one sleeve to go.", "problem"),  # Irish
     ("This brolly's after turning itself inside out on me again in the wind.", "problem"),
+    # particles, oaths of other tongues, a yes not heard at first, Scots, the young
+    ("Aiyo, so irritating lah.", "complaint"), ("Yes lah, got.", "yes"),
+    ("Ay, Dios mio, this is too much for me.", "complaint"),
+    ("Pardon? Oh, yes, yes there is.", "yes"), ("Oh, I should think so.", "yes"),
+    ("I'd hope so, yes.", "yes"), ("Duuude, this is so not chill.", "complaint"),
+    ("Oh no, what a day, honest.", "complaint"),
+    ("The card reader's nae workin and ah've nae cash on me at aa.", "lack"),
+    ("Ma tree's ower big for the motor, it'll nae go in the boot.", "lack"),
+    ("Excuse me, my knife does not cut anymore, it is not sharp at all.", "lack"),
+    ("I don't go there anymore.", "negated"),
+    ("Whoa, dude, the floor by the ice statues is slick as heck.", "problem"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:
