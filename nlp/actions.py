@@ -358,6 +358,11 @@ def _learn_cause(talk: Talk) -> Outcome:
     if cause.concept.key == problem.concept.key:
         return Outcome("circular")  # "It is freezing because it is freezing" explains nothing
     held = talk.slots.solution
+    if held is None and a.remedy is not None and a.remedy.key not in (
+            problem.concept.key, cause.concept.key):
+        # "I can't see a thing, so I wipe them with an anti-fog cloth": the way came with it
+        held = talk.part(a.remedy)
+        held.surface = a.remedy.phrase
     if held is not None and held.concept.key not in (problem.concept.key, cause.concept.key):
         return talk.commit(problem, cause, held, relation) or _origin_too(talk, held) or \
             Outcome("learned_all")

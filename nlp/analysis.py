@@ -150,6 +150,7 @@ class Analysis:
     detail: Concept | None = None
     advice: bool = False
     consequence: Concept | None = None  # "It's pouring and I'll get soaked": what it leads to
+    remedy: Concept | None = None  # "I can't see, so I wipe them with a cloth": what one did
     before: bool = False  # it happened before now: an origin, as a why-answer (nlp/origin.py)
     came_from: Concept | None = None  # "My feet hurt after all this walking": its own origin
     means: bool = False  # "By wearing a coat.": how, the shape of a solution
@@ -461,6 +462,15 @@ NAE_VERB = re.compile(r"\b((?:'ll|will|can|could|would|should|do|does|did|is|'s|
 NAE = re.compile(r"\bnae\b(?=\s+[a-z])", re.IGNORECASE)
 OWER = re.compile(r"\bower\s+(?=(?:big|wee|small|heavy|hot|cold|long|short|far|much|many|dear|"
                   r"tight|loud|busy|full|late|early)\b)", re.IGNORECASE)
+# "..., so I swapped it for a charged one", "..., so now I always eat first": what the speaker
+# did about it; not what befell them ("so I'm late", "so I can't", "so I had to walk").
+SO_I_DID = re.compile(
+    r"^(?P<cause>.*?\w)\s*,?\s+so\s+(?:now\s+)?(?:i|we)\s+(?:always\s+|just\s+|usually\s+|"
+    r"then\s+|now\s+)?(?!(?:can|could|couldn't|can't|cannot|won't|will|'ll|'m|am|was|were|have|"
+    r"had|'ve|'d|need|must|might|may|would|should|get|got|feel|felt|keep|kept|end|lose|lost|"
+    r"miss|missed|don't|didn't|do|did|never|think|thought|guess|reckon|know|knew|suppose|hope|"
+    r"wonder|look|looked|seem|seemed|nearly|almost|wanted|want|wish|had)\b)"
+    r"(?P<verb>[a-z]+)\b(?P<rest>[^.!?]*)[.!]*\s*$", re.IGNORECASE)
 # "Pardon?", "Sorry?" before an answer: the question was not heard at first.
 REPEAT_ASKED = re.compile(r"^\W*(?:pardon(?:\s+me)?|sorry|what|eh|huh|come\s+again|you\s+what|"
                           r"excuse\s+me)\W*$", re.IGNORECASE)
@@ -850,6 +860,8 @@ class SemanticAnalyser:
             rf"\s+(?:{'|'.join(BARE_ADDRESS)}))\s*([.!?]*)\s*$", re.IGNORECASE)
         # ... and between commas, in the middle ("I'm bricking it, bruv, I've got ...").
         self._addressed_between = re.compile(rf",\s*(?:{called})\s*,", re.IGNORECASE)
+        # ... and opening it before a comma ("Dude, the e-bike battery died").
+        self._addressed_first = re.compile(rf"^\s*(?:{called})\s*,\s*(?=\w)", re.IGNORECASE)
         # "me mam", "me dad": "me" for "my" before the name of someone close.
         kin = "|".join(re.escape(p) for p in sorted(
             self.lexicon.people | self.lexicon.body | self.lexicon.pets,
@@ -948,6 +960,7 @@ class SemanticAnalyser:
         untagged = GROAN.sub("", self._laughter.sub("", untag(text)))
         untagged = self._addressed.sub(r"\1", untagged)  # "This burger is sick bro"
         untagged = self._addressed_between.sub(",", untagged)  # "I'm bricking it, bruv, I've"
+        untagged = self._addressed_first.sub("", untagged)  # "Dude, the battery died"
         hedge = self._hedge_after.search(untagged) if self._hedge_after else None
         if hedge is not None and not ASKING_END.search(untagged[:hedge.start()]) and \
                 untagged[:hedge.start()].strip(" ,.!").lower() not in self.lexicon.fillers:
@@ -1074,6 +1087,9 @@ class SemanticAnalyser:
             # Said as what to do ("use the tweezers at the first aid point"), kept as the detail
             used = self._piece(use)
             statement = replace(statement, offer=True, detail=used.detail or used.content)
+        if lessons and statement.kind == "statement" and (
+                did := self._did_about_it(text)) is not None:
+            return replace(did, unsafe=unsafe, truncated=truncated)
         if lessons and statement.kind == "statement":
             lesson = read_lesson(doc, self._piece)
             if lesson is not None:
@@ -1082,6 +1098,21 @@ class SemanticAnalyser:
             if stated is not None:
                 return replace(self._piece(stated), text=text, unsafe=unsafe, truncated=truncated)
         return replace(statement, unsafe=unsafe)
+
+    def _did_about_it(self, text: str) -> Analysis | None:
+        """ "I can't see a thing, so I wipe them with an anti-fog cloth": what it leads to, and
+        what the speaker does about it, read as the cause with its remedy kept beside it; None
+        when what follows "so I" is what befell them ("so I'm late", "so I had to walk")."""
+        match = SO_I_DID.match(text)
+        if match is None or (verb := verb_lemma(match.group("verb").lower())) is None:
+            return None
+        cause = self._piece(match.group("cause"))
+        way = self._piece(f"{verb}{match.group('rest')}")
+        if cause.content is None or not (cause.problem or cause.lack or cause.kind ==
+                                         "statement") or way.content is None or not way.advice \
+                or way.problem or way.lack or way.unsafe is not None:
+            return None
+        return replace(cause, text=text, remedy=way.detail or way.content)
 
     def _piece(self, text: str) -> Analysis:
         """One clause of a lesson, read as an utterance of its own."""

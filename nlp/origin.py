@@ -110,6 +110,9 @@ def happened_before(clause: Clause) -> bool:
         return True
     if _will_follow(clause):
         return False  # "They're a present and they'll look a right mess": what it leads to
+    if clause.head is not None and any(c.lower_ in ("nearly", "almost") and c.dep_ == "advmod"
+                                       for c in clause.head.children):
+        return False  # "I nearly keeled over in the car park": what it all but led to
     if clause.head is not None and clause.head.lemma_ == "be" and any(
             c.dep_ == "prep" and c.lower_ == "for" for c in clause.head.children):
         return False  # "They were for my son's birthday": what it was for, a consequence

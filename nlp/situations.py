@@ -351,7 +351,9 @@ def made_me(doc: Doc) -> str | None:
         who = next(n for n in done.children if n.dep_ == "nsubj")
         rest = " ".join(t.text for t in done.subtree if t.i > who.i and not t.is_punct)
         subject = "I" if who.lower_ == "me" else "we"
-        be = ("am " if subject == "I" else "are ") if done.pos_ == "ADJ" else ""
+        # "made me late", "made me lightheaded" (the tagger may read it as a participle)
+        be = ("am " if subject == "I" else "are ") if done.pos_ == "ADJ" or done.tag_ in (
+            "VBN", "VBD") else ""
         return f"{subject} {be}{rest}"
     return None
 

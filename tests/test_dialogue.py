@@ -389,6 +389,32 @@ def test_what_to_do_after_a_sound_or_before_why_is_the_solution(
     assert triple.solution is not None and triple.solution.key == solution
 
 
+@pytest.mark.parametrize(("problem", "answer", "cause", "solution"), [
+    ("My glasses keep steaming up.", "I can't see a thing, so I wipe them with an anti-fog cloth.",
+     "not see the", "anti cloth fog wipe"),
+    ("My guitar won't stay in tune.", "It sounds awful when I play, so I put new strings on it.",
+     "awful", "new put string"),
+    ("The e-bike battery died.", "I'd have had to pedal the whole way back, so I swapped it for "
+     "a charged one at the dock.", "back pedal", "charged dock one swap"),
+])
+def test_why_and_what_one_did_about_it_teach_the_whole_triple(
+        talk: Conversation, kb: KnowledgeBase, problem: str, answer: str, cause: str,
+        solution: str) -> None:
+    talk.meet("Gwen").say(problem)
+    assert talk.say(answer).acts == ("learned",)
+    [triple] = kb.triples()
+    assert (triple.cause.key, triple.solution and triple.solution.key) == (cause, solution)
+
+
+@pytest.mark.parametrize("answer", ["I will miss my flight, so I'm stressed.",
+                                    "I can't call my wife, so I had to borrow a phone."])
+def test_what_befell_one_after_so_is_no_way_to_solve_it(
+        talk: Conversation, kb: KnowledgeBase, answer: str) -> None:
+    talk.meet("Gwen").say("My phone is dead.")
+    assert talk.say(answer).acts == ("ask_solvable",)
+    assert [t.solution for t in kb.triples()] == [None]
+
+
 def test_a_negative_cause_keeps_its_polarity(talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Ann").script("The train is late.", "I won't catch my flight.", "Yes.",
                             "Take a taxi.")

@@ -1793,6 +1793,7 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("Excuse me, my knife does not cut anymore, it is not sharp at all.", "lack"),
     ("I don't go there anymore.", "negated"),
     ("Whoa, dude, the floor by the ice statues is slick as heck.", "problem"),
+    ("Dude, the e-bike battery died halfway round the bay.", "problem"),  # not "Dude dying"
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:

@@ -53,6 +53,7 @@ It's made of cheap scratchy wool.
 It must've fallen out of my pocket when I got my keys out.
 It's an old machine that doesn't do contactless."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
+I nearly keeled over in the car park. | I almost fell down the stairs.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
 I can't carry my bags. | I got soaked. | My feet got wet. | I've got no umbrella.
 Then I'll be grumpy all day. | Because I have to walk home. | Because I'm cold.
