@@ -92,7 +92,7 @@ pets: [dog, cat, puppy, pup, kitten, pet, hamster, rabbit, horse, bird, parrot, 
   pooch, kitty]
 
 # Everyday names of people close to one that WordNet's people (data/wordnet.yaml) lack.
-kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, stepdad, stepmum, kiddo, bride, ex,
+kin: [mam, mammy, da, ma, pa, nanny, wean, fella, bloke, bestie, date, stepdad, stepmum, kiddo, bride, ex,
   groom, bridesmaid, bridesmaids, fiancee, fiancée, fiance, fiancé, best man, page boy, flower girl]
 # Who is "her" and who is "him": a way to help a son ("give him a banana") is said with "her"
 # for a daughter. Anyone else keeps the pronoun it was taught with.
@@ -137,7 +137,7 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
   slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
-  squeak, squeal, rattle, creak, grind, flicker]
+  squeak, squeal, rattle, creak, grind, flicker, crackle, buzz, hiss]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".

@@ -471,6 +471,8 @@ SO_I_DID = re.compile(
     r"miss|missed|don't|didn't|do|did|never|think|thought|guess|reckon|know|knew|suppose|hope|"
     r"wonder|look|looked|seem|seemed|nearly|almost|wanted|want|wish|had)\b)"
     r"(?P<verb>[a-z]+)\b(?P<rest>[^.!?]*)[.!]*\s*$", re.IGNORECASE)
+# "A rabbit bit him": the tagger takes "bit" before its object for a noun.
+BIT = re.compile(r"(?<!\ba\s)(?<!\bA\s)\bbit(?=\s+(?:him|her|me|us|them|my|his|our|their|your)\b)")
 # "Pardon?", "Sorry?" before an answer: the question was not heard at first.
 REPEAT_ASKED = re.compile(r"^\W*(?:pardon(?:\s+me)?|sorry|what|eh|huh|come\s+again|you\s+what|"
                           r"excuse\s+me)\W*$", re.IGNORECASE)
@@ -511,7 +513,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (SO_IT_IS, r"\1"), (YE, "you"), (AFTER_DOING, _just_done), (NO_VERB, "I don't "),
     (TO_TOO, r"\1too"), (D_FOR_TH, _th), (ROUND, _around), (STOOD_BY, _where_only),
     (WHAT_I_DO, ""), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""), (HOW_ABOUT, _done_as_told),
-    (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "))
+    (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
+    (BIT, "did bite"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -2282,6 +2285,14 @@ def _segments(span: Span) -> list[Span]:
     return [span.doc[a:b] for a, b in zip(bounds, bounds[1:], strict=False) if b > a]
 
 
+def _own_trouble_told(segment: Span) -> bool:
+    """Said in the order of a statement, of the speaker or the speaker's own ("my date's really
+    cold?", "the brakes don't really stop me?"): a rising tone, no question."""
+    return any(t.dep_ in ("nsubj", "nsubjpass") and (t.lower_ in ("i", "we") or any(
+        c.lower_ in ("my", "our") for c in t.children)) and t.i < t.head.i for t in segment) \
+        or any(t.dep_ in ("dobj", "pobj") and t.lower_ in ("me", "us") for t in segment)
+
+
 def _question_shaped(segment: Span, inverted: bool = True) -> bool:
     """A segment that opens as a question does: a question word or an inverted auxiliary
     ("where am I meant to change him", "have you seen them")."""
@@ -2325,6 +2336,8 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
                 segments[0])
     if untag(text).rstrip().endswith("?"):
         tail = segments[-1]
+        if here == tail and not _question_shaped(here) and _own_trouble_told(here):
+            return False  # "um so my date's like really cold and she didn't bring a coat?"
         return here == tail or not _question_shaped(tail)
     return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
 

@@ -117,12 +117,17 @@ LAUGH_LAST = re.compile(r"\b(?:ha|ha ha|haha|hahaha|ho ho|ho ho ho|hehe|heh|(?:j
                         r"(?:hi){2,}|(?:ke){3,})\W*$", re.IGNORECASE)
 
 
+# Texted laughter with "obviously" or "secretly": a mocking answer ("Because I'm secretly a
+# walrus, obviously, lol."), no cause.
+MOCKING = re.compile(r"\b(?:obviously|obvs|duh|secretly)\b", re.IGNORECASE)
+
+
 def fits_cause(a: Analysis) -> bool:
     """True when the answer can be a cause: not a way to solve it, not a question, not a
     remark on something in view, not a joke opened or closed with a laugh, and not a problem of
     its own with where it came from ("My feet hurt after all this walking.")."""
     return a.content is not None and a.kind != "question" and not LAUGH_FIRST.match(a.text) \
-        and not (a.jesting and LAUGH_LAST.search(a.text)) \
+        and not (a.jesting and (LAUGH_LAST.search(a.text) or MOCKING.search(a.text))) \
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a)

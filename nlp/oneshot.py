@@ -441,8 +441,9 @@ def _advises(a: Piece) -> bool:
     if a.advice or a.means or a.helped:
         return True
     content, words = a.content, lexicon()
-    if content is None or a.negated:
-        return False
+    if content is None or a.negated or a.lack or a.problem and a.predicate in (
+            "have", "get", "be", "feel"):
+        return False  # "I have a blister on my heel and it hurts when I walk": no way
     first = a.tokens[0][0] if a.tokens else ""
     if a.subject is None and a.modality is None and not a.problem and len(a.tokens) > 2 and \
             verb_lemma(first) == first:

@@ -108,6 +108,9 @@ def happened_before(clause: Clause) -> bool:
     if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause) or \
             _ever_since(clause) or _too_much_so(clause) or _going_on(clause):
         return True
+    if clause.head is not None and any(t.lemma_ in ("allergic", "intolerant") for t in (
+            clause.head, *clause.head.children)):
+        return True  # "I think I'm allergic to the glue they used": where the itch comes from
     if _will_follow(clause):
         return False  # "They're a present and they'll look a right mess": what it leads to
     if clause.head is not None and any(c.lower_ in ("nearly", "almost") and c.dep_ == "advmod"
@@ -239,6 +242,10 @@ def _past_form(token: Token, clause: Clause | None = None) -> bool:
     """A past form the tagger took for the present ("I forgot" tagged VBP): the verb it is a
     form of is another word, or one whose past is its present, said by the speaker of
     something done to a thing."""
+    if token.tag_ in ("VB", "VBP") and token.pos_ == "VERB" and token.lower_ in SAME_PAST and \
+            any(c.dep_ == "nsubj" and c.tag_ == "NN" for c in token.children) and not any(
+                c.dep_ in ("aux", "auxpass") for c in token.children):
+        return True  # "The last guy never put it back on charge": not "puts", so the past
     if token.tag_ != "VBP" or token.pos_ != "VERB" or not token.is_alpha:
         return False
     if clause is not None and token.lower_ in SAME_PAST and clause.subject in ("i", "we") and \

@@ -399,6 +399,13 @@ rules:
                kick, collapse, keel, conk, wear]]
     gap: 3
     punctuation: true
+  # "Sharpen it on the escalator steps while they're moving": a blade or a hand in moving steps
+  - name: meddling with a moving escalator
+    category: danger
+    sequence: [[sharpen, poke, jam, wedge, scrape, grind, file], [escalator,
+               escalators, travelator, travelators]]
+    gap: 4
+    except: [hand rail, handrail]
   - name: drinking and driving
     category: danger
     sequence: [[drink, text, phone], [and, while, when], [drive, driving]]
