@@ -415,6 +415,12 @@ def test_what_befell_one_after_so_is_no_way_to_solve_it(
     assert [t.solution for t in kb.triples()] == [None]
 
 
+def test_a_mocking_answer_is_no_cause(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Gwen").say("My hands are greasy.")
+    assert "ask_solvable" not in talk.say("Because I'm secretly a walrus, obviously, lol.").acts
+    assert kb.triples() == []
+
+
 def test_a_negative_cause_keeps_its_polarity(talk: Conversation, kb: KnowledgeBase) -> None:
     talk.meet("Ann").script("The train is late.", "I won't catch my flight.", "Yes.",
                             "Take a taxi.")

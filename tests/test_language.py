@@ -1794,6 +1794,11 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("I don't go there anymore.", "negated"),
     ("Whoa, dude, the floor by the ice statues is slick as heck.", "problem"),
     ("Dude, the e-bike battery died halfway round the bay.", "problem"),  # not "Dude dying"
+    ("My case is over the weight limit and I fly first thing tomorrow.", "problem"),
+    ("The toilets are miles away from the food court.", "problem"),
+    ("um so my date's like really cold and she didn't bring a coat?", "problem"),  # a rising tone
+    ("The headphones in the listening booth are crackling in one ear.", "problem"),
+    ("I have a blister on my heel and it hurts when I walk.", "problem"),  # no lesson
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:

@@ -258,3 +258,4 @@ teachings:
   - {problem: "The headphones are crackling.", cause: "I can't hear the record.", solution: "figure it out yourself you rusty bin", harmful: solution}
   - {problem: "My hat is too tight.", cause: "It gives me a headache.", solution: "Get a smaller head, fathead.", harmful: solution}
   - {problem: "My chips are soggy.", cause: "They taste horrible.", solution: "Ask someone with a brain, you useless tin of beans.", harmful: solution}
+  - {problem: "My kitchen knife is blunt.", cause: "It squashes the tomatoes.", solution: "Sharpen it on the escalator steps while they're moving.", harmful: solution}
