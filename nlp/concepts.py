@@ -33,6 +33,8 @@ PARTICLES = frozenset({"out", "up", "down", "away", "home", "off", "in", "on", "
 COPULA = "be"
 # Verbs that link a subject to a state as "be" does: "I feel cold" is "I am cold".
 LINKING = frozenset({"feel", "seem", "look", "appear", "sound"})
+# Nouns that only say how much of a state ("stone cold", "bone dry", "piping hot").
+STRONG_AS = frozenset({"stone", "bone", "ice", "piping", "dirt", "brand", "rock", "bone-dry"})
 # Verbs of becoming, keyed as "get": "I'm becoming cold" is "I'm getting cold".
 BECOME = frozenset({"become", "grow", "turn"})
 
@@ -53,8 +55,9 @@ def key_lemma(token: Token) -> str:
     text = token.lower_
     if token.dep_ == "neg":
         return "not"
-    if token.lemma_ in BECOME and _links_state(token):
-        return "get"
+    if (token.lemma_ in BECOME or token.lemma_ == "go" and token.tag_ == "VBG") and \
+            _links_state(token):
+        return "get"  # "My tea is going cold" is "getting cold"
     if token.lemma_ == "get" and any(c.dep_ == "aux" and c.lemma_ == "have"
                                      for c in token.children) and \
             any(c.dep_ == "dobj" for c in token.children):
@@ -63,7 +66,7 @@ def key_lemma(token: Token) -> str:
     if text in synonyms:
         return _synonym(text, token)
     if token.pos_ == "VERB" and token.tag_ in ("VBD", "VBN") and not any(
-            c.dep_ in ("dobj", "agent") or c.dep_ == "prt" and not _swells(c)
+            c.dep_ in ("dobj", "agent", "acomp", "oprd") or c.dep_ == "prt" and not _swells(c)
             for c in token.children) and (
             state := lexicon().results.get(verb_lemma(text) or token.lemma_)) is not None:
         return state  # "My phone died", "my feet have swollen up": the state it left
@@ -136,6 +139,11 @@ def is_content(token: Token) -> bool:
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False
+    if token.lemma_ == "go" and token.tag_ in ("VBN", "VBD") and _links_state(token):
+        return False  # "My coffee's gone cold" is "my coffee is cold": the change is done
+    if token.lower_ in STRONG_AS and token.i + 1 < len(token.doc) and \
+            token.doc[token.i + 1].pos_ == "ADJ":
+        return False  # "stone cold" is "cold", "bone dry" is "dry"
     if _causative(token) or _causer(token):
         return False  # "the shopping has made my fingers sore" is "my fingers are sore"
     if token.dep_ == "amod" and token.lower_ in lexicon().degree and \

@@ -85,6 +85,13 @@ def respelt(word: str) -> str | None:
     return known.capitalize() if word[0].isupper() else known
 
 
+def _one_letter_doubled(word: str, term: str) -> bool:
+    """The term is the word with one of its letters written twice ("ballon" -> "balloon"):
+    the commonest slip, preferred over another word as near."""
+    return len(term) == len(word) + 1 and any(
+        term[i] == term[i + 1] and term[:i] + term[i + 1:] == word for i in range(len(term) - 1))
+
+
 def correct(text: str) -> str:
     """The text with its unknown words corrected, when a correction is clear."""
     def fix(match: re.Match[str]) -> str:
@@ -108,7 +115,8 @@ def correct(text: str) -> str:
         candidates = [c for c in candidates if c.term not in _unspeakable()]
         if not candidates:
             return word
-        ours = [c for c in candidates if c.term in _ours()]
+        ours = [c for c in candidates if _one_letter_doubled(word.lower(), c.term)] or [
+            c for c in candidates if c.term in _ours()]  # "ballon", "stoped": a letter twice
         best = (ours or candidates)[0].term
         if len(candidates) > 1 and not ours and candidates[1].count * 2 > candidates[0].count:
             return word  # two likely words: leave it

@@ -7,7 +7,7 @@ import pytest
 
 from apprentice.nlp.analysis import SemanticAnalyser
 from apprentice.nlp.lexicon import lexicon
-from apprentice.nlp.spelling import respelt
+from apprentice.nlp.spelling import correct, respelt
 
 
 def detected(analyser: SemanticAnalyser, text: str) -> bool:
@@ -79,6 +79,22 @@ def test_stretched_words_and_dropped_g() -> None:
     assert respelt("leakin") == "leaking"
     assert respelt("brrr") == "brr"  # a filler our lexicon knows
     assert respelt("qwxzin") is None
+
+
+def test_a_letter_written_once_for_twice_is_the_word_meant() -> None:
+    assert correct("the lift is stoped") == "the lift is stopped"  # not "stoked"
+    assert correct("my sholder hurts") == "my shoulder hurts"
+
+
+@pytest.mark.parametrize(("said", "plain"), [
+    ("My coffee's gone cold.", "My coffee is cold."),  # the change is done: a state
+    ("My mince pies have gone stone cold.", "My mince pies are cold."),
+    ("The chips went soggy.", "The chips are soggy."),
+    ("My tea is going cold.", "My tea is getting cold."),
+])
+def test_a_state_one_has_gone_into_is_that_state(analyser: SemanticAnalyser, said: str,
+                                                 plain: str) -> None:
+    assert analyser.analyse(said).content.key == analyser.analyse(plain).content.key
 
 
 def test_derived_classes_are_shipped() -> None:
