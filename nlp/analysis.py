@@ -434,7 +434,8 @@ def _around(match: re.Match[str]) -> str:
     return match.group(0) if word.lower() in GOING_ROUND else f"{word} around"
 # "I'm frozen sat by this door", "chilled to the bone stood by the doors": the British
 # participle says only where, and the parser takes it for a second verb.
-STOOD_BY = re.compile(r"\b([\w']+) (?:stood|sat|standing|sitting) (?=(?:by|at|in|near|next|"
+STOOD_BY = re.compile(r"\b((?:i'm|i\s+am|we're|we\s+are|he's|she's|they're|you're)\b[^,.!?;]{0,40}?"
+                      r"\b([\w']+)) (?:stood|sat|standing|sitting) (?=(?:by|at|in|near|next|"
                       r"outside|under|around|round|on|here|there)\b)", re.IGNORECASE)
 # Words before "stood", "sitting" ... that make it the verb of the clause ("I've sat here",
 # "tired of sitting in this queue").
@@ -449,7 +450,7 @@ STANDING_VERB = frozenset({
 
 
 def _where_only(match: re.Match[str]) -> str:
-    return match.group(0) if match.group(1).lower() in STANDING_VERB else f"{match.group(1)} "
+    return match.group(0) if match.group(2).lower() in STANDING_VERB else f"{match.group(1)} "
 
 
 # "What I do is scrub the dark bits", "What you want to do is ...": the way, said as a cleft.
@@ -477,8 +478,7 @@ BIT = re.compile(r"(?<!\ba\s)(?<!\bA\s)\bbit(?=\s+(?:him|her|me|us|them|my|his|o
 REPEAT_ASKED = re.compile(r"^\W*(?:pardon(?:\s+me)?|sorry|what|eh|huh|come\s+again|you\s+what|"
                           r"excuse\s+me)\W*$", re.IGNORECASE)
 # "Oh no, what a day, honest.": a word at the end that only vouches for what was said.
-HONEST_END = re.compile(r",\s*(?:honest|honestly|seriously|truly|i swear)\s*([.!?]*)\s*$",
-                        re.IGNORECASE)
+HONEST_END = re.compile(r",\s*(?:honest|i swear)\s*([.!?]*)\s*$", re.IGNORECASE)
 # "..., but that's half the fun", "..., but it's so worth it": a trouble taken gladly.
 WORTH_IT = re.compile(r"\bbut\s+(?:that's|that\s+is|it's|it\s+is|it\s+was|that\s+was|"
                       r"they're|they\s+are|i\s+love\s+it,?)\s+(?:all\s+)?(?:half\s+the\s+fun|"
@@ -1453,7 +1453,10 @@ class SemanticAnalyser:
         lack = main.negated and (main.modality in ("can", "could") or
                                  main.predicate in self.lexicon.lacks or
                                  # "My knife does not cut anymore": a thing past its use
-                                 self._device(main) and _no_longer(span)) and not (
+                                 # ("My ankle doesn't hurt anymore" is good news)
+                                 self._device(main) and _no_longer(span) and
+                                 main.subject not in self.lexicon.body and
+                                 main.predicate not in self.lexicon.negative) and not (
             main.modality is None and _not_till(main)) and not _declined(main, span) and not (
             main.predicate in ("have", "get") and main.modality is None and main.object in
             self._troubles | self.lexicon.discomfort)  # "I haven't had a cold all winter"

@@ -1125,6 +1125,7 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "Nothing happened, we're fine.",
     "This boss level is killing me, but that's half the fun.",
     "The price of the saffron is killing me, haha, but it is worth it.",
+    "My ankle doesn't hurt anymore", "I smashed that interview, honestly.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)

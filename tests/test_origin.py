@@ -27,7 +27,7 @@ TROLLEY = Concept("trolley use", "use a trolley")
 
 ORIGINS = """I carried heavy bags. | I've been walking all day. | From carrying all the shopping.
 I think I'm allergic to the glue they used. | The last guy never put it back on charge.
-A rabbit bit him at the petting farm last summer.
+A rabbit bit him at the petting farm last summer. | the toddler sat on them in the car
 It is the steam coming off the hot broth. | It's the music playing so loud.
 These new boots aren't broken in yet. | The lift isn't fixed yet.
 It's hot in here with all the heaters blasting. | It's from walking round all day.
