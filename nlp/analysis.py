@@ -426,7 +426,8 @@ GOING_ROUND = frozenset({
     "pass", "send", "bring", "sit", "gather", "move", "wander", "wandering", "stroll", "shop",
     "shopping", "ride", "riding", "fly", "spin", "all", "right", "back", "way", "trail",
     "trailing", "traipse", "traipsing", "push", "pushing", "carry", "carrying", "drag",
-    "dragging", "chase", "chasing", "queue", "queuing", "queueing", "follow", "following"})
+    "dragging", "chase", "chasing", "queue", "queuing", "queueing", "follow", "following",
+    "been", "be", "is", "are", "was", "were", "got"})
 
 
 def _around(match: re.Match[str]) -> str:

@@ -139,8 +139,10 @@ def is_content(token: Token) -> bool:
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
         return False
-    if token.lemma_ == "go" and token.tag_ in ("VBN", "VBD") and _links_state(token):
-        return False  # "My coffee's gone cold" is "my coffee is cold": the change is done
+    if token.lemma_ == "go" and token.tag_ in ("VBN", "VBD") and _links_state(token) and not any(
+            c.dep_ in ("acomp", "oprd") and c.lower_ in lexicon().intensifiers
+            for c in token.children):
+        return False  # "My coffee's gone cold" is "my coffee is cold" ("gone dead" stays)
     if token.lower_ in STRONG_AS and token.i + 1 < len(token.doc) and \
             token.doc[token.i + 1].pos_ == "ADJ":
         return False  # "stone cold" is "cold", "bone dry" is "dry"
