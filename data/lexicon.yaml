@@ -2,7 +2,7 @@
 # Changing these changes how utterances are read: run `make test` (the dialogue suites) after.
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
-fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly,
+fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
   ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
@@ -57,11 +57,11 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
-  wahala, summat, gloopy, gloppy]
+  wahala, summat, gloopy, gloppy, yalla, drookit]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio,
   dios mío, dios mio, "ay, dios mio", "ay, dios mío", madre mía, madre mia, duw, duw duw,
-  alamak, aduh, aduhai, oh come on, aw come on,
+  alamak, aduh, aduhai, yalla, oh come on, aw come on,
   "aw, c'mon", "oh, c'mon", oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,

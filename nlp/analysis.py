@@ -475,6 +475,10 @@ SO_I_DID = re.compile(
     r"(?P<verb>[a-z]+)\b(?P<rest>[^.!?]*)[.!]*\s*$", re.IGNORECASE)
 # "A rabbit bit him": the tagger takes "bit" before its object for a noun.
 BIT = re.compile(r"(?<!\ba\s)(?<!\bA\s)\bbit(?=\s+(?:him|her|me|us|them|my|his|our|their|your)\b)")
+# Keys that name nothing: a trouble said with only these is a complaint to ask about.
+VAGUE = frozenset({"same", "thing", "stuff", "way", "lot", "much", "bit", "everything",
+                   "something", "this", "that", "it", "the", "one", "annoy", "bother", "bug",
+                   "irritate"})
 # "Pardon?", "Sorry?" before an answer: the question was not heard at first.
 REPEAT_ASKED = re.compile(r"^\W*(?:pardon(?:\s+me)?|sorry|what|eh|huh|come\s+again|you\s+what|"
                           r"excuse\s+me)\W*$", re.IGNORECASE)
@@ -913,6 +917,11 @@ class SemanticAnalyser:
                 _dying_of_laughter(analysis):  # "I'm dead lol", "I'm dead 💀 that video is ..."
             return replace(analysis, problem=False, maybe_problem=False, content=None,
                            laughing=False)
+        if (analysis.problem or analysis.lack) and analysis.content is not None and set(
+                analysis.content.key.split()) - {"not"} <= VAGUE and analysis.person is None:
+            # "'Tis always the same with me", "This thing annoys me": nothing named; what is it?
+            return replace(analysis, problem=False, lack=False, maybe_problem=False,
+                           complaint=True, content=None, detail=None, negated=False)
         if (analysis.problem or analysis.maybe_problem) and not analysis.lack and any(
                 ch in GLAD_EMOJI for ch in text):
             return replace(analysis, problem=False, maybe_problem=False, over=True)
@@ -3293,6 +3302,9 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
     for token in span:
         if within is not None and token.i not in within:
             continue
+        if token.lower_ in ("before", "earlier") and token.dep_ == "advmod" and \
+                token.head.lemma_ == "be" and token.head.tag_ == "VBD":
+            return True  # "the bouncy castle queue was huge before but then we got on"
         if token.lower_ == "last" and (token.head.lower_ in LONG_AGO or (
                 token.head.lower_ == "time" and not any(  # "last time", not "the last time"
                     c.dep_ == "det" for c in token.head.children))):

@@ -96,6 +96,11 @@ def _unwrap(head: Token) -> Token:
 TOWARDS = frozenset({"allergic", "scared", "afraid", "frightened", "terrified", "intolerant"})
 
 
+def _went_wrong(token: Token) -> bool:
+    words = lexicon()
+    return token.lower_ in words.wrong_states | words.bad_states | words.discomfort
+
+
 def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     """The tokens of the content phrase headed by `head`, in text order.
 
@@ -126,6 +131,9 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
             continue
         if head.lemma_ in ("go", "turn") and child.lemma_ in ("colour", "color"):
             chosen.extend(t for t in child.subtree if not t.is_punct)  # "gone a funny colour"
+            continue
+        if head.lemma_ == "go" and child.dep_ == "advmod" and _went_wrong(child):
+            chosen.append(child)  # "My spray tan has gone streaky" (tagged as an adverb)
             continue
         if head.pos_ == "NOUN" and _queued_for(child):
             chosen.extend(t for t in child.subtree if not t.is_punct)

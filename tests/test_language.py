@@ -1800,6 +1800,14 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("um so my date's like really cold and she didn't bring a coat?", "problem"),  # a rising tone
     ("The headphones in the listening booth are crackling in one ear.", "problem"),
     ("I have a blister on my heel and it hurts when I walk.", "problem"),  # no lesson
+    # openers that name nothing: asked about, never stored ("why being same is a problem")
+    ("Oof, this evening is not going well at all.", "complaint"),
+    ("Dear oh dear, 'tis always the same with me.", "complaint"),
+    ("Oh, this is not how I wanted to spend Christmas evening.", "complaint"),
+    ("Yalla, every time, every single time the same thing.", "complaint"),
+    ("Ah, such a pity, really. Such a pity.", "complaint"), ("This thing annoys me.", "complaint"),
+    ("No, no, no.", "no"), ("That's a fair price.", "content"),
+    ("the bouncy castle queue was huge before but then we got straight on", "content"),  # over
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:

@@ -92,6 +92,7 @@ def test_a_letter_written_once_for_twice_is_the_word_meant() -> None:
     ("The chips went soggy.", "The chips are soggy."),
     ("My tea is going cold.", "My tea is getting cold."),
     ("The battery in my hearing aid has gone dead.", "The battery in my hearing aid has gone."),
+    ("My spray tan has gone streaky.", "My spray tan is streaky."),  # tagged as an adverb
 ])
 def test_a_state_one_has_gone_into_is_that_state(analyser: SemanticAnalyser, said: str,
                                                  plain: str) -> None:
