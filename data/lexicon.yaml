@@ -3,6 +3,7 @@
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
+  hai ram, hey ram, "oh no, no, no", oh no no no,
   ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
@@ -300,7 +301,7 @@ answers:
     perhaps so, happen so, go on, go on then, ar, arr, "maybe, yes", "maybe, yeah", "perhaps, yes",
     "possibly, yes", "probably, yeah", sí, si, claro, por supuesto, oui, ja, evet, haan, haan ji,
     you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes",
-    i'd hope so, i would hope so, i should hope so, can lah]
+    i'd hope so, i would hope so, i should hope so, can lah, "can, can", can can]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]

@@ -1807,6 +1807,10 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("Yalla, every time, every single time the same thing.", "complaint"),
     ("Ah, such a pity, really. Such a pity.", "complaint"), ("This thing annoys me.", "complaint"),
     ("No, no, no.", "no"), ("That's a fair price.", "content"),
+    ("Oh no, no, no. Why always me?", "complaint"), ("Honestly, I could just cry.", "complaint"),
+    ("Hai Ram, what to do now.", "complaint"),
+    ("Well this is just brilliant, isn't it.", "complaint"),
+    ("Aw, man, what a night, brah.", "complaint"), ("Can, can.", "yes"),
     ("the bouncy castle queue was huge before but then we got straight on", "content"),  # over
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
