@@ -78,6 +78,7 @@ class Checker:
 
     normaliser: Normaliser
     _keys: dict[str, str | None] = field(default_factory=dict)
+    _subjects_of: dict[str, str] = field(default_factory=dict)
 
     def key(self, text: str) -> str | None:
         """The canonical key of an expected phrase (cached: suites repeat them)."""
@@ -109,9 +110,11 @@ class Checker:
     def _subjects(self, wanted: str, held: Concept) -> set[str]:
         """The words of whom or what either phrase is about: "dead" (a person) never names
         "my phone being dead"."""
-        wanted_concept = self.normaliser.concept(wanted)
+        if wanted not in self._subjects_of:  # cached: a suite's phrase meets many triples
+            concept = self.normaliser.concept(wanted)
+            self._subjects_of[wanted] = concept.subject if concept else ""
         words: set[str] = set()
-        for subject in (held.subject, wanted_concept.subject if wanted_concept else ""):
+        for subject in (held.subject, self._subjects_of[wanted]):
             words |= set((self.key(subject) or "").split()) if subject else set()
         return words
 

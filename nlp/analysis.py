@@ -433,6 +433,8 @@ GOING_ROUND = frozenset({
 def _around(match: re.Match[str]) -> str:
     word = match.group(1)
     return match.group(0) if word.lower() in GOING_ROUND else f"{word} around"
+
+
 # "I'm frozen sat by this door", "chilled to the bone stood by the doors": the British
 # participle says only where, and the parser takes it for a second verb.
 STOOD_BY = re.compile(r"\b((?:i'm|i\s+am|we're|we\s+are|he's|she's|they're|you're)\b[^,.!?;]{0,40}?"

@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from spacy.tokens import Token
 
 from apprentice.knowledge.records import Concept
-from apprentice.nlp.concepts import PARTICLES, concept_from, is_person
+from apprentice.nlp.concepts import PARTICLES, concept_from, is_person, state_as_adverb
 from apprentice.nlp.inflection import concept as make_concept
 from apprentice.nlp.lexicon import lexicon
 
@@ -96,11 +96,6 @@ def _unwrap(head: Token) -> Token:
 TOWARDS = frozenset({"allergic", "scared", "afraid", "frightened", "terrified", "intolerant"})
 
 
-def _went_wrong(token: Token) -> bool:
-    words = lexicon()
-    return token.lower_ in words.wrong_states | words.bad_states | words.discomfort
-
-
 def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
     """The tokens of the content phrase headed by `head`, in text order.
 
@@ -132,7 +127,7 @@ def _phrase_tokens(head: Token, full: bool = False) -> list[Token]:
         if head.lemma_ in ("go", "turn") and child.lemma_ in ("colour", "color"):
             chosen.extend(t for t in child.subtree if not t.is_punct)  # "gone a funny colour"
             continue
-        if head.lemma_ == "go" and child.dep_ == "advmod" and _went_wrong(child):
+        if state_as_adverb(child):
             chosen.append(child)  # "My spray tan has gone streaky" (tagged as an adverb)
             continue
         if head.pos_ == "NOUN" and _queued_for(child):

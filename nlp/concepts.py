@@ -34,7 +34,7 @@ COPULA = "be"
 # Verbs that link a subject to a state as "be" does: "I feel cold" is "I am cold".
 LINKING = frozenset({"feel", "seem", "look", "appear", "sound"})
 # Nouns that only say how much of a state ("stone cold", "bone dry", "piping hot").
-STRONG_AS = frozenset({"stone", "bone", "ice", "piping", "dirt", "brand", "rock", "bone-dry"})
+STRONG_AS = frozenset({"stone", "bone", "ice", "piping", "dirt", "brand", "rock"})
 # Verbs of becoming, keyed as "get": "I'm becoming cold" is "I'm getting cold".
 BECOME = frozenset({"become", "grow", "turn"})
 
@@ -136,7 +136,7 @@ def is_content(token: Token) -> bool:
             return False  # "swollen up" is "swollen"
         if token.pos_ == "ADV" and any(c.lower_ == "too" for c in token.children):
             return True  # "the plates go too fast": fast is the trouble
-        if _state_as_adverb(token):
+        if state_as_adverb(token):
             return True  # "gone streaky"
         return token.lower_ in PARTICLES and token.dep_ != "prep"  # "sit down", not "on"
     if token.lemma_.lower() == COPULA or (token.lemma_ in LINKING and _links_state(token)):
@@ -171,7 +171,7 @@ def _rates_ailment(token: Token) -> bool:
         token.lower_ in words.bad_states or token.lower_ in words.degree
 
 
-def _state_as_adverb(token: Token) -> bool:
+def state_as_adverb(token: Token) -> bool:
     """A state the tagger took for an adverb after "go" ("My spray tan has gone streaky")."""
     words = lexicon()
     return token.dep_ == "advmod" and token.head.lemma_ == "go" and \
@@ -180,7 +180,7 @@ def _state_as_adverb(token: Token) -> bool:
 
 def _links_state(token: Token) -> bool:
     """A verb with a state as its complement ("feel cold", "become tired")."""
-    return any(c.dep_ in ("acomp", "oprd") or _state_as_adverb(c) or (c.dep_ == "attr" and (
+    return any(c.dep_ in ("acomp", "oprd") or state_as_adverb(c) or (c.dep_ == "attr" and (
         c.pos_ == "ADJ" or c.lower_ in lexicon().discomfort or c.lower_ in lexicon().synonyms
         and c.tag_ == "NN" and token.lemma_ == "feel")) for c in token.children)  # "all woozy"
 
