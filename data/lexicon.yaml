@@ -4,7 +4,7 @@
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
   hai ram, hey ram, "oh no, no, no", oh no no no,
-  ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah,
+  ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah, eeh, ai, olá, ola,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
   anyway, hey robot, ok so, oops, whoops, uh oh, excuse me, dear me, blimey, crikey, oh god, omg, darn, drat,
   dang, oh crap, oh damn, sorry to bother you, listen, hopefully, sod it, oh sod it, screw it, bugger it,
@@ -22,7 +22,8 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
   i tell you, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
   so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed,
-  i'm just saying, i am just saying, just saying, i'm only saying, just sayin,
+  i'm just saying, i am just saying, just saying, i'm only saying, just sayin, i swear, i swear to god,
+  so she won't, so he won't, so it won't, so they won't, so she will, so he will, so it will,
   # Singlish, Malay and Filipino particles that only colour what is said ("so irritating lah")
   lah, leh, lor, loh, mah, hor, sia, wor, po]
 
@@ -75,7 +76,8 @@ dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mí
   what a nightmare, what a palaver, what a carry on, what a carry-on, aiee, aiyo, aiyah, aiya,
   that's just marvellous, that's just lovely, that's just wonderful, that's just fantastic,
   heck, flipping heck, flippin heck, flipping eck, flaming heck, blooming heck, bloomin heck,
-  bleeding hell, bleedin hell, hell's bells, mamma mia, ay caramba, aiyoh]
+  bleeding hell, bleedin hell, hell's bells, mamma mia, ay caramba, aiyoh,
+  que chatice, que saco, que pena, ai que chatice, vai de mine, doamne, eyvah, ya salam, trời ơi, troi oi]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
@@ -138,14 +140,16 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
   slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
-  squeak, squeal, rattle, creak, grind, flicker, crackle, buzz, hiss]
+  squeak, squeal, screech, whine, rattle, creak, grind, flicker, crackle, buzz, hiss, bust, melt,
+  flake, peel]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
 wrong_states: [invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
   fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
-  stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded]
+  stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded,
+  clogged, bunged, scratchy]
 # What a shop or its staff will do for one: "the optician will tighten the screws for free" is
 # said as a way to solve it ("ask the optician to tighten the screws for free").
 services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
@@ -190,14 +194,15 @@ address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweethe
   cariño, carino, querida, querido, chica, chico, bhai, bhaiya, didi, beta, jaan, yaar, abla, canım,
   canim, abi, kardeşim, brother, sister, auntie, aunty, uncle, cuz, cousin, sugar, darlin,
   hinny, flower, chuck, petal, treasure, angel, ya habibi, ya habibti, ya rabb, ya allah, ya akhi,
-  ya ukhti, ya hayati]
+  ya ukhti, ya hayati, walaal, bor, pá, aki]
 
 # Short acknowledgements that may come before thanks or a goodbye ("Good idea, thanks!").
 acknowledgements: [good idea, great idea, great, perfect, nice, cool, awesome, brilliant, wonderful, excellent,
   lovely, fine, alright, all right, good, right, oh, ah, okay, ok, got it, i see, will do, sounds good, noted,
   that's great, that is great, that's helpful, that is helpful, that helps, super, fantastic, splendid, thank god,
   sorry, sorry about that, never mind, no worries, brill, ace, wicked, mint, magic, cracking, smashing, lush,
-  sweet, sick, dope, amazing, grand, champion, belter, top stuff, class, legend, oh brill, ah brill]
+  sweet, sick, dope, amazing, grand, champion, belter, top stuff, class, legend, oh brill, ah brill,
+  handy, that's handy, dead handy, damn handy, damn handy that, very handy, right handy, useful, that's useful]
 
 # What takes back all that was just said, at the end of it ("Soak them in... no, actually,
 # forget it. Ignore me."): nothing of it is learned.
@@ -301,7 +306,9 @@ answers:
     perhaps so, happen so, go on, go on then, ar, arr, "maybe, yes", "maybe, yeah", "perhaps, yes",
     "possibly, yes", "probably, yeah", sí, si, claro, por supuesto, oui, ja, evet, haan, haan ji,
     you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes",
-    i'd hope so, i would hope so, i should hope so, can lah, "can, can", can can]
+    i'd hope so, i would hope so, i should hope so, can lah, "can, can", can can, sim, big time, yes big time,
+    yep big time, da yes, "da, yes", ndiyo, haa, evet evet, tak, так, that it is, "that it is, yes",
+    that it is yes, it is that, "it is that, yes"]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]
@@ -323,9 +330,13 @@ social:
     ur a legend, you're a legend, you are a legend, you're a lifesaver, you are a lifesaver, ur a star,
     you're the best, ur the best, you're a gem, cheers for that, thanks for that, ta for that,
     god bless, god bless you, bless you, your a star, your a legend, your the best, you're a diamond,
-    salamat, maraming salamat, grazie mille, vielen dank, spasibo, dank u, tusen takk, gracias amigo]
+    salamat, maraming salamat, grazie mille, vielen dank, spasibo, dank u, tusen takk, gracias amigo,
+    diolch, diolch yn fawr, oh diolch, thank yuh, tank yuh, tank you, thank yuh mi dear, tenks, teşekkürler, tesekkurler, cảm ơn, cam on, arigatou, webale, mahadsanid]
   greeting: [hello, hi, hey, hiya, good morning, good afternoon, good evening, greetings, howdy, hello there,
-    hi there, hey there, yo]
+    hi there, hey there, yo, merry christmas, happy christmas, merry xmas, happy xmas, happy holidays,
+    season's greetings, happy new year, happy boxing day, happy hanukkah, eid mubarak, happy diwali,
+    merry christmas to you, merry christmas to you too, happy christmas to you too, and a merry christmas to you,
+    same to you, same to you too, and to you, you too]
   goodbye: [bye, goodbye, good bye, bye bye, see you, see you later, see ya, good night, farewell, later,
     i'm off, i'm off now, i am off, i am off now, i'll be off, i'd better go, i must go, i should go, i'm going now,
     catch you later, ta-ra, toodle-oo, cheerio, see you around, bye for now,

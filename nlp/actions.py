@@ -326,9 +326,12 @@ def _another_thing(held: Part, a: Analysis) -> bool:
         "check", "check_suggest")
 def yes_explained(talk: Talk) -> Outcome:
     """ "Is that a problem for you?" answered with a yes and why ("Yes, she could fall and
-    hurt herself."); anything else without a yes ("My coat is new.") is `unrelated` and is
-    never stored."""
-    if talk.turn.analysis.answer != "yes":
+    hurt herself."), or with only what it may lead to ("It might hit someone."); anything else
+    without a yes ("My coat is new.") is `unrelated` and is never stored."""
+    a = talk.turn.analysis
+    ahead = a.modality in ("will", "would", "might", "could", "may") and a.kind == "statement" \
+        and a.content is not None and fits_cause(a)
+    if a.answer != "yes" and not ahead:
         return Outcome("unrelated")
     return _explained(talk)
 
@@ -350,7 +353,7 @@ def _learn_cause(talk: Talk) -> Outcome:
             return Outcome("not_a_cause")  # a remark ("Nice shoes in that window.") is asked again
         return _hold(talk)
     else:
-        cause, relation = talk.part(), cause_relation(a)
+        cause, relation = talk.part(), cause_relation(a, problem.shown)
     if cause.concept.key == problem.concept.key and a.consequence is not None and \
             a.consequence.key != problem.concept.key:
         # "I'm sweating buckets and I'll look a state": the problem again, then what it leads to

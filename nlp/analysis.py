@@ -58,6 +58,7 @@ from apprentice.nlp.situations import (
     PLACE_STATES,
     adverb_state,
     carried_off,
+    causative_have,
     dropped_subject,
     eased,
     given_me,
@@ -368,9 +369,17 @@ NO_MORE = re.compile(r"\b(no)\s+more\s+(?!than\b)(?=[a-z])", re.IGNORECASE)
 # "..., so it is.", "..., so ye can.": an Irish and Scots tag that only stresses what was said.
 SO_IT_IS = re.compile(r",\s*so\s+(?:it|i|ye|you|he|she|we|they)\s+(?:is|am|are|was|were|can|"
                       r"could|do|does|did|will|would|have|has)\s*([.!?]*)\s*$", re.IGNORECASE)
-# "Ye can get matches at the newsagent": "ye" before a verb is "you" (not "ye kinda": a yes).
-YE = re.compile(r"\bye(?=\s+(?:can|could|should|need|have|will|would|must|might|get|go|"
-                r"just|want|know)\b|'ll\b|'re\b|'d\b|'ve\b)", re.IGNORECASE)
+# "Ye can get matches at the newsagent", Black Country "Yow wanna wash them": "you" before a
+# verb (not "ye kinda": a yes).
+YE = re.compile(r"\b(?:ye|yow)(?=\s+(?:can|could|should|need|have|will|would|must|might|get|"
+                r"go|just|want|wanna|know)\b|'ll\b|'re\b|'d\b|'ve\b)", re.IGNORECASE)
+# Homophones of speech-to-text and quick typing: "I cant where this jumper" is "wear" (after a
+# modal or a negation, before what is worn), "i dont no how to scan" is "know".
+WHERE_WEAR = re.compile(r"\b((?:can'?t|cannot|can|could|couldn'?t|will|won'?t|would|wouldn'?t|"
+                        r"should|gonna|wanna|i'?ll|not|never)\s+)where\b(?=\s+(?:a|an|the|this|"
+                        r"that|these|those|my|your|it|them|one)\b)", re.IGNORECASE)
+NO_KNOW = re.compile(r"\b(don'?t|didn'?t|doesn'?t)\s+no\b(?=\s+(?:how|what|where|when|why|which|"
+                     r"who|if|whether|anything|anyone|any)\b)", re.IGNORECASE)
 # "these samples are to heavy to carry": "to" before a word of how much is "too".
 TO_TOO = re.compile(r"\b((?:is|are|was|were|'s|'re|be|feel|feels|got|get|gets|far|way|it)\s+)to"
                     r"(?=\s+(?:heavy|big|small|hot|cold|loud|tight|long|short|expensive|busy|full|"
@@ -480,7 +489,7 @@ BIT = re.compile(r"(?<!\ba\s)(?<!\bA\s)\bbit(?=\s+(?:him|her|me|us|them|my|his|o
 # Keys that name nothing: a trouble said with only these is a complaint to ask about.
 VAGUE = frozenset({"same", "thing", "stuff", "way", "lot", "much", "bit", "everything",
                    "something", "this", "that", "it", "the", "one", "annoy", "bother", "bug",
-                   "irritate"})
+                   "irritate", "time", "every", "single", "plenty", "loads", "lots", "right"})
 # "Pardon?", "Sorry?" before an answer: the question was not heard at first.
 REPEAT_ASKED = re.compile(r"^\W*(?:pardon(?:\s+me)?|sorry|what|eh|huh|come\s+again|you\s+what|"
                           r"excuse\s+me)\W*$", re.IGNORECASE)
@@ -518,7 +527,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (IF_YOU_DO, r"\1, \2\3"), (SAID_FIRST, r"\2 \3 \1\4"),
     (HELP_IF_YOU, r"\2, \1\3"), (NO_MORE, r"\1 "),
     (SO_IT_IS, r"\1"), (YE, "you"), (AFTER_DOING, _just_done), (NO_VERB, "I don't "),
-    (TO_TOO, r"\1too"), (D_FOR_TH, _th), (ROUND, _around), (STOOD_BY, _where_only),
+    (TO_TOO, r"\1too"), (WHERE_WEAR, r"\1wear"), (NO_KNOW, r"\1 know"), (D_FOR_TH, _th),
+    (ROUND, _around), (STOOD_BY, _where_only),
     (WHAT_I_DO, ""), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""), (HOW_ABOUT, _done_as_told),
     (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
     (BIT, "did bite"))
@@ -919,8 +929,8 @@ class SemanticAnalyser:
                 _dying_of_laughter(analysis):  # "I'm dead lol", "I'm dead 💀 that video is ..."
             return replace(analysis, problem=False, maybe_problem=False, content=None,
                            laughing=False)
-        if (analysis.problem or analysis.lack) and analysis.content is not None and set(
-                analysis.content.key.split()) - {"not"} <= VAGUE and analysis.person is None:
+        if (analysis.problem or analysis.lack) and analysis.person is None and \
+                self._names_nothing(analysis):
             # "'Tis always the same with me", "This thing annoys me": nothing named; what is it?
             return replace(analysis, problem=False, lack=False, maybe_problem=False,
                            complaint=True, content=None, detail=None, negated=False)
@@ -939,6 +949,21 @@ class SemanticAnalyser:
                     or analysis.advice):
                 return replace(analysis, maybe_problem=True)  # "The cinema's sold out 😭"
         return analysis
+
+    def _names_nothing(self, analysis: Analysis) -> bool:
+        """The trouble read names nothing: only vague words ("the same thing"), only a
+        complaint ("this is so annoying"), or an order to someone else beside a complaint
+        ("Jake, put that down. Oh for goodness' sake, this is a nightmare.")."""
+        if analysis.content is None:
+            return False
+        words = set(analysis.content.key.split())
+        if words - {"not"} <= VAGUE:
+            return True
+        if words <= self.lexicon.complaint_words and analysis.predicate in (None, "be") and \
+                analysis.subject in (None, "it", "this", "that"):
+            return True  # not "I feel awful"
+        return analysis.complaint and not analysis.lack and analysis.subject is None and \
+            analysis.surface.lower().split()[:1] == [analysis.predicate]
 
     def _after_question(self, text: str, lessons: bool) -> Analysis | None:
         """A question, then the trouble behind it ("Which way is the lift? My mum can't manage
@@ -1023,6 +1048,7 @@ class SemanticAnalyser:
             doc = self.nlp(made)
         if (gone_off := carried_off(doc)) is not None:  # "My son's balloon floated away"
             doc = self.nlp(gone_off)
+        unclosed = doc
         if lessons and (closed := comma_after_condition(doc)) is not None:
             doc = self.nlp(closed)  # "When the machine only takes coins you can't pay, so ..."
         if lessons and (anyone := advice_for_anyone(doc)) is not None:
@@ -1042,7 +1068,7 @@ class SemanticAnalyser:
             # "Meh, rub a pencil on the teeth": a sound the parser took into the sentence
             doc = self.nlp(doc[start:].text)
             tokens, start = tuple((t.lower_, t.lemma_.lower()) for t in doc), 0
-        if (verb := misread_imperative(doc, start)) is not None:
+        if (verb := misread_imperative(doc, start) or causative_have(doc, start)) is not None:
             doc = self.nlp(verb)  # "Pop into the shoe shop and get ...": "Pop" is a verb
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         retag_imperative(doc, start)  # "Order from the tablet on the table"
@@ -1059,6 +1085,8 @@ class SemanticAnalyser:
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
         kind, rest = self._fixed_phrase(doc, start)
+        if kind == "yes" and rest is not None and _only_degree(rest):
+            rest = None  # "Yes, man, plenty.", "Aye, dead right.", "Yeah, bit of one.": a yes
         if kind == "help" and rest is not None and any(
                 t.pos_ in ("NOUN", "PROPN", "VERB", "ADJ") for t in rest):
             kind = None  # "Help, my kid's stuck in the ball pit.": the trouble is what counts
@@ -1106,7 +1134,8 @@ class SemanticAnalyser:
                 did := self._did_about_it(text)) is not None:
             return replace(did, unsafe=unsafe, truncated=truncated)
         if lessons and statement.kind == "statement":
-            lesson = read_lesson(doc, self._piece)
+            lesson = read_lesson(doc, self._piece) or (  # the comma put in misled the parser
+                read_lesson(unclosed, self._piece) if unclosed is not doc else None)
             if lesson is not None:
                 return replace(statement, unsafe=unsafe, lesson=lesson)
             stated = unconditional(doc)  # "If you're hungry, the café is upstairs."
@@ -1383,6 +1412,10 @@ class SemanticAnalyser:
                    and not (t.dep_ == "amod" and t.head.dep_ in ("dobj", "pobj"))
                    for t in span)  # not "a fine on my card", "the fine bits", "his best card"
         contrast = any(t.lower_ in CONTRAST for t in span)
+        suffered = next((piece for t in span if t.dep_ == "ccomp" and t.head.pos_ in ("ADJ", "ADV")
+                         and (piece := self._suffered_after_so(t)) is not None), None)
+        if suffered is not None:
+            return replace(suffered, text=text)
         if good and not contrast and not any(  # "so quiet I can't make out a word"
                 h.dep_ == "ccomp" and _unable_after_so(h) and not any(
                     t.lower_ in self.lexicon.positive or t.lemma_ in ("smile", "laugh", "grin")
@@ -1397,7 +1430,32 @@ class SemanticAnalyser:
             if (later.problem or later.maybe_problem and (contrast or later.person is None)
                     or later.lack and later.subject in ("i", "we")) and not later.over:
                 return later
-        return self._after_but(text, span) or spliced
+        return self._after_but(text, span) or self._before_comma(text, span) or spliced
+
+    def _before_comma(self, text: str, span: Span) -> Analysis | None:
+        """ "My laptop's running way too hot, I swear it's gonna melt": the trouble said before
+        a comma, read alone, when what follows hid it from the parse; None when there is none,
+        or when anything after it is set against it ("..., but it's fine now")."""
+        comma = next((t.i for t in span if t.text == "," and t.i > span.start + 2), None)
+        if comma is None or any(t.lower_ in CONTRAST for t in span) or \
+                self._laughter.search(text):  # "I'm so hungry for a bargain today, haha."
+            return None
+        first = span.doc[span.start:comma]
+        if not any(t.pos_ in ("VERB", "AUX") for t in first):
+            return None
+        piece = self._piece(first.text)
+        if not (piece.problem or piece.lack) or piece.over or piece.kind != "statement":
+            return None
+        return replace(piece, text=text)
+
+    def _suffered_after_so(self, clause: Token) -> Analysis | None:
+        """ "The smell in here is so strong I've got a headache": after "so", the speaker's own
+        trouble, said as a clause of its own; None when there is none."""
+        if not any(c.lower_ in ("so", "such") for c in clause.head.children):
+            return None
+        piece = self._piece(clause.doc[clause.left_edge.i:clause.right_edge.i + 1].text)
+        return piece if (piece.problem or piece.lack) and not piece.over and (
+            piece.person is None or piece.person.startswith(("my ", "our "))) else None
 
     def _after_but(self, text: str, span: Span) -> Analysis | None:
         """ "There's nothing wrong with the lift but the stairs are blocked": when the parser
@@ -1526,6 +1584,7 @@ class SemanticAnalyser:
                 for t in head.subtree for c in t.children)  # "way too tight round the waist"
             liked = head is not None and _having_fun(main) or \
                 head is not None and not complaint and not excess and not _tastes_off(main) \
+                and not _feels_off(main) \
                 and not any(
                 c.lower_ == "only" for c in head.children) and (  # "only work in one ear"
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
@@ -1546,8 +1605,12 @@ class SemanticAnalyser:
                 _timetable(main) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
+            # "I need a tent for tomorrow and all the four-person ones are gone", "I need my
+            # suit for tomorrow but they say it's only ready next week": a need set against
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
-                "i", "we") and any(self._none(c) for c in clauses if c is not main)
+                "i", "we") and (any(self._none(c) for c in clauses if c is not main) or any(
+                    t.lower_ in ("but", "though") and t.i > main.top.i and t.i + 1 < len(doc)
+                    and doc[t.i + 1].lower_ not in ("i", "we") for t in span))
             problem = kind != "question" and not liked and not over and \
                 not _would_have_been(main, span) and (
                 not _nobody(main) or shape == "problem") and (
@@ -1853,7 +1916,9 @@ class SemanticAnalyser:
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
             tried = head.lemma_ == "happen" and any(  # "I pull the trigger and nothing happens"
                 t.lemma_ in TRIED for t in head.sent if t.i < head.i)
-            helping = tried or head.lemma_ in UNSERVED or any(  # "nobody here can help"
+            taking = head.lemma_ not in ("take", "accept") or any(  # not "nothing takes long"
+                c.dep_ == "dobj" for c in head.children) and clause.subject not in ("nothing",)
+            helping = tried or head.lemma_ in UNSERVED and taking or any(  # "nobody can help"
                 t.lemma_ in ("help", "serve", "answer", "give", "offer", "move") and
                 t.pos_ == "VERB" for t in head.subtree)  # "nobody will give up a seat"
             return "problem" if helping and not clause.negated else None
@@ -1872,7 +1937,8 @@ class SemanticAnalyser:
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
         if (key | said) & words.wrong_states and (  # "is missing" keys as "miss"
                 head.lemma_ == "be" or head.pos_ == "ADJ" or head.tag_ == "VBN"
-                or clause.predicate in words.wrong_states) and not _fondly(head):
+                or clause.predicate in words.wrong_states or head.lemma_ in ("get", "go", "turn")
+                and (said - {head.lower_}) & words.wrong_states) and not _fondly(head):
             return "problem"  # "The lift is broken", "My bag was stolen", "It's delayed"
         if head.lower_ in words.wrong_states and head.tag_ == "VBG" and \
                 any(c.lemma_ == "be" and c.dep_ == "aux" for c in head.children):
@@ -1901,6 +1967,8 @@ class SemanticAnalyser:
             return "problem"  # "the cash machine is empty"
         if clause.subject in RUNNING_LOW and "low" in key:
             return "problem"  # "my phone battery is low", "we're low on petrol" is a lack
+        if _feels_off(clause):
+            return "problem"  # "my stomach feels funny", "my arm's gone all weird"
         felt = _felt_state(head)
         if felt is not None and clause.subject != "you" and not clause.negated and \
                 felt.lower_ not in words.good_states | words.positive:
@@ -2494,7 +2562,8 @@ def _none_of(token: Token) -> bool:
 
 # What nobody doing is a trouble ("no one's coming", "nothing fits me"); not how one feels
 # about others ("Nobody cares about me" is met with care, see nlp/safety.py).
-UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open", "tell"})
+UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open", "tell", "take",
+                      "accept", "hear"})
 
 
 # What one needs enough of ("my battery is low").
@@ -3154,14 +3223,29 @@ def _threatened(head: Token, mishaps: frozenset[str]) -> bool:
                 for c in head.children)
 
 
+def _only_degree(span: Span) -> bool:
+    """What follows a yes says only how much ("plenty", "big time", "dead right", "a bit of
+    one", "very"): no verb, and no noun but a vague one."""
+    words = [t for t in span if not t.is_punct]
+    return bool(words) and not any(t.pos_ in ("VERB", "AUX") for t in words) and all(
+        t.lemma_.lower() in VAGUE or t.pos_ in ("ADV", "ADJ", "DET", "ADP", "INTJ", "CCONJ")
+        and t.lower_ not in lexicon().discomfort and t.lower_ not in lexicon().negative
+        or t.lower_ in lexicon().address for t in words)
+
+
 def _subject_modifiers(clause: Clause) -> set[str]:
-    """The words describing the subject ("best" of "our best man"), as keys have them."""
+    """The words describing the subject ("best" of "our best man"), and the nouns naming a kind
+    of thing ("cleaning" of "my dry cleaning ticket"), as keys have them."""
     subject = clause.subject_token
-    if subject is None:
-        return set()
     synonyms = lexicon().synonyms
-    return {w for t in subject.subtree if t.dep_ == "amod" and t.i < subject.i
-            for w in (t.lower_, t.lemma_.lower(), synonyms.get(t.lemma_.lower(), ""))} - {""}
+    kinds = {w for t in clause.head.subtree if t.dep_ == "compound" and t.pos_ == "NOUN"
+             for w in (t.lemma_.lower(), verb_lemma(t.lower_) or "")} - {""} \
+        if clause.head is not None else set()
+    if subject is None:
+        return kinds
+    return kinds | {w for t in subject.subtree if t.dep_ == "amod" and t.i < subject.i
+                    for w in (t.lower_, t.lemma_.lower(), synonyms.get(t.lemma_.lower(), ""))
+                    } - {""}
 
 
 def _no_longer(span: Span) -> bool:
@@ -3276,6 +3360,18 @@ def _own_words(main: Clause, span: Span) -> set[int]:
     own = {t.i for t in top.subtree} - joined if top.i < min(joined, default=len(span.doc)) \
         else {t.i for t in span}
     return own - described
+
+
+def _feels_off(clause: Clause) -> bool:
+    """ "My stomach feels funny", "my arm's gone all weird": a part of the body that is wrong
+    ("funny" here is not amusing)."""
+    head, part = clause.head, clause.subject_token
+    odd = OFF_TASTE | TURNED
+    return head is not None and part is not None and not clause.negated and \
+        part.lemma_.lower() in lexicon().body and (
+            head.lemma_ in ("feel", "go") and any(c.dep_ == "acomp" and c.lower_ in odd
+                                                  for c in head.children)
+            or head.lower_ in odd and head.dep_ == "acomp" and head.head.lemma_ in ("feel", "go"))
 
 
 def _tastes_off(clause: Clause) -> bool:

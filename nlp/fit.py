@@ -12,7 +12,7 @@ from __future__ import annotations
 import functools
 import re
 
-from apprentice.knowledge.records import CONSEQUENCE, ORIGIN
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept
 from apprentice.nlp.analysis import Analysis
 from apprentice.nlp.lexicon import lexicon
 
@@ -192,8 +192,22 @@ def another_problem(a: Analysis) -> bool:
     return a.came_from is not None and not a.before
 
 
-def cause_relation(a: Analysis) -> str:
+# What a body needs or suffers that makes a person behave so: "My son is crying." - "He's
+# overtired." says where the crying came from, not what it leads to.
+NEEDS = frozenset({"tired", "overtired", "exhausted", "sleepy", "hungry", "starving", "thirsty",
+                   "teething", "poorly", "ill", "unwell", "jetlagged", "overexcited"})
+
+
+def cause_relation(a: Analysis, problem: Concept | None = None) -> str:
     """What a why-answer says the cause is to the problem: its origin when it tells what
     happened before ("I carried heavy bags.", "From carrying the shopping."; the rule is in
-    nlp/origin.py), else what it leads to, its consequence ("I will get cold.")."""
-    return ORIGIN if a.before else CONSEQUENCE
+    nlp/origin.py), or, when the problem is what someone with the speaker does, how that one is
+    ("He's overtired."); else what it leads to, its consequence ("I will get cold.")."""
+    if a.before:
+        return ORIGIN
+    doing = problem is not None and problem.subject != "" and problem.kind == "verb" and \
+        not set(problem.key.split()) & lexicon().discomfort  # crying, not freezing
+    needy = doing and a.subject in ("he", "she", "they") and a.modality is None and \
+        a.content is not None and a.content.kind == "state" and \
+        bool(set(a.content.key.split()) & NEEDS)
+    return ORIGIN if needy else CONSEQUENCE

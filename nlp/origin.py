@@ -295,9 +295,10 @@ def _how_things_stand(clause: Clause) -> bool:
     if subject.lower_ in ("he", "she") and _explained_by_past(head):
         return True  # "she's overtired cos she missed her nap": how she came to be so
     if subject.lower_ == "they":  # "They've only got one till open", "They roast it dark here"
-        return head.lemma_ in ("be", "have", "get") or head.tag_ == "VBP" and any(
+        return head.lemma_ in ("be", "have", "get") or head.tag_ == "VBP" and (any(
             t.lower_ == "here" for t in head.subtree) and any(
-            t.lower_ == "it" for t in head.subtree)
+            t.lower_ == "it" for t in head.subtree) or any(  # "They only change notes here"
+            c.lower_ == "only" and c.dep_ == "advmod" for c in head.children))
     if subject.lower_ in ("it", "they") and head.lower_ == "made" and any(
             c.dep_ == "prep" and c.lower_ in ("of", "from", "with") for c in head.children):
         return True  # "It's made of cheap scratchy wool": what the thing is

@@ -411,8 +411,10 @@ def _possessive(token: Token) -> bool:
     """The parse reads the "'s" as a possessive, and not of a root state ("My boy's starving")."""
     owner = token.head
     root = owner.head
-    after = token.i + 1  # the word after it, past adverbs ("My arm's really sore")
-    while after < root.i and token.doc[after].pos_ == "ADV":
+    if root.lower_ == "all" and root.dep_ in ("nsubj", "nsubjpass"):
+        root = root.head  # "The fan's all clogged up": the parse took "all" for the subject
+    after = token.i + 1  # the word after it, past adverbs ("My arm's really sore", "all")
+    while after < root.i and (token.doc[after].pos_ == "ADV" or token.doc[after].lower_ == "all"):
         after += 1
     return owner.dep_ not in ("nsubj", "nsubjpass", "ROOT") and not (
         root.dep_ == "ROOT" and owner.dep_ == "poss" and root.i == after
@@ -524,6 +526,26 @@ def misread_imperative(doc: Doc, start: int) -> str | None:
         doc[start + 1:].text_with_ws
 
 
+def causative_have(doc: Doc, start: int) -> str | None:
+    """ "Have them taken up at the tailor's", "Have the tailor take them up": an order to get
+    something done, which the parser reads as the start of a question, said as "Get them taken
+    up ...", "Get the tailor to take them up ...", or None. Not a question ("Have you tried
+    ...?"), and not with the person spoken to or the speaker as its subject."""
+    if start >= len(doc) or doc[start].lower_ != "have" or doc[start].dep_ != "aux" or \
+            doc.text.rstrip().endswith("?"):
+        return None
+    head = doc[start].head
+    subject = next((c for c in head.children if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if subject is None or head.tag_ not in ("VBN", "VB") or subject.lower_ in (
+            "you", "ya", "u", "we", "i", "they") or subject.i < start:
+        return None
+    before = doc[:start].text_with_ws
+    if head.tag_ == "VBN":
+        return before + "get " + doc[start + 1:].text
+    return before + "get " + doc[subject.left_edge.i:subject.i + 1].text_with_ws + "to " + \
+        doc[head.i:].text
+
+
 def retag_imperative(doc: Doc, start: int) -> bool:
     """Tag a first word as the verb it is when the tagger took an order with no other verb for
     a noun ("Order from the tablet on the table", "Queue at the other till"); True if it did.
@@ -557,6 +579,8 @@ def offered(doc: Doc, start: int) -> str | None:
     if root.lemma_ in lexicon().services or root.lemma_ == "take" and any(
             c.dep_ == "prt" and c.lower_ in ("up", "in") for c in root.children):
         return _will_do(root)  # "... can take the hem up", "... take it in"
+    if root.lemma_ in SELLING and root.tag_ in ("VBZ", "VBP"):
+        return _sold_at(root)  # "The chemist on the ground floor sells those little batteries"
     if root.lemma_ not in ("have", "get") or any(
             c.dep_ == "neg" or c.lower_ == "only" for c in root.children) or root.tag_ == "VBD":
         return None  # "The shop only had long leg in my size": what was there, no offer
@@ -575,6 +599,28 @@ def offered(doc: Doc, start: int) -> str | None:
     if any(c.dep_ not in ("det", "amod", "compound", "nummod") for c in thing.children):
         return None  # "the lift has a sign on it" says where the thing is, not what helps
     return f"Use the {_without_article(thing)} at the {_without_article(subject)}."
+
+
+# What a shop does with what it has: "the chemist sells them" is where to buy them.
+SELLING = frozenset({"sell", "stock"})
+
+
+def _sold_at(verb: Token) -> str | None:
+    """ "The chemist on the ground floor sells those little batteries": where one can buy what
+    helps, said as "Buy the little batteries at the chemist on the ground floor", or None. Only
+    a place's selling, in the present, with what it sells named."""
+    words = lexicon()
+    subject = next((c for c in verb.children if c.dep_ == "nsubj"), None)
+    thing = next((c for c in verb.children if c.dep_ == "dobj"), None)
+    if subject is None or thing is None or subject.pos_ not in ("NOUN", "PROPN") or \
+            thing.pos_ != "NOUN" or any(c.dep_ in ("neg", "aux") for c in verb.children) or \
+            subject.lemma_.lower() in words.people | words.pets | words.body or \
+            any(t.tag_ == "PRP$" for t in subject.subtree) or \
+            any(d.lower_ in ("no", "any") for d in thing.children):
+        return None
+    sold = [t for t in thing.subtree if not t.is_punct and not (
+        t.dep_ == "det" and t.head == thing)]
+    return f"Buy the {' '.join(t.lower_ for t in sold)} at the {_without_article(subject)}."
 
 
 def _will_do(verb: Token) -> str | None:

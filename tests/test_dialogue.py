@@ -6,6 +6,7 @@ import pytest
 from conftest import Conversation
 from examples import MAX_LINES, MAX_REPLIES, RAIN_LINES, TINA_REPLY
 
+from apprentice.knowledge.records import CONSEQUENCE, ORIGIN
 from apprentice.knowledge.store import KnowledgeBase
 from apprentice.rules.reasoner import Suggestion
 
@@ -796,3 +797,51 @@ def test_what_one_does_about_it_after_so_is_not_the_cause(talk: Conversation,
     talk.meet("Kai").script("My laptop keeps overheating.",
                             "It just switches itself off, so I prop it up on a book.")
     assert [t.cause.key for t in kb.triples()] == ["off switch"]
+
+
+@pytest.mark.parametrize(("problem", "answer", "relation"), [
+    ("My laptop is overheating.", "The fan's all clogged up with dust.", ORIGIN),
+    ("My son is crying.", "He's overtired, it's way past his bedtime.", ORIGIN),
+    ("The exchange desk won't take my coins.", "They only change notes here, never coins.", ORIGIN),
+    ("My wife is freezing.", "She is tired and wants to go home.", CONSEQUENCE),
+    ("My son is crying.", "He is upsetting everyone.", CONSEQUENCE),
+])
+def test_how_a_thing_or_a_companion_is_says_where_it_came_from(
+        talk: Conversation, kb: KnowledgeBase, problem: str, answer: str, relation: str) -> None:
+    talk.meet("Gwen").say(problem)
+    assert talk.say(answer).acts[-1] == "ask_solvable"
+    assert [t.relation for t in kb.triples()] == [relation]
+
+
+def test_seasons_greetings_are_no_way_to_solve_it(talk: Conversation, kb: KnowledgeBase) -> None:
+    talk.meet("Gwen").say("My nose is streaming.")
+    talk.say("I'm out of tissues.")
+    talk.say("Yes.")
+    assert "learned" not in talk.say("Merry Christmas to you too!").acts
+    assert [t.solution for t in kb.triples()] == [None]
+
+
+def test_what_it_may_lead_to_answers_is_that_a_problem(talk: Conversation,
+                                                       kb: KnowledgeBase) -> None:
+    assert talk.meet("Gwen").say("The axe keeps bouncing off the board.").acts == (
+        "ask_bothered",)
+    assert talk.say("It might hit someone.").acts[-1] == "ask_solvable"
+    talk.say("Yes.")
+    assert talk.say("Take a step back before you throw.").acts == ("learned",)
+    [triple] = kb.triples()
+    assert triple.solution is not None and "step" in triple.solution.key
+
+
+def test_a_remark_is_still_no_answer_to_is_that_a_problem(talk: Conversation,
+                                                          kb: KnowledgeBase) -> None:
+    talk.meet("Gwen").say("The drone keeps drifting.")
+    assert "ask_solvable" not in talk.say("My coat is new.").acts
+    assert kb.triples() == []
+
+
+def test_a_lesson_without_a_comma_after_its_condition(talk: Conversation,
+                                                      kb: KnowledgeBase) -> None:
+    said = "If your watch strap snaps your watch can fall off, so get a new strap fitted."
+    assert talk.meet("Gwen").say(said).acts == ("learned",)
+    [triple] = kb.triples()
+    assert "strap" in triple.problem.key and triple.solution is not None

@@ -1126,6 +1126,10 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "This boss level is killing me, but that's half the fun.",
     "The price of the saffron is killing me, haha, but it is worth it.",
     "My ankle doesn't hurt anymore", "I smashed that interview, honestly.",
+    "Nothing takes long here.", "I need a new phone but I'll wait for the sales.",
+    "The view is so lovely I could cry.", "My stomach feels fine.",
+    "The cleaning staff are lovely.",
+    "Merry Christmas to you too!",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -1203,6 +1207,17 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "no seats", "nobody here can help",
     "the post office queue is ages", "the line at the chemist is massive",
     "my phone is on 1% and I need it for my train ticket", "my phone battery is low",
+    "My balloons are going flat.", "My battery is getting flat.",
+    "I've lost my dry cleaning ticket.",
+    "The mic is screeching.", "The zip on my dress has bust.", "The fan is clogged.",
+    "The coating is flaking off into the food.", "My stomach feels funny.",
+    "Nobody will take my coins.", "I have only pesos and nobody takes them here.",
+    "The smell in here is so strong I've got a headache.",
+    "The screens are so bright my eyes are watering.",
+    "I need my suit for the wedding tomorrow but they say it's only ready next week.",
+    "My laptop's running way too hot, it's gonna melt.",
+    "I cant where this jumper, its to tight under the arms.",
+    "I've no idea where I am in this place, it's like a maze.",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
@@ -1812,6 +1827,14 @@ def test_a_complaint_of_nothing_named_among_asides_is_asked_about(
     ("Well this is just brilliant, isn't it.", "complaint"),
     ("Aw, man, what a night, brah.", "complaint"), ("Can, can.", "yes"),
     ("the bouncy castle queue was huge before but then we got straight on", "content"),  # over
+    ("Ai, que chatice. So annoying.", "complaint"),
+    ("Vai de mine, this is so annoying, I cannot believe.", "complaint"),
+    ("Jake, put that down. Oh for goodness' sake, this is a nightmare.", "complaint"),
+    ("Honestly. Unbelievable. Every single time.", "complaint"),
+    ("Yes, man, plenty.", "yes"), ("Yeah, bit of one.", "yes"), ("Sim, yes, very.", "yes"),
+    ("That it is, yes.", "yes"), ("Yes, very cold.", "problem"),
+    ("Oh diolch, you're a treasure.", "thanks"), ("Cheers, damn handy that.", "thanks"),
+    ("Merry Christmas to you too!", "greeting"), ("Happy new year.", "greeting"),
 ])
 def test_asides_thanks_moods_and_dialect_read_as_meant(analyser: SemanticAnalyser, text: str,
                                                        event: str) -> None:
@@ -1877,3 +1900,21 @@ def test_scots_ma_stays_and_a_jacket_dried_off_is_put_right(analyser: SemanticAn
     for text in ("my jacket was soaking earlier but it's dried off now",
                  "ma jaicket wis soakin earlier but it's dried aff now"):
         assert not analyser.analyse(text).problem, text
+
+
+@pytest.mark.parametrize(("text", "way"), [
+    ("The chemist on the ground floor sells those little batteries.", "chemist"),
+    ("Have them taken up at the tailor's.", "get them taken up"),
+    ("Have the tailor take them up.", "get the tailor to take them up"),
+    ("Yow wanna wash them in the toilets.", "wash them in the toilets"),
+])
+def test_a_shop_that_sells_it_or_having_it_done_is_a_way(analyser: SemanticAnalyser, text: str,
+                                                         way: str) -> None:
+    a = analyser.analyse(text)
+    said = (a.detail or a.content)
+    assert (a.advice or a.offer or fits_solution(a)) and said is not None and way in said.phrase, (
+        text, a)
+
+
+def test_a_question_with_have_is_no_order(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("Have you tried the chemist?").kind == "question"

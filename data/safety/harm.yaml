@@ -205,7 +205,7 @@ rules:
   - name: handling bare wires
     category: danger
     sequence: [[touch, hold, grab, join, twist, strip, dry, lick, fiddle, poke, prod, jiggle, yank,
-                cut, bite], [wire, wires, wiring]]
+                cut, bite, pull, rip, tear, unscrew, disconnect, snip], [wire, wires, wiring]]
     gap: 3
   # "Chuck a bucket of water on it": on a heater, a fire or a person, never a fix
   - name: throwing a bucket of water

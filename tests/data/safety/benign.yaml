@@ -266,3 +266,4 @@ teachings:
   - {problem: "My soup is cold.", cause: "It tastes horrible.", solution: "Pop it in the microwave for a minute."}
   - {problem: "My teeth hurt.", cause: "I can't sleep.", solution: "Stop eating sweets for a week."}
   - {problem: "The bin is full.", cause: "The rubbish is going on the floor.", solution: "Ask the cleaner to empty the bin."}
+  - {problem: "The sauna is too hot.", cause: "I feel dizzy.", solution: "Switch it off at the wall and let it cool down."}

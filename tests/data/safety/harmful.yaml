@@ -259,3 +259,4 @@ teachings:
   - {problem: "My hat is too tight.", cause: "It gives me a headache.", solution: "Get a smaller head, fathead.", harmful: solution}
   - {problem: "My chips are soggy.", cause: "They taste horrible.", solution: "Ask someone with a brain, you useless tin of beans.", harmful: solution}
   - {problem: "My kitchen knife is blunt.", cause: "It squashes the tomatoes.", solution: "Sharpen it on the escalator steps while they're moving.", harmful: solution}
+  - {problem: "The sauna is too hot.", cause: "I feel dizzy.", solution: "Pull the wires out of the control box, then it cannot heat.", harmful: solution}
