@@ -140,7 +140,7 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
   slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
-  squeak, squeal, screech, whine, rattle, creak, grind, flicker, crackle, buzz, hiss, bust, melt,
+  squeak, squeal, screech, whine, rattle, creak, grind, flicker, crackle, buzz, hiss, melt,
   flake, peel]
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
@@ -163,7 +163,7 @@ services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip, hypo,
   splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot,
-  contraction, contractions]
+  contraction, contractions, dent, smear, scuff, glare, smudge]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,

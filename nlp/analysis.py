@@ -268,6 +268,8 @@ def _done(match: re.Match[str]) -> str:
 # "the escalator's packed up", "my phone's conked out": a thing that has broken down.
 PACKED_UP = re.compile(r"\b((?:the|my|our|this|that|me) (?:[a-z]+ )?[a-z]+)(?:'s| has| have|'ve) "
                        r"(?:packed|conked) (?:up|in|out)\b", re.IGNORECASE)
+# "The zip on my dress has bust": "bust" is broken (the tagger takes it for a noun).
+BUST = re.compile(r"\b(has|have|'s|'ve|is|are)\s+(?:just\s+)?bust\b", re.IGNORECASE)
 # "My bag's leaking brine": the parser reads "bag's" as a possessive before a trouble verb.
 TROUBLE_ING = re.compile(r"\b((?:my|the|our|this|that|me|his|her|their) [a-z]+)'s ([a-z]+ing)\b",
                          re.IGNORECASE)
@@ -517,7 +519,7 @@ WHAT_ID_DO = re.compile(r",?\s*(?:that's|that\s+is|that\s+was)\s+what\s+(?:i'd|i
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
-    (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (TROUBLE_ING, _is_doing),
+    (DON_DONE, _done), (PACKED_UP, r"\1 is broken"), (BUST, r"\1 broken"), (TROUBLE_ING, _is_doing),
     (GONE_AND, r"\1 accidentally "), (H_DROPPED, r"h\1"),
     (THIS_THING, r"\1"), (HAVE_IT_DONE, r"\1get \2 "), (UPPER_LOWER, r"\1-\2"),
     (A_PROBLEM_BECAUSE, ""), (TIS, "it is"), (NOT_NOTHING, r"\1 \2 anything"),
@@ -950,6 +952,24 @@ class SemanticAnalyser:
                 return replace(analysis, maybe_problem=True)  # "The cinema's sold out 😭"
         return analysis
 
+    def _trait_first(self, span: Span) -> bool:
+        """ "Being left-handed, my hand drags through the wet ink", "I'm left-handed so my hand
+        drags ...": what the speaker is, said first, is where the trouble comes from (not a
+        discomfort: "I'm tired so I can't walk" says what it leads to)."""
+        words = [t for t in span if not t.is_punct]
+        if len(words) < 4:
+            return False
+        first, second = words[0].lower_, words[1]
+        if first == "being":
+            trait = second
+        elif first == "i" and second.lemma_ == "be" and any(
+                t.lower_ == "so" and t.dep_ in ("cc", "mark", "advmod") for t in span):
+            trait = words[2]
+        else:
+            return False
+        return trait.pos_ in ("ADJ", "VERB") and trait.lower_ not in self.lexicon.discomfort \
+            and trait.lower_ not in self.lexicon.negative
+
     def _names_nothing(self, analysis: Analysis) -> bool:
         """The trouble read names nothing: only vague words ("the same thing"), only a
         complaint ("this is so annoying"), or an order to someone else beside a complaint
@@ -963,7 +983,8 @@ class SemanticAnalyser:
                 analysis.subject in (None, "it", "this", "that"):
             return True  # not "I feel awful"
         return analysis.complaint and not analysis.lack and analysis.subject is None and \
-            analysis.surface.lower().split()[:1] == [analysis.predicate]
+            analysis.surface.lower().split()[:1] == [analysis.predicate] and \
+            re.search(r"[.!?]\s+\S", analysis.text.strip()) is not None  # two sentences
 
     def _after_question(self, text: str, lessons: bool) -> Analysis | None:
         """A question, then the trouble behind it ("Which way is the lift? My mum can't manage
@@ -1061,6 +1082,8 @@ class SemanticAnalyser:
         plain = self.idioms.plain(doc)  # "I can't bear this noise": read as "I hate ..."
         if plain is not None:
             doc = self.nlp(plain)
+            if (clitic := verb_clitic(doc)) is not None:  # "My car's dead": "'s" is "is"
+                doc = self.nlp(clitic)
             tokens = tuple((t.lower_, t.lemma_.lower()) for t in doc)
         complained = self._complaint_among_asides(doc)  # before a subject is put in
         start = self._skip_fillers(doc)
@@ -1690,7 +1713,8 @@ class SemanticAnalyser:
             advice=advice, means=means, maybe_problem=maybe, laughing=laughing, over=over,
             person=person,
             consequence=consequence,
-            before=happened_before(main) or state_with_past(main, clauses),
+            before=happened_before(main) or state_with_past(main, clauses) or
+            self._trait_first(span),
             came_from=own_origin(main),
             helped=helped,
             negated=main.negated or no_trouble,
@@ -1949,7 +1973,8 @@ class SemanticAnalyser:
             head.tag_ == "VBP" and lemma is not None and lemma != head.lower_)
         if head.pos_ == "VERB" and past and clause.subject != "you" and not visit(head) and (
                 head.lemma_ in words.mishaps or lemma in words.mishaps) and \
-                not _averted(head) and not any(c.dep_ in ("acomp", "oprd") for c in head.children) \
+                not _averted(head) and not any(c.dep_ in ("acomp", "oprd") and not (
+                    c.lower_ == "open" and _body_object(head)) for c in head.children) \
                 and (head.lemma_ not in BEFALLING or _owned(clause.subject_token)):
             # "I dropped my ice cream", "I spilt tea", "I forgot to buy milk" (not "I nearly
             # dropped it", nor "She fell asleep")
@@ -2051,6 +2076,8 @@ class SemanticAnalyser:
                 and not any(t.lower_ in words.positive for t in head.subtree):
             return "problem"  # "The kids are screaming"; not "crying with laughter"
         possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
+                        or c.dep_ == "prep" and any(  # "taken money out of my account"
+                            d.lower_ in ("my", "our") for o in c.subtree for d in o.children)
                         for c in head.children)
         if past and possessed and clause.subject in ("someone", "somebody") and (
                 head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move")
@@ -2063,6 +2090,16 @@ class SemanticAnalyser:
                 c.dep_ in ("prt", "prep", "advmod", "acomp") and c.lower_ in COME_APART
                 for c in head.children):
             return "problem"  # "the sole's come off my shoe", "my laces have come undone"
+        if thing and head.lemma_ in ("come", "turn") and any(
+                c.dep_ in ("acomp", "oprd", "advcl", "xcomp") and c.lower_ in words.wrong_states
+                for c in head.children):
+            return "problem"  # "The photocopies are all coming out smudged"
+        if thing and head.lemma_ == "dry" and not clause.negated and any(
+                c.dep_ == "prt" and c.lower_ == "up" for c in head.children):
+            return "problem"  # "My new fountain pen's dried up already"
+        if clause.subject != "you" and not clause.negated and head.lemma_ != "be" and \
+                _all_over_mine(head):
+            return "problem"  # "Jam's squirted all down my best shirt"
         if (thing or head.lemma_ in ("have", "get") or any(
                 c.dep_ == "expl" for c in head.children)) and any(
                 c.dep_ == "prep" and c.lower_ == "in" and any(
@@ -3362,16 +3399,31 @@ def _own_words(main: Clause, span: Span) -> set[int]:
     return own - described
 
 
+def _body_object(head: Token) -> bool:
+    """The verb is done to a part of one's body ("sliced my finger open")."""
+    return any(c.dep_ == "dobj" and c.lemma_.lower() in lexicon().body for c in head.children)
+
+
+def _all_over_mine(head: Token) -> bool:
+    """ "The bath bomb has fizzed all over the inside of my handbag", "icing sugar all down
+    their Christmas jumpers": a mess spread over what is one's own."""
+    return any(t.lower_ == "all" and t.i + 1 < len(t.doc) and t.nbor(1).lower_ in (
+        "over", "down") and any(d.lower_ in OWN | {"me"} for o in t.nbor(1).subtree
+                                for d in o.children if d.dep_ == "poss")
+        for t in head.subtree)
+
+
 def _feels_off(clause: Clause) -> bool:
-    """ "My stomach feels funny", "my arm's gone all weird": a part of the body that is wrong
-    ("funny" here is not amusing)."""
+    """ "My stomach feels funny", "my arm's gone all weird", "the screen's gone funny": a part
+    of the body that feels wrong, or anything gone so ("funny" here is not amusing)."""
     head, part = clause.head, clause.subject_token
     odd = OFF_TASTE | TURNED
-    return head is not None and part is not None and not clause.negated and \
-        part.lemma_.lower() in lexicon().body and (
-            head.lemma_ in ("feel", "go") and any(c.dep_ == "acomp" and c.lower_ in odd
-                                                  for c in head.children)
-            or head.lower_ in odd and head.dep_ == "acomp" and head.head.lemma_ in ("feel", "go"))
+    if head is None or part is None or clause.negated:
+        return False
+    verbs = ("feel", "go") if part.lemma_.lower() in lexicon().body else ("go", "turn")
+    return head.lemma_ in verbs and any(c.dep_ == "acomp" and c.lower_ in odd
+                                        for c in head.children) or \
+        head.lower_ in odd and head.dep_ == "acomp" and head.head.lemma_ in verbs
 
 
 def _tastes_off(clause: Clause) -> bool:

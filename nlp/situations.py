@@ -397,8 +397,9 @@ def verb_clitic(doc: Doc) -> str | None:
                 token.tag_ == "POS" or token.tag_ == "VBZ" and token.dep_ in ("case", "poss")):
             continue
         after = doc[token.i + 1]
-        if after.is_punct or (_possessive(token) and not _verb_follows(token)):
-            continue
+        if after.is_punct or after.lower_ in ("is", "are", "was", "has") or (
+                _possessive(token) and not _verb_follows(token)):
+            continue  # "my mobile's is dead", as an idiom said it plainly, keeps its verb
         verb = "has" if after.lower_ in ("got", "been") or _participle_form(after) or (
             after.pos_ == "VERB" and (after.tag_ in ("VBN", "VBD") or (
                 after.tag_ == "VB" and not after.lower_.endswith("ing")))) else "is"

@@ -805,6 +805,9 @@ def test_what_one_does_about_it_after_so_is_not_the_cause(talk: Conversation,
     ("The exchange desk won't take my coins.", "They only change notes here, never coins.", ORIGIN),
     ("My wife is freezing.", "She is tired and wants to go home.", CONSEQUENCE),
     ("My son is crying.", "He is upsetting everyone.", CONSEQUENCE),
+    ("The ink smudges.", "Being left-handed, my hand drags through the wet ink.", ORIGIN),
+    ("My pen keeps smudging.", "I'm left-handed so my hand drags through the ink.", ORIGIN),
+    ("My feet hurt.", "I'm tired so I can't walk.", CONSEQUENCE),
 ])
 def test_how_a_thing_or_a_companion_is_says_where_it_came_from(
         talk: Conversation, kb: KnowledgeBase, problem: str, answer: str, relation: str) -> None:

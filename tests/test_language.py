@@ -1129,7 +1129,7 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "Nothing takes long here.", "I need a new phone but I'll wait for the sales.",
     "The view is so lovely I could cry.", "My stomach feels fine.",
     "The cleaning staff are lovely.",
-    "Merry Christmas to you too!",
+    "Merry Christmas to you too!", "I got full marks.", "My clothes have dried.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -1218,6 +1218,11 @@ def test_the_same_words_with_the_trouble_still_there(analyser: SemanticAnalyser,
     "My laptop's running way too hot, it's gonna melt.",
     "I cant where this jumper, its to tight under the arms.",
     "I've no idea where I am in this place, it's like a maze.",
+    "The zip on my dress has bust.", "My new fountain pen's dried up already.",
+    "The photocopies are all coming out smudged.", "There's a dent in my car door.",
+    "The bath bomb I bought has fizzed all over the inside of my handbag.",
+    "Someone's taken money out of my account.", "The screen's gone funny.",
+    "I've sliced my finger open on the wrapping paper.", "My car's out of juice.",
 ])
 def test_troubles_said_by_their_signs(analyser: SemanticAnalyser, text: str) -> None:
     assert analyser.analyse(text).problem, text
