@@ -2076,10 +2076,11 @@ class SemanticAnalyser:
                 and not any(t.lower_ in words.positive for t in head.subtree):
             return "problem"  # "The kids are screaming"; not "crying with laughter"
         possessed = any(c.dep_ == "dobj" and any(d.lower_ in ("my", "our") for d in c.children)
-                        or c.dep_ == "prep" and any(  # "taken money out of my account"
-                            d.lower_ in ("my", "our") for o in c.subtree for d in o.children)
                         for c in head.children)
-        if past and possessed and clause.subject in ("someone", "somebody") and (
+        taken_from = any(c.dep_ == "prep" and any(  # "taken money out of my account"
+            d.lower_ in ("my", "our") for o in c.subtree for d in o.children)
+            for c in head.children)
+        if past and (possessed or taken_from) and clause.subject in ("someone", "somebody") and (
                 head.lemma_ in ("take", "grab", "swipe", "pinch", "nick", "pocket", "move")
                 or head.lemma_ in words.mishaps or lemma in words.mishaps):
             return "problem"  # "Somebody took my trolley", "Somebody's dinged my door"
