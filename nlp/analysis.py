@@ -3373,7 +3373,10 @@ def _elsewhere(main: Clause, span: Span) -> bool:
 
 # Someone on their way here from far off ("he'll be home tomorrow").
 COMING_HOME = re.compile(r"\b(?:he|she|they)(?:'ll| will)\s+be\s+(?:home|back)\s+"
-                         r"(?:tomorrow|tonight|next|on|at|in|by|later)", re.IGNORECASE)
+                         r"(?:tomorrow|tonight|next|on|at|in|by|later)|"
+                         # "..., but she already went home": no longer here
+                         r"\b(?:he|she|they)(?:'s|'ve| has| have)?\s+(?:already\s+|just\s+)?"
+                         r"(?:gone|went|left|headed)\s+(?:home|off home)\b", re.IGNORECASE)
 
 
 def _long_gone_year(token: Token) -> bool:

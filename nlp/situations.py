@@ -319,6 +319,22 @@ def carried_off(doc: Doc) -> str | None:
 FELT = frozenset({"itch", "ache", "hurt", "sting", "burn", "throb", "sweat", "water", "tingle"})
 
 
+def _made_state(make: Token) -> str | None:
+    """ "The cats made my sister's eyes all itchy" said as "my sister's eyes are all itchy": a
+    part of one's own, or of someone with one, made into a state; None otherwise."""
+    state = next((c for c in make.children if c.dep_ in ("ccomp", "xcomp", "oprd")
+                  and c.pos_ == "ADJ"), None)
+    part = next((n for n in state.children if n.dep_ == "nsubj" and n.lemma_.lower() in
+                 lexicon().body and any(d.dep_ == "poss" for d in n.children)),
+                None) if state is not None else None
+    if state is None or part is None:
+        return None
+    owner = make.doc[part.left_edge.i:part.i].text
+    how = " ".join(t.text for t in state.subtree if t.i > part.i and not t.is_punct)
+    after = make.doc[state.right_edge.i + 1:].text  # ", but she already went home" stays
+    return f"{owner} {part.text} {'are' if part.tag_ == 'NNS' else 'is'} {how}{after}"
+
+
 def made_me(doc: Doc) -> str | None:
     """ "the smell is making me want to throw up", "this queue is making me late" said as "I
     want to throw up", "I am late", or None: what something does to one is how one is."""
@@ -346,6 +362,8 @@ def made_me(doc: Doc) -> str | None:
             owner = next(d.lower_ for d in part.children if d.lower_ in ("my", "our"))
             be = "are" if part.tag_ == "NNS" else "is"
             return f"{owner} {part.text} {be} {inflect(part.head.lemma_, 'VBG')} {rest}".strip()
+        if done is None and (state := _made_state(make)) is not None:
+            return state  # "The cats made my sister's eyes all itchy"
         if done is None:
             continue
         who = next(n for n in done.children if n.dep_ == "nsubj")

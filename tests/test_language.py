@@ -1130,6 +1130,8 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "The view is so lovely I could cry.", "My stomach feels fine.",
     "The cleaning staff are lovely.",
     "Merry Christmas to you too!", "I got full marks.", "My clothes have dried.",
+    "The cats made my sister's eyes all itchy, but she already went home.",
+    "My son was cold but he's gone home now.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -1923,3 +1925,9 @@ def test_a_shop_that_sells_it_or_having_it_done_is_a_way(analyser: SemanticAnaly
 
 def test_a_question_with_have_is_no_order(analyser: SemanticAnalyser) -> None:
     assert analyser.analyse("Have you tried the chemist?").kind == "question"
+
+
+def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("The cats made my sister's eyes all itchy.")
+    assert a.problem and a.person == "my sister" and a.content is not None
+    assert "itchy" in a.content.key.split()
