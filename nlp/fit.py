@@ -210,4 +210,11 @@ def cause_relation(a: Analysis, problem: Concept | None = None) -> str:
     needy = doing and a.subject in ("he", "she", "they") and a.modality is None and \
         a.content is not None and a.content.kind == "state" and \
         bool(set(a.content.key.split()) & NEEDS)
-    return ORIGIN if needy else CONSEQUENCE
+    # "She's teething, poor thing, her first tooth's coming": said first, before the clause read
+    first = NEEDY_FIRST.match(a.text)
+    return ORIGIN if needy or doing and first is not None and \
+        first.group(1).lower() in NEEDS else CONSEQUENCE
+
+
+NEEDY_FIRST = re.compile(r"\s*(?:he|she|they)(?:'s|'re| is| are)\s+(?:so\s+|just\s+|really\s+)?"
+                         r"([a-z]+)\b(?!\s+(?:of|to|for|by|with)\b)", re.IGNORECASE)
