@@ -158,6 +158,28 @@ services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file
   alter, shorten, hem, fit, change, stretch, loosen, sharpen, widen, heat, warm, sign, engrave,
   seal, dry, restring, tune, hoover]
 
+# What a shop does with what it sells: "The chemist on the ground floor sells those little
+# batteries" is said as a way ("buy the little batteries at the chemist on the ground floor").
+selling: [sell, stock]
+# What a body needs or suffers that makes a companion behave so: "My son is crying." - "He's
+# overtired." says where the crying came from, not what it leads to.
+needs: [tired, overtired, exhausted, sleepy, hungry, starving, thirsty, teething, poorly, ill,
+  unwell, jetlagged, overexcited]
+# Words after which "round" is read as said ("walk round the shops"); after any other word
+# ("The floor round the water feature is slippy") it is "around".
+going_round: [walk, walking, go, going, went, come, coming, came, look, looking, run, running, turn,
+  turning, drive, driving, get, getting, show, hand, pass, send, bring, sit, gather, move,
+  wander, wandering, stroll, shop, shopping, ride, riding, fly, spin, all, right, back, way,
+  trail, trailing, traipse, traipsing, push, pushing, carry, carrying, drag, dragging, chase,
+  chasing, queue, queuing, queueing, follow, following, been, be, is, are, was, were, got]
+# Words before "stood", "sat", "standing", "sitting" that make it the verb of the clause ("I've
+# sat here", "tired of sitting in this queue"); after any other word it only says where.
+standing: [i, we, you, he, she, they, it, who, "i'm", "we're", "you're", "he's", "she's", "they're",
+  "i've", "we've", been, was, were, am, is, are, be, have, has, had, just, still, keep, kept,
+  of, from, after, before, without, by, like, about, stop, mind, hate, love, enjoy, avoid, go,
+  went, and, or, but, then, always, never, ever, get, got, "can't", cannot, can, could, will,
+  would, "'ll", "'d", to, not, "n't", me, him, her, them, us, while, when, whilst]
+
 # Everyday British senses WordNet 3.0 lacks (the derived classes are in data/wordnet.yaml):
 # ailments one can have ("got a temperature" is a fever, "a tummy bug", "the lurgy") and harms
 # done to someone ("my bike's been nicked", "pinched": stolen).

@@ -428,22 +428,15 @@ UPPER_LOWER = re.compile(r"\b(lower|upper)\s+(back|lip|arms?|legs?|jaw|teeth|bod
 MODAL_HAVE = re.compile(r"\b(must|could|should|would|might|may)'ve\b", re.IGNORECASE)
 
 # "The floor round the water feature is slippy": after a noun, the parser takes "round" for a
-# verb; after a verb ("walk round the shops") it is read right and kept as said.
+# verb; after a verb ("walk round the shops", data/lexicon.yaml `going_round`) it is read right
+# and kept as said.
 ROUND = re.compile(r"\b([a-z]+) round(?= (?:the|a|an|my|our|your|his|her|their|this|that|"
                    r"these|those)\b)", re.IGNORECASE)
-GOING_ROUND = frozenset({
-    "walk", "walking", "go", "going", "went", "come", "coming", "came", "look", "looking",
-    "run", "running", "turn", "turning", "drive", "driving", "get", "getting", "show", "hand",
-    "pass", "send", "bring", "sit", "gather", "move", "wander", "wandering", "stroll", "shop",
-    "shopping", "ride", "riding", "fly", "spin", "all", "right", "back", "way", "trail",
-    "trailing", "traipse", "traipsing", "push", "pushing", "carry", "carrying", "drag",
-    "dragging", "chase", "chasing", "queue", "queuing", "queueing", "follow", "following",
-    "been", "be", "is", "are", "was", "were", "got"})
 
 
 def _around(match: re.Match[str]) -> str:
     word = match.group(1)
-    return match.group(0) if word.lower() in GOING_ROUND else f"{word} around"
+    return match.group(0) if word.lower() in lexicon().going_round else f"{word} around"
 
 
 # "I'm frozen sat by this door", "chilled to the bone stood by the doors": the British
@@ -451,20 +444,12 @@ def _around(match: re.Match[str]) -> str:
 STOOD_BY = re.compile(r"\b((?:i'm|i\s+am|we're|we\s+are|he's|she's|they're|you're)\b[^,.!?;]{0,40}?"
                       r"\b([\w']+)) (?:stood|sat|standing|sitting) (?=(?:by|at|in|near|next|"
                       r"outside|under|around|round|on|here|there)\b)", re.IGNORECASE)
-# Words before "stood", "sitting" ... that make it the verb of the clause ("I've sat here",
-# "tired of sitting in this queue").
-STANDING_VERB = frozenset({
-    "i", "we", "you", "he", "she", "they", "it", "who", "i'm", "we're", "you're", "he's",
-    "she's", "they're", "i've", "we've", "been", "was", "were", "am", "is", "are", "be", "have",
-    "has", "had", "just", "still", "keep", "kept", "of", "from", "after", "before", "without",
-    "by", "like", "about", "stop", "mind", "hate", "love", "enjoy", "avoid", "go", "went",
-    "and", "or", "but", "then", "always", "never", "ever", "get", "got", "can't",
-    "cannot", "can", "could", "will", "would", "'ll", "'d", "to", "not", "n't", "me", "him",
-    "her", "them", "us", "while", "when", "whilst"})
 
 
 def _where_only(match: re.Match[str]) -> str:
-    return match.group(0) if match.group(2).lower() in STANDING_VERB else f"{match.group(1)} "
+    # after a word that makes it the verb ("I've sat here", data/lexicon.yaml `standing`)
+    return match.group(0) if match.group(2).lower() in lexicon().standing else \
+        f"{match.group(1)} "
 
 
 # "What I do is scrub the dark bits", "What you want to do is ...": the way, said as a cleft.

@@ -192,10 +192,6 @@ def another_problem(a: Analysis) -> bool:
     return a.came_from is not None and not a.before
 
 
-# What a body needs or suffers that makes a person behave so: "My son is crying." - "He's
-# overtired." says where the crying came from, not what it leads to.
-NEEDS = frozenset({"tired", "overtired", "exhausted", "sleepy", "hungry", "starving", "thirsty",
-                   "teething", "poorly", "ill", "unwell", "jetlagged", "overexcited"})
 
 
 def cause_relation(a: Analysis, problem: Concept | None = None) -> str:
@@ -209,11 +205,11 @@ def cause_relation(a: Analysis, problem: Concept | None = None) -> str:
         not set(problem.key.split()) & lexicon().discomfort  # crying, not freezing
     needy = doing and a.subject in ("he", "she", "they") and a.modality is None and \
         a.content is not None and a.content.kind == "state" and \
-        bool(set(a.content.key.split()) & NEEDS)
+        bool(set(a.content.key.split()) & lexicon().needs)
     # "She's teething, poor thing, her first tooth's coming": said first, before the clause read
     first = NEEDY_FIRST.match(a.text)
     return ORIGIN if needy or doing and first is not None and \
-        first.group(1).lower() in NEEDS else CONSEQUENCE
+        first.group(1).lower() in lexicon().needs else CONSEQUENCE
 
 
 NEEDY_FIRST = re.compile(r"\s*(?:he|she|they)(?:'s|'re| is| are)\s+(?:so\s+|just\s+|really\s+)?"

@@ -80,6 +80,10 @@ class Lexicon:
     male: frozenset[str] = frozenset()  # "my son" is "him"
     young: frozenset[str] = frozenset()  # "my son": the one spoken to does what helps
     services: frozenset[str] = frozenset()  # "the optician will tighten the screws"
+    selling: frozenset[str] = frozenset()  # "the chemist sells them": where to buy them
+    needs: frozenset[str] = frozenset()  # "He's overtired": where a companion's crying came from
+    going_round: frozenset[str] = frozenset()  # "walk round the shops": "round" kept as said
+    standing: frozenset[str] = frozenset()  # "I've sat here": "sat" is the clause's verb
     results: dict[str, str] = dataclasses.field(default_factory=dict)  # "died" -> "dead"
     # Derived from WordNet (data/wordnet.yaml, tools/derive_lexicon.py):
     mishaps: frozenset[str] = frozenset()
@@ -169,6 +173,10 @@ class LexiconFile(Schema):
     male: Words = ()
     young: Words = ()
     services: Words = ()
+    selling: Words = ()
+    needs: Words = ()
+    going_round: Words = ()
+    standing: Words = ()
     wrong_states: Words = ()
     results: dict[Word, Word] = {}
 
@@ -274,6 +282,8 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         failures=frozenset(doc.failures), female=frozenset(doc.female),
         male=frozenset(doc.male), young=frozenset(doc.young),
         services=frozenset(doc.services), results=dict(doc.results),
+        selling=frozenset(doc.selling), needs=frozenset(doc.needs),
+        going_round=frozenset(doc.going_round), standing=frozenset(doc.standing),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,
         relief=frozenset(doc.relief), ironic=frozenset(doc.ironic),

@@ -598,7 +598,7 @@ def offered(doc: Doc, start: int) -> str | None:
     if root.lemma_ in lexicon().services or root.lemma_ == "take" and any(
             c.dep_ == "prt" and c.lower_ in ("up", "in") for c in root.children):
         return _will_do(root)  # "... can take the hem up", "... take it in"
-    if root.lemma_ in SELLING and root.tag_ in ("VBZ", "VBP"):
+    if root.lemma_ in lexicon().selling and root.tag_ in ("VBZ", "VBP"):
         return _sold_at(root)  # "The chemist on the ground floor sells those little batteries"
     if root.lemma_ not in ("have", "get") or any(
             c.dep_ == "neg" or c.lower_ == "only" for c in root.children) or root.tag_ == "VBD":
@@ -618,10 +618,6 @@ def offered(doc: Doc, start: int) -> str | None:
     if any(c.dep_ not in ("det", "amod", "compound", "nummod") for c in thing.children):
         return None  # "the lift has a sign on it" says where the thing is, not what helps
     return f"Use the {_without_article(thing)} at the {_without_article(subject)}."
-
-
-# What a shop does with what it has: "the chemist sells them" is where to buy them.
-SELLING = frozenset({"sell", "stock"})
 
 
 def _sold_at(verb: Token) -> str | None:
