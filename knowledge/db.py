@@ -14,7 +14,7 @@ from alembic.runtime.migration import MigrationContext
 from alembic.script import ScriptDirectory
 from sqlalchemy import Connection, Engine, create_engine, event, text
 from sqlalchemy.engine import make_url
-from sqlalchemy.exc import ArgumentError, SQLAlchemyError
+from sqlalchemy.exc import ArgumentError, OperationalError, SQLAlchemyError
 
 from apprentice.knowledge.faults import knowledge_fault
 from apprentice.knowledge.models import ROBOT_OPTION
@@ -199,6 +199,24 @@ def migrate(engine: Engine) -> None:
     """
     config = _alembic_config()
     head = ScriptDirectory.from_config(config).get_current_head()
+    for attempt in range(MIGRATION_ATTEMPTS):
+        try:
+            _migrate_once(engine, config, head)
+            return
+        except OperationalError as error:
+            # Several robots opening one new SQLite file at once on a loaded machine: one
+            # migrates, and a waiter can outlast the busy timeout. Nothing was changed by the
+            # failed try (one transaction), so it tries again and then finds the schema current.
+            if "locked" not in str(error) or attempt + 1 == MIGRATION_ATTEMPTS:
+                raise
+            log.warning("knowledge base busy while migrating; trying again")
+
+
+# How often a process tries to open a knowledge base another process is migrating.
+MIGRATION_ATTEMPTS = 3
+
+
+def _migrate_once(engine: Engine, config: Config, head: str | None) -> None:
     with engine.connect() as connection:
         if _revision(connection) == head:
             return
