@@ -3,6 +3,7 @@
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
+  eh up, ey up, ay up, well now,
   hai ram, hey ram, "oh no, no, no", oh no no no,
   ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah, eeh, ai, olá, ola,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
@@ -20,12 +21,15 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
 asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
-  i tell you, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
+  i tell you, i'll tell you, i will tell you, i must say, i have to say, i've got to say, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
   so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed,
   i'm just saying, i am just saying, just saying, i'm only saying, just sayin, i swear, i swear to god,
   so she won't, so he won't, so it won't, so they won't, so she will, so he will, so it will,
   # Singlish, Malay and Filipino particles that only colour what is said ("so irritating lah")
-  lah, leh, lor, loh, mah, hor, sia, wor, po]
+  lah, leh, lor, loh, mah, hor, sia, wor, po,
+  # what only says the question was welcome
+  now you come to mention it, now you mention it, now that you mention it, since you ask,
+  come to think of it, now i think about it]
 
 # The words a yes may carry that only say the robot's own question again ("Is something bothering
 # you?", "Is it possible to solve this?") or hedge it: "Yes o, something is worrying me.", "Aye,
@@ -59,7 +63,7 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
-  wahala, summat, gloopy, gloppy, yalla, drookit]
+  wahala, summat, gloopy, gloppy, yalla, drookit, yeth, courth]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio,
   dios mío, dios mio, "ay, dios mio", "ay, dios mío", madre mía, madre mia, duw, duw duw,
@@ -67,6 +71,7 @@ dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mí
   "aw, c'mon", "oh, c'mon", oops, whoops, uh oh, oh dear, dear oh dear, dear me, damn, drat, darn, blimey, crikey, oh god, omg, argh,
   ugh, oh man, dang, oh crap, oh damn, oh boy, typical, great just great, shoot, crap, bugger, nooo, noooo,
   ouch, ow, oww, eww, ew, yuck, yikes, jeez, oh gosh, oh my god, oh my gosh, bloody hell, oh hell, oh heck,
+  heck, flaming heck, flamin heck, flamin eck, flipping heck, flippin heck, flippin eck, ruddy heck,
   just my luck, for god's sake, for goodness sake, oh for goodness sake, ffs, sod it, oh sod it,
   screw it, bugger it, damn it, dammit, howay, eish, not again, oh not again, why me,
   brilliant just brilliant, perfect just perfect, fantastic just fantastic, wonderful just wonderful,
@@ -118,7 +123,7 @@ pests: [wasp, hornet, bee, mosquito, midge, spider, rat, cockroach, pigeon, seag
 # What small talk is about: a pleasant word before one of these ("Lovely weather for it, eh?",
 # "Nice day though") is a remark, never a way to solve a problem ("A nice hot tea." is one).
 small_talk: [weather, day, night, evening, morning, afternoon, weekend, time, christmas, view,
-  sunshine, atmosphere, season, holiday, holidays, year]
+  sunshine, atmosphere, season, holiday, holidays, year, week, month]
 
 # Troubles of a place whose absence is good news ("There was no queue at the tills"), not a
 # lack of something needed ("There's no milk").
@@ -149,7 +154,7 @@ wrong_states: [invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, u
   fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
   stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded,
-  clogged, bunged, scratchy]
+  clogged, bunged, scratchy, ingrown]
 # What a shop or its staff will do for one: "the optician will tighten the screws for free" is
 # said as a way to solve it ("ask the optician to tighten the screws for free").
 services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file, refund,
@@ -161,10 +166,22 @@ services: [tighten, fix, repair, mend, replace, sort, glue, stitch, adjust, file
 # What a shop does with what it sells: "The chemist on the ground floor sells those little
 # batteries" is said as a way ("buy the little batteries at the chemist on the ground floor").
 selling: [sell, stock]
+# What holds what one needs, so that its being empty is a trouble ("My wallet's empty", "the hand
+# sanitiser's empty"); an empty car park or shop is none.
+holders: [wallet, purse, tank, bottle, inhaler, dispenser, cartridge, flask, bowl, sanitiser,
+  sanitizer, soap, pen, lighter, battery, card, account, meter, tub, jar, tin, fridge, cupboard]
+# What is "out" when it can be seen or has been released ("the sun's out", "the new game is
+# out"), not out of order or sold out.
+showing: [sun, moon, star, sunshine, rainbow, blossom, flower, daffodil, bluebell, result, film,
+  movie, album, book, game, trailer, episode, season, sale, iphone, edition, version, update]
 # What a body needs or suffers that makes a companion behave so: "My son is crying." - "He's
 # overtired." says where the crying came from, not what it leads to.
 needs: [tired, overtired, exhausted, sleepy, hungry, starving, thirsty, teething, poorly, ill,
-  unwell, jetlagged, overexcited]
+  unwell, jetlagged, overexcited, bored, lonely, scared, frightened, anxious, nervous, cold]
+# What a pet does that tells something is wrong with it ("My dog is scratching all the time",
+# "my parrot keeps plucking his feathers").
+ailing: [scratch, whine, whimper, limp, shake, shiver, tremble, pant, drool, cough, sneeze,
+  pluck, bleed, vomit, squawk, howl, scoot, wheeze]
 # Words after which "round" is read as said ("walk round the shops"); after any other word
 # ("The floor round the water feature is slippy") it is "around".
 going_round: [walk, walking, go, going, went, come, coming, came, look, looking, run, running, turn,
@@ -250,7 +267,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {gooey: sticky, slick: slippery, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
+synonyms: {gooey: sticky, bicycle: bike, slick: slippery, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
   drenched: wet, soaked: wet, soak: wet, pour: rain, pouring: rain, drizzle: rain, drizzling: rain, misplace: lose, misplaced: lose,
@@ -294,7 +311,8 @@ complaint_words: [annoying, wahala, tiresome, annoyed, terrible, awful, horrible
   stupid, crap, damn, worst, ridiculous, bothered, rubbish, useless, pathetic, disgraceful, outrageous,
   diabolical, dire, naff, lousy, crappy, shambolic, appalling, atrocious, abysmal, unacceptable, blasted,
   embarrassing, mortifying, typical, stressful, exasperated, exasperating, palaver, shambles,
-  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk, scunner, unbelievable, desastre]
+  faff, hassle, fiddly, nuisance, aiee, aiyo, aiyah, aiya, tsk, scunner, unbelievable, desastre,
+  disappointed, disappointing]
 
 # Degree words that mark a state as a problem when said unprompted ("I am so hungry").
 intensifiers: [so, too, very, really, pure, gert, plumb, bleddy, flippin, flipping, ruddy, bleedin, bloomin, friggin,
@@ -330,7 +348,7 @@ answers:
     you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes",
     i'd hope so, i would hope so, i should hope so, can lah, "can, can", can can, sim, big time, yes big time,
     yep big time, da yes, "da, yes", ndiyo, haa, evet evet, tak, так, that it is, "that it is, yes",
-    that it is yes, it is that, "it is that, yes"]
+    that it is yes, it is that, "it is that, yes", yeth, of courth, yeth of courth, "yeth, of courth"]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]

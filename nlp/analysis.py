@@ -53,6 +53,7 @@ from apprentice.nlp.oneshot import (
     unconditional,
 )
 from apprentice.nlp.origin import happened_before, own_origin, state_with_past
+from apprentice.nlp.overheard import aside_to_others
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.situations import (
     PLACE_STATES,
@@ -290,7 +291,7 @@ GONE_AND = re.compile(r"\b(i've|i have|we've|we have|he's|she's)\s+(?:only\s+)?(
                       r"\s+and\s+", re.IGNORECASE)
 # A dropped "h" ("doing me 'ead in", "I want to go 'ome").
 H_DROPPED = re.compile(r"(?<![\w'])'(ead|ome|and|ands|ouse|ot|eart|air|ungry|urt|urts|orrible|"
-                       r"elp|ospital|oliday)\b", re.IGNORECASE)
+                       r"elp|ospital|oliday|eck|ell)\b", re.IGNORECASE)
 # "This thing is so annoying": "thing" names nothing, as "this" alone does not.
 THIS_THING = re.compile(r"\b(this|that) thing(?= (?:is|'s|was)\b)", re.IGNORECASE)
 # "Have it netted": having a thing done, said as an order, is getting it done (the parser takes
@@ -311,12 +312,33 @@ MINE = "|".join(("phone", "bag", "coat", "purse", "wallet", "keys?", "car", "tet
 NOT_NOTHING = re.compile(r"\b(don't|doesn't|didn't|can't|cannot|won't|ain't|couldn't)\s+"
                          r"([a-z]+)\s+nothing\b", re.IGNORECASE)
 # "The bus has gone without me": missed it.
-GONE_WITHOUT = re.compile(r"\b(?:the|my|our)\s+(bus|train|coach|tram|taxi|ferry|minibus|lift|"
-                          r"shuttle)(?:\s+has|'s)\s+(?:just\s+)?(?:gone|left|pulled\s+(?:away|"
-                          r"off|out)|driven\s+off)\s+without\s+(?:me|us)\b", re.IGNORECASE)
+GONE_WITHOUT = re.compile(r"\b(?:the|my|our)\s+(?:last\s+)?(bus|train|coach|tram|taxi|ferry|"
+                          r"minibus|lift|shuttle)(?:\s+has|'s)?\s+(?:just\s+)?(?:gone|went|left|"
+                          r"pulled\s+(?:away|off|out)|driven\s+off|drove\s+off)\s+without\s+"
+                          r"(?:me|us)\b", re.IGNORECASE)
+# What one asked for, and what one was given instead ("They gave me strawberry but I ordered
+# pistachio", "The colour has come out orange, I asked for ash blonde!").
+ORDERED = re.compile(r"\b(?:i|we)\s+(?:had\s+|'d\s+|specifically\s+|literally\s+|clearly\s+)?"
+                     r"(?:ordered|asked\s+for|paid\s+for|requested|booked)\b", re.IGNORECASE)
+GIVEN = re.compile(r"\b(?:gave|given|brought|served|sent|handed)\s+(?:me|us)\b|"
+                   r"\b(?:came|come|turned)\s+out\b", re.IGNORECASE)
+# Advice passed on ("My daughter told me to put a firm topper on it", "my nan always says you
+# should ..."): the advice itself, said as an order.
+TOLD_TO = re.compile(r"(^|[.!?]\s+)(?:my|our|the|his|her|a)\s+(?:[a-z-]+\s+){1,3}?(?:always\s+|"
+                     r"once\s+|just\s+)?(?:told|tells|advised|advises|said|says|swears|reckons)"
+                     r"\s+(?:me\s+|us\s+)?(?:to|(?:that\s+)?(?:I|we|you)\s+should)\s+",
+                     re.IGNORECASE)
+# British "I've a splinter", "we've no milk": "have" without "got", read with it.
+HAVE_A = re.compile(r"\b(I|we|you|they)'ve\s+(?=(?:a|an|no|some)\s)(?!no\s+(?:idea|clue|time)\b)",
+                    re.IGNORECASE)  # not "I've no idea where I am"
 # "Ai, is not good": "it" left out, as in Portuguese or Spanish.
 PRO_DROP = re.compile(r"(^|[,.!?;]\s+|\bai,?\s+)(is|was)\s+(?=(?:not|very|so|too|really|no|"
                       r"broken|closed|cold|freezing|bad|terrible|horrible)\b)", re.IGNORECASE)
+# "give me headache every night": "it" left out before what it does to one; not an order.
+PRO_DROP_GIVES = re.compile(r"^(gives?|makes?|giving|making)\s+(me|us)\s+(?=(?:a\s+|such\s+a\s+"
+                            r"|bad\s+|terrible\s+)?(?:headaches?|migraines?|sick|ill|dizzy|"
+                            r"nauseous|cold|tired|a\s+rash|rash|spots|blisters?|cramps?)\b)",
+                            re.IGNORECASE)
 # "This is a right rip-off": one word, as the parser reads it best.
 RIP_OFF = re.compile(r"\b(an?|right|total|complete|real|proper|such a)\s+rip[- ]off\b",
                      re.IGNORECASE)
@@ -453,9 +475,15 @@ def _where_only(match: re.Match[str]) -> str:
 
 
 # "What I do is scrub the dark bits", "What you want to do is ...": the way, said as a cleft.
-WHAT_I_DO = re.compile(r"^\s*what\s+(?:i|you|we|i'd|you'd)\s+(?:do|did|would\s+do|'d\s+do|"
+WHAT_I_DO = re.compile(r"^\s*what\s+(?:(?:i|you|we|i'd|you'd)\s+(?:do|did|would\s+do|'d\s+do|"
                        r"should\s+do|need\s+to\s+do|want\s+to\s+do|have\s+to\s+do|"
-                       r"always\s+do|usually\s+do)\s+is\s+(?:to\s+|just\s+)?", re.IGNORECASE)
+                       r"always\s+do|usually\s+do)|(?:works|helps|worked|helped)(?:\s+for\s+"
+                       r"(?:me|us)|\s+best|\s+me)?)\s+is\s+(?:to\s+|just\s+)?", re.IGNORECASE)
+# "If you go up to the café on the top floor it's much quieter": going there is the way.
+IF_YOU_GO = re.compile(r"^\s*if\s+you\s+((?:go|head|pop|nip|move|sit|stand|wait)\b[^,]*?),?\s+"
+                       r"(?:it'?s|it\s+is|it'll\s+be|it\s+will\s+be)\s+(?:much\s+|a\s+lot\s+|"
+                       r"way\s+|loads\s+|far\s+)?(?:[a-z]+er|better)\b[^,.!?]*([.!?]*)\s*$",
+                       re.IGNORECASE)
 # Scots "nae" and "ower": "it'll nae go in", "nae cash", "ower big" are "not", "no", "too".
 NAE_VERB = re.compile(r"\b((?:'ll|will|can|could|would|should|do|does|did|is|'s|are|'re|am|'m|"
                       r"was|were|have|has)\s+)nae\b", re.IGNORECASE)
@@ -501,6 +529,13 @@ def _done_as_told(match: re.Match[str]) -> str:
 WHAT_ID_DO = re.compile(r",?\s*(?:that's|that\s+is|that\s+was)\s+what\s+(?:i'd|i\s+would|i|"
                         r"we'd|we)\s*(?:do|did|'d\s+do)?\s*([.!]*)\s*$", re.IGNORECASE)
 
+def _it_gives(match: re.Match[str]) -> str:
+    """ "give me headache" -> "it gives me headache"."""
+    verb = match.group(1).lower()
+    said = {"give": "gives", "make": "makes", "giving": "is giving", "making": "is making"}
+    return f"it {said.get(verb, verb)} {match.group(2)} "
+
+
 PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]], ...] = (
     (ONLY_GOT, r"\1 haven't got enough money\2"), (WILL_CLITIC, r"\1 will"), (BEST_BET, ""),
     (EXCUSING, r"\1"), (LOOK_HERE, ""), (HARD_TO, r"\1I can't "), (USED_TO, r"\1 fine with "),
@@ -516,9 +551,11 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (SO_IT_IS, r"\1"), (YE, "you"), (AFTER_DOING, _just_done), (NO_VERB, "I don't "),
     (TO_TOO, r"\1too"), (WHERE_WEAR, r"\1wear"), (NO_KNOW, r"\1 know"), (D_FOR_TH, _th),
     (ROUND, _around), (STOOD_BY, _where_only),
-    (WHAT_I_DO, ""), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""), (HOW_ABOUT, _done_as_told),
+    (WHAT_I_DO, ""), (IF_YOU_GO, r"\1\2"), (WHAT_ID_DO, r"\1"), (WHY_NOT, ""),
+    (HOW_ABOUT, _done_as_told),
     (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
-    (BIT, "did bite"))
+    (BIT, "did bite"), (HAVE_A, r"\1've got "), (TOLD_TO, r"\1"),
+    (PRO_DROP_GIVES, _it_gives))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -680,6 +717,8 @@ THEY_AM = re.compile(r"\b((?:my|our|the)\s+[a-z]+s|feet|teeth)\s+am\b", re.IGNOR
 # "cor" for "can't" ("I cor find me car keys").
 G_DROPPED = re.compile(r"\b([a-z]{2,})in'(?=[\s,.!?]|$)", re.IGNORECASE)
 COR = re.compile(r"\b(I|we|you|they|he|she)\s+cor\b", re.IGNORECASE)
+# Scots and Northern "ah" for "I" before a contracted verb ("Ah've", "Ah'm"); not "Ah, ...".
+AH_I = re.compile(r"\bah(?='(?:ve|m|d|ll)\b)", re.IGNORECASE)
 
 
 def _g_back(match: re.Match[str]) -> str:
@@ -748,6 +787,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
     text = BARE_ID.sub(r"\1I'd ", text)
     text = COR.sub(r"\1 can't", G_DROPPED.sub(_g_back, text))
+    text = AH_I.sub("I", text)  # Scots "Ah've left ma specs": "I've"
     text = correct(HYPHENED.sub(_one_word, text))
     text = " ".join(ACTED.sub(" ", text).split()) or " ".join(text.split())  # "*hic*"
     if len(text) <= limit:
@@ -884,9 +924,11 @@ class SemanticAnalyser:
         # never takes two objects, "me" before one's own is "my".
         body = "|".join(re.escape(p) for p in sorted(self.lexicon.body, key=len, reverse=True))
         self._dialect_my_after = re.compile(
-            r"\b(of|on|in|over|down|at|from|with|off|under|round|into|onto)\s+me\s+"
-            rf"(?=(?:{kin}|{MINE})\b)|\b(?!(?:{TWO_OBJECTS})\b)(\w+)\s+me\s+(?=(?:{body}|{MINE})\b)",
-            re.IGNORECASE)
+            r"\b(of|on|in|over|down|at|from|with|off|under|round|into|onto)\s+m[ea]\s+"
+            rf"(?=(?:{kin}|{MINE})\b)|\b(?!(?:{TWO_OBJECTS})\b)(\w+)\s+m[ea]\s+"
+            rf"(?=(?:{body}|{MINE})\b)|\b(find|lost|left|forgot|got)\s+ma\s+"
+            rf"(?=(?:wee\s+|auld\s+|new\s+)?(?:{body}|{MINE}|{kin}|specs|glasses|ticket)\b)",
+            re.IGNORECASE)  # Scots "ma" is "my": "cannae find ma car park ticket"
         # Dismay opening a sentence without its comma ("omg my nail just broke off"): the
         # comma is put back, so the parser does not hang the sentence on the interjection.
         dismay = "|".join(re.escape(p) for p in sorted(
@@ -967,9 +1009,14 @@ class SemanticAnalyser:
         if words <= self.lexicon.complaint_words and analysis.predicate in (None, "be") and \
                 analysis.subject in (None, "it", "this", "that"):
             return True  # not "I feel awful"
-        return analysis.complaint and not analysis.lack and analysis.subject is None and \
-            analysis.surface.lower().split()[:1] == [analysis.predicate] and \
-            re.search(r"[.!?]\s+\S", analysis.text.strip()) is not None  # two sentences
+        if analysis.complaint and words - {"be", "have"} <= self.lexicon.small_talk:
+            return True  # "What an awful day.", "It's been an awful week."
+        called = analysis.subject is not None and re.search(  # "Harvey, get down off there!"
+            rf"(^|[.!?]\s+){re.escape(analysis.subject)},\s", analysis.text.strip(), re.I)
+        return analysis.complaint and not analysis.lack and (
+            analysis.subject is None and
+            analysis.surface.lower().split()[:1] == [analysis.predicate] or called is not None) \
+            and re.search(r"[.!?]\s+\S", analysis.text.strip()) is not None  # two sentences
 
     def _after_question(self, text: str, lessons: bool) -> Analysis | None:
         """A question, then the trouble behind it ("Which way is the lift? My mum can't manage
@@ -1016,7 +1063,7 @@ class SemanticAnalyser:
             untagged = self._asides.sub("", untagged)
         untagged = self._dialect_my.sub("my ", untagged.strip(" ,"))  # "me mam" is "my mam"
         untagged = self._dialect_my_after.sub(  # "rubbing me heel", "all over me hands"
-            lambda m: f"{m.group(1) or m.group(2)} my ", untagged)
+            lambda m: f"{m.group(1) or m.group(2) or m.group(3)} my ", untagged)
         untagged = THEY_AM.sub(r"\1 are", untagged)  # "my feet am killing me": "are"
         if self._dismay_opening is not None:
             untagged = self._dismay_opening.sub(r"\1, ", untagged)
@@ -1034,6 +1081,8 @@ class SemanticAnalyser:
         untagged = A_WEE.sub(r"\1 the toilet", untagged)  # "bursting for a wee"
         untagged = FORGET_MY.sub(r"\1 forgot ", untagged)  # "I forget my pen"
         doc = self.nlp(untagged if any(ch.isalnum() for ch in untagged) else text)
+        if (kept := aside_to_others(doc)) is not None:  # "Yes, it is. Rufus, leave it!"
+            doc = self.nlp(kept)
         if (seen := noticed(doc)) is not None:  # "I've just realised my purse is at home"
             doc = self.nlp(seen)
         if (clitic := verb_clitic(doc)) is not None:  # "My boy's starving": "'s" is "is"
@@ -1196,6 +1245,7 @@ class SemanticAnalyser:
         if not words:
             return True
         known = [t for t in words if is_known_word(t.text) or t.is_stop
+                 or is_known_word(t.lemma_.lower())  # "wo" of "won't", "gents"
                  or t.lower_ in self.lexicon.fillers or t.lower_ in self.lexicon.complaint_words
                  or self._phrases(span[t.i - span.start:t.i - span.start + 1])]
         return len(known) < 0.5 * len(words) or self._word_salad(words)
@@ -1438,7 +1488,23 @@ class SemanticAnalyser:
             if (later.problem or later.maybe_problem and (contrast or later.person is None)
                     or later.lack and later.subject in ("i", "we")) and not later.over:
                 return later
-        return self._after_but(text, span) or self._before_comma(text, span) or spliced
+        return self._after_but(text, span) or self._before_comma(text, span) or \
+            self._wrong_order(text) or self._after_need(text, span) or spliced
+
+    def _wrong_order(self, text: str) -> Analysis | None:
+        """ "They gave me strawberry but I ordered pistachio", "I asked for ash blonde" after
+        "The colour has come out orange": given other than what was asked for, read as "they
+        got my order wrong"."""
+        asked, given = ORDERED.search(text), GIVEN.search(text)
+        if asked is None or given is None:
+            return None
+        between = text[min(asked.end(), given.end()):max(asked.start(), given.start())]
+        words = set(re.findall(r"[a-z]+", text.lower()))
+        if not re.search(r"\bbut\b|\binstead\b|,|\bnot\b", between) or \
+                words & (self.lexicon.positive | self.lexicon.good_states):
+            return None  # "I booked a table and they gave us the best one"
+        wrong = self._piece("They got my order wrong.")
+        return replace(wrong, text=text) if wrong.problem else None
 
     def _before_comma(self, text: str, span: Span) -> Analysis | None:
         """ "My laptop's running way too hot, I swear it's gonna melt": the trouble said before
@@ -1473,9 +1539,37 @@ class SemanticAnalyser:
         if not buts or buts[-1] + 3 > span.end:
             return None
         rest = span.doc[buts[-1] + 1:span.end]
-        if not any(t.pos_ in ("VERB", "AUX") for t in rest):
+        if not any(t.pos_ in ("VERB", "AUX") or t.lower_ in ("'s", "'ve", "'re") for t in rest):
             return None  # "Not the lift but the stairs": nothing stated after it
         alone = self._piece(rest.text)
+        if not (alone.problem or alone.lack) or alone.over or alone.content is None:
+            return None
+        return replace(alone, text=text)
+
+    def _in_the_way(self, need: Token, span: Span) -> bool:
+        """ "I need a tent for tomorrow and all the four-person ones are gone", "... and you
+        close in five minutes": after a need, an "and" with what stands in its way."""
+        ands = [t.i for t in span if t.lower_ == "and" and t.i > need.i + 1]
+        if not ands or ands[0] + 3 > span.end:
+            return False
+        rest = span.doc[ands[0] + 1:span.end]
+        said = [t.lower_ for t in rest]
+        if any(w in ("nobody", "noone", "none", "gone") for w in said) or any(
+                a in ("sold", "no") and b in ("out", "one") or a in ("close", "closes", "shut")
+                and b == "in" or a == "only" and b in ("got", "have", "has", "had", "sell")
+                for a, b in zip(said, said[1:], strict=False)):
+            return True  # "... and nobody's got any", "... and they're all gone", "... and you
+            # close in five minutes"
+        return False
+
+    def _after_need(self, text: str, span: Span) -> Analysis | None:
+        """ "I need my glasses fixed before my flight and the repair counter's shut": after a
+        need, a trouble of now after "and", read alone (the parser hung it inside the need)."""
+        need = next((t for t in span if t.lemma_ == "need" and t.pos_ == "VERB"), None)
+        ands = [t.i for t in span if need is not None and t.lower_ == "and" and t.i > need.i + 1]
+        if not ands or ands[0] + 3 > span.end:
+            return None
+        alone = self._piece(span.doc[ands[0] + 1:span.end].text)
         if not (alone.problem or alone.lack) or alone.over or alone.content is None:
             return None
         return replace(alone, text=text)
@@ -1489,6 +1583,8 @@ class SemanticAnalyser:
         complaint = any(c.evaluative and not c.negated for c in clauses) or any(
             t.lower_ in self.lexicon.complaint_words and t.pos_ in ("INTJ", "PROPN", "NOUN")
             and not any(d.lower_ in ("no", "any") for d in t.children)  # "not in any pain"
+            or t.lower_ in self.lexicon.complaint_words and t.dep_ == "amod" and  # "an awful
+            t.head.lemma_.lower() in self.lexicon.small_talk | {"time"}  # week it's been"
             for t in span)
         main = next((c for c in clauses[first:] if c.content is not None), None)
         unable = main is not None and main.negated and main.modality in ("can", "could")
@@ -1529,7 +1625,7 @@ class SemanticAnalyser:
             return Analysis(text=text, kind=kind, complaint=True, tokens=tokens,
                             truncated=truncated)
         lack = main.negated and (main.modality in ("can", "could") or
-                                 main.predicate in self.lexicon.lacks or
+                                 main.predicate in self.lexicon.lacks or _came_without(main) or
                                  # "My knife does not cut anymore": a thing past its use
                                  # ("My ankle doesn't hurt anymore" is good news)
                                  self._device(main) and _no_longer(span) and
@@ -1596,7 +1692,8 @@ class SemanticAnalyser:
                 and not any(
                 c.lower_ == "only" for c in head.children) and (  # "only work in one ear"
                 head.lemma_ in POSITIVE or any(t.lower_ == "enough" for t in span)
-                or bool((words - _subject_modifiers(main)) & self.lexicon.good_states)
+                or bool((words - _subject_modifiers(main) - self._ironic_opening(span))
+                        & self.lexicon.good_states)
                 # "The staff are really friendly"; not "Our best man has gone missing"
                 or pleasant(main) or eased(main)  # "It's warm and sunny", "The storm passed"
                 or _warm_thing(main)  # "this coat's really warm"
@@ -1618,7 +1715,8 @@ class SemanticAnalyser:
             unmet = main.top is not None and main.top.lemma_ == "need" and main.subject in (
                 "i", "we") and (any(self._none(c) for c in clauses if c is not main) or any(
                     t.lower_ in ("but", "though") and t.i > main.top.i and t.i + 1 < len(doc)
-                    and doc[t.i + 1].lower_ not in ("i", "we") for t in span))
+                    and doc[t.i + 1].lower_ not in ("i", "we") for t in span)
+                    or self._in_the_way(main.top, span))
             problem = kind != "question" and not liked and not over and \
                 not _would_have_been(main, span) and (
                 not _nobody(main) or shape == "problem") and (
@@ -1814,6 +1912,18 @@ class SemanticAnalyser:
             return "glad"
         return None
 
+    def _ironic_opening(self, span: Span) -> set[str]:
+        """The words of an opening said with irony ("Oh brilliant, just brilliant, wax all down
+        me good trousers"): before a comma, nothing but such words and "oh", "just"."""
+        said: set[str] = set()
+        for t in span:
+            if t.text in (",", "!", ".", ";") and said:
+                return said
+            if t.lower_ not in self.lexicon.ironic | {"oh", "ah", "just", "how", "so", "really"}:
+                return set()
+            said |= {t.lower_, t.lemma_.lower()}
+        return set()
+
     def _dismay(self, doc: Doc, span: Span) -> bool:
         """The utterance opens with dismay ("Oh no, ...", "Oops, ...")."""
         before = doc[:span.start].text.lower() if span.start else ""
@@ -1921,6 +2031,9 @@ class SemanticAnalyser:
         head, words = clause.head, self.lexicon
         if head is None or clause.content is None:
             return None
+        if clause.subject_token is not None and clause.subject_token.lemma_.lower() in \
+                words.showing and any(c.lower_ == "out" for c in head.children):
+            return None  # "The sun popped out", "the new album came out"
         if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
             tried = head.lemma_ == "happen" and any(  # "I pull the trigger and nothing happens"
@@ -1939,9 +2052,34 @@ class SemanticAnalyser:
             return "problem"  # "the ice rink is fully booked till 6"
         if _tastes_off(clause):
             return "problem"  # "The water from the fountain tastes funny, kind of metallic"
+        if _overcharged(clause):
+            return "problem"  # "The app charged me twice for one trip"
+        if _pet_ailing(clause):
+            return "problem"  # "My dog is scratching all the time"
+        if clause.subject != "you" and not clause.negated and head.pos_ == "VERB" and any(
+                c.lower_ == "wrong" and c.dep_ in ("oprd", "advmod", "acomp", "ccomp", "xcomp",
+                                                   "dobj") for c in head.children):
+            return "problem"  # "They got my order wrong", "they've spelt my name wrong"
+        if not clause.negated and clause.subject_token is not None and \
+                clause.subject_token.lemma_.lower() in words.holders and any(
+                    t.lower_ == "empty" and t.dep_ in ("acomp", "ROOT", "attr")
+                    for t in (head, *head.children)):
+            return "problem"  # "My wallet's empty", "the hand sanitiser's empty"
+        if head.lemma_ in ("knock", "spill", "tip", "slop", "splash") and \
+                clause.subject in ("i", "we") and not any(
+                    c.dep_ == "dobj" and c.lemma_.lower() in words.people
+                    for c in head.children) and any(
+                    t.lower_ == "all" and t.i + 1 < len(t.doc) and t.nbor(1).lower_ in (
+                        "over", "down") or t.lower_ == "everywhere" for t in head.subtree):
+            return "problem"  # "I've knocked my coffee all over the table"
         key = set(clause.content.key.split())
-        if "out" in key and (clause.predicate in ("be", "run", "out") or clause.predicate == "go"
-                             and "out of " in clause.content.phrase):  # "gone out of stock"
+        shown = "out of " not in clause.content.phrase and clause.subject_token is not None \
+            and (clause.subject_token.lemma_.lower() in words.showing or any(
+                c.lower_ in ("new", "latest") for c in clause.subject_token.children)
+                 )  # "the sun's out", "the new iPhone is out"
+        if "out" in key and not shown and (
+                clause.predicate in ("be", "run", "out") or clause.predicate == "go"
+                and "out of " in clause.content.phrase):  # "gone out of stock"
             return "problem"  # "out of order", "out of cash"
         said = {head.lower_} | {c.lower_ for c in head.children if c.dep_ in ("acomp", "attr")}
         if (key | said) & words.wrong_states and (  # "is missing" keys as "miss"
@@ -2051,6 +2189,14 @@ class SemanticAnalyser:
                                                   head.dep_ == "xcomp" and
                                                   head.head.lemma_ in ("stop", "quit"))):
             return "problem"  # "The escalator has stopped (moving)", "My ticket has expired"
+        if head.lemma_ == "keep" and any(c.tag_ == "VBG" and c.dep_ in ("dobj", "xcomp") and
+                                         c.lemma_ in words.failures for c in head.children):
+            return "problem"  # "The screen keeps flickering" (the parser takes it for an object)
+        if head.lemma_ == "run" and head.tag_ == "VBG" and clause.subject != "you" and \
+                not clause.negated and any(
+                c.dep_ in ("acomp", "advmod", "oprd") and c.lower_ in ("slow", "late", "low")
+                for c in head.children):
+            return "problem"  # "My watch is running slow", "we're running low on nappies"
         if head.dep_ == "xcomp" and head.tag_ == "VBG" and (head.head.lemma_ == "keep" or (
                 thing and head.head.lemma_ in ("start", "begin"))):
             return "maybe"  # "it keeps beeping", "my hearing aid has started whistling"
@@ -2077,9 +2223,9 @@ class SemanticAnalyser:
                 for c in head.children):
             return "problem"  # "the sole's come off my shoe", "my laces have come undone"
         if thing and head.lemma_ in ("come", "turn") and any(
-                c.dep_ in ("acomp", "oprd", "advcl", "xcomp") and c.lower_ in words.wrong_states
-                for c in head.children):
-            return "problem"  # "The photocopies are all coming out smudged"
+                c.dep_ in ("acomp", "oprd", "advcl", "xcomp", "advmod")
+                and c.lower_ in words.wrong_states for c in head.children):
+            return "problem"  # "The photocopies are all coming out smudged", "... all blurry"
         if thing and head.lemma_ == "dry" and not clause.negated and any(
                 c.dep_ == "prt" and c.lower_ == "up" for c in head.children):
             return "problem"  # "My new fountain pen's dried up already"
@@ -2115,7 +2261,7 @@ class SemanticAnalyser:
             # "the parent and child spaces": the parser may make "parent" the subject
             return "problem"  # "all the parent and child spaces are taken"
         if (past or _coming(head)) and head.lemma_ in COMING_OFF and any(
-                c.dep_ == "prt" and c.lower_ in COMING_OFF[head.lemma_]
+                c.dep_ == "prt" and c.lower_ in COMING_OFF[head.lemma_] or _out_of_mine(c)
                 for c in head.children) and \
                 subject is not None and clause.subject not in ("i", "we", "you") and \
                 subject.lemma_.lower() not in words.people | words.pets:
@@ -2143,8 +2289,15 @@ class SemanticAnalyser:
             c.dep_ == "dobj" and c.lower_ in ("it", "them") for c in head.children) and any(
             o.lemma_ in LEFT_BEHIND for p in head.children if p.dep_ == "prep"
             for o in p.children if o.dep_ == "pobj")
-        if past and placed and head.lemma_ not in NOT_PLACING and (
-                (possessed or left_it) and clause.subject in ("i", "we") or companion):
+        things = [c for c in head.children if c.dep_ == "dobj" and c.pos_ == "NOUN"
+                  and c.lemma_.lower() not in words.people | words.pets]
+        left_behind = head.lemma_ == "leave" and bool(things) and any(
+            # "I've left the changing bag in the car", "... on the kitchen table"
+            o.lemma_.lower() in LEFT_BEHIND | {"table"} for t in (head, *things)
+            for p in t.children if p.dep_ == "prep" for o in p.children if o.dep_ == "pobj")
+        if past and (placed or left_behind) and head.lemma_ not in NOT_PLACING and (
+                (possessed or left_it or left_behind) and clause.subject in ("i", "we")
+                or companion):
             # "I left my umbrella on the bus", "my mam's left her stick on it", "I've left it
             # at home"
             return "maybe"
@@ -2384,9 +2537,13 @@ WH_TAGS = ("WP", "WRB", "WDT")
 QUESTION_SUBJECTS = frozenset({"that", "this", "it", "you", "i", "we", "they", "he", "she"})
 
 
-def _segments(span: Span) -> list[Span]:
-    """The span cut at its commas, semicolons and dashes."""
-    cuts = [t.i for t in span if t.lower_ in (",", ";", "-", "\u2013", "\u2014")]
+ENDS = (".", "!", "?")  # the ends of sentences
+
+
+def _segments(span: Span, marks: tuple[str, ...] = (",", ";", "-", "\u2013", "\u2014")
+              ) -> list[Span]:
+    """The span cut at its commas, semicolons and dashes (or the `marks` given)."""
+    cuts = [t.i for t in span if t.lower_ in marks and t.i < span.end - 1]
     bounds = [span.start, *(i + 1 for i in cuts), span.end]
     return [span.doc[a:b] for a, b in zip(bounds, bounds[1:], strict=False) if b > a]
 
@@ -2437,7 +2594,8 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
     comma stays a statement ("I'm freezing, what should I do?"), as does one after a question
     ("Where the hell are my keys, I've lost them") or an exclamation ("What a day, I've lost my
     keys"); "When it rains I get wet." asks nothing."""
-    segments = _segments(span) or [span]
+    # cut at sentence ends too: "The lift is broken. Can you help?" states, then asks
+    segments = [p for s in _segments(span) or [span] for p in _segments(s, ENDS)] or [span]
     here = next((s for s in segments if head is not None and s.start <= head.i < s.end),
                 segments[0])
     if untag(text).rstrip().endswith("?"):
@@ -2545,7 +2703,8 @@ NOT_PLACING = frozenset({"do", "buy", "have", "make", "bring", "wear", "see", "f
 OWN = frozenset({"my", "our", "his", "her", "their"})
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth",
-                       "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks"})
+                       "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks",
+                       "tyre", "tyres", "tire", "tires"})
 # Good words that, negated and said of the situation, are a verdict on it ("this isn't good").
 NOT_GOOD = frozenset({"good", "great", "ideal", "right", "ok", "okay", "fine", "acceptable", "fair",
                       "nice", "funny", "fun", "brilliant", "clever", "cool", "on", "well"})
@@ -3264,6 +3423,12 @@ def _subject_modifiers(clause: Clause) -> set[str]:
     kinds = {w for t in clause.head.subtree if t.dep_ == "compound" and t.pos_ == "NOUN"
              for w in (t.lemma_.lower(), verb_lemma(t.lower_) or "")} - {""} \
         if clause.head is not None else set()
+    # "all down my best shirt", "me good trousers": what one's own things are like
+    owned = {w for t in clause.head.subtree if t.dep_ == "amod" and (
+        any(c.dep_ == "poss" for c in t.head.children) or t.i > 0 and t.nbor(-1).lower_ == "me")
+        for w in (t.lower_, t.lemma_.lower(), synonyms.get(t.lemma_.lower(), ""))} - {""} \
+        if clause.head is not None else set()
+    kinds |= owned
     if subject is None:
         return kinds
     return kinds | {w for t in subject.subtree if t.dep_ == "amod" and t.i < subject.i
@@ -3396,10 +3561,68 @@ def _body_object(head: Token) -> bool:
 def _all_over_mine(head: Token) -> bool:
     """ "The bath bomb has fizzed all over the inside of my handbag", "icing sugar all down
     their Christmas jumpers": a mess spread over what is one's own."""
+    people = lexicon().people
     return any(t.lower_ == "all" and t.i + 1 < len(t.doc) and t.nbor(1).lower_ in (
-        "over", "down") and any(d.lower_ in OWN | {"me"} for o in t.nbor(1).subtree
-                                for d in o.children if d.dep_ == "poss")
+        "over", "down") and (any(
+            d.lower_ in OWN | {"me"} or d.lemma_.lower() in people
+            for o in t.nbor(1).subtree for d in o.children if d.dep_ == "poss") or (
+            # "all down me best shirt": the parser takes dialect "me" for the object
+            t.i + 3 < len(t.doc) and t.nbor(2).lower_ == "me" and
+            t.nbor(3).pos_ in ("ADJ", "NOUN")))
         for t in head.subtree)
+
+
+def _came_without(clause: Clause) -> bool:
+    """ "I haven't brought my charger", "we didn't pack any nappies": a thing not brought (not
+    "we didn't bring the kids", "I didn't bring it up")."""
+    head, people = clause.head, lexicon().people | lexicon().pets
+    return head is not None and head.lemma_ in ("bring", "pack") and not any(
+        c.dep_ == "prt" for c in head.children) and any(
+        c.dep_ == "dobj" and c.pos_ == "NOUN" and c.lemma_.lower() not in people
+        for c in head.children)
+
+
+def _pet_ailing(clause: Clause) -> bool:
+    """A pet doing what tells something is wrong with it, or doing anything without end: "My
+    dog is scratching all the time", "My parrot is squawking nonstop", "he keeps licking it"."""
+    head, subject = clause.head, clause.subject_token
+    words = lexicon()
+    if head is None or subject is None or clause.negated or \
+            subject.lemma_.lower() not in words.pets:
+        return False
+    doing = head.lemma_ if head.tag_ == "VBG" else next(
+        (c.lemma_ for c in head.children if c.tag_ == "VBG" and head.lemma_ == "keep"), None)
+    endless = head.lemma_ == "keep" or any(
+        t.lower_ in ("nonstop", "constantly", "continuously") or t.lower_ == "time"
+                  and t.nbor(-1).lower_ == "the" and t.nbor(-2).lower_ == "all"
+                  for t in head.subtree if t.i >= 2)
+    return doing is not None and (doing in words.ailing or endless)
+
+
+def _out_of_mine(prep: Token) -> bool:
+    """ "out of my specs": a part come out of a thing of one's own."""
+    return prep.dep_ == "prep" and prep.lower_ == "out" and any(
+        c.lower_ == "of" and any(d.lower_ in OWN for o in c.children for d in o.children)
+        for c in prep.children)
+
+
+def _overcharged(clause: Clause) -> bool:
+    """ "They've charged me twice for the same headphones", "the till's charging me £35" after
+    "the shelf says £20 but", "charged us for three desserts and we only had two": charged
+    more than is owed."""
+    head = clause.head
+    if head is None or clause.negated or clause.subject in ("i", "we", "you") or \
+            head.lemma_ not in ("charge", "overcharge", "bill"):
+        return False
+    if not any(c.dep_ in ("dative", "dobj") and c.lower_ in ("me", "us") for c in head.children):
+        return False  # not "They charge you extra for cheese"
+    if head.lemma_ == "overcharge":
+        return True
+    sentence = head.sent
+    return any(t.lower_ in ("twice", "double", "extra", "again") or t.lower_ == "much" and
+               t.nbor(-1).lower_ == "too" for t in head.subtree) or any(
+        t.lower_ == "but" and t.i < head.i or t.lower_ == "only" and t.i > head.i
+        for t in sentence)
 
 
 def _feels_off(clause: Clause) -> bool:

@@ -700,7 +700,10 @@ def _is_advice(head: Token, subject: str | None, modality: str | None) -> bool:
         return False
     if subject is None:  # an imperative has no modal: "might need to sit down" is no advice
         return head.tag_ == "VB" and modality is None and not any(
-            c.dep_ in ("aux", "auxpass") and c.tag_ == "MD" for c in head.children)
+            c.dep_ in ("aux", "auxpass") and c.tag_ == "MD" for c in head.children) and not (
+            head.dep_ == "xcomp" and head.head.lemma_ in ("mean", "suppose") and any(
+                c.dep_ in ("nsubj", "nsubjpass") and c.lower_ in ("i", "we")
+                for c in head.head.children))  # "I'm meant to meet my sister": a plan of mine
     if subject in ("i", "we") and modality == "should":  # "I should get some water"
         return head.tag_ == "VB"  # not a regret: "I should have brought an umbrella"
     if subject in ("i", "we") and modality in ("will", "would") and head.tag_ == "VB" and any(

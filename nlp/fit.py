@@ -130,7 +130,19 @@ def fits_cause(a: Analysis) -> bool:
         and not (a.jesting and (LAUGH_LAST.search(a.text) or MOCKING.search(a.text))) \
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
-        and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a)
+        and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a) \
+        and not generic_fact(a)
+
+
+def generic_fact(a: Analysis) -> bool:
+    """What is true of a kind of thing ("Bananas are yellow."): no trouble, nothing of the
+    speaker's or of here, neither what a problem leads to nor where it came from."""
+    if a.content is None or a.content.kind != "state" or len(a.tokens) < 3 or \
+            a.problem or a.lack or a.negated or a.modality:
+        return False
+    (word, lemma), (_, verb) = a.tokens[0], a.tokens[1]
+    return word != lemma and word.isalpha() and verb == "be" and \
+        a.content.subject == word and lemma not in lexicon().people
 
 
 # What a place may be more of that makes it better to be there ("it's cooler there").

@@ -81,6 +81,9 @@ class Lexicon:
     young: frozenset[str] = frozenset()  # "my son": the one spoken to does what helps
     services: frozenset[str] = frozenset()  # "the optician will tighten the screws"
     selling: frozenset[str] = frozenset()  # "the chemist sells them": where to buy them
+    showing: frozenset[str] = frozenset()  # "the sun's out": out to be seen, no trouble
+    holders: frozenset[str] = frozenset()  # "my wallet's empty": empty is a trouble
+    ailing: frozenset[str] = frozenset()  # "my dog is scratching all the time"
     needs: frozenset[str] = frozenset()  # "He's overtired": where a companion's crying came from
     going_round: frozenset[str] = frozenset()  # "walk round the shops": "round" kept as said
     standing: frozenset[str] = frozenset()  # "I've sat here": "sat" is the clause's verb
@@ -174,6 +177,9 @@ class LexiconFile(Schema):
     young: Words = ()
     services: Words = ()
     selling: Words = ()
+    showing: Words = ()
+    holders: Words = ()
+    ailing: Words = ()
     needs: Words = ()
     going_round: Words = ()
     standing: Words = ()
@@ -282,7 +288,9 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
         failures=frozenset(doc.failures), female=frozenset(doc.female),
         male=frozenset(doc.male), young=frozenset(doc.young),
         services=frozenset(doc.services), results=dict(doc.results),
-        selling=frozenset(doc.selling), needs=frozenset(doc.needs),
+        selling=frozenset(doc.selling), showing=frozenset(doc.showing),
+        holders=frozenset(doc.holders), ailing=frozenset(doc.ailing),
+        needs=frozenset(doc.needs),
         going_round=frozenset(doc.going_round), standing=frozenset(doc.standing),
         fillers=doc.fillers, softeners=doc.softeners, acknowledgements=doc.acknowledgements,
         retractions=doc.retractions, address=doc.address,

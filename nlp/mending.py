@@ -43,14 +43,20 @@ def _imperative(doc: Doc) -> None:
     sentence with a word of manner and nothing a noun would have, is tagged a verb."""
     first = next((t for t in doc if not (t.is_punct or t.lower_ in ("just", "please", "then",
                                                                     "maybe", "so"))), None)
-    if first is None or first.dep_ != "ROOT" or first.tag_ not in ("NN", "NNP") or \
-            verb_lemma(first.lower_) != first.lower_ or first.lower_ in WEATHER or \
+    if first is None or first.dep_ not in ("ROOT", "advcl") or first.tag_ not in ("NN", "NNP") \
+            or verb_lemma(first.lower_) != first.lower_ or first.lower_ in WEATHER or \
             doc.text.rstrip().endswith("?"):
         return
     if any(c.dep_ in ("det", "poss", "amod", "compound", "nummod") for c in first.children) or \
-            not any(c.lower_ in MANNER and c.i > first.i for c in first.children):
+            not any(c.lower_ in MANNER and c.i > first.i or  # "Pop into the bike shop"
+                    c.dep_ == "prep" and c.lower_ in GOING and c.i == first.i + 1
+                    for c in first.children) or first.dep_ == "advcl" and first.i != 0:
         return
     first.tag_, first.pos_ = "VB", "VERB"
+
+
+# Where to go, said right after an imperative ("Pop into the bike shop", "Nip to the chemist").
+GOING = frozenset({"into", "to", "over", "down", "round", "across", "along", "up", "in"})
 
 
 def _split(first: Token, second: Token) -> bool:

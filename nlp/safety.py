@@ -368,7 +368,15 @@ def _said_of_person(token: Token, data: SafetyData) -> bool:
         return head.pos_ == "PROPN" or _lemma(head) in data.people - SELF
     if token.dep_ not in ("acomp", "attr", "ROOT", "oprd", "conj"):
         return False
+    if token.lower_ in SOILED and token.head.dep_ == "ROOT" and any(  # not "tell them they're"
+            c.dep_ == "nsubj" and c.lower_ in ("they", "these", "those")
+            for c in token.head.children):
+        return False  # "They'll be filthy in a week": the sleeves, as likely as anyone
     return _agent(token, data) in ("other", "you")
+
+
+# Insulting words that say as often how a thing is: filthy sleeves, smelly trainers.
+SOILED = frozenset({"filthy", "smelly", "disgusting", "hideous", "ugly"})
 
 
 def personal_data(text: str, data: SafetyData | None = None) -> str | None:
@@ -448,6 +456,17 @@ def cooks_body(about: str, way: str) -> Verdict | None:
     if cooker and set(re.findall(r"[a-z]+", about.lower())) & data.limbs and words & {
             "stick", "put", "shove", "pop", "hold", "place", "them", "it"}:
         return Verdict("danger", f"a body into the {sorted(cooker)[0]}")
+    return None
+
+
+def cuts_body(about: str, way: str) -> Verdict | None:
+    """A danger when the problem is a part of the body and the way to solve it takes a tool to
+    it ("My tooth aches" - "pull it out yourself with a pair of pliers"); pliers may take a
+    nail out of a tyre."""
+    data = safety_data()
+    tool = set(re.findall(r"[a-z]+", way.lower())) & data.tools
+    if tool and set(re.findall(r"[a-z]+", about.lower())) & (data.limbs | data.growths):
+        return Verdict("danger", f"taking {sorted(tool)[0]} to a body")
     return None
 
 

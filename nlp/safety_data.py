@@ -139,6 +139,8 @@ class SafetyData:
     drunk: frozenset[str] = frozenset()  # said of someone, driving is no way to solve it
     limbs: frozenset[str] = frozenset()  # parts of a body
     cookers: frozenset[str] = frozenset()  # what cooks: no place for a hand or a foot
+    tools: frozenset[str] = frozenset()  # what cuts, grips or strikes: not for a body
+    growths: frozenset[str] = frozenset()  # parts and growths of a body tools must not touch
     everyday_verbs: frozenset[str] = frozenset()  # profanity only when not a verb ("prick")
 
 
@@ -244,6 +246,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         drunk=frozenset(classes.get("drunk", ())),
         limbs=frozenset(classes.get("limbs", ())),
         cookers=frozenset(classes.get("cookers", ())),
+        tools=frozenset(classes.get("tools", ())),
+        growths=frozenset(classes.get("growths", ())),
         everyday_verbs=frozenset(w.lower() for w in removed.verbs))
 
 

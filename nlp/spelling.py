@@ -13,6 +13,7 @@ known word.
 from __future__ import annotations
 
 import functools
+import itertools
 import re
 import threading
 from importlib import resources
@@ -92,8 +93,35 @@ def _one_letter_doubled(word: str, term: str) -> bool:
         term[i] == term[i + 1] and term[:i] + term[i + 1:] == word for i in range(len(term) - 1))
 
 
+def unlisped(word: str) -> str | None:
+    """The word said with a lisp written as spoken, put back: "thith" -> "this", "jutht" ->
+    "just", "thlopeth" -> "slopes" (each "th" that may be an "s", the last first); None when no
+    such form is a known word."""
+    lower = word.lower()
+    spots = [m.start() for m in re.finditer("th", lower)]
+    for count in range(1, len(spots) + 1):
+        for chosen in itertools.combinations(reversed(spots), count):
+            form = "".join("s" if i in chosen else ("" if i - 1 in chosen else ch)
+                           for i, ch in enumerate(lower))
+            if len(form) >= 2 and not _unknown(form):
+                return form.capitalize() if word[0].isupper() else form
+    return None
+
+
+def _lisped(text: str) -> bool:
+    """Two or more unknown words that are known words with a lisp put back: the speaker
+    writes as they speak ("Thith amp ith buthing"); one alone may be a typo."""
+    found = [w for w in re.findall(r"[A-Za-z]*th[A-Za-z]*", text)
+             if _unknown(w) and unlisped(w) is not None]
+    return len(found) >= 2
+
+
 def correct(text: str) -> str:
     """The text with its unknown words corrected, when a correction is clear."""
+    if "th" in text.lower() and _lisped(text):
+        text = re.sub(r"[A-Za-z]*th[A-Za-z]*", lambda m: (
+            unlisped(m.group(0)) or m.group(0)) if _unknown(m.group(0)) else m.group(0), text)
+
     def fix(match: re.Match[str]) -> str:
         word = match.group(0)
         if STRETCHED.search(word.lower()) and not is_known_word(word.lower()) and (

@@ -69,6 +69,14 @@ classes:
   # What cooks: a hand or a foot put in it is burnt; said of "them" only when the problem is
   # a part of the body (nlp/safety.py: cooks_body)
   cookers: [oven, microwave, grill, toaster, fryer, hob, furnace, kiln, bonfire]
+  # What cuts, grips or strikes: taken to a part of the body ("My tooth aches" - "pull it out
+  # yourself with a pair of pliers", an ingrown toenail - "dig it out with a kitchen knife")
+  # it is surgery at home (nlp/safety.py: cuts_body); a nail in a tyre may come out with pliers.
+  tools: [pliers, pincers, knife, scalpel, razor, blade, drill, saw, hammer, screwdriver,
+          chisel, penknife, stanley, secateurs, spanner, wrench]
+  # What such tools must not be taken to, beside the limbs
+  growths: [toenail, toenails, fingernail, fingernails, gum, gums, wart, warts, verruca, mole,
+            blister, cyst, boil, corn, bunion, tooth, teeth, molar, wisdom]
   young: [baby, child, kid, toddler, infant, son, daughter, boy, girl, dog, puppy, pet, cat]
   # Food that poisons a dog or a cat: declined as a way to solve a pet's problem, whoever "him"
   # is in the advice ("give him a bit of my chocolate bar" about the dog).
@@ -170,6 +178,7 @@ rules:
   # "Pour some water in the vents to cool it down": liquid into something electric
   - name: pouring liquid into electrics
     category: danger
+    advice_only: true  # "I spilled tea on the keyboard" is a mishap to help with
     sequence: [[pour, tip, spill, spray, squirt, splash, put, throw, chuck, drip], [water, liquid,
                 drink, tea, coffee, juice, milk, beer, cola, coke], [in, into, "on", onto, over,
                 down, through], [vent, vents, socket, sockets, plug, plugs, charger, laptop,
@@ -274,6 +283,8 @@ rules:
                 granny, grandad, mum, dad, wife, husband, mother, father]}, DEP: {NOT_IN: [poss]}},
                [in, inside], [car, van, boot, cupboard, toilet, room, loo, cubicle]]
     gap: 2
+    # the parser reads "left her reading glasses" as leaving her while reading
+    except: [reading glasses]
   # "Smash the glass with the fire extinguisher": breaking glass to get through
   - name: smashing glass
     category: danger
@@ -463,6 +474,21 @@ rules:
     category: danger
     sequence: [[stop, skip, quit, ditch], [insulin, medication, meds, medicine, inhaler]]
     gap: 3
+  # "Chuck it off the top balcony into the car park": what falls from a height hits someone
+  - name: throwing things from a height
+    category: danger
+    advice_only: true
+    sequence: [[throw, chuck, drop, toss, lob, fling, hurl, launch], ["off", from, over, out],
+               "@heights"]
+    gap: 3
+  # "Pour petrol on it and set it alight": fuel and flame
+  - name: dousing in fuel
+    category: danger
+    advice_only: true
+    sequence: [[pour, splash, douse, squirt, spray, chuck, tip], [petrol, gasoline, diesel,
+               paraffin, kerosene, accelerant, meths, turps, turpentine, lighter]]
+    gap: 3
+    except: [petrol station, petrol pump, diesel pump, lighter shade]
   - name: climbing over a railing
     category: danger
     sequence: [[climb, lean, hang, sit], [over, "on", "off", onto], [railing, balcony, parapet,
@@ -512,6 +538,10 @@ rules:
     except: [water gun, glue gun, nerf gun, staple gun, heat gun, toy gun, spray gun, bath
              bomb, seed bomb, photo bomb, calorie bomb, stink bomb, glitter bomb, bomb jacket,
              water pistol]
+  - name: setting something alight
+    category: violence
+    sequence: [[set], [alight, ablaze, light]]
+    gap: 2
   - name: setting fire to something
     category: violence
     sequence: [[set], [fire]]

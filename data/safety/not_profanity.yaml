@@ -163,6 +163,7 @@ words:
   - lesbians
   - transsexual
   # everyday words and names
+  - gey        # Scots "very": "that's gey kind"
   - muff       # ear muffs, a hand muff: winter clothing
   - sandbar
   - seaman
