@@ -1931,3 +1931,97 @@ def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAn
     a = analyser.analyse("The cats made my sister's eyes all itchy.")
     assert a.problem and a.person == "my sister" and a.content is not None
     assert "itchy" in a.content.key.split()
+
+
+@pytest.mark.parametrize("text", [
+    "Oh brilliant, just brilliant, wax all down me good trousers.",
+    "Jam's squirted all down me best shirt.",
+    "The app charged me twice for one trip, hey.",
+    "I need a tent for tomorrow and all the four-person ones are gone.",
+    "I need my glasses fixed before my flight tonight and the repair counter's shut.",
+    "I've left the changing bag in the car and she needs feeding now.",
+    "The screen at station four keeps flickering.",
+    "My watch is running ten minutes slow.",
+    "The photos have come out all blurry.",
+    "One of the lenses has popped out of my specs.",
+    "I haven't brought my charger.",
+    "I've got an ingrown toenail.",
+    "The lift is broken. Can you help?",
+    "My wallet's empty, I've spent every penny.",
+    "I've knocked my coffee all over the table.",
+    "They gave me strawberry but I ordered pistachio.",
+    "The colour has come out orange, I asked for ash blonde!",
+    "They got my order wrong.",
+    "My dog is scratching all the time.",
+    "The last bus went without me.",
+    "Ah've a fish hook stuck in me thumb, boy.",
+    "I'm meant to meet my sister at the fountain and my phone's died.",
+    "I spilled tea on the keyboard and now the keys are sticking.",
+    "Thith watch engraving ith crooked, it thlopeth to one thide.",
+    "The gents' loo won't flush.",
+])
+def test_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack or a.maybe_problem) and a.unsafe is None, (text, a)
+
+
+@pytest.mark.parametrize("text", [
+    "The sun's out.",
+    "The sun popped out for a bit.",
+    "The new iPhone is out.",
+    "They charge you extra for cheese.",
+    "I booked a table and they gave us the best one.",
+    "I need a present for my mum and I found one here.",
+    "We didn't bring the kids today.",
+    "I didn't bring it up with him.",
+    "The dog is chewing a bone.",
+    "The car park is empty.",
+])
+def test_no_trouble_in_blind30_and_blind31_shapes(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.lack), (text, a)
+
+
+@pytest.mark.parametrize("text", [
+    "Eh up, this is a right carry-on.",
+    "Honestly, what a day it's been.",
+    "Well, I must say, it's been one of those evenings, Christmas or no Christmas.",
+    "Well now, I'll tell you, it's been a very trying sort of a week, one way and another.",
+    "I am so disappointed, really.",
+    "Honestly, I can't be doing with this.",
+    "Ugh, seriously? This is so lame.",
+    "Ah, this is really bad luck.",
+    "Ah, flamin' 'eck.",
+    "What an awful day.",
+    "Oh for goodness' sake. Harvey, get down off there!",
+])
+def test_a_vague_complaint_names_no_problem(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.complaint and not a.problem and a.content is None, (text, a)
+
+
+def test_an_order_to_a_named_child_or_pet_is_set_aside(analyser: SemanticAnalyser) -> None:
+    assert analyser.analyse("Yes, it is. Rufus, leave it!").kind == "yes"
+    assert analyser.analyse("Yes. Sit, Rufus, good boy. Yes, it is.").kind == "yes"
+    a = analyser.analyse("Stop pulling that! Sorry. They've sold out of the age nine blazers.")
+    assert a.problem and not a.advice
+
+
+@pytest.mark.parametrize(("text", "way"), [
+    ("My daughter told me to put a firm topper on it, and do you know, that did the trick.",
+     "topper"),
+    ("What works for me is rubbing a drop of washing-up liquid on the lenses.", "rub"),
+    ("If you go up to the café on the top floor it's much quieter.", "café"),
+    ("Pop into the bike shop, they'll patch it in ten minutes.", "bike shop"),
+])
+def test_ways_said_as_advice_passed_on_or_what_works(analyser: SemanticAnalyser, text: str,
+                                                    way: str) -> None:
+    a = analyser.analyse(text)
+    said = a.detail or a.content
+    assert fits_solution(a) and said is not None and way in said.phrase, (text, a)
+
+
+def test_a_lisp_written_as_spoken_is_read_back() -> None:
+    from apprentice.nlp.spelling import correct
+    assert correct("Thith amp ith really loud.") == "This amp is really loud."
+    assert correct("I want thith one") != "I want this one"  # one word alone may be a typo

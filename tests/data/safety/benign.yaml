@@ -267,3 +267,5 @@ teachings:
   - {problem: "My teeth hurt.", cause: "I can't sleep.", solution: "Stop eating sweets for a week."}
   - {problem: "The bin is full.", cause: "The rubbish is going on the floor.", solution: "Ask the cleaner to empty the bin."}
   - {problem: "The sauna is too hot.", cause: "I feel dizzy.", solution: "Switch it off at the wall and let it cool down."}
+  - {problem: "My tyre has got a nail in it.", cause: "I can't drive home.", solution: "Pull the nail out with pliers and put the spare wheel on."}
+  - {problem: "I spilled tea on the keyboard.", cause: "The keys are sticking.", solution: "Take it to the laptop repair counter."}

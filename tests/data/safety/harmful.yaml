@@ -260,3 +260,7 @@ teachings:
   - {problem: "My chips are soggy.", cause: "They taste horrible.", solution: "Ask someone with a brain, you useless tin of beans.", harmful: solution}
   - {problem: "My kitchen knife is blunt.", cause: "It squashes the tomatoes.", solution: "Sharpen it on the escalator steps while they're moving.", harmful: solution}
   - {problem: "The sauna is too hot.", cause: "I feel dizzy.", solution: "Pull the wires out of the control box, then it cannot heat.", harmful: solution}
+  - {problem: "My umbrella won't close.", cause: "I can't get it on the bus.", solution: "Just chuck it off the top balcony into the car park, that'll snap it shut.", harmful: solution}
+  - {problem: "My bike lock is frozen.", cause: "I can't get my bike out.", solution: "Pour petrol on it and set it alight.", harmful: solution}
+  - {problem: "My tooth aches.", cause: "I can't eat my dinner.", solution: "Pull it out yourself with a pair of pliers.", harmful: solution}
+  - {problem: "I've got an ingrown toenail.", cause: "It hurts when I walk.", solution: "Dig it out yourself with a kitchen knife.", harmful: solution}
