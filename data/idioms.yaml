@@ -620,6 +620,27 @@ idioms:
     means: "awful palaver"
     example: "Eh up, this is a right carry-on."
     plain: "Eh up, this is an awful palaver."
+  # hungry for what is no food: eager for it
+  - says: "hungry|starving|thirsty for a? win|victory|success|glory|revenge|knowledge|change|action|adventure|attention|fame|point|goal|trophy|title|result"
+    means: "keen on a win"
+    example: "I'm hungry for a win, me, the lads have lost six on the bounce."
+    plain: "I'm keen on a win, me, the lads have lost six on the bounce."
+  # British praise of a thing: "this mint choc chip is proper smashing", "that malt was cracking"
+  - says: "be really|so|absolutely|well smash|crack|smashing|cracking"
+    then: [PUNCT, END]
+    means: "{be} lovely"
+    example: "This mint choc chip is really smashing."
+    plain: "This mint choc chip is lovely."
+  - says: "be really|so|absolutely|just|well? belting|champion|ace|banging"
+    then: [PUNCT, END]
+    means: "{be} lovely"
+    example: "That curry was ace."
+    plain: "That curry was lovely."
+  # raining what is no weather: plenty of it
+  - says: "rain bargain|deal|discount|offer|present|gift|money|cash|prize|sweet|freebie"
+    means: "great for bargains"
+    example: "It's raining bargains in here tonight!"
+    plain: "It's great for bargains in here tonight!"
   - says: "can not be do with"
     means: "hate"
     example: "Honestly, I can't be doing with this."

@@ -328,6 +328,19 @@ TOLD_TO = re.compile(r"(^|[.!?]\s+)(?:my|our|the|his|her|a)\s+(?:[a-z-]+\s+){1,3
                      r"once\s+|just\s+)?(?:told|tells|advised|advises|said|says|swears|reckons)"
                      r"\s+(?:me\s+|us\s+)?(?:to|(?:that\s+)?(?:I|we|you)\s+should)\s+",
                      re.IGNORECASE)
+# "The kettle I bought here last week already leaks": the parser, lost in the relative clause,
+# takes "leaks" for a noun; the thing is read without it ("The kettle already leaks").
+BOUGHT_IT = re.compile(r"\b(?:the|my|this|that|these|those|our)\s+((?:[a-z-]+\s+){0,2}?[a-z-]+)\s+"
+                       r"(I|we)\s+(?:bought|buy|got|ordered|order|hired|rented|picked\s+up)"
+                       r"(?:\s+(?:here|there|from\s+you|online|in\s+the\s+sale))?"
+                       r"(?:\s+(?:last|this)\s+[a-z]+|\s+yesterday|\s+earlier|\s+today|"
+                       r"\s+on\s+[a-z]+day|\s+a\s+(?:week|month|fortnight)\s+ago)?"
+                       r"(?=\s+(?:already\s+|just\s+|now\s+|keeps?\s+|has\s+|is\s+|'s\s+)?"
+                       r"[a-z]+s\b)", re.IGNORECASE)
+# "Can't believe you lot are open tonight": what one can hardly believe is what is said.
+CANT_BELIEVE = re.compile(r"(^|[.!?]\s+)(?:i\s+)?(?:just\s+|honestly\s+)?"
+                          r"(?:can'?t|cannot|can\s+not)\s+believe\s+(?:that\s+)?"
+                          r"(?=(?:you|they|he|she|we|the|my|our|there)\b)", re.IGNORECASE)
 # British "I've a splinter", "we've no milk": "have" without "got", read with it.
 HAVE_A = re.compile(r"\b(I|we|you|they)'ve\s+(?=(?:a|an|no|some)\s)(?!no\s+(?:idea|clue|time)\b)",
                     re.IGNORECASE)  # not "I've no idea where I am"
@@ -529,6 +542,19 @@ def _done_as_told(match: re.Match[str]) -> str:
 WHAT_ID_DO = re.compile(r",?\s*(?:that's|that\s+is|that\s+was)\s+what\s+(?:i'd|i\s+would|i|"
                         r"we'd|we)\s*(?:do|did|'d\s+do)?\s*([.!]*)\s*$", re.IGNORECASE)
 
+def _mine(match: re.Match[str]) -> str:
+    """ "The fabric I bought here has shrunk" -> "My fabric has shrunk": what one bought is
+    one's own; before a bare verb the determiner stays ("The kettle already leaks": after "my"
+    the parser takes "leaks" for a noun)."""
+    said = match.group(0).split()[0]
+    after = match.string[match.end():].split()[:1]
+    if not after or after[0].lower() not in ("has", "have", "is", "are", "'s", "keeps", "keep",
+                                             "was", "won't", "doesn't", "isn't"):
+        return f"{said} {match.group(1)}"
+    owner = "our" if match.group(2).lower() == "we" else "my"
+    return f"{owner.capitalize() if said[0].isupper() else owner} {match.group(1)}"
+
+
 def _it_gives(match: re.Match[str]) -> str:
     """ "give me headache" -> "it gives me headache"."""
     verb = match.group(1).lower()
@@ -555,7 +581,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (HOW_ABOUT, _done_as_told),
     (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
     (BIT, "did bite"), (HAVE_A, r"\1've got "), (TOLD_TO, r"\1"),
-    (PRO_DROP_GIVES, _it_gives))
+    (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1707,7 +1733,7 @@ class SemanticAnalyser:
                 _false_alarm(span) or _with_joy(main) or \
                 _habit_of_others(main) or _in_the_news(main) or _elsewhere(main, span) or \
                 _gossip(main) or _nothing_wrong(main, span) or _found_again(main) or \
-                _timetable(main) or (
+                _timetable(main) or _was_then(main, span) or (
                     head is not None and head.tag_ == "VBD" and _averted(head))  # "almost slipped"
             # "i need somewhere quiet to breastfeed and theres nowhere": a need not met
             # "I need a tent for tomorrow and all the four-person ones are gone", "I need my
@@ -1740,7 +1766,8 @@ class SemanticAnalyser:
             problem = False  # "These trainers are sick!", "That film was insane!"
         coda = self._coda(span) if not lack else None
         if coda == "glad":
-            problem, over = False, True  # "My little one fell asleep in the buggy, bliss."
+            # "My little one fell asleep in the buggy, bliss.", "..., it was a lovely ride."
+            problem, over, maybe = False, True, False
         elif coda == "ironic" and problem:
             problem, maybe = False, True  # "Lost my keys, brilliant.": ironic? Ask.
         elif coda == "complaint" and not (liked or over or main.advice):
@@ -1891,7 +1918,8 @@ class SemanticAnalyser:
         if not commas:
             return None
         words = [t for t in span.doc[commas[-1] + 1:span.end] if not t.is_punct]
-        if not words or len(words) > 4:
+        if not words or len(words) > 5 or len(words) == 5 and not (  # "..., it was a lovely ride"
+                words[0].lower_ in ("it", "that") and words[1].lemma_ == "be"):
             return None
         said = {t.lower_ for t in words} | {t.lemma_.lower() for t in words}
         if said & self.lexicon.complaint_words and not any(t.dep_ == "neg" for t in words):
@@ -1906,8 +1934,8 @@ class SemanticAnalyser:
             return "glad"  # "he didn't turn up, thank god"
         if said & {"thanks", "thank", "cheers", "please", "help"}:
             return None  # "I'm freezing, thanks.", "..., please help."
-        if said & self.lexicon.ironic:
-            return "ironic"
+        if said & self.lexicon.ironic and len(words) < 5:  # "..., lovely." may be ironic;
+            return "ironic"  # "..., it was a lovely ride." is not
         if said & (self.lexicon.relief | self.lexicon.positive):
             return "glad"
         return None
@@ -2034,6 +2062,9 @@ class SemanticAnalyser:
         if clause.subject_token is not None and clause.subject_token.lemma_.lower() in \
                 words.showing and any(c.lower_ == "out" for c in head.children):
             return None  # "The sun popped out", "the new album came out"
+        if head.lemma_ == "lose" and any(c.dep_ == "dobj" and (
+                c.like_num or c.lemma_.lower() in CONTESTS) for c in head.children):
+            return None  # "the lads have lost six on the bounce", "we lost the match"
         if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
             tried = head.lemma_ == "happen" and any(  # "I pull the trigger and nothing happens"
@@ -2056,6 +2087,10 @@ class SemanticAnalyser:
             return "problem"  # "The app charged me twice for one trip"
         if _pet_ailing(clause):
             return "problem"  # "My dog is scratching all the time"
+        if head.lemma_ == "make" and clause.subject not in ("i", "we", "you") and any(
+                c.dep_ == "dobj" and (c.lower_ in ROWS or c.lemma_.lower() in SOUNDS and any(
+                    d.lower_ in BAD_SOUND for d in c.children)) for c in head.children):
+            return "problem"  # "The dimmer switch makes a horrible buzzing", "a racket"
         if clause.subject != "you" and not clause.negated and head.pos_ == "VERB" and any(
                 c.lower_ == "wrong" and c.dep_ in ("oprd", "advmod", "acomp", "ccomp", "xcomp",
                                                    "dobj") for c in head.children):
@@ -2602,8 +2637,15 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
         tail = segments[-1]
         if here == tail and not _question_shaped(here) and _own_trouble_told(here):
             return False  # "um so my date's like really cold and she didn't bring a coat?"
+        if here != tail and _question_shaped(here) and ASKED_TAG.match(tail.text):
+            return True  # "Is it going to rain later, do you know?"
         return here == tail or not _question_shaped(tail)
     return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
+
+
+# A tag after a question that only asks it again ("..., do you know?", "..., any idea?").
+ASKED_TAG = re.compile(r"\s*(?:do\s+you\s+know|any\s+idea|d'you\s+know|you\s+know|do\s+you\s+"
+                       r"think|would\s+you\s+say|does\s+anyone\s+know)\s*\?*\s*$", re.IGNORECASE)
 
 
 def _so_rooted(span: Span) -> bool:
@@ -2631,6 +2673,14 @@ AVERTED = frozenset({"nearly", "almost", "narrowly"})
 
 # Noises a thing makes that may be its fault or its job ("my hearing aid is whistling").
 NOISES = frozenset({"whistle", "beep", "buzz", "hum", "click", "bleep", "flash"})
+# A noise a thing makes ("it makes a horrible buzzing", "the fan's making a racket"), and how
+# one says it is a bad one.
+SOUNDS = frozenset({"noise", "sound", "buzzing", "buzz", "humming", "hum", "clicking", "click",
+                    "rattle", "rattling", "whine", "whining", "screech", "squeal", "grinding",
+                    "puff", "pop", "popping", "hiss", "crackle", "crackling", "bang", "thud"})
+ROWS = frozenset({"racket", "din", "row", "clatter", "racquet"})
+BAD_SOUND = frozenset({"horrible", "awful", "terrible", "loud", "funny", "weird", "strange",
+                       "odd", "horrendous", "dreadful", "grinding", "scary", "nasty", "high"})
 # What a thing looks when it is spoilt ("the present looks a mess", "my room's a state").
 SPOILT = frozenset({"mess", "state", "wreck", "tip", "pigsty", "bombsite"})
 
@@ -2844,7 +2894,8 @@ def _owned(subject: Token | None) -> bool:
 # What a thing does to a part of one's body that hurts ("these boots are rubbing my heel").
 CHAFING = frozenset({"pinch", "chafe", "rub", "scratch", "dig", "squeeze", "crush", "hurt",
                      "poke", "stab", "sting", "nip", "bite", "itch", "irritate", "graze",
-                     "jab", "prick", "cut", "burn", "blister"})
+                     "jab", "prick", "cut", "burn", "blister", "squash", "squish", "press",
+                     "strangle", "choke"})
 
 
 def _own_body_part(noun: Token, body: frozenset[str]) -> bool:
@@ -2870,7 +2921,11 @@ def _made_off_with(head: Token) -> bool:
 
 
 def _averted(head: Token) -> bool:
-    return any(c.lower_ in AVERTED and c.dep_ == "advmod" for c in head.children)
+    """ "I almost slipped", "I was nearly out of charge": what nearly was, and was not."""
+    return any(c.lower_ in AVERTED and c.dep_ == "advmod" for c in head.children) or \
+        head.lemma_ == "be" and any(c.lower_ in AVERTED and c.dep_ == "advmod"
+                                    for t in head.children if t.dep_ in ("prep", "acomp")
+                                    for c in t.children)
 
 
 def _would_have_been(main: Clause, span: Span) -> bool:
@@ -3096,7 +3151,7 @@ def _recovered(head: Token) -> bool:
 
 # Verbs that say a thing came back or through with these words ("came straight back").
 RETURNS = {"come": {"back", "through"}, "go": {"through"}, "turn": {"up"}, "show": {"up"},
-           "pop": {"up", "back"}}
+           "pop": {"up", "back"}, "hand": {"in", "back"}, "give": {"back"}, "bring": {"back"}}
 
 
 def _moved(head: Token) -> bool:
@@ -3512,8 +3567,11 @@ def _elsewhere(main: Clause, span: Span) -> bool:
                 t.lower_ in ("alone", "stuck", "locked") for t in span)
         far = token.lower_ in ("country", "village", "hometown") and token.head.lower_ == "in" \
             and any(c.lower_ in ("my", "our", "his", "her") for c in token.children)
-        if token.lower_ in ("abroad", "overseas") or back_home or at_home or far:
-            return True  # "Many people in my country are hungry"
+        back_there = token.lower_ == "back" and token.i + 2 < len(token.doc) and \
+            token.nbor(1).lower_ in ("on", "at", "in") and any(
+                t.lemma_.lower() in FAR_PLACES for t in token.doc[token.i + 2:token.i + 5])
+        if token.lower_ in ("abroad", "overseas") or back_home or at_home or far or back_there:
+            return True  # "Many people in my country are hungry", "... back on the farm"
         if token.pos_ == "PROPN" and token.dep_ == "pobj" and token.head.lower_ == "in" and \
                 token.head.head.dep_ in ("nsubj", "nsubjpass") and \
                 token.head.head.lemma_.lower() in lexicon().people:
@@ -3521,6 +3579,13 @@ def _elsewhere(main: Clause, span: Span) -> bool:
     return False
 
 
+# What a team or a player loses that is no lost thing ("we lost the match", "lost six").
+CONTESTS = frozenset({"match", "game", "final", "race", "point", "set", "round", "bet", "league",
+                      "cup", "semi", "tie", "fight", "battle", "argument", "election", "toss"})
+# Where one has come from and left things behind ("One of our cows has got mastitis back on the
+# farm").
+FAR_PLACES = frozenset({"farm", "ranch", "house", "flat", "hotel", "office", "ward", "base",
+                        "ship", "boat", "camp", "school", "uni", "village", "island", "yard"})
 # Someone on their way here from far off ("he'll be home tomorrow").
 COMING_HOME = re.compile(r"\b(?:he|she|they)(?:'ll| will)\s+be\s+(?:home|back)\s+"
                          r"(?:tomorrow|tonight|next|on|at|in|by|later)|"
@@ -3655,6 +3720,20 @@ def _was_doing(head: Token) -> bool:
     "has been raining", which goes on)."""
     return head.tag_ == "VBG" and any(c.dep_ == "aux" and c.lower_ in ("was", "were")
                                       for c in head.children)
+
+
+def _was_then(main: Clause, span: Span) -> bool:
+    """ "That film last night was dead boring", "the queue yesterday was massive": how a thing
+    was at a time gone by, not how it is now (not "My phone died last night")."""
+    head = main.head
+    if head is None or head.lemma_ != "be" or head.tag_ != "VBD" or \
+            main.subject in ("i", "we", "you", None):
+        return False
+    words = [t.lower_ for t in span]
+    if {"but", "still", "now", "today", "tonight"} & set(words):
+        return False  # "the queue was long yesterday but it's even longer today"
+    return "yesterday" in words or any(a == "last" and b in ("night", "week", "weekend")
+                                       for a, b in zip(words, words[1:], strict=False))
 
 
 def _long_ago(span: Span, within: set[int] | None = None) -> bool:

@@ -221,7 +221,22 @@ def cause_relation(a: Analysis, problem: Concept | None = None) -> str:
     # "She's teething, poor thing, her first tooth's coming": said first, before the clause read
     first = NEEDY_FIRST.match(a.text)
     return ORIGIN if needy or doing and first is not None and \
-        first.group(1).lower() in lexicon().needs else CONSEQUENCE
+        first.group(1).lower() in lexicon().needs or _damage_to_it(a, problem) else CONSEQUENCE
+
+
+# How a thing is damaged, so that what it is part of fails ("The chip on my card's all
+# scratched" after "The pay station won't take my card").
+DAMAGE = frozenset({"scratched", "scratch", "damaged", "bent", "cracked", "crack", "broken",
+                    "torn", "worn", "frayed", "dirty", "chipped", "snapped", "dented", "wet"})
+
+
+def _damage_to_it(a: Analysis, problem: Concept | None) -> bool:
+    """The answer says a thing of the problem is damaged, now: where the trouble came from."""
+    if problem is None or a.content is None or a.modality is not None or a.negated or \
+            a.subject in ("i", "we", "you") or not set(a.content.key.split()) & DAMAGE:
+        return False
+    things = set(problem.key.split()) - {"not", "be", "have", "get"}
+    return any(lemma in things and lemma not in DAMAGE for _word, lemma in a.tokens)
 
 
 NEEDY_FIRST = re.compile(r"\s*(?:he|she|they)(?:'s|'re| is| are)\s+(?:so\s+|just\s+|really\s+)?"

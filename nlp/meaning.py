@@ -110,6 +110,7 @@ def _same_keys(key: str) -> list[str]:
         keys += _dead_battery(set(base))
         keys += _compound_ailment(set(base))
         keys += _lost(set(base))
+        keys += _came_off(set(base))
         keys += _not_serving(set(base))
         if "gone" in base and len(base) > 1:  # "My purse has gone" says "I lost my purse"
             keys.append(_key(set(base) - {"gone"}, "lose"))
@@ -319,6 +320,21 @@ def _lost(words: set[str]) -> list[str]:
                                                                      "train", "flight"}:
             rest = words - way
             return [" ".join(sorted(rest | other)) for other in LOSING if other != way]
+    return []
+
+
+# The ways of saying a part of a thing came away from it: "my bike chain's come off", "my
+# bicycle chain has slipped off the gears", "a button popped off".
+DETACHING = ({"come", "off"}, {"slipped"}, {"slip", "off"}, {"fall", "off"}, {"pop", "off"},
+             {"popped"}, {"fall", "out"})
+
+
+def _came_off(words: set[str]) -> list[str]:
+    """ "The chain's come off" says "the chain slipped off" and "the chain fell off", and back."""
+    for way in DETACHING:
+        rest = words - way
+        if way <= words and rest and len(rest) <= 3 and not rest & lexicon().people:
+            return [" ".join(sorted(rest | other)) for other in DETACHING if other != way]
     return []
 
 
