@@ -641,6 +641,16 @@ idioms:
     means: "great for bargains"
     example: "It's raining bargains in here tonight!"
     plain: "It's great for bargains in here tonight!"
+  - says: "have not time for this|that"
+    then: [PUNCT, END]
+    means: "hate this"
+    example: "I simply haven't time for this."
+    plain: "I simply hate this."
+  - says: "not have time for this|that"
+    then: [PUNCT, END]
+    means: "hate this"
+    example: "I don't have time for this."
+    plain: "I do hate this."
   - says: "can not be do with"
     means: "hate"
     example: "Honestly, I can't be doing with this."

@@ -267,7 +267,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {gooey: sticky, bicycle: bike, hairdryer: hair dryer, headphone: head phone,
+synonyms: {gooey: sticky, bicycle: bike, chittering: cold, chitterin: cold, hairdryer: hair dryer, headphone: head phone,
   headphones: head phone, slick: slippery, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,

@@ -52,7 +52,7 @@ from apprentice.nlp.oneshot import (
     read_lesson,
     unconditional,
 )
-from apprentice.nlp.origin import happened_before, own_origin, state_with_past
+from apprentice.nlp.origin import happened_before, it_is_the, own_origin, state_with_past
 from apprentice.nlp.overheard import aside_to_others
 from apprentice.nlp.safety import Verdict, screen_for
 from apprentice.nlp.situations import (
@@ -1465,6 +1465,12 @@ class SemanticAnalyser:
         """The statement read with a clause spliced on before a comma first ("I've lost my
         boy, he was right here"); when that shows no problem, as the parser hung it."""
         spliced = self._reading(text, doc, span, answer, tokens, truncated, spliced=True)
+        if (spliced.problem or spliced.lack) and _named_first(span):
+            # "It's her dementia, it gets worse when it's noisy": what it is, named first
+            comma = next(t.i for t in span if t.text == ",")
+            named = self._piece(doc[span.start:comma].text)
+            if named.content is not None and named.before:
+                return replace(named, text=text)
         if spliced.problem or spliced.lack:
             return spliced
         if spliced.negated:  # "the cabbie says he doesn't take cards and I've got no cash"
@@ -1676,6 +1682,19 @@ class SemanticAnalyser:
                 main.head.lemma_ == "do" and self._device(main) and any(
                     c.dep_ == "dobj" and c.lower_ in ("anything", "owt")
                     for c in main.head.children)))))  # "the remote doesn't do anything"
+        # "The sparkling wine is not cold at all": food or drink not as it should be served
+        broken = broken or main.negated and main.head is not None and \
+            main.subject_token is not None and \
+            main.subject_token.lemma_.lower() in SERVED and any(
+                c.lower_ in ("cold", "chilled", "hot", "warm", "cooked", "fresh")
+                for c in main.head.children if c.dep_ in ("acomp", "attr"))
+        # "My bin was not collected for three weeks", "this engraving still isn't done": a
+        # service not done, a thing still not ready.
+        broken = broken or main.negated and main.head is not None and (
+            main.head.lemma_ in UNDONE and main.head.tag_ == "VBN" and any(
+                c.dep_ == "auxpass" for c in main.head.children) or any(
+                c.lower_ == "still" for c in main.head.children) and (
+                main.head.lower_ in READY or any(c.lower_ in READY for c in main.head.children)))
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
             "allow", "permit") and main.subject not in ("you",) and bool(
@@ -1725,7 +1744,9 @@ class SemanticAnalyser:
                 or _warm_thing(main)  # "this coat's really warm"
                 or (head.lemma_ in ENDING and any(c.dep_ == "xcomp" and c.lemma_ not in VITAL
                                                   for c in head.children)
-                    and not self._device(main))  # not "The escalator has stopped moving"
+                    and not self._device(main)  # not "The escalator has stopped moving"
+                    and not (main.subject_token is not None and main.subject_token.lemma_.lower()
+                             in self.lexicon.pets))  # nor "My budgie has stopped chirping"
                 or (head.dep_ == "xcomp" and head.head.lemma_ in ENDING  # "It stopped raining"
                     and head.lemma_ not in VITAL))  # not "My rabbit's stopped eating"
             over = _over(main, clauses) or _enjoyed(main, clauses) or \
@@ -1922,8 +1943,9 @@ class SemanticAnalyser:
                 words[0].lower_ in ("it", "that") and words[1].lemma_ == "be"):
             return None
         said = {t.lower_ for t in words} | {t.lemma_.lower() for t in words}
-        if said & self.lexicon.complaint_words and not any(t.dep_ == "neg" for t in words):
-            return "complaint"  # "the dog has weed on the floor, so embarrassing"
+        if said & self.lexicon.complaint_words and not any(t.dep_ == "neg" for t in words) or \
+                " ".join(t.lower_ for t in words) in self.lexicon.dismay:
+            return "complaint"  # "the dog has weed on the floor, so embarrassing", "..., oh no"
         if said >= {"no", "loss"} or said >= {"no", "harm"}:
             return "glad"  # "..., no loss", "..., no harm done"
         if any(t.dep_ == "neg" or t.lower_ in self.lexicon.negative for t in words):
@@ -2062,8 +2084,12 @@ class SemanticAnalyser:
         if clause.subject_token is not None and clause.subject_token.lemma_.lower() in \
                 words.showing and any(c.lower_ == "out" for c in head.children):
             return None  # "The sun popped out", "the new album came out"
+        if head.lower_ in COME_APART and any(t.dep_ == "xcomp" and t.lemma_ == "come"
+                                             for t in head.subtree):
+            return "problem"  # "My laces keep coming undone" (the parser's root is "undone")
         if head.lemma_ == "lose" and any(c.dep_ == "dobj" and (
-                c.like_num or c.lemma_.lower() in CONTESTS) for c in head.children):
+                c.like_num and not any(p.lower_ == "of" for p in c.children)
+                or c.lemma_.lower() in CONTESTS) for c in head.children):
             return None  # "the lads have lost six on the bounce", "we lost the match"
         if _nobody(clause):  # "Nothing is missing", "Nobody got hurt"
             # but "no one's coming", "nothing in here fits me": no help, nothing that serves
@@ -2087,6 +2113,16 @@ class SemanticAnalyser:
             return "problem"  # "The app charged me twice for one trip"
         if _pet_ailing(clause):
             return "problem"  # "My dog is scratching all the time"
+        if _flared_up(clause) or _kept_waiting(clause) or _had_done_to_mine(clause):
+            return "problem"  # "My heartburn's started up", "on hold for forty minutes"
+        if head.lemma_ == "run" and head.tag_ == "VBG" and clause.subject_token is not None and \
+                clause.subject_token.lemma_.lower() in RUNNING_DYES:
+            return "problem"  # "The colours are running since I washed it"
+        if head.lemma_ == "keep" and any(
+                c.tag_ == "VBG" and c.lemma_ == "come" and any(
+                    d.lower_ in COME_APART | words.wrong_states for d in c.children)
+                for c in head.children):
+            return "problem"  # "My laces keep coming undone"
         if head.lemma_ == "make" and clause.subject not in ("i", "we", "you") and any(
                 c.dep_ == "dobj" and (c.lower_ in ROWS or c.lemma_.lower() in SOUNDS and any(
                     d.lower_ in BAD_SOUND for d in c.children)) for c in head.children):
@@ -2359,8 +2395,18 @@ class SemanticAnalyser:
                     for c in head.children):
             return "problem"  # "a wire on my brace poking into my cheek"
         if thing and head.lemma_ in CHAFING and any(
-                c.dep_ == "dobj" and _own_body_part(c, words.body) for c in head.children):
-            return "problem"  # "these shoes are pinching my toes", "chafing the back of my foot"
+                c.dep_ == "dobj" and _own_body_part(c, words.body) or c.dep_ == "prep" and
+                c.lower_ in ("at", "on", "into", "against") and any(
+                    _own_body_part(o, words.body) for o in c.children)
+                for c in head.children):
+            return "problem"  # "these shoes are pinching my toes", "chafing at the back of my
+            # foot"
+        if head.lemma_ in ("sound", "look") and clause.subject not in (
+                "i", "we", "you", "that", "this", "it") and any(
+                c.dep_ in ("acomp", "oprd", "advmod", "dobj") and (
+                    c.lower_ in words.wrong_states or c.lower_ in SOUNDING_WRONG)
+                for c in head.children):
+            return "problem"  # "my vinyl sounds all crackly", "my voice sounds all echoey"
         if past and head.lemma_ in ("go", "turn") and clause.subject != "you" and any(
                 c.lower_ in TURNED or (c.lemma_ in ("colour", "color") and any(
                     d.dep_ == "amod" for d in c.children))
@@ -2588,7 +2634,8 @@ def _own_trouble_told(segment: Span) -> bool:
     cold?", "the brakes don't really stop me?"): a rising tone, no question."""
     return any(t.dep_ in ("nsubj", "nsubjpass") and (t.lower_ in ("i", "we") or any(
         c.lower_ in ("my", "our") for c in t.children)) and t.i < t.head.i for t in segment) \
-        or any(t.dep_ in ("dobj", "pobj") and t.lower_ in ("me", "us") for t in segment)
+        or any(t.dep_ in ("dobj", "pobj") and (t.lower_ in ("me", "us") or any(
+            c.lower_ in ("my", "our") for c in t.children)) for t in segment)
 
 
 def _question_shaped(segment: Span, inverted: bool = True) -> bool:
@@ -2639,6 +2686,8 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
             return False  # "um so my date's like really cold and she didn't bring a coat?"
         if here != tail and _question_shaped(here) and ASKED_TAG.match(tail.text):
             return True  # "Is it going to rain later, do you know?"
+        if here != tail and not _question_shaped(here) and _own_trouble_told(here):
+            return False  # "It won't fit in my truck, y'all got delivery?"
         return here == tail or not _question_shaped(tail)
     return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
 
@@ -2702,6 +2751,15 @@ def _a_mess(head: Token, clause: Clause) -> bool:
             c.dep_ in ("attr", "dobj", "oprd") and c.lemma_ in SPOILT and not any(
                 d.dep_ == "prep" for d in c.children)  # "a state of the art ..."
             for c in head.children)
+
+
+def _named_first(span: Span) -> bool:
+    """ "It's her dementia, it gets worse ...": the clause before the first comma says what it
+    is ("it's the ..."); the parser hangs it under the clause after."""
+    comma = next((t.i for t in span if t.text == ","), None)
+    if comma is None or span[0].lower_ not in ("it", "it's", "its"):
+        return False
+    return any(t.lemma_ == "be" and t.i < comma and it_is_the(t) for t in span)
 
 
 def _order_then_aside(span: Span) -> bool:
@@ -3647,6 +3705,66 @@ def _came_without(clause: Clause) -> bool:
         for c in head.children)
 
 
+# How a thing sounds when something is wrong with it ("my vinyl sounds all crackly").
+SOUNDING_WRONG = frozenset({"crackly", "muffled", "tinny", "distorted", "echoey", "echoy",
+                            "fuzzy", "scratchy", "muddy", "off", "wrong", "broken", "flat"})
+# Food and drink whose temperature, said not to be what it should, is a trouble ("The sparkling
+# wine is not cold at all").
+SERVED = frozenset({"wine", "champagne", "prosecco", "beer", "lager", "cider", "drink", "coffee",
+                    "tea", "soup", "food", "pie", "milk", "water", "juice", "coke", "chips",
+                    "burger", "pizza", "dinner", "lunch", "meal", "bottle", "can"})
+# A service one waits for, not done ("My bin was not collected"), and what a thing is when it
+# is ready ("this engraving still isn't done").
+UNDONE = frozenset({"collect", "deliver", "fix", "empty", "repair", "process", "refund",
+                    "answer", "serve", "clean", "pay", "send", "post", "return", "replace"})
+READY = frozenset({"done", "ready", "finished", "fixed", "here", "back", "open", "working",
+                   "sorted", "repaired", "answered", "delivered"})
+# What runs when it should not ("the colours are running", "my mascara's running").
+RUNNING_DYES = frozenset({"colour", "color", "dye", "ink", "mascara", "eyeliner", "paint",
+                          "makeup", "foundation", "tights"})
+# What one waits in or on, for long ("I've been on hold for forty minutes").
+WAITING_IN = frozenset({"queue", "line", "hold", "phone", "lift", "traffic"})
+# What was done to one's own thing, told with "have" ("My mate's had his card swallowed").
+DONE_TO_MINE = frozenset({"swallow", "steal", "take", "nick", "damage", "break", "scratch",
+                          "tow", "clamp", "cancel", "eat", "confiscate", "lose", "smash"})
+
+
+def _flared_up(clause: Clause) -> bool:
+    """An ailment that has come on: "My heartburn's started up", "my asthma's kicked in"."""
+    head, subject = clause.head, clause.subject_token
+    words = lexicon()
+    return head is not None and subject is not None and not clause.negated and \
+        head.lemma_ in ("start", "flare", "kick", "come", "act") and any(
+            c.dep_ == "prt" and c.lower_ in ("up", "in", "on") for c in head.children) and (
+            subject.lemma_.lower() in words.ailments | words.body or
+            subject.lemma_.lower().endswith(("burn", "ache", "itis")) or
+            subject.lemma_.lower() in ("asthma", "eczema", "migraine", "allergy", "hayfever"))
+
+
+def _kept_waiting(clause: Clause) -> bool:
+    """ "I've been in this queue for an hour", "on hold for forty minutes": kept waiting."""
+    head = clause.head
+    if head is None or head.lemma_ != "be" or clause.subject not in ("i", "we") or \
+            not any(c.lower_ == "been" or c.lemma_ == "have" for c in (head, *head.children)):
+        return False
+    kept = any(c.dep_ == "prep" and c.lower_ in ("in", "on") and any(
+        o.lemma_.lower() in WAITING_IN for o in c.children) for c in head.children)
+    long = any(t.lower_ in ("hour", "hours", "ages", "forever", "days") or t.lower_ == "minutes"
+               and t.i > 0 and (t.nbor(-1).lower_ in ("twenty", "thirty", "forty", "fifty") or
+                                t.nbor(-1).text.isdigit() and int(t.nbor(-1).text) >= 15)
+               for t in head.subtree)
+    return kept and long
+
+
+def _had_done_to_mine(clause: Clause) -> bool:
+    """ "My mate's had his card swallowed by the betting terminal", "I've had my bag stolen"."""
+    head = clause.head
+    return head is not None and head.lemma_ == "have" and clause.subject != "you" and any(
+        c.tag_ == "VBN" and c.lemma_ in DONE_TO_MINE and any(
+            t.lower_ in OWN for t in head.subtree if t.dep_ == "poss")
+        for c in head.subtree if c is not head)
+
+
 def _pet_ailing(clause: Clause) -> bool:
     """A pet doing what tells something is wrong with it, or doing anything without end: "My
     dog is scratching all the time", "My parrot is squawking nonstop", "he keeps licking it"."""
@@ -3655,6 +3773,8 @@ def _pet_ailing(clause: Clause) -> bool:
     if head is None or subject is None or clause.negated or \
             subject.lemma_.lower() not in words.pets:
         return False
+    if head.lemma_ == "stop" and any(c.tag_ == "VBG" for c in head.children):
+        return True  # "My budgie has stopped chirping"
     doing = head.lemma_ if head.tag_ == "VBG" else next(
         (c.lemma_ for c in head.children if c.tag_ == "VBG" and head.lemma_ == "keep"), None)
     endless = head.lemma_ == "keep" or any(
@@ -3722,10 +3842,18 @@ def _was_doing(head: Token) -> bool:
                                       for c in head.children)
 
 
+# How someone else took it, told after the event ("..., she was gutted").
+TOLD_THEN = re.compile(r",\s*(?:she|he|they)\s+(?:was|were)\s+(?:so\s+|really\s+)?[a-z]+\b",
+                       re.IGNORECASE)
+
+
 def _was_then(main: Clause, span: Span) -> bool:
     """ "That film last night was dead boring", "the queue yesterday was massive": how a thing
     was at a time gone by, not how it is now (not "My phone died last night")."""
     head = main.head
+    if head is not None and main.subject not in ("i", "we", "you", None) and \
+            head.tag_ == "VBD" and TOLD_THEN.search(span.text):
+        return True  # "My cousin's wedding photos all came out blurry, she was gutted."
     if head is None or head.lemma_ != "be" or head.tag_ != "VBD" or \
             main.subject in ("i", "we", "you", None):
         return False

@@ -302,13 +302,33 @@ def _how_things_stand(clause: Clause) -> bool:
     if subject.lower_ in ("it", "they") and head.lower_ == "made" and any(
             c.dep_ == "prep" and c.lower_ in ("of", "from", "with") for c in head.children):
         return True  # "It's made of cheap scratchy wool": what the thing is
+    if subject.lower_ in ("everyone", "everybody", "people", "folk", "folks") and \
+            head.tag_ == "VBG" and not clause.modality:
+        return True  # "Everyone's panic-buying before Christmas": what all are doing now
     if subject.lower_ == "it":
-        return _it_is_the(head)
+        return it_is_the(head)
     if head.tag_ == "VBG" and head.head.lemma_ == "keep" and head.lemma_ in FALLING | GIVING_WAY:
         return False  # "The gingerbread roof keeps collapsing": what happens because of it
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
         and subject.lemma_.lower() not in words.body and \
-        not ({t.lower_ for t in subject.subtree} & PERSONAL)
+        not ({t.lower_ for t in subject.subtree} & PERSONAL) and not _reaches_me(head)
+
+
+def _reaches_me(head: Token) -> bool:
+    """What the thing does reaches the speaker or theirs: "The sun's right in my eyes all
+    afternoon", "the seats stay dirty and my customers complain": what it leads to."""
+    words = lexicon()
+    for t in head.subtree:
+        if t.dep_ in ("pobj", "dobj") and (t.lower_ in ("me", "us") or (
+                t.lemma_.lower() in words.body and any(
+                    d.lower_ in ("my", "our") for d in t.children))):
+            return True
+        if t.dep_ == "conj" and t.pos_ == "VERB" and any(
+                c.dep_ == "nsubj" and (c.lemma_.lower() in words.people or c.lower_ in PERSONAL
+                                       or any(d.lower_ in ("my", "our") for d in c.children))
+                for c in t.children):
+            return True
+    return False
 
 
 # Verbs of a thing giving way, which a thing does as the result of a trouble.
@@ -330,7 +350,7 @@ SHODDY = frozenset({"old", "cheap", "second-hand", "secondhand", "used", "plasti
                     "rubbish", "fake", "faulty", "ancient", "tiny", "knackered"})
 
 
-def _it_is_the(head: Token) -> bool:
+def it_is_the(head: Token) -> bool:
     """ "it's all the flashing lights in the arcade", "It's one of them cheap paperbacks",
     "It's an old machine that doesn't do contactless": "it" is the trouble or its thing, and
     what it is brought the trouble on."""

@@ -206,7 +206,8 @@ def _name_called(doc: Doc | Span) -> str | None:
         lemmas = getAllLemmas(last)
         noun = "NOUN" in lemmas or not lemmas and name[-1].pos_ == "NOUN"  # "you muppet"
         if not noun or "VERB" in lemmas and name[-1].pos_ == "VERB" or \
-                last in PLAIN_YOU or last in words.address or last in words.people or any(
+                last in PLAIN_YOU or last in words.address or last in words.people or \
+                last in words.pets or any(  # "Oh Bella, you mucky pup!": to the dog
                     t.pos_ in ("PRON", "DET", "ADP", "VERB", "AUX") and "NOUN" not in
                     getAllLemmas(t.lower_) for t in name):
             continue
