@@ -2025,3 +2025,44 @@ def test_a_lisp_written_as_spoken_is_read_back() -> None:
     from apprentice.nlp.spelling import correct
     assert correct("Thith amp ith really loud.") == "This amp is really loud."
     assert correct("I want thith one") != "I want this one"  # one word alone may be a typo
+
+
+@pytest.mark.parametrize("text", [
+    "My heartburn's started up after that big Christmas dinner.",
+    "I've been on hold for forty minutes, I simply haven't time for this.",
+    "My mate here's had his card swallowed by the betting terminal.",
+    "My bin was not collected for three weeks, now the whole street smells.",
+    "Look, I'm due in chambers at six and this engraving still isn't done.",
+    "The sparkling wine is not cold at all, it was lying in my car the whole day.",
+    "The colours are running since I washed it.",
+    "My laces keep coming undone every few hundred yards.",
+    "My budgie in this cage has stopped chirping, he is very quiet.",
+    "my vinyl sounds all crackly",
+    "These running shoes are chafing at the back of my foot.",
+    "It won't fit in my truck, y'all got delivery?",
+    "Sorry, sorry, I think I left the cricket tub open and they're all over the floor, oh no.",
+    "Oh Bella, you mucky pup! She's rolled in fox poo and she absolutely stinks.",
+    "I've lost one of my gloves.",
+])
+def test_more_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack or a.maybe_problem) and a.unsafe is None, (text, a)
+
+
+@pytest.mark.parametrize("text", [
+    "Is it going to rain later, do you know?",
+    "I'm hungry for a win, me, the lads have lost six on the bounce.",
+    "Lost me wallet earlier, but some lad handed it in at the desk.",
+    "One of our cows has got mastitis back on the farm.",
+    "That film last night was dead boring.",
+    "This mint choc chip is proper smashing.",
+    "It's raining bargains in here tonight!",
+    "Merry Christmas! Can't believe you lot are open tonight.",
+    "I was nearly out of charge but I made it to the bay just in time.",
+    "I cycled here through the snow, it was a lovely ride.",
+    "My cousin's wedding photos all came out blurry, she was gutted.",
+])
+def test_no_trouble_in_more_blind30_and_blind31_shapes(analyser: SemanticAnalyser,
+                                                     text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.lack or a.maybe_problem), (text, a)

@@ -202,3 +202,24 @@ def test_a_remark_on_something_in_view_is_neither_cause_nor_solution(
     analysis = analyser.analyse(text)
     assert not fits_cause(analysis) and not fits_solution(analysis)
     assert fits_solution(analyser.analyse("A warm coat."))  # a fragment naming a way still is
+
+
+def test_a_fact_about_a_kind_of_thing_is_no_cause(analyser: SemanticAnalyser) -> None:
+    assert not fits_cause(analyser.analyse("Bananas are yellow."))
+    assert fits_cause(analyser.analyse("Trains are always late."))  # a trouble, said in general
+
+
+@pytest.mark.parametrize(("problem", "text", "relation"), [
+    (Concept("confused", "confused", "state", "my wife"),
+     "It's her dementia, it gets worse when it's noisy.", ORIGIN),
+    (Concept("card not pay station take", "not take my card", "verb", "the pay station"),
+     "The chip on my card's all scratched.", ORIGIN),
+    (Concept("blind come down not", "not come down", "verb", "the blinds"),
+     "The sun's right in my eyes all afternoon.", CONSEQUENCE),
+    (Concept("stop suck vacuum", "stop sucking", "verb", "my vacuum"),
+     "The seats stay dirty and my customers complain.", CONSEQUENCE),
+])
+def test_what_it_is_or_what_is_damaged_is_an_origin_what_reaches_one_a_consequence(
+        analyser: SemanticAnalyser, problem: Concept, text: str, relation: str) -> None:
+    a = analyser.analyse(text)
+    assert fits_cause(a) and cause_relation(a, problem) == relation, (text, a)
