@@ -1445,6 +1445,10 @@ class SemanticAnalyser:
                    tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
         """The statement, with the other troubles said beside its main one."""
         main = self._main_statement(text, doc, span, answer, tokens, truncated)
+        if answer is None and main.kind == "statement" and not (
+                main.problem or main.lack or main.maybe_problem or main.over or main.advice
+                or main.complaint):
+            main = self._said_after_and(text, span) or main
         if not (main.problem or main.lack) or main.content is None or main.kind != "statement":
             return main
         heads = _clause_heads(span)
@@ -1459,6 +1463,31 @@ class SemanticAnalyser:
                     other.content not in others:
                 others.append(other.content)
         return replace(main, others=tuple(others)) if others else main
+
+    def _said_after_and(self, text: str, span: Span) -> Analysis | None:
+        """ "My shoe's let water in and my sock's soaked right through", "None of the hand
+        dryers are working and my hands are dripping": when the whole reads as no trouble, a
+        trouble of one's own after an "and" or a comma, read alone (the parser often hangs it
+        inside what comes before); not after a good word or before a "but"."""
+        if {t.lower_ for t in span} & (CONTRAST | {"if", "when", "fine", "ok", "okay"}):
+            return None
+        cuts = [t.i for t in span if (t.lower_ == "and" or t.text in (",", ";")) and
+                span.start < t.i < span.end - 3]
+        for cut in cuts:
+            rest = span.doc[cut + 1:span.end]
+            if any(t.lower_ in self.lexicon.positive and t.pos_ in ("ADJ", "ADV", "INTJ")
+                   for t in span.doc[span.start:cut]):
+                return None  # "The film was lovely and my feet are killing me": glad first
+            if not any(t.pos_ in ("VERB", "AUX") or t.lower_ in ("'s", "'ve", "'re")
+                       for t in rest):
+                continue
+            alone = self._piece(rest.text)
+            own = alone.subject in ("i", "we") or alone.person is not None or any(
+                t.lower_ in ("i", "we", "my", "our", "me", "us") for t in rest)
+            if (alone.problem or alone.lack) and not alone.over and own and \
+                    alone.kind == "statement" and alone.content is not None:
+                return replace(alone, text=text)
+        return None
 
     def _main_statement(self, text: str, doc: Doc, span: Span, answer: str | None,
                         tokens: tuple[tuple[str, str], ...], truncated: bool) -> Analysis:
@@ -2686,8 +2715,10 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
             return False  # "um so my date's like really cold and she didn't bring a coat?"
         if here != tail and _question_shaped(here) and ASKED_TAG.match(tail.text):
             return True  # "Is it going to rain later, do you know?"
-        if here != tail and not _question_shaped(here) and _own_trouble_told(here):
-            return False  # "It won't fit in my truck, y'all got delivery?"
+        lead = next((t for t in tail if not t.is_punct), None)
+        if here != tail and not _question_shaped(here) and _own_trouble_told(here) and \
+                lead is not None and lead.pos_ != "AUX":
+            return False  # "It won't fit in my truck, y'all got delivery?" (not "..., isn't it")
         return here == tail or not _question_shaped(tail)
     return _question_shaped(here, inverted=False)  # "is it me or is it cold in here"
 

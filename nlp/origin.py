@@ -103,7 +103,7 @@ def happened_before(clause: Clause) -> bool:
     modal, or a phrase of where something came from (see the module's rule)."""
     if clause.top is not None and _marker(clause.top):
         return True
-    if _all_those(clause):
+    if _all_those(clause) or _too_much_of(clause):
         return True
     if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause) or \
             _ever_since(clause) or _too_much_so(clause) or _going_on(clause):
@@ -136,6 +136,15 @@ def happened_before(clause: Clause) -> bool:
         return _standing_reason(clause)  # "I've got no umbrella" is the present of "have"
     return perfect or any(t.tag_ == "VBD" or _past_form(t, clause) for t in verbs) or \
         _standing_reason(clause) or _then_what_happened(clause)
+
+
+def _too_much_of(clause: Clause) -> bool:
+    """ "Too much soy.", "too many people": a thing there was too much of, said alone, is what
+    brought the trouble on."""
+    head = clause.head
+    return head is not None and head.pos_ == "NOUN" and head.dep_ == "ROOT" and any(
+        c.lower_ in ("much", "many") and any(d.lower_ == "too" for d in c.children)
+        for c in head.children)
 
 
 def _ever_since(clause: Clause) -> bool:
@@ -302,9 +311,6 @@ def _how_things_stand(clause: Clause) -> bool:
     if subject.lower_ in ("it", "they") and head.lower_ == "made" and any(
             c.dep_ == "prep" and c.lower_ in ("of", "from", "with") for c in head.children):
         return True  # "It's made of cheap scratchy wool": what the thing is
-    if subject.lower_ in ("everyone", "everybody", "people", "folk", "folks") and \
-            head.tag_ == "VBG" and not clause.modality:
-        return True  # "Everyone's panic-buying before Christmas": what all are doing now
     if subject.lower_ == "it":
         return it_is_the(head)
     if head.tag_ == "VBG" and head.head.lemma_ == "keep" and head.lemma_ in FALLING | GIVING_WAY:

@@ -2066,3 +2066,17 @@ def test_no_trouble_in_more_blind30_and_blind31_shapes(analyser: SemanticAnalyse
                                                      text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.lack or a.maybe_problem), (text, a)
+
+
+@pytest.mark.parametrize(("text", "trouble"), [
+    ("My shoe's let water in and my sock's soaked right through.", True),
+    ("None of the hand dryers are working and my hands are dripping.", True),
+    ("The puppy's just weed on the floor and I've got nothing to clean it up with.", True),
+    ("I went to the shops and my friend bought a coat.", False),
+    ("I came here by bus and my feet are fine.", False),
+    ("Look at my reindeer plate, isn't it gorgeous?", False),
+])
+def test_a_trouble_of_ones_own_after_and_is_read_alone(analyser: SemanticAnalyser, text: str,
+                                                       trouble: bool) -> None:
+    a = analyser.analyse(text)
+    assert bool(a.problem or a.lack) == trouble, (text, a)

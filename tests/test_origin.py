@@ -218,6 +218,9 @@ def test_a_fact_about_a_kind_of_thing_is_no_cause(analyser: SemanticAnalyser) ->
      "The sun's right in my eyes all afternoon.", CONSEQUENCE),
     (Concept("stop suck vacuum", "stop sucking", "verb", "my vacuum"),
      "The seats stay dirty and my customers complain.", CONSEQUENCE),
+    (Concept("raman salty", "salty", "state", "the ramen"), "Cook. Too much soy.", ORIGIN),
+    (Concept("cry", "crying", "verb", "my son"), "Everyone in the queue is staring at us.",
+     CONSEQUENCE),
 ])
 def test_what_it_is_or_what_is_damaged_is_an_origin_what_reaches_one_a_consequence(
         analyser: SemanticAnalyser, problem: Concept, text: str, relation: str) -> None:
