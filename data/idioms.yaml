@@ -651,6 +651,12 @@ idioms:
     means: "hate this"
     example: "I don't have time for this."
     plain: "I do hate this."
+  # "I've gone over on my ankle": twisted it
+  - says: "go over on"
+    then: [PRON]
+    means: "twisted"
+    example: "I've gone over on my ankle on the big trampoline."
+    plain: "I've twisted my ankle on the big trampoline."
   - says: "can not be do with"
     means: "hate"
     example: "Honestly, I can't be doing with this."

@@ -29,7 +29,9 @@ asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm tel
   lah, leh, lor, loh, mah, hor, sia, wor, po,
   # what only says the question was welcome
   now you come to mention it, now you mention it, now that you mention it, since you ask,
-  come to think of it, now i think about it]
+  come to think of it, now i think about it,
+  # a closing word or plea to a companion that says nothing of the trouble
+  seriously, can we go, can we go now, can we go home]
 
 # The words a yes may carry that only say the robot's own question again ("Is something bothering
 # you?", "Is it possible to solve this?") or hedge it: "Yes o, something is worrying me.", "Aye,
@@ -63,7 +65,7 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
-  wahala, summat, gloopy, gloppy, yalla, drookit, yeth, courth]
+  wahala, summat, gloopy, gloppy, yalla, drookit, yeth, courth, rabb]
 # Openers of dismay: what follows them is taken as something that went wrong ("Oops, I spilled it").
 dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mío, ay dios mio,
   dios mío, dios mio, "ay, dios mio", "ay, dios mío", madre mía, madre mia, duw, duw duw,
@@ -82,7 +84,7 @@ dismay: [oh no, ah no, ay no, "ay, no", qué desastre, que desastre, ay dios mí
   that's just marvellous, that's just lovely, that's just wonderful, that's just fantastic,
   heck, flipping heck, flippin heck, flipping eck, flaming heck, blooming heck, bloomin heck,
   bleeding hell, bleedin hell, hell's bells, mamma mia, ay caramba, aiyoh,
-  que chatice, que saco, que pena, ai que chatice, vai de mine, doamne, eyvah, ya salam, trời ơi, troi oi]
+  que chatice, que saco, que pena, ai que chatice, vai de mine, doamne, eyvah, ya salam, ya rabb, ya rab, ya rabbi, ya allah, trời ơi, troi oi]
 
 # Parts of the body: what is said of them is a problem unless it is good ("My head is pounding").
 body: [head, back, foot, feet, leg, legs, knee, knees, arm, arms, hand, hands, ear, ears, eye, eyes, tooth, teeth,
@@ -202,7 +204,7 @@ standing: [i, we, you, he, she, they, it, who, "i'm", "we're", "you're", "he's",
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip, hypo,
   splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot,
-  contraction, contractions, dent, smear, scuff, glare, smudge]
+  contraction, contractions, dent, smear, scuff, glare, smudge, attack, splints, crease]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
