@@ -182,7 +182,7 @@ needs: [tired, overtired, exhausted, sleepy, hungry, starving, thirsty, teething
   unwell, jetlagged, overexcited, bored, lonely, scared, frightened, anxious, nervous, cold]
 # What a pet does that tells something is wrong with it ("My dog is scratching all the time",
 # "my parrot keeps plucking his feathers").
-ailing: [scratch, whine, whimper, limp, shake, shiver, tremble, pant, drool, cough, sneeze,
+ailing: [scratch, whine, whimper, limp, shake, shiver, tremble, drool, cough, sneeze,
   pluck, bleed, vomit, squawk, howl, scoot, wheeze]
 # Words after which "round" is read as said ("walk round the shops"); after any other word
 # ("The floor round the water feature is slippy") it is "around".

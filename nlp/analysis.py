@@ -754,6 +754,9 @@ def _g_back(match: re.Match[str]) -> str:
 
 # A stammer written out ("I c-c-can't find the b-book"): the repeated start of a word goes.
 STAMMER = re.compile(r"\b(?:([a-z]{1,3})-)+(?=\1[a-z'])", re.IGNORECASE)
+# Words said twice over a stammer ("The, the microphone keeps popping", "put a, put a pop
+# filter in front of it"): the first time goes.
+SAID_TWICE = re.compile(r"\b((?:[a-z']+\s+){0,2}[a-z']+),\s+(?=\1\b(?!'))", re.IGNORECASE)
 BARE_AND = re.compile(r"(?<=[\w%]) n (?=[a-z])")
 # "its" before a word no noun follows it with is "it's" typed bare ("its not too loud", "its
 # so cold"); "its wheel" stays.
@@ -810,6 +813,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
     text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, STAMMER.sub("", text)))
+    text = SAID_TWICE.sub("", text)
     text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
     text = BARE_ID.sub(r"\1I'd ", text)
     text = COR.sub(r"\1 can't", G_DROPPED.sub(_g_back, text))
@@ -1469,12 +1473,16 @@ class SemanticAnalyser:
         dryers are working and my hands are dripping": when the whole reads as no trouble, a
         trouble of one's own after an "and" or a comma, read alone (the parser often hangs it
         inside what comes before); not after a good word or before a "but"."""
-        if {t.lower_ for t in span} & (CONTRAST | {"if", "when", "fine", "ok", "okay"}):
-            return None
+        if {t.lower_ for t in span} & (CONTRAST | {"if", "when", "fine", "ok", "okay", "nearly",
+                                                  "almost", "near"}) or \
+                span.text.lower().startswith(("that was", "that's", "that is")):
+            return None  # not "That was unreal, I actually screamed!", "darn near brought a tear"
         cuts = [t.i for t in span if (t.lower_ == "and" or t.text in (",", ";")) and
                 span.start < t.i < span.end - 3]
         for cut in cuts:
             rest = span.doc[cut + 1:span.end]
+            if rest[0].lower_ in ("so", "then", "because", "cos", "coz"):
+                continue  # "..., so I need freezer bags": what follows from it, or why
             if any(t.lower_ in self.lexicon.positive and t.pos_ in ("ADJ", "ADV", "INTJ")
                    for t in span.doc[span.start:cut]):
                 return None  # "The film was lovely and my feet are killing me": glad first
@@ -1721,7 +1729,10 @@ class SemanticAnalyser:
         # service not done, a thing still not ready.
         broken = broken or main.negated and main.head is not None and (
             main.head.lemma_ in UNDONE and main.head.tag_ == "VBN" and any(
-                c.dep_ == "auxpass" for c in main.head.children) or any(
+                c.dep_ == "auxpass" for c in main.head.children) or
+            main.head.lemma_ in ("come", "arrive") and main.subject not in ("i", "we", "you")
+            and any(c.lower_ in ("in", "through", "back") and c.dep_ == "prt"
+                    for c in main.head.children) or any(
                 c.lower_ == "still" for c in main.head.children) and (
                 main.head.lower_ in READY or any(c.lower_ in READY for c in main.head.children)))
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
@@ -3747,7 +3758,8 @@ SERVED = frozenset({"wine", "champagne", "prosecco", "beer", "lager", "cider", "
 # A service one waits for, not done ("My bin was not collected"), and what a thing is when it
 # is ready ("this engraving still isn't done").
 UNDONE = frozenset({"collect", "deliver", "fix", "empty", "repair", "process", "refund",
-                    "answer", "serve", "clean", "pay", "send", "post", "return", "replace"})
+                    "answer", "serve", "clean", "pay", "send", "post", "return", "replace",
+                    "hand"})
 READY = frozenset({"done", "ready", "finished", "fixed", "here", "back", "open", "working",
                    "sorted", "repaired", "answered", "delivered"})
 # What runs when it should not ("the colours are running", "my mascara's running").
@@ -3806,6 +3818,12 @@ def _pet_ailing(clause: Clause) -> bool:
         return False
     if head.lemma_ == "stop" and any(c.tag_ == "VBG" for c in head.children):
         return True  # "My budgie has stopped chirping"
+    if head.tag_ == "VBG" and head.lemma_ in ("pull", "pluck", "bite", "lick", "chew", "nibble",
+                                              "scratch", "tear") and any(
+            c.dep_ == "dobj" and (c.lemma_.lower() in words.body | {"feather", "fur", "hair"})
+            and any(d.lower_ in ("his", "her", "its", "their") for d in c.children)
+            for c in head.children):
+        return True  # "My parrot is pulling out his feathers", "he's licking his paw"
     doing = head.lemma_ if head.tag_ == "VBG" else next(
         (c.lemma_ for c in head.children if c.tag_ == "VBG" and head.lemma_ == "keep"), None)
     endless = head.lemma_ == "keep" or any(
@@ -3972,8 +3990,11 @@ def _spliced_imperative(token: Token, span: Span) -> bool:
                                                             for c in token.children)
     return token.dep_ == "advcl" and verb and opens and \
         not any(c.dep_ in ("nsubj", "nsubjpass", "mark", "aux") for c in token.children) and \
-        any(c.dep_ in ("dobj", "prep", "dative", "xcomp") for c in token.children) and \
-        any(t.text == "," for t in token.doc[token.right_edge.i:token.head.i])
+        any(c.dep_ in ("dobj", "prep", "dative", "xcomp") for c in token.children) and (
+            any(t.text == "," for t in token.doc[token.right_edge.i:token.head.i]) or any(
+                # "Give him toys to chew so he stays busy": what to do, then what for
+                t.lower_ == "so" and t.i + 1 < len(t.doc) and t.nbor(1).dep_ == "nsubj"
+                and t.nbor(1).head == token.head for t in token.doc[token.i:token.head.i]))
 
 
 def _first_content(span: Span) -> Clause | None:
