@@ -756,7 +756,8 @@ def _g_back(match: re.Match[str]) -> str:
 STAMMER = re.compile(r"\b(?:([a-z]{1,3})-)+(?=\1[a-z'])", re.IGNORECASE)
 # Words said twice over a stammer ("The, the microphone keeps popping", "put a, put a pop
 # filter in front of it"): the first time goes.
-SAID_TWICE = re.compile(r"\b((?:[a-z']+\s+){0,2}[a-z']+),\s+(?=\1\b(?!'))", re.IGNORECASE)
+SAID_TWICE = re.compile(r"\b((?:[a-z']+\s+){0,2}[a-z']+),\s+(?=\1\b(?!')\s+[a-z])",
+                        re.IGNORECASE)  # not "Can, can.", a yes said twice
 BARE_AND = re.compile(r"(?<=[\w%]) n (?=[a-z])")
 # "its" before a word no noun follows it with is "it's" typed bare ("its not too loud", "its
 # so cold"); "its wheel" stays.
@@ -1483,7 +1484,8 @@ class SemanticAnalyser:
             rest = span.doc[cut + 1:span.end]
             if rest[0].lower_ in ("so", "then", "because", "cos", "coz"):
                 continue  # "..., so I need freezer bags": what follows from it, or why
-            if any(t.lower_ in self.lexicon.positive and t.pos_ in ("ADJ", "ADV", "INTJ")
+            if any(t.lower_ in self.lexicon.positive and t.pos_ in ("ADJ", "ADV", "INTJ") or
+                   t.lemma_ in ("love", "like", "enjoy", "adore")
                    for t in span.doc[span.start:cut]):
                 return None  # "The film was lovely and my feet are killing me": glad first
             if not any(t.pos_ in ("VERB", "AUX") or t.lower_ in ("'s", "'ve", "'re")

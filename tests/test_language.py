@@ -2080,3 +2080,37 @@ def test_a_trouble_of_ones_own_after_and_is_read_alone(analyser: SemanticAnalyse
                                                        trouble: bool) -> None:
     a = analyser.analyse(text)
     assert bool(a.problem or a.lack) == trouble, (text, a)
+
+
+def test_a_stammer_and_a_purpose_leave_the_way_to_solve_it(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("Put a, put a pop filter in front of it.")
+    assert a.content is not None and a.content.phrase.startswith("put a pop filter"), a
+    b = analyser.analyse("Give him toys to chew so he stays busy.")
+    assert b.advice and not b.problem, b
+    assert analyser.analyse("You could use staples... actually no, scrap that, that's a rubbish "
+                            "idea.").kind == "retracted"  # "that, that's" is no stammer
+
+
+@pytest.mark.parametrize("text", [
+    "My parrot is pulling out his feathers.",
+    "Our rings still haven't come in and we're getting married on Saturday.",
+    "My phone's not been handed in and all my tickets for tonight are on it.",
+    "I've gone over on my ankle on the big trampoline.",
+    "My friend here's having a panic attack.",
+    "I have a cramp in my leg, it is very painful, ya rabb.",
+])
+def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack) and a.unsafe is None, (text, a)
+
+
+@pytest.mark.parametrize("text", [
+    "I'm freezing some leftovers for tomorrow, so I need freezer bags.",
+    "That was unreal, I actually screamed!",
+    "That fella can play, I tell ya, darn near brought a tear to my eye.",
+    "My dog is wagging his tail.",
+    "The flag is flapping in the wind.",
+])
+def test_still_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.lack), (text, a)
