@@ -341,6 +341,10 @@ BOUGHT_IT = re.compile(r"\b(?:the|my|this|that|these|those|our)\s+((?:[a-z-]+\s+
 CANT_BELIEVE = re.compile(r"(^|[.!?]\s+)(?:i\s+)?(?:just\s+|honestly\s+)?"
                           r"(?:can'?t|cannot|can\s+not)\s+believe\s+(?:that\s+)?"
                           r"(?=(?:you|they|he|she|we|the|my|our|there)\b)", re.IGNORECASE)
+# "me phones dead": a "'s" typed without its apostrophe before a wrong state.
+BARE_IS = re.compile(r"\b(my|me|our|the)\s+([a-z]{3,})s\s+(?=(?:dead|broken|flat|gone|empty|"
+                     r"frozen|stuck|bust|knackered|soaked|ruined|missing|lost|jammed|cracked)\b)",
+                     re.IGNORECASE)
 # British "I've a splinter", "we've no milk": "have" without "got", read with it.
 HAVE_A = re.compile(r"\b(I|we|you|they)'ve\s+(?=(?:a|an|no|some)\s)(?!no\s+(?:idea|clue|time)\b)",
                     re.IGNORECASE)  # not "I've no idea where I am"
@@ -542,6 +546,15 @@ def _done_as_told(match: re.Match[str]) -> str:
 WHAT_ID_DO = re.compile(r",?\s*(?:that's|that\s+is|that\s+was)\s+what\s+(?:i'd|i\s+would|i|"
                         r"we'd|we)\s*(?:do|did|'d\s+do)?\s*([.!]*)\s*$", re.IGNORECASE)
 
+def _bare_is(match: re.Match[str]) -> str:
+    """ "me phones dead" -> "me phone's dead"; "my glasses broken" stays."""
+    word = match.group(2)
+    if not is_known_word(word.lower()) or is_known_word(word.lower() + "s") and \
+            not getAllLemmas(word.lower() + "s").get("NOUN"):
+        return match.group(0)
+    return f"{match.group(1)} {word}'s "
+
+
 def _mine(match: re.Match[str]) -> str:
     """ "The fabric I bought here has shrunk" -> "My fabric has shrunk": what one bought is
     one's own; before a bare verb the determiner stays ("The kettle already leaks": after "my"
@@ -581,7 +594,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (HOW_ABOUT, _done_as_told),
     (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
     (BIT, "did bite"), (HAVE_A, r"\1've got "), (TOLD_TO, r"\1"),
-    (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"))
+    (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"),
+    (BARE_IS, _bare_is))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -2155,6 +2169,13 @@ class SemanticAnalyser:
             return "problem"  # "The app charged me twice for one trip"
         if _pet_ailing(clause):
             return "problem"  # "My dog is scratching all the time"
+        if head.lemma_ in ("have", "get") and clause.subject != "you" and any(
+                c.dep_ == "dobj" and c.lemma_.lower() in MESSES | SMEARS for c in head.children) \
+                and any(p.dep_ == "prep" and p.lower_ in ("in", "on", "over", "down") and any(
+                    d.lower_ in OWN and (o.lemma_.lower() in words.body | WORN)
+                    for o in p.children for d in o.children if d.dep_ == "poss")
+                    for t in (head, *head.children) for p in t.children):
+            return "problem"  # "My daughter's got wax in her hair"
         if _flared_up(clause) or _kept_waiting(clause) or _had_done_to_mine(clause):
             return "problem"  # "My heartburn's started up", "on hold for forty minutes"
         if head.lemma_ == "run" and head.tag_ == "VBG" and clause.subject_token is not None and \
@@ -2872,6 +2893,13 @@ LIMITED = frozenset({"take", "accept", "come", "go", "run", "open", "work"})
 MESSES = frozenset({"ice", "water", "sick", "vomit", "mud", "oil", "grease", "glass", "puddle",
                     "poo", "wee", "snow", "gum", "sauce", "ketchup", "paint", "crumb", "litter",
                     "rubbish", "bird", "pee", "blood", "dirt", "dust"})
+# What one wears, which a mess spoils ("paint on my new coat").
+WORN = frozenset({"coat", "jacket", "shirt", "top", "dress", "jumper", "trouser", "jeans",
+                  "skirt", "shoe", "trainer", "hair", "tie", "scarf", "blouse", "suit", "sleeve",
+                  "collar", "hat", "outfit", "uniform", "boot", "glove", "sock", "leggings"})
+# What sticks to one's hair or clothes and will not come off ("wax in her hair").
+SMEARS = frozenset({"wax", "glue", "glitter", "chocolate", "jam", "icing", "ink", "tar", "sap",
+                    "slime", "butter", "cream", "lipstick", "nail"})
 # Nouns after "no" that make a set phrase, not a thing that is not there ("no worries").
 NO_FORMULA = frozenset({"thanks", "thank", "worries", "worry", "problem", "problems", "way",
                         "idea", "chance", "bother", "rush", "clue", "need", "matter", "probs",

@@ -29,7 +29,17 @@ def mend_compounds(doc: Doc) -> Doc:
         if _split(first, second):
             _rejoin(first, second)
     _imperative(doc)
+    _perfect_participle(doc)
     return doc
+
+
+def _perfect_participle(doc: Doc) -> None:
+    """ "The zip on my suitcase has just burst.": after "has", a word the tagger took for an
+    adjective is the verb's participle."""
+    for token in doc:
+        if token.pos_ == "ADJ" and token.dep_ == "ROOT" and verb_lemma(token.lower_) and any(
+                c.dep_ == "aux" and c.lemma_ == "have" for c in token.children):
+            token.tag_, token.pos_ = "VBN", "VERB"
 
 
 # How an action is done, said after an imperative ("Book online", "Queue early").

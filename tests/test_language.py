@@ -2098,6 +2098,9 @@ def test_a_stammer_and_a_purpose_leave_the_way_to_solve_it(analyser: SemanticAna
     "I've gone over on my ankle on the big trampoline.",
     "My friend here's having a panic attack.",
     "I have a cramp in my leg, it is very painful, ya rabb.",
+    "Our flight's at six tomorrow morning and the zip on my suitcase has just burst.",
+    "My daughter's got wax in her hair",
+    "me phones dead and I need to send my husband the room sizes",
 ])
 def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -2110,6 +2113,8 @@ def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str
     "That fella can play, I tell ya, darn near brought a tear to my eye.",
     "My dog is wagging his tail.",
     "The flag is flapping in the wind.",
+    "I've got cream on my scone.",
+    "I've got a bow in my hair.",
 ])
 def test_still_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
