@@ -345,6 +345,15 @@ CANT_BELIEVE = re.compile(r"(^|[.!?]\s+)(?:i\s+)?(?:just\s+|honestly\s+)?"
 BARE_IS = re.compile(r"\b(my|me|our|the)\s+([a-z]{3,})s\s+(?=(?:dead|broken|flat|gone|empty|"
                      r"frozen|stuck|bust|knackered|soaked|ruined|missing|lost|jammed|cracked)\b)",
                      re.IGNORECASE)
+# A thing needed by a time, and a wait longer than that ("it'll take two days but I need these
+# for tomorrow", "The jewellers want three weeks ... and I need it for Saturday").
+NEEDED_BY = re.compile(r"\b(?:I|we)\s+need\s+(?:it|them|these|those|this|that|my\s+\w+)\b.*?"
+                       r"\b(?:for|by|before)\s+(?:tomorrow|tonight|saturday|sunday|monday|"
+                       r"tuesday|wednesday|thursday|friday|the\s+weekend|christmas|work|school|"
+                       r"the\s+morning|my\s+\w+)", re.IGNORECASE)
+TAKES_LONG = re.compile(r"\b(?:\d+|two|three|four|five|six|seven|eight|ten|a\s+few|several)\s+"
+                        r"(?:days?|weeks?|months?)\b|\bnext\s+(?:week|month)\b|\b(?:three|"
+                        r"four|five|six)-week\b", re.IGNORECASE)
 # British "I've a splinter", "we've no milk": "have" without "got", read with it.
 HAVE_A = re.compile(r"\b(I|we|you|they)'ve\s+(?=(?:a|an|no|some)\s)(?!no\s+(?:idea|clue|time)\b)",
                     re.IGNORECASE)  # not "I've no idea where I am"
@@ -1574,7 +1583,16 @@ class SemanticAnalyser:
                     or later.lack and later.subject in ("i", "we")) and not later.over:
                 return later
         return self._after_but(text, span) or self._before_comma(text, span) or \
-            self._wrong_order(text) or self._after_need(text, span) or spliced
+            self._wrong_order(text) or self._after_need(text, span) or \
+            self._not_in_time(text) or spliced
+
+    def _not_in_time(self, text: str) -> Analysis | None:
+        """ "The shoe repair bloke says it'll take two days but I need these for tomorrow":
+        something takes longer than one can wait, read as "it won't be ready in time"."""
+        if not (NEEDED_BY.search(text) and TAKES_LONG.search(text)):
+            return None
+        late = self._piece("It won't be ready in time.")
+        return replace(late, text=text) if late.lack else None
 
     def _wrong_order(self, text: str) -> Analysis | None:
         """ "They gave me strawberry but I ordered pistachio", "I asked for ash blonde" after

@@ -2101,6 +2101,7 @@ def test_a_stammer_and_a_purpose_leave_the_way_to_solve_it(analyser: SemanticAna
     "Our flight's at six tomorrow morning and the zip on my suitcase has just burst.",
     "My daughter's got wax in her hair",
     "me phones dead and I need to send my husband the room sizes",
+    "The shoe repair bloke says it'll take two days but I need these for tomorrow.",
 ])
 def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
