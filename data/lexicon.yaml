@@ -3,7 +3,7 @@
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
 fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
-  eh up, ey up, ay up, well now,
+  well now,
   hai ram, hey ram, "oh no, no, no", oh no no no,
   ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah, eeh, ai, olá, ola,
   basically, phew, whew, brr, brrr, gosh, wow, oof, jeez, geez, yikes, oh no, oh dear, oh man, oh boy, just,
@@ -226,7 +226,7 @@ softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hope
   that's true, very true]
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
-address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam,
+address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam, ey up, eh up, ay up,
   miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
   poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em,
   my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah, mun,

@@ -564,6 +564,16 @@ def _bare_is(match: re.Match[str]) -> str:
     return f"{match.group(1)} {word}'s "
 
 
+def _said_once(match: re.Match[str]) -> str:
+    """A stammer's first saying goes: words said twice ("put a, put a pop filter"), or one word
+    said twice where a sentence starts ("The, the microphone"); not "where am I, I don't know"."""
+    said = match.group(1)
+    before = match.string[:match.start()].rstrip()
+    if " " in said.strip() or not before or before[-1] in ".!?,;":
+        return ""
+    return match.group(0)
+
+
 def _mine(match: re.Match[str]) -> str:
     """ "The fabric I bought here has shrunk" -> "My fabric has shrunk": what one bought is
     one's own; before a bare verb the determiner stays ("The kettle already leaks": after "my"
@@ -727,7 +737,7 @@ BARE_CONTRACTIONS = {
     # Scots: "I cannae get him tae stop"
     "cannae": "can't", "canna": "can't", "dinnae": "don't", "didnae": "didn't",
     "wouldnae": "wouldn't", "isnae": "isn't", "doesnae": "doesn't", "wasnae": "wasn't",
-    "havnae": "haven't", "havenae": "haven't", "tae": "to",
+    "havnae": "haven't", "havenae": "haven't", "tae": "to", "oot": "out", "stannin": "standing",
     "willnae": "won't", "couldnae": "couldn't", "shouldnae": "shouldn't", "hasnae": "hasn't",
     "dinna": "don't", "didna": "didn't", "wouldna": "wouldn't", "couldna": "couldn't",
     # Geordie: "I cannit read the price tags", "it divvent work"
@@ -837,7 +847,7 @@ def clean(text: str, limit: int) -> tuple[str, bool]:
     # An emoji between two clauses ends the first: "my nail just broke off 😭 it's all jagged".
     text = BETWEEN_WORDS.sub(_clause_break, text).replace(PICTURE, "")
     text = BARE_AND.sub(" and ", BARE.sub(_with_apostrophe, STAMMER.sub("", text)))
-    text = SAID_TWICE.sub("", text)
+    text = SAID_TWICE.sub(_said_once, text)
     text = BARE_ITS.sub("it's ", BARE_ILL.sub(r"\1I'll ", text))
     text = BARE_ID.sub(r"\1I'd ", text)
     text = COR.sub(r"\1 can't", G_DROPPED.sub(_g_back, text))
@@ -2758,7 +2768,8 @@ def _asks(text: str, span: Span, head: Token | None) -> bool:
     ("Where the hell are my keys, I've lost them") or an exclamation ("What a day, I've lost my
     keys"); "When it rains I get wet." asks nothing."""
     # cut at sentence ends too: "The lift is broken. Can you help?" states, then asks
-    segments = [p for s in _segments(span) or [span] for p in _segments(s, ENDS)] or [span]
+    segments = [p for s in _segments(span) or [span] for p in _segments(s, ENDS)
+                if any(t.is_alpha for t in p)] or [span]
     here = next((s for s in segments if head is not None and s.start <= head.i < s.end),
                 segments[0])
     if untag(text).rstrip().endswith("?"):

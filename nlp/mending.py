@@ -38,7 +38,8 @@ def _perfect_participle(doc: Doc) -> None:
     adjective is the verb's participle."""
     for token in doc:
         if token.pos_ == "ADJ" and token.dep_ == "ROOT" and verb_lemma(token.lower_) and any(
-                c.dep_ == "aux" and c.lemma_ == "have" for c in token.children):
+                c.dep_ == "aux" and c.lemma_ == "have" for c in token.children) and not any(
+                c.dep_ not in ("aux", "advmod", "nsubj", "punct", "neg") for c in token.children):
             token.tag_, token.pos_ = "VBN", "VERB"
 
 
