@@ -2102,6 +2102,11 @@ def test_a_stammer_and_a_purpose_leave_the_way_to_solve_it(analyser: SemanticAna
     "My daughter's got wax in her hair",
     "me phones dead and I need to send my husband the room sizes",
     "The shoe repair bloke says it'll take two days but I need these for tomorrow.",
+    "My little one has wet herself.",
+    "where am I, I don't know this place, I want to go home",
+    "cant get on the wifi here, whats the password??",
+    "Ey up, this tree's that heavy I can't get it on t' roof rack.",
+    "Ah'm chilled tae the bone stannin oot here.",
 ])
 def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
