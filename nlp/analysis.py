@@ -1529,7 +1529,14 @@ class SemanticAnalyser:
                 t.lower_ in ("i", "we", "my", "our", "me", "us") for t in rest)
             if (alone.problem or alone.lack) and not alone.over and own and \
                     alone.kind == "statement" and alone.content is not None:
-                return replace(alone, text=text)
+                person = alone.person
+                if person in ("he", "she", "they"):  # "My boyfriend's jumper ... and he's
+                    named = next((f"{t.nbor(-1).lower_} {t.lower_}" for t in  # mortified"
+                                  span.doc[span.start:cut] if t.i > 0 and t.nbor(-1).lower_ in (
+                                      "my", "our") and t.lemma_.lower() in self.lexicon.people),
+                                 None)
+                    person = named or person
+                return replace(alone, text=text, person=person)
         return None
 
     def _main_statement(self, text: str, doc: Doc, span: Span, answer: str | None,

@@ -2125,3 +2125,14 @@ def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str
 def test_still_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.lack), (text, a)
+
+
+@pytest.mark.parametrize(("text", "person"), [
+    ("My son's never worn a tie and he can't do it up.", "my son"),
+    ("My boyfriend's jumper says Merry Chrismas spelt wrong and he's mortified, he's got to wear "
+     "it tonight.", "my boyfriend"),
+])
+def test_a_trouble_read_after_and_is_of_the_one_named_before(analyser: SemanticAnalyser,
+                                                            text: str, person: str) -> None:
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack) and a.person == person, (text, a)
