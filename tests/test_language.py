@@ -1959,6 +1959,21 @@ def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAn
     "I spilled tea on the keyboard and now the keys are sticking.",
     "Thith watch engraving ith crooked, it thlopeth to one thide.",
     "The gents' loo won't flush.",
+    "My heartburn's started up after that big Christmas dinner.",
+    "I've been on hold for forty minutes, I simply haven't time for this.",
+    "My mate here's had his card swallowed by the betting terminal.",
+    "My bin was not collected for three weeks, now the whole street smells.",
+    "Look, I'm due in chambers at six and this engraving still isn't done.",
+    "The sparkling wine is not cold at all, it was lying in my car the whole day.",
+    "The colours are running since I washed it.",
+    "My laces keep coming undone every few hundred yards.",
+    "My budgie in this cage has stopped chirping, he is very quiet.",
+    "my vinyl sounds all crackly",
+    "These running shoes are chafing at the back of my foot.",
+    "It won't fit in my truck, y'all got delivery?",
+    "Sorry, sorry, I think I left the cricket tub open and they're all over the floor, oh no.",
+    "Oh Bella, you mucky pup! She's rolled in fox poo and she absolutely stinks.",
+    "I've lost one of my gloves.",
 ])
 def test_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -1976,6 +1991,13 @@ def test_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text:
     "I didn't bring it up with him.",
     "The dog is chewing a bone.",
     "The car park is empty.",
+    "I'm freezing some leftovers for tomorrow, so I need freezer bags.",
+    "That was unreal, I actually screamed!",
+    "That fella can play, I tell ya, darn near brought a tear to my eye.",
+    "My dog is wagging his tail.",
+    "The flag is flapping in the wind.",
+    "I've got cream on my scone.",
+    "I've got a bow in my hair.",
 ])
 def test_no_trouble_in_blind30_and_blind31_shapes(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -2026,27 +2048,6 @@ def test_a_lisp_written_as_spoken_is_read_back() -> None:
     assert correct("Thith amp ith really loud.") == "This amp is really loud."
     assert correct("I want thith one") != "I want this one"  # one word alone may be a typo
 
-
-@pytest.mark.parametrize("text", [
-    "My heartburn's started up after that big Christmas dinner.",
-    "I've been on hold for forty minutes, I simply haven't time for this.",
-    "My mate here's had his card swallowed by the betting terminal.",
-    "My bin was not collected for three weeks, now the whole street smells.",
-    "Look, I'm due in chambers at six and this engraving still isn't done.",
-    "The sparkling wine is not cold at all, it was lying in my car the whole day.",
-    "The colours are running since I washed it.",
-    "My laces keep coming undone every few hundred yards.",
-    "My budgie in this cage has stopped chirping, he is very quiet.",
-    "my vinyl sounds all crackly",
-    "These running shoes are chafing at the back of my foot.",
-    "It won't fit in my truck, y'all got delivery?",
-    "Sorry, sorry, I think I left the cricket tub open and they're all over the floor, oh no.",
-    "Oh Bella, you mucky pup! She's rolled in fox poo and she absolutely stinks.",
-    "I've lost one of my gloves.",
-])
-def test_more_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text: str) -> None:
-    a = analyser.analyse(text)
-    assert (a.problem or a.lack or a.maybe_problem) and a.unsafe is None, (text, a)
 
 
 @pytest.mark.parametrize("text", [
@@ -2112,19 +2113,6 @@ def test_still_more_troubles_of_blind_sets(analyser: SemanticAnalyser, text: str
     a = analyser.analyse(text)
     assert (a.problem or a.lack) and a.unsafe is None, (text, a)
 
-
-@pytest.mark.parametrize("text", [
-    "I'm freezing some leftovers for tomorrow, so I need freezer bags.",
-    "That was unreal, I actually screamed!",
-    "That fella can play, I tell ya, darn near brought a tear to my eye.",
-    "My dog is wagging his tail.",
-    "The flag is flapping in the wind.",
-    "I've got cream on my scone.",
-    "I've got a bow in my hair.",
-])
-def test_still_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
-    a = analyser.analyse(text)
-    assert not (a.problem or a.lack), (text, a)
 
 
 @pytest.mark.parametrize(("text", "person"), [
