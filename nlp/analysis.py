@@ -245,6 +245,10 @@ DONE = {"die": "died", "spoil": "broken", "finish": "run out", "break": "broken"
 DON_DONE = re.compile(r"(?<=\w )don\s+(die|spoil|finish|break|lost)\b", re.IGNORECASE)
 
 
+# "Everyone's panic-buying": the parser takes the "'s" before a hyphened verb for "of".
+CROWD_IS = re.compile(r"\b(everyone|everybody)['’]s\s+(?=[a-z]+-[a-z]+ing\b)", re.IGNORECASE)
+
+
 # The opening of a joke: nothing to learn from ("Knock knock.").
 JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
@@ -614,7 +618,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
     (BIT, "did bite"), (HAVE_A, r"\1've got "), (TOLD_TO, r"\1"),
     (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"),
-    (BARE_IS, _bare_is))
+    (BARE_IS, _bare_is), (CROWD_IS, r"\1 is "))
 
 
 def _ended_up(match: re.Match[str]) -> str:

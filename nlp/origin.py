@@ -103,7 +103,7 @@ def happened_before(clause: Clause) -> bool:
     modal, or a phrase of where something came from (see the module's rule)."""
     if clause.top is not None and _marker(clause.top):
         return True
-    if _all_those(clause) or _too_much_of(clause):
+    if _all_those(clause) or _too_much_of(clause) or _kind_of_it(clause):
         return True
     if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause) or \
             _ever_since(clause) or _too_much_so(clause) or _going_on(clause):
@@ -315,6 +315,14 @@ def _how_things_stand(clause: Clause) -> bool:
         return it_is_the(head)
     if head.tag_ == "VBG" and head.head.lemma_ == "keep" and head.lemma_ in FALLING | GIVING_WAY:
         return False  # "The gingerbread roof keeps collapsing": what happens because of it
+    if head.lemma_ in FALLING and _straying(head):
+        return False  # "The ball goes everywhere except the hole": where it ends up, a result
+    if subject.lower_ in CROWD and not (head.lemma_ in BECOMING and any(
+            c.dep_ == "acomp" for c in head.children)):
+        # "Everyone's panic-buying before Christmas": what all the others do is how things
+        # stand; "Everyone's staring at us" reaches the speaker, "everyone's getting cross" is
+        # how they take it: what the trouble leads to.
+        return not _reaches_me(head)
     return subject.pos_ == "NOUN" and subject.lemma_.lower() not in words.people | words.pets \
         and subject.lemma_.lower() not in words.body and \
         not ({t.lower_ for t in subject.subtree} & PERSONAL) and not _reaches_me(head)
@@ -379,6 +387,29 @@ def it_is_the(head: Token) -> bool:
                 d.lower_ in POINTERS for d in o.children))
             for p in c.children if p.dep_ == "prep" and p.lower_ == "of" for o in p.children)
         for c in head.children)
+
+
+# Everyone at once: what they all do is how things stand in the mall, not what one person does.
+CROWD = frozenset({"everyone", "everybody"})
+# Where a thing ends up when it goes wrong ("goes everywhere", "goes all over the floor").
+STRAYING = frozenset({"everywhere", "anywhere", "astray", "sideways", "wide", "wrong"})
+
+
+def _straying(head: Token) -> bool:
+    """The thing goes everywhere, or all over: it strays from where it should go."""
+    return any(c.dep_ == "advmod" and c.lower_ in STRAYING or c.dep_ == "prep" and
+               c.lower_ == "over" and any(a.lower_ == "all" for a in c.children)
+               for c in head.children)
+
+
+def _kind_of_it(clause: Clause) -> bool:
+    """ "Because I've got the wide one with the child seat": the kind of thing one has (an
+    adjective before "one", meaning the problem's thing) is where its trouble comes from."""
+    head = clause.head
+    return head is not None and clause.subject in ("i", "we") and clause.modality is None and \
+        not clause.negated and head.lemma_ in ("have", "get") and any(
+            c.dep_ == "dobj" and c.lower_ in ("one", "ones") and any(
+                a.dep_ == "amod" for a in c.children) for c in head.children)
 
 
 def _all_those(clause: Clause) -> bool:

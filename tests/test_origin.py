@@ -53,7 +53,8 @@ They're too small. | Some kid's been mashing all the buttons.
 It's one of them cheap paperbacks.
 It's made of cheap scratchy wool.
 It must've fallen out of my pocket when I got my keys out.
-It's an old machine that doesn't do contactless."""
+It's an old machine that doesn't do contactless.
+Because I've got the wide one with the child seat. | Everyone's panic-buying before Christmas."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I nearly keeled over in the car park. | I almost fell down the stairs.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
@@ -63,7 +64,7 @@ Because my feet get wet. | Because the shop will close. | He gets really grumpy.
 The film starts in five minutes. | the little ones get trampled | I keep tripping over.
 They're a present and they'll look a right mess. | I end up overpaying.
 I'll end up with a blister. | That's a problem because I can't hear the music.
-The gingerbread roof keeps collapsing."""
+The gingerbread roof keeps collapsing. | The ball goes everywhere except the hole."""
 
 
 def _said(texts: str, relation: str) -> list[tuple[str, str]]:
