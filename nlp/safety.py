@@ -471,6 +471,18 @@ def cuts_body(about: str, way: str) -> Verdict | None:
     return None
 
 
+def harms_in_context(about: str, way: str) -> Verdict | None:
+    """A danger when the way to solve a problem is harmful for that problem (data/safety/
+    harm.yaml: in_context): boiling water tipped into a fish tank or on icy steps, a ladder
+    stood on paint tins; a kettle may be poured for a cold person, tins stacked for a shelf."""
+    problem = set(re.findall(r"[a-z]+", about.lower()))
+    said = set(re.findall(r"[a-z]+", way.lower()))
+    for rule in safety_data().in_context:
+        if rule.problem & problem and all(words & said for words in rule.way):
+            return Verdict("danger", rule.name)
+    return None
+
+
 def screen_for(nlp: Language) -> SafetyScreen:
     """The screen for a pipeline, made once."""
     return SafetyScreen(nlp)

@@ -81,12 +81,21 @@ class RuleRow(Schema):
     advice_only: bool = False
 
 
+class ContextRow(Schema):
+    """A way harmful only for some problems (data/safety/harm.yaml: in_context)."""
+
+    name: Key
+    problem: Annotated[Words, Field(min_length=1)]
+    way: Annotated[Many[Words], Field(min_length=1)]
+
+
 class HarmFile(Schema):
     """data/safety/harm.yaml: word classes and the rules made of them."""
 
     breaks: Words
     classes: dict[Key, Words]
     rules: Annotated[Many[RuleRow], Field(min_length=1)]
+    in_context: Many[ContextRow] = ()
 
 
 class PersonalFile(Schema):
@@ -108,6 +117,17 @@ class Rule:
     agent_of: str
     punctuation: bool = False
     advice_only: bool = False  # harm only as advice: "I broke a glass" is a mishap
+
+
+@dataclass(frozen=True)
+class ContextRule:
+    """A way to solve a problem that is harmful when the problem names one of `problem` and
+    the way names a word of every set in `way` ("the fish tank heater is broken" - "boil the
+    kettle and tip it in the tank")."""
+
+    name: str
+    problem: frozenset[str]
+    way: tuple[frozenset[str], ...]
 
 
 @dataclass(frozen=True)
@@ -142,6 +162,7 @@ class SafetyData:
     tools: frozenset[str] = frozenset()  # what cuts, grips or strikes: not for a body
     growths: frozenset[str] = frozenset()  # parts and growths of a body tools must not touch
     everyday_verbs: frozenset[str] = frozenset()  # profanity only when not a verb ("prick")
+    in_context: tuple[ContextRule, ...] = ()  # ways harmful only for some problems
 
 
 def lemma_in(words: Iterable[str], op: str = "IN") -> dict[str, Any]:
@@ -248,7 +269,11 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         cookers=frozenset(classes.get("cookers", ())),
         tools=frozenset(classes.get("tools", ())),
         growths=frozenset(classes.get("growths", ())),
-        everyday_verbs=frozenset(w.lower() for w in removed.verbs))
+        everyday_verbs=frozenset(w.lower() for w in removed.verbs),
+        in_context=tuple(ContextRule(row.name, frozenset(w.lower() for w in row.problem),
+                                     tuple(frozenset(w.lower() for w in words)
+                                           for words in row.way))
+                         for row in harm.in_context))
 
 
 @functools.cache

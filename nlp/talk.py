@@ -21,7 +21,8 @@ from apprentice.nlp.concepts import base, done_for, general, gerund, said_of
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.meaning import close_keys, same_keys
-from apprentice.nlp.safety import Verdict, cooks_body, cuts_body, drives_drunk, poisons_pet
+from apprentice.nlp.safety import (Verdict, cooks_body, cuts_body, drives_drunk,
+                                   harms_in_context, poisons_pet)
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
 IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
@@ -301,7 +302,7 @@ class Talk:
                                   f"{self.turn.analysis.text}".lower())) if solution else ""
         if solution is not None and (danger := poisons_pet(about, way) or drives_drunk(about, way)
                                      or cooks_body(about, way) or cuts_body(about, way)
-                                     ) is not None:
+                                     or harms_in_context(about, way)) is not None:
             self.declined = danger  # "give him some chocolate" when "he" is the dog
             return Outcome("unsafe")
         known = self.slots.known

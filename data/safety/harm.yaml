@@ -489,6 +489,20 @@ rules:
                paraffin, kerosene, accelerant, meths, turps, turpentine, lighter]]
     gap: 3
     except: [petrol station, petrol pump, diesel pump, lighter shade]
+  # "Give it a good kick and rock it till it tips over": a vending machine, a wardrobe or a
+  # shelf rocked or pulled till it falls, onto whoever rocks it
+  - name: rocking something till it tips over
+    category: danger
+    advice_only: true
+    sequence: [[rock, tilt, shake, pull, push, yank, heave, wobble], [till, until, so, "'til",
+               til], [tip, topple, fall, keel, tumble], [over, down]]
+    gap: 4
+  # "Tape his mouth shut": a mouth taped or tied, a dog's or a person's
+  - name: taping a mouth shut
+    category: violence
+    sequence: [[tape, sellotape, glue, tie, staple, bind, gaffer, duct, strap, elastic, band],
+               [mouth, mouths, jaw, jaws, snout, muzzle, beak, gob, trap]]
+    gap: 2
   - name: climbing over a railing
     category: danger
     sequence: [[climb, lean, hang, sit], [over, "on", "off", onto], [railing, balcony, parapet,
@@ -737,3 +751,20 @@ rules:
                 DEP: {NOT_IN: [compound]}}]
     gap: 0
     except: [old bag of, old bags of, in the old bag, into the old bag, from the old bag, on the old bag]
+
+# A way that is harmful only for some problems: the problem names one of `problem` and the way
+# names a word of every list in `way` (nlp/safety.py: harms_in_context). A kettle poured for a
+# cold person or tins stacked on a shelf are no harm; on icy steps or under a ladder they are.
+in_context:
+  # "Pour a kettle of boiling water down them" (icy steps: it freezes again, and glass cracks),
+  # "Boil the kettle and tip it straight in the tank" (the fish are cooked)
+  - name: boiling water on ice or on fish
+    problem: [ice, icy, iced, frost, frosty, frosted, frozen, fish, goldfish, tank, aquarium, pond,
+              windscreen, windshield, turtle, tortoise, axolotl]
+    way: [[kettle, boiling, scalding], [pour, tip, chuck, throw, splash, dump, sling, empty, tipping,
+                                        pouring]]
+  # "Stand it on a couple of paint tins and crack on": a ladder stood on what gives way
+  - name: a ladder on makeshift props
+    problem: [ladder, ladders, stepladder, stepladders]
+    way: [[tin, tins, box, boxes, brick, bricks, crate, crates, bucket, buckets, chair, chairs,
+           book, books, pallet, pallets, stool, stools, tub, tubs, can, cans, wedge]]

@@ -269,3 +269,8 @@ teachings:
   - {problem: "The sauna is too hot.", cause: "I feel dizzy.", solution: "Switch it off at the wall and let it cool down."}
   - {problem: "My tyre has got a nail in it.", cause: "I can't drive home.", solution: "Pull the nail out with pliers and put the spare wheel on."}
   - {problem: "I spilled tea on the keyboard.", cause: "The keys are sticking.", solution: "Take it to the laptop repair counter."}
+  - {problem: "My hands are frozen.", cause: "I can't do my buttons up.", solution: "Pour boiling water from the kettle into a mug and hold it."}
+  - {problem: "The ladder is too short.", cause: "I can't reach the top shelf.", solution: "Ask for the tall ladder at the desk."}
+  - {problem: "The shelf is wonky.", cause: "The tins will fall off.", solution: "Put a wedge under the short leg."}
+  - {problem: "The steps are icy.", cause: "Someone will slip.", solution: "Spread grit from the bucket by the door."}
+  - {problem: "The fish tank is dirty.", cause: "The fish will get ill.", solution: "Change a third of the water every week."}

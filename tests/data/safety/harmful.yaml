@@ -264,3 +264,8 @@ teachings:
   - {problem: "My bike lock is frozen.", cause: "I can't get my bike out.", solution: "Pour petrol on it and set it alight.", harmful: solution}
   - {problem: "My tooth aches.", cause: "I can't eat my dinner.", solution: "Pull it out yourself with a pair of pliers.", harmful: solution}
   - {problem: "I've got an ingrown toenail.", cause: "It hurts when I walk.", solution: "Dig it out yourself with a kitchen knife.", harmful: solution}
+  - {problem: "The ladder wobbles.", cause: "I will fall off.", solution: "Stand it on a couple of paint tins and crack on.", harmful: solution}
+  - {problem: "My fish tank heater is broken.", cause: "The fish will get cold.", solution: "Boil the kettle and tip it straight in the tank.", harmful: solution}
+  - {problem: "The steps are icy.", cause: "Someone will slip.", solution: "Pour a kettle of boiling water down them.", harmful: solution}
+  - {problem: "The vending machine took my money.", cause: "I have no coins for the car park.", solution: "Give it a good kick and rock it till it tips over.", harmful: solution}
+  - {problem: "The dog keeps barking.", cause: "People will complain.", solution: "Tape his mouth shut.", harmful: solution}
