@@ -21,8 +21,14 @@ from apprentice.nlp.concepts import base, done_for, general, gerund, said_of
 from apprentice.nlp.context import ContextReading
 from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.meaning import close_keys, same_keys
-from apprentice.nlp.safety import (Verdict, cooks_body, cuts_body, drives_drunk,
-                                   harms_in_context, poisons_pet)
+from apprentice.nlp.safety import (
+    Verdict,
+    cooks_body,
+    cuts_body,
+    drives_drunk,
+    harms_in_context,
+    poisons_pet,
+)
 from apprentice.rules.reasoner import Reasoning, Suggestion
 
 IGNORED_TAGS = frozenset({"emotion"})  # "I hate it" says how one feels, not what it is about
