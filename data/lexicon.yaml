@@ -2,7 +2,7 @@
 # Changing these changes how utterances are read: run `make test` (the dialogue suites) after.
 
 # Words that only fill space; dropped before analysis ("Well, um, it is freezing").
-fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
+fillers: [wah, well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, you know, i mean, actually, honestly, yalla,
   well now,
   hai ram, hey ram, "oh no, no, no", oh no no no,
   ah no, aw no, och no, ach no, ay no, ay, ay ay ay, ay dios mio, ay caramba, ai no, aiya, aiyo, aiyah, eeh, ai, olá, ola,
@@ -20,7 +20,7 @@ fillers: [well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay so, y
   lemme see]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
-asides: [tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
+asides: ["n'at", tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
   i tell you, i'll tell you, i will tell you, i must say, i have to say, i've got to say, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
   so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed,
   i'm just saying, i am just saying, just saying, i'm only saying, just sayin, i swear, i swear to god,
@@ -62,7 +62,7 @@ laughter: [ha, haha, hahaha, ho ho, ho ho ho, hahah, ahaha, hehe, hehehe, lol, l
 
 # Everyday words the spelling dictionaries lack, so they are never "corrected" ("cuppa" is not
 # "culpa", "tenner" is not "tender").
-everyday: [krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
+everyday: [wabbit, krap, khrap, kha, lah, leh, loh, mins, hrs, secs, cuppa, fiver, tenner, kiddo, brassic, offie, innit, chuffed, manky, naff, faff, bairns, cardie,
   brekkie, sarnie, butty, bevvy, biccy, choccy, ciggie, wellies, brolly, trackies, footie, telly, loos,
   howay, eish, nowt, owt, bruv, lovey, mam, slippy, nithered, scundered, crackered, gert,
   wahala, summat, gloopy, gloppy, yalla, drookit, yeth, courth, rabb]
@@ -143,7 +143,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
   lie, inhaler, medicine, doctor, nurse, ambulance, plaster]
 
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
-failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
+failures: [shrink, drop, stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
   slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
@@ -152,7 +152,7 @@ failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, w
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
-wrong_states: [invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
+wrong_states: [slimy, soggy, crusty, mouldy, moldy, rotten, invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
   fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
   stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded,
@@ -183,7 +183,7 @@ needs: [tired, overtired, exhausted, sleepy, hungry, starving, thirsty, teething
 # What a pet does that tells something is wrong with it ("My dog is scratching all the time",
 # "my parrot keeps plucking his feathers").
 ailing: [scratch, whine, whimper, limp, shake, shiver, tremble, drool, cough, sneeze,
-  pluck, bleed, vomit, squawk, howl, scoot, wheeze]
+  pluck, bleed, vomit, squawk, howl, scoot, wheeze, bark, snore, growl]
 # Words after which "round" is read as said ("walk round the shops"); after any other word
 # ("The floor round the water feature is slippy") it is "around".
 going_round: [walk, walking, go, going, went, come, coming, came, look, looking, run, running, turn,
@@ -226,7 +226,7 @@ softeners: [abeg, i guess, i think, i suppose, i believe, i reckon, i hope, hope
   that's true, very true]
 
 # Terms of address around an answer, which add nothing to it ("Yes, dear.", "Yeah mate").
-address: [dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam, ey up, eh up, ay up,
+address: [son, brah, dear, love, luv, mate, pet, hun, hon, honey, darling, sweetie, sweetheart, duck, ducky, sir, madam, ey up, eh up, ay up,
   miss, pal, buddy, bro, bruv, bruh, fam, dude, man, lad, chief, boss, babe, robot, my friend, my dear, young man, young lady,
   poor thing, poor love, poor lamb, poor mite, bless him, bless her, bless them, bless 'em,
   my handsome, "my 'andsome", my lover, my lovely, my darling, my love, my duck, bab, la, lah, mun,
@@ -269,7 +269,7 @@ results: {die: dead, swell: swollen, break: broken, tear: torn, rip: ripped, sna
 
 # Words that mean the same state, keyed as one concept ("I'm starving" is "I'm hungry").
 # Only the canonical key changes; the robot still says the words as the person said them.
-synonyms: {gooey: sticky, bicycle: bike, chittering: cold, chitterin: cold, hairdryer: hair dryer, headphone: head phone,
+synonyms: {wabbit: tired, gooey: sticky, bicycle: bike, chittering: cold, chitterin: cold, hairdryer: hair dryer, headphone: head phone,
   headphones: head phone, slick: slippery, hound: dog, nithered: cold, perished: cold, foundered: cold, scundered: embarrassed, crackered: tired, lightheaded: dizzy, steam: fog, mist: fog, stripy: streaky, stripey: streaky,
   reek: smell, stink: smell, pong: smell, smear: smudge, mate: friend, mates: friend, pal: friend, buddy: friend, bestie: friend, freezing: freeze, starve: hungry, starving: hungry, famished: hungry, ravenous: hungry, peckish: hungry,
   parched: thirsty, exhausted: tired, exhaust: tired, knackered: tired, noisy: loud,
@@ -351,7 +351,8 @@ answers:
     you bet, you right, "yes'm", yes ma'am, yes sir, sure can, sure thing, god yes, "god, yes",
     i'd hope so, i would hope so, i should hope so, can lah, "can, can", can can, sim, big time, yes big time,
     yep big time, da yes, "da, yes", ndiyo, haa, evet evet, tak, так, that it is, "that it is, yes",
-    that it is yes, it is that, "it is that, yes", yeth, of courth, yeth of courth, "yeth, of courth"]
+    that it is yes, it is that, "it is that, yes", yeth, of courth, yeth of courth, "yeth, of courth", yebo, "yebo, yes", yebo yes, ioe, "ioe, yes", ioe yes, shoots,
+    "yeah, shoots", yeah shoots]
   "no": [no, nope, nah, not really, no thanks, no thank you, not possible, impossible, i'm afraid not, i fear not, i guess not, i don't think it is, sadly not, unfortunately not, no chance, i don't think so, no way, never, not at all, negative, i do not think so,
     it is not, it isn't, i'm not, i am not, no it is not, not that i know, i'd rather not, i would rather not,
     rather not, i'd prefer not to, i'd rather not do that, yeah nah, "yeah, nah", yeah no]

@@ -249,6 +249,74 @@ DON_DONE = re.compile(r"(?<=\w )don\s+(die|spoil|finish|break|lost)\b", re.IGNOR
 CROWD_IS = re.compile(r"\b(everyone|everybody)['’]s\s+(?=[a-z]+-[a-z]+ing\b)", re.IGNORECASE)
 
 
+# "Nobody at the desk and I need a receipt", "There's no one on the counter": no staff there.
+NOBODY_AT = re.compile(r"\b(?:there(?:'s|\s+is|\s+are)\s+)?(?:nobody|no\s+one|no-one|noone)"
+                       r"(?:'s|\s+is)?\s+(?=(?:at|on|behind|manning|serving)\s+(?:the|this|that)\s+"
+                       r"(?:[a-z]+\s+)?(?:desk|counter|till|tills|kiosk|reception|checkout|checkouts|"
+                       r"stall|booth|bar|office)\b)", re.IGNORECASE)
+# "My boy is gone", "my little girl was gone": someone gone from one's side is lost.
+GONE_PERSON = re.compile(r"\b((?:my|our|me|his|her)\s+(?:little\s+|wee\s+)?(?:boy|girl|son|"
+                         r"daughter|kid|child|toddler|little\s+one|grandson|granddaughter|husband|"
+                         r"wife|mum|mam|dad|nan|gran|grandad|grandma|grandpa|mate|friend))"
+                         r"(\s+is|\s+was|'s)\s+gone\b(?!\s+(?:to|for|home|out|off|back|in)\b)",
+                         re.IGNORECASE)
+# "All the scooters in the bay are gone", "the trolleys are all gone": none of them left.
+ALL_GONE = re.compile(r"\ball\s+(?:of\s+)?the\s+((?:[a-z]+\s+){0,4}?[a-z]+)\s+(?:are|were|have)\s+"
+                      r"(?:all\s+)?gone\b|\bthe\s+([a-z]+s)\s+(?:are|were|have)\s+all\s+gone\b",
+                      re.IGNORECASE)
+# "My son don't want to smile", "my orchid does not want to flower": it won't.
+WONT_WANT = re.compile(r"\b((?:my|our|me|his|her|the)\s+[a-z]+)\s+(?:don't|dont|doesn't|doesnt|"
+                       r"does\s+not|do\s+not)\s+want\s+to\b", re.IGNORECASE)
+# "The ladder'll no fit in ma wee car": Scots "no" after a modal is "not".
+LL_NO = re.compile(r"((?<=[a-z])'ll|\bwill)\s+no\b(?=\s+(?!more\b|longer\b|one\b|way\b)[a-z])",
+                   re.IGNORECASE)
+# Pidgin and dialect "da" for "the" ("da rental desk"); "me da", "my da" is one's dad.
+DA = re.compile(r"(?<!\bme\s)(?<!\bmy\s)(?<!\bour\s)(?<!\byour\s)(?<!\bhis\s)(?<!\bher\s)"
+                r"\bda\b(?=\s+[a-z]{3,})", re.IGNORECASE)
+# "I no can hear my friends": "no can" is "can't".
+NO_CAN = re.compile(r"\b(i|we|you|he|she|they|it)\s+no\s+can\b", re.IGNORECASE)
+# Hawaiian Pidgin "stay" before a state ("dis bag stay leakin'", "da handlebar stay all loose",
+# "da desk stay pau"): "is"; "pau" is finished, closed.
+STAY_IS = re.compile(r"\b((?:da|dis|dat|the|my|this|that|our)\s+(?:[a-z]+\s+)?[a-z]+)\s+stay\s+"
+                     r"(?=all\s+[a-z]+|[a-z]+in['’]?(?=[\s,.!?]|$)|[a-z]+ing\b|pau\b)",
+                     re.IGNORECASE)
+PAU = re.compile(r"\bis\s+pau\b", re.IGNORECASE)
+# "Do forgive me, but my husband ...": an apology before what is wrong.
+FORGIVE_ME = re.compile(r"^\W*(?:do\s+)?(?:forgive|pardon)\s+me\s*,?\s*(?:but\s+)?(?=\w)",
+                        re.IGNORECASE)
+
+
+def _none_left(match: re.Match[str]) -> str:
+    """ "All the scooters in the bay are gone" -> "there are no scooters in the bay left"."""
+    return f"there are no {match.group(1) or match.group(2)} left"
+
+
+# "Dis fascinator won' stay on": a "n't" with its "t" dropped.
+CLIPPED_NT = re.compile(r"\b(won|can|don|didn|doesn|isn|wasn|aren|couldn|wouldn|shouldn|haven|"
+                        r"hasn)['’](?=\s|$|[,.!?])", re.IGNORECASE)
+# "Isn't the frost beautiful on the roses": praise asked, said as praise.
+ISNT_IT_LOVELY = re.compile(r"^(\W*)(?:isn't|aren't|is\s+not|are\s+not)\s+((?:the|this|that|these|"
+                            r"those|it|my|your|our)\b(?:\s+[a-z]+){0,2}?)\s+(?=(?:so\s+|just\s+|"
+                            r"really\s+)?(?:beautiful|lovely|gorgeous|pretty|stunning|amazing|"
+                            r"wonderful|magical|cute|adorable|fab|fabulous|brilliant|delicious)\b)",
+                            re.IGNORECASE)
+
+
+# A stretch of time complained of as a whole ("what an evening"); "even" is how the lemmatiser
+# reads "evening".
+TIME_SPANS = frozenset({"day", "night", "evening", "even", "morning", "afternoon", "week",
+                        "weekend", "christmas", "xmas", "today", "tonight", "year", "month"})
+# What is said of such a time that names no trouble in it ("going nowhere", "not so good",
+# "such bad luck", "you wouldn't believe", "what can I say", "proving rather trying").
+VAGUE_SAYING = frozenset({"go", "going", "nowhere", "good", "not", "luck", "bad", "right",
+                          "scunner", "believe", "have", "say", "tell", "junk", "peak", "prove",
+                          "trying", "try", "rather", "beg", "pardon", "long", "rough", "hard",
+                          "tough", "nightmare", "mess", "disaster", "weird", "mad", "one", "so",
+                          "such", "what", "hey", "just", "actually", "really", "bit", "quite",
+                          "all", "wrong", "total", "complete", "write-off", "downhill",
+                          "honestly"})
+
+
 # The opening of a joke: nothing to learn from ("Knock knock.").
 JOKE = re.compile(r"^\W*knock[\s,.!]+knock\b", re.IGNORECASE)
 # An apology for something one does, before what is wrong ("Sorry, excuse the sniffing, my
@@ -544,7 +612,8 @@ HONEST_END = re.compile(r",\s*(?:honest|i swear)\s*([.!?]*)\s*$", re.IGNORECASE)
 WORTH_IT = re.compile(r"\bbut\s+(?:that's|that\s+is|it's|it\s+is|it\s+was|that\s+was|"
                       r"they're|they\s+are|i\s+love\s+it,?)\s+(?:all\s+)?(?:half\s+the\s+fun|"
                       r"part\s+of\s+the\s+fun|the\s+fun\s+of\s+it|(?:so\s+|totally\s+|well\s+|"
-                      r"definitely\s+|absolutely\s+)?worth\s+it)\b", re.IGNORECASE)
+                      r"definitely\s+|absolutely\s+)?worth\s+it)\b|,\s*(?:that's|that\s+is|it's|"
+                      r"it\s+is)\s+the\s+(?:whole\s+)?point\b", re.IGNORECASE)
 # "Why not ask at the desk?", "How about asking the staff?": a way to solve it, asked.
 WHY_NOT = re.compile(r"^\s*why\s+not\s+(?=[a-z])", re.IGNORECASE)
 HOW_ABOUT = re.compile(r"^\s*(?:how|what)\s+about\s+(\w+ing)\b", re.IGNORECASE)
@@ -618,7 +687,10 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (HONEST_END, r"\1"), (NAE_VERB, r"\1not"), (NAE, "no"), (OWER, "too "),
     (BIT, "did bite"), (HAVE_A, r"\1've got "), (TOLD_TO, r"\1"),
     (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"),
-    (BARE_IS, _bare_is), (CROWD_IS, r"\1 is "))
+    (BARE_IS, _bare_is), (CROWD_IS, r"\1 is "), (NOBODY_AT, "there are no staff "),
+    (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (WONT_WANT, r"\1 won't"),
+    (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
+    (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (ISNT_IT_LOVELY, r"\1\2 is "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1210,7 +1282,7 @@ class SemanticAnalyser:
         if self._gibberish(doc[start:]):
             return Analysis(text=text, kind="unclear", tokens=tokens, truncated=truncated)
         kind, rest = self._fixed_phrase(doc, start)
-        if kind == "yes" and rest is not None and _only_degree(rest):
+        if kind == "yes" and rest is not None and (_only_degree(rest) or _something_is(rest)):
             rest = None  # "Yes, man, plenty.", "Aye, dead right.", "Yeah, bit of one.": a yes
         if kind == "help" and rest is not None and any(
                 t.pos_ in ("NOUN", "PROPN", "VERB", "ADJ") for t in rest):
@@ -1245,6 +1317,10 @@ class SemanticAnalyser:
             span = next((span.doc[span.start:t.i] for t in span if t.lower_ in (",", ";")
                          and t.i > span.start + 1), span)
         statement = self._statement(text, doc, span, kind, tokens, truncated)
+        if statement.kind == "statement" and self._time_complained(doc, statement):
+            # "Tabarnak, this night is going nowhere.": what is wrong with the night?
+            return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
+                            truncated=truncated, unsafe=unsafe)
         if statement.kind == "statement" and WORTH_IT.search(text):
             # "This boss level is killing me, but that's half the fun": taken gladly
             statement = replace(statement, problem=False, maybe_problem=False, lack=False,
@@ -2017,6 +2093,27 @@ class SemanticAnalyser:
                    for t in piece):
                 idle.update(t.i for t in piece)
         return idle
+
+    def _time_complained(self, doc: Doc, statement: Analysis) -> bool:
+        """ "This night is going nowhere.", "Such bad luck tonight.", "Oh god. Just... today.":
+        the day or the evening complained of, and nothing in it named (no cold, no queue);
+        said with anything good in it ("What a lovely evening") it is no complaint."""
+        words = {t.lower_ for t in doc} | {t.lemma_.lower() for t in doc}
+        if not words & TIME_SPANS or statement.advice or statement.lesson is not None:
+            return False
+        lexicon = self.lexicon
+        vague = VAGUE_SAYING | TIME_SPANS | lexicon.complaint_words | lexicon.expletives
+        if any(t.lower_ in lexicon.positive | lexicon.good_states and t.lower_ not in vague
+               and not statement.negated for t in doc):
+            return False
+        said = set(lexicon.fillers) | lexicon.asides | set(lexicon.address) | vague
+        if any(t.pos_ in ("NOUN", "VERB", "ADJ", "PROPN") and not t.is_stop and
+               t.lower_ not in said and t.lemma_.lower() not in said and is_known_word(t.lower_)
+               for t in doc):
+            return False  # "I've had a bad day, my car broke down": the car is the trouble
+        key = statement.content.key.split() if statement.content is not None else []
+        return (statement.problem or statement.lack or statement.complaint or bool(key)) and \
+            all(w in said or not is_known_word(w) for w in key)
 
     def _vague_complaint(self, piece: Span) -> bool:
         """The piece, read alone, complains of nothing in particular ("what a palaver")."""
@@ -3128,7 +3225,7 @@ def _conjoined(token: Token) -> list[Token]:
 NOBODY = frozenset({"nothing", "nobody", "none", "noone", "no one"})
 # What a later clause says of a trouble that is over ("but it's gone", "I'm better now").
 OVER = frozenset({"gone", "over", "better", "fine", "warm", "found", "worth", "asleep", "toasty",
-                  "cosy", "comfy"})
+                  "cosy", "comfy", "open"})
 
 
 def _over(main: Clause, clauses: list[Clause]) -> bool:
@@ -3630,6 +3727,20 @@ def _threatened(head: Token, mishaps: frozenset[str]) -> bool:
                 for c in head.children)
 
 
+# "Yes, something is.", "Ar, yes, summat is.", "Yes na, something is disturbing me": a yes said
+# again, to "Is something bothering you?"
+SOMETHING_IS = frozenset({"something", "summat", "somethin", "there", "is", "'s", "be", "one",
+                          "thing", "bothering", "disturbing", "troubling", "wrong", "me", "na",
+                          "go", "on", "then", "i", "'m", "am", "afraid", "yes", "yeah"})
+
+
+def _something_is(span: Span) -> bool:
+    """What follows a yes only says yes again ("something is", "there is something")."""
+    words = [t for t in span if not t.is_punct]
+    return bool(words) and any(t.lower_ in ("something", "summat", "somethin") for t in words) \
+        and all(t.lower_ in SOMETHING_IS or t.lower_ in lexicon().address for t in words)
+
+
 def _only_degree(span: Span) -> bool:
     """What follows a yes says only how much ("plenty", "big time", "dead right", "a bit of
     one", "very"): no verb, and no noun but a vague one."""
@@ -4027,6 +4138,10 @@ def _long_ago(span: Span, within: set[int] | None = None) -> bool:
                 token.lower_ in ("earlier", "yesterday") or any(
                     c.lower_ in ("this", "last") for c in token.children)):  # not "all morning"
             return True  # "It was raining cats and dogs this morning": a spell that is over
+        if re.fullmatch(r"\d\d", token.text) and token.i >= 2 and token.nbor(-1).text in "'’" \
+                and token.nbor(-2).lower_ == "in" or token.lower_ == "war" and \
+                token.head.lower_ == "in" and token.sent.root.tag_ == "VBD":
+            return True  # "Back in '82 I busted my leg", "My father lost it in the war"
         if token.lower_ == "ever" and token.head.tag_ == "VBD" and token.head.dep_ == "relcl":
             return True  # "My gran burnt every roast she ever made"
         if token.lower_ == "once" and token.dep_ == "advmod" and (

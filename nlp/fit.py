@@ -111,6 +111,12 @@ def happening(a: Analysis) -> bool:
 LAUGH_FIRST = re.compile(r"^\W*(?:ha|hah|ha ha)\s*[,!]", re.IGNORECASE)
 
 
+# A question put to the robot first ("Did you see the match yesterday? ..."): talk of something
+# else, unless what follows says what the trouble does (see asks_back).
+ASKED_FIRST = re.compile(r"^\W*(?:did|have|do|are|were|can|could|would|will|has|is|was)\s+"
+                         r"(?:you|ya|u|ye|yous)\b[^?.!]*\?", re.IGNORECASE)
+
+
 # Laughing at the end of an answer, aloud ("..., ha.", "ho ho ho"): it was a joke. Texted
 # laughter ("I'll get grumpy lol") is a tone of voice, and the answer still counts.
 LAUGH_LAST = re.compile(r"\b(?:ha|ha ha|haha|hahaha|ho ho|ho ho ho|hehe|heh|(?:ja){2,}|(?:je){2,}|"
@@ -131,7 +137,15 @@ def fits_cause(a: Analysis) -> bool:
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a) \
-        and not generic_fact(a)
+        and not generic_fact(a) and not asks_back(a)
+
+
+def asks_back(a: Analysis) -> bool:
+    """ "Did you see the match yesterday? Shocking ref": a question back and a remark naming
+    no one, talk of something else; after "Have you seen that queue?" a clause with someone in
+    it ("We'll be here all day") still says what the trouble does."""
+    return a.content is not None and not a.content.subject and \
+        bool(ASKED_FIRST.match(a.text))
 
 
 def generic_fact(a: Analysis) -> bool:

@@ -14,7 +14,7 @@ from __future__ import annotations
 from spacy.language import Language
 from spacy.tokens import Doc, Token
 
-from apprentice.nlp.inflection import verb_lemma
+from apprentice.nlp.inflection import inflect, verb_lemma
 
 # Where the first noun of a split compound was put.
 HELD = ("dobj", "pobj", "nsubj", "attr")
@@ -30,7 +30,50 @@ def mend_compounds(doc: Doc) -> Doc:
             _rejoin(first, second)
     _imperative(doc)
     _perfect_participle(doc)
+    _doing_read_as_thing(doc)
+    _past_read_as_other(doc)
     return doc
+
+
+# Tags the small model gives a past form it does not know as a verb ("froze": XX, UH).
+MISTAGGED = frozenset({"XX", "NN", "JJ", "UH", "NNP", "RB"})
+
+
+def _past_read_as_other(doc: Doc) -> None:
+    """ "The self checkout froze halfway.": a verb's own past form ("froze", not "-ed"), with a
+    subject, that the tagger could not place (tag XX) or took for a noun or an adjective."""
+    for token in doc:
+        if token.tag_ not in MISTAGGED or token.lower_.endswith("ed") or not any(
+                c.dep_ == "nsubj" for c in token.children):
+            continue
+        lemma = verb_lemma(token.lower_)
+        if lemma is not None and lemma != token.lower_ and inflect(lemma, "VBD") == token.lower_:
+            token.tag_, token.pos_, token.lemma_ = "VBD", "VERB", lemma
+
+
+# What someone or a pet does that the tagger takes for a plural noun ("My baby cries.").
+DOINGS = frozenset({"cry", "scream", "bark", "snore", "bite", "howl", "whine", "itch", "ache",
+                    "hurt", "sulk", "fidget", "wriggle", "squirm", "wander", "wet", "growl"})
+
+
+def _doing_read_as_thing(doc: Doc) -> None:
+    """ "My baby cries.": the parser makes "baby cries" a compound noun; a person or a pet
+    before the "-s" form of something people and pets do is its subject ("baby wipes" and
+    "dog treats" stay things: wiping and treating are nothing a baby or a dog does)."""
+    from apprentice.nlp.lexicon import lexicon  # the lexicon reads data with this pipeline
+
+    words = lexicon()
+    for token in doc:
+        first = token.nbor(-1) if token.i > 0 else None
+        if first is None or token.tag_ != "NNS" or first.dep_ != "compound" or \
+                first.head.i != token.i or first.lemma_.lower() not in words.people | words.pets:
+            continue
+        lemma = verb_lemma(token.lower_)
+        if lemma is None or inflect(lemma, "VBZ") != token.lower_ or \
+                lemma not in DOINGS | words.ailing:
+            continue
+        first.dep_ = "nsubj"
+        token.tag_, token.pos_, token.lemma_ = "VBZ", "VERB", lemma
 
 
 def _perfect_participle(doc: Doc) -> None:

@@ -103,7 +103,8 @@ def happened_before(clause: Clause) -> bool:
     modal, or a phrase of where something came from (see the module's rule)."""
     if clause.top is not None and _marker(clause.top):
         return True
-    if _all_those(clause) or _too_much_of(clause) or _kind_of_it(clause):
+    if _all_those(clause) or _too_much_of(clause) or _kind_of_it(clause) or _its_age(clause) \
+            or _none_here_so(clause):
         return True
     if _keeps_doing_to_it(clause) or _past_said_first(clause) or _hot_in_there(clause) or \
             _ever_since(clause) or _too_much_so(clause) or _going_on(clause):
@@ -410,6 +411,39 @@ def _kind_of_it(clause: Clause) -> bool:
         not clause.negated and head.lemma_ in ("have", "get") and any(
             c.dep_ == "dobj" and c.lower_ in ("one", "ones") and any(
                 a.dep_ == "amod" for a in c.children) for c in head.children)
+
+
+AGES = frozenset({"year", "years", "yr", "yrs", "month", "months", "week", "weeks", "decade",
+                  "decades"})
+
+
+def _its_age(clause: Clause) -> bool:
+    """ "It's fifteen year old": how old a thing or a child is, how things stand, is where
+    the trouble came from."""
+    head = clause.head
+    if head is None or clause.modality is not None or clause.negated:
+        return False
+    state = head if head.lower_ == "old" else next(
+        (c for c in head.children if c.dep_ == "acomp" and c.lower_ == "old"), None)
+    return state is not None and any(
+        c.lower_ in AGES and any(n.dep_ == "nummod" or n.pos_ == "NUM" for n in c.children)
+        for c in state.children)
+
+
+def _none_here_so(clause: Clause) -> bool:
+    """ "There's no fan in the bathroom so it stays damp": a thing missing from the place, and
+    "so" what follows from it; the lack is where the trouble came from."""
+    top = clause.top if clause.top is not None else clause.head
+    if top is None:
+        return False
+    there = next((t for t in top.sent if t.dep_ == "expl" and t.head.lemma_ == "be" and any(
+        c.dep_ == "attr" and any(d.lower_ == "no" for d in c.children) for c in t.head.children)),
+        None)
+    if there is None:
+        return False
+    lack = there.head
+    return any(c.lower_ == "so" and c.dep_ in ("mark", "advmod", "cc") and c.i > lack.i
+               for t in (lack, lack.head) for c in t.children for c in (c, *c.children))
 
 
 def _all_those(clause: Clause) -> bool:
