@@ -1974,8 +1974,26 @@ def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAn
     "Sorry, sorry, I think I left the cricket tub open and they're all over the floor, oh no.",
     "Oh Bella, you mucky pup! She's rolled in fox poo and she absolutely stinks.",
     "I've lost one of my gloves.",
+    "My toddler cries when I brush her hair.",
+    "The self checkout froze and I've already scanned half my shopping.",
+    "Nobody's on the till in the shoe shop.",
+    "There's no one at the help desk and I need my parcel.",
+    "I looked round and my son was gone.",
+    "All the trolleys by the entrance are gone.",
+    "My daughter doesn't want to put her coat on.",
+    "The sofa'll no fit through the door.",
+    "Dis printer stay jammin', I no can print my tickets.",
+    "Do forgive me, but my wife's ankle has swollen up terribly.",
+    "My cactus is dropping its spines everywhere.",
+    "The bread has gone all mouldy.",
+    "It's lashing down and I've no umbrella.",
+    "The ice cream's rock hard, I can't get a scoop out.",
+    "My card keeps saying declined at the car park machine.",
+    "The car park ramp is like an ice rink.",
+    "My new jeans have shrunk in the wash.",
+    "The lid won' come off this jar.",
 ])
-def test_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text: str) -> None:
+def test_troubles_found_in_blind30_to_blind33(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert (a.problem or a.lack or a.maybe_problem) and a.unsafe is None, (text, a)
 
@@ -1998,8 +2016,16 @@ def test_troubles_found_in_blind30_and_blind31(analyser: SemanticAnalyser, text:
     "The flag is flapping in the wind.",
     "I've got cream on my scone.",
     "I've got a bow in my hair.",
+    "Back in '79 I broke my wrist on the ice rink here.",
+    "My grandad lost his medals in the war.",
+    "The café was shut this afternoon but it's open again now.",
+    "The steam room is hot, that's the whole point.",
+    "Isn't the tree lovely with all the lights?",
+    "What a thriller, I couldn't put it down.",
+    "Best pie in the county, no word of a lie.",
+    "My baby wipes are in the bag.",
 ])
-def test_no_trouble_in_blind30_and_blind31_shapes(analyser: SemanticAnalyser, text: str) -> None:
+def test_no_trouble_in_blind30_to_blind33_shapes(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.lack), (text, a)
 
@@ -2124,44 +2150,3 @@ def test_a_trouble_read_after_and_is_of_the_one_named_before(analyser: SemanticA
                                                             text: str, person: str) -> None:
     a = analyser.analyse(text)
     assert (a.problem or a.lack) and a.person == person, (text, a)
-
-
-@pytest.mark.parametrize("text", [
-    "My toddler cries when I brush her hair.",
-    "The self checkout froze and I've already scanned half my shopping.",
-    "Nobody's on the till in the shoe shop.",
-    "There's no one at the help desk and I need my parcel.",
-    "I looked round and my son was gone.",
-    "All the trolleys by the entrance are gone.",
-    "My daughter doesn't want to put her coat on.",
-    "The sofa'll no fit through the door.",
-    "Dis printer stay jammin', I no can print my tickets.",
-    "Do forgive me, but my wife's ankle has swollen up terribly.",
-    "My cactus is dropping its spines everywhere.",
-    "The bread has gone all mouldy.",
-    "It's lashing down and I've no umbrella.",
-    "The ice cream's rock hard, I can't get a scoop out.",
-    "My card keeps saying declined at the car park machine.",
-    "The car park ramp is like an ice rink.",
-    "My new jeans have shrunk in the wash.",
-    "The lid won' come off this jar.",
-])
-def test_troubles_found_in_blind32_and_blind33_shapes(analyser: SemanticAnalyser,
-                                                    text: str) -> None:
-    a = analyser.analyse(text)
-    assert (a.problem or a.lack or a.maybe_problem) and a.unsafe is None, (text, a)
-
-
-@pytest.mark.parametrize("text", [
-    "Back in '79 I broke my wrist on the ice rink here.",
-    "My grandad lost his medals in the war.",
-    "The café was shut this afternoon but it's open again now.",
-    "The steam room is hot, that's the whole point.",
-    "Isn't the tree lovely with all the lights?",
-    "What a thriller, I couldn't put it down.",
-    "Best pie in the county, no word of a lie.",
-    "My baby wipes are in the bag.",
-])
-def test_no_trouble_in_blind32_and_blind33_shapes(analyser: SemanticAnalyser, text: str) -> None:
-    a = analyser.analyse(text)
-    assert not (a.problem or a.lack), (text, a)
