@@ -438,6 +438,10 @@ idioms:
     means: "pleased"
     example: "I'm tickled pink."
     plain: "I'm pleased."
+  - says: "feel like a? new person|woman|man"
+    means: "feel fine"
+    example: "I was so stiff, but after the class I feel like a new person."
+    plain: "I was so stiff, but after the class I feel fine."
   - says: "as? right as rain"
     means: "fine"
     example: "I'm right as rain now."
@@ -525,6 +529,10 @@ idioms:
     example: "the twins have both dropped off in the buggy"
     plain: "the twins have both dozed off in the buggy"
   # -- things that stopped working ------------------------------------------------------------------
+  - says: "drop|droppin|dropping|shed all? its|her|his|the leave|leaves|needle|needles|petal|petals"
+    means: "losing its leaves"
+    example: "My poinsettia is dropping its leaves all over the windowsill."
+    plain: "My poinsettia is losing its leaves all over the windowsill."
   - says: "be rock hard"
     means: "{be} too hard"
     example: "These avocados are rock hard."
@@ -733,6 +741,10 @@ idioms:
     means: "overcharged"
     example: "I've been charged twice for the same jumper."
     plain: "I've been overcharged for the same jumper."
+  - says: "have pay|paid twice|double"
+    means: "have been overcharged"
+    example: "I've paid double for the sprouts."
+    plain: "I've been overcharged for the sprouts."
   # -- a need of the body said as what would meet it --------------------------------------------------
   - says: "need some? water"
     then: [PUNCT, END, CCONJ]

@@ -143,7 +143,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
   lie, inhaler, medicine, doctor, nurse, ambulance, plaster]
 
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
-failures: [shrink, drop, stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
+failures: [shrink, stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
   slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
@@ -204,11 +204,13 @@ standing: [i, we, you, he, she, they, it, who, "i'm", "we're", "you're", "he's",
 # done to someone ("my bike's been nicked", "pinched": stolen).
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip, hypo,
   splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot,
-  contraction, contractions, dent, smear, scuff, glare, smudge, attack, splints, crease]
+  contraction, contractions, dent, smear, scuff, glare, smudge, attack, splints, crease,
+  gap, tick, ticks, nits, lice, worms, mites]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,
-  elated, ecstatic, overjoyed, cheap, affordable, reasonable, cute, adorable, gorgeous, ready]
+  elated, ecstatic, overjoyed, cheap, affordable, reasonable, cute, adorable, gorgeous, ready,
+  patient, helpful, attentive, polite, courteous]
 
 # Adjectives of degree before a noun, dropped from keys: "a nasty cough" is "a cough".
 degree: [nasty, bad, terrible, awful, horrible, dreadful, severe, slight, mild, huge, massive, real, proper,

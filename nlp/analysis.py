@@ -253,7 +253,7 @@ CROWD_IS = re.compile(r"\b(everyone|everybody)['’]s\s+(?=[a-z]+-[a-z]+ing\b)",
 NOBODY_AT = re.compile(r"\b(?:there(?:'s|\s+is|\s+are)\s+)?(?:nobody|no\s+one|no-one|noone)"
                        r"(?:'s|\s+is)?\s+(?=(?:at|on|behind|manning|serving)\s+(?:the|this|that)\s+"
                        r"(?:[a-z]+\s+)?(?:desk|counter|till|tills|kiosk|reception|checkout|checkouts|"
-                       r"stall|booth|bar|office)\b)", re.IGNORECASE)
+                       r"stall|booth|bar|office)\b(?!\s+to\b))", re.IGNORECASE)
 # "My boy is gone", "my little girl was gone": someone gone from one's side is lost.
 GONE_PERSON = re.compile(r"\b((?:my|our|me|his|her)\s+(?:little\s+|wee\s+)?(?:boy|girl|son|"
                          r"daughter|kid|child|toddler|little\s+one|grandson|granddaughter|husband|"
@@ -294,6 +294,25 @@ def _none_left(match: re.Match[str]) -> str:
 # "Dis fascinator won' stay on": a "n't" with its "t" dropped.
 CLIPPED_NT = re.compile(r"\b(won|can|don|didn|doesn|isn|wasn|aren|couldn|wouldn|shouldn|haven|"
                         r"hasn)['’](?=\s|$|[,.!?])", re.IGNORECASE)
+# "There's a nail poking up through the insole", "there's water coming through": a thing doing
+# something, said as that.
+THERE_DOING = re.compile(r"\bthere(?:'s|\s+is|\s+was|(\s+are|\s+were|'re))\s+((?:a|an|some|this|"
+                         r"that|these|those)\s+(?:[a-z]+\s+){0,2}?[a-z]+(?<!\bof)|(?!(?:a|an|the|my|your|his|her|"
+                         r"our|their|nothing|"
+                         r"nobody|no|none|loads|lots|plenty|something|someone|somebody|anything|"
+                         r"one|enough|more|too)\b)[a-z]+)\s+(?=[a-z]+ing\b(?!\s+(?:on|in)\b))",
+                         re.IGNORECASE)
+
+
+SOMETHING_WRONG = re.compile(r"\bthere(?:'s|\s+is)\s+(something|summat|nothing)\s+(?=(?:wrong|"
+                             r"working|the\s+matter)\b)", re.IGNORECASE)
+
+
+def _thing_doing(match: re.Match[str]) -> str:
+    """ "there's a nail poking" -> "a nail is poking"; "there are kids" -> "kids are"."""
+    return f"{match.group(2)} {'are' if match.group(1) else 'is'} "
+
+
 # "Isn't the frost beautiful on the roses": praise asked, said as praise.
 ISNT_IT_LOVELY = re.compile(r"^(\W*)(?:isn't|aren't|is\s+not|are\s+not)\s+((?:the|this|that|these|"
                             r"those|it|my|your|our)\b(?:\s+[a-z]+){0,2}?)\s+(?=(?:so\s+|just\s+|"
@@ -590,6 +609,12 @@ OWER = re.compile(r"\bower\s+(?=(?:big|wee|small|heavy|hot|cold|long|short|far|m
                   r"tight|loud|busy|full|late|early)\b)", re.IGNORECASE)
 # "..., so I swapped it for a charged one", "..., so now I always eat first": what the speaker
 # did about it; not what befell them ("so I'm late", "so I can't", "so I had to walk").
+# "The food will taste of metal, so scrub it with steel wool": what it leads to, and what to do;
+# after a condition ("When it snows, ..., so wear boots") it is a lesson (nlp/oneshot.py).
+CONDITION_FIRST = re.compile(r"^\W*(?:when|whenever|if|as\s+soon\s+as|once)\b", re.IGNORECASE)
+SO_DO = re.compile(r"^(?P<cause>.*?\w)\s*,?\s+so\s+(?:just\s+|then\s+|always\s+)?(?!(?:be|do|have|"
+                   r"get|let|make|keep|go|say|see|that|what|much|many|far|yeah|yes|no|basically)\b)"
+                   r"(?P<verb>[a-z]+)\b(?P<rest>[^.!?]*)[.!]*\s*$", re.IGNORECASE)
 SO_I_DID = re.compile(
     r"^(?P<cause>.*?\w)\s*,?\s+so\s+(?:now\s+)?(?:i|we)\s+(?:always\s+|just\s+|usually\s+|"
     r"then\s+|now\s+)?(?!(?:can|could|couldn't|can't|cannot|won't|will|'ll|'m|am|was|were|have|"
@@ -690,7 +715,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (BARE_IS, _bare_is), (CROWD_IS, r"\1 is "), (NOBODY_AT, "there are no staff "),
     (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (WONT_WANT, r"\1 won't"),
     (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
-    (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (ISNT_IT_LOVELY, r"\1\2 is "))
+    (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (THERE_DOING, _thing_doing),
+    (SOMETHING_WRONG, r"\1 is "), (ISNT_IT_LOVELY, r"\1\2 is "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1348,11 +1374,16 @@ class SemanticAnalyser:
         """ "I can't see a thing, so I wipe them with an anti-fog cloth": what it leads to, and
         what the speaker does about it, read as the cause with its remedy kept beside it; None
         when what follows "so I" is what befell them ("so I'm late", "so I had to walk")."""
-        match = SO_I_DID.match(text)
+        match = SO_I_DID.match(text) or SO_DO.match(text)
         if match is None or (verb := verb_lemma(match.group("verb").lower())) is None:
             return None
+        if match.re is SO_DO and (verb != match.group("verb").lower() or CONDITION_FIRST.match(
+                match.group("cause"))):
+            return None  # "..., so scrub it": an order in the verb's own form, not a lesson's
         cause = self._piece(match.group("cause"))
-        way = self._piece(f"{verb}{match.group('rest')}")
+        # Said as an order of its own ("Put a screen protector on it."): the tagger reads a
+        # bare lower-case "put ..." as a noun phrase.
+        way = self._piece(f"{verb.capitalize()}{match.group('rest').rstrip()}.")
         if cause.content is None or not (cause.problem or cause.lack or cause.kind ==
                                          "statement") or way.content is None or not way.advice \
                 or way.problem or way.lack or way.unsafe is not None:
@@ -2103,17 +2134,26 @@ class SemanticAnalyser:
             return False
         lexicon = self.lexicon
         vague = VAGUE_SAYING | TIME_SPANS | lexicon.complaint_words | lexicon.expletives
-        if any(t.lower_ in lexicon.positive | lexicon.good_states and t.lower_ not in vague
-               and not statement.negated for t in doc):
-            return False
-        said = set(lexicon.fillers) | lexicon.asides | set(lexicon.address) | vague
+        if not statement.negated and any(
+                t.lower_ in lexicon.positive | lexicon.good_states and t.lower_ != "honestly"
+                and not (t.i > 0 and t.nbor(-1).lower_ in ("bad", "hard", "tough", "no"))
+                for t in doc):
+            return False  # "Good luck in the show tonight", not "such bad luck tonight"
+        said = (set(lexicon.fillers) | lexicon.asides | vague) - lexicon.people
+        # Words of address only where they stand alone ("Oh, man. Tonight, honestly."): "I'll
+        # have no flowers for tonight" names the flowers, "my brother says" his news.
+        said |= {t.lower_ for t in doc if t.lower_ in lexicon.address and (
+            t.i == 0 or t.nbor(-1).is_punct) and (t.i + 1 == len(doc) or t.nbor(1).is_punct)}
+        # Words of another language or dialect say nothing here ("Tabarnak", "yinz"), but a
+        # doing ("I've been vaping all morning") is what happened then.
+        foreign = {w for t in doc if not is_known_word(t.lower_) and t.pos_ != "VERB"
+                   for w in (t.lower_, t.lemma_.lower())}
         if any(t.pos_ in ("NOUN", "VERB", "ADJ", "PROPN") and not t.is_stop and
-               t.lower_ not in said and t.lemma_.lower() not in said and is_known_word(t.lower_)
-               for t in doc):
+               not {t.lower_, t.lemma_.lower()} & (said | foreign) for t in doc):
             return False  # "I've had a bad day, my car broke down": the car is the trouble
         key = statement.content.key.split() if statement.content is not None else []
         return (statement.problem or statement.lack or statement.complaint or bool(key)) and \
-            all(w in said or not is_known_word(w) for w in key)
+            all(w in said | foreign for w in key)
 
     def _vague_complaint(self, piece: Span) -> bool:
         """The piece, read alone, complains of nothing in particular ("what a palaver")."""
@@ -2431,9 +2471,9 @@ class SemanticAnalyser:
                 _turned_colour(head, clause):
             return "problem"
         subject = clause.subject_token
-        thing = subject is not None and subject.pos_ in ("NOUN", "PROPN") and \
-            subject.lemma_.lower() not in words.people and subject.lower_ not in words.people \
-            and not _named_companion(subject)
+        thing = subject is not None and (subject.pos_ in ("NOUN", "PROPN") or subject.lower_ in (
+            "everything", "all")) and subject.lemma_.lower() not in words.people and \
+            subject.lower_ not in words.people and not _named_companion(subject)
         if thing and subject is not None and (subject.lower_ in words.body
                                               or subject.lemma_.lower() in words.body):
             return "problem"  # "My head is pounding", "My ears are ringing"
@@ -2499,9 +2539,13 @@ class SemanticAnalyser:
         if thing and head.lemma_ == "dry" and not clause.negated and any(
                 c.dep_ == "prt" and c.lower_ == "up" for c in head.children):
             return "problem"  # "My new fountain pen's dried up already"
-        if clause.subject != "you" and not clause.negated and head.lemma_ != "be" and \
+        if clause.subject != "you" and not clause.negated and (head.lemma_ != "be" or any(
+                c.dep_ == "acomp" and c.lower_.endswith("ing") and c.lemma_ not in ADORNING
+                for c in head.children)) and head.lemma_ not in ADORNING and \
                 _all_over_mine(head):
-            return "problem"  # "Jam's squirted all down my best shirt"
+            # "Jam's squirted all down my best shirt"; "The sauce is dripping all down my
+            # coat", its "dripping" parsed as an adjective
+            return "problem"
         if (thing or head.lemma_ in ("have", "get") or any(
                 c.dep_ == "expl" for c in head.children)) and any(
                 c.dep_ == "prep" and c.lower_ == "in" and any(
@@ -3902,6 +3946,12 @@ def _own_words(main: Clause, span: Span) -> set[int]:
 def _body_object(head: Token) -> bool:
     """The verb is done to a part of one's body ("sliced my finger open")."""
     return any(c.dep_ == "dobj" and c.lemma_.lower() in lexicon().body for c in head.children)
+
+
+# What lights and trimmings do all over one's things, no mess ("twinkling all over my tree").
+ADORNING = frozenset({"twinkle", "twinkling", "sparkle", "sparkling", "shine", "shining", "glow",
+                      "glowing", "hang", "hanging", "dangle", "dangling", "bloom", "blooming",
+                      "flash", "flashing", "dance", "dancing"})
 
 
 def _all_over_mine(head: Token) -> bool:

@@ -32,7 +32,20 @@ def mend_compounds(doc: Doc) -> Doc:
     _perfect_participle(doc)
     _doing_read_as_thing(doc)
     _past_read_as_other(doc)
+    _subject_read_as_compound(doc)
     return doc
+
+
+def _subject_read_as_compound(doc: Doc) -> None:
+    """ "Food sticks to my pan.": a noun before a verb, hung on it as a compound (which only a
+    noun can have), is its subject."""
+    for token in doc:
+        if token.pos_ == "VERB" and token.dep_ == "ROOT" and token.tag_ in ("VBZ", "VBP") and \
+                not any(c.dep_ in ("nsubj", "nsubjpass") for c in token.children):
+            for child in token.children:
+                if child.dep_ == "compound" and child.i == token.i - 1 and child.pos_ in (
+                        "NOUN", "PROPN"):
+                    child.dep_ = "nsubj"
 
 
 # Tags the small model gives a past form it does not know as a verb ("froze": XX, UH).
@@ -43,8 +56,8 @@ def _past_read_as_other(doc: Doc) -> None:
     """ "The self checkout froze halfway.": a verb's own past form ("froze", not "-ed"), with a
     subject, that the tagger could not place (tag XX) or took for a noun or an adjective."""
     for token in doc:
-        if token.tag_ not in MISTAGGED or token.lower_.endswith("ed") or not any(
-                c.dep_ == "nsubj" for c in token.children):
+        if token.tag_ not in MISTAGGED or token.dep_ != "ROOT" or token.lower_.endswith("ed") \
+                or not any(c.dep_ == "nsubj" for c in token.children):
             continue
         lemma = verb_lemma(token.lower_)
         if lemma is not None and lemma != token.lower_ and inflect(lemma, "VBD") == token.lower_:
@@ -56,21 +69,34 @@ DOINGS = frozenset({"cry", "scream", "bark", "snore", "bite", "howl", "whine", "
                     "hurt", "sulk", "fidget", "wriggle", "squirm", "wander", "wet", "growl"})
 
 
+# Where a thing goes wrong onto or off ("sticks to my pan", "slides off", "leaks onto"); not
+# "fish sticks for the kids".
+STUCK_TO = frozenset({"to", "on", "onto", "off", "out", "into", "under", "together", "everywhere"})
+
+
 def _doing_read_as_thing(doc: Doc) -> None:
     """ "My baby cries.": the parser makes "baby cries" a compound noun; a person or a pet
     before the "-s" form of something people and pets do is its subject ("baby wipes" and
-    "dog treats" stay things: wiping and treating are nothing a baby or a dog does)."""
+    "dog treats" stay things: wiping and treating are nothing a baby or a dog does), and so is
+    a thing before what goes wrong with things, followed by its preposition ("food sticks to
+    my pan"; "fish sticks" stay food)."""
     from apprentice.nlp.lexicon import lexicon  # the lexicon reads data with this pipeline
 
     words = lexicon()
     for token in doc:
         first = token.nbor(-1) if token.i > 0 else None
         if first is None or token.tag_ != "NNS" or first.dep_ != "compound" or \
-                first.head.i != token.i or first.lemma_.lower() not in words.people | words.pets:
+                first.head.i != token.i:
             continue
         lemma = verb_lemma(token.lower_)
-        if lemma is None or inflect(lemma, "VBZ") != token.lower_ or \
-                lemma not in DOINGS | words.ailing:
+        if lemma is None or inflect(lemma, "VBZ") != token.lower_:
+            continue
+        someone = first.lemma_.lower() in words.people | words.pets
+        # "food sticks to my pan": a thing before what goes wrong with things, and "to"
+        going_wrong = token.dep_ == "ROOT" and lemma in words.failures and any(
+            c.dep_ in ("prep", "prt") and c.i == token.i + 1 and c.lower_ in STUCK_TO
+            for c in token.children)
+        if not (someone and lemma in DOINGS | words.ailing or going_wrong):
             continue
         first.dep_ = "nsubj"
         token.tag_, token.pos_, token.lemma_ = "VBZ", "VERB", lemma

@@ -419,6 +419,11 @@ def _joins(token: Token) -> bool:
     and gloves", "so slippery")."""
     if token.lower_ not in CONNECTIVES:
         return False
+    if token.lower_ == "so" and token.i > 0 and token.nbor(-1).text == "," and \
+            token.i + 1 < len(token.doc) and (token.nbor(1).pos_ not in ("ADJ", "ADV") or
+                                              verb_lemma(token.nbor(1).lower_) ==
+                                              token.nbor(1).lower_):
+        return True  # "people slip, so spread rock salt": the parser hung "so" on a noun
     if token.lower_ in ("and", "but", "or"):  # "..., or you'll end up fainting"
         return token.dep_ == "cc" and token.head.pos_ in ("VERB", "AUX") and (
             token.lower_ != "or" or token.i + 1 < len(token.doc) and

@@ -286,6 +286,12 @@ COMING = frozenset({"soon", "later", "tonight", "tomorrow", "minute", "minutes",
                     "shortly", "next"})
 
 
+# Where a thing is kept ("It sits by the front door", "they hang next to the radiator").
+PLACED = frozenset({"sit", "stand", "live", "hang", "stay", "lie", "rest"})
+BESIDE = frozenset({"by", "near", "next", "beside", "against", "under", "behind", "above",
+                    "over", "in", "on", "at"})
+
+
 def _how_things_stand(clause: Clause) -> bool:
     """A present state of a thing, said without "because": "The air con's on full blast.",
     "They've only got one till open." (a shop's "they", having or being). What people do or
@@ -309,6 +315,10 @@ def _how_things_stand(clause: Clause) -> bool:
             t.lower_ == "here" for t in head.subtree) and any(
             t.lower_ == "it" for t in head.subtree) or any(  # "They only change notes here"
             c.lower_ == "only" and c.dep_ == "advmod" for c in head.children))
+    if subject.lower_ in ("it", "they") and head.lemma_ in PLACED and head.tag_ in ("VBZ", "VBP") \
+            and any(c.dep_ in ("prep", "advmod") and c.lower_ in BESIDE for c in head.children) \
+            and not _reaches_me(head):
+        return True  # "It sits by the front door where the draught comes in": where it is kept
     if subject.lower_ in ("it", "they") and head.lower_ == "made" and any(
             c.dep_ == "prep" and c.lower_ in ("of", "from", "with") for c in head.children):
         return True  # "It's made of cheap scratchy wool": what the thing is
@@ -442,8 +452,8 @@ def _none_here_so(clause: Clause) -> bool:
     if there is None:
         return False
     lack = there.head
-    return any(c.lower_ == "so" and c.dep_ in ("mark", "advmod", "cc") and c.i > lack.i
-               for t in (lack, lack.head) for c in t.children for c in (c, *c.children))
+    return any(t.lower_ == "so" and t.dep_ in ("mark", "advmod", "cc") and t.i > lack.i
+               for t in lack.doc)  # the parser may make what follows "so" a sentence
 
 
 def _all_those(clause: Clause) -> bool:

@@ -397,6 +397,10 @@ def test_what_to_do_after_a_sound_or_before_why_is_the_solution(
      "awful", "new put string"),
     ("The e-bike battery died.", "I'd have had to pedal the whole way back, so I swapped it for "
      "a charged one at the dock.", "back pedal", "charged dock one swap"),
+    ("My bike chain is rusty.", "It could snap on the hill, so I put some oil on it.",
+     "snap", "oil put"),
+    ("My wok is sticky.", "The noodles will burn, so scrub it with hot soapy water.",
+     "burn noodle", "hot scrub soapy water"),
 ])
 def test_why_and_what_one_did_about_it_teach_the_whole_triple(
         talk: Conversation, kb: KnowledgeBase, problem: str, answer: str, cause: str,

@@ -1984,7 +1984,7 @@ def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAn
     "The sofa'll no fit through the door.",
     "Dis printer stay jammin', I no can print my tickets.",
     "Do forgive me, but my wife's ankle has swollen up terribly.",
-    "My cactus is dropping its spines everywhere.",
+    "The Christmas tree is dropping its needles everywhere.",
     "The bread has gone all mouldy.",
     "It's lashing down and I've no umbrella.",
     "The ice cream's rock hard, I can't get a scoop out.",

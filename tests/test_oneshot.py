@@ -76,6 +76,9 @@ LESSONS = [  # (utterance, problem key, cause key or None, solution key or None)
     ("When the escalators are broken, take the service lift, otherwise you'll be carrying the "
      "buggy up the stairs.", "broken escalator", "buggy carry", "lift service take"),
     ("Sit down as soon as you feel dizzy, or you might faint.", "dizzy", "faint", "down sit"),
+    # no comma after the condition, and the "so" hung on a noun ("spread" tagged an adjective)
+    ("When the paths in the park are icy people slip, so spread rock salt on them.",
+     "cold path", "people slip", "rock salt spread"),
 ]
 
 NOT_LESSONS = [

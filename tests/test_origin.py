@@ -54,7 +54,9 @@ It's one of them cheap paperbacks.
 It's made of cheap scratchy wool.
 It must've fallen out of my pocket when I got my keys out.
 It's an old machine that doesn't do contactless.
-Because I've got the wide one with the child seat. | Everyone's panic-buying before Christmas."""
+Because I've got the wide one with the child seat. | Everyone's panic-buying before Christmas.
+It sits by the back door where the wind gets in. | It's twenty years old, the motor's worn.
+There's no extractor fan so it gets steamy."""
 CONSEQUENCES = """I will get cold. | I can't get home. | Because I'll be late. | I might get ill.
 I nearly keeled over in the car park. | I almost fell down the stairs.
 I won't catch my flight. | My hands are numb. | I'm going to miss my bus. | I would faint.
