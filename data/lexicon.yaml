@@ -205,7 +205,7 @@ standing: [i, we, you, he, she, they, it, who, "i'm", "we're", "you're", "he's",
 ailments: [temperature, bug, lurgy, runs, trots, sniffles, teething, teethe, stain, ladder, hole, rip, hypo,
   splinter, stitch, allergy, cut, nosebleed, hangover, meltdown, tantrum, strop, paddy, snot,
   contraction, contractions, dent, smear, scuff, glare, smudge, attack, splints, crease,
-  gap, tick, ticks, nits, lice, worms, mites]
+  gap, tick, ticks, nits, lice, worms]
 harms: [nick, pinch, tow, clamp]
 # and good states, which VADER's list and WordNet's antonyms miss ("I'm so excited!" is glad).
 glad: [excited, stoked, buzzing, psyched, pumped, hyped, thrilled, chuffed, keen, eager,

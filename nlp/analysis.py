@@ -304,8 +304,10 @@ THERE_DOING = re.compile(r"\bthere(?:'s|\s+is|\s+was|(\s+are|\s+were|'re))\s+((?
                          re.IGNORECASE)
 
 
-SOMETHING_WRONG = re.compile(r"\bthere(?:'s|\s+is)\s+(something|summat|nothing)\s+(?=(?:wrong|"
-                             r"working|the\s+matter)\b)", re.IGNORECASE)
+# "There's something wrong with my car", "there's nothing working": said of the thing; "there's
+# nothing wrong with it" says it is fine.
+SOMETHING_WRONG = re.compile(r"\bthere(?:'s|\s+is)\s+(?:(something|summat)\s+(?=(?:wrong|up|the\s+"
+                             r"matter)\b)|(nothing)\s+(?=working\b))", re.IGNORECASE)
 
 
 def _thing_doing(match: re.Match[str]) -> str:
@@ -611,7 +613,7 @@ OWER = re.compile(r"\bower\s+(?=(?:big|wee|small|heavy|hot|cold|long|short|far|m
 # did about it; not what befell them ("so I'm late", "so I can't", "so I had to walk").
 # "The food will taste of metal, so scrub it with steel wool": what it leads to, and what to do;
 # after a condition ("When it snows, ..., so wear boots") it is a lesson (nlp/oneshot.py).
-CONDITION_FIRST = re.compile(r"^\W*(?:when|whenever|if|as\s+soon\s+as|once)\b", re.IGNORECASE)
+CONDITION_FIRST = re.compile(r"\b(?:when|whenever|if|as\s+soon\s+as|once)\b", re.IGNORECASE)
 SO_DO = re.compile(r"^(?P<cause>.*?\w)\s*,?\s+so\s+(?:just\s+|then\s+|always\s+)?(?!(?:be|do|have|"
                    r"get|let|make|keep|go|say|see|that|what|much|many|far|yeah|yes|no|basically)\b)"
                    r"(?P<verb>[a-z]+)\b(?P<rest>[^.!?]*)[.!]*\s*$", re.IGNORECASE)
@@ -716,7 +718,7 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (WONT_WANT, r"\1 won't"),
     (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
     (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (THERE_DOING, _thing_doing),
-    (SOMETHING_WRONG, r"\1 is "), (ISNT_IT_LOVELY, r"\1\2 is "))
+    (SOMETHING_WRONG, lambda m: f"{m.group(1) or m.group(2)} is "), (ISNT_IT_LOVELY, r"\1\2 is "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1377,13 +1379,13 @@ class SemanticAnalyser:
         match = SO_I_DID.match(text) or SO_DO.match(text)
         if match is None or (verb := verb_lemma(match.group("verb").lower())) is None:
             return None
-        if match.re is SO_DO and (verb != match.group("verb").lower() or CONDITION_FIRST.match(
+        if match.re is SO_DO and (verb != match.group("verb").lower() or CONDITION_FIRST.search(
                 match.group("cause"))):
             return None  # "..., so scrub it": an order in the verb's own form, not a lesson's
         cause = self._piece(match.group("cause"))
-        # Said as an order of its own ("Put a screen protector on it."): the tagger reads a
-        # bare lower-case "put ..." as a noun phrase.
-        way = self._piece(f"{verb.capitalize()}{match.group('rest').rstrip()}.")
+        way = self._piece(f"{verb}{match.group('rest')}")
+        if not way.advice:  # the tagger reads a bare lower-case "put ..." as a noun phrase
+            way = self._piece(f"{verb.capitalize()}{match.group('rest').rstrip()}.")
         if cause.content is None or not (cause.problem or cause.lack or cause.kind ==
                                          "statement") or way.content is None or not way.advice \
                 or way.problem or way.lack or way.unsafe is not None:
