@@ -134,7 +134,7 @@ hassles: [queue, traffic, wait, delay, crowd, rain, noise, fuss, hassle, problem
 
 # Mishaps WordNet 3.0 does not class as such, added to its (data/wordnet.yaml): one done to
 # oneself or one's things is a problem ("I sliced my finger open", "I've laddered my tights").
-mishaps: [pinch, trap, jam, slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
+mishaps: [strand, pinch, trap, jam, slice, snag, ladder, graze, chip, crack, smash, scuff, squash, burst, split, tangle, snap, ding, skin,
   scrape, key, melt, shrink, rip, tear, leak, drip, crick]
 
 # Needs of the body that cannot wait: needing one is a problem ("I need the loo", "The baby needs

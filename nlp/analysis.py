@@ -300,7 +300,7 @@ THERE_DOING = re.compile(r"\bthere(?:'s|\s+is|\s+was|(\s+are|\s+were|'re))\s+((?
                          r"that|these|those)\s+(?:[a-z]+\s+){0,2}?[a-z]+(?<!\bof)|(?!(?:a|an|the|my|your|his|her|"
                          r"our|their|nothing|"
                          r"nobody|no|none|loads|lots|plenty|something|someone|somebody|anything|"
-                         r"one|enough|more|too)\b)[a-z]+)\s+(?=[a-z]+ing\b(?!\s+(?:on|in)\b))",
+                         r"one|enough|more|too)\b)[a-z]+)\s+(?=[a-z]+ing\b)(?!going\s+on\b)",
                          re.IGNORECASE)
 
 
@@ -313,6 +313,17 @@ SOMETHING_WRONG = re.compile(r"\bthere(?:'s|\s+is)\s+(?:(something|summat)\s+(?=
 def _thing_doing(match: re.Match[str]) -> str:
     """ "there's a nail poking" -> "a nail is poking"; "there are kids" -> "kids are"."""
     return f"{match.group(2)} {'are' if match.group(1) else 'is'} "
+
+
+# "The machine gave me no change": it did not give any.
+GAVE_NO = re.compile(r"\b(gave|gives|give)\s+(me|us|him|her|them)\s+no\b", re.IGNORECASE)
+
+
+def _gave_none(match: re.Match[str]) -> str:
+    """ "gave me no" -> "didn't give me any"; "gives me no" -> "doesn't give me any"."""
+    verb = match.group(1).lower()
+    negation = {"gave": "didn't", "gives": "doesn't"}.get(verb, "don't")
+    return f"{negation} give {match.group(2)} any"
 
 
 # "Isn't the frost beautiful on the roses": praise asked, said as praise.
@@ -718,7 +729,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (WONT_WANT, r"\1 won't"),
     (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
     (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (THERE_DOING, _thing_doing),
-    (SOMETHING_WRONG, lambda m: f"{m.group(1) or m.group(2)} is "), (ISNT_IT_LOVELY, r"\1\2 is "))
+    (SOMETHING_WRONG, lambda m: f"{m.group(1) or m.group(2)} is "),
+    (GAVE_NO, _gave_none), (ISNT_IT_LOVELY, r"\1\2 is "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -1345,6 +1357,11 @@ class SemanticAnalyser:
             span = next((span.doc[span.start:t.i] for t in span if t.lower_ in (",", ";")
                          and t.i > span.start + 1), span)
         statement = self._statement(text, doc, span, kind, tokens, truncated)
+        if statement.kind == "statement" and not (
+                statement.problem or statement.lack or statement.maybe_problem or
+                statement.complaint or statement.advice) and \
+                (telegram := self._telegraphic(doc)) is not None:
+            return replace(telegram, text=text, unsafe=unsafe, truncated=truncated)
         if statement.kind == "statement" and self._time_complained(doc, statement):
             # "Tabarnak, this night is going nowhere.": what is wrong with the night?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
@@ -1898,7 +1915,9 @@ class SemanticAnalyser:
             and any(c.lower_ in ("in", "through", "back") and c.dep_ == "prt"
                     for c in main.head.children) or any(
                 c.lower_ == "still" for c in main.head.children) and (
-                main.head.lower_ in READY or any(c.lower_ in READY for c in main.head.children)))
+                main.head.lower_ in READY or any(c.lower_ in READY for c in main.head.children)
+                or main.head.lemma_ in SERVING | UNSERVED | AWAITED and main.subject not in (
+                    "i", "we", "you")))  # "they still haven't called us in"
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
             "allow", "permit") and main.subject not in ("you",) and bool(
@@ -2127,6 +2146,32 @@ class SemanticAnalyser:
                 idle.update(t.i for t in piece)
         return idle
 
+    def _telegraphic(self, doc: Doc) -> Analysis | None:
+        """ "Bag... bench. One minute. Gone. Bags gone.", "Card... no. Machine say no. Pay...
+        can't.": a trouble said in a few words at a time, by someone short of English; read as
+        the thing first named and what became of it ("My bag is gone.")."""
+        fragments = [f.strip() for f in re.split(r"\.{2,}|…|[.!?;]", doc.text) if f.strip()]
+        if len(fragments) < 3 or any(len(f.split()) > 4 for f in fragments):
+            return None
+        said = " ".join(fragments).lower()
+        if set(said.split()) & (self.lexicon.positive | self.lexicon.good_states):
+            return None  # "Nice shop. Good prices. No queue."
+        nouns = [t.text.lower() for t in doc if t.pos_ in ("NOUN", "PROPN") and
+                 t.lower_ not in self.lexicon.fillers and is_known_word(t.lower_)]
+        if not nouns:
+            return None
+        if re.search(r"\boff\b", said) and len(nouns) > 1:
+            plain = f"The {nouns[-1]} has come off my {nouns[0]}."
+        elif re.search(r"\b(gone|lost|missing|stolen)\b", said):
+            plain = f"My {nouns[0]} is gone."
+        elif re.search(r"\b(can't|cannot|no go|not go|no work|not work|broken|stuck|says? no)\b",
+                       said) or "no" in (f.lower() for f in fragments):
+            plain = f"The {nouns[0]} is not working."
+        else:
+            return None
+        read = self._piece(plain)
+        return read if read.problem or read.lack else None
+
     def _time_complained(self, doc: Doc, statement: Analysis) -> bool:
         """ "This night is going nowhere.", "Such bad luck tonight.", "Oh god. Just... today.":
         the day or the evening complained of, and nothing in it named (no cold, no queue);
@@ -2332,8 +2377,8 @@ class SemanticAnalyser:
             taking = head.lemma_ not in ("take", "accept") or any(  # not "nothing takes long"
                 c.dep_ == "dobj" for c in head.children) and clause.subject not in ("nothing",)
             helping = tried or head.lemma_ in UNSERVED and taking or any(  # "nobody can help"
-                t.lemma_ in ("help", "serve", "answer", "give", "offer", "move") and
-                t.pos_ == "VERB" for t in head.subtree)  # "nobody will give up a seat"
+                t.lemma_ in SERVING and t.pos_ == "VERB"
+                for t in head.subtree)  # "nobody will give up a seat", "nobody rang me back"
             return "problem" if helping and not clause.negated else None
         if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and clause.subject in (
                 "i", "we") and _by_mistake(head):
@@ -3107,6 +3152,10 @@ def _none_of(token: Token) -> bool:
 
 # What nobody doing is a trouble ("no one's coming", "nothing fits me"); not how one feels
 # about others ("Nobody cares about me" is met with care, see nlp/safety.py).
+# What others still have not done, and one waits for ("they still haven't called us in").
+AWAITED = frozenset({"call", "fix", "deliver", "send", "reply", "arrive", "ring", "email", "text"})
+# What nobody does for one that leaves one waiting ("nobody bring us the game we ask for").
+SERVING = frozenset({"help", "serve", "answer", "give", "offer", "move", "bring", "ring", "call"})
 UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open", "tell", "take",
                       "accept", "hear"})
 
@@ -3869,14 +3918,20 @@ def _gossip(main: Clause) -> bool:
                                 for t in head.subtree)
 
 
+# News of someone else's trouble, told by phone ("My neighbour's cat has got fleas, she told me
+# on the phone", "..., she was telling me on the phone last night").
+PHONED_NEWS = re.compile(r"\b(?:told|telling|tells|said|says|texted|messaged|rang|called)\s+"
+                         r"(?:me|us)\b[^.]*\bon\s+the\s+phone\b", re.IGNORECASE)
+
+
 def _elsewhere(main: Clause, span: Span) -> bool:
     """The trouble is someone's far from here: "my brother in Australia has broken his leg",
     "she lives up north", "my uncle back home can't use his phone", "My son's flight is
     delayed in Dubai, he'll be home tomorrow"."""
     if main.subject in ("i", "we", None, "you"):
         return False
-    if COMING_HOME.search(span.text):
-        return True
+    if COMING_HOME.search(span.text) or PHONED_NEWS.search(span.text):
+        return True  # "... he'll be home tomorrow", "... she told me on the phone"
     for token in span:
         if token.lemma_ == "live" and any(c.dep_ == "nsubj" and c.lower_ in ("he", "she", "they")
                                           for c in token.children):

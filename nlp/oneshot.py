@@ -129,15 +129,17 @@ def read_lesson(doc: Doc, analyse: Callable[[str], Piece]) -> Lesson | None:
             continue
         if advice is not None and joint == "and" and read.advice and read.subject is None:
             advice = analyse(f"{advice.text.rstrip('.!')} and {piece[0].lower()}{piece[1:]}")
-        elif advice is None and _advises(read):
-            advice = read  # "sit down and eat a biscuit": one way, in two steps
+        elif advice is None and _advises(read) and not (consequence is None and _befalls(read)):
+            advice = read  # "sit down and eat a biscuit": one way, in two steps; "you can
+            # slip" is what follows, not what to do
         elif consequence is None and joint == "so" and read.negated and \
                 (avoided := _avoided(piece, analyse)) is not None:
             consequence = avoided  # "..., so you don't faint": what the advice keeps off
         elif consequence is None and advice is not None and joint in ("otherwise", "or") \
                 and read.modality in LIKELY and read.subject in DOERS:
             consequence = read  # "..., otherwise you'll be carrying the buggy up four flights"
-        elif consequence is None and (_troubles(read) or advice is None and _follows(read)):
+        elif consequence is None and (_troubles(read) or _befalls(read) or
+                                      advice is None and _follows(read)):
             consequence = read  # after the advice only a problem ("..., because you'll get cold")
     if advice is None and consequence is None:
         return None
@@ -475,6 +477,15 @@ def _follows(a: Piece) -> bool:
     if {lemma for _, lemma in a.tokens} & LIKING or words & lexicon().good_states:
         return _troubles(a)  # "you'll love the food court", "you'll be fine"
     return _troubles(a) or a.modality in LIKELY or "get" in words
+
+
+def _befalls(a: Piece) -> bool:
+    """ "You can slip", "you'll get stranded halfway home": a mishap that may befall one, said
+    in the shape of what one can do."""
+    words = lexicon()
+    said = set(a.content.key.split()) if a.content is not None else set()
+    return a.subject == "you" and a.modality is not None and not a.negated and bool(
+        said & (words.mishaps | words.failures | words.wrong_states | words.negative))
 
 
 def _troubles(a: Piece) -> bool:

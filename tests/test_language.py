@@ -1992,6 +1992,14 @@ def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAn
     "The car park ramp is like an ice rink.",
     "My new jeans have shrunk in the wash.",
     "The lid won' come off this jar.",
+    "Phone... table. Two minutes. Gone.",
+    "Ticket... no. Gate say no. Train... can't.",
+    "The change machine gave me no coins back.",
+    "My wellies are letting the rain in.",
+    "We ordered an hour ago and they still haven't brought our food.",
+    "We've waited half an hour and nobody brought the menus.",
+    "There's something wrong with the card reader.",
+    "There's a pipe dripping on the shoe display.",
 ])
 def test_troubles_found_in_blind30_to_blind33(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -2024,6 +2032,9 @@ def test_troubles_found_in_blind30_to_blind33(analyser: SemanticAnalyser, text: 
     "What a thriller, I couldn't put it down.",
     "Best pie in the county, no word of a lie.",
     "My baby wipes are in the bag.",
+    "Nice café. Good cake. No queue.",
+    "There's nothing wrong with the lift, I pressed the wrong button.",
+    "My neighbour's cat has got fleas, she told me on the phone.",
 ])
 def test_no_trouble_in_blind30_to_blind33_shapes(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)

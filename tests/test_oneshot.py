@@ -79,6 +79,9 @@ LESSONS = [  # (utterance, problem key, cause key or None, solution key or None)
     # no comma after the condition, and the "so" hung on a noun ("spread" tagged an adjective)
     ("When the paths in the park are icy people slip, so spread rock salt on them.",
      "cold path", "people slip", "rock salt spread"),
+    # what can befall you said like what you can do ("you can slip"), then the advice
+    ("When the ramp is wet you can slip and fall, so use the stairs.", "ramp wet", "slip",
+     "stair use"),
 ]
 
 NOT_LESSONS = [
