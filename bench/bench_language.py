@@ -68,7 +68,8 @@ SETS = [EVAL / "language.yaml", EVAL / "language_heldout.yaml", EVAL / "language
         EVAL / "language_blind26.yaml", EVAL / "language_blind27.yaml",
         EVAL / "language_blind28.yaml", EVAL / "language_blind29.yaml",
         EVAL / "language_blind30.yaml", EVAL / "language_blind31.yaml",
-        EVAL / "language_blind32.yaml", EVAL / "language_blind33.yaml"]
+        EVAL / "language_blind32.yaml", EVAL / "language_blind33.yaml",
+        EVAL / "language_blind34.yaml", EVAL / "language_blind35.yaml"]
 AT = datetime(2026, 12, 14, 9)
 DETECTED = ("problem", "lack", "unsure", "complaint")
 KNOWN = [  # what the robot knows when false suggestions are counted
