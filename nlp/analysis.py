@@ -55,6 +55,7 @@ from apprentice.nlp.oneshot import (
 from apprentice.nlp.origin import happened_before, it_is_the, own_origin, state_with_past
 from apprentice.nlp.overheard import aside_to_others
 from apprentice.nlp.safety import Verdict, screen_for
+from apprentice.nlp.safety_data import safety_data
 from apprentice.nlp.situations import (
     PLACE_STATES,
     adverb_state,
@@ -326,6 +327,14 @@ def _gave_none(match: re.Match[str]) -> str:
     return f"{negation} give {match.group(2)} any"
 
 
+# A thing named last with what is wrong with it ("..., a toaster that won't even switch on").
+THING_THAT = re.compile(r"(?:^|[,;:]|\.\.\.)\s*(?:and\s+)?(?:a|an|the|my|our|this)\s+"
+                        r"((?:[a-z]+\s+)?[a-z]+)\s+"
+                        r"(?:that|which)\s+((?:won't|doesn't|can't|isn't|wouldn't|didn't|keeps|"
+                        r"has|is|just)\b[^.!?]*)[.!?]*\s*$", re.IGNORECASE)
+# Help asked for at the end ("..., help.", "... please help me").
+HELP_ASKED = re.compile(r"(?:[,.!;]|\bplease)\s*(?:please\s+)?help(?:\s+me|\s+us)?(?:\s+please)?"
+                        r"\s*[.!?]*\s*$", re.IGNORECASE)
 # "Isn't the frost beautiful on the roses": praise asked, said as praise.
 ISNT_IT_LOVELY = re.compile(r"^(\W*)(?:isn't|aren't|is\s+not|are\s+not)\s+((?:the|this|that|these|"
                             r"those|it|my|your|our)\b(?:\s+[a-z]+){0,2}?)\s+(?=(?:so\s+|just\s+|"
@@ -1362,6 +1371,19 @@ class SemanticAnalyser:
                 statement.complaint or statement.advice) and \
                 (telegram := self._telegraphic(doc)) is not None:
             return replace(telegram, text=text, unsafe=unsafe, truncated=truncated)
+        if statement.kind in ("statement", "question") and not text.rstrip().endswith("?") and \
+                not (statement.problem or statement.lack or statement.maybe_problem or
+                     statement.advice) and (named := THING_THAT.search(text)) is not None:
+            # "Oh brilliant, just what I wanted, a toaster that won't even switch on."
+            thing = self._piece(f"The {named.group(1)} {named.group(2)}.")
+            if thing.problem or thing.lack:
+                return replace(thing, text=text, unsafe=unsafe, truncated=truncated)
+        if statement.kind == "statement" and statement.content is not None and not (
+                statement.problem or statement.lack or statement.advice) and \
+                HELP_ASKED.search(text):
+            # "I need a present for my dad and I know nothing about whisky, help.": asked for
+            # help, it may well be a problem; the robot asks
+            statement = replace(statement, maybe_problem=True)
         if statement.kind == "statement" and self._time_complained(doc, statement):
             # "Tabarnak, this night is going nowhere.": what is wrong with the night?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
@@ -1916,7 +1938,7 @@ class SemanticAnalyser:
                     for c in main.head.children) or any(
                 c.lower_ == "still" for c in main.head.children) and (
                 main.head.lower_ in READY or any(c.lower_ in READY for c in main.head.children)
-                or main.head.lemma_ in SERVING | UNSERVED | AWAITED and main.subject not in (
+                or main.head.lemma_ in DOING_FOR_ONE | UNSERVED | AWAITED and main.subject not in (
                     "i", "we", "you")))  # "they still haven't called us in"
         # "Dogs aren't allowed in the shop": a rule in the way is a lack, not good news.
         barred = main.negated and main.head is not None and main.head.lemma_ in (
@@ -2377,7 +2399,7 @@ class SemanticAnalyser:
             taking = head.lemma_ not in ("take", "accept") or any(  # not "nothing takes long"
                 c.dep_ == "dobj" for c in head.children) and clause.subject not in ("nothing",)
             helping = tried or head.lemma_ in UNSERVED and taking or any(  # "nobody can help"
-                t.lemma_ in SERVING and t.pos_ == "VERB"
+                t.lemma_ in DOING_FOR_ONE and t.pos_ == "VERB"
                 for t in head.subtree)  # "nobody will give up a seat", "nobody rang me back"
             return "problem" if helping and not clause.negated else None
         if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and clause.subject in (
@@ -2514,6 +2536,8 @@ class SemanticAnalyser:
                     t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
             # "The dog's got his lead all tangled round the bench", "got a thorn stuck in ..."
             return "problem"
+        if _pet_ate_something(head, clause):
+            return "problem"  # "The dog's eaten something off the floor"
         if _mishap_of_the_day(head, clause) or _a_mess(head, clause) or \
                 _turned_colour(head, clause):
             return "problem"
@@ -3155,7 +3179,8 @@ def _none_of(token: Token) -> bool:
 # What others still have not done, and one waits for ("they still haven't called us in").
 AWAITED = frozenset({"call", "fix", "deliver", "send", "reply", "arrive", "ring", "email", "text"})
 # What nobody does for one that leaves one waiting ("nobody bring us the game we ask for").
-SERVING = frozenset({"help", "serve", "answer", "give", "offer", "move", "bring", "ring", "call"})
+DOING_FOR_ONE = frozenset({"help", "serve", "answer", "give", "offer", "move", "bring", "ring",
+                           "call"})
 UNSERVED = frozenset({"come", "answer", "serve", "fit", "work", "respond", "open", "tell", "take",
                       "accept", "hear"})
 
@@ -3602,6 +3627,28 @@ TRIED = frozenset({"press", "pull", "push", "click", "tap", "turn", "put", "inse
 # What one steps or sits in by mistake ("I've stepped in reindeer poo").
 MESS = frozenset({"poo", "poop", "sick", "vomit", "gum", "puddle", "mess", "dung", "muck",
                   "mud", "chewing"})
+
+
+# What a pet may have eaten that is not its food ("something off the floor").
+SCAVENGED = frozenset({"something", "summat", "anything", "sock", "socks", "plastic", "rubbish",
+                       "bone", "bones", "string", "battery", "tinsel", "bauble"})
+
+
+def _pet_ate_something(head: Token, clause: Clause) -> bool:
+    """ "The dog's eaten something off the floor", "the dog's got into a bin and eaten god
+    knows what", "the cat swallowed some tinsel": what a pet ate, not its dinner."""
+    subject = clause.subject_token
+    if subject is None or subject.lemma_.lower() not in lexicon().pets or clause.negated or \
+            head.lemma_ not in ("eat", "swallow", "chew", "gobble", "wolf") or \
+            head.tag_ not in ("VBD", "VBN"):
+        return False
+    return any(c.dep_ in ("dobj", "ccomp") and (c.lower_ in SCAVENGED or
+                                                c.lower_ in safety_data().pet_poisons or
+                                                c.lower_ == "knows")
+               for c in head.children) or any(
+        c.dep_ == "prep" and c.lower_ in ("off", "from") and any(
+            o.lower_ in ("floor", "ground", "bin", "pavement", "street", "table")
+            for o in c.children) for c in head.children)
 
 
 def _mishap_of_the_day(head: Token, clause: Clause) -> bool:
