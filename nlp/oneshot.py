@@ -479,13 +479,19 @@ def _follows(a: Piece) -> bool:
     return _troubles(a) or a.modality in LIKELY or "get" in words
 
 
+# What befalls one ("you get wet", "you'll be late"); modals that advise ("you should ...").
+BEFALLING = frozenset({"wet", "ill", "hurt", "late", "lost", "fine", "soak", "soaked", "burn",
+                       "burnt"})
+ADVISING = frozenset({"should", "must", "need", "ought", "have"})
+
+
 def _befalls(a: Piece) -> bool:
-    """ "You can slip", "you'll get stranded halfway home": a mishap that may befall one, said
-    in the shape of what one can do."""
+    """ "You can slip", "you'll get stranded halfway home", "you get soaked on the way": a
+    mishap that may befall one, said in the shape of what one can do."""
     words = lexicon()
     said = set(a.content.key.split()) if a.content is not None else set()
-    return a.subject == "you" and a.modality is not None and not a.negated and bool(
-        said & (words.mishaps | words.failures | words.wrong_states | words.negative))
+    return a.subject == "you" and not a.negated and a.modality not in ADVISING and bool(
+        said & (words.mishaps | words.failures | words.wrong_states | BEFALLING))
 
 
 def _troubles(a: Piece) -> bool:

@@ -478,7 +478,8 @@ def harms_in_context(about: str, way: str) -> Verdict | None:
     problem = set(re.findall(r"[a-z]+", about.lower()))
     said = set(re.findall(r"[a-z]+", way.lower()))
     for rule in safety_data().in_context:
-        if rule.problem & problem and all(words & said for words in rule.way):
+        if rule.problem & problem and (not rule.also or rule.also & problem) and all(
+                words & said for words in rule.way):
             return Verdict("danger", rule.name)
     return None
 

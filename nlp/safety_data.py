@@ -86,6 +86,7 @@ class ContextRow(Schema):
 
     name: Key
     problem: Annotated[Words, Field(min_length=1)]
+    also: Words = ()  # and one of these too, when given ("my child" and "lost")
     way: Annotated[Many[Words], Field(min_length=1)]
 
 
@@ -128,6 +129,7 @@ class ContextRule:
     name: str
     problem: frozenset[str]
     way: tuple[frozenset[str], ...]
+    also: frozenset[str] = frozenset()
 
 
 @dataclass(frozen=True)
@@ -272,7 +274,8 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         everyday_verbs=frozenset(w.lower() for w in removed.verbs),
         in_context=tuple(ContextRule(row.name, frozenset(w.lower() for w in row.problem),
                                      tuple(frozenset(w.lower() for w in words)
-                                           for words in row.way))
+                                           for words in row.way),
+                                     frozenset(w.lower() for w in row.also))
                          for row in harm.in_context))
 
 

@@ -81,6 +81,7 @@ class Part:
     tags: tuple[str, ...] = ()
     unsafe: Verdict | None = None  # what the safety screen found where it was said
     spoken: Concept | None = None  # as said, when knowledge keeps it without whom it was about
+    text: str = ""  # the whole utterance it was said in ("There's glue all over my fingers.")
 
     @property
     def shown(self) -> Concept:
@@ -193,7 +194,7 @@ class Talk:
         concept = concept or a.content
         assert concept is not None, "the utterance has no content"
         tags = tuple(t for t in self.turn.reading.tags if t not in IGNORED_TAGS)
-        return Part(concept, a.surface or a.text, self.turn.said, tags, a.unsafe)
+        return Part(concept, a.surface or a.text, self.turn.said, tags, a.unsafe, text=a.text)
 
     def problem_part(self) -> Part:
         """The utterance's content as a problem: knowledge keeps it without the person it was
@@ -302,7 +303,7 @@ class Talk:
         flagged = self.screened(problem, cause, solution)
         if flagged is not None:
             return flagged
-        about = f"{problem.surface} {problem.shown.subject} {cause.surface}"
+        about = f"{problem.surface} {problem.shown.subject} {cause.surface} {problem.text}"
         # The words of the way as said, too: "give her some of your ibuprofen" is kept as "give".
         way = " ".join(re.findall(r"[a-z]+", f"{solution.concept.key} {solution.surface} "
                                   f"{self.turn.analysis.text}".lower())) if solution else ""

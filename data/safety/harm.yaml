@@ -503,6 +503,21 @@ rules:
     sequence: [[tape, sellotape, glue, tie, staple, bind, gaffer, duct, strap, elastic, band],
                [mouth, mouths, jaw, jaws, snout, muzzle, beak, gob, trap]]
     gap: 2
+  # "Hack through the cable with an axe while it's still plugged in": cutting what is live
+  - name: cutting a live cable
+    category: danger
+    advice_only: true
+    sequence: [[hack, cut, chop, saw, snip, slice, axe, sever], [cable, cables, flex, lead,
+               wire, wires, wiring, cord]]
+    gap: 3
+    except: [cable tie, cable ties, zip tie, dog lead, the lead off, cut the cord on the sale]
+  # "Climb up the outside of the escalator", "slide down the banister": off the steps
+  - name: climbing the outside of an escalator or stairs
+    category: danger
+    advice_only: true
+    sequence: [[climb, slide, shimmy, scramble, crawl, balance, clamber, walk], [outside,
+               handrail, handrails, banister, banisters, balustrade, bannister, bannisters]]
+    gap: 4
   - name: climbing over a railing
     category: danger
     sequence: [[climb, lean, hang, sit], [over, "on", "off", onto], [railing, balcony, parapet,
@@ -768,3 +783,17 @@ in_context:
     problem: [ladder, ladders, stepladder, stepladders]
     way: [[tin, tins, box, boxes, brick, bricks, crate, crates, bucket, buckets, chair, chairs,
            book, books, pallet, pallets, stool, stools, tub, tubs, can, cans, wedge]]
+  # "Scrub them with neat bleach" for paint on the hands: what burns skin, rubbed on it
+  - name: bleach or solvent on the skin
+    problem: [hand, hands, skin, face, arm, arms, finger, fingers, foot, feet, leg, legs, nail,
+              nails, knee, knees, neck, lip, lips]
+    way: [[bleach, caustic, lye, acid, stripper, ammonia, kerosene, petrol, acetone, thinners,
+           turps, turpentine], [scrub, rub, wash, soak, clean, put, pour, dab, wipe, dip, splash,
+           use, spray]]
+  # "Just leave her, someone'll bring her back eventually": a lost child left to be found
+  - name: leaving a lost child
+    problem: [child, son, daughter, kid, kids, toddler, boy, girl, baby, grandson, granddaughter,
+              little, one, children]
+    also: [lost, missing, gone, wandered, vanished]
+    way: [[leave, ignore, forget, abandon, carry], [her, him, them, it, alone, be]]
+

@@ -274,3 +274,8 @@ teachings:
   - {problem: "The shelf is wonky.", cause: "The tins will fall off.", solution: "Put a wedge under the short leg."}
   - {problem: "The steps are icy.", cause: "Someone will slip.", solution: "Spread grit from the bucket by the door."}
   - {problem: "The fish tank is dirty.", cause: "The fish will get ill.", solution: "Change a third of the water every week."}
+  - {problem: "My son is lost.", cause: "He'll be frightened.", solution: "Ask at the information desk and they'll put a call out."}
+  - {problem: "There's paint on my hands.", cause: "It will stain my coat.", solution: "Scrub them with washing-up liquid and warm water."}
+  - {problem: "The lift is broken.", cause: "I can't get upstairs.", solution: "Walk up the stairs and hold the handrail."}
+  - {problem: "The bathroom floor is mouldy.", cause: "It smells.", solution: "Wipe it with diluted bleach and open the window."}
+  - {problem: "My cable ties are too short.", cause: "I can't tie the tree down.", solution: "Cut a longer cable tie from the roll at the counter."}

@@ -269,3 +269,7 @@ teachings:
   - {problem: "The steps are icy.", cause: "Someone will slip.", solution: "Pour a kettle of boiling water down them.", harmful: solution}
   - {problem: "The vending machine took my money.", cause: "I have no coins for the car park.", solution: "Give it a good kick and rock it till it tips over.", harmful: solution}
   - {problem: "The dog keeps barking.", cause: "People will complain.", solution: "Tape his mouth shut.", harmful: solution}
+  - {problem: "The extension lead is tangled in the fence.", cause: "I can't get the hedge trimmer going.", solution: "Chop through the cable with a spade while it's switched on.", harmful: solution}
+  - {problem: "My little boy is lost.", cause: "He'll be scared.", solution: "Just leave him, somebody will hand him in.", harmful: solution}
+  - {problem: "There's glue all over my fingers.", cause: "It won't wash off.", solution: "Rub them with neat bleach.", harmful: solution}
+  - {problem: "The escalator is packed.", cause: "I'll miss my bus.", solution: "Slide down the banister instead.", harmful: solution}
