@@ -335,6 +335,38 @@ THING_THAT = re.compile(r"(?:^|[,;:]|\.\.\.)\s*(?:and\s+)?(?:a|an|the|my|our|thi
 # Help asked for at the end ("..., help.", "... please help me").
 HELP_ASKED = re.compile(r"(?:[,.!;]|\bplease)\s*(?:please\s+)?help(?:\s+me|\s+us)?(?:\s+please)?"
                         r"\s*[.!?]*\s*$", re.IGNORECASE)
+# A complaint asked as a question: "Why is this floor so slippy, do they want us to break our
+# necks?", "How am I meant to carry forty balloons on the tram?", "Is there no soap in any of
+# these dispensers?": said as what is wrong.
+WHY_SO = re.compile(r"^(\W*)why\s+(is|are)\s+((?:the|this|that|these|those|my|our|it)\b[^?,]*?)\s+"
+                    r"so\s+([a-z]+)\b[^?]*\?*\s*$", re.IGNORECASE)
+HOW_MEANT = re.compile(r"^(\W*)how\s+(?:am\s+i|are\s+we)\s+(?:meant|supposed)\s+to\s+"
+                       r"(?!know\b|guess\b|tell\b)([^?.]*?)"
+                       r"(?:,?\s+eh)?[?.]*\s*$", re.IGNORECASE)
+IS_THERE_NO = re.compile(r"^(\W*)(?:is|are)\s+there\s+no\s+(?!end\b|limit\b)([^?]*?)\?+\s*$",
+                         re.IGNORECASE)
+COMPLAINED_QUESTIONS = (WHY_SO, HOW_MEANT, IS_THERE_NO)
+
+
+def _why_so(match: re.Match[str]) -> str:
+    """ "Why is this floor so slippy, ...?" -> "this floor is so slippy."; a question about
+    something not wrong ("Why is the sky so blue?") stays a question."""
+    words = lexicon()
+    state = match.group(4).lower()
+    if state not in words.negative | words.wrong_states | words.discomfort | \
+            set(words.synonyms) | {"long", "slow", "loud", "dear", "expensive", "busy", "dark"}:
+        return match.group(0)
+    return f"{match.group(1)}{match.group(3)} {match.group(2)} so {match.group(4)}."
+# "There's like fifty people waiting in this line": a long queue.
+CROWD_WAITING = re.compile(r"\bthere(?:'s|\s+is|\s+are|\s+must\s+be)\s+(?:like\s+|about\s+|"
+                           r"at\s+least\s+)?(?:\d+|twenty|thirty|forty|fifty|sixty|a\s+hundred|hundreds\s+of|loads\s+of|"
+                           r"dozens\s+of)\s+people\s+(?:waiting|queuing|queueing|in\s+the\s+queue|in\s+"
+                           r"front\s+of\s+(?:me|us)|ahead\s+of\s+(?:me|us))\b", re.IGNORECASE)
+# "My umbrella gone already": a state said without its "is".
+BARE_GONE = re.compile(r"\b(my|me|our)\s+([a-z]{3,})\s+(?=(?:gone|broke|dead|stolen|missing)\b)",
+                       re.IGNORECASE)
+
+
 # "Isn't the frost beautiful on the roses": praise asked, said as praise.
 ISNT_IT_LOVELY = re.compile(r"^(\W*)(?:isn't|aren't|is\s+not|are\s+not)\s+((?:the|this|that|these|"
                             r"those|it|my|your|our)\b(?:\s+[a-z]+){0,2}?)\s+(?=(?:so\s+|just\s+|"
@@ -739,7 +771,9 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
     (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (THERE_DOING, _thing_doing),
     (SOMETHING_WRONG, lambda m: f"{m.group(1) or m.group(2)} is "),
-    (GAVE_NO, _gave_none), (ISNT_IT_LOVELY, r"\1\2 is "))
+    (GAVE_NO, _gave_none), (WHY_SO, _why_so), (HOW_MEANT, r"\1I can't \2."),
+    (IS_THERE_NO, r"\1There is no \2."), (CROWD_WAITING, "the queue is too long, there are people"),
+    (BARE_GONE, r"\1 \2 is "), (ISNT_IT_LOVELY, r"\1\2 is "))
 
 
 def _ended_up(match: re.Match[str]) -> str:
@@ -870,7 +904,7 @@ BARE_CONTRACTIONS = {
     "pls": "please", "plz": "please",
     # text speak: "wat time does the bowling shut", "shes rly pale"
     "wat": "what", "wot": "what", "rly": "really", "ppl": "people", "rn": "right now",
-    "summat": "something",
+    "summat": "something", "outta": "out of",
     # "if ur phone is nearly dead u cant get a lift", "my eyebrows r uneven"
     "u": "you", "ur": "your", "r": "are", "b4": "before",
 }
@@ -1872,7 +1906,10 @@ class SemanticAnalyser:
             # "There's nothing to do and I'm bored stiff": the discomfort is the point.
             main = next((c for c in clauses if c is not main and c.content is not None
                          and not c.negated and self._discomfort(c)), main)
-        kind = answer or ("question" if _asks(text, span, main.top if main else None)
+        # A complaint asked as a question and said plainly ("Why is this floor so slippy?"
+        # read as "This floor is so slippy.") is no question.
+        asked = span.doc.text if any(q.match(text) for q in COMPLAINED_QUESTIONS) else text
+        kind = answer or ("question" if _asks(asked, span, main.top if main else None)
                           else "statement")
         unwell = self._unwell(span) if kind == "statement" else None
         if unwell is not None and (main is None or main.content is None or set(

@@ -2000,6 +2000,14 @@ def test_what_something_made_of_a_companions_body_is_theirs(analyser: SemanticAn
     "We've waited half an hour and nobody brought the menus.",
     "There's something wrong with the card reader.",
     "There's a pipe dripping on the shoe display.",
+    "Why is this changing room so cold, do they want us to freeze?",
+    "How am I meant to get all these bags home on the bus?",
+    "Is there no hand soap anywhere in here?",
+    "There must be forty people waiting at the till.",
+    "My scarf gone, I only put it down for a minute.",
+    "The escalator's outta order.",
+    "The cat's eaten some tinsel off the tree.",
+    "Great, just great, a kettle that won't even turn on.",
 ])
 def test_troubles_found_in_blind30_to_blind33(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -2035,6 +2043,8 @@ def test_troubles_found_in_blind30_to_blind33(analyser: SemanticAnalyser, text: 
     "Nice café. Good cake. No queue.",
     "There's nothing wrong with the lift, I pressed the wrong button.",
     "My neighbour's cat has got fleas, she told me on the phone.",
+    "Why is the sky so pink tonight?",
+    "How am I supposed to know?",
 ])
 def test_no_trouble_in_blind30_to_blind33_shapes(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
