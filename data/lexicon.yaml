@@ -143,7 +143,7 @@ urges: [toilet, loo, bathroom, restroom, lavatory, wee, pee, poo, change, changi
   lie, inhaler, medicine, doctor, nurse, ambulance, plaster]
 
 # Verbs of a thing that stops doing its job ("The escalator has stopped", "The ticket has expired").
-failures: [shrink, stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
+failures: [stop, fail, die, expire, overflow, jam, crash, freeze, break, leak, wobble, steam, flood, collapse,
   malfunction, shut, disappear, vanish, snap, burst, tear, rip, split, crack, shatter, smash, puncture,
   overheat, drag, fray, sag, rub, pop, ice, mist, fog, reject, decline, droop, wilt, burn, smoke,
   slide, slip, stick, sink, sting, throb, drip, smudge, smear, pinch, shed, seize, lock,
@@ -152,7 +152,7 @@ failures: [shrink, stop, fail, die, expire, overflow, jam, crash, freeze, break,
 
 # States of a thing that is wrong which WordNet 3.0 does not class so, added to its
 # (data/wordnet.yaml): "my code is invalid", "the stairs are slippery".
-wrong_states: [slimy, soggy, crusty, mouldy, moldy, rotten, invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
+wrong_states: [slimy, soggy, crusty, mouldy, moldy, invalid, slippery, gloopy, gloppy, blunt, icy, faulty, blocked, unreadable, expired, loose, wobbly, buckled, roped, cordoned,
   fenced, taped,
   wonky, bent, smudged, chipped, scuffed, dented, warped, crooked, lopsided, blurry, fuzzy, streaky,
   stripy, patchy, soggy, damp, uneven, cloudy, murky, mouldy, moldy, stale, rusty, frayed, faded,
@@ -183,7 +183,7 @@ needs: [tired, overtired, exhausted, sleepy, hungry, starving, thirsty, teething
 # What a pet does that tells something is wrong with it ("My dog is scratching all the time",
 # "my parrot keeps plucking his feathers").
 ailing: [scratch, whine, whimper, limp, shake, shiver, tremble, drool, cough, sneeze,
-  pluck, bleed, vomit, squawk, howl, scoot, wheeze, bark, snore, growl]
+  pluck, bleed, vomit, squawk, howl, scoot, wheeze, snore]
 # Words after which "round" is read as said ("walk round the shops"); after any other word
 # ("The floor round the water feature is slippy") it is "around".
 going_round: [walk, walking, go, going, went, come, coming, came, look, looking, run, running, turn,

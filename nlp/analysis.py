@@ -259,7 +259,7 @@ NOBODY_AT = re.compile(r"\b(?:there(?:'s|\s+is|\s+are)\s+)?(?:nobody|no\s+one|no
 GONE_PERSON = re.compile(r"\b((?:my|our|me|his|her)\s+(?:little\s+|wee\s+)?(?:boy|girl|son|"
                          r"daughter|kid|child|toddler|little\s+one|grandson|granddaughter|husband|"
                          r"wife|mum|mam|dad|nan|gran|grandad|grandma|grandpa|mate|friend))"
-                         r"(\s+is|\s+was|'s)\s+gone\b(?!\s+(?:to|for|home|out|off|back|in)\b)",
+                         r"(\s+is|\s+was|'s)\s+gone\b(?=\s*(?:[,.!?;]|$|and\b|from\b|again\b))",
                          re.IGNORECASE)
 # "All the scooters in the bay are gone", "the trolleys are all gone": none of them left.
 ALL_GONE = re.compile(r"\ball\s+(?:of\s+)?the\s+((?:[a-z]+\s+){0,4}?[a-z]+)\s+(?:are|were|have)\s+"
@@ -301,18 +301,28 @@ THERE_DOING = re.compile(r"\bthere(?:'s|\s+is|\s+was|(\s+are|\s+were|'re))\s+((?
                          r"that|these|those)\s+(?:[a-z]+\s+){0,2}?[a-z]+(?<!\bof)|(?!(?:a|an|the|my|your|his|her|"
                          r"our|their|nothing|"
                          r"nobody|no|none|loads|lots|plenty|something|someone|somebody|anything|"
-                         r"one|enough|more|too)\b)[a-z]+)\s+(?=[a-z]+ing\b)(?!going\s+on\b)",
+                         r"one|enough|more|too)\b)[a-z]+)\s+(?=([a-z]+ing)\b)(?!going\s+on\b)"
+                         r"(?![a-z]+ing\s+(?:room|rooms|area|station|table|facilities|bag|machine|"
+                         r"point|unit|mat|trolley|lane|pool|shoes|board|kit|stall|desk|counter)\b)",
                          re.IGNORECASE)
 
 
 # "There's something wrong with my car", "there's nothing working": said of the thing; "there's
 # nothing wrong with it" says it is fine.
+# Words ending in "-ing" that are no doing ("nothing", "a ceiling").
+NOT_DOINGS = frozenset({"nothing", "something", "anything", "everything", "morning", "evening",
+                        "ceiling", "building", "thing", "king", "ring", "spring", "string", "wing",
+                        "wedding", "pudding", "clothing", "icing", "stuffing"})
 SOMETHING_WRONG = re.compile(r"\bthere(?:'s|\s+is)\s+(?:(something|summat)\s+(?=(?:wrong|up|the\s+"
                              r"matter)\b)|(nothing)\s+(?=working\b))", re.IGNORECASE)
 
 
 def _thing_doing(match: re.Match[str]) -> str:
-    """ "there's a nail poking" -> "a nail is poking"; "there are kids" -> "kids are"."""
+    """ "there's a nail poking" -> "a nail is poking"; "there are kids" -> "kids are"; not
+    before a word that only ends like a verb ("there's literally nothing")."""
+    doing = match.group(3).lower()
+    if verb_lemma(doing) in (None, doing) or doing in NOT_DOINGS:
+        return match.group(0)
     return f"{match.group(2)} {'are' if match.group(1) else 'is'} "
 
 

@@ -768,7 +768,7 @@ def test_everyday_names_of_one_thing_share_a_key(analyser: SemanticAnalyser) -> 
     # a complaint softened first is the trouble after it
     ("Look, I don't want to make a fuss, but the lift is broken.", "broken lift"),
     ("I hate to complain, but the music is far too loud.", "loud music"),
-    ("There's water dripping on my head from the ceiling.", "water"),
+    ("There's water dripping on my head from the ceiling.", "dripping water"),
     ("It's hard to find the exit.", "exit find not"),
 ])
 def test_a_spliced_clause_or_a_dropped_subject_is_read(analyser: SemanticAnalyser, text: str,
