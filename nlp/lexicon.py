@@ -27,8 +27,7 @@ from apprentice.knowledge.documents import (
     read_json_lines,
     validate,
 )
-from apprentice.knowledge.errors import DocumentError
-from apprentice.nlp.pipeline import LanguageError
+from apprentice.knowledge.errors import DocumentError, LanguageError
 from apprentice.rules.schema import Exposure
 
 # Shipped inside the package (data/ is installed as apprentice.data), found the same way in a

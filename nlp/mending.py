@@ -15,6 +15,7 @@ from spacy.language import Language
 from spacy.tokens import Doc, Token
 
 from apprentice.nlp.inflection import inflect, verb_lemma
+from apprentice.nlp.lexicon import lexicon
 
 # Where the first noun of a split compound was put.
 HELD = ("dobj", "pobj", "nsubj", "attr")
@@ -80,8 +81,6 @@ def _doing_read_as_thing(doc: Doc) -> None:
     "dog treats" stay things: wiping and treating are nothing a baby or a dog does), and so is
     a thing before what goes wrong with things, followed by its preposition ("food sticks to
     my pan"; "fish sticks" stay food)."""
-    from apprentice.nlp.lexicon import lexicon  # the lexicon reads data with this pipeline
-
     words = lexicon()
     for token in doc:
         first = token.nbor(-1) if token.i > 0 else None
