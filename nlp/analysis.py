@@ -2250,26 +2250,29 @@ class SemanticAnalyser:
             return False
         lexicon = self.lexicon
         vague = VAGUE_SAYING | TIME_SPANS | lexicon.complaint_words | lexicon.expletives
+        # "Oh dear, what an afternoon", "goodness me": words of dismay, no praise, nothing named
+        dismayed = {"dear", "goodness"}
+        pleasant = (lexicon.positive | lexicon.good_states) - dismayed
         if not statement.negated and any(
-                t.lower_ in lexicon.positive | lexicon.good_states and t.lower_ != "honestly"
+                t.lower_ in pleasant and t.lower_ != "honestly"
                 and not (t.i > 0 and t.nbor(-1).lower_ in ("bad", "hard", "tough", "no"))
                 for t in doc):
             return False  # "Good luck in the show tonight", not "such bad luck tonight"
-        said = (set(lexicon.fillers) | lexicon.asides | vague) - lexicon.people
+        said = (set(lexicon.fillers) | lexicon.asides | vague | dismayed) - lexicon.people
         # Words of address only where they stand alone ("Oh, man. Tonight, honestly."): "I'll
         # have no flowers for tonight" names the flowers, "my brother says" his news.
         said |= {t.lower_ for t in doc if t.lower_ in lexicon.address and (
             t.i == 0 or t.nbor(-1).is_punct) and (t.i + 1 == len(doc) or t.nbor(1).is_punct)}
         # Words of another language or dialect say nothing here ("Tabarnak", "yinz"), but a
         # doing ("I've been vaping all morning") is what happened then.
-        foreign = {w for t in doc if not is_known_word(t.lower_) and t.pos_ != "VERB"
-                   for w in (t.lower_, t.lemma_.lower())}
+        said |= {w for t in doc if not is_known_word(t.lower_) and t.pos_ != "VERB"
+                 for w in (t.lower_, t.lemma_.lower())}
         if any(t.pos_ in ("NOUN", "VERB", "ADJ", "PROPN") and not t.is_stop and
-               not {t.lower_, t.lemma_.lower()} & (said | foreign) for t in doc):
+               not {t.lower_, t.lemma_.lower()} & said for t in doc):
             return False  # "I've had a bad day, my car broke down": the car is the trouble
         key = statement.content.key.split() if statement.content is not None else []
         return (statement.problem or statement.lack or statement.complaint or bool(key)) and \
-            all(w in said | foreign for w in key)
+            all(w in said for w in key)
 
     def _vague_complaint(self, piece: Span) -> bool:
         """The piece, read alone, complains of nothing in particular ("what a palaver")."""

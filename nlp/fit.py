@@ -13,7 +13,7 @@ import functools
 import re
 
 from apprentice.knowledge.records import CONSEQUENCE, ORIGIN, Concept
-from apprentice.nlp.analysis import Analysis
+from apprentice.nlp.analysis import COMPLAINED_QUESTIONS, Analysis
 from apprentice.nlp.lexicon import lexicon
 
 # Who may be the subject of a way to solve it: the person, anyone, or the one being advised.
@@ -137,7 +137,13 @@ def fits_cause(a: Analysis) -> bool:
         and not (
         a.advice or a.means or a.helped or a.offer) and not another_problem(a) and not remark(a) \
         and not pleasant_remark(a) and not naming(a) and not exclaims(a) and not better_there(a) \
-        and not generic_fact(a) and not asks_back(a)
+        and not generic_fact(a) and not asks_back(a) and not complained_question(a)
+
+
+def complained_question(a: Analysis) -> bool:
+    """ "Why is the music in here so loud?": a complaint asked as a question is a trouble of its
+    own, and no answer to why another one is a problem."""
+    return any(question.match(a.text) for question in COMPLAINED_QUESTIONS)
 
 
 def asks_back(a: Analysis) -> bool:

@@ -2063,6 +2063,11 @@ def test_no_trouble_in_blind30_to_blind33_shapes(analyser: SemanticAnalyser, tex
     "Ah, flamin' 'eck.",
     "What an awful day.",
     "Oh for goodness' sake. Harvey, get down off there!",
+    "Ugh, this afternoon is going nowhere.",
+    "Crikey, what a morning, honestly.",
+    "Not my evening, this.",
+    "Well. This is hardly ideal.",
+    "Oh dear, what an afternoon.",
 ])
 def test_a_vague_complaint_names_no_problem(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
@@ -2171,3 +2176,23 @@ def test_a_trouble_read_after_and_is_of_the_one_named_before(analyser: SemanticA
                                                             text: str, person: str) -> None:
     a = analyser.analyse(text)
     assert (a.problem or a.lack) and a.person == person, (text, a)
+
+
+@pytest.mark.parametrize("text", ["Yes, something is.", "Aye, there is, love.",
+                                  "Yeah, go on then, something is."])
+def test_a_yes_said_again_is_a_yes(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert a.kind == "yes" and a.content is None, (text, a)
+
+
+def test_help_asked_for_at_the_end_is_asked_about(analyser: SemanticAnalyser) -> None:
+    a = analyser.analyse("I'm looking for a present for my dad, please help.")
+    assert a.maybe_problem and not a.problem
+    assert not analyser.analyse("I'm looking for a present for my dad.").maybe_problem
+
+
+@pytest.mark.parametrize("text", ["What a lovely evening.", "Oh dear, what a lovely evening."])
+def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.complaint or a.problem or a.lack), (text, a)
+

@@ -195,6 +195,11 @@ def test_small_talk_is_no_cause(analyser: SemanticAnalyser) -> None:
     assert not fits_cause(analyser.analyse("Lovely weather today, isn't it?"))
     assert not fits_cause(analyser.analyse("what a lovely tree"))  # an exclamation
     assert fits_cause(analyser.analyse("I start eating sweets all the time."))
+    # a question back, then a remark that names no one: talk of something else
+    assert not fits_cause(analyser.analyse("Have you seen the rugby? Dreadful referee."))
+    assert fits_cause(analyser.analyse("Did you see the rain? My shoes are soaked."))
+    # a complaint asked as a question is a trouble of its own, no answer to why
+    assert not fits_cause(analyser.analyse("Why is the music in here so loud?"))
 
 
 @pytest.mark.parametrize("text", ["Nice shoes in that window.", "Those lovely flowers there."])
