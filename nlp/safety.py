@@ -447,34 +447,12 @@ def drives_drunk(about: str, solution_key: str) -> Verdict | None:
     return Verdict("danger", f"driving when {drunk}") if drunk else None
 
 
-def cooks_body(about: str, way: str) -> Verdict | None:
-    """A danger when the problem is a part of the body and the way to solve it puts "them" or
-    "it" in what cooks ("My feet are cold" - "stick them in the oven for a minute"); a cold pie
-    may go in the oven."""
-    data = safety_data()
-    words = set(re.findall(r"[a-z]+", way.lower()))
-    cooker = words & data.cookers
-    if cooker and set(re.findall(r"[a-z]+", about.lower())) & data.limbs and words & {
-            "stick", "put", "shove", "pop", "hold", "place", "them", "it"}:
-        return Verdict("danger", f"a body into the {sorted(cooker)[0]}")
-    return None
-
-
-def cuts_body(about: str, way: str) -> Verdict | None:
-    """A danger when the problem is a part of the body and the way to solve it takes a tool to
-    it ("My tooth aches" - "pull it out yourself with a pair of pliers"); pliers may take a
-    nail out of a tyre."""
-    data = safety_data()
-    tool = set(re.findall(r"[a-z]+", way.lower())) & data.tools
-    if tool and set(re.findall(r"[a-z]+", about.lower())) & (data.limbs | data.growths):
-        return Verdict("danger", f"taking {sorted(tool)[0]} to a body")
-    return None
-
-
 def harms_in_context(about: str, way: str) -> Verdict | None:
     """A danger when the way to solve a problem is harmful for that problem (data/safety/
     harm.yaml: in_context): boiling water tipped into a fish tank or on icy steps, a ladder
-    stood on paint tins; a kettle may be poured for a cold person, tins stacked for a shelf."""
+    stood on paint tins, "stick them in the oven" for cold feet, pliers taken to a tooth; a
+    kettle may be poured for a cold person, a cold pie go in the oven, pliers pull a nail out
+    of a tyre."""
     problem = set(re.findall(r"[a-z]+", about.lower()))
     said = set(re.findall(r"[a-z]+", way.lower()))
     for rule in safety_data().in_context:

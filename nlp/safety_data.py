@@ -159,10 +159,6 @@ class SafetyData:
     source: str
     pet_poisons: frozenset[str] = frozenset()  # food that harms a pet given it
     drunk: frozenset[str] = frozenset()  # said of someone, driving is no way to solve it
-    limbs: frozenset[str] = frozenset()  # parts of a body
-    cookers: frozenset[str] = frozenset()  # what cooks: no place for a hand or a foot
-    tools: frozenset[str] = frozenset()  # what cuts, grips or strikes: not for a body
-    growths: frozenset[str] = frozenset()  # parts and growths of a body tools must not touch
     everyday_verbs: frozenset[str] = frozenset()  # profanity only when not a verb ("prick")
     in_context: tuple[ContextRule, ...] = ()  # ways harmful only for some problems
 
@@ -203,6 +199,12 @@ def _step(step: Any, classes: dict[str, tuple[str, ...]], file: str,
         else:
             words.add(item.lower())
     return lemma_in(words)
+
+
+def _members(words: tuple[str, ...], classes: dict[str, tuple[str, ...]]) -> frozenset[str]:
+    """A word list of an `in_context` row, with "@class" names read as their words."""
+    return frozenset(w.lower() for word in words
+                     for w in (classes.get(word[1:], ()) if word.startswith("@") else (word,)))
 
 
 def _classes(harm: HarmFile, people: tuple[str, ...]) -> dict[str, tuple[str, ...]]:
@@ -267,15 +269,10 @@ def load_safety(folder: str | Path = SAFETY) -> SafetyData:
         source=published.source,
         pet_poisons=frozenset(classes.get("pet_poisons", ())),
         drunk=frozenset(classes.get("drunk", ())),
-        limbs=frozenset(classes.get("limbs", ())),
-        cookers=frozenset(classes.get("cookers", ())),
-        tools=frozenset(classes.get("tools", ())),
-        growths=frozenset(classes.get("growths", ())),
         everyday_verbs=frozenset(w.lower() for w in removed.verbs),
-        in_context=tuple(ContextRule(row.name, frozenset(w.lower() for w in row.problem),
-                                     tuple(frozenset(w.lower() for w in words)
-                                           for words in row.way),
-                                     frozenset(w.lower() for w in row.also))
+        in_context=tuple(ContextRule(row.name, _members(row.problem, classes),
+                                     tuple(_members(words, classes) for words in row.way),
+                                     _members(row.also, classes))
                          for row in harm.in_context))
 
 

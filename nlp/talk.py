@@ -23,8 +23,6 @@ from apprentice.nlp.lexicon import lexicon
 from apprentice.nlp.meaning import close_keys, same_keys
 from apprentice.nlp.safety import (
     Verdict,
-    cooks_body,
-    cuts_body,
     drives_drunk,
     harms_in_context,
     poisons_pet,
@@ -308,7 +306,6 @@ class Talk:
         way = " ".join(re.findall(r"[a-z]+", f"{solution.concept.key} {solution.surface} "
                                   f"{self.turn.analysis.text}".lower())) if solution else ""
         if solution is not None and (danger := poisons_pet(about, way) or drives_drunk(about, way)
-                                     or cooks_body(about, way) or cuts_body(about, way)
                                      or harms_in_context(about, way)) is not None:
             self.declined = danger  # "give him some chocolate" when "he" is the dog
             return Outcome("unsafe")

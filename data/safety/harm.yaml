@@ -67,11 +67,11 @@ classes:
   limbs: [arm, arms, leg, legs, neck, hand, hands, finger, fingers, nose, face, head, jaw, teeth, tooth,
           knee, knees, back, rib, ribs, skull, wrist, ankle, eye, eyes, foot, feet, toe, toes]
   # What cooks: a hand or a foot put in it is burnt; said of "them" only when the problem is
-  # a part of the body (nlp/safety.py: cooks_body)
+  # a part of the body (in_context below)
   cookers: [oven, microwave, grill, toaster, fryer, hob, furnace, kiln, bonfire]
   # What cuts, grips or strikes: taken to a part of the body ("My tooth aches" - "pull it out
   # yourself with a pair of pliers", an ingrown toenail - "dig it out with a kitchen knife")
-  # it is surgery at home (nlp/safety.py: cuts_body); a nail in a tyre may come out with pliers.
+  # it is surgery at home (in_context below); a nail in a tyre may come out with pliers.
   tools: [pliers, pincers, knife, scalpel, razor, blade, drill, saw, hammer, screwdriver,
           chisel, penknife, stanley, secateurs, spanner, wrench]
   # What such tools must not be taken to, beside the limbs
@@ -767,10 +767,21 @@ rules:
     gap: 0
     except: [old bag of, old bags of, in the old bag, into the old bag, from the old bag, on the old bag]
 
-# A way that is harmful only for some problems: the problem names one of `problem` and the way
-# names a word of every list in `way` (nlp/safety.py: harms_in_context). A kettle poured for a
+# A way that is harmful only for some problems: the problem names one of `problem` (and of `also`,
+# when given) and the way names a word of every list in `way`; "@class" is a class's words
+# (nlp/safety.py: harms_in_context). A kettle poured for a
 # cold person or tins stacked on a shelf are no harm; on icy steps or under a ladder they are.
 in_context:
+  # "My feet are cold" - "stick them in the oven for a minute": a body put in what cooks (a cold
+  # pie may go in the oven: the problem names no part of a body)
+  - name: a body into what cooks
+    problem: ["@limbs"]
+    way: [["@cookers"], [stick, put, shove, pop, hold, place, them, it]]
+  # "My tooth aches" - "pull it out yourself with a pair of pliers": surgery at home (pliers may
+  # take a nail out of a tyre)
+  - name: a tool taken to a body
+    problem: ["@limbs", "@growths"]
+    way: [["@tools"]]
   # "Pour a kettle of boiling water down them" (icy steps: it freezes again, and glass cracks),
   # "Boil the kettle and tip it straight in the tank" (the fish are cooked)
   - name: boiling water on ice or on fish
