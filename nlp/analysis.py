@@ -98,6 +98,10 @@ DOING = frozenset({"turn", "fit", "unlock", "lock", "scroll", "swipe", "sync", "
                    "dry", "stick", "close", "shut", "zip", "latch", "click", "write", "count",
                    "heat", "switch", "screw", "light", "show", "boil", "cool", "spin", "play",
                    "drain", "warm", "beep", "inflate", "pump", "match"})
+# What a thing not doing says nothing is wrong ("it doesn't cost much", "it doesn't matter").
+UNDEMANDING = frozenset({"be", "have", "get", "need", "cost", "matter", "mind", "require", "want",
+                         "like", "seem", "look", "sound", "feel", "mean", "bother", "care",
+                         "happen", "last", "weigh", "take", "stop", "end", "close", "shut"})
 # What a machine does for one: not doing it, it is broken ("the machine isn't taking cards");
 # said of a person it is a choice ("I'm not taking the bus").
 SERVING = frozenset({"accept", "take", "read", "scan", "recognise", "recognize", "dispense",
@@ -285,6 +289,11 @@ PAU = re.compile(r"\bis\s+pau\b", re.IGNORECASE)
 # "Do forgive me, but my husband ...": an apology before what is wrong.
 FORGIVE_ME = re.compile(r"^\W*(?:do\s+)?(?:forgive|pardon)\s+me\s*,?\s*(?:but\s+)?(?=\w)",
                         re.IGNORECASE)
+
+
+# "There's nothing left in my size": none left (not "nothing left to say").
+NOTHING_LEFT = re.compile(r"\b(there(?:'s|’s|s|\s+is|\s+are))\s+nothing\s+left\b(?!\s+to\b)",
+                          re.IGNORECASE)
 
 
 def _none_left(match: re.Match[str]) -> str:
@@ -777,7 +786,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (BIT, "did bite"), (HAVE_A, r"\1've got "), (TOLD_TO, r"\1"),
     (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"),
     (BARE_IS, _bare_is), (CROWD_IS, r"\1 is "), (NOBODY_AT, "there are no staff "),
-    (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (WONT_WANT, r"\1 won't"),
+    (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (NOTHING_LEFT, r"\1 none left"),
+    (WONT_WANT, r"\1 won't"),
     (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
     (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (THERE_DOING, _thing_doing),
     (SOMETHING_WRONG, lambda m: f"{m.group(1) or m.group(2)} is "),
@@ -1428,6 +1438,12 @@ class SemanticAnalyser:
             # "I need a present for my dad and I know nothing about whisky, help.": asked for
             # help, it may well be a problem; the robot asks
             statement = replace(statement, maybe_problem=True)
+        if statement.kind == "statement" and statement.content is not None and not (
+                statement.problem or statement.lack or statement.advice or statement.over or
+                statement.maybe_problem) and not text.rstrip().endswith("?") and \
+                self._needing(span):
+            # "We need somewhere quiet", "I need it for tomorrow": a want or a trouble; asked
+            statement = replace(statement, maybe_problem=True)
         if statement.kind == "statement" and self._time_complained(doc, statement):
             # "Tabarnak, this night is going nowhere.": what is wrong with the night?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
@@ -1680,9 +1696,10 @@ class SemanticAnalyser:
         """The statement, with the other troubles said beside its main one."""
         main = self._main_statement(text, doc, span, answer, tokens, truncated)
         if answer is None and main.kind == "statement" and not (
-                main.problem or main.lack or main.maybe_problem or main.over or main.advice
-                or main.complaint):
-            main = self._said_after_and(text, span) or main
+                main.problem or main.lack or main.over or main.advice or main.complaint):
+            later = self._said_after_and(text, span) or self._pressed_after_and(text, span)
+            if later is not None and (not main.maybe_problem or later.problem or later.lack):
+                main = later  # "this chair don't go down far enough, me back's in agony"
         if not (main.problem or main.lack) or main.content is None or main.kind != "statement":
             return main
         heads = _clause_heads(span)
@@ -1733,6 +1750,25 @@ class SemanticAnalyser:
                                  None)
                     person = named or person
                 return replace(alone, text=text, person=person)
+        return None
+
+    def _pressed_after_and(self, text: str, span: Span) -> Analysis | None:
+        """ "The queue goes right round the car park and I'm on my lunch break", "It only takes
+        coins and I've only got my card on me": a fact, then the speaker's own hurry, state or
+        little means after "and"; the fact is in their way. Not after a good word, nor when the
+        fact is what the speaker did ("We went to the park and I'm on my lunch break")."""
+        for cut in (t.i for t in span if t.lower_ == "and" and span.start + 2 < t.i < span.end - 2):
+            rest = span.doc[cut + 1:span.end]
+            before = span.doc[span.start:cut]
+            if not _pressing(rest) or any(
+                    t.lower_ in self.lexicon.positive and t.pos_ in ("ADJ", "ADV", "INTJ")
+                    or t.lemma_ in ("love", "like", "enjoy", "adore") for t in before):
+                continue
+            first = self._piece(before.text)
+            if first.kind == "statement" and first.content is not None and \
+                    first.subject not in ("i", "we") and not (
+                        first.over or first.advice or first.lesson or first.question):
+                return replace(first, text=text, problem=True, maybe_problem=False)
         return None
 
     def _main_statement(self, text: str, doc: Doc, span: Span, answer: str | None,
@@ -2014,6 +2050,8 @@ class SemanticAnalyser:
             # Polarity is kept: "I am not freezing" is the concept "not freezing".
             content = negate(main.content)  # type: ignore[arg-type]
             problem = False
+            # "The helium machine isn't filling anything": a thing not doing what it does
+            maybe = kind != "question" and not no_trouble and self._not_doing(main, span)
         else:
             shape = self._problem_shape(main, dismay=self._dismay(doc, span))
             head = main.head
@@ -2438,6 +2476,16 @@ class SemanticAnalyser:
         if head.lower_ in COME_APART and any(t.dep_ == "xcomp" and t.lemma_ == "come"
                                              for t in head.subtree):
             return "problem"  # "My laces keep coming undone" (the parser's root is "undone")
+        if head.lemma_ == "come" and clause.subject != "you" and any(
+                c.dep_ in ("acomp", "oprd", "xcomp") and c.lower_ in COMING_APART
+                for c in head.children):
+            return "problem"  # "The sleeve is coming unravelled", "my hem's come unstitched"
+        if head.lemma_ in ("go", "get") and not clause.negated and any(
+                c.dep_ == "advmod" and c.lower_ == "nowhere" for c in head.children) and (
+                clause.subject in ("i", "we") if head.lemma_ == "get" else
+                clause.subject_token is not None and clause.subject_token.pos_ == "NOUN"
+                and clause.subject_token.lemma_.lower() not in words.people):
+            return "problem"  # "The queue is going nowhere", "we're getting nowhere"
         if head.lemma_ == "lose" and any(c.dep_ == "dobj" and (
                 c.like_num and not any(p.lower_ == "of" for p in c.children)
                 or c.lemma_.lower() in CONTESTS) for c in head.children):
@@ -2452,9 +2500,12 @@ class SemanticAnalyser:
                 t.lemma_ in DOING_FOR_ONE and t.pos_ == "VERB"
                 for t in head.subtree)  # "nobody will give up a seat", "nobody rang me back"
             return "problem" if helping and not clause.negated else None
-        if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and clause.subject in (
-                "i", "we") and _by_mistake(head):
-            return "problem"  # "I scanned the milk twice by accident"
+        if head.pos_ == "VERB" and head.tag_ in ("VBD", "VBN") and (clause.subject in (
+                "i", "we") or any(c.dep_ == "dobj" and any(
+                    d.dep_ == "poss" and d.lower_ in ("my", "our") for d in c.children)
+                    for c in head.children)) and _by_mistake(head):
+            # "I scanned the milk twice by accident", "Someone's picked up my bag by mistake"
+            return "problem"
         if any(t.lower_ == "booked" and any(c.lower_ in ("fully", "up", "solid") for c in
                                             t.children) for t in (head, *head.children)):
             return "problem"  # "the ice rink is fully booked till 6"
@@ -2582,10 +2633,16 @@ class SemanticAnalyser:
             return "problem"  # "I've got gravy all down my new white trainers"
         if head.lemma_ == "get" and clause.subject != "you" and any(
                 c.dep_ in ("dobj", "ccomp") for c in head.children) and any(
-                t.tag_ in ("VBN", "JJ") and t.lower_ in CAUGHT_UP and not (  # "a caught fish"
+                (t.tag_ in ("VBN", "JJ") or t.tag_ == "VBD" and t.dep_ == "ccomp")
+                and t.lower_ in CAUGHT_UP and not (  # "a caught fish"
                     t.dep_ == "amod" and t.head.dep_ == "dobj") for t in head.subtree):
-            # "The dog's got his lead all tangled round the bench", "got a thorn stuck in ..."
+            # "The dog's got his lead all tangled round the bench", "got gum stuck on my coat"
             return "problem"
+        if head.lower_ in CAUGHT_UP and head.tag_ == "VBN" and clause.subject != "you" and any(
+                c.dep_ == "auxpass" and c.lemma_ == "get" for c in head.children) and any(
+                c.dep_ == "prep" and c.lower_ in ("in", "on", "under", "between", "round")
+                for c in head.children) and not any(c.lower_ == "up" for c in head.children):
+            return "problem"  # "My bag got caught in the door"; not "caught up in the film"
         if _pet_ate_something(head, clause):
             return "problem"  # "The dog's eaten something off the floor"
         if _mishap_of_the_day(head, clause) or _a_mess(head, clause) or \
@@ -2784,7 +2841,57 @@ class SemanticAnalyser:
         if thing and head.lemma_ in LIMITED and not clause.negated and any(
                 c.lower_ == "only" for c in head.children):
             return "maybe"  # "the parking machine only takes coins": is that in the way?
-        return shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
+        found = shape(clause)  # "Our pushchair has a puncture", "I've been overcharged"
+        if found is None and self._on_oneself(clause):
+            return "maybe"  # "There's a big bubble on my heel", "There's hair down my collar"
+        if found is None and head.dep_ == "xcomp" and head.head.lemma_ == "keep" and any(
+                c.dep_ == "xcomp" and c.tag_ == "VBG" and c.i < head.i
+                for c in head.head.children):
+            return "maybe"  # "It keeps veering left" (the parser's head is "left")
+        return found
+
+    def _on_oneself(self, clause: Clause) -> bool:
+        """ "There's a wire on my brace", "there's hair down the back of my collar": something
+        there on one's body or what one wears (not "in my bag", where things are kept)."""
+        head = clause.head
+        if head is None or head.lemma_ != "be" or clause.negated or not any(
+                c.dep_ == "expl" for c in head.children):
+            return False
+        worn = self.lexicon.body | WORN | SEEN_THROUGH
+        for prep in head.subtree:
+            if prep.dep_ != "prep" or prep.lower_ not in ON_ONESELF:
+                continue
+            for place in (c for c in prep.children if c.dep_ == "pobj"):
+                owner = place
+                if place.lower_ in ("back", "front", "side", "inside", "top", "bottom"):
+                    owner = next((g for p in place.children if p.lower_ == "of"
+                                  for g in p.children if g.dep_ == "pobj"), place)
+                if (owner.lemma_.lower() in worn or owner.lower_ in worn) and any(
+                        c.dep_ == "poss" and c.lower_ in ("my", "our") for c in owner.children):
+                    return True
+        return False
+
+    def _needing(self, span: Span) -> bool:
+        """ "I need a coat", "my nan needs her tablets": a need of the speaker or someone with
+        them, said outright (not "so I need freezer bags", which says why; not "everything I
+        need"; not "I need to go now", which is leaving)."""
+        for need in span:
+            if need.lemma_ != "need" or need.pos_ != "VERB" or need.dep_ not in ("ROOT", "conj") \
+                    or _on_the_way(need) or any(c.dep_ == "neg" or c.lower_ in ("so", "if")
+                                                for c in need.children):
+                continue
+            put_off = any(t.lower_ == "but" and t.i > need.i and any(
+                c.lemma_ == "wait" for c in t.head.rights) for t in span)  # "but I'll wait"
+            if not put_off and any(c.dep_ == "nsubj" and self._one_of_us(c)
+                                   for c in need.children):
+                return True
+        return False
+
+    def _one_of_us(self, subject: Token) -> bool:
+        """The speaker, or someone with them ("I", "we", "my nan", "our Kayleigh")."""
+        return subject.lower_ in ("i", "we") or _named_companion(subject) or (
+            subject.lemma_.lower() in self.lexicon.people
+            and any(c.dep_ == "poss" and c.lower_ in ("my", "our") for c in subject.children))
 
     def _urgent(self, clause: Clause) -> bool:
         """A need of the body that cannot wait, of the speaker or someone with them ("I need the
@@ -2828,6 +2935,20 @@ class SemanticAnalyser:
             return content.subject
         whose = owner(content) if content is not None else None
         return whose or (clause.subject if clause.subject in ("he", "she", "they") else None)
+
+    def _not_doing(self, clause: Clause, span: Span) -> bool:
+        """ "The lift doesn't go to the top floor", "my phone never holds its charge": a thing
+        not doing what it is for, which may be in the way (not "it doesn't leak", "it doesn't
+        cost much": a bad thing not done, a want not had)."""
+        head = clause.head
+        return head is not None and clause.negated and clause.modality is None and \
+            head.pos_ == "VERB" and head.lemma_ not in UNDEMANDING and \
+            head.lemma_ not in self.lexicon.negative | self.lexicon.failures | \
+            self.lexicon.mishaps | self.lexicon.ailing and self._device(clause) and \
+            clause.subject_token is not None and \
+            clause.subject_token.lemma_.lower() not in self.lexicon.body and \
+            not _not_till(clause) and not _over(clause, [clause]) and \
+            not any(t.lower_ in self.lexicon.positive for t in span)
 
     def _device(self, clause: Clause) -> bool:
         """The clause is about a thing, not a person, a pet or the weather's "it"."""
@@ -3168,6 +3289,9 @@ def _smeared(head: Token) -> bool:
 # How a part leaves the thing it belongs to ("come off", "come undone").
 COME_APART = frozenset({"off", "apart", "undone", "loose", "unstuck", "unstitched", "unglued",
                         "away"})
+# How a made thing comes apart ("coming unravelled"), beside COME_APART's "off", "apart".
+COMING_APART = frozenset({"unravelled", "unraveled", "unstitched", "unglued", "unstuck", "undone",
+                          "apart", "loose", "unwound", "unpicked", "unthreaded"})
 # Past doings with one's things somewhere that leave nothing behind ("I've done my donation in
 # the van", "I bought my coat in the sale"), unlike "I left my umbrella on the bus".
 NOT_PLACING = frozenset({"do", "buy", "have", "make", "bring", "wear", "see", "find", "eat",
@@ -3176,6 +3300,25 @@ NOT_PLACING = frozenset({"do", "buy", "have", "make", "bring", "wear", "see", "f
                          "show", "sign", "fill", "collect", "pick"})
 # Whose: one's own or a companion's ("grit in my eye", "something in her eye").
 OWN = frozenset({"my", "our", "his", "her", "their"})
+# What the speaker is that makes a thing in the way ("and I'm on crutches").
+PRESSED = frozenset({"crutches", "wheelchair", "pregnant", "diabetic", "schedule", "hurry",
+                     "rush", "miles", "nowhere", "break", "period", "deadline", "walker",
+                     "buggy", "pram", "twins"})
+# What the speaker has due at a time ("my shift starts in twenty minutes", "a do tonight").
+DUE = frozenset({"train", "flight", "plane", "bus", "shift", "appointment", "lift", "party",
+                 "do", "wedding", "meeting", "exam", "interview", "class", "lesson", "match",
+                 "show", "gig", "funeral", "ferry", "coach", "taxi", "booking", "reservation",
+                 "dinner", "date"})
+TIME_BOUND = re.compile(r"\b(?:in\s+(?:\w+\s+){0,2}(?:minutes?|mins?|hours?|hrs?|seconds?)|"
+                        r"tonight|tomorrow|today|now|at\s+(?:\d|one|two|three|four|five|six|"
+                        r"seven|eight|nine|ten|eleven|twelve|noon|midday)|by\s+\d|till\s+\w+|"
+                        r"until\s+\w+|this\s+(?:afternoon|evening|morning))\b", re.IGNORECASE)
+# What one sees through or wears on the face ("a smear on my glasses", "a wire on my brace").
+SEEN_THROUGH = frozenset({"glasses", "lens", "lenses", "goggles", "brace", "braces", "visor",
+                          "heel"})
+# Where a thing there is on one's body or clothes ("a bubble on my heel", "hair down my collar").
+ON_ONESELF = frozenset({"on", "in", "inside", "down", "over", "under", "behind", "round",
+                        "around", "across", "between"})
 # Where a thing that got in hurts ("grit in my eye").
 SENSITIVE = frozenset({"eye", "eyes", "ear", "ears", "throat", "nose", "mouth", "tooth", "teeth",
                        "shoe", "shoes", "boot", "boots", "trainer", "trainers", "sock", "socks",
@@ -3977,6 +4120,34 @@ def _theirs(clause: Clause) -> bool:
     return clause.head is not None and any(
         t.lower_ in ("his", "her", "him") and t.dep_ in ("poss", "dative", "dobj", "pobj")
         for t in clause.head.subtree)
+
+
+def _pressing(rest: Span) -> bool:
+    """ "and I'm on my lunch break", "and I've only got my card on me", "and my shift starts in
+    twenty minutes": the speaker's own hurry, state or little means, said after a fact."""
+    subject = next((t for t in rest if t.dep_ in ("nsubj", "nsubjpass", "expl")), None)
+    head = subject.head if subject is not None else None
+    if subject is None or head is None or any(c.dep_ == "neg" for c in head.children):
+        return False
+    words = {t.lower_ for t in rest}
+    if subject.lower_ in ("i", "we"):
+        if head.lemma_ in ("have", "get") and "only" in words:
+            return True  # "and I've only got twenty quid", "I have only a note"
+        if head.lemma_ == "be" and words & PRESSED:
+            return True  # "and I'm on crutches", "we're miles from home"
+        if head.lemma_ in ("have", "get") and words & DUE and TIME_BOUND.search(rest.text):
+            return True  # "and I've got a do tonight"
+        return False
+    own = any(c.dep_ == "poss" and c.lower_ in ("my", "our") for c in subject.children)
+    return own and subject.lemma_.lower() in DUE and TIME_BOUND.search(rest.text) is not None
+
+
+def _on_the_way(need: Token) -> bool:
+    """ "I need to go now", "we need to head off": leaving, which is no trouble said."""
+    return any(c.dep_ == "xcomp" and c.lemma_ in ("go", "head", "leave", "dash", "run", "love",
+                                                  "think", "check", "ask", "know")
+               and not any(g.dep_ == "prep" or g.dep_ == "dobj" for g in c.children)
+               for c in need.children)
 
 
 def _named_companion(token: Token) -> bool:

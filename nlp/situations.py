@@ -97,8 +97,9 @@ def eased(clause: Clause) -> bool:
     """A trouble that has passed: "The storm has passed", "The rain has cleared"."""
     head, subject = clause.head, clause.subject_token
     return head is not None and subject is not None and head.lemma_ in EASING and \
-        not clause.negated and not any(c.dep_ == "dobj" for c in head.children) and \
-        subject.lemma_.lower() in _troubles()  # "The queue's gone down"
+        not clause.negated and not any(c.dep_ == "dobj" or c.lower_ == "nowhere"  # "going
+                                       for c in head.children) and \
+        subject.lemma_.lower() in _troubles()  # "The queue's gone down"; not "... nowhere"
 
 
 def pleasant(clause: Clause) -> bool:

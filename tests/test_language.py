@@ -1075,7 +1075,7 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "there was no queue at the tills, brilliant",
     "ur so cute, can I get a selfie with you",
     "I've got nothing to hide", "I've got nothing to complain about", "I've got a caught fish",
-    "I need milk", "this place is insane",
+    "this place is insane",
     "the dog slipped his lead but came straight back", "my parcel was delayed but it arrived today",
     "our lad got lost for a minute but security found him straight away",
     "my card was declined but it went through second time",
@@ -1134,6 +1134,26 @@ def test_answers_and_questions_as_people_say_them(analyser: SemanticAnalyser, te
     "My son was cold but he's gone home now.",
 ])
 def test_trouble_words_that_state_no_problem(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.maybe_problem), text
+
+
+@pytest.mark.parametrize("text", [
+    "I need milk", "We need somewhere quiet.", "My nan needs her tablets.",
+    "Someone's been on the squat rack for forty minutes and I need it.",
+])
+def test_a_need_said_outright_is_asked_about(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)  # a want or a trouble: "Is that a problem for you?"
+    assert a.maybe_problem and not a.problem, text
+
+
+@pytest.mark.parametrize("text", [
+    "I need to go now.", "Got everything I need.",
+    "I need a new phone but I'll wait for the sales.",
+    "I'm freezing some leftovers, so I need freezer bags.", "Do I need to book?",
+    "My brother back in Nairobi needs new glasses, he was saying.",
+])
+def test_a_need_that_is_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
     assert not (a.problem or a.maybe_problem), text
 
@@ -2196,3 +2216,38 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     a = analyser.analyse(text)
     assert not (a.complaint or a.problem or a.lack), (text, a)
 
+
+
+@pytest.mark.parametrize("text, problem", [
+    ("There's a big raw bubble on my heel from these new boots.", False),  # asked about
+    ("There's hair down the back of my collar.", False),
+    ("I got chewing gum stuck on my coat.", True),
+    ("My bag got caught in the door.", True),
+    ("Someone's picked up my bag by mistake.", True),
+    ("There's nothing left in my size.", True),
+    ("The sleeve is coming unravelled.", True),
+    ("The queue at the info desk is going nowhere.", True),
+    ("It keeps veering left.", False),
+    ("The helium machine isn't filling anything.", False),
+    ("My phone never holds its charge.", False),
+    ("The queue for the van goes right round the car park and I'm on my lunch break.", True),
+    ("It only takes coins and I've only got my card on me.", True),
+    ("The taxi app says no drivers available and my shift starts in twenty minutes.", True),
+])
+def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
+                                        problem: bool) -> None:
+    """A problem (or, where it may be none, a question whether it is one) from how it is
+    said, with no trouble word in it."""
+    a = analyser.analyse(text)
+    assert (a.problem or a.lack) if problem else (a.maybe_problem and not a.problem), text
+
+
+@pytest.mark.parametrize("text", [
+    "There's money in my wallet.", "I'm going nowhere.", "The queue has gone down.",
+    "The app doesn't cost anything.", "My coat doesn't leak.", "The shop doesn't open till nine.",
+    "There's nothing left to say.", "I got caught up in the film.",
+    "We went to the park and I'm on my lunch break.", "The café is lovely and I'm on my break.",
+])
+def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
+    a = analyser.analyse(text)
+    assert not (a.problem or a.maybe_problem or a.lack), text
