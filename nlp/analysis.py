@@ -1444,6 +1444,12 @@ class SemanticAnalyser:
                 self._needing(span):
             # "We need somewhere quiet", "I need it for tomorrow": a want or a trouble; asked
             statement = replace(statement, maybe_problem=True)
+        if statement.kind == "statement" and statement.content is not None and not (
+                statement.problem or statement.lack or statement.advice or statement.over or
+                statement.maybe_problem or statement.negated) and \
+                not text.rstrip().endswith("?") and self._failing_somewhere(doc):
+            # "The tablet for ordering keeps freezing": a failure the parse hung elsewhere
+            statement = replace(statement, maybe_problem=True)
         if statement.kind == "statement" and self._time_complained(doc, statement):
             # "Tabarnak, this night is going nowhere.": what is wrong with the night?
             return Analysis(text=text, kind="statement", complaint=True, tokens=tokens,
@@ -2871,6 +2877,23 @@ class SemanticAnalyser:
                     return True
         return False
 
+    def _failing_somewhere(self, doc: Doc) -> bool:
+        """A verb of a thing failing anywhere in the utterance ("it squeaks like anything",
+        "it's starting to rip"), when nothing else was read as a trouble: not a figure of speech
+        ("dying to", "cracking", "buzzing"), not under "if" or "nothing", not beside a good
+        word, not in a clause that says which thing ("the show where the cake collapsed")."""
+        words = self.lexicon
+        if any(t.lower_ in NOT_NOW or t.lower_ in words.positive or t.lower_ in words.good_states
+               for t in doc):
+            return False
+        failing = (words.failures | words.mishaps) - FIGURATIVE_FAILURES
+        return any(
+            t.pos_ == "VERB" and t.lemma_ in failing and t.lower_ not in ("buzzing", "torn")
+            and t.dep_ not in ("relcl", "acl", "amod") and not any(
+                c.dep_ == "neg" or (c.dep_ == "dobj" and t.lemma_ == "freeze")
+                for c in t.children) and _a_thing_at_hand(t)
+            for t in doc)
+
     def _needing(self, span: Span) -> bool:
         """ "I need a coat", "my nan needs her tablets": a need of the speaker or someone with
         them, said outright (not "so I need freezer bags", which says why; not "everything I
@@ -3300,6 +3323,13 @@ NOT_PLACING = frozenset({"do", "buy", "have", "make", "bring", "wear", "see", "f
                          "show", "sign", "fill", "collect", "pick"})
 # Whose: one's own or a companion's ("grit in my eye", "something in her eye").
 OWN = frozenset({"my", "our", "his", "her", "their"})
+# Failure verbs as often said of good things or in jest ("dying to see it", "a cracking day",
+# "smashed it", "break a leg", "popped in", "the rain stopped").
+FIGURATIVE_FAILURES = frozenset({"die", "stop", "break", "drop", "pop", "smash", "crack", "forget",
+                                 "miss", "fall", "burn", "stick", "smoke", "ice", "sprain",
+                                 "kill", "flood", "collapse"})
+# What makes a trouble not one of now ("if it dies", "nothing broke", "when it rains").
+NOT_NOW = frozenset({"nothing", "nobody", "if", "when", "whenever", "year", "ago"})
 # What the speaker is that makes a thing in the way ("and I'm on crutches").
 PRESSED = frozenset({"crutches", "wheelchair", "pregnant", "diabetic", "schedule", "hurry",
                      "rush", "miles", "nowhere", "break", "period", "deadline", "walker",
@@ -4120,6 +4150,18 @@ def _theirs(clause: Clause) -> bool:
     return clause.head is not None and any(
         t.lower_ in ("his", "her", "him") and t.dep_ in ("poss", "dative", "dobj", "pobj")
         for t in clause.head.subtree)
+
+
+def _a_thing_at_hand(verb: Token) -> bool:
+    """The verb is said of a thing here ("it", "the chain", "my veil"), not of things in
+    general ("Prices have shrunk")."""
+    holder = verb.head if verb.dep_ in ("xcomp", "conj") else verb
+    subject = next((c for c in (*verb.children, *holder.children)
+                    if c.dep_ in ("nsubj", "nsubjpass")), None)
+    if subject is None and verb.sent.root.pos_ == "NOUN":
+        subject = verb.sent.root  # "The tablet for ordering keeps freezing", parsed as a noun
+    return subject is not None and (subject.lower_ in ("it", "they", "this", "that") or any(
+        c.dep_ in ("det", "poss") for c in subject.children))
 
 
 def _pressing(rest: Span) -> bool:

@@ -2233,6 +2233,8 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("The queue for the van goes right round the car park and I'm on my lunch break.", True),
     ("It only takes coins and I've only got my card on me.", True),
     ("The taxi app says no drivers available and my shift starts in twenty minutes.", True),
+    ("The tablet for ordering keeps freezing.", False),
+    ("The chain's covered in rust and it squeaks like anything.", False),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
@@ -2247,6 +2249,8 @@ def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
     "The app doesn't cost anything.", "My coat doesn't leak.", "The shop doesn't open till nine.",
     "There's nothing left to say.", "I got caught up in the film.",
     "We went to the park and I'm on my lunch break.", "The café is lovely and I'm on my break.",
+    "I'm freezing some leftovers.", "The wait's killing me, I can't wait to play it!",
+    "I'm dying to see that film.", "The telly is showing a baking show where the cake collapsed.",
 ])
 def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
