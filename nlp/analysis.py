@@ -291,6 +291,36 @@ FORGIVE_ME = re.compile(r"^\W*(?:do\s+)?(?:forgive|pardon)\s+me\s*,?\s*(?:but\s+
                         re.IGNORECASE)
 
 
+# "The deposit's more than I've got", "it costs more than I have": not enough money.
+MORE_THAN_I_HAVE = re.compile(
+    r"\b(it|(?:the|this|that|these|those|my|our)(?:\s+[a-z-]+){1,3}?)\s*(?:is|'s|are|'re|costs?|"
+    r"comes?\s+to)\s+(?:way\s+|far\s+|a\s+lot\s+)?more\s+than\s+(?:i|we)(?:'ve\s+got|\s+have"
+    r"\s+got|\s+have|'ve|\s+got)(?:\s+(?:in\s+my\s+account|on\s+me|left))?\b", re.IGNORECASE)
+
+
+def _more_than_i_have(match: re.Match[str]) -> str:
+    """ "The deposit's more than I've got" -> "I haven't got enough money for the deposit"."""
+    return f"I haven't got enough money for {match.group(1)}"
+
+
+# "I put my umbrella down for one second and now it's gone": the thing named is gone, said
+# first (what was done before it says where it came from).
+NOW_GONE = re.compile(r"^(?P<before>.*?\b(?P<owner>my|our)\s+(?P<thing>[a-z]+)\b[^.!?]*?)[\s,]*"
+                      r"(?:and\s+)?now\s+(?:it['’]s|it\s+is|it\s+has|they['’]re|they\s+are|"
+                      r"they['’]ve|they\s+have)\s+(?:gone|vanished|disappeared)\b", re.IGNORECASE)
+
+
+def _now_gone(match: re.Match[str]) -> str:
+    """ "I put my umbrella down ... and now it's gone" -> "My umbrella is gone, I put ..."."""
+    owner, thing, words = match.group("owner").capitalize(), match.group("thing"), lexicon()
+    if thing.lower() in words.negative | words.discomfort | words.ailments | words.burdens:
+        return match.group(0)  # "I had my headache all morning and now it's gone": good news
+    return f"{owner} {thing} is gone, {match.group('before')}"
+
+
+# "They've given me someone else's shopping": the wrong one.
+SOMEONE_ELSES = re.compile(r"\b(given|gave|give|sent|handed|sold)\s+(me|us)\s+(?:someone|somebody|"
+                           r"some\s+one)\s+else['’]?s\b", re.IGNORECASE)
 # "There's nothing left in my size": none left (not "nothing left to say").
 NOTHING_LEFT = re.compile(r"\b(there(?:'s|’s|s|\s+is|\s+are))\s+nothing\s+left\b(?!\s+to\b)",
                           re.IGNORECASE)
@@ -787,6 +817,8 @@ PLAIN_FORMS: tuple[tuple[re.Pattern[str], str | Callable[[re.Match[str]], str]],
     (PRO_DROP_GIVES, _it_gives), (BOUGHT_IT, _mine), (CANT_BELIEVE, r"\1"),
     (BARE_IS, _bare_is), (CROWD_IS, r"\1 is "), (NOBODY_AT, "there are no staff "),
     (GONE_PERSON, r"\1\2 lost"), (ALL_GONE, _none_left), (NOTHING_LEFT, r"\1 none left"),
+    (MORE_THAN_I_HAVE, _more_than_i_have), (SOMEONE_ELSES, r"\1 \2 the wrong"),
+    (NOW_GONE, _now_gone),
     (WONT_WANT, r"\1 won't"),
     (LL_NO, r"\1 not"), (DA, "the"), (NO_CAN, r"\1 can't"), (STAY_IS, r"\1 is "),
     (PAU, "is closed"), (FORGIVE_ME, ""), (CLIPPED_NT, r"\1't"), (THERE_DOING, _thing_doing),
@@ -1432,6 +1464,13 @@ class SemanticAnalyser:
             thing = self._piece(f"The {named.group(1)} {named.group(2)}.")
             if thing.problem or thing.lack:
                 return replace(thing, text=text, unsafe=unsafe, truncated=truncated)
+        if statement.kind == "statement" and not (
+                statement.problem or statement.lack or statement.maybe_problem) and \
+                (after := self._after_irony(doc)) is not None:
+            # "Fantastic. They've sold out of the exact coat I came in for.": said with irony
+            rest = self._piece(after)
+            if rest.problem or rest.lack:
+                return replace(rest, text=text, unsafe=unsafe, truncated=truncated)
         if statement.kind == "statement" and statement.content is not None and not (
                 statement.problem or statement.lack or statement.advice) and \
                 HELP_ASKED.search(text):
@@ -2357,6 +2396,19 @@ class SemanticAnalyser:
             return "glad"
         return None
 
+    def _after_irony(self, doc: Doc) -> str | None:
+        """What follows a first sentence of nothing but words said with irony ("Fantastic.",
+        "Oh great!"), or None."""
+        sentences = list(doc.sents)
+        if len(sentences) < 2:
+            return None
+        said = [t for t in sentences[0] if not t.is_punct]
+        if not said or not any(t.lower_ in self.lexicon.ironic for t in said) or any(
+                t.lower_ not in self.lexicon.ironic | {"oh", "ah", "just", "so", "really", "well"}
+                for t in said):
+            return None
+        return doc[sentences[1].start:].text
+
     def _ironic_opening(self, span: Span) -> set[str]:
         """The words of an opening said with irony ("Oh brilliant, just brilliant, wax all down
         me good trousers"): before a comma, nothing but such words and "oh", "just"."""
@@ -2630,6 +2682,16 @@ class SemanticAnalyser:
                 t.lower_ == "wrong" and t.dep_ == "amod"
                 for t in head.subtree):
             return "problem"  # "We got off at the wrong stop", "I bought the wrong size"
+        if head.lemma_ in ("get", "have") and clause.subject in ("i", "we") and any(
+                c.dep_ == "dobj" and (c.lemma_ in ("fine", "penalty") and any(
+                    d.lower_ in ("a", "another") for d in c.children) or c.lemma_ == "ticket"
+                    and any(d.lower_ in ("parking", "speeding") for d in c.children))
+                for c in head.children):
+            return "problem"  # "I got a parking ticket", "we've had a fine"
+        if head.lemma_ == "grow" and clause.subject != "you" and any(
+                c.lower_ == "out" for c in head.children) and any(
+                t.lower_ == "of" for t in head.subtree):
+            return "problem"  # "My son's grown out of his shin pads"
         if dismay and clause.subject != "you":
             return "problem"
         if (head.lemma_ in ("have", "get") or head.lemma_ == "be" and any(

@@ -2235,6 +2235,12 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("The taxi app says no drivers available and my shift starts in twenty minutes.", True),
     ("The tablet for ordering keeps freezing.", False),
     ("The chain's covered in rust and it squeaks like anything.", False),
+    ("Fantastic. They've sold out of the exact coat I came in for.", True),
+    ("The deposit's more than I've got in my account.", True),
+    ("They've given me someone else's shopping.", True),
+    ("I got a parking ticket.", True),
+    ("My son's grown out of his shin pads.", True),
+    ("I put my umbrella down for one second and now it's gone.", True),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
@@ -2251,6 +2257,8 @@ def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
     "We went to the park and I'm on my lunch break.", "The café is lovely and I'm on my break.",
     "I'm freezing some leftovers.", "The wait's killing me, I can't wait to play it!",
     "I'm dying to see that film.", "The telly is showing a baking show where the cake collapsed.",
+    "Fantastic. I found it.", "The view is more than I expected.", "I got a ticket for the show.",
+    "I had my headache all morning and now it's gone.", "She gave me her mum's recipe.",
 ])
 def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
