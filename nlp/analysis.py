@@ -1468,9 +1468,9 @@ class SemanticAnalyser:
                 statement.problem or statement.lack or statement.maybe_problem) and \
                 (after := self._after_irony(doc)) is not None:
             # "Fantastic. They've sold out of the exact coat I came in for.": said with irony
-            rest = self._piece(after)
-            if rest.problem or rest.lack:
-                return replace(rest, text=text, unsafe=unsafe, truncated=truncated)
+            meant = self._piece(after)
+            if meant.problem or meant.lack:
+                return replace(meant, text=text, unsafe=unsafe, truncated=truncated)
         if statement.kind == "statement" and statement.content is not None and not (
                 statement.problem or statement.lack or statement.advice) and \
                 HELP_ASKED.search(text):
