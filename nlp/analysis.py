@@ -318,6 +318,13 @@ def _now_gone(match: re.Match[str]) -> str:
     return f"{owner} {thing} is gone, {match.group('before')}"
 
 
+# "the bottle I wanted for my boss", "the pushchair I bought here last week": which thing.
+WHICH_ONE = re.compile(
+    r"\b(the|my|our|this|that|these|those)\s+((?:[a-z-]+\s+){0,2}?[a-z-]+)\s+(?:that\s+|which\s+)?"
+    r"(?:i|we)\s+(?:really\s+|just\s+)?(?:wanted|want|ordered|order|bought|buy|booked|reserved|need|"
+    r"needed|asked\s+for|came\s+in\s+for|came\s+for|picked|chose|got)(?:\s+(?:it\s+)?(?:for\s+"
+    r"(?:my|our)\s+[a-z]+|here|online|from\s+you|last\s+\w+|yesterday|earlier|on\s+\w+day))*\b",
+    re.IGNORECASE)
 # "They've given me someone else's shopping": the wrong one.
 SOMEONE_ELSES = re.compile(r"\b(given|gave|give|sent|handed|sold)\s+(me|us)\s+(?:someone|somebody|"
                            r"some\s+one)\s+else['’]?s\b", re.IGNORECASE)
@@ -1741,8 +1748,10 @@ class SemanticAnalyser:
         """The statement, with the other troubles said beside its main one."""
         main = self._main_statement(text, doc, span, answer, tokens, truncated)
         if answer is None and main.kind == "statement" and not (
-                main.problem or main.lack or main.over or main.advice or main.complaint):
-            later = self._said_after_and(text, span) or self._pressed_after_and(text, span)
+                main.problem or main.lack or main.advice or main.complaint):
+            later = (self._said_after_and(text, span) or self._pressed_after_and(text, span)
+                     or self._before_coda(text, span)) if not main.over else None
+            later = later or self._without_relative(text, span)  # its "last week" is not over
             if later is not None and (not main.maybe_problem or later.problem or later.lack):
                 main = later  # "this chair don't go down far enough, me back's in agony"
         if not (main.problem or main.lack) or main.content is None or main.kind != "statement":
@@ -1795,6 +1804,45 @@ class SemanticAnalyser:
                                  None)
                     person = named or person
                 return replace(alone, text=text, person=person)
+        return None
+
+    def _before_coda(self, text: str, span: Span) -> Analysis | None:
+        """ "The screen's frozen halfway through, typical", "The water tastes funny, kind of
+        metallic": a trouble before a short remark with no verb after the last comma."""
+        comma = next((t.i for t in reversed(span) if t.text == ","), None)
+        if comma is None or comma - span.start < 3:
+            return None
+        coda = [t for t in span.doc[comma + 1:span.end] if not (t.is_punct or t.is_space)]
+        if not coda or len(coda) > 4 or any(
+                t.pos_ in ("VERB", "AUX") or t.lower_ in self.lexicon.positive - {"kind"}
+                or t.lower_ in self.lexicon.ironic or t.lower_ in GLAD_CODA
+                or t.lower_ in self.lexicon.laughter for t in coda):
+            return None  # not "..., thanks", "..., ha ha", "..., bless her"
+        before = self._piece(span.doc[span.start:comma].text)
+        if (before.problem or before.lack) and not before.over:
+            return replace(before, text=text)
+        return None
+
+    def _without_relative(self, text: str, span: Span) -> Analysis | None:
+        """ "The bottle I wanted for my boss is sold out", "A wheel came off the pushchair I
+        bought here last week": the trouble read without the clause that says which thing (its
+        "wanted" or "last week" is not the speaker's gladness, nor long ago)."""
+        plain = WHICH_ONE.sub(r"\1 \2", span.text)
+        if plain != span.text:  # "The bottle I wanted for my boss is sold out"
+            read = self._piece(plain)
+            if (read.problem or read.lack) and not read.over:
+                return replace(read, text=text)
+        for said in span:
+            if said.dep_ != "relcl" or said.head.pos_ not in ("NOUN", "PROPN") or not any(
+                    c.dep_ == "nsubj" and c.lower_ in ("i", "we") for c in said.children):
+                continue  # the speaker's own "I bought", not "every roast she ever made"
+            which = {t.i for t in said.subtree}
+            if span.root.i in which:
+                continue  # the parser hung the whole sentence in it
+            kept = " ".join(t.text for t in span if t.i not in which)
+            read = self._piece(kept)
+            if (read.problem or read.lack) and not read.over:
+                return replace(read, text=text)
         return None
 
     def _pressed_after_and(self, text: str, span: Span) -> Analysis | None:
@@ -2688,6 +2736,12 @@ class SemanticAnalyser:
                     and any(d.lower_ in ("parking", "speeding") for d in c.children))
                 for c in head.children):
             return "problem"  # "I got a parking ticket", "we've had a fine"
+        if head.lemma_ == "come" and head.tag_ in ("VBD", "VBN") and any(
+                c.lower_ in ("off", "apart", "loose", "undone", "unstuck", "unglued")
+                and c.dep_ in ("prt", "prep", "advmod", "acomp") for c in head.children) and \
+                clause.subject_token is not None and clause.subject_token.pos_ == "NOUN" and \
+                clause.subject_token.lemma_.lower() not in words.people:
+            return "problem"  # "A wheel came off the pushchair", "the handle's come loose"
         if head.lemma_ == "grow" and clause.subject != "you" and any(
                 c.lower_ == "out" for c in head.children) and any(
                 t.lower_ == "of" for t in head.subtree):
@@ -4286,10 +4340,21 @@ def _gossip(main: Clause) -> bool:
     stranger = any(c.dep_ == "det" and c.lower_ in ("a", "an") for c in subject.children) or (
         subject.lower_ == "one" and any(c.dep_ == "prep" and c.lower_ == "of" for c in
                                         subject.children))
+    words = lexicon()
+    if subject.lemma_.lower() not in words.people | STRANGERS and (
+            head.lemma_ in words.failures | words.mishaps or any(
+                c.lower_ in COME_APART for c in head.children)):
+        return False  # "A wheel came off the pushchair": a thing that failed, no one's news
     return stranger and not any(t.lower_ in ("me", "my", "us", "our", "i", "we", "mine")
                                 for t in head.subtree)
 
 
+# A remark after a comma that takes the trouble back or laughs at it ("..., thanks").
+GLAD_CODA = frozenset({"thanks", "thank", "cheers", "ta", "bless", "haha", "ha", "lol", "fun",
+                       "worth", "promise", "honest"})
+# Strangers named with "a" whom the lexicon's people leave out ("a man", "a woman").
+STRANGERS = frozenset({"man", "woman", "person", "guy", "girl", "boy", "model", "lady",
+                       "gentleman", "one", "customer", "shopper", "driver"})
 # News of someone else's trouble, told by phone ("My neighbour's cat has got fleas, she told me
 # on the phone", "..., she was telling me on the phone last night").
 PHONED_NEWS = re.compile(r"\b(?:told|telling|tells|said|says|texted|messaged|rang|called)\s+"

@@ -2241,6 +2241,9 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("I got a parking ticket.", True),
     ("My son's grown out of his shin pads.", True),
     ("I put my umbrella down for one second and now it's gone.", True),
+    ("The bottle I wanted for my boss is sold out.", True),
+    ("A wheel came off the pushchair I bought here last week.", True),
+    ("The screen's frozen halfway through the song, typical.", True),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
@@ -2259,6 +2262,8 @@ def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
     "I'm dying to see that film.", "The telly is showing a baking show where the cake collapsed.",
     "Fantastic. I found it.", "The view is more than I expected.", "I got a ticket for the show.",
     "I had my headache all morning and now it's gone.", "She gave me her mum's recipe.",
+    "The coat I bought here last week is lovely.", "My gran burnt every roast she ever made.",
+    "I got killed by the zombies three times, ha ha.", "No sugar for me, thanks.",
 ])
 def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
