@@ -3007,7 +3007,8 @@ class SemanticAnalyser:
             t.pos_ == "VERB" and t.lemma_ in failing and t.lower_ not in ("buzzing", "torn")
             and t.dep_ not in ("relcl", "acl", "amod") and not any(
                 c.dep_ == "neg" or (c.dep_ == "dobj" and t.lemma_ == "freeze")
-                for c in t.children) and _a_thing_at_hand(t)
+                or c.dep_ == "aux" and c.lemma_ in ("will", "would", "might", "could", "may")
+                for c in t.children) and _a_thing_at_hand(t)  # not "It'll rip": what may come
             for t in doc)
 
     def _needing(self, span: Span) -> bool:

@@ -2264,6 +2264,7 @@ def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
     "I had my headache all morning and now it's gone.", "She gave me her mum's recipe.",
     "The coat I bought here last week is lovely.", "My gran burnt every roast she ever made.",
     "I got killed by the zombies three times, ha ha.", "No sugar for me, thanks.",
+    "It'll rip the scab off when I take it off.",
 ])
 def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
