@@ -20,7 +20,7 @@ fillers: [wah, well, um, umm, uh, uhh, er, erm, hmm, hm, oh, ah, like, so, okay 
   lemme see]
 
 # Asides of text speak, said anywhere and meaning nothing for the problem ("I'm dying to see it tbh").
-asides: ["n'at", tbh, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
+asides: ["n'at", tbh, honestly, ngl, imo, imho, tbf, fr, lowkey, tho, icl, ffs, rn, innit, i'm telling you, i am telling you,
   i tell you, i'll tell you, i will tell you, i must say, i have to say, i've got to say, so it has, so it is, so it does, so he is, so she is, so he has, so she has,
   so they are, so they have, so i am, so i have, so we are, so it was, so it did, touch wood, knock on wood, fingers crossed,
   i'm just saying, i am just saying, just saying, i'm only saying, just sayin, i swear, i swear to god,
@@ -261,6 +261,9 @@ retractions: [forget it, forget that, forget i said anything, forget what i said
 # speaker is not in trouble. VADER's positive words count too; those that people also say
 # ironically after a mishap ("Lost my keys, brilliant.") only make the robot ask.
 relief: [phew, bliss, yay, woohoo, woo, whew, result, lush, sorted, winning, buzzing]
+# Positive words (VADER, WordNet) that, said of a body or a thing, name a trouble ("My ankle is
+# swelling").
+not_praise: [swell, swelling, swells]
 ironic: [great, brilliant, perfect, lovely, fantastic, wonderful, marvellous, marvelous, typical, charming,
   nice, super, awesome, terrific, splendid, fab, fabulous, excellent, cool, fine, just]
 

@@ -2742,6 +2742,12 @@ class SemanticAnalyser:
                 clause.subject_token is not None and clause.subject_token.pos_ == "NOUN" and \
                 clause.subject_token.lemma_.lower() not in words.people:
             return "problem"  # "A wheel came off the pushchair", "the handle's come loose"
+        if head.lemma_ in GOING_OFF and head.tag_ in ("VBD", "VBN") and clause.subject not in (
+                "i", "we", "you") and any(
+                t.lower_ == "as" and t.i > 0 and t.doc[t.i - 1].lower_ in ("just", "right")
+                and any(c.dep_ == "nsubj" and c.lower_ in ("i", "we") for c in t.head.children)
+                for t in head.subtree):
+            return "problem"  # "The bus pulled off just as I got to the stop"
         if head.lemma_ == "grow" and clause.subject != "you" and any(
                 c.lower_ == "out" for c in head.children) and any(
                 t.lower_ == "of" for t in head.subtree):
@@ -3446,7 +3452,7 @@ FIGURATIVE_FAILURES = frozenset({"die", "stop", "break", "drop", "pop", "smash",
                                  "miss", "fall", "burn", "stick", "smoke", "ice", "sprain",
                                  "kill", "flood", "collapse"})
 # What makes a trouble not one of now ("if it dies", "nothing broke", "when it rains").
-NOT_NOW = frozenset({"nothing", "nobody", "if", "when", "whenever", "year", "ago"})
+NOT_NOW = frozenset({"nothing", "nobody", "no", "never", "if", "when", "whenever", "year", "ago"})
 # What the speaker is that makes a thing in the way ("and I'm on crutches").
 PRESSED = frozenset({"crutches", "wheelchair", "pregnant", "diabetic", "schedule", "hurry",
                      "rush", "miles", "nowhere", "break", "period", "deadline", "walker",
@@ -4353,6 +4359,9 @@ def _gossip(main: Clause) -> bool:
 # A remark after a comma that takes the trouble back or laughs at it ("..., thanks").
 GLAD_CODA = frozenset({"thanks", "thank", "cheers", "ta", "bless", "haha", "ha", "lol", "fun",
                        "worth", "promise", "honest"})
+# What leaves or shuts just as one gets there ("the bus pulled off just as I got to the stop").
+GOING_OFF = frozenset({"pull", "drive", "leave", "go", "close", "shut", "set", "depart", "sail",
+                       "take", "run"})
 # Strangers named with "a" whom the lexicon's people leave out ("a man", "a woman").
 STRANGERS = frozenset({"man", "woman", "person", "guy", "girl", "boy", "model", "lady",
                        "gentleman", "one", "customer", "shopper", "driver"})

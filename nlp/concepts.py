@@ -73,6 +73,9 @@ def key_lemma(token: Token) -> str:
     if token.lemma_ == "die" and token.tag_ in ("VBZ", "VBP", "VBG") and not any(
             c.dep_ == "dobj" for c in token.children):
         return "dead"  # "My phone dies", "it keeps dying": dead, as it will be
+    if token.lemma_ == "swell" and token.tag_ in ("VB", "VBZ", "VBP", "VBG") and not any(
+            c.dep_ == "dobj" for c in token.children):
+        return "swollen"  # "my ankle is swelling", "if your feet swell up": swollen
     if token.lemma_ == "drop" and any(c.lower_ == "somewhere" for c in token.children):
         return "lose"  # "I've dropped my bank card somewhere" is "I've lost my bank card"
     # A gerund alone ("freezing") is sometimes tagged as a noun; key it by its verb.

@@ -140,6 +140,7 @@ class LexiconFile(Schema):
     address: Words = ()
     relief: Words = ()
     ironic: Words = ()
+    not_praise: Words = ()
     retractions: Words = ()
     synonyms: dict[Word, Word]
     complaint_words: Words
@@ -269,14 +270,14 @@ def load_lexicon(path: str | Path = DATA / "lexicon.yaml",
     return Lexicon(
         **situations,
         negative=frozenset(rated.negative) if rated else frozenset(),
-        positive=frozenset(rated.positive) if rated else frozenset(),
+        positive=frozenset(rated.positive) - frozenset(doc.not_praise) if rated else frozenset(),
         degree=frozenset(doc.degree), dismay=doc.dismay, laughter=frozenset(doc.laughter),
         mishaps=(frozenset(derived.mishaps) if derived else frozenset()) | frozenset(doc.mishaps),
         wrong_states=(frozenset(derived.wrong_states) if derived else frozenset())
         | frozenset(doc.wrong_states),
         people=(frozenset(derived.people) if derived else frozenset()) | frozenset(doc.kin),
-        good_states=(frozenset(derived.good_states) if derived else frozenset())
-        | frozenset(doc.glad),  # everyday good states the derived tables lack
+        good_states=((frozenset(derived.good_states) if derived else frozenset())
+                     | frozenset(doc.glad)) - frozenset(doc.not_praise),  # everyday ones too
         close={word: canonical for canonical, words in (derived.close.items() if derived
                                                         else ()) for word in words},
         body=frozenset(doc.body), pets=frozenset(doc.pets), urges=frozenset(doc.urges),

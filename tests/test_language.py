@@ -2244,6 +2244,9 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("The bottle I wanted for my boss is sold out.", True),
     ("A wheel came off the pushchair I bought here last week.", True),
     ("The screen's frozen halfway through the song, typical.", True),
+    ("My wife's feet are really swelling up.", True),
+    ("I'm sick of queuing, honestly.", True),
+    ("The bus pulled off just as I got to the stop.", True),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
