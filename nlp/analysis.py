@@ -3455,7 +3455,7 @@ FIGURATIVE_FAILURES = frozenset({"die", "stop", "break", "drop", "pop", "smash",
 NOT_NOW = frozenset({"nothing", "nobody", "no", "never", "if", "when", "whenever", "year", "ago"})
 # What the speaker is that makes a thing in the way ("and I'm on crutches").
 PRESSED = frozenset({"crutches", "wheelchair", "pregnant", "diabetic", "schedule", "hurry",
-                     "rush", "miles", "nowhere", "break", "period", "deadline", "walker",
+                     "rush", "miles", "nowhere", "break", "period", "deadline", "walker", "far",
                      "buggy", "pram", "twins"})
 # What the speaker has due at a time ("my shift starts in twenty minutes", "a do tonight").
 DUE = frozenset({"train", "flight", "plane", "bus", "shift", "appointment", "lift", "party",
@@ -3466,6 +3466,9 @@ TIME_BOUND = re.compile(r"\b(?:in\s+(?:\w+\s+){0,2}(?:minutes?|mins?|hours?|hrs?
                         r"tonight|tomorrow|today|now|at\s+(?:\d|one|two|three|four|five|six|"
                         r"seven|eight|nine|ten|eleven|twelve|noon|midday)|by\s+\d|till\s+\w+|"
                         r"until\s+\w+|this\s+(?:afternoon|evening|morning))\b", re.IGNORECASE)
+# A time that is close and fixed ("in ten minutes", "by four", "at 6").
+SOON = re.compile(r"\b(?:in\s+(?:\w+\s+){0,2}(?:minutes?|mins?|hours?|hrs?)|by\s+\d|at\s+\d)",
+                  re.IGNORECASE)
 # What one sees through or wears on the face ("a smear on my glasses", "a wire on my brace").
 SEEN_THROUGH = frozenset({"glasses", "lens", "lenses", "goggles", "brace", "braces", "visor",
                           "heel"})
@@ -4302,6 +4305,9 @@ def _pressing(rest: Span) -> bool:
             return True  # "and I'm on crutches", "we're miles from home"
         if head.lemma_ in ("have", "get") and words & DUE and TIME_BOUND.search(rest.text):
             return True  # "and I've got a do tonight"
+        if head.lemma_ in ("have", "get") and any(c.dep_ == "xcomp" for c in head.children) and \
+                SOON.search(rest.text):
+            return True  # "and I've got to be back on my post in ten minutes"
         return False
     own = any(c.dep_ == "poss" and c.lower_ in ("my", "our") for c in subject.children)
     return own and subject.lemma_.lower() in DUE and TIME_BOUND.search(rest.text) is not None

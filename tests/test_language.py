@@ -2247,6 +2247,8 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("My wife's feet are really swelling up.", True),
     ("I'm sick of queuing, honestly.", True),
     ("The bus pulled off just as I got to the stop.", True),
+    ("There's a queue right round the van and I've got to be back on my post in ten minutes.",
+     True),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
@@ -2267,7 +2269,7 @@ def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
     "I had my headache all morning and now it's gone.", "She gave me her mum's recipe.",
     "The coat I bought here last week is lovely.", "My gran burnt every roast she ever made.",
     "I got killed by the zombies three times, ha ha.", "No sugar for me, thanks.",
-    "It'll rip the scab off when I take it off.",
+    "It'll rip the scab off when I take it off.", "The café is open and I've got to go home now.",
 ])
 def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
