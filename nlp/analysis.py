@@ -2098,6 +2098,13 @@ class SemanticAnalyser:
                 main.head.lemma_ == "do" and self._device(main) and any(
                     c.dep_ == "dobj" and c.lower_ in ("anything", "owt")
                     for c in main.head.children)))))  # "the remote doesn't do anything"
+        # "It isn't warm enough in here", "the table's not big enough": short of what it needs
+        broken = broken or main.negated and main.head is not None and \
+            main.subject not in ("you",) and main.modality is None and any(
+                t.lower_ == "enough" and t.head.pos_ == "ADJ" and t.head.i < t.i
+                and t.head.lower_ not in self.lexicon.negative | self.lexicon.wrong_states
+                and not (t.i + 1 < len(t.doc) and t.doc[t.i + 1].lower_ == "to")  # "... to worry"
+                for t in main.head.subtree)
         # "The sparkling wine is not cold at all": food or drink not as it should be served
         broken = broken or main.negated and main.head is not None and \
             main.subject_token is not None and \

@@ -2249,6 +2249,7 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("The bus pulled off just as I got to the stop.", True),
     ("There's a queue right round the van and I've got to be back on my post in ten minutes.",
      True),
+    ("It isn't warm enough in here.", True),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
@@ -2270,6 +2271,7 @@ def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
     "The coat I bought here last week is lovely.", "My gran burnt every roast she ever made.",
     "I got killed by the zombies three times, ha ha.", "No sugar for me, thanks.",
     "It'll rip the scab off when I take it off.", "The café is open and I've got to go home now.",
+    "It's not bad enough to worry about.",
 ])
 def test_shapes_that_are_no_trouble(analyser: SemanticAnalyser, text: str) -> None:
     a = analyser.analyse(text)
