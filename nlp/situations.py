@@ -346,7 +346,8 @@ def made_me(doc: Doc) -> str | None:
             n.dep_ == "nsubj" and n.lower_ in ("me", "us") for n in c.children)), None)
         part = next((n for c in make.children if c.dep_ in ("ccomp", "xcomp") and c.pos_ in (
                          "VERB", "NOUN")
-                     for n in c.children if n.dep_ == "nsubj" and n.lower_ in lexicon().body
+                     for n in c.children if n.dep_ == "nsubj" and n.i > make.i and (
+                         n.lower_ in lexicon().body or n.lemma_.lower() in lexicon().people)
                      and any(d.lower_ in ("my", "our") for d in n.children)), None)
         felt = next((c for c in make.children if c.dep_ == "dobj" and c.lower_ in FELT and any(
             n.dep_ == "compound" and n.lower_ in lexicon().body for n in c.children) and any(
@@ -357,7 +358,8 @@ def made_me(doc: Doc) -> str | None:
             body = " ".join(n.text for n in felt.children if n.dep_ == "compound")
             be = "are" if body.endswith("s") and body not in ("glasses",) else "is"
             return f"{owner} {body} {be} {inflect(felt.lemma_, 'VBG')}"
-        if done is None and part is not None:  # "the tellies have made my head pound"
+        if done is None and part is not None:  # "the tellies have made my head pound", "... my
+            # baby cry"
             rest = " ".join(t.text for t in part.head.subtree if t.i > part.head.i
                             and not t.is_punct)
             owner = next(d.lower_ for d in part.children if d.lower_ in ("my", "our"))

@@ -2250,6 +2250,8 @@ def test_an_evening_praised_is_no_complaint(analyser: SemanticAnalyser, text: st
     ("There's a queue right round the van and I've got to be back on my post in ten minutes.",
      True),
     ("It isn't warm enough in here.", True),
+    ("The noise is making my son cry.", True),
+    ("My son don't want to smile, he only make faces at the camera", True),
 ])
 def test_troubles_read_from_their_shape(analyser: SemanticAnalyser, text: str,
                                         problem: bool) -> None:
