@@ -499,6 +499,10 @@ def said_of(text: str, person: str | None) -> str:
     """A phrase that opens with someone else ("her not sleeping") said of the one the problem
     is about now: of a son "him not sleeping", of oneself "not sleeping"."""
     first, _, rest = text.partition(" ")
+    if first == "your" and rest:  # "your son getting overwhelmed": the teacher's son, said
+        kin, _, after = rest.partition(" ")  # of the one it is about now
+        first, rest = ("them", after) if kin.lower() in lexicon().people and after else (
+            first, rest)
     if first not in ("him", "her", "them") or not rest:
         return text
     return rest if person is None else f"{PRONOUNS[_gender(person)]['object']} {rest}"

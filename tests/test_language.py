@@ -1345,6 +1345,11 @@ def test_someone_else_in_a_phrase_about_me_is_kept(analyser: SemanticAnalyser) -
     assert plain is not None and gerund(plain) == "him getting grumpy"
     assert said_of(gerund(plain), "my daughter") == "her getting grumpy"
     assert said_of(gerund(plain), None) == "getting grumpy"
+    taught = analyser.analyse("My son gets overwhelmed by the noise.").content
+    assert taught is not None and gerund(taught).startswith("your son ")
+    assert said_of(gerund(taught), "my daughter") == "her getting overwhelmed by the noise"
+    assert said_of(gerund(taught), None) == "getting overwhelmed by the noise"
+    assert said_of("your keys going missing", None) == "your keys going missing"
 
 
 def test_needing_a_drink_is_being_thirsty(analyser: SemanticAnalyser) -> None:
