@@ -1216,6 +1216,10 @@ class SemanticAnalyser:
         dismay = "|".join(re.escape(p) for p in sorted(
             (d for d in self.lexicon.dismay if d not in ("shoot", "typical", "great just great")),
             key=len, reverse=True))
+        words = self.lexicon  # word sets the shape rules test on every statement, built once
+        self._worn = words.body | WORN | SEEN_THROUGH
+        self._failing = (words.failures | words.mishaps) - FIGURATIVE_FAILURES
+        self._faults = words.negative | words.failures | words.mishaps | words.ailing
         self._dismay_opening = re.compile(  # "ow ow just scalded my tongue": said twice, once
             rf"^((?:{dismay})+)(?:\s+(?:{dismay})+)*\s+(?=[a-z])", re.IGNORECASE) \
             if dismay else None
@@ -2992,7 +2996,7 @@ class SemanticAnalyser:
         if head is None or head.lemma_ != "be" or clause.negated or not any(
                 c.dep_ == "expl" for c in head.children):
             return False
-        worn = self.lexicon.body | WORN | SEEN_THROUGH
+        worn = self._worn
         for prep in head.subtree:
             if prep.dep_ != "prep" or prep.lower_ not in ON_ONESELF:
                 continue
@@ -3015,7 +3019,7 @@ class SemanticAnalyser:
         if any(t.lower_ in NOT_NOW or t.lower_ in words.positive or t.lower_ in words.good_states
                for t in doc):
             return False
-        failing = (words.failures | words.mishaps) - FIGURATIVE_FAILURES
+        failing = self._failing
         return any(
             t.pos_ == "VERB" and t.lemma_ in failing and t.lower_ not in ("buzzing", "torn")
             and t.dep_ not in ("relcl", "acl", "amod") and not any(
@@ -3096,8 +3100,7 @@ class SemanticAnalyser:
         head = clause.head
         return head is not None and clause.negated and clause.modality is None and \
             head.pos_ == "VERB" and head.lemma_ not in UNDEMANDING and \
-            head.lemma_ not in self.lexicon.negative | self.lexicon.failures | \
-            self.lexicon.mishaps | self.lexicon.ailing and self._device(clause) and \
+            head.lemma_ not in self._faults and self._device(clause) and \
             clause.subject_token is not None and \
             clause.subject_token.lemma_.lower() not in self.lexicon.body and \
             not _not_till(clause) and not _over(clause, [clause]) and \
